@@ -1,0 +1,55 @@
+# TF Studio: direct volume rendering with an exact emission-absorption ray caster.
+cmake_minimum_required(VERSION 3.22)
+project(tfstudio VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TFS_STRICT "Treat warnings as errors (on in scripts/test)" OFF)
+option(TFS_BUILD_TESTS "Build the tests" ON)
+option(TFS_BUILD_GUI "Build the GLFW/ImGui application" ON)
+
+add_library(tfs_warnings INTERFACE)
+target_compile_options(tfs_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
+if(TFS_STRICT)
+  target_compile_options(tfs_warnings INTERFACE -Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 even without OpenCV installed;
+# its pkg-config file is correct, so use that.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+if(TFS_BUILD_GUI)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
+
+include(cmake/EmbedResources.cmake)
+
+add_subdirectory(renderer)
+if(TFS_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(TFS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

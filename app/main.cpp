@@ -1,0 +1,166 @@
+// tfstudio: the command line (render, info, bench). Exit codes follow DESIGN.md §4:
+// 0 success, 2 bad input, 3 no usable OpenGL 4.5, 1 anything else.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+
+#include "render_options.h"
+#include "tfs/error.h"
+#include "tfs/headless_context.h"
+#include "tfs/image_io.h"
+#include "tfs/ray_caster.h"
+
+namespace {
+
+using namespace tfs;
+
+constexpr int kExitOk = 0;
+constexpr int kExitOther = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNoGl = 3;
+
+void noteIneffectiveOptions(const app::RenderOptions& o, const RenderSettings& s) {
+  if (s.compositing == Compositing::BackToFront &&
+      ((o.earlyTerminationOpt->count() > 0 && s.earlyTermination) || o.ertThresholdOpt->count() > 0)) {
+    std::cerr << "note: early ray termination has no effect with back-to-front compositing "
+                 "(the accumulated opacity in front of a sample is not known until the ray ends)\n";
+  }
+}
+
+int runRender(const app::RenderOptions& o, const std::string& out) {
+  app::ResolvedRender r = app::resolveRender(o);
+  noteIneffectiveOptions(o, r.settings);
+  HeadlessContext context;
+  RayCaster caster;
+  caster.setVolume(r.volume);
+  gl::OffscreenTarget target(r.width, r.height);
+  const auto t0 = std::chrono::steady_clock::now();
+  const RenderStats stats = caster.render(r.tf, r.settings, r.camera,
+                                          {target.framebuffer(), 0, 0, r.width, r.height}, true);
+  const auto pixels = target.readPixels();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  gl::checkErrors("render");
+  writeImage(out, r.width, r.height, pixels);
+  std::cout << "wrote " << out << " (" << r.width << "x" << r.height << ", " << stats.rays
+            << " rays, " << stats.samples << " samples, " << ms << " ms)\n";
+  return kExitOk;
+}
+
+int runInfo() {
+  HeadlessContext context;
+  const GlInfo info = queryGlInfo();
+  std::cout << "context:        " << context.description() << "\n"
+            << "GL vendor:      " << info.vendor << "\n"
+            << "GL renderer:    " << info.renderer << "\n"
+            << "GL version:     " << info.version << "\n"
+            << "GLSL version:   " << info.glslVersion << "\n"
+            << "max 3D texture: " << info.max3DTextureSize << "\n"
+            << "max 2D texture: " << info.maxTextureSize << "\n"
+            << "max viewport:   " << info.maxViewportWidth << "x" << info.maxViewportHeight << "\n"
+            << "max SSBO block: " << info.maxSsboSize << " bytes\n";
+  return kExitOk;
+}
+
+struct BenchOptions {
+  int warmup = 3;
+  int frames = 20;
+  double azimuthStep = 1.0;
+};
+
+int runBench(const app::RenderOptions& o, const BenchOptions& b) {
+  app::ResolvedRender r = app::resolveRender(o);
+  HeadlessContext context;
+  const GlInfo info = queryGlInfo();
+  RayCaster caster;
+  caster.setVolume(r.volume);
+  gl::OffscreenTarget target(r.width, r.height);
+  const Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
+  std::vector<double> times;
+  RenderStats last;
+  for (int i = 0; i < b.warmup + b.frames; ++i) {
+    r.camera.azimuth += b.azimuthStep;
+    const auto t0 = std::chrono::steady_clock::now();
+    caster.render(r.tf, r.settings, r.camera, vp, false);
+    glFinish();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (i >= b.warmup) {
+      times.push_back(ms);
+    }
+  }
+  last = caster.render(r.tf, r.settings, r.camera, vp, true);
+  gl::checkErrors("bench");
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted.empty() ? 0.0
+                        : (sorted.size() % 2 ? sorted[sorted.size() / 2]
+                                             : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]));
+  const double mean = sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
+  std::printf("GL: %s | %s\n", info.renderer.c_str(), info.version.c_str());
+  std::printf("volume: %s %dx%dx%d %s; image %dx%d; step %g voxels\n", r.volume.source.c_str(),
+              r.volume.dims[0], r.volume.dims[1], r.volume.dims[2], voxelTypeName(r.volume.type),
+              r.width, r.height, r.settings.step);
+  std::printf("timed %d frames after %d warm-up: median %.1f ms  min %.1f  mean %.1f  max %.1f\n",
+              b.frames, b.warmup, median, sorted.empty() ? 0.0 : sorted.front(), mean,
+              sorted.empty() ? 0.0 : sorted.back());
+  std::printf("samples per frame (last): %llu over %llu rays\n",
+              static_cast<unsigned long long>(last.samples), static_cast<unsigned long long>(last.rays));
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"TF Studio: direct volume rendering with an exact emission-absorption ray caster"};
+  cli.require_subcommand(1);
+
+  app::RenderOptions renderOpts;
+  std::string out;
+  auto* render = cli.add_subcommand("render", "Render a volume headless to an image file");
+  app::addRenderOptions(*render, renderOpts, true);
+  render->add_option("-o,--output", out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")->required();
+
+  cli.add_subcommand("info", "Print the OpenGL vendor, renderer, version and limits");
+
+  app::RenderOptions benchOpts;
+  BenchOptions bench;
+  auto* benchCmd = cli.add_subcommand("bench", "Time frames of the ray caster (median ms per frame)");
+  app::addRenderOptions(*benchCmd, benchOpts, true);
+  benchCmd->add_option("--warmup", bench.warmup, "Untimed frames first")->capture_default_str();
+  benchCmd->add_option("--frames", bench.frames, "Timed frames")->capture_default_str();
+  benchCmd->add_option("--azimuth-step", bench.azimuthStep, "Degrees the camera turns per frame")
+      ->capture_default_str();
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    if (render->parsed()) {
+      return runRender(renderOpts, out);
+    }
+    if (benchCmd->parsed()) {
+      return runBench(benchOpts, bench);
+    }
+    return runInfo();
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const GlUnavailableError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitNoGl;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitOther;
+  }
+}

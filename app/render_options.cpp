@@ -1,0 +1,190 @@
+// Parsing and validation of the render options into the renderer's models.
+#include "render_options.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "tfs/error.h"
+#include "tfs/preset_io.h"
+
+namespace tfs::app {
+
+namespace {
+
+std::vector<double> parseList(const std::string& option, const std::string& text, std::size_t count) {
+  std::vector<double> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    double v = 0.0;
+    const char* b = item.data();
+    const char* e = b + item.size();
+    auto [p, ec] = std::from_chars(b, e, v);
+    if (ec != std::errc() || p != e || !std::isfinite(v)) {
+      throw InputError(option + ": '" + text + "': '" + item + "' is not a number");
+    }
+    out.push_back(v);
+  }
+  if (out.size() != count) {
+    throw InputError(option + ": '" + text + "': expected " + std::to_string(count) +
+                     " comma-separated numbers");
+  }
+  return out;
+}
+
+bool onOff(const std::string& option, const std::string& value) {
+  if (value == "on") {
+    return true;
+  }
+  if (value == "off") {
+    return false;
+  }
+  throw InputError(option + ": expected on or off, got '" + value + "'");
+}
+
+}  // namespace
+
+void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
+  auto* vol = cmd.add_option("VOLUME", o.volume,
+                             "Volume file (.nrrd, .nhdr, raw with --raw-dims) or synthetic:marschner-lobb[:N], "
+                             "synthetic:sphere[:N], synthetic:constant:NX,NY,NZ:V");
+  if (volumeRequired) {
+    vol->required();
+  }
+  cmd.add_option("--tf", o.tfPath, "Transfer-function preset (tfstudio JSON)");
+  cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
+  cmd.add_option("--step", o.step, "Sample step in voxels")->capture_default_str();
+  cmd.add_option("--reference-step", o.referenceStep,
+                 "Reference step in voxels (overrides the preset's)");
+  cmd.add_option("--compositing", o.compositing, "front-to-back or back-to-front")
+      ->check(CLI::IsMember({"front-to-back", "back-to-front"}))
+      ->capture_default_str();
+  o.earlyTerminationOpt =
+      cmd.add_option("--early-termination", o.earlyTermination, "Early ray termination on|off")
+          ->check(CLI::IsMember({"on", "off"}))
+          ->capture_default_str();
+  o.ertThresholdOpt = cmd.add_option("--ert-threshold", o.ertThreshold,
+                                     "Stop when accumulated opacity reaches T, in (0, 1]")
+                          ->capture_default_str();
+  cmd.add_option("--opacity-correction", o.opacityCorrection, "Opacity correction on|off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--associated", o.associated, "Associated (opacity-weighted) colours on|off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--jitter", o.jitter, "Jitter the sample offset per ray on|off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--projection", o.projection, "perspective or orthographic")
+      ->check(CLI::IsMember({"perspective", "orthographic"}))
+      ->capture_default_str();
+  cmd.add_option("--azimuth", o.azimuth, "Degrees about +y")->capture_default_str();
+  cmd.add_option("--elevation", o.elevation, "Degrees about the camera x axis")->capture_default_str();
+  cmd.add_option("--zoom", o.zoom, "1 = bounding sphere fits the image height")->capture_default_str();
+  cmd.add_option("--background", o.background, "Background R,G,B in [0,1]")->capture_default_str();
+  cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
+  cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
+      ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
+  cmd.add_option("--raw-spacing", o.rawSpacing, "Raw voxel spacing x,y,z")->capture_default_str();
+  cmd.add_flag("--raw-big-endian", o.rawBigEndian, "Raw data is big-endian");
+}
+
+void parseSize(const std::string& text, int& width, int& height) {
+  const auto x = text.find('x');
+  long long w = 0;
+  long long h = 0;
+  auto parse = [](const std::string& s, long long& v) {
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    return ec == std::errc() && p == s.data() + s.size();
+  };
+  if (x == std::string::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h) ||
+      w < 1 || h < 1 || w > 16384 || h > 16384) {
+    throw InputError("--size: '" + text + "': expected WxH with 1 <= W, H <= 16384");
+  }
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+}
+
+RenderSettings resolveSettings(const RenderOptions& o) {
+  RenderSettings s;
+  if (!(o.step > 0.0) || !std::isfinite(o.step)) {
+    throw InputError("--step: expected a positive number of voxels");
+  }
+  s.step = o.step;
+  if (o.referenceStep) {
+    if (!(*o.referenceStep > 0.0) || !std::isfinite(*o.referenceStep)) {
+      throw InputError("--reference-step: expected a positive number of voxels");
+    }
+    s.referenceStep = o.referenceStep;
+  }
+  s.compositing = o.compositing == "back-to-front" ? Compositing::BackToFront : Compositing::FrontToBack;
+  s.earlyTermination = onOff("--early-termination", o.earlyTermination);
+  if (!(o.ertThreshold > 0.0 && o.ertThreshold <= 1.0)) {
+    throw InputError("--ert-threshold: expected a number in (0, 1]");
+  }
+  s.ertThreshold = o.ertThreshold;
+  s.opacityCorrection = onOff("--opacity-correction", o.opacityCorrection);
+  s.associated = onOff("--associated", o.associated);
+  s.jitter = onOff("--jitter", o.jitter);
+  const auto bg = parseList("--background", o.background, 3);
+  s.background = {bg[0], bg[1], bg[2]};
+  return s;
+}
+
+Camera resolveCamera(const RenderOptions& o) {
+  Camera c;
+  c.projection = o.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+  if (!std::isfinite(o.azimuth) || !std::isfinite(o.elevation)) {
+    throw InputError("--azimuth/--elevation: expected finite angles in degrees");
+  }
+  c.azimuth = o.azimuth;
+  c.elevation = o.elevation;
+  if (!(o.zoom > 0.0) || !std::isfinite(o.zoom)) {
+    throw InputError("--zoom: expected a positive number");
+  }
+  c.zoom = o.zoom;
+  return c;
+}
+
+std::optional<RawSpec> resolveRaw(const RenderOptions& o) {
+  if (o.rawDims.empty() && o.rawType.empty()) {
+    return std::nullopt;
+  }
+  if (o.rawDims.empty() || o.rawType.empty()) {
+    throw InputError(o.volume + ": a raw volume needs both --raw-dims and --raw-type");
+  }
+  RawSpec r;
+  const auto d = parseList("--raw-dims", o.rawDims, 3);
+  for (int a = 0; a < 3; ++a) {
+    const double v = d[static_cast<std::size_t>(a)];
+    if (v < 1 || v != std::floor(v) || v > 1e9) {
+      throw InputError("--raw-dims: '" + o.rawDims + "': expected positive integers");
+    }
+    r.dims[static_cast<std::size_t>(a)] = static_cast<int>(v);
+  }
+  parseVoxelType(o.rawType, r.type);
+  const auto sp = parseList("--raw-spacing", o.rawSpacing, 3);
+  r.spacing = {sp[0], sp[1], sp[2]};
+  r.bigEndian = o.rawBigEndian;
+  return r;
+}
+
+TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& volume) {
+  if (o.tfPath.empty()) {
+    return TransferFunction::defaultRamp(volume.range[0], volume.range[1]);
+  }
+  return loadPreset(o.tfPath);
+}
+
+ResolvedRender resolveRender(const RenderOptions& o) {
+  ResolvedRender r;
+  parseSize(o.size, r.width, r.height);
+  r.settings = resolveSettings(o);
+  r.camera = resolveCamera(o);
+  r.volume = loadVolume(o.volume, resolveRaw(o));
+  r.tf = resolveTransferFunction(o, r.volume);
+  return r;
+}
+
+}  // namespace tfs::app

@@ -1,0 +1,97 @@
+// Move-only RAII wrappers over GL objects, and GL error checks. Needs a current GL 4.5 context.
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace tfs::gl {
+
+/// A GL name with its deleter: copy deleted, noexcept move, deleted once when non-zero.
+template <typename Traits>
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(GLuint id) : id_(id) {}
+  ~Handle() { reset(); }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+  Handle& operator=(Handle&& other) noexcept {
+    if (this != &other) {
+      reset();
+      id_ = std::exchange(other.id_, 0);
+    }
+    return *this;
+  }
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+  void reset() {
+    if (id_ != 0) {
+      Traits::destroy(id_);
+      id_ = 0;
+    }
+  }
+
+ private:
+  GLuint id_ = 0;
+};
+
+struct TextureTraits {
+  static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
+struct BufferTraits {
+  static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
+};
+struct FramebufferTraits {
+  static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
+};
+struct VertexArrayTraits {
+  static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
+};
+struct ProgramTraits {
+  static void destroy(GLuint id) { glDeleteProgram(id); }
+};
+
+using Texture = Handle<TextureTraits>;
+using Buffer = Handle<BufferTraits>;
+using Framebuffer = Handle<FramebufferTraits>;
+using VertexArray = Handle<VertexArrayTraits>;
+using Program = Handle<ProgramTraits>;
+
+Texture createTexture(GLenum target);
+Buffer createBuffer();
+Framebuffer createFramebuffer();
+VertexArray createVertexArray();
+
+/// Compiles and links a program from vertex and fragment sources. Throws GlError with the
+/// info log, naming `label`.
+Program buildProgram(std::string_view label, std::string_view vertexSource,
+                     std::string_view fragmentSource);
+
+/// Returns "" when glGetError reports nothing, else the names of all pending errors.
+std::string pendingErrors();
+/// Throws GlError naming `where` if GL reports an error.
+void checkErrors(std::string_view where);
+
+/// An RGBA32F colour texture with a framebuffer, for headless rendering and float read-back.
+class OffscreenTarget {
+ public:
+  OffscreenTarget(int width, int height);
+  GLuint framebuffer() const { return fbo_.id(); }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// Reads the image back as RGBA floats, bottom row first (GL order).
+  std::vector<float> readPixels() const;
+
+ private:
+  int width_;
+  int height_;
+  Texture color_;
+  Framebuffer fbo_;
+};
+
+}  // namespace tfs::gl

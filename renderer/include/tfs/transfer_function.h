@@ -1,0 +1,103 @@
+// The transfer-function model: separate piecewise-linear colour and opacity curves plus Gaussian
+// opacity bumps, as in ParaView and Slicer. Plain data, no GL; the renderer bakes it into a table.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
+
+namespace tfs {
+
+struct ColorPoint {
+  double x = 0.0;
+  glm::dvec3 rgb{0.0};
+  bool operator==(const ColorPoint&) const = default;
+};
+
+struct OpacityPoint {
+  double x = 0.0;
+  double alpha = 0.0;
+  bool operator==(const OpacityPoint&) const = default;
+};
+
+/// A Gaussian added to the opacity curve: height * exp(-((x - center) / width)^2 / 2).
+struct GaussianBump {
+  double center = 0.0;
+  double width = 1.0;  ///< standard deviation, in the TF's x units
+  double height = 0.5;
+  bool operator==(const GaussianBump&) const = default;
+};
+
+/// "data": x in data units; "normalized": x in [0,1] over the volume's value range.
+enum class TfSpace { Data, Normalized };
+
+/// How a table is baked from the TF (DESIGN.md §1).
+struct BakeSettings {
+  double step = 0.5;            ///< Δt̃ in voxels
+  double referenceStep = 1.0;   ///< Δt_ref in voxels
+  bool opacityCorrection = true;
+  bool associated = true;
+};
+
+/// A baked lookup table: `size` RGBA entries; entry i holds the classification of data value
+/// lo + i * (hi - lo) / (size - 1). RGB is Ĉ·Ã when associated, Ĉ otherwise; A is Ã.
+struct BakedTable {
+  int size = 0;
+  double lo = 0.0;
+  double hi = 1.0;
+  std::vector<float> rgba;
+};
+
+class TransferFunction {
+ public:
+  std::string name = "untitled";
+  TfSpace space = TfSpace::Data;
+  double referenceStep = 1.0;  ///< voxels; alpha is the opacity of one sample at this step
+  std::vector<ColorPoint> color;
+  std::vector<OpacityPoint> opacity;
+  std::vector<GaussianBump> gaussians;
+  /// Top-level keys of a loaded preset that this version does not know; written back on save.
+  nlohmann::json extra = nlohmann::json::object();
+
+  /// Non-associated colour at x (in this TF's space); end values hold outside the points.
+  glm::dvec3 sampleColor(double x) const;
+  /// Opacity at x: the piecewise-linear curve plus the Gaussians, clamped to [0,1].
+  double sampleOpacity(double x) const;
+  /// (r, g, b, alpha) at x.
+  glm::dvec4 sample(double x) const { return {sampleColor(x), sampleOpacity(x)}; }
+
+  /// Maps a data value to this TF's x, given the volume's value range (used for "normalized").
+  double toTfX(double dataValue, double rangeLo, double rangeHi) const;
+
+  /// Bakes `n` (>= 2) entries over data values [lo, hi]; `rangeLo/Hi` is the volume's value range,
+  /// needed for normalized TFs. Applies opacity correction and association exactly as DESIGN.md §1.
+  BakedTable bake(int n, double lo, double hi, const BakeSettings& settings, double rangeLo,
+                  double rangeHi) const;
+
+  /// Sorts points by x; called by editors after moving a point.
+  void sortPoints();
+  /// Throws InputError (message prefixed by `where`) if a curve is empty, x is not strictly
+  /// increasing, or a value is outside its range or not finite.
+  void validate(const std::string& where) const;
+
+  /// A process-wide unique stamp, renewed on every edit (markChanged); the renderer re-bakes when
+  /// it differs from the stamp of its table. Copies share the stamp because they share the content.
+  std::uint64_t version() const { return version_; }
+  void markChanged() { version_ = nextVersion(); }
+
+  /// Content equality (ignores the version counter).
+  bool sameContent(const TransferFunction& other) const;
+
+  /// The CLI's default: a grey ramp over [lo, hi], opacity rising from 0 to 0.5.
+  static TransferFunction defaultRamp(double lo, double hi);
+
+ private:
+  static std::uint64_t nextVersion();
+  std::uint64_t version_ = nextVersion();
+};
+
+}  // namespace tfs

@@ -1,0 +1,55 @@
+// The volume model: a dense scalar grid at its native voxel type, with spacing and value semantics.
+// No GL here; the ray caster uploads it.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace tfs {
+
+enum class VoxelType { UInt8, Int16, UInt16, Float32 };
+
+/// Bytes per voxel of `type`.
+std::size_t voxelSize(VoxelType type);
+/// "uint8", "int16", "uint16", "float32".
+const char* voxelTypeName(VoxelType type);
+/// Parses the names above; returns false on anything else.
+bool parseVoxelType(const std::string& name, VoxelType& out);
+
+/// A scalar volume, x fastest, then y, then z, little-endian in memory as the host (x86) is.
+/// Data values (what transfer functions see) are stored * slope + intercept; for most files slope = 1,
+/// intercept = 0, and for a CT they turn stored integers into Hounsfield units.
+struct Volume {
+  std::array<int, 3> dims{0, 0, 0};
+  glm::dvec3 spacing{1.0, 1.0, 1.0};
+  VoxelType type = VoxelType::UInt8;
+  double slope = 1.0;
+  double intercept = 0.0;
+  std::vector<std::uint8_t> data;
+  std::string source;  ///< where it came from (file path or synthetic spec), for messages and titles
+
+  std::size_t voxelCount() const {
+    return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
+           static_cast<std::size_t>(dims[2]);
+  }
+  std::size_t byteSize() const { return voxelCount() * voxelSize(type); }
+  /// Physical size of the box: dims * spacing.
+  glm::dvec3 extent() const;
+  /// Smallest spacing: the length of one "voxel" when step sizes are given in voxels.
+  double voxelLength() const;
+  /// Stored value (before slope/intercept) of voxel (x, y, z) as double.
+  double stored(int x, int y, int z) const;
+  /// Data value of voxel (x, y, z): stored * slope + intercept.
+  double value(int x, int y, int z) const { return stored(x, y, z) * slope + intercept; }
+  /// Minimum and maximum data value over all voxels; loaders set it with updateRange().
+  std::array<double, 2> range{0.0, 0.0};
+  /// Recomputes `range` from the data.
+  void updateRange();
+};
+
+}  // namespace tfs

@@ -1,0 +1,209 @@
+// GPU ray caster: volume and TF table upload, uniforms from RenderSettings and Camera, one pass.
+#include "tfs/ray_caster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "tfs/camera.h"
+#include "tfs/error.h"
+#include "tfs/resources.h"
+
+namespace tfs {
+
+double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& settings) {
+  return settings.referenceStep.value_or(tf.referenceStep);
+}
+
+RayCaster::RayCaster()
+    : program_(gl::buildProgram("raycast", resource("fullscreen.vert"), resource("raycast.frag"))),
+      vao_(gl::createVertexArray()),
+      tableTex_(gl::createTexture(GL_TEXTURE_1D)),
+      counter_(gl::createBuffer()) {
+  glNamedBufferStorage(counter_.id(), 3 * sizeof(GLuint), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+  gl::checkErrors("RayCaster setup");
+}
+
+void RayCaster::setVolume(const Volume& volume) {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  for (int a = 0; a < 3; ++a) {
+    if (volume.dims[static_cast<std::size_t>(a)] > maxSize) {
+      throw Error(volume.source + ": dimension " + std::to_string(volume.dims[static_cast<std::size_t>(a)]) +
+                  " exceeds this GL's 3D texture limit of " + std::to_string(maxSize));
+    }
+  }
+  GLenum internal = GL_R8;
+  GLenum type = GL_UNSIGNED_BYTE;
+  // Texture value -> stored value, so data = (tex * scale) * slope + intercept.
+  double scale = 1.0;
+  switch (volume.type) {
+    case VoxelType::UInt8:
+      internal = GL_R8;
+      type = GL_UNSIGNED_BYTE;
+      scale = 255.0;
+      break;
+    case VoxelType::UInt16:
+      internal = GL_R16;
+      type = GL_UNSIGNED_SHORT;
+      scale = 65535.0;
+      break;
+    case VoxelType::Int16:
+      // Signed normalised: c / 32767 (−32768 clamps to −1, one unit off at the very bottom).
+      internal = GL_R16_SNORM;
+      type = GL_SHORT;
+      scale = 32767.0;
+      break;
+    case VoxelType::Float32:
+      internal = GL_R32F;
+      type = GL_FLOAT;
+      scale = 1.0;
+      break;
+  }
+  gl::Texture tex = gl::createTexture(GL_TEXTURE_3D);
+  glTextureStorage3D(tex.id(), 1, internal, volume.dims[0], volume.dims[1], volume.dims[2]);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage3D(tex.id(), 0, 0, 0, 0, volume.dims[0], volume.dims[1], volume.dims[2], GL_RED,
+                      type, volume.data.data());
+  glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+    glTextureParameteri(tex.id(), wrap, GL_CLAMP_TO_EDGE);
+  }
+  const std::string err = gl::pendingErrors();
+  if (!err.empty()) {
+    throw Error(volume.source + ": volume upload failed (" + err + "); is it too large for the GPU?");
+  }
+  volumeTex_ = std::move(tex);
+  extent_ = volume.extent();
+  dims_ = volume.dims;
+  voxelLength_ = volume.voxelLength();
+  range_ = volume.range;
+  texToData_[0] = scale * volume.slope;
+  texToData_[1] = volume.intercept;
+  tableValid_ = false;
+}
+
+std::array<double, 2> RayCaster::tableDomain() const {
+  double lo = range_[0];
+  double hi = range_[1];
+  if (!(hi > lo)) {
+    // A constant volume: any non-empty domain around the value classifies it exactly.
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  return {lo, hi};
+}
+
+void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& settings) {
+  BakeSettings bake;
+  bake.step = settings.step;
+  bake.referenceStep = effectiveReferenceStep(tf, settings);
+  bake.opacityCorrection = settings.opacityCorrection && settings.mode == RenderMode::Composite;
+  bake.associated = settings.associated;
+  const int size = std::clamp(settings.tableSize, 1024, 16384);
+  if (tableValid_ && tableTf_ == &tf && tableTfVersion_ == tf.version() && tableSize_ == size &&
+      tableRange_ == range_ && tableBake_.step == bake.step &&
+      tableBake_.referenceStep == bake.referenceStep &&
+      tableBake_.opacityCorrection == bake.opacityCorrection &&
+      tableBake_.associated == bake.associated) {
+    return;
+  }
+  const auto domain = tableDomain();
+  const BakedTable table = tf.bake(size, domain[0], domain[1], bake, range_[0], range_[1]);
+  if (tableSize_ != size) {
+    tableTex_ = gl::createTexture(GL_TEXTURE_1D);
+    glTextureStorage1D(tableTex_.id(), 1, GL_RGBA32F, size);
+    glTextureParameteri(tableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(tableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tableTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  }
+  glTextureSubImage1D(tableTex_.id(), 0, 0, size, GL_RGBA, GL_FLOAT, table.rgba.data());
+  tableTf_ = &tf;
+  tableTfVersion_ = tf.version();
+  tableSize_ = size;
+  tableRange_ = range_;
+  tableBake_ = bake;
+  tableValid_ = true;
+}
+
+RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& settings,
+                              const Camera& camera, const Viewport& viewport, bool countSamples) {
+  RenderStats stats;
+  if (!volumeTex_ || viewport.width <= 0 || viewport.height <= 0) {
+    return stats;
+  }
+  updateTable(tf, settings);
+  const CameraFrame frame = resolveCamera(camera, extent_, viewport.width, viewport.height);
+  const auto domain = tableDomain();
+  const double n = static_cast<double>(tableSize_);
+  // table coordinate = ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n, with data = tex * a + b.
+  const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
+  const double mapX = texToData_[0] * k;
+  const double mapY = (texToData_[1] - domain[0]) * k + 0.5 / n;
+
+  const GLuint p = program_.id();
+  glUseProgram(p);
+  auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
+  glUniform3f(loc("uExtent"), static_cast<float>(extent_.x), static_cast<float>(extent_.y),
+              static_cast<float>(extent_.z));
+  auto set3 = [&](const char* name, const glm::dvec3& v) {
+    glUniform3f(loc(name), static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+  };
+  set3("uEye", frame.eye);
+  set3("uRight", frame.right);
+  set3("uUp", frame.up);
+  set3("uForward", frame.forward);
+  glUniform1f(loc("uHalfHeight"), static_cast<float>(frame.halfHeight));
+  glUniform1f(loc("uAspect"), static_cast<float>(frame.aspect));
+  glUniform1i(loc("uOrtho"), frame.orthographic ? 1 : 0);
+  glUniform4f(loc("uViewport"), static_cast<float>(viewport.x), static_cast<float>(viewport.y),
+              static_cast<float>(viewport.width), static_cast<float>(viewport.height));
+  glUniform1f(loc("uDt"), static_cast<float>(settings.step * voxelLength_));
+  glUniform2f(loc("uTableMap"), static_cast<float>(mapX), static_cast<float>(mapY));
+  glUniform1i(loc("uMode"), settings.mode == RenderMode::MaximumIntensity ? 1 : 0);
+  glUniform1i(loc("uBackToFront"), settings.compositing == Compositing::BackToFront ? 1 : 0);
+  glUniform1i(loc("uEarlyTermination"), settings.earlyTermination ? 1 : 0);
+  glUniform1f(loc("uErtThreshold"), static_cast<float>(settings.ertThreshold));
+  glUniform1i(loc("uAssociated"), settings.associated ? 1 : 0);
+  glUniform1i(loc("uJitter"), settings.jitter ? 1 : 0);
+  glUniform1i(loc("uCount"), countSamples ? 1 : 0);
+  set3("uBackground", settings.background);
+  glUniform1i(loc("uShading"), settings.shading.enabled ? 1 : 0);
+  glUniform4f(loc("uPhong"), static_cast<float>(settings.shading.ambient),
+              static_cast<float>(settings.shading.diffuse),
+              static_cast<float>(settings.shading.specular),
+              static_cast<float>(settings.shading.shininess));
+  set3("uVoxel", glm::dvec3(1.0 / dims_[0], 1.0 / dims_[1], 1.0 / dims_[2]));
+  set3("uGradScale", glm::dvec3(dims_[0], dims_[1], dims_[2]) / extent_ * texToData_[0]);
+
+  if (countSamples) {
+    const GLuint zero[3] = {0, 0, 0};
+    glNamedBufferSubData(counter_.id(), 0, sizeof zero, zero);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
+  glBindTextureUnit(0, volumeTex_.id());
+  glBindTextureUnit(1, tableTex_.id());
+  glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
+  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(vao_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glUseProgram(0);
+
+  if (countSamples) {
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    GLuint counts[3] = {0, 0, 0};
+    glGetNamedBufferSubData(counter_.id(), 0, sizeof counts, counts);
+    stats.samples = (static_cast<std::uint64_t>(counts[1]) << 32) | counts[0];
+    stats.rays = counts[2];
+  }
+  return stats;
+}
+
+}  // namespace tfs

@@ -1,0 +1,1 @@
+# ui: ImGui widgets that edit a TransferFunction& and RenderSettings&. Filled in by the GUI work.
