@@ -25,7 +25,8 @@ constexpr int kExitNoGl = 3;
 
 void noteIneffectiveOptions(const app::RenderOptions& o, const RenderSettings& s) {
   if (s.compositing == Compositing::BackToFront &&
-      ((o.earlyTerminationOpt->count() > 0 && s.earlyTermination) || o.ertThresholdOpt->count() > 0)) {
+      ((o.earlyTerminationOpt->count() > 0 && s.earlyTermination) ||
+       o.ertThresholdOpt->count() > 0)) {
     std::cerr << "note: early ray termination has no effect with back-to-front compositing "
                  "(the accumulated opacity in front of a sample is not known until the ray ends)\n";
   }
@@ -42,7 +43,8 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
   const RenderStats stats = caster.render(r.tf, r.settings, r.camera,
                                           {target.framebuffer(), 0, 0, r.width, r.height}, true);
   const auto pixels = target.readPixels();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   gl::checkErrors("render");
   writeImage(out, r.width, r.height, pixels);
   std::cout << "wrote " << out << " (" << r.width << "x" << r.height << ", " << stats.rays
@@ -86,7 +88,8 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
     const auto t0 = std::chrono::steady_clock::now();
     caster.render(r.tf, r.settings, r.camera, vp, false);
     glFinish();
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (i >= b.warmup) {
       times.push_back(ms);
     }
@@ -95,10 +98,13 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   gl::checkErrors("bench");
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
-  const double median = sorted.empty() ? 0.0
-                        : (sorted.size() % 2 ? sorted[sorted.size() / 2]
-                                             : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]));
-  const double mean = sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
+  const double median =
+      sorted.empty()
+          ? 0.0
+          : (sorted.size() % 2 ? sorted[sorted.size() / 2]
+                               : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]));
+  const double mean =
+      sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
   std::printf("GL: %s | %s\n", info.renderer.c_str(), info.version.c_str());
   std::printf("volume: %s %dx%dx%d %s; image %dx%d; step %g voxels\n", r.volume.source.c_str(),
               r.volume.dims[0], r.volume.dims[1], r.volume.dims[2], voxelTypeName(r.volume.type),
@@ -107,7 +113,8 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
               b.frames, b.warmup, median, sorted.empty() ? 0.0 : sorted.front(), mean,
               sorted.empty() ? 0.0 : sorted.back());
   std::printf("samples per frame (last): %llu over %llu rays\n",
-              static_cast<unsigned long long>(last.samples), static_cast<unsigned long long>(last.rays));
+              static_cast<unsigned long long>(last.samples),
+              static_cast<unsigned long long>(last.rays));
   return kExitOk;
 }
 
@@ -121,13 +128,15 @@ int main(int argc, char** argv) {
   std::string out;
   auto* render = cli.add_subcommand("render", "Render a volume headless to an image file");
   app::addRenderOptions(*render, renderOpts, true);
-  render->add_option("-o,--output", out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")->required();
+  render->add_option("-o,--output", out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")
+      ->required();
 
   cli.add_subcommand("info", "Print the OpenGL vendor, renderer, version and limits");
 
   app::RenderOptions benchOpts;
   BenchOptions bench;
-  auto* benchCmd = cli.add_subcommand("bench", "Time frames of the ray caster (median ms per frame)");
+  auto* benchCmd =
+      cli.add_subcommand("bench", "Time frames of the ray caster (median ms per frame)");
   app::addRenderOptions(*benchCmd, benchOpts, true);
   benchCmd->add_option("--warmup", bench.warmup, "Untimed frames first")->capture_default_str();
   benchCmd->add_option("--frames", bench.frames, "Timed frames")->capture_default_str();

@@ -12,7 +12,8 @@ namespace tfs::app {
 
 namespace {
 
-std::vector<double> parseList(const std::string& option, const std::string& text, std::size_t count) {
+std::vector<double> parseList(const std::string& option, const std::string& text,
+                              std::size_t count) {
   std::vector<double> out;
   std::string item;
   std::istringstream in(text);
@@ -46,9 +47,10 @@ bool onOff(const std::string& option, const std::string& value) {
 }  // namespace
 
 void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
-  auto* vol = cmd.add_option("VOLUME", o.volume,
-                             "Volume file (.nrrd, .nhdr, raw with --raw-dims) or synthetic:marschner-lobb[:N], "
-                             "synthetic:sphere[:N], synthetic:constant:NX,NY,NZ:V");
+  auto* vol = cmd.add_option(
+      "VOLUME", o.volume,
+      "Volume file (.nrrd, .nhdr, raw with --raw-dims) or synthetic:marschner-lobb[:N], "
+      "synthetic:sphere[:N], synthetic:constant:NX,NY,NZ:V");
   if (volumeRequired) {
     vol->required();
   }
@@ -76,12 +78,18 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
   cmd.add_option("--jitter", o.jitter, "Jitter the sample offset per ray on|off")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  cmd.add_option("--filtering", o.filtering,
+                 "exact: trilinear in float in the shader; hardware: the texture unit's filtering")
+      ->check(CLI::IsMember({"exact", "hardware"}))
+      ->capture_default_str();
   cmd.add_option("--projection", o.projection, "perspective or orthographic")
       ->check(CLI::IsMember({"perspective", "orthographic"}))
       ->capture_default_str();
   cmd.add_option("--azimuth", o.azimuth, "Degrees about +y")->capture_default_str();
-  cmd.add_option("--elevation", o.elevation, "Degrees about the camera x axis")->capture_default_str();
-  cmd.add_option("--zoom", o.zoom, "1 = bounding sphere fits the image height")->capture_default_str();
+  cmd.add_option("--elevation", o.elevation, "Degrees about the camera x axis")
+      ->capture_default_str();
+  cmd.add_option("--zoom", o.zoom, "1 = bounding sphere fits the image height")
+      ->capture_default_str();
   cmd.add_option("--background", o.background, "Background R,G,B in [0,1]")->capture_default_str();
   cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
   cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
@@ -118,7 +126,8 @@ RenderSettings resolveSettings(const RenderOptions& o) {
     }
     s.referenceStep = o.referenceStep;
   }
-  s.compositing = o.compositing == "back-to-front" ? Compositing::BackToFront : Compositing::FrontToBack;
+  s.compositing =
+      o.compositing == "back-to-front" ? Compositing::BackToFront : Compositing::FrontToBack;
   s.earlyTermination = onOff("--early-termination", o.earlyTermination);
   if (!(o.ertThreshold > 0.0 && o.ertThreshold <= 1.0)) {
     throw InputError("--ert-threshold: expected a number in (0, 1]");
@@ -127,6 +136,7 @@ RenderSettings resolveSettings(const RenderOptions& o) {
   s.opacityCorrection = onOff("--opacity-correction", o.opacityCorrection);
   s.associated = onOff("--associated", o.associated);
   s.jitter = onOff("--jitter", o.jitter);
+  s.exactFiltering = o.filtering == "exact";
   const auto bg = parseList("--background", o.background, 3);
   s.background = {bg[0], bg[1], bg[2]};
   return s;
@@ -134,7 +144,8 @@ RenderSettings resolveSettings(const RenderOptions& o) {
 
 Camera resolveCamera(const RenderOptions& o) {
   Camera c;
-  c.projection = o.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+  c.projection =
+      o.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
   if (!std::isfinite(o.azimuth) || !std::isfinite(o.elevation)) {
     throw InputError("--azimuth/--elevation: expected finite angles in degrees");
   }

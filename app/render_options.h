@@ -25,6 +25,7 @@ struct RenderOptions {
   std::string opacityCorrection = "on";
   std::string associated = "on";
   std::string jitter = "off";
+  std::string filtering = "exact";
   std::string projection = "perspective";
   double azimuth = 30.0;
   double elevation = 20.0;

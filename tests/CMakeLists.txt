@@ -1,1 +1,29 @@
+# tests/unit needs no GL; tests/gl needs an EGL context (label "gl"); tests/cli drives the binary.
+include(GoogleTest)
+set(TFS_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+file(MAKE_DIRECTORY ${TFS_TEST_OUTPUT_DIR})
 
+add_executable(tfs_unit_tests
+  unit/test_transfer_function.cpp
+  unit/test_preset_io.cpp
+  unit/test_volume_io.cpp
+  unit/test_cpu_reference.cpp
+  unit/test_camera.cpp)
+target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main ZLIB::ZLIB)
+target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
+  TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tfs_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(tfs_gl_tests
+  gl/gl_test_support.cpp
+  gl/test_closed_forms.cpp
+  gl/test_reference.cpp
+  gl/test_baselines.cpp)
+target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main PkgConfig::OIIO)
+target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
+  TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines")
+gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
+  ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli PROPERTIES LABELS "cli;gl")

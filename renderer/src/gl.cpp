@@ -121,7 +121,10 @@ void checkErrors(std::string_view where) {
 }
 
 OffscreenTarget::OffscreenTarget(int width, int height)
-    : width_(width), height_(height), color_(createTexture(GL_TEXTURE_2D)), fbo_(createFramebuffer()) {
+    : width_(width),
+      height_(height),
+      color_(createTexture(GL_TEXTURE_2D)),
+      fbo_(createFramebuffer()) {
   glTextureStorage2D(color_.id(), 1, GL_RGBA32F, width, height);
   glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
   const GLenum status = glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER);
@@ -133,7 +136,8 @@ OffscreenTarget::OffscreenTarget(int width, int height)
 }
 
 std::vector<float> OffscreenTarget::readPixels() const {
-  std::vector<float> pixels(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
+  std::vector<float> pixels(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) *
+                            4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, pixels.data());

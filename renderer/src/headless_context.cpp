@@ -70,8 +70,8 @@ std::string tryDisplay(EGLDisplay dpy, EGLContext& ctxOut) {
   }
   EGLConfig config = nullptr;
   if (!hasExtension(ext, "EGL_KHR_no_config_context")) {
-    const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                              EGL_NONE};
+    const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
+                              EGL_PBUFFER_BIT, EGL_NONE};
     EGLint count = 0;
     if (!eglChooseConfig(dpy, attribs, &config, 1, &count) || count < 1) {
       eglTerminate(dpy);
@@ -114,8 +114,9 @@ HeadlessContext::HeadlessContext() {
   std::vector<std::string> tried;
   const char* clientExt = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (clientExt == nullptr) {
-    throw GlUnavailableError("no usable OpenGL 4.5: EGL client extensions cannot be queried (is "
-                             "libEGL installed?)");
+    throw GlUnavailableError(
+        "no usable OpenGL 4.5: EGL client extensions cannot be queried (is "
+        "libEGL installed?)");
   }
   const bool platformBase = hasExtension(clientExt, "EGL_EXT_platform_base");
 
@@ -128,14 +129,15 @@ HeadlessContext::HeadlessContext() {
       eglQueryDevicesEXT(count, devices.data(), &count);
     }
     for (EGLint i = 0; i < count; ++i) {
-      const char* devExt = eglQueryDeviceStringEXT(devices[static_cast<std::size_t>(i)], EGL_EXTENSIONS);
+      const char* devExt =
+          eglQueryDeviceStringEXT(devices[static_cast<std::size_t>(i)], EGL_EXTENSIONS);
       const std::string label = "EGL device " + std::to_string(i);
       if (hasExtension(devExt, "EGL_MESA_device_software")) {
         tried.push_back(label + ": skipped (software device; surfaceless is tried next)");
         continue;
       }
-      EGLDisplay dpy =
-          eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[static_cast<std::size_t>(i)], nullptr);
+      EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT,
+                                                devices[static_cast<std::size_t>(i)], nullptr);
       EGLContext ctx = EGL_NO_CONTEXT;
       const std::string why = tryDisplay(dpy, ctx);
       if (why.empty()) {
@@ -160,7 +162,8 @@ HeadlessContext::HeadlessContext() {
   }
 
   if (platformBase && hasExtension(clientExt, "EGL_MESA_platform_surfaceless")) {
-    EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay dpy =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLContext ctx = EGL_NO_CONTEXT;
     const std::string why = tryDisplay(dpy, ctx);
     if (why.empty()) {

@@ -1,4 +1,5 @@
-// Preset JSON load/save (DESIGN.md §3) with errors that name the file, the JSON path and the problem.
+// Preset JSON load/save (DESIGN.md §3) with errors that name the file, the JSON path and the
+// problem.
 #include "tfs/preset_io.h"
 
 #include <fcntl.h>
@@ -91,7 +92,8 @@ void checkOrder(const Ctx& ctx, const std::vector<Point>& pts, const char* curve
     std::ostringstream s;
     const std::string prev = std::string(curve) + "[" + std::to_string(i - 1) + "].x";
     if (pts[i].x == pts[i - 1].x) {
-      s << "duplicate x = " << pts[i].x << " (same as " << prev << "); x must be strictly increasing";
+      s << "duplicate x = " << pts[i].x << " (same as " << prev
+        << "); x must be strictly increasing";
     } else {
       s << pts[i].x << " is less than " << prev << " = " << pts[i - 1].x
         << " (unsorted); x must be strictly increasing";
@@ -186,8 +188,8 @@ TransferFunction presetFromJson(const json& doc, const std::string& file) {
       ctx.fail(at + ".rgb", "expected 3 numbers, got " + std::to_string(rgb.size()));
     }
     for (int c = 0; c < 3; ++c) {
-      cp.rgb[c] = ctx.unit(rgb[static_cast<std::size_t>(c)],
-                           at + ".rgb[" + std::to_string(c) + "]");
+      cp.rgb[c] =
+          ctx.unit(rgb[static_cast<std::size_t>(c)], at + ".rgb[" + std::to_string(c) + "]");
     }
     tf.color.push_back(cp);
   }
@@ -208,7 +210,8 @@ TransferFunction presetFromJson(const json& doc, const std::string& file) {
     for (std::size_t i = 0; i < g.size(); ++i) {
       const std::string at = "gaussians[" + std::to_string(i) + "]";
       if (!g[i].is_object()) {
-        ctx.fail(at, "expected an object {\"center\", \"width\", \"height\"}, got " + typeName(g[i]));
+        ctx.fail(at,
+                 "expected an object {\"center\", \"width\", \"height\"}, got " + typeName(g[i]));
       }
       GaussianBump b;
       b.center = ctx.number(ctx.member(g[i], "center", at), at + ".center");
@@ -223,8 +226,8 @@ TransferFunction presetFromJson(const json& doc, const std::string& file) {
   checkOrder(ctx, tf.color, "color");
   checkOrder(ctx, tf.opacity, "opacity");
 
-  static const std::set<std::string> kKnown = {"format", "version", "name", "space",
-                                               "referenceStep", "color", "opacity", "gaussians"};
+  static const std::set<std::string> kKnown = {"format",        "version", "name",    "space",
+                                               "referenceStep", "color",   "opacity", "gaussians"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     if (!kKnown.count(it.key())) {
       tf.extra[it.key()] = it.value();

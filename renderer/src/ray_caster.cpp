@@ -15,13 +15,51 @@ double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& 
   return settings.referenceStep.value_or(tf.referenceStep);
 }
 
+namespace {
+// Bits of a program key, one per compile-time switch of raycast.frag.
+constexpr const char* kDefines[] = {"EXACT_FILTERING",   "SHADING", "BACK_TO_FRONT",
+                                    "EARLY_TERMINATION", "JITTER",  "MIP",
+                                    "ASSOCIATED",        "ORTHO",   "COUNT_SAMPLES"};
+enum Bit : std::uint32_t {
+  kExact = 1u << 0,
+  kShading = 1u << 1,
+  kBackToFront = 1u << 2,
+  kEarlyTermination = 1u << 3,
+  kJitter = 1u << 4,
+  kMip = 1u << 5,
+  kAssociated = 1u << 6,
+  kOrtho = 1u << 7,
+  kCount = 1u << 8,
+};
+}  // namespace
+
+GLuint RayCaster::program(std::uint32_t key) {
+  auto it = programs_.find(key);
+  if (it != programs_.end()) {
+    return it->second.id();
+  }
+  const std::string_view source = resource("raycast.frag");
+  const auto eol = source.find('\n');  // after "#version 450 core"
+  std::string text(source.substr(0, eol + 1));
+  for (std::size_t b = 0; b < std::size(kDefines); ++b) {
+    text += "#define " + std::string(kDefines[b]) + ((key >> b) & 1u ? " 1\n" : " 0\n");
+  }
+  text += "#line 2\n";
+  text += source.substr(eol + 1);
+  gl::Program p = gl::buildProgram("raycast.frag", resource("fullscreen.vert"), text);
+  const GLuint id = p.id();
+  programs_.emplace(key, std::move(p));
+  return id;
+}
+
 RayCaster::RayCaster()
-    : program_(gl::buildProgram("raycast", resource("fullscreen.vert"), resource("raycast.frag"))),
-      vao_(gl::createVertexArray()),
+    : vao_(gl::createVertexArray()),
       tableTex_(gl::createTexture(GL_TEXTURE_1D)),
       counter_(gl::createBuffer()) {
   glNamedBufferStorage(counter_.id(), 3 * sizeof(GLuint), nullptr,
                        GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+  // Build the default variant now, so a broken shader fails at setup, not in the first frame.
+  program(kExact | kEarlyTermination | kAssociated);
   gl::checkErrors("RayCaster setup");
 }
 
@@ -30,7 +68,8 @@ void RayCaster::setVolume(const Volume& volume) {
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
   for (int a = 0; a < 3; ++a) {
     if (volume.dims[static_cast<std::size_t>(a)] > maxSize) {
-      throw Error(volume.source + ": dimension " + std::to_string(volume.dims[static_cast<std::size_t>(a)]) +
+      throw Error(volume.source + ": dimension " +
+                  std::to_string(volume.dims[static_cast<std::size_t>(a)]) +
                   " exceeds this GL's 3D texture limit of " + std::to_string(maxSize));
     }
   }
@@ -73,7 +112,8 @@ void RayCaster::setVolume(const Volume& volume) {
   }
   const std::string err = gl::pendingErrors();
   if (!err.empty()) {
-    throw Error(volume.source + ": volume upload failed (" + err + "); is it too large for the GPU?");
+    throw Error(volume.source + ": volume upload failed (" + err +
+                "); is it too large for the GPU?");
   }
   volumeTex_ = std::move(tex);
   extent_ = volume.extent();
@@ -143,13 +183,28 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   const double mapX = texToData_[0] * k;
   const double mapY = (texToData_[1] - domain[0]) * k + 0.5 / n;
 
-  const GLuint p = program_.id();
+  const bool mip = settings.mode == RenderMode::MaximumIntensity;
+  const bool btf = settings.compositing == Compositing::BackToFront;
+  std::uint32_t key = 0;
+  key |= settings.exactFiltering ? kExact : 0u;
+  key |= settings.shading.enabled && !mip ? kShading : 0u;
+  key |= btf && !mip ? kBackToFront : 0u;
+  key |= settings.earlyTermination && !btf && !mip && settings.ertThreshold < 1.0
+             ? kEarlyTermination
+             : 0u;
+  key |= settings.jitter ? kJitter : 0u;
+  key |= mip ? kMip : 0u;
+  key |= settings.associated ? kAssociated : 0u;
+  key |= frame.orthographic ? kOrtho : 0u;
+  key |= countSamples ? kCount : 0u;
+  const GLuint p = program(key);
   glUseProgram(p);
   auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
   glUniform3f(loc("uExtent"), static_cast<float>(extent_.x), static_cast<float>(extent_.y),
               static_cast<float>(extent_.z));
   auto set3 = [&](const char* name, const glm::dvec3& v) {
-    glUniform3f(loc(name), static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
+    glUniform3f(loc(name), static_cast<float>(v.x), static_cast<float>(v.y),
+                static_cast<float>(v.z));
   };
   set3("uEye", frame.eye);
   set3("uRight", frame.right);
@@ -157,20 +212,12 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   set3("uForward", frame.forward);
   glUniform1f(loc("uHalfHeight"), static_cast<float>(frame.halfHeight));
   glUniform1f(loc("uAspect"), static_cast<float>(frame.aspect));
-  glUniform1i(loc("uOrtho"), frame.orthographic ? 1 : 0);
   glUniform4f(loc("uViewport"), static_cast<float>(viewport.x), static_cast<float>(viewport.y),
               static_cast<float>(viewport.width), static_cast<float>(viewport.height));
   glUniform1f(loc("uDt"), static_cast<float>(settings.step * voxelLength_));
   glUniform2f(loc("uTableMap"), static_cast<float>(mapX), static_cast<float>(mapY));
-  glUniform1i(loc("uMode"), settings.mode == RenderMode::MaximumIntensity ? 1 : 0);
-  glUniform1i(loc("uBackToFront"), settings.compositing == Compositing::BackToFront ? 1 : 0);
-  glUniform1i(loc("uEarlyTermination"), settings.earlyTermination ? 1 : 0);
   glUniform1f(loc("uErtThreshold"), static_cast<float>(settings.ertThreshold));
-  glUniform1i(loc("uAssociated"), settings.associated ? 1 : 0);
-  glUniform1i(loc("uJitter"), settings.jitter ? 1 : 0);
-  glUniform1i(loc("uCount"), countSamples ? 1 : 0);
   set3("uBackground", settings.background);
-  glUniform1i(loc("uShading"), settings.shading.enabled ? 1 : 0);
   glUniform4f(loc("uPhong"), static_cast<float>(settings.shading.ambient),
               static_cast<float>(settings.shading.diffuse),
               static_cast<float>(settings.shading.specular),

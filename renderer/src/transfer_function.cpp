@@ -41,8 +41,9 @@ glm::dvec3 TransferFunction::sampleColor(double x) const {
 }
 
 double TransferFunction::sampleOpacity(double x) const {
-  double a = opacity.empty() ? 0.0
-                             : piecewiseLinear(opacity, x, [](const OpacityPoint& p) { return p.alpha; });
+  double a = opacity.empty()
+                 ? 0.0
+                 : piecewiseLinear(opacity, x, [](const OpacityPoint& p) { return p.alpha; });
   for (const auto& g : gaussians) {
     const double d = (x - g.center) / g.width;
     a += g.height * std::exp(-0.5 * d * d);

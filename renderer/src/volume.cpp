@@ -50,9 +50,7 @@ bool parseVoxelType(const std::string& name, VoxelType& out) {
   return true;
 }
 
-glm::dvec3 Volume::extent() const {
-  return glm::dvec3(dims[0], dims[1], dims[2]) * spacing;
-}
+glm::dvec3 Volume::extent() const { return glm::dvec3(dims[0], dims[1], dims[2]) * spacing; }
 
 double Volume::voxelLength() const { return std::min({spacing.x, spacing.y, spacing.z}); }
 
@@ -92,10 +90,10 @@ std::array<double, 2> rangeOf(const std::vector<std::uint8_t>& bytes) {
 
 double Volume::stored(int x, int y, int z) const {
   assert(x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2]);
-  const std::size_t index =
-      (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims[1]) + static_cast<std::size_t>(y)) *
-          static_cast<std::size_t>(dims[0]) +
-      static_cast<std::size_t>(x);
+  const std::size_t index = (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims[1]) +
+                             static_cast<std::size_t>(y)) *
+                                static_cast<std::size_t>(dims[0]) +
+                            static_cast<std::size_t>(x);
   const std::uint8_t* p = data.data() + index * voxelSize(type);
   switch (type) {
     case VoxelType::UInt8:

@@ -106,15 +106,14 @@ std::size_t checkedVolumeBytes(const std::array<long long, 3>& dims, std::size_t
                        std::to_string(dims[a]) + "; expected a positive size");
     }
     if (dims[a] > (1LL << 31) - 1) {
-      throw InputError(what + ": dimension " + std::to_string(a) + " = " +
-                       std::to_string(dims[a]) + " is too large");
+      throw InputError(what + ": dimension " + std::to_string(a) + " = " + std::to_string(dims[a]) +
+                       " is too large");
     }
     const auto d = static_cast<std::size_t>(dims[a]);
     if (total > kMaxVolumeBytes / d) {
-      throw InputError(what + ": sizes " + std::to_string(dims[0]) + "x" +
-                       std::to_string(dims[1]) + "x" + std::to_string(dims[2]) +
-                       " overflow or exceed the " + std::to_string(kMaxVolumeBytes >> 30) +
-                       " GiB volume limit");
+      throw InputError(what + ": sizes " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
+                       "x" + std::to_string(dims[2]) + " overflow or exceed the " +
+                       std::to_string(kMaxVolumeBytes >> 30) + " GiB volume limit");
     }
     total *= d;
   }
@@ -216,10 +215,11 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
   const std::size_t produced = out.size() - zs.avail_out;
   const char* msg = zs.msg;
   inflateEnd(&zs);
-  if (rc != Z_OK && rc != Z_STREAM_END) {
-    throw InputError(path + ": corrupt gzip data (" + (msg ? msg : "zlib error " +
-                     std::to_string(rc)) + ") after " + std::to_string(produced) + " of " +
-                     std::to_string(out.size()) + " bytes");
+  // Z_BUF_ERROR here means the input ran out before the output was full: a truncated stream.
+  if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR) {
+    throw InputError(path + ": corrupt gzip data (" +
+                     (msg ? msg : "zlib error " + std::to_string(rc)) + ") after " +
+                     std::to_string(produced) + " of " + std::to_string(out.size()) + " bytes");
   }
   if (produced != out.size()) {
     throw InputError(path + ": truncated gzip data: " + std::to_string(produced) + " of " +
@@ -258,8 +258,8 @@ Volume loadNrrd(const std::string& path) {
     }
     const auto colon = line.find(": ");
     if (colon == std::string::npos) {
-      throw InputError(path + ": line " + std::to_string(lineNo) + ": expected 'field: value', got '" +
-                       line + "'");
+      throw InputError(path + ": line " + std::to_string(lineNo) +
+                       ": expected 'field: value', got '" + line + "'");
     }
     std::string key = lower(trim(line.substr(0, colon)));
     if (key == "datafile") {
@@ -329,7 +329,8 @@ Volume loadNrrd(const std::string& path) {
                          "' is not a number");
       }
       if (!(s > 0.0) || !std::isfinite(s)) {
-        throw InputError(path + ": spacings: expected positive values, got '" + fields["spacings"] + "'");
+        throw InputError(path + ": spacings: expected positive values, got '" + fields["spacings"] +
+                         "'");
       }
       v.spacing[a] = s;
     }
@@ -365,9 +366,11 @@ Volume loadNrrd(const std::string& path) {
                        std::to_string(dirs.size()));
     }
     for (int a = 0; a < 3; ++a) {
-      const double len = std::sqrt(glm::dot(dirs[static_cast<std::size_t>(a)], dirs[static_cast<std::size_t>(a)]));
+      const double len =
+          std::sqrt(glm::dot(dirs[static_cast<std::size_t>(a)], dirs[static_cast<std::size_t>(a)]));
       if (!(len > 0.0) || !std::isfinite(len)) {
-        throw InputError(path + ": space directions: axis " + std::to_string(a) + " has zero length");
+        throw InputError(path + ": space directions: axis " + std::to_string(a) +
+                         " has zero length");
       }
       v.spacing[a] = len;
     }
@@ -407,7 +410,8 @@ Volume loadNrrd(const std::string& path) {
     dataPath = p.string();
     offset = 0;
   } else if (!sawBlank) {
-    throw InputError(path + ": no data: the header has no 'data file' field and no blank line "
+    throw InputError(path +
+                     ": no data: the header has no 'data file' field and no blank line "
                      "before attached data");
   }
   long long byteSkip = 0;
@@ -514,7 +518,8 @@ void put(Volume& v, std::size_t index, T value) {
 Volume makeSynthetic(const std::string& spec) {
   const auto parts = splitColon(spec, ':');
   if (parts.size() < 2 || parts[0] != "synthetic") {
-    throw InputError(spec + ": expected synthetic:marschner-lobb[:N], synthetic:sphere[:N] or "
+    throw InputError(spec +
+                     ": expected synthetic:marschner-lobb[:N], synthetic:sphere[:N] or "
                      "synthetic:constant:NX,NY,NZ:V");
   }
   const std::string& kind = parts[1];

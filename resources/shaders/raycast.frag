@@ -4,6 +4,12 @@
 // the midpoint (or a jittered offset); the last, partial segment of fraction f is composited with
 // opacity 1 - (1 - A)^f, so a homogeneous box renders exactly at any step. The TF table holds
 // (C, A) per entry, baked on the CPU with opacity correction and association already applied.
+//
+// The switches are compile-time defines (the RayCaster builds one program per combination it
+// meets): software rasterisers such as llvmpipe execute both sides of a uniform branch under a
+// mask, and even GPUs keep registers for code they never run. Defines, each 0 or 1:
+// EXACT_FILTERING, SHADING, BACK_TO_FRONT, EARLY_TERMINATION, JITTER, MIP, ASSOCIATED, ORTHO,
+// COUNT_SAMPLES.
 
 layout(binding = 0) uniform sampler3D uVolume;
 layout(binding = 1) uniform sampler1D uTable;
@@ -21,21 +27,13 @@ uniform vec3 uUp;
 uniform vec3 uForward;
 uniform float uHalfHeight;
 uniform float uAspect;
-uniform bool uOrtho;
 uniform vec4 uViewport;      // x, y, width, height in framebuffer pixels
 
 uniform float uDt;           // step in world units
 uniform vec2 uTableMap;      // table coordinate = texture value * x + y
-uniform int uMode;           // 0 composite, 1 maximum intensity
-uniform bool uBackToFront;
-uniform bool uEarlyTermination;
 uniform float uErtThreshold;
-uniform bool uAssociated;
-uniform bool uJitter;
-uniform bool uCount;
 uniform vec3 uBackground;
 
-uniform bool uShading;
 uniform vec4 uPhong;         // ambient, diffuse, specular, shininess
 uniform vec3 uVoxel;         // one texel in texture coordinates (for gradients)
 uniform vec3 uGradScale;     // texture-value gradient to data units per world unit
@@ -54,15 +52,48 @@ float hash(vec2 p) {
   return float(h) * (1.0 / 4294967296.0);
 }
 
+// Trilinear interpolation with cell-centred texels and clamp-to-edge, as the texture unit does, but
+// in full float: texture units filter with 8-bit weights (and llvmpipe returns R8 results rounded to
+// 8 bits), an error of up to ~1/512 of the step between neighbours that steep TFs amplify.
+float exactTrilinear(vec3 tc) {
+  ivec3 size = textureSize(uVolume, 0);
+  vec3 x = clamp(tc * vec3(size) - 0.5, vec3(0.0), vec3(size - 1));
+  vec3 base = floor(x);
+  vec3 f = x - base;
+  ivec3 i0 = ivec3(base);
+  ivec3 i1 = min(i0 + 1, size - 1);
+  float c000 = texelFetch(uVolume, i0, 0).r;
+  float c100 = texelFetch(uVolume, ivec3(i1.x, i0.y, i0.z), 0).r;
+  float c010 = texelFetch(uVolume, ivec3(i0.x, i1.y, i0.z), 0).r;
+  float c110 = texelFetch(uVolume, ivec3(i1.x, i1.y, i0.z), 0).r;
+  float c001 = texelFetch(uVolume, ivec3(i0.x, i0.y, i1.z), 0).r;
+  float c101 = texelFetch(uVolume, ivec3(i1.x, i0.y, i1.z), 0).r;
+  float c011 = texelFetch(uVolume, ivec3(i0.x, i1.y, i1.z), 0).r;
+  float c111 = texelFetch(uVolume, i1, 0).r;
+  float c00 = mix(c000, c100, f.x);
+  float c10 = mix(c010, c110, f.x);
+  float c01 = mix(c001, c101, f.x);
+  float c11 = mix(c011, c111, f.x);
+  return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
+}
+
+float volumeAt(vec3 tc) {
+#if EXACT_FILTERING
+  return exactTrilinear(tc);
+#else
+  return texture(uVolume, tc).r;
+#endif
+}
+
 vec4 classify(vec3 tc) {
-  float s = texture(uVolume, tc).r;
+  float s = volumeAt(tc);
   return texture(uTable, s * uTableMap.x + uTableMap.y);
 }
 
 vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
-  vec3 g = vec3(texture(uVolume, tc + vec3(uVoxel.x, 0, 0)).r - texture(uVolume, tc - vec3(uVoxel.x, 0, 0)).r,
-                texture(uVolume, tc + vec3(0, uVoxel.y, 0)).r - texture(uVolume, tc - vec3(0, uVoxel.y, 0)).r,
-                texture(uVolume, tc + vec3(0, 0, uVoxel.z)).r - texture(uVolume, tc - vec3(0, 0, uVoxel.z)).r);
+  vec3 g = vec3(volumeAt(tc + vec3(uVoxel.x, 0, 0)) - volumeAt(tc - vec3(uVoxel.x, 0, 0)),
+                volumeAt(tc + vec3(0, uVoxel.y, 0)) - volumeAt(tc - vec3(0, uVoxel.y, 0)),
+                volumeAt(tc + vec3(0, 0, uVoxel.z)) - volumeAt(tc - vec3(0, 0, uVoxel.z)));
   g *= uGradScale;
   float len = length(g);
   if (len < 1e-8) {
@@ -77,8 +108,37 @@ vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
   float ndh = abs(dot(n, h));
   float spec = pow(ndh, uPhong.w) * uPhong.z;
   // With associated colours the highlight is weighted by the sample opacity like the colour.
-  float w = uAssociated ? a : 1.0;
+  float w = ASSOCIATED != 0 ? a : 1.0;
   return c * (uPhong.x + uPhong.y * ndl) + vec3(spec * w);
+}
+
+// Composites segment k of fraction len (1 for all but the last) into (C, A) in the order the
+// BACK_TO_FRONT define selects. Inlined with a literal len = 1.0, the partial-segment code folds away.
+void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec3 rd, inout vec3 C,
+               inout float A) {
+  float t = t0 + (float(k) + offset * len) * uDt;
+  vec3 tc = tcO + tcD * t;
+  vec4 e = classify(tc);
+  float a = e.a;
+  vec3 c = e.rgb;
+  if (len < 1.0) {
+    float af = 1.0 - pow(1.0 - a, len);
+#if ASSOCIATED
+    // C = Ĉ·A is recomputed for the shorter segment; the ratio tends to len as a -> 0.
+    c *= (a > 1e-6) ? af / a : len;
+#endif
+    a = af;
+  }
+#if SHADING
+  c = shade(tc, c, a, rd);
+#endif
+#if BACK_TO_FRONT
+  C = c + (1.0 - a) * C;
+  A = a + (1.0 - a) * A;
+#else
+  C += (1.0 - A) * c;
+  A += (1.0 - A) * a;
+#endif
 }
 
 void main() {
@@ -87,13 +147,13 @@ void main() {
   vec2 s = vec2(ndc.x * uAspect, ndc.y) * uHalfHeight;
   vec3 ro;
   vec3 rd;
-  if (uOrtho) {
-    ro = uEye + uRight * s.x + uUp * s.y;
-    rd = uForward;
-  } else {
-    ro = uEye;
-    rd = normalize(uForward + uRight * s.x + uUp * s.y);
-  }
+#if ORTHO
+  ro = uEye + uRight * s.x + uUp * s.y;
+  rd = uForward;
+#else
+  ro = uEye;
+  rd = normalize(uForward + uRight * s.x + uUp * s.y);
+#endif
 
   // Analytic slab clipping against the box.
   vec3 inv = 1.0 / rd;
@@ -103,9 +163,9 @@ void main() {
   vec3 tmax = max(ta, tb);
   float t0 = max(max(tmin.x, tmin.y), tmin.z);
   float t1 = min(min(tmax.x, tmax.y), tmax.z);
-  if (!uOrtho) {
-    t0 = max(t0, 0.0);
-  }
+#if !ORTHO
+  t0 = max(t0, 0.0);
+#endif
   if (!(t1 > t0)) {
     fragColor = vec4(uBackground, 0.0);
     return;
@@ -115,72 +175,66 @@ void main() {
   // Rounding must not turn an exact multiple into one more sliver of a segment.
   int n = max(int(ceil(segments - 1e-4)), 1);
   float lastFraction = clamp(segments - float(n - 1), 1e-6, 1.0);
-  float offset = uJitter ? hash(gl_FragCoord.xy) : 0.5;
-  vec3 invExtent = 1.0 / uExtent;
-
+#if JITTER
+  float offset = hash(gl_FragCoord.xy);
+#else
+  float offset = 0.5;
+#endif
+  // Texture coordinate along the ray: tc(t) = tcO + tcD * t.
+  vec3 tcO = ro / uExtent + 0.5;
+  vec3 tcD = rd / uExtent;
   vec3 C = vec3(0.0);
   float A = 0.0;
   int taken = 0;
-  bool ert = uEarlyTermination && !uBackToFront && uErtThreshold < 1.0;
 
-  if (uMode == 1) {
-    // Maximum intensity projection: the largest classified sample along the ray, as an opaque-less
-    // lookup (no compositing).
-    float best = -1e30;
-    for (int k = 0; k < n; ++k) {
-      float len = (k == n - 1) ? lastFraction : 1.0;
-      float t = t0 + (float(k) + offset * len) * uDt;
-      vec3 tc = (ro + rd * t) * invExtent + 0.5;
-      best = max(best, texture(uVolume, tc).r);
-      ++taken;
-    }
-    vec4 e = texture(uTable, best * uTableMap.x + uTableMap.y);
-    vec3 c = uAssociated ? e.rgb : e.rgb * e.a;
-    C = c;
-    A = e.a;
-  } else {
-    for (int i = 0; i < n; ++i) {
-      int k = uBackToFront ? n - 1 - i : i;
-      float len = (k == n - 1) ? lastFraction : 1.0;
-      float t = t0 + (float(k) + offset * len) * uDt;
-      vec3 tc = (ro + rd * t) * invExtent + 0.5;
-      vec4 e = classify(tc);
-      ++taken;
-      float a = e.a;
-      vec3 c = e.rgb;
-      if (len < 1.0) {
-        float af = 1.0 - pow(1.0 - a, len);
-        // Associated: C = Ĉ·A is recomputed for the shorter segment; the ratio tends to len as a -> 0.
-        if (uAssociated) {
-          c *= (a > 1e-6) ? af / a : len;
-        }
-        a = af;
-      }
-      if (a <= 0.0 && uAssociated) {
-        continue;
-      }
-      if (uShading) {
-        c = shade(tc, c, a, rd);
-      }
-      if (uBackToFront) {
-        C = c + (1.0 - a) * C;
-        A = a + (1.0 - a) * A;
-      } else {
-        C += (1.0 - A) * c;
-        A += (1.0 - A) * a;
-        if (ert && A >= uErtThreshold) {
-          break;
-        }
-      }
-    }
+#if MIP
+  // Maximum intensity projection: the TF's colour and opacity at the largest value on the ray.
+  float best = -1e30;
+  for (int k = 0; k < n; ++k) {
+    float len = (k == n - 1) ? lastFraction : 1.0;
+    float t = t0 + (float(k) + offset * len) * uDt;
+    best = max(best, volumeAt(tcO + tcD * t));
+    ++taken;
   }
+  vec4 e = texture(uTable, best * uTableMap.x + uTableMap.y);
+#if ASSOCIATED
+  C = e.rgb;
+#else
+  C = e.rgb * e.a;
+#endif
+  A = e.a;
+#elif BACK_TO_FRONT
+  // i = 0 at the back: the partial segment first, then the full ones toward the eye.
+  composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
+  ++taken;
+  for (int k = n - 2; k >= 0; --k) {
+    composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
+    ++taken;
+  }
+#else
+  bool done = false;
+  for (int k = 0; k < n - 1; ++k) {
+    composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
+    ++taken;
+#if EARLY_TERMINATION
+    if (A >= uErtThreshold) {
+      done = true;
+      break;
+    }
+#endif
+  }
+  if (!done) {
+    composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
+    ++taken;
+  }
+#endif
 
-  if (uCount) {
-    uint old = atomicAdd(samplesLo, uint(taken));
-    if (old + uint(taken) < old) {
-      atomicAdd(samplesHi, 1u);
-    }
-    atomicAdd(rays, 1u);
+#if COUNT_SAMPLES
+  uint old = atomicAdd(samplesLo, uint(taken));
+  if (old + uint(taken) < old) {
+    atomicAdd(samplesHi, 1u);
   }
+  atomicAdd(rays, 1u);
+#endif
   fragColor = vec4(C + (1.0 - A) * uBackground, A);
 }

@@ -1,4 +1,5 @@
-// Camera geometry of DESIGN.md §2, shared by the GPU ray caster (as uniforms) and the CPU reference.
+// Camera geometry of DESIGN.md §2, shared by the GPU ray caster (as uniforms) and the CPU
+// reference.
 #pragma once
 
 #include <glm/vec3.hpp>

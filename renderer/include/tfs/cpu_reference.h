@@ -20,7 +20,7 @@ namespace tfs {
 double sampleVolume(const Volume& volume, const glm::dvec3& tc);
 
 struct ReferenceResult {
-  glm::dvec4 rgba{0.0};      ///< final pixel (background applied)
+  glm::dvec4 rgba{0.0};  ///< final pixel (background applied)
   std::uint64_t samples = 0;
 };
 
@@ -35,8 +35,8 @@ ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
 /// A piece of a piecewise-constant medium along a ray, listed from the eye.
 struct MediumSegment {
   double length = 0.0;
-  double kappa = 0.0;        ///< extinction coefficient (per unit length)
-  glm::dvec3 color{0.0};     ///< non-associated emission colour Ĉ
+  double kappa = 0.0;     ///< extinction coefficient (per unit length)
+  glm::dvec3 color{0.0};  ///< non-associated emission colour Ĉ
 };
 
 /// The continuous integral I = Σ Ĉ_i (1 - e^{-κ_i L_i}) Π_{j<i} e^{-κ_j L_j} with the background

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 
 #include "tfs/gl.h"
 #include "tfs/render_settings.h"
@@ -46,8 +47,10 @@ class RayCaster {
 
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
+  /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
+  GLuint program(std::uint32_t key);
 
-  gl::Program program_;
+  std::map<std::uint32_t, gl::Program> programs_;
   gl::VertexArray vao_;
   gl::Texture volumeTex_;
   gl::Texture tableTex_;

@@ -22,17 +22,20 @@ struct Shading {
 
 struct RenderSettings {
   RenderMode mode = RenderMode::Composite;
-  double step = 0.5;                        ///< Δt̃ in voxels
-  std::optional<double> referenceStep;      ///< overrides the TF's Δt_ref when set
+  double step = 0.5;                    ///< Δt̃ in voxels
+  std::optional<double> referenceStep;  ///< overrides the TF's Δt_ref when set
   Compositing compositing = Compositing::FrontToBack;
-  bool earlyTermination = true;             ///< front-to-back only
-  double ertThreshold = 0.99;               ///< (0, 1]; 1 = never terminate
+  bool earlyTermination = true;  ///< front-to-back only
+  double ertThreshold = 0.99;    ///< (0, 1]; 1 = never terminate
   bool opacityCorrection = true;
-  bool associated = true;                   ///< off = the error the equations warn against
+  bool associated = true;  ///< off = the error the equations warn against
   bool jitter = false;
+  /// Trilinear interpolation in float in the shader (exact) instead of the texture unit's
+  /// fixed-point filtering (faster on GPUs, errors up to ~1/512 of a neighbour step).
+  bool exactFiltering = true;
   glm::dvec3 background{0.0, 0.0, 0.0};
   Shading shading;
-  int tableSize = 4096;                     ///< entries of the baked TF table (>= 1024)
+  int tableSize = 4096;  ///< entries of the baked TF table (>= 1024)
 };
 
 struct Camera {
@@ -40,7 +43,8 @@ struct Camera {
   double azimuth = 30.0;    ///< degrees about +y; 0 puts the eye on +z
   double elevation = 20.0;  ///< degrees about the camera's x axis; 90 looks down from +y
   double zoom = 1.0;        ///< 1: the bounding sphere just fits the image height
-  glm::dvec2 pan{0.0, 0.0}; ///< orbit centre offset in the view plane, in units of the box diagonal
+  glm::dvec2 pan{0.0,
+                 0.0};  ///< orbit centre offset in the view plane, in units of the box diagonal
 };
 
 }  // namespace tfs

@@ -37,8 +37,8 @@ enum class TfSpace { Data, Normalized };
 
 /// How a table is baked from the TF (DESIGN.md §1).
 struct BakeSettings {
-  double step = 0.5;            ///< Δt̃ in voxels
-  double referenceStep = 1.0;   ///< Δt_ref in voxels
+  double step = 0.5;           ///< Δt̃ in voxels
+  double referenceStep = 1.0;  ///< Δt_ref in voxels
   bool opacityCorrection = true;
   bool associated = true;
 };

@@ -22,8 +22,8 @@ const char* voxelTypeName(VoxelType type);
 bool parseVoxelType(const std::string& name, VoxelType& out);
 
 /// A scalar volume, x fastest, then y, then z, little-endian in memory as the host (x86) is.
-/// Data values (what transfer functions see) are stored * slope + intercept; for most files slope = 1,
-/// intercept = 0, and for a CT they turn stored integers into Hounsfield units.
+/// Data values (what transfer functions see) are stored * slope + intercept; for most files slope =
+/// 1, intercept = 0, and for a CT they turn stored integers into Hounsfield units.
 struct Volume {
   std::array<int, 3> dims{0, 0, 0};
   glm::dvec3 spacing{1.0, 1.0, 1.0};
@@ -31,7 +31,8 @@ struct Volume {
   double slope = 1.0;
   double intercept = 0.0;
   std::vector<std::uint8_t> data;
-  std::string source;  ///< where it came from (file path or synthetic spec), for messages and titles
+  std::string
+      source;  ///< where it came from (file path or synthetic spec), for messages and titles
 
   std::size_t voxelCount() const {
     return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *

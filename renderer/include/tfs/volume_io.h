@@ -21,8 +21,8 @@ struct RawSpec {
 /// Largest volume we agree to allocate (bytes); larger headers are refused before allocating.
 inline constexpr std::size_t kMaxVolumeBytes = std::size_t{16} << 30;
 
-/// Reads a raw file. Throws InputError if the file cannot be opened, is shorter than the spec needs,
-/// or the dims are not positive or overflow.
+/// Reads a raw file. Throws InputError if the file cannot be opened, is shorter than the spec
+/// needs, or the dims are not positive or overflow.
 Volume loadRaw(const std::string& path, const RawSpec& spec);
 
 /// Reads a NRRD file (attached or detached header; raw or gzip encoding; 3D scalar, or 4D with a
@@ -34,8 +34,8 @@ Volume loadNrrd(const std::string& path);
 /// `synthetic:constant:NX,NY,NZ:V`. Throws InputError on a malformed spec.
 Volume makeSynthetic(const std::string& spec);
 
-/// Loads VOLUME as the CLI names it: a synthetic spec, a raw file when `raw` is given, or a file whose
-/// format comes from its extension or header. Throws InputError.
+/// Loads VOLUME as the CLI names it: a synthetic spec, a raw file when `raw` is given, or a file
+/// whose format comes from its extension or header. Throws InputError.
 Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt);
 
 /// Checked product of three positive dims times a voxel size; throws InputError (naming `what`)

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# CLI contract of DESIGN.md §4: outputs, exit codes, messages that name the file and the problem.
+set -u
+bin="$1"
+out="$2"
+src="$3"
+rm -rf "$out"
+mkdir -p "$out"
+fails=0
+pass=0
+
+check() {  # check NAME EXPECTED_RC PATTERN_IN_STDERR -- command...
+  local name="$1" want="$2" pattern="$3"
+  shift 4
+  "$@" > "$out/$name.stdout" 2> "$out/$name.stderr"
+  local rc=$?
+  if [ "$rc" != "$want" ]; then
+    echo "FAIL $name: exit $rc, expected $want"; cat "$out/$name.stderr"; fails=$((fails + 1)); return
+  fi
+  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$out/$name.stderr"; then
+    echo "FAIL $name: stderr lacks '$pattern'"; cat "$out/$name.stderr"; fails=$((fails + 1)); return
+  fi
+  echo "ok   $name"; pass=$((pass + 1))
+}
+
+check png 0 "" -- "$bin" render synthetic:marschner-lobb:24 --size 32x24 -o "$out/ml.png"
+check exr 0 "" -- "$bin" render synthetic:constant:4,4,8:1 --size 16x16 --projection orthographic \
+  --azimuth 0 --elevation 0 -o "$out/box.exr"
+check tf 0 "" -- "$bin" render synthetic:marschner-lobb:24 --size 32x32 --tf "$src/resources/presets/marschner-lobb-band.json" \
+  --compositing back-to-front --early-termination off --opacity-correction off --associated off \
+  --jitter on --step 1.3 --reference-step 0.5 --background 0.1,0.2,0.3 --zoom 1.5 -o "$out/toggles.tif"
+check btf_note 0 "no effect with back-to-front" -- "$bin" render synthetic:marschner-lobb:16 --size 8x8 \
+  --compositing back-to-front --early-termination on -o "$out/note.png"
+check missing_volume 2 "nosuch.nrrd: no such file" -- "$bin" render "$out/nosuch.nrrd" -o "$out/x.png"
+check bad_size 2 "--size" -- "$bin" render synthetic:sphere:8 --size 0x5 -o "$out/x.png"
+check bad_option 2 "" -- "$bin" render synthetic:sphere:8 --compositing sideways -o "$out/x.png"
+check bad_threshold 2 "--ert-threshold" -- "$bin" render synthetic:sphere:8 --ert-threshold 0 -o "$out/x.png"
+printf '{"format": "tfstudio.transfer-function", "version": 1, "color": [], "opacity": []}' > "$out/empty.json"
+check bad_tf 2 "empty.json: color: expected at least one point" -- "$bin" render synthetic:sphere:8 \
+  --tf "$out/empty.json" -o "$out/x.png"
+check raw_missing_type 2 "needs both" -- "$bin" render "$out/empty.json" --raw-dims 2,2,2 -o "$out/x.png"
+check no_gl 3 "OpenGL" -- env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$bin" render \
+  synthetic:sphere:8 --size 8x8 -o "$out/x.png"
+check info 0 "" -- "$bin" info
+
+[ -f "$out/x.png" ] && { echo "FAIL: a failed render left $out/x.png"; fails=$((fails + 1)); }
+if command -v oiiotool > /dev/null; then
+  oiiotool --info -v "$out/box.exr" | grep -q "float" || { echo "FAIL: box.exr is not float"; fails=$((fails + 1)); }
+fi
+echo "$pass passed, $fails failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,92 @@
+// GL test fixture implementation.
+#include "gl_test_support.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tfs/gl.h"
+
+namespace tfs::test {
+
+std::unique_ptr<HeadlessContext> GlTest::context_;
+std::unique_ptr<RayCaster> GlTest::caster_;
+const Volume* GlTest::uploaded_ = nullptr;
+std::string GlTest::uploadedSource_;
+
+void GlTest::SetUpTestSuite() {
+  context_ = std::make_unique<HeadlessContext>();
+  caster_ = std::make_unique<RayCaster>();
+  uploaded_ = nullptr;
+}
+
+void GlTest::TearDownTestSuite() {
+  caster_.reset();
+  context_.reset();
+}
+
+void GlTest::TearDown() { EXPECT_EQ(gl::pendingErrors(), ""); }
+
+Image GlTest::render(const Volume& volume, const TransferFunction& tf,
+                     const RenderSettings& settings, const Camera& camera, int width, int height) {
+  if (uploaded_ != &volume || uploadedSource_ != volume.source) {
+    caster_->setVolume(volume);
+    uploaded_ = &volume;
+    uploadedSource_ = volume.source;
+  }
+  gl::OffscreenTarget target(width, height);
+  Image img;
+  img.width = width;
+  img.height = height;
+  img.stats =
+      caster_->render(tf, settings, camera, {target.framebuffer(), 0, 0, width, height}, true);
+  img.rgba = target.readPixels();
+  EXPECT_EQ(gl::pendingErrors(), "");
+  return img;
+}
+
+double maxAbsDiff(const Image& a, const Image& b, bool withAlpha) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    if (!withAlpha && i % 4 == 3) {
+      continue;
+    }
+    m = std::max(m, static_cast<double>(std::abs(a.rgba[i] - b.rgba[i])));
+  }
+  return m;
+}
+
+double rmse(const Image& a, const Image& b) {
+  double s = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    if (i % 4 == 3) {
+      continue;
+    }
+    const double d = a.rgba[i] - b.rgba[i];
+    s += d * d;
+    ++n;
+  }
+  return std::sqrt(s / static_cast<double>(n));
+}
+
+TransferFunction marschnerLobbBand() {
+  TransferFunction tf;
+  tf.name = "Marschner-Lobb band";
+  tf.color = {{0.0, {0.0, 0.0, 0.0}},
+              {0.42 * 255, {0.2, 0.4, 1.0}},
+              {0.50 * 255, {1.0, 0.8, 0.3}},
+              {0.58 * 255, {1.0, 0.3, 0.1}},
+              {255.0, {1.0, 1.0, 1.0}}};
+  tf.opacity = {{0.0, 0.0}, {0.42 * 255, 0.0}, {0.50 * 255, 0.25}, {0.58 * 255, 0.0}, {255.0, 0.0}};
+  return tf;
+}
+
+Camera axisCamera() {
+  Camera c;
+  c.azimuth = 0.0;
+  c.elevation = 0.0;
+  c.projection = Projection::Orthographic;
+  return c;
+}
+
+}  // namespace tfs::test

@@ -1,0 +1,202 @@
+// GPU renders against closed forms of the emission-absorption model (DESIGN.md §1), float output.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "gl_test_support.h"
+#include "tfs/volume_io.h"
+
+using namespace tfs;
+using namespace tfs::test;
+
+namespace {
+
+class ClosedForms : public GlTest {
+ protected:
+  // A homogeneous box 8 x 8 x 40 voxels; seen along z, every central ray crosses L = 40 voxels.
+  static constexpr double kL = 40.0;
+  static constexpr double kAlpha = 0.05;
+  const glm::dvec3 kColor{0.9, 0.6, 0.3};
+
+  static const Volume& box() {
+    static const Volume v = makeSynthetic("synthetic:constant:8,8,40:1");
+    return v;
+  }
+  TransferFunction flatTf() const {
+    TransferFunction tf;
+    tf.color = {{0.0, kColor}};
+    tf.opacity = {{0.0, kAlpha}};
+    return tf;
+  }
+  glm::dvec4 centre(const RenderSettings& s) {
+    const Image img = render(box(), flatTf(), s, axisCamera(), 16, 16);
+    return {img.at(8, 8, 0), img.at(8, 8, 1), img.at(8, 8, 2), img.at(8, 8, 3)};
+  }
+  void expectColour(const glm::dvec4& got, double opacityFactor, double alpha,
+                    const std::string& what) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(got[c], kColor[c] * opacityFactor, 1e-4) << what << " channel " << c;
+    }
+    EXPECT_NEAR(got.a, alpha, 1e-4) << what << " alpha";
+  }
+};
+
+const char* name(Compositing c) {
+  return c == Compositing::FrontToBack ? "front-to-back" : "back-to-front";
+}
+
+}  // namespace
+
+TEST_F(ClosedForms, HomogeneousBoxWithOpacityCorrectionIsExactAtAnyStep) {
+  const double expected = 1.0 - std::pow(1.0 - kAlpha, kL / 1.0);
+  for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+    for (double step : {0.3, 0.5, 1.0, 1.5, 2.0}) {
+      RenderSettings s;
+      s.step = step;
+      s.compositing = order;
+      s.earlyTermination = false;
+      expectColour(centre(s), expected, expected,
+                   std::string(name(order)) + " step " + std::to_string(step));
+    }
+  }
+}
+
+TEST_F(ClosedForms, HomogeneousBoxWithReferenceStepOverride) {
+  // α is the opacity of a sample 0.5 voxel long: the box is 80 reference steps deep.
+  const double expected = 1.0 - std::pow(1.0 - kAlpha, kL / 0.5);
+  RenderSettings s;
+  s.step = 0.7;
+  s.referenceStep = 0.5;
+  s.earlyTermination = false;
+  expectColour(centre(s), expected, expected, "reference step 0.5");
+}
+
+TEST_F(ClosedForms, WithoutCorrectionTheImageDependsOnTheStep) {
+  for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+    for (double step : {0.25, 0.5, 1.0, 2.0, 4.0}) {
+      RenderSettings s;
+      s.step = step;
+      s.compositing = order;
+      s.opacityCorrection = false;
+      s.earlyTermination = false;
+      const double expected = 1.0 - std::pow(1.0 - kAlpha, kL / step);
+      expectColour(centre(s), expected, expected,
+                   std::string(name(order)) + " step " + std::to_string(step));
+    }
+  }
+}
+
+TEST_F(ClosedForms, NonAssociatedColoursFollowTheGeometricSeries) {
+  for (double step : {0.5, 1.0, 2.0}) {
+    RenderSettings s;
+    s.step = step;
+    s.associated = false;
+    s.earlyTermination = false;
+    const double a = 1.0 - std::pow(1.0 - kAlpha, step);  // Ã after correction
+    const double n = kL / step;
+    const double factor = (1.0 - std::pow(1.0 - a, n)) / a;
+    const glm::dvec4 got = centre(s);
+    for (int c = 0; c < 3; ++c) {
+      // Relative tolerance: the factor is large (up to ~17), the absolute 1e-4 scales with it.
+      EXPECT_NEAR(got[c], kColor[c] * factor, 1e-4 * std::max(1.0, factor)) << "step " << step;
+    }
+    EXPECT_NEAR(got.a, 1.0 - std::pow(1.0 - a, n), 1e-4);
+  }
+}
+
+TEST_F(ClosedForms, BackgroundShowsThroughTheRemainingTransmittance) {
+  RenderSettings s;
+  s.background = {0.2, 0.4, 0.8};
+  s.earlyTermination = false;
+  const double a = 1.0 - std::pow(1.0 - kAlpha, kL);
+  const glm::dvec4 got = centre(s);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(got[c], kColor[c] * a + (1.0 - a) * s.background[c], 1e-4);
+  }
+  // A ray that misses the box shows the background with alpha 0.
+  const Image img = render(box(), flatTf(), s, axisCamera(), 16, 16);
+  EXPECT_NEAR(img.at(0, 0, 2), 0.8, 1e-6);
+  EXPECT_EQ(img.at(0, 0, 3), 0.0f);
+}
+
+namespace {
+class Marschner : public GlTest {
+ protected:
+  static const Volume& ml() {
+    static const Volume v = makeSynthetic("synthetic:marschner-lobb:32");
+    return v;
+  }
+  static TransferFunction opaqueRamp() {
+    TransferFunction tf;
+    tf.color = {{60.0, {0.1, 0.3, 1.0}}, {200.0, {1.0, 0.9, 0.2}}};
+    tf.opacity = {{60.0, 0.0}, {200.0, 0.6}};
+    return tf;
+  }
+  static Camera view() { return Camera{}; }
+};
+}  // namespace
+
+TEST_F(Marschner, FrontToBackEqualsBackToFront) {
+  for (bool associated : {true, false}) {
+    for (double step : {0.5, 0.77}) {
+      RenderSettings s;
+      s.step = step;
+      s.associated = associated;
+      s.earlyTermination = false;
+      const Image ftb = render(ml(), marschnerLobbBand(), s, view(), 64, 64);
+      s.compositing = Compositing::BackToFront;
+      const Image btf = render(ml(), marschnerLobbBand(), s, view(), 64, 64);
+      const double d = maxAbsDiff(ftb, btf);
+      EXPECT_LE(d, 1e-4) << "associated " << associated << " step " << step;
+      EXPECT_EQ(ftb.stats.samples, btf.stats.samples);
+    }
+  }
+}
+
+TEST_F(Marschner, EarlyTerminationStaysWithinItsBoundAndSavesSamples) {
+  RenderSettings s;
+  s.earlyTermination = false;
+  const Image full = render(ml(), opaqueRamp(), s, view(), 64, 64);
+  for (double t : {0.8, 0.9, 0.99}) {
+    s.earlyTermination = true;
+    s.ertThreshold = t;
+    const Image ert = render(ml(), opaqueRamp(), s, view(), 64, 64);
+    const double d = maxAbsDiff(full, ert);
+    std::cout << "threshold " << t << ": max difference " << d << " (bound " << 1.0 - t
+              << "), samples " << ert.stats.samples << " of " << full.stats.samples << "\n";
+    EXPECT_LE(d, 1.0 - t + 1e-5) << "threshold " << t;
+    EXPECT_GT(d, 0.0) << "threshold " << t << " changed nothing: did it terminate?";
+    EXPECT_LT(ert.stats.samples, full.stats.samples) << "threshold " << t;
+  }
+  // Threshold 1 never terminates.
+  s.ertThreshold = 1.0;
+  const Image never = render(ml(), opaqueRamp(), s, view(), 64, 64);
+  EXPECT_EQ(never.stats.samples, full.stats.samples);
+  // Back-to-front ignores the switch.
+  s.ertThreshold = 0.5;
+  s.compositing = Compositing::BackToFront;
+  const Image btf = render(ml(), opaqueRamp(), s, view(), 64, 64);
+  EXPECT_EQ(btf.stats.samples, full.stats.samples);
+  EXPECT_LE(maxAbsDiff(full, btf), 1e-4);
+}
+
+TEST_F(Marschner, OpacityCorrectionMakesTheImageIndependentOfTheStep) {
+  RenderSettings s;
+  s.earlyTermination = false;
+  double rmseOn = 0.0;
+  double rmseOff = 0.0;
+  for (bool correction : {true, false}) {
+    s.opacityCorrection = correction;
+    s.step = 0.25;
+    const Image fine = render(ml(), opaqueRamp(), s, view(), 48, 48);
+    s.step = 1.0;
+    const Image coarse = render(ml(), opaqueRamp(), s, view(), 48, 48);
+    (correction ? rmseOn : rmseOff) = rmse(fine, coarse);
+  }
+  std::cout << "RMSE step 0.25 vs 1.0: correction on " << rmseOn << ", off " << rmseOff << "\n";
+  RecordProperty("rmse_correction_on", std::to_string(rmseOn));
+  RecordProperty("rmse_correction_off", std::to_string(rmseOff));
+  EXPECT_LT(rmseOn, 0.01);
+  EXPECT_LT(rmseOn * 10.0, rmseOff);
+}

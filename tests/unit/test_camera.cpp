@@ -1,0 +1,76 @@
+// Camera conventions of DESIGN.md §2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "tfs/camera.h"
+
+using namespace tfs;
+
+namespace {
+void expectVec(const glm::dvec3& a, const glm::dvec3& b, double tol = 1e-12) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
+}  // namespace
+
+TEST(Camera, AzimuthAndElevationPlaceTheEye) {
+  const glm::dvec3 extent(2.0, 2.0, 2.0);
+  const double d = std::sqrt(12.0);
+  const double dist = (d / 2.0) / std::sin(15.0 * M_PI / 180.0);
+  Camera c;
+  c.azimuth = 0;
+  c.elevation = 0;
+  CameraFrame f = resolveCamera(c, extent, 64, 64);
+  expectVec(f.eye, {0, 0, dist});
+  expectVec(f.forward, {0, 0, -1});
+  expectVec(f.up, {0, 1, 0});
+  expectVec(f.right, {1, 0, 0});
+  c.azimuth = 90;
+  f = resolveCamera(c, extent, 64, 64);
+  expectVec(f.eye, {dist, 0, 0});
+  c.azimuth = 0;
+  c.elevation = 90;
+  f = resolveCamera(c, extent, 64, 64);
+  expectVec(f.eye, {0, dist, 0});
+  expectVec(f.forward, {0, -1, 0});
+  c.elevation = 0;
+  c.zoom = 2.0;
+  expectVec(resolveCamera(c, extent, 64, 64).eye, {0, 0, dist / 2.0});
+}
+
+TEST(Camera, BoundingSphereFitsTheImageHeight) {
+  const glm::dvec3 extent(2.0, 4.0, 6.0);
+  const double radius = 0.5 * std::sqrt(4.0 + 16.0 + 36.0);
+  Camera c;
+  c.azimuth = 0;
+  c.elevation = 0;
+  for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+    c.projection = p;
+    const CameraFrame f = resolveCamera(c, extent, 100, 50);
+    // The ray through the top edge's centre is tangent to the bounding sphere.
+    const Ray top = f.ray(50.0, 50.0);
+    const glm::dvec3 toCentre = -top.origin;
+    const double along = glm::dot(toCentre, top.dir);
+    const double distance = std::sqrt(glm::dot(toCentre, toCentre) - along * along);
+    EXPECT_NEAR(distance, radius, 1e-9) << (p == Projection::Perspective ? "perspective" : "ortho");
+  }
+}
+
+TEST(Camera, PixelCentresAndBoxClipping) {
+  const glm::dvec3 extent(8.0, 8.0, 40.0);
+  Camera c;
+  c.azimuth = 0;
+  c.elevation = 0;
+  c.projection = Projection::Orthographic;
+  const CameraFrame f = resolveCamera(c, extent, 16, 16);
+  const Ray r = f.ray(8.5, 8.5);
+  double t0 = 0;
+  double t1 = 0;
+  ASSERT_TRUE(intersectBox(r, extent, t0, t1));
+  EXPECT_NEAR(t1 - t0, 40.0, 1e-9);
+  EXPECT_FALSE(intersectBox(f.ray(0.5, 0.5), extent, t0, t1));
+}

@@ -1,0 +1,158 @@
+// Preset JSON: round trip with unknown keys, one clear error per kind of malformed file, atomic
+// save.
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+#include "tfs/error.h"
+#include "tfs/preset_io.h"
+
+using namespace tfs;
+using tfs::test::messageOf;
+namespace fs = std::filesystem;
+
+namespace {
+const char* kGood = R"({
+  "format": "tfstudio.transfer-function",
+  "version": 1,
+  "name": "CT bone",
+  "space": "data",
+  "referenceStep": 0.5,
+  "author": {"who": "someone", "tool": "other"},
+  "color":   [ {"x": -1000, "rgb": [0.0, 0.0, 0.0]}, {"x": 3000, "rgb": [1.0, 1.0, 0.9]} ],
+  "opacity": [ {"x": -1000, "alpha": 0.0}, {"x": 150, "alpha": 0.0}, {"x": 3000, "alpha": 0.8} ],
+  "gaussians": [ {"center": 400, "width": 50, "height": 0.3} ],
+  "zzz-later": [1, 2, 3]
+})";
+
+std::string loadError(const std::string& text) {
+  const fs::path p = test::scratchDir() / "bad.json";
+  test::writeText(p, text);
+  const std::string msg = messageOf<InputError>([&] { loadPreset(p.string()); });
+  EXPECT_NE(msg.find(p.string()), std::string::npos) << "message must name the file: " << msg;
+  return msg;
+}
+
+std::string withOpacity(const std::string& opacity) {
+  return R"({"format": "tfstudio.transfer-function", "version": 1,
+             "color": [{"x": 0, "rgb": [1, 1, 1]}], "opacity": )" +
+         opacity + "}";
+}
+
+void expectContains(const std::string& msg, const std::string& part) {
+  EXPECT_NE(msg.find(part), std::string::npos) << "message: " << msg << "\nexpected: " << part;
+}
+}  // namespace
+
+TEST(PresetIo, LoadsAllFields) {
+  const fs::path p = test::scratchDir() / "bone.json";
+  test::writeText(p, kGood);
+  const TransferFunction tf = loadPreset(p.string());
+  EXPECT_EQ(tf.name, "CT bone");
+  EXPECT_EQ(tf.space, TfSpace::Data);
+  EXPECT_DOUBLE_EQ(tf.referenceStep, 0.5);
+  ASSERT_EQ(tf.color.size(), 2u);
+  ASSERT_EQ(tf.opacity.size(), 3u);
+  EXPECT_DOUBLE_EQ(tf.opacity[2].alpha, 0.8);
+  EXPECT_DOUBLE_EQ(tf.color[1].rgb.b, 0.9);
+  ASSERT_EQ(tf.gaussians.size(), 1u);
+  EXPECT_DOUBLE_EQ(tf.gaussians[0].width, 50.0);
+}
+
+TEST(PresetIo, RoundTripKeepsUnknownKeys) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "in.json", kGood);
+  const TransferFunction tf = loadPreset((dir / "in.json").string());
+  savePreset(tf, (dir / "out.json").string());
+  const TransferFunction again = loadPreset((dir / "out.json").string());
+  EXPECT_TRUE(again.sameContent(tf));
+  const auto doc = nlohmann::json::parse(test::readText(dir / "out.json"));
+  EXPECT_EQ(doc["author"]["who"], "someone");
+  EXPECT_EQ(doc["zzz-later"], nlohmann::json::array({1, 2, 3}));
+  EXPECT_EQ(doc["format"], "tfstudio.transfer-function");
+}
+
+TEST(PresetIo, BadJsonSaysWhere) {
+  const auto msg = loadError("{\"format\": \"tfstudio.transfer-function\",\n \"version\": 1,, }");
+  expectContains(msg, "invalid JSON at line 2");
+}
+
+TEST(PresetIo, WrongTypeNamesThePath) {
+  expectContains(loadError(withOpacity(R"([{"x": 0, "alpha": "high"}])")),
+                 "opacity[0].alpha: expected a number, got a string");
+  expectContains(loadError(withOpacity(R"({"x": 0})")),
+                 "opacity: expected an array, got an object");
+}
+
+TEST(PresetIo, NaNIsRejectedClearly) {
+  expectContains(loadError(withOpacity(R"([{"x": 0, "alpha": NaN}])")),
+                 "NaN is not a number JSON allows");
+}
+
+TEST(PresetIo, UnsortedX) {
+  expectContains(loadError(withOpacity(R"([{"x": 5, "alpha": 0}, {"x": 2, "alpha": 0}])")),
+                 "opacity[1].x: 2 is less than opacity[0].x = 5 (unsorted)");
+}
+
+TEST(PresetIo, DuplicateX) {
+  expectContains(loadError(withOpacity(R"([{"x": 5, "alpha": 0}, {"x": 5, "alpha": 1}])")),
+                 "opacity[1].x: duplicate x = 5");
+}
+
+TEST(PresetIo, AlphaOutsideUnitRange) {
+  expectContains(loadError(withOpacity(R"([{"x": 0, "alpha": 1.5}])")),
+                 "opacity[0].alpha: expected a number in [0, 1], got 1.5");
+  expectContains(loadError(withOpacity(R"([{"x": 0, "alpha": -0.1}])")),
+                 "opacity[0].alpha: expected a number in [0, 1], got -0.1");
+}
+
+TEST(PresetIo, EmptyCurve) {
+  expectContains(loadError(withOpacity("[]")), "opacity: expected at least one point");
+}
+
+TEST(PresetIo, UnknownVersion) {
+  expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 2,
+                                "color": [], "opacity": []})"),
+                 "version: unknown version 2");
+}
+
+TEST(PresetIo, WrongFormatAndMissingKeys) {
+  expectContains(loadError(R"({"format": "something-else", "version": 1})"), "format: expected");
+  expectContains(
+      loadError(R"({"format": "tfstudio.transfer-function", "version": 1, "color": []})"),
+      "missing key \"opacity\"");
+  expectContains(loadError(withOpacity(R"([{"alpha": 0.5}])")), "opacity[0]: missing key \"x\"");
+  expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 1,
+      "color": [{"x": 0, "rgb": [1, 1]}], "opacity": [{"x": 0, "alpha": 0}]})"),
+                 "color[0].rgb: expected 3 numbers");
+}
+
+TEST(PresetIo, MissingFileNamesIt) {
+  const std::string msg = messageOf<InputError>([] { loadPreset("/nonexistent/x.json"); });
+  expectContains(msg, "/nonexistent/x.json: cannot open preset");
+}
+
+TEST(PresetIo, SaveIsAtomicAndKeepsTheOldFileOnFailure) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "in.json", kGood);
+  TransferFunction tf = loadPreset((dir / "in.json").string());
+  const fs::path target = dir / "saved.json";
+  savePreset(tf, target.string());
+  const std::string before = test::readText(target);
+
+  // An invalid TF is refused before anything is written: the old file stays as it was.
+  TransferFunction broken = tf;
+  broken.opacity[1].x = broken.opacity[0].x;
+  EXPECT_THROW(savePreset(broken, target.string()), InputError);
+  EXPECT_EQ(test::readText(target), before);
+
+  // A folder that does not exist: an error, no file appears.
+  EXPECT_THROW(savePreset(tf, (dir / "missing" / "x.json").string()), Error);
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+
+  // No temporary files are left behind.
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 2);
+}

@@ -1,0 +1,245 @@
+// Volume loaders: raw and NRRD (attached, detached, gzip), synthetic volumes, and their errors.
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstring>
+
+#include "test_support.h"
+#include "tfs/error.h"
+#include "tfs/volume_io.h"
+
+using namespace tfs;
+using tfs::test::messageOf;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string bytesOf(const std::vector<std::int16_t>& v, bool bigEndian = false) {
+  std::string out(v.size() * 2, '\0');
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto u = static_cast<std::uint16_t>(v[i]);
+    out[2 * i + (bigEndian ? 1 : 0)] = static_cast<char>(u & 0xff);
+    out[2 * i + (bigEndian ? 0 : 1)] = static_cast<char>(u >> 8);
+  }
+  return out;
+}
+
+std::vector<std::int16_t> ramp(std::size_t n) {
+  std::vector<std::int16_t> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] = static_cast<std::int16_t>(static_cast<int>(i) * 37 - 1000);
+  }
+  return v;
+}
+
+std::string gzipped(const std::string& data) {
+  z_stream zs{};
+  deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);  // +16: gzip wrapper
+  std::string out(deflateBound(&zs, static_cast<uLong>(data.size())) + 32, '\0');
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  zs.avail_in = static_cast<uInt>(data.size());
+  zs.next_out = reinterpret_cast<Bytef*>(out.data());
+  zs.avail_out = static_cast<uInt>(out.size());
+  deflate(&zs, Z_FINISH);
+  out.resize(zs.total_out);
+  deflateEnd(&zs);
+  return out;
+}
+
+void expectContains(const std::string& msg, const std::string& part) {
+  EXPECT_NE(msg.find(part), std::string::npos) << "message: " << msg << "\nexpected: " << part;
+}
+
+std::string nrrdError(const std::string& content, const std::string& name = "bad.nrrd") {
+  const fs::path p = test::scratchDir() / name;
+  test::writeText(p, content);
+  const std::string msg = messageOf<InputError>([&] { loadNrrd(p.string()); });
+  expectContains(msg, p.string());
+  return msg;
+}
+
+const std::string kHeader = "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nendian: little\n";
+const std::string kRawHeader = kHeader + "encoding: raw\n";
+
+}  // namespace
+
+TEST(RawLoader, ReadsLittleAndBigEndian) {
+  const fs::path dir = test::scratchDir();
+  const auto v = ramp(24);
+  test::writeText(dir / "le.raw", bytesOf(v));
+  test::writeText(dir / "be.raw", bytesOf(v, true));
+  RawSpec spec;
+  spec.dims = {4, 3, 2};
+  spec.type = VoxelType::Int16;
+  spec.spacing = {0.5, 0.5, 2.0};
+  const Volume le = loadRaw((dir / "le.raw").string(), spec);
+  spec.bigEndian = true;
+  const Volume be = loadRaw((dir / "be.raw").string(), spec);
+  EXPECT_EQ(le.data, be.data);
+  EXPECT_DOUBLE_EQ(le.value(1, 0, 0), -963.0);
+  EXPECT_DOUBLE_EQ(le.value(3, 2, 1), 23 * 37 - 1000);
+  EXPECT_DOUBLE_EQ(le.range[0], -1000.0);
+  EXPECT_DOUBLE_EQ(le.range[1], 23 * 37 - 1000);
+  EXPECT_DOUBLE_EQ(le.extent().z, 4.0);
+  EXPECT_DOUBLE_EQ(le.voxelLength(), 0.5);
+}
+
+TEST(RawLoader, TruncatedFile) {
+  const fs::path p = test::scratchDir() / "short.raw";
+  test::writeText(p, std::string(10, '\0'));
+  RawSpec spec;
+  spec.dims = {4, 4, 4};
+  const auto msg = messageOf<InputError>([&] { loadRaw(p.string(), spec); });
+  expectContains(msg, p.string());
+  expectContains(msg, "truncated data");
+  expectContains(msg, "needs 64 bytes");
+}
+
+TEST(RawLoader, DimsOverflowAreRefusedBeforeAllocating) {
+  const fs::path p = test::scratchDir() / "x.raw";
+  test::writeText(p, "abc");
+  RawSpec spec;
+  spec.dims = {2000000000, 2000000000, 2000000000};
+  spec.type = VoxelType::Float32;
+  expectContains(messageOf<InputError>([&] { loadRaw(p.string(), spec); }), "overflow");
+  spec.dims = {0, 4, 4};
+  expectContains(messageOf<InputError>([&] { loadRaw(p.string(), spec); }),
+                 "expected a positive size");
+}
+
+TEST(NrrdLoader, AttachedRaw) {
+  const fs::path p = test::scratchDir() / "a.nrrd";
+  test::writeText(p, kRawHeader + "spacings: 0.5 0.75 2\n\n" + bytesOf(ramp(24)));
+  const Volume v = loadNrrd(p.string());
+  EXPECT_EQ(v.dims, (std::array<int, 3>{4, 3, 2}));
+  EXPECT_EQ(v.type, VoxelType::Int16);
+  EXPECT_DOUBLE_EQ(v.spacing.y, 0.75);
+  EXPECT_DOUBLE_EQ(v.value(2, 1, 1), (2 + 4 + 12) * 37 - 1000);
+}
+
+TEST(NrrdLoader, DetachedHeaderWithSpaceDirectionsAndBigEndian) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "data.raw", bytesOf(ramp(24), true));
+  test::writeText(dir / "d.nhdr",
+                  "NRRD0005\n# comment\ntype: int16\ndimension: 3\nsizes: 4 3 2\nendian: big\n"
+                  "encoding: raw\nspace: left-posterior-superior\n"
+                  "space directions: (0.9,0,0) (0,0.9,0) (0,0,1.5)\ndata file: data.raw\n");
+  const Volume v = loadVolume((dir / "d.nhdr").string());
+  EXPECT_DOUBLE_EQ(v.spacing.x, 0.9);
+  EXPECT_DOUBLE_EQ(v.spacing.z, 1.5);
+  EXPECT_DOUBLE_EQ(v.value(1, 0, 0), -963.0);
+}
+
+TEST(NrrdLoader, GzipEncoding) {
+  const fs::path p = test::scratchDir() / "g.nrrd";
+  test::writeText(p, kHeader + "encoding: gzip\n\n" + gzipped(bytesOf(ramp(24))));
+  const Volume v = loadNrrd(p.string());
+  EXPECT_DOUBLE_EQ(v.value(3, 2, 1), 23 * 37 - 1000);
+}
+
+TEST(NrrdLoader, FourDimensionalWithScalarAxis) {
+  const fs::path p = test::scratchDir() / "4d.nrrd";
+  test::writeText(p, "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 1 2 2 2\nencoding: raw\n\n" +
+                         std::string("\x01\x02\x03\x04\x05\x06\x07\x08", 8));
+  const Volume v = loadNrrd(p.string());
+  EXPECT_EQ(v.dims, (std::array<int, 3>{2, 2, 2}));
+  EXPECT_DOUBLE_EQ(v.value(1, 1, 1), 8.0);
+}
+
+TEST(NrrdLoader, MissingFields) {
+  expectContains(nrrdError("NRRD0004\ndimension: 3\nsizes: 4 3 2\nencoding: raw\n\n"),
+                 "missing required field 'type'");
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 3\nencoding: raw\n\n"),
+                 "missing required field 'sizes'");
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n\n"),
+                 "missing required field 'encoding'");
+  expectContains(nrrdError("NRRD0004\ntype: short\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n"),
+                 "missing required field 'endian'");
+}
+
+TEST(NrrdLoader, MalformedFields) {
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 x 2\nencoding: raw\n\n"),
+                 "sizes: 'x' is not an integer");
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 2\nencoding: raw\n\n"),
+                 "sizes: expected 3 numbers");
+  expectContains(nrrdError("NRRD0004\ntype: double\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n"),
+                 "type: 'double' is not supported");
+  expectContains(
+      nrrdError("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: bzip2\n\n"),
+      "encoding: 'bzip2' is not supported");
+  expectContains(nrrdError("not a nrrd\n"), "not a NRRD file");
+  expectContains(nrrdError(kHeader + "encoding: raw\nspacings: 1 zero 1\n\n"),
+                 "'zero' is not a number");
+}
+
+TEST(NrrdLoader, SizeMismatchAndTruncatedData) {
+  expectContains(nrrdError(kHeader + "encoding: raw\n\n" + std::string(10, 'x')), "truncated data");
+  const std::string gz = gzipped(bytesOf(ramp(24)));
+  expectContains(nrrdError(kHeader + "encoding: gzip\n\n" + gz.substr(0, gz.size() / 2)),
+                 "truncated gzip data");
+  expectContains(nrrdError(kHeader + "encoding: gzip\n\n" + gzipped(bytesOf(ramp(10)))),
+                 "truncated gzip data");
+}
+
+TEST(NrrdLoader, CorruptGzip) {
+  std::string gz = gzipped(bytesOf(ramp(24)));
+  for (std::size_t i = 12; i < gz.size() - 8; ++i) {
+    gz[i] = static_cast<char>(gz[i] ^ 0x5a);
+  }
+  expectContains(nrrdError(kHeader + "encoding: gzip\n\n" + gz), "gzip data");
+}
+
+TEST(NrrdLoader, OverflowingDims) {
+  expectContains(
+      nrrdError("NRRD0004\ntype: float\ndimension: 3\nsizes: 4000000000 4000000000 4000000000\n"
+                "endian: little\nencoding: raw\n\nxx"),
+      "too large");
+  expectContains(nrrdError("NRRD0004\ntype: float\ndimension: 3\nsizes: 200000 200000 200000\n"
+                           "endian: little\nencoding: raw\n\nxx"),
+                 "overflow or exceed");
+}
+
+TEST(NrrdLoader, MissingDetachedDataFile) {
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+                           "data file: nowhere.raw\n",
+                           "d.nhdr"),
+                 "cannot be opened");
+}
+
+TEST(Synthetic, MarschnerLobb) {
+  const Volume v = makeSynthetic("synthetic:marschner-lobb:32");
+  EXPECT_EQ(v.dims, (std::array<int, 3>{32, 32, 32}));
+  EXPECT_EQ(v.type, VoxelType::UInt8);
+  EXPECT_GE(v.range[0], 0.0);
+  EXPECT_LE(v.range[1], 255.0);
+  EXPECT_GT(v.range[1] - v.range[0], 200.0);
+  // At z = -1 (first slice) the signal is high: 1 - sin(-pi/2) = 2.
+  EXPECT_GT(v.value(16, 16, 0), v.value(16, 16, 31));
+  EXPECT_EQ(makeSynthetic("synthetic:marschner-lobb").dims[0], 64);
+}
+
+TEST(Synthetic, ConstantAndSphere) {
+  const Volume c = makeSynthetic("synthetic:constant:3,4,5:2.5");
+  EXPECT_EQ(c.dims, (std::array<int, 3>{3, 4, 5}));
+  EXPECT_EQ(c.type, VoxelType::Float32);
+  EXPECT_DOUBLE_EQ(c.value(2, 3, 4), 2.5);
+  EXPECT_DOUBLE_EQ(c.range[0], 2.5);
+  const Volume s = makeSynthetic("synthetic:sphere:17");
+  EXPECT_NEAR(s.value(8, 8, 8), -0.5, 1e-6);
+}
+
+TEST(Synthetic, BadSpecs) {
+  expectContains(messageOf<InputError>([] { makeSynthetic("synthetic:cube"); }),
+                 "unknown synthetic");
+  expectContains(messageOf<InputError>([] { makeSynthetic("synthetic:marschner-lobb:abc"); }),
+                 "expected an integer");
+  expectContains(messageOf<InputError>([] { makeSynthetic("synthetic:constant:1,2:3"); }),
+                 "expected NX,NY,NZ");
+}
+
+TEST(LoadVolume, UnknownAndMissingFiles) {
+  expectContains(messageOf<InputError>([] { loadVolume("/nonexistent.nrrd"); }), "no such file");
+  const fs::path p = test::scratchDir() / "v.xyz";
+  test::writeText(p, "hello");
+  expectContains(messageOf<InputError>([&] { loadVolume(p.string()); }), "unknown volume format");
+}
