@@ -42,10 +42,15 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const RenderStats stats = caster.render(r.tf, r.settings, r.camera,
                                           {target.framebuffer(), 0, 0, r.width, r.height}, true);
-  const auto pixels = target.readPixels();
+  auto pixels = target.readPixels();
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   gl::checkErrors("render");
+  if (o.opaque) {
+    for (std::size_t i = 3; i < pixels.size(); i += 4) {
+      pixels[i] = 1.0f;
+    }
+  }
   writeImage(out, r.width, r.height, pixels);
   std::cout << "wrote " << out << " (" << r.width << "x" << r.height << ", " << stats.rays
             << " rays, " << stats.samples << " samples, " << ms << " ms)\n";
@@ -118,9 +123,7 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   return kExitOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App cli{"TF Studio: direct volume rendering with an exact emission-absorption ray caster"};
   cli.require_subcommand(1);
 
@@ -170,6 +173,17 @@ int main(int argc, char** argv) {
     return kExitNoGl;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return kExitOther;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    std::fputs("error: unexpected failure\n", stderr);
     return kExitOther;
   }
 }

@@ -96,6 +96,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
       ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
   cmd.add_option("--raw-spacing", o.rawSpacing, "Raw voxel spacing x,y,z")->capture_default_str();
   cmd.add_flag("--raw-big-endian", o.rawBigEndian, "Raw data is big-endian");
+  cmd.add_flag("--opaque", o.opaque,
+               "Write alpha = 1 (the RGB already holds the background), for viewers that would "
+               "composite the image over their own background");
 }
 
 void parseSize(const std::string& text, int& width, int& height) {

@@ -35,6 +35,7 @@ struct RenderOptions {
   std::string rawType;
   std::string rawSpacing = "1,1,1";
   bool rawBigEndian = false;
+  bool opaque = false;
 
   CLI::Option* earlyTerminationOpt = nullptr;
   CLI::Option* ertThresholdOpt = nullptr;

@@ -133,7 +133,7 @@ HeadlessContext::HeadlessContext() {
           eglQueryDeviceStringEXT(devices[static_cast<std::size_t>(i)], EGL_EXTENSIONS);
       const std::string label = "EGL device " + std::to_string(i);
       if (hasExtension(devExt, "EGL_MESA_device_software")) {
-        tried.push_back(label + ": skipped (software device; surfaceless is tried next)");
+        tried.emplace_back(label + ": skipped (software device; surfaceless is tried next)");
         continue;
       }
       EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT,
@@ -152,13 +152,13 @@ HeadlessContext::HeadlessContext() {
         description_ = "EGL_EXT_platform_device, " + label + name;
         return;
       }
-      tried.push_back(label + ": " + why);
+      tried.emplace_back(label + ": " + why);
     }
     if (count == 0) {
-      tried.push_back("EGL_EXT_platform_device: no devices");
+      tried.emplace_back("EGL_EXT_platform_device: no devices");
     }
   } else {
-    tried.push_back("EGL_EXT_platform_device: not supported by this libEGL");
+    tried.emplace_back("EGL_EXT_platform_device: not supported by this libEGL");
   }
 
   if (platformBase && hasExtension(clientExt, "EGL_MESA_platform_surfaceless")) {
@@ -172,9 +172,9 @@ HeadlessContext::HeadlessContext() {
       description_ = "EGL_MESA_platform_surfaceless";
       return;
     }
-    tried.push_back("EGL_MESA_platform_surfaceless: " + why);
+    tried.emplace_back("EGL_MESA_platform_surfaceless: " + why);
   } else {
-    tried.push_back("EGL_MESA_platform_surfaceless: not supported by this libEGL");
+    tried.emplace_back("EGL_MESA_platform_surfaceless: not supported by this libEGL");
   }
 
   std::string msg = "no usable OpenGL 4.5 core context; tried:";

@@ -177,7 +177,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   updateTable(tf, settings);
   const CameraFrame frame = resolveCamera(camera, extent_, viewport.width, viewport.height);
   const auto domain = tableDomain();
-  const double n = static_cast<double>(tableSize_);
+  const auto n = static_cast<double>(tableSize_);
   // table coordinate = ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n, with data = tex * a + b.
   const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
   const double mapX = texToData_[0] * k;

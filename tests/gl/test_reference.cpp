@@ -87,3 +87,24 @@ TEST_F(GpuVsCpu, FloatSphereWithEveryToggle) {
   ortho.projection = Projection::Orthographic;
   EXPECT_LE(compare(v, tf, base, ortho, 32, 32), 2e-3) << "orthographic";
 }
+
+TEST_F(GpuVsCpu, TextureUnitFilteringErrorIsBoundedAndReported) {
+  // The texture unit filters with fixed-point weights, and llvmpipe rounds R8 results to 8 bits:
+  // this is why exact (shader) filtering is the default. Report the size of the difference.
+  RenderSettings s;
+  s.earlyTermination = false;
+  s.exactFiltering = false;
+  const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
+  const double d8 = compare(ml, marschnerLobbBand(), s, Camera{}, 40, 40);
+  const Volume sphere = makeSynthetic("synthetic:sphere:20");
+  TransferFunction tf;
+  tf.color = {{-0.5, {1.0, 0.9, 0.8}}, {0.6, {0.1, 0.2, 0.9}}};
+  tf.opacity = {{-0.5, 0.4}, {0.3, 0.0}};
+  const double d32 = compare(sphere, tf, s, Camera{}, 32, 32);
+  std::cout << "texture-unit filtering: max |GPU - CPU| uint8 " << d8 << ", float32 " << d32
+            << "\n";
+  RecordProperty("hardware_filtering_error_uint8", std::to_string(d8));
+  RecordProperty("hardware_filtering_error_float32", std::to_string(d32));
+  EXPECT_LT(d8, 0.05);
+  EXPECT_LT(d32, 0.05);
+}
