@@ -7,6 +7,8 @@ add_library(tfs_renderer STATIC
   src/headless_context.cpp
   src/image_io.cpp
   src/preset_io.cpp
+  src/preset_library.cpp
+  src/progressive_view.cpp
   src/ray_caster.cpp
   src/transfer_function.cpp
   src/volume.cpp
@@ -15,6 +17,8 @@ target_include_directories(tfs_renderer PUBLIC include)
 target_link_libraries(tfs_renderer
   PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::EPOXY
   PRIVATE tfs_warnings PkgConfig::OIIO ZLIB::ZLIB PkgConfig::EGL)
+file(GLOB TFS_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
 tfs_embed_resources(TARGET tfs_renderer NAMESPACE tfs FILES
   ${PROJECT_SOURCE_DIR}/resources/shaders/fullscreen.vert
-  ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag)
+  ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
+  ${TFS_PRESET_FILES})

@@ -236,12 +236,19 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
-  glDisable(GL_SCISSOR_TEST);
+  if (viewport.tiled) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(viewport.x + viewport.tile[0], viewport.y + viewport.tile[1], viewport.tile[2],
+              viewport.tile[3]);
+  } else {
+    glDisable(GL_SCISSOR_TEST);
+  }
   glDisable(GL_CULL_FACE);
   glBindVertexArray(vao_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glUseProgram(0);
+  glDisable(GL_SCISSOR_TEST);
 
   if (countSamples) {
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);

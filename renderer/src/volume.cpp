@@ -129,4 +129,56 @@ void Volume::updateRange() {
   range = {std::min(a, b), std::max(a, b)};
 }
 
+std::uint64_t Histogram::maxCount() const {
+  std::uint64_t m = 0;
+  for (auto c : counts) {
+    m = std::max(m, c);
+  }
+  return m;
+}
+
+namespace {
+template <typename T>
+void accumulate(const Volume& v, Histogram& h) {
+  const std::size_t n = v.voxelCount();
+  const auto bins = static_cast<double>(h.counts.size());
+  const double span = h.hi - h.lo;
+  const double scale = span > 0.0 ? bins / span : 0.0;
+  const std::uint8_t* p = v.data.data();
+  for (std::size_t i = 0; i < n; ++i, p += sizeof(T)) {
+    const double value = static_cast<double>(load<T>(p)) * v.slope + v.intercept;
+    if (!(value >= h.lo && value <= h.hi)) {
+      continue;
+    }
+    auto b = static_cast<std::size_t>((value - h.lo) * scale);
+    h.counts[std::min(b, h.counts.size() - 1)]++;
+  }
+}
+}  // namespace
+
+Histogram computeHistogram(const Volume& volume, int bins, double lo, double hi) {
+  Histogram h;
+  h.lo = lo < hi ? lo : volume.range[0];
+  h.hi = lo < hi ? hi : volume.range[1];
+  if (!(h.hi > h.lo)) {
+    h.hi = h.lo + 1.0;
+  }
+  h.counts.assign(static_cast<std::size_t>(std::max(bins, 1)), 0);
+  switch (volume.type) {
+    case VoxelType::UInt8:
+      accumulate<std::uint8_t>(volume, h);
+      break;
+    case VoxelType::Int16:
+      accumulate<std::int16_t>(volume, h);
+      break;
+    case VoxelType::UInt16:
+      accumulate<std::uint16_t>(volume, h);
+      break;
+    case VoxelType::Float32:
+      accumulate<float>(volume, h);
+      break;
+  }
+  return h;
+}
+
 }  // namespace tfs

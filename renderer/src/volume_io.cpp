@@ -84,14 +84,32 @@ void swapBytes(std::vector<std::uint8_t>& data, std::size_t width) {
   }
 }
 
+void report(LoadControl* control, double fraction) {
+  if (control != nullptr) {
+    control->progress = static_cast<float>(fraction);
+    if (control->cancel) {
+      throw LoadCancelled();
+    }
+  }
+}
+
+/// Reads `bytes` at `offset` in chunks, so progress is reported and a cancel is seen promptly.
 void readExactly(std::ifstream& in, std::uint8_t* dst, std::size_t bytes, const std::string& path,
-                 std::size_t offset) {
+                 std::size_t offset, LoadControl* control = nullptr) {
+  constexpr std::size_t kChunk = std::size_t{8} << 20;
   in.seekg(static_cast<std::streamoff>(offset));
-  in.read(reinterpret_cast<char*>(dst), static_cast<std::streamsize>(bytes));
-  if (static_cast<std::size_t>(in.gcount()) != bytes) {
-    throw InputError(path + ": truncated data: expected " + std::to_string(bytes) +
-                     " bytes at offset " + std::to_string(offset) + ", file has " +
-                     std::to_string(in.gcount()));
+  std::size_t done = 0;
+  while (done < bytes) {
+    const std::size_t n = std::min(kChunk, bytes - done);
+    in.read(reinterpret_cast<char*>(dst + done), static_cast<std::streamsize>(n));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    done += got;
+    if (got != n) {
+      throw InputError(path + ": truncated data: expected " + std::to_string(bytes) +
+                       " bytes at offset " + std::to_string(offset) + ", file has " +
+                       std::to_string(done));
+    }
+    report(control, static_cast<double>(done) / static_cast<double>(bytes));
   }
 }
 
@@ -120,7 +138,7 @@ std::size_t checkedVolumeBytes(const std::array<long long, 3>& dims, std::size_t
   return total;
 }
 
-Volume loadRaw(const std::string& path, const RawSpec& spec) {
+Volume loadRaw(const std::string& path, const RawSpec& spec, LoadControl* control) {
   const std::size_t bytes =
       checkedVolumeBytes({spec.dims[0], spec.dims[1], spec.dims[2]}, voxelSize(spec.type), path);
   for (int a = 0; a < 3; ++a) {
@@ -145,7 +163,7 @@ Volume loadRaw(const std::string& path, const RawSpec& spec) {
   v.spacing = spec.spacing;
   v.type = spec.type;
   v.data.resize(bytes);
-  readExactly(in, v.data.data(), bytes, path, spec.headerBytes);
+  readExactly(in, v.data.data(), bytes, path, spec.headerBytes, control);
   if (spec.bigEndian) {
     swapBytes(v.data, voxelSize(spec.type));
   }
@@ -188,21 +206,34 @@ bool nrrdType(const std::string& raw, VoxelType& out) {
 }
 
 void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compressed,
-                 std::vector<std::uint8_t>& out) {
+                 std::vector<std::uint8_t>& out, LoadControl* control) {
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) {  // 15 + 32: accept gzip and zlib headers
     throw InputError(path + ": cannot initialise zlib");
   }
   zs.next_in = const_cast<Bytef*>(compressed.data());
   zs.avail_in = static_cast<uInt>(compressed.size());
-  zs.next_out = out.data();
-  zs.avail_out = static_cast<uInt>(out.size());
+  // Inflate in chunks of output (zlib counts in 32 bits; volumes can be larger) so progress is
+  // reported and a cancel is seen.
+  constexpr std::size_t kChunk = std::size_t{16} << 20;
+  std::size_t produced = 0;
   int rc = Z_OK;
   // A gzip file may hold several members; keep inflating until the output is full.
-  while (zs.avail_out > 0) {
+  while (produced < out.size()) {
+    const std::size_t n = std::min(kChunk, out.size() - produced);
+    zs.next_out = out.data() + produced;
+    zs.avail_out = static_cast<uInt>(n);
     rc = inflate(&zs, Z_NO_FLUSH);
+    produced += n - zs.avail_out;
+    if (control != nullptr) {
+      control->progress = static_cast<float>(static_cast<double>(produced) / static_cast<double>(out.size()));
+      if (control->cancel) {
+        inflateEnd(&zs);
+        throw LoadCancelled();
+      }
+    }
     if (rc == Z_STREAM_END) {
-      if (zs.avail_in == 0 || zs.avail_out == 0) {
+      if (zs.avail_in == 0 || produced == out.size()) {
         break;
       }
       inflateReset(&zs);
@@ -212,7 +243,6 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
       break;
     }
   }
-  const std::size_t produced = out.size() - zs.avail_out;
   const char* msg = zs.msg;
   inflateEnd(&zs);
   // Z_BUF_ERROR here means the input ran out before the output was full: a truncated stream.
@@ -229,7 +259,7 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
 
 }  // namespace
 
-Volume loadNrrd(const std::string& path) {
+Volume loadNrrd(const std::string& path, LoadControl* control) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path + ": cannot open file");
@@ -459,7 +489,7 @@ Volume loadNrrd(const std::string& path) {
                        std::to_string(total > start ? total - start : 0));
     }
     v.data.resize(bytes);
-    readExactly(data, v.data.data(), bytes, dataPath, start);
+    readExactly(data, v.data.data(), bytes, dataPath, start, control);
   } else {
     const std::size_t start = offset;
     if (total <= start) {
@@ -471,7 +501,7 @@ Volume loadNrrd(const std::string& path) {
       throw InputError(path + ": byte skip with gzip encoding is not supported");
     }
     v.data.resize(bytes);
-    inflateInto(dataPath, compressed, v.data);
+    inflateInto(dataPath, compressed, v.data, control);
   }
   if (bigEndian) {
     swapBytes(v.data, voxelSize(type));
@@ -592,12 +622,12 @@ Volume makeSynthetic(const std::string& spec) {
   return v;
 }
 
-Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw) {
+Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw, LoadControl* control) {
   if (spec.rfind("synthetic:", 0) == 0) {
     return makeSynthetic(spec);
   }
   if (raw) {
-    return loadRaw(spec, *raw);
+    return loadRaw(spec, *raw, control);
   }
   std::error_code ec;
   if (!fs::exists(spec, ec)) {
@@ -611,11 +641,11 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw) {
   char magic[8] = {};
   in.read(magic, sizeof magic);
   if (in.gcount() >= 7 && std::string_view(magic, 7) == "NRRD000") {
-    return loadNrrd(spec);
+    return loadNrrd(spec, control);
   }
   const std::string ext = lower(fs::path(spec).extension().string());
   if (ext == ".nrrd" || ext == ".nhdr") {
-    return loadNrrd(spec);
+    return loadNrrd(spec, control);
   }
   if (ext == ".raw") {
     throw InputError(spec + ": a raw file needs --raw-dims X,Y,Z and --raw-type");

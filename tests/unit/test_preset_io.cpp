@@ -2,9 +2,12 @@
 // save.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "test_support.h"
 #include "tfs/error.h"
 #include "tfs/preset_io.h"
+#include "tfs/preset_library.h"
 
 using namespace tfs;
 using tfs::test::messageOf;
@@ -155,4 +158,48 @@ TEST(PresetIo, SaveIsAtomicAndKeepsTheOldFileOnFailure) {
     ++files;
   }
   EXPECT_EQ(files, 2);
+}
+
+
+TEST(PresetLibrary, BuiltInPresetsParseAndCoverTheRequiredSet) {
+  const auto presets = builtInPresets();
+  std::set<std::string> names;
+  for (const auto& p : presets) {
+    names.insert(p.name);
+    EXPECT_NO_THROW(p.tf.validate(p.name));
+  }
+  for (const char* required : {"CT bone", "CT skin + bone", "CT soft tissue", "MRI head",
+                               "Marschner-Lobb band", "viridis", "magma", "grayscale", "cool-warm"}) {
+    EXPECT_TRUE(names.count(required)) << required;
+  }
+}
+
+TEST(PresetLibrary, UserFolderIsScannedAndBadFilesReported) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "good.json", kGood);
+  test::writeText(dir / "bad.json", "{");
+  test::writeText(dir / "notes.txt", "ignored");
+  std::vector<std::string> errors;
+  const auto found = scanPresetDir(dir, errors);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].name, "CT bone");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("bad.json"), std::string::npos);
+}
+
+TEST(PresetLibrary, ColourMapReplacesOnlyTheColourCurve) {
+  PresetEntry viridis;
+  for (const auto& p : builtInPresets()) {
+    if (p.name == "viridis") {
+      viridis = p;
+    }
+  }
+  ASSERT_TRUE(viridis.colormapOnly);
+  TransferFunction tf = TransferFunction::defaultRamp(100.0, 300.0);
+  const auto opacity = tf.opacity;
+  applyPreset(viridis, tf, 100.0, 300.0);
+  EXPECT_EQ(tf.opacity, opacity);
+  EXPECT_DOUBLE_EQ(tf.color.front().x, 100.0);
+  EXPECT_DOUBLE_EQ(tf.color.back().x, 300.0);
+  EXPECT_NEAR(tf.color.back().rgb.r, 0.993248, 1e-9);
 }

@@ -14,12 +14,16 @@
 namespace tfs {
 
 /// Where to draw: a framebuffer and the pixel rectangle in it that is the image.
+/// With `tile` set, only the pixels of the image inside tile (x, y, w, h; image pixels) are drawn,
+/// for progressive refinement; the camera is still that of the whole image.
 struct Viewport {
   GLuint framebuffer = 0;
   int x = 0;
   int y = 0;
   int width = 0;
   int height = 0;
+  bool tiled = false;
+  std::array<int, 4> tile{0, 0, 0, 0};
 };
 
 struct RenderStats {

@@ -53,4 +53,13 @@ struct Volume {
   void updateRange();
 };
 
+/// Counts of data values in `bins` equal bins over [lo, hi] (the volume's range when lo >= hi).
+struct Histogram {
+  double lo = 0.0;
+  double hi = 1.0;
+  std::vector<std::uint64_t> counts;
+  std::uint64_t maxCount() const;
+};
+Histogram computeHistogram(const Volume& volume, int bins, double lo = 0.0, double hi = 0.0);
+
 }  // namespace tfs
