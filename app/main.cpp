@@ -8,6 +8,7 @@
 #include <iostream>
 #include <numeric>
 
+#include "gui.h"
 #include "render_options.h"
 #include "tfs/error.h"
 #include "tfs/headless_context.h"
@@ -123,7 +124,44 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   return kExitOk;
 }
 
+int runGuiCommand(int argc, char** argv) {
+  CLI::App cli{
+      "TF Studio: edit a transfer function and see the volume rendered live.\n"
+      "Subcommands: render (headless image), bench (timing), info (GL); see `tfstudio render "
+      "--help`."};
+  app::GuiOptions o;
+  std::string size;
+  cli.add_option("VOLUME", o.volume,
+                 "Volume to open (default: the last one, else the Marschner-Lobb signal)");
+  cli.add_option("--tf", o.tf, "Transfer-function preset to start with");
+  cli.add_option(
+      "--screenshot", o.screenshot,
+      "Render --frames frames at full quality, save the window (UI included) to this PNG, exit");
+  cli.add_option("--frames", o.frames, "Full-quality frames before the screenshot")
+      ->capture_default_str();
+  cli.add_option("--size", size, "Window size WxH (default: remembered, else 1280x800)");
+  try {
+    cli.parse(argc, argv);
+    if (!size.empty()) {
+      app::parseSize(size, o.width, o.height);
+    }
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return app::runGui(o);
+}
+
 int run(int argc, char** argv) {
+  if (argc < 2 || (std::string(argv[1]) != "render" && std::string(argv[1]) != "bench" &&
+                   std::string(argv[1]) != "info" && std::string(argv[1]) != "help")) {
+    return runGuiCommand(argc, argv);
+  }
   CLI::App cli{"TF Studio: direct volume rendering with an exact emission-absorption ray caster"};
   cli.require_subcommand(1);
 

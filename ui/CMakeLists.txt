@@ -1,1 +1,5 @@
-# ui: ImGui widgets that edit a TransferFunction& and RenderSettings&. Filled in by the GUI work.
+# ui: Dear ImGui widgets. They edit a TransferFunction& and RenderSettings& (and the camera) and
+# return whether anything changed; no GL calls here (ImGui's backends live in app/).
+add_library(tfs_ui STATIC tf_editor.cpp tf_history.cpp settings_panel.cpp file_dialog.cpp)
+target_include_directories(tfs_ui PUBLIC .)
+target_link_libraries(tfs_ui PUBLIC tfs_renderer PkgConfig::IMGUI PRIVATE tfs_warnings)

@@ -146,4 +146,12 @@ std::vector<float> OffscreenTarget::readPixels() const {
   return pixels;
 }
 
+void OffscreenTarget::upload(const std::vector<float>& rgba) {
+  if (rgba.size() < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4) {
+    return;
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(color_.id(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+}
+
 }  // namespace tfs::gl

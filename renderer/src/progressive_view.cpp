@@ -69,7 +69,8 @@ void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
   if (stage_ == Stage::Refining) {
     ensureTargets(width, height, status_.previewDivisor);
     const int rows = std::min(bandRows_, height - status_.rowsDone);
-    Viewport vp{full_->framebuffer(), 0, 0, width, height, true, {0, status_.rowsDone, width, rows}};
+    Viewport vp{
+        full_->framebuffer(), 0, 0, width, height, true, {0, status_.rowsDone, width, rows}};
     const auto t0 = std::chrono::steady_clock::now();
     caster.render(tf, settings, camera, vp);
     glFinish();
@@ -97,8 +98,8 @@ void ProgressiveView::present(GLuint dst, int x, int y, int w, int h, double src
     const int pw = preview_->width();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, preview_->framebuffer());
     glBlitFramebuffer(static_cast<int>(std::lround(srcX0 * pw)), 0,
-                      static_cast<int>(std::lround(srcX1 * pw)), preview_->height(), dx0, y, dx1, y + h,
-                      GL_COLOR_BUFFER_BIT, GL_LINEAR);
+                      static_cast<int>(std::lround(srcX1 * pw)), preview_->height(), dx0, y, dx1,
+                      y + h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
   }
   if (status_.rowsDone > 0) {
     const int fw = full_->width();

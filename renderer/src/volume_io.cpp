@@ -226,7 +226,8 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
     rc = inflate(&zs, Z_NO_FLUSH);
     produced += n - zs.avail_out;
     if (control != nullptr) {
-      control->progress = static_cast<float>(static_cast<double>(produced) / static_cast<double>(out.size()));
+      control->progress =
+          static_cast<float>(static_cast<double>(produced) / static_cast<double>(out.size()));
       if (control->cancel) {
         inflateEnd(&zs);
         throw LoadCancelled();
@@ -622,7 +623,8 @@ Volume makeSynthetic(const std::string& spec) {
   return v;
 }
 
-Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw, LoadControl* control) {
+Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
+                  LoadControl* control) {
   if (spec.rfind("synthetic:", 0) == 0) {
     return makeSynthetic(spec);
   }

@@ -160,7 +160,6 @@ TEST(PresetIo, SaveIsAtomicAndKeepsTheOldFileOnFailure) {
   EXPECT_EQ(files, 2);
 }
 
-
 TEST(PresetLibrary, BuiltInPresetsParseAndCoverTheRequiredSet) {
   const auto presets = builtInPresets();
   std::set<std::string> names;
@@ -168,8 +167,9 @@ TEST(PresetLibrary, BuiltInPresetsParseAndCoverTheRequiredSet) {
     names.insert(p.name);
     EXPECT_NO_THROW(p.tf.validate(p.name));
   }
-  for (const char* required : {"CT bone", "CT skin + bone", "CT soft tissue", "MRI head",
-                               "Marschner-Lobb band", "viridis", "magma", "grayscale", "cool-warm"}) {
+  for (const char* required :
+       {"CT bone", "CT skin + bone", "CT soft tissue", "MRI head", "Marschner-Lobb band", "viridis",
+        "magma", "grayscale", "cool-warm"}) {
     EXPECT_TRUE(names.count(required)) << required;
   }
 }

@@ -86,6 +86,8 @@ class OffscreenTarget {
   int height() const { return height_; }
   /// Reads the image back as RGBA floats, bottom row first (GL order).
   std::vector<float> readPixels() const;
+  /// Replaces the image with RGBA floats, bottom row first (width * height * 4 values).
+  void upload(const std::vector<float>& rgba);
 
  private:
   int width_;

@@ -12,9 +12,10 @@ namespace tfs {
 
 struct PresetEntry {
   std::string name;
-  std::string path;        ///< file path; empty for built-in presets
+  std::string path;  ///< file path; empty for built-in presets
   bool builtIn = false;
-  bool colormapOnly = false;  ///< "tfstudio.kind": "colormap": applying it replaces only the colour curve
+  bool colormapOnly =
+      false;  ///< "tfstudio.kind": "colormap": applying it replaces only the colour curve
   TransferFunction tf;
 };
 
@@ -27,7 +28,8 @@ std::filesystem::path userPresetDir();
 std::vector<PresetEntry> builtInPresets();
 /// Presets in `dir` (*.json), sorted by name. Files that fail to load are reported in `errors`
 /// ("file: problem") and skipped.
-std::vector<PresetEntry> scanPresetDir(const std::filesystem::path& dir, std::vector<std::string>& errors);
+std::vector<PresetEntry> scanPresetDir(const std::filesystem::path& dir,
+                                       std::vector<std::string>& errors);
 
 /// Applies `entry` to `tf`: the whole TF, or only its colour curve for a colour map (the colour
 /// map's normalized x is mapped onto the x span of `tf`'s opacity curve, or [lo, hi]).

@@ -1,5 +1,5 @@
-// Progressive rendering for interactive use on slow GL (llvmpipe): while inputs change, a preview at
-// reduced resolution (and a larger step when opacity correction keeps the image the same); when
+// Progressive rendering for interactive use on slow GL (llvmpipe): while inputs change, a preview
+// at reduced resolution (and a larger step when opacity correction keeps the image the same); when
 // they stop, the full-quality image in bands of rows, a time budget per frame, so the UI never
 // waits for a whole frame.
 #pragma once
@@ -8,29 +8,20 @@
 #include <vector>
 
 #include "tfs/gl.h"
+#include "tfs/image_diff.h"
 #include "tfs/ray_caster.h"
 
 namespace tfs {
 
 struct ProgressiveStatus {
-  int width = 0;            ///< full-quality image size
+  int width = 0;  ///< full-quality image size
   int height = 0;
-  int previewDivisor = 1;   ///< the preview is width/divisor x height/divisor
-  double previewStep = 0.0; ///< step of the preview
-  int rowsDone = 0;         ///< rows of the full image finished
-  bool complete = false;    ///< the full-quality image is finished
-  double lastPassMs = 0.0;  ///< GL time of the last pass (preview or band)
+  int previewDivisor = 1;    ///< the preview is width/divisor x height/divisor
+  double previewStep = 0.0;  ///< step of the preview
+  int rowsDone = 0;          ///< rows of the full image finished
+  bool complete = false;     ///< the full-quality image is finished
+  double lastPassMs = 0.0;   ///< GL time of the last pass (preview or band)
 };
-
-/// Difference of two RGBA images of the same size (max over RGB channels per pixel).
-struct DiffStats {
-  double maxAbs = 0.0;
-  double meanAbs = 0.0;
-};
-/// Computes the per-pixel max |a − b| over RGB; writes a heat map (black → red → yellow → white,
-/// full scale at `scale`) as RGBA floats into `heat` when it is non-null.
-DiffStats diffImages(const std::vector<float>& a, const std::vector<float>& b, double scale,
-                     std::vector<float>* heat);
 
 class ProgressiveView {
  public:
@@ -45,7 +36,8 @@ class ProgressiveView {
   /// Draws what there is into the rectangle (x, y, w, h) of framebuffer `dst`: the preview scaled
   /// up, the finished rows of the full image over it. `srcX0/srcX1` in [0, 1] pick a horizontal
   /// part of the image (for split views); the destination rectangle gets only that part.
-  void present(GLuint dst, int x, int y, int w, int h, double srcX0 = 0.0, double srcX1 = 1.0) const;
+  void present(GLuint dst, int x, int y, int w, int h, double srcX0 = 0.0,
+               double srcX1 = 1.0) const;
 
   const ProgressiveStatus& status() const { return status_; }
   /// The finished full image (RGBA float, bottom row first); empty until complete.

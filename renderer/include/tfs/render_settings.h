@@ -18,6 +18,7 @@ struct Shading {
   double diffuse = 0.7;
   double specular = 0.3;
   double shininess = 32.0;
+  bool operator==(const Shading&) const = default;
 };
 
 struct RenderSettings {
@@ -36,6 +37,7 @@ struct RenderSettings {
   glm::dvec3 background{0.0, 0.0, 0.0};
   Shading shading;
   int tableSize = 4096;  ///< entries of the baked TF table (>= 1024)
+  bool operator==(const RenderSettings&) const = default;
 };
 
 struct Camera {
@@ -43,8 +45,9 @@ struct Camera {
   double azimuth = 30.0;    ///< degrees about +y; 0 puts the eye on +z
   double elevation = 20.0;  ///< degrees about the camera's x axis; 90 looks down from +y
   double zoom = 1.0;        ///< 1: the bounding sphere just fits the image height
-  glm::dvec2 pan{0.0,
-                 0.0};  ///< orbit centre offset in the view plane, in units of the box diagonal
+  /// Orbit centre offset in the view plane, in units of the box diagonal.
+  glm::dvec2 pan{0.0, 0.0};
+  bool operator==(const Camera&) const = default;
 };
 
 }  // namespace tfs

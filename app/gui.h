@@ -1,0 +1,22 @@
+// The interactive application: a GLFW window with the Dear ImGui editor and the live ray caster.
+#pragma once
+
+#include <string>
+
+namespace tfs::app {
+
+struct GuiOptions {
+  std::string volume;      ///< empty: the last volume, else the Marschner-Lobb test signal
+  std::string tf;          ///< preset file; empty: a preset matching the volume
+  std::string screenshot;  ///< save the window to this PNG after `frames` full-quality frames, exit
+  int frames = 5;
+  int width = 0;  ///< window size (0: remembered or 1280x800)
+  int height = 0;
+};
+
+/// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume
+/// or preset given on the command line cannot be loaded in screenshot mode, 3 without a display
+/// or OpenGL 4.5).
+int runGui(const GuiOptions& options);
+
+}  // namespace tfs::app

@@ -1,0 +1,181 @@
+// GUI state persistence.
+#include "persist.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "tfs/error.h"
+#include "tfs/preset_io.h"
+#include "tfs/preset_library.h"
+
+namespace tfs::app {
+using nlohmann::json;
+
+namespace {
+json vec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+template <typename T>
+void get(const json& j, const char* key, T& out) {
+  auto it = j.find(key);
+  if (it == j.end()) {
+    return;
+  }
+  try {
+    out = it->get<T>();
+  } catch (const json::exception&) {
+    // keep the default
+  }
+}
+
+void getVec3(const json& j, const char* key, glm::dvec3& out) {
+  auto it = j.find(key);
+  if (it != j.end() && it->is_array() && it->size() == 3 && (*it)[0].is_number()) {
+    out = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
+  }
+}
+}  // namespace
+
+json toJson(const Persisted& p) {
+  const RenderSettings& s = p.settings;
+  json settings = {
+      {"mode", s.mode == RenderMode::Composite ? "composite" : "mip"},
+      {"step", s.step},
+      {"compositing",
+       s.compositing == Compositing::FrontToBack ? "front-to-back" : "back-to-front"},
+      {"earlyTermination", s.earlyTermination},
+      {"ertThreshold", s.ertThreshold},
+      {"opacityCorrection", s.opacityCorrection},
+      {"associated", s.associated},
+      {"jitter", s.jitter},
+      {"exactFiltering", s.exactFiltering},
+      {"background", vec3(s.background)},
+      {"shading",
+       {{"enabled", s.shading.enabled},
+        {"ambient", s.shading.ambient},
+        {"diffuse", s.shading.diffuse},
+        {"specular", s.shading.specular},
+        {"shininess", s.shading.shininess}}},
+  };
+  json camera = {{"projection",
+                  p.camera.projection == Projection::Perspective ? "perspective" : "orthographic"},
+                 {"azimuth", p.camera.azimuth},
+                 {"elevation", p.camera.elevation},
+                 {"zoom", p.camera.zoom},
+                 {"pan", json::array({p.camera.pan.x, p.camera.pan.y})}};
+  json compare = {{"enabled", p.compare.enabled},
+                  {"what", static_cast<int>(p.compare.what)},
+                  {"heatmap", p.compare.heatmap},
+                  {"split", p.compare.split},
+                  {"heatScale", p.compare.heatScale}};
+  return {
+      {"window",
+       {{"x", p.windowX}, {"y", p.windowY}, {"width", p.windowWidth}, {"height", p.windowHeight}}},
+      {"panels", {{"left", p.leftPanelWidth}, {"editor", p.editorHeight}}},
+      {"settings", settings},
+      {"camera", camera},
+      {"compare", compare},
+      {"lastVolume", p.lastVolume}};
+}
+
+Persisted persistedFromJson(const json& j) {
+  Persisted p;
+  if (!j.is_object()) {
+    return p;
+  }
+  if (auto w = j.find("window"); w != j.end() && w->is_object()) {
+    get(*w, "x", p.windowX);
+    get(*w, "y", p.windowY);
+    get(*w, "width", p.windowWidth);
+    get(*w, "height", p.windowHeight);
+    p.windowWidth = std::clamp(p.windowWidth, 640, 8192);
+    p.windowHeight = std::clamp(p.windowHeight, 480, 8192);
+  }
+  if (auto w = j.find("panels"); w != j.end() && w->is_object()) {
+    get(*w, "left", p.leftPanelWidth);
+    get(*w, "editor", p.editorHeight);
+    p.leftPanelWidth = std::clamp(p.leftPanelWidth, 200.0f, 1200.0f);
+    p.editorHeight = std::clamp(p.editorHeight, 150.0f, 1200.0f);
+  }
+  if (auto s = j.find("settings"); s != j.end() && s->is_object()) {
+    RenderSettings& r = p.settings;
+    std::string mode;
+    get(*s, "mode", mode);
+    r.mode = mode == "mip" ? RenderMode::MaximumIntensity : RenderMode::Composite;
+    get(*s, "step", r.step);
+    if (!(r.step >= 0.01 && r.step <= 16.0)) {
+      r.step = 0.5;
+    }
+    std::string order;
+    get(*s, "compositing", order);
+    r.compositing = order == "back-to-front" ? Compositing::BackToFront : Compositing::FrontToBack;
+    get(*s, "earlyTermination", r.earlyTermination);
+    get(*s, "ertThreshold", r.ertThreshold);
+    r.ertThreshold = std::clamp(r.ertThreshold, 1e-3, 1.0);
+    get(*s, "opacityCorrection", r.opacityCorrection);
+    get(*s, "associated", r.associated);
+    get(*s, "jitter", r.jitter);
+    get(*s, "exactFiltering", r.exactFiltering);
+    getVec3(*s, "background", r.background);
+    if (auto sh = s->find("shading"); sh != s->end() && sh->is_object()) {
+      get(*sh, "enabled", r.shading.enabled);
+      get(*sh, "ambient", r.shading.ambient);
+      get(*sh, "diffuse", r.shading.diffuse);
+      get(*sh, "specular", r.shading.specular);
+      get(*sh, "shininess", r.shading.shininess);
+    }
+  }
+  if (auto c = j.find("camera"); c != j.end() && c->is_object()) {
+    std::string proj;
+    get(*c, "projection", proj);
+    p.camera.projection =
+        proj == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+    get(*c, "azimuth", p.camera.azimuth);
+    get(*c, "elevation", p.camera.elevation);
+    get(*c, "zoom", p.camera.zoom);
+    if (!(p.camera.zoom > 0.0)) {
+      p.camera.zoom = 1.0;
+    }
+    if (auto pan = c->find("pan");
+        pan != c->end() && pan->is_array() && pan->size() == 2 && (*pan)[0].is_number()) {
+      p.camera.pan = {(*pan)[0].get<double>(), (*pan)[1].get<double>()};
+    }
+  }
+  if (auto c = j.find("compare"); c != j.end() && c->is_object()) {
+    get(*c, "enabled", p.compare.enabled);
+    int what = static_cast<int>(p.compare.what);
+    get(*c, "what", what);
+    p.compare.what = static_cast<ui::CompareWhat>(std::clamp(what, 0, ui::kCompareCount - 1));
+    get(*c, "heatmap", p.compare.heatmap);
+    get(*c, "split", p.compare.split);
+    get(*c, "heatScale", p.compare.heatScale);
+  }
+  get(j, "lastVolume", p.lastVolume);
+  return p;
+}
+
+Persisted loadPersisted(std::string& warning) {
+  const auto path = configDir() / "settings.json";
+  std::ifstream in(path);
+  if (!in) {
+    return Persisted{};
+  }
+  try {
+    return persistedFromJson(json::parse(in));
+  } catch (const json::exception& e) {
+    warning = path.string() + ": ignored (" + e.what() + ")";
+    return Persisted{};
+  }
+}
+
+bool savePersisted(const Persisted& p, std::string& error) {
+  try {
+    std::filesystem::create_directories(configDir());
+    writeFileAtomically((configDir() / "settings.json").string(), toJson(p).dump(2) + "\n");
+    return true;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+}
+
+}  // namespace tfs::app

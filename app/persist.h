@@ -1,0 +1,38 @@
+// What the GUI remembers between runs: window geometry, panel sizes, render settings, camera,
+// compare choice and the last volume. Stored as JSON in configDir()/settings.json.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "settings_panel.h"
+#include "tfs/render_settings.h"
+
+namespace tfs::app {
+
+struct Persisted {
+  int windowX = -1;
+  int windowY = -1;
+  int windowWidth = 1280;
+  int windowHeight = 800;
+  float leftPanelWidth = 370.0f;
+  float editorHeight = 290.0f;
+  RenderSettings settings;
+  Camera camera;
+  ui::CompareState compare;
+  std::string lastVolume;
+};
+
+nlohmann::json toJson(const Persisted& p);
+/// Reads what it understands and keeps defaults for the rest (an old or hand-edited file
+/// never stops the app).
+Persisted persistedFromJson(const nlohmann::json& j);
+
+/// Loads configDir()/settings.json; defaults when it is missing or unreadable (the problem is
+/// reported in `warning`).
+Persisted loadPersisted(std::string& warning);
+/// Saves atomically; returns false with `error` set on failure.
+bool savePersisted(const Persisted& p, std::string& error);
+
+}  // namespace tfs::app

@@ -1,0 +1,19 @@
+// Differences of two rendered images, for the compare view and tests. No GL.
+#pragma once
+
+#include <vector>
+
+namespace tfs {
+
+/// Difference of two RGBA images of the same size (max over RGB channels per pixel).
+struct DiffStats {
+  double maxAbs = 0.0;
+  double meanAbs = 0.0;
+};
+
+/// Computes the per-pixel max |a - b| over RGB; writes a heat map (black -> red -> yellow -> white,
+/// full scale at `scale`) as RGBA floats into `heat` when it is non-null.
+DiffStats diffImages(const std::vector<float>& a, const std::vector<float>& b, double scale,
+                     std::vector<float>* heat);
+
+}  // namespace tfs

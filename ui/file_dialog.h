@@ -1,0 +1,48 @@
+// An ImGui file browser for opening volumes and loading or saving presets.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tfs::ui {
+
+class FileDialog {
+ public:
+  enum class Mode { Open, Save };
+
+  /// Opens the dialog (drawn by draw()) in `dir`, titled `title`, listing files whose extension
+  /// is in `extensions` (all when empty; lower case, with the dot).
+  void open(const std::string& title, Mode mode, const std::filesystem::path& dir,
+            std::vector<std::string> extensions, const std::string& fileName = "");
+  bool isOpen() const { return open_; }
+
+  /// Draws the dialog; returns true on the frame the user confirms, with the path in `chosen`.
+  bool draw(std::string& chosen);
+
+  /// Raw-volume fields shown when the selected file ends in .raw (open mode).
+  struct RawFields {
+    int dims[3] = {256, 256, 256};
+    int type = 0;  ///< 0 uint8, 1 int16, 2 uint16, 3 float32
+    float spacing[3] = {1.0f, 1.0f, 1.0f};
+    bool bigEndian = false;
+  };
+  RawFields raw;
+  bool chosenIsRaw() const;
+
+ private:
+  void refresh();
+
+  bool open_ = false;
+  bool justOpened_ = false;
+  std::string title_;
+  Mode mode_ = Mode::Open;
+  std::filesystem::path dir_;
+  std::vector<std::string> extensions_;
+  std::vector<std::filesystem::directory_entry> entries_;
+  std::string fileName_;
+  std::string error_;
+  bool showAll_ = false;
+};
+
+}  // namespace tfs::ui

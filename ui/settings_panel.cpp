@@ -1,0 +1,266 @@
+// Render settings, compare and camera panels.
+#include "settings_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+#include "tf_editor.h"
+
+namespace tfs::ui {
+
+const char* compareLabel(CompareWhat what) {
+  switch (what) {
+    case CompareWhat::Compositing:
+      return "front-to-back | back-to-front";
+    case CompareWhat::Association:
+      return "associated | non-associated";
+    case CompareWhat::OpacityCorrection:
+      return "opacity correction on | off";
+    case CompareWhat::EarlyTermination:
+      return "early termination on | off";
+    case CompareWhat::Filtering:
+      return "exact | texture-unit filtering";
+    case CompareWhat::Step:
+      return "step | 4x step";
+  }
+  return "?";
+}
+
+RenderSettings compareSettings(const RenderSettings& a, CompareWhat what) {
+  RenderSettings b = a;
+  switch (what) {
+    case CompareWhat::Compositing:
+      b.compositing = a.compositing == Compositing::FrontToBack ? Compositing::BackToFront
+                                                                : Compositing::FrontToBack;
+      break;
+    case CompareWhat::Association:
+      b.associated = !a.associated;
+      break;
+    case CompareWhat::OpacityCorrection:
+      b.opacityCorrection = !a.opacityCorrection;
+      break;
+    case CompareWhat::EarlyTermination:
+      b.earlyTermination = !a.earlyTermination;
+      break;
+    case CompareWhat::Filtering:
+      b.exactFiltering = !a.exactFiltering;
+      break;
+    case CompareWhat::Step:
+      b.step = a.step * 4.0;
+      break;
+  }
+  return b;
+}
+
+namespace {
+void section(const char* title) {
+  ImGui::Spacing();
+  ImGui::Separator();
+  ImGui::TextDisabled("%s", title);
+}
+
+bool checkbox(const char* label, bool& value, const char* tip) {
+  const bool c = ImGui::Checkbox(label, &value);
+  tooltip(tip);
+  return c;
+}
+}  // namespace
+
+bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
+  bool changed = false;
+  int mode = s.mode == RenderMode::Composite ? 0 : 1;
+  ImGui::TextUnformatted("Mode");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("Emission-absorption", &mode, 0);
+  tooltip("Composite along the ray with the emission-absorption model (DESIGN.md §1)");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("MIP", &mode, 1);
+  tooltip(
+      "Maximum intensity projection: the TF's colour and opacity at the largest value on each ray");
+  s.mode = mode == 0 ? RenderMode::Composite : RenderMode::MaximumIntensity;
+
+  float step = static_cast<float>(s.step);
+  if (ImGui::SliderFloat("Step (voxels)", &step, 0.05f, 4.0f, "%.3f",
+                         ImGuiSliderFlags_Logarithmic)) {
+    s.step = step;
+    changed = true;
+  }
+  tooltip(
+      "Distance between samples along a ray, in voxels (the smallest spacing). Ctrl+click to type");
+
+  section("Optical model");
+  changed |= checkbox(
+      "Associated colours", s.associated,
+      "On: each sample emits Ĉ·A (opacity-weighted), as the compositing equations "
+      "require. Off: the non-associated colour Ĉ goes in as it is. This is physically wrong "
+      "for these equations: transparent samples still add colour, so the image "
+      "brightens and fringes.");
+  if (!s.associated) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1.0f), "(physically wrong)");
+  }
+  int order = s.compositing == Compositing::FrontToBack ? 0 : 1;
+  changed |= ImGui::RadioButton("Front-to-back", &order, 0);
+  tooltip("C' += (1 - A') C_i, A' += (1 - A') A_i, starting at the eye; allows early termination");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("Back-to-front", &order, 1);
+  tooltip(
+      "C' = C_i + (1 - A_i) C', starting at the back; the same image without early termination");
+  s.compositing = order == 0 ? Compositing::FrontToBack : Compositing::BackToFront;
+
+  const bool btf = s.compositing == Compositing::BackToFront;
+  ImGui::BeginDisabled(btf);
+  changed |=
+      checkbox("Early ray termination", s.earlyTermination,
+               btf ? "Unavailable in back-to-front: the opacity in front of a sample is not known "
+                     "until the ray has ended, so there is nothing to stop on."
+                   : "Stop marching when the accumulated opacity reaches the threshold; the colour "
+                     "left out is at most (1 - threshold) per channel.");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+  float thr = static_cast<float>(s.ertThreshold);
+  if (ImGui::SliderFloat("##ert", &thr, 0.5f, 1.0f, "%.3f")) {
+    s.ertThreshold = std::clamp(thr, 1e-3f, 1.0f);
+    changed = true;
+  }
+  tooltip("Termination threshold T in (0, 1]; 1 never terminates");
+  ImGui::EndDisabled();
+  if (btf) {
+    ImGui::TextDisabled("  early termination needs front-to-back");
+  }
+
+  changed |=
+      checkbox("Opacity correction", s.opacityCorrection,
+               "On: A = 1 - (1 - alpha)^(step / reference step), so the image does not change "
+               "with the step. Off: alpha is used as it is and the image darkens or fades as the "
+               "step changes.");
+  float ref = static_cast<float>(s.referenceStep.value_or(tf.referenceStep));
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+  if (ImGui::SliderFloat("Reference step", &ref, 0.05f, 4.0f, "%.3f",
+                         ImGuiSliderFlags_Logarithmic)) {
+    tf.referenceStep = ref;
+    tf.markChanged();
+    s.referenceStep.reset();
+    changed = true;
+  }
+  tooltip("The step (voxels) at which the TF's opacities are defined; saved with the preset");
+
+  section("Sampling");
+  changed |= checkbox("Jitter", s.jitter,
+                      "Offset each ray's samples by a per-pixel random fraction of a step: turns "
+                      "wood-grain artefacts into fine noise");
+  changed |= checkbox(
+      "Exact filtering", s.exactFiltering,
+      "Trilinear interpolation in float in the shader. Off: the texture unit's filtering, "
+      "faster but with fixed-point weights (llvmpipe also rounds 8-bit results to 8 bits)");
+
+  section("Shading");
+  changed |=
+      checkbox("Gradient shading", s.shading.enabled,
+               "Blinn-Phong with the central-difference gradient as normal, light at the eye");
+  ImGui::BeginDisabled(!s.shading.enabled);
+  float k[4] = {static_cast<float>(s.shading.ambient), static_cast<float>(s.shading.diffuse),
+                static_cast<float>(s.shading.specular), static_cast<float>(s.shading.shininess)};
+  if (ImGui::SliderFloat("Ambient", &k[0], 0.0f, 1.0f)) {
+    s.shading.ambient = k[0];
+    changed = true;
+  }
+  tooltip("Light that reaches every sample");
+  if (ImGui::SliderFloat("Diffuse", &k[1], 0.0f, 1.0f)) {
+    s.shading.diffuse = k[1];
+    changed = true;
+  }
+  tooltip("Lambert term |n . l|");
+  if (ImGui::SliderFloat("Specular", &k[2], 0.0f, 1.0f)) {
+    s.shading.specular = k[2];
+    changed = true;
+  }
+  tooltip("Blinn-Phong highlight strength");
+  if (ImGui::SliderFloat("Shininess", &k[3], 1.0f, 128.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
+    s.shading.shininess = k[3];
+    changed = true;
+  }
+  tooltip("Highlight exponent");
+  ImGui::EndDisabled();
+
+  float bg[3] = {static_cast<float>(s.background.r), static_cast<float>(s.background.g),
+                 static_cast<float>(s.background.b)};
+  if (ImGui::ColorEdit3("Background", bg)) {
+    s.background = {bg[0], bg[1], bg[2]};
+    changed = true;
+  }
+  tooltip("Composited behind the volume: RGB = C' + (1 - A') background");
+  return changed;
+}
+
+bool drawCompare(CompareState& c) {
+  bool changed = false;
+  changed |= ImGui::Checkbox("Compare view", &c.enabled);
+  tooltip("Split the view: left half with these settings, right half with one switch flipped");
+  ImGui::BeginDisabled(!c.enabled);
+  int what = static_cast<int>(c.what);
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::BeginCombo("##what", compareLabel(c.what))) {
+    for (int i = 0; i < kCompareCount; ++i) {
+      if (ImGui::Selectable(compareLabel(static_cast<CompareWhat>(i)), i == what)) {
+        c.what = static_cast<CompareWhat>(i);
+        changed = true;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  tooltip("Left | right");
+  changed |= ImGui::Checkbox("Difference heat map", &c.heatmap);
+  tooltip("Show max |left - right| over RGB per pixel instead of the split image");
+  if (c.heatmap) {
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    changed |= ImGui::SliderFloat("Full scale", &c.heatScale, 1e-4f, 1.0f, "%.4f",
+                                  ImGuiSliderFlags_Logarithmic);
+    tooltip("The difference shown as white");
+  } else {
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    ImGui::SliderFloat("Split", &c.split, 0.05f, 0.95f, "%.2f");
+    tooltip("Where the two halves meet");
+  }
+  if (c.statsValid) {
+    ImGui::Text("max |diff| %.3g   mean %.3g%s", c.stats.maxAbs, c.stats.meanAbs,
+                c.statsFromPreview ? "  (preview)" : "");
+  } else {
+    ImGui::TextDisabled("difference: rendering...");
+  }
+  ImGui::EndDisabled();
+  return changed;
+}
+
+bool drawCamera(Camera& cam) {
+  bool changed = false;
+  float ae[2] = {static_cast<float>(cam.azimuth), static_cast<float>(cam.elevation)};
+  if (ImGui::DragFloat2("Azimuth, elevation", ae, 0.5f, -360.0f, 360.0f, "%.1f°")) {
+    cam.azimuth = ae[0];
+    cam.elevation = std::clamp(ae[1], -90.0f, 90.0f);
+    changed = true;
+  }
+  tooltip("Degrees: azimuth about +y (0 = eye on +z), elevation about the camera's x axis");
+  float zoom = static_cast<float>(cam.zoom);
+  if (ImGui::DragFloat("Zoom", &zoom, 0.01f, 0.05f, 50.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) {
+    cam.zoom = std::max(zoom, 0.05f);
+    changed = true;
+  }
+  tooltip("1: the bounding sphere just fits the view height");
+  int proj = cam.projection == Projection::Perspective ? 0 : 1;
+  changed |= ImGui::RadioButton("Perspective", &proj, 0);
+  tooltip("30 degree vertical field of view");
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("Orthographic", &proj, 1);
+  tooltip("Parallel rays; the view height is the box diagonal / zoom");
+  cam.projection = proj == 0 ? Projection::Perspective : Projection::Orthographic;
+  if (ImGui::Button("Reset (R)")) {
+    cam = Camera{};
+    changed = true;
+  }
+  tooltip("Azimuth 30, elevation 20, zoom 1, no pan");
+  return changed;
+}
+
+}  // namespace tfs::ui

@@ -1,0 +1,56 @@
+// The transfer-function editor: one canvas with the opacity curve over the data histogram, the
+// colour curve as a gradient bar under it, x in data units, a movable visible range.
+// Edits a TransferFunction& and says whether it changed (Dear ImGui's canvas pattern:
+// InvisibleButton + ImDrawList + IsItemActive).
+#pragma once
+
+#include <imgui.h>
+
+#include "tf_history.h"
+#include "tfs/transfer_function.h"
+#include "tfs/volume.h"
+
+namespace tfs::ui {
+
+enum class Selection { None, Opacity, Color, Gaussian };
+
+/// Editor state kept between frames (selection, drag, view range, history).
+struct TfEditorState {
+  Selection kind = Selection::None;
+  int index = -1;
+  bool dragging = false;
+  bool dragChanged = false;
+  bool panning = false;
+  double viewLo = 0.0;  ///< visible x range in data units
+  double viewHi = 1.0;
+  bool viewSet = false;
+  bool logHistogram = true;
+  bool openPicker = false;
+  bool pickerOpen = false;
+  TfHistory history;
+  // Where the canvas was drawn last frame (screen coordinates), for input mapping and tests.
+  ImVec2 canvasMin{0, 0}, canvasMax{0, 0}, barMin{0, 0}, barMax{0, 0};
+};
+
+/// What the editor needs to know of the volume.
+struct TfEditorInput {
+  const Histogram* histogram = nullptr;  ///< may be null
+  double rangeLo = 0.0;                  ///< the volume's data range (for normalized TFs, "Fit")
+  double rangeHi = 1.0;
+  float canvasHeight = 150.0f;
+};
+
+/// Draws the editor into the current ImGui window. Returns true when `tf` changed this frame (it
+/// also calls tf.markChanged()). Finished edits are committed to state.history.
+bool drawTfEditor(TransferFunction& tf, TfEditorState& state, const TfEditorInput& input);
+
+/// Data value <-> screen x of the canvas drawn last (exposed for tests).
+float dataToScreenX(const TfEditorState& state, double value);
+double screenXToData(const TfEditorState& state, float x);
+/// Opacity <-> screen y of the opacity canvas.
+float alphaToScreenY(const TfEditorState& state, double alpha);
+
+/// One-line tooltip for the last item, shown on hover.
+void tooltip(const char* text);
+
+}  // namespace tfs::ui
