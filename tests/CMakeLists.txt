@@ -27,3 +27,16 @@ gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
   ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
+
+if(TFS_BUILD_GUI)
+  add_executable(tfs_ui_tests ui/test_tf_editor.cpp)
+  target_link_libraries(tfs_ui_tests PRIVATE tfs_ui tfs_warnings GTest::gtest_main)
+  gtest_discover_tests(tfs_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
+
+  add_executable(tfs_gui_tests gui/test_gui.cpp)
+  target_link_libraries(tfs_gui_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main)
+  target_compile_definitions(tfs_gui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
+    TFS_APP="$<TARGET_FILE:tfstudio>")
+  add_dependencies(tfs_gui_tests tfstudio)
+  gtest_discover_tests(tfs_gui_tests PROPERTIES LABELS "gui;gl" DISCOVERY_TIMEOUT 60)
+endif()

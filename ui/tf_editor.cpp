@@ -104,18 +104,26 @@ void tooltip(const char* text) {
   }
 }
 
+// Points at the ends of the range and at opacity 0 or 1 sit this far inside the canvas, so they
+// can be grabbed.
+constexpr float kPadX = 8.0f;
+constexpr float kPadY = 6.0f;
+
 float dataToScreenX(const TfEditorState& st, double value) {
   const double t = (value - st.viewLo) / (st.viewHi - st.viewLo);
-  return st.canvasMin.x + static_cast<float>(t * (st.canvasMax.x - st.canvasMin.x));
+  return st.canvasMin.x + kPadX +
+         static_cast<float>(t * (st.canvasMax.x - st.canvasMin.x - 2 * kPadX));
 }
 
 double screenXToData(const TfEditorState& st, float x) {
-  const double t = (x - st.canvasMin.x) / std::max(1.0f, st.canvasMax.x - st.canvasMin.x);
+  const double t =
+      (x - st.canvasMin.x - kPadX) / std::max(1.0f, st.canvasMax.x - st.canvasMin.x - 2 * kPadX);
   return st.viewLo + t * (st.viewHi - st.viewLo);
 }
 
 float alphaToScreenY(const TfEditorState& st, double alpha) {
-  return st.canvasMax.y - static_cast<float>(alpha) * (st.canvasMax.y - st.canvasMin.y);
+  return st.canvasMax.y - kPadY -
+         static_cast<float>(alpha) * (st.canvasMax.y - st.canvasMin.y - 2 * kPadY);
 }
 
 bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& in) {
@@ -278,8 +286,9 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
     }
   }
   auto mouseAlpha = [&] {
-    return std::clamp(1.0 - (mouse.y - st.canvasMin.y) / (st.canvasMax.y - st.canvasMin.y), 0.0,
-                      1.0);
+    return std::clamp(static_cast<double>(st.canvasMax.y - kPadY - mouse.y) /
+                          (st.canvasMax.y - st.canvasMin.y - 2 * kPadY),
+                      0.0, 1.0);
   };
   if (canvasHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     if (hitPoint >= 0) {

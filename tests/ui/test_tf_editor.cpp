@@ -1,0 +1,205 @@
+// TF editor widget tests without a window: an ImGui context fed with mouse and key events, frame
+// by frame, asserting what the TransferFunction model became.
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <functional>
+
+#include "settings_panel.h"
+#include "tf_editor.h"
+
+using namespace tfs;
+using namespace tfs::ui;
+
+namespace {
+
+class EditorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1000, 600);
+    io.DeltaTime = 1.0f / 60.0f;
+    io.IniFilename = nullptr;
+    unsigned char* pixels = nullptr;
+    int w = 0;
+    int h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    // Keys as a backend maps them (1.86: io.KeyMap into io.KeysDown).
+    const ImGuiKey keys[] = {ImGuiKey_Delete,     ImGuiKey_Backspace, ImGuiKey_LeftArrow,
+                             ImGuiKey_RightArrow, ImGuiKey_UpArrow,   ImGuiKey_DownArrow,
+                             ImGuiKey_Enter,      ImGuiKey_Z,         ImGuiKey_Y};
+    int index = 300;
+    for (ImGuiKey k : keys) {
+      io.KeyMap[k] = index++;
+    }
+    tf.color = {{0.0, {0, 0, 0}}, {255.0, {1, 1, 1}}};
+    tf.opacity = {{0.0, 0.0}, {255.0, 0.5}};
+    hist.lo = 0;
+    hist.hi = 255;
+    hist.counts.assign(64, 10);
+    input.histogram = &hist;
+    input.rangeLo = 0.0;
+    input.rangeHi = 255.0;
+    input.canvasHeight = 200.0f;
+    frame();  // lays the canvas out
+    frame();
+  }
+  void TearDown() override { ImGui::DestroyContext(); }
+
+  /// One frame with the given mouse position and buttons.
+  bool frame(ImVec2 mouse = ImVec2(-100, -100), bool left = false, bool right = false,
+             const std::function<void(ImGuiIO&)>& extra = {}) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = mouse;
+    io.MouseDown[0] = left;
+    io.MouseDown[1] = right;
+    if (extra) {
+      extra(io);
+    }
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(1000, 600));
+    ImGui::Begin("editor");
+    const bool changed = drawTfEditor(tf, state, input);
+    ImGui::End();
+    ImGui::Render();
+    for (bool& k : io.KeysDown) {
+      k = false;
+    }
+    io.KeyCtrl = io.KeyShift = false;
+    return changed;
+  }
+  ImVec2 at(double value, double alpha) const {
+    return ImVec2(dataToScreenX(state, value), alphaToScreenY(state, alpha));
+  }
+  void click(ImVec2 p, bool rightButton = false) {
+    frame(p);
+    frame(p, !rightButton, rightButton);
+    frame(p);
+  }
+  void key(ImGuiKey k, bool ctrl = false, bool shift = false) {
+    frame(ImVec2(-100, -100), false, false, [&](ImGuiIO& io) {
+      io.KeysDown[io.KeyMap[k]] = true;
+      io.KeyCtrl = ctrl;
+      io.KeyShift = shift;
+    });
+    frame();
+  }
+
+  TransferFunction tf;
+  TfEditorState state;
+  Histogram hist;
+  TfEditorInput input;
+};
+
+}  // namespace
+
+TEST_F(EditorTest, ClickOnEmptyCanvasAddsAnOpacityPoint) {
+  const auto version = tf.version();
+  click(at(100.0, 0.8));
+  ASSERT_EQ(tf.opacity.size(), 3u);
+  EXPECT_NEAR(tf.opacity[1].x, 100.0, 0.5);
+  EXPECT_NEAR(tf.opacity[1].alpha, 0.8, 0.01);
+  EXPECT_NE(tf.version(), version);
+  EXPECT_EQ(state.kind, Selection::Opacity);
+  EXPECT_EQ(state.index, 1);
+}
+
+TEST_F(EditorTest, DragMovesAPointAndEndPointsKeepTheirX) {
+  click(at(100.0, 0.2));
+  ASSERT_EQ(tf.opacity.size(), 3u);
+  // Drag the new point to (150, 0.9).
+  ImVec2 p = at(100.0, 0.2);
+  frame(p);
+  frame(p, true);
+  const ImVec2 q = at(150.0, 0.9);
+  frame(ImVec2((p.x + q.x) / 2, (p.y + q.y) / 2), true);
+  frame(q, true);
+  frame(q, false);
+  EXPECT_NEAR(tf.opacity[1].x, 150.0, 0.5);
+  EXPECT_NEAR(tf.opacity[1].alpha, 0.9, 0.01);
+  // The last point changes its opacity but not its x.
+  p = at(255.0, 0.5);
+  frame(p);
+  frame(p, true);
+  frame(at(200.0, 0.3), true);
+  frame(at(200.0, 0.3));
+  EXPECT_DOUBLE_EQ(tf.opacity[2].x, 255.0);
+  EXPECT_NEAR(tf.opacity[2].alpha, 0.3, 0.01);
+}
+
+TEST_F(EditorTest, RightClickAndDeleteRemovePoints) {
+  click(at(60.0, 0.4));
+  click(at(180.0, 0.6));
+  ASSERT_EQ(tf.opacity.size(), 4u);
+  click(at(60.0, 0.4), true);
+  ASSERT_EQ(tf.opacity.size(), 3u);
+  EXPECT_NEAR(tf.opacity[1].x, 180.0, 0.5);
+  click(at(180.0, 0.6));  // select
+  key(ImGuiKey_Delete);
+  EXPECT_EQ(tf.opacity.size(), 2u);
+}
+
+TEST_F(EditorTest, UndoAndRedoTheEdits) {
+  const TransferFunction original = tf;
+  click(at(100.0, 0.8));
+  click(at(200.0, 0.1));
+  ASSERT_EQ(tf.opacity.size(), 4u);
+  key(ImGuiKey_Z, true);
+  EXPECT_EQ(tf.opacity.size(), 3u);
+  key(ImGuiKey_Z, true);
+  EXPECT_TRUE(tf.sameContent(original));
+  key(ImGuiKey_Z, true, true);  // Ctrl+Shift+Z
+  EXPECT_EQ(tf.opacity.size(), 3u);
+  key(ImGuiKey_Y, true);
+  EXPECT_EQ(tf.opacity.size(), 4u);
+}
+
+TEST_F(EditorTest, ArrowKeysNudgeTheSelectedPoint) {
+  click(at(100.0, 0.5));
+  const double x = tf.opacity[1].x;
+  key(ImGuiKey_UpArrow);
+  EXPECT_NEAR(tf.opacity[1].alpha, 0.51, 0.011);
+  key(ImGuiKey_UpArrow, false, true);  // Shift: x10
+  EXPECT_NEAR(tf.opacity[1].alpha, 0.61, 0.011);
+  key(ImGuiKey_RightArrow);
+  EXPECT_GT(tf.opacity[1].x, x);
+}
+
+TEST_F(EditorTest, ColourBarAddsAndDeletesStops) {
+  const float y = state.barMin.y + 8.0f;
+  click(ImVec2(dataToScreenX(state, 128.0), y));
+  ASSERT_EQ(tf.color.size(), 3u);
+  EXPECT_NEAR(tf.color[1].x, 128.0, 0.5);
+  EXPECT_NEAR(tf.color[1].rgb.r, 128.0 / 255.0, 0.01);  // the colour that was there
+  click(ImVec2(dataToScreenX(state, 128.0), y), true);
+  EXPECT_EQ(tf.color.size(), 2u);
+}
+
+TEST_F(EditorTest, HistoryKeepsAtLeastAHundredSteps) {
+  TfHistory h;
+  TransferFunction t = tf;
+  h.reset(t);
+  for (int i = 0; i < 150; ++i) {
+    t.opacity[1].alpha = i / 150.0;
+    h.commit(t);
+  }
+  int undone = 0;
+  while (h.undo(t)) {
+    ++undone;
+  }
+  EXPECT_GE(undone, 100);
+  EXPECT_GE(h.limit(), 100u);
+}
+
+TEST(CompareSettings, FlipsExactlyOneSwitch) {
+  RenderSettings a;
+  EXPECT_EQ(compareSettings(a, CompareWhat::Compositing).compositing, Compositing::BackToFront);
+  EXPECT_FALSE(compareSettings(a, CompareWhat::Association).associated);
+  EXPECT_FALSE(compareSettings(a, CompareWhat::OpacityCorrection).opacityCorrection);
+  EXPECT_DOUBLE_EQ(compareSettings(a, CompareWhat::Step).step, 2.0);
+  RenderSettings b = compareSettings(a, CompareWhat::Filtering);
+  b.exactFiltering = a.exactFiltering;
+  EXPECT_TRUE(b == a);
+}
