@@ -85,6 +85,9 @@ class App {
         glRenderer_(std::move(glRenderer)) {
     presets_ = builtInPresets();
     rescanUserPresets();
+    if (!options_.frameLog.empty()) {
+      frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
+    }
   }
 
   int run();
@@ -173,6 +176,7 @@ class App {
   int fullFrames_ = 0;
   bool wantScreenshot_ = false;
   int exitCode_ = 0;
+  std::unique_ptr<FILE, int (*)(FILE*)> frameLog_{nullptr, &std::fclose};
 };
 
 void App::rescanUserPresets() {
@@ -819,6 +823,14 @@ int App::run() {
     const auto now = std::chrono::steady_clock::now();
     frameMs_ = std::chrono::duration<double, std::milli>(now - lastFrame).count();
     lastFrame = now;
+    if (frameLog_) {
+      const ProgressiveStatus& st = viewA_.status();
+      std::fprintf(frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d\n", frameMs_, st.lastPassMs,
+                   editor_.dragging ? "tf-drag" : "-", cameraDragging_ ? "orbit" : "-",
+                   st.complete ? "full" : (st.rowsDone > 0 ? "refine" : "preview"), st.width,
+                   st.height, st.previewDivisor);
+      std::fflush(frameLog_.get());
+    }
   }
   if (loading_) {
     loading_->control->cancel = true;

@@ -12,6 +12,7 @@ struct GuiOptions {
   int frames = 5;
   int width = 0;  ///< window size (0: remembered or 1280x800)
   int height = 0;
+  std::string frameLog;  ///< append "ms pass_ms state" per frame to this file (for measurements)
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

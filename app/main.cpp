@@ -140,6 +140,8 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option("--frames", o.frames, "Full-quality frames before the screenshot")
       ->capture_default_str();
   cli.add_option("--size", size, "Window size WxH (default: remembered, else 1280x800)");
+  cli.add_option("--frame-log", o.frameLog,
+                 "Write each frame's time and state to this file (for measurements)");
   try {
     cli.parse(argc, argv);
     if (!size.empty()) {
