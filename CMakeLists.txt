@@ -30,6 +30,17 @@ find_package(Threads REQUIRED)
 # its pkg-config file is correct, so use that.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+# Debian 12's NIFTIConfig.cmake points at /usr/lib/libznz.so.3.0.0, which the package installs
+# under the multiarch folder; find the libraries directly.
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+add_library(tfs_nifti INTERFACE)
+target_include_directories(tfs_nifti SYSTEM INTERFACE ${NIFTI_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR}/..)
+target_link_libraries(tfs_nifti INTERFACE ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m)
+find_package(GDCM CONFIG REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 if(TFS_BUILD_GUI)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

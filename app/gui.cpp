@@ -38,6 +38,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kDefaultVolume = "synthetic:marschner-lobb:128";
+const std::vector<std::string> kVolumeExtensions = {".nrrd", ".nhdr", ".nii",   ".nii.gz",
+                                                    ".hdr",  ".mha",  ".mhd",   ".npy",
+                                                    ".npz",  ".dcm",  ".plist", ".raw"};
 constexpr double kFrameBudgetMs = 40.0;
 
 struct Loaded {
@@ -78,9 +81,9 @@ const char* kShortcuts[][2] = {
 
 class App {
  public:
-  App(GLFWwindow* window, const GuiOptions& options, Persisted persisted, std::string glRenderer)
+  App(GLFWwindow* window, GuiOptions options, Persisted persisted, std::string glRenderer)
       : window_(window),
-        options_(options),
+        options_(std::move(options)),
         p_(std::move(persisted)),
         glRenderer_(std::move(glRenderer)) {
     presets_ = builtInPresets();
@@ -285,7 +288,7 @@ void App::drawMenu() {
       dialog_.open(
           "Open volume", ui::FileDialog::Mode::Open,
           p_.lastVolume.empty() ? fs::current_path() : fs::path(p_.lastVolume).parent_path(),
-          {".nrrd", ".nhdr", ".raw"});
+          kVolumeExtensions);
     }
     if (ImGui::MenuItem("Load preset...")) {
       dialogPurpose_ = DialogPurpose::LoadPreset;
@@ -609,8 +612,7 @@ void App::handleViewInput() {
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
     dialogPurpose_ = DialogPurpose::OpenVolume;
-    dialog_.open("Open volume", ui::FileDialog::Mode::Open, fs::current_path(),
-                 {".nrrd", ".nhdr", ".raw"});
+    dialog_.open("Open volume", ui::FileDialog::Mode::Open, fs::current_path(), kVolumeExtensions);
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
     dialogPurpose_ = DialogPurpose::SavePreset;

@@ -8,8 +8,9 @@ add_executable(tfs_unit_tests
   unit/test_preset_io.cpp
   unit/test_volume_io.cpp
   unit/test_cpu_reference.cpp
-  unit/test_camera.cpp)
-target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main ZLIB::ZLIB)
+  unit/test_camera.cpp
+  unit/test_volume_formats.cpp)
+target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tfs_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -142,7 +142,8 @@ bool FileDialog::draw(std::string& chosen) {
     }
     char name[512];
     std::snprintf(name, sizeof name, "%s", fileName_.c_str());
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 160.0f);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x -
+                            (mode_ == Mode::Open ? 260.0f : 160.0f));
     if (ImGui::InputText("##name", name, sizeof name)) {
       fileName_ = name;
     }
@@ -152,6 +153,14 @@ bool FileDialog::draw(std::string& chosen) {
       const fs::path p(fileName_);
       chosen = p.is_absolute() ? p.string() : (dir_ / p).string();
       confirmed = true;
+    }
+    if (mode_ == Mode::Open) {
+      ImGui::SameLine();
+      if (ImGui::Button("Open folder")) {
+        chosen = dir_.string();
+        confirmed = true;
+      }
+      tooltip("Open the folder shown: a DICOM series or an extracted InVesalius project");
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(70, 0))) {

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "tfs/error.h"
+#include "tfs/volume_formats.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
@@ -636,23 +637,63 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
     throw InputError(spec + ": no such file");
   }
   if (fs::is_directory(spec, ec)) {
-    throw InputError(spec + ": is a folder; expected a volume file");
+    if (fs::exists(fs::path(spec) / "main.plist", ec)) {
+      return loadInVesalius(spec, control);
+    }
+    return loadDicom(spec, control);  // a folder of slices
   }
-  // Content first (the NRRD magic), then the extension.
+  // Content first (magic bytes), then the extension.
   std::ifstream in(spec, std::ios::binary);
-  char magic[8] = {};
-  in.read(magic, sizeof magic);
-  if (in.gcount() >= 7 && std::string_view(magic, 7) == "NRRD000") {
+  std::string head(352, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  auto at = [&](std::size_t offset, std::string_view magic) {
+    return head.size() >= offset + magic.size() &&
+           std::string_view(head).substr(offset, magic.size()) == magic;
+  };
+  const std::string name = lower(fs::path(spec).filename().string());
+  const std::string ext = lower(fs::path(spec).extension().string());
+  if (at(0, "NRRD000")) {
     return loadNrrd(spec, control);
   }
-  const std::string ext = lower(fs::path(spec).extension().string());
+  if (at(0, "\x93NUMPY")) {
+    return loadNpy(spec, control);
+  }
+  if (at(128, "DICM")) {
+    return loadDicom(spec, control);
+  }
+  if (at(344, std::string_view("n+1\0", 4)) || at(344, std::string_view("ni1\0", 4)) ||
+      at(4, std::string_view("n+2\0", 4)) || name.ends_with(".nii.gz") || ext == ".nii" ||
+      ext == ".hdr") {
+    return loadNifti(spec, control);
+  }
+  if (at(0, "PK\x03\x04") && ext == ".npz") {
+    return loadNpz(spec, control);
+  }
+  if (ext == ".mha" || ext == ".mhd" || at(0, "ObjectType")) {
+    return loadMetaImage(spec, control);
+  }
   if (ext == ".nrrd" || ext == ".nhdr") {
     return loadNrrd(spec, control);
+  }
+  if (ext == ".plist") {
+    return loadInVesalius(spec, control);
+  }
+  if (ext == ".dcm") {
+    return loadDicom(spec, control);
+  }
+  if (ext == ".inv3") {
+    throw InputError(spec +
+                     ": an InVesalius .inv3 is a tar.gz archive; extract it and open the folder "
+                     "(or its main.plist)");
   }
   if (ext == ".raw") {
     throw InputError(spec + ": a raw file needs --raw-dims X,Y,Z and --raw-type");
   }
-  throw InputError(spec + ": unknown volume format (supported: .nrrd, .nhdr, raw with --raw-dims)");
+  throw InputError(
+      spec +
+      ": unknown volume format (supported: .nrrd, .nhdr, .nii, .nii.gz, .mha, .mhd, "
+      ".npy, .npz, DICOM files and folders, InVesalius main.plist, raw with --raw-dims)");
 }
 
 }  // namespace tfs

@@ -1,0 +1,26 @@
+// Loaders for the volume formats people have. All report progress through LoadControl and throw
+// InputError naming the file and the field on bad input (sizes are checked before allocating).
+#pragma once
+
+#include <string>
+
+#include "tfs/volume_io.h"
+
+namespace tfs {
+
+/// NIfTI-1 or NIfTI-2 (.nii, .nii.gz, .hdr/.img) through nifticlib; honours scl_slope/scl_inter
+/// and pixdim. int8 becomes int16; int32, uint32 and float64 become float32.
+Volume loadNifti(const std::string& path, LoadControl* control = nullptr);
+/// NumPy .npy (C or Fortran order; a 3D array, x fastest in the volume).
+Volume loadNpy(const std::string& path, LoadControl* control = nullptr);
+/// NumPy .npz: the first array in the archive.
+Volume loadNpz(const std::string& path, LoadControl* control = nullptr);
+/// MetaImage .mha (attached) or .mhd (+ data file), raw or zlib-compressed.
+Volume loadMetaImage(const std::string& path, LoadControl* control = nullptr);
+/// InVesalius project: its main.plist, or the folder holding it (an extracted .inv3).
+Volume loadInVesalius(const std::string& path, LoadControl* control = nullptr);
+/// DICOM: a folder of slices (sorted by position along the slice normal, not by name; spacing from
+/// the positions; rescale slope/intercept applied), or a single (multi-frame) file.
+Volume loadDicom(const std::string& path, LoadControl* control = nullptr);
+
+}  // namespace tfs
