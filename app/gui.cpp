@@ -30,6 +30,7 @@
 #include "tfs/preset_library.h"
 #include "tfs/progressive_view.h"
 #include "tfs/ray_caster.h"
+#include "tfs/tf_formats.h"
 #include "tfs/volume_io.h"
 
 namespace tfs::app {
@@ -160,7 +161,8 @@ class App {
     None,
     OpenVolume,
     LoadPreset,
-    SavePreset
+    SavePreset,
+    ExportTf
   } dialogPurpose_ = DialogPurpose::None;
 
   // change tracking
@@ -264,7 +266,12 @@ void App::pollLoad() {
 
 void App::loadPresetFile(const std::string& path) {
   try {
-    tf_ = loadPreset(path);
+    std::vector<std::string> warnings;
+    tf_ = loadAnyTransferFunction(path, &warnings,
+                                  volume_ ? volume_->dims : std::array<int, 3>{0, 0, 0});
+    for (const auto& w : warnings) {
+      std::cerr << "note: " << path << ": " << w << "\n";
+    }
     tf_.markChanged();
     tfIsDefault_ = false;
     presetPath_ = path;
@@ -292,7 +299,17 @@ void App::drawMenu() {
     }
     if (ImGui::MenuItem("Load preset...")) {
       dialogPurpose_ = DialogPurpose::LoadPreset;
-      dialog_.open("Load preset", ui::FileDialog::Mode::Open, userPresetDir(), {".json"});
+      dialog_.open("Load preset", ui::FileDialog::Mode::Open, userPresetDir(),
+                   {".json", ".vp", ".xml", ".itf", ".tfi", ".1dt"});
+    }
+    ui::tooltip(
+        "tfstudio presets, ParaView colour maps (.json), Slicer (.vp, presets.xml), Inviwo (.itf), "
+        "Voreen (.tfi), ImageVis3D (.1dt)");
+    if (ImGui::MenuItem("Export TF...")) {
+      dialogPurpose_ = DialogPurpose::ExportTf;
+      dialog_.open("Export transfer function (.json ParaView, .1dt ImageVis3D)",
+                   ui::FileDialog::Mode::Save, fs::current_path(), {".json", ".1dt"},
+                   tf_.name + ".1dt");
     }
     if (ImGui::MenuItem("Save preset as...", "Ctrl+S")) {
       dialogPurpose_ = DialogPurpose::SavePreset;
@@ -544,6 +561,17 @@ void App::drawPopups() {
           presetPath_ = path;
           rescanUserPresets();
           message_ = "saved " + path;
+          messageUntil_ = glfwGetTime() + 3.0;
+        } catch (const std::exception& e) {
+          error_ = e.what();
+          showError_ = true;
+        }
+        break;
+      case DialogPurpose::ExportTf:
+        try {
+          exportTransferFunction(tf_, chosen, volume_ ? volume_->range[0] : 0.0,
+                                 volume_ ? volume_->range[1] : 1.0);
+          message_ = "exported " + chosen;
           messageUntil_ = glfwGetTime() + 3.0;
         } catch (const std::exception& e) {
           error_ = e.what();

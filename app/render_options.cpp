@@ -7,6 +7,9 @@
 
 #include "tfs/error.h"
 #include "tfs/preset_io.h"
+#include "tfs/tf_formats.h"
+
+#include <iostream>
 
 namespace tfs::app {
 
@@ -54,7 +57,10 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
   if (volumeRequired) {
     vol->required();
   }
-  cmd.add_option("--tf", o.tfPath, "Transfer-function preset (tfstudio JSON)");
+  cmd.add_option(
+      "--tf", o.tfPath,
+      "Transfer function: tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, "
+      "Voreen .tfi, ImageVis3D .1dt; FILE#NAME picks one map of many");
   cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
   cmd.add_option("--step", o.step, "Sample step in voxels")->capture_default_str();
   cmd.add_option("--reference-step", o.referenceStep,
@@ -188,7 +194,12 @@ TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& v
   if (o.tfPath.empty()) {
     return TransferFunction::defaultRamp(volume.range[0], volume.range[1]);
   }
-  return loadPreset(o.tfPath);
+  std::vector<std::string> warnings;
+  TransferFunction tf = loadAnyTransferFunction(o.tfPath, &warnings, volume.dims);
+  for (const auto& w : warnings) {
+    std::cerr << "note: " << o.tfPath << ": " << w << "\n";
+  }
+  return tf;
 }
 
 ResolvedRender resolveRender(const RenderOptions& o) {

@@ -10,6 +10,7 @@ add_library(tfs_renderer STATIC
   src/preset_library.cpp
   src/progressive_view.cpp
   src/ray_caster.cpp
+  src/tf_formats.cpp
   src/transfer_function.cpp
   src/volume.cpp
   src/volume_formats.cpp

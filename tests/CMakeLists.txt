@@ -1,6 +1,8 @@
 # tests/unit needs no GL; tests/gl needs an EGL context (label "gl"); tests/cli drives the binary.
 include(GoogleTest)
 set(TFS_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+# The other tools' real TF files, used in place (shared/ sits beside the repository).
+get_filename_component(TFS_SHARED_FIXTURES ${PROJECT_SOURCE_DIR}/../shared/fixtures/tf ABSOLUTE)
 file(MAKE_DIRECTORY ${TFS_TEST_OUTPUT_DIR})
 
 add_executable(tfs_unit_tests
@@ -9,9 +11,11 @@ add_executable(tfs_unit_tests
   unit/test_volume_io.cpp
   unit/test_cpu_reference.cpp
   unit/test_camera.cpp
-  unit/test_volume_formats.cpp)
+  unit/test_volume_formats.cpp
+  unit/test_tf_formats.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
+  TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tfs_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -19,9 +23,11 @@ add_executable(tfs_gl_tests
   gl/gl_test_support.cpp
   gl/test_closed_forms.cpp
   gl/test_reference.cpp
-  gl/test_baselines.cpp)
+  gl/test_baselines.cpp
+  gl/test_tf_fixtures_render.cpp)
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
+  TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines")
 gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 

@@ -1,0 +1,56 @@
+// Every transfer function of the other tools' files renders: finite pixels, no GL error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "gl_test_support.h"
+#include "tfs/tf_formats.h"
+#include "tfs/volume_io.h"
+
+using namespace tfs;
+using namespace tfs::test;
+
+namespace {
+class FixtureRenders : public GlTest {};
+}  // namespace
+
+TEST_F(FixtureRenders, EveryImportedMapRenders) {
+  const std::string dir = TFS_SHARED_FIXTURES;
+  if (!std::filesystem::exists(dir + "/README.md")) {
+    GTEST_SKIP() << "no ../shared/fixtures/tf";
+  }
+  const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
+  int rendered = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".md") {
+      continue;
+    }
+    const TfImport imp = importTransferFunctions(e.path().string(), ml.dims);
+    for (TransferFunction tf : imp.tfs) {
+      // Data-space maps (Slicer's Hounsfield units, Voreen) are moved onto this volume's range so
+      // that the render exercises them; normalized maps apply as they are.
+      if (tf.space == TfSpace::Data) {
+        const double lo = std::min(tf.opacity.front().x, tf.color.front().x);
+        const double hi = std::max(tf.opacity.back().x, tf.color.back().x);
+        for (auto& p : tf.opacity) {
+          p.x = (p.x - lo) / std::max(hi - lo, 1e-9) * 255.0;
+        }
+        for (auto& p : tf.color) {
+          p.x = (p.x - lo) / std::max(hi - lo, 1e-9) * 255.0;
+        }
+        tf.markChanged();
+      }
+      RenderSettings s;
+      const Image img = render(ml, tf, s, Camera{}, 16, 16);
+      bool finite = true;
+      for (float v : img.rgba) {
+        finite &= std::isfinite(v);
+      }
+      EXPECT_TRUE(finite) << e.path().filename() << ": " << tf.name;
+      ++rendered;
+    }
+  }
+  std::cout << "rendered " << rendered << " imported transfer functions\n";
+  EXPECT_GE(rendered, 199 + 31 + 1 + 3 + 1 + 1);
+}
