@@ -6,6 +6,7 @@ add_library(tfs_renderer STATIC
   src/gl.cpp
   src/headless_context.cpp
   src/image_io.cpp
+  src/image_stack.cpp
   src/preset_io.cpp
   src/preset_library.cpp
   src/progressive_view.cpp

@@ -12,8 +12,10 @@ add_executable(tfs_unit_tests
   unit/test_cpu_reference.cpp
   unit/test_camera.cpp
   unit/test_volume_formats.cpp
-  unit/test_tf_formats.cpp)
-target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP)
+  unit/test_tf_formats.cpp
+  unit/test_image_stack.cpp)
+target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
+  PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

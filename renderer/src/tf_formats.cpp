@@ -436,7 +436,8 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
       // and nothing else, with a warning.
       try {
         doc = json::parse(withoutTrailingCommas(text));
-        out.warnings.push_back("trailing commas (not JSON, but ParaView writes them) were ignored");
+        out.warnings.emplace_back(
+            "trailing commas (not JSON, but ParaView writes them) were ignored");
       } catch (const json::parse_error&) {
         throw InputError(path + ": invalid JSON: " + e.what());
       }

@@ -633,14 +633,28 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
     return loadRaw(spec, *raw, control);
   }
   std::error_code ec;
-  if (!fs::exists(spec, ec)) {
+  if (!fs::exists(spec, ec) && spec.find_first_of("*?[") == std::string::npos) {
     throw InputError(spec + ": no such file");
   }
   if (fs::is_directory(spec, ec)) {
     if (fs::exists(fs::path(spec) / "main.plist", ec)) {
       return loadInVesalius(spec, control);
     }
-    return loadDicom(spec, control);  // a folder of slices
+    // A folder of slices: DICOM when its files say so, else 2D images (PNG, TIFF, ...).
+    for (const auto& e : fs::directory_iterator(spec, ec)) {
+      if (!e.is_regular_file(ec)) {
+        continue;
+      }
+      const std::string x = lower(e.path().extension().string());
+      if (x == ".png" || x == ".tif" || x == ".tiff" || x == ".jpg" || x == ".jpeg" ||
+          x == ".exr" || x == ".bmp" || x == ".pgm") {
+        return loadImageStack(spec, control);
+      }
+    }
+    return loadDicom(spec, control);
+  }
+  if (spec.find_first_of("*?[") != std::string::npos && !fs::exists(spec, ec)) {
+    return loadImageStack(spec, control);
   }
   // Content first (magic bytes), then the extension.
   std::ifstream in(spec, std::ios::binary);
@@ -676,6 +690,12 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
   if (ext == ".nrrd" || ext == ".nhdr") {
     return loadNrrd(spec, control);
   }
+  if (ext == ".tif" || ext == ".tiff") {
+    return loadImageStack(spec, control);  // a multi-page TIFF
+  }
+  if (ext == ".vdb") {
+    return loadOpenVdb(spec, control);
+  }
   if (ext == ".plist") {
     return loadInVesalius(spec, control);
   }
@@ -693,7 +713,8 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
   throw InputError(
       spec +
       ": unknown volume format (supported: .nrrd, .nhdr, .nii, .nii.gz, .mha, .mhd, "
-      ".npy, .npz, DICOM files and folders, InVesalius main.plist, raw with --raw-dims)");
+      ".npy, .npz, DICOM files and folders, InVesalius main.plist, image stacks (folder, glob or "
+      "multi-page TIFF), .vdb, raw with --raw-dims)");
 }
 
 }  // namespace tfs

@@ -24,3 +24,15 @@ Volume loadInVesalius(const std::string& path, LoadControl* control = nullptr);
 Volume loadDicom(const std::string& path, LoadControl* control = nullptr);
 
 }  // namespace tfs
+
+namespace tfs {
+
+/// A stack of 2D slices through OpenImageIO: a folder of images (sorted by name, numbers in names
+/// compared as numbers), a glob pattern ("slices/img_*.png"), or one multi-page TIFF. 8- or 16-bit
+/// integer or float images; the first channel is used. All slices must share size and type.
+Volume loadImageStack(const std::string& pathOrGlob, LoadControl* control = nullptr);
+/// An OpenVDB file's first float grid, made dense over its active bounding box (through
+/// OpenImageIO's openvdb reader). Refused clearly when the dense grid exceeds kMaxVolumeBytes.
+Volume loadOpenVdb(const std::string& path, LoadControl* control = nullptr);
+
+}  // namespace tfs
