@@ -901,6 +901,17 @@ int runGui(const GuiOptions& options) {
   if (!warning.empty()) {
     std::cerr << "warning: " << warning << "\n";
   }
+  if (!options.compare.empty()) {
+    const char* names[] = {"compositing",       "association", "opacity-correction",
+                           "early-termination", "filtering",   "step"};
+    for (int i = 0; i < ui::kCompareCount; ++i) {
+      if (options.compare == names[i]) {
+        persisted.compare.enabled = true;
+        persisted.compare.what = static_cast<ui::CompareWhat>(i);
+        persisted.compare.heatmap = options.heatmap;
+      }
+    }
+  }
   if (options.width > 0 && options.height > 0) {
     persisted.windowWidth = options.width;
     persisted.windowHeight = options.height;

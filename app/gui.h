@@ -12,6 +12,8 @@ struct GuiOptions {
   int frames = 5;
   int width = 0;  ///< window size (0: remembered or 1280x800)
   int height = 0;
+  std::string compare;   ///< start with the compare view on: compositing, association, ...
+  bool heatmap = false;  ///< ... showing the difference heat map
   std::string frameLog;  ///< append "ms pass_ms state" per frame to this file (for measurements)
 };
 

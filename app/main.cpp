@@ -146,6 +146,10 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option("--frames", o.frames, "Full-quality frames before the screenshot")
       ->capture_default_str();
   cli.add_option("--size", size, "Window size WxH (default: remembered, else 1280x800)");
+  cli.add_option("--compare", o.compare, "Start with the compare view flipping this switch")
+      ->check(CLI::IsMember({"compositing", "association", "opacity-correction",
+                             "early-termination", "filtering", "step"}));
+  cli.add_flag("--heatmap", o.heatmap, "With --compare: show the difference heat map");
   cli.add_option("--frame-log", o.frameLog,
                  "Write each frame's time and state to this file (for measurements)");
   try {
