@@ -2,6 +2,8 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "test_support.h"
 #include "tfs/error.h"
 #include "tfs/volume_formats.h"
@@ -91,4 +93,30 @@ TEST(ImageStack, Errors) {
   test::writeText(dir / "bad.vdb", "not a vdb");
   EXPECT_NE(messageOf<InputError>([&] { loadVolume((dir / "bad.vdb").string()); }).find("bad.vdb"),
             std::string::npos);
+}
+
+TEST(OpenVdb, DenseOverTheActiveBox) {
+  // Written with Debian's python3-openvdb (a test-only dependency): 5 x 4 x 3 active voxels at
+  // (10, 20, 30), value 100 z + 10 y + x.
+  const fs::path p = test::scratchDir() / "grid.vdb";
+  const std::string script =
+      "import pyopenvdb as vdb\n"
+      "g = vdb.FloatGrid()\n"
+      "g.name = 'density'\n"
+      "a = g.getAccessor()\n"
+      "for z in range(3):\n"
+      "  for y in range(4):\n"
+      "    for x in range(5):\n"
+      "      a.setValueOn((x + 10, y + 20, z + 30), float(100 * z + 10 * y + x))\n"
+      "vdb.write('" +
+      p.string() + "', grids=[g])\n";
+  test::writeText(p.string() + ".py", script);
+  if (std::system(("/usr/bin/python3 '" + p.string() + ".py' 2> /dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "python3-openvdb is not installed";
+  }
+  const Volume v = loadVolume(p.string());
+  EXPECT_EQ(v.dims, (std::array<int, 3>{5, 4, 3}));
+  EXPECT_DOUBLE_EQ(v.value(0, 0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(v.value(4, 3, 2), 234.0);
+  EXPECT_DOUBLE_EQ(v.value(1, 2, 1), 121.0);
 }
