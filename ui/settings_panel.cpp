@@ -226,7 +226,7 @@ bool drawCompare(CompareState& c) {
   if (c.statsValid) {
     ImGui::Text("max |diff| %.3g   mean %.3g%s", c.stats.maxAbs, c.stats.meanAbs,
                 c.statsFromPreview ? "  (preview)" : "");
-  } else {
+  } else if (c.enabled) {
     ImGui::TextDisabled("difference: rendering...");
   }
   ImGui::EndDisabled();
