@@ -88,6 +88,11 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
                  "exact: trilinear in float in the shader; hardware: the texture unit's filtering")
       ->check(CLI::IsMember({"exact", "hardware"}))
       ->capture_default_str();
+  cmd.add_option("--skipping", o.skipping,
+                 "Empty-space skipping on|off (the same image; skips blocks whose samples are all "
+                 "transparent)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   cmd.add_option("--projection", o.projection, "perspective or orthographic")
       ->check(CLI::IsMember({"perspective", "orthographic"}))
       ->capture_default_str();
@@ -146,6 +151,7 @@ RenderSettings resolveSettings(const RenderOptions& o) {
   s.associated = onOff("--associated", o.associated);
   s.jitter = onOff("--jitter", o.jitter);
   s.exactFiltering = o.filtering == "exact";
+  s.emptySpaceSkipping = onOff("--skipping", o.skipping);
   const auto bg = parseList("--background", o.background, 3);
   s.background = {bg[0], bg[1], bg[2]};
   return s;

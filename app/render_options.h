@@ -26,6 +26,7 @@ struct RenderOptions {
   std::string associated = "on";
   std::string jitter = "off";
   std::string filtering = "exact";
+  std::string skipping = "on";
   std::string projection = "perspective";
   double azimuth = 30.0;
   double elevation = 20.0;

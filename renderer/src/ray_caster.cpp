@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "tfs/camera.h"
@@ -17,9 +18,9 @@ double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& 
 
 namespace {
 // Bits of a program key, one per compile-time switch of raycast.frag.
-constexpr const char* kDefines[] = {"EXACT_FILTERING",   "SHADING", "BACK_TO_FRONT",
-                                    "EARLY_TERMINATION", "JITTER",  "MIP",
-                                    "ASSOCIATED",        "ORTHO",   "COUNT_SAMPLES"};
+constexpr const char* kDefines[] = {
+    "EXACT_FILTERING", "SHADING", "BACK_TO_FRONT", "EARLY_TERMINATION", "JITTER", "MIP",
+    "ASSOCIATED",      "ORTHO",   "COUNT_SAMPLES", "SKIPPING"};
 enum Bit : std::uint32_t {
   kExact = 1u << 0,
   kShading = 1u << 1,
@@ -30,6 +31,7 @@ enum Bit : std::uint32_t {
   kAssociated = 1u << 6,
   kOrtho = 1u << 7,
   kCount = 1u << 8,
+  kSkipping = 1u << 9,
 };
 }  // namespace
 
@@ -50,6 +52,75 @@ GLuint RayCaster::program(std::uint32_t key) {
   const GLuint id = p.id();
   programs_.emplace(key, std::move(p));
   return id;
+}
+
+void RayCaster::computeBlockRanges(const Volume& volume) {
+  for (int a = 0; a < 3; ++a) {
+    blocks_[static_cast<std::size_t>(a)] =
+        (volume.dims[static_cast<std::size_t>(a)] + kBlock - 1) / kBlock;
+  }
+  const std::size_t count = static_cast<std::size_t>(blocks_[0]) * blocks_[1] * blocks_[2];
+  blockMin_.assign(count, std::numeric_limits<float>::max());
+  blockMax_.assign(count, std::numeric_limits<float>::lowest());
+  // Each voxel widens the ranges of every block whose samples it can reach: trilinear samples in
+  // block b (voxels [8b, 8b + 8)) read voxels 8b - 1 ... 8b + 8.
+  auto firstBlock = [](int c) {
+    return std::max(0, static_cast<int>(std::ceil((c - kBlock) / double(kBlock))));
+  };
+  for (int z = 0; z < volume.dims[2]; ++z) {
+    const int bz0 = firstBlock(z);
+    const int bz1 = std::min(blocks_[2] - 1, (z + 1) / kBlock);
+    for (int y = 0; y < volume.dims[1]; ++y) {
+      const int by0 = firstBlock(y);
+      const int by1 = std::min(blocks_[1] - 1, (y + 1) / kBlock);
+      for (int x = 0; x < volume.dims[0]; ++x) {
+        const auto v = static_cast<float>(volume.value(x, y, z));
+        const int bx0 = firstBlock(x);
+        const int bx1 = std::min(blocks_[0] - 1, (x + 1) / kBlock);
+        for (int bz = bz0; bz <= bz1; ++bz) {
+          for (int by = by0; by <= by1; ++by) {
+            for (int bx = bx0; bx <= bx1; ++bx) {
+              const std::size_t i =
+                  (static_cast<std::size_t>(bz) * blocks_[1] + by) * blocks_[0] + bx;
+              blockMin_[i] = std::min(blockMin_[i], v);
+              blockMax_[i] = std::max(blockMax_[i], v);
+            }
+          }
+        }
+      }
+    }
+  }
+  occupancy_ = gl::createTexture(GL_TEXTURE_3D);
+  glTextureStorage3D(occupancy_.id(), 1, GL_R8UI, blocks_[0], blocks_[1], blocks_[2]);
+  glTextureParameteri(occupancy_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(occupancy_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+void RayCaster::updateOccupancy(const BakedTable& table) {
+  if (!occupancy_) {
+    return;
+  }
+  // Entries with opacity > 0, as prefix counts: a block is occupied when any entry its value range
+  // can interpolate between (widened by one entry for float rounding) is.
+  std::vector<int> prefix(static_cast<std::size_t>(table.size) + 1, 0);
+  for (int i = 0; i < table.size; ++i) {
+    prefix[static_cast<std::size_t>(i) + 1] =
+        prefix[static_cast<std::size_t>(i)] +
+        (table.rgba[static_cast<std::size_t>(i) * 4 + 3] > 0.0f ? 1 : 0);
+  }
+  const double scale = (table.size - 1) / (table.hi - table.lo);
+  std::vector<std::uint8_t> occ(blockMin_.size());
+  for (std::size_t b = 0; b < occ.size(); ++b) {
+    const double u0 = (blockMin_[b] - table.lo) * scale;
+    const double u1 = (blockMax_[b] - table.lo) * scale;
+    const int i0 = std::clamp(static_cast<int>(std::floor(u0)) - 1, 0, table.size - 1);
+    const int i1 = std::clamp(static_cast<int>(std::ceil(u1)) + 1, 0, table.size - 1);
+    occ[b] =
+        prefix[static_cast<std::size_t>(i1) + 1] - prefix[static_cast<std::size_t>(i0)] > 0 ? 1 : 0;
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage3D(occupancy_.id(), 0, 0, 0, 0, blocks_[0], blocks_[1], blocks_[2],
+                      GL_RED_INTEGER, GL_UNSIGNED_BYTE, occ.data());
 }
 
 RayCaster::RayCaster()
@@ -116,6 +187,7 @@ void RayCaster::setVolume(const Volume& volume) {
                 "); is it too large for the GPU?");
   }
   volumeTex_ = std::move(tex);
+  computeBlockRanges(volume);
   extent_ = volume.extent();
   dims_ = volume.dims;
   voxelLength_ = volume.voxelLength();
@@ -160,6 +232,7 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
     glTextureParameteri(tableTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   }
   glTextureSubImage1D(tableTex_.id(), 0, 0, size, GL_RGBA, GL_FLOAT, table.rgba.data());
+  updateOccupancy(table);
   tableTf_ = &tf;
   tableTfVersion_ = tf.version();
   tableSize_ = size;
@@ -197,6 +270,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   key |= settings.associated ? kAssociated : 0u;
   key |= frame.orthographic ? kOrtho : 0u;
   key |= countSamples ? kCount : 0u;
+  key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
   const GLuint p = program(key);
   glUseProgram(p);
   auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
@@ -232,6 +306,8 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
   glBindTextureUnit(0, volumeTex_.id());
   glBindTextureUnit(1, tableTex_.id());
+  glBindTextureUnit(2, occupancy_.id());
+  set3("uBlocks", glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(kBlock));
   glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   glDisable(GL_BLEND);

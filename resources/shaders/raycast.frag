@@ -9,7 +9,7 @@
 // meets): software rasterisers such as llvmpipe execute both sides of a uniform branch under a
 // mask, and even GPUs keep registers for code they never run. Defines, each 0 or 1:
 // EXACT_FILTERING, SHADING, BACK_TO_FRONT, EARLY_TERMINATION, JITTER, MIP, ASSOCIATED, ORTHO,
-// COUNT_SAMPLES.
+// COUNT_SAMPLES, SKIPPING.
 
 layout(binding = 0) uniform sampler3D uVolume;
 layout(binding = 1) uniform sampler1D uTable;
@@ -37,6 +37,13 @@ uniform vec3 uBackground;
 uniform vec4 uPhong;         // ambient, diffuse, specular, shininess
 uniform vec3 uVoxel;         // one texel in texture coordinates (for gradients)
 uniform vec3 uGradScale;     // texture-value gradient to data units per world unit
+
+// Empty-space skipping (SKIPPING): one texel per block of voxels, 0 where every sample the block
+// can produce classifies to opacity 0. Skipped samples would composite as the identity (C = Ĉ·0),
+// so the image is the same bit for bit; only with associated colours (off, transparent samples
+// still add colour) and in front-to-back compositing.
+layout(binding = 2) uniform usampler3D uOccupancy;
+uniform vec3 uBlocks;        // blocks per axis as texture coordinates scale: tc * uBlocks = block
 
 out vec4 fragColor;
 
@@ -213,9 +220,28 @@ void main() {
   }
 #else
   bool done = false;
-  for (int k = 0; k < n - 1; ++k) {
+#if SKIPPING
+  // Ray direction components of 0 would make 0/0 at block faces.
+  vec3 safeD = mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
+  ivec3 lastBlock = textureSize(uOccupancy, 0) - 1;
+#endif
+  for (int k = 0; k < n - 1;) {
+#if SKIPPING
+    vec3 tc = tcO + tcD * (t0 + (float(k) + offset) * uDt);
+    ivec3 b = clamp(ivec3(floor(tc * uBlocks)), ivec3(0), lastBlock);
+    if (texelFetch(uOccupancy, b, 0).r == 0u) {
+      // Leave the block: the first sample at or past the ray's exit from it.
+      vec3 ta = (vec3(b) / uBlocks - tcO) / safeD;
+      vec3 tb = (vec3(b + 1) / uBlocks - tcO) / safeD;
+      vec3 tx = max(ta, tb);
+      float tExit = min(min(tx.x, tx.y), tx.z);
+      k = max(k + 1, int(ceil((tExit - t0) / uDt - offset)));
+      continue;
+    }
+#endif
     composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
     ++taken;
+    ++k;
 #if EARLY_TERMINATION
     if (A >= uErtThreshold) {
       done = true;

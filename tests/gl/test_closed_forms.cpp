@@ -144,6 +144,7 @@ TEST_F(Marschner, FrontToBackEqualsBackToFront) {
       s.step = step;
       s.associated = associated;
       s.earlyTermination = false;
+      s.emptySpaceSkipping = false;  // so that both orders take the same samples
       const Image ftb = render(ml(), marschnerLobbBand(), s, view(), 64, 64);
       s.compositing = Compositing::BackToFront;
       const Image btf = render(ml(), marschnerLobbBand(), s, view(), 64, 64);
@@ -157,6 +158,7 @@ TEST_F(Marschner, FrontToBackEqualsBackToFront) {
 TEST_F(Marschner, EarlyTerminationStaysWithinItsBoundAndSavesSamples) {
   RenderSettings s;
   s.earlyTermination = false;
+  s.emptySpaceSkipping = false;  // count the samples termination saves, not those skipping saves
   const Image full = render(ml(), opaqueRamp(), s, view(), 64, 64);
   for (double t : {0.8, 0.9, 0.99}) {
     s.earlyTermination = true;
@@ -199,4 +201,42 @@ TEST_F(Marschner, OpacityCorrectionMakesTheImageIndependentOfTheStep) {
   RecordProperty("rmse_correction_off", std::to_string(rmseOff));
   EXPECT_LT(rmseOn, 0.01);
   EXPECT_LT(rmseOn * 10.0, rmseOff);
+}
+
+TEST_F(Marschner, EmptySpaceSkippingGivesTheSameImageWithFewerSamples) {
+  // The band TF leaves most of the volume transparent: skipping must not change a single pixel.
+  struct Case {
+    const char* what;
+    RenderSettings s;
+    Camera c;
+  };
+  std::vector<Case> cases;
+  RenderSettings base;
+  cases.push_back({"default", base, Camera{}});
+  RenderSettings s = base;
+  s.jitter = true;
+  s.step = 0.8;
+  cases.push_back({"jitter, step 0.8", s, Camera{}});
+  s = base;
+  s.shading.enabled = true;
+  s.exactFiltering = false;
+  cases.push_back({"shading, texture filtering", s, Camera{}});
+  s = base;
+  s.earlyTermination = false;
+  s.opacityCorrection = false;
+  Camera top;
+  top.projection = Projection::Orthographic;
+  top.elevation = 90;
+  cases.push_back({"orthographic top, no correction", s, top});
+  for (const auto& c : cases) {
+    RenderSettings on = c.s;
+    RenderSettings off = c.s;
+    off.emptySpaceSkipping = false;
+    const Image a = render(ml(), marschnerLobbBand(), on, c.c, 64, 64);
+    const Image b = render(ml(), marschnerLobbBand(), off, c.c, 64, 64);
+    std::cout << c.what << ": samples " << a.stats.samples << " with skipping, " << b.stats.samples
+              << " without; max difference " << maxAbsDiff(a, b) << "\n";
+    EXPECT_LE(maxAbsDiff(a, b), 1e-7) << c.what;
+    EXPECT_LT(a.stats.samples, b.stats.samples) << c.what;
+  }
 }

@@ -15,8 +15,11 @@ namespace {
 
 class GpuVsCpu : public GlTest {
  protected:
-  static double compare(const Volume& v, const TransferFunction& tf, const RenderSettings& s,
+  static double compare(const Volume& v, const TransferFunction& tf, const RenderSettings& settings,
                         const Camera& cam, int w, int h) {
+    // The reference takes every sample; skipping (tested on its own) would change the counts.
+    RenderSettings s = settings;
+    s.emptySpaceSkipping = false;
     const Image gpu = render(v, tf, s, cam, w, h);
     double worst = 0.0;
     std::uint64_t cpuSamples = 0;

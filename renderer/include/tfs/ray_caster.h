@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <vector>
 
 #include "tfs/gl.h"
 #include "tfs/render_settings.h"
@@ -51,6 +52,8 @@ class RayCaster {
 
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
+  void computeBlockRanges(const Volume& volume);
+  void updateOccupancy(const BakedTable& table);
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
   GLuint program(std::uint32_t key);
 
@@ -59,6 +62,14 @@ class RayCaster {
   gl::Texture volumeTex_;
   gl::Texture tableTex_;
   gl::Buffer counter_;
+  gl::Texture occupancy_;
+
+  // Empty-space skipping: min/max data value per block of kBlock voxels (one voxel of apron, the
+  // trilinear support), and the occupancy derived from them and the current table.
+  static constexpr int kBlock = 8;
+  std::array<int, 3> blocks_{0, 0, 0};
+  std::vector<float> blockMin_;
+  std::vector<float> blockMax_;
 
   glm::dvec3 extent_{1.0};
   std::array<int, 3> dims_{0, 0, 0};

@@ -34,6 +34,9 @@ struct RenderSettings {
   /// Trilinear interpolation in float in the shader (exact) instead of the texture unit's
   /// fixed-point filtering (faster on GPUs, errors up to ~1/512 of a neighbour step).
   bool exactFiltering = true;
+  /// Skip blocks where every sample classifies to opacity 0 (front-to-back, associated colours):
+  /// the same image, fewer samples.
+  bool emptySpaceSkipping = true;
   glm::dvec3 background{0.0, 0.0, 0.0};
   Shading shading;
   int tableSize = 4096;  ///< entries of the baked TF table (>= 1024)
