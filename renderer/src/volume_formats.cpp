@@ -19,18 +19,15 @@
 #include <memory>
 #include <sstream>
 
+#include "text_util.h"
 #include "tfs/error.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
+using detail::lower;
+using detail::splitWords;
 
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 void progress(LoadControl* control, double f) {
   if (control != nullptr) {
@@ -60,16 +57,6 @@ void convertTo(const std::uint8_t* src, std::size_t count, Volume& v) {
       put<float>(v.data.data(), i, static_cast<float>(s));
     }
   }
-}
-
-std::vector<std::string> words(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> out;
-  std::string w;
-  while (in >> w) {
-    out.push_back(w);
-  }
-  return out;
 }
 
 double number(const std::string& path, const std::string& field, const std::string& text) {
@@ -244,7 +231,7 @@ Volume parseNpy(const std::uint8_t* data, std::size_t size, const std::string& w
   shapeText.erase(std::remove(shapeText.begin(), shapeText.end(), '('), shapeText.end());
   shapeText.erase(std::remove(shapeText.begin(), shapeText.end(), ')'), shapeText.end());
   std::vector<long long> shape;
-  for (const auto& w : words(shapeText)) {
+  for (const auto& w : splitWords(shapeText)) {
     try {
       shape.push_back(std::stoll(w));
     } catch (const std::exception&) {
@@ -439,7 +426,7 @@ Volume loadMetaImage(const std::string& path, LoadControl* control) {
     return it->second;
   };
   const std::string& file = field("ElementDataFile");
-  const auto dimWords = words(field("DimSize"));
+  const auto dimWords = splitWords(field("DimSize"));
   const long long ndims =
       fields.count("NDims") ? static_cast<long long>(number(path, "NDims", fields["NDims"])) : 3;
   if (ndims != 3 || dimWords.size() != 3) {
@@ -475,7 +462,7 @@ Volume loadMetaImage(const std::string& path, LoadControl* control) {
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   const std::string spacingKey = fields.count("ElementSpacing") ? "ElementSpacing" : "ElementSize";
   if (fields.count(spacingKey)) {
-    const auto w = words(fields[spacingKey]);
+    const auto w = splitWords(fields[spacingKey]);
     if (w.size() != 3) {
       throw InputError(path + ": " + spacingKey + ": expected 3 values");
     }
@@ -496,7 +483,7 @@ Volume loadMetaImage(const std::string& path, LoadControl* control) {
   std::string dataPath = path;
   std::size_t offset = dataOffset;
   if (file != "LOCAL") {
-    if (file == "LIST" || words(file).size() > 1) {
+    if (file == "LIST" || splitWords(file).size() > 1) {
       throw InputError(path + ": ElementDataFile: file lists are not supported");
     }
     fs::path p(file);

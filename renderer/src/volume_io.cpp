@@ -16,11 +16,14 @@
 #include <numbers>
 #include <sstream>
 
+#include "text_util.h"
 #include "tfs/error.h"
 #include "tfs/volume_formats.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
+using detail::lower;
+using detail::splitWords;
 
 namespace {
 
@@ -34,22 +37,6 @@ std::string trim(std::string_view s) {
     --b;
   }
   return std::string(s.substr(a, b - a));
-}
-
-std::vector<std::string> splitWords(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> out;
-  std::string w;
-  while (in >> w) {
-    out.push_back(w);
-  }
-  return out;
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
 }
 
 bool parseLongLong(const std::string& s, long long& out) {
