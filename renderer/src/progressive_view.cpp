@@ -53,10 +53,11 @@ void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
                   {preview_->framebuffer(), 0, 0, preview_->width(), preview_->height()});
     glFinish();
     status_.lastPassMs = msSince(t0);
-    // Aim the preview at a few tens of milliseconds.
-    if (status_.lastPassMs > 0.75 * budgetMs * 2.0 && status_.previewDivisor < 16) {
+    // Keep the preview pass within about half the frame budget: the UI and the presentation need
+    // the rest. Halving the divisor quadruples the cost, so step down only when far under.
+    if (status_.lastPassMs > 0.6 * budgetMs && status_.previewDivisor < 16) {
       ++status_.previewDivisor;
-    } else if (status_.lastPassMs < 0.2 * budgetMs * 2.0 && status_.previewDivisor > 1) {
+    } else if (status_.lastPassMs < 0.12 * budgetMs && status_.previewDivisor > 1) {
       --status_.previewDivisor;
     }
     status_.rowsDone = 0;
