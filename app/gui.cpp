@@ -276,7 +276,6 @@ void App::loadPresetFile(const std::string& path) {
     tfIsDefault_ = false;
     presetPath_ = path;
     editor_.history.commit(tf_);
-    editor_.viewSet = editor_.viewSet && true;
     message_ = "loaded preset " + path;
     messageUntil_ = glfwGetTime() + 3.0;
   } catch (const std::exception& e) {

@@ -72,11 +72,9 @@ Format formatOf(const OIIO::ImageSpec& spec) {
 
 /// Reads channel 0 of the current subimage of `in` into `dst`.
 void readSlice(OIIO::ImageInput& in, const std::string& where, const Format& f, std::uint8_t* dst) {
-  const OIIO::ImageSpec& spec = in.spec();
   if (!in.read_image(in.current_subimage(), 0, 0, 1, f.desc, dst)) {
     throw InputError(where + ": cannot read the pixels: " + in.geterror());
   }
-  (void)spec;
 }
 
 }  // namespace
