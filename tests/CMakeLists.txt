@@ -49,3 +49,7 @@ if(TFS_BUILD_GUI)
   add_dependencies(tfs_gui_tests tfstudio)
   gtest_discover_tests(tfs_gui_tests PROPERTIES LABELS "gui;gl" DISCOVERY_TIMEOUT 60)
 endif()
+
+# A small converter for scripts/convert-slicer-presets (not a test).
+add_executable(tfs_convert_tf tools_convert_tf.cpp)
+target_link_libraries(tfs_convert_tf PRIVATE tfs_renderer tfs_warnings)
