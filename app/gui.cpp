@@ -119,6 +119,8 @@ class App {
   void rescanUserPresets();
 
   // frame parts
+  void openVolumeDialog();
+  void openSavePresetDialog();
   void drawMenu();
   void drawLeftPanel();
   void drawEditorPanel();
@@ -284,17 +286,29 @@ void App::loadPresetFile(const std::string& path) {
   }
 }
 
+// The menu and the shortcuts open the same dialogs, from one place each.
+void App::openVolumeDialog() {
+  dialogPurpose_ = DialogPurpose::OpenVolume;
+  dialog_.open("Open volume", ui::FileDialog::Mode::Open,
+               p_.lastVolume.empty() ? fs::current_path() : fs::path(p_.lastVolume).parent_path(),
+               kVolumeExtensions);
+}
+
+void App::openSavePresetDialog() {
+  dialogPurpose_ = DialogPurpose::SavePreset;
+  std::error_code ec;
+  fs::create_directories(userPresetDir(), ec);
+  dialog_.open("Save preset", ui::FileDialog::Mode::Save, userPresetDir(), {".json"},
+               tf_.name + ".json");
+}
+
 void App::drawMenu() {
   if (!ImGui::BeginMainMenuBar()) {
     return;
   }
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open volume...", "Ctrl+O")) {
-      dialogPurpose_ = DialogPurpose::OpenVolume;
-      dialog_.open(
-          "Open volume", ui::FileDialog::Mode::Open,
-          p_.lastVolume.empty() ? fs::current_path() : fs::path(p_.lastVolume).parent_path(),
-          kVolumeExtensions);
+      openVolumeDialog();
     }
     if (ImGui::MenuItem("Load preset...")) {
       dialogPurpose_ = DialogPurpose::LoadPreset;
@@ -311,11 +325,7 @@ void App::drawMenu() {
                    tf_.name + ".1dt");
     }
     if (ImGui::MenuItem("Save preset as...", "Ctrl+S")) {
-      dialogPurpose_ = DialogPurpose::SavePreset;
-      std::error_code ec;
-      fs::create_directories(userPresetDir(), ec);
-      dialog_.open("Save preset", ui::FileDialog::Mode::Save, userPresetDir(), {".json"},
-                   tf_.name + ".json");
+      openSavePresetDialog();
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) {
@@ -638,15 +648,10 @@ void App::handleViewInput() {
     }
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
-    dialogPurpose_ = DialogPurpose::OpenVolume;
-    dialog_.open("Open volume", ui::FileDialog::Mode::Open, fs::current_path(), kVolumeExtensions);
+    openVolumeDialog();
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-    dialogPurpose_ = DialogPurpose::SavePreset;
-    std::error_code ec;
-    fs::create_directories(userPresetDir(), ec);
-    dialog_.open("Save preset", ui::FileDialog::Mode::Save, userPresetDir(), {".json"},
-                 tf_.name + ".json");
+    openSavePresetDialog();
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) {
     wantScreenshot_ = true;
