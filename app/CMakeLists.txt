@@ -1,8 +1,13 @@
-# app: the tfstudio executable (command line now; the GUI wires ui/ and renderer/ here).
+# app: the tfstudio executable. The command line (render, bench, info) always builds; the GUI
+# (GLFW + Dear ImGui, wiring ui/ and renderer/) only with TFS_BUILD_GUI.
 add_library(tfs_app_options STATIC render_options.cpp)
-target_include_directories(tfs_app_options PUBLIC .)
+target_include_directories(tfs_app_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_app_options PUBLIC tfs_renderer CLI11::CLI11 PRIVATE tfs_warnings)
 
-add_executable(tfstudio main.cpp gui.cpp persist.cpp)
-target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_ui PkgConfig::GLFW PkgConfig::IMGUI
-  ${CMAKE_DL_LIBS} tfs_warnings)
+add_executable(tfstudio main.cpp)
+target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings)
+if(TFS_BUILD_GUI)
+  target_sources(tfstudio PRIVATE gui.cpp persist.cpp user_folders.cpp)
+  target_compile_definitions(tfstudio PRIVATE TFS_HAVE_GUI=1)
+  target_link_libraries(tfstudio PRIVATE tfs_ui PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+endif()

@@ -1,6 +1,6 @@
 // The GUI frame loop: input, panels, progressive rendering, compare view, loading, persistence.
 // GLFW and the ImGui backends live here; the widgets are in ui/, the rendering in renderer/.
-#include "gui.h"
+#include "app/gui.h"
 
 #include <epoxy/gl.h>
 // GLFW after epoxy: epoxy provides the GL declarations.
@@ -19,19 +19,20 @@
 #include <memory>
 #include <optional>
 
-#include "file_dialog.h"
-#include "persist.h"
-#include "settings_panel.h"
-#include "tf_editor.h"
-#include "tfs/error.h"
-#include "tfs/headless_context.h"
-#include "tfs/image_io.h"
-#include "tfs/preset_io.h"
-#include "tfs/preset_library.h"
-#include "tfs/progressive_view.h"
-#include "tfs/ray_caster.h"
-#include "tfs/tf_formats.h"
-#include "tfs/volume_io.h"
+#include "app/persist.h"
+#include "app/user_folders.h"
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/formats/tf/tf_formats.h"
+#include "renderer/formats/volume/volume_loader.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/image/image_io.h"
+#include "renderer/render/progressive_view.h"
+#include "renderer/render/ray_caster.h"
+#include "renderer/tf/preset_library.h"
+#include "ui/file_dialog.h"
+#include "ui/settings_panel.h"
+#include "ui/tf_editor.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;

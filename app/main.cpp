@@ -8,12 +8,14 @@
 #include <iostream>
 #include <numeric>
 
-#include "gui.h"
-#include "render_options.h"
-#include "tfs/error.h"
-#include "tfs/headless_context.h"
-#include "tfs/image_io.h"
-#include "tfs/ray_caster.h"
+#ifdef TFS_HAVE_GUI
+#include "app/gui.h"
+#endif
+#include "app/render_options.h"
+#include "renderer/core/error.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/image/image_io.h"
+#include "renderer/render/ray_caster.h"
 
 namespace {
 
@@ -130,6 +132,13 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   return kExitOk;
 }
 
+#ifndef TFS_HAVE_GUI
+int runGuiCommand(int /*argc*/, char** /*argv*/) {
+  std::cerr << "error: this tfstudio was built without the GUI (TFS_BUILD_GUI=OFF); use "
+               "`tfstudio render`, `bench` or `info`\n";
+  return kExitNoGl;
+}
+#else
 int runGuiCommand(int argc, char** argv) {
   CLI::App cli{
       "TF Studio: edit a transfer function and see the volume rendered live.\n"
@@ -168,6 +177,7 @@ int runGuiCommand(int argc, char** argv) {
   }
   return app::runGui(o);
 }
+#endif
 
 int run(int argc, char** argv) {
   if (argc < 2 || (std::string(argv[1]) != "render" && std::string(argv[1]) != "bench" &&

@@ -1,12 +1,13 @@
 // GUI state persistence.
-#include "persist.h"
+#include "app/persist.h"
 
 #include <filesystem>
 #include <fstream>
 
-#include "tfs/error.h"
-#include "tfs/preset_io.h"
-#include "tfs/preset_library.h"
+#include "app/user_folders.h"
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/tf/preset_library.h"
 
 namespace tfs::app {
 using nlohmann::json;

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "settings_panel.h"
-#include "tfs/render_settings.h"
+#include "renderer/render/render_settings.h"
+#include "ui/settings_panel.h"
 
 namespace tfs::app {
 

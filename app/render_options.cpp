@@ -1,13 +1,13 @@
 // Parsing and validation of the render options into the renderer's models.
-#include "render_options.h"
+#include "app/render_options.h"
 
 #include <charconv>
 #include <cmath>
 #include <sstream>
 
-#include "tfs/error.h"
-#include "tfs/preset_io.h"
-#include "tfs/tf_formats.h"
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/formats/tf/tf_formats.h"
 
 #include <iostream>
 

@@ -6,10 +6,10 @@
 #include <optional>
 #include <string>
 
-#include "tfs/render_settings.h"
-#include "tfs/transfer_function.h"
-#include "tfs/volume.h"
-#include "tfs/volume_io.h"
+#include "renderer/formats/volume/volume_loader.h"
+#include "renderer/render/render_settings.h"
+#include "renderer/tf/transfer_function.h"
+#include "renderer/volume/volume.h"
 
 namespace tfs::app {
 

@@ -3,9 +3,10 @@
 
 #include <memory>
 
-#include "tfs/headless_context.h"
-#include "tfs/ray_caster.h"
-#include "tfs/volume_io.h"
+#include "renderer/formats/volume/readers.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/render/ray_caster.h"
+#include "renderer/volume/synthetic.h"
 
 using namespace tfs;
 

@@ -1,22 +1,36 @@
 # renderer: the core library. No ImGui and no GLFW here (see STYLE.md); the GL loader is libepoxy,
-# which works with EGL (headless) and with the GLFW window the app makes.
+# which works with EGL (headless) and with the GLFW window the app makes. One folder per concern
+# (README "Layout"); headers sit beside their sources and are included from the project root
+# ("renderer/volume/volume.h").
 add_library(tfs_renderer STATIC
-  src/camera.cpp
-  src/cpu_reference.cpp
-  src/gl.cpp
-  src/headless_context.cpp
-  src/image_io.cpp
-  src/image_stack.cpp
-  src/preset_io.cpp
-  src/preset_library.cpp
-  src/progressive_view.cpp
-  src/ray_caster.cpp
-  src/tf_formats.cpp
-  src/transfer_function.cpp
-  src/volume.cpp
-  src/volume_formats.cpp
-  src/volume_io.cpp)
-target_include_directories(tfs_renderer PUBLIC include)
+  formats/tf/import_util.cpp
+  formats/tf/paraview.cpp
+  formats/tf/preset_io.cpp
+  formats/tf/tf_export.cpp
+  formats/tf/tf_formats.cpp
+  formats/volume/dicom.cpp
+  formats/volume/image_stack.cpp
+  formats/volume/invesalius.cpp
+  formats/volume/io_util.cpp
+  formats/volume/metaimage.cpp
+  formats/volume/nifti.cpp
+  formats/volume/nrrd.cpp
+  formats/volume/numpy.cpp
+  formats/volume/openvdb.cpp
+  formats/volume/raw.cpp
+  formats/volume/volume_loader.cpp
+  gl/gl.cpp
+  gl/headless_context.cpp
+  image/image_diff.cpp
+  image/image_io.cpp
+  render/camera.cpp
+  render/progressive_view.cpp
+  render/ray_caster.cpp
+  tf/preset_library.cpp
+  tf/transfer_function.cpp
+  volume/synthetic.cpp
+  volume/volume.cpp)
+target_include_directories(tfs_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_renderer
   PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::EPOXY
   PRIVATE tfs_warnings PkgConfig::OIIO ZLIB::ZLIB PkgConfig::EGL PkgConfig::LIBZIP PkgConfig::PUGIXML

@@ -5,6 +5,12 @@ set(TFS_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 get_filename_component(TFS_SHARED_FIXTURES ${PROJECT_SOURCE_DIR}/../shared/fixtures/tf ABSOLUTE)
 file(MAKE_DIRECTORY ${TFS_TEST_OUTPUT_DIR})
 
+# The CPU reference of the optical model (double precision, per ray): an oracle for the tests,
+# not shipped in the app.
+add_library(tfs_reference STATIC support/cpu_reference.cpp)
+target_include_directories(tfs_reference PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tfs_reference PUBLIC tfs_renderer PRIVATE tfs_warnings)
+
 add_executable(tfs_unit_tests
   unit/test_transfer_function.cpp
   unit/test_preset_io.cpp
@@ -14,7 +20,7 @@ add_executable(tfs_unit_tests
   unit/test_volume_formats.cpp
   unit/test_tf_formats.cpp
   unit/test_image_stack.cpp)
-target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
+target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
@@ -27,7 +33,7 @@ add_executable(tfs_gl_tests
   gl/test_reference.cpp
   gl/test_baselines.cpp
   gl/test_tf_fixtures_render.cpp)
-target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main PkgConfig::OIIO)
+target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines")

@@ -2,9 +2,9 @@
 // used by scripts/convert-slicer-presets to make built-ins from Slicer's presets.
 #include <iostream>
 
-#include "tfs/error.h"
-#include "tfs/preset_io.h"
-#include "tfs/tf_formats.h"
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/formats/tf/tf_formats.h"
 
 int main(int argc, char** argv) {
   if (argc < 3) {

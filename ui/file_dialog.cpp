@@ -1,12 +1,12 @@
 // ImGui file browser.
-#include "file_dialog.h"
+#include "ui/file_dialog.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstring>
 
-#include "tf_editor.h"
+#include "ui/tf_editor.h"
 
 namespace tfs::ui {
 namespace fs = std::filesystem;

@@ -1,11 +1,11 @@
 // Render settings, compare and camera panels.
-#include "settings_panel.h"
+#include "ui/settings_panel.h"
 
 #include <imgui.h>
 
 #include <algorithm>
 
-#include "tf_editor.h"
+#include "ui/tf_editor.h"
 
 namespace tfs::ui {
 

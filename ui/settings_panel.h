@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "tfs/image_diff.h"
-#include "tfs/render_settings.h"
-#include "tfs/transfer_function.h"
+#include "renderer/image/image_diff.h"
+#include "renderer/render/render_settings.h"
+#include "renderer/tf/transfer_function.h"
 
 namespace tfs::ui {
 

@@ -1,5 +1,5 @@
 // Transfer-function editor canvas: histogram, opacity points and Gaussians, colour bar and stops.
-#include "tf_editor.h"
+#include "ui/tf_editor.h"
 
 #include <algorithm>
 #include <cmath>

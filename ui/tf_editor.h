@@ -6,9 +6,9 @@
 
 #include <imgui.h>
 
-#include "tf_history.h"
-#include "tfs/transfer_function.h"
-#include "tfs/volume.h"
+#include "renderer/tf/transfer_function.h"
+#include "renderer/volume/volume.h"
+#include "ui/tf_history.h"
 
 namespace tfs::ui {
 

@@ -1,5 +1,5 @@
 // Undo/redo history.
-#include "tf_history.h"
+#include "ui/tf_history.h"
 
 namespace tfs::ui {
 

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "tfs/transfer_function.h"
+#include "renderer/tf/transfer_function.h"
 
 namespace tfs::ui {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tfs/gl.h"
+#include "renderer/gl/gl.h"
 
 namespace tfs::test {
 

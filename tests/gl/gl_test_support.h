@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "tfs/headless_context.h"
-#include "tfs/ray_caster.h"
-#include "tfs/volume.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/render/ray_caster.h"
+#include "renderer/volume/volume.h"
 
 namespace tfs::test {
 

@@ -10,8 +10,9 @@
 #include <filesystem>
 
 #include "gl_test_support.h"
-#include "tfs/image_io.h"
-#include "tfs/volume_io.h"
+#include "renderer/formats/volume/readers.h"
+#include "renderer/image/image_io.h"
+#include "renderer/volume/synthetic.h"
 
 using namespace tfs;
 using namespace tfs::test;

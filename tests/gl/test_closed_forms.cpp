@@ -5,7 +5,8 @@
 #include <iostream>
 
 #include "gl_test_support.h"
-#include "tfs/volume_io.h"
+#include "renderer/formats/volume/readers.h"
+#include "renderer/volume/synthetic.h"
 
 using namespace tfs;
 using namespace tfs::test;

@@ -5,8 +5,9 @@
 #include <iostream>
 
 #include "gl_test_support.h"
-#include "tfs/cpu_reference.h"
-#include "tfs/volume_io.h"
+#include "renderer/formats/volume/readers.h"
+#include "renderer/volume/synthetic.h"
+#include "tests/support/cpu_reference.h"
 
 using namespace tfs;
 using namespace tfs::test;

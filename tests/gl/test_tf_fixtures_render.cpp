@@ -5,8 +5,9 @@
 #include <filesystem>
 
 #include "gl_test_support.h"
-#include "tfs/tf_formats.h"
-#include "tfs/volume_io.h"
+#include "renderer/formats/tf/tf_formats.h"
+#include "renderer/formats/volume/readers.h"
+#include "renderer/volume/synthetic.h"
 
 using namespace tfs;
 using namespace tfs::test;

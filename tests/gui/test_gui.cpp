@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "tfs/image_io.h"
+#include "renderer/image/image_io.h"
 
 namespace fs = std::filesystem;
 

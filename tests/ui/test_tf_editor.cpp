@@ -5,8 +5,8 @@
 
 #include <functional>
 
-#include "settings_panel.h"
-#include "tf_editor.h"
+#include "ui/settings_panel.h"
+#include "ui/tf_editor.h"
 
 using namespace tfs;
 using namespace tfs::ui;

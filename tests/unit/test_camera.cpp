@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "tfs/camera.h"
+#include "renderer/render/camera.h"
 
 using namespace tfs;
 

@@ -4,9 +4,9 @@
 
 #include <cstdlib>
 
+#include "renderer/core/error.h"
+#include "renderer/formats/volume/readers.h"
 #include "test_support.h"
-#include "tfs/error.h"
-#include "tfs/volume_formats.h"
 
 using namespace tfs;
 using tfs::test::messageOf;

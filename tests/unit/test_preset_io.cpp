@@ -4,10 +4,10 @@
 
 #include <set>
 
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/tf/preset_library.h"
 #include "test_support.h"
-#include "tfs/error.h"
-#include "tfs/preset_io.h"
-#include "tfs/preset_library.h"
 
 using namespace tfs;
 using tfs::test::messageOf;

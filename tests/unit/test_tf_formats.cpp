@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/tf_formats.h"
 #include "test_support.h"
-#include "tfs/error.h"
-#include "tfs/tf_formats.h"
 
 using namespace tfs;
 using tfs::test::messageOf;

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "tfs/error.h"
-#include "tfs/transfer_function.h"
+#include "renderer/core/error.h"
+#include "renderer/tf/transfer_function.h"
 
 using namespace tfs;
 

@@ -6,9 +6,9 @@
 
 #include <cstring>
 
+#include "renderer/core/error.h"
+#include "renderer/formats/volume/readers.h"
 #include "test_support.h"
-#include "tfs/error.h"
-#include "tfs/volume_formats.h"
 
 using namespace tfs;
 using tfs::test::messageOf;

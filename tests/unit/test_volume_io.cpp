@@ -4,9 +4,10 @@
 
 #include <cstring>
 
+#include "renderer/core/error.h"
+#include "renderer/formats/volume/readers.h"
+#include "renderer/volume/synthetic.h"
 #include "test_support.h"
-#include "tfs/error.h"
-#include "tfs/volume_io.h"
 
 using namespace tfs;
 using tfs::test::messageOf;

@@ -1,0 +1,339 @@
+// Preset JSON load/save (DESIGN.md §3) with errors that name the file, the JSON path and the
+// problem.
+#include "renderer/formats/tf/preset_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "renderer/core/error.h"
+
+namespace tfs {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string typeName(const json& j) {
+  if (j.is_null()) {
+    return "null";
+  }
+  if (j.is_boolean()) {
+    return "a boolean";
+  }
+  if (j.is_number()) {
+    return "a number";
+  }
+  if (j.is_string()) {
+    return "a string";
+  }
+  if (j.is_array()) {
+    return "an array";
+  }
+  return "an object";
+}
+
+struct Ctx {
+  const std::string& file;
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InputError(file + ": " + path + ": " + what);
+  }
+  double number(const json& j, const std::string& path) const {
+    if (!j.is_number()) {
+      fail(path, "expected a number, got " + typeName(j));
+    }
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) {
+      fail(path, "expected a finite number");
+    }
+    return v;
+  }
+  double unit(const json& j, const std::string& path) const {
+    const double v = number(j, path);
+    if (v < 0.0 || v > 1.0) {
+      std::ostringstream s;
+      s << "expected a number in [0, 1], got " << v;
+      fail(path, s.str());
+    }
+    return v;
+  }
+  const json& member(const json& obj, const std::string& key, const std::string& path) const {
+    auto it = obj.find(key);
+    if (it == obj.end()) {
+      fail(path, "missing key \"" + key + "\"");
+    }
+    return *it;
+  }
+  const json& array(const json& j, const std::string& path) const {
+    if (!j.is_array()) {
+      fail(path, "expected an array, got " + typeName(j));
+    }
+    return j;
+  }
+};
+
+template <typename Point>
+void checkOrder(const Ctx& ctx, const std::vector<Point>& pts, const char* curve) {
+  if (pts.empty()) {
+    ctx.fail(curve, "expected at least one point, the curve is empty");
+  }
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (pts[i].x > pts[i - 1].x) {
+      continue;
+    }
+    std::ostringstream s;
+    const std::string prev = std::string(curve) + "[" + std::to_string(i - 1) + "].x";
+    if (pts[i].x == pts[i - 1].x) {
+      s << "duplicate x = " << pts[i].x << " (same as " << prev
+        << "); x must be strictly increasing";
+    } else {
+      s << pts[i].x << " is less than " << prev << " = " << pts[i - 1].x
+        << " (unsorted); x must be strictly increasing";
+    }
+    ctx.fail(std::string(curve) + "[" + std::to_string(i) + "].x", s.str());
+  }
+}
+
+/// Where nlohmann's parser stopped: JSON has no NaN or Infinity, which other tools do write.
+std::string describeParseError(const std::string& text, const json::parse_error& e) {
+  std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+  std::size_t line = 1;
+  std::size_t col = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  std::size_t start = at;
+  while (start > 0 && std::isalpha(static_cast<unsigned char>(text[start - 1]))) {
+    --start;
+  }
+  std::string word;
+  for (std::size_t i = start; i < text.size() && std::isalpha(static_cast<unsigned char>(text[i]));
+       ++i) {
+    word.push_back(text[i]);
+  }
+  std::ostringstream s;
+  s << "invalid JSON at line " << line << ", column " << col << ": ";
+  if (word == "NaN" || word == "nan" || word == "Infinity" || word == "inf") {
+    s << word << " is not a number JSON allows; expected a finite number";
+  } else {
+    s << e.what();
+  }
+  return s.str();
+}
+
+}  // namespace
+
+TransferFunction presetFromJson(const json& doc, const std::string& file) {
+  const Ctx ctx{file};
+  if (!doc.is_object()) {
+    ctx.fail("(document)", "expected a JSON object, got " + typeName(doc));
+  }
+  const json& format = ctx.member(doc, "format", "(document)");
+  if (!format.is_string() || format.get<std::string>() != kPresetFormat) {
+    ctx.fail("format", std::string("expected \"") + kPresetFormat + "\", got " + format.dump());
+  }
+  const json& version = ctx.member(doc, "version", "(document)");
+  if (!version.is_number_integer()) {
+    ctx.fail("version", "expected an integer, got " + typeName(version));
+  }
+  if (version.get<long long>() != kPresetVersion) {
+    ctx.fail("version", "unknown version " + version.dump() + "; this TF Studio reads version " +
+                            std::to_string(kPresetVersion));
+  }
+  TransferFunction tf;
+  if (auto it = doc.find("name"); it != doc.end()) {
+    if (!it->is_string()) {
+      ctx.fail("name", "expected a string, got " + typeName(*it));
+    }
+    tf.name = it->get<std::string>();
+  } else {
+    tf.name = fs::path(file).stem().string();
+  }
+  if (auto it = doc.find("space"); it != doc.end()) {
+    if (!it->is_string() || (*it != "data" && *it != "normalized")) {
+      ctx.fail("space", "expected \"data\" or \"normalized\", got " + it->dump());
+    }
+    tf.space = *it == "data" ? TfSpace::Data : TfSpace::Normalized;
+  }
+  if (auto it = doc.find("referenceStep"); it != doc.end()) {
+    tf.referenceStep = ctx.number(*it, "referenceStep");
+    if (!(tf.referenceStep > 0.0)) {
+      ctx.fail("referenceStep", "expected a positive number of voxels, got " + it->dump());
+    }
+  }
+  const json& color = ctx.array(ctx.member(doc, "color", "(document)"), "color");
+  for (std::size_t i = 0; i < color.size(); ++i) {
+    const std::string at = "color[" + std::to_string(i) + "]";
+    const json& p = color[i];
+    if (!p.is_object()) {
+      ctx.fail(at, "expected an object {\"x\", \"rgb\"}, got " + typeName(p));
+    }
+    ColorPoint cp;
+    cp.x = ctx.number(ctx.member(p, "x", at), at + ".x");
+    const json& rgb = ctx.array(ctx.member(p, "rgb", at), at + ".rgb");
+    if (rgb.size() != 3) {
+      ctx.fail(at + ".rgb", "expected 3 numbers, got " + std::to_string(rgb.size()));
+    }
+    for (int c = 0; c < 3; ++c) {
+      cp.rgb[c] =
+          ctx.unit(rgb[static_cast<std::size_t>(c)], at + ".rgb[" + std::to_string(c) + "]");
+    }
+    tf.color.push_back(cp);
+  }
+  const json& opacity = ctx.array(ctx.member(doc, "opacity", "(document)"), "opacity");
+  for (std::size_t i = 0; i < opacity.size(); ++i) {
+    const std::string at = "opacity[" + std::to_string(i) + "]";
+    const json& p = opacity[i];
+    if (!p.is_object()) {
+      ctx.fail(at, "expected an object {\"x\", \"alpha\"}, got " + typeName(p));
+    }
+    OpacityPoint op;
+    op.x = ctx.number(ctx.member(p, "x", at), at + ".x");
+    op.alpha = ctx.unit(ctx.member(p, "alpha", at), at + ".alpha");
+    tf.opacity.push_back(op);
+  }
+  if (auto it = doc.find("gaussians"); it != doc.end()) {
+    const json& g = ctx.array(*it, "gaussians");
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const std::string at = "gaussians[" + std::to_string(i) + "]";
+      if (!g[i].is_object()) {
+        ctx.fail(at,
+                 "expected an object {\"center\", \"width\", \"height\"}, got " + typeName(g[i]));
+      }
+      GaussianBump b;
+      b.center = ctx.number(ctx.member(g[i], "center", at), at + ".center");
+      b.width = ctx.number(ctx.member(g[i], "width", at), at + ".width");
+      if (!(b.width > 0.0)) {
+        ctx.fail(at + ".width", "expected a positive number, got " + g[i]["width"].dump());
+      }
+      b.height = ctx.unit(ctx.member(g[i], "height", at), at + ".height");
+      tf.gaussians.push_back(b);
+    }
+  }
+  checkOrder(ctx, tf.color, "color");
+  checkOrder(ctx, tf.opacity, "opacity");
+
+  static const std::set<std::string> kKnown = {"format",        "version", "name",    "space",
+                                               "referenceStep", "color",   "opacity", "gaussians"};
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    if (!kKnown.count(it.key())) {
+      tf.extra[it.key()] = it.value();
+    }
+  }
+  return tf;
+}
+
+json presetToJson(const TransferFunction& tf) {
+  json doc = json::object();
+  doc["format"] = kPresetFormat;
+  doc["version"] = kPresetVersion;
+  doc["name"] = tf.name;
+  doc["space"] = tf.space == TfSpace::Data ? "data" : "normalized";
+  doc["referenceStep"] = tf.referenceStep;
+  json color = json::array();
+  for (const auto& p : tf.color) {
+    color.push_back({{"x", p.x}, {"rgb", {p.rgb.r, p.rgb.g, p.rgb.b}}});
+  }
+  doc["color"] = color;
+  json opacity = json::array();
+  for (const auto& p : tf.opacity) {
+    opacity.push_back({{"x", p.x}, {"alpha", p.alpha}});
+  }
+  doc["opacity"] = opacity;
+  if (!tf.gaussians.empty()) {
+    json g = json::array();
+    for (const auto& b : tf.gaussians) {
+      g.push_back({{"center", b.center}, {"width", b.width}, {"height", b.height}});
+    }
+    doc["gaussians"] = g;
+  }
+  for (auto it = tf.extra.begin(); it != tf.extra.end(); ++it) {
+    if (!doc.contains(it.key())) {
+      doc[it.key()] = it.value();
+    }
+  }
+  return doc;
+}
+
+TransferFunction loadPreset(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot open preset: " + std::strerror(errno));
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": " + describeParseError(text, e));
+  }
+  return presetFromJson(doc, path);
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = mkstemp(tmpl.data());
+  if (fd < 0) {
+    throw Error(path + ": cannot create a temporary file in " + dir.string() + ": " +
+                std::strerror(errno));
+  }
+  const char* p = content.data();
+  std::size_t left = content.size();
+  bool ok = true;
+  std::string why;
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      ok = false;
+      why = std::strerror(errno);
+      break;
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (ok && ::fsync(fd) != 0) {
+    ok = false;
+    why = std::strerror(errno);
+  }
+  if (::close(fd) != 0 && ok) {
+    ok = false;
+    why = std::strerror(errno);
+  }
+  // mkstemp makes the file 0600; a preset is an ordinary document.
+  ::chmod(tmpl.c_str(), 0644);
+  if (ok && std::rename(tmpl.c_str(), path.c_str()) != 0) {
+    ok = false;
+    why = std::strerror(errno);
+  }
+  if (!ok) {
+    ::unlink(tmpl.c_str());
+    throw Error(path + ": cannot write: " + why);
+  }
+}
+
+void savePreset(const TransferFunction& tf, const std::string& path) {
+  tf.validate(path);
+  writeFileAtomically(path, presetToJson(tf).dump(2) + "\n");
+}
+
+}  // namespace tfs

@@ -1,0 +1,31 @@
+// Preset files in the "tfstudio.transfer-function" JSON format, version 1 (DESIGN.md §3).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/tf/transfer_function.h"
+
+namespace tfs {
+
+inline constexpr const char* kPresetFormat = "tfstudio.transfer-function";
+inline constexpr int kPresetVersion = 1;
+
+/// Parses a preset document. Throws InputError "FILE: PATH: problem" (e.g.
+/// "bone.json: opacity[3].alpha: expected a number in [0, 1], got 1.5") on any malformed field.
+TransferFunction presetFromJson(const nlohmann::json& doc, const std::string& file);
+/// The preset document for `tf`, unknown keys from its source included.
+nlohmann::json presetToJson(const TransferFunction& tf);
+
+/// Loads a preset file. Throws InputError naming the file and the problem (unreadable, bad JSON
+/// with its line and column, or a bad field).
+TransferFunction loadPreset(const std::string& path);
+/// Saves atomically: writes a temporary file in the same folder, then renames it over `path`.
+/// Throws Error if the folder is not writable; `path` is then untouched.
+void savePreset(const TransferFunction& tf, const std::string& path);
+
+/// Writes `content` to `path` atomically (temporary file + fsync + rename). Throws Error.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace tfs

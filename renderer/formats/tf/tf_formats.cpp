@@ -1,0 +1,391 @@
+// Transfer-function import: detection of the format and the Slicer, Inviwo, Voreen and ImageVis3D
+// readers (ParaView maps in paraview.cpp, export in tf_export.cpp).
+#include "renderer/formats/tf/tf_formats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <glm/common.hpp>
+#include <pugixml.hpp>
+#include <sstream>
+
+#include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
+#include "renderer/formats/tf/import_util.h"
+#include "renderer/formats/tf/preset_io.h"
+
+namespace tfs {
+namespace fs = std::filesystem;
+using detail::finishImportedTf;
+using detail::fromParaView;
+using detail::lowerExtension;
+using detail::parseNumbers;
+using detail::readText;
+using nlohmann::json;
+
+namespace {
+
+// ---- Slicer ----
+TransferFunction fromSlicerCurves(const std::string& name, const std::vector<double>& opacity,
+                                  const std::vector<double>& color, const std::string& where) {
+  TransferFunction tf;
+  tf.name = name;
+  tf.space = TfSpace::Data;
+  if (opacity.empty() || static_cast<std::size_t>(opacity[0]) != opacity.size() - 1 ||
+      (opacity.size() - 1) % 2 != 0) {
+    throw InputError(
+        where + ": scalarOpacity: expected a count followed by that many values (x, alpha pairs)");
+  }
+  if (color.empty() || static_cast<std::size_t>(color[0]) != color.size() - 1 ||
+      (color.size() - 1) % 4 != 0) {
+    throw InputError(where +
+                     ": colorTransfer: expected a count followed by that many values (x, r, g, b)");
+  }
+  for (std::size_t i = 1; i + 1 < opacity.size(); i += 2) {
+    tf.opacity.push_back({opacity[i], opacity[i + 1]});
+  }
+  for (std::size_t i = 1; i + 3 < color.size(); i += 4) {
+    tf.color.push_back({color[i], {color[i + 1], color[i + 2], color[i + 3]}});
+  }
+  finishImportedTf(tf, where);
+  return tf;
+}
+
+TransferFunction fromSlicerVp(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') {
+      line.pop_back();
+    }
+    if (!line.empty()) {
+      lines.push_back(line);
+    }
+  }
+  // interpolation, shade, ambient, diffuse, specular, specular power, scalar opacity,
+  // gradient opacity, colour transfer.
+  if (lines.size() < 9) {
+    throw InputError(
+        path + ": a Slicer .vp file has 9 lines (interpolation ... colour transfer), this has " +
+        std::to_string(lines.size()));
+  }
+  TransferFunction tf =
+      fromSlicerCurves(fs::path(path).stem().string(), parseNumbers(lines[6], path + ": line 7"),
+                       parseNumbers(lines[8], path + ": line 9"), path);
+  tf.extra["slicer.shade"] = lines[1] == "1";
+  return tf;
+}
+
+// ---- 1dt ----
+TransferFunction from1dt(const std::string& text, const std::string& path) {
+  const auto v = parseNumbers(text, path);
+  if (v.empty() || v[0] < 1 || v[0] != std::floor(v[0])) {
+    throw InputError(path + ": line 1: expected the number of entries");
+  }
+  const auto n = static_cast<std::size_t>(v[0]);
+  if (v.size() < 1 + 4 * n) {
+    throw InputError(path + ": expected " + std::to_string(n) + " lines of r g b a, found " +
+                     std::to_string((v.size() - 1) / 4));
+  }
+  TransferFunction tf;
+  tf.name = fs::path(path).stem().string();
+  tf.space = TfSpace::Normalized;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = n > 1 ? static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
+    const double* e = &v[1 + 4 * i];
+    tf.color.push_back({x, {e[0], e[1], e[2]}});
+    tf.opacity.push_back({x, e[3]});
+  }
+  finishImportedTf(tf, path);
+  return tf;
+}
+
+// ---- XML formats ----
+TransferFunction fromVoreen(const pugi::xml_node& tfNode, const std::string& path,
+                            std::vector<std::string>& warnings) {
+  TransferFunction tf;
+  tf.name = fs::path(path).stem().string();
+  tf.space = TfSpace::Data;
+  double d0 = 0.0;
+  double d1 = 1.0;
+  if (auto domain = tfNode.child("domain")) {
+    d0 = domain.attribute("x").as_double(0.0);
+    d1 = domain.attribute("y").as_double(1.0);
+  } else {
+    tf.space = TfSpace::Normalized;
+  }
+  auto addKey = [&](double x, const pugi::xml_node& c) {
+    if (!c) {
+      return;
+    }
+    const glm::dvec3 rgb(c.attribute("r").as_double() / 255.0, c.attribute("g").as_double() / 255.0,
+                         c.attribute("b").as_double() / 255.0);
+    tf.color.push_back({x, rgb});
+    tf.opacity.push_back({x, c.attribute("a").as_double() / 255.0});
+  };
+  int count = 0;
+  for (pugi::xml_node key = tfNode.child("Keys").child("key"); key; key = key.next_sibling("key")) {
+    const double t = key.child("intensity").attribute("value").as_double(-1.0);
+    if (t < 0.0) {
+      throw InputError(path + ": Keys/key[" + std::to_string(count) +
+                       "]/intensity: missing or negative");
+    }
+    const double x = d0 + t * (d1 - d0);
+    const bool split =
+        std::string(key.child("split").attribute("value").as_string("false")) == "true";
+    addKey(x, key.child("colorL"));
+    if (split) {
+      addKey(x, key.child("colorR"));  // becomes a point a hair to the right: a step
+    }
+    ++count;
+  }
+  if (count == 0) {
+    throw InputError(path + ": TransFuncIntensity has no Keys/key");
+  }
+  if (tfNode.child("threshold")) {
+    const double lo = tfNode.child("threshold").attribute("x").as_double(0.0);
+    const double hi = tfNode.child("threshold").attribute("y").as_double(1.0);
+    if (lo > 0.0 || hi < 1.0) {
+      warnings.push_back(tf.name + ": Voreen threshold [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "] not applied");
+    }
+  }
+  finishImportedTf(tf, path);
+  return tf;
+}
+
+TransferFunction fromInviwo(const pugi::xml_node& root, const std::string& path,
+                            std::array<int, 3> dims, std::vector<std::string>& warnings) {
+  TransferFunction tf;
+  tf.name = fs::path(path).stem().string();
+  tf.space = TfSpace::Normalized;
+  int count = 0;
+  for (pugi::xml_node p = root.child("Points").child("Point"); p; p = p.next_sibling("Point")) {
+    const pugi::xml_node pos = p.child("pos");
+    const pugi::xml_node rgba = p.child("rgba");
+    if (!pos || !rgba) {
+      throw InputError(path + ": Points/Point[" + std::to_string(count) +
+                       "]: expected pos and rgba");
+    }
+    const double x = pos.attribute("content").as_double();
+    tf.color.push_back({x,
+                        {rgba.attribute("x").as_double(), rgba.attribute("y").as_double(),
+                         rgba.attribute("z").as_double()}});
+    tf.opacity.push_back({x, rgba.attribute("w").as_double()});
+    ++count;
+  }
+  if (count == 0) {
+    throw InputError(path + ": no Points/Point in the Inviwo transfer function");
+  }
+  // Inviwo corrects opacity against 150 samples across the volume: its alpha is per 1/150 of the
+  // volume's size, i.e. a reference step of maxDim / 150 voxels.
+  const int maxDim = std::max({dims[0], dims[1], dims[2]});
+  if (maxDim > 0) {
+    tf.referenceStep = maxDim / 150.0;
+  } else {
+    warnings.push_back(
+        tf.name +
+        ": Inviwo alpha is per 1/150 of the volume; without the volume the reference "
+        "step stays 1 voxel");
+  }
+  tf.extra["inviwo.referenceSamples"] = 150;
+  finishImportedTf(tf, path);
+  return tf;
+}
+
+/// `text` with every comma that precedes (after white space) a ']' or '}' removed, outside strings.
+std::string withoutTrailingCommas(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size()) {
+        out += text[++i];
+      } else if (c == '"') {
+        inString = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      inString = true;
+    } else if (c == ',') {
+      const auto next = text.find_first_not_of(" \t\r\n", i + 1);
+      if (next != std::string::npos && (text[next] == ']' || text[next] == '}')) {
+        continue;
+      }
+    }
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+TfImport importTransferFunctions(const std::string& path, std::array<int, 3> volumeDims) {
+  const std::string text = readText(path);
+  const std::string ext = lowerExtension(path);
+  TfImport out;
+  const auto first = text.find_first_not_of(" \t\r\n\xef\xbb\xbf");
+  if (first == std::string::npos) {
+    throw InputError(path + ": the file is empty");
+  }
+  const char c = text[first];
+  if (c == '{' || c == '[') {
+    json doc;
+    try {
+      doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+      // ParaView writes (and its jsoncpp reads) a comma before a closing bracket; accept that,
+      // and nothing else, with a warning.
+      try {
+        doc = json::parse(withoutTrailingCommas(text));
+        out.warnings.emplace_back(
+            "trailing commas (not JSON, but ParaView writes them) were ignored");
+      } catch (const json::parse_error&) {
+        throw InputError(path + ": invalid JSON: " + e.what());
+      }
+    }
+    if (doc.is_object() && doc.contains("format")) {
+      out.format = "tfstudio";
+      out.tfs.push_back(presetFromJson(doc, path));
+      return out;
+    }
+    const json maps = doc.is_array() ? doc : json::array({doc});
+    out.format = "paraview";
+    std::size_t i = 0;
+    for (const auto& m : maps) {
+      if (!m.is_object()) {
+        throw InputError(path + ": [" + std::to_string(i) + "]: expected a colour-map object");
+      }
+      out.tfs.push_back(fromParaView(m, path + "[" + std::to_string(i) + "]", out.warnings));
+      ++i;
+    }
+    if (out.tfs.empty()) {
+      throw InputError(path + ": no colour maps in the file");
+    }
+    return out;
+  }
+  if (c == '<') {
+    pugi::xml_document doc;
+    const auto parsed = doc.load_string(text.c_str());
+    if (!parsed) {
+      throw InputError(path + ": invalid XML: " + std::string(parsed.description()) + " at byte " +
+                       std::to_string(parsed.offset));
+    }
+    const pugi::xml_node root = doc.document_element();
+    const std::string rootName = root.name();
+    if (rootName == "MRML" || rootName == "VolumeProperty") {
+      out.format = "slicer-presets";
+      auto one = [&](const pugi::xml_node& vp) {
+        const std::string name = vp.attribute("name").as_string("unnamed");
+        const std::string where = path + ": VolumeProperty " + name;
+        if (!vp.attribute("scalarOpacity") || !vp.attribute("colorTransfer")) {
+          throw InputError(where + ": missing scalarOpacity or colorTransfer");
+        }
+        TransferFunction tf = fromSlicerCurves(
+            name,
+            parseNumbers(vp.attribute("scalarOpacity").as_string(), where + ": scalarOpacity"),
+            parseNumbers(vp.attribute("colorTransfer").as_string(), where + ": colorTransfer"),
+            where);
+        tf.extra["slicer.shade"] = std::string(vp.attribute("shade").as_string("0")) == "1";
+        out.tfs.push_back(std::move(tf));
+      };
+      if (rootName == "VolumeProperty") {
+        one(root);
+      }
+      for (pugi::xml_node vp = root.child("VolumeProperty"); vp;
+           vp = vp.next_sibling("VolumeProperty")) {
+        one(vp);
+      }
+      if (out.tfs.empty()) {
+        throw InputError(path + ": no VolumeProperty elements");
+      }
+      return out;
+    }
+    if (rootName == "VoreenData" || rootName == "TransFuncIntensity") {
+      out.format = "voreen";
+      const pugi::xml_node node =
+          rootName == "TransFuncIntensity" ? root : root.child("TransFuncIntensity");
+      if (!node) {
+        throw InputError(
+            path + ": VoreenData without TransFuncIntensity (only 1D intensity TFs are supported)");
+      }
+      out.tfs.push_back(fromVoreen(node, path, out.warnings));
+      return out;
+    }
+    if (root.child("Points")) {
+      out.format = "inviwo";
+      out.tfs.push_back(fromInviwo(root, path, volumeDims, out.warnings));
+      return out;
+    }
+    throw InputError(path + ": XML root <" + rootName +
+                     "> is not a transfer function TF Studio reads "
+                     "(Slicer MRML/VolumeProperty, Voreen TransFuncIntensity, Inviwo Points)");
+  }
+  if (std::isdigit(static_cast<unsigned char>(c)) != 0 && ext != ".vp") {
+    out.format = "imagevis3d-1dt";
+    out.tfs.push_back(from1dt(text, path));
+    return out;
+  }
+  if (ext == ".vp" || std::isdigit(static_cast<unsigned char>(c)) != 0) {
+    out.format = "slicer-vp";
+    out.tfs.push_back(fromSlicerVp(text, path));
+    return out;
+  }
+  throw InputError(
+      path +
+      ": not a transfer function TF Studio reads (tfstudio JSON, ParaView JSON, Slicer .vp or "
+      "presets.xml, Inviwo .itf, Voreen .tfi, ImageVis3D .1dt)");
+}
+
+TransferFunction loadAnyTransferFunction(const std::string& spec,
+                                         std::vector<std::string>* warnings,
+                                         std::array<int, 3> volumeDims) {
+  std::string path = spec;
+  std::string name;
+  std::error_code ec;
+  if (!fs::exists(spec, ec)) {
+    const auto hash = spec.rfind('#');
+    if (hash != std::string::npos && fs::exists(spec.substr(0, hash), ec)) {
+      path = spec.substr(0, hash);
+      name = spec.substr(hash + 1);
+    }
+  }
+  // A .1dt file starting with its count would also parse as .vp: the extension decides there.
+  TfImport imp = importTransferFunctions(path, volumeDims);
+  const TransferFunction* pick = name.empty() ? &imp.tfs.front() : nullptr;
+  for (const auto& tf : imp.tfs) {
+    if (pick == nullptr && tf.name == name) {
+      pick = &tf;
+    }
+  }
+  if (pick != nullptr) {
+    if (warnings != nullptr) {
+      // Only what concerns the map picked (warnings of a map start with its name).
+      warnings->clear();
+      for (const auto& w : imp.warnings) {
+        const bool ofAMap =
+            std::any_of(imp.tfs.begin(), imp.tfs.end(),
+                        [&](const TransferFunction& t) { return w.rfind(t.name + ": ", 0) == 0; });
+        if (!ofAMap || w.rfind(pick->name + ": ", 0) == 0) {
+          warnings->push_back(w);
+        }
+      }
+    }
+    return *pick;
+  }
+  std::string some;
+  for (std::size_t i = 0; i < imp.tfs.size() && i < 5; ++i) {
+    some += (i ? ", " : "") + imp.tfs[i].name;
+  }
+  throw InputError(path + ": no transfer function named '" + name + "' (it has " +
+                   std::to_string(imp.tfs.size()) + ": " + some +
+                   (imp.tfs.size() > 5 ? ", ..." : "") + ")");
+}
+
+}  // namespace tfs

@@ -1,0 +1,138 @@
+// Helpers the volume readers share; see io_util.h.
+#include "renderer/formats/volume/io_util.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "renderer/core/error.h"
+
+namespace tfs::detail {
+namespace fs = std::filesystem;
+
+void reportProgress(LoadControl* control, double fraction) {
+  if (control != nullptr) {
+    control->progress = static_cast<float>(fraction);
+    if (control->cancel) {
+      throw LoadCancelled();
+    }
+  }
+}
+
+std::uintmax_t fileSizeOrThrow(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) {
+    throw InputError(path + ": cannot read file: " + ec.message());
+  }
+  return size;
+}
+
+void swapBytes(std::vector<std::uint8_t>& data, std::size_t width) {
+  if (width <= 1) {
+    return;
+  }
+  for (std::size_t i = 0; i + width <= data.size(); i += width) {
+    std::reverse(data.begin() + static_cast<std::ptrdiff_t>(i),
+                 data.begin() + static_cast<std::ptrdiff_t>(i + width));
+  }
+}
+
+void readExactly(std::ifstream& in, std::uint8_t* dst, std::size_t bytes, const std::string& path,
+                 std::size_t offset, LoadControl* control) {
+  constexpr std::size_t kChunk = std::size_t{8} << 20;
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::size_t done = 0;
+  while (done < bytes) {
+    const std::size_t n = std::min(kChunk, bytes - done);
+    in.read(reinterpret_cast<char*>(dst + done), static_cast<std::streamsize>(n));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    done += got;
+    if (got != n) {
+      throw InputError(path + ": truncated data: expected " + std::to_string(bytes) +
+                       " bytes at offset " + std::to_string(offset) + ", file has " +
+                       std::to_string(done));
+    }
+    reportProgress(control, static_cast<double>(done) / static_cast<double>(bytes));
+  }
+}
+
+std::vector<std::uint8_t> readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot open file");
+  }
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::size_t>(in.tellg());
+  in.seekg(0);
+  std::vector<std::uint8_t> data(size);
+  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(size));
+  return data;
+}
+
+void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compressed,
+                 std::vector<std::uint8_t>& out, LoadControl* control, const char* kind) {
+  z_stream zs{};
+  if (inflateInit2(&zs, 15 + 32) != Z_OK) {  // 15 + 32: accept gzip and zlib headers
+    throw InputError(path + ": cannot initialise zlib");
+  }
+  zs.next_in = const_cast<Bytef*>(compressed.data());
+  zs.avail_in = static_cast<uInt>(compressed.size());
+  // Inflate in chunks of output (zlib counts in 32 bits; volumes can be larger) so progress is
+  // reported and a cancel is seen.
+  constexpr std::size_t kChunk = std::size_t{16} << 20;
+  std::size_t produced = 0;
+  int rc = Z_OK;
+  // A gzip file may hold several members; keep inflating until the output is full.
+  while (produced < out.size()) {
+    const std::size_t n = std::min(kChunk, out.size() - produced);
+    zs.next_out = out.data() + produced;
+    zs.avail_out = static_cast<uInt>(n);
+    rc = inflate(&zs, Z_NO_FLUSH);
+    produced += n - zs.avail_out;
+    try {
+      reportProgress(control, static_cast<double>(produced) / static_cast<double>(out.size()));
+    } catch (const LoadCancelled&) {
+      inflateEnd(&zs);
+      throw;
+    }
+    if (rc == Z_STREAM_END) {
+      if (zs.avail_in == 0 || produced == out.size()) {
+        break;
+      }
+      inflateReset(&zs);
+      continue;
+    }
+    if (rc != Z_OK) {
+      break;
+    }
+  }
+  const std::string msg = zs.msg != nullptr ? zs.msg : "zlib error " + std::to_string(rc);
+  inflateEnd(&zs);
+  // Z_BUF_ERROR here means the input ran out before the output was full: a truncated stream.
+  if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR) {
+    throw InputError(path + ": corrupt " + kind + " data (" + msg + ") after " +
+                     std::to_string(produced) + " of " + std::to_string(out.size()) + " bytes");
+  }
+  if (produced != out.size()) {
+    throw InputError(path + ": truncated " + kind + " data: " + std::to_string(produced) + " of " +
+                     std::to_string(out.size()) + " bytes");
+  }
+}
+
+double parseNumber(const std::string& path, const std::string& field, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(v)) {
+      throw std::invalid_argument(text);
+    }
+    return v;
+  } catch (const std::exception&) {
+    throw InputError(path + ": " + field + ": '" + text + "' is not a number");
+  }
+}
+
+}  // namespace tfs::detail

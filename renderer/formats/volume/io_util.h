@@ -1,0 +1,63 @@
+// Helpers the volume readers share (private to renderer/formats/volume): progress reporting,
+// chunked reads, one zlib/gzip inflater, number parsing with field names, type conversion.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "renderer/formats/volume/volume_loader.h"
+
+namespace tfs::detail {
+
+/// Stores `fraction` as the load's progress and throws LoadCancelled when the load was cancelled.
+/// A null control does nothing.
+void reportProgress(LoadControl* control, double fraction);
+
+/// Size of the file at `path`; throws InputError naming it when it cannot be read.
+std::uintmax_t fileSizeOrThrow(const std::string& path);
+
+/// Reverses the byte order of every `width`-byte voxel.
+void swapBytes(std::vector<std::uint8_t>& data, std::size_t width);
+
+/// Reads `bytes` at `offset` in chunks, so progress is reported and a cancel is seen promptly.
+/// Throws InputError ("truncated data") when the file ends early.
+void readExactly(std::ifstream& in, std::uint8_t* dst, std::size_t bytes, const std::string& path,
+                 std::size_t offset, LoadControl* control = nullptr);
+
+/// The whole file in memory. Throws InputError when it cannot be opened.
+std::vector<std::uint8_t> readWholeFile(const std::string& path);
+
+/// Inflates a zlib or gzip stream (several gzip members allowed) into `out`, which has the size
+/// the header claims: stops there, and throws InputError ("corrupt KIND data", "truncated KIND
+/// data") when the stream is bad or ends early. `kind` names the encoding in messages ("gzip").
+void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compressed,
+                 std::vector<std::uint8_t>& out, LoadControl* control, const char* kind);
+
+/// Parses `text` as a finite number; throws InputError "PATH: FIELD: 'TEXT' is not a number".
+double parseNumber(const std::string& path, const std::string& field, const std::string& text);
+
+template <typename T>
+void putValue(std::uint8_t* dst, std::size_t i, T v) {
+  std::memcpy(dst + i * sizeof(T), &v, sizeof(T));
+}
+
+/// Converts `count` voxels of a type the GPU path does not keep (int8, int32, uint32, float64,
+/// int64) into v.type: float32 (or int16 for int8, which is exact).
+template <typename Src>
+void convertVoxels(const std::uint8_t* src, std::size_t count, Volume& v) {
+  v.data.resize(count * voxelSize(v.type));
+  for (std::size_t i = 0; i < count; ++i) {
+    Src s;
+    std::memcpy(&s, src + i * sizeof(Src), sizeof(Src));
+    if (v.type == VoxelType::Int16) {
+      putValue<std::int16_t>(v.data.data(), i, static_cast<std::int16_t>(s));
+    } else {
+      putValue<float>(v.data.data(), i, static_cast<float>(s));
+    }
+  }
+}
+
+}  // namespace tfs::detail

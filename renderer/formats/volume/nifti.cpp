@@ -1,0 +1,120 @@
+// NIfTI-1 and NIfTI-2 through nifticlib.
+#include "renderer/formats/volume/readers.h"
+
+#include <nifti/nifti2_io.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
+#include "renderer/formats/volume/io_util.h"
+
+namespace tfs {
+namespace fs = std::filesystem;
+using namespace detail;  // NOLINT(google-build-using-namespace): the loaders' own helpers
+
+// ---------------------------------------------------------------------------------------------
+// NIfTI
+// ---------------------------------------------------------------------------------------------
+Volume loadNifti(const std::string& path, LoadControl* control) {
+  reportProgress(control, 0.0);
+  // Header first: sizes are checked before nifticlib allocates the data.
+  std::unique_ptr<nifti_image, void (*)(nifti_image*)> header(nifti_image_read(path.c_str(), 0),
+                                                              nifti_image_free);
+  if (!header) {
+    throw InputError(path + ": not a readable NIfTI-1/2 file (bad header, or not NIfTI)");
+  }
+  const nifti_image& h = *header;
+  if (h.ndim < 3 && h.ndim != 2) {
+    throw InputError(path + ": dim[0]: " + std::to_string(h.ndim) +
+                     " dimensions; expected a 3D volume");
+  }
+  for (int d = 4; d <= std::min<int64_t>(h.ndim, 7); ++d) {
+    if (h.dim[d] > 1) {
+      throw InputError(path + ": dim[" + std::to_string(d) + "] = " + std::to_string(h.dim[d]) +
+                       ": 4D series are not supported (expected one 3D volume)");
+    }
+  }
+  const std::array<long long, 3> dims{h.nx, h.ny, std::max<long long>(h.nz, 1)};
+  VoxelType type{};
+  bool convert = false;
+  switch (h.datatype) {
+    case DT_UINT8:
+      type = VoxelType::UInt8;
+      break;
+    case DT_INT16:
+      type = VoxelType::Int16;
+      break;
+    case DT_UINT16:
+      type = VoxelType::UInt16;
+      break;
+    case DT_FLOAT32:
+      type = VoxelType::Float32;
+      break;
+    case DT_INT8:
+      type = VoxelType::Int16;
+      convert = true;
+      break;
+    case DT_INT32:
+    case DT_UINT32:
+    case DT_FLOAT64:
+      type = VoxelType::Float32;
+      convert = true;
+      break;
+    default:
+      throw InputError(path + ": datatype: " + std::string(nifti_datatype_string(h.datatype)) +
+                       " is not supported (scalar integer or float volumes only)");
+  }
+  const std::size_t srcBytes = checkedVolumeBytes(dims, static_cast<std::size_t>(h.nbyper), path);
+  if (!fs::path(path).string().ends_with(".gz")) {
+    std::error_code ec;
+    const auto size = fs::file_size(h.iname ? h.iname : path, ec);
+    if (!ec && size < static_cast<std::uintmax_t>(h.iname_offset) + srcBytes) {
+      throw InputError(path + ": truncated data: " + std::to_string(dims[0]) + "x" +
+                       std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " voxels need " +
+                       std::to_string(srcBytes) + " bytes after offset " +
+                       std::to_string(h.iname_offset) + ", the file has " + std::to_string(size));
+    }
+  }
+  reportProgress(control, 0.05);
+  if (nifti_image_load(header.get()) != 0 || h.data == nullptr) {
+    throw InputError(path + ": cannot read the voxel data (truncated or corrupt file)");
+  }
+  reportProgress(control, 0.9);
+  Volume v;
+  v.source = path;
+  v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
+  v.type = type;
+  v.spacing = {h.dx > 0 ? h.dx : 1.0, h.dy > 0 ? h.dy : 1.0, h.dz > 0 ? h.dz : 1.0};
+  // scl_slope = 0 means "no scaling" in the NIfTI standard.
+  if (std::isfinite(h.scl_slope) && h.scl_slope != 0.0) {
+    v.slope = h.scl_slope;
+    v.intercept = std::isfinite(h.scl_inter) ? h.scl_inter : 0.0;
+  }
+  const auto* src = static_cast<const std::uint8_t*>(h.data);
+  const std::size_t count = v.voxelCount();
+  if (!convert) {
+    v.data.assign(src, src + count * voxelSize(type));
+  } else if (h.datatype == DT_INT8) {
+    convertVoxels<std::int8_t>(src, count, v);
+  } else if (h.datatype == DT_INT32) {
+    convertVoxels<std::int32_t>(src, count, v);
+  } else if (h.datatype == DT_UINT32) {
+    convertVoxels<std::uint32_t>(src, count, v);
+  } else {
+    convertVoxels<double>(src, count, v);
+  }
+  v.updateRange();
+  reportProgress(control, 1.0);
+  return v;
+}
+
+}  // namespace tfs

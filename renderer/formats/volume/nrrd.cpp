@@ -1,0 +1,347 @@
+// NRRD: attached or detached header, raw or gzip encoding, 3D scalar (or 4D with a leading
+// size-1 axis).
+#include "renderer/formats/volume/readers.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
+#include "renderer/formats/volume/io_util.h"
+
+namespace tfs {
+namespace fs = std::filesystem;
+using namespace detail;  // NOLINT(google-build-using-namespace): the loaders' own helpers
+
+namespace {
+
+bool nrrdType(const std::string& raw, VoxelType& out) {
+  const std::string t = lower(trim(raw));
+  static const std::map<std::string, VoxelType> kTypes = {
+      {"uchar", VoxelType::UInt8},
+      {"unsigned char", VoxelType::UInt8},
+      {"uint8", VoxelType::UInt8},
+      {"uint8_t", VoxelType::UInt8},
+      {"short", VoxelType::Int16},
+      {"short int", VoxelType::Int16},
+      {"signed short", VoxelType::Int16},
+      {"signed short int", VoxelType::Int16},
+      {"int16", VoxelType::Int16},
+      {"int16_t", VoxelType::Int16},
+      {"ushort", VoxelType::UInt16},
+      {"unsigned short", VoxelType::UInt16},
+      {"unsigned short int", VoxelType::UInt16},
+      {"uint16", VoxelType::UInt16},
+      {"uint16_t", VoxelType::UInt16},
+      {"float", VoxelType::Float32},
+  };
+  auto it = kTypes.find(t);
+  if (it == kTypes.end()) {
+    return false;
+  }
+  out = it->second;
+  return true;
+}
+
+/// The header's fields (keys in lower case) and where attached data starts.
+struct NrrdHeader {
+  std::string path;
+  std::map<std::string, std::string> fields;
+  std::size_t dataOffset = 0;
+  bool sawBlank = false;  ///< a blank line ended the header: data may follow in this file
+
+  bool has(const std::string& name) const { return fields.count(name) != 0; }
+  const std::string& field(const std::string& name) const {
+    auto it = fields.find(name);
+    if (it == fields.end()) {
+      throw InputError(path + ": missing required field '" + name + "'");
+    }
+    return it->second;
+  }
+};
+
+NrrdHeader readNrrdHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot open file");
+  }
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("NRRD000", 0) != 0) {
+    throw InputError(path + ": not a NRRD file (missing the NRRD000X magic line)");
+  }
+  NrrdHeader h;
+  h.path = path;
+  int lineNo = 1;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') {
+      line.pop_back();
+    }
+    if (line.empty()) {
+      h.sawBlank = true;
+      break;
+    }
+    if (line[0] == '#') {
+      continue;
+    }
+    if (line.find(":=") != std::string::npos) {
+      continue;  // key/value pairs carry no geometry we use
+    }
+    const auto colon = line.find(": ");
+    if (colon == std::string::npos) {
+      throw InputError(path + ": line " + std::to_string(lineNo) +
+                       ": expected 'field: value', got '" + line + "'");
+    }
+    std::string key = lower(trim(line.substr(0, colon)));
+    if (key == "datafile") {
+      key = "data file";
+    }
+    h.fields[key] = trim(line.substr(colon + 2));
+  }
+  h.dataOffset = h.sawBlank ? static_cast<std::size_t>(in.tellg()) : 0;
+  return h;
+}
+
+/// "(a,b,c) (d,e,f) (g,h,i)", possibly after "none" for the component axis.
+std::vector<glm::dvec3> parseSpaceDirections(const std::string& path, const std::string& s) {
+  std::vector<glm::dvec3> dirs;
+  std::size_t pos = 0;
+  while ((pos = s.find('(', pos)) != std::string::npos) {
+    const auto end = s.find(')', pos);
+    if (end == std::string::npos) {
+      throw InputError(path + ": space directions: unbalanced parenthesis");
+    }
+    std::string inner = s.substr(pos + 1, end - pos - 1);
+    std::replace(inner.begin(), inner.end(), ',', ' ');
+    const auto w = splitWords(inner);
+    glm::dvec3 d{0.0};
+    if (w.size() != 3) {
+      throw InputError(path + ": space directions: expected 3 components in '(" +
+                       s.substr(pos + 1, end - pos - 1) + ")'");
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (!parseDouble(w[static_cast<std::size_t>(a)], d[a])) {
+        throw InputError(path + ": space directions: '" + w[static_cast<std::size_t>(a)] +
+                         "' is not a number");
+      }
+    }
+    dirs.push_back(d);
+    pos = end + 1;
+  }
+  if (dirs.size() != 3) {
+    throw InputError(path + ": space directions: expected 3 vectors, got " +
+                     std::to_string(dirs.size()));
+  }
+  return dirs;
+}
+
+/// Spacing from `spacings` or from the lengths of `space directions`.
+void readNrrdSpacing(const NrrdHeader& h, long long dimension, std::size_t first, Volume& v) {
+  const std::string& path = h.path;
+  if (h.has("spacings")) {
+    const std::string& text = h.field("spacings");
+    const auto w = splitWords(text);
+    if (w.size() != static_cast<std::size_t>(dimension)) {
+      throw InputError(path + ": spacings: expected " + std::to_string(dimension) + " values");
+    }
+    for (int a = 0; a < 3; ++a) {
+      double s = 0.0;
+      if (!parseDouble(w[first + static_cast<std::size_t>(a)], s)) {
+        throw InputError(path + ": spacings: '" + w[first + static_cast<std::size_t>(a)] +
+                         "' is not a number");
+      }
+      if (!(s > 0.0) || !std::isfinite(s)) {
+        throw InputError(path + ": spacings: expected positive values, got '" + text + "'");
+      }
+      v.spacing[a] = s;
+    }
+  } else if (h.has("space directions")) {
+    const auto dirs = parseSpaceDirections(path, h.field("space directions"));
+    for (int a = 0; a < 3; ++a) {
+      const double len =
+          std::sqrt(glm::dot(dirs[static_cast<std::size_t>(a)], dirs[static_cast<std::size_t>(a)]));
+      if (!(len > 0.0) || !std::isfinite(len)) {
+        throw InputError(path + ": space directions: axis " + std::to_string(a) +
+                         " has zero length");
+      }
+      v.spacing[a] = len;
+    }
+  }
+}
+
+/// Type, dims and spacing into `v`; returns the data's size in bytes (checked).
+std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v) {
+  const std::string& path = h.path;
+  VoxelType type{};
+  if (!nrrdType(h.field("type"), type)) {
+    throw InputError(path + ": type: '" + h.field("type") +
+                     "' is not supported (supported: uchar, short, ushort, float)");
+  }
+  long long dimension = 0;
+  if (!parseLongLong(h.field("dimension"), dimension)) {
+    throw InputError(path + ": dimension: expected an integer, got '" + h.field("dimension") + "'");
+  }
+  const auto sizeWords = splitWords(h.field("sizes"));
+  if (dimension != 3 && dimension != 4) {
+    throw InputError(path + ": dimension: " + std::to_string(dimension) +
+                     " is not supported (expected a 3D scalar volume)");
+  }
+  if (static_cast<long long>(sizeWords.size()) != dimension) {
+    throw InputError(path + ": sizes: expected " + std::to_string(dimension) + " numbers, got '" +
+                     h.field("sizes") + "'");
+  }
+  std::vector<long long> sizes;
+  for (const auto& w : sizeWords) {
+    long long s = 0;
+    if (!parseLongLong(w, s)) {
+      throw InputError(path + ": sizes: '" + w + "' is not an integer");
+    }
+    sizes.push_back(s);
+  }
+  const std::size_t first = dimension == 4 ? 1 : 0;
+  if (dimension == 4 && sizes[0] != 1) {
+    throw InputError(path + ": sizes: a 4D NRRD needs a leading size of 1 (scalar), got " +
+                     std::to_string(sizes[0]) + " components");
+  }
+  const std::size_t bytes =
+      checkedVolumeBytes({sizes[first], sizes[first + 1], sizes[first + 2]}, voxelSize(type), path);
+  v.type = type;
+  v.dims = {static_cast<int>(sizes[first]), static_cast<int>(sizes[first + 1]),
+            static_cast<int>(sizes[first + 2])};
+  readNrrdSpacing(h, dimension, first, v);
+  return bytes;
+}
+
+bool readNrrdBigEndian(const NrrdHeader& h, VoxelType type) {
+  if (voxelSize(type) <= 1) {
+    return false;
+  }
+  if (!h.has("endian")) {
+    throw InputError(h.path + ": missing required field 'endian' for a " +
+                     std::string(voxelTypeName(type)) + " volume");
+  }
+  const std::string e = lower(h.field("endian"));
+  if (e != "little" && e != "big") {
+    throw InputError(h.path + ": endian: expected 'little' or 'big', got '" + h.field("endian") +
+                     "'");
+  }
+  return e == "big";
+}
+
+long long readSkip(const NrrdHeader& h, const std::string& name) {
+  long long skip = 0;
+  if (h.has(name) && !parseLongLong(h.field(name), skip)) {
+    throw InputError(h.path + ": " + name + ": expected an integer, got '" + h.field(name) + "'");
+  }
+  return skip;
+}
+
+/// Reads the `bytes` of voxel data the header describes into v.data.
+void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl* control) {
+  const std::string& path = h.path;
+  const std::string encoding = lower(h.field("encoding"));
+  const bool gzip = encoding == "gzip" || encoding == "gz";
+  if (!gzip && encoding != "raw") {
+    throw InputError(path + ": encoding: '" + encoding +
+                     "' is not supported (supported: raw, gzip)");
+  }
+  const bool bigEndian = readNrrdBigEndian(h, v.type);
+  std::string dataPath = path;
+  std::size_t offset = h.dataOffset;
+  if (h.has("data file")) {
+    const std::string& df = h.field("data file");
+    if (df.rfind("LIST", 0) == 0 || splitWords(df).size() > 1) {
+      throw InputError(path + ": data file: multi-file data ('" + df + "') is not supported");
+    }
+    fs::path p(df);
+    if (p.is_relative()) {
+      p = fs::path(path).parent_path() / p;
+    }
+    dataPath = p.string();
+    offset = 0;
+  } else if (!h.sawBlank) {
+    throw InputError(path +
+                     ": no data: the header has no 'data file' field and no blank line "
+                     "before attached data");
+  }
+  const long long byteSkip = readSkip(h, "byte skip");
+  const long long lineSkip = readSkip(h, "line skip");
+  if (byteSkip < -1 || lineSkip < 0) {
+    throw InputError(path + ": byte skip / line skip: negative values other than byte skip -1");
+  }
+  if (byteSkip == -1 && gzip) {
+    throw InputError(path + ": byte skip: -1 is only allowed with raw encoding");
+  }
+
+  std::ifstream data(dataPath, std::ios::binary);
+  if (!data) {
+    throw InputError(path + ": data file '" + dataPath + "' cannot be opened");
+  }
+  const auto total = fileSizeOrThrow(dataPath);
+  data.seekg(static_cast<std::streamoff>(offset));
+  for (long long i = 0; i < lineSkip; ++i) {
+    std::string skipped;
+    if (!std::getline(data, skipped)) {
+      throw InputError(dataPath + ": line skip: file ends after " + std::to_string(i) + " lines");
+    }
+  }
+  offset = static_cast<std::size_t>(data.tellg());
+
+  v.data.resize(0);
+  if (!gzip) {
+    std::size_t start = offset + static_cast<std::size_t>(std::max(0LL, byteSkip));
+    if (byteSkip == -1) {
+      if (total < bytes) {
+        throw InputError(dataPath + ": truncated data: needs " + std::to_string(bytes) +
+                         " bytes, file has " + std::to_string(total));
+      }
+      start = static_cast<std::size_t>(total) - bytes;
+    }
+    if (total < start + bytes) {
+      throw InputError(dataPath + ": truncated data: expected " + std::to_string(bytes) +
+                       " bytes from offset " + std::to_string(start) + ", file has " +
+                       std::to_string(total > start ? total - start : 0));
+    }
+    v.data.resize(bytes);
+    readExactly(data, v.data.data(), bytes, dataPath, start, control);
+  } else {
+    const std::size_t start = offset;
+    if (total <= start) {
+      throw InputError(dataPath + ": truncated gzip data: no compressed bytes");
+    }
+    std::vector<std::uint8_t> compressed(static_cast<std::size_t>(total) - start);
+    readExactly(data, compressed.data(), compressed.size(), dataPath, start);
+    if (byteSkip > 0) {
+      throw InputError(path + ": byte skip with gzip encoding is not supported");
+    }
+    v.data.resize(bytes);
+    inflateInto(dataPath, compressed, v.data, control, "gzip");
+  }
+  if (bigEndian) {
+    swapBytes(v.data, voxelSize(v.type));
+  }
+}
+
+}  // namespace
+
+Volume loadNrrd(const std::string& path, LoadControl* control) {
+  const NrrdHeader header = readNrrdHeader(path);
+  Volume v;
+  v.source = path;
+  const std::size_t bytes = readNrrdGeometry(header, v);
+  readNrrdData(header, bytes, v, control);
+  v.updateRange();
+  return v;
+}
+
+}  // namespace tfs

@@ -1,0 +1,66 @@
+// Loading a volume: the one entry point (loadVolume), the table of formats it knows, and the
+// progress/cancel channel a background load reports through. The readers themselves are in
+// readers.h, one source file per format beside this header.
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "renderer/volume/volume.h"
+
+namespace tfs {
+
+/// How to read a headerless raw file.
+struct RawSpec {
+  std::array<int, 3> dims{0, 0, 0};
+  VoxelType type = VoxelType::UInt8;
+  glm::dvec3 spacing{1.0, 1.0, 1.0};
+  bool bigEndian = false;
+  std::size_t headerBytes = 0;
+};
+
+/// Progress and cancellation of a load running on another thread. The loader stores its progress
+/// in [0, 1] and throws LoadCancelled soon after `cancel` becomes true.
+struct LoadControl {
+  std::atomic<float> progress{0.0f};
+  std::atomic<bool> cancel{false};
+};
+
+/// Thrown by a loader whose LoadControl was cancelled.
+class LoadCancelled : public std::exception {
+ public:
+  const char* what() const noexcept override { return "load cancelled"; }
+};
+
+/// Largest volume we agree to allocate (bytes); larger headers are refused before allocating.
+inline constexpr std::size_t kMaxVolumeBytes = std::size_t{16} << 30;
+
+/// One volume format: what a user sees of it (label, file extensions) and how it is recognised.
+/// The table drives detection in loadVolume, the Open dialog's filter, error texts and the CLI
+/// help, so a new format is one row (and one reader).
+struct VolumeFormat {
+  const char* label;                    ///< e.g. "NRRD"
+  std::vector<std::string> extensions;  ///< lower case, with the dot; "" when none
+  const char* note;                     ///< how it is opened, for help texts
+};
+/// Every format loadVolume reads, in the order the help lists them.
+std::span<const VolumeFormat> volumeFormats();
+/// All file extensions of volumeFormats() (for file dialogs).
+std::vector<std::string> volumeFileExtensions();
+/// One line naming the formats and their extensions, for help and error texts.
+std::string volumeFormatSummary();
+
+/// Loads VOLUME as the CLI names it: a synthetic spec, a raw file when `raw` is given, or a file
+/// whose format comes from its magic bytes, then its extension. Throws InputError.
+Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt,
+                  LoadControl* control = nullptr);
+
+/// Checked product of three positive dims times a voxel size; throws InputError (naming `what`)
+/// on a non-positive dim, overflow or a size over kMaxVolumeBytes.
+std::size_t checkedVolumeBytes(const std::array<long long, 3>& dims, std::size_t voxelBytes,
+                               const std::string& what);
+
+}  // namespace tfs

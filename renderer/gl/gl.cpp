@@ -1,0 +1,157 @@
+// GL object creation, program building with info logs, error checks, the offscreen float target.
+#include "renderer/gl/gl.h"
+
+#include <string>
+
+#include "renderer/core/error.h"
+
+namespace tfs::gl {
+
+Texture createTexture(GLenum target) {
+  GLuint id = 0;
+  glCreateTextures(target, 1, &id);
+  return Texture(id);
+}
+
+Buffer createBuffer() {
+  GLuint id = 0;
+  glCreateBuffers(1, &id);
+  return Buffer(id);
+}
+
+Framebuffer createFramebuffer() {
+  GLuint id = 0;
+  glCreateFramebuffers(1, &id);
+  return Framebuffer(id);
+}
+
+VertexArray createVertexArray() {
+  GLuint id = 0;
+  glCreateVertexArrays(1, &id);
+  return VertexArray(id);
+}
+
+namespace {
+struct ShaderGuard {
+  GLuint id;
+  ~ShaderGuard() { glDeleteShader(id); }
+};
+
+GLuint compile(std::string_view label, GLenum stage, std::string_view source) {
+  const GLuint shader = glCreateShader(stage);
+  const char* text = source.data();
+  const auto length = static_cast<GLint>(source.size());
+  glShaderSource(shader, 1, &text, &length);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint len = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<std::size_t>(len > 0 ? len : 1), '\0');
+    glGetShaderInfoLog(shader, len, nullptr, log.data());
+    glDeleteShader(shader);
+    throw GlError(std::string(label) + (stage == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)") +
+                  ": shader compile failed:\n" + log);
+  }
+  return shader;
+}
+}  // namespace
+
+Program buildProgram(std::string_view label, std::string_view vertexSource,
+                     std::string_view fragmentSource) {
+  const ShaderGuard vs{compile(label, GL_VERTEX_SHADER, vertexSource)};
+  const ShaderGuard fs{compile(label, GL_FRAGMENT_SHADER, fragmentSource)};
+  Program program(glCreateProgram());
+  glAttachShader(program.id(), vs.id);
+  glAttachShader(program.id(), fs.id);
+  glLinkProgram(program.id());
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint len = 0;
+    glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &len);
+    std::string log(static_cast<std::size_t>(len > 0 ? len : 1), '\0');
+    glGetProgramInfoLog(program.id(), len, nullptr, log.data());
+    throw GlError(std::string(label) + ": program link failed:\n" + log);
+  }
+  glDetachShader(program.id(), vs.id);
+  glDetachShader(program.id(), fs.id);
+  return program;
+}
+
+std::string pendingErrors() {
+  std::string out;
+  for (int guard = 0; guard < 16; ++guard) {
+    const GLenum e = glGetError();
+    if (e == GL_NO_ERROR) {
+      break;
+    }
+    if (!out.empty()) {
+      out += ", ";
+    }
+    switch (e) {
+      case GL_INVALID_ENUM:
+        out += "GL_INVALID_ENUM";
+        break;
+      case GL_INVALID_VALUE:
+        out += "GL_INVALID_VALUE";
+        break;
+      case GL_INVALID_OPERATION:
+        out += "GL_INVALID_OPERATION";
+        break;
+      case GL_INVALID_FRAMEBUFFER_OPERATION:
+        out += "GL_INVALID_FRAMEBUFFER_OPERATION";
+        break;
+      case GL_OUT_OF_MEMORY:
+        out += "GL_OUT_OF_MEMORY";
+        break;
+      default:
+        out += "GL error 0x" + std::to_string(e);
+    }
+  }
+  return out;
+}
+
+void checkErrors(std::string_view where) {
+  const std::string e = pendingErrors();
+  if (!e.empty()) {
+    throw GlError(std::string(where) + ": " + e);
+  }
+}
+
+OffscreenTarget::OffscreenTarget(int width, int height)
+    : width_(width),
+      height_(height),
+      color_(createTexture(GL_TEXTURE_2D)),
+      fbo_(createFramebuffer()) {
+  glTextureStorage2D(color_.id(), 1, GL_RGBA32F, width, height);
+  glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
+  const GLenum status = glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw GlError("offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
+                  " is incomplete (status 0x" + std::to_string(status) + ")");
+  }
+  checkErrors("OffscreenTarget");
+}
+
+std::vector<float> OffscreenTarget::readPixels() const {
+  std::vector<float> pixels(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) *
+                            4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  checkErrors("OffscreenTarget::readPixels");
+  return pixels;
+}
+
+void OffscreenTarget::upload(const std::vector<float>& rgba) {
+  if (rgba.size() < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4) {
+    return;
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage2D(color_.id(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());
+}
+
+}  // namespace tfs::gl

@@ -1,0 +1,37 @@
+// Differences of two rendered images; see image_diff.h.
+#include "renderer/image/image_diff.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfs {
+
+DiffStats diffImages(const std::vector<float>& a, const std::vector<float>& b, double scale,
+                     std::vector<float>* heat) {
+  DiffStats s;
+  const std::size_t n = std::min(a.size(), b.size()) / 4;
+  if (heat != nullptr) {
+    heat->assign(n * 4, 0.0f);
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      d = std::max(d, static_cast<double>(std::abs(a[i * 4 + c] - b[i * 4 + c])));
+    }
+    s.maxAbs = std::max(s.maxAbs, d);
+    sum += d;
+    if (heat != nullptr) {
+      const double t = std::clamp(d / std::max(scale, 1e-12), 0.0, 1.0);
+      float* o = heat->data() + i * 4;
+      o[0] = static_cast<float>(std::min(1.0, 3.0 * t));
+      o[1] = static_cast<float>(std::clamp(3.0 * t - 1.0, 0.0, 1.0));
+      o[2] = static_cast<float>(std::clamp(3.0 * t - 2.0, 0.0, 1.0));
+      o[3] = 1.0f;
+    }
+  }
+  s.meanAbs = n > 0 ? sum / static_cast<double>(n) : 0.0;
+  return s;
+}
+
+}  // namespace tfs

@@ -1,0 +1,105 @@
+// Image output through OpenImageIO: linear float for EXR/TIFF, 8-bit without gamma otherwise.
+#include "renderer/image/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "renderer/core/error.h"
+
+namespace tfs {
+namespace fs = std::filesystem;
+
+namespace {
+std::string lowerExt(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+}  // namespace
+
+void writeImage(const std::string& path, int width, int height, const std::vector<float>& rgba) {
+  const std::string ext = lowerExt(path);
+  const bool isFloat = ext == ".exr" || ext == ".tif" || ext == ".tiff";
+  // Keep the extension on the temporary name: OpenImageIO picks the writer from it.
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp" + ext);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) {
+    throw InputError(path + ": cannot write this image format (" + OIIO::geterror() + ")");
+  }
+  OIIO::ImageSpec spec(width, height, 4, isFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  if (!out->open(tmp.string(), spec)) {
+    throw Error(path + ": cannot open for writing: " + out->geterror());
+  }
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  bool ok = true;
+  if (isFloat) {
+    std::vector<float> flipped(rgba.size());
+    for (int y = 0; y < height; ++y) {
+      std::copy_n(rgba.data() + static_cast<std::size_t>(height - 1 - y) * row, row,
+                  flipped.data() + static_cast<std::size_t>(y) * row);
+    }
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, flipped.data());
+  } else {
+    std::vector<unsigned char> bytes(rgba.size());
+    for (int y = 0; y < height; ++y) {
+      const float* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * row;
+      unsigned char* dst = bytes.data() + static_cast<std::size_t>(y) * row;
+      for (std::size_t i = 0; i < row; ++i) {
+        const float v = std::isfinite(src[i]) ? std::clamp(src[i], 0.0f, 1.0f) : 0.0f;
+        dst[i] = static_cast<unsigned char>(std::lround(v * 255.0f));
+      }
+    }
+    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  }
+  const std::string err = ok ? "" : out->geterror();
+  if (!out->close()) {
+    ok = false;
+  }
+  std::error_code ec;
+  if (!ok) {
+    fs::remove(tmp, ec);
+    throw Error(path + ": writing the image failed: " + err);
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(path + ": cannot move the finished image into place: " + ec.message());
+  }
+}
+
+std::vector<float> readImage(const std::string& path, int& width, int& height) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    throw Error(path + ": cannot read image: " + OIIO::geterror());
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  width = spec.width;
+  height = spec.height;
+  const int channels = spec.nchannels;
+  std::vector<float> raw(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+                         static_cast<std::size_t>(channels));
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) {
+    throw Error(path + ": cannot read pixels: " + in->geterror());
+  }
+  in->close();
+  std::vector<float> rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const float* s = raw.data() + (static_cast<std::size_t>(y) * width + x) * channels;
+      float* d = rgba.data() + (static_cast<std::size_t>(height - 1 - y) * width + x) * 4;
+      for (int c = 0; c < 4; ++c) {
+        d[c] = c < channels ? s[c] : (c == 3 ? 1.0f : s[0]);
+      }
+    }
+  }
+  return rgba;
+}
+
+}  // namespace tfs

@@ -1,0 +1,72 @@
+// Orbit camera of DESIGN.md §2 and analytic ray-box clipping.
+#include "renderer/render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+namespace tfs {
+
+CameraFrame resolveCamera(const Camera& camera, const glm::dvec3& extent, int width, int height) {
+  const double az = camera.azimuth * std::numbers::pi / 180.0;
+  const double el = camera.elevation * std::numbers::pi / 180.0;
+  const double diameter = std::sqrt(glm::dot(extent, extent));
+  const double zoom = camera.zoom > 0.0 ? camera.zoom : 1.0;
+  const double halfFov = kFovYDegrees * 0.5 * std::numbers::pi / 180.0;
+
+  CameraFrame f{};
+  // Azimuth rotates about +y, elevation about the camera's x axis (the rotated +x).
+  const glm::dvec3 toEye{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
+  f.right = {std::cos(az), 0.0, -std::sin(az)};
+  f.up = {-std::sin(el) * std::sin(az), std::cos(el), -std::sin(el) * std::cos(az)};
+  f.forward = -toEye;
+  const glm::dvec3 target = (f.right * camera.pan.x + f.up * camera.pan.y) * diameter;
+  f.orthographic = camera.projection == Projection::Orthographic;
+  f.width = width;
+  f.height = height;
+  f.aspect = static_cast<double>(width) / static_cast<double>(height);
+  if (f.orthographic) {
+    f.halfHeight = 0.5 * diameter / zoom;
+    f.eye = target + toEye * diameter;  // any point outside the bounding sphere will do
+  } else {
+    f.halfHeight = std::tan(halfFov);
+    f.eye = target + toEye * ((diameter / 2.0) / std::sin(halfFov) / zoom);
+  }
+  return f;
+}
+
+Ray CameraFrame::ray(double px, double py) const {
+  const double sx = (2.0 * px / width - 1.0) * aspect * halfHeight;
+  const double sy = (2.0 * py / height - 1.0) * halfHeight;
+  if (orthographic) {
+    return {eye + right * sx + up * sy, forward};
+  }
+  return {eye, glm::normalize(forward + right * sx + up * sy)};
+}
+
+bool intersectBox(const Ray& ray, const glm::dvec3& extent, double& t0, double& t1) {
+  t0 = -std::numeric_limits<double>::infinity();
+  t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double h = extent[a] * 0.5;
+    if (ray.dir[a] == 0.0) {
+      if (ray.origin[a] < -h || ray.origin[a] > h) {
+        return false;
+      }
+      continue;
+    }
+    double ta = (-h - ray.origin[a]) / ray.dir[a];
+    double tb = (h - ray.origin[a]) / ray.dir[a];
+    if (ta > tb) {
+      std::swap(ta, tb);
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t1 > t0;
+}
+
+}  // namespace tfs

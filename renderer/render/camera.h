@@ -1,0 +1,41 @@
+// Camera geometry of DESIGN.md §2, shared by the GPU ray caster (as uniforms) and the CPU
+// reference.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "renderer/render/render_settings.h"
+
+namespace tfs {
+
+struct Ray {
+  glm::dvec3 origin;
+  glm::dvec3 dir;  ///< unit length
+};
+
+/// A camera resolved for one box extent and image size.
+struct CameraFrame {
+  glm::dvec3 eye;      ///< perspective: the eye; orthographic: centre of the view plane
+  glm::dvec3 right;    ///< unit
+  glm::dvec3 up;       ///< unit
+  glm::dvec3 forward;  ///< unit, from the eye toward the target
+  double halfHeight;   ///< perspective: tan(fov/2); orthographic: half the view height (world)
+  double aspect;       ///< width / height
+  bool orthographic;
+  int width;
+  int height;
+
+  /// The ray through pixel (i, j), i to the right, j upward from the bottom row; (i + 0.5, j + 0.5)
+  /// is the pixel centre.
+  Ray ray(double px, double py) const;
+};
+
+inline constexpr double kFovYDegrees = 30.0;
+
+CameraFrame resolveCamera(const Camera& camera, const glm::dvec3& extent, int width, int height);
+
+/// Intersects a ray with the box [-extent/2, extent/2]; returns false on a miss. t0 may be negative
+/// when the origin is inside the box.
+bool intersectBox(const Ray& ray, const glm::dvec3& extent, double& t0, double& t1);
+
+}  // namespace tfs

@@ -1,0 +1,339 @@
+// GPU ray caster: volume and TF table upload, uniforms from RenderSettings and Camera, one pass.
+#include "renderer/render/ray_caster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "renderer/core/error.h"
+#include "renderer/core/resources.h"
+#include "renderer/render/camera.h"
+
+namespace tfs {
+
+double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& settings) {
+  return settings.referenceStep.value_or(tf.referenceStep);
+}
+
+namespace {
+// Bits of a program key, one per compile-time switch of raycast.frag.
+constexpr const char* kDefines[] = {
+    "EXACT_FILTERING", "SHADING", "BACK_TO_FRONT", "EARLY_TERMINATION", "JITTER", "MIP",
+    "ASSOCIATED",      "ORTHO",   "COUNT_SAMPLES", "SKIPPING"};
+enum Bit : std::uint32_t {
+  kExact = 1u << 0,
+  kShading = 1u << 1,
+  kBackToFront = 1u << 2,
+  kEarlyTermination = 1u << 3,
+  kJitter = 1u << 4,
+  kMip = 1u << 5,
+  kAssociated = 1u << 6,
+  kOrtho = 1u << 7,
+  kCount = 1u << 8,
+  kSkipping = 1u << 9,
+};
+}  // namespace
+
+GLuint RayCaster::program(std::uint32_t key) {
+  auto it = programs_.find(key);
+  if (it != programs_.end()) {
+    return it->second.id();
+  }
+  const std::string_view source = resource("raycast.frag");
+  const auto eol = source.find('\n');  // after "#version 450 core"
+  std::string text(source.substr(0, eol + 1));
+  for (std::size_t b = 0; b < std::size(kDefines); ++b) {
+    text += "#define " + std::string(kDefines[b]) + ((key >> b) & 1u ? " 1\n" : " 0\n");
+  }
+  text += "#line 2\n";
+  text += source.substr(eol + 1);
+  gl::Program p = gl::buildProgram("raycast.frag", resource("fullscreen.vert"), text);
+  const GLuint id = p.id();
+  programs_.emplace(key, std::move(p));
+  return id;
+}
+
+void RayCaster::computeBlockRanges(const Volume& volume) {
+  for (int a = 0; a < 3; ++a) {
+    blocks_[static_cast<std::size_t>(a)] =
+        (volume.dims[static_cast<std::size_t>(a)] + kBlock - 1) / kBlock;
+  }
+  const std::size_t count = static_cast<std::size_t>(blocks_[0]) * blocks_[1] * blocks_[2];
+  blockMin_.assign(count, std::numeric_limits<float>::max());
+  blockMax_.assign(count, std::numeric_limits<float>::lowest());
+  // Each voxel widens the ranges of every block whose samples it can reach: trilinear samples in
+  // block b (voxels [8b, 8b + 8)) read voxels 8b - 1 ... 8b + 8.
+  auto firstBlock = [](int c) {
+    return std::max(0, static_cast<int>(std::ceil((c - kBlock) / double(kBlock))));
+  };
+  for (int z = 0; z < volume.dims[2]; ++z) {
+    const int bz0 = firstBlock(z);
+    const int bz1 = std::min(blocks_[2] - 1, (z + 1) / kBlock);
+    for (int y = 0; y < volume.dims[1]; ++y) {
+      const int by0 = firstBlock(y);
+      const int by1 = std::min(blocks_[1] - 1, (y + 1) / kBlock);
+      for (int x = 0; x < volume.dims[0]; ++x) {
+        const auto v = static_cast<float>(volume.value(x, y, z));
+        const int bx0 = firstBlock(x);
+        const int bx1 = std::min(blocks_[0] - 1, (x + 1) / kBlock);
+        for (int bz = bz0; bz <= bz1; ++bz) {
+          for (int by = by0; by <= by1; ++by) {
+            for (int bx = bx0; bx <= bx1; ++bx) {
+              const std::size_t i =
+                  (static_cast<std::size_t>(bz) * blocks_[1] + by) * blocks_[0] + bx;
+              blockMin_[i] = std::min(blockMin_[i], v);
+              blockMax_[i] = std::max(blockMax_[i], v);
+            }
+          }
+        }
+      }
+    }
+  }
+  occupancy_ = gl::createTexture(GL_TEXTURE_3D);
+  glTextureStorage3D(occupancy_.id(), 1, GL_R8UI, blocks_[0], blocks_[1], blocks_[2]);
+  glTextureParameteri(occupancy_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(occupancy_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+void RayCaster::updateOccupancy(const BakedTable& table) {
+  if (!occupancy_) {
+    return;
+  }
+  // Entries with opacity > 0, as prefix counts: a block is occupied when any entry its value range
+  // can interpolate between (widened by one entry for float rounding) is.
+  std::vector<int> prefix(static_cast<std::size_t>(table.size) + 1, 0);
+  for (int i = 0; i < table.size; ++i) {
+    prefix[static_cast<std::size_t>(i) + 1] =
+        prefix[static_cast<std::size_t>(i)] +
+        (table.rgba[static_cast<std::size_t>(i) * 4 + 3] > 0.0f ? 1 : 0);
+  }
+  const double scale = (table.size - 1) / (table.hi - table.lo);
+  std::vector<std::uint8_t> occ(blockMin_.size());
+  for (std::size_t b = 0; b < occ.size(); ++b) {
+    const double u0 = (blockMin_[b] - table.lo) * scale;
+    const double u1 = (blockMax_[b] - table.lo) * scale;
+    const int i0 = std::clamp(static_cast<int>(std::floor(u0)) - 1, 0, table.size - 1);
+    const int i1 = std::clamp(static_cast<int>(std::ceil(u1)) + 1, 0, table.size - 1);
+    occ[b] =
+        prefix[static_cast<std::size_t>(i1) + 1] - prefix[static_cast<std::size_t>(i0)] > 0 ? 1 : 0;
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage3D(occupancy_.id(), 0, 0, 0, 0, blocks_[0], blocks_[1], blocks_[2],
+                      GL_RED_INTEGER, GL_UNSIGNED_BYTE, occ.data());
+}
+
+RayCaster::RayCaster()
+    : vao_(gl::createVertexArray()),
+      tableTex_(gl::createTexture(GL_TEXTURE_1D)),
+      counter_(gl::createBuffer()) {
+  glNamedBufferStorage(counter_.id(), 3 * sizeof(GLuint), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+  // Build the default variant now, so a broken shader fails at setup, not in the first frame.
+  program(kExact | kEarlyTermination | kAssociated);
+  gl::checkErrors("RayCaster setup");
+}
+
+void RayCaster::setVolume(const Volume& volume) {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  for (int a = 0; a < 3; ++a) {
+    if (volume.dims[static_cast<std::size_t>(a)] > maxSize) {
+      throw Error(volume.source + ": dimension " +
+                  std::to_string(volume.dims[static_cast<std::size_t>(a)]) +
+                  " exceeds this GL's 3D texture limit of " + std::to_string(maxSize));
+    }
+  }
+  GLenum internal = GL_R8;
+  GLenum type = GL_UNSIGNED_BYTE;
+  // Texture value -> stored value, so data = (tex * scale) * slope + intercept.
+  double scale = 1.0;
+  switch (volume.type) {
+    case VoxelType::UInt8:
+      internal = GL_R8;
+      type = GL_UNSIGNED_BYTE;
+      scale = 255.0;
+      break;
+    case VoxelType::UInt16:
+      internal = GL_R16;
+      type = GL_UNSIGNED_SHORT;
+      scale = 65535.0;
+      break;
+    case VoxelType::Int16:
+      // Signed normalised: c / 32767 (−32768 clamps to −1, one unit off at the very bottom).
+      internal = GL_R16_SNORM;
+      type = GL_SHORT;
+      scale = 32767.0;
+      break;
+    case VoxelType::Float32:
+      internal = GL_R32F;
+      type = GL_FLOAT;
+      scale = 1.0;
+      break;
+  }
+  gl::Texture tex = gl::createTexture(GL_TEXTURE_3D);
+  glTextureStorage3D(tex.id(), 1, internal, volume.dims[0], volume.dims[1], volume.dims[2]);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage3D(tex.id(), 0, 0, 0, 0, volume.dims[0], volume.dims[1], volume.dims[2], GL_RED,
+                      type, volume.data.data());
+  glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+    glTextureParameteri(tex.id(), wrap, GL_CLAMP_TO_EDGE);
+  }
+  const std::string err = gl::pendingErrors();
+  if (!err.empty()) {
+    throw Error(volume.source + ": volume upload failed (" + err +
+                "); is it too large for the GPU?");
+  }
+  volumeTex_ = std::move(tex);
+  computeBlockRanges(volume);
+  extent_ = volume.extent();
+  dims_ = volume.dims;
+  voxelLength_ = volume.voxelLength();
+  range_ = volume.range;
+  texToData_[0] = scale * volume.slope;
+  texToData_[1] = volume.intercept;
+  tableValid_ = false;
+}
+
+std::array<double, 2> RayCaster::tableDomain() const {
+  double lo = range_[0];
+  double hi = range_[1];
+  if (!(hi > lo)) {
+    // A constant volume: any non-empty domain around the value classifies it exactly.
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  return {lo, hi};
+}
+
+void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& settings) {
+  BakeSettings bake;
+  bake.step = settings.step;
+  bake.referenceStep = effectiveReferenceStep(tf, settings);
+  bake.opacityCorrection = settings.opacityCorrection && settings.mode == RenderMode::Composite;
+  bake.associated = settings.associated;
+  const int size = std::clamp(settings.tableSize, 1024, 16384);
+  if (tableValid_ && tableTf_ == &tf && tableTfVersion_ == tf.version() && tableSize_ == size &&
+      tableRange_ == range_ && tableBake_.step == bake.step &&
+      tableBake_.referenceStep == bake.referenceStep &&
+      tableBake_.opacityCorrection == bake.opacityCorrection &&
+      tableBake_.associated == bake.associated) {
+    return;
+  }
+  const auto domain = tableDomain();
+  const BakedTable table = tf.bake(size, domain[0], domain[1], bake, range_[0], range_[1]);
+  if (tableSize_ != size) {
+    tableTex_ = gl::createTexture(GL_TEXTURE_1D);
+    glTextureStorage1D(tableTex_.id(), 1, GL_RGBA32F, size);
+    glTextureParameteri(tableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(tableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tableTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  }
+  glTextureSubImage1D(tableTex_.id(), 0, 0, size, GL_RGBA, GL_FLOAT, table.rgba.data());
+  updateOccupancy(table);
+  tableTf_ = &tf;
+  tableTfVersion_ = tf.version();
+  tableSize_ = size;
+  tableRange_ = range_;
+  tableBake_ = bake;
+  tableValid_ = true;
+}
+
+RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& settings,
+                              const Camera& camera, const Viewport& viewport, bool countSamples) {
+  RenderStats stats;
+  if (!volumeTex_ || viewport.width <= 0 || viewport.height <= 0) {
+    return stats;
+  }
+  updateTable(tf, settings);
+  const CameraFrame frame = resolveCamera(camera, extent_, viewport.width, viewport.height);
+  const auto domain = tableDomain();
+  const auto n = static_cast<double>(tableSize_);
+  // table coordinate = ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n, with data = tex * a + b.
+  const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
+  const double mapX = texToData_[0] * k;
+  const double mapY = (texToData_[1] - domain[0]) * k + 0.5 / n;
+
+  const bool mip = settings.mode == RenderMode::MaximumIntensity;
+  const bool btf = settings.compositing == Compositing::BackToFront;
+  std::uint32_t key = 0;
+  key |= settings.exactFiltering ? kExact : 0u;
+  key |= settings.shading.enabled && !mip ? kShading : 0u;
+  key |= btf && !mip ? kBackToFront : 0u;
+  key |= settings.earlyTermination && !btf && !mip && settings.ertThreshold < 1.0
+             ? kEarlyTermination
+             : 0u;
+  key |= settings.jitter ? kJitter : 0u;
+  key |= mip ? kMip : 0u;
+  key |= settings.associated ? kAssociated : 0u;
+  key |= frame.orthographic ? kOrtho : 0u;
+  key |= countSamples ? kCount : 0u;
+  key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
+  const GLuint p = program(key);
+  glUseProgram(p);
+  auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
+  glUniform3f(loc("uExtent"), static_cast<float>(extent_.x), static_cast<float>(extent_.y),
+              static_cast<float>(extent_.z));
+  auto set3 = [&](const char* name, const glm::dvec3& v) {
+    glUniform3f(loc(name), static_cast<float>(v.x), static_cast<float>(v.y),
+                static_cast<float>(v.z));
+  };
+  set3("uEye", frame.eye);
+  set3("uRight", frame.right);
+  set3("uUp", frame.up);
+  set3("uForward", frame.forward);
+  glUniform1f(loc("uHalfHeight"), static_cast<float>(frame.halfHeight));
+  glUniform1f(loc("uAspect"), static_cast<float>(frame.aspect));
+  glUniform4f(loc("uViewport"), static_cast<float>(viewport.x), static_cast<float>(viewport.y),
+              static_cast<float>(viewport.width), static_cast<float>(viewport.height));
+  glUniform1f(loc("uDt"), static_cast<float>(settings.step * voxelLength_));
+  glUniform2f(loc("uTableMap"), static_cast<float>(mapX), static_cast<float>(mapY));
+  glUniform1f(loc("uErtThreshold"), static_cast<float>(settings.ertThreshold));
+  set3("uBackground", settings.background);
+  glUniform4f(loc("uPhong"), static_cast<float>(settings.shading.ambient),
+              static_cast<float>(settings.shading.diffuse),
+              static_cast<float>(settings.shading.specular),
+              static_cast<float>(settings.shading.shininess));
+  set3("uVoxel", glm::dvec3(1.0 / dims_[0], 1.0 / dims_[1], 1.0 / dims_[2]));
+  set3("uGradScale", glm::dvec3(dims_[0], dims_[1], dims_[2]) / extent_ * texToData_[0]);
+
+  if (countSamples) {
+    const GLuint zero[3] = {0, 0, 0};
+    glNamedBufferSubData(counter_.id(), 0, sizeof zero, zero);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
+  glBindTextureUnit(0, volumeTex_.id());
+  glBindTextureUnit(1, tableTex_.id());
+  glBindTextureUnit(2, occupancy_.id());
+  set3("uBlocks", glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(kBlock));
+  glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
+  glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+  glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  if (viewport.tiled) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(viewport.x + viewport.tile[0], viewport.y + viewport.tile[1], viewport.tile[2],
+              viewport.tile[3]);
+  } else {
+    glDisable(GL_SCISSOR_TEST);
+  }
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(vao_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glDisable(GL_SCISSOR_TEST);
+
+  if (countSamples) {
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    GLuint counts[3] = {0, 0, 0};
+    glGetNamedBufferSubData(counter_.id(), 0, sizeof counts, counts);
+    stats.samples = (static_cast<std::uint64_t>(counts[1]) << 32) | counts[0];
+    stats.rays = counts[2];
+  }
+  return stats;
+}
+
+}  // namespace tfs

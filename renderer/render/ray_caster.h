@@ -1,0 +1,92 @@
+// The GPU ray caster: one full-screen pass that marches every pixel's ray through the volume with
+// the discrete emission-absorption model of DESIGN.md §1. It draws into a framebuffer it is handed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "renderer/gl/gl.h"
+#include "renderer/render/render_settings.h"
+#include "renderer/tf/transfer_function.h"
+#include "renderer/volume/volume.h"
+
+namespace tfs {
+
+/// Where to draw: a framebuffer and the pixel rectangle in it that is the image.
+/// With `tile` set, only the pixels of the image inside tile (x, y, w, h; image pixels) are drawn,
+/// for progressive refinement; the camera is still that of the whole image.
+struct Viewport {
+  GLuint framebuffer = 0;
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+  bool tiled = false;
+  std::array<int, 4> tile{0, 0, 0, 0};
+};
+
+struct RenderStats {
+  std::uint64_t samples = 0;  ///< volume samples taken, all rays together (when counting is on)
+  std::uint64_t rays = 0;     ///< rays that hit the box
+};
+
+class RayCaster {
+ public:
+  /// Builds the shaders; needs a current GL 4.5 core context. Throws GlError.
+  RayCaster();
+
+  /// Uploads the volume at its native precision (R8, R16, R16_SNORM, R32F). Throws Error if it
+  /// exceeds the GL's 3D texture size.
+  void setVolume(const Volume& volume);
+  bool hasVolume() const { return static_cast<bool>(volumeTex_); }
+
+  /// Renders into `viewport`. Re-bakes and re-uploads the TF table only when the TF version or the
+  /// bake inputs changed. With `countSamples`, fills RenderStats (costs one atomic add per ray).
+  RenderStats render(const TransferFunction& tf, const RenderSettings& settings,
+                     const Camera& camera, const Viewport& viewport, bool countSamples = false);
+
+  /// Data-value domain of the baked table: the volume's value range (widened when it is empty).
+  std::array<double, 2> tableDomain() const;
+
+ private:
+  void updateTable(const TransferFunction& tf, const RenderSettings& settings);
+  void computeBlockRanges(const Volume& volume);
+  void updateOccupancy(const BakedTable& table);
+  /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
+  GLuint program(std::uint32_t key);
+
+  std::map<std::uint32_t, gl::Program> programs_;
+  gl::VertexArray vao_;
+  gl::Texture volumeTex_;
+  gl::Texture tableTex_;
+  gl::Buffer counter_;
+  gl::Texture occupancy_;
+
+  // Empty-space skipping: min/max data value per block of kBlock voxels (one voxel of apron, the
+  // trilinear support), and the occupancy derived from them and the current table.
+  static constexpr int kBlock = 8;
+  std::array<int, 3> blocks_{0, 0, 0};
+  std::vector<float> blockMin_;
+  std::vector<float> blockMax_;
+
+  glm::dvec3 extent_{1.0};
+  std::array<int, 3> dims_{0, 0, 0};
+  double voxelLength_ = 1.0;
+  std::array<double, 2> range_{0.0, 1.0};
+  double texToData_[2] = {1.0, 0.0};  // data = tex * [0] + [1]
+
+  // The inputs of the table now on the GPU.
+  std::uint64_t tableTfVersion_ = 0;
+  const TransferFunction* tableTf_ = nullptr;
+  BakeSettings tableBake_{};
+  int tableSize_ = 0;
+  std::array<double, 2> tableRange_{0.0, 0.0};
+  bool tableValid_ = false;
+};
+
+/// Effective reference step: the settings' override, else the TF's.
+double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& settings);
+
+}  // namespace tfs

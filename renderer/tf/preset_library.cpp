@@ -1,0 +1,91 @@
+// Built-in and user presets.
+#include "renderer/tf/preset_library.h"
+
+#include <algorithm>
+
+#include "renderer/core/error.h"
+#include "renderer/core/resources.h"
+#include "renderer/formats/tf/preset_io.h"
+
+namespace tfs {
+namespace fs = std::filesystem;
+
+namespace {
+PresetEntry makeEntry(TransferFunction tf, std::string path, bool builtIn) {
+  PresetEntry e;
+  e.name = tf.name;
+  e.path = std::move(path);
+  e.builtIn = builtIn;
+  auto it = tf.extra.find("tfstudio.kind");
+  e.colormapOnly = it != tf.extra.end() && *it == "colormap";
+  e.tf = std::move(tf);
+  return e;
+}
+}  // namespace
+
+std::vector<PresetEntry> builtInPresets() {
+  std::vector<PresetEntry> out;
+  for (const auto& [name, content] : resources()) {
+    if (!name.ends_with(".json")) {
+      continue;
+    }
+    // Built-in presets are checked by the tests; a broken one is a build defect.
+    TransferFunction tf =
+        presetFromJson(nlohmann::json::parse(content), "built-in preset " + std::string(name));
+    out.push_back(makeEntry(std::move(tf), "", true));
+  }
+  std::sort(out.begin(), out.end(), [](const PresetEntry& a, const PresetEntry& b) {
+    return a.colormapOnly != b.colormapOnly ? !a.colormapOnly : a.name < b.name;
+  });
+  return out;
+}
+
+std::vector<PresetEntry> scanPresetDir(const fs::path& dir, std::vector<std::string>& errors) {
+  std::vector<PresetEntry> out;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    return out;
+  }
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (!entry.is_regular_file(ec) || entry.path().extension() != ".json") {
+      continue;
+    }
+    try {
+      out.push_back(makeEntry(loadPreset(entry.path().string()), entry.path().string(), false));
+    } catch (const Error& e) {
+      errors.emplace_back(e.what());
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const PresetEntry& a, const PresetEntry& b) { return a.name < b.name; });
+  return out;
+}
+
+void applyPreset(const PresetEntry& entry, TransferFunction& tf, double lo, double hi) {
+  if (!entry.colormapOnly) {
+    tf = entry.tf;
+    tf.markChanged();
+    return;
+  }
+  // Spread the colour map over what the current TF covers (in its own space).
+  double a = lo;
+  double b = hi;
+  if (tf.space == TfSpace::Normalized) {
+    a = 0.0;
+    b = 1.0;
+  }
+  if (tf.opacity.size() >= 2) {
+    a = tf.opacity.front().x;
+    b = tf.opacity.back().x;
+  }
+  if (!(b > a)) {
+    b = a + 1.0;
+  }
+  tf.color.clear();
+  for (const auto& p : entry.tf.color) {
+    tf.color.push_back({a + p.x * (b - a), p.rgb});
+  }
+  tf.markChanged();
+}
+
+}  // namespace tfs

@@ -1,0 +1,33 @@
+// The presets a user can pick from: built into the binary (resources/presets), and those in a
+// folder of preset files (the app passes the user's folder, app/user_folders.h).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "renderer/tf/transfer_function.h"
+
+namespace tfs {
+
+struct PresetEntry {
+  std::string name;
+  std::string path;  ///< file path; empty for built-in presets
+  bool builtIn = false;
+  bool colormapOnly =
+      false;  ///< "tfstudio.kind": "colormap": applying it replaces only the colour curve
+  TransferFunction tf;
+};
+
+/// The built-in presets, parsed from the embedded resources.
+std::vector<PresetEntry> builtInPresets();
+/// Presets in `dir` (*.json), sorted by name. Files that fail to load are reported in `errors`
+/// ("file: problem") and skipped.
+std::vector<PresetEntry> scanPresetDir(const std::filesystem::path& dir,
+                                       std::vector<std::string>& errors);
+
+/// Applies `entry` to `tf`: the whole TF, or only its colour curve for a colour map (the colour
+/// map's normalized x is mapped onto the x span of `tf`'s opacity curve, or [lo, hi]).
+void applyPreset(const PresetEntry& entry, TransferFunction& tf, double lo, double hi);
+
+}  // namespace tfs

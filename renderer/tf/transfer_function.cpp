@@ -1,0 +1,173 @@
+// Transfer-function evaluation and baking (DESIGN.md §1: opacity correction, association).
+#include "renderer/tf/transfer_function.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <string>
+
+#include "renderer/core/error.h"
+
+namespace tfs {
+
+namespace {
+template <typename Point, typename Get>
+auto piecewiseLinear(const std::vector<Point>& pts, double x, Get get) {
+  using Value = decltype(get(pts.front()));
+  if (x <= pts.front().x) {
+    return get(pts.front());
+  }
+  if (x >= pts.back().x) {
+    return get(pts.back());
+  }
+  auto hi = std::upper_bound(pts.begin(), pts.end(), x,
+                             [](double value, const Point& p) { return value < p.x; });
+  auto lo = hi - 1;
+  const double t = (x - lo->x) / (hi->x - lo->x);
+  return Value(get(*lo) + (get(*hi) - get(*lo)) * t);
+}
+}  // namespace
+
+std::uint64_t TransferFunction::nextVersion() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+glm::dvec3 TransferFunction::sampleColor(double x) const {
+  if (color.empty()) {
+    return glm::dvec3(1.0);
+  }
+  return piecewiseLinear(color, x, [](const ColorPoint& p) { return p.rgb; });
+}
+
+double TransferFunction::sampleOpacity(double x) const {
+  double a = opacity.empty()
+                 ? 0.0
+                 : piecewiseLinear(opacity, x, [](const OpacityPoint& p) { return p.alpha; });
+  for (const auto& g : gaussians) {
+    const double d = (x - g.center) / g.width;
+    a += g.height * std::exp(-0.5 * d * d);
+  }
+  return std::clamp(a, 0.0, 1.0);
+}
+
+double TransferFunction::toTfX(double dataValue, double rangeLo, double rangeHi) const {
+  if (space == TfSpace::Data) {
+    return dataValue;
+  }
+  const double span = rangeHi - rangeLo;
+  return span > 0.0 ? (dataValue - rangeLo) / span : 0.0;
+}
+
+BakedTable TransferFunction::bake(int n, double lo, double hi, const BakeSettings& settings,
+                                  double rangeLo, double rangeHi) const {
+  BakedTable table;
+  table.size = std::max(n, 2);
+  table.lo = lo;
+  table.hi = hi;
+  table.rgba.resize(static_cast<std::size_t>(table.size) * 4);
+  const double exponent = settings.step / settings.referenceStep;
+  for (int i = 0; i < table.size; ++i) {
+    const double v = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(table.size - 1);
+    const glm::dvec4 s = sample(toTfX(v, rangeLo, rangeHi));
+    double a = s.a;
+    if (settings.opacityCorrection) {
+      // Ã = 1 − (1 − α)^(Δt̃/Δt_ref); written with log1p/expm1 to stay exact for small α.
+      a = a >= 1.0 ? 1.0 : -std::expm1(exponent * std::log1p(-a));
+    }
+    const glm::dvec3 c = settings.associated ? glm::dvec3(s) * a : glm::dvec3(s);
+    float* e = table.rgba.data() + static_cast<std::size_t>(i) * 4;
+    e[0] = static_cast<float>(c.r);
+    e[1] = static_cast<float>(c.g);
+    e[2] = static_cast<float>(c.b);
+    e[3] = static_cast<float>(a);
+  }
+  return table;
+}
+
+void TransferFunction::sortPoints() {
+  std::stable_sort(color.begin(), color.end(),
+                   [](const ColorPoint& a, const ColorPoint& b) { return a.x < b.x; });
+  std::stable_sort(opacity.begin(), opacity.end(),
+                   [](const OpacityPoint& a, const OpacityPoint& b) { return a.x < b.x; });
+}
+
+namespace {
+template <typename Point>
+void checkIncreasing(const std::vector<Point>& pts, const std::string& where, const char* curve) {
+  if (pts.empty()) {
+    throw InputError(where + ": " + curve + ": expected at least one point, the curve is empty");
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::string at = std::string(curve) + "[" + std::to_string(i) + "].x";
+    if (!std::isfinite(pts[i].x)) {
+      throw InputError(where + ": " + at + ": expected a finite number");
+    }
+    if (i > 0 && !(pts[i].x > pts[i - 1].x)) {
+      const std::string prev = std::string(curve) + "[" + std::to_string(i - 1) + "].x";
+      if (pts[i].x == pts[i - 1].x) {
+        throw InputError(where + ": " + at + ": duplicate x " + std::to_string(pts[i].x) +
+                         " (equal to " + prev + "); x must be strictly increasing");
+      }
+      throw InputError(where + ": " + at + ": " + std::to_string(pts[i].x) + " is less than " +
+                       prev + " = " + std::to_string(pts[i - 1].x) +
+                       " (unsorted); x must be strictly increasing");
+    }
+  }
+}
+}  // namespace
+
+void TransferFunction::validate(const std::string& where) const {
+  checkIncreasing(color, where, "color");
+  checkIncreasing(opacity, where, "opacity");
+  for (std::size_t i = 0; i < color.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const double v = color[i].rgb[c];
+      if (!std::isfinite(v) || v < 0.0 || v > 1.0) {
+        throw InputError(where + ": color[" + std::to_string(i) + "].rgb[" + std::to_string(c) +
+                         "]: expected a number in [0, 1], got " + std::to_string(v));
+      }
+    }
+  }
+  for (std::size_t i = 0; i < opacity.size(); ++i) {
+    const double a = opacity[i].alpha;
+    if (!std::isfinite(a) || a < 0.0 || a > 1.0) {
+      throw InputError(where + ": opacity[" + std::to_string(i) +
+                       "].alpha: expected a number in [0, 1], got " + std::to_string(a));
+    }
+  }
+  if (!std::isfinite(referenceStep) || !(referenceStep > 0.0)) {
+    throw InputError(where + ": referenceStep: expected a positive number");
+  }
+  for (std::size_t i = 0; i < gaussians.size(); ++i) {
+    const auto& g = gaussians[i];
+    const std::string at = "gaussians[" + std::to_string(i) + "]";
+    if (!std::isfinite(g.center)) {
+      throw InputError(where + ": " + at + ".center: expected a finite number");
+    }
+    if (!std::isfinite(g.width) || !(g.width > 0.0)) {
+      throw InputError(where + ": " + at + ".width: expected a positive number");
+    }
+    if (!std::isfinite(g.height) || g.height < 0.0 || g.height > 1.0) {
+      throw InputError(where + ": " + at + ".height: expected a number in [0, 1]");
+    }
+  }
+}
+
+bool TransferFunction::sameContent(const TransferFunction& o) const {
+  return name == o.name && space == o.space && referenceStep == o.referenceStep &&
+         color == o.color && opacity == o.opacity && gaussians == o.gaussians && extra == o.extra;
+}
+
+TransferFunction TransferFunction::defaultRamp(double lo, double hi) {
+  TransferFunction tf;
+  tf.name = "default ramp";
+  if (!(hi > lo)) {
+    hi = lo + 1.0;
+  }
+  tf.color = {{lo, glm::dvec3(0.0)}, {hi, glm::dvec3(1.0)}};
+  tf.opacity = {{lo, 0.0}, {hi, 0.5}};
+  return tf;
+}
+
+}  // namespace tfs

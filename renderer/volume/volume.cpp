@@ -1,0 +1,184 @@
+// Volume helpers: voxel types, extents, value access and range.
+#include "renderer/volume/volume.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cstring>
+#include <limits>
+
+namespace tfs {
+
+std::size_t voxelSize(VoxelType type) {
+  switch (type) {
+    case VoxelType::UInt8:
+      return 1;
+    case VoxelType::Int16:
+    case VoxelType::UInt16:
+      return 2;
+    case VoxelType::Float32:
+      return 4;
+  }
+  return 1;
+}
+
+const char* voxelTypeName(VoxelType type) {
+  switch (type) {
+    case VoxelType::UInt8:
+      return "uint8";
+    case VoxelType::Int16:
+      return "int16";
+    case VoxelType::UInt16:
+      return "uint16";
+    case VoxelType::Float32:
+      return "float32";
+  }
+  return "?";
+}
+
+bool parseVoxelType(const std::string& name, VoxelType& out) {
+  if (name == "uint8") {
+    out = VoxelType::UInt8;
+  } else if (name == "int16") {
+    out = VoxelType::Int16;
+  } else if (name == "uint16") {
+    out = VoxelType::UInt16;
+  } else if (name == "float32") {
+    out = VoxelType::Float32;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+glm::dvec3 Volume::extent() const { return glm::dvec3(dims[0], dims[1], dims[2]) * spacing; }
+
+double Volume::voxelLength() const { return std::min({spacing.x, spacing.y, spacing.z}); }
+
+namespace {
+template <typename T>
+T load(const std::uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return v;
+}
+
+template <typename T>
+std::array<double, 2> rangeOf(const std::vector<std::uint8_t>& bytes) {
+  const std::size_t n = bytes.size() / sizeof(T);
+  if (n == 0) {
+    return {0.0, 0.0};
+  }
+  T lo = std::numeric_limits<T>::max();
+  T hi = std::numeric_limits<T>::lowest();
+  const std::uint8_t* p = bytes.data();
+  for (std::size_t i = 0; i < n; ++i, p += sizeof(T)) {
+    const T v = load<T>(p);
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!(v == v)) {
+        continue;  // NaN voxels do not define the range
+      }
+    }
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (lo > hi) {
+    return {0.0, 0.0};
+  }
+  return {static_cast<double>(lo), static_cast<double>(hi)};
+}
+}  // namespace
+
+double Volume::stored(int x, int y, int z) const {
+  assert(x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2]);
+  const std::size_t index = (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims[1]) +
+                             static_cast<std::size_t>(y)) *
+                                static_cast<std::size_t>(dims[0]) +
+                            static_cast<std::size_t>(x);
+  const std::uint8_t* p = data.data() + index * voxelSize(type);
+  switch (type) {
+    case VoxelType::UInt8:
+      return *p;
+    case VoxelType::Int16:
+      return load<std::int16_t>(p);
+    case VoxelType::UInt16:
+      return load<std::uint16_t>(p);
+    case VoxelType::Float32:
+      return load<float>(p);
+  }
+  return 0.0;
+}
+
+void Volume::updateRange() {
+  std::array<double, 2> r{};
+  switch (type) {
+    case VoxelType::UInt8:
+      r = rangeOf<std::uint8_t>(data);
+      break;
+    case VoxelType::Int16:
+      r = rangeOf<std::int16_t>(data);
+      break;
+    case VoxelType::UInt16:
+      r = rangeOf<std::uint16_t>(data);
+      break;
+    case VoxelType::Float32:
+      r = rangeOf<float>(data);
+      break;
+  }
+  const double a = r[0] * slope + intercept;
+  const double b = r[1] * slope + intercept;
+  range = {std::min(a, b), std::max(a, b)};
+}
+
+std::uint64_t Histogram::maxCount() const {
+  std::uint64_t m = 0;
+  for (auto c : counts) {
+    m = std::max(m, c);
+  }
+  return m;
+}
+
+namespace {
+template <typename T>
+void accumulate(const Volume& v, Histogram& h) {
+  const std::size_t n = v.voxelCount();
+  const auto bins = static_cast<double>(h.counts.size());
+  const double span = h.hi - h.lo;
+  const double scale = span > 0.0 ? bins / span : 0.0;
+  const std::uint8_t* p = v.data.data();
+  for (std::size_t i = 0; i < n; ++i, p += sizeof(T)) {
+    const double value = static_cast<double>(load<T>(p)) * v.slope + v.intercept;
+    if (!(value >= h.lo && value <= h.hi)) {
+      continue;
+    }
+    auto b = static_cast<std::size_t>((value - h.lo) * scale);
+    h.counts[std::min(b, h.counts.size() - 1)]++;
+  }
+}
+}  // namespace
+
+Histogram computeHistogram(const Volume& volume, int bins, double lo, double hi) {
+  Histogram h;
+  h.lo = lo < hi ? lo : volume.range[0];
+  h.hi = lo < hi ? hi : volume.range[1];
+  if (!(h.hi > h.lo)) {
+    h.hi = h.lo + 1.0;
+  }
+  h.counts.assign(static_cast<std::size_t>(std::max(bins, 1)), 0);
+  switch (volume.type) {
+    case VoxelType::UInt8:
+      accumulate<std::uint8_t>(volume, h);
+      break;
+    case VoxelType::Int16:
+      accumulate<std::int16_t>(volume, h);
+      break;
+    case VoxelType::UInt16:
+      accumulate<std::uint16_t>(volume, h);
+      break;
+    case VoxelType::Float32:
+      accumulate<float>(volume, h);
+      break;
+  }
+  return h;
+}
+
+}  // namespace tfs

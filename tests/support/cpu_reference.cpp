@@ -1,0 +1,156 @@
+// CPU oracles in double precision: the GPU's discrete model along one ray, and the continuous
+// integral for piecewise-constant media.
+#include "tests/support/cpu_reference.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace tfs {
+
+double sampleVolume(const Volume& volume, const glm::dvec3& tc) {
+  // Texel i has its centre at (i + 0.5) / n; positions in the outer half texel clamp to the edge.
+  double f[3];
+  int i0[3];
+  int i1[3];
+  for (int a = 0; a < 3; ++a) {
+    const int n = volume.dims[static_cast<std::size_t>(a)];
+    const double x = std::clamp(tc[a] * n - 0.5, 0.0, static_cast<double>(n - 1));
+    const double fl = std::floor(x);
+    i0[a] = static_cast<int>(fl);
+    i1[a] = std::min(i0[a] + 1, n - 1);
+    f[a] = x - fl;
+  }
+  double result = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const int x = (corner & 1) ? i1[0] : i0[0];
+    const int y = (corner & 2) ? i1[1] : i0[1];
+    const int z = (corner & 4) ? i1[2] : i0[2];
+    const double w = ((corner & 1) ? f[0] : 1.0 - f[0]) * ((corner & 2) ? f[1] : 1.0 - f[1]) *
+                     ((corner & 4) ? f[2] : 1.0 - f[2]);
+    if (w != 0.0) {
+      result += w * volume.value(x, y, z);
+    }
+  }
+  return result;
+}
+
+namespace {
+
+/// Composites the discrete model given a classifier of segment k (returns Ĉ and the table's Ã).
+template <typename Classify>
+ReferenceResult composite(int n, double lastFraction, const RenderSettings& settings,
+                          Classify classify) {
+  ReferenceResult r;
+  glm::dvec3 C(0.0);
+  double A = 0.0;
+  const bool btf = settings.compositing == Compositing::BackToFront;
+  const bool ert = settings.earlyTermination && !btf && settings.ertThreshold < 1.0;
+  for (int i = 0; i < n; ++i) {
+    const int k = btf ? n - 1 - i : i;
+    const double len = k == n - 1 ? lastFraction : 1.0;
+    const glm::dvec4 e = classify(k, len);  // (Ĉ, Ã) for a full segment
+    ++r.samples;
+    double a = e.a;
+    if (len < 1.0) {
+      a = a >= 1.0 ? 1.0 : -std::expm1(len * std::log1p(-a));
+    }
+    const glm::dvec3 c = settings.associated ? glm::dvec3(e) * a : glm::dvec3(e);
+    if (btf) {
+      C = c + (1.0 - a) * C;
+      A = a + (1.0 - a) * A;
+    } else {
+      C += (1.0 - A) * c;
+      A += (1.0 - A) * a;
+      if (ert && A >= settings.ertThreshold) {
+        break;
+      }
+    }
+  }
+  r.rgba = glm::dvec4(C + (1.0 - A) * settings.background, A);
+  return r;
+}
+
+double correctedAlpha(double alpha, const RenderSettings& settings, double referenceStep) {
+  if (!settings.opacityCorrection) {
+    return alpha;
+  }
+  return alpha >= 1.0 ? 1.0 : -std::expm1((settings.step / referenceStep) * std::log1p(-alpha));
+}
+
+}  // namespace
+
+ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
+                               const RenderSettings& settings, const Camera& camera, int width,
+                               int height, int i, int j) {
+  assert(!settings.jitter && settings.mode == RenderMode::Composite && !settings.shading.enabled);
+  const glm::dvec3 extent = volume.extent();
+  const CameraFrame frame = resolveCamera(camera, extent, width, height);
+  const Ray ray = frame.ray(i + 0.5, j + 0.5);
+  double t0 = 0.0;
+  double t1 = 0.0;
+  ReferenceResult r;
+  if (!intersectBox(ray, extent, t0, t1) || (!frame.orthographic && t1 <= 0.0)) {
+    r.rgba = glm::dvec4(settings.background, 0.0);
+    return r;
+  }
+  if (!frame.orthographic) {
+    t0 = std::max(t0, 0.0);
+  }
+  const double dt = settings.step * volume.voxelLength();
+  const double segments = (t1 - t0) / dt;
+  const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
+  const double last = std::clamp(segments - (n - 1), 1e-6, 1.0);
+  const double ref = settings.referenceStep.value_or(tf.referenceStep);
+  const double lo = volume.range[0];
+  const double hi = volume.range[1];
+  return composite(n, last, settings, [&](int k, double len) {
+    const double t = t0 + (k + 0.5 * len) * dt;
+    const glm::dvec3 p = ray.origin + ray.dir * t;
+    const glm::dvec3 tc = p / extent + 0.5;
+    const glm::dvec4 s = tf.sample(tf.toTfX(sampleVolume(volume, tc), lo, hi));
+    return glm::dvec4(glm::dvec3(s), correctedAlpha(s.a, settings, ref));
+  });
+}
+
+glm::dvec4 continuousIntegral(const std::vector<MediumSegment>& segments,
+                              const glm::dvec3& background) {
+  glm::dvec3 C(0.0);
+  double transmittance = 1.0;
+  for (const auto& s : segments) {
+    const double t = std::exp(-s.kappa * s.length);
+    C += transmittance * s.color * (1.0 - t);
+    transmittance *= t;
+  }
+  return glm::dvec4(C + transmittance * background, 1.0 - transmittance);
+}
+
+glm::dvec4 discreteIntegral(const std::vector<MediumSegment>& segments, double step,
+                            double referenceStep, const RenderSettings& settings) {
+  double total = 0.0;
+  for (const auto& s : segments) {
+    total += s.length;
+  }
+  const double count = total / step;
+  const int n = std::max(static_cast<int>(std::ceil(count - 1e-9)), 1);
+  const double last = std::clamp(count - (n - 1), 1e-12, 1.0);
+  RenderSettings local = settings;
+  local.step = step;
+  const ReferenceResult r = composite(n, last, local, [&](int k, double len) {
+    const double t = (k + 0.5 * len) * step;
+    double start = 0.0;
+    const MediumSegment* m = &segments.back();
+    for (const auto& s : segments) {
+      if (t < start + s.length) {
+        m = &s;
+        break;
+      }
+      start += s.length;
+    }
+    const double alpha = -std::expm1(-m->kappa * referenceStep);  // α at the reference step
+    return glm::dvec4(m->color, correctedAlpha(alpha, local, referenceStep));
+  });
+  return r.rgba;
+}
+
+}  // namespace tfs
