@@ -64,7 +64,7 @@ json toJson(const Persisted& p) {
                  {"zoom", p.camera.zoom},
                  {"pan", json::array({p.camera.pan.x, p.camera.pan.y})}};
   json compare = {{"enabled", p.compare.enabled},
-                  {"what", static_cast<int>(p.compare.what)},
+                  {"what", compareName(p.compare.what)},
                   {"heatmap", p.compare.heatmap},
                   {"split", p.compare.split},
                   {"heatScale", p.compare.heatScale}};
@@ -143,9 +143,16 @@ Persisted persistedFromJson(const json& j) {
   }
   if (auto c = j.find("compare"); c != j.end() && c->is_object()) {
     get(*c, "enabled", p.compare.enabled);
-    int what = static_cast<int>(p.compare.what);
-    get(*c, "what", what);
-    p.compare.what = static_cast<ui::CompareWhat>(std::clamp(what, 0, ui::kCompareCount - 1));
+    // By name; files written before names were used hold the enum's index.
+    if (auto w = c->find("what"); w != c->end() && w->is_string()) {
+      p.compare.what = parseCompareName(w->get<std::string>()).value_or(p.compare.what);
+    } else if (w != c->end() && w->is_number_integer()) {
+      const int i = w->get<int>();
+      const auto choices = compareChoices();
+      if (i >= 0 && i < static_cast<int>(choices.size())) {
+        p.compare.what = choices[static_cast<std::size_t>(i)].what;
+      }
+    }
     get(*c, "heatmap", p.compare.heatmap);
     get(*c, "split", p.compare.split);
     get(*c, "heatScale", p.compare.heatScale);

@@ -24,6 +24,8 @@ add_library(tfs_renderer STATIC
   image/image_diff.cpp
   image/image_io.cpp
   render/camera.cpp
+  render/compare_view.cpp
+  render/empty_space.cpp
   render/progressive_view.cpp
   render/ray_caster.cpp
   tf/preset_library.cpp

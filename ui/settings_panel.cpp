@@ -9,50 +9,6 @@
 
 namespace tfs::ui {
 
-const char* compareLabel(CompareWhat what) {
-  switch (what) {
-    case CompareWhat::Compositing:
-      return "front-to-back | back-to-front";
-    case CompareWhat::Association:
-      return "associated | non-associated";
-    case CompareWhat::OpacityCorrection:
-      return "opacity correction on | off";
-    case CompareWhat::EarlyTermination:
-      return "early termination on | off";
-    case CompareWhat::Filtering:
-      return "exact | texture-unit filtering";
-    case CompareWhat::Step:
-      return "step | 4x step";
-  }
-  return "?";
-}
-
-RenderSettings compareSettings(const RenderSettings& a, CompareWhat what) {
-  RenderSettings b = a;
-  switch (what) {
-    case CompareWhat::Compositing:
-      b.compositing = a.compositing == Compositing::FrontToBack ? Compositing::BackToFront
-                                                                : Compositing::FrontToBack;
-      break;
-    case CompareWhat::Association:
-      b.associated = !a.associated;
-      break;
-    case CompareWhat::OpacityCorrection:
-      b.opacityCorrection = !a.opacityCorrection;
-      break;
-    case CompareWhat::EarlyTermination:
-      b.earlyTermination = !a.earlyTermination;
-      break;
-    case CompareWhat::Filtering:
-      b.exactFiltering = !a.exactFiltering;
-      break;
-    case CompareWhat::Step:
-      b.step = a.step * 4.0;
-      break;
-  }
-  return b;
-}
-
 namespace {
 void section(const char* title) {
   ImGui::Spacing();
@@ -194,17 +150,16 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
   return changed;
 }
 
-bool drawCompare(CompareState& c) {
+bool drawCompare(CompareState& c, const CompareView& view) {
   bool changed = false;
   changed |= ImGui::Checkbox("Compare view", &c.enabled);
   tooltip("Split the view: left half with these settings, right half with one switch flipped");
   ImGui::BeginDisabled(!c.enabled);
-  int what = static_cast<int>(c.what);
   ImGui::SetNextItemWidth(-1.0f);
   if (ImGui::BeginCombo("##what", compareLabel(c.what))) {
-    for (int i = 0; i < kCompareCount; ++i) {
-      if (ImGui::Selectable(compareLabel(static_cast<CompareWhat>(i)), i == what)) {
-        c.what = static_cast<CompareWhat>(i);
+    for (const auto& choice : compareChoices()) {
+      if (ImGui::Selectable(choice.label, choice.what == c.what)) {
+        c.what = choice.what;
         changed = true;
       }
     }
@@ -223,9 +178,9 @@ bool drawCompare(CompareState& c) {
     ImGui::SliderFloat("Split", &c.split, 0.05f, 0.95f, "%.2f");
     tooltip("Where the two halves meet");
   }
-  if (c.statsValid) {
-    ImGui::Text("max |diff| %.3g   mean %.3g%s", c.stats.maxAbs, c.stats.meanAbs,
-                c.statsFromPreview ? "  (preview)" : "");
+  if (c.enabled && view.statsValid()) {
+    ImGui::Text("max |diff| %.3g   mean %.3g%s", view.stats().maxAbs, view.stats().meanAbs,
+                view.statsFromPreview() ? "  (preview)" : "");
   } else if (c.enabled) {
     ImGui::TextDisabled("difference: rendering...");
   }

@@ -147,8 +147,12 @@ std::vector<float> OffscreenTarget::readPixels() const {
 }
 
 void OffscreenTarget::upload(const std::vector<float>& rgba) {
-  if (rgba.size() < static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4) {
-    return;
+  const std::size_t expected =
+      static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4;
+  if (rgba.size() != expected) {
+    throw GlError("OffscreenTarget::upload: " + std::to_string(rgba.size()) + " floats for a " +
+                  std::to_string(width_) + "x" + std::to_string(height_) + " RGBA image (" +
+                  std::to_string(expected) + " expected)");
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(color_.id(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, rgba.data());

@@ -86,7 +86,8 @@ class OffscreenTarget {
   int height() const { return height_; }
   /// Reads the image back as RGBA floats, bottom row first (GL order).
   std::vector<float> readPixels() const;
-  /// Replaces the image with RGBA floats, bottom row first (width * height * 4 values).
+  /// Replaces the image with RGBA floats, bottom row first (width * height * 4 values). Throws
+  /// GlError on any other count.
   void upload(const std::vector<float>& rgba);
 
  private:

@@ -3,13 +3,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "renderer/core/error.h"
 
 namespace tfs {
 
 DiffStats diffImages(const std::vector<float>& a, const std::vector<float>& b, double scale,
                      std::vector<float>* heat) {
+  if (a.size() != b.size() || a.size() % 4 != 0) {
+    throw Error("diffImages: images of " + std::to_string(a.size() / 4) + " and " +
+                std::to_string(b.size() / 4) + " RGBA pixels cannot be compared");
+  }
   DiffStats s;
-  const std::size_t n = std::min(a.size(), b.size()) / 4;
+  const std::size_t n = a.size() / 4;
   if (heat != nullptr) {
     heat->assign(n * 4, 0.0f);
   }

@@ -12,7 +12,8 @@ struct DiffStats {
 };
 
 /// Computes the per-pixel max |a - b| over RGB; writes a heat map (black -> red -> yellow -> white,
-/// full scale at `scale`) as RGBA floats into `heat` when it is non-null.
+/// full scale at `scale`) as RGBA floats into `heat` when it is non-null. Throws Error when the
+/// images differ in size (a difference of misaligned pixels would mean nothing).
 DiffStats diffImages(const std::vector<float>& a, const std::vector<float>& b, double scale,
                      std::vector<float>* heat);
 

@@ -26,7 +26,7 @@ void ProgressiveView::ensureTargets(int width, int height, int divisor) {
 
 void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
                              const RenderSettings& settings, const Camera& camera, int width,
-                             int height, bool interacting, double budgetMs) {
+                             int height, bool interacting, double budgetMs, int fixedDivisor) {
   if (width <= 0 || height <= 0) {
     return;
   }
@@ -37,6 +37,9 @@ void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
   status_.height = height;
   if (interacting) {
     stage_ = Stage::Preview;
+  }
+  if (fixedDivisor > 0) {
+    status_.previewDivisor = fixedDivisor;
   }
   if (stage_ == Stage::Preview) {
     ensureTargets(width, height, status_.previewDivisor);
@@ -53,9 +56,11 @@ void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
                   {preview_->framebuffer(), 0, 0, preview_->width(), preview_->height()});
     glFinish();
     status_.lastPassMs = msSince(t0);
-    // Keep the preview pass within about half the frame budget: the UI and the presentation need
-    // the rest. Halving the divisor quadruples the cost, so step down only when far under.
-    if (status_.lastPassMs > 0.6 * budgetMs && status_.previewDivisor < 16) {
+    // Keep the preview pass within 60% of the frame budget: the UI and the presentation need the
+    // rest. Halving the divisor quadruples the cost, so step down only when far under.
+    if (fixedDivisor > 0) {
+      // set by the caller
+    } else if (status_.lastPassMs > 0.6 * budgetMs && status_.previewDivisor < 16) {
       ++status_.previewDivisor;
     } else if (status_.lastPassMs < 0.12 * budgetMs && status_.previewDivisor > 1) {
       --status_.previewDivisor;

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "renderer/gl/gl.h"
-#include "renderer/image/image_diff.h"
 #include "renderer/render/ray_caster.h"
 
 namespace tfs {
@@ -20,7 +19,7 @@ struct ProgressiveStatus {
   double previewStep = 0.0;  ///< step of the preview
   int rowsDone = 0;          ///< rows of the full image finished
   bool complete = false;     ///< the full-quality image is finished
-  double lastPassMs = 0.0;   ///< GL time of the last pass (preview or band)
+  double lastPassMs = 0.0;   ///< wall time of the last pass (preview or band), glFinish included
 };
 
 class ProgressiveView {
@@ -30,8 +29,11 @@ class ProgressiveView {
 
   /// Does this frame's share of work: the preview after invalidate(), else a band of the full
   /// image of about `budgetMs`. `interacting` keeps it at the preview (input still changing).
+  /// The preview's divisor adapts to the budget, unless `fixedDivisor` > 0 sets it (a compare
+  /// view's right half follows its left half).
   void update(RayCaster& caster, const TransferFunction& tf, const RenderSettings& settings,
-              const Camera& camera, int width, int height, bool interacting, double budgetMs);
+              const Camera& camera, int width, int height, bool interacting, double budgetMs,
+              int fixedDivisor = 0);
 
   /// Draws what there is into the rectangle (x, y, w, h) of framebuffer `dst`: the preview scaled
   /// up, the finished rows of the full image over it. `srcX0/srcX1` in [0, 1] pick a horizontal

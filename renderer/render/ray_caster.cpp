@@ -9,6 +9,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/resources.h"
 #include "renderer/render/camera.h"
+#include "renderer/render/empty_space.h"
 
 namespace tfs {
 
@@ -18,9 +19,6 @@ double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& 
 
 namespace {
 // Bits of a program key, one per compile-time switch of raycast.frag.
-constexpr const char* kDefines[] = {
-    "EXACT_FILTERING", "SHADING", "BACK_TO_FRONT", "EARLY_TERMINATION", "JITTER", "MIP",
-    "ASSOCIATED",      "ORTHO",   "COUNT_SAMPLES", "SKIPPING"};
 enum Bit : std::uint32_t {
   kExact = 1u << 0,
   kShading = 1u << 1,
@@ -33,6 +31,21 @@ enum Bit : std::uint32_t {
   kCount = 1u << 8,
   kSkipping = 1u << 9,
 };
+// The shader define each bit sets: the one table program() reads.
+struct ShaderSwitch {
+  const char* define;
+  Bit bit;
+};
+constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
+                                      {"SHADING", kShading},
+                                      {"BACK_TO_FRONT", kBackToFront},
+                                      {"EARLY_TERMINATION", kEarlyTermination},
+                                      {"JITTER", kJitter},
+                                      {"MIP", kMip},
+                                      {"ASSOCIATED", kAssociated},
+                                      {"ORTHO", kOrtho},
+                                      {"COUNT_SAMPLES", kCount},
+                                      {"SKIPPING", kSkipping}};
 }  // namespace
 
 GLuint RayCaster::program(std::uint32_t key) {
@@ -43,8 +56,8 @@ GLuint RayCaster::program(std::uint32_t key) {
   const std::string_view source = resource("raycast.frag");
   const auto eol = source.find('\n');  // after "#version 450 core"
   std::string text(source.substr(0, eol + 1));
-  for (std::size_t b = 0; b < std::size(kDefines); ++b) {
-    text += "#define " + std::string(kDefines[b]) + ((key >> b) & 1u ? " 1\n" : " 0\n");
+  for (const ShaderSwitch& sw : kSwitches) {
+    text += "#define " + std::string(sw.define) + ((key & sw.bit) != 0 ? " 1\n" : " 0\n");
   }
   text += "#line 2\n";
   text += source.substr(eol + 1);
@@ -54,44 +67,10 @@ GLuint RayCaster::program(std::uint32_t key) {
   return id;
 }
 
-void RayCaster::computeBlockRanges(const Volume& volume) {
-  for (int a = 0; a < 3; ++a) {
-    blocks_[static_cast<std::size_t>(a)] =
-        (volume.dims[static_cast<std::size_t>(a)] + kBlock - 1) / kBlock;
-  }
-  const std::size_t count = static_cast<std::size_t>(blocks_[0]) * blocks_[1] * blocks_[2];
-  blockMin_.assign(count, std::numeric_limits<float>::max());
-  blockMax_.assign(count, std::numeric_limits<float>::lowest());
-  // Each voxel widens the ranges of every block whose samples it can reach: trilinear samples in
-  // block b (voxels [8b, 8b + 8)) read voxels 8b - 1 ... 8b + 8.
-  auto firstBlock = [](int c) {
-    return std::max(0, static_cast<int>(std::ceil((c - kBlock) / double(kBlock))));
-  };
-  for (int z = 0; z < volume.dims[2]; ++z) {
-    const int bz0 = firstBlock(z);
-    const int bz1 = std::min(blocks_[2] - 1, (z + 1) / kBlock);
-    for (int y = 0; y < volume.dims[1]; ++y) {
-      const int by0 = firstBlock(y);
-      const int by1 = std::min(blocks_[1] - 1, (y + 1) / kBlock);
-      for (int x = 0; x < volume.dims[0]; ++x) {
-        const auto v = static_cast<float>(volume.value(x, y, z));
-        const int bx0 = firstBlock(x);
-        const int bx1 = std::min(blocks_[0] - 1, (x + 1) / kBlock);
-        for (int bz = bz0; bz <= bz1; ++bz) {
-          for (int by = by0; by <= by1; ++by) {
-            for (int bx = bx0; bx <= bx1; ++bx) {
-              const std::size_t i =
-                  (static_cast<std::size_t>(bz) * blocks_[1] + by) * blocks_[0] + bx;
-              blockMin_[i] = std::min(blockMin_[i], v);
-              blockMax_[i] = std::max(blockMax_[i], v);
-            }
-          }
-        }
-      }
-    }
-  }
+void RayCaster::createOccupancyTexture() {
   occupancy_ = gl::createTexture(GL_TEXTURE_3D);
-  glTextureStorage3D(occupancy_.id(), 1, GL_R8UI, blocks_[0], blocks_[1], blocks_[2]);
+  glTextureStorage3D(occupancy_.id(), 1, GL_R8UI, blocks_.blocks[0], blocks_.blocks[1],
+                     blocks_.blocks[2]);
   glTextureParameteri(occupancy_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(occupancy_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 }
@@ -100,27 +79,10 @@ void RayCaster::updateOccupancy(const BakedTable& table) {
   if (!occupancy_) {
     return;
   }
-  // Entries with opacity > 0, as prefix counts: a block is occupied when any entry its value range
-  // can interpolate between (widened by one entry for float rounding) is.
-  std::vector<int> prefix(static_cast<std::size_t>(table.size) + 1, 0);
-  for (int i = 0; i < table.size; ++i) {
-    prefix[static_cast<std::size_t>(i) + 1] =
-        prefix[static_cast<std::size_t>(i)] +
-        (table.rgba[static_cast<std::size_t>(i) * 4 + 3] > 0.0f ? 1 : 0);
-  }
-  const double scale = (table.size - 1) / (table.hi - table.lo);
-  std::vector<std::uint8_t> occ(blockMin_.size());
-  for (std::size_t b = 0; b < occ.size(); ++b) {
-    const double u0 = (blockMin_[b] - table.lo) * scale;
-    const double u1 = (blockMax_[b] - table.lo) * scale;
-    const int i0 = std::clamp(static_cast<int>(std::floor(u0)) - 1, 0, table.size - 1);
-    const int i1 = std::clamp(static_cast<int>(std::ceil(u1)) + 1, 0, table.size - 1);
-    occ[b] =
-        prefix[static_cast<std::size_t>(i1) + 1] - prefix[static_cast<std::size_t>(i0)] > 0 ? 1 : 0;
-  }
+  const std::vector<std::uint8_t> occ = blockOccupancy(blocks_, table);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage3D(occupancy_.id(), 0, 0, 0, 0, blocks_[0], blocks_[1], blocks_[2],
-                      GL_RED_INTEGER, GL_UNSIGNED_BYTE, occ.data());
+  glTextureSubImage3D(occupancy_.id(), 0, 0, 0, 0, blocks_.blocks[0], blocks_.blocks[1],
+                      blocks_.blocks[2], GL_RED_INTEGER, GL_UNSIGNED_BYTE, occ.data());
 }
 
 RayCaster::RayCaster()
@@ -134,7 +96,7 @@ RayCaster::RayCaster()
   gl::checkErrors("RayCaster setup");
 }
 
-void RayCaster::setVolume(const Volume& volume) {
+void RayCaster::setVolume(const Volume& volume, BlockRanges blocks) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
   for (int a = 0; a < 3; ++a) {
@@ -187,7 +149,8 @@ void RayCaster::setVolume(const Volume& volume) {
                 "); is it too large for the GPU?");
   }
   volumeTex_ = std::move(tex);
-  computeBlockRanges(volume);
+  blocks_ = blocks.empty() ? computeBlockRanges(volume) : std::move(blocks);
+  createOccupancyTexture();
   extent_ = volume.extent();
   dims_ = volume.dims;
   voxelLength_ = volume.voxelLength();
@@ -307,7 +270,8 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glBindTextureUnit(0, volumeTex_.id());
   glBindTextureUnit(1, tableTex_.id());
   glBindTextureUnit(2, occupancy_.id());
-  set3("uBlocks", glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(kBlock));
+  set3("uTexToBlock",
+       glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(BlockRanges::kBlock));
   glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   glDisable(GL_BLEND);

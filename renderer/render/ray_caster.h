@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/gl/gl.h"
+#include "renderer/render/empty_space.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/volume.h"
@@ -38,8 +39,9 @@ class RayCaster {
   RayCaster();
 
   /// Uploads the volume at its native precision (R8, R16, R16_SNORM, R32F). Throws Error if it
-  /// exceeds the GL's 3D texture size.
-  void setVolume(const Volume& volume);
+  /// exceeds the GL's 3D texture size. `blocks`: the volume's empty-space block ranges when the
+  /// caller computed them already (on a loading thread); computed here when empty.
+  void setVolume(const Volume& volume, BlockRanges blocks = {});
   bool hasVolume() const { return static_cast<bool>(volumeTex_); }
 
   /// Renders into `viewport`. Re-bakes and re-uploads the TF table only when the TF version or the
@@ -52,7 +54,7 @@ class RayCaster {
 
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
-  void computeBlockRanges(const Volume& volume);
+  void createOccupancyTexture();
   void updateOccupancy(const BakedTable& table);
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
   GLuint program(std::uint32_t key);
@@ -64,12 +66,9 @@ class RayCaster {
   gl::Buffer counter_;
   gl::Texture occupancy_;
 
-  // Empty-space skipping: min/max data value per block of kBlock voxels (one voxel of apron, the
-  // trilinear support), and the occupancy derived from them and the current table.
-  static constexpr int kBlock = 8;
-  std::array<int, 3> blocks_{0, 0, 0};
-  std::vector<float> blockMin_;
-  std::vector<float> blockMax_;
+  // Empty-space skipping: the value range per block, and the occupancy derived from them and the
+  // current table.
+  BlockRanges blocks_;
 
   glm::dvec3 extent_{1.0};
   std::array<int, 3> dims_{0, 0, 0};

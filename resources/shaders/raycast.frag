@@ -43,7 +43,7 @@ uniform vec3 uGradScale;     // texture-value gradient to data units per world u
 // so the image is the same bit for bit; only with associated colours (off, transparent samples
 // still add colour) and in front-to-back compositing.
 layout(binding = 2) uniform usampler3D uOccupancy;
-uniform vec3 uBlocks;        // blocks per axis as texture coordinates scale: tc * uBlocks = block
+uniform vec3 uTexToBlock;    // texture coordinates to block coordinates: block = floor(tc * uTexToBlock)
 
 out vec4 fragColor;
 
@@ -228,11 +228,11 @@ void main() {
   for (int k = 0; k < n - 1;) {
 #if SKIPPING
     vec3 tc = tcO + tcD * (t0 + (float(k) + offset) * uDt);
-    ivec3 b = clamp(ivec3(floor(tc * uBlocks)), ivec3(0), lastBlock);
+    ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), lastBlock);
     if (texelFetch(uOccupancy, b, 0).r == 0u) {
       // Leave the block: the first sample at or past the ray's exit from it.
-      vec3 ta = (vec3(b) / uBlocks - tcO) / safeD;
-      vec3 tb = (vec3(b + 1) / uBlocks - tcO) / safeD;
+      vec3 ta = (vec3(b) / uTexToBlock - tcO) / safeD;
+      vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
       vec3 tx = max(ta, tb);
       float tExit = min(min(tx.x, tx.y), tx.z);
       k = max(k + 1, int(ceil((tExit - t0) / uDt - offset)));

@@ -1,0 +1,59 @@
+// Loading a volume off the UI thread: the file is read, and its histogram and empty-space block
+// ranges computed, on a worker; the UI thread polls once per frame and only uploads. Starting a
+// new load or cancelling never waits for the old worker: a cancelled job is kept aside until it
+// notices and ends, then dropped.
+#pragma once
+
+#include <chrono>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/formats/volume/volume_loader.h"
+#include "renderer/render/empty_space.h"
+
+namespace tfs::app {
+
+struct LoadedVolume {
+  Volume volume;
+  Histogram histogram;
+  BlockRanges blocks;
+  double seconds = 0.0;  ///< time from start() to the result
+};
+
+class BackgroundLoad {
+ public:
+  BackgroundLoad() = default;
+  BackgroundLoad(const BackgroundLoad&) = delete;
+  BackgroundLoad& operator=(const BackgroundLoad&) = delete;
+  /// Cancels every job and waits for them (at exit only).
+  ~BackgroundLoad();
+
+  /// Starts loading `spec`; a load in progress is cancelled (not waited for).
+  void start(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt);
+  /// Cancels the load in progress; poll() then throws LoadCancelled once.
+  void cancel();
+  bool active() const { return current_.has_value(); }
+  const std::string& spec() const;
+  float progress() const;
+
+  /// The finished volume, once; nullopt while the load runs or when there is none. Rethrows the
+  /// load's error (InputError, LoadCancelled, ...) once it has ended with one. Never blocks.
+  std::optional<LoadedVolume> poll();
+
+ private:
+  struct Job {
+    std::string spec;
+    std::shared_ptr<LoadControl> control;
+    std::future<LoadedVolume> result;
+    std::chrono::steady_clock::time_point started;
+  };
+  void reapAbandoned();
+
+  std::optional<Job> current_;
+  std::vector<Job> abandoned_;
+};
+
+}  // namespace tfs::app

@@ -1,0 +1,296 @@
+// The GUI's frame loop (one try per frame: an error is shown and the last good state kept),
+// volume loading as it lands, presets, screenshots and the frame log.
+#include <epoxy/gl.h>
+// GLFW after epoxy: epoxy provides the GL declarations.
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "app/gui_app.h"
+#include "app/user_folders.h"
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/tf_formats.h"
+#include "renderer/image/image_io.h"
+
+namespace tfs::app {
+namespace fs = std::filesystem;
+
+App::App(GLFWwindow* window, GuiOptions options, Persisted persisted, std::string glRenderer)
+    : window_(window),
+      options_(std::move(options)),
+      p_(std::move(persisted)),
+      glRenderer_(std::move(glRenderer)) {
+  presets_ = builtInPresets();
+  rescanUserPresets(true);
+  if (!options_.frameLog.empty()) {
+    frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
+  }
+  if (const char* t = std::getenv("TFS_TEST_THROW_AT_FRAME"); t != nullptr) {
+    throwAtFrame_ = std::atoi(t);
+  }
+}
+
+void App::initialLoad(const std::string& volume, const std::string& tfPath) {
+  loading_.start(volume);
+  if (!tfPath.empty()) {
+    loadPresetFile(tfPath);
+    if (showError_ && !options_.screenshot.empty()) {
+      std::cerr << "error: " << error_ << "\n";
+      exitCode_ = 2;
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
+  }
+}
+
+void App::showError(const std::string& message) {
+  error_ = message;
+  showError_ = true;
+}
+
+void App::rescanUserPresets(bool force) {
+  // Re-parse only when the folder's listing (names, sizes, times) changed; a listing is cheap.
+  const double now = glfwGetTime();
+  if (!force && now - lastPresetScan_ < 2.0) {
+    return;
+  }
+  lastPresetScan_ = now;
+  std::string stamp;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(userPresetDir(), ec)) {
+    std::error_code ec2;
+    stamp += e.path().filename().string() + ":" + std::to_string(e.file_size(ec2)) + ":" +
+             std::to_string(e.last_write_time(ec2).time_since_epoch().count()) + ";";
+  }
+  if (!force && stamp == presetDirStamp_) {
+    return;
+  }
+  presetDirStamp_ = stamp;
+  presetErrors_.clear();
+  userPresets_ = scanPresetDir(userPresetDir(), presetErrors_);
+}
+
+void App::chooseDefaultTf() {
+  // A preset that matches the volume: the band for the Marschner-Lobb signal, else the ramp.
+  if (volume_ && volume_->source.rfind("synthetic:marschner-lobb", 0) == 0) {
+    for (const auto& p : presets_) {
+      if (p.name == "Marschner-Lobb band") {
+        tf_ = p.tf;
+        tf_.markChanged();
+        tfIsDefault_ = true;
+        return;
+      }
+    }
+  }
+  tf_ = TransferFunction::defaultRamp(volume_ ? volume_->range[0] : 0.0,
+                                      volume_ ? volume_->range[1] : 1.0);
+  tfIsDefault_ = true;
+}
+
+void App::pollLoad() {
+  std::optional<LoadedVolume> loaded;
+  const std::string spec = loading_.spec();
+  try {
+    loaded = loading_.poll();
+  } catch (const LoadCancelled&) {
+    message_ = "load cancelled";
+    messageUntil_ = glfwGetTime() + 3.0;
+    return;
+  } catch (const std::exception& e) {
+    showError(e.what());
+    if (!options_.screenshot.empty()) {
+      std::cerr << "error: " << e.what() << "\n";
+      exitCode_ = 2;
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
+    return;
+  }
+  if (!loaded) {
+    return;
+  }
+  auto v = std::make_shared<Volume>(std::move(loaded->volume));
+  // Only the upload happens here; the ranges came from the loading thread. Throws when the GPU
+  // cannot take the volume: the old one stays (the frame's catch shows the error).
+  caster_.setVolume(*v, std::move(loaded->blocks));
+  volume_ = v;
+  histogram_ = std::move(loaded->histogram);
+  if (tfIsDefault_) {
+    chooseDefaultTf();
+  }
+  editor_.viewSet = false;
+  forceInvalidate_ = true;
+  if (spec.rfind("synthetic:", 0) != 0) {
+    p_.lastVolume = spec;
+  }
+  message_ = "loaded " + spec + " in " + std::to_string(loaded->seconds).substr(0, 5) + " s";
+  messageUntil_ = glfwGetTime() + 4.0;
+}
+
+void App::loadPresetFile(const std::string& path) {
+  try {
+    std::vector<std::string> warnings;
+    tf_ = loadAnyTransferFunction(path, &warnings,
+                                  volume_ ? volume_->dims : std::array<int, 3>{0, 0, 0});
+    for (const auto& w : warnings) {
+      std::cerr << "note: " << path << ": " << w << "\n";
+    }
+    tf_.markChanged();
+    tfIsDefault_ = false;
+    presetPath_ = path;
+    editor_.history.commit(tf_);
+    message_ = "loaded preset " + path;
+    messageUntil_ = glfwGetTime() + 3.0;
+  } catch (const std::exception& e) {
+    showError(e.what());  // the current TF stays
+  }
+}
+
+void App::saveScreenshot(const std::string& path) {
+  int fbw = 0;
+  int fbh = 0;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  std::vector<float> pixels(static_cast<std::size_t>(fbw) * static_cast<std::size_t>(fbh) * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, fbw, fbh, GL_RGBA, GL_FLOAT, pixels.data());
+  for (std::size_t i = 3; i < pixels.size(); i += 4) {
+    pixels[i] = 1.0f;
+  }
+  writeImage(path, fbw, fbh, pixels);
+}
+
+void App::buildUi() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  inImGuiFrame_ = true;
+  drawMenu();
+  drawLeftPanel();
+  drawEditorPanel();
+  drawStatusBar();
+  drawPopups();
+  const ImGuiIO& io = ImGui::GetIO();
+  view_.x = p_.leftPanelWidth;
+  view_.y = ImGui::GetFrameHeight();
+  view_.w = std::max(1.0f, io.DisplaySize.x - view_.x);
+  view_.h = std::max(1.0f, io.DisplaySize.y - view_.y - p_.editorHeight - ImGui::GetFrameHeight());
+  handleViewInput();
+  if (p_.compare.enabled && !p_.compare.heatmap) {
+    const float x = view_.x + p_.compare.split * view_.w;
+    ImGui::GetBackgroundDrawList()->AddLine(ImVec2(x, view_.y), ImVec2(x, view_.y + view_.h),
+                                            IM_COL32(255, 255, 255, 160));
+    ImGui::GetBackgroundDrawList()->AddText(ImVec2(view_.x + 8, view_.y + 6),
+                                            IM_COL32(255, 255, 255, 200),
+                                            compareLabel(p_.compare.what));
+  }
+  ImGui::Render();
+  inImGuiFrame_ = false;
+}
+
+void App::frame() {
+  if (!pendingDrop_.empty()) {
+    loading_.start(pendingDrop_);
+    pendingDrop_.clear();
+  }
+  pollLoad();
+  buildUi();
+  renderView();
+}
+
+void App::afterFrame() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!options_.screenshot.empty() && fullFrames_ >= options_.frames && !loading_.active()) {
+    try {
+      saveScreenshot(options_.screenshot);
+      std::cout << "wrote " << options_.screenshot << "\n";
+      std::cout << "layout: view " << view_.x << " " << view_.y << " " << view_.w << " " << view_.h
+                << " editor " << p_.leftPanelWidth << " "
+                << io.DisplaySize.y - ImGui::GetFrameHeight() - p_.editorHeight << " "
+                << io.DisplaySize.x - p_.leftPanelWidth << " " << p_.editorHeight << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      exitCode_ = 1;
+    }
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+  }
+  if (wantScreenshot_) {
+    wantScreenshot_ = false;
+    char name[64];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(name, sizeof name, "tfstudio-%Y%m%d-%H%M%S.png", std::localtime(&now));
+    try {
+      saveScreenshot(name);
+      message_ = std::string("saved ") + name;
+    } catch (const std::exception& e) {
+      message_ = e.what();
+    }
+    messageUntil_ = glfwGetTime() + 4.0;
+  }
+}
+
+void App::writeFrameLog() {
+  if (!frameLog_) {
+    return;
+  }
+  const ProgressiveStatus& st = views_.left().status();
+  std::fprintf(frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d%s\n", frameMs_, st.lastPassMs,
+               editor_.dragging ? "tf-drag" : "-", cameraDragging_ ? "orbit" : "-",
+               st.complete ? "full" : (st.rowsDone > 0 ? "refine" : "preview"), st.width, st.height,
+               st.previewDivisor, loading_.active() ? " loading" : "");
+  std::fflush(frameLog_.get());
+}
+
+int App::run() {
+  auto lastFrame = std::chrono::steady_clock::now();
+  while (!glfwWindowShouldClose(window_)) {
+    const bool idle = !loading_.active() && views_.complete() && options_.screenshot.empty();
+    if (idle) {
+      glfwWaitEventsTimeout(0.25);  // nothing to refine: do not spin
+    } else {
+      glfwPollEvents();
+    }
+    // One try per frame: whatever a frame throws (a shader variant that fails to build, a GPU
+    // that refuses a volume, a read-back) is shown, and the app goes on with its last good state.
+    try {
+      frame();
+    } catch (const std::exception& e) {
+      if (inImGuiFrame_) {
+        ImGui::ErrorCheckEndFrameRecover(nullptr);
+        ImGui::EndFrame();
+        ImGui::Render();
+        inImGuiFrame_ = false;
+      }
+      std::cerr << "error (shown in the window): " << e.what() << "\n";
+      showError(e.what());
+      forceInvalidate_ = true;
+    }
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    afterFrame();
+    glfwSwapBuffers(window_);
+    ++frameCount_;
+    const auto now = std::chrono::steady_clock::now();
+    frameMs_ = std::chrono::duration<double, std::milli>(now - lastFrame).count();
+    lastFrame = now;
+    writeFrameLog();
+  }
+  loading_.cancel();
+  if (options_.screenshot.empty()) {
+    glfwGetWindowPos(window_, &p_.windowX, &p_.windowY);
+    glfwGetWindowSize(window_, &p_.windowWidth, &p_.windowHeight);
+    std::string err;
+    if (!savePersisted(p_, err)) {
+      std::cerr << "warning: settings not saved: " << err << "\n";
+    }
+  }
+  return exitCode_;
+}
+
+}  // namespace tfs::app

@@ -1,0 +1,130 @@
+// The GUI application object: the state of one window (volume, TF, views, dialogs) and its parts.
+// Its member functions are spread by concern: gui_app.cpp (the frame loop, loading, presets),
+// gui_panels.cpp (menu, panels, status bar, popups and dialogs), gui_view.cpp (the volume view:
+// camera input and rendering). runGui (gui.cpp) makes the window and runs it.
+#pragma once
+
+#include <epoxy/gl.h>
+// GLFW after epoxy: epoxy provides the GL declarations.
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/background_load.h"
+#include "app/gui.h"
+#include "app/persist.h"
+#include "renderer/render/compare_view.h"
+#include "renderer/render/ray_caster.h"
+#include "renderer/tf/preset_library.h"
+#include "ui/file_dialog.h"
+#include "ui/tf_editor.h"
+
+namespace tfs::app {
+
+/// The view's rectangle in ImGui coordinates (top-left origin, pixels of the display).
+struct ViewRect {
+  float x = 0, y = 0, w = 1, h = 1;
+  bool contains(float px, float py) const { return px >= x && px < x + w && py >= y && py < y + h; }
+};
+
+class App {
+ public:
+  App(GLFWwindow* window, GuiOptions options, Persisted persisted, std::string glRenderer);
+
+  /// Starts loading `volume`; loads `tfPath` too when given (errors shown, or fatal in screenshot
+  /// mode).
+  void initialLoad(const std::string& volume, const std::string& tfPath);
+  void onDrop(const std::string& path) { pendingDrop_ = path; }
+  /// Runs frames until the window closes; saves the settings. Returns the exit code.
+  int run();
+
+ private:
+  // gui_app.cpp: frames, loading, presets
+  void frame();
+  void buildUi();
+  void afterFrame();
+  void showError(const std::string& message);
+  void pollLoad();
+  void chooseDefaultTf();
+  void loadPresetFile(const std::string& path);
+  void rescanUserPresets(bool force);
+  void saveScreenshot(const std::string& path);
+  void writeFrameLog();
+
+  // gui_panels.cpp
+  void openVolumeDialog();
+  void openSavePresetDialog();
+  void drawMenu();
+  void drawLeftPanel();
+  void drawPresetList();
+  void drawEditorPanel();
+  void drawStatusBar();
+  void drawPopups();
+  void onDialogChosen(const std::string& chosen);
+
+  // gui_view.cpp
+  void handleViewInput();
+  void renderView();
+
+  GLFWwindow* window_;
+  GuiOptions options_;
+  Persisted p_;
+  std::string glRenderer_;
+
+  RayCaster caster_;
+  CompareView views_;
+  std::shared_ptr<Volume> volume_;
+  Histogram histogram_;
+  TransferFunction tf_;
+  bool tfIsDefault_ = true;
+  ui::TfEditorState editor_;
+  std::vector<PresetEntry> presets_;
+  std::vector<PresetEntry> userPresets_;
+  std::vector<std::string> presetErrors_;
+  double lastPresetScan_ = 0.0;
+  std::string presetDirStamp_;  ///< names, sizes and times of the user's preset files
+  std::string presetPath_;
+
+  BackgroundLoad loading_;
+  std::string pendingDrop_;
+  std::string error_;
+  bool showError_ = false;
+  bool showShortcuts_ = false;
+  bool showAbout_ = false;
+  std::string message_;
+  double messageUntil_ = 0.0;
+  ui::FileDialog dialog_;
+  enum class DialogPurpose {
+    None,
+    OpenVolume,
+    LoadPreset,
+    SavePreset,
+    ExportTf
+  } dialogPurpose_ = DialogPurpose::None;
+
+  // change tracking
+  std::uint64_t lastTfVersion_ = 0;
+  RenderSettings lastSettings_;
+  Camera lastCamera_;
+  CompareChoice lastCompare_;
+  int lastViewW_ = 0;
+  int lastViewH_ = 0;
+  bool forceInvalidate_ = true;
+  bool cameraDragging_ = false;
+
+  ViewRect view_;
+  double frameMs_ = 0.0;
+  int fullFrames_ = 0;
+  int frameCount_ = 0;
+  int throwAtFrame_ = -1;  ///< TFS_TEST_THROW_AT_FRAME: a test makes frame N throw
+  bool inImGuiFrame_ = false;
+  bool wantScreenshot_ = false;
+  int exitCode_ = 0;
+  std::unique_ptr<FILE, int (*)(FILE*)> frameLog_{nullptr, &std::fclose};
+};
+
+}  // namespace tfs::app

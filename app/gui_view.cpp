@@ -1,0 +1,139 @@
+// The volume view: camera control from mouse and keys, and rendering through the compare view
+// (one progressive view, or two halves and their difference) into the window's framebuffer.
+#include <epoxy/gl.h>
+// GLFW after epoxy: epoxy provides the GL declarations.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "app/gui_app.h"
+
+namespace tfs::app {
+
+namespace {
+constexpr double kFrameBudgetMs = 40.0;
+}  // namespace
+
+void App::handleViewInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  const bool inView = view_.contains(io.MousePos.x, io.MousePos.y);
+  Camera& cam = p_.camera;
+  if (!io.WantCaptureMouse && inView) {
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
+        ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
+        ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+      cameraDragging_ = true;
+    }
+    if (io.MouseWheel != 0.0f) {
+      cam.zoom =
+          std::clamp(cam.zoom * std::pow(1.1, static_cast<double>(io.MouseWheel)), 0.05, 50.0);
+    }
+  }
+  if (cameraDragging_) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
+        !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+      cameraDragging_ = false;
+    } else {
+      const ImVec2 d = io.MouseDelta;
+      if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        cam.azimuth -= d.x * 0.4;
+        cam.elevation = std::clamp(cam.elevation + d.y * 0.4, -90.0, 90.0);
+      } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+        cam.zoom = std::clamp(cam.zoom * std::exp(-d.y * 0.01), 0.05, 50.0);
+      } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+        cam.pan.x -= d.x / view_.h / cam.zoom;
+        cam.pan.y += d.y / view_.h / cam.zoom;
+      }
+    }
+  }
+  if (!io.WantCaptureKeyboard) {
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (pressed(GLFW_KEY_R)) {
+      cam = Camera{};
+    }
+    struct AxisView {
+      int key;
+      double az, el;
+    };
+    const AxisView views[] = {{GLFW_KEY_1, 90, 0},  {GLFW_KEY_2, -90, 0}, {GLFW_KEY_3, 0, 90},
+                              {GLFW_KEY_4, 0, -90}, {GLFW_KEY_5, 0, 0},   {GLFW_KEY_6, 180, 0}};
+    for (const auto& v : views) {
+      if (pressed(v.key)) {
+        cam.azimuth = v.az;
+        cam.elevation = v.el;
+        cam.pan = {0.0, 0.0};
+      }
+    }
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
+    openVolumeDialog();
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+    openSavePresetDialog();
+  }
+  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) {
+    wantScreenshot_ = true;
+  }
+}
+
+void App::renderView() {
+  int fbw = 0;
+  int fbh = 0;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplaySize.x > 0 ? static_cast<float>(fbw) / io.DisplaySize.x : 1.0f;
+  const float sy = io.DisplaySize.y > 0 ? static_cast<float>(fbh) / io.DisplaySize.y : 1.0f;
+  // The view: right of the settings panel, above the editor, below the menu bar (GL: bottom-left
+  // origin).
+  const int vx = static_cast<int>(view_.x * sx);
+  const int vw = std::max(1, static_cast<int>(view_.w * sx));
+  const int vh = std::max(1, static_cast<int>(view_.h * sy));
+  const int vy = fbh - static_cast<int>((view_.y + view_.h) * sy);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fbw, fbh);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(static_cast<float>(p_.settings.background.r),
+               static_cast<float>(p_.settings.background.g),
+               static_cast<float>(p_.settings.background.b), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (!volume_) {
+    return;
+  }
+  if (throwAtFrame_ >= 0 && frameCount_ == throwAtFrame_) {
+    throw std::runtime_error("injected test failure (TFS_TEST_THROW_AT_FRAME)");
+  }
+
+  const CompareChoice compare = p_.compare.choice();
+  const bool changed = forceInvalidate_ || tf_.version() != lastTfVersion_ ||
+                       !(p_.settings == lastSettings_) || !(p_.camera == lastCamera_) ||
+                       vw != lastViewW_ || vh != lastViewH_ ||
+                       compare.enabled != lastCompare_.enabled ||
+                       compare.what != lastCompare_.what || compare.heatmap != lastCompare_.heatmap;
+  if (changed) {
+    views_.invalidate();
+    fullFrames_ = 0;
+  }
+  forceInvalidate_ = false;
+  lastTfVersion_ = tf_.version();
+  lastSettings_ = p_.settings;
+  lastCamera_ = p_.camera;
+  lastViewW_ = vw;
+  lastViewH_ = vh;
+  lastCompare_ = compare;
+
+  // Still changing (a drag in progress or an edit this frame): stay at the preview.
+  const bool interacting =
+      changed && (cameraDragging_ || editor_.dragging || ImGui::IsAnyItemActive());
+  views_.update(caster_, tf_, p_.settings, p_.camera, compare, vw, vh, interacting, kFrameBudgetMs);
+  views_.present(0, vx, vy, vw, vh, p_.compare.split);
+  if (views_.complete()) {
+    ++fullFrames_;
+  }
+}
+
+}  // namespace tfs::app

@@ -1,0 +1,31 @@
+// Empty-space skipping's data, without GL: the value range of each 8^3-voxel block (with one
+// voxel of apron, the trilinear support) and, for a baked table, which blocks can hold a visible
+// sample. The ranges are a pass over every voxel, so a GUI computes them on its loading thread.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "renderer/tf/transfer_function.h"
+#include "renderer/volume/volume.h"
+
+namespace tfs {
+
+struct BlockRanges {
+  static constexpr int kBlock = 8;  ///< voxels per block edge
+  std::array<int, 3> blocks{0, 0, 0};
+  std::vector<float> min;  ///< per block, x fastest: the smallest data value a sample can see
+  std::vector<float> max;
+  bool empty() const { return min.empty(); }
+};
+
+/// The ranges of `volume`'s blocks: a sample anywhere in block b interpolates voxels
+/// 8b - 1 ... 8b + 8, so each range covers those.
+BlockRanges computeBlockRanges(const Volume& volume);
+
+/// 1 for each block where some table entry its value range can interpolate between (widened by
+/// one entry for float rounding) has opacity > 0, else 0: skipped blocks composite as the identity.
+std::vector<std::uint8_t> blockOccupancy(const BlockRanges& ranges, const BakedTable& table);
+
+}  // namespace tfs
