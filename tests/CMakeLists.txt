@@ -32,11 +32,12 @@ add_executable(tfs_gl_tests
   gl/test_closed_forms.cpp
   gl/test_reference.cpp
   gl/test_baselines.cpp
-  gl/test_tf_fixtures_render.cpp)
+  gl/test_tf_fixtures_render.cpp
+  gl/test_views.cpp)
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
-  TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines")
+  TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>

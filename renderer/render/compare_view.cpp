@@ -88,11 +88,13 @@ void CompareView::update(RayCaster& caster, const TransferFunction& tf,
   const bool wasComplete = complete();
   const bool leftWasPreview = !left_.status().complete && left_.status().rowsDone == 0;
   const double budget = choice.enabled ? budgetMs / 2.0 : budgetMs;
+  // The divisor the left preview renders with this frame (it adapts only after its pass).
+  const int divisor = left_.status().previewDivisor;
   left_.update(caster, tf, settings, camera, width, height, interacting, budget);
   if (choice.enabled) {
     // The right preview takes the left's resolution, so the halves (and their difference) match.
     right_.update(caster, tf, compareSettings(settings, choice.what), camera, width, height,
-                  interacting, budget, left_.status().previewDivisor);
+                  interacting, budget, divisor);
   }
   const bool nowComplete = choice.enabled && left_.status().complete && right_.status().complete;
   const bool previewing = !left_.status().complete && left_.status().rowsDone == 0;

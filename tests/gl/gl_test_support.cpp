@@ -1,6 +1,8 @@
 // GL test fixture implementation.
 #include "gl_test_support.h"
 
+#include "renderer/formats/tf/preset_io.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -70,15 +72,8 @@ double rmse(const Image& a, const Image& b) {
 }
 
 TransferFunction marschnerLobbBand() {
-  TransferFunction tf;
-  tf.name = "Marschner-Lobb band";
-  tf.color = {{0.0, {0.0, 0.0, 0.0}},
-              {0.42 * 255, {0.2, 0.4, 1.0}},
-              {0.50 * 255, {1.0, 0.8, 0.3}},
-              {0.58 * 255, {1.0, 0.3, 0.1}},
-              {255.0, {1.0, 1.0, 1.0}}};
-  tf.opacity = {{0.0, 0.0}, {0.42 * 255, 0.0}, {0.50 * 255, 0.25}, {0.58 * 255, 0.0}, {255.0, 0.0}};
-  return tf;
+  // The preset file it stands for, so the tests and the app mean the same band.
+  return loadPreset(TFS_SOURCE_DIR "/resources/presets/marschner-lobb-band.json");
 }
 
 Camera axisCamera() {

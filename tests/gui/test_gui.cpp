@@ -118,3 +118,24 @@ TEST(Gui, NoDisplaySaysHowToRenderHeadless) {
   EXPECT_EQ(rc, 3) << log;
   EXPECT_NE(log.find("tfstudio render"), std::string::npos) << log;
 }
+
+// A frame that throws (here one the app is told to throw, as a shader that fails to build would)
+// shows the error, and the app goes on: it still renders its full-quality frames, takes its
+// screenshot and exits 0.
+TEST(Gui, ExceptionInAFrameIsShownAndTheAppKeepsRunning) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui";
+  fs::create_directories(out);
+  const fs::path png = out / "after-frame-error.png";
+  fs::remove(png);
+  int rc = 0;
+  const std::string log =
+      run("TFS_TEST_THROW_AT_FRAME=3 XDG_CONFIG_HOME='" + (out / "config").string() +
+              "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
+              "' synthetic:marschner-lobb:32 --screenshot '" +
+              png.string() + "' --frames 3 2>&1",
+          rc);
+  EXPECT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("error (shown in the window): injected test failure"), std::string::npos)
+      << log;
+  EXPECT_TRUE(fs::exists(png)) << log;
+}
