@@ -21,6 +21,41 @@ bool checkbox(const char* label, bool& value, const char* tip) {
   tooltip(tip);
   return c;
 }
+
+/// The Blinn-Phong section of the render settings.
+bool drawShading(Shading& sh) {
+  bool changed = false;
+  section("Shading");
+  changed |=
+      checkbox("Gradient shading", sh.enabled,
+               "Blinn-Phong with the central-difference gradient as normal, light at the eye");
+  ImGui::BeginDisabled(!sh.enabled);
+  float k[4] = {static_cast<float>(sh.ambient), static_cast<float>(sh.diffuse),
+                static_cast<float>(sh.specular), static_cast<float>(sh.shininess)};
+  if (ImGui::SliderFloat("Ambient", &k[0], 0.0f, 1.0f)) {
+    sh.ambient = k[0];
+    changed = true;
+  }
+  tooltip("Light that reaches every sample");
+  if (ImGui::SliderFloat("Diffuse", &k[1], 0.0f, 1.0f)) {
+    sh.diffuse = k[1];
+    changed = true;
+  }
+  tooltip("Lambert term |n . l|");
+  if (ImGui::SliderFloat("Specular", &k[2], 0.0f, 1.0f)) {
+    sh.specular = k[2];
+    changed = true;
+  }
+  tooltip("Blinn-Phong highlight strength");
+  if (ImGui::SliderFloat("Shininess", &k[3], 1.0f, 128.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
+    sh.shininess = k[3];
+    changed = true;
+  }
+  tooltip("Highlight exponent");
+  ImGui::EndDisabled();
+  return changed;
+}
+
 }  // namespace
 
 bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
@@ -111,34 +146,7 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
       "Trilinear interpolation in float in the shader. Off: the texture unit's filtering, "
       "faster but with fixed-point weights (llvmpipe also rounds 8-bit results to 8 bits)");
 
-  section("Shading");
-  changed |=
-      checkbox("Gradient shading", s.shading.enabled,
-               "Blinn-Phong with the central-difference gradient as normal, light at the eye");
-  ImGui::BeginDisabled(!s.shading.enabled);
-  float k[4] = {static_cast<float>(s.shading.ambient), static_cast<float>(s.shading.diffuse),
-                static_cast<float>(s.shading.specular), static_cast<float>(s.shading.shininess)};
-  if (ImGui::SliderFloat("Ambient", &k[0], 0.0f, 1.0f)) {
-    s.shading.ambient = k[0];
-    changed = true;
-  }
-  tooltip("Light that reaches every sample");
-  if (ImGui::SliderFloat("Diffuse", &k[1], 0.0f, 1.0f)) {
-    s.shading.diffuse = k[1];
-    changed = true;
-  }
-  tooltip("Lambert term |n . l|");
-  if (ImGui::SliderFloat("Specular", &k[2], 0.0f, 1.0f)) {
-    s.shading.specular = k[2];
-    changed = true;
-  }
-  tooltip("Blinn-Phong highlight strength");
-  if (ImGui::SliderFloat("Shininess", &k[3], 1.0f, 128.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
-    s.shading.shininess = k[3];
-    changed = true;
-  }
-  tooltip("Highlight exponent");
-  ImGui::EndDisabled();
+  changed |= drawShading(s.shading);
 
   float bg[3] = {static_cast<float>(s.background.r), static_cast<float>(s.background.g),
                  static_cast<float>(s.background.b)};

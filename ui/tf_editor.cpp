@@ -1,98 +1,13 @@
 // Transfer-function editor canvas: histogram, opacity points and Gaussians, colour bar and stops.
 #include "ui/tf_editor.h"
 
+#include "ui/tf_editor_frame.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace tfs::ui {
-
-namespace {
-
-constexpr float kHitRadius = 7.0f;
-constexpr float kBarHeight = 22.0f;
-constexpr float kStopHeight = 12.0f;
-
-ImU32 rgbU32(const glm::dvec3& c, float a = 1.0f) {
-  return ImGui::ColorConvertFloat4ToU32(
-      ImVec4(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), a));
-}
-
-// TF x (its own space) <-> data value.
-double tfToData(const TransferFunction& tf, double x, const TfEditorInput& in) {
-  return tf.space == TfSpace::Normalized ? in.rangeLo + x * (in.rangeHi - in.rangeLo) : x;
-}
-double dataToTf(const TransferFunction& tf, double v, const TfEditorInput& in) {
-  return tf.toTfX(v, in.rangeLo, in.rangeHi);
-}
-
-double dist2(ImVec2 a, ImVec2 b) {
-  const double dx = a.x - b.x;
-  const double dy = a.y - b.y;
-  return dx * dx + dy * dy;
-}
-
-/// Smallest x gap between neighbouring points, in TF units: one thousandth of the visible span.
-double minGap(const TfEditorState& st, const TransferFunction& tf, const TfEditorInput& in) {
-  const double span = st.viewHi - st.viewLo;
-  const double scale = tf.space == TfSpace::Normalized && in.rangeHi > in.rangeLo
-                           ? 1.0 / (in.rangeHi - in.rangeLo)
-                           : 1.0;
-  return std::max(span * 1e-3 * scale, 1e-12);
-}
-
-template <typename Point>
-double clampX(const std::vector<Point>& pts, int i, double x, double gap) {
-  // End points keep their x; inner points stay strictly between their neighbours.
-  if (i == 0 || i + 1 == static_cast<int>(pts.size())) {
-    return pts[static_cast<std::size_t>(i)].x;
-  }
-  return std::clamp(x, pts[static_cast<std::size_t>(i) - 1].x + gap,
-                    pts[static_cast<std::size_t>(i) + 1].x - gap);
-}
-
-template <typename Point>
-int insertSorted(std::vector<Point>& pts, const Point& p, double gap) {
-  auto it = std::lower_bound(pts.begin(), pts.end(), p.x,
-                             [](const Point& a, double x) { return a.x < x; });
-  if (it != pts.end() && std::abs(it->x - p.x) < gap) {
-    return -1;  // too close to an existing point
-  }
-  if (it != pts.begin() && std::abs((it - 1)->x - p.x) < gap) {
-    return -1;
-  }
-  it = pts.insert(it, p);
-  return static_cast<int>(it - pts.begin());
-}
-
-double niceStep(double span, int targetTicks) {
-  const double raw = span / std::max(targetTicks, 1);
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= raw) {
-      return m * p;
-    }
-  }
-  return 10.0 * p;
-}
-
-void fitView(TfEditorState& st, const TransferFunction& tf, const TfEditorInput& in) {
-  double lo = in.rangeLo;
-  double hi = in.rangeHi;
-  // Include the TF's own points, so nothing is out of sight.
-  for (const auto& p : tf.opacity) {
-    lo = std::min(lo, tfToData(tf, p.x, in));
-    hi = std::max(hi, tfToData(tf, p.x, in));
-  }
-  if (!(hi > lo)) {
-    hi = lo + 1.0;
-  }
-  st.viewLo = lo;
-  st.viewHi = hi;
-  st.viewSet = true;
-}
-
-}  // namespace
 
 void tooltip(const char* text) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
@@ -107,7 +22,7 @@ void tooltip(const char* text) {
 // Points at the ends of the range and at opacity 0 or 1 sit this far inside the canvas, so they
 // can be grabbed.
 constexpr float kPadX = 8.0f;
-constexpr float kPadY = 6.0f;
+using editor::kPadY;
 
 float dataToScreenX(const TfEditorState& st, double value) {
   const double t = (value - st.viewLo) / (st.viewHi - st.viewLo);
@@ -126,19 +41,11 @@ float alphaToScreenY(const TfEditorState& st, double alpha) {
          static_cast<float>(alpha) * (st.canvasMax.y - st.canvasMin.y - 2 * kPadY);
 }
 
-bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& in) {
-  bool changed = false;
-  bool commitNow = false;
-  ImGuiIO& io = ImGui::GetIO();
-  if (!st.viewSet) {
-    fitView(st, tf, in);
-    st.history.reset(tf);
-  }
-  if (st.history.size() == 0) {
-    st.history.reset(tf);
-  }
-  const double gap = minGap(st, tf, in);
+namespace editor {
 
+/// Undo, redo, add Gaussian, fit, histogram scale, typed view range.
+void drawToolbar(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
   // ---- toolbar ----
   ImGui::BeginDisabled(!st.history.canUndo());
   if (ImGui::Button("Undo")) {
@@ -158,8 +65,8 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
   ImGui::SameLine();
   if (ImGui::Button("Add Gaussian")) {
     const double centre = dataToTf(tf, 0.5 * (st.viewLo + st.viewHi), in);
-    const double width = (dataToTf(tf, st.viewHi, in) - dataToTf(tf, st.viewLo, in)) / 20.0;
-    tf.gaussians.push_back({centre, std::max(width, 1e-9), 0.3});
+    const double sigma = (dataToTf(tf, st.viewHi, in) - dataToTf(tf, st.viewLo, in)) / 20.0;
+    tf.gaussians.push_back({centre, std::max(sigma, 1e-9), 0.3});
     st.kind = Selection::Gaussian;
     st.index = static_cast<int>(tf.gaussians.size()) - 1;
     changed = true;
@@ -185,17 +92,21 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
     }
   }
   tooltip("Visible x range in data units. Mouse wheel over the canvas zooms, middle-drag pans");
+}
 
+/// The canvas: histogram, opacity curve filled with the TF colour, points and Gaussians.
+void drawOpacityCanvas(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
   // ---- opacity canvas ----
-  const float width = std::max(ImGui::GetContentRegionAvail().x, 64.0f);
+  width = std::max(ImGui::GetContentRegionAvail().x, 64.0f);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   st.canvasMin = origin;
   st.canvasMax = ImVec2(origin.x + width, origin.y + in.canvasHeight);
   ImGui::InvisibleButton("opacity-canvas", ImVec2(width, in.canvasHeight),
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                              ImGuiButtonFlags_MouseButtonMiddle);
-  const bool canvasHovered = ImGui::IsItemHovered();
-  ImDrawList* dl = ImGui::GetWindowDrawList();
+  canvasHovered = ImGui::IsItemHovered();
+  dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(st.canvasMin, st.canvasMax, IM_COL32(28, 28, 32, 255));
 
   // Histogram: per pixel column, the largest bin it covers.
@@ -242,15 +153,8 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
       first = false;
     }
   }
-  auto opacityScreen = [&](std::size_t i) {
-    return ImVec2(dataToScreenX(st, tfToData(tf, tf.opacity[i].x, in)),
-                  alphaToScreenY(st, tf.opacity[i].alpha));
-  };
-  auto gaussianScreen = [&](std::size_t i) {
-    const auto& g = tf.gaussians[i];
-    return ImVec2(dataToScreenX(st, tfToData(tf, g.center, in)),
-                  alphaToScreenY(st, std::min(1.0, tf.sampleOpacity(g.center))));
-  };
+  auto opacityScreen = [&](std::size_t i) { return opacityPointScreen(frame, i); };
+  auto gaussianScreen = [&](std::size_t i) { return gaussianPointScreen(frame, i); };
   for (std::size_t i = 0; i < tf.opacity.size(); ++i) {
     const bool sel = st.kind == Selection::Opacity && st.index == static_cast<int>(i);
     dl->AddCircleFilled(opacityScreen(i), sel ? 6.0f : 4.5f,
@@ -264,7 +168,13 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
                       ImVec2(c.x - r, c.y),
                       sel ? IM_COL32(255, 200, 40, 255) : IM_COL32(120, 200, 255, 255));
   }
+}
 
+/// Clicks and drags on the canvas: select, add, move, delete; zoom and pan.
+void handleCanvasGestures(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  auto opacityScreen = [&](std::size_t i) { return opacityPointScreen(frame, i); };
+  auto gaussianScreen = [&](std::size_t i) { return gaussianPointScreen(frame, i); };
   // Hit test and gestures.
   const ImVec2 mouse = io.MousePos;
   int hitPoint = -1;
@@ -376,8 +286,13 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
     ImGui::TextDisabled("click: add point  drag: move  right-click: delete  wheel: zoom");
     ImGui::EndTooltip();
   }
+}
 
+/// The colour bar and its stops, with their gestures.
+void drawColorBar(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
   // ---- colour bar ----
+  const ImVec2 mouse = io.MousePos;
   const ImVec2 barOrigin = ImGui::GetCursorScreenPos();
   st.barMin = barOrigin;
   st.barMax = ImVec2(barOrigin.x + width, barOrigin.y + kBarHeight + kStopHeight);
@@ -447,7 +362,11 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
     ImGui::SetTooltip(
         "click: add colour stop  drag: move  double-click/Enter: pick colour  right-click: delete");
   }
+}
 
+/// Axis ticks in data units under the colour bar.
+void drawAxis(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
   // Axis ticks in data units.
   {
     const double step = niceStep(st.viewHi - st.viewLo, static_cast<int>(width / 90.0f));
@@ -463,188 +382,37 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
     }
     ImGui::Dummy(ImVec2(width, ImGui::GetTextLineHeight()));
   }
+}
 
-  // ---- keyboard ----
-  const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-  if (focused && !io.WantTextInput) {
-    const bool shift = io.KeyShift;
-    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
-      changed |= shift ? st.history.redo(tf) : st.history.undo(tf);
-      st.kind = Selection::None;
-    } else if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) {
-      changed |= st.history.redo(tf);
-      st.kind = Selection::None;
-    }
-    const bool del = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) ||
-                     ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace));
-    const double dxUnit = dataToTf(tf, screenXToData(st, st.canvasMin.x + 1.0f), in) -
-                          dataToTf(tf, screenXToData(st, st.canvasMin.x), in);
-    const double factor = shift ? 10.0 : 1.0;
-    double nudgeX = 0.0;
-    double nudgeY = 0.0;
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) {
-      nudgeX = -dxUnit * factor;
-    }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) {
-      nudgeX = dxUnit * factor;
-    }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) {
-      nudgeY = 0.01 * factor;
-    }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) {
-      nudgeY = -0.01 * factor;
-    }
-    if (st.kind == Selection::Opacity && st.index >= 0 &&
-        st.index < static_cast<int>(tf.opacity.size())) {
-      auto& p = tf.opacity[static_cast<std::size_t>(st.index)];
-      if (del && tf.opacity.size() > 1) {
-        tf.opacity.erase(tf.opacity.begin() + st.index);
-        st.kind = Selection::None;
-        changed = commitNow = true;
-      } else if (nudgeX != 0.0 || nudgeY != 0.0) {
-        p.x = clampX(tf.opacity, st.index, p.x + nudgeX, gap);
-        p.alpha = std::clamp(p.alpha + nudgeY, 0.0, 1.0);
-        changed = commitNow = true;
-      }
-    } else if (st.kind == Selection::Color && st.index >= 0 &&
-               st.index < static_cast<int>(tf.color.size())) {
-      auto& c = tf.color[static_cast<std::size_t>(st.index)];
-      if (del && tf.color.size() > 1) {
-        tf.color.erase(tf.color.begin() + st.index);
-        st.kind = Selection::None;
-        changed = commitNow = true;
-      } else if (nudgeX != 0.0) {
-        c.x = clampX(tf.color, st.index, c.x + nudgeX, gap);
-        changed = commitNow = true;
-      } else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
-        st.openPicker = true;
-      }
-    } else if (st.kind == Selection::Gaussian && st.index >= 0 &&
-               st.index < static_cast<int>(tf.gaussians.size())) {
-      auto& g = tf.gaussians[static_cast<std::size_t>(st.index)];
-      if (del) {
-        tf.gaussians.erase(tf.gaussians.begin() + st.index);
-        st.kind = Selection::None;
-        changed = commitNow = true;
-      } else if (nudgeX != 0.0 || nudgeY != 0.0) {
-        g.center += nudgeX;
-        g.height = std::clamp(g.height + nudgeY, 0.0, 1.0);
-        changed = commitNow = true;
-      }
-    }
-  }
+/// Delete, nudges, Enter and undo/redo keys while the editor has focus.
+}  // namespace editor
 
-  // ---- colour picker popup ----
-  if (st.openPicker && st.kind == Selection::Color) {
-    ImGui::OpenPopup("tf-colour-picker");
-    st.openPicker = false;
-    st.pickerOpen = true;
+bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& in) {
+  using namespace editor;  // NOLINT(google-build-using-namespace): the editor's own sections
+  if (!st.viewSet) {
+    fitView(st, tf, in);
+    st.history.reset(tf);
   }
-  if (ImGui::BeginPopup("tf-colour-picker")) {
-    if (st.kind == Selection::Color && st.index >= 0 &&
-        st.index < static_cast<int>(tf.color.size())) {
-      auto& c = tf.color[static_cast<std::size_t>(st.index)];
-      float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
-                      static_cast<float>(c.rgb.b)};
-      if (ImGui::ColorPicker3("##picker", rgb)) {
-        c.rgb = {rgb[0], rgb[1], rgb[2]};
-        changed = true;
-      }
-    }
-    ImGui::EndPopup();
-  } else if (st.pickerOpen) {
-    st.pickerOpen = false;
-    commitNow = true;
+  if (st.history.size() == 0) {
+    st.history.reset(tf);
   }
-
-  // ---- inspector of the selected point ----
-  ImGui::Spacing();
-  auto editDone = [&] { commitNow |= ImGui::IsItemDeactivatedAfterEdit(); };
-  if (st.kind == Selection::Opacity && st.index >= 0 &&
-      st.index < static_cast<int>(tf.opacity.size())) {
-    auto& p = tf.opacity[static_cast<std::size_t>(st.index)];
-    double x = tfToData(tf, p.x, in);
-    ImGui::Text("Opacity point %d", st.index);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-    if (ImGui::InputDouble("x##op", &x, 0.0, 0.0, "%.6g")) {
-      p.x = clampX(tf.opacity, st.index, dataToTf(tf, x, in), gap);
-      changed = true;
-    }
-    editDone();
-    tooltip("Data value of the point (end points keep theirs)");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-    float a = static_cast<float>(p.alpha);
-    if (ImGui::SliderFloat("opacity##op", &a, 0.0f, 1.0f, "%.4f")) {
-      p.alpha = a;
-      changed = true;
-    }
-    editDone();
-    tooltip("Opacity of one sample at the reference step");
-  } else if (st.kind == Selection::Color && st.index >= 0 &&
-             st.index < static_cast<int>(tf.color.size())) {
-    auto& c = tf.color[static_cast<std::size_t>(st.index)];
-    double x = tfToData(tf, c.x, in);
-    ImGui::Text("Colour stop %d", st.index);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-    if (ImGui::InputDouble("x##col", &x, 0.0, 0.0, "%.6g")) {
-      c.x = clampX(tf.color, st.index, dataToTf(tf, x, in), gap);
-      changed = true;
-    }
-    editDone();
-    tooltip("Data value of the colour stop");
-    ImGui::SameLine();
-    float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
-                    static_cast<float>(c.rgb.b)};
-    if (ImGui::ColorEdit3("colour##col", rgb)) {
-      c.rgb = {rgb[0], rgb[1], rgb[2]};
-      changed = true;
-    }
-    editDone();
-    tooltip("Non-associated colour Ĉ at this value (click the swatch for a picker)");
-  } else if (st.kind == Selection::Gaussian && st.index >= 0 &&
-             st.index < static_cast<int>(tf.gaussians.size())) {
-    auto& g = tf.gaussians[static_cast<std::size_t>(st.index)];
-    ImGui::Text("Gaussian %d", st.index);
-    double centre = tfToData(tf, g.center, in);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-    if (ImGui::InputDouble("centre##g", &centre, 0.0, 0.0, "%.6g")) {
-      g.center = dataToTf(tf, centre, in);
-      changed = true;
-    }
-    editDone();
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-    double w = g.width;
-    if (ImGui::InputDouble("width##g", &w, 0.0, 0.0, "%.6g") && w > 0.0) {
-      g.width = w;
-      changed = true;
-    }
-    editDone();
-    tooltip("Standard deviation, in the TF's x units");
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
-    float hgt = static_cast<float>(g.height);
-    if (ImGui::SliderFloat("height##g", &hgt, 0.0f, 1.0f, "%.3f")) {
-      g.height = hgt;
-      changed = true;
-    }
-    editDone();
-  } else {
-    ImGui::TextDisabled(
-        "Click the canvas to add an opacity point, the colour bar to add a colour stop.");
-  }
-
-  if (changed) {
+  const double gap = minGap(st, tf, in);
+  EditorFrame f{tf, st, in, ImGui::GetIO(), gap};
+  drawToolbar(f);
+  drawOpacityCanvas(f);
+  handleCanvasGestures(f);
+  drawColorBar(f);
+  drawAxis(f);
+  handleKeyboard(f);
+  drawColorPicker(f);
+  drawInspector(f);
+  if (f.changed) {
     tf.markChanged();
   }
-  if (commitNow) {
+  if (f.commitNow) {
     st.history.commit(tf);
   }
-  return changed;
+  return f.changed;
 }
 
 }  // namespace tfs::ui

@@ -1,0 +1,193 @@
+// The TF editor's keyboard handling, colour picker and inspector of the selected point.
+#include <cstdio>
+
+#include "ui/tf_editor_frame.h"
+
+namespace tfs::ui::editor {
+
+void handleKeyboard(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  // ---- keyboard ----
+  const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+  if (focused && !io.WantTextInput) {
+    const bool shift = io.KeyShift;
+    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
+      changed |= shift ? st.history.redo(tf) : st.history.undo(tf);
+      st.kind = Selection::None;
+    } else if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) {
+      changed |= st.history.redo(tf);
+      st.kind = Selection::None;
+    }
+    const bool del = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) ||
+                     ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace));
+    const double dxUnit = dataToTf(tf, screenXToData(st, st.canvasMin.x + 1.0f), in) -
+                          dataToTf(tf, screenXToData(st, st.canvasMin.x), in);
+    const double factor = shift ? 10.0 : 1.0;
+    double nudgeX = 0.0;
+    double nudgeY = 0.0;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) {
+      nudgeX = -dxUnit * factor;
+    }
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) {
+      nudgeX = dxUnit * factor;
+    }
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) {
+      nudgeY = 0.01 * factor;
+    }
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) {
+      nudgeY = -0.01 * factor;
+    }
+    if (st.kind == Selection::Opacity && st.index >= 0 &&
+        st.index < static_cast<int>(tf.opacity.size())) {
+      auto& p = tf.opacity[static_cast<std::size_t>(st.index)];
+      if (del && tf.opacity.size() > 1) {
+        tf.opacity.erase(tf.opacity.begin() + st.index);
+        st.kind = Selection::None;
+        changed = commitNow = true;
+      } else if (nudgeX != 0.0 || nudgeY != 0.0) {
+        p.x = clampX(tf.opacity, st.index, p.x + nudgeX, gap);
+        p.alpha = std::clamp(p.alpha + nudgeY, 0.0, 1.0);
+        changed = commitNow = true;
+      }
+    } else if (st.kind == Selection::Color && st.index >= 0 &&
+               st.index < static_cast<int>(tf.color.size())) {
+      auto& c = tf.color[static_cast<std::size_t>(st.index)];
+      if (del && tf.color.size() > 1) {
+        tf.color.erase(tf.color.begin() + st.index);
+        st.kind = Selection::None;
+        changed = commitNow = true;
+      } else if (nudgeX != 0.0) {
+        c.x = clampX(tf.color, st.index, c.x + nudgeX, gap);
+        changed = commitNow = true;
+      } else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+        st.openPicker = true;
+      }
+    } else if (st.kind == Selection::Gaussian && st.index >= 0 &&
+               st.index < static_cast<int>(tf.gaussians.size())) {
+      auto& g = tf.gaussians[static_cast<std::size_t>(st.index)];
+      if (del) {
+        tf.gaussians.erase(tf.gaussians.begin() + st.index);
+        st.kind = Selection::None;
+        changed = commitNow = true;
+      } else if (nudgeX != 0.0 || nudgeY != 0.0) {
+        g.center += nudgeX;
+        g.height = std::clamp(g.height + nudgeY, 0.0, 1.0);
+        changed = commitNow = true;
+      }
+    }
+  }
+}
+
+/// The colour picker popup of the selected stop.
+void drawColorPicker(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  // ---- colour picker popup ----
+  if (st.openPicker && st.kind == Selection::Color) {
+    ImGui::OpenPopup("tf-colour-picker");
+    st.openPicker = false;
+    st.pickerOpen = true;
+  }
+  if (ImGui::BeginPopup("tf-colour-picker")) {
+    if (st.kind == Selection::Color && st.index >= 0 &&
+        st.index < static_cast<int>(tf.color.size())) {
+      auto& c = tf.color[static_cast<std::size_t>(st.index)];
+      float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
+                      static_cast<float>(c.rgb.b)};
+      if (ImGui::ColorPicker3("##picker", rgb)) {
+        c.rgb = {rgb[0], rgb[1], rgb[2]};
+        changed = true;
+      }
+    }
+    ImGui::EndPopup();
+  } else if (st.pickerOpen) {
+    st.pickerOpen = false;
+    commitNow = true;
+  }
+}
+
+/// Typed values of the selected point.
+void drawInspector(EditorFrame& frame) {
+  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  // ---- inspector of the selected point ----
+  ImGui::Spacing();
+  auto editDone = [&] { commitNow |= ImGui::IsItemDeactivatedAfterEdit(); };
+  if (st.kind == Selection::Opacity && st.index >= 0 &&
+      st.index < static_cast<int>(tf.opacity.size())) {
+    auto& p = tf.opacity[static_cast<std::size_t>(st.index)];
+    double x = tfToData(tf, p.x, in);
+    ImGui::Text("Opacity point %d", st.index);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    if (ImGui::InputDouble("x##op", &x, 0.0, 0.0, "%.6g")) {
+      p.x = clampX(tf.opacity, st.index, dataToTf(tf, x, in), gap);
+      changed = true;
+    }
+    editDone();
+    tooltip("Data value of the point (end points keep theirs)");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    float a = static_cast<float>(p.alpha);
+    if (ImGui::SliderFloat("opacity##op", &a, 0.0f, 1.0f, "%.4f")) {
+      p.alpha = a;
+      changed = true;
+    }
+    editDone();
+    tooltip("Opacity of one sample at the reference step");
+  } else if (st.kind == Selection::Color && st.index >= 0 &&
+             st.index < static_cast<int>(tf.color.size())) {
+    auto& c = tf.color[static_cast<std::size_t>(st.index)];
+    double x = tfToData(tf, c.x, in);
+    ImGui::Text("Colour stop %d", st.index);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+    if (ImGui::InputDouble("x##col", &x, 0.0, 0.0, "%.6g")) {
+      c.x = clampX(tf.color, st.index, dataToTf(tf, x, in), gap);
+      changed = true;
+    }
+    editDone();
+    tooltip("Data value of the colour stop");
+    ImGui::SameLine();
+    float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
+                    static_cast<float>(c.rgb.b)};
+    if (ImGui::ColorEdit3("colour##col", rgb)) {
+      c.rgb = {rgb[0], rgb[1], rgb[2]};
+      changed = true;
+    }
+    editDone();
+    tooltip("Non-associated colour Ĉ at this value (click the swatch for a picker)");
+  } else if (st.kind == Selection::Gaussian && st.index >= 0 &&
+             st.index < static_cast<int>(tf.gaussians.size())) {
+    auto& g = tf.gaussians[static_cast<std::size_t>(st.index)];
+    ImGui::Text("Gaussian %d", st.index);
+    double centre = tfToData(tf, g.center, in);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    if (ImGui::InputDouble("centre##g", &centre, 0.0, 0.0, "%.6g")) {
+      g.center = dataToTf(tf, centre, in);
+      changed = true;
+    }
+    editDone();
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    double w = g.width;
+    if (ImGui::InputDouble("width##g", &w, 0.0, 0.0, "%.6g") && w > 0.0) {
+      g.width = w;
+      changed = true;
+    }
+    editDone();
+    tooltip("Standard deviation, in the TF's x units");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7.0f);
+    float hgt = static_cast<float>(g.height);
+    if (ImGui::SliderFloat("height##g", &hgt, 0.0f, 1.0f, "%.3f")) {
+      g.height = hgt;
+      changed = true;
+    }
+    editDone();
+  } else {
+    ImGui::TextDisabled(
+        "Click the canvas to add an opacity point, the colour bar to add a colour stop.");
+  }
+}
+
+}  // namespace tfs::ui::editor
