@@ -50,10 +50,9 @@ bool onOff(const std::string& option, const std::string& value) {
 }  // namespace
 
 void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
-  auto* vol = cmd.add_option(
-      "VOLUME", o.volume,
-      "Volume file (.nrrd, .nhdr, raw with --raw-dims) or synthetic:marschner-lobb[:N], "
-      "synthetic:sphere[:N], synthetic:constant:NX,NY,NZ:V");
+  // The formats come from loadVolume's own table, so the help cannot fall behind it.
+  auto* vol = cmd.add_option("VOLUME", o.volume,
+                             "Volume: a file, folder or glob: " + volumeFormatSummary());
   if (volumeRequired) {
     vol->required();
   }
