@@ -45,7 +45,11 @@ namespace editor {
 
 /// Undo, redo, add Gaussian, fit, histogram scale, typed view range.
 void drawToolbar(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  bool& changed = frame.changed;
+  bool& commitNow = frame.commitNow;
   // ---- toolbar ----
   ImGui::BeginDisabled(!st.history.canUndo());
   if (ImGui::Button("Undo")) {
@@ -96,7 +100,12 @@ void drawToolbar(EditorFrame& frame) {
 
 /// The canvas: histogram, opacity curve filled with the TF colour, points and Gaussians.
 void drawOpacityCanvas(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  float& width = frame.width;
+  bool& canvasHovered = frame.canvasHovered;
+  ImDrawList*& dl = frame.dl;
   // ---- opacity canvas ----
   width = std::max(ImGui::GetContentRegionAvail().x, 64.0f);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -170,9 +179,43 @@ void drawOpacityCanvas(EditorFrame& frame) {
   }
 }
 
+/// The canvas's view range: the wheel zooms about the mouse, the middle button pans.
+void handleCanvasZoomPan(EditorFrame& frame) {
+  TfEditorState& st = frame.st;
+  const ImGuiIO& io = frame.io;
+  const bool canvasHovered = frame.canvasHovered;
+  const ImVec2 mouse = io.MousePos;
+  if (canvasHovered && io.MouseWheel != 0.0f) {
+    const double pivot = screenXToData(st, mouse.x);
+    const double f = std::pow(0.85, static_cast<double>(io.MouseWheel));
+    st.viewLo = pivot + (st.viewLo - pivot) * f;
+    st.viewHi = pivot + (st.viewHi - pivot) * f;
+  }
+  if (canvasHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+    st.panning = true;
+  }
+  if (st.panning) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+      st.panning = false;
+    } else if (io.MouseDelta.x != 0.0f) {
+      const double d =
+          io.MouseDelta.x / (st.canvasMax.x - st.canvasMin.x) * (st.viewHi - st.viewLo);
+      st.viewLo -= d;
+      st.viewHi -= d;
+    }
+  }
+}
+
 /// Clicks and drags on the canvas: select, add, move, delete; zoom and pan.
 void handleCanvasGestures(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  ImGuiIO& io = frame.io;
+  const double gap = frame.gap;
+  bool& changed = frame.changed;
+  bool& commitNow = frame.commitNow;
+  bool& canvasHovered = frame.canvasHovered;
   auto opacityScreen = [&](std::size_t i) { return opacityPointScreen(frame, i); };
   auto gaussianScreen = [&](std::size_t i) { return gaussianPointScreen(frame, i); };
   // Hit test and gestures.
@@ -259,26 +302,7 @@ void handleCanvasGestures(EditorFrame& frame) {
       changed = commitNow = true;
     }
   }
-  // Zoom about the mouse, pan with the middle button.
-  if (canvasHovered && io.MouseWheel != 0.0f) {
-    const double pivot = screenXToData(st, mouse.x);
-    const double f = std::pow(0.85, static_cast<double>(io.MouseWheel));
-    st.viewLo = pivot + (st.viewLo - pivot) * f;
-    st.viewHi = pivot + (st.viewHi - pivot) * f;
-  }
-  if (canvasHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-    st.panning = true;
-  }
-  if (st.panning) {
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-      st.panning = false;
-    } else if (io.MouseDelta.x != 0.0f) {
-      const double d =
-          io.MouseDelta.x / (st.canvasMax.x - st.canvasMin.x) * (st.viewHi - st.viewLo);
-      st.viewLo -= d;
-      st.viewHi -= d;
-    }
-  }
+  handleCanvasZoomPan(frame);
   if (canvasHovered && !st.dragging) {
     const double v = screenXToData(st, mouse.x);
     ImGui::BeginTooltip();
@@ -290,7 +314,15 @@ void handleCanvasGestures(EditorFrame& frame) {
 
 /// The colour bar and its stops, with their gestures.
 void drawColorBar(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  ImGuiIO& io = frame.io;
+  const double gap = frame.gap;
+  bool& changed = frame.changed;
+  bool& commitNow = frame.commitNow;
+  float& width = frame.width;
+  ImDrawList*& dl = frame.dl;
   // ---- colour bar ----
   const ImVec2 mouse = io.MousePos;
   const ImVec2 barOrigin = ImGui::GetCursorScreenPos();
@@ -366,7 +398,9 @@ void drawColorBar(EditorFrame& frame) {
 
 /// Axis ticks in data units under the colour bar.
 void drawAxis(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TfEditorState& st = frame.st;
+  float& width = frame.width;
+  ImDrawList*& dl = frame.dl;
   // Axis ticks in data units.
   {
     const double step = niceStep(st.viewHi - st.viewLo, static_cast<int>(width / 90.0f));

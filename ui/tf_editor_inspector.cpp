@@ -1,40 +1,46 @@
 // The TF editor's keyboard handling, colour picker and inspector of the selected point.
 #include <cstdio>
 
+#include "ui/key_bindings.h"
 #include "ui/tf_editor_frame.h"
 
 namespace tfs::ui::editor {
 
 void handleKeyboard(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  ImGuiIO& io = frame.io;
+  const double gap = frame.gap;
+  bool& changed = frame.changed;
+  bool& commitNow = frame.commitNow;
   // ---- keyboard ----
   const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
   if (focused && !io.WantTextInput) {
     const bool shift = io.KeyShift;
-    if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) {
-      changed |= shift ? st.history.redo(tf) : st.history.undo(tf);
+    if (actionPressed(Action::Undo)) {
+      changed |= st.history.undo(tf);
       st.kind = Selection::None;
-    } else if (io.KeyCtrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) {
+    } else if (actionPressed(Action::Redo)) {
       changed |= st.history.redo(tf);
       st.kind = Selection::None;
     }
-    const bool del = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete)) ||
-                     ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Backspace));
+    const bool del = actionPressed(Action::DeletePoint);
     const double dxUnit = dataToTf(tf, screenXToData(st, st.canvasMin.x + 1.0f), in) -
                           dataToTf(tf, screenXToData(st, st.canvasMin.x), in);
     const double factor = shift ? 10.0 : 1.0;
     double nudgeX = 0.0;
     double nudgeY = 0.0;
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) {
+    if (actionPressed(Action::NudgeLeft)) {
       nudgeX = -dxUnit * factor;
     }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) {
+    if (actionPressed(Action::NudgeRight)) {
       nudgeX = dxUnit * factor;
     }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_UpArrow))) {
+    if (actionPressed(Action::NudgeUp)) {
       nudgeY = 0.01 * factor;
     }
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) {
+    if (actionPressed(Action::NudgeDown)) {
       nudgeY = -0.01 * factor;
     }
     if (st.kind == Selection::Opacity && st.index >= 0 &&
@@ -59,7 +65,7 @@ void handleKeyboard(EditorFrame& frame) {
       } else if (nudgeX != 0.0) {
         c.x = clampX(tf.color, st.index, c.x + nudgeX, gap);
         changed = commitNow = true;
-      } else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+      } else if (actionPressed(Action::ColourPicker)) {
         st.openPicker = true;
       }
     } else if (st.kind == Selection::Gaussian && st.index >= 0 &&
@@ -80,7 +86,10 @@ void handleKeyboard(EditorFrame& frame) {
 
 /// The colour picker popup of the selected stop.
 void drawColorPicker(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  bool& changed = frame.changed;
+  bool& commitNow = frame.commitNow;
   // ---- colour picker popup ----
   if (st.openPicker && st.kind == Selection::Color) {
     ImGui::OpenPopup("tf-colour-picker");
@@ -107,7 +116,12 @@ void drawColorPicker(EditorFrame& frame) {
 
 /// Typed values of the selected point.
 void drawInspector(EditorFrame& frame) {
-  auto& [tf, st, in, io, gap, changed, commitNow, width, canvasHovered, dl] = frame;
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  const double gap = frame.gap;
+  bool& changed = frame.changed;
+  bool& commitNow = frame.commitNow;
   // ---- inspector of the selected point ----
   ImGui::Spacing();
   auto editDone = [&] { commitNow |= ImGui::IsItemDeactivatedAfterEdit(); };
