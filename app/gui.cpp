@@ -15,6 +15,7 @@
 #include "app/gui_app.h"
 #include "app/user_folders.h"
 #include "renderer/gl/headless_context.h"
+#include "ui/key_bindings.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;
@@ -87,6 +88,7 @@ int runGui(const GuiOptions& options) {
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0.0f;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ui::setFunctionKeyBase(GLFW_KEY_F1);  // the GLFW backend indexes keys by GLFW key codes
   ImGui_ImplOpenGL3_Init("#version 450 core");
 
   int code = 0;

@@ -13,38 +13,11 @@
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/formats/volume/volume_loader.h"
+#include "ui/key_bindings.h"
 #include "ui/settings_panel.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;
-
-namespace {
-
-const char* kShortcuts[][2] = {
-    {"Left drag (view)", "orbit"},
-    {"Right drag / wheel (view)", "zoom"},
-    {"Middle drag (view)", "pan"},
-    {"R", "reset the camera"},
-    {"1 / 2", "look from +x / -x"},
-    {"3 / 4", "look from +y (down) / -y"},
-    {"5 / 6", "look from +z / -z"},
-    {"Click canvas", "add an opacity point"},
-    {"Click colour bar", "add a colour stop"},
-    {"Drag point", "move it (end points keep their x)"},
-    {"Right-click point", "delete it"},
-    {"Delete / Backspace", "delete the selected point"},
-    {"Arrows (Shift: x10)", "nudge the selected point"},
-    {"Double-click stop / Enter", "colour picker"},
-    {"Wheel / middle drag (canvas)", "zoom / pan the TF range"},
-    {"Ctrl+Z", "undo TF edit"},
-    {"Ctrl+Shift+Z / Ctrl+Y", "redo"},
-    {"Ctrl+O", "open a volume"},
-    {"Ctrl+S", "save the preset"},
-    {"F12", "screenshot"},
-    {"Drop a file on the window", "open it"},
-};
-
-}  // namespace
 
 // The menu and the shortcuts open the same dialogs, from one place each.
 void App::openVolumeDialog() {
@@ -279,16 +252,7 @@ void App::drawPopups() {
   if (showShortcuts_) {
     ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_Appearing);
     if (ImGui::Begin("Shortcuts", &showShortcuts_)) {
-      if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
-        for (const auto& row : kShortcuts) {
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(row[0]);
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(row[1]);
-        }
-        ImGui::EndTable();
-      }
+      ui::drawShortcutsTable();
     }
     ImGui::End();
   }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "app/gui_app.h"
+#include "ui/key_bindings.h"
 
 namespace tfs::app {
 
@@ -29,8 +30,8 @@ void App::handleViewInput() {
       cameraDragging_ = true;
     }
     if (io.MouseWheel != 0.0f) {
-      cam.zoom =
-          std::clamp(cam.zoom * std::pow(1.1, static_cast<double>(io.MouseWheel)), 0.05, 50.0);
+      cam.zoom = std::clamp(cam.zoom * std::pow(1.1, static_cast<double>(io.MouseWheel)),
+                            Camera::kMinZoom, Camera::kMaxZoom);
     }
   }
   if (cameraDragging_) {
@@ -41,9 +42,10 @@ void App::handleViewInput() {
       const ImVec2 d = io.MouseDelta;
       if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         cam.azimuth -= d.x * 0.4;
-        cam.elevation = std::clamp(cam.elevation + d.y * 0.4, -90.0, 90.0);
+        cam.elevation =
+            std::clamp(cam.elevation + d.y * 0.4, -Camera::kMaxElevation, Camera::kMaxElevation);
       } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
-        cam.zoom = std::clamp(cam.zoom * std::exp(-d.y * 0.01), 0.05, 50.0);
+        cam.zoom = std::clamp(cam.zoom * std::exp(-d.y * 0.01), Camera::kMinZoom, Camera::kMaxZoom);
       } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
         cam.pan.x -= d.x / view_.h / cam.zoom;
         cam.pan.y += d.y / view_.h / cam.zoom;
@@ -51,31 +53,31 @@ void App::handleViewInput() {
     }
   }
   if (!io.WantCaptureKeyboard) {
-    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-    if (pressed(GLFW_KEY_R)) {
+    if (ui::actionPressed(ui::Action::ResetCamera)) {
       cam = Camera{};
     }
     struct AxisView {
-      int key;
+      ui::Action action;
       double az, el;
     };
-    const AxisView views[] = {{GLFW_KEY_1, 90, 0},  {GLFW_KEY_2, -90, 0}, {GLFW_KEY_3, 0, 90},
-                              {GLFW_KEY_4, 0, -90}, {GLFW_KEY_5, 0, 0},   {GLFW_KEY_6, 180, 0}};
+    const AxisView views[] = {{ui::Action::ViewPlusX, 90, 0}, {ui::Action::ViewMinusX, -90, 0},
+                              {ui::Action::ViewPlusY, 0, 90}, {ui::Action::ViewMinusY, 0, -90},
+                              {ui::Action::ViewPlusZ, 0, 0},  {ui::Action::ViewMinusZ, 180, 0}};
     for (const auto& v : views) {
-      if (pressed(v.key)) {
+      if (ui::actionPressed(v.action)) {
         cam.azimuth = v.az;
         cam.elevation = v.el;
         cam.pan = {0.0, 0.0};
       }
     }
   }
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) {
+  if (ui::actionPressed(ui::Action::OpenVolume)) {
     openVolumeDialog();
   }
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+  if (ui::actionPressed(ui::Action::SavePreset)) {
     openSavePresetDialog();
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) {
+  if (ui::actionPressed(ui::Action::Screenshot)) {
     wantScreenshot_ = true;
   }
 }

@@ -1,0 +1,80 @@
+// The key-binding table: every action has a key that Help shows, and a chord fires only with
+// its own modifiers (Ctrl+Z undoes, Ctrl+Shift+Z redoes, and neither fires the other).
+#include <gtest/gtest.h>
+
+#include <imgui.h>
+
+#include <set>
+#include <string>
+
+#include "ui/key_bindings.h"
+
+namespace tfs::ui {
+namespace {
+
+TEST(KeyBindings, EveryActionHasAKeyThatHelpShows) {
+  std::set<int> bound;
+  std::string lastShown;
+  for (const KeyBinding& b : keyBindings()) {
+    bound.insert(static_cast<int>(b.action));
+    if (b.keys[0] != '\0') {
+      lastShown = b.keys;
+      EXPECT_NE(std::string(b.what), "") << b.keys;
+    } else {
+      EXPECT_FALSE(lastShown.empty()) << "a continuation row needs a row above it";
+    }
+  }
+  for (int a = 0; a <= static_cast<int>(Action::ColourPicker); ++a) {
+    EXPECT_TRUE(bound.count(a)) << "action " << a << " has no key";
+  }
+}
+
+class KeyChords : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(100, 100);
+    io.DeltaTime = 1.0f / 60.0f;
+    io.IniFilename = nullptr;
+    unsigned char* pixels = nullptr;
+    int w = 0;
+    int h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    io.KeyMap[ImGuiKey_Z] = 'Z';
+    io.KeyMap[ImGuiKey_Y] = 'Y';
+    setFunctionKeyBase(290);  // GLFW_KEY_F1
+  }
+  void TearDown() override { ImGui::DestroyContext(); }
+  /// Presses `key` with the modifiers for one frame; returns which of `a`, `b` fired.
+  std::pair<bool, bool> press(int key, bool ctrl, bool shift, Action a, Action b) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImGui::NewFrame();
+    ImGui::Render();
+    io.KeysDown[key] = true;
+    io.KeyCtrl = ctrl;
+    io.KeyShift = shift;
+    ImGui::NewFrame();
+    const std::pair<bool, bool> fired{actionPressed(a), actionPressed(b)};
+    ImGui::Render();
+    io.KeysDown[key] = false;
+    io.KeyCtrl = io.KeyShift = false;
+    return fired;
+  }
+};
+
+TEST_F(KeyChords, ModifiersSelectTheAction) {
+  EXPECT_EQ(press('Z', true, false, Action::Undo, Action::Redo), std::make_pair(true, false));
+  EXPECT_EQ(press('Z', true, true, Action::Undo, Action::Redo), std::make_pair(false, true));
+  EXPECT_EQ(press('Y', true, false, Action::Undo, Action::Redo), std::make_pair(false, true));
+  EXPECT_EQ(press('Z', false, false, Action::Undo, Action::Redo), std::make_pair(false, false));
+  EXPECT_EQ(press('S', true, false, Action::SavePreset, Action::OpenVolume),
+            std::make_pair(true, false));
+  EXPECT_EQ(press('R', false, false, Action::ResetCamera, Action::ViewPlusX),
+            std::make_pair(true, false));
+  EXPECT_EQ(press(290 + 11, false, false, Action::Screenshot, Action::ResetCamera),
+            std::make_pair(true, false));
+}
+
+}  // namespace
+}  // namespace tfs::ui

@@ -1,0 +1,128 @@
+// The key-binding table; see key_bindings.h.
+#include "ui/key_bindings.h"
+
+#include <array>
+
+namespace tfs::ui {
+
+namespace {
+
+int gFunctionKeyBase = -1;
+
+constexpr Key named(ImGuiKey k) { return Key{k, 0, 0}; }
+constexpr Key chr(char c) { return Key{ImGuiKey_COUNT, c, 0}; }
+constexpr Key fn(int n) { return Key{ImGuiKey_COUNT, 0, n}; }
+
+constexpr std::array<KeyBinding, 20> kBindings{{
+    {Action::ResetCamera, {chr('R')}, "R", "reset the camera"},
+    {Action::ViewPlusX, {chr('1')}, "1 / 2", "look from +x / -x"},
+    {Action::ViewMinusX, {chr('2')}, "", ""},
+    {Action::ViewPlusY, {chr('3')}, "3 / 4", "look from +y (down) / -y"},
+    {Action::ViewMinusY, {chr('4')}, "", ""},
+    {Action::ViewPlusZ, {chr('5')}, "5 / 6", "look from +z / -z"},
+    {Action::ViewMinusZ, {chr('6')}, "", ""},
+    {Action::OpenVolume, {chr('O'), true}, "Ctrl+O", "open a volume"},
+    {Action::SavePreset, {chr('S'), true}, "Ctrl+S", "save the preset"},
+    {Action::Screenshot, {fn(12)}, "F12", "screenshot"},
+    {Action::Undo, {named(ImGuiKey_Z), true, Shift::Off, true}, "Ctrl+Z", "undo TF edit"},
+    {Action::Redo, {named(ImGuiKey_Z), true, Shift::On, true}, "Ctrl+Shift+Z / Ctrl+Y", "redo"},
+    {Action::Redo, {named(ImGuiKey_Y), true, Shift::Off, true}, "", ""},
+    {Action::DeletePoint,
+     {named(ImGuiKey_Delete), false, Shift::Off, true},
+     "Delete / Backspace",
+     "delete the selected point"},
+    {Action::DeletePoint, {named(ImGuiKey_Backspace), false, Shift::Off, true}, "", ""},
+    {Action::NudgeLeft,
+     {named(ImGuiKey_LeftArrow), false, Shift::Any, true},
+     "Arrows (Shift: x10)",
+     "nudge the selected point"},
+    {Action::NudgeRight, {named(ImGuiKey_RightArrow), false, Shift::Any, true}, "", ""},
+    {Action::NudgeUp, {named(ImGuiKey_UpArrow), false, Shift::Any, true}, "", ""},
+    {Action::NudgeDown, {named(ImGuiKey_DownArrow), false, Shift::Any, true}, "", ""},
+    {Action::ColourPicker,
+     {named(ImGuiKey_Enter), false, Shift::Off, true},
+     "Enter (or double-click a stop)",
+     "colour picker of the selected stop"},
+}};
+
+constexpr std::array<Gesture, 10> kGestures{{
+    {"Left drag (view)", "orbit"},
+    {"Right drag / wheel (view)", "zoom"},
+    {"Middle drag (view)", "pan"},
+    {"Click canvas", "add an opacity point"},
+    {"Click colour bar", "add a colour stop"},
+    {"Drag point", "move it (end points keep their x)"},
+    {"Right-click point", "delete it"},
+    {"Double-click stop", "colour picker"},
+    {"Wheel / middle drag (canvas)", "zoom / pan the TF range"},
+    {"Drop a file on the window", "open it"},
+}};
+
+int keyIndex(const Key& k) {
+  if (k.named != ImGuiKey_COUNT) {
+    return ImGui::GetKeyIndex(k.named);
+  }
+  if (k.character != 0) {
+    return k.character;
+  }
+  if (k.function > 0 && gFunctionKeyBase >= 0) {
+    return gFunctionKeyBase + k.function - 1;
+  }
+  return -1;
+}
+
+bool chordPressed(const KeyChord& c) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const int index = keyIndex(c.key);
+  if (index < 0 || index >= static_cast<int>(IM_ARRAYSIZE(io.KeysDown))) {
+    return false;
+  }
+  if (io.KeyCtrl != c.ctrl) {
+    return false;
+  }
+  if ((c.shift == Shift::On && !io.KeyShift) || (c.shift == Shift::Off && io.KeyShift)) {
+    return false;
+  }
+  return ImGui::IsKeyPressed(index, c.repeat);
+}
+
+}  // namespace
+
+std::span<const KeyBinding> keyBindings() { return kBindings; }
+
+std::span<const Gesture> mouseGestures() { return kGestures; }
+
+void setFunctionKeyBase(int f1) { gFunctionKeyBase = f1; }
+
+bool actionPressed(Action action) {
+  for (const KeyBinding& b : keyBindings()) {
+    if (b.action == action && chordPressed(b.chord)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void drawShortcutsTable() {
+  if (!ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+    return;
+  }
+  auto row = [](const char* a, const char* b) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(a);
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(b);
+  };
+  for (const KeyBinding& b : keyBindings()) {
+    if (b.keys[0] != '\0') {
+      row(b.keys, b.what);
+    }
+  }
+  for (const Gesture& g : mouseGestures()) {
+    row(g.input, g.what);
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace tfs::ui
