@@ -39,10 +39,9 @@ void getVec3(const json& j, const char* key, glm::dvec3& out) {
 json toJson(const Persisted& p) {
   const RenderSettings& s = p.settings;
   json settings = {
-      {"mode", s.mode == RenderMode::Composite ? "composite" : "mip"},
+      {"mode", nameOf(kRenderModeNames, s.mode)},
       {"step", s.step},
-      {"compositing",
-       s.compositing == Compositing::FrontToBack ? "front-to-back" : "back-to-front"},
+      {"compositing", nameOf(kCompositingNames, s.compositing)},
       {"earlyTermination", s.earlyTermination},
       {"ertThreshold", s.ertThreshold},
       {"opacityCorrection", s.opacityCorrection},
@@ -57,8 +56,7 @@ json toJson(const Persisted& p) {
         {"specular", s.shading.specular},
         {"shininess", s.shading.shininess}}},
   };
-  json camera = {{"projection",
-                  p.camera.projection == Projection::Perspective ? "perspective" : "orthographic"},
+  json camera = {{"projection", nameOf(kProjectionNames, p.camera.projection)},
                  {"azimuth", p.camera.azimuth},
                  {"elevation", p.camera.elevation},
                  {"zoom", p.camera.zoom},
@@ -101,14 +99,14 @@ Persisted persistedFromJson(const json& j) {
     RenderSettings& r = p.settings;
     std::string mode;
     get(*s, "mode", mode);
-    r.mode = mode == "mip" ? RenderMode::MaximumIntensity : RenderMode::Composite;
+    r.mode = valueOf(kRenderModeNames, mode).value_or(r.mode);
     get(*s, "step", r.step);
     if (!(r.step >= 0.01 && r.step <= 16.0)) {
-      r.step = 0.5;
+      r.step = RenderSettings{}.step;
     }
     std::string order;
     get(*s, "compositing", order);
-    r.compositing = order == "back-to-front" ? Compositing::BackToFront : Compositing::FrontToBack;
+    r.compositing = valueOf(kCompositingNames, order).value_or(r.compositing);
     get(*s, "earlyTermination", r.earlyTermination);
     get(*s, "ertThreshold", r.ertThreshold);
     r.ertThreshold = std::clamp(r.ertThreshold, 1e-3, 1.0);
@@ -128,13 +126,12 @@ Persisted persistedFromJson(const json& j) {
   if (auto c = j.find("camera"); c != j.end() && c->is_object()) {
     std::string proj;
     get(*c, "projection", proj);
-    p.camera.projection =
-        proj == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+    p.camera.projection = valueOf(kProjectionNames, proj).value_or(p.camera.projection);
     get(*c, "azimuth", p.camera.azimuth);
     get(*c, "elevation", p.camera.elevation);
     get(*c, "zoom", p.camera.zoom);
     if (!(p.camera.zoom > 0.0)) {
-      p.camera.zoom = 1.0;
+      p.camera.zoom = Camera{}.zoom;
     }
     if (auto pan = c->find("pan");
         pan != c->end() && pan->is_array() && pan->size() == 2 && (*pan)[0].is_number()) {

@@ -65,7 +65,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
   cmd.add_option("--reference-step", o.referenceStep,
                  "Reference step in voxels (overrides the preset's)");
   cmd.add_option("--compositing", o.compositing, "front-to-back or back-to-front")
-      ->check(CLI::IsMember({"front-to-back", "back-to-front"}))
+      ->check(CLI::IsMember(namesOf(kCompositingNames)))
       ->capture_default_str();
   o.earlyTerminationOpt =
       cmd.add_option("--early-termination", o.earlyTermination, "Early ray termination on|off")
@@ -93,7 +93,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd.add_option("--projection", o.projection, "perspective or orthographic")
-      ->check(CLI::IsMember({"perspective", "orthographic"}))
+      ->check(CLI::IsMember(namesOf(kProjectionNames)))
       ->capture_default_str();
   cmd.add_option("--azimuth", o.azimuth, "Degrees about +y")->capture_default_str();
   cmd.add_option("--elevation", o.elevation, "Degrees about the camera x axis")
@@ -139,8 +139,7 @@ RenderSettings resolveSettings(const RenderOptions& o) {
     }
     s.referenceStep = o.referenceStep;
   }
-  s.compositing =
-      o.compositing == "back-to-front" ? Compositing::BackToFront : Compositing::FrontToBack;
+  s.compositing = valueOf(kCompositingNames, o.compositing).value_or(s.compositing);
   s.earlyTermination = onOff("--early-termination", o.earlyTermination);
   if (!(o.ertThreshold > 0.0 && o.ertThreshold <= 1.0)) {
     throw InputError("--ert-threshold: expected a number in (0, 1]");
@@ -156,10 +155,9 @@ RenderSettings resolveSettings(const RenderOptions& o) {
   return s;
 }
 
-Camera resolveCamera(const RenderOptions& o) {
+Camera cameraFromOptions(const RenderOptions& o) {
   Camera c;
-  c.projection =
-      o.projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+  c.projection = valueOf(kProjectionNames, o.projection).value_or(c.projection);
   if (!std::isfinite(o.azimuth) || !std::isfinite(o.elevation)) {
     throw InputError("--azimuth/--elevation: expected finite angles in degrees");
   }
@@ -211,7 +209,7 @@ ResolvedRender resolveRender(const RenderOptions& o) {
   ResolvedRender r;
   parseSize(o.size, r.width, r.height);
   r.settings = resolveSettings(o);
-  r.camera = resolveCamera(o);
+  r.camera = cameraFromOptions(o);
   r.volume = loadVolume(o.volume, resolveRaw(o));
   r.tf = resolveTransferFunction(o, r.volume);
   return r;

@@ -13,24 +13,26 @@
 
 namespace tfs::app {
 
+/// The options as typed. Defaults come from RenderSettings and Camera (render_settings.h), the
+/// one place they are set; switches are the names DESIGN.md §4 uses.
 struct RenderOptions {
   std::string volume;
   std::string tfPath;
   std::string size = "512x512";
-  double step = 0.5;
+  double step = RenderSettings{}.step;
   std::optional<double> referenceStep;
-  std::string compositing = "front-to-back";
-  std::string earlyTermination = "on";
-  double ertThreshold = 0.99;
-  std::string opacityCorrection = "on";
-  std::string associated = "on";
-  std::string jitter = "off";
-  std::string filtering = "exact";
-  std::string skipping = "on";
-  std::string projection = "perspective";
-  double azimuth = 30.0;
-  double elevation = 20.0;
-  double zoom = 1.0;
+  std::string compositing = nameOf(kCompositingNames, RenderSettings{}.compositing);
+  std::string earlyTermination = RenderSettings{}.earlyTermination ? "on" : "off";
+  double ertThreshold = RenderSettings{}.ertThreshold;
+  std::string opacityCorrection = RenderSettings{}.opacityCorrection ? "on" : "off";
+  std::string associated = RenderSettings{}.associated ? "on" : "off";
+  std::string jitter = RenderSettings{}.jitter ? "on" : "off";
+  std::string filtering = RenderSettings{}.exactFiltering ? "exact" : "hardware";
+  std::string skipping = RenderSettings{}.emptySpaceSkipping ? "on" : "off";
+  std::string projection = nameOf(kProjectionNames, Camera{}.projection);
+  double azimuth = Camera{}.azimuth;
+  double elevation = Camera{}.elevation;
+  double zoom = Camera{}.zoom;
   std::string background = "0,0,0";
   std::string rawDims;
   std::string rawType;
@@ -55,7 +57,7 @@ struct ResolvedRender {
   int height = 512;
 };
 RenderSettings resolveSettings(const RenderOptions& o);
-Camera resolveCamera(const RenderOptions& o);
+Camera cameraFromOptions(const RenderOptions& o);
 void parseSize(const std::string& text, int& width, int& height);
 std::optional<RawSpec> resolveRaw(const RenderOptions& o);
 /// Loads --tf (or makes the default ramp over the volume's range).

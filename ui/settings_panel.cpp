@@ -201,13 +201,16 @@ bool drawCamera(Camera& cam) {
   float ae[2] = {static_cast<float>(cam.azimuth), static_cast<float>(cam.elevation)};
   if (ImGui::DragFloat2("Azimuth, elevation", ae, 0.5f, -360.0f, 360.0f, "%.1f°")) {
     cam.azimuth = ae[0];
-    cam.elevation = std::clamp(ae[1], -90.0f, 90.0f);
+    cam.elevation =
+        std::clamp(static_cast<double>(ae[1]), -Camera::kMaxElevation, Camera::kMaxElevation);
     changed = true;
   }
   tooltip("Degrees: azimuth about +y (0 = eye on +z), elevation about the camera's x axis");
   float zoom = static_cast<float>(cam.zoom);
-  if (ImGui::DragFloat("Zoom", &zoom, 0.01f, 0.05f, 50.0f, "%.3f", ImGuiSliderFlags_Logarithmic)) {
-    cam.zoom = std::max(zoom, 0.05f);
+  if (ImGui::DragFloat("Zoom", &zoom, 0.01f, static_cast<float>(Camera::kMinZoom),
+                       static_cast<float>(Camera::kMaxZoom), "%.3f",
+                       ImGuiSliderFlags_Logarithmic)) {
+    cam.zoom = std::max(static_cast<double>(zoom), Camera::kMinZoom);
     changed = true;
   }
   tooltip("1: the bounding sphere just fits the view height");

@@ -1,7 +1,13 @@
-// RenderSettings: the one place where the optical model's switches live (DESIGN.md §1).
+// RenderSettings and Camera: the one place where the optical model's switches, the camera and
+// their defaults live (DESIGN.md §1, §2, §4), with the names the CLI and settings files use for
+// each enum value. Everything else (CLI defaults, GUI, persistence) reads them from here.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -44,6 +50,10 @@ struct RenderSettings {
 };
 
 struct Camera {
+  /// The range the GUI's zoom and elevation controls keep to.
+  static constexpr double kMinZoom = 0.05;
+  static constexpr double kMaxZoom = 50.0;
+  static constexpr double kMaxElevation = 90.0;
   Projection projection = Projection::Perspective;
   double azimuth = 30.0;    ///< degrees about +y; 0 puts the eye on +z
   double elevation = 20.0;  ///< degrees about the camera's x axis; 90 looks down from +y
@@ -52,5 +62,49 @@ struct Camera {
   glm::dvec2 pan{0.0, 0.0};
   bool operator==(const Camera&) const = default;
 };
+
+/// An enum value and its name on the command line and in settings and scene files.
+template <typename E>
+struct EnumName {
+  E value;
+  const char* name;
+};
+inline constexpr std::array<EnumName<Compositing>, 2> kCompositingNames{
+    {{Compositing::FrontToBack, "front-to-back"}, {Compositing::BackToFront, "back-to-front"}}};
+inline constexpr std::array<EnumName<RenderMode>, 2> kRenderModeNames{
+    {{RenderMode::Composite, "composite"}, {RenderMode::MaximumIntensity, "mip"}}};
+inline constexpr std::array<EnumName<Projection>, 2> kProjectionNames{
+    {{Projection::Perspective, "perspective"}, {Projection::Orthographic, "orthographic"}}};
+
+/// The name of `value` in `table` ("?" when missing, which a test rules out).
+template <typename E, std::size_t N>
+constexpr const char* nameOf(const std::array<EnumName<E>, N>& table, E value) {
+  for (const auto& e : table) {
+    if (e.value == value) {
+      return e.name;
+    }
+  }
+  return "?";
+}
+/// The value called `name` in `table`, if any.
+template <typename E, std::size_t N>
+constexpr std::optional<E> valueOf(const std::array<EnumName<E>, N>& table, std::string_view name) {
+  for (const auto& e : table) {
+    if (name == e.name) {
+      return e.value;
+    }
+  }
+  return std::nullopt;
+}
+/// All names of `table`, for CLI choices.
+template <typename E, std::size_t N>
+std::vector<std::string> namesOf(const std::array<EnumName<E>, N>& table) {
+  std::vector<std::string> out;
+  out.reserve(N);
+  for (const auto& e : table) {
+    out.emplace_back(e.name);
+  }
+  return out;
+}
 
 }  // namespace tfs
