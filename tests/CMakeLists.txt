@@ -40,12 +40,15 @@ target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_
   TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
+# Reads a pixel of an image for the CLI test (which checks values, not only exit codes).
+add_executable(tfs_image_probe tools_image_probe.cpp)
+target_link_libraries(tfs_image_probe PRIVATE tfs_warnings PkgConfig::OIIO)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
-  ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR})
+  ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
 
 if(TFS_BUILD_GUI)
-  add_executable(tfs_ui_tests ui/test_tf_editor.cpp)
+  add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_key_bindings.cpp)
   target_link_libraries(tfs_ui_tests PRIVATE tfs_ui tfs_warnings GTest::gtest_main)
   gtest_discover_tests(tfs_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
 

@@ -2,6 +2,8 @@
 // used by scripts/convert-slicer-presets to make built-ins from Slicer's presets.
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
 #include "renderer/core/error.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
@@ -16,8 +18,9 @@ int main(int argc, char** argv) {
     if (argc > 3) {
       tf.name = argv[3];
     }
-    tf.extra["source"] =
-        std::string("converted from ") + argv[1] + " (3D Slicer presets, BSD-style licence)";
+    tf.extra["source"] = nlohmann::json(std::string("converted from ") + argv[1] +
+                                        " (3D Slicer presets, BSD-style licence)")
+                             .dump();
     tfs::savePreset(tf, argv[2]);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

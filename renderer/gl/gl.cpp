@@ -1,11 +1,21 @@
 // GL object creation, program building with info logs, error checks, the offscreen float target.
 #include "renderer/gl/gl.h"
 
+#include <cstdio>
 #include <string>
 
 #include "renderer/core/error.h"
 
 namespace tfs::gl {
+
+namespace {
+/// A GL enum as GL documents it: 0x0506.
+std::string hex(GLenum value) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%04X", static_cast<unsigned>(value));
+  return text;
+}
+}  // namespace
 
 Texture createTexture(GLenum target) {
   GLuint id = 0;
@@ -107,7 +117,7 @@ std::string pendingErrors() {
         out += "GL_OUT_OF_MEMORY";
         break;
       default:
-        out += "GL error 0x" + std::to_string(e);
+        out += "GL error " + hex(e);
     }
   }
   return out;
@@ -130,7 +140,7 @@ OffscreenTarget::OffscreenTarget(int width, int height)
   const GLenum status = glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw GlError("offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
-                  " is incomplete (status 0x" + std::to_string(status) + ")");
+                  " is incomplete (status " + hex(status) + ")");
   }
   checkErrors("OffscreenTarget");
 }

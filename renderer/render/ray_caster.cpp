@@ -176,7 +176,9 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
   bake.step = settings.step;
   bake.referenceStep = effectiveReferenceStep(tf, settings);
   bake.opacityCorrection = settings.opacityCorrection && settings.mode == RenderMode::Composite;
-  bake.associated = settings.associated;
+  // MIP shows the TF's colour at the maximum, weighted by its opacity: an associated table,
+  // whatever the association switch (which is about compositing).
+  bake.associated = settings.associated || settings.mode == RenderMode::MaximumIntensity;
   const int size = std::clamp(settings.tableSize, 1024, 16384);
   if (tableValid_ && tableTf_ == &tf && tableTfVersion_ == tf.version() && tableSize_ == size &&
       tableRange_ == range_ && tableBake_.step == bake.step &&
@@ -230,7 +232,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
              : 0u;
   key |= settings.jitter ? kJitter : 0u;
   key |= mip ? kMip : 0u;
-  key |= settings.associated ? kAssociated : 0u;
+  key |= settings.associated && !mip ? kAssociated : 0u;
   key |= frame.orthographic ? kOrtho : 0u;
   key |= countSamples ? kCount : 0u;
   key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;

@@ -17,7 +17,7 @@ PresetEntry makeEntry(TransferFunction tf, std::string path, bool builtIn) {
   e.path = std::move(path);
   e.builtIn = builtIn;
   auto it = tf.extra.find("tfstudio.kind");
-  e.colormapOnly = it != tf.extra.end() && *it == "colormap";
+  e.colormapOnly = it != tf.extra.end() && it->second == "\"colormap\"";
   e.tf = std::move(tf);
   return e;
 }

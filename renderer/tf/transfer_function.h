@@ -3,12 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-#include <nlohmann/json.hpp>
 
 namespace tfs {
 
@@ -60,8 +60,9 @@ class TransferFunction {
   std::vector<ColorPoint> color;
   std::vector<OpacityPoint> opacity;
   std::vector<GaussianBump> gaussians;
-  /// Top-level keys of a loaded preset that this version does not know; written back on save.
-  nlohmann::json extra = nlohmann::json::object();
+  /// Top-level keys of a loaded preset that this version does not know, each with its value as
+  /// JSON text; written back on save. (Text, so that this header needs no JSON library.)
+  std::map<std::string, std::string> extra;
 
   /// Non-associated colour at x (in this TF's space); end values hold outside the points.
   glm::dvec3 sampleColor(double x) const;

@@ -203,12 +203,9 @@ void main() {
     best = max(best, volumeAt(tcO + tcD * t));
     ++taken;
   }
+  // The table is baked associated for MIP (RayCaster::updateTable): its RGB is Ĉ·Ã already.
   vec4 e = texture(uTable, best * uTableMap.x + uTableMap.y);
-#if ASSOCIATED
   C = e.rgb;
-#else
-  C = e.rgb * e.a;
-#endif
   A = e.a;
 #elif BACK_TO_FRONT
   // i = 0 at the back: the partial segment first, then the full ones toward the eye.

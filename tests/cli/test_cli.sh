@@ -4,6 +4,7 @@ set -u
 bin="$1"
 out="$2"
 src="$3"
+probe="$4"
 rm -rf "$out"
 mkdir -p "$out"
 fails=0
@@ -24,8 +25,14 @@ check() {  # check NAME EXPECTED_RC PATTERN_IN_STDERR -- command...
 }
 
 check png 0 "" -- "$bin" render synthetic:marschner-lobb:24 --size 32x24 -o "$out/ml.png"
+# A homogeneous box seen along z: the centre ray crosses 8 voxels of alpha 0.1 (reference step 1),
+# so A = 1 - 0.9^8 and C = (1, 0.5, 0.25) * A (DESIGN.md §1), whatever the step.
+cat > "$out/flat.json" <<'JSON'
+{"format": "tfstudio.transfer-function", "version": 1, "name": "flat", "space": "data",
+ "color": [{"x": 0, "rgb": [1.0, 0.5, 0.25]}], "opacity": [{"x": 0, "alpha": 0.1}]}
+JSON
 check exr 0 "" -- "$bin" render synthetic:constant:4,4,8:1 --size 16x16 --projection orthographic \
-  --azimuth 0 --elevation 0 -o "$out/box.exr"
+  --azimuth 0 --elevation 0 --tf "$out/flat.json" --step 0.37 -o "$out/box.exr"
 check tf 0 "" -- "$bin" render synthetic:marschner-lobb:24 --size 32x32 --tf "$src/resources/presets/marschner-lobb-band.json" \
   --compositing back-to-front --early-termination off --opacity-correction off --associated off \
   --jitter on --step 1.3 --reference-step 0.5 --background 0.1,0.2,0.3 --zoom 1.5 -o "$out/toggles.tif"
@@ -44,8 +51,27 @@ check no_gl 3 "OpenGL" -- env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "
 check info 0 "" -- "$bin" info
 
 [ -f "$out/x.png" ] && { echo "FAIL: a failed render left $out/x.png"; fails=$((fails + 1)); }
-if command -v oiiotool > /dev/null; then
-  oiiotool --info -v "$out/box.exr" | grep -q "float" || { echo "FAIL: box.exr is not float"; fails=$((fails + 1)); }
+# The EXR is 32-bit float RGBA and holds the closed form at the centre pixel.
+read -r w h nc fmt r g b a < <("$probe" "$out/box.exr" 8 8) || { echo "FAIL: cannot read box.exr"; fails=$((fails + 1)); }
+if python3 -c "
+import sys
+A = 1 - 0.9 ** 8
+want = (1.0 * A, 0.5 * A, 0.25 * A, A)
+got = tuple(float(v) for v in sys.argv[3:7])
+ok = sys.argv[1] == '4' and sys.argv[2] == 'float' and all(abs(x - y) < 1e-4 for x, y in zip(got, want))
+print(('ok  ' if ok else 'FAIL') + ' box.exr: %s channels of %s, centre %s, closed form %s' % (sys.argv[1], sys.argv[2], got, want))
+sys.exit(0 if ok else 1)
+" "${nc:-0}" "${fmt:-none}" "${r:-0}" "${g:-0}" "${b:-0}" "${a:-0}"; then
+  pass=$((pass + 1))
+else
+  fails=$((fails + 1))
+fi
+# The PNG is 8-bit RGBA of the asked size.
+read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
+if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then
+  echo "ok   ml.png: 32x24 RGBA uint8"; pass=$((pass + 1))
+else
+  echo "FAIL ml.png: ${w:-?}x${h:-?}, ${nc:-?} channels of ${fmt:-?}"; fails=$((fails + 1))
 fi
 echo "$pass passed, $fails failed"
 [ "$fails" -eq 0 ]

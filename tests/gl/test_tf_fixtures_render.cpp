@@ -1,4 +1,6 @@
-// Every transfer function of the other tools' files renders: finite pixels, no GL error.
+// Every transfer function of the other tools' files renders as it says: a few pixels of each
+// render equal the CPU reference of the same discrete model (which samples the TF exactly, no
+// table), so a map that imported as nonsense or baked wrongly fails, not only one that gives NaN.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +10,7 @@
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/formats/volume/readers.h"
 #include "renderer/volume/synthetic.h"
+#include "tests/support/cpu_reference.h"
 
 using namespace tfs;
 using namespace tfs::test;
@@ -23,6 +26,7 @@ TEST_F(FixtureRenders, EveryImportedMapRenders) {
   }
   const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
   int rendered = 0;
+  double maxDiff = 0.0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     if (e.path().extension() == ".md") {
       continue;
@@ -49,9 +53,20 @@ TEST_F(FixtureRenders, EveryImportedMapRenders) {
         finite &= std::isfinite(v);
       }
       EXPECT_TRUE(finite) << e.path().filename() << ": " << tf.name;
+      // The 4096-entry table against exact sampling: 0.02 leaves room for steps in indexed maps.
+      double worst = 0.0;
+      for (const auto& [i, j] : {std::pair{8, 8}, {5, 9}, {10, 6}, {7, 11}, {12, 8}}) {
+        const glm::dvec4 ref = referencePixel(ml, tf, s, Camera{}, 16, 16, i, j).rgba;
+        for (int c = 0; c < 4; ++c) {
+          worst = std::max(worst, std::abs(img.at(i, j, c) - ref[c]));
+        }
+      }
+      EXPECT_LT(worst, 0.02) << e.path().filename() << ": " << tf.name;
+      maxDiff = std::max(maxDiff, worst);
       ++rendered;
     }
   }
-  std::cout << "rendered " << rendered << " imported transfer functions\n";
+  std::cout << "rendered " << rendered << " imported transfer functions; max |GPU - CPU| "
+            << maxDiff << " over 5 pixels each\n";
   EXPECT_GE(rendered, 199 + 31 + 1 + 3 + 1 + 1);
 }

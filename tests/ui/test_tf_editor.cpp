@@ -194,12 +194,43 @@ TEST_F(EditorTest, HistoryKeepsAtLeastAHundredSteps) {
 }
 
 TEST(CompareSettings, FlipsExactlyOneSwitch) {
+  // For every choice: the right half's settings differ from the left's, and putting back the one
+  // switch that choice names makes them equal again (so nothing else changed).
   RenderSettings a;
-  EXPECT_EQ(compareSettings(a, CompareWhat::Compositing).compositing, Compositing::BackToFront);
-  EXPECT_FALSE(compareSettings(a, CompareWhat::Association).associated);
-  EXPECT_FALSE(compareSettings(a, CompareWhat::OpacityCorrection).opacityCorrection);
-  EXPECT_DOUBLE_EQ(compareSettings(a, CompareWhat::Step).step, 2.0);
-  RenderSettings b = compareSettings(a, CompareWhat::Filtering);
-  b.exactFiltering = a.exactFiltering;
-  EXPECT_TRUE(b == a);
+  a.step = 0.5;
+  int checked = 0;
+  for (const auto& choice : compareChoices()) {
+    RenderSettings b = compareSettings(a, choice.what);
+    EXPECT_FALSE(b == a) << choice.name << " changes nothing";
+    switch (choice.what) {
+      case CompareWhat::Compositing:
+        EXPECT_EQ(b.compositing, Compositing::BackToFront);
+        b.compositing = a.compositing;
+        break;
+      case CompareWhat::Association:
+        EXPECT_FALSE(b.associated);
+        b.associated = a.associated;
+        break;
+      case CompareWhat::OpacityCorrection:
+        EXPECT_FALSE(b.opacityCorrection);
+        b.opacityCorrection = a.opacityCorrection;
+        break;
+      case CompareWhat::EarlyTermination:
+        EXPECT_FALSE(b.earlyTermination);
+        b.earlyTermination = a.earlyTermination;
+        break;
+      case CompareWhat::Filtering:
+        EXPECT_FALSE(b.exactFiltering);
+        b.exactFiltering = a.exactFiltering;
+        break;
+      case CompareWhat::Step:
+        EXPECT_DOUBLE_EQ(b.step, 2.0);
+        b.step = a.step;
+        break;
+    }
+    EXPECT_TRUE(b == a) << choice.name << " changes more than its switch";
+    EXPECT_EQ(parseCompareName(choice.name), choice.what);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
 }

@@ -230,7 +230,7 @@ TransferFunction presetFromJson(const json& doc, const std::string& file) {
                                                "referenceStep", "color",   "opacity", "gaussians"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     if (!kKnown.count(it.key())) {
-      tf.extra[it.key()] = it.value();
+      tf.extra[it.key()] = it.value().dump();
     }
   }
   return tf;
@@ -260,9 +260,9 @@ json presetToJson(const TransferFunction& tf) {
     }
     doc["gaussians"] = g;
   }
-  for (auto it = tf.extra.begin(); it != tf.extra.end(); ++it) {
-    if (!doc.contains(it.key())) {
-      doc[it.key()] = it.value();
+  for (const auto& [key, text] : tf.extra) {
+    if (!doc.contains(key)) {
+      doc[key] = json::parse(text, nullptr, false);  // written by dump(): always valid
     }
   }
   return doc;

@@ -74,7 +74,7 @@ TransferFunction fromSlicerVp(const std::string& text, const std::string& path) 
   TransferFunction tf =
       fromSlicerCurves(fs::path(path).stem().string(), parseNumbers(lines[6], path + ": line 7"),
                        parseNumbers(lines[8], path + ": line 9"), path);
-  tf.extra["slicer.shade"] = lines[1] == "1";
+  tf.extra["slicer.shade"] = lines[1] == "1" ? "true" : "false";
   return tf;
 }
 
@@ -190,7 +190,7 @@ TransferFunction fromInviwo(const pugi::xml_node& root, const std::string& path,
         ": Inviwo alpha is per 1/150 of the volume; without the volume the reference "
         "step stays 1 voxel");
   }
-  tf.extra["inviwo.referenceSamples"] = 150;
+  tf.extra["inviwo.referenceSamples"] = "150";
   finishImportedTf(tf, path);
   return tf;
 }
@@ -292,7 +292,8 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
             parseNumbers(vp.attribute("scalarOpacity").as_string(), where + ": scalarOpacity"),
             parseNumbers(vp.attribute("colorTransfer").as_string(), where + ": colorTransfer"),
             where);
-        tf.extra["slicer.shade"] = std::string(vp.attribute("shade").as_string("0")) == "1";
+        tf.extra["slicer.shade"] =
+            std::string(vp.attribute("shade").as_string("0")) == "1" ? "true" : "false";
         out.tfs.push_back(std::move(tf));
       };
       if (rootName == "VolumeProperty") {
