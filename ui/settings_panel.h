@@ -26,7 +26,7 @@ bool drawRenderSettings(RenderSettings& settings, TransferFunction& tf);
 /// The compare-view section; returns true when the choice changed. `view` supplies the
 /// difference statistics shown under it.
 bool drawCompare(CompareState& compare, const CompareView& view);
-/// Camera values, typed or dragged. `resetRequested` is set by the Reset button.
+/// Camera values, typed or dragged, and a Reset button; returns true when the camera changed.
 bool drawCamera(Camera& camera);
 
 }  // namespace tfs::ui

@@ -24,7 +24,7 @@ inline ImU32 rgbU32(const glm::dvec3& c, float a = 1.0f) {
 
 // TF x (its own space) <-> data value.
 inline double tfToData(const TransferFunction& tf, double x, const TfEditorInput& in) {
-  return tf.space == TfSpace::Normalized ? in.rangeLo + x * (in.rangeHi - in.rangeLo) : x;
+  return tf.toDataX(x, in.rangeLo, in.rangeHi);
 }
 inline double dataToTf(const TransferFunction& tf, double v, const TfEditorInput& in) {
   return tf.toTfX(v, in.rangeLo, in.rangeHi);

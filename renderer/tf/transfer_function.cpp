@@ -1,6 +1,8 @@
 // Transfer-function evaluation and baking (DESIGN.md §1: opacity correction, association).
 #include "renderer/tf/transfer_function.h"
 
+#include <sstream>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -59,6 +61,10 @@ double TransferFunction::toTfX(double dataValue, double rangeLo, double rangeHi)
   return span > 0.0 ? (dataValue - rangeLo) / span : 0.0;
 }
 
+double TransferFunction::toDataX(double x, double rangeLo, double rangeHi) const {
+  return space == TfSpace::Data ? x : rangeLo + x * (rangeHi - rangeLo);
+}
+
 BakedTable TransferFunction::bake(int n, double lo, double hi, const BakeSettings& settings,
                                   double rangeLo, double rangeHi) const {
   BakedTable table;
@@ -92,27 +98,41 @@ void TransferFunction::sortPoints() {
                    [](const OpacityPoint& a, const OpacityPoint& b) { return a.x < b.x; });
 }
 
+std::optional<CurveProblem> curveOrderProblem(const std::vector<double>& xs, const char* curve) {
+  if (xs.empty()) {
+    return CurveProblem{curve, "expected at least one point, the curve is empty"};
+  }
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const std::string at = std::string(curve) + "[" + std::to_string(i) + "].x";
+    if (!std::isfinite(xs[i])) {
+      return CurveProblem{at, "expected a finite number"};
+    }
+    if (i == 0 || xs[i] > xs[i - 1]) {
+      continue;
+    }
+    const std::string prev = std::string(curve) + "[" + std::to_string(i - 1) + "].x";
+    std::ostringstream m;
+    if (xs[i] == xs[i - 1]) {
+      m << "duplicate x = " << xs[i] << " (same as " << prev << "); x must be strictly increasing";
+    } else {
+      m << xs[i] << " is less than " << prev << " = " << xs[i - 1]
+        << " (unsorted); x must be strictly increasing";
+    }
+    return CurveProblem{at, m.str()};
+  }
+  return std::nullopt;
+}
+
 namespace {
 template <typename Point>
 void checkIncreasing(const std::vector<Point>& pts, const std::string& where, const char* curve) {
-  if (pts.empty()) {
-    throw InputError(where + ": " + curve + ": expected at least one point, the curve is empty");
+  std::vector<double> xs;
+  xs.reserve(pts.size());
+  for (const auto& p : pts) {
+    xs.push_back(p.x);
   }
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const std::string at = std::string(curve) + "[" + std::to_string(i) + "].x";
-    if (!std::isfinite(pts[i].x)) {
-      throw InputError(where + ": " + at + ": expected a finite number");
-    }
-    if (i > 0 && !(pts[i].x > pts[i - 1].x)) {
-      const std::string prev = std::string(curve) + "[" + std::to_string(i - 1) + "].x";
-      if (pts[i].x == pts[i - 1].x) {
-        throw InputError(where + ": " + at + ": duplicate x " + std::to_string(pts[i].x) +
-                         " (equal to " + prev + "); x must be strictly increasing");
-      }
-      throw InputError(where + ": " + at + ": " + std::to_string(pts[i].x) + " is less than " +
-                       prev + " = " + std::to_string(pts[i - 1].x) +
-                       " (unsorted); x must be strictly increasing");
-    }
+  if (const auto problem = curveOrderProblem(xs, curve)) {
+    throw InputError(where + ": " + problem->path + ": " + problem->message);
   }
 }
 }  // namespace

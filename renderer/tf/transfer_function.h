@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,17 @@ struct BakedTable {
   std::vector<float> rgba;
 };
 
+/// What is wrong with the order of a curve's points: the JSON path of the bad x
+/// ("opacity[3].x") and why ("duplicate x = 5 (same as opacity[2].x); x must be strictly
+/// increasing"). The one check both preset loading and TransferFunction::validate use.
+struct CurveProblem {
+  std::string path;
+  std::string message;
+};
+/// The first problem of `xs` (the curve's x in order) named `curve`: empty, not finite, equal or
+/// decreasing x. None when the curve is fine.
+std::optional<CurveProblem> curveOrderProblem(const std::vector<double>& xs, const char* curve);
+
 class TransferFunction {
  public:
   std::string name = "untitled";
@@ -73,6 +85,9 @@ class TransferFunction {
 
   /// Maps a data value to this TF's x, given the volume's value range (used for "normalized").
   double toTfX(double dataValue, double rangeLo, double rangeHi) const;
+  /// The inverse: the data value of this TF's x. The one place the normalized <-> data mapping is
+  /// written (the editor, export and import use these two).
+  double toDataX(double x, double rangeLo, double rangeHi) const;
 
   /// Bakes `n` (>= 2) entries over data values [lo, hi]; `rangeLo/Hi` is the volume's value range,
   /// needed for normalized TFs. Applies opacity correction and association exactly as DESIGN.md §1.

@@ -112,9 +112,7 @@ TransferFunction fromParaView(const json& m, const std::string& where,
     hi = std::max(hi, pts[i]);
   }
   // ParaView rescales a preset to the data range when it is applied: do the same (normalized).
-  auto nx = [&](double x) {
-    return tf.space == TfSpace::Data ? x : (hi > lo ? (x - lo) / (hi - lo) : 0.0);
-  };
+  auto nx = [&](double x) { return tf.toTfX(x, lo, hi); };
   for (std::size_t i = 0; i < rgb.size(); i += 4) {
     tf.color.push_back({nx(rgb[i]), {rgb[i + 1], rgb[i + 2], rgb[i + 3]}});
   }

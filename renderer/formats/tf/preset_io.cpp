@@ -82,23 +82,13 @@ struct Ctx {
 
 template <typename Point>
 void checkOrder(const Ctx& ctx, const std::vector<Point>& pts, const char* curve) {
-  if (pts.empty()) {
-    ctx.fail(curve, "expected at least one point, the curve is empty");
+  std::vector<double> xs;
+  xs.reserve(pts.size());
+  for (const auto& p : pts) {
+    xs.push_back(p.x);
   }
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    if (pts[i].x > pts[i - 1].x) {
-      continue;
-    }
-    std::ostringstream s;
-    const std::string prev = std::string(curve) + "[" + std::to_string(i - 1) + "].x";
-    if (pts[i].x == pts[i - 1].x) {
-      s << "duplicate x = " << pts[i].x << " (same as " << prev
-        << "); x must be strictly increasing";
-    } else {
-      s << pts[i].x << " is less than " << prev << " = " << pts[i - 1].x
-        << " (unsorted); x must be strictly increasing";
-    }
-    ctx.fail(std::string(curve) + "[" + std::to_string(i) + "].x", s.str());
+  if (const auto problem = curveOrderProblem(xs, curve)) {
+    ctx.fail(problem->path, problem->message);
   }
 }
 

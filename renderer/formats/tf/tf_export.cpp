@@ -12,16 +12,10 @@
 namespace tfs {
 using nlohmann::json;
 
-namespace {
-double toData(const TransferFunction& tf, double x, double lo, double hi) {
-  return tf.space == TfSpace::Normalized ? lo + x * (hi - lo) : x;
-}
-}  // namespace
-
 std::string exportParaViewJson(const TransferFunction& tf, double lo, double hi) {
   json rgb = json::array();
   for (const auto& c : tf.color) {
-    rgb.insert(rgb.end(), {toData(tf, c.x, lo, hi), c.rgb.r, c.rgb.g, c.rgb.b});
+    rgb.insert(rgb.end(), {tf.toDataX(c.x, lo, hi), c.rgb.r, c.rgb.g, c.rgb.b});
   }
   json pts = json::array();
   std::vector<double> xs;
@@ -39,7 +33,7 @@ std::string exportParaViewJson(const TransferFunction& tf, double lo, double hi)
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   }
   for (double x : xs) {
-    pts.insert(pts.end(), {toData(tf, x, lo, hi), tf.sampleOpacity(x), 0.5, 0.0});
+    pts.insert(pts.end(), {tf.toDataX(x, lo, hi), tf.sampleOpacity(x), 0.5, 0.0});
   }
   json m = {{"Name", tf.name},
             {"ColorSpace", "RGB"},
