@@ -29,11 +29,17 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
   job.started = std::chrono::steady_clock::now();
   auto control = job.control;
   const auto started = job.started;
-  job.result = std::async(std::launch::async, [spec, raw, control, started] {
+  job.result = std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_] {
     LoadedVolume out;
     out.volume = loadVolume(spec, raw, control.get());
     out.histogram = computeHistogram(out.volume, 512);
     out.blocks = computeBlockRanges(out.volume);
+    if (control->cancel) {
+      throw LoadCancelled();  // stop before the upload
+    }
+    if (prepare) {
+      prepare(out);
+    }
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return out;
   });

@@ -1,10 +1,12 @@
-// Loading a volume off the UI thread: the file is read, and its histogram and empty-space block
-// ranges computed, on a worker; the UI thread polls once per frame and only uploads. Starting a
+// Loading a volume off the UI thread: the file is read, its histogram and empty-space block ranges
+// computed, and (given a context that shares with the UI's) its texture made, on a worker; the UI
+// thread polls once per frame and only takes the result in. Starting a
 // new load or cancelling never waits for the old worker: a cancelled job is kept aside until it
 // notices and ends, then dropped.
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <future>
 #include <memory>
 #include <optional>
@@ -13,6 +15,7 @@
 
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/render/empty_space.h"
+#include "renderer/render/ray_caster.h"
 
 namespace tfs::app {
 
@@ -20,12 +23,16 @@ struct LoadedVolume {
   Volume volume;
   Histogram histogram;
   BlockRanges blocks;
-  double seconds = 0.0;  ///< time from start() to the result
+  std::optional<VolumeTexture> texture;  ///< made on the worker when the app can; else empty
+  double seconds = 0.0;                  ///< time from start() to the result
 };
 
 class BackgroundLoad {
  public:
-  BackgroundLoad() = default;
+  /// `prepare`, when given, runs on the worker after the volume is read (the app makes the
+  /// texture there); what it throws ends the load with that error.
+  explicit BackgroundLoad(std::function<void(LoadedVolume&)> prepare = {})
+      : prepare_(std::move(prepare)) {}
   BackgroundLoad(const BackgroundLoad&) = delete;
   BackgroundLoad& operator=(const BackgroundLoad&) = delete;
   /// Cancels every job and waits for them (at exit only).
@@ -52,6 +59,7 @@ class BackgroundLoad {
   };
   void reapAbandoned();
 
+  std::function<void(LoadedVolume&)> prepare_;
   std::optional<Job> current_;
   std::vector<Job> abandoned_;
 };

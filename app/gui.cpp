@@ -75,6 +75,12 @@ int runGui(const GuiOptions& options) {
   if (persisted.windowX >= 0 && persisted.windowY >= 0) {
     glfwSetWindowPos(window, persisted.windowX, persisted.windowY);
   }
+  // A hidden window whose context shares textures with the main one: volume textures are made on
+  // the loading thread with it (llvmpipe takes ~0.5 s to allocate 512^3 voxels). Without it they
+  // are made on the UI thread.
+  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+  GLFWwindow* uploadWindow = glfwCreateWindow(16, 16, "TF Studio upload", nullptr, window);
+  glfwDefaultWindowHints();
   glfwMakeContextCurrent(window);
   glfwSwapInterval(options.screenshot.empty() ? 1 : 0);
 
@@ -94,7 +100,7 @@ int runGui(const GuiOptions& options) {
   int code = 0;
   try {
     const GlInfo info = queryGlInfo();
-    App app(window, options, persisted, info.renderer);
+    App app(window, uploadWindow, options, persisted, info.renderer);
     glfwSetWindowUserPointer(window, &app);
     glfwSetDropCallback(window, dropCallback);
     std::string volume = options.volume;
@@ -113,6 +119,9 @@ int runGui(const GuiOptions& options) {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  if (uploadWindow != nullptr) {
+    glfwDestroyWindow(uploadWindow);
+  }
   glfwDestroyWindow(window);
   glfwTerminate();
   return code;

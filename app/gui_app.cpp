@@ -23,11 +23,13 @@
 namespace tfs::app {
 namespace fs = std::filesystem;
 
-App::App(GLFWwindow* window, GuiOptions options, Persisted persisted, std::string glRenderer)
+App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persisted persisted,
+         std::string glRenderer)
     : window_(window),
       options_(std::move(options)),
       p_(std::move(persisted)),
-      glRenderer_(std::move(glRenderer)) {
+      glRenderer_(std::move(glRenderer)),
+      uploadWindow_(uploadWindow) {
   presets_ = builtInPresets();
   rescanUserPresets(true);
   if (!options_.frameLog.empty()) {
@@ -48,6 +50,21 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
       glfwSetWindowShouldClose(window_, GLFW_TRUE);
     }
   }
+}
+
+void App::prepareTexture(LoadedVolume& loaded) {
+  if (uploadWindow_ == nullptr) {
+    return;
+  }
+  const std::lock_guard<std::mutex> lock(uploadMutex_);
+  glfwMakeContextCurrent(uploadWindow_);
+  struct Release {
+    Release() = default;
+    Release(const Release&) = delete;
+    Release& operator=(const Release&) = delete;
+    ~Release() { glfwMakeContextCurrent(nullptr); }
+  } release;
+  loaded.texture = makeVolumeTexture(loaded.volume);
 }
 
 void App::showError(const std::string& message) {
@@ -116,9 +133,14 @@ void App::pollLoad() {
     return;
   }
   auto v = std::make_shared<Volume>(std::move(loaded->volume));
-  // Only the upload happens here; the ranges came from the loading thread. Throws when the GPU
-  // cannot take the volume: the old one stays (the frame's catch shows the error).
-  caster_.setVolume(*v, std::move(loaded->blocks));
+  // The ranges and (with an upload context) the texture came from the loading thread; without
+  // one the upload happens here. Throws when the GPU cannot take the volume: the old one stays
+  // (the frame's catch shows the error).
+  if (loaded->texture) {
+    caster_.adoptVolume(*v, std::move(*loaded->texture), std::move(loaded->blocks));
+  } else {
+    caster_.setVolume(*v, std::move(loaded->blocks));
+  }
   volume_ = v;
   histogram_ = std::move(loaded->histogram);
   if (tfIsDefault_) {

@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,7 +34,10 @@ struct ViewRect {
 
 class App {
  public:
-  App(GLFWwindow* window, GuiOptions options, Persisted persisted, std::string glRenderer);
+  /// `uploadWindow`: a hidden window whose context shares objects with `window`'s, for making
+  /// volume textures on the loading thread (null: they are made on the UI thread).
+  App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persisted persisted,
+      std::string glRenderer);
 
   /// Starts loading `volume`; loads `tfPath` too when given (errors shown, or fatal in screenshot
   /// mode).
@@ -49,6 +53,7 @@ class App {
   void afterFrame();
   void showError(const std::string& message);
   void pollLoad();
+  void prepareTexture(LoadedVolume& loaded);
   void chooseDefaultTf();
   void loadPresetFile(const std::string& path);
   void rescanUserPresets(bool force);
@@ -89,7 +94,9 @@ class App {
   std::string presetDirStamp_;  ///< names, sizes and times of the user's preset files
   std::string presetPath_;
 
-  BackgroundLoad loading_;
+  GLFWwindow* uploadWindow_;
+  std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context
+  BackgroundLoad loading_{[this](LoadedVolume& l) { prepareTexture(l); }};
   std::string pendingDrop_;
   std::string error_;
   bool showError_ = false;

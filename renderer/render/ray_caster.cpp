@@ -96,7 +96,7 @@ RayCaster::RayCaster()
   gl::checkErrors("RayCaster setup");
 }
 
-void RayCaster::setVolume(const Volume& volume, BlockRanges blocks) {
+VolumeTexture makeVolumeTexture(const Volume& volume) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
   for (int a = 0; a < 3; ++a) {
@@ -133,29 +133,42 @@ void RayCaster::setVolume(const Volume& volume, BlockRanges blocks) {
       scale = 1.0;
       break;
   }
-  gl::Texture tex = gl::createTexture(GL_TEXTURE_3D);
-  glTextureStorage3D(tex.id(), 1, internal, volume.dims[0], volume.dims[1], volume.dims[2]);
+  VolumeTexture out;
+  out.scale = scale;
+  out.texture = gl::createTexture(GL_TEXTURE_3D);
+  const GLuint id = out.texture.id();
+  glTextureStorage3D(id, 1, internal, volume.dims[0], volume.dims[1], volume.dims[2]);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage3D(tex.id(), 0, 0, 0, 0, volume.dims[0], volume.dims[1], volume.dims[2], GL_RED,
-                      type, volume.data.data());
-  glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureSubImage3D(id, 0, 0, 0, 0, volume.dims[0], volume.dims[1], volume.dims[2], GL_RED, type,
+                      volume.data.data());
+  glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-    glTextureParameteri(tex.id(), wrap, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id, wrap, GL_CLAMP_TO_EDGE);
   }
   const std::string err = gl::pendingErrors();
   if (!err.empty()) {
     throw Error(volume.source + ": volume upload failed (" + err +
                 "); is it too large for the GPU?");
   }
-  volumeTex_ = std::move(tex);
+  // Done before returning: another context that shares this texture may use it at once.
+  glFinish();
+  return out;
+}
+
+void RayCaster::setVolume(const Volume& volume, BlockRanges blocks) {
+  adoptVolume(volume, makeVolumeTexture(volume), std::move(blocks));
+}
+
+void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks) {
+  volumeTex_ = std::move(texture.texture);
   blocks_ = blocks.empty() ? computeBlockRanges(volume) : std::move(blocks);
   createOccupancyTexture();
   extent_ = volume.extent();
   dims_ = volume.dims;
   voxelLength_ = volume.voxelLength();
   range_ = volume.range;
-  texToData_[0] = scale * volume.slope;
+  texToData_[0] = texture.scale * volume.slope;
   texToData_[1] = volume.intercept;
   tableValid_ = false;
 }

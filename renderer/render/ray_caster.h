@@ -33,6 +33,20 @@ struct RenderStats {
   std::uint64_t rays = 0;     ///< rays that hit the box
 };
 
+/// A volume's 3D texture at its native precision (R8, R16, R16_SNORM, R32F), and the factor from
+/// texel value to stored value.
+struct VolumeTexture {
+  gl::Texture texture;
+  double scale = 1.0;
+};
+
+/// Creates and fills `volume`'s texture on the calling thread's current GL context, and finishes
+/// before returning, so that a context sharing objects with it (the caster's) can use the texture
+/// at once. An app calls it on its loading thread with a shared context: llvmpipe takes ~0.5 s
+/// just to allocate 512^3 voxels. Throws Error if a dimension exceeds the GL's 3D texture size or
+/// the GL refuses the allocation.
+VolumeTexture makeVolumeTexture(const Volume& volume);
+
 class RayCaster {
  public:
   /// Builds the shaders; needs a current GL 4.5 core context. Throws GlError.
@@ -42,6 +56,8 @@ class RayCaster {
   /// exceeds the GL's 3D texture size. `blocks`: the volume's empty-space block ranges when the
   /// caller computed them already (on a loading thread); computed here when empty.
   void setVolume(const Volume& volume, BlockRanges blocks = {});
+  /// Takes in a texture made by makeVolumeTexture(volume) (on any context sharing with this one).
+  void adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks = {});
   bool hasVolume() const { return static_cast<bool>(volumeTex_); }
 
   /// Renders into `viewport`. Re-bakes and re-uploads the TF table only when the TF version or the
