@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "imgui_test_support.h"
 #include "ui/key_bindings.h"
 
 namespace tfs::ui {
@@ -32,15 +33,7 @@ TEST(KeyBindings, EveryActionHasAKeyThatHelpShows) {
 class KeyChords : public ::testing::Test {
  protected:
   void SetUp() override {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(100, 100);
-    io.DeltaTime = 1.0f / 60.0f;
-    io.IniFilename = nullptr;
-    unsigned char* pixels = nullptr;
-    int w = 0;
-    int h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    ImGuiIO& io = test::createTestImGuiContext(ImVec2(100, 100));
     io.KeyMap[ImGuiKey_Z] = 'Z';
     io.KeyMap[ImGuiKey_Y] = 'Y';
     setFunctionKeyBase(290);  // GLFW_KEY_F1

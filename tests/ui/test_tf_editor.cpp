@@ -5,6 +5,7 @@
 
 #include <functional>
 
+#include "imgui_test_support.h"
 #include "ui/settings_panel.h"
 #include "ui/tf_editor.h"
 
@@ -16,15 +17,7 @@ namespace {
 class EditorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(1000, 600);
-    io.DeltaTime = 1.0f / 60.0f;
-    io.IniFilename = nullptr;
-    unsigned char* pixels = nullptr;
-    int w = 0;
-    int h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    ImGuiIO& io = test::createTestImGuiContext(ImVec2(1000, 600));
     // Keys as a backend maps them (1.86: io.KeyMap into io.KeysDown).
     const ImGuiKey keys[] = {ImGuiKey_Delete,     ImGuiKey_Backspace, ImGuiKey_LeftArrow,
                              ImGuiKey_RightArrow, ImGuiKey_UpArrow,   ImGuiKey_DownArrow,
