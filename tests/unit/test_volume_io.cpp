@@ -244,3 +244,29 @@ TEST(LoadVolume, UnknownAndMissingFiles) {
   test::writeText(p, "hello");
   expectContains(messageOf<InputError>([&] { loadVolume(p.string()); }), "unknown volume format");
 }
+
+// One table drives detection, the Open dialog's filter and the help: every extension a reader
+// takes is offered (the dialog used to miss .vdb and .tif), and content wins over the name.
+TEST(LoadVolume, TheFormatTableDrivesDetectionAndTheFilter) {
+  const auto exts = volumeFileExtensions();
+  for (const char* e : {".nrrd", ".nhdr", ".nii", ".nii.gz", ".hdr", ".mha", ".mhd", ".dcm", ".tif",
+                        ".tiff", ".vdb", ".npy", ".npz", ".plist", ".raw"}) {
+    EXPECT_NE(std::find(exts.begin(), exts.end(), e), exts.end()) << e;
+  }
+  const std::string summary = volumeFormatSummary();
+  for (const auto& f : volumeFormats()) {
+    EXPECT_NE(summary.find(f.label), std::string::npos) << f.label;
+    EXPECT_TRUE(f.reader != nullptr || f.refusal != nullptr) << f.label;
+  }
+  // A NRRD named .npy is read as NRRD (magic bytes first).
+  const fs::path p = test::scratchDir() / "really-nrrd.npy";
+  test::writeText(p, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n" +
+                         std::string(8, '\x07'));
+  const Volume v = loadVolume(p.string());
+  EXPECT_EQ(v.dims, (std::array<int, 3>{2, 2, 2}));
+  EXPECT_EQ(v.range[1], 7.0);
+  // Recognised but not read: the refusal says what to do.
+  const fs::path inv = test::scratchDir() / "x.inv3";
+  test::writeText(inv, "not a tar");
+  expectContains(messageOf<InputError>([&] { loadVolume(inv.string()); }), "extract it");
+}

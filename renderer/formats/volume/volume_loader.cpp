@@ -2,6 +2,7 @@
 // magic bytes, then its extension), and the table of formats that help texts and dialogs read.
 #include "renderer/formats/volume/volume_loader.h"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -20,20 +21,75 @@ using detail::lowerExtension;
 
 namespace {
 
-const std::array<VolumeFormat, 10> kFormats{{
-    {"NRRD", {".nrrd", ".nhdr"}, "attached or detached header; raw or gzip"},
-    {"NIfTI-1/2", {".nii", ".nii.gz", ".hdr"}, ".hdr with its .img"},
-    {"MetaImage", {".mha", ".mhd"}, "raw or compressed"},
-    {"DICOM", {".dcm"}, "a file, or a folder of slices"},
-    {"image stack", {".tif", ".tiff", ".png"}, "a folder, a glob or a multi-page TIFF"},
-    {"OpenVDB", {".vdb"}, "the first grid"},
-    {"NumPy", {".npy", ".npz"}, "3D arrays, C or Fortran order"},
-    {"InVesalius", {".plist"}, "main.plist or its folder (an extracted .inv3)"},
-    {"raw", {".raw"}, "with --raw-dims X,Y,Z and --raw-type"},
-    {"synthetic",
+using namespace std::string_view_literals;
+
+const std::array<VolumeFormat, 11> kFormats{{
+    {"NRRD",
+     {".nrrd", ".nhdr"},
+     {{0, "NRRD000"sv}},
+     false,
+     loadNrrd,
+     "attached or detached header; raw or gzip",
+     nullptr},
+    {"NIfTI-1/2",
+     {".nii", ".nii.gz", ".hdr"},
+     {{344, "n+1\0"sv}, {344, "ni1\0"sv}, {4, "n+2\0"sv}},
+     false,
+     loadNifti,
+     ".hdr with its .img",
+     nullptr},
+    {"MetaImage",
+     {".mha", ".mhd"},
+     {{0, "ObjectType"sv}},
+     false,
+     loadMetaImage,
+     "raw or compressed",
+     nullptr},
+    {"DICOM",
+     {".dcm"},
+     {{128, "DICM"sv}},
+     false,
+     loadDicom,
+     "a file, or a folder of slices",
+     nullptr},
+    {"image stack",
+     {".tif", ".tiff"},
      {},
-     "synthetic:marschner-lobb[:N], synthetic:sphere[:N], "
-     "synthetic:constant:NX,NY,NZ:V"},
+     false,
+     loadImageStack,
+     "a folder of PNG/TIFF/... slices, a glob, or a multi-page TIFF",
+     nullptr},
+    {"OpenVDB", {".vdb"}, {}, false, loadOpenVdb, "the first grid", nullptr},
+    {"NumPy",
+     {".npy"},
+     {{0, "\x93NUMPY"sv}},
+     false,
+     loadNpy,
+     "a 3D array, C or Fortran order",
+     nullptr},
+    {"NumPy archive", {".npz"}, {{0, "PK\x03\x04"sv}}, true, loadNpz, "its first array", nullptr},
+    {"InVesalius",
+     {".plist"},
+     {},
+     false,
+     loadInVesalius,
+     "main.plist or its folder (an extracted .inv3)",
+     nullptr},
+    {"InVesalius archive",
+     {".inv3"},
+     {},
+     false,
+     nullptr,
+     "extract it first",
+     "an InVesalius .inv3 is a tar.gz archive; extract it and open the folder (or its "
+     "main.plist)"},
+    {"raw",
+     {".raw"},
+     {},
+     false,
+     nullptr,
+     "with --raw-dims X,Y,Z and --raw-type",
+     "a raw file needs --raw-dims X,Y,Z and --raw-type"},
 }};
 
 /// Extensions of 2D images that make a folder an image stack.
@@ -65,66 +121,23 @@ std::string fileHead(const std::string& path) {
   return head;
 }
 
-using Reader = Volume (*)(const std::string&, LoadControl*);
-
-/// The reader by content: magic bytes that identify a format whatever the file is called.
-Reader readerByMagic(const std::string& head, const std::string& ext) {
-  auto at = [&](std::size_t offset, std::string_view magic) {
-    return head.size() >= offset + magic.size() &&
-           std::string_view(head).substr(offset, magic.size()) == magic;
-  };
-  if (at(0, "NRRD000")) {
-    return loadNrrd;
+/// The format of a file: by its magic bytes first, then by its extension; null when unknown.
+const VolumeFormat* formatOf(const std::string& head, const std::string& ext) {
+  for (const auto& f : kFormats) {
+    const bool extMatches =
+        std::find(f.extensions.begin(), f.extensions.end(), ext) != f.extensions.end();
+    for (const auto& m : f.magic) {
+      const bool at = head.size() >= m.offset + m.bytes.size() &&
+                      std::string_view(head).substr(m.offset, m.bytes.size()) == m.bytes;
+      if (at && (!f.magicNeedsExtension || extMatches)) {
+        return &f;
+      }
+    }
   }
-  if (at(0, "\x93NUMPY")) {
-    return loadNpy;
-  }
-  if (at(128, "DICM")) {
-    return loadDicom;
-  }
-  if (at(344, std::string_view("n+1\0", 4)) || at(344, std::string_view("ni1\0", 4)) ||
-      at(4, std::string_view("n+2\0", 4))) {
-    return loadNifti;
-  }
-  if (at(0, "PK\x03\x04") && ext == ".npz") {
-    return loadNpz;
-  }
-  if (at(0, "ObjectType")) {
-    return loadMetaImage;
-  }
-  return nullptr;
-}
-
-/// The reader by extension, for files without a magic number we know.
-Reader readerByExtension(const std::string& spec, const std::string& ext) {
-  if (ext == ".nii" || ext == ".nii.gz" || ext == ".hdr") {
-    return loadNifti;
-  }
-  if (ext == ".mha" || ext == ".mhd") {
-    return loadMetaImage;
-  }
-  if (ext == ".nrrd" || ext == ".nhdr") {
-    return loadNrrd;
-  }
-  if (ext == ".tif" || ext == ".tiff") {
-    return loadImageStack;  // a multi-page TIFF
-  }
-  if (ext == ".vdb") {
-    return loadOpenVdb;
-  }
-  if (ext == ".plist") {
-    return loadInVesalius;
-  }
-  if (ext == ".dcm") {
-    return loadDicom;
-  }
-  if (ext == ".inv3") {
-    throw InputError(spec +
-                     ": an InVesalius .inv3 is a tar.gz archive; extract it and open the folder "
-                     "(or its main.plist)");
-  }
-  if (ext == ".raw") {
-    throw InputError(spec + ": a raw file needs --raw-dims X,Y,Z and --raw-type");
+  for (const auto& f : kFormats) {
+    if (std::find(f.extensions.begin(), f.extensions.end(), ext) != f.extensions.end()) {
+      return &f;
+    }
   }
   return nullptr;
 }
@@ -153,7 +166,8 @@ std::string volumeFormatSummary() {
     }
     out += std::string(" (") + f.note + ")";
   }
-  return out;
+  return out +
+         "; synthetic:marschner-lobb[:N], synthetic:sphere[:N], synthetic:constant:NX,NY,NZ:V";
 }
 
 Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
@@ -175,16 +189,14 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
   if (fs::is_directory(spec, ec)) {
     return loadFolder(spec, control);
   }
-  // Content first (magic bytes), then the extension.
-  const std::string ext = lowerExtension(spec);
-  Reader reader = readerByMagic(fileHead(spec), ext);
-  if (reader == nullptr) {
-    reader = readerByExtension(spec, ext);
-  }
-  if (reader == nullptr) {
+  const VolumeFormat* format = formatOf(fileHead(spec), lowerExtension(spec));
+  if (format == nullptr) {
     throw InputError(spec + ": unknown volume format (supported: " + volumeFormatSummary() + ")");
   }
-  return reader(spec, control);
+  if (format->reader == nullptr) {
+    throw InputError(spec + ": " + format->refusal);
+  }
+  return format->reader(spec, control);
 }
 
 }  // namespace tfs

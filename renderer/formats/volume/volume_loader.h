@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "renderer/volume/volume.h"
@@ -38,13 +39,27 @@ class LoadCancelled : public std::exception {
 /// Largest volume we agree to allocate (bytes); larger headers are refused before allocating.
 inline constexpr std::size_t kMaxVolumeBytes = std::size_t{16} << 30;
 
-/// One volume format: what a user sees of it (label, file extensions) and how it is recognised.
-/// The table drives detection in loadVolume, the Open dialog's filter, error texts and the CLI
-/// help, so a new format is one row (and one reader).
+/// Reads a volume file (the readers of readers.h).
+using VolumeReader = Volume (*)(const std::string& path, LoadControl* control);
+
+/// Bytes at an offset that identify a format whatever the file is called.
+struct VolumeMagic {
+  std::size_t offset;
+  std::string_view bytes;
+};
+
+/// One volume format: how it is recognised (magic bytes, then extensions), which reader reads it,
+/// and what a user is told of it. This one table drives detection in loadVolume, the Open
+/// dialog's filter, the unknown-format error and the CLI help: a new format is a row (and a
+/// reader).
 struct VolumeFormat {
   const char* label;                    ///< e.g. "NRRD"
-  std::vector<std::string> extensions;  ///< lower case, with the dot; "" when none
+  std::vector<std::string> extensions;  ///< lower case, with the dot
+  std::vector<VolumeMagic> magic;       ///< any one identifies the format
+  bool magicNeedsExtension;             ///< the magic is too common alone (zip): the extension too
+  VolumeReader reader;                  ///< null: recognised but not read (see `refusal`)
   const char* note;                     ///< how it is opened, for help texts
+  const char* refusal;                  ///< with no reader: what to do instead
 };
 /// Every format loadVolume reads, in the order the help lists them.
 std::span<const VolumeFormat> volumeFormats();
