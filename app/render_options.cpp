@@ -47,6 +47,22 @@ bool onOff(const std::string& option, const std::string& value) {
   throw InputError(option + ": expected on or off, got '" + value + "'");
 }
 
+/// --mode and the shading model's options (DESIGN.md §4).
+void addShadingOptions(CLI::App& cmd, RenderOptions& o) {
+  cmd.add_option("--mode", o.mode, "composite (emission-absorption) or mip")
+      ->check(CLI::IsMember(namesOf(kRenderModeNames)))
+      ->capture_default_str();
+  cmd.add_option("--shading", o.shading,
+                 "Blinn-Phong gradient shading on|off (on the TF colour, before association)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--ambient", o.ambient, "Ambient term, >= 0")->capture_default_str();
+  cmd.add_option("--diffuse", o.diffuse, "Diffuse (Lambert) term, >= 0")->capture_default_str();
+  cmd.add_option("--specular", o.specular, "Specular (Blinn-Phong) term, >= 0")
+      ->capture_default_str();
+  cmd.add_option("--shininess", o.shininess, "Specular exponent, > 0")->capture_default_str();
+}
+
 }  // namespace
 
 void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
@@ -95,6 +111,13 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
   cmd.add_option("--projection", o.projection, "perspective or orthographic")
       ->check(CLI::IsMember(namesOf(kProjectionNames)))
       ->capture_default_str();
+  std::vector<std::string> views;
+  for (const auto& v : kNamedViews) {
+    views.emplace_back(v.name);
+  }
+  cmd.add_option("--view", o.view, "A named view (overrides --azimuth/--elevation)")
+      ->check(CLI::IsMember(views));
+  addShadingOptions(cmd, o);
   cmd.add_option("--azimuth", o.azimuth, "Degrees about +y")->capture_default_str();
   cmd.add_option("--elevation", o.elevation, "Degrees about the camera x axis")
       ->capture_default_str();
@@ -152,6 +175,22 @@ RenderSettings resolveSettings(const RenderOptions& o) {
   s.emptySpaceSkipping = onOff("--skipping", o.skipping);
   const auto bg = parseList("--background", o.background, 3);
   s.background = {bg[0], bg[1], bg[2]};
+  s.mode = valueOf(kRenderModeNames, o.mode).value_or(s.mode);
+  s.shading.enabled = onOff("--shading", o.shading);
+  const std::pair<const char*, double> terms[] = {
+      {"--ambient", o.ambient}, {"--diffuse", o.diffuse}, {"--specular", o.specular}};
+  for (const auto& [name, value] : terms) {
+    if (!(value >= 0.0) || !std::isfinite(value)) {
+      throw InputError(std::string(name) + ": expected a finite number >= 0");
+    }
+  }
+  if (!(o.shininess > 0.0) || !std::isfinite(o.shininess)) {
+    throw InputError("--shininess: expected a positive finite exponent");
+  }
+  s.shading.ambient = o.ambient;
+  s.shading.diffuse = o.diffuse;
+  s.shading.specular = o.specular;
+  s.shading.shininess = o.shininess;
   return s;
 }
 
@@ -163,6 +202,12 @@ Camera cameraFromOptions(const RenderOptions& o) {
   }
   c.azimuth = o.azimuth;
   c.elevation = o.elevation;
+  for (const auto& v : kNamedViews) {
+    if (o.view == v.name) {
+      c.azimuth = v.azimuth;
+      c.elevation = v.elevation;
+    }
+  }
   if (!(o.zoom > 0.0) || !std::isfinite(o.zoom)) {
     throw InputError("--zoom: expected a positive number");
   }

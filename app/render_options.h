@@ -34,6 +34,13 @@ struct RenderOptions {
   double elevation = Camera{}.elevation;
   double zoom = Camera{}.zoom;
   std::string background = "0,0,0";
+  std::string mode = nameOf(kRenderModeNames, RenderSettings{}.mode);
+  std::string shading = RenderSettings{}.shading.enabled ? "on" : "off";
+  double ambient = Shading{}.ambient;
+  double diffuse = Shading{}.diffuse;
+  double specular = Shading{}.specular;
+  double shininess = Shading{}.shininess;
+  std::string view;  ///< a named view; overrides azimuth/elevation
   std::string rawDims;
   std::string rawType;
   std::string rawSpacing = "1,1,1";

@@ -63,6 +63,20 @@ struct Camera {
   bool operator==(const Camera&) const = default;
 };
 
+/// A named view (DESIGN.md §2): the camera angles that look at a patient from that side. Volumes
+/// without orientation use the same angles on their voxel frame.
+struct NamedView {
+  const char* name;
+  double azimuth;
+  double elevation;
+};
+inline constexpr std::array<NamedView, 6> kNamedViews{{{"anterior", 0.0, 0.0},
+                                                       {"posterior", 180.0, 0.0},
+                                                       {"left", 90.0, 0.0},
+                                                       {"right", -90.0, 0.0},
+                                                       {"superior", 0.0, 90.0},
+                                                       {"inferior", 0.0, -90.0}}};
+
 /// An enum value and its name on the command line and in settings and scene files.
 template <typename E>
 struct EnumName {

@@ -49,6 +49,23 @@ check raw_missing_type 2 "needs both" -- "$bin" render "$out/empty.json" --raw-d
 check no_gl 3 "OpenGL" -- env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$bin" render \
   synthetic:sphere:8 --size 8x8 -o "$out/x.png"
 check info 0 "" -- "$bin" info
+# Shading and MIP from the command line (DESIGN.md §4), named views.
+ml="synthetic:marschner-lobb:24"
+band="$src/resources/presets/marschner-lobb-band.json"
+check shaded 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 --shading on --ambient 0.1 \
+  --diffuse 0.8 --specular 0.6 --shininess 8 -o "$out/shaded.exr"
+check unshaded 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 -o "$out/unshaded.exr"
+check ambient_only 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 --shading on --ambient 1 \
+  --diffuse 0 --specular 0 -o "$out/ambient_only.exr"
+check mip 0 "" -- "$bin" render "$ml" --size 24x24 --mode mip -o "$out/mip.exr"
+check view 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 --view left --azimuth 10 \
+  -o "$out/view_left.exr"
+check angles 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 --azimuth 90 --elevation 0 \
+  -o "$out/angles_left.exr"
+check bad_shininess 2 "--shininess" -- "$bin" render "$ml" --shininess 0 -o "$out/x.png"
+check bad_ambient 2 "--ambient" -- "$bin" render "$ml" --ambient -1 -o "$out/x.png"
+check bad_view 2 "" -- "$bin" render "$ml" --view front -o "$out/x.png"
+check bad_mode 2 "" -- "$bin" render "$ml" --mode average -o "$out/x.png"
 
 [ -f "$out/x.png" ] && { echo "FAIL: a failed render left $out/x.png"; fails=$((fails + 1)); }
 # The EXR is 32-bit float RGBA and holds the closed form at the centre pixel.
@@ -66,6 +83,27 @@ sys.exit(0 if ok else 1)
 else
   fails=$((fails + 1))
 fi
+# same A B: the centre pixels of two EXRs agree within 1e-6; differ A B: they do not.
+pixel() { "$probe" "$1" 12 12 | cut -d' ' -f5-; }
+compare_pixels() {  # compare_pixels same|differ NAME A B
+  local want="$1" name="$2" a b
+  a=$(pixel "$3") b=$(pixel "$4")
+  if python3 -c "
+import sys
+a = [float(v) for v in sys.argv[2].split()]
+b = [float(v) for v in sys.argv[3].split()]
+same = len(a) == 4 and len(b) == 4 and max(abs(x - y) for x, y in zip(a, b)) < 1e-6
+sys.exit(0 if same == (sys.argv[1] == 'same') else 1)
+" "$want" "$a" "$b"; then
+    echo "ok   $name: $a | $b"; pass=$((pass + 1))
+  else
+    echo "FAIL $name: $a | $b (expected $want)"; fails=$((fails + 1))
+  fi
+}
+compare_pixels differ shading_changes_the_image "$out/shaded.exr" "$out/unshaded.exr"
+compare_pixels same ambient_1_is_unshaded "$out/ambient_only.exr" "$out/unshaded.exr"
+compare_pixels differ mip_is_not_composite "$out/mip.exr" "$out/unshaded.exr"
+compare_pixels same view_overrides_azimuth "$out/view_left.exr" "$out/angles_left.exr"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
 if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then
