@@ -141,6 +141,12 @@ void App::pollLoad() {
   } else {
     caster_.setVolume(*v, std::move(loaded->blocks));
   }
+  // Patient data opens in the anterior view (DESIGN.md §2) when it is new to this session.
+  if (v->oriented && (!volume_ || volume_->source != v->source)) {
+    p_.camera.azimuth = 0.0;
+    p_.camera.elevation = 0.0;
+    p_.camera.pan = {0.0, 0.0};
+  }
   volume_ = v;
   histogram_ = std::move(loaded->histogram);
   if (tfIsDefault_) {

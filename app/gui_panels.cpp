@@ -106,6 +106,10 @@ void App::drawLeftPanel() {
                         volume_->dims[1], volume_->dims[2], voxelTypeName(volume_->type),
                         volume_->spacing.x, volume_->spacing.y, volume_->spacing.z);
     ImGui::TextDisabled("values %.6g .. %.6g", volume_->range[0], volume_->range[1]);
+    ImGui::TextDisabled("orientation: %s", volume_->orientation.c_str());
+    ui::tooltip(
+        "Oriented volumes are shown as they lie in the patient: azimuth 0, elevation 0 "
+        "is the anterior view (face toward you, head up, patient left on the right)");
   }
   if (loading_.active()) {
     ImGui::ProgressBar(loading_.progress(), ImVec2(-80, 0),

@@ -42,7 +42,8 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tLoad).count();
   std::cout << "loaded " << r.volume.source << " (" << r.volume.dims[0] << "x" << r.volume.dims[1]
             << "x" << r.volume.dims[2] << " " << voxelTypeName(r.volume.type) << ", values "
-            << r.volume.range[0] << " .. " << r.volume.range[1] << ") in " << loadMs << " ms\n";
+            << r.volume.range[0] << " .. " << r.volume.range[1] << ", orientation "
+            << r.volume.orientation << ") in " << loadMs << " ms\n";
   noteIneffectiveOptions(o, r.settings);
   HeadlessContext context;
   RayCaster caster;

@@ -112,6 +112,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
       ->check(CLI::IsMember(namesOf(kProjectionNames)))
       ->capture_default_str();
   std::vector<std::string> views;
+  views.reserve(kNamedViews.size());
   for (const auto& v : kNamedViews) {
     views.emplace_back(v.name);
   }

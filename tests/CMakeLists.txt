@@ -33,8 +33,11 @@ add_executable(tfs_gl_tests
   gl/test_reference.cpp
   gl/test_baselines.cpp
   gl/test_tf_fixtures_render.cpp
-  gl/test_views.cpp)
-target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main PkgConfig::OIIO)
+  gl/test_views.cpp
+  gl/test_orientation.cpp)
+target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main PkgConfig::OIIO
+  gdcmMSFF)
+target_include_directories(tfs_gl_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 namespace tfs {
 
@@ -35,6 +36,16 @@ CameraFrame resolveCamera(const Camera& camera, const glm::dvec3& extent, int wi
     f.halfHeight = std::tan(halfFov);
     f.eye = target + toEye * ((diameter / 2.0) / std::sin(halfFov) / zoom);
   }
+  return f;
+}
+
+CameraFrame inBoxFrame(const CameraFrame& frame, const glm::dmat3& boxToDisplay) {
+  const glm::dmat3 toBox = glm::transpose(boxToDisplay);
+  CameraFrame f = frame;
+  f.eye = toBox * frame.eye;
+  f.right = toBox * frame.right;
+  f.up = toBox * frame.up;
+  f.forward = toBox * frame.forward;
   return f;
 }
 

@@ -2,6 +2,7 @@
 // reference.
 #pragma once
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "renderer/render/render_settings.h"
@@ -31,6 +32,12 @@ struct CameraFrame {
 };
 
 inline constexpr double kFovYDegrees = 30.0;
+
+/// The frame expressed in the volume box's own axes, for a box that the display frame sees
+/// rotated by `boxToDisplay` (orthogonal: its transpose is its inverse). Rays then march and
+/// sample in the box's frame, so clipping, steps and texture coordinates stay as for an
+/// axis-aligned box.
+CameraFrame inBoxFrame(const CameraFrame& frame, const glm::dmat3& boxToDisplay);
 
 CameraFrame resolveCamera(const Camera& camera, const glm::dvec3& extent, int width, int height);
 

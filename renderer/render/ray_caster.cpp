@@ -165,6 +165,7 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   blocks_ = blocks.empty() ? computeBlockRanges(volume) : std::move(blocks);
   createOccupancyTexture();
   extent_ = volume.extent();
+  boxToDisplay_ = volume.boxToDisplay();
   dims_ = volume.dims;
   voxelLength_ = volume.voxelLength();
   range_ = volume.range;
@@ -226,7 +227,9 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
     return stats;
   }
   updateTable(tf, settings);
-  const CameraFrame frame = resolveCamera(camera, extent_, viewport.width, viewport.height);
+  // Rays march in the box's own frame: an oriented (even oblique) volume needs only its rotation.
+  const CameraFrame frame =
+      inBoxFrame(resolveCamera(camera, extent_, viewport.width, viewport.height), boxToDisplay_);
   const auto domain = tableDomain();
   const auto n = static_cast<double>(tableSize_);
   // table coordinate = ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n, with data = tex * a + b.

@@ -87,6 +87,7 @@ class RayCaster {
   BlockRanges blocks_;
 
   glm::dvec3 extent_{1.0};
+  glm::dmat3 boxToDisplay_{1.0};
   std::array<int, 3> dims_{0, 0, 0};
   double voxelLength_ = 1.0;
   std::array<double, 2> range_{0.0, 1.0};

@@ -1,6 +1,8 @@
 // Volume helpers: voxel types, extents, value access and range.
 #include "renderer/volume/volume.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cassert>
 #include <cstring>
@@ -48,6 +50,21 @@ bool parseVoxelType(const std::string& name, VoxelType& out) {
     return false;
   }
   return true;
+}
+
+glm::dmat3 Volume::boxToDisplay() const {
+  if (!oriented) {
+    return glm::dmat3(1.0);
+  }
+  // LPS (x = Left, y = Posterior, z = Superior) to display (Left, Superior, Anterior = -P);
+  // glm matrices are built from columns.
+  const glm::dmat3 lpsToDisplay(glm::dvec3(1, 0, 0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+  // Orthonormalise the directions (files round them; a sheared grid is shown unsheared).
+  glm::dvec3 i = glm::normalize(directions[0]);
+  glm::dvec3 j = glm::normalize(directions[1] - glm::dot(directions[1], i) * i);
+  const double hand = glm::dot(glm::cross(i, j), directions[2]) < 0.0 ? -1.0 : 1.0;
+  const glm::dvec3 k = hand * glm::cross(i, j);
+  return lpsToDisplay * glm::dmat3(i, j, k);
 }
 
 glm::dvec3 Volume::extent() const { return glm::dvec3(dims[0], dims[1], dims[2]) * spacing; }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 namespace tfs {
@@ -51,6 +52,20 @@ struct Volume {
   std::array<double, 2> range{0.0, 0.0};
   /// Recomputes `range` from the data.
   void updateRange();
+
+  /// Patient orientation (DESIGN.md §2), when the file gives one: the unit directions of the
+  /// voxel axes i, j, k in patient LPS millimetres (columns) and the position of voxel (0,0,0).
+  /// Without one: identity, and the box keeps the voxel-axis frame (i right, j up, k toward the
+  /// viewer), so every closed form stands.
+  bool oriented = false;
+  glm::dmat3 directions{1.0};
+  glm::dvec3 origin{0.0};
+  /// Where the orientation came from, for the info line: "LPS from DICOM", "RAS->LPS from NIfTI
+  /// sform", "none: voxel axes".
+  std::string orientation = "none: voxel axes";
+  /// The rotation (or reflection, for a left-handed voxel frame) from the box's axes to the
+  /// display frame (x = patient Left, y = Superior, z = Anterior); identity when not oriented.
+  glm::dmat3 boxToDisplay() const;
 };
 
 /// Counts of data values in `bins` equal bins over [lo, hi] (the volume's range when lo >= hi).

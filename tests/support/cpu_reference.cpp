@@ -85,7 +85,8 @@ ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
                                int height, int i, int j) {
   assert(!settings.jitter && settings.mode == RenderMode::Composite && !settings.shading.enabled);
   const glm::dvec3 extent = volume.extent();
-  const CameraFrame frame = resolveCamera(camera, extent, width, height);
+  const CameraFrame frame =
+      inBoxFrame(resolveCamera(camera, extent, width, height), volume.boxToDisplay());
   const Ray ray = frame.ray(i + 0.5, j + 0.5);
   double t0 = 0.0;
   double t1 = 0.0;

@@ -3,12 +3,14 @@
 
 #include <gdcmImageReader.h>
 #include <gdcmTrace.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,6 +35,7 @@ struct DicomSlice {
   double spacing[3] = {1, 1, 1};
   double origin[3] = {0, 0, 0};
   double normal[3] = {0, 0, 1};
+  double cosines[6] = {1, 0, 0, 0, 1, 0};  ///< Image Orientation (Patient): row, then column
   double slope = 1.0;
   double intercept = 0.0;
   gdcm::PixelFormat format;
@@ -56,6 +59,7 @@ DicomSlice readDicomHeader(const std::string& path, gdcm::ImageReader& reader) {
     s.spacing[a] = sp[a] > 0 ? sp[a] : 1.0;
     s.origin[a] = o[a];
   }
+  std::copy(dc, dc + 6, s.cosines);
   s.normal[0] = dc[1] * dc[5] - dc[2] * dc[4];
   s.normal[1] = dc[2] * dc[3] - dc[0] * dc[5];
   s.normal[2] = dc[0] * dc[4] - dc[1] * dc[3];
@@ -87,6 +91,24 @@ VoxelType dicomType(const gdcm::PixelFormat& f, const std::string& path) {
       throw InputError(path + ": pixel format " + std::string(f.GetScalarTypeAsString()) +
                        " is not supported");
   }
+}
+
+/// Patient orientation from the first slice's Image Orientation and Position (Patient), both in
+/// LPS: i along the row direction, j along the column direction, k along their cross product
+/// (the slices are sorted along it). Degenerate cosines leave the volume unoriented.
+void setDicomOrientation(const DicomSlice& first, Volume& v) {
+  const glm::dvec3 row(first.cosines[0], first.cosines[1], first.cosines[2]);
+  const glm::dvec3 col(first.cosines[3], first.cosines[4], first.cosines[5]);
+  const glm::dvec3 normal = glm::cross(row, col);
+  if (!(std::abs(glm::length(row) - 1.0) < 1e-3) || !(std::abs(glm::length(col) - 1.0) < 1e-3) ||
+      !(glm::length(normal) > 0.5)) {
+    v.orientation = "none: DICOM Image Orientation (Patient) is missing or degenerate";
+    return;
+  }
+  v.directions = glm::dmat3(row, col, glm::normalize(normal));
+  v.origin = glm::dvec3(first.origin[0], first.origin[1], first.origin[2]);
+  v.oriented = true;
+  v.orientation = "LPS from DICOM";
 }
 
 /// The files to read: those of a folder (regular files), or the one file.
@@ -155,6 +177,9 @@ void assembleDicomSeries(std::vector<DicomSlice>& slices, const std::string& pat
   v.dims = {static_cast<int>(first.dims[0]), static_cast<int>(first.dims[1]),
             static_cast<int>(slices.size())};
   v.spacing = {first.spacing[0], first.spacing[1], std::abs(dz)};
+  // Sorted ascending along the normal: k runs along +normal (or against it when the positions
+  // decrease, which a negative dz would say; the sort makes it ascending).
+  setDicomOrientation(slices.front(), v);
 }
 
 }  // namespace
@@ -199,6 +224,7 @@ Volume loadDicom(const std::string& path, LoadControl* control) {
     v.dims = {static_cast<int>(s.dims[0]), static_cast<int>(s.dims[1]),
               static_cast<int>(s.dims[2])};
     v.spacing = {s.spacing[0], s.spacing[1], s.spacing[2]};
+    setDicomOrientation(s, v);
   } else {
     assembleDicomSeries(slices, path, v);
   }

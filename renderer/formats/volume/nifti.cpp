@@ -2,12 +2,14 @@
 #include "renderer/formats/volume/readers.h"
 
 #include <nifti/nifti2_io.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <map>
 #include <memory>
 #include <string>
@@ -24,6 +26,43 @@ using namespace detail;  // NOLINT(google-build-using-namespace): the loaders' o
 // ---------------------------------------------------------------------------------------------
 // NIfTI
 // ---------------------------------------------------------------------------------------------
+namespace {
+
+/// Patient orientation: the sform when its code is > 0, else the qform when its code is > 0
+/// (NIfTI's RAS+ turned into LPS by negating x and y), else none.
+void readNiftiOrientation(const nifti_image& h, Volume& v) {
+  const nifti_dmat44* m = nullptr;
+  const char* which = nullptr;
+  if (h.sform_code > 0) {
+    m = &h.sto_xyz;
+    which = "sform";
+  } else if (h.qform_code > 0) {
+    m = &h.qto_xyz;
+    which = "qform";
+  }
+  if (m == nullptr) {
+    return;
+  }
+  const glm::dvec3 rasToLps{-1.0, -1.0, 1.0};
+  glm::dmat3 dirs{1.0};
+  for (int a = 0; a < 3; ++a) {
+    const glm::dvec3 c(m->m[0][a], m->m[1][a], m->m[2][a]);
+    const double len = glm::length(c);
+    if (!(len > 0.0) || !std::isfinite(len)) {
+      v.orientation =
+          std::string("none: NIfTI ") + which + " axis " + std::to_string(a) + " has no direction";
+      return;
+    }
+    dirs[a] = c / len * rasToLps;
+  }
+  v.directions = dirs;
+  v.origin = glm::dvec3(m->m[0][3], m->m[1][3], m->m[2][3]) * rasToLps;
+  v.oriented = true;
+  v.orientation = std::string("RAS->LPS from NIfTI ") + which;
+}
+
+}  // namespace
+
 Volume loadNifti(const std::string& path, LoadControl* control) {
   reportProgress(control, 0.0);
   // Header first: sizes are checked before nifticlib allocates the data.
@@ -94,6 +133,7 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.type = type;
   v.spacing = {h.dx > 0 ? h.dx : 1.0, h.dy > 0 ? h.dy : 1.0, h.dz > 0 ? h.dz : 1.0};
+  readNiftiOrientation(h, v);
   // scl_slope = 0 means "no scaling" in the NIfTI standard.
   if (std::isfinite(h.scl_slope) && h.scl_slope != 0.0) {
     v.slope = h.scl_slope;

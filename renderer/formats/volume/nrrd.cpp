@@ -145,6 +145,50 @@ std::vector<glm::dvec3> parseSpaceDirections(const std::string& path, const std:
   return dirs;
 }
 
+/// Patient orientation from `space` and `space directions` (and `space origin`): the directions
+/// converted to LPS. Spaces that are not patient spaces leave the volume unoriented.
+void readNrrdOrientation(const NrrdHeader& h, const std::vector<glm::dvec3>& dirs, Volume& v) {
+  if (!h.has("space")) {
+    return;
+  }
+  const std::string space = lower(h.field("space"));
+  glm::dvec3 toLps{1.0};
+  if (space == "left-posterior-superior" || space == "lps") {
+    toLps = {1.0, 1.0, 1.0};
+  } else if (space == "right-anterior-superior" || space == "ras") {
+    toLps = {-1.0, -1.0, 1.0};
+  } else if (space == "left-anterior-superior" || space == "las") {
+    toLps = {1.0, -1.0, 1.0};
+  } else {
+    v.orientation = "none: NRRD space '" + h.field("space") + "' is not a patient space";
+    return;
+  }
+  for (int a = 0; a < 3; ++a) {
+    v.directions[a] = glm::normalize(dirs[static_cast<std::size_t>(a)] * toLps);
+  }
+  if (h.has("space origin")) {
+    std::string o = h.field("space origin");
+    std::replace(o.begin(), o.end(), '(', ' ');
+    std::replace(o.begin(), o.end(), ')', ' ');
+    std::replace(o.begin(), o.end(), ',', ' ');
+    const auto w = splitWords(o);
+    for (std::size_t a = 0; a < 3 && a < w.size(); ++a) {
+      double x = 0.0;
+      if (!parseDouble(w[a], x) || !std::isfinite(x)) {
+        throw InputError(h.path + ": space origin: '" + w[a] + "' is not a number");
+      }
+      v.origin[static_cast<int>(a)] = x * toLps[static_cast<int>(a)];
+    }
+  }
+  v.oriented = true;
+  v.orientation = space == "left-posterior-superior" || space == "lps"
+                      ? "LPS from NRRD space directions"
+                      : "RAS->LPS from NRRD space directions";
+  if (space == "left-anterior-superior" || space == "las") {
+    v.orientation = "LAS->LPS from NRRD space directions";
+  }
+}
+
 /// Spacing from `spacings` or from the lengths of `space directions`.
 void readNrrdSpacing(const NrrdHeader& h, long long dimension, std::size_t first, Volume& v) {
   const std::string& path = h.path;
@@ -176,6 +220,7 @@ void readNrrdSpacing(const NrrdHeader& h, long long dimension, std::size_t first
       }
       v.spacing[a] = len;
     }
+    readNrrdOrientation(h, dirs, v);
   }
 }
 

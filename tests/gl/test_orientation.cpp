@@ -1,0 +1,334 @@
+// Patient orientation (DESIGN.md §2): an oriented box renders as it lies, rays sampled in the
+// box's own frame. A rotated homogeneous slab keeps the closed form at any step and order, and
+// phantoms with a bright marker at the patient's left-anterior-superior corner show it where
+// the anterior view puts it: patient left on the image's right, superior at the top.
+#include <gtest/gtest.h>
+
+#include <gdcmImageWriter.h>
+#include <gdcmUIDGenerator.h>
+#include <gdcmUIDs.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "gl_test_support.h"
+#include "renderer/formats/volume/volume_loader.h"
+#include "renderer/render/camera.h"
+#include "renderer/volume/synthetic.h"
+
+namespace tfs::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(TFS_TEST_OUTPUT_DIR) / "orientation" / info->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+glm::dmat3 rotation(double degrees, glm::dvec3 axis) {
+  return glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(degrees), glm::normalize(axis)));
+}
+
+class Orientation : public GlTest {
+ protected:
+  /// Where the bright voxels land in an anterior, orthographic view: the centroid of the pixels
+  /// with alpha > 0.5, x to the right and y up, in [0, 1].
+  static glm::dvec2 markerInAnteriorView(const Volume& v) {
+    TransferFunction tf;
+    tf.color = {{0.0, {1.0, 1.0, 1.0}}};
+    tf.opacity = {{0.0, 0.0}, {0.5, 0.0}, {0.6, 1.0}};
+    Camera cam;
+    cam.projection = Projection::Orthographic;
+    cam.azimuth = 0.0;
+    cam.elevation = 0.0;
+    RenderSettings s;
+    constexpr int kSize = 64;
+    const Image img = render(v, tf, s, cam, kSize, kSize);  // uploads: each has its own source
+    glm::dvec2 sum{0.0};
+    int n = 0;
+    for (int j = 0; j < kSize; ++j) {
+      for (int i = 0; i < kSize; ++i) {
+        if (img.at(i, j, 3) > 0.5f) {
+          sum += glm::dvec2((i + 0.5) / kSize, (j + 0.5) / kSize);
+          ++n;
+        }
+      }
+    }
+    EXPECT_GT(n, 0) << "the marker is not visible";
+    return n > 0 ? sum / static_cast<double>(n) : glm::dvec2(0.5);
+  }
+};
+
+TEST_F(Orientation, RotatedSlabKeepsTheClosedForm) {
+  Volume box = makeSynthetic("synthetic:constant:6,4,10:1");
+  box.oriented = true;
+  box.directions = rotation(37.0, {1.0, 2.0, 3.0});
+  const glm::dmat3 r = box.boxToDisplay();
+  TransferFunction tf;
+  tf.color = {{0.0, {1.0, 0.5, 0.25}}};
+  tf.opacity = {{0.0, 0.1}};
+  Camera cam;
+  cam.projection = Projection::Orthographic;
+  for (const auto& [az, el] : {std::pair{0.0, 0.0}, {30.0, 20.0}, {-70.0, 55.0}}) {
+    cam.azimuth = az;
+    cam.elevation = el;
+    // The centre ray passes through the box centre: its chord is 2 min_a (e_a / 2) / |d_a| with d
+    // the view direction in the box's frame.
+    const CameraFrame frame = inBoxFrame(resolveCamera(cam, box.extent(), 33, 33), r);
+    double chord = 1e30;
+    for (int a = 0; a < 3; ++a) {
+      if (std::abs(frame.forward[a]) > 1e-12) {
+        chord = std::min(chord, box.extent()[a] / std::abs(frame.forward[a]));
+      }
+    }
+    const double alpha = 1.0 - std::pow(0.9, chord);  // spacing 1: one voxel is one unit
+    for (double step : {0.3, 0.5, 1.0, 1.7}) {
+      for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+        RenderSettings s;
+        s.step = step;
+        s.compositing = order;
+        s.earlyTermination = false;
+        const Image img = render(box, tf, s, cam, 33, 33);
+        EXPECT_NEAR(img.at(16, 16, 3), alpha, 1e-4) << az << "," << el << " step " << step;
+        EXPECT_NEAR(img.at(16, 16, 0), alpha, 1e-4);
+        EXPECT_NEAR(img.at(16, 16, 1), 0.5 * alpha, 1e-4);
+      }
+    }
+  }
+}
+
+/// An 8^3 uint8 volume, 0 except a 2^3 marker of 255 whose corner is voxel `corner` (each 0 or 7).
+std::string phantomBytes(glm::ivec3 corner) {
+  constexpr int kN = 8;
+  std::string data(kN * kN * kN, '\0');
+  for (int dz = 0; dz < 2; ++dz) {
+    for (int dy = 0; dy < 2; ++dy) {
+      for (int dx = 0; dx < 2; ++dx) {
+        const int x = corner.x == 0 ? dx : kN - 1 - dx;
+        const int y = corner.y == 0 ? dy : kN - 1 - dy;
+        const int z = corner.z == 0 ? dz : kN - 1 - dz;
+        data[static_cast<std::size_t>((z * kN + y) * kN + x)] = static_cast<char>(255);
+      }
+    }
+  }
+  return data;
+}
+
+/// The corner voxel (each index 0 or 7) nearest the patient's left-anterior-superior corner for
+/// voxel axes `dirs` (columns, LPS).
+glm::ivec3 lasCorner(const glm::dmat3& dirs) {
+  glm::ivec3 best{0};
+  double bestScore = -1e30;
+  for (int c = 0; c < 8; ++c) {
+    const glm::ivec3 v{(c & 1) ? 7 : 0, (c & 2) ? 7 : 0, (c & 4) ? 7 : 0};
+    const glm::dvec3 p = dirs * glm::dvec3(v);
+    const double score = p.x - p.y + p.z;  // left (+x), anterior (-y), superior (+z) in LPS
+    if (score > bestScore) {
+      bestScore = score;
+      best = v;
+    }
+  }
+  return best;
+}
+
+std::string vec(const glm::dvec3& v) {
+  return "(" + std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z) + ")";
+}
+
+void expectUpperRight(const glm::dvec2& m, const std::string& what) {
+  EXPECT_GT(m.x, 0.6) << what << ": patient left must be on the image's right";
+  EXPECT_GT(m.y, 0.6) << what << ": superior must be at the top";
+}
+
+TEST_F(Orientation, NrrdPhantomsLandWhereTheAnteriorViewPutsThem) {
+  struct Case {
+    const char* name;
+    const char* space;
+    glm::dmat3 dirs;  ///< in the file's space
+    glm::dvec3 toLps;
+  };
+  const glm::dmat3 oblique = rotation(30.0, {0.0, 0.0, 1.0});
+  const Case cases[] = {
+      {"lps", "left-posterior-superior", glm::dmat3(1.0), {1, 1, 1}},
+      {"ras", "right-anterior-superior", glm::dmat3(1.0), {-1, -1, 1}},
+      {"flipped-k",
+       "left-posterior-superior",
+       glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, -1)),
+       {1, 1, 1}},
+      {"oblique", "left-posterior-superior", oblique, {1, 1, 1}},
+  };
+  for (const Case& c : cases) {
+    glm::dmat3 lps;
+    for (int a = 0; a < 3; ++a) {
+      lps[a] = c.dirs[a] * c.toLps;
+    }
+    const fs::path file = scratch() / (std::string(c.name) + ".nrrd");
+    std::ofstream out(file, std::ios::binary);
+    out << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 8\nencoding: raw\nspace: " << c.space
+        << "\nspace directions: " << vec(c.dirs[0]) << " " << vec(c.dirs[1]) << " "
+        << vec(c.dirs[2]) << "\nspace origin: (0,0,0)\n\n"
+        << phantomBytes(lasCorner(lps));
+    out.close();
+    const Volume v = loadVolume(file.string());
+    EXPECT_TRUE(v.oriented) << c.name;
+    expectUpperRight(markerInAnteriorView(v), std::string(c.name) + " (" + v.orientation + ")");
+  }
+}
+
+void putShort(std::string& h, std::size_t at, short v) { std::memcpy(h.data() + at, &v, 2); }
+void putFloat(std::string& h, std::size_t at, float v) { std::memcpy(h.data() + at, &v, 4); }
+
+/// A NIfTI-1 file of the phantom; sform rows `srow` (RAS, mm) when `sform`, else an identity
+/// qform.
+fs::path writeNifti(const fs::path& file, bool sform, const glm::dmat3& ras) {
+  std::string h(352, '\0');
+  const int size = 348;
+  std::memcpy(h.data(), &size, 4);
+  putShort(h, 40, 3);
+  for (int a = 0; a < 3; ++a) {
+    putShort(h, 42 + 2 * static_cast<std::size_t>(a), 8);
+  }
+  for (int a = 3; a < 7; ++a) {
+    putShort(h, 42 + 2 * static_cast<std::size_t>(a), 1);
+  }
+  putShort(h, 70, 2);  // DT_UINT8
+  putShort(h, 72, 8);
+  for (int a = 0; a < 4; ++a) {
+    putFloat(h, 76 + 4 * static_cast<std::size_t>(a), 1.0f);  // pixdim (qfac 1)
+  }
+  putFloat(h, 108, 352.0f);
+  if (sform) {
+    putShort(h, 254, 1);
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        putFloat(h, 280 + 16 * static_cast<std::size_t>(row) + 4 * static_cast<std::size_t>(col),
+                 static_cast<float>(ras[col][row]));
+      }
+    }
+  } else {
+    putShort(h, 252, 1);  // quaternion 0,0,0: identity
+  }
+  std::memcpy(h.data() + 344, "n+1\0", 4);
+  glm::dmat3 lps;
+  for (int a = 0; a < 3; ++a) {
+    lps[a] = ras[a] * glm::dvec3(-1, -1, 1);
+  }
+  std::ofstream(file, std::ios::binary) << h << phantomBytes(lasCorner(lps));
+  return file;
+}
+
+TEST_F(Orientation, NiftiPhantomsLandWhereTheAnteriorViewPutsThem) {
+  const fs::path dir = scratch();
+  const Volume s = loadVolume(writeNifti(dir / "sform.nii", true, glm::dmat3(1.0)).string());
+  EXPECT_EQ(s.orientation, "RAS->LPS from NIfTI sform");
+  expectUpperRight(markerInAnteriorView(s), "sform identity");
+  const Volume q = loadVolume(writeNifti(dir / "qform.nii", false, glm::dmat3(1.0)).string());
+  EXPECT_EQ(q.orientation, "RAS->LPS from NIfTI qform");
+  expectUpperRight(markerInAnteriorView(q), "qform identity");
+  const glm::dmat3 flipped(glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));
+  const Volume f = loadVolume(writeNifti(dir / "flipped.nii", true, flipped).string());
+  expectUpperRight(markerInAnteriorView(f), "sform with a flipped i axis");
+  const Volume o =
+      loadVolume(writeNifti(dir / "oblique.nii", true, rotation(25.0, {1, 0, 0})).string());
+  expectUpperRight(markerInAnteriorView(o), "oblique sform");
+}
+
+TEST_F(Orientation, VolumesWithoutOrientationKeepTheVoxelFrame) {
+  const Volume v = makeSynthetic("synthetic:sphere:8");
+  EXPECT_FALSE(v.oriented);
+  EXPECT_EQ(v.orientation, "none: voxel axes");
+  const glm::dmat3 r = v.boxToDisplay();
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(r[a], glm::dmat3(1.0)[a]);
+  }
+}
+
+}  // namespace
+}  // namespace tfs::test
+
+namespace tfs::test {
+namespace {
+
+/// Writes one 8x8 uint16 MR slice with its Image Position/Orientation (Patient) through GDCM.
+void writeDicomSlice(const fs::path& file, const glm::dvec3& position, const glm::dvec3& row,
+                     const glm::dvec3& col, const std::string& bytes) {
+  gdcm::ImageWriter writer;
+  gdcm::Image& img = writer.GetImage();
+  // Three dimensions (one frame): GDCM keeps only as many origin coordinates as dimensions.
+  img.SetNumberOfDimensions(3);
+  const unsigned int dims[3] = {8, 8, 1};
+  img.SetDimensions(dims);
+  img.SetSpacing(0, 1.0);
+  img.SetSpacing(1, 1.0);
+  img.SetSpacing(2, 1.0);
+  const double origin[3] = {position.x, position.y, position.z};
+  img.SetOrigin(origin);
+  const double cosines[6] = {row.x, row.y, row.z, col.x, col.y, col.z};
+  img.SetDirectionCosines(cosines);
+  img.SetPixelFormat(gdcm::PixelFormat(gdcm::PixelFormat::UINT16));
+  img.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+  std::string wide;
+  for (char c : bytes) {
+    const std::uint16_t v = static_cast<unsigned char>(c);
+    wide.append(reinterpret_cast<const char*>(&v), 2);
+  }
+  gdcm::DataElement pixels(gdcm::Tag(0x7fe0, 0x0010));
+  pixels.SetByteValue(wide.data(), static_cast<std::uint32_t>(wide.size()));
+  img.SetDataElement(pixels);
+  gdcm::File& f = writer.GetFile();
+  gdcm::DataSet& ds = f.GetDataSet();
+  gdcm::DataElement modality(gdcm::Tag(0x0008, 0x0060));
+  modality.SetByteValue("MR", 2);
+  ds.Insert(modality);
+  gdcm::UIDGenerator uid;
+  gdcm::DataElement sopClass(gdcm::Tag(0x0008, 0x0016));
+  const char* mr = gdcm::UIDs::GetUIDString(gdcm::UIDs::MRImageStorage);
+  sopClass.SetByteValue(mr, static_cast<std::uint32_t>(std::strlen(mr)));
+  ds.Insert(sopClass);
+  writer.SetFileName(file.string().c_str());
+  ASSERT_TRUE(writer.Write()) << file;
+}
+
+TEST_F(Orientation, DicomPhantomsLandWhereTheAnteriorViewPutsThem) {
+  struct Case {
+    const char* name;
+    glm::dvec3 row, col;
+  };
+  const double c = std::cos(glm::radians(20.0));
+  const double s = std::sin(glm::radians(20.0));
+  const Case cases[] = {
+      {"axial", {1, 0, 0}, {0, 1, 0}},     // i -> L, j -> P, k -> S
+      {"coronal", {1, 0, 0}, {0, 0, -1}},  // i -> L, j -> I, k -> P... (row x col)
+      {"flipped", {-1, 0, 0}, {0, 1, 0}},  // i -> R
+      {"oblique", {c, s, 0}, {-s, c, 0}},  // rotated 20 degrees about S
+  };
+  for (const Case& k : cases) {
+    const fs::path dir = scratch() / k.name;
+    fs::create_directories(dir);
+    const glm::dvec3 normal = glm::cross(k.row, k.col);
+    const glm::dmat3 lps(k.row, k.col, normal);
+    const std::string data = phantomBytes(lasCorner(lps));
+    // Files named against their order along the normal: the loader sorts by position.
+    for (int z = 0; z < 8; ++z) {
+      const std::string slice = data.substr(static_cast<std::size_t>(z) * 64, 64);
+      writeDicomSlice(dir / ("slice" + std::to_string(7 - z) + ".dcm"), normal * double(z), k.row,
+                      k.col, slice);
+    }
+    const Volume v = loadVolume(dir.string());
+    EXPECT_EQ(v.orientation, "LPS from DICOM") << k.name;
+    expectUpperRight(markerInAnteriorView(v), std::string("DICOM ") + k.name);
+  }
+}
+
+}  // namespace
+}  // namespace tfs::test
