@@ -332,3 +332,40 @@ TEST_F(Orientation, DicomPhantomsLandWhereTheAnteriorViewPutsThem) {
 
 }  // namespace
 }  // namespace tfs::test
+
+namespace tfs::test {
+namespace {
+
+TEST_F(Orientation, MetaImagePhantomsLandWhereTheAnteriorViewPutsThem) {
+  const double c = std::cos(glm::radians(20.0));
+  const double s = std::sin(glm::radians(20.0));
+  struct Case {
+    const char* name;
+    glm::dmat3 dirs;  ///< LPS, one column per voxel axis (TransformMatrix's triples)
+  };
+  const Case cases[] = {
+      {"identity", glm::dmat3(1.0)},
+      {"flipped-j", glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, -1))},
+      {"oblique", glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, c, s), glm::dvec3(0, -s, c))},
+  };
+  const fs::path dir = scratch();
+  for (const Case& k : cases) {
+    const fs::path file = dir / (std::string(k.name) + ".mha");
+    std::ofstream out(file, std::ios::binary);
+    out << "ObjectType = Image\nNDims = 3\nTransformMatrix =";
+    for (int a = 0; a < 3; ++a) {
+      out << " " << k.dirs[a].x << " " << k.dirs[a].y << " " << k.dirs[a].z;
+    }
+    out << "\nOffset = 10 -20 30\nAnatomicalOrientation = RAI\nElementSpacing = 1 1 1\n"
+           "DimSize = 8 8 8\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n"
+        << phantomBytes(lasCorner(k.dirs));
+    out.close();
+    const Volume v = loadVolume(file.string());
+    EXPECT_EQ(v.orientation, "LPS from MetaImage TransformMatrix") << k.name;
+    EXPECT_EQ(v.origin, glm::dvec3(10, -20, 30)) << k.name;
+    expectUpperRight(markerInAnteriorView(v), std::string("MetaImage ") + k.name);
+  }
+}
+
+}  // namespace
+}  // namespace tfs::test

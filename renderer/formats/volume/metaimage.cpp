@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "renderer/core/error.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
@@ -126,6 +128,50 @@ std::size_t readMetaGeometry(const MetaHeader& h, Volume& v) {
   return bytes;
 }
 
+/// Patient orientation from TransformMatrix (ITK writes each axis's direction as a consecutive
+/// triple, in LPS) and Offset (or Position / Origin). Without TransformMatrix: none.
+void readMetaOrientation(const MetaHeader& h, Volume& v) {
+  const char* matrixKey = h.has("TransformMatrix") ? "TransformMatrix"
+                          : h.has("Rotation")      ? "Rotation"
+                          : h.has("Orientation")   ? "Orientation"
+                                                   : nullptr;
+  if (matrixKey == nullptr) {
+    return;
+  }
+  const auto m = splitWords(h.field(matrixKey));
+  if (m.size() != 9) {
+    throw InputError(h.path + ": " + matrixKey + ": expected 9 numbers, got " +
+                     std::to_string(m.size()));
+  }
+  glm::dmat3 dirs{1.0};
+  for (int a = 0; a < 3; ++a) {
+    for (int c = 0; c < 3; ++c) {
+      dirs[a][c] = parseNumber(h.path, matrixKey, m[static_cast<std::size_t>(a * 3 + c)]);
+    }
+    const double len = glm::length(dirs[a]);
+    if (!(len > 0.0)) {
+      throw InputError(h.path + ": " + matrixKey + ": axis " + std::to_string(a) +
+                       " has zero length");
+    }
+    dirs[a] /= len;
+  }
+  for (const char* key : {"Offset", "Position", "Origin"}) {
+    if (h.has(key)) {
+      const auto o = splitWords(h.field(key));
+      if (o.size() != 3) {
+        throw InputError(h.path + ": " + key + ": expected 3 numbers");
+      }
+      for (int a = 0; a < 3; ++a) {
+        v.origin[a] = parseNumber(h.path, key, o[static_cast<std::size_t>(a)]);
+      }
+      break;
+    }
+  }
+  v.directions = dirs;
+  v.oriented = true;
+  v.orientation = std::string("LPS from MetaImage ") + matrixKey;
+}
+
 /// Reads the `bytes` of voxel data into v.data: attached (LOCAL) or from the data file, raw or
 /// zlib-compressed, byte order as the header says.
 void readMetaData(const MetaHeader& h, std::size_t bytes, Volume& v, LoadControl* control) {
@@ -180,6 +226,7 @@ Volume loadMetaImage(const std::string& path, LoadControl* control) {
   Volume v;
   v.source = path;
   const std::size_t bytes = readMetaGeometry(header, v);
+  readMetaOrientation(header, v);
   readMetaData(header, bytes, v, control);
   reportProgress(control, 1.0);
   v.updateRange();
