@@ -221,6 +221,19 @@ bool drawCamera(Camera& cam) {
   changed |= ImGui::RadioButton("Orthographic", &proj, 1);
   tooltip("Parallel rays; the view height is the box diagonal / zoom");
   cam.projection = proj == 0 ? Projection::Perspective : Projection::Orthographic;
+  // The named views of DESIGN.md §2 (on volumes without orientation: the voxel frame's).
+  for (const NamedView& v : kNamedViews) {
+    const char label[2] = {static_cast<char>(v.name[0] - 'a' + 'A'), '\0'};
+    if (ImGui::Button(label)) {
+      cam.azimuth = v.azimuth;
+      cam.elevation = v.elevation;
+      cam.pan = {0.0, 0.0};
+      changed = true;
+    }
+    tooltip(v.name);
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
   if (ImGui::Button("Reset (R)")) {
     cam = Camera{};
     changed = true;

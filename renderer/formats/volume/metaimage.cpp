@@ -146,7 +146,8 @@ void readMetaOrientation(const MetaHeader& h, Volume& v) {
   glm::dmat3 dirs{1.0};
   for (int a = 0; a < 3; ++a) {
     for (int c = 0; c < 3; ++c) {
-      dirs[a][c] = parseNumber(h.path, matrixKey, m[static_cast<std::size_t>(a * 3 + c)]);
+      dirs[a][c] = parseNumber(h.path, matrixKey,
+                               m[static_cast<std::size_t>(a) * 3 + static_cast<std::size_t>(c)]);
     }
     const double len = glm::length(dirs[a]);
     if (!(len > 0.0)) {
