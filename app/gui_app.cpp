@@ -170,6 +170,9 @@ void App::loadPresetFile(const std::string& path) {
       std::cerr << "note: " << path << ": " << w << "\n";
     }
     tf_.markChanged();
+    if (tf_.shading) {
+      p_.settings.shading = *tf_.shading;  // a preset made with shading brings it along
+    }
     tfIsDefault_ = false;
     presetPath_ = path;
     editor_.history.commit(tf_);

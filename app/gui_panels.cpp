@@ -149,6 +149,9 @@ void App::drawPresetList() {
         const double lo = volume_ ? volume_->range[0] : 0.0;
         const double hi = volume_ ? volume_->range[1] : 1.0;
         applyPreset(e, tf_, lo, hi);
+        if (!e.colormapOnly && e.tf.shading) {
+          p_.settings.shading = *e.tf.shading;  // a preset made with shading brings it along
+        }
         tfIsDefault_ = false;
         presetPath_ = e.path;
         editor_.history.commit(tf_);

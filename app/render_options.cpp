@@ -53,14 +53,16 @@ void addShadingOptions(CLI::App& cmd, RenderOptions& o) {
       ->check(CLI::IsMember(namesOf(kRenderModeNames)))
       ->capture_default_str();
   cmd.add_option("--shading", o.shading,
-                 "Blinn-Phong gradient shading on|off (on the TF colour, before association)")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd.add_option("--ambient", o.ambient, "Ambient term, >= 0")->capture_default_str();
-  cmd.add_option("--diffuse", o.diffuse, "Diffuse (Lambert) term, >= 0")->capture_default_str();
-  cmd.add_option("--specular", o.specular, "Specular (Blinn-Phong) term, >= 0")
-      ->capture_default_str();
-  cmd.add_option("--shininess", o.shininess, "Specular exponent, > 0")->capture_default_str();
+                 "Blinn-Phong gradient shading on|off (on the TF colour, before association); "
+                 "default: the preset's, else off")
+      ->check(CLI::IsMember({"on", "off"}));
+  o.shadingTermOpts = {
+      cmd.add_option("--ambient", o.ambient, "Ambient term, >= 0 (default: the preset's)")
+          ->capture_default_str(),
+      cmd.add_option("--diffuse", o.diffuse, "Diffuse (Lambert) term, >= 0")->capture_default_str(),
+      cmd.add_option("--specular", o.specular, "Specular (Blinn-Phong) term, >= 0")
+          ->capture_default_str(),
+      cmd.add_option("--shininess", o.shininess, "Specular exponent, > 0")->capture_default_str()};
 }
 
 }  // namespace
@@ -177,7 +179,7 @@ RenderSettings resolveSettings(const RenderOptions& o) {
   const auto bg = parseList("--background", o.background, 3);
   s.background = {bg[0], bg[1], bg[2]};
   s.mode = valueOf(kRenderModeNames, o.mode).value_or(s.mode);
-  s.shading.enabled = onOff("--shading", o.shading);
+  s.shading.enabled = !o.shading.empty() && onOff("--shading", o.shading);
   const std::pair<const char*, double> terms[] = {
       {"--ambient", o.ambient}, {"--diffuse", o.diffuse}, {"--specular", o.specular}};
   for (const auto& [name, value] : terms) {
@@ -258,6 +260,23 @@ ResolvedRender resolveRender(const RenderOptions& o) {
   r.camera = cameraFromOptions(o);
   r.volume = loadVolume(o.volume, resolveRaw(o));
   r.tf = resolveTransferFunction(o, r.volume);
+  // The preset's shading, where the command line leaves it open.
+  if (r.tf.shading) {
+    const Shading& p = *r.tf.shading;
+    Shading& s = r.settings.shading;
+    if (o.shading.empty()) {
+      s.enabled = p.enabled;
+    }
+    const std::array<std::pair<double*, double>, 4> terms{{{&s.ambient, p.ambient},
+                                                           {&s.diffuse, p.diffuse},
+                                                           {&s.specular, p.specular},
+                                                           {&s.shininess, p.shininess}}};
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      if (o.shadingTermOpts[i] == nullptr || o.shadingTermOpts[i]->count() == 0) {
+        *terms[i].first = terms[i].second;
+      }
+    }
+  }
   return r;
 }
 

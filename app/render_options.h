@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -35,7 +36,7 @@ struct RenderOptions {
   double zoom = Camera{}.zoom;
   std::string background = "0,0,0";
   std::string mode = nameOf(kRenderModeNames, RenderSettings{}.mode);
-  std::string shading = RenderSettings{}.shading.enabled ? "on" : "off";
+  std::string shading;  ///< on|off; empty: the preset's shading, else off (DESIGN.md §4)
   double ambient = Shading{}.ambient;
   double diffuse = Shading{}.diffuse;
   double specular = Shading{}.specular;
@@ -48,6 +49,8 @@ struct RenderOptions {
   bool opaque = false;
 
   CLI::Option* earlyTerminationOpt = nullptr;
+  /// --ambient, --diffuse, --specular, --shininess: given ones override the preset's.
+  std::array<CLI::Option*, 4> shadingTermOpts{};
   CLI::Option* ertThresholdOpt = nullptr;
 };
 

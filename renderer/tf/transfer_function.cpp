@@ -176,7 +176,8 @@ void TransferFunction::validate(const std::string& where) const {
 
 bool TransferFunction::sameContent(const TransferFunction& o) const {
   return name == o.name && space == o.space && referenceStep == o.referenceStep &&
-         color == o.color && opacity == o.opacity && gaussians == o.gaussians && extra == o.extra;
+         color == o.color && opacity == o.opacity && gaussians == o.gaussians && extra == o.extra &&
+         shading == o.shading;
 }
 
 TransferFunction TransferFunction::defaultRamp(double lo, double hi) {

@@ -11,6 +11,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "renderer/render/render_settings.h"
+
 namespace tfs {
 
 struct ColorPoint {
@@ -72,6 +74,9 @@ class TransferFunction {
   std::vector<ColorPoint> color;
   std::vector<OpacityPoint> opacity;
   std::vector<GaussianBump> gaussians;
+  /// The shading the preset was made with (Slicer's presets carry one); applied with the preset
+  /// when set. Not part of the TF proper: sampling and baking ignore it.
+  std::optional<Shading> shading;
   /// Top-level keys of a loaded preset that this version does not know, each with its value as
   /// JSON text; written back on save. (Text, so that this header needs no JSON library.)
   std::map<std::string, std::string> extra;

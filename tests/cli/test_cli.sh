@@ -62,6 +62,14 @@ check view 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 --view left --a
   -o "$out/view_left.exr"
 check angles 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 --azimuth 90 --elevation 0 \
   -o "$out/angles_left.exr"
+# A preset made with shading (Slicer's CT-Bone) renders shaded unless --shading off says not.
+bone="$src/resources/presets/slicer-ct-bone.json"
+check preset_shaded 0 "" -- "$bin" render synthetic:marschner-lobb:24 --tf "$bone" --size 24x24 \
+  -o "$out/preset_shaded.exr"
+check preset_unshaded 0 "" -- "$bin" render synthetic:marschner-lobb:24 --tf "$bone" --size 24x24 \
+  --shading off -o "$out/preset_unshaded.exr"
+check preset_ambient_1 0 "" -- "$bin" render synthetic:marschner-lobb:24 --tf "$bone" --size 24x24 \
+  --ambient 1 --diffuse 0 --specular 0 -o "$out/preset_ambient_1.exr"
 check bad_shininess 2 "--shininess" -- "$bin" render "$ml" --shininess 0 -o "$out/x.png"
 check bad_ambient 2 "--ambient" -- "$bin" render "$ml" --ambient -1 -o "$out/x.png"
 check bad_view 2 "" -- "$bin" render "$ml" --view front -o "$out/x.png"
@@ -103,6 +111,8 @@ sys.exit(0 if same == (sys.argv[1] == 'same') else 1)
 compare_pixels differ shading_changes_the_image "$out/shaded.exr" "$out/unshaded.exr"
 compare_pixels same ambient_1_is_unshaded "$out/ambient_only.exr" "$out/unshaded.exr"
 compare_pixels differ mip_is_not_composite "$out/mip.exr" "$out/unshaded.exr"
+compare_pixels differ preset_brings_its_shading "$out/preset_shaded.exr" "$out/preset_unshaded.exr"
+compare_pixels same given_terms_override_the_preset "$out/preset_ambient_1.exr" "$out/preset_unshaded.exr"
 compare_pixels same view_overrides_azimuth "$out/view_left.exr" "$out/angles_left.exr"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true

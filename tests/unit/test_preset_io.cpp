@@ -203,3 +203,28 @@ TEST(PresetLibrary, ColourMapReplacesOnlyTheColourCurve) {
   EXPECT_DOUBLE_EQ(tf.color.back().x, 300.0);
   EXPECT_NEAR(tf.color.back().rgb.r, 0.993248, 1e-9);
 }
+
+TEST(PresetIo, ShadingTravelsWithThePreset) {
+  const fs::path p = test::scratchDir() / "shaded.json";
+  TransferFunction tf = TransferFunction::defaultRamp(0.0, 1.0);
+  Shading s;
+  s.enabled = true;
+  s.ambient = 0.15;
+  s.shininess = 12.0;
+  tf.shading = s;
+  savePreset(tf, p.string());
+  const TransferFunction back = loadPreset(p.string());
+  ASSERT_TRUE(back.shading.has_value());
+  EXPECT_EQ(*back.shading, s);
+  EXPECT_FALSE(back.extra.count("shading")) << "shading is a known key now";
+  // Old presets without it load as before; bad values are named.
+  EXPECT_FALSE(loadPreset(TFS_SOURCE_DIR "/resources/presets/ct-bone.json").shading.has_value());
+  expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 1,
+      "color": [{"x": 0, "rgb": [1, 1, 1]}], "opacity": [{"x": 0, "alpha": 0.5}],
+      "shading": {"enabled": "yes"}})"),
+                 "shading.enabled: expected true or false");
+  expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 1,
+      "color": [{"x": 0, "rgb": [1, 1, 1]}], "opacity": [{"x": 0, "alpha": 0.5}],
+      "shading": {"shininess": 0}})"),
+                 "shading.shininess: expected a number > 0");
+}

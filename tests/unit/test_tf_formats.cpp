@@ -188,3 +188,22 @@ TEST(TfImportErrors, EachNamesTheFileAndTheProblem) {
       messageOf<InputError>([&] { loadAnyTransferFunction((dir / "many.json#nope").string()); }),
       "no transfer function named 'nope'");
 }
+
+TEST(TfFixtures, SlicerShadingIsImported) {
+  if (!haveFixtures()) {
+    GTEST_SKIP() << "no ../shared/fixtures/tf";
+  }
+  const TransferFunction bone = loadAnyTransferFunction(fixture("slicer-presets.xml") + "#CT-Bone");
+  ASSERT_TRUE(bone.shading.has_value());
+  EXPECT_TRUE(bone.shading->enabled);
+  EXPECT_DOUBLE_EQ(bone.shading->ambient, 0.1);
+  EXPECT_DOUBLE_EQ(bone.shading->diffuse, 0.9);
+  EXPECT_DOUBLE_EQ(bone.shading->specular, 0.2);
+  EXPECT_DOUBLE_EQ(bone.shading->shininess, 10.0);
+  // .vp lines 2-6: shade 1, ambient 0.42, diffuse 0.44, specular 0.46, power 38.5.
+  const TransferFunction vp = loadAnyTransferFunction(fixture("slicer-VolumeProperty.vp"));
+  ASSERT_TRUE(vp.shading.has_value());
+  EXPECT_TRUE(vp.shading->enabled);
+  EXPECT_DOUBLE_EQ(vp.shading->ambient, 0.42);
+  EXPECT_DOUBLE_EQ(vp.shading->shininess, 38.5);
+}

@@ -126,6 +126,40 @@ std::string describeParseError(const std::string& text, const json::parse_error&
 
 }  // namespace
 
+/// The optional "shading": {"enabled", "ambient", "diffuse", "specular", "shininess"} (missing
+/// members take RenderSettings' defaults; terms >= 0, shininess > 0).
+void readShading(const Ctx& ctx, const json& doc, TransferFunction& tf) {
+  auto it = doc.find("shading");
+  if (it == doc.end()) {
+    return;
+  }
+  if (!it->is_object()) {
+    ctx.fail("shading", "expected an object {\"enabled\", \"ambient\", ...}, got " + typeName(*it));
+  }
+  Shading s;
+  if (auto e = it->find("enabled"); e != it->end()) {
+    if (!e->is_boolean()) {
+      ctx.fail("shading.enabled", "expected true or false, got " + e->dump());
+    }
+    s.enabled = e->get<bool>();
+  }
+  const std::pair<const char*, double*> terms[] = {{"ambient", &s.ambient},
+                                                   {"diffuse", &s.diffuse},
+                                                   {"specular", &s.specular},
+                                                   {"shininess", &s.shininess}};
+  for (const auto& [key, out] : terms) {
+    if (auto v = it->find(key); v != it->end()) {
+      const std::string at = std::string("shading.") + key;
+      *out = ctx.number(*v, at);
+      if (*out < 0.0 || (std::string(key) == "shininess" && !(*out > 0.0))) {
+        ctx.fail(at, std::string("expected a number ") +
+                         (std::string(key) == "shininess" ? "> 0" : ">= 0") + ", got " + v->dump());
+      }
+    }
+  }
+  tf.shading = s;
+}
+
 TransferFunction presetFromJson(const json& doc, const std::string& file) {
   const Ctx ctx{file};
   if (!doc.is_object()) {
@@ -215,9 +249,11 @@ TransferFunction presetFromJson(const json& doc, const std::string& file) {
   }
   checkOrder(ctx, tf.color, "color");
   checkOrder(ctx, tf.opacity, "opacity");
+  readShading(ctx, doc, tf);
 
-  static const std::set<std::string> kKnown = {"format",        "version", "name",    "space",
-                                               "referenceStep", "color",   "opacity", "gaussians"};
+  static const std::set<std::string> kKnown = {"format",  "version",       "name",
+                                               "space",   "referenceStep", "color",
+                                               "opacity", "gaussians",     "shading"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     if (!kKnown.count(it.key())) {
       tf.extra[it.key()] = it.value().dump();
@@ -249,6 +285,14 @@ json presetToJson(const TransferFunction& tf) {
       g.push_back({{"center", b.center}, {"width", b.width}, {"height", b.height}});
     }
     doc["gaussians"] = g;
+  }
+  if (tf.shading) {
+    const Shading& s = *tf.shading;
+    doc["shading"] = {{"enabled", s.enabled},
+                      {"ambient", s.ambient},
+                      {"diffuse", s.diffuse},
+                      {"specular", s.specular},
+                      {"shininess", s.shininess}};
   }
   for (const auto& [key, text] : tf.extra) {
     if (!doc.contains(key)) {

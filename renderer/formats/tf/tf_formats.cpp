@@ -27,6 +27,25 @@ using nlohmann::json;
 namespace {
 
 // ---- Slicer ----
+/// Slicer's shading (vtkVolumeProperty's shade, ambient, diffuse, specular, specular power): the
+/// same Blinn-Phong terms as ours. A missing or bad term keeps our default.
+Shading slicerShading(bool shade, const std::vector<double>& ambient,
+                      const std::vector<double>& diffuse, const std::vector<double>& specular,
+                      const std::vector<double>& power) {
+  Shading s;
+  s.enabled = shade;
+  auto take = [](const std::vector<double>& v, double& out, bool positive) {
+    if (v.size() == 1 && std::isfinite(v[0]) && (positive ? v[0] > 0.0 : v[0] >= 0.0)) {
+      out = v[0];
+    }
+  };
+  take(ambient, s.ambient, false);
+  take(diffuse, s.diffuse, false);
+  take(specular, s.specular, false);
+  take(power, s.shininess, true);
+  return s;
+}
+
 TransferFunction fromSlicerCurves(const std::string& name, const std::vector<double>& opacity,
                                   const std::vector<double>& color, const std::string& where) {
   TransferFunction tf;
@@ -74,7 +93,10 @@ TransferFunction fromSlicerVp(const std::string& text, const std::string& path) 
   TransferFunction tf =
       fromSlicerCurves(fs::path(path).stem().string(), parseNumbers(lines[6], path + ": line 7"),
                        parseNumbers(lines[8], path + ": line 9"), path);
-  tf.extra["slicer.shade"] = lines[1] == "1" ? "true" : "false";
+  tf.shading = slicerShading(lines[1] == "1", parseNumbers(lines[2], path + ": line 3"),
+                             parseNumbers(lines[3], path + ": line 4"),
+                             parseNumbers(lines[4], path + ": line 5"),
+                             parseNumbers(lines[5], path + ": line 6"));
   return tf;
 }
 
@@ -292,8 +314,12 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
             parseNumbers(vp.attribute("scalarOpacity").as_string(), where + ": scalarOpacity"),
             parseNumbers(vp.attribute("colorTransfer").as_string(), where + ": colorTransfer"),
             where);
-        tf.extra["slicer.shade"] =
-            std::string(vp.attribute("shade").as_string("0")) == "1" ? "true" : "false";
+        auto attr = [&](const char* key) {
+          return parseNumbers(vp.attribute(key).as_string(""), where + ": " + key);
+        };
+        tf.shading =
+            slicerShading(std::string(vp.attribute("shade").as_string("0")) == "1", attr("ambient"),
+                          attr("diffuse"), attr("specular"), attr("specularPower"));
         out.tfs.push_back(std::move(tf));
       };
       if (rootName == "VolumeProperty") {
