@@ -19,6 +19,7 @@
 #include "renderer/core/error.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/image/image_io.h"
+#include "ui/orientation_marker.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;
@@ -214,6 +215,11 @@ void App::buildUi() {
   view_.w = std::max(1.0f, io.DisplaySize.x - view_.x);
   view_.h = std::max(1.0f, io.DisplaySize.y - view_.y - p_.editorHeight - ImGui::GetFrameHeight());
   handleViewInput();
+  if (volume_) {
+    ui::drawOrientationMarker(ImGui::GetForegroundDrawList(),
+                              ImVec2(view_.x + view_.w - 48.0f, view_.y + view_.h - 48.0f), 28.0f,
+                              p_.camera, volume_->oriented);
+  }
   if (p_.compare.enabled && !p_.compare.heatmap) {
     const float x = view_.x + p_.compare.split * view_.w;
     ImGui::GetBackgroundDrawList()->AddLine(ImVec2(x, view_.y), ImVec2(x, view_.y + view_.h),

@@ -1,0 +1,40 @@
+// The orientation marker's axes follow DESIGN.md §2: in the anterior view patient Left points
+// right, Superior up and Anterior at the viewer; in the left view Anterior points left.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ui/orientation_marker.h"
+
+namespace tfs::ui {
+namespace {
+
+const MarkerAxis& find(const std::array<MarkerAxis, 6>& axes, const std::string& label) {
+  for (const auto& a : axes) {
+    if (label == a.label) {
+      return a;
+    }
+  }
+  ADD_FAILURE() << "no axis " << label;
+  return axes[0];
+}
+
+TEST(OrientationMarker, AnteriorAndLeftViews) {
+  Camera cam;
+  cam.azimuth = 0.0;
+  cam.elevation = 0.0;
+  auto axes = markerAxes(cam, true);
+  EXPECT_NEAR(find(axes, "L").dx, 1.0f, 1e-6f);   // patient left on the image's right
+  EXPECT_NEAR(find(axes, "S").dy, -1.0f, 1e-6f);  // superior up (screen y grows down)
+  EXPECT_NEAR(find(axes, "A").depth, 1.0f, 1e-6f);
+  EXPECT_NEAR(find(axes, "R").dx, -1.0f, 1e-6f);
+  cam.azimuth = 90.0;  // the eye at the patient's left: anterior points to the image's left
+  axes = markerAxes(cam, true);
+  EXPECT_NEAR(find(axes, "A").dx, -1.0f, 1e-6f);
+  EXPECT_NEAR(find(axes, "L").depth, 1.0f, 1e-6f);
+  const auto voxel = markerAxes(cam, false);
+  EXPECT_NEAR(find(voxel, "+x").depth, 1.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace tfs::ui
