@@ -96,20 +96,23 @@ void App::rescanUserPresets(bool force) {
 }
 
 void App::chooseDefaultTf() {
-  // A preset that matches the volume: the band for the Marschner-Lobb signal, else the ramp.
-  if (volume_ && volume_->source.rfind("synthetic:marschner-lobb", 0) == 0) {
-    for (const auto& p : presets_) {
-      if (p.name == "Marschner-Lobb band") {
-        tf_ = p.tf;
-        tf_.markChanged();
-        tfIsDefault_ = true;
-        return;
-      }
-    }
+  // What the file says it is picks the first TF (shown, and one undo step away from the last).
+  if (!volume_) {
+    tf_ = TransferFunction::defaultRamp(0.0, 1.0);
+    tfIsDefault_ = true;
+    return;
   }
-  tf_ = TransferFunction::defaultRamp(volume_ ? volume_->range[0] : 0.0,
-                                      volume_ ? volume_->range[1] : 1.0);
+  DefaultChoice choice = defaultTransferFunction(*volume_, histogram_, presets_);
+  tf_ = std::move(choice.tf);
+  tf_.markChanged();
+  if (tf_.shading) {
+    p_.settings.shading = *tf_.shading;
+  }
   tfIsDefault_ = true;
+  if (editor_.history.size() > 0) {
+    editor_.history.commit(tf_);
+  }
+  defaultReason_ = choice.reason;
 }
 
 void App::pollLoad() {
@@ -159,7 +162,10 @@ void App::pollLoad() {
     p_.lastVolume = spec;
   }
   message_ = "loaded " + spec + " in " + std::to_string(loaded->seconds).substr(0, 5) + " s";
-  messageUntil_ = glfwGetTime() + 4.0;
+  if (tfIsDefault_ && !defaultReason_.empty()) {
+    message_ += "; transfer function: " + defaultReason_;
+  }
+  messageUntil_ = glfwGetTime() + 6.0;
 }
 
 void App::loadPresetFile(const std::string& path) {

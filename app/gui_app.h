@@ -86,6 +86,7 @@ class App {
   Histogram histogram_;
   TransferFunction tf_;
   bool tfIsDefault_ = true;
+  std::string defaultReason_;  ///< why the default TF was chosen (shown when a volume loads)
   ui::TfEditorState editor_;
   std::vector<PresetEntry> presets_;
   std::vector<PresetEntry> userPresets_;

@@ -424,8 +424,7 @@ void drawAxis(EditorFrame& frame) {
 bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& in) {
   using namespace editor;  // NOLINT(google-build-using-namespace): the editor's own sections
   if (!st.viewSet) {
-    fitView(st, tf, in);
-    st.history.reset(tf);
+    fitView(st, tf, in);  // a refit keeps the undo history (a new volume's TF is one step)
   }
   if (st.history.size() == 0) {
     st.history.reset(tf);

@@ -2,6 +2,7 @@
 #include "renderer/tf/preset_library.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "renderer/core/error.h"
 #include "renderer/core/resources.h"
@@ -59,6 +60,70 @@ std::vector<PresetEntry> scanPresetDir(const fs::path& dir, std::vector<std::str
   std::sort(out.begin(), out.end(),
             [](const PresetEntry& a, const PresetEntry& b) { return a.name < b.name; });
   return out;
+}
+
+namespace {
+/// The data value below which `fraction` of the histogram's voxels lie.
+double percentile(const Histogram& h, double fraction) {
+  std::uint64_t total = 0;
+  for (auto c : h.counts) {
+    total += c;
+  }
+  if (total == 0 || h.counts.empty()) {
+    return fraction < 0.5 ? h.lo : h.hi;
+  }
+  const auto want = static_cast<double>(total) * fraction;
+  double seen = 0.0;
+  for (std::size_t i = 0; i < h.counts.size(); ++i) {
+    seen += static_cast<double>(h.counts[i]);
+    if (seen >= want) {
+      return h.lo +
+             (h.hi - h.lo) * static_cast<double>(i + 1) / static_cast<double>(h.counts.size());
+    }
+  }
+  return h.hi;
+}
+}  // namespace
+
+DefaultChoice defaultTransferFunction(const Volume& volume, const Histogram& histogram,
+                                      const std::vector<PresetEntry>& builtIns) {
+  auto builtIn = [&](const char* name) -> const PresetEntry* {
+    for (const auto& p : builtIns) {
+      if (p.name == name) {
+        return &p;
+      }
+    }
+    return nullptr;
+  };
+  auto pick = [&](const char* name, const std::string& reason) -> std::optional<DefaultChoice> {
+    if (const PresetEntry* p = builtIn(name)) {
+      TransferFunction tf = p->tf;
+      tf.markChanged();
+      return DefaultChoice{tf, std::string(name) + " (" + reason + ")"};
+    }
+    return std::nullopt;
+  };
+  std::optional<DefaultChoice> choice;
+  const bool integers = volume.type != VoxelType::Float32;
+  if (volume.source.rfind("synthetic:marschner-lobb", 0) == 0) {
+    choice = pick("Marschner-Lobb band", "the Marschner-Lobb test signal");
+  } else if (volume.modality == "CT") {
+    choice = pick("CT skin + bone", "modality CT");
+  } else if (integers && volume.range[0] <= -900.0 && volume.range[1] >= 1000.0) {
+    choice = pick("CT skin + bone", "a Hounsfield-like value range");
+  } else if (volume.modality == "MR") {
+    choice = pick("MRI head", "modality MR");
+  }
+  if (choice) {
+    return *choice;
+  }
+  double lo = percentile(histogram, 0.01);
+  double hi = percentile(histogram, 0.99);
+  if (!(hi > lo)) {
+    lo = volume.range[0];
+    hi = volume.range[1];
+  }
+  return {TransferFunction::defaultRamp(lo, hi), "grey ramp over the 1-99 % range of the values"};
 }
 
 void applyPreset(const PresetEntry& entry, TransferFunction& tf, double lo, double hi) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/volume.h"
 
 namespace tfs {
 
@@ -25,6 +26,17 @@ std::vector<PresetEntry> builtInPresets();
 /// ("file: problem") and skipped.
 std::vector<PresetEntry> scanPresetDir(const std::filesystem::path& dir,
                                        std::vector<std::string>& errors);
+
+/// The transfer function a volume opens with when the user has not picked one, and why (shown
+/// to the user): the band for the Marschner-Lobb signal; "CT skin + bone" for modality CT or a
+/// Hounsfield-like range (integers from <= -900 to >= 1000); "MRI head" for modality MR; else a
+/// grey ramp over the histogram's 1-99 % range.
+struct DefaultChoice {
+  TransferFunction tf;
+  std::string reason;
+};
+DefaultChoice defaultTransferFunction(const Volume& volume, const Histogram& histogram,
+                                      const std::vector<PresetEntry>& builtIns);
 
 /// Applies `entry` to `tf`: the whole TF, or only its colour curve for a colour map (the colour
 /// map's normalized x is mapped onto the x span of `tf`'s opacity curve, or [lo, hi]).

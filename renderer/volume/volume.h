@@ -34,6 +34,7 @@ struct Volume {
   std::vector<std::uint8_t> data;
   std::string
       source;  ///< where it came from (file path or synthetic spec), for messages and titles
+  std::string modality;  ///< what the file says it is ("CT", "MR", ...); empty when it does not
 
   std::size_t voxelCount() const {
     return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *

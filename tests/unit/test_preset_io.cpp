@@ -2,11 +2,13 @@
 // save.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <set>
 
 #include "renderer/core/error.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/tf/preset_library.h"
+#include "renderer/volume/synthetic.h"
 #include "test_support.h"
 
 using namespace tfs;
@@ -227,4 +229,33 @@ TEST(PresetIo, ShadingTravelsWithThePreset) {
       "color": [{"x": 0, "rgb": [1, 1, 1]}], "opacity": [{"x": 0, "alpha": 0.5}],
       "shading": {"shininess": 0}})"),
                  "shading.shininess: expected a number > 0");
+}
+
+TEST(PresetLibrary, TheDefaultTfFollowsWhatTheFileSays) {
+  const auto builtIns = builtInPresets();
+  Volume ct;
+  ct.dims = {4, 1, 1};
+  ct.type = VoxelType::Int16;
+  ct.data.resize(ct.byteSize());
+  const std::int16_t hu[4] = {-1024, 0, 400, 2000};
+  std::memcpy(ct.data.data(), hu, sizeof hu);
+  ct.updateRange();
+  const Histogram h = computeHistogram(ct, 64);
+  EXPECT_EQ(defaultTransferFunction(ct, h, builtIns).reason,
+            "CT skin + bone (a Hounsfield-like value range)");
+  ct.modality = "CT";
+  EXPECT_EQ(defaultTransferFunction(ct, h, builtIns).reason, "CT skin + bone (modality CT)");
+  ct.modality = "MR";
+  ct.range = {0.0, 800.0};
+  EXPECT_EQ(defaultTransferFunction(ct, h, builtIns).reason, "MRI head (modality MR)");
+  const Volume ml = makeSynthetic("synthetic:marschner-lobb:8");
+  EXPECT_EQ(defaultTransferFunction(ml, computeHistogram(ml, 64), builtIns).tf.name,
+            "Marschner-Lobb band");
+  // Anything else: a grey ramp over the 1-99 % range, not the extremes.
+  Volume f = makeSynthetic("synthetic:sphere:16");
+  const Histogram fh = computeHistogram(f, 512);
+  const DefaultChoice grey = defaultTransferFunction(f, fh, builtIns);
+  EXPECT_EQ(grey.reason, "grey ramp over the 1-99 % range of the values");
+  EXPECT_GT(grey.tf.opacity.front().x, f.range[0]);
+  EXPECT_LT(grey.tf.opacity.back().x, f.range[1]);
 }

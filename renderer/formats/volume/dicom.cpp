@@ -36,6 +36,7 @@ struct DicomSlice {
   double origin[3] = {0, 0, 0};
   double normal[3] = {0, 0, 1};
   double cosines[6] = {1, 0, 0, 0, 1, 0};  ///< Image Orientation (Patient): row, then column
+  std::string modality;                    ///< (0008,0060)
   double slope = 1.0;
   double intercept = 0.0;
   gdcm::PixelFormat format;
@@ -60,6 +61,13 @@ DicomSlice readDicomHeader(const std::string& path, gdcm::ImageReader& reader) {
     s.origin[a] = o[a];
   }
   std::copy(dc, dc + 6, s.cosines);
+  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  const gdcm::Tag modality(0x0008, 0x0060);
+  if (ds.FindDataElement(modality)) {
+    if (const gdcm::ByteValue* bv = ds.GetDataElement(modality).GetByteValue(); bv != nullptr) {
+      s.modality = trim(std::string(bv->GetPointer(), bv->GetLength()));
+    }
+  }
   s.normal[0] = dc[1] * dc[5] - dc[2] * dc[4];
   s.normal[1] = dc[2] * dc[3] - dc[0] * dc[5];
   s.normal[2] = dc[0] * dc[4] - dc[1] * dc[3];
@@ -211,6 +219,7 @@ Volume loadDicom(const std::string& path, LoadControl* control) {
   const DicomSlice& first = slices.front();
   v.type = dicomType(first.format, first.path);
   v.slope = first.slope;
+  v.modality = first.modality;
   v.intercept = first.intercept;
   if (slices.size() == 1) {
     // One file: a single slice or a multi-frame image.

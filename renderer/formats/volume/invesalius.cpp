@@ -83,6 +83,7 @@ Volume loadInVesalius(const std::string& pathIn, LoadControl* control) {
   raw.spacing = {sp[0], sp[1], sp[2]};
   Volume v = loadRaw((plist.parent_path() / file).string(), raw, control);
   v.source = pathIn;
+  v.modality = trim(valueOf(root, "modality").text().get());
   return v;
 }
 
