@@ -1,6 +1,8 @@
 // ImGui file browser.
 #include "ui/file_dialog.h"
 
+#include "renderer/core/text_util.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -10,19 +12,6 @@
 
 namespace tfs::ui {
 namespace fs = std::filesystem;
-
-namespace {
-std::string lowerExt(const fs::path& p) {
-  std::string name = p.filename().string();
-  std::transform(name.begin(), name.end(), name.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (name.size() > 7 && name.ends_with(".nii.gz")) {
-    return ".nii.gz";
-  }
-  const auto dot = name.rfind('.');
-  return dot == std::string::npos ? "" : name.substr(dot);
-}
-}  // namespace
 
 void FileDialog::open(const std::string& title, Mode mode, const fs::path& dir,
                       std::vector<std::string> extensions, const std::string& fileName) {
@@ -51,8 +40,8 @@ void FileDialog::refresh() {
     std::error_code ec2;
     const bool isDir = e.is_directory(ec2);
     if (!isDir && !showAll_ && !extensions_.empty() &&
-        std::find(extensions_.begin(), extensions_.end(), lowerExt(e.path())) ==
-            extensions_.end()) {
+        std::find(extensions_.begin(), extensions_.end(),
+                  detail::lowerExtension(e.path().string())) == extensions_.end()) {
       continue;
     }
     entries_.push_back(e);
@@ -73,7 +62,7 @@ void FileDialog::refresh() {
             });
 }
 
-bool FileDialog::chosenIsRaw() const { return lowerExt(fs::path(fileName_)) == ".raw"; }
+bool FileDialog::chosenIsRaw() const { return detail::lowerExtension(fileName_) == ".raw"; }
 
 bool FileDialog::draw(std::string& chosen) {
   if (!open_) {

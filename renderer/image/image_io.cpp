@@ -10,21 +10,13 @@
 #include <memory>
 
 #include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
 
-namespace {
-std::string lowerExt(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-}  // namespace
-
 void writeImage(const std::string& path, int width, int height, const std::vector<float>& rgba) {
-  const std::string ext = lowerExt(path);
+  const std::string ext = detail::lowerExtension(path);
   const bool isFloat = ext == ".exr" || ext == ".tif" || ext == ".tiff";
   // Keep the extension on the temporary name: OpenImageIO picks the writer from it.
   const fs::path target(path);
