@@ -241,6 +241,21 @@ TEST(InVesalius, MainPlistAndMatrix) {
   EXPECT_EQ(v.dims, (std::array<int, 3>{2, 2, 2}));
   EXPECT_DOUBLE_EQ(v.spacing.z, 1.5);
   EXPECT_DOUBLE_EQ(v.value(1, 1, 1), 3000.0);
+  EXPECT_FALSE(v.oriented) << "no acquisition plane recorded: voxel axes";
+  test::writeText(dir / "main.plist", R"(<?xml version="1.0" encoding="UTF-8"?>
+<plist version="1.0"><dict>
+  <key>matrix</key><dict><key>dtype</key><string>int16</string><key>filename</key><string>matrix.dat</string>
+  <key>shape</key><array><integer>2</integer><integer>2</integer><integer>2</integer></array></dict>
+  <key>orientation</key><integer>1</integer>
+  <key>spacing</key><array><real>0.9</real><real>0.9</real><real>1.5</real></array>
+</dict></plist>)");
+  const Volume axial = loadInVesalius(dir.string());
+  ASSERT_TRUE(axial.oriented);
+  // Axial: i -> patient left, j -> anterior (InVesalius stores rows flipped), k -> superior.
+  EXPECT_EQ(axial.directions[0], glm::dvec3(1, 0, 0));
+  EXPECT_EQ(axial.directions[1], glm::dvec3(0, -1, 0));
+  EXPECT_EQ(axial.directions[2], glm::dvec3(0, 0, 1));
+  expectContains(axial.orientation, "InVesalius axial");
   test::writeText(dir / "main.plist",
                   "<plist><dict><key>name</key><string>x</string></dict></plist>");
   expectContains(messageOf<InputError>([&] { loadInVesalius(dir.string()); }),

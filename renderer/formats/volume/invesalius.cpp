@@ -84,6 +84,17 @@ Volume loadInVesalius(const std::string& pathIn, LoadControl* control) {
   Volume v = loadRaw((plist.parent_path() / file).string(), raw, control);
   v.source = pathIn;
   v.modality = trim(valueOf(root, "modality").text().get());
+  // The plist keeps no position or direction cosines, only InVesalius's acquisition plane
+  // (1 axial, 2 coronal, 3 sagittal). For an axial project the slices run foot to head and
+  // InVesalius stores each image flipped top to bottom (the head CT sample shows it: voxel j
+  // points to the face, k to the crown), so the axes are L, A, S: LPS with the row axis negated,
+  // the column axis left as DICOM's usual row direction gives it. Other planes keep voxel axes.
+  if (trim(valueOf(root, "orientation").text().get()) == "1") {
+    v.oriented = true;
+    v.directions = glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+    v.origin = glm::dvec3(0.0);
+    v.orientation = "LPS assumed from InVesalius axial (orientation 1; no cosines recorded)";
+  }
   return v;
 }
 
