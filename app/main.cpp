@@ -191,7 +191,7 @@ int run(int argc, char** argv) {
   app::RenderOptions renderOpts;
   std::string out;
   auto* render = cli.add_subcommand("render", "Render a volume headless to an image file");
-  app::addRenderOptions(*render, renderOpts, true);
+  app::addRenderOptions(*render, renderOpts);
   render->add_option("-o,--output", out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")
       ->required();
 
@@ -201,7 +201,7 @@ int run(int argc, char** argv) {
   BenchOptions bench;
   auto* benchCmd =
       cli.add_subcommand("bench", "Time frames of the ray caster (median ms per frame)");
-  app::addRenderOptions(*benchCmd, benchOpts, true);
+  app::addRenderOptions(*benchCmd, benchOpts);
   benchCmd->add_option("--warmup", bench.warmup, "Untimed frames first")->capture_default_str();
   benchCmd->add_option("--frames", bench.frames, "Timed frames")->capture_default_str();
   benchCmd->add_option("--azimuth-step", bench.azimuthStep, "Degrees the camera turns per frame")

@@ -6,6 +6,7 @@
 
 #include "app/user_folders.h"
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/tf/preset_library.h"
 
@@ -13,8 +14,6 @@ namespace tfs::app {
 using nlohmann::json;
 
 namespace {
-json vec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
-
 template <typename T>
 void get(const json& j, const char* key, T& out) {
   auto it = j.find(key);
@@ -37,30 +36,9 @@ void getVec3(const json& j, const char* key, glm::dvec3& out) {
 }  // namespace
 
 json toJson(const Persisted& p) {
-  const RenderSettings& s = p.settings;
-  json settings = {
-      {"mode", nameOf(kRenderModeNames, s.mode)},
-      {"step", s.step},
-      {"compositing", nameOf(kCompositingNames, s.compositing)},
-      {"earlyTermination", s.earlyTermination},
-      {"ertThreshold", s.ertThreshold},
-      {"opacityCorrection", s.opacityCorrection},
-      {"associated", s.associated},
-      {"jitter", s.jitter},
-      {"exactFiltering", s.exactFiltering},
-      {"background", vec3(s.background)},
-      {"shading",
-       {{"enabled", s.shading.enabled},
-        {"ambient", s.shading.ambient},
-        {"diffuse", s.shading.diffuse},
-        {"specular", s.shading.specular},
-        {"shininess", s.shading.shininess}}},
-  };
-  json camera = {{"projection", nameOf(kProjectionNames, p.camera.projection)},
-                 {"azimuth", p.camera.azimuth},
-                 {"elevation", p.camera.elevation},
-                 {"zoom", p.camera.zoom},
-                 {"pan", json::array({p.camera.pan.x, p.camera.pan.y})}};
+  // The same objects as a scene's "render" and "camera" (DESIGN.md §5).
+  const json settings = renderSettingsToJson(p.settings);
+  const json camera = cameraToJson(p.camera);
   json compare = {{"enabled", p.compare.enabled},
                   {"what", compareName(p.compare.what)},
                   {"heatmap", p.compare.heatmap},

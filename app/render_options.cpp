@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 
@@ -67,13 +68,15 @@ void addShadingOptions(CLI::App& cmd, RenderOptions& o) {
 
 }  // namespace
 
-void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired) {
+void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
+  o.command = &cmd;
   // The formats come from loadVolume's own table, so the help cannot fall behind it.
-  auto* vol = cmd.add_option("VOLUME", o.volume,
-                             "Volume: a file, folder or glob: " + volumeFormatSummary());
-  if (volumeRequired) {
-    vol->required();
-  }
+  cmd.add_option(
+      "VOLUME", o.volume,
+      "Volume: a file, folder or glob (may be left out with --scene): " + volumeFormatSummary());
+  cmd.add_option("--scene", o.scenePath,
+                 "Scene file (tfstudio.scene): its volume, TF, settings, camera and size; the "
+                 "flags given beside it override its values");
   cmd.add_option(
       "--tf", o.tfPath,
       "Transfer function: tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, "
@@ -253,29 +256,130 @@ TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& v
   return tf;
 }
 
+namespace {
+
+bool given(const RenderOptions& o, const char* flag) {
+  return o.command != nullptr && o.command->count(flag) > 0;
+}
+
+/// Where the command line leaves shading open, the preset's holds (DESIGN.md §4).
+void takePresetShading(const RenderOptions& o, const Shading& preset, Shading& s) {
+  if (o.shading.empty()) {
+    s.enabled = preset.enabled;
+  }
+  const std::array<std::pair<double*, double>, 4> terms{{{&s.ambient, preset.ambient},
+                                                         {&s.diffuse, preset.diffuse},
+                                                         {&s.specular, preset.specular},
+                                                         {&s.shininess, preset.shininess}}};
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    if (o.shadingTermOpts[i] == nullptr || o.shadingTermOpts[i]->count() == 0) {
+      *terms[i].first = terms[i].second;
+    }
+  }
+}
+
+/// The settings a flag sets, copied from the flags' settings into the scene's where it was given.
+struct SettingFlag {
+  const char* flag;
+  void (*apply)(RenderSettings& to, const RenderSettings& from);
+};
+constexpr std::array<SettingFlag, 17> kSettingFlags{{
+    {"--step", [](RenderSettings& t, const RenderSettings& f) { t.step = f.step; }},
+    {"--reference-step",
+     [](RenderSettings& t, const RenderSettings& f) { t.referenceStep = f.referenceStep; }},
+    {"--compositing",
+     [](RenderSettings& t, const RenderSettings& f) { t.compositing = f.compositing; }},
+    {"--early-termination",
+     [](RenderSettings& t, const RenderSettings& f) { t.earlyTermination = f.earlyTermination; }},
+    {"--ert-threshold",
+     [](RenderSettings& t, const RenderSettings& f) { t.ertThreshold = f.ertThreshold; }},
+    {"--opacity-correction",
+     [](RenderSettings& t, const RenderSettings& f) { t.opacityCorrection = f.opacityCorrection; }},
+    {"--associated",
+     [](RenderSettings& t, const RenderSettings& f) { t.associated = f.associated; }},
+    {"--jitter", [](RenderSettings& t, const RenderSettings& f) { t.jitter = f.jitter; }},
+    {"--filtering",
+     [](RenderSettings& t, const RenderSettings& f) { t.exactFiltering = f.exactFiltering; }},
+    {"--skipping", [](RenderSettings& t,
+                      const RenderSettings& f) { t.emptySpaceSkipping = f.emptySpaceSkipping; }},
+    {"--background",
+     [](RenderSettings& t, const RenderSettings& f) { t.background = f.background; }},
+    {"--mode", [](RenderSettings& t, const RenderSettings& f) { t.mode = f.mode; }},
+    {"--shading",
+     [](RenderSettings& t, const RenderSettings& f) { t.shading.enabled = f.shading.enabled; }},
+    {"--ambient",
+     [](RenderSettings& t, const RenderSettings& f) { t.shading.ambient = f.shading.ambient; }},
+    {"--diffuse",
+     [](RenderSettings& t, const RenderSettings& f) { t.shading.diffuse = f.shading.diffuse; }},
+    {"--specular",
+     [](RenderSettings& t, const RenderSettings& f) { t.shading.specular = f.shading.specular; }},
+    {"--shininess",
+     [](RenderSettings& t, const RenderSettings& f) { t.shading.shininess = f.shading.shininess; }},
+}};
+
+ResolvedRender resolveSceneRender(const RenderOptions& o) {
+  const Scene scene = loadScene(o.scenePath);
+  ResolvedRender r;
+  // Every flag is validated, given or not; only the given ones override the scene.
+  const RenderSettings flags = resolveSettings(o);
+  const Camera flagCamera = cameraFromOptions(o);
+  r.settings = scene.settings;
+  for (const auto& f : kSettingFlags) {
+    if (given(o, f.flag)) {
+      f.apply(r.settings, flags);
+    }
+  }
+  r.camera = scene.camera;
+  if (given(o, "--projection")) {
+    r.camera.projection = flagCamera.projection;
+  }
+  if (given(o, "--azimuth") || given(o, "--view")) {
+    r.camera.azimuth = flagCamera.azimuth;
+  }
+  if (given(o, "--elevation") || given(o, "--view")) {
+    r.camera.elevation = flagCamera.elevation;
+  }
+  if (given(o, "--zoom")) {
+    r.camera.zoom = flagCamera.zoom;
+  }
+  r.width = scene.width;
+  r.height = scene.height;
+  if (given(o, "--size")) {
+    parseSize(o.size, r.width, r.height);
+  }
+  if (!o.volume.empty()) {
+    r.volume = loadVolume(o.volume, resolveRaw(o));
+  } else if (!scene.volume.path.empty()) {
+    const auto raw = (o.rawDims.empty() && o.rawType.empty()) ? scene.volume.raw : resolveRaw(o);
+    r.volume = loadVolume(resolveSceneVolume(scene.volume.path, o.scenePath), raw);
+  } else {
+    throw InputError(o.scenePath + ": volume.path: missing, and no VOLUME on the command line");
+  }
+  if (!o.tfPath.empty() || !scene.tf) {
+    r.tf = resolveTransferFunction(o, r.volume);
+  } else {
+    r.tf = *scene.tf;
+  }
+  return r;
+}
+
+}  // namespace
+
 ResolvedRender resolveRender(const RenderOptions& o) {
+  if (!o.scenePath.empty()) {
+    return resolveSceneRender(o);
+  }
+  if (o.volume.empty()) {
+    throw InputError("VOLUME is required (a file, folder, glob or synthetic:...), or --scene FILE");
+  }
   ResolvedRender r;
   parseSize(o.size, r.width, r.height);
   r.settings = resolveSettings(o);
   r.camera = cameraFromOptions(o);
   r.volume = loadVolume(o.volume, resolveRaw(o));
   r.tf = resolveTransferFunction(o, r.volume);
-  // The preset's shading, where the command line leaves it open.
   if (r.tf.shading) {
-    const Shading& p = *r.tf.shading;
-    Shading& s = r.settings.shading;
-    if (o.shading.empty()) {
-      s.enabled = p.enabled;
-    }
-    const std::array<std::pair<double*, double>, 4> terms{{{&s.ambient, p.ambient},
-                                                           {&s.diffuse, p.diffuse},
-                                                           {&s.specular, p.specular},
-                                                           {&s.shininess, p.shininess}}};
-    for (std::size_t i = 0; i < terms.size(); ++i) {
-      if (o.shadingTermOpts[i] == nullptr || o.shadingTermOpts[i]->count() == 0) {
-        *terms[i].first = terms[i].second;
-      }
-    }
+    takePresetShading(o, *r.tf.shading, r.settings.shading);
   }
   return r;
 }

@@ -47,6 +47,9 @@ struct RenderOptions {
   std::string rawSpacing = "1,1,1";
   bool rawBigEndian = false;
   bool opaque = false;
+  std::string scenePath;  ///< --scene: the scene's values, with the flags given overriding them
+
+  const CLI::App* command = nullptr;  ///< the command parsed into these options (which were given)
 
   CLI::Option* earlyTerminationOpt = nullptr;
   /// --ambient, --diffuse, --specular, --shininess: given ones override the preset's.
@@ -54,8 +57,8 @@ struct RenderOptions {
   CLI::Option* ertThresholdOpt = nullptr;
 };
 
-/// Adds the render options to `cmd`; `volumeRequired` for render/bench, optional for the GUI.
-void addRenderOptions(CLI::App& cmd, RenderOptions& o, bool volumeRequired);
+/// Adds the render options to `cmd` (VOLUME may be left out when --scene names one).
+void addRenderOptions(CLI::App& cmd, RenderOptions& o);
 
 /// Resolved inputs of a render. Throws InputError on a bad value (naming the option).
 struct ResolvedRender {
@@ -72,6 +75,8 @@ void parseSize(const std::string& text, int& width, int& height);
 std::optional<RawSpec> resolveRaw(const RenderOptions& o);
 /// Loads --tf (or makes the default ramp over the volume's range).
 TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& volume);
+/// The render the options describe: from the flags alone, or (--scene) from the scene file with
+/// every flag given on the command line overriding the scene's value (DESIGN.md §4, §5).
 ResolvedRender resolveRender(const RenderOptions& o);
 
 }  // namespace tfs::app

@@ -3,6 +3,7 @@
 # (README "Layout"); headers sit beside their sources and are included from the project root
 # ("renderer/volume/volume.h").
 add_library(tfs_renderer STATIC
+  formats/scene/scene_io.cpp
   formats/tf/import_util.cpp
   formats/tf/paraview.cpp
   formats/tf/preset_io.cpp

@@ -43,8 +43,11 @@ std::string typeName(const json& j) {
 
 struct Ctx {
   const std::string& file;
+  const std::string& prefix;  ///< where the preset sits in a larger document ("" at the top)
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw InputError(file + ": " + path + ": " + what);
+    const std::string at =
+        prefix.empty() ? path : (path == "(document)" ? prefix : prefix + "." + path);
+    throw InputError(file + ": " + at + ": " + what);
   }
   double number(const json& j, const std::string& path) const {
     if (!j.is_number()) {
@@ -161,7 +164,12 @@ void readShading(const Ctx& ctx, const json& doc, TransferFunction& tf) {
 }
 
 TransferFunction presetFromJson(const json& doc, const std::string& file) {
-  const Ctx ctx{file};
+  return presetFromJson(doc, file, "");
+}
+
+TransferFunction presetFromJson(const json& doc, const std::string& file,
+                                const std::string& jsonPath) {
+  const Ctx ctx{file, jsonPath};
   if (!doc.is_object()) {
     ctx.fail("(document)", "expected a JSON object, got " + typeName(doc));
   }
@@ -302,21 +310,23 @@ json presetToJson(const TransferFunction& tf) {
   return doc;
 }
 
-TransferFunction loadPreset(const std::string& path) {
+json loadJsonFile(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(path + ": cannot open preset: " + std::strerror(errno));
+    throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  json doc;
   try {
-    doc = json::parse(text);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(path + ": " + describeParseError(text, e));
   }
-  return presetFromJson(doc, path);
+}
+
+TransferFunction loadPreset(const std::string& path) {
+  return presetFromJson(loadJsonFile(path, "preset"), path);
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {

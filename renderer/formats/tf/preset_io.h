@@ -15,9 +15,16 @@ inline constexpr int kPresetVersion = 1;
 /// Parses a preset document. Throws InputError "FILE: PATH: problem" (e.g.
 /// "bone.json: opacity[3].alpha: expected a number in [0, 1], got 1.5") on any malformed field.
 TransferFunction presetFromJson(const nlohmann::json& doc, const std::string& file);
+/// The same for a preset object inside a larger document at `jsonPath` (e.g.
+/// "transferFunction"): errors read "FILE: transferFunction.opacity[3].alpha: ...".
+TransferFunction presetFromJson(const nlohmann::json& doc, const std::string& file,
+                                const std::string& jsonPath);
 /// The preset document for `tf`, unknown keys from its source included.
 nlohmann::json presetToJson(const TransferFunction& tf);
 
+/// Reads and parses a JSON file. Throws InputError "FILE: cannot open WHAT: reason" or "FILE:
+/// invalid JSON at line L, column C: ...".
+nlohmann::json loadJsonFile(const std::string& path, const std::string& what);
 /// Loads a preset file. Throws InputError naming the file and the problem (unreadable, bad JSON
 /// with its line and column, or a bad field).
 TransferFunction loadPreset(const std::string& path);

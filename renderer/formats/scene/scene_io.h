@@ -1,0 +1,64 @@
+// Scene files, format "tfstudio.scene", version 1 (DESIGN.md §5): one view complete enough to be
+// rendered again anywhere (the volume reference, the transfer function, every render setting, the
+// camera and the image size). The GUI saves and opens them; `tfstudio render --scene` renders them.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/formats/volume/volume_loader.h"
+#include "renderer/render/render_settings.h"
+#include "renderer/tf/transfer_function.h"
+
+namespace tfs {
+
+inline constexpr const char* kSceneFormat = "tfstudio.scene";
+inline constexpr int kSceneVersion = 1;
+
+struct SceneVolume {
+  /// As the file writes it: relative to the scene file's folder, absolute, or synthetic:...
+  std::string path;
+  std::optional<RawSpec> raw;  ///< a raw volume's layout ("raw" beside "path")
+};
+
+struct Scene {
+  SceneVolume volume;
+  /// Embedded, so that the scene stands alone; absent: the command line's --tf or the default.
+  std::optional<TransferFunction> tf;
+  RenderSettings settings;
+  Camera camera;
+  int width = 512;
+  int height = 512;
+  /// The document as loaded (an object, or null for a new scene). Saving starts from it, so the
+  /// keys this version does not know, at any level, survive a load and a save.
+  nlohmann::json document;
+};
+
+/// Parses a scene document. Missing keys take the CLI's defaults (DESIGN.md §4; a missing
+/// render.shading takes the TF's shading, else off). Throws InputError "FILE: JSON.PATH: problem".
+Scene sceneFromJson(const nlohmann::json& doc, const std::string& file);
+/// The scene's document: scene.document with every key this version knows written over.
+nlohmann::json sceneToJson(const Scene& scene);
+
+/// Loads a scene file (errors name the file and the JSON path).
+Scene loadScene(const std::string& path);
+/// Saves atomically (temporary file in the same folder, then rename). Throws Error.
+void saveScene(const Scene& scene, const std::string& path);
+
+/// The volume the scene at `sceneFile` names, as loadVolume takes it: synthetic and absolute
+/// paths as written; a relative path against the scene's folder, or, when nothing is there, against
+/// $TFS_SAMPLES_DIR (where scripts/fetch-samples puts the sample scans the repository's scenes
+/// use).
+std::string resolveSceneVolume(const std::string& volumePath, const std::string& sceneFile);
+/// The path to write for `volumePath` in a scene saved at `sceneFile`: relative to the scene's
+/// folder when the volume lies in it or below it, else absolute (synthetic specs as they are).
+std::string sceneRelativeVolume(const std::string& volumePath, const std::string& sceneFile);
+
+/// The "render" object of a scene (also what the GUI remembers between runs).
+nlohmann::json renderSettingsToJson(const RenderSettings& s);
+/// The "camera" object of a scene.
+nlohmann::json cameraToJson(const Camera& c);
+
+}  // namespace tfs
