@@ -114,6 +114,36 @@ compare_pixels differ mip_is_not_composite "$out/mip.exr" "$out/unshaded.exr"
 compare_pixels differ preset_brings_its_shading "$out/preset_shaded.exr" "$out/preset_unshaded.exr"
 compare_pixels same given_terms_override_the_preset "$out/preset_ambient_1.exr" "$out/preset_unshaded.exr"
 compare_pixels same view_overrides_azimuth "$out/view_left.exr" "$out/angles_left.exr"
+# Scene files (DESIGN.md §5): a scene renders what the same flags render, and flags given beside
+# --scene override its values.
+cat > "$out/view.scene.json" <<EOF
+{"format": "tfstudio.scene", "version": 1, "volume": {"path": "synthetic:marschner-lobb:24"},
+ "transferFunction": $(cat "$band"),
+ "render": {"step": 0.7, "shading": {"enabled": true, "ambient": 0.2}, "background": [0.1, 0.2, 0.3]},
+ "camera": {"azimuth": 15, "elevation": -10, "zoom": 1.2}, "image": {"width": 24, "height": 20}}
+EOF
+check scene 0 "" -- "$bin" render --scene "$out/view.scene.json" -o "$out/scene.exr"
+check scene_flags 0 "" -- "$bin" render synthetic:marschner-lobb:24 --tf "$band" --step 0.7 --shading on \
+  --ambient 0.2 --background 0.1,0.2,0.3 --azimuth 15 --elevation -10 --zoom 1.2 --size 24x20 -o "$out/scene_flags.exr"
+check scene_override 0 "" -- "$bin" render --scene "$out/view.scene.json" --azimuth 40 --shading off \
+  --size 24x24 -o "$out/scene_override.exr"
+check scene_override_flags 0 "" -- "$bin" render synthetic:marschner-lobb:24 --tf "$band" --step 0.7 \
+  --background 0.1,0.2,0.3 --azimuth 40 --elevation -10 --zoom 1.2 --size 24x24 -o "$out/scene_override_flags.exr"
+echo '{"format": "tfstudio.scene", "version": 1, "render": {"step": "fine"}}' > "$out/bad.scene.json"
+check bad_scene 2 "bad.scene.json: render.step: expected a number" -- "$bin" render synthetic:sphere:8 \
+  --scene "$out/bad.scene.json" -o "$out/x.png"
+check no_volume 2 "VOLUME is required" -- "$bin" render -o "$out/x.png"
+same_image() {  # same_image NAME A B: every channel of every pixel within 1e-6
+  local d
+  d=$("$probe" --max-diff "$2" "$3") || d=unreadable
+  if python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 1e-6 else 1)" "$d" 2> /dev/null; then
+    echo "ok   $1: max difference $d"; pass=$((pass + 1))
+  else
+    echo "FAIL $1: max difference $d"; fails=$((fails + 1))
+  fi
+}
+same_image scene_is_its_flags "$out/scene.exr" "$out/scene_flags.exr"
+same_image flags_override_the_scene "$out/scene_override.exr" "$out/scene_override_flags.exr"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
 if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then
