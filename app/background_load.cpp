@@ -32,6 +32,7 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
   job.result = std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_] {
     LoadedVolume out;
     out.volume = loadVolume(spec, raw, control.get());
+    out.raw = raw;
     out.histogram = computeHistogram(out.volume, 512);
     out.blocks = computeBlockRanges(out.volume);
     if (control->cancel) {

@@ -24,6 +24,7 @@ struct LoadedVolume {
   Histogram histogram;
   BlockRanges blocks;
   std::optional<VolumeTexture> texture;  ///< made on the worker when the app can; else empty
+  std::optional<RawSpec> raw;            ///< the raw layout it was read with, if any
   double seconds = 0.0;                  ///< time from start() to the result
 };
 

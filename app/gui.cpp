@@ -104,7 +104,7 @@ int runGui(const GuiOptions& options) {
     glfwSetWindowUserPointer(window, &app);
     glfwSetDropCallback(window, dropCallback);
     std::string volume = options.volume;
-    if (volume.empty()) {
+    if (volume.empty() && options.scene.empty()) {
       volume = !persisted.lastVolume.empty() && fs::exists(persisted.lastVolume)
                    ? persisted.lastVolume
                    : kDefaultVolume;

@@ -42,14 +42,21 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
 }
 
 void App::initialLoad(const std::string& volume, const std::string& tfPath) {
-  loading_.start(volume);
+  if (!options_.scene.empty()) {
+    openScene(options_.scene, volume);
+  } else {
+    loading_.start(volume);
+  }
   if (!tfPath.empty()) {
     loadPresetFile(tfPath);
-    if (showError_ && !options_.screenshot.empty()) {
-      std::cerr << "error: " << error_ << "\n";
-      exitCode_ = 2;
-      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    if (pendingScene_) {
+      pendingScene_->tf.reset();  // --tf beside --scene replaces the scene's TF
     }
+  }
+  if (showError_ && !options_.screenshot.empty()) {
+    std::cerr << "error: " << error_ << "\n";
+    exitCode_ = 2;
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
   }
 }
 
@@ -121,10 +128,12 @@ void App::pollLoad() {
   try {
     loaded = loading_.poll();
   } catch (const LoadCancelled&) {
+    pendingScene_.reset();
     message_ = "load cancelled";
     messageUntil_ = glfwGetTime() + 3.0;
     return;
   } catch (const std::exception& e) {
+    pendingScene_.reset();
     showError(e.what());
     if (!options_.screenshot.empty()) {
       std::cerr << "error: " << e.what() << "\n";
@@ -145,17 +154,24 @@ void App::pollLoad() {
   } else {
     caster_.setVolume(*v, std::move(loaded->blocks));
   }
-  // Patient data opens in the anterior view (DESIGN.md §2) when it is new to this session.
-  if (v->oriented && (!volume_ || volume_->source != v->source)) {
+  const bool fromScene = pendingScene_ && pendingSceneSpec_ == spec;
+  // Patient data opens in the anterior view (DESIGN.md §2) when it is new to this session (a
+  // scene brings its own camera).
+  if (!fromScene && v->oriented && (!volume_ || volume_->source != v->source)) {
     p_.camera.azimuth = 0.0;
     p_.camera.elevation = 0.0;
     p_.camera.pan = {0.0, 0.0};
   }
   volume_ = v;
+  volumeSpec_ = spec;
+  volumeRaw_ = loaded->raw;
   histogram_ = std::move(loaded->histogram);
-  if (tfIsDefault_) {
+  if (fromScene) {
+    applyScene(*pendingScene_);
+  } else if (tfIsDefault_) {
     chooseDefaultTf();
   }
+  pendingScene_.reset();
   editor_.viewSet = false;
   forceInvalidate_ = true;
   if (spec.rfind("synthetic:", 0) != 0) {
@@ -252,6 +268,10 @@ void App::afterFrame() {
   const ImGuiIO& io = ImGui::GetIO();
   if (!options_.screenshot.empty() && fullFrames_ >= options_.frames && !loading_.active()) {
     try {
+      if (!options_.saveScene.empty()) {
+        saveSceneTo(options_.saveScene);
+        std::cout << "wrote " << options_.saveScene << "\n";
+      }
       saveScreenshot(options_.screenshot);
       std::cout << "wrote " << options_.screenshot << "\n";
       std::cout << "layout: view " << view_.x << " " << view_.y << " " << view_.w << " " << view_.h

@@ -18,6 +18,7 @@
 #include "app/background_load.h"
 #include "app/gui.h"
 #include "app/persist.h"
+#include "renderer/formats/scene/scene_io.h"
 #include "renderer/render/compare_view.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/tf/preset_library.h"
@@ -56,6 +57,18 @@ class App {
   void prepareTexture(LoadedVolume& loaded);
   void chooseDefaultTf();
   void loadPresetFile(const std::string& path);
+
+  // gui_scene.cpp: scene files (DESIGN.md §5)
+  /// Starts loading the scene's volume (or `volumeOverride`); the scene's TF, settings and camera
+  /// apply when the volume lands, so a failure anywhere keeps the current state. Errors shown.
+  void openScene(const std::string& path, const std::string& volumeOverride = "");
+  /// Applies the scene whose volume just landed.
+  void applyScene(const Scene& scene);
+  /// Saves the view as a scene (atomic); throws on failure.
+  void saveSceneTo(const std::string& path);
+  void openSceneDialog();
+  void openSaveSceneDialog();
+  void drawSceneMenuItems();
   void rescanUserPresets(bool force);
   void saveScreenshot(const std::string& path);
   void writeFrameLog();
@@ -94,6 +107,11 @@ class App {
   double lastPresetScan_ = 0.0;
   std::string presetDirStamp_;  ///< names, sizes and times of the user's preset files
   std::string presetPath_;
+  std::string volumeSpec_;             ///< what the volume on show was loaded from
+  std::optional<RawSpec> volumeRaw_;   ///< its raw layout, when it is a raw file
+  std::optional<Scene> pendingScene_;  ///< applies when the load of pendingSceneSpec_ lands
+  std::string pendingSceneSpec_;
+  nlohmann::json sceneDocument_;  ///< the last scene opened (its unknown keys are kept)
 
   GLFWwindow* uploadWindow_;
   std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context
@@ -111,7 +129,9 @@ class App {
     OpenVolume,
     LoadPreset,
     SavePreset,
-    ExportTf
+    ExportTf,
+    OpenScene,
+    SaveScene
   } dialogPurpose_ = DialogPurpose::None;
 
   // change tracking

@@ -61,6 +61,8 @@ void App::drawMenu() {
       openSavePresetDialog();
     }
     ImGui::Separator();
+    drawSceneMenuItems();
+    ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) {
       wantScreenshot_ = true;
     }
@@ -319,6 +321,22 @@ void App::onDialogChosen(const std::string& chosen) {
         exportTransferFunction(tf_, chosen, volume_ ? volume_->range[0] : 0.0,
                                volume_ ? volume_->range[1] : 1.0);
         message_ = "exported " + chosen;
+        messageUntil_ = glfwGetTime() + 3.0;
+      } catch (const std::exception& e) {
+        showError(e.what());
+      }
+      break;
+    case DialogPurpose::OpenScene:
+      openScene(chosen);
+      break;
+    case DialogPurpose::SaveScene:
+      try {
+        std::string path = chosen;
+        if (fs::path(path).extension() != ".json") {
+          path += ".json";
+        }
+        saveSceneTo(path);
+        message_ = "saved scene " + path;
         messageUntil_ = glfwGetTime() + 3.0;
       } catch (const std::exception& e) {
         showError(e.what());

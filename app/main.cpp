@@ -160,6 +160,12 @@ int runGuiCommand(int argc, char** argv) {
       ->check(CLI::IsMember({"compositing", "association", "opacity-correction",
                              "early-termination", "filtering", "step"}));
   cli.add_flag("--heatmap", o.heatmap, "With --compare: show the difference heat map");
+  cli.add_option("--scene", o.scene,
+                 "Open this scene file (its volume, TF, settings and camera; VOLUME, when given, "
+                 "replaces its volume and --tf its TF)");
+  cli.add_option("--save-scene", o.saveScene,
+                 "With --screenshot: also save the view as a scene file (for `tfstudio render "
+                 "--scene`)");
   cli.add_option("--frame-log", o.frameLog,
                  "Write each frame's time and state to this file (for measurements)");
   try {

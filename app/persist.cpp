@@ -1,6 +1,7 @@
 // GUI state persistence.
 #include "app/persist.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -51,7 +52,8 @@ json toJson(const Persisted& p) {
       {"settings", settings},
       {"camera", camera},
       {"compare", compare},
-      {"lastVolume", p.lastVolume}};
+      {"lastVolume", p.lastVolume},
+      {"recentScenes", p.recentScenes}};
 }
 
 Persisted persistedFromJson(const json& j) {
@@ -133,7 +135,22 @@ Persisted persistedFromJson(const json& j) {
     get(*c, "heatScale", p.compare.heatScale);
   }
   get(j, "lastVolume", p.lastVolume);
+  if (auto r = j.find("recentScenes"); r != j.end() && r->is_array()) {
+    for (const auto& e : *r) {
+      if (e.is_string() && p.recentScenes.size() < kMaxRecentScenes) {
+        p.recentScenes.push_back(e.get<std::string>());
+      }
+    }
+  }
   return p;
+}
+
+void rememberRecent(std::vector<std::string>& recent, const std::string& path) {
+  recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
+  recent.insert(recent.begin(), path);
+  if (recent.size() > kMaxRecentScenes) {
+    recent.resize(kMaxRecentScenes);
+  }
 }
 
 Persisted loadPersisted(std::string& warning) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +23,11 @@ struct Persisted {
   Camera camera;
   ui::CompareState compare;
   std::string lastVolume;
+  std::vector<std::string> recentScenes;  ///< newest first, at most kMaxRecentScenes
 };
+inline constexpr std::size_t kMaxRecentScenes = 8;
+/// Puts `path` first in `recent` (once), keeping at most kMaxRecentScenes.
+void rememberRecent(std::vector<std::string>& recent, const std::string& path);
 
 nlohmann::json toJson(const Persisted& p);
 /// Reads what it understands and keeps defaults for the rest (an old or hand-edited file

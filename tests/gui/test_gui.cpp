@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -138,4 +139,86 @@ TEST(Gui, ExceptionInAFrameIsShownAndTheAppKeepsRunning) {
   EXPECT_NE(log.find("error (shown in the window): injected test failure"), std::string::npos)
       << log;
   EXPECT_TRUE(fs::exists(png)) << log;
+}
+
+// DESIGN.md §5: the view the GUI shows at full quality and the CLI's render of the scene saved
+// from it are the same image. The GUI opens a scene (shading, jitter, an oblique camera), saves
+// its view as a scene, and the CLI renders that; the view region of the screenshot must match
+// within 1/255 per channel (the orientation marker's corner left out).
+TEST(Gui, SceneSavedFromTheGuiRendersTheSameImageInTheCli) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "scene";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  {
+    std::ofstream in(out / "in.scene.json");
+    in << R"({"format": "tfstudio.scene", "version": 1,
+      "volume": {"path": "synthetic:marschner-lobb:40"},
+      "transferFunction": {"space": "normalized", "referenceStep": 1,
+        "color": [{"x": 0, "rgb": [0.2, 0.5, 1]}, {"x": 1, "rgb": [1, 0.8, 0.3]}],
+        "opacity": [{"x": 0.3, "alpha": 0}, {"x": 0.6, "alpha": 0.6}, {"x": 0.9, "alpha": 0.1}]},
+      "render": {"step": 0.8, "jitter": true, "background": [0.1, 0.12, 0.2],
+                 "shading": {"enabled": true, "ambient": 0.25, "diffuse": 0.7, "specular": 0.4}},
+      "camera": {"azimuth": -35, "elevation": 25, "zoom": 1.3, "pan": [0.05, 0]},
+      "note": "kept"})";
+  }
+  const fs::path png = out / "gui.png";
+  const fs::path saved = out / "saved.scene.json";
+  int rc = 0;
+  const std::string log =
+      run("XDG_CONFIG_HOME='" + (out / "config").string() +
+              "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --scene '" +
+              (out / "in.scene.json").string() + "' --size 720x560 --screenshot '" + png.string() +
+              "' --save-scene '" + saved.string() + "' --frames 3 2>&1",
+          rc);
+  ASSERT_EQ(rc, 0) << log;
+  ASSERT_TRUE(fs::exists(saved)) << log;
+  const std::string text = [&] {
+    std::ifstream in(saved);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  EXPECT_NE(text.find("\"note\": \"kept\""), std::string::npos) << "unknown keys survive";
+  EXPECT_NE(text.find("\"azimuth\": -35"), std::string::npos) << text;
+  const fs::path cli = out / "cli.exr";  // float: no 8-bit rounding or alpha games on read
+  const std::string cliLog = run(
+      "'" TFS_APP "' render --scene '" + saved.string() + "' -o '" + cli.string() + "' 2>&1", rc);
+  ASSERT_EQ(rc, 0) << cliLog;
+
+  const auto pos = log.find("layout: view");
+  ASSERT_NE(pos, std::string::npos) << log;
+  std::istringstream in(log.substr(pos + 12));
+  float v[4];
+  in >> v[0] >> v[1] >> v[2] >> v[3];
+  int gw = 0;
+  int gh = 0;
+  int cw = 0;
+  int ch = 0;
+  const std::vector<float> gui = tfs::readImage(png.string(), gw, gh);
+  const std::vector<float> img = tfs::readImage(cli.string(), cw, ch);
+  ASSERT_EQ(cw, static_cast<int>(v[2])) << "the scene holds the view's size";
+  ASSERT_EQ(ch, static_cast<int>(v[3]));
+  const int vx = static_cast<int>(v[0]);
+  const int vy = static_cast<int>(v[1]);
+  constexpr int kMarkerCorner = 96;  // the orientation marker sits in the bottom-right corner
+  double worst = 0.0;
+  long long compared = 0;
+  long long lit = 0;
+  for (int y = 0; y < ch; ++y) {  // top-left origin in the view
+    for (int x = 0; x < cw; ++x) {
+      if (x >= cw - kMarkerCorner && y >= ch - kMarkerCorner) {
+        continue;
+      }
+      const float* c = &img[(static_cast<std::size_t>(ch - 1 - y) * cw + x) * 4];
+      const float* g = &gui[(static_cast<std::size_t>(gh - 1 - (vy + y)) * gw + vx + x) * 4];
+      for (int k = 0; k < 3; ++k) {
+        worst = std::max(worst, static_cast<double>(std::abs(c[k] - g[k])));
+      }
+      lit += c[0] + c[1] + c[2] > 0.5f ? 1 : 0;
+      ++compared;
+    }
+  }
+  std::printf("max |GUI view - CLI render| = %.5f (%.2f/255) over %lld pixels\n", worst,
+              worst * 255.0, compared);
+  EXPECT_GT(compared, 10000);
+  EXPECT_GT(lit, compared / 50) << "the volume is in view";
+  EXPECT_LE(worst, 1.0 / 255.0 + 1e-6) << "GUI view vs CLI render of its scene";
 }
