@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <stdexcept>
 
 #include "app/gui_app.h"
@@ -56,19 +57,24 @@ void App::handleViewInput() {
     if (ui::actionPressed(ui::Action::ResetCamera)) {
       cam = Camera{};
     }
-    struct AxisView {
-      ui::Action action;
-      double az, el;
-    };
-    const AxisView views[] = {{ui::Action::ViewPlusX, 90, 0}, {ui::Action::ViewMinusX, -90, 0},
-                              {ui::Action::ViewPlusY, 0, 90}, {ui::Action::ViewMinusY, 0, -90},
-                              {ui::Action::ViewPlusZ, 0, 0},  {ui::Action::ViewMinusZ, 180, 0}};
-    for (const auto& v : views) {
-      if (ui::actionPressed(v.action)) {
-        cam.azimuth = v.az;
-        cam.elevation = v.el;
+    // Keys 1-6: the named views (DESIGN.md §2), upright; [ and ] roll.
+    const ui::Action views[] = {ui::Action::ViewAnterior, ui::Action::ViewPosterior,
+                                ui::Action::ViewLeft,     ui::Action::ViewRight,
+                                ui::Action::ViewSuperior, ui::Action::ViewInferior};
+    static_assert(std::size(views) == kNamedViews.size());
+    for (std::size_t i = 0; i < kNamedViews.size(); ++i) {
+      if (ui::actionPressed(views[i])) {
+        cam.azimuth = kNamedViews[i].azimuth;
+        cam.elevation = kNamedViews[i].elevation;
+        cam.roll = 0.0;
         cam.pan = {0.0, 0.0};
       }
+    }
+    if (ui::actionPressed(ui::Action::RollLeft)) {
+      cam.roll = std::remainder(cam.roll - 15.0, 360.0);
+    }
+    if (ui::actionPressed(ui::Action::RollRight)) {
+      cam.roll = std::remainder(cam.roll + 15.0, 360.0);
     }
   }
   if (ui::actionPressed(ui::Action::OpenVolume)) {

@@ -110,6 +110,7 @@ Persisted persistedFromJson(const json& j) {
     get(*c, "azimuth", p.camera.azimuth);
     get(*c, "elevation", p.camera.elevation);
     get(*c, "zoom", p.camera.zoom);
+    get(*c, "roll", p.camera.roll);
     if (!(p.camera.zoom > 0.0)) {
       p.camera.zoom = Camera{}.zoom;
     }

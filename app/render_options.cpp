@@ -129,6 +129,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       ->capture_default_str();
   cmd.add_option("--zoom", o.zoom, "1 = bounding sphere fits the image height")
       ->capture_default_str();
+  cmd.add_option("--roll", o.roll,
+                 "Degrees about the line of sight; positive turns the picture clockwise")
+      ->capture_default_str();
   cmd.add_option("--background", o.background, "Background R,G,B in [0,1]")->capture_default_str();
   cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
   cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
@@ -218,6 +221,10 @@ Camera cameraFromOptions(const RenderOptions& o) {
     throw InputError("--zoom: expected a positive number");
   }
   c.zoom = o.zoom;
+  if (!std::isfinite(o.roll)) {
+    throw InputError("--roll: expected a finite angle in degrees");
+  }
+  c.roll = o.roll;
   return c;
 }
 
@@ -341,6 +348,9 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
   }
   if (given(o, "--zoom")) {
     r.camera.zoom = flagCamera.zoom;
+  }
+  if (given(o, "--roll")) {
+    r.camera.roll = flagCamera.roll;
   }
   r.width = scene.width;
   r.height = scene.height;

@@ -34,6 +34,7 @@ struct RenderOptions {
   double azimuth = Camera{}.azimuth;
   double elevation = Camera{}.elevation;
   double zoom = Camera{}.zoom;
+  double roll = Camera{}.roll;
   std::string background = "0,0,0";
   std::string mode = nameOf(kRenderModeNames, RenderSettings{}.mode);
   std::string shading;  ///< on|off; empty: the preset's shading, else off (DESIGN.md §4)

@@ -68,3 +68,5 @@ endif()
 # A small converter for scripts/convert-slicer-presets (not a test).
 add_executable(tfs_convert_tf tools_convert_tf.cpp)
 target_link_libraries(tfs_convert_tf PRIVATE tfs_renderer tfs_warnings)
+add_executable(tfs_peer_export tools_peer_export.cpp)
+target_link_libraries(tfs_peer_export PRIVATE tfs_renderer tfs_warnings)

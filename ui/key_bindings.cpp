@@ -13,14 +13,19 @@ constexpr Key named(ImGuiKey k) { return Key{k, 0, 0}; }
 constexpr Key chr(char c) { return Key{ImGuiKey_COUNT, c, 0}; }
 constexpr Key fn(int n) { return Key{ImGuiKey_COUNT, 0, n}; }
 
-constexpr std::array<KeyBinding, 20> kBindings{{
+constexpr std::array<KeyBinding, 22> kBindings{{
     {Action::ResetCamera, {chr('R')}, "R", "reset the camera"},
-    {Action::ViewPlusX, {chr('1')}, "1 / 2", "look from +x / -x"},
-    {Action::ViewMinusX, {chr('2')}, "", ""},
-    {Action::ViewPlusY, {chr('3')}, "3 / 4", "look from +y (down) / -y"},
-    {Action::ViewMinusY, {chr('4')}, "", ""},
-    {Action::ViewPlusZ, {chr('5')}, "5 / 6", "look from +z / -z"},
-    {Action::ViewMinusZ, {chr('6')}, "", ""},
+    {Action::ViewAnterior,
+     {chr('1')},
+     "1 / 2",
+     "anterior / posterior view (face / back of the head)"},
+    {Action::ViewPosterior, {chr('2')}, "", ""},
+    {Action::ViewLeft, {chr('3')}, "3 / 4", "view from the patient's left / right"},
+    {Action::ViewRight, {chr('4')}, "", ""},
+    {Action::ViewSuperior, {chr('5')}, "5 / 6", "superior / inferior view (from above / below)"},
+    {Action::ViewInferior, {chr('6')}, "", ""},
+    {Action::RollLeft, {chr('[')}, "[ / ]", "roll the view 15 degrees left / right"},
+    {Action::RollRight, {chr(']')}, "", ""},
     {Action::OpenVolume, {chr('O'), true}, "Ctrl+O", "open a volume"},
     {Action::SavePreset, {chr('S'), true}, "Ctrl+S", "save the preset"},
     {Action::Screenshot, {fn(12)}, "F12", "screenshot"},

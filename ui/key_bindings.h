@@ -11,12 +11,15 @@ namespace tfs::ui {
 enum class Action {
   // the volume view (when no text field has focus)
   ResetCamera,
-  ViewPlusX,
-  ViewMinusX,
-  ViewPlusY,
-  ViewMinusY,
-  ViewPlusZ,
-  ViewMinusZ,
+  // the named views of DESIGN.md §2, in kNamedViews' order (anterior ... inferior)
+  ViewAnterior,
+  ViewPosterior,
+  ViewLeft,
+  ViewRight,
+  ViewSuperior,
+  ViewInferior,
+  RollLeft,   ///< turn the picture 15 degrees counter-clockwise
+  RollRight,  ///< ... clockwise
   // anywhere
   OpenVolume,
   SavePreset,

@@ -206,6 +206,12 @@ bool drawCamera(Camera& cam) {
     changed = true;
   }
   tooltip("Degrees: azimuth about +y (0 = eye on +z), elevation about the camera's x axis");
+  float roll = static_cast<float>(cam.roll);
+  if (ImGui::DragFloat("Roll", &roll, 0.5f, -180.0f, 180.0f, "%.1f°")) {
+    cam.roll = roll;
+    changed = true;
+  }
+  tooltip("Degrees about the line of sight; positive turns the picture clockwise ([ and ] keys)");
   float zoom = static_cast<float>(cam.zoom);
   if (ImGui::DragFloat("Zoom", &zoom, 0.01f, static_cast<float>(Camera::kMinZoom),
                        static_cast<float>(Camera::kMaxZoom), "%.3f",
@@ -227,6 +233,7 @@ bool drawCamera(Camera& cam) {
     if (ImGui::Button(label)) {
       cam.azimuth = v.azimuth;
       cam.elevation = v.elevation;
+      cam.roll = 0.0;
       cam.pan = {0.0, 0.0};
       changed = true;
     }

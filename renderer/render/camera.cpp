@@ -23,6 +23,14 @@ CameraFrame resolveCamera(const Camera& camera, const glm::dvec3& extent, int wi
   const glm::dvec3 toEye{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
   f.right = {std::cos(az), 0.0, -std::sin(az)};
   f.up = {-std::sin(el) * std::sin(az), std::cos(el), -std::sin(el) * std::cos(az)};
+  if (camera.roll != 0.0) {
+    // The view's axes turn about the line of sight: the picture turns the other way (clockwise
+    // for a positive roll).
+    const double r = camera.roll * std::numbers::pi / 180.0;
+    const glm::dvec3 right = f.right;
+    f.right = std::cos(r) * right + std::sin(r) * f.up;
+    f.up = -std::sin(r) * right + std::cos(r) * f.up;
+  }
   f.forward = -toEye;
   const glm::dvec3 target = (f.right * camera.pan.x + f.up * camera.pan.y) * diameter;
   f.orthographic = camera.projection == Projection::Orthographic;

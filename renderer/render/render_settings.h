@@ -57,7 +57,9 @@ struct Camera {
   Projection projection = Projection::Perspective;
   double azimuth = 30.0;    ///< degrees about +y; 0 puts the eye on +z
   double elevation = 20.0;  ///< degrees about the camera's x axis; 90 looks down from +y
-  double zoom = 1.0;        ///< 1: the bounding sphere just fits the image height
+  /// Degrees about the line of sight, applied last; positive turns the picture clockwise.
+  double roll = 0.0;
+  double zoom = 1.0;  ///< 1: the bounding sphere just fits the image height
   /// Orbit centre offset in the view plane, in units of the box diagonal.
   glm::dvec2 pan{0.0, 0.0};
   bool operator==(const Camera&) const = default;

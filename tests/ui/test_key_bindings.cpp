@@ -63,7 +63,7 @@ TEST_F(KeyChords, ModifiersSelectTheAction) {
   EXPECT_EQ(press('Z', false, false, Action::Undo, Action::Redo), std::make_pair(false, false));
   EXPECT_EQ(press('S', true, false, Action::SavePreset, Action::OpenVolume),
             std::make_pair(true, false));
-  EXPECT_EQ(press('R', false, false, Action::ResetCamera, Action::ViewPlusX),
+  EXPECT_EQ(press('R', false, false, Action::ResetCamera, Action::ViewAnterior),
             std::make_pair(true, false));
   EXPECT_EQ(press(290 + 11, false, false, Action::Screenshot, Action::ResetCamera),
             std::make_pair(true, false));

@@ -74,3 +74,28 @@ TEST(Camera, PixelCentresAndBoxClipping) {
   EXPECT_NEAR(t1 - t0, 40.0, 1e-9);
   EXPECT_FALSE(intersectBox(f.ray(0.5, 0.5), extent, t0, t1));
 }
+
+TEST(Camera, RollTurnsThePictureAboutTheLineOfSight) {
+  const glm::dvec3 extent(2.0, 3.0, 4.0);
+  Camera c;
+  c.azimuth = 25.0;
+  c.elevation = -10.0;
+  c.pan = {0.1, 0.05};
+  const CameraFrame still = resolveCamera(c, extent, 64, 48);
+  c.roll = 90.0;
+  const CameraFrame rolled = resolveCamera(c, extent, 64, 48);
+  // Positive roll turns the picture clockwise: the world's up now points to the image's right.
+  EXPECT_NEAR(glm::dot(rolled.right, still.up), 1.0, 1e-12);
+  EXPECT_NEAR(glm::dot(rolled.up, still.right), -1.0, 1e-12);
+  EXPECT_NEAR(glm::length(rolled.forward - still.forward), 0.0, 1e-12);
+  // Half a turn maps pixel (x, y) to (W - x, H - y) when the view is not panned.
+  c.pan = {0.0, 0.0};
+  c.roll = 0.0;
+  const CameraFrame a = resolveCamera(c, extent, 64, 48);
+  c.roll = 180.0;
+  const CameraFrame b = resolveCamera(c, extent, 64, 48);
+  const Ray ra = a.ray(10.5, 7.5);
+  const Ray rb = b.ray(64.0 - 10.5, 48.0 - 7.5);
+  EXPECT_NEAR(glm::length(ra.dir - rb.dir), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(ra.origin - rb.origin), 0.0, 1e-9);
+}

@@ -220,7 +220,14 @@ TEST(PresetIo, ShadingTravelsWithThePreset) {
   EXPECT_EQ(*back.shading, s);
   EXPECT_FALSE(back.extra.count("shading")) << "shading is a known key now";
   // Old presets without it load as before; bad values are named.
-  EXPECT_FALSE(loadPreset(TFS_SOURCE_DIR "/resources/presets/ct-bone.json").shading.has_value());
+  EXPECT_FALSE(loadPreset(TFS_SOURCE_DIR "/resources/presets/grayscale.json").shading.has_value());
+  // The CT and MR built-ins are shaded (tuned on the sample scans).
+  for (const char* name : {"ct-bone", "ct-skin-bone", "ct-soft-tissue", "mri-head"}) {
+    const TransferFunction b =
+        loadPreset(std::string(TFS_SOURCE_DIR "/resources/presets/") + name + ".json");
+    ASSERT_TRUE(b.shading.has_value()) << name;
+    EXPECT_TRUE(b.shading->enabled) << name;
+  }
   expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 1,
       "color": [{"x": 0, "rgb": [1, 1, 1]}], "opacity": [{"x": 0, "alpha": 0.5}],
       "shading": {"enabled": "yes"}})"),

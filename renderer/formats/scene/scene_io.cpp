@@ -171,6 +171,7 @@ void readCamera(const Reader& r, const json& doc, Camera& c) {
   r.number(*cam, "azimuth", at, c.azimuth, -1e6, 1e6);
   r.number(*cam, "elevation", at, c.elevation, -Camera::kMaxElevation, Camera::kMaxElevation);
   r.number(*cam, "zoom", at, c.zoom, 0.0, 1e6, true);
+  r.number(*cam, "roll", at, c.roll, -1e6, 1e6);
   if (const json* pan = r.find(*cam, "pan"); pan != nullptr) {
     const auto v = r.numbers(*pan, "camera.pan", 2);
     c.pan = {v[0], v[1]};
@@ -288,6 +289,7 @@ json cameraToJson(const Camera& c) {
           {"azimuth", c.azimuth},
           {"elevation", c.elevation},
           {"zoom", c.zoom},
+          {"roll", c.roll},
           {"pan", json::array({c.pan.x, c.pan.y})}};
 }
 
