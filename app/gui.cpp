@@ -45,7 +45,8 @@ int runGui(const GuiOptions& options) {
     return 3;
   }
   std::string warning;
-  Persisted persisted = options.screenshot.empty() ? loadPersisted(warning) : Persisted{};
+  Persisted persisted =
+      options.screenshot.empty() || options.remember ? loadPersisted(warning) : Persisted{};
   if (!warning.empty()) {
     std::cerr << "warning: " << warning << "\n";
   }

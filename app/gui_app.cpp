@@ -17,6 +17,7 @@
 #include "app/gui_app.h"
 #include "app/user_folders.h"
 #include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/image/image_io.h"
 #include "ui/orientation_marker.h"
@@ -46,6 +47,19 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     openScene(options_.scene, volume);
   } else {
     loading_.start(volume);
+    // Relaunched on the last volume: its working TF, settings and camera come back with it.
+    if (tfPath.empty() && volume == p_.lastVolume && p_.tf.is_object()) {
+      try {
+        Scene restore;
+        restore.tf = presetFromJson(p_.tf, "settings.json", "tf");
+        restore.settings = p_.settings;
+        restore.camera = p_.camera;
+        pendingScene_ = std::move(restore);
+        pendingSceneSpec_ = volume;
+      } catch (const InputError& e) {
+        std::cerr << "note: the last session's TF is not restored: " << e.what() << "\n";
+      }
+    }
   }
   if (!tfPath.empty()) {
     loadPresetFile(tfPath);
@@ -176,6 +190,7 @@ void App::pollLoad() {
   forceInvalidate_ = true;
   if (spec.rfind("synthetic:", 0) != 0) {
     p_.lastVolume = spec;
+    rememberRecent(p_.recentVolumes, spec);
   }
   message_ = "loaded " + spec + " in " + std::to_string(loaded->seconds).substr(0, 5) + " s";
   if (tfIsDefault_ && !defaultReason_.empty()) {
@@ -345,7 +360,8 @@ int App::run() {
     writeFrameLog();
   }
   loading_.cancel();
-  if (options_.screenshot.empty()) {
+  if (options_.screenshot.empty() || options_.remember) {
+    p_.tf = presetToJson(tf_);
     glfwGetWindowPos(window_, &p_.windowX, &p_.windowY);
     glfwGetWindowSize(window_, &p_.windowWidth, &p_.windowHeight);
     std::string err;

@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -75,6 +76,9 @@ class App {
 
   // gui_panels.cpp
   void openVolumeDialog();
+  void openExportDialog();
+  /// The folder the dialog of `kind` showed last, else `fallback`.
+  std::filesystem::path dialogFolder(const char* kind, const std::filesystem::path& fallback) const;
   void openSavePresetDialog();
   void drawMenu();
   void drawLeftPanel();
@@ -107,6 +111,7 @@ class App {
   double lastPresetScan_ = 0.0;
   std::string presetDirStamp_;  ///< names, sizes and times of the user's preset files
   std::string presetPath_;
+  int exportFormat_ = 0;               ///< the Export dialog's format, kept while the app runs
   std::string volumeSpec_;             ///< what the volume on show was loaded from
   std::optional<RawSpec> volumeRaw_;   ///< its raw layout, when it is a raw file
   std::optional<Scene> pendingScene_;  ///< applies when the load of pendingSceneSpec_ lands

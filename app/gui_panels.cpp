@@ -20,11 +20,32 @@ namespace tfs::app {
 namespace fs = std::filesystem;
 
 // The menu and the shortcuts open the same dialogs, from one place each.
+fs::path App::dialogFolder(const char* kind, const fs::path& fallback) const {
+  auto it = p_.folders.find(kind);
+  std::error_code ec;
+  if (it != p_.folders.end() && fs::is_directory(it->second, ec)) {
+    return it->second;
+  }
+  return fallback;
+}
+
 void App::openVolumeDialog() {
   dialogPurpose_ = DialogPurpose::OpenVolume;
-  dialog_.open("Open volume", ui::FileDialog::Mode::Open,
-               p_.lastVolume.empty() ? fs::current_path() : fs::path(p_.lastVolume).parent_path(),
-               volumeFileExtensions());
+  dialog_.open(
+      "Open volume", ui::FileDialog::Mode::Open,
+      dialogFolder("volume", p_.lastVolume.empty() ? fs::current_path()
+                                                   : fs::path(p_.lastVolume).parent_path()),
+      volumeFileExtensions());
+}
+
+void App::openExportDialog() {
+  dialogPurpose_ = DialogPurpose::ExportTf;
+  dialog_.open("Export transfer function", ui::FileDialog::Mode::Save,
+               dialogFolder("export", fs::current_path()), {".json", ".1dt"}, tf_.name + ".json");
+  dialog_.setFormats({{"ParaView / VTK colour map (.json)", ".json"},
+                      {"ImageVis3D 1D TF (.1dt)", ".1dt"},
+                      {"TF Studio preset (.json)", ".json"}},
+                     exportFormat_);
 }
 
 void App::openSavePresetDialog() {
@@ -43,19 +64,29 @@ void App::drawMenu() {
     if (ImGui::MenuItem("Open volume...", "Ctrl+O")) {
       openVolumeDialog();
     }
+    if (ImGui::BeginMenu("Open recent volume", !p_.recentVolumes.empty())) {
+      std::string chosen;
+      for (const auto& path : p_.recentVolumes) {
+        if (ImGui::MenuItem(path.c_str())) {
+          chosen = path;
+        }
+      }
+      ImGui::EndMenu();
+      if (!chosen.empty()) {
+        loading_.start(chosen);
+      }
+    }
     if (ImGui::MenuItem("Load preset...")) {
       dialogPurpose_ = DialogPurpose::LoadPreset;
-      dialog_.open("Load preset", ui::FileDialog::Mode::Open, userPresetDir(),
+      dialog_.open("Load preset", ui::FileDialog::Mode::Open,
+                   dialogFolder("preset", userPresetDir()),
                    {".json", ".vp", ".xml", ".itf", ".tfi", ".1dt"});
     }
     ui::tooltip(
         "tfstudio presets, ParaView colour maps (.json), Slicer (.vp, presets.xml), Inviwo (.itf), "
         "Voreen (.tfi), ImageVis3D (.1dt)");
     if (ImGui::MenuItem("Export TF...")) {
-      dialogPurpose_ = DialogPurpose::ExportTf;
-      dialog_.open("Export transfer function (.json ParaView, .1dt ImageVis3D)",
-                   ui::FileDialog::Mode::Save, fs::current_path(), {".json", ".1dt"},
-                   tf_.name + ".1dt");
+      openExportDialog();
     }
     if (ImGui::MenuItem("Save preset as...", "Ctrl+S")) {
       openSavePresetDialog();
@@ -222,8 +253,8 @@ void App::drawStatusBar() {
   const ProgressiveStatus& st = views_.left().status();
   char quality[160];
   if (st.complete) {
-    std::snprintf(quality, sizeof quality, "full %dx%d, step %.3g", st.width, st.height,
-                  p_.settings.step);
+    std::snprintf(quality, sizeof quality, "full %dx%d, step %.3g, rendered in %.0f ms", st.width,
+                  st.height, p_.settings.step, st.fullMs);
   } else if (st.rowsDone > 0) {
     std::snprintf(quality, sizeof quality, "refining %d%% of %dx%d, step %.3g",
                   100 * st.rowsDone / std::max(st.height, 1), st.width, st.height,
@@ -233,8 +264,15 @@ void App::drawStatusBar() {
                   st.width / std::max(st.previewDivisor, 1),
                   st.height / std::max(st.previewDivisor, 1), st.previewStep);
   }
-  ImGui::Text("frame %.1f ms | pass %.1f ms | %s | %s", frameMs_, st.lastPassMs, quality,
-              glRenderer_.c_str());
+  // Render times, not the wait between frames: an idle app sleeps between them.
+  if (st.complete) {
+    ImGui::Text("%s | %s", quality, glRenderer_.c_str());
+  } else {
+    ImGui::Text("pass %.1f ms | %s | %s", st.lastPassMs, quality, glRenderer_.c_str());
+  }
+  ui::tooltip(
+      "The full image is rendered in bands within a 40 ms budget per frame; 'rendered in' is "
+      "the sum of its bands, 'pass' the last band or preview");
   if (glfwGetTime() < messageUntil_) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.6f, 0.9f, 0.6f, 1), " | %s", message_.c_str());
@@ -253,7 +291,7 @@ void App::drawPopups() {
     ImGui::TextUnformatted(error_.c_str());
     ImGui::PopTextWrapPos();
     ImGui::TextDisabled("Nothing was changed: the current volume and transfer function stay.");
-    if (ImGui::Button("OK", ImVec2(120, 0))) {
+    if (ImGui::Button("OK", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
@@ -262,6 +300,9 @@ void App::drawPopups() {
     ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_Appearing);
     if (ImGui::Begin("Shortcuts", &showShortcuts_)) {
       ui::drawShortcutsTable();
+      if (ImGui::IsWindowFocused() && ui::actionPressed(ui::Action::Cancel)) {
+        showShortcuts_ = false;
+      }
     }
     ImGui::End();
   }
@@ -271,6 +312,9 @@ void App::drawPopups() {
           "TF Studio: an exact emission-absorption ray caster with a TF editor.");
       ImGui::Text("GL: %s", glRenderer_.c_str());
       ImGui::Text("Settings: %s", configDir().string().c_str());
+      if (ImGui::IsWindowFocused() && ui::actionPressed(ui::Action::Cancel)) {
+        showAbout_ = false;
+      }
     }
     ImGui::End();
   }
@@ -282,6 +326,16 @@ void App::drawPopups() {
 }
 
 void App::onDialogChosen(const std::string& chosen) {
+  const std::pair<DialogPurpose, const char*> kinds[] = {{DialogPurpose::OpenVolume, "volume"},
+                                                         {DialogPurpose::LoadPreset, "preset"},
+                                                         {DialogPurpose::ExportTf, "export"},
+                                                         {DialogPurpose::OpenScene, "scene"},
+                                                         {DialogPurpose::SaveScene, "scene"}};
+  for (const auto& [purpose, kind] : kinds) {
+    if (purpose == dialogPurpose_) {
+      p_.folders[kind] = dialog_.folder().string();
+    }
+  }
   switch (dialogPurpose_) {
     case DialogPurpose::OpenVolume: {
       std::optional<RawSpec> raw;
@@ -318,8 +372,19 @@ void App::onDialogChosen(const std::string& chosen) {
       break;
     case DialogPurpose::ExportTf:
       try {
-        exportTransferFunction(tf_, chosen, volume_ ? volume_->range[0] : 0.0,
-                               volume_ ? volume_->range[1] : 1.0);
+        exportFormat_ = dialog_.formatIndex();
+        if (exportFormat_ == 2) {
+          savePreset(tf_, chosen);
+        } else {
+          // The format chosen, whatever the name's extension says.
+          std::string path = chosen;
+          const char* ext = exportFormat_ == 1 ? ".1dt" : ".json";
+          if (fs::path(path).extension() != ext) {
+            path += ext;
+          }
+          exportTransferFunction(tf_, path, volume_ ? volume_->range[0] : 0.0,
+                                 volume_ ? volume_->range[1] : 1.0);
+        }
         message_ = "exported " + chosen;
         messageUntil_ = glfwGetTime() + 3.0;
       } catch (const std::exception& e) {

@@ -70,15 +70,17 @@ void App::saveSceneTo(const std::string& path) {
 
 void App::openSceneDialog() {
   dialogPurpose_ = DialogPurpose::OpenScene;
-  const fs::path start = p_.recentScenes.empty() ? fs::current_path()
-                                                 : fs::path(p_.recentScenes.front()).parent_path();
+  const fs::path start = dialogFolder(
+      "scene", p_.recentScenes.empty() ? fs::current_path()
+                                       : fs::path(p_.recentScenes.front()).parent_path());
   dialog_.open("Open scene", ui::FileDialog::Mode::Open, start, {".json"});
 }
 
 void App::openSaveSceneDialog() {
   dialogPurpose_ = DialogPurpose::SaveScene;
-  const fs::path start = p_.recentScenes.empty() ? fs::current_path()
-                                                 : fs::path(p_.recentScenes.front()).parent_path();
+  const fs::path start = dialogFolder(
+      "scene", p_.recentScenes.empty() ? fs::current_path()
+                                       : fs::path(p_.recentScenes.front()).parent_path());
   std::string name = "view";
   if (volume_ && volumeSpec_.rfind("synthetic:", 0) != 0) {
     name = fs::path(volumeSpec_).stem().string();

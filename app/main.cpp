@@ -166,6 +166,9 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option("--save-scene", o.saveScene,
                  "With --screenshot: also save the view as a scene file (for `tfstudio render "
                  "--scene`)");
+  cli.add_flag("--remember", o.remember,
+               "With --screenshot: start from the remembered session (volume, TF, camera, "
+               "settings) and remember it at exit, as a normal run does");
   cli.add_option("--frame-log", o.frameLog,
                  "Write each frame's time and state to this file (for measurements)");
   try {

@@ -53,7 +53,10 @@ json toJson(const Persisted& p) {
       {"camera", camera},
       {"compare", compare},
       {"lastVolume", p.lastVolume},
-      {"recentScenes", p.recentScenes}};
+      {"recentScenes", p.recentScenes},
+      {"recentVolumes", p.recentVolumes},
+      {"folders", p.folders},
+      {"tf", p.tf}};
 }
 
 Persisted persistedFromJson(const json& j) {
@@ -136,10 +139,24 @@ Persisted persistedFromJson(const json& j) {
     get(*c, "heatScale", p.compare.heatScale);
   }
   get(j, "lastVolume", p.lastVolume);
-  if (auto r = j.find("recentScenes"); r != j.end() && r->is_array()) {
-    for (const auto& e : *r) {
-      if (e.is_string() && p.recentScenes.size() < kMaxRecentScenes) {
-        p.recentScenes.push_back(e.get<std::string>());
+  if (auto t = j.find("tf"); t != j.end() && t->is_object()) {
+    p.tf = *t;
+  }
+  const std::pair<const char*, std::vector<std::string>*> lists[] = {
+      {"recentScenes", &p.recentScenes}, {"recentVolumes", &p.recentVolumes}};
+  for (const auto& [key, list] : lists) {
+    if (auto r = j.find(key); r != j.end() && r->is_array()) {
+      for (const auto& e : *r) {
+        if (e.is_string() && list->size() < kMaxRecentScenes) {
+          list->push_back(e.get<std::string>());
+        }
+      }
+    }
+  }
+  if (auto f = j.find("folders"); f != j.end() && f->is_object()) {
+    for (auto it = f->begin(); it != f->end(); ++it) {
+      if (it.value().is_string()) {
+        p.folders[it.key()] = it.value().get<std::string>();
       }
     }
   }

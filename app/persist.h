@@ -2,6 +2,7 @@
 // compare choice and the last volume. Stored as JSON in configDir()/settings.json.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,12 @@ struct Persisted {
   Camera camera;
   ui::CompareState compare;
   std::string lastVolume;
-  std::vector<std::string> recentScenes;  ///< newest first, at most kMaxRecentScenes
+  std::vector<std::string> recentScenes;   ///< newest first, at most kMaxRecentScenes
+  std::vector<std::string> recentVolumes;  ///< newest first, likewise
+  /// The folder each kind of file dialog showed last ("volume", "preset", "scene", "export").
+  std::map<std::string, std::string> folders;
+  /// The working TF (a preset object), restored with lastVolume on the next launch.
+  nlohmann::json tf;
 };
 inline constexpr std::size_t kMaxRecentScenes = 8;
 /// Puts `path` first in `recent` (once), keeping at most kMaxRecentScenes.

@@ -60,7 +60,7 @@ if(TFS_BUILD_GUI)
   add_executable(tfs_gui_tests gui/test_gui.cpp)
   target_link_libraries(tfs_gui_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main)
   target_compile_definitions(tfs_gui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
-    TFS_APP="$<TARGET_FILE:tfstudio>")
+    TFS_APP="$<TARGET_FILE:tfstudio>" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(tfs_gui_tests tfstudio)
   gtest_discover_tests(tfs_gui_tests PROPERTIES LABELS "gui;gl" DISCOVERY_TIMEOUT 60)
 endif()

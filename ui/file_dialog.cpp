@@ -6,8 +6,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
+#include "ui/key_bindings.h"
 #include "ui/tf_editor.h"
 
 namespace tfs::ui {
@@ -22,6 +24,8 @@ void FileDialog::open(const std::string& title, Mode mode, const fs::path& dir,
   extensions_ = std::move(extensions);
   fileName_ = fileName;
   error_.clear();
+  formats_.clear();
+  format_ = 0;
   open_ = true;
   justOpened_ = true;
   refresh();
@@ -64,6 +68,184 @@ void FileDialog::refresh() {
 
 bool FileDialog::chosenIsRaw() const { return detail::lowerExtension(fileName_) == ".raw"; }
 
+void FileDialog::setFormats(std::vector<Format> formats, int selected) {
+  formats_ = std::move(formats);
+  format_ = formats_.empty() ? 0 : std::clamp(selected, 0, static_cast<int>(formats_.size()) - 1);
+}
+
+namespace {
+
+/// Tab in the path field completes the last component to the longest prefix the folder's entries
+/// share.
+int completePath(ImGuiInputTextCallbackData* data) {
+  if (data->EventFlag != ImGuiInputTextFlags_CallbackCompletion) {
+    return 0;
+  }
+  const fs::path typed(std::string(data->Buf, static_cast<std::size_t>(data->BufTextLen)));
+  const fs::path folder = typed.has_filename() ? typed.parent_path() : typed;
+  const std::string stem = typed.has_filename() ? typed.filename().string() : "";
+  std::string common;
+  bool first = true;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(stem, 0) != 0 || (stem.empty() && name[0] == '.')) {
+      continue;
+    }
+    const std::string full = name + (e.is_directory(ec) ? "/" : "");
+    if (first) {
+      common = full;
+      first = false;
+    } else {
+      std::size_t n = 0;
+      while (n < common.size() && n < full.size() && common[n] == full[n]) {
+        ++n;
+      }
+      common.resize(n);
+    }
+  }
+  if (!first && common.size() > stem.size()) {
+    const std::string completed = (folder / common).string();
+    data->DeleteChars(0, data->BufTextLen);
+    data->InsertChars(0, completed.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+bool FileDialog::goTo(const std::string& typed, std::string& chosen, bool confirmRaw) {
+  std::error_code ec;
+  fs::path p(typed);
+  if (p.is_relative()) {
+    p = dir_ / p;
+  }
+  p = p.lexically_normal();
+  if (fs::is_directory(p, ec)) {
+    dir_ = p;
+    pathText_ = dir_.string();
+    refresh();
+    return false;
+  }
+  if (mode_ == Mode::Save || fs::exists(p, ec)) {
+    dir_ = p.parent_path();
+    fileName_ = p.filename().string();
+    pathText_ = dir_.string();
+    refresh();
+    if (confirmRaw || !chosenIsRaw()) {  // a raw file waits for its fields, unless confirmed
+      chosen = p.string();
+      return true;
+    }
+    return false;
+  }
+  error_ = p.string() + ": no such file or folder";
+  return false;
+}
+
+void FileDialog::drawPathField(std::string& chosen, bool& confirmed) {
+  if (ImGui::Button("Up")) {
+    dir_ = dir_.parent_path();
+    refresh();
+  }
+  tooltip("Parent folder");
+  ImGui::SameLine();
+  if (!ImGui::IsItemActive() && pathText_.rfind(dir_.string(), 0) != 0) {
+    pathText_ = dir_.string();
+  }
+  char path[1024];
+  std::snprintf(path, sizeof path, "%s", pathText_.c_str());
+  ImGui::SetNextItemWidth(-1.0f);
+  const bool enter = ImGui::InputText(
+      "##path", path, sizeof path,
+      ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion, completePath);
+  pathText_ = path;
+  tooltip("The folder: type a path (Tab completes, Enter goes there or opens the file)");
+  if (enter) {
+    confirmed = goTo(pathText_, chosen, false);
+  }
+}
+
+void FileDialog::drawEntries(std::string& chosen, bool& confirmed) {
+  const float rows = chosenIsRaw() ? 5.0f : 2.0f;
+  const float listHeight =
+      ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * rows;
+  // An opaque list: the panels behind must not show through it.
+  ImGui::PushStyleColor(ImGuiCol_ChildBg, ImGui::GetStyleColorVec4(ImGuiCol_WindowBg));
+  ImGui::BeginChild("entries", ImVec2(0, std::max(listHeight, 80.0f)), true);
+  fs::path enter;
+  for (const auto& e : entries_) {
+    std::error_code ec;
+    const bool isDir = e.is_directory(ec);
+    const std::string name = e.path().filename().string() + (isDir ? "/" : "");
+    if (ImGui::Selectable(name.c_str(), !isDir && name == fileName_,
+                          ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (isDir) {
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+          enter = e.path();
+        }
+      } else {
+        fileName_ = e.path().filename().string();
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !chosenIsRaw()) {
+          chosen = (dir_ / fileName_).string();
+          confirmed = true;
+        }
+      }
+    }
+  }
+  ImGui::EndChild();
+  ImGui::PopStyleColor();
+  if (!enter.empty()) {
+    dir_ = enter;
+    refresh();
+  }
+}
+
+void FileDialog::drawNameRow(std::string& chosen, bool& confirmed, bool& keepOpen) {
+  if (mode_ == Mode::Save && !formats_.empty()) {
+    std::vector<const char*> labels;
+    labels.reserve(formats_.size());
+    for (const auto& f : formats_) {
+      labels.push_back(f.label.c_str());
+    }
+    ImGui::SetNextItemWidth(260.0f);
+    if (ImGui::Combo("Format", &format_, labels.data(), static_cast<int>(labels.size()))) {
+      const std::string& ext = formats_[static_cast<std::size_t>(format_)].extension;
+      const fs::path name(fileName_.empty() ? "untitled" : fileName_);
+      fileName_ = name.stem().string() + ext;
+    }
+  }
+  char name[512];
+  std::snprintf(name, sizeof name, "%s", fileName_.c_str());
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x -
+                          (mode_ == Mode::Open ? 260.0f : 160.0f));
+  const bool enter =
+      ImGui::InputText("##name", name, sizeof name, ImGuiInputTextFlags_EnterReturnsTrue);
+  fileName_ = name;
+  tooltip("File name (or a path); Enter opens or saves it, a folder's name goes into it");
+  ImGui::SameLine();
+  const bool button = ImGui::Button(mode_ == Mode::Open ? "Open" : "Save", ImVec2(70, 0));
+  if ((enter || button) && !fileName_.empty()) {
+    confirmed = goTo(fileName_, chosen, true);
+    if (!confirmed && fs::is_directory(dir_)) {
+      fileName_.clear();  // it named a folder: now shown
+    }
+  }
+  if (mode_ == Mode::Open) {
+    ImGui::SameLine();
+    if (ImGui::Button("Open folder")) {
+      chosen = dir_.string();
+      confirmed = true;
+    }
+    tooltip(
+        "Open the folder shown as one volume: a DICOM series, an image stack or an "
+        "extracted InVesalius project");
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(70, 0)) || actionPressed(Action::Cancel)) {
+    keepOpen = false;
+  }
+}
+
 bool FileDialog::draw(std::string& chosen) {
   if (!open_) {
     return false;
@@ -71,50 +253,23 @@ bool FileDialog::draw(std::string& chosen) {
   if (justOpened_) {
     ImGui::OpenPopup(title_.c_str());
     justOpened_ = false;
+    pathText_ = dir_.string();
   }
   bool confirmed = false;
-  ImGui::SetNextWindowSize(ImVec2(620, 460), ImGuiCond_Appearing);
+  // A fixed place, centred, every time it opens.
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
+  ImGui::SetNextWindowBgAlpha(1.0f);
   bool keepOpen = true;
   if (ImGui::BeginPopupModal(title_.c_str(), &keepOpen)) {
-    if (ImGui::Button("Up")) {
-      dir_ = dir_.parent_path();
-      refresh();
-    }
-    tooltip("Parent folder");
-    ImGui::SameLine();
-    ImGui::TextUnformatted(dir_.string().c_str());
+    drawPathField(chosen, confirmed);
     if (ImGui::Checkbox("Show all files", &showAll_)) {
       refresh();
     }
     tooltip("List files of every type, not only the formats this dialog opens");
-    const float listHeight = ImGui::GetContentRegionAvail().y -
-                             ImGui::GetFrameHeightWithSpacing() * (chosenIsRaw() ? 5.0f : 2.0f);
-    ImGui::BeginChild("entries", ImVec2(0, std::max(listHeight, 80.0f)), true);
-    fs::path enter;
-    for (const auto& e : entries_) {
-      std::error_code ec;
-      const bool isDir = e.is_directory(ec);
-      const std::string name = e.path().filename().string() + (isDir ? "/" : "");
-      if (ImGui::Selectable(name.c_str(), !isDir && name == fileName_,
-                            ImGuiSelectableFlags_AllowDoubleClick)) {
-        if (isDir) {
-          if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
-            enter = e.path();
-          }
-        } else {
-          fileName_ = e.path().filename().string();
-          if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !chosenIsRaw()) {
-            chosen = (dir_ / fileName_).string();
-            confirmed = true;
-          }
-        }
-      }
-    }
-    ImGui::EndChild();
-    if (!enter.empty()) {
-      dir_ = enter;
-      refresh();
-    }
+    drawEntries(chosen, confirmed);
     if (!error_.empty()) {
       ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", error_.c_str());
     }
@@ -129,32 +284,7 @@ bool FileDialog::draw(std::string& chosen) {
       ImGui::SameLine();
       ImGui::Checkbox("Big-endian", &raw.bigEndian);
     }
-    char name[512];
-    std::snprintf(name, sizeof name, "%s", fileName_.c_str());
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x -
-                            (mode_ == Mode::Open ? 260.0f : 160.0f));
-    if (ImGui::InputText("##name", name, sizeof name)) {
-      fileName_ = name;
-    }
-    tooltip("File name (or a full path)");
-    ImGui::SameLine();
-    if (ImGui::Button(mode_ == Mode::Open ? "Open" : "Save", ImVec2(70, 0)) && !fileName_.empty()) {
-      const fs::path p(fileName_);
-      chosen = p.is_absolute() ? p.string() : (dir_ / p).string();
-      confirmed = true;
-    }
-    if (mode_ == Mode::Open) {
-      ImGui::SameLine();
-      if (ImGui::Button("Open folder")) {
-        chosen = dir_.string();
-        confirmed = true;
-      }
-      tooltip("Open the folder shown: a DICOM series or an extracted InVesalius project");
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(70, 0))) {
-      keepOpen = false;
-    }
+    drawNameRow(chosen, confirmed, keepOpen);
     if (confirmed || !keepOpen) {
       ImGui::CloseCurrentPopup();
     }

@@ -16,6 +16,16 @@ class FileDialog {
   void open(const std::string& title, Mode mode, const std::filesystem::path& dir,
             std::vector<std::string> extensions, const std::string& fileName = "");
   bool isOpen() const { return open_; }
+  /// Save mode: formats to choose from (label, extension); choosing one sets the name's
+  /// extension. Call after open(); formatIndex() is the one chosen.
+  struct Format {
+    std::string label;
+    std::string extension;
+  };
+  void setFormats(std::vector<Format> formats, int selected = 0);
+  int formatIndex() const { return format_; }
+  /// The folder shown (to remember per kind of file).
+  const std::filesystem::path& folder() const { return dir_; }
 
   /// Draws the dialog; returns true on the frame the user confirms, with the path in `chosen`.
   bool draw(std::string& chosen);
@@ -32,6 +42,11 @@ class FileDialog {
 
  private:
   void refresh();
+  /// Enter in the path field: a folder is shown, a file chosen (returns true then).
+  bool goTo(const std::string& typed, std::string& chosen, bool confirmRaw);
+  void drawPathField(std::string& chosen, bool& confirmed);
+  void drawEntries(std::string& chosen, bool& confirmed);
+  void drawNameRow(std::string& chosen, bool& confirmed, bool& keepOpen);
 
   bool open_ = false;
   bool justOpened_ = false;
@@ -43,6 +58,9 @@ class FileDialog {
   std::string fileName_;
   std::string error_;
   bool showAll_ = false;
+  std::string pathText_;
+  std::vector<Format> formats_;
+  int format_ = 0;
 };
 
 }  // namespace tfs::ui

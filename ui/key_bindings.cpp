@@ -13,7 +13,7 @@ constexpr Key named(ImGuiKey k) { return Key{k, 0, 0}; }
 constexpr Key chr(char c) { return Key{ImGuiKey_COUNT, c, 0}; }
 constexpr Key fn(int n) { return Key{ImGuiKey_COUNT, 0, n}; }
 
-constexpr std::array<KeyBinding, 22> kBindings{{
+constexpr std::array<KeyBinding, 23> kBindings{{
     {Action::ResetCamera, {chr('R')}, "R", "reset the camera"},
     {Action::ViewAnterior,
      {chr('1')},
@@ -29,7 +29,10 @@ constexpr std::array<KeyBinding, 22> kBindings{{
     {Action::OpenVolume, {chr('O'), true}, "Ctrl+O", "open a volume"},
     {Action::SavePreset, {chr('S'), true}, "Ctrl+S", "save the preset"},
     {Action::Screenshot, {fn(12)}, "F12", "screenshot"},
-    {Action::Undo, {named(ImGuiKey_Z), true, Shift::Off, true}, "Ctrl+Z", "undo TF edit"},
+    {Action::Undo,
+     {named(ImGuiKey_Z), true, Shift::Off, true},
+     "Ctrl+Z",
+     "undo TF edit (wherever the focus is, text fields aside)"},
     {Action::Redo, {named(ImGuiKey_Z), true, Shift::On, true}, "Ctrl+Shift+Z / Ctrl+Y", "redo"},
     {Action::Redo, {named(ImGuiKey_Y), true, Shift::Off, true}, "", ""},
     {Action::DeletePoint,
@@ -48,6 +51,10 @@ constexpr std::array<KeyBinding, 22> kBindings{{
      {named(ImGuiKey_Enter), false, Shift::Off, true},
      "Enter (or double-click a stop)",
      "colour picker of the selected stop"},
+    {Action::Cancel,
+     {named(ImGuiKey_Escape)},
+     "Escape",
+     "close the topmost dialog or popup (the colour picker drops its change)"},
 }};
 
 constexpr std::array<Gesture, 10> kGestures{{

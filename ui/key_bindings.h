@@ -24,15 +24,18 @@ enum class Action {
   OpenVolume,
   SavePreset,
   Screenshot,
-  // the TF editor (when it has focus)
+  // anywhere but in a text field: the TF's history
   Undo,
   Redo,
+  // the TF editor (when it has focus)
   DeletePoint,
   NudgeLeft,
   NudgeRight,
   NudgeUp,
   NudgeDown,
   ColourPicker,
+  // the topmost popup or dialog
+  Cancel,  ///< closes it; the colour picker's unfinished change is dropped
 };
 
 /// A key: an ImGui named key, a character (letters and digits, whose key index is their ASCII

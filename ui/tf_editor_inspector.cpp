@@ -15,9 +15,9 @@ void handleKeyboard(EditorFrame& frame) {
   bool& changed = frame.changed;
   bool& commitNow = frame.commitNow;
   // ---- keyboard ----
-  const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-  if (focused && !io.WantTextInput) {
-    const bool shift = io.KeyShift;
+  // Undo and redo work wherever the focus is (a click in the view must not disable them), but
+  // not while typing, nor while the colour picker is open (its keys cancel its own change).
+  if (!io.WantTextInput && !st.pickerOpen) {
     if (actionPressed(Action::Undo)) {
       changed |= st.history.undo(tf);
       st.kind = Selection::None;
@@ -25,6 +25,10 @@ void handleKeyboard(EditorFrame& frame) {
       changed |= st.history.redo(tf);
       st.kind = Selection::None;
     }
+  }
+  const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+  if (focused && !io.WantTextInput) {
+    const bool shift = io.KeyShift;
     const bool del = actionPressed(Action::DeletePoint);
     const double dxUnit = dataToTf(tf, screenXToData(st, st.canvasMin.x + 1.0f), in) -
                           dataToTf(tf, screenXToData(st, st.canvasMin.x), in);
@@ -91,20 +95,32 @@ void drawColorPicker(EditorFrame& frame) {
   bool& changed = frame.changed;
   bool& commitNow = frame.commitNow;
   // ---- colour picker popup ----
-  if (st.openPicker && st.kind == Selection::Color) {
+  // The picker's edit is one undo step: committed when the picker closes, or dropped whole by
+  // Escape or Ctrl+Z (which then undo nothing else).
+  const bool validStop =
+      st.kind == Selection::Color && st.index >= 0 && st.index < static_cast<int>(tf.color.size());
+  if (st.openPicker && validStop) {
     ImGui::OpenPopup("tf-colour-picker");
     st.openPicker = false;
     st.pickerOpen = true;
+    st.pickerBefore = tf.color[static_cast<std::size_t>(st.index)].rgb;
   }
   if (ImGui::BeginPopup("tf-colour-picker")) {
-    if (st.kind == Selection::Color && st.index >= 0 &&
-        st.index < static_cast<int>(tf.color.size())) {
+    if (validStop) {
       auto& c = tf.color[static_cast<std::size_t>(st.index)];
       float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
                       static_cast<float>(c.rgb.b)};
       if (ImGui::ColorPicker3("##picker", rgb)) {
         c.rgb = {rgb[0], rgb[1], rgb[2]};
         changed = true;
+      }
+      if (actionPressed(Action::Cancel) || actionPressed(Action::Undo)) {
+        if (c.rgb != st.pickerBefore) {
+          c.rgb = st.pickerBefore;
+          changed = true;
+        }
+        st.pickerOpen = false;
+        ImGui::CloseCurrentPopup();
       }
     }
     ImGui::EndPopup();

@@ -66,6 +66,7 @@ void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
       --status_.previewDivisor;
     }
     status_.rowsDone = 0;
+    status_.fullMs = 0.0;
     status_.complete = false;
     if (!interacting) {
       stage_ = Stage::Refining;
@@ -81,6 +82,7 @@ void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
     caster.render(tf, settings, camera, vp);
     glFinish();
     status_.lastPassMs = msSince(t0);
+    status_.fullMs += status_.lastPassMs;
     status_.rowsDone += rows;
     // Size the next band to the budget.
     const double perRow = status_.lastPassMs / std::max(rows, 1);

@@ -20,6 +20,7 @@ struct ProgressiveStatus {
   int rowsDone = 0;          ///< rows of the full image finished
   bool complete = false;     ///< the full-quality image is finished
   double lastPassMs = 0.0;   ///< wall time of the last pass (preview or band), glFinish included
+  double fullMs = 0.0;       ///< render time of the full image so far: the sum of its bands
 };
 
 class ProgressiveView {

@@ -222,3 +222,35 @@ TEST(Gui, SceneSavedFromTheGuiRendersTheSameImageInTheCli) {
   EXPECT_GT(lit, compared / 50) << "the volume is in view";
   EXPECT_LE(worst, 1.0 / 255.0 + 1e-6) << "GUI view vs CLI render of its scene";
 }
+
+// On relaunch the last volume comes back with its working TF and camera, not the default ramp.
+TEST(Gui, TheWorkingTfComesBackOnRelaunch) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "relaunch";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  {
+    std::ofstream nrrd(out / "ramp.nrrd", std::ios::binary);
+    nrrd << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nencoding: raw\n\n";
+    for (int i = 0; i < 16 * 16 * 16; ++i) {
+      nrrd.put(static_cast<char>(i % 256));
+    }
+  }
+  const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
+                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  int rc = 0;
+  std::string log = run(env + "'" + (out / "ramp.nrrd").string() +
+                            "' --tf '" TFS_SOURCE_DIR
+                            "/resources/presets/marschner-lobb-band.json' --screenshot '" +
+                            (out / "a.png").string() + "' --frames 1 --remember 2>&1",
+                        rc);
+  ASSERT_EQ(rc, 0) << log;
+  // The second launch names nothing: the last volume, with its TF.
+  log = run(env + "--screenshot '" + (out / "b.png").string() + "' --save-scene '" +
+                (out / "b.scene.json").string() + "' --frames 1 --remember 2>&1",
+            rc);
+  ASSERT_EQ(rc, 0) << log;
+  std::ifstream in(out / "b.scene.json");
+  const std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(scene.find("ramp.nrrd"), std::string::npos) << scene.substr(0, 400);
+  EXPECT_NE(scene.find("Marschner"), std::string::npos) << "the band preset, not the default ramp";
+}

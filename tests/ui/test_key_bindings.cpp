@@ -25,7 +25,7 @@ TEST(KeyBindings, EveryActionHasAKeyThatHelpShows) {
       EXPECT_FALSE(lastShown.empty()) << "a continuation row needs a row above it";
     }
   }
-  for (int a = 0; a <= static_cast<int>(Action::ColourPicker); ++a) {
+  for (int a = 0; a <= static_cast<int>(Action::Cancel); ++a) {
     EXPECT_TRUE(bound.count(a)) << "action " << a << " has no key";
   }
 }

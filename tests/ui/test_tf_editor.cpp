@@ -21,7 +21,8 @@ class EditorTest : public ::testing::Test {
     // Keys as a backend maps them (1.86: io.KeyMap into io.KeysDown).
     const ImGuiKey keys[] = {ImGuiKey_Delete,     ImGuiKey_Backspace, ImGuiKey_LeftArrow,
                              ImGuiKey_RightArrow, ImGuiKey_UpArrow,   ImGuiKey_DownArrow,
-                             ImGuiKey_Enter,      ImGuiKey_Z,         ImGuiKey_Y};
+                             ImGuiKey_Enter,      ImGuiKey_Z,         ImGuiKey_Y,
+                             ImGuiKey_Escape};
     int index = 300;
     for (ImGuiKey k : keys) {
       io.KeyMap[k] = index++;
@@ -56,6 +57,13 @@ class EditorTest : public ::testing::Test {
     ImGui::Begin("editor");
     const bool changed = drawTfEditor(tf, state, input);
     ImGui::End();
+    if (focusElsewhere) {  // as after a click in the 3D view: another window has the focus
+      ImGui::SetNextWindowPos(ImVec2(0, 0));
+      ImGui::SetNextWindowSize(ImVec2(10, 10));
+      ImGui::SetNextWindowFocus();
+      ImGui::Begin("view");
+      ImGui::End();
+    }
     ImGui::Render();
     for (bool& k : io.KeysDown) {
       k = false;
@@ -80,6 +88,7 @@ class EditorTest : public ::testing::Test {
     frame();
   }
 
+  bool focusElsewhere = false;
   TransferFunction tf;
   TfEditorState state;
   Histogram hist;
@@ -147,6 +156,45 @@ TEST_F(EditorTest, UndoAndRedoTheEdits) {
   EXPECT_EQ(tf.opacity.size(), 3u);
   key(ImGuiKey_Y, true);
   EXPECT_EQ(tf.opacity.size(), 4u);
+}
+
+TEST_F(EditorTest, UndoWorksWhereverTheFocusIs) {
+  const TransferFunction original = tf;
+  click(at(100.0, 0.8));
+  ASSERT_EQ(tf.opacity.size(), 3u);
+  focusElsewhere = true;
+  frame();
+  key(ImGuiKey_Z, true);
+  EXPECT_TRUE(tf.sameContent(original)) << "Ctrl+Z with the focus in another window";
+  key(ImGuiKey_Y, true);
+  EXPECT_EQ(tf.opacity.size(), 3u);
+}
+
+TEST_F(EditorTest, TheColourPickersChangeIsOneStepThatEscapeOrUndoDrops) {
+  const float y = state.barMin.y + 8.0f;
+  click(ImVec2(dataToScreenX(state, 128.0), y));  // a new stop, selected: one undo step
+  ASSERT_EQ(tf.color.size(), 3u);
+  const glm::dvec3 before = tf.color[1].rgb;
+  for (ImGuiKey cancel : {ImGuiKey_Escape, ImGuiKey_Z}) {
+    key(ImGuiKey_Enter);  // opens the picker
+    ASSERT_TRUE(state.pickerOpen);
+    tf.color[1].rgb = {0.9, 0.1, 0.1};  // what dragging in the picker does
+    key(cancel, cancel == ImGuiKey_Z);
+    EXPECT_FALSE(state.pickerOpen);
+    EXPECT_EQ(tf.color[1].rgb, before) << "the unfinished change is dropped";
+    ASSERT_EQ(tf.color.size(), 3u) << "and the step before it stays";
+  }
+  // A change the picker keeps (it closes by a click elsewhere) is one step: one undo takes it back.
+  key(ImGuiKey_Enter);
+  tf.color[1].rgb = {0.2, 0.8, 0.3};
+  click(ImVec2(990, 590));
+  EXPECT_FALSE(state.pickerOpen);
+  EXPECT_EQ(tf.color[1].rgb, glm::dvec3(0.2, 0.8, 0.3));
+  key(ImGuiKey_Z, true);
+  ASSERT_EQ(tf.color.size(), 3u);
+  EXPECT_EQ(tf.color[1].rgb, before);
+  key(ImGuiKey_Z, true);
+  EXPECT_EQ(tf.color.size(), 2u);
 }
 
 TEST_F(EditorTest, ArrowKeysNudgeTheSelectedPoint) {
