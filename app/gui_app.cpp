@@ -214,6 +214,7 @@ void App::loadPresetFile(const std::string& path) {
     tfIsDefault_ = false;
     presetPath_ = path;
     editor_.history.commit(tf_);
+    editor_.viewSet = false;
     message_ = "loaded preset " + path;
     messageUntil_ = glfwGetTime() + 3.0;
   } catch (const std::exception& e) {

@@ -188,6 +188,7 @@ void App::drawPresetList() {
         tfIsDefault_ = false;
         presetPath_ = e.path;
         editor_.history.commit(tf_);
+        editor_.viewSet = false;  // a new preset: the editor shows it whole
       }
       ui::tooltip(e.colormapOnly ? "Colour map: replaces only the colour curve, spread over the "
                                    "opacity curve's range"

@@ -45,6 +45,7 @@ void App::applyScene(const Scene& scene) {
   }
   p_.settings = scene.settings;
   p_.camera = scene.camera;
+  editor_.viewSet = false;
   sceneDocument_ = scene.document;
   forceInvalidate_ = true;
 }

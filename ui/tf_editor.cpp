@@ -98,6 +98,31 @@ void drawToolbar(EditorFrame& frame) {
   tooltip("Visible x range in data units. Mouse wheel over the canvas zooms, middle-drag pans");
 }
 
+/// A TF made for other data (Voreen's walnut TF on a CT) leaves the view black: say so, and offer
+/// to fit its points onto the data range.
+void drawCoverageWarning(EditorFrame& frame) {
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  const TfCoverage c = coverage(tf, in.rangeLo, in.rangeHi);
+  st.outOfRange = c.anyOpacity && !c.reachesData;
+  if (!st.outOfRange) {
+    return;
+  }
+  ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                     "This TF covers %.5g .. %.5g; the data %.5g .. %.5g: no value is visible.",
+                     c.lo, c.hi, in.rangeLo, in.rangeHi);
+  ImGui::SameLine();
+  if (ImGui::Button("Rescale to the data") || st.rescaleRequested) {
+    st.rescaleRequested = false;
+    rescaleToData(tf, in.rangeLo, in.rangeHi);
+    fitView(st, tf, in);
+    frame.changed = true;
+    frame.commitNow = true;
+  }
+  tooltip("Map the TF's points linearly from their span onto the data's value range (undoable)");
+}
+
 /// The canvas: histogram, opacity curve filled with the TF colour, points and Gaussians.
 void drawOpacityCanvas(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
@@ -432,6 +457,7 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
   const double gap = minGap(st, tf, in);
   EditorFrame f{tf, st, in, ImGui::GetIO(), gap};
   drawToolbar(f);
+  drawCoverageWarning(f);
   drawOpacityCanvas(f);
   handleCanvasGestures(f);
   drawColorBar(f);

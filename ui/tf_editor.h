@@ -27,7 +27,9 @@ struct TfEditorState {
   bool logHistogram = true;
   bool openPicker = false;
   bool pickerOpen = false;
-  glm::dvec3 pickerBefore{0.0};  ///< the stop's colour when the picker opened (Escape restores it)
+  bool outOfRange = false;        ///< no data value gets any opacity (the warning is shown)
+  bool rescaleRequested = false;  ///< press "Rescale to the data" (for tests and menus)
+  glm::dvec3 pickerBefore{0.0};   ///< the stop's colour when the picker opened (Escape restores it)
   TfHistory history;
   // Where the canvas was drawn last frame (screen coordinates), for input mapping and tests.
   ImVec2 canvasMin{0, 0}, canvasMax{0, 0}, barMin{0, 0}, barMax{0, 0};

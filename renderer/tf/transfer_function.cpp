@@ -65,6 +65,58 @@ double TransferFunction::toDataX(double x, double rangeLo, double rangeHi) const
   return space == TfSpace::Data ? x : rangeLo + x * (rangeHi - rangeLo);
 }
 
+TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi) {
+  TfCoverage c;
+  bool first = true;
+  auto extend = [&](double x) {
+    const double d = tf.toDataX(x, rangeLo, rangeHi);
+    c.lo = first ? d : std::min(c.lo, d);
+    c.hi = first ? d : std::max(c.hi, d);
+    first = false;
+  };
+  for (const auto& p : tf.color) {
+    extend(p.x);
+  }
+  for (const auto& p : tf.opacity) {
+    extend(p.x);
+    c.anyOpacity |= p.alpha > 0.0;
+  }
+  for (const auto& g : tf.gaussians) {
+    c.anyOpacity |= g.height > 0.0;
+  }
+  constexpr int kSamples = 4096;
+  for (int i = 0; i <= kSamples && !c.reachesData; ++i) {
+    const double v = rangeLo + (rangeHi - rangeLo) * i / kSamples;
+    c.reachesData = tf.sampleOpacity(tf.toTfX(v, rangeLo, rangeHi)) > 0.0;
+  }
+  return c;
+}
+
+void rescaleToData(TransferFunction& tf, double rangeLo, double rangeHi) {
+  const TfCoverage c = coverage(tf, rangeLo, rangeHi);
+  if (!(c.hi > c.lo) || !(rangeHi > rangeLo)) {
+    return;
+  }
+  // In the TF's own space: data units, or [0, 1] over the volume's range.
+  const double from0 = tf.toTfX(c.lo, rangeLo, rangeHi);
+  const double from1 = tf.toTfX(c.hi, rangeLo, rangeHi);
+  const double to0 = tf.toTfX(rangeLo, rangeLo, rangeHi);
+  const double to1 = tf.toTfX(rangeHi, rangeLo, rangeHi);
+  const double scale = (to1 - to0) / (from1 - from0);
+  auto map = [&](double x) { return to0 + (x - from0) * scale; };
+  for (auto& p : tf.color) {
+    p.x = map(p.x);
+  }
+  for (auto& p : tf.opacity) {
+    p.x = map(p.x);
+  }
+  for (auto& g : tf.gaussians) {
+    g.center = map(g.center);
+    g.width *= scale;
+  }
+  tf.markChanged();
+}
+
 BakedTable TransferFunction::bake(int n, double lo, double hi, const BakeSettings& settings,
                                   double rangeLo, double rangeHi) const {
   BakedTable table;

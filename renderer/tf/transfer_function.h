@@ -66,6 +66,22 @@ struct CurveProblem {
 /// decreasing x. None when the curve is fine.
 std::optional<CurveProblem> curveOrderProblem(const std::vector<double>& xs, const char* curve);
 
+class TransferFunction;
+
+/// Where a TF's points lie against the data (for the editor's "this TF misses the data" line).
+struct TfCoverage {
+  double lo = 0.0;  ///< the span of the TF's points (colour and opacity), in data units
+  double hi = 0.0;
+  /// Some data value in [rangeLo, rangeHi] gets an opacity above zero (sampled at 4096 values).
+  bool reachesData = false;
+  bool anyOpacity = false;  ///< some point or Gaussian has an opacity above zero
+};
+TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi);
+
+/// Maps every point (and Gaussian) linearly so that the span of the TF's points becomes
+/// [rangeLo, rangeHi] in data units: a TF made for other data, fitted to this volume.
+void rescaleToData(TransferFunction& tf, double rangeLo, double rangeHi);
+
 class TransferFunction {
  public:
   std::string name = "untitled";

@@ -275,3 +275,41 @@ TEST(CompareSettings, FlipsExactlyOneSwitch) {
   }
   EXPECT_EQ(checked, 6);
 }
+
+TEST_F(EditorTest, ATfThatMissesTheDataSaysSoAndRescales) {
+  // Voreen's walnut TF on a CT: its points at 6254..19617, the data at 0..255 here.
+  tf.color = {{6254.0, {1, 0, 0}}, {19617.0, {1, 1, 1}}};
+  tf.opacity = {{6254.0, 0.0}, {10000.0, 0.4}, {19617.0, 0.0}};
+  tf.markChanged();
+  state.history.commit(tf);  // as loading a preset does
+  frame();
+  EXPECT_TRUE(state.outOfRange);
+  state.rescaleRequested = true;
+  frame();
+  frame();
+  EXPECT_FALSE(state.outOfRange);
+  EXPECT_DOUBLE_EQ(tf.opacity.front().x, 0.0);
+  EXPECT_DOUBLE_EQ(tf.opacity.back().x, 255.0);
+  EXPECT_NEAR(tf.opacity[1].x, (10000.0 - 6254.0) / (19617.0 - 6254.0) * 255.0, 1e-9);
+  key(ImGuiKey_Z, true);  // one undo step
+  EXPECT_DOUBLE_EQ(tf.opacity.back().x, 19617.0);
+}
+
+TEST(TfCoverage, NormalizedAndDataSpaces) {
+  TransferFunction t = TransferFunction::defaultRamp(100.0, 200.0);
+  TfCoverage c = coverage(t, 0.0, 1000.0);
+  EXPECT_TRUE(c.reachesData);
+  EXPECT_DOUBLE_EQ(c.lo, 100.0);
+  EXPECT_DOUBLE_EQ(c.hi, 200.0);
+  t.opacity = {{5000.0, 0.0}, {6000.0, 1.0}};
+  EXPECT_FALSE(coverage(t, 0.0, 1000.0).reachesData);
+  // A normalized TF spans [0, 1] of whatever range it is given: it always meets the data.
+  TransferFunction n;
+  n.space = TfSpace::Normalized;
+  n.color = {{0.0, {0, 0, 0}}, {1.0, {1, 1, 1}}};
+  n.opacity = {{0.2, 0.0}, {0.4, 0.6}, {0.6, 0.0}};
+  c = coverage(n, -1024.0, 2976.0);
+  EXPECT_TRUE(c.reachesData);
+  EXPECT_DOUBLE_EQ(c.lo, -1024.0);
+  EXPECT_DOUBLE_EQ(c.hi, 2976.0);
+}
