@@ -201,12 +201,44 @@ void App::pollLoad() {
 
 void App::loadPresetFile(const std::string& path) {
   try {
+    // A file of many maps goes into the preset browser, each map listed, none applied: the user
+    // picks one (loading the first would be a guess).
+    std::error_code ec;
+    if (fs::is_regular_file(path, ec)) {
+      TfImport imp =
+          importTransferFunctions(path, volume_ ? volume_->dims : std::array<int, 3>{0, 0, 0});
+      importNotes_ = imp.warnings;
+      if (imp.tfs.size() > 1) {
+        std::vector<PresetEntry> entries;
+        entries.reserve(imp.tfs.size());
+        for (auto& t : imp.tfs) {
+          PresetEntry e;
+          e.name = t.name;
+          e.path = path + "#" + t.name;
+          auto kind = t.extra.find("tfstudio.kind");
+          e.colormapOnly = kind != t.extra.end() && kind->second == "\"colormap\"";
+          e.tf = std::move(t);
+          entries.push_back(std::move(e));
+        }
+        const std::size_t n = entries.size();
+        std::erase_if(imported_, [&](const auto& f) { return f.first == path; });
+        imported_.emplace_back(path, std::move(entries));
+        browser_.source = fs::path(path).filename().string();
+        browser_.filter.clear();
+        selectPresetsTab_ = true;
+        message_ = path + " holds " + std::to_string(n) +
+                   " transfer functions: pick one in Presets (filter by name)";
+        messageUntil_ = glfwGetTime() + 8.0;
+        return;
+      }
+    }
     std::vector<std::string> warnings;
     tf_ = loadAnyTransferFunction(path, &warnings,
                                   volume_ ? volume_->dims : std::array<int, 3>{0, 0, 0});
     for (const auto& w : warnings) {
       std::cerr << "note: " << path << ": " << w << "\n";
     }
+    importNotes_ = warnings;
     tf_.markChanged();
     if (tf_.shading) {
       p_.settings.shading = *tf_.shading;  // a preset made with shading brings it along

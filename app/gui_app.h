@@ -24,6 +24,7 @@
 #include "renderer/render/ray_caster.h"
 #include "renderer/tf/preset_library.h"
 #include "ui/file_dialog.h"
+#include "ui/preset_browser.h"
 #include "ui/tf_editor.h"
 
 namespace tfs::app {
@@ -111,6 +112,12 @@ class App {
   double lastPresetScan_ = 0.0;
   std::string presetDirStamp_;  ///< names, sizes and times of the user's preset files
   std::string presetPath_;
+  /// Files of many maps the user loaded (Slicer's presets.xml, ParaView's ColorMaps.json): each
+  /// map, listed in the preset browser under the file's name.
+  std::vector<std::pair<std::string, std::vector<PresetEntry>>> imported_;
+  std::vector<std::string> importNotes_;  ///< what the last import approximated
+  ui::PresetBrowserState browser_;
+  bool selectPresetsTab_ = false;
   int exportFormat_ = 0;               ///< the Export dialog's format, kept while the app runs
   std::string volumeSpec_;             ///< what the volume on show was loaded from
   std::optional<RawSpec> volumeRaw_;   ///< its raw layout, when it is a raw file

@@ -14,6 +14,7 @@
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/formats/volume/volume_loader.h"
 #include "ui/key_bindings.h"
+#include "ui/preset_browser.h"
 #include "ui/settings_panel.h"
 
 namespace tfs::app {
@@ -134,12 +135,18 @@ void App::drawLeftPanel() {
   ImGui::Begin("Settings", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
   if (volume_) {
-    ImGui::Text("%s", volume_->source.c_str());
-    ImGui::TextDisabled("%d x %d x %d %s, spacing %.3g x %.3g x %.3g", volume_->dims[0],
-                        volume_->dims[1], volume_->dims[2], voxelTypeName(volume_->type),
-                        volume_->spacing.x, volume_->spacing.y, volume_->spacing.z);
+    // Short lines that fit the panel; the whole text in the tooltips.
+    const std::string name = fs::path(volume_->source).filename().string();
+    ImGui::TextUnformatted(name.empty() ? volume_->source.c_str() : name.c_str());
+    ui::tooltip(volume_->source.c_str());
+    ImGui::TextDisabled("%d x %d x %d %s", volume_->dims[0], volume_->dims[1], volume_->dims[2],
+                        voxelTypeName(volume_->type));
+    ImGui::TextDisabled("spacing %.4g x %.4g x %.4g", volume_->spacing.x, volume_->spacing.y,
+                        volume_->spacing.z);
     ImGui::TextDisabled("values %.6g .. %.6g", volume_->range[0], volume_->range[1]);
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("orientation: %s", volume_->orientation.c_str());
+    ImGui::PopTextWrapPos();
     ui::tooltip(
         "Oriented volumes are shown as they lie in the patient: azimuth 0, elevation 0 "
         "is the anterior view (face toward you, head up, patient left on the right)");
@@ -153,17 +160,27 @@ void App::drawLeftPanel() {
     }
     ui::tooltip("Stop loading; the current volume stays");
   }
-  if (ImGui::CollapsingHeader("Render settings", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ui::drawRenderSettings(p_.settings, tf_);
-  }
-  if (ImGui::CollapsingHeader("Compare", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ui::drawCompare(p_.compare, views_);
-  }
-  if (ImGui::CollapsingHeader("Camera")) {
-    ui::drawCamera(p_.camera);
-  }
-  if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
-    drawPresetList();
+  // Tabs, so that every part (the presets above all) is a click away, never a scroll.
+  if (ImGui::BeginTabBar("left-tabs")) {
+    const ImGuiTabItemFlags presetsFlag = selectPresetsTab_ ? ImGuiTabItemFlags_SetSelected : 0;
+    selectPresetsTab_ = false;
+    if (ImGui::BeginTabItem("Presets", nullptr, presetsFlag)) {
+      drawPresetList();
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Render")) {
+      ui::drawRenderSettings(p_.settings, tf_);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Camera")) {
+      ui::drawCamera(p_.camera);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Compare")) {
+      ui::drawCompare(p_.compare, views_);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
   }
   const float w = ImGui::GetWindowSize().x;
   if (std::abs(w - p_.leftPanelWidth) > 0.5f) {
@@ -174,37 +191,48 @@ void App::drawLeftPanel() {
 
 void App::drawPresetList() {
   rescanUserPresets(false);
-  auto list = [&](const std::vector<PresetEntry>& entries) {
-    for (const auto& e : entries) {
-      const std::string label =
-          e.name + (e.colormapOnly ? "  (colour map)" : "") + "##" + e.path + e.name;
-      if (ImGui::Selectable(label.c_str(), false)) {
-        const double lo = volume_ ? volume_->range[0] : 0.0;
-        const double hi = volume_ ? volume_->range[1] : 1.0;
-        applyPreset(e, tf_, lo, hi);
-        if (!e.colormapOnly && e.tf.shading) {
-          p_.settings.shading = *e.tf.shading;  // a preset made with shading brings it along
-        }
-        tfIsDefault_ = false;
-        presetPath_ = e.path;
-        editor_.history.commit(tf_);
-        editor_.viewSet = false;  // a new preset: the editor shows it whole
-      }
-      ui::tooltip(e.colormapOnly ? "Colour map: replaces only the colour curve, spread over the "
-                                   "opacity curve's range"
-                                 : (e.builtIn ? "Built-in preset" : e.path.c_str()));
-    }
-  };
-  ImGui::TextDisabled("built-in");
-  list(presets_);
-  ImGui::TextDisabled("yours (%s)", userPresetDir().string().c_str());
-  if (userPresets_.empty()) {
-    ImGui::TextDisabled("  none yet: File > Save preset as...");
+  std::vector<ui::BrowserItem> items;
+  items.reserve(presets_.size() + userPresets_.size());
+  for (const auto& e : presets_) {
+    items.push_back({&e, "built-in"});
   }
-  list(userPresets_);
+  for (const auto& e : userPresets_) {
+    items.push_back({&e, "yours"});
+  }
+  for (const auto& [file, entries] : imported_) {
+    for (const auto& e : entries) {
+      items.push_back({&e, fs::path(file).filename().string()});
+    }
+  }
+  if (!importNotes_.empty()) {
+    if (ImGui::TreeNode("import-notes", "Import notes (%zu)", importNotes_.size())) {
+      ImGui::PushTextWrapPos(0.0f);
+      for (const auto& n : importNotes_) {
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s", n.c_str());
+      }
+      ImGui::PopTextWrapPos();
+      ImGui::TreePop();
+    }
+    ui::tooltip("What the last import approximated (trailing commas, colour spaces, ...)");
+  }
   for (const auto& e : presetErrors_) {
     ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "%s", e.c_str());
   }
+  const int clicked = ui::drawPresetBrowser(items, browser_);
+  if (clicked < 0) {
+    return;
+  }
+  const PresetEntry& e = *items[static_cast<std::size_t>(clicked)].entry;
+  const double lo = volume_ ? volume_->range[0] : 0.0;
+  const double hi = volume_ ? volume_->range[1] : 1.0;
+  applyPreset(e, tf_, lo, hi);
+  if (!e.colormapOnly && e.tf.shading) {
+    p_.settings.shading = *e.tf.shading;  // a preset made with shading brings it along
+  }
+  tfIsDefault_ = false;
+  presetPath_ = e.path;
+  editor_.history.commit(tf_);
+  editor_.viewSet = false;  // a new preset: the editor shows it whole
 }
 
 void App::drawEditorPanel() {

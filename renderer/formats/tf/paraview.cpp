@@ -118,6 +118,8 @@ TransferFunction fromParaView(const json& m, const std::string& where,
   }
   if (pts.empty()) {
     tf.opacity = {{nx(lo), 0.0}, {nx(hi), 0.5}};
+    // A colour map only: the preset browser applies it to the colour curve alone.
+    tf.extra["tfstudio.kind"] = "\"colormap\"";
   } else {
     bool shaped = false;
     for (std::size_t i = 0; i < pts.size(); i += 4) {

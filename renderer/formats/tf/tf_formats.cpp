@@ -406,13 +406,25 @@ TransferFunction loadAnyTransferFunction(const std::string& spec,
     }
     return *pick;
   }
-  std::string some;
-  for (std::size_t i = 0; i < imp.tfs.size() && i < 5; ++i) {
-    some += (i ? ", " : "") + imp.tfs[i].name;
+  // Names that contain what was typed (any case) first, then the others, up to 60.
+  std::vector<std::string> names;
+  const std::string typed = detail::lower(name);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& tf : imp.tfs) {
+      const bool close = !typed.empty() && detail::lower(tf.name).find(typed) != std::string::npos;
+      if (close == (pass == 0)) {
+        names.push_back(tf.name);
+      }
+    }
+  }
+  std::string list;
+  constexpr std::size_t kMaxNames = 60;
+  for (std::size_t i = 0; i < names.size() && i < kMaxNames; ++i) {
+    list += (i ? ", " : "") + names[i];
   }
   throw InputError(path + ": no transfer function named '" + name + "' (it has " +
-                   std::to_string(imp.tfs.size()) + ": " + some +
-                   (imp.tfs.size() > 5 ? ", ..." : "") + ")");
+                   std::to_string(imp.tfs.size()) + ": " + list +
+                   (names.size() > kMaxNames ? ", ..." : "") + ")");
 }
 
 }  // namespace tfs

@@ -1,0 +1,37 @@
+// The preset browser: every built-in, user and imported preset (each map of a many-map file such
+// as Slicer's presets.xml) in one list with a thumbnail (the colour bar under the opacity curve),
+// filtered by words of the name and by source.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "renderer/tf/preset_library.h"
+
+struct ImDrawList;
+struct ImVec2;
+
+namespace tfs::ui {
+
+struct BrowserItem {
+  const PresetEntry* entry = nullptr;
+  std::string source;  ///< "built-in", "yours", or the file the preset was imported from
+};
+
+struct PresetBrowserState {
+  std::string filter;  ///< words that must all appear in the name or the source (any case)
+  std::string source;  ///< empty: every source
+};
+
+/// True when `item` passes the browser's filter and source choice.
+bool presetMatches(const BrowserItem& item, const PresetBrowserState& state);
+
+/// Draws the browser; returns the index in `items` of the preset clicked this frame, or -1.
+int drawPresetBrowser(const std::vector<BrowserItem>& items, PresetBrowserState& state);
+
+/// The TF as a small picture in [min, max]: its colour over the span of its points, the opacity
+/// curve drawn over it.
+void drawTfThumbnail(ImDrawList* dl, const ImVec2& min, const ImVec2& max,
+                     const TransferFunction& tf);
+
+}  // namespace tfs::ui
