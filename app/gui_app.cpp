@@ -176,6 +176,9 @@ void App::pollLoad() {
     p_.camera.elevation = 0.0;
     p_.camera.pan = {0.0, 0.0};
   }
+  if (!fromScene && (!volume_ || volume_->source != v->source)) {
+    p_.settings.crop.reset();  // crop planes belong to the volume they were set on
+  }
   volume_ = v;
   volumeSpec_ = spec;
   volumeRaw_ = loaded->raw;

@@ -170,6 +170,10 @@ void App::drawLeftPanel() {
     }
     if (ImGui::BeginTabItem("Render")) {
       ui::drawRenderSettings(p_.settings, tf_);
+      if (volume_) {
+        ImGui::Separator();
+        ui::drawCrop(p_.settings, volume_->dims);
+      }
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Camera")) {

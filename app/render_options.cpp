@@ -133,6 +133,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
                  "Degrees about the line of sight; positive turns the picture clockwise")
       ->capture_default_str();
   cmd.add_option("--background", o.background, "Background R,G,B in [0,1]")->capture_default_str();
+  cmd.add_option("--crop", o.crop,
+                 "Keep the box between the planes X0,X1,Y0,Y1,Z0,Z1 (voxels from the low corner; "
+                 "0..nx is the whole box along x)");
   cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
   cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
       ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
@@ -200,6 +203,16 @@ RenderSettings resolveSettings(const RenderOptions& o) {
   s.shading.diffuse = o.diffuse;
   s.shading.specular = o.specular;
   s.shading.shininess = o.shininess;
+  if (!o.crop.empty()) {
+    const auto c = parseList("--crop", o.crop, 6);
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (c[2 * a] < 0.0 || !(c[2 * a + 1] > c[2 * a])) {
+        throw InputError("--crop: '" + o.crop +
+                         "': expected X0,X1,Y0,Y1,Z0,Z1 with 0 <= low < high");
+      }
+    }
+    s.crop = std::array<double, 6>{c[0], c[1], c[2], c[3], c[4], c[5]};
+  }
   return s;
 }
 
@@ -265,6 +278,22 @@ TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& v
 
 namespace {
 
+/// The crop planes must lie within the volume (checked once its size is known).
+void checkCrop(const RenderSettings& s, const Volume& v, const std::string& where) {
+  if (!s.crop) {
+    return;
+  }
+  const char* axes = "xyz";
+  for (std::size_t a = 0; a < 3; ++a) {
+    if ((*s.crop)[2 * a + 1] > v.dims[a]) {
+      char text[160];
+      std::snprintf(text, sizeof text, "%c1 = %g lies beyond the volume's %d voxels along %c",
+                    axes[a], (*s.crop)[2 * a + 1], v.dims[a], axes[a]);
+      throw InputError(where + ": " + text);
+    }
+  }
+}
+
 bool given(const RenderOptions& o, const char* flag) {
   return o.command != nullptr && o.command->count(flag) > 0;
 }
@@ -290,7 +319,8 @@ struct SettingFlag {
   const char* flag;
   void (*apply)(RenderSettings& to, const RenderSettings& from);
 };
-constexpr std::array<SettingFlag, 17> kSettingFlags{{
+constexpr std::array<SettingFlag, 18> kSettingFlags{{
+    {"--crop", [](RenderSettings& t, const RenderSettings& f) { t.crop = f.crop; }},
     {"--step", [](RenderSettings& t, const RenderSettings& f) { t.step = f.step; }},
     {"--reference-step",
      [](RenderSettings& t, const RenderSettings& f) { t.referenceStep = f.referenceStep; }},
@@ -365,6 +395,7 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
   } else {
     throw InputError(o.scenePath + ": volume.path: missing, and no VOLUME on the command line");
   }
+  checkCrop(r.settings, r.volume, given(o, "--crop") ? "--crop" : o.scenePath + ": render.crop");
   if (!o.tfPath.empty() || !scene.tf) {
     r.tf = resolveTransferFunction(o, r.volume);
   } else {
@@ -387,6 +418,7 @@ ResolvedRender resolveRender(const RenderOptions& o) {
   r.settings = resolveSettings(o);
   r.camera = cameraFromOptions(o);
   r.volume = loadVolume(o.volume, resolveRaw(o));
+  checkCrop(r.settings, r.volume, "--crop");
   r.tf = resolveTransferFunction(o, r.volume);
   if (r.tf.shading) {
     takePresetShading(o, *r.tf.shading, r.settings.shading);

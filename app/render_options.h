@@ -43,6 +43,7 @@ struct RenderOptions {
   double specular = Shading{}.specular;
   double shininess = Shading{}.shininess;
   std::string view;  ///< a named view; overrides azimuth/elevation
+  std::string crop;  ///< X0,X1,Y0,Y1,Z0,Z1 in voxels
   std::string rawDims;
   std::string rawType;
   std::string rawSpacing = "1,1,1";

@@ -249,4 +249,40 @@ bool drawCamera(Camera& cam) {
   return changed;
 }
 
+bool drawCrop(RenderSettings& s, const std::array<int, 3>& dims) {
+  bool on = s.crop.has_value();
+  bool changed = ImGui::Checkbox("Crop box", &on);
+  tooltip(
+      "Keep the part of the volume between six planes (voxels from the low corner); rays "
+      "enter and leave at them, the exact last segment included");
+  if (changed) {
+    if (on) {
+      s.crop = std::array<double, 6>{0.0, 1.0 * dims[0], 0.0, 1.0 * dims[1], 0.0, 1.0 * dims[2]};
+    } else {
+      s.crop.reset();
+    }
+  }
+  if (!s.crop) {
+    return changed;
+  }
+  const char* labels[] = {"x planes", "y planes", "z planes"};
+  for (std::size_t a = 0; a < 3; ++a) {
+    auto& c = *s.crop;
+    float lo = static_cast<float>(c[2 * a]);
+    float hi = static_cast<float>(c[2 * a + 1]);
+    const float n = static_cast<float>(dims[a]);
+    if (ImGui::DragFloatRange2(labels[a], &lo, &hi, 0.25f, 0.0f, n, "%.1f", "%.1f",
+                               ImGuiSliderFlags_AlwaysClamp)) {
+      c[2 * a] = std::clamp(lo, 0.0f, n - 0.5f);
+      c[2 * a + 1] = std::clamp(hi, static_cast<float>(c[2 * a]) + 0.5f, n);
+      changed = true;
+    }
+  }
+  if (ImGui::Button("Whole volume")) {
+    s.crop = std::array<double, 6>{0.0, 1.0 * dims[0], 0.0, 1.0 * dims[1], 0.0, 1.0 * dims[2]};
+    changed = true;
+  }
+  return changed;
+}
+
 }  // namespace tfs::ui

@@ -2,6 +2,7 @@
 // panel and the compare-view choices. Edit models, return whether anything changed.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "renderer/render/compare_view.h"
@@ -28,5 +29,8 @@ bool drawRenderSettings(RenderSettings& settings, TransferFunction& tf);
 bool drawCompare(CompareState& compare, const CompareView& view);
 /// Camera values, typed or dragged, and a Reset button; returns true when the camera changed.
 bool drawCamera(Camera& camera);
+/// The crop box: six planes in voxels of a volume of `dims`, dragged or typed; returns true when
+/// the crop changed.
+bool drawCrop(RenderSettings& settings, const std::array<int, 3>& dims);
 
 }  // namespace tfs::ui

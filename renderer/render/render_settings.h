@@ -45,6 +45,9 @@ struct RenderSettings {
   bool emptySpaceSkipping = true;
   glm::dvec3 background{0.0, 0.0, 0.0};
   Shading shading;
+  /// Crop planes x0, x1, y0, y1, z0, z1 in voxel units from the box's low corner (0..nx is the
+  /// whole box along x): rays enter and leave at them. None: the whole box.
+  std::optional<std::array<double, 6>> crop;
   int tableSize = 4096;  ///< entries of the baked TF table (>= 1024)
   bool operator==(const RenderSettings&) const = default;
 };

@@ -21,6 +21,8 @@ layout(std430, binding = 0) buffer Counters {
 };
 
 uniform vec3 uExtent;
+uniform vec3 uClipLo;        // the part of the box rays enter and leave (crop planes), box frame
+uniform vec3 uClipHi;
 uniform vec3 uEye;
 uniform vec3 uRight;
 uniform vec3 uUp;
@@ -162,10 +164,10 @@ void main() {
   rd = normalize(uForward + uRight * s.x + uUp * s.y);
 #endif
 
-  // Analytic slab clipping against the box.
+  // Analytic slab clipping against the box, or the part the crop planes keep.
   vec3 inv = 1.0 / rd;
-  vec3 ta = (-0.5 * uExtent - ro) * inv;
-  vec3 tb = (0.5 * uExtent - ro) * inv;
+  vec3 ta = (uClipLo - ro) * inv;
+  vec3 tb = (uClipHi - ro) * inv;
   vec3 tmin = min(ta, tb);
   vec3 tmax = max(ta, tb);
   float t0 = max(max(tmin.x, tmin.y), tmin.z);

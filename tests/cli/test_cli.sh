@@ -132,6 +132,9 @@ check scene_override_flags 0 "" -- "$bin" render synthetic:marschner-lobb:24 --t
 echo '{"format": "tfstudio.scene", "version": 1, "render": {"step": "fine"}}' > "$out/bad.scene.json"
 check bad_scene 2 "bad.scene.json: render.step: expected a number" -- "$bin" render synthetic:sphere:8 \
   --scene "$out/bad.scene.json" -o "$out/x.png"
+check crop_beyond 2 "x1 = 30 lies beyond the volume's 24 voxels" -- "$bin" render "$ml" --crop 0,30,0,24,0,24 \
+  -o "$out/x.png"
+check bad_crop 2 "--crop" -- "$bin" render "$ml" --crop 5,2,0,24,0,24 -o "$out/x.png"
 check no_volume 2 "VOLUME is required" -- "$bin" render -o "$out/x.png"
 same_image() {  # same_image NAME A B: every channel of every pixel within 1e-6
   local d

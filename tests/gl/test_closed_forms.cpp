@@ -63,6 +63,31 @@ TEST_F(ClosedForms, HomogeneousBoxWithOpacityCorrectionIsExactAtAnyStep) {
   }
 }
 
+TEST_F(ClosedForms, CropPlanesCutTheSlabExactlyAtAnyStep) {
+  // Crop z to [10, 26] of the 40 voxels: every central ray now crosses L = 16 voxels, entering
+  // and leaving at crop planes, and the exact last segment makes it exact at any step.
+  const double expected = 1.0 - std::pow(1.0 - kAlpha, 16.0);
+  for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+    for (double step : {0.3, 0.7, 1.0, 1.5, 3.0}) {
+      RenderSettings s;
+      s.step = step;
+      s.compositing = order;
+      s.earlyTermination = false;
+      s.crop = std::array<double, 6>{0, 8, 0, 8, 10, 26};
+      expectColour(centre(s), expected, expected,
+                   std::string("cropped, ") + name(order) + ", step " + std::to_string(step));
+    }
+  }
+  // Crop planes outside the box change nothing; a crop that keeps nothing leaves the background.
+  RenderSettings s;
+  s.earlyTermination = false;
+  s.crop = std::array<double, 6>{0, 100, 0, 100, 0, 100};
+  const double whole = 1.0 - std::pow(1.0 - kAlpha, kL);
+  expectColour(centre(s), whole, whole, "crop beyond the box");
+  s.crop = std::array<double, 6>{0, 8, 0, 8, 40, 41};
+  expectColour(centre(s), 0.0, 0.0, "crop past the far face");
+}
+
 TEST_F(ClosedForms, HomogeneousBoxWithReferenceStepOverride) {
   // α is the opacity of a sample 0.5 voxel long: the box is 80 reference steps deep.
   const double expected = 1.0 - std::pow(1.0 - kAlpha, kL / 0.5);

@@ -39,6 +39,7 @@ Scene exampleScene() {
   s.settings.emptySpaceSkipping = false;
   s.settings.background = {0.1, 0.2, 0.3};
   s.settings.shading = Shading{true, 0.25, 0.6, 0.2, 12.0};
+  s.settings.crop = std::array<double, 6>{1, 7, 0, 8, 2.5, 30};
   s.camera.projection = Projection::Orthographic;
   s.camera.azimuth = -90.0;
   s.camera.elevation = 45.0;
@@ -149,7 +150,8 @@ TEST(SceneIo, BadValuesNameTheFileAndTheJsonPath) {
   expectContains(fails(head + R"("render": {"background": [0, 0]}})"), "render.background");
   expectContains(fails(head + R"("render": {"shading": {"shininess": 0}}})"),
                  "render.shading.shininess");
-  expectContains(fails(head + R"("render": {"crop": [0, 1, 0, 1, 0, 1]}})"), "render.crop");
+  expectContains(fails(head + R"("render": {"crop": [0, 1, 0, 1, 0]}})"), "render.crop");
+  expectContains(fails(head + R"("render": {"crop": [0, 1, 5, 2, 0, 1]}})"), "render.crop");
   expectContains(fails(head + R"("camera": {"elevation": 120}})"), "camera.elevation");
   expectContains(fails(head + R"("camera": {"pan": [0, "x"]}})"), "camera.pan[1]");
   expectContains(fails(head + R"("image": {"width": 0}})"), "image.width");

@@ -156,8 +156,16 @@ void readRender(const Reader& r, const json& doc, Scene& scene) {
   if (const json* sh = r.object(*render, "shading", "render.shading"); sh != nullptr) {
     readShading(r, *sh, s.shading);
   }
-  if (r.find(*render, "crop") != nullptr) {
-    r.fail("render.crop", "cropping is not supported by this version of TF Studio");
+  if (const json* crop = r.find(*render, "crop"); crop != nullptr && !crop->is_null()) {
+    const auto v = r.numbers(*crop, "render.crop", 6);
+    for (std::size_t a = 0; a < 3; ++a) {
+      if (v[2 * a] < 0.0 || !(v[2 * a + 1] > v[2 * a])) {
+        r.fail("render.crop",
+               "expected [x0, x1, y0, y1, z0, z1] in voxels with 0 <= low < high, got " +
+                   describe(*crop));
+      }
+    }
+    s.crop = std::array<double, 6>{v[0], v[1], v[2], v[3], v[4], v[5]};
   }
 }
 
@@ -281,6 +289,9 @@ json renderSettingsToJson(const RenderSettings& s) {
   if (s.referenceStep) {
     render["referenceStep"] = *s.referenceStep;
   }
+  if (s.crop) {
+    render["crop"] = *s.crop;
+  }
   return render;
 }
 
@@ -322,6 +333,9 @@ json sceneToJson(const Scene& scene) {
   }
   if (!scene.settings.referenceStep) {
     render.erase("referenceStep");
+  }
+  if (!scene.settings.crop) {
+    render.erase("crop");
   }
   doc["render"] = render;
   json camera =
