@@ -9,6 +9,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -16,6 +18,7 @@
 #include "app/user_folders.h"
 #include "renderer/gl/headless_context.h"
 #include "ui/key_bindings.h"
+#include "ui/ui_font.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;
@@ -94,6 +97,16 @@ int runGui(const GuiOptions& options) {
   io.IniFilename = options.screenshot.empty() ? iniPath.c_str() : nullptr;
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0.0f;
+  // A font with the glyphs the UI writes, sized for the display's scale (HiDPI screens).
+  float xscale = 1.0f;
+  float yscale = 1.0f;
+  glfwGetWindowContentScale(window, &xscale, &yscale);
+  const float scale = std::clamp(std::max(xscale, yscale), 1.0f, 4.0f);
+  if (ui::loadUiFont(io, std::round(14.0f * scale)).empty()) {
+    std::cerr << "note: no DejaVu Sans (apt-get install fonts-dejavu-core): the built-in ASCII "
+                 "font is used\n";
+  }
+  ImGui::GetStyle().ScaleAllSizes(scale);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ui::setFunctionKeyBase(GLFW_KEY_F1);  // the GLFW backend indexes keys by GLFW key codes
   ImGui_ImplOpenGL3_Init("#version 450 core");

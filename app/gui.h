@@ -17,6 +17,7 @@ struct GuiOptions {
   std::string frameLog;   ///< append "ms pass_ms state" per frame to this file (for measurements)
   std::string scene;      ///< open this scene file (its volume unless `volume` is given)
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
+  std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
 };
 

@@ -19,6 +19,7 @@
 #include "renderer/core/error.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
+#include "renderer/image/image_diff.h"
 #include "renderer/image/image_io.h"
 #include "ui/orientation_marker.h"
 
@@ -293,16 +294,49 @@ void App::buildUi() {
                               ImVec2(view_.x + view_.w - 48.0f, view_.y + view_.h - 48.0f), 28.0f,
                               p_.camera, volume_->oriented);
   }
-  if (p_.compare.enabled && !p_.compare.heatmap) {
-    const float x = view_.x + p_.compare.split * view_.w;
-    ImGui::GetBackgroundDrawList()->AddLine(ImVec2(x, view_.y), ImVec2(x, view_.y + view_.h),
-                                            IM_COL32(255, 255, 255, 160));
-    ImGui::GetBackgroundDrawList()->AddText(ImVec2(view_.x + 8, view_.y + 6),
-                                            IM_COL32(255, 255, 255, 200),
-                                            compareLabel(p_.compare.what));
+  if (p_.compare.enabled) {
+    drawCompareOverlay();
   }
   ImGui::Render();
   inImGuiFrame_ = false;
+}
+
+void App::drawCompareOverlay() {
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImVec2 at(view_.x + 8, view_.y + 6);
+  // The switch flipped stays named in both modes.
+  dl->AddText(at, IM_COL32(255, 255, 255, 220), compareLabel(p_.compare.what));
+  if (!p_.compare.heatmap) {
+    const float x = view_.x + p_.compare.split * view_.w;
+    ImGui::GetBackgroundDrawList()->AddLine(ImVec2(x, view_.y), ImVec2(x, view_.y + view_.h),
+                                            IM_COL32(255, 255, 255, 160));
+    return;
+  }
+  // The heat map's legend: its colours against the difference they stand for, and what that is.
+  const float line = ImGui::GetTextLineHeightWithSpacing();
+  const ImVec2 bar(at.x, at.y + line + 2);
+  constexpr float kWidth = 220.0f;
+  constexpr int kSteps = 44;
+  for (int i = 0; i < kSteps; ++i) {
+    const glm::vec3 c = heatColour((i + 0.5) / kSteps);
+    const float x0 = bar.x + kWidth * static_cast<float>(i) / kSteps;
+    dl->AddRectFilled(ImVec2(x0, bar.y), ImVec2(x0 + kWidth / kSteps + 0.5f, bar.y + 12),
+                      IM_COL32(static_cast<int>(c.r * 255), static_cast<int>(c.g * 255),
+                               static_cast<int>(c.b * 255), 255));
+  }
+  dl->AddRect(bar, ImVec2(bar.x + kWidth, bar.y + 12), IM_COL32(200, 200, 200, 255));
+  const float s = p_.compare.heatScale;
+  char tick[32];
+  const float ty = bar.y + 14;
+  dl->AddText(ImVec2(bar.x, ty), IM_COL32(230, 230, 230, 255), "0");
+  std::snprintf(tick, sizeof tick, "%.3g", 0.5 * s);
+  dl->AddText(ImVec2(bar.x + kWidth * 0.5f - ImGui::CalcTextSize(tick).x * 0.5f, ty),
+              IM_COL32(230, 230, 230, 255), tick);
+  std::snprintf(tick, sizeof tick, "%.3g or more", s);
+  dl->AddText(ImVec2(bar.x + kWidth - ImGui::CalcTextSize(tick).x, ty),
+              IM_COL32(230, 230, 230, 255), tick);
+  dl->AddText(ImVec2(bar.x, ty + line), IM_COL32(200, 200, 200, 255),
+              "per pixel: max over R, G, B of |left - right|, colour values 0..1");
 }
 
 void App::frame() {

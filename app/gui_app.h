@@ -53,6 +53,7 @@ class App {
   // gui_app.cpp: frames, loading, presets
   void frame();
   void buildUi();
+  void drawCompareOverlay();
   void afterFrame();
   void showError(const std::string& message);
   void pollLoad();

@@ -162,13 +162,23 @@ void App::drawLeftPanel() {
   }
   // Tabs, so that every part (the presets above all) is a click away, never a scroll.
   if (ImGui::BeginTabBar("left-tabs")) {
-    const ImGuiTabItemFlags presetsFlag = selectPresetsTab_ ? ImGuiTabItemFlags_SetSelected : 0;
-    selectPresetsTab_ = false;
+    if (selectPresetsTab_) {
+      options_.panel = "presets";
+      selectPresetsTab_ = false;
+    }
+    auto flag = [&](const char* tab) {
+      return options_.panel == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+    };
+    const ImGuiTabItemFlags presetsFlag = flag("presets");
+    const ImGuiTabItemFlags renderFlag = flag("render");
+    const ImGuiTabItemFlags cameraFlag = flag("camera");
+    const ImGuiTabItemFlags compareFlag = flag("compare");
+    options_.panel.clear();  // selected once
     if (ImGui::BeginTabItem("Presets", nullptr, presetsFlag)) {
       drawPresetList();
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Render")) {
+    if (ImGui::BeginTabItem("Render", nullptr, renderFlag)) {
       ui::drawRenderSettings(p_.settings, tf_);
       if (volume_) {
         ImGui::Separator();
@@ -176,11 +186,11 @@ void App::drawLeftPanel() {
       }
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Camera")) {
+    if (ImGui::BeginTabItem("Camera", nullptr, cameraFlag)) {
       ui::drawCamera(p_.camera);
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Compare")) {
+    if (ImGui::BeginTabItem("Compare", nullptr, compareFlag)) {
       ui::drawCompare(p_.compare, views_);
       ImGui::EndTabItem();
     }

@@ -166,6 +166,8 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option("--save-scene", o.saveScene,
                  "With --screenshot: also save the view as a scene file (for `tfstudio render "
                  "--scene`)");
+  cli.add_option("--panel", o.panel, "The left panel's tab to start on")
+      ->check(CLI::IsMember({"presets", "render", "camera", "compare"}));
   cli.add_flag("--remember", o.remember,
                "With --screenshot: start from the remembered session (volume, TF, camera, "
                "settings) and remember it at exit, as a normal run does");

@@ -187,8 +187,12 @@ bool drawCompare(CompareState& c, const CompareView& view) {
     tooltip("Where the two halves meet");
   }
   if (c.enabled && view.statsValid()) {
-    ImGui::Text("max |diff| %.3g   mean %.3g%s", view.stats().maxAbs, view.stats().meanAbs,
+    ImGui::Text("largest %.3g, mean %.3g%s", view.stats().maxAbs, view.stats().meanAbs,
                 view.statsFromPreview() ? "  (preview)" : "");
+    tooltip(
+        "Over the view's pixels: per pixel the largest of |left - right| over R, G and B "
+        "(colour values 0..1, so 1 is black against white); the largest such difference "
+        "and their mean. (preview): measured on the reduced-resolution preview");
   } else if (c.enabled) {
     ImGui::TextDisabled("difference: rendering...");
   }

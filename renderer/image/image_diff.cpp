@@ -9,6 +9,13 @@
 
 namespace tfs {
 
+glm::vec3 heatColour(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return {static_cast<float>(std::min(1.0, 3.0 * t)),
+          static_cast<float>(std::clamp(3.0 * t - 1.0, 0.0, 1.0)),
+          static_cast<float>(std::clamp(3.0 * t - 2.0, 0.0, 1.0))};
+}
+
 DiffStats diffImages(const std::vector<float>& a, const std::vector<float>& b, double scale,
                      std::vector<float>* heat) {
   if (a.size() != b.size() || a.size() % 4 != 0) {
@@ -29,11 +36,11 @@ DiffStats diffImages(const std::vector<float>& a, const std::vector<float>& b, d
     s.maxAbs = std::max(s.maxAbs, d);
     sum += d;
     if (heat != nullptr) {
-      const double t = std::clamp(d / std::max(scale, 1e-12), 0.0, 1.0);
+      const glm::vec3 h = heatColour(d / std::max(scale, 1e-12));
       float* o = heat->data() + i * 4;
-      o[0] = static_cast<float>(std::min(1.0, 3.0 * t));
-      o[1] = static_cast<float>(std::clamp(3.0 * t - 1.0, 0.0, 1.0));
-      o[2] = static_cast<float>(std::clamp(3.0 * t - 2.0, 0.0, 1.0));
+      o[0] = h.r;
+      o[1] = h.g;
+      o[2] = h.b;
       o[3] = 1.0f;
     }
   }

@@ -1,6 +1,8 @@
 // Differences of two rendered images, for the compare view and tests. No GL.
 #pragma once
 
+#include <glm/vec3.hpp>
+
 #include <vector>
 
 namespace tfs {
@@ -10,6 +12,9 @@ struct DiffStats {
   double maxAbs = 0.0;
   double meanAbs = 0.0;
 };
+
+/// The heat map's colour at t in [0, 1]: black -> red -> yellow -> white (also the legend's).
+glm::vec3 heatColour(double t);
 
 /// Computes the per-pixel max |a - b| over RGB; writes a heat map (black -> red -> yellow -> white,
 /// full scale at `scale`) as RGBA floats into `heat` when it is non-null. Throws Error when the
