@@ -24,7 +24,15 @@ void App::handleViewInput() {
   ImGuiIO& io = ImGui::GetIO();
   const bool inView = view_.contains(io.MousePos.x, io.MousePos.y);
   Camera& cam = p_.camera;
-  if (!io.WantCaptureMouse && inView) {
+  if (!io.WantCaptureMouse && inView && io.KeyShift &&
+      ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    // Shift+drag: window/level of the whole TF (horizontal shifts, vertical spreads), as in
+    // Slicer; one undo step when the button is let go.
+    editor_.viewAdjusting = true;
+    if (!editor_.adjustBase) {
+      editor_.adjustBase = tf_;
+    }
+  } else if (!io.WantCaptureMouse && inView) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
         ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
         ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
@@ -33,6 +41,16 @@ void App::handleViewInput() {
     if (io.MouseWheel != 0.0f) {
       cam.zoom = std::clamp(cam.zoom * std::pow(1.1, static_cast<double>(io.MouseWheel)),
                             Camera::kMinZoom, Camera::kMaxZoom);
+    }
+  }
+  if (editor_.viewAdjusting) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      editor_.viewAdjusting = false;  // the editor commits the step on its next frame
+    } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+      editor_.levelShift += io.MouseDelta.x / std::max(view_.w, 1.0f);
+      editor_.windowWidth =
+          std::clamp(editor_.windowWidth * std::exp(-io.MouseDelta.y * 0.005f), 0.01f, 100.0f);
+      ui::applyAdjustment(editor_, tf_);
     }
   }
   if (cameraDragging_) {

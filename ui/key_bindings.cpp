@@ -57,8 +57,10 @@ constexpr std::array<KeyBinding, 23> kBindings{{
      "close the topmost dialog or popup (the colour picker drops its change)"},
 }};
 
-constexpr std::array<Gesture, 10> kGestures{{
+constexpr std::array<Gesture, 11> kGestures{{
     {"Left drag (view)", "orbit"},
+    {"Shift + left drag (view)",
+     "window/level of the whole TF: shift (horizontal), width (vertical)"},
     {"Right drag / wheel (view)", "zoom"},
     {"Middle drag (view)", "pan"},
     {"Click canvas", "add an opacity point"},

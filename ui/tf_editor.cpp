@@ -36,9 +36,60 @@ double screenXToData(const TfEditorState& st, float x) {
   return st.viewLo + t * (st.viewHi - st.viewLo);
 }
 
+double opacityToAxis(OpacityAxis axis, double alpha) {
+  alpha = std::clamp(alpha, 0.0, 1.0);
+  switch (axis) {
+    case OpacityAxis::Sqrt:
+      return std::sqrt(alpha);
+    case OpacityAxis::Log:
+      return alpha <= kLogAxisFloor
+                 ? 0.0
+                 : std::log10(alpha / kLogAxisFloor) / -std::log10(kLogAxisFloor);
+    case OpacityAxis::Linear:
+      break;
+  }
+  return alpha;
+}
+
+double axisToOpacity(OpacityAxis axis, double y) {
+  y = std::clamp(y, 0.0, 1.0);
+  switch (axis) {
+    case OpacityAxis::Sqrt:
+      return y * y;
+    case OpacityAxis::Log:
+      return y <= 0.0 ? 0.0 : kLogAxisFloor * std::pow(10.0, -std::log10(kLogAxisFloor) * y);
+    case OpacityAxis::Linear:
+      break;
+  }
+  return y;
+}
+
 float alphaToScreenY(const TfEditorState& st, double alpha) {
   return st.canvasMax.y - kPadY -
-         static_cast<float>(alpha) * (st.canvasMax.y - st.canvasMin.y - 2 * kPadY);
+         static_cast<float>(opacityToAxis(st.opacityAxis, alpha)) *
+             (st.canvasMax.y - st.canvasMin.y - 2 * kPadY);
+}
+
+double screenYToAlpha(const TfEditorState& st, float y) {
+  return axisToOpacity(st.opacityAxis, static_cast<double>(st.canvasMax.y - kPadY - y) /
+                                           (st.canvasMax.y - st.canvasMin.y - 2 * kPadY));
+}
+
+void applyAdjustment(TfEditorState& st, TransferFunction& tf) {
+  if (!st.adjustBase) {
+    return;
+  }
+  double lo = 0.0;
+  double hi = 1.0;
+  if (!st.adjustBase->opacity.empty()) {
+    lo = std::min(st.adjustBase->opacity.front().x,
+                  st.adjustBase->color.empty() ? lo : st.adjustBase->color.front().x);
+    hi = std::max(st.adjustBase->opacity.back().x,
+                  st.adjustBase->color.empty() ? hi : st.adjustBase->color.back().x);
+  }
+  const double span = hi > lo ? hi - lo : 1.0;
+  tf = scaleOpacity(windowLevel(*st.adjustBase, st.levelShift * span, st.windowWidth),
+                    st.opacityFactor);
 }
 
 namespace editor {
@@ -96,6 +147,53 @@ void drawToolbar(EditorFrame& frame) {
     }
   }
   tooltip("Visible x range in data units. Mouse wheel over the canvas zooms, middle-drag pans");
+}
+
+/// The opacity axis, the global opacity scale and the window/level of the whole TF. The drags work
+/// on a copy taken when they start, so a drag is one undo step and never compounds.
+void drawAdjustRow(EditorFrame& frame) {
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const char* axes[] = {"linear", "square root", "log (1e-4 .. 1)"};
+  int axis = static_cast<int>(st.opacityAxis);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
+  if (ImGui::Combo("Opacity axis", &axis, axes, 3)) {
+    st.opacityAxis = static_cast<OpacityAxis>(axis);
+  }
+  tooltip(
+      "How opacity maps to the canvas height: square root and log spread the low opacities "
+      "that thin tissue needs");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+  const bool scaled = ImGui::DragFloat("Opacity ×", &st.opacityFactor, 0.01f, 0.0f, 20.0f, "%.2f");
+  const bool scaleActive = ImGui::IsItemActive();
+  tooltip("Drag: every opacity times this factor (clamped to 1); one undo step per drag");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
+  float wl[2] = {st.levelShift, st.windowWidth};
+  const bool moved = ImGui::DragFloat2("Shift, width ×", wl, 0.002f, -10.0f, 10.0f, "%.3f");
+  const bool wlActive = ImGui::IsItemActive();
+  tooltip(
+      "Window/level of the whole TF: shift moves every point (in units of the points' span), "
+      "width spreads or narrows them about their centre. Also Shift+drag in the view");
+  if ((scaled || moved) && !st.adjustBase) {
+    st.adjustBase = tf;
+  }
+  if (moved) {
+    st.levelShift = wl[0];
+    st.windowWidth = std::max(wl[1], 0.01f);
+  }
+  if (st.adjustBase && (scaled || moved)) {
+    applyAdjustment(st, tf);
+    frame.changed = true;
+  }
+  if (st.adjustBase && !scaleActive && !wlActive && !st.viewAdjusting) {
+    st.adjustBase.reset();
+    st.opacityFactor = 1.0f;
+    st.levelShift = 0.0f;
+    st.windowWidth = 1.0f;
+    frame.commitNow = true;
+  }
 }
 
 /// A TF made for other data (Voreen's walnut TF on a CT) leaves the view black: say so, and offer
@@ -263,11 +361,7 @@ void handleCanvasGestures(EditorFrame& frame) {
       hitPoint = -1;
     }
   }
-  auto mouseAlpha = [&] {
-    return std::clamp(static_cast<double>(st.canvasMax.y - kPadY - mouse.y) /
-                          (st.canvasMax.y - st.canvasMin.y - 2 * kPadY),
-                      0.0, 1.0);
-  };
+  auto mouseAlpha = [&] { return screenYToAlpha(st, mouse.y); };
   if (canvasHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     if (hitPoint >= 0) {
       st.kind = Selection::Opacity;
@@ -457,6 +551,7 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& st, const TfEditorInput& 
   const double gap = minGap(st, tf, in);
   EditorFrame f{tf, st, in, ImGui::GetIO(), gap};
   drawToolbar(f);
+  drawAdjustRow(f);
   drawCoverageWarning(f);
   drawOpacityCanvas(f);
   handleCanvasGestures(f);

@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include <optional>
+
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/volume.h"
 #include "ui/tf_history.h"
@@ -13,6 +15,9 @@
 namespace tfs::ui {
 
 enum class Selection { None, Opacity, Color, Gaussian };
+/// How opacity maps to the canvas height.
+enum class OpacityAxis { Linear, Sqrt, Log };
+inline constexpr double kLogAxisFloor = 1e-4;  ///< the log axis's bottom
 
 /// Editor state kept between frames (selection, drag, view range, history).
 struct TfEditorState {
@@ -27,6 +32,14 @@ struct TfEditorState {
   bool logHistogram = true;
   bool openPicker = false;
   bool pickerOpen = false;
+  OpacityAxis opacityAxis = OpacityAxis::Linear;
+  /// A drag of the opacity scale or the window/level (in the editor or Shift+drag in the view)
+  /// works on this copy, taken when it starts; the drag's values below apply to it.
+  std::optional<TransferFunction> adjustBase;
+  float opacityFactor = 1.0f;
+  float levelShift = 0.0f;        ///< in units of the points' span
+  float windowWidth = 1.0f;       ///< factor on the points' spread
+  bool viewAdjusting = false;     ///< a Shift+drag in the view is under way
   bool outOfRange = false;        ///< no data value gets any opacity (the warning is shown)
   bool rescaleRequested = false;  ///< press "Rescale to the data" (for tests and menus)
   glm::dvec3 pickerBefore{0.0};   ///< the stop's colour when the picker opened (Escape restores it)
@@ -47,11 +60,18 @@ struct TfEditorInput {
 /// also calls tf.markChanged()). Finished edits are committed to state.history.
 bool drawTfEditor(TransferFunction& tf, TfEditorState& state, const TfEditorInput& input);
 
+/// Opacity <-> [0, 1] of the canvas height on `axis`.
+double opacityToAxis(OpacityAxis axis, double alpha);
+double axisToOpacity(OpacityAxis axis, double y);
+/// Applies state.adjustBase's opacity factor and window/level to `tf` (from the copy).
+void applyAdjustment(TfEditorState& state, TransferFunction& tf);
+
 /// Data value <-> screen x of the canvas drawn last (exposed for tests).
 float dataToScreenX(const TfEditorState& state, double value);
 double screenXToData(const TfEditorState& state, float x);
 /// Opacity <-> screen y of the opacity canvas.
 float alphaToScreenY(const TfEditorState& state, double alpha);
+double screenYToAlpha(const TfEditorState& state, float y);
 
 /// One-line tooltip for the last item, shown on hover.
 void tooltip(const char* text);

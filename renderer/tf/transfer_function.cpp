@@ -117,6 +117,51 @@ void rescaleToData(TransferFunction& tf, double rangeLo, double rangeHi) {
   tf.markChanged();
 }
 
+TransferFunction windowLevel(const TransferFunction& base, double shift, double widthFactor) {
+  TransferFunction tf = base;
+  double lo = 0.0;
+  double hi = 0.0;
+  bool first = true;
+  for (const auto& p : tf.color) {
+    lo = first ? p.x : std::min(lo, p.x);
+    hi = first ? p.x : std::max(hi, p.x);
+    first = false;
+  }
+  for (const auto& p : tf.opacity) {
+    lo = first ? p.x : std::min(lo, p.x);
+    hi = first ? p.x : std::max(hi, p.x);
+    first = false;
+  }
+  const double centre = 0.5 * (lo + hi);
+  const double k = widthFactor > 0.0 ? widthFactor : 1.0;
+  auto map = [&](double x) { return centre + (x - centre) * k + shift; };
+  for (auto& p : tf.color) {
+    p.x = map(p.x);
+  }
+  for (auto& p : tf.opacity) {
+    p.x = map(p.x);
+  }
+  for (auto& g : tf.gaussians) {
+    g.center = map(g.center);
+    g.width *= k;
+  }
+  tf.markChanged();
+  return tf;
+}
+
+TransferFunction scaleOpacity(const TransferFunction& base, double factor) {
+  TransferFunction tf = base;
+  const double f = std::max(factor, 0.0);
+  for (auto& p : tf.opacity) {
+    p.alpha = std::clamp(p.alpha * f, 0.0, 1.0);
+  }
+  for (auto& g : tf.gaussians) {
+    g.height = std::clamp(g.height * f, 0.0, 1.0);
+  }
+  tf.markChanged();
+  return tf;
+}
+
 BakedTable TransferFunction::bake(int n, double lo, double hi, const BakeSettings& settings,
                                   double rangeLo, double rangeHi) const {
   BakedTable table;

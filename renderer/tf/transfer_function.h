@@ -82,6 +82,13 @@ TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi);
 /// [rangeLo, rangeHi] in data units: a TF made for other data, fitted to this volume.
 void rescaleToData(TransferFunction& tf, double rangeLo, double rangeHi);
 
+/// The whole TF moved and spread as a window/level does: every point's x (colour, opacity,
+/// Gaussians) becomes centre + (x - centre)·widthFactor + shift, the centre being the middle of
+/// the points' span (in the TF's own space). widthFactor > 0.
+TransferFunction windowLevel(const TransferFunction& base, double shift, double widthFactor);
+/// Every opacity (points and Gaussian heights) times `factor` (>= 0), clamped to [0, 1].
+TransferFunction scaleOpacity(const TransferFunction& base, double factor);
+
 class TransferFunction {
  public:
   std::string name = "untitled";

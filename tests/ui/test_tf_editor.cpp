@@ -313,3 +313,46 @@ TEST(TfCoverage, NormalizedAndDataSpaces) {
   EXPECT_DOUBLE_EQ(c.lo, -1024.0);
   EXPECT_DOUBLE_EQ(c.hi, 2976.0);
 }
+
+TEST(OpacityAxis, SqrtAndLogSpreadLowOpacitiesAndInvert) {
+  for (OpacityAxis axis : {OpacityAxis::Linear, OpacityAxis::Sqrt, OpacityAxis::Log}) {
+    for (double a : {2e-4, 0.001, 0.012, 0.3, 1.0}) {
+      EXPECT_NEAR(axisToOpacity(axis, opacityToAxis(axis, a)), a, 1e-12 * (1.0 + a));
+    }
+    EXPECT_DOUBLE_EQ(opacityToAxis(axis, 0.0), 0.0);
+    EXPECT_DOUBLE_EQ(opacityToAxis(axis, 1.0), 1.0);
+  }
+  // The skin's 0.012 sits at 1.2 % of the height on a linear axis, 11 % on square root and
+  // 52 % on the log axis.
+  EXPECT_NEAR(opacityToAxis(OpacityAxis::Sqrt, 0.012), 0.1095, 1e-3);
+  EXPECT_NEAR(opacityToAxis(OpacityAxis::Log, 0.012), 0.52, 1e-2);
+}
+
+TEST_F(EditorTest, ClicksOnALogAxisAddPointsAtTheOpacityShown) {
+  state.opacityAxis = OpacityAxis::Log;
+  frame();
+  click(at(100.0, 0.01));
+  ASSERT_EQ(tf.opacity.size(), 3u);
+  EXPECT_NEAR(tf.opacity[1].alpha, 0.01, 0.001);
+}
+
+TEST_F(EditorTest, OpacityScaleAndWindowLevelAreOneUndoStepFromACopy) {
+  click(at(100.0, 0.2));
+  const TransferFunction before = tf;
+  // What a drag of "Opacity ×" to 2 and of the width to 0.5 does, frame by frame.
+  state.adjustBase = tf;
+  for (float f : {1.2f, 1.6f, 2.0f}) {
+    state.opacityFactor = f;
+    state.windowWidth = 0.5f;
+    applyAdjustment(state, tf);
+  }
+  EXPECT_NEAR(tf.opacity[1].alpha, 2.0 * before.opacity[1].alpha, 1e-9)
+      << "from the copy: x 2, not compounded";
+  EXPECT_NEAR(tf.opacity[1].x, 127.5 + (before.opacity[1].x - 127.5) * 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(tf.opacity.back().alpha, 1.0) << "clamped";
+  frame();  // nothing active: the editor commits the step
+  EXPECT_FALSE(state.adjustBase);
+  EXPECT_FLOAT_EQ(state.opacityFactor, 1.0f);
+  key(ImGuiKey_Z, true);
+  EXPECT_TRUE(tf.sameContent(before));
+}

@@ -121,3 +121,34 @@ TEST(TransferFunction, VersionChangesOnEditAndIsUniqueAcrossObjects) {
   EXPECT_EQ(c.version(), a.version());
   EXPECT_TRUE(c.sameContent(a));
 }
+
+TEST(TransferFunctionAdjust, WindowLevelMovesAndSpreadsEveryPointAboutTheCentre) {
+  TransferFunction tf;
+  tf.color = {{100.0, {0, 0, 0}}, {300.0, {1, 1, 1}}};
+  tf.opacity = {{100.0, 0.0}, {150.0, 0.5}, {300.0, 0.2}};
+  tf.gaussians = {{200.0, 10.0, 0.3}};
+  const TransferFunction w = windowLevel(tf, 50.0, 0.5);  // centre 200
+  EXPECT_DOUBLE_EQ(w.color[0].x, 200.0 + (100.0 - 200.0) * 0.5 + 50.0);
+  EXPECT_DOUBLE_EQ(w.opacity[1].x, 200.0 + (150.0 - 200.0) * 0.5 + 50.0);
+  EXPECT_DOUBLE_EQ(w.opacity[2].x, 300.0);
+  EXPECT_DOUBLE_EQ(w.gaussians[0].center, 250.0);
+  EXPECT_DOUBLE_EQ(w.gaussians[0].width, 5.0);
+  EXPECT_DOUBLE_EQ(w.opacity[1].alpha, 0.5) << "opacity untouched";
+  EXPECT_NO_THROW(w.validate("window/level"));
+  const TransferFunction s = scaleOpacity(tf, 3.0);
+  EXPECT_DOUBLE_EQ(s.opacity[1].alpha, 1.0) << "clamped";
+  EXPECT_NEAR(s.opacity[2].alpha, 0.6, 1e-12);
+  EXPECT_NEAR(s.gaussians[0].height, 0.9, 1e-12);
+  EXPECT_DOUBLE_EQ(s.opacity[1].x, 150.0);
+}
+
+TEST(TransferFunctionAdjust, RescaleToDataFitsThePointsOntoTheRange) {
+  TransferFunction tf;
+  tf.color = {{6254.0, {0, 0, 0}}, {19617.0, {1, 1, 1}}};
+  tf.opacity = {{6254.0, 0.0}, {12935.5, 0.5}, {19617.0, 0.0}};
+  rescaleToData(tf, -1024.0, 2986.0);
+  EXPECT_DOUBLE_EQ(tf.opacity.front().x, -1024.0);
+  EXPECT_DOUBLE_EQ(tf.opacity.back().x, 2986.0);
+  EXPECT_NEAR(tf.opacity[1].x, 981.0, 1e-9);
+  EXPECT_TRUE(coverage(tf, -1024.0, 2986.0).reachesData);
+}
