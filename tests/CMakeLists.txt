@@ -52,9 +52,10 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TAR
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
 
 if(TFS_BUILD_GUI)
-  add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_preset_browser.cpp ui/test_key_bindings.cpp ui/test_persist.cpp
+  add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_preset_browser.cpp ui/test_file_dialog.cpp ui/test_key_bindings.cpp ui/test_persist.cpp
     ui/test_orientation_marker.cpp)
   target_link_libraries(tfs_ui_tests PRIVATE tfs_ui tfs_gui_state tfs_warnings GTest::gtest_main)
+  target_compile_definitions(tfs_ui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}")
   gtest_discover_tests(tfs_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
 
   add_executable(tfs_gui_tests gui/test_gui.cpp)

@@ -24,6 +24,15 @@ class FileDialog {
   };
   void setFormats(std::vector<Format> formats, int selected = 0);
   int formatIndex() const { return format_; }
+  /// What Enter in the name field does with `typed` (a name, or a path relative to the folder):
+  /// a folder is shown, a file chosen (true, with its path in `chosen`).
+  bool submitName(const std::string& typed, std::string& chosen) {
+    return goTo(typed, chosen, true);
+  }
+  /// What Enter in the path field does (a raw file then waits for its layout fields).
+  bool submitPath(const std::string& typed, std::string& chosen) {
+    return goTo(typed, chosen, false);
+  }
   /// The folder shown (to remember per kind of file).
   const std::filesystem::path& folder() const { return dir_; }
 
