@@ -23,7 +23,7 @@ std::string uiFontPath() {
 }
 
 std::string loadUiFont(ImGuiIO& io, float pixels) {
-  const std::string path = uiFontPath();
+  std::string path = uiFontPath();
   std::error_code ec;
   if (path.empty() || !std::filesystem::exists(path, ec)) {
     return {};

@@ -29,6 +29,9 @@ BlockRanges computeBlockRanges(const Volume& volume) {
       const int by1 = std::min(r.blocks[1] - 1, (y + 1) / kBlock);
       for (int x = 0; x < volume.dims[0]; ++x) {
         const auto v = static_cast<float>(volume.value(x, y, z));
+        if (!std::isfinite(v)) {
+          continue;  // NaN and infinite voxels render transparent: they occupy nothing
+        }
         const int bx0 = firstBlock(x);
         const int bx1 = std::min(r.blocks[0] - 1, (x + 1) / kBlock);
         for (int bz = bz0; bz <= bz1; ++bz) {
@@ -58,6 +61,10 @@ std::vector<std::uint8_t> blockOccupancy(const BlockRanges& ranges, const BakedT
   const double scale = (table.size - 1) / (table.hi - table.lo);
   std::vector<std::uint8_t> occ(ranges.min.size());
   for (std::size_t b = 0; b < occ.size(); ++b) {
+    if (!(ranges.min[b] <= ranges.max[b])) {
+      occ[b] = 0;  // no finite voxel
+      continue;
+    }
     const double u0 = (ranges.min[b] - table.lo) * scale;
     const double u1 = (ranges.max[b] - table.lo) * scale;
     const int i0 = std::clamp(static_cast<int>(std::floor(u0)) - 1, 0, table.size - 1);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -30,6 +31,7 @@ enum Bit : std::uint32_t {
   kOrtho = 1u << 7,
   kCount = 1u << 8,
   kSkipping = 1u << 9,
+  kLongRays = 1u << 10,
 };
 // The shader define each bit sets: the one table program() reads.
 struct ShaderSwitch {
@@ -45,8 +47,19 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"ASSOCIATED", kAssociated},
                                       {"ORTHO", kOrtho},
                                       {"COUNT_SAMPLES", kCount},
-                                      {"SKIPPING", kSkipping}};
+                                      {"SKIPPING", kSkipping},
+                                      {"LONG_RAYS", kLongRays}};
 }  // namespace
+
+double RayCaster::maxSamplesPerRay(double step) const {
+  const double diagonal = std::sqrt(glm::dot(extent_, extent_)) / std::max(voxelLength_, 1e-300);
+  return diagonal / std::max(step, 1e-300) + 2.0;
+}
+
+double RayCaster::minimumStep() const {
+  const double diagonal = std::sqrt(glm::dot(extent_, extent_)) / std::max(voxelLength_, 1e-300);
+  return diagonal / (kMaxSamplesPerRay - 2.0);
+}
 
 GLuint RayCaster::program(std::uint32_t key) {
   auto it = programs_.find(key);
@@ -226,6 +239,14 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   if (!volumeTex_ || viewport.width <= 0 || viewport.height <= 0) {
     return stats;
   }
+  if (!(settings.step > 0.0) || maxSamplesPerRay(settings.step) > kMaxSamplesPerRay) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "step %g voxels: below the smallest step this volume allows, %.3g (no ray may "
+                  "take more than %.0f samples)",
+                  settings.step, minimumStep(), kMaxSamplesPerRay);
+    throw InputError(text);
+  }
   updateTable(tf, settings);
   // Rays march in the box's own frame: an oriented (even oblique) volume needs only its rotation.
   const CameraFrame frame =
@@ -251,6 +272,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   key |= settings.associated && !mip ? kAssociated : 0u;
   key |= frame.orthographic ? kOrtho : 0u;
   key |= countSamples ? kCount : 0u;
+  key |= maxSamplesPerRay(settings.step) > kPlainLoopSamples ? kLongRays : 0u;
   key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
   const GLuint p = program(key);
   glUseProgram(p);

@@ -49,6 +49,17 @@ VolumeTexture makeVolumeTexture(const Volume& volume);
 
 class RayCaster {
  public:
+  /// Rays of up to this many samples march in the plain loops; longer ones (a tiny step through a
+  /// big box) in loops unrolled kUnroll = 8 times, since llvmpipe stops a shader's loops after
+  /// 65535 iterations in all.
+  static constexpr double kPlainLoopSamples = 60000.0;
+  /// The most samples a ray can take at all (65535 iterations of 8): smaller steps are refused.
+  static constexpr double kMaxSamplesPerRay = 65000.0 * 8.0;
+  /// The samples the longest ray through the current volume takes at `step` (voxels).
+  double maxSamplesPerRay(double step) const;
+  /// The smallest step (voxels) at which no ray through the current volume is cut short.
+  double minimumStep() const;
+
   /// Builds the shaders; needs a current GL 4.5 core context. Throws GlError.
   RayCaster();
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -91,8 +92,8 @@ std::array<double, 2> rangeOf(const std::vector<std::uint8_t>& bytes) {
   for (std::size_t i = 0; i < n; ++i, p += sizeof(T)) {
     const T v = load<T>(p);
     if constexpr (std::is_floating_point_v<T>) {
-      if (!(v == v)) {
-        continue;  // NaN voxels do not define the range
+      if (!std::isfinite(v)) {
+        continue;  // NaN and infinite voxels do not define the range (they render transparent)
       }
     }
     lo = std::min(lo, v);

@@ -49,6 +49,10 @@ uniform vec3 uTexToBlock;    // texture coordinates to block coordinates: block 
 
 out vec4 fragColor;
 
+// LONG_RAYS: rays may take more samples than a driver lets a shader loop (65535 iterations in
+// all on llvmpipe); the sample loops then take kUnroll samples per iteration.
+const int kUnroll = 8;
+
 // Per-pixel hash in [0, 1) for jitter: deterministic, so renders are repeatable.
 float hash(vec2 p) {
   uvec2 q = uvec2(p);
@@ -94,9 +98,13 @@ float volumeAt(vec3 tc) {
 #endif
 }
 
+// NaN and infinite values (float volumes; any sample whose cell holds one) are transparent:
+// they must not poison the ray.
+bool finite(float v) { return !isnan(v) && !isinf(v); }
+
 vec4 classify(vec3 tc) {
   float s = volumeAt(tc);
-  return texture(uTable, s * uTableMap.x + uTableMap.y);
+  return finite(s) ? texture(uTable, s * uTableMap.x + uTableMap.y) : vec4(0.0);
 }
 
 vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
@@ -105,7 +113,7 @@ vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
                 volumeAt(tc + vec3(0, 0, uVoxel.z)) - volumeAt(tc - vec3(0, 0, uVoxel.z)));
   g *= uGradScale;
   float len = length(g);
-  if (len < 1e-8) {
+  if (!(len >= 1e-8) || isinf(len)) {  // also NaN: a neighbour that is not a number
     return c * uPhong.x;
   }
   // Headlight: the light comes from the eye. The normal points against the gradient (toward lower
@@ -149,6 +157,48 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
   A += (1.0 - A) * a;
 #endif
 }
+
+// One front-to-back step at segment k (< n - 1): skip an empty block, or composite the segment
+// and check early termination.
+void ftbStep(inout int k, inout bool done, inout int taken, int n, float t0, float offset,
+             vec3 tcO, vec3 tcD, vec3 safeD, vec3 rd, inout vec3 C, inout float A) {
+  if (k >= n - 1 || done) {
+    return;
+  }
+#if SKIPPING
+  vec3 tc = tcO + tcD * (t0 + (float(k) + offset) * uDt);
+  ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), textureSize(uOccupancy, 0) - 1);
+  if (texelFetch(uOccupancy, b, 0).r == 0u) {
+    // Leave the block: the first sample at or past the ray's exit from it.
+    vec3 ta = (vec3(b) / uTexToBlock - tcO) / safeD;
+    vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
+    vec3 tx = max(ta, tb);
+    float tExit = min(min(tx.x, tx.y), tx.z);
+    k = max(k + 1, int(ceil((tExit - t0) / uDt - offset)));
+    return;
+  }
+#endif
+  composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
+  ++taken;
+  ++k;
+#if EARLY_TERMINATION
+  done = A >= uErtThreshold;
+#endif
+}
+#define FTB_STEP ftbStep(k, done, taken, n, t0, offset, tcO, tcD, safeD, rd, C, A);
+// Sample k + u of a maximum intensity projection, and segment k - u of a back-to-front ray.
+#define MIP_STEP(u)                                                   \
+  if (k + u < n) {                                                    \
+    float len = (k + u == n - 1) ? lastFraction : 1.0;                \
+    float v = volumeAt(tcO + tcD * (t0 + (float(k + u) + offset * len) * uDt)); \
+    best = finite(v) ? max(best, v) : best;                           \
+    ++taken;                                                          \
+  }
+#define BTF_STEP(u)                                          \
+  if (k - u >= 0) {                                          \
+    composite(k - u, 1.0, t0, offset, tcO, tcD, rd, C, A);   \
+    ++taken;                                                 \
+  }
 
 void main() {
   vec2 pixel = gl_FragCoord.xy - uViewport.xy;
@@ -196,26 +246,41 @@ void main() {
   float A = 0.0;
   int taken = 0;
 
+  // Some drivers stop a shader's loops after 65535 iterations in all (llvmpipe keeps one counter
+  // per invocation), which would cut long rays short. Each iteration of a sample loop therefore
+  // takes kUnroll samples: an inner loop of constant trip count without break or continue, which
+  // the compiler unrolls, so that 65535 x kUnroll samples fit (the minimum step is set from it).
 #if MIP
   // Maximum intensity projection: the TF's colour and opacity at the largest value on the ray.
   float best = -1e30;
-  for (int k = 0; k < n; ++k) {
-    float len = (k == n - 1) ? lastFraction : 1.0;
-    float t = t0 + (float(k) + offset * len) * uDt;
-    best = max(best, volumeAt(tcO + tcD * t));
-    ++taken;
+  for (int k = 0; k < n; k += kUnroll) {
+    // kUnroll samples written out: a loop here would count against the driver's limit.
+    MIP_STEP(0) MIP_STEP(1) MIP_STEP(2) MIP_STEP(3) MIP_STEP(4) MIP_STEP(5) MIP_STEP(6) MIP_STEP(7)
   }
   // The table is baked associated for MIP (RayCaster::updateTable): its RGB is Ĉ·Ã already.
-  vec4 e = texture(uTable, best * uTableMap.x + uTableMap.y);
+  vec4 e = best > -1e30 ? texture(uTable, best * uTableMap.x + uTableMap.y) : vec4(0.0);
   C = e.rgb;
   A = e.a;
 #elif BACK_TO_FRONT
   // i = 0 at the back: the partial segment first, then the full ones toward the eye.
   composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
   ++taken;
-  for (int k = n - 2; k >= 0; --k) {
-    composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
-    ++taken;
+  for (int k = n - 2; k >= 0; k -= kUnroll) {
+    BTF_STEP(0) BTF_STEP(1) BTF_STEP(2) BTF_STEP(3) BTF_STEP(4) BTF_STEP(5) BTF_STEP(6) BTF_STEP(7)
+  }
+#else
+#if LONG_RAYS
+  bool done = false;
+#if SKIPPING
+  // Ray direction components of 0 would make 0/0 at block faces.
+  vec3 safeD = mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
+#else
+  vec3 safeD = tcD;
+#endif
+  int k = 0;
+  while (k < n - 1 && !done) {
+    // kUnroll steps written out: a loop here would count against the driver's limit.
+    FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP
   }
 #else
   bool done = false;
@@ -248,6 +313,7 @@ void main() {
     }
 #endif
   }
+#endif
   if (!done) {
     composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
     ++taken;

@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
+#include <limits>
 
 #include "gl_test_support.h"
+#include "renderer/core/error.h"
 #include "renderer/formats/volume/readers.h"
 #include "renderer/volume/synthetic.h"
 
@@ -86,6 +89,62 @@ TEST_F(ClosedForms, CropPlanesCutTheSlabExactlyAtAnyStep) {
   expectColour(centre(s), whole, whole, "crop beyond the box");
   s.crop = std::array<double, 6>{0, 8, 0, 8, 40, 41};
   expectColour(centre(s), 0.0, 0.0, "crop past the far face");
+}
+
+TEST_F(ClosedForms, RaysOfMoreThanSixtyFiveThousandSamplesAreNotCutShort) {
+  // llvmpipe stops a loop after 65535 iterations: at step 0.0005 the 40 voxels take 80000
+  // samples, so the ray caster marches in nested loops of at most 32768.
+  const double expected = 1.0 - std::pow(1.0 - kAlpha, kL);
+  for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+    RenderSettings s;
+    s.step = 0.0005;
+    s.compositing = order;
+    s.earlyTermination = false;
+    EXPECT_NEAR(centre(s).a, expected, 1e-3) << name(order);
+  }
+  // Below the smallest step the loops allow, the render is refused, not cut short.
+  RenderSettings tiny;
+  tiny.step = 1e-5;
+  EXPECT_THROW(centre(tiny), InputError);
+}
+
+TEST_F(ClosedForms, NaNAndInfiniteVoxelsAreTransparentAndPoisonNothing) {
+  Volume v = makeSynthetic("synthetic:constant:8,8,40:1");
+  auto setVoxel = [&](int x, int y, int z, float value) {
+    const std::size_t i = (static_cast<std::size_t>(z) * 8 + y) * 8 + x;
+    std::memcpy(v.data.data() + i * sizeof(float), &value, sizeof(float));
+  };
+  setVoxel(4, 4, 20, std::numeric_limits<float>::quiet_NaN());
+  setVoxel(3, 4, 10, std::numeric_limits<float>::infinity());
+  setVoxel(4, 3, 30, -std::numeric_limits<float>::infinity());
+  v.updateRange();
+  EXPECT_DOUBLE_EQ(v.range[0], 1.0) << "the range ignores them";
+  EXPECT_DOUBLE_EQ(v.range[1], 1.0);
+  const double clean = 1.0 - std::pow(1.0 - kAlpha, kL);
+  for (bool shading : {false, true}) {
+    for (RenderMode mode : {RenderMode::Composite, RenderMode::MaximumIntensity}) {
+      RenderSettings s;
+      s.earlyTermination = false;
+      s.shading.enabled = shading;
+      s.mode = mode;
+      const Image img = render(v, flatTf(), s, axisCamera(), 16, 16);
+      for (int y = 0; y < 16; ++y) {
+        for (int x = 0; x < 16; ++x) {
+          for (int c = 0; c < 4; ++c) {
+            ASSERT_TRUE(std::isfinite(img.at(x, y, c))) << x << "," << y << " channel " << c;
+          }
+        }
+      }
+      if (mode == RenderMode::Composite) {
+        // The centre ray (between voxels 3 and 4) meets all three: the samples of their cells,
+        // two voxels each along z, are left out, so it is a little more transparent than the
+        // clean box, never NaN nor the TF's top entry.
+        const double a = img.at(8, 8, 3);
+        EXPECT_LT(a, clean);
+        EXPECT_GT(a, 1.0 - std::pow(1.0 - kAlpha, kL - 6.5)) << (shading ? "shaded" : "");
+      }
+    }
+  }
 }
 
 TEST_F(ClosedForms, HomogeneousBoxWithReferenceStepOverride) {
