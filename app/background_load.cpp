@@ -25,6 +25,7 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
   }
   Job job;
   job.spec = spec;
+  job.raw = raw;
   job.control = std::make_shared<LoadControl>();
   job.started = std::chrono::steady_clock::now();
   auto control = job.control;

@@ -45,6 +45,8 @@ class BackgroundLoad {
   void cancel();
   bool active() const { return current_.has_value(); }
   const std::string& spec() const;
+  /// The raw layout of the load in progress, if it has one.
+  std::optional<RawSpec> raw() const { return current_ ? current_->raw : std::nullopt; }
   float progress() const;
 
   /// The finished volume, once; nullopt while the load runs or when there is none. Rethrows the
@@ -54,6 +56,7 @@ class BackgroundLoad {
  private:
   struct Job {
     std::string spec;
+    std::optional<RawSpec> raw;
     std::shared_ptr<LoadControl> control;
     std::future<LoadedVolume> result;
     std::chrono::steady_clock::time_point started;

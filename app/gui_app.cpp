@@ -140,12 +140,23 @@ void App::chooseDefaultTf() {
 void App::pollLoad() {
   std::optional<LoadedVolume> loaded;
   const std::string spec = loading_.spec();
+  const std::optional<RawSpec> raw = loading_.raw();
   try {
     loaded = loading_.poll();
   } catch (const LoadCancelled&) {
     pendingScene_.reset();
     message_ = "load cancelled";
     messageUntil_ = glfwGetTime() + 3.0;
+    return;
+  } catch (const DataOutsideFolder& e) {
+    // Ask, naming the file it would read; "Read it" allows such files and loads again.
+    outsideData_ = {spec, raw, e.what()};
+    showOutsideData_ = true;
+    if (!options_.screenshot.empty()) {
+      std::cerr << "error: " << e.what() << "\n";
+      exitCode_ = 2;
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
     return;
   } catch (const std::exception& e) {
     pendingScene_.reset();

@@ -132,6 +132,12 @@ class App {
   std::string pendingDrop_;
   std::string error_;
   bool showError_ = false;
+  struct OutsideDataRequest {
+    std::string spec;
+    std::optional<RawSpec> raw;
+    std::string message;
+  } outsideData_;
+  bool showOutsideData_ = false;
   bool showShortcuts_ = false;
   bool showAbout_ = false;
   std::string message_;

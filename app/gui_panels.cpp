@@ -339,6 +339,27 @@ void App::drawPopups() {
     }
     ImGui::EndPopup();
   }
+  if (showOutsideData_) {
+    ImGui::OpenPopup("Read a file outside the header's folder?");
+    showOutsideData_ = false;
+  }
+  if (ImGui::BeginPopupModal("Read a file outside the header's folder?", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+    ImGui::TextUnformatted(outsideData_.message.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("Read it", ImVec2(120, 0))) {
+      allowDataOutsideHeaderFolder(true);  // for this session
+      loading_.start(outsideData_.spec, outsideData_.raw);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
+      pendingScene_.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
   if (showShortcuts_) {
     ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_Appearing);
     if (ImGui::Begin("Shortcuts", &showShortcuts_)) {

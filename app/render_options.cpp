@@ -141,6 +141,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
   cmd.add_option("--raw-spacing", o.rawSpacing, "Raw voxel spacing x,y,z")->capture_default_str();
   cmd.add_flag("--raw-big-endian", o.rawBigEndian, "Raw data is big-endian");
+  cmd.add_flag("--allow-outside-data", o.allowOutsideData,
+               "Let a header (detached NRRD, MetaImage, InVesalius) read a data file outside its "
+               "own folder (refused by default)");
   cmd.add_flag("--opaque", o.opaque,
                "Write alpha = 1 (the RGB already holds the background), for viewers that would "
                "composite the image over their own background");
@@ -407,6 +410,7 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
 }  // namespace
 
 ResolvedRender resolveRender(const RenderOptions& o) {
+  allowDataOutsideHeaderFolder(o.allowOutsideData);
   if (!o.scenePath.empty()) {
     return resolveSceneRender(o);
   }

@@ -49,6 +49,7 @@ struct RenderOptions {
   std::string rawSpacing = "1,1,1";
   bool rawBigEndian = false;
   bool opaque = false;
+  bool allowOutsideData = false;  ///< headers may name data files outside their folder
   std::string scenePath;  ///< --scene: the scene's values, with the flags given overriding them
 
   const CLI::App* command = nullptr;  ///< the command parsed into these options (which were given)

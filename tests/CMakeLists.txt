@@ -20,7 +20,8 @@ add_executable(tfs_unit_tests
   unit/test_volume_formats.cpp
   unit/test_tf_formats.cpp
   unit/test_image_stack.cpp
-  unit/test_scene_io.cpp)
+  unit/test_scene_io.cpp
+  unit/test_hostile_input.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"

@@ -113,6 +113,12 @@ Volume makeSynthetic(const std::string& spec) {
       throw InputError(spec + ": value '" + parts[3] + "': expected a finite number");
     }
     v.type = VoxelType::Float32;
+    // The loaders' limit (formats/volume kMaxVolumeBytes): checked before allocating.
+    constexpr std::size_t kMaxBytes = std::size_t{16} << 30;
+    if (v.byteSize() > kMaxBytes) {
+      throw InputError(spec + ": " + std::to_string(v.byteSize() >> 20) +
+                       " MiB of voxels is more than the 16384 MiB a volume may take");
+    }
     v.data.resize(v.byteSize());
     for (std::size_t i = 0; i < v.voxelCount(); ++i) {
       put<float>(v, i, static_cast<float>(value));

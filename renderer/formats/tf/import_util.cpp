@@ -9,10 +9,12 @@
 #include <glm/common.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 
 namespace tfs::detail {
 
 std::string readText(const std::string& path) {
+  requireRegularFile(path, "transfer function");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path + ": cannot open transfer function file");

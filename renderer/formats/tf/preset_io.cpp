@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
@@ -310,7 +311,33 @@ json presetToJson(const TransferFunction& tf) {
   return doc;
 }
 
+void checkJsonDepth(const std::string& text, const std::string& file) {
+  constexpr int kMaxDepth = 256;
+  int depth = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        inString = false;
+      }
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth) {
+        throw InputError(file + ": JSON nested deeper than " + std::to_string(kMaxDepth) +
+                         " levels (at byte " + std::to_string(i) + ")");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
 json loadJsonFile(const std::string& path, const std::string& what) {
+  requireRegularFile(path, what.c_str());
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
@@ -318,6 +345,7 @@ json loadJsonFile(const std::string& path, const std::string& what) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
+  checkJsonDepth(text, path);
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {

@@ -22,6 +22,9 @@ TransferFunction presetFromJson(const nlohmann::json& doc, const std::string& fi
 /// The preset document for `tf`, unknown keys from its source included.
 nlohmann::json presetToJson(const TransferFunction& tf);
 
+/// Throws InputError "FILE: JSON nested deeper than 256 levels" before a parser would recurse
+/// that deep (100,000 nested brackets would overflow the stack).
+void checkJsonDepth(const std::string& text, const std::string& file);
 /// Reads and parses a JSON file. Throws InputError "FILE: cannot open WHAT: reason" or "FILE:
 /// invalid JSON at line L, column C: ...".
 nlohmann::json loadJsonFile(const std::string& path, const std::string& what);

@@ -258,6 +258,7 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
   }
   const char c = text[first];
   if (c == '{' || c == '[') {
+    checkJsonDepth(text, path);
     json doc;
     try {
       doc = json::parse(text);

@@ -81,7 +81,7 @@ Volume loadInVesalius(const std::string& pathIn, LoadControl* control) {
   raw.dims = {static_cast<int>(s[2]), static_cast<int>(s[1]), static_cast<int>(s[0])};
   raw.type = type;
   raw.spacing = {sp[0], sp[1], sp[2]};
-  Volume v = loadRaw((plist.parent_path() / file).string(), raw, control);
+  Volume v = loadRaw(detachedDataPath(plist.string(), "matrix.filename", file), raw, control);
   v.source = pathIn;
   v.modality = trim(valueOf(root, "modality").text().get());
   // The plist keeps no position or direction cosines, only InVesalius's acquisition plane

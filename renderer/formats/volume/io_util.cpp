@@ -1,6 +1,8 @@
 // Helpers the volume readers share; see io_util.h.
 #include "renderer/formats/volume/io_util.h"
 
+#include <atomic>
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <filesystem>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 
 namespace tfs::detail {
 namespace fs = std::filesystem;
@@ -21,7 +24,36 @@ void reportProgress(LoadControl* control, double fraction) {
   }
 }
 
+namespace {
+std::atomic<bool> gAllowOutside{false};
+}  // namespace
+
+void setAllowOutside(bool allow) { gAllowOutside = allow; }
+
+std::string detachedDataPath(const std::string& header, const std::string& field,
+                             const std::string& name) {
+  const fs::path folder = fs::path(header).parent_path();
+  fs::path p(name);
+  if (p.is_relative()) {
+    p = folder / p;
+  }
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(p, ec);
+  const fs::path home = fs::weakly_canonical(folder.empty() ? fs::path(".") : folder, ec);
+  const fs::path rel = resolved.lexically_relative(home);
+  const bool inside = !rel.empty() && *rel.begin() != "..";
+  if (!inside && !gAllowOutside.load()) {
+    throw DataOutsideFolder(header + ": " + field + " '" + name + "' is " + resolved.string() +
+                                ", outside the header's folder " + home.string() +
+                                "; refused so that a file cannot make TF Studio read any file "
+                                "(--allow-outside-data allows it; the GUI asks)",
+                            resolved.string());
+  }
+  return p.string();
+}
+
 std::uintmax_t fileSizeOrThrow(const std::string& path) {
+  requireRegularFile(path, "data");
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (ec) {
@@ -60,6 +92,7 @@ void readExactly(std::ifstream& in, std::uint8_t* dst, std::size_t bytes, const 
 }
 
 std::vector<std::uint8_t> readWholeFile(const std::string& path) {
+  requireRegularFile(path, "volume");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path + ": cannot open file");
@@ -136,3 +169,7 @@ double parseNumber(const std::string& path, const std::string& field, const std:
 }
 
 }  // namespace tfs::detail
+
+namespace tfs {
+void allowDataOutsideHeaderFolder(bool allow) { detail::setAllowOutside(allow); }
+}  // namespace tfs

@@ -19,6 +19,13 @@ void reportProgress(LoadControl* control, double fraction);
 /// Size of the file at `path`; throws InputError naming it when it cannot be read.
 std::uintmax_t fileSizeOrThrow(const std::string& path);
 
+/// The data file `name` that header `header` names in `field`, resolved against the header's
+/// folder. Throws DataOutsideFolder when it lies outside that folder (after symlinks) and that
+/// is not allowed.
+void setAllowOutside(bool allow);
+std::string detachedDataPath(const std::string& header, const std::string& field,
+                             const std::string& name);
+
 /// Reverses the byte order of every `width`-byte voxel.
 void swapBytes(std::vector<std::uint8_t>& data, std::size_t width);
 

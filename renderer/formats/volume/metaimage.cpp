@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
 
@@ -187,8 +188,7 @@ void readMetaData(const MetaHeader& h, std::size_t bytes, Volume& v, LoadControl
     if (file == "LIST" || splitWords(file).size() > 1) {
       throw InputError(path + ": ElementDataFile: file lists are not supported");
     }
-    fs::path p(file);
-    dataPath = (p.is_relative() ? fs::path(path).parent_path() / p : p).string();
+    dataPath = detachedDataPath(path, "ElementDataFile", file);
     offset = 0;
   }
   std::error_code ec;
@@ -200,6 +200,7 @@ void readMetaData(const MetaHeader& h, std::size_t bytes, Volume& v, LoadControl
   if (total < offset) {
     throw InputError(dataPath + ": truncated data: no bytes after the header");
   }
+  requireRegularFile(dataPath, "detached data");
   std::ifstream data(dataPath, std::ios::binary);
   if (!compressed) {
     if (total - offset < bytes) {

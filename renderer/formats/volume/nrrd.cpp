@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
 
@@ -308,11 +309,7 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
     if (df.rfind("LIST", 0) == 0 || splitWords(df).size() > 1) {
       throw InputError(path + ": data file: multi-file data ('" + df + "') is not supported");
     }
-    fs::path p(df);
-    if (p.is_relative()) {
-      p = fs::path(path).parent_path() / p;
-    }
-    dataPath = p.string();
+    dataPath = detachedDataPath(path, "data file", df);
     offset = 0;
   } else if (!h.sawBlank) {
     throw InputError(path +
@@ -328,6 +325,7 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
     throw InputError(path + ": byte skip: -1 is only allowed with raw encoding");
   }
 
+  requireRegularFile(dataPath, "detached data");
   std::ifstream data(dataPath, std::ios::binary);
   if (!data) {
     throw InputError(path + ": data file '" + dataPath + "' cannot be opened");

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/readers.h"
 #include "renderer/volume/synthetic.h"
@@ -176,6 +177,7 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
     return makeSynthetic(spec);
   }
   if (raw) {
+    requireRegularFile(spec, "volume");
     return loadRaw(spec, *raw, control);
   }
   const bool glob = spec.find_first_of("*?[") != std::string::npos;
@@ -189,6 +191,7 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
   if (fs::is_directory(spec, ec)) {
     return loadFolder(spec, control);
   }
+  requireRegularFile(spec, "volume");  // a FIFO or /dev/zero would block or never end
   const VolumeFormat* format = formatOf(fileHead(spec), lowerExtension(spec));
   if (format == nullptr) {
     throw InputError(spec + ": unknown volume format (supported: " + volumeFormatSummary() + ")");

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "renderer/core/error.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs {
@@ -35,6 +36,19 @@ class LoadCancelled : public std::exception {
  public:
   const char* what() const noexcept override { return "load cancelled"; }
 };
+
+/// A header (detached NRRD, MetaImage ElementDataFile, InVesalius matrix) names a data file
+/// outside its own folder (`../../x`, an absolute path elsewhere, a symlink out): refused unless
+/// allowed, since a file from elsewhere could make TF Studio read any file of the user's.
+class DataOutsideFolder : public InputError {
+ public:
+  DataOutsideFolder(const std::string& message, std::string resolvedPath)
+      : InputError(message), resolved(std::move(resolvedPath)) {}
+  std::string resolved;  ///< the data file it would read
+};
+/// Lets headers name data files outside their folder, for this process (the CLI's
+/// --allow-outside-data; the GUI after the user confirms).
+void allowDataOutsideHeaderFolder(bool allow);
 
 /// Largest volume we agree to allocate (bytes); larger headers are refused before allocating.
 inline constexpr std::size_t kMaxVolumeBytes = std::size_t{16} << 30;
