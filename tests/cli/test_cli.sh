@@ -147,6 +147,17 @@ same_image() {  # same_image NAME A B: every channel of every pixel within 1e-6
 }
 same_image scene_is_its_flags "$out/scene.exr" "$out/scene_flags.exr"
 same_image flags_override_the_scene "$out/scene_override.exr" "$out/scene_override_flags.exr"
+# Hostile input: a FIFO is refused at once (never blocked on), a data file outside the header's
+# folder is refused unless allowed, a step below the volume's minimum is refused.
+rm -f "$out/pipe.nrrd" && mkfifo "$out/pipe.nrrd"
+check fifo_volume 2 "is a FIFO" -- timeout 20 "$bin" render "$out/pipe.nrrd" -o "$out/x.png"
+check fifo_tf 2 "is a FIFO" -- timeout 20 "$bin" render "$ml" --tf "$out/pipe.nrrd" -o "$out/x.png"
+mkdir -p "$out/scan"
+printf '\007\007\007\007\007\007\007\007' > "$out/secret.raw"
+printf 'NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: ../secret.raw\n\n' > "$out/scan/up.nhdr"
+check outside_data 2 "outside the header's folder" -- "$bin" render "$out/scan/up.nhdr" --size 8x8 -o "$out/x.png"
+check outside_data_allowed 0 "" -- "$bin" render "$out/scan/up.nhdr" --allow-outside-data --size 8x8 -o "$out/x.png"
+check tiny_step 2 "below the smallest step" -- "$bin" render "$ml" --step 1e-7 --size 8x8 -o "$out/x.png"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
 if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then
