@@ -1,10 +1,12 @@
 // tfstudio: the command line (render, info, bench). Exit codes follow DESIGN.md §4:
 // 0 success, 2 bad input, 3 no usable OpenGL 4.5, 1 anything else.
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <numeric>
 
@@ -35,7 +37,21 @@ void noteIneffectiveOptions(const app::RenderOptions& o, const RenderSettings& s
   }
 }
 
+/// The output's folder must exist and be writable: found out before the render, not after.
+void checkOutputFolder(const std::string& out) {
+  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
+  const std::string dir = folder.empty() ? "." : folder.string();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw InputError(out + ": the folder " + dir + " does not exist");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw InputError(out + ": the folder " + dir + " is not writable");
+  }
+}
+
 int runRender(const app::RenderOptions& o, const std::string& out) {
+  checkOutputFolder(out);
   const auto tLoad = std::chrono::steady_clock::now();
   app::ResolvedRender r = app::resolveRender(o);
   const double loadMs =

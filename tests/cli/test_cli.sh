@@ -157,6 +157,7 @@ printf '\007\007\007\007\007\007\007\007' > "$out/secret.raw"
 printf 'NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: ../secret.raw\n\n' > "$out/scan/up.nhdr"
 check outside_data 2 "outside the header's folder" -- "$bin" render "$out/scan/up.nhdr" --size 8x8 -o "$out/x.png"
 check outside_data_allowed 0 "" -- "$bin" render "$out/scan/up.nhdr" --allow-outside-data --size 8x8 -o "$out/x.png"
+check output_folder_missing 2 "does not exist" -- "$bin" render "$ml" --size 8x8 -o "$out/no/such/folder/x.png"
 check tiny_step 2 "below the smallest step" -- "$bin" render "$ml" --step 1e-7 --size 8x8 -o "$out/x.png"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
