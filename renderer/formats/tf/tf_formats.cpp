@@ -246,6 +246,45 @@ std::string withoutTrailingCommas(const std::string& text) {
   return out;
 }
 
+/// A JSON file: our preset, or one or many ParaView/VTK colour maps.
+TfImport importJson(const std::string& path, const std::string& text) {
+  TfImport out;
+  checkJsonDepth(text, path);
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // ParaView writes (and its jsoncpp reads) a comma before a closing bracket; accept that,
+    // and nothing else, with a warning.
+    try {
+      doc = json::parse(withoutTrailingCommas(text));
+      out.warnings.emplace_back(
+          "trailing commas (not JSON, but ParaView writes them) were ignored");
+    } catch (const json::parse_error&) {
+      throw InputError(path + ": invalid JSON: " + e.what());
+    }
+  }
+  if (doc.is_object() && doc.contains("format")) {
+    out.format = "tfstudio";
+    out.tfs.push_back(presetFromJson(doc, path));
+    return out;
+  }
+  const json maps = doc.is_array() ? doc : json::array({doc});
+  out.format = "paraview";
+  std::size_t i = 0;
+  for (const auto& m : maps) {
+    if (!m.is_object()) {
+      throw InputError(path + ": [" + std::to_string(i) + "]: expected a colour-map object");
+    }
+    out.tfs.push_back(fromParaView(m, path + "[" + std::to_string(i) + "]", out.warnings));
+    ++i;
+  }
+  if (out.tfs.empty()) {
+    throw InputError(path + ": no colour maps in the file");
+  }
+  return out;
+}
+
 }  // namespace
 
 TfImport importTransferFunctions(const std::string& path, std::array<int, 3> volumeDims) {
@@ -258,40 +297,7 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
   }
   const char c = text[first];
   if (c == '{' || c == '[') {
-    checkJsonDepth(text, path);
-    json doc;
-    try {
-      doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-      // ParaView writes (and its jsoncpp reads) a comma before a closing bracket; accept that,
-      // and nothing else, with a warning.
-      try {
-        doc = json::parse(withoutTrailingCommas(text));
-        out.warnings.emplace_back(
-            "trailing commas (not JSON, but ParaView writes them) were ignored");
-      } catch (const json::parse_error&) {
-        throw InputError(path + ": invalid JSON: " + e.what());
-      }
-    }
-    if (doc.is_object() && doc.contains("format")) {
-      out.format = "tfstudio";
-      out.tfs.push_back(presetFromJson(doc, path));
-      return out;
-    }
-    const json maps = doc.is_array() ? doc : json::array({doc});
-    out.format = "paraview";
-    std::size_t i = 0;
-    for (const auto& m : maps) {
-      if (!m.is_object()) {
-        throw InputError(path + ": [" + std::to_string(i) + "]: expected a colour-map object");
-      }
-      out.tfs.push_back(fromParaView(m, path + "[" + std::to_string(i) + "]", out.warnings));
-      ++i;
-    }
-    if (out.tfs.empty()) {
-      throw InputError(path + ": no colour maps in the file");
-    }
-    return out;
+    return importJson(path, text);
   }
   if (c == '<') {
     pugi::xml_document doc;
