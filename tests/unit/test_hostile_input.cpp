@@ -108,3 +108,39 @@ TEST(HostileInput, DetachedDataOutsideTheHeadersFolderIsRefusedUnlessAllowed) {
 
 }  // namespace
 }  // namespace tfs
+
+namespace tfs {
+namespace {
+
+TEST(HostileInput, ACountThatWouldWrapTheSizeCheck) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "huge.1dt", "4611686018427387904\n0 0 0 0\n1 1 1 1\n");
+  expectContains(
+      messageOf<InputError>([&] { loadAnyTransferFunction((dir / "huge.1dt").string()); }),
+      "entries claimed, the file holds 2");
+}
+
+}  // namespace
+}  // namespace tfs
+
+namespace tfs {
+namespace {
+
+TEST(HostileInput, JsonLibraryErrorsNameTheFile) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "big.json",
+                  R"({"format": "tfstudio.transfer-function", "version": 1,
+                      "color": [{"x": 1e400, "rgb": [1, 1, 1]}], "opacity": [{"x": 0, "alpha": 1}]})");
+  expectContains(messageOf<InputError>([&] { loadPreset((dir / "big.json").string()); }),
+                 "big.json");
+  expectContains(
+      messageOf<InputError>([&] { loadAnyTransferFunction((dir / "big.json").string()); }),
+      "big.json");
+  test::writeText(dir / "pv.json", R"([{"Name": 5, "RGBPoints": [0, 1, 1, 1, 1, 0, 0, 0]}])");
+  expectContains(
+      messageOf<InputError>([&] { loadAnyTransferFunction((dir / "pv.json").string()); }),
+      "pv.json");
+}
+
+}  // namespace
+}  // namespace tfs

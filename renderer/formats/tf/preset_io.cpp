@@ -350,6 +350,8 @@ json loadJsonFile(const std::string& path, const std::string& what) {
     return json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(path + ": " + describeParseError(text, e));
+  } catch (const json::exception& e) {  // e.g. 1e400: a number no double holds
+    throw InputError(path + ": invalid JSON: " + e.what());
   }
 }
 

@@ -106,6 +106,12 @@ TransferFunction from1dt(const std::string& text, const std::string& path) {
   if (v.empty() || v[0] < 1 || v[0] != std::floor(v[0])) {
     throw InputError(path + ": line 1: expected the number of entries");
   }
+  // Compared as doubles first: a count of 2^62 must not wrap 1 + 4n around.
+  if (v[0] > static_cast<double>((v.size() - 1) / 4)) {
+    throw InputError(path +
+                     ": line 1: " + std::to_string(static_cast<long long>(std::min(v[0], 9e18))) +
+                     " entries claimed, the file holds " + std::to_string((v.size() - 1) / 4));
+  }
   const auto n = static_cast<std::size_t>(v[0]);
   if (v.size() < 1 + 4 * n) {
     throw InputError(path + ": expected " + std::to_string(n) + " lines of r g b a, found " +
@@ -247,7 +253,19 @@ std::string withoutTrailingCommas(const std::string& text) {
 }
 
 /// A JSON file: our preset, or one or many ParaView/VTK colour maps.
+TfImport importJsonDocument(const std::string& path, const std::string& text);
+
+/// JSON library errors (a number no double holds, a string where a number belongs) become input
+/// errors naming the file, as every other problem does.
 TfImport importJson(const std::string& path, const std::string& text) {
+  try {
+    return importJsonDocument(path, text);
+  } catch (const json::exception& e) {
+    throw InputError(path + ": invalid JSON content: " + e.what());
+  }
+}
+
+TfImport importJsonDocument(const std::string& path, const std::string& text) {
   TfImport out;
   checkJsonDepth(text, path);
   json doc;
