@@ -22,7 +22,9 @@ class DialogTest : public ::testing::Test {
     io.KeyMap[ImGuiKey_Enter] = 300;
     io.KeyMap[ImGuiKey_Escape] = 301;
     io.KeyMap[ImGuiKey_Backspace] = 302;
-    dir = fs::path(TFS_TEST_OUTPUT_DIR) / "ui" / "dialog";
+    // A folder per test: ctest runs them in parallel processes.
+    dir = fs::path(TFS_TEST_OUTPUT_DIR) / "ui" / "dialog" /
+          ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir);
     fs::create_directories(dir / "series");
     std::ofstream(dir / "head.nrrd") << "x";
