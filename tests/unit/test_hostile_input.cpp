@@ -117,7 +117,7 @@ TEST(HostileInput, ACountThatWouldWrapTheSizeCheck) {
   test::writeText(dir / "huge.1dt", "4611686018427387904\n0 0 0 0\n1 1 1 1\n");
   expectContains(
       messageOf<InputError>([&] { loadAnyTransferFunction((dir / "huge.1dt").string()); }),
-      "entries claimed, the file holds 2");
+      "expected 4611686018427387904 lines of r g b a, found 2");
 }
 
 }  // namespace

@@ -107,10 +107,11 @@ TransferFunction from1dt(const std::string& text, const std::string& path) {
     throw InputError(path + ": line 1: expected the number of entries");
   }
   // Compared as doubles first: a count of 2^62 must not wrap 1 + 4n around.
-  if (v[0] > static_cast<double>((v.size() - 1) / 4)) {
-    throw InputError(path +
-                     ": line 1: " + std::to_string(static_cast<long long>(std::min(v[0], 9e18))) +
-                     " entries claimed, the file holds " + std::to_string((v.size() - 1) / 4));
+  const std::size_t held = (v.size() - 1) / 4;
+  if (v[0] > static_cast<double>(held)) {
+    throw InputError(path + ": expected " +
+                     std::to_string(static_cast<long long>(std::min(v[0], 9e18))) +
+                     " lines of r g b a, found " + std::to_string(held));
   }
   const auto n = static_cast<std::size_t>(v[0]);
   if (v.size() < 1 + 4 * n) {
