@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -105,6 +106,9 @@ struct BenchOptions {
 };
 
 int runBench(const app::RenderOptions& o, const BenchOptions& b) {
+  if (b.frames < 1 || b.warmup < 0 || !std::isfinite(b.azimuthStep)) {
+    throw InputError("bench: expected --frames >= 1, --warmup >= 0 and a finite --azimuth-step");
+  }
   app::ResolvedRender r = app::resolveRender(o);
   HeadlessContext context;
   const GlInfo info = queryGlInfo();

@@ -189,6 +189,11 @@ RenderSettings resolveSettings(const RenderOptions& o) {
   s.exactFiltering = o.filtering == "exact";
   s.emptySpaceSkipping = onOff("--skipping", o.skipping);
   const auto bg = parseList("--background", o.background, 3);
+  for (const double c : bg) {
+    if (c < 0.0 || c > 1.0) {
+      throw InputError("--background: '" + o.background + "': expected R,G,B each in [0, 1]");
+    }
+  }
   s.background = {bg[0], bg[1], bg[2]};
   s.mode = valueOf(kRenderModeNames, o.mode).value_or(s.mode);
   s.shading.enabled = !o.shading.empty() && onOff("--shading", o.shading);
@@ -268,6 +273,9 @@ std::optional<RawSpec> resolveRaw(const RenderOptions& o) {
 }
 
 TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& volume) {
+  if (o.tfPath.empty() && o.command != nullptr && o.command->count("--tf") > 0) {
+    throw InputError("--tf: an empty path (leave --tf out for the default ramp)");
+  }
   if (o.tfPath.empty()) {
     return TransferFunction::defaultRamp(volume.range[0], volume.range[1]);
   }
