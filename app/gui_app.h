@@ -69,6 +69,8 @@ class App {
   void applyScene(const Scene& scene);
   /// Saves the view as a scene (atomic); throws on failure.
   void saveSceneTo(const std::string& path);
+  /// Where the scene dialogs start: the last scene folder, else the latest scene's, else here.
+  std::filesystem::path sceneFolder() const;
   void openSceneDialog();
   void openSaveSceneDialog();
   void drawSceneMenuItems();

@@ -65,17 +65,9 @@ void App::drawMenu() {
     if (ImGui::MenuItem("Open volume...", "Ctrl+O")) {
       openVolumeDialog();
     }
-    if (ImGui::BeginMenu("Open recent volume", !p_.recentVolumes.empty())) {
-      std::string chosen;
-      for (const auto& path : p_.recentVolumes) {
-        if (ImGui::MenuItem(path.c_str())) {
-          chosen = path;
-        }
-      }
-      ImGui::EndMenu();
-      if (!chosen.empty()) {
-        loading_.start(chosen);
-      }
+    if (const std::string recent = ui::drawRecentMenu("Open recent volume", p_.recentVolumes);
+        !recent.empty()) {
+      loading_.start(recent);
     }
     if (ImGui::MenuItem("Load preset...")) {
       dialogPurpose_ = DialogPurpose::LoadPreset;

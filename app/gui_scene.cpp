@@ -69,19 +69,21 @@ void App::saveSceneTo(const std::string& path) {
   rememberRecent(p_.recentScenes, fs::absolute(path, ec).lexically_normal().string());
 }
 
+fs::path App::sceneFolder() const {
+  return dialogFolder("scene", p_.recentScenes.empty()
+                                   ? fs::current_path()
+                                   : fs::path(p_.recentScenes.front()).parent_path());
+}
+
 void App::openSceneDialog() {
   dialogPurpose_ = DialogPurpose::OpenScene;
-  const fs::path start = dialogFolder(
-      "scene", p_.recentScenes.empty() ? fs::current_path()
-                                       : fs::path(p_.recentScenes.front()).parent_path());
+  const fs::path start = sceneFolder();
   dialog_.open("Open scene", ui::FileDialog::Mode::Open, start, {".json"});
 }
 
 void App::openSaveSceneDialog() {
   dialogPurpose_ = DialogPurpose::SaveScene;
-  const fs::path start = dialogFolder(
-      "scene", p_.recentScenes.empty() ? fs::current_path()
-                                       : fs::path(p_.recentScenes.front()).parent_path());
+  const fs::path start = sceneFolder();
   std::string name = "view";
   if (volume_ && volumeSpec_.rfind("synthetic:", 0) != 0) {
     name = fs::path(volumeSpec_).stem().string();
@@ -93,17 +95,9 @@ void App::drawSceneMenuItems() {
   if (ImGui::MenuItem("Open scene...")) {
     openSceneDialog();
   }
-  if (ImGui::BeginMenu("Open recent scene", !p_.recentScenes.empty())) {
-    std::string chosen;
-    for (const auto& path : p_.recentScenes) {
-      if (ImGui::MenuItem(path.c_str())) {
-        chosen = path;
-      }
-    }
-    ImGui::EndMenu();
-    if (!chosen.empty()) {
-      openScene(chosen);
-    }
+  if (const std::string recent = ui::drawRecentMenu("Open recent scene", p_.recentScenes);
+      !recent.empty()) {
+    openScene(recent);
   }
   if (ImGui::MenuItem("Save scene as...", nullptr, false, volume_ != nullptr)) {
     openSaveSceneDialog();

@@ -68,6 +68,19 @@ void FileDialog::refresh() {
 
 bool FileDialog::chosenIsRaw() const { return detail::lowerExtension(fileName_) == ".raw"; }
 
+std::string drawRecentMenu(const char* label, const std::vector<std::string>& paths) {
+  std::string chosen;
+  if (ImGui::BeginMenu(label, !paths.empty())) {
+    for (const auto& path : paths) {
+      if (ImGui::MenuItem(path.c_str())) {
+        chosen = path;
+      }
+    }
+    ImGui::EndMenu();
+  }
+  return chosen;
+}
+
 void FileDialog::setFormats(std::vector<Format> formats, int selected) {
   formats_ = std::move(formats);
   format_ = formats_.empty() ? 0 : std::clamp(selected, 0, static_cast<int>(formats_.size()) - 1);

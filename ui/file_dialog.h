@@ -7,6 +7,10 @@
 
 namespace tfs::ui {
 
+/// A "recent files" submenu (disabled when `paths` is empty); returns the path picked this
+/// frame, or "".
+std::string drawRecentMenu(const char* label, const std::vector<std::string>& paths);
+
 class FileDialog {
  public:
   enum class Mode { Open, Save };

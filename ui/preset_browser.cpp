@@ -27,20 +27,7 @@ bool presetMatches(const BrowserItem& item, const PresetBrowserState& state) {
 
 void drawTfThumbnail(ImDrawList* dl, const ImVec2& min, const ImVec2& max,
                      const TransferFunction& tf) {
-  double lo = 0.0;
-  double hi = 1.0;
-  bool first = true;
-  auto extend = [&](double x) {
-    lo = first ? x : std::min(lo, x);
-    hi = first ? x : std::max(hi, x);
-    first = false;
-  };
-  for (const auto& p : tf.color) {
-    extend(p.x);
-  }
-  for (const auto& p : tf.opacity) {
-    extend(p.x);
-  }
+  auto [lo, hi] = pointSpan(tf);
   if (!(hi > lo)) {
     hi = lo + 1.0;
   }

@@ -79,14 +79,7 @@ void applyAdjustment(TfEditorState& st, TransferFunction& tf) {
   if (!st.adjustBase) {
     return;
   }
-  double lo = 0.0;
-  double hi = 1.0;
-  if (!st.adjustBase->opacity.empty()) {
-    lo = std::min(st.adjustBase->opacity.front().x,
-                  st.adjustBase->color.empty() ? lo : st.adjustBase->color.front().x);
-    hi = std::max(st.adjustBase->opacity.back().x,
-                  st.adjustBase->color.empty() ? hi : st.adjustBase->color.back().x);
-  }
+  const auto [lo, hi] = pointSpan(*st.adjustBase);
   const double span = hi > lo ? hi - lo : 1.0;
   tf = scaleOpacity(windowLevel(*st.adjustBase, st.levelShift * span, st.windowWidth),
                     st.opacityFactor);
@@ -202,7 +195,14 @@ void drawCoverageWarning(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
   TfEditorState& st = frame.st;
   const TfEditorInput& in = frame.in;
-  const TfCoverage c = coverage(tf, in.rangeLo, in.rangeHi);
+  // Sampled once per TF version and data range, not every frame.
+  if (st.coverageStamp != tf.version() || st.coverageRange[0] != in.rangeLo ||
+      st.coverageRange[1] != in.rangeHi) {
+    st.coverage = coverage(tf, in.rangeLo, in.rangeHi);
+    st.coverageStamp = tf.version();
+    st.coverageRange = {in.rangeLo, in.rangeHi};
+  }
+  const TfCoverage& c = st.coverage;
   st.outOfRange = c.anyOpacity && !c.reachesData;
   if (!st.outOfRange) {
     return;

@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include <array>
+#include <cstdint>
 #include <optional>
 
 #include "renderer/tf/transfer_function.h"
@@ -37,10 +39,14 @@ struct TfEditorState {
   /// works on this copy, taken when it starts; the drag's values below apply to it.
   std::optional<TransferFunction> adjustBase;
   float opacityFactor = 1.0f;
-  float levelShift = 0.0f;        ///< in units of the points' span
-  float windowWidth = 1.0f;       ///< factor on the points' spread
-  bool viewAdjusting = false;     ///< a Shift+drag in the view is under way
-  bool outOfRange = false;        ///< no data value gets any opacity (the warning is shown)
+  float levelShift = 0.0f;     ///< in units of the points' span
+  float windowWidth = 1.0f;    ///< factor on the points' spread
+  bool viewAdjusting = false;  ///< a Shift+drag in the view is under way
+  bool outOfRange = false;
+  TfCoverage coverage;  ///< of the TF version and data range below (computed when they change)
+  std::uint64_t coverageStamp = 0;
+  std::array<double, 2> coverageRange{
+      0.0, 0.0};                  ///< no data value gets any opacity (the warning is shown)
   bool rescaleRequested = false;  ///< press "Rescale to the data" (for tests and menus)
   glm::dvec3 pickerBefore{0.0};   ///< the stop's colour when the picker opened (Escape restores it)
   TfHistory history;

@@ -65,13 +65,13 @@ double TransferFunction::toDataX(double x, double rangeLo, double rangeHi) const
   return space == TfSpace::Data ? x : rangeLo + x * (rangeHi - rangeLo);
 }
 
-TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi) {
-  TfCoverage c;
+std::pair<double, double> pointSpan(const TransferFunction& tf) {
+  double lo = 0.0;
+  double hi = 1.0;
   bool first = true;
   auto extend = [&](double x) {
-    const double d = tf.toDataX(x, rangeLo, rangeHi);
-    c.lo = first ? d : std::min(c.lo, d);
-    c.hi = first ? d : std::max(c.hi, d);
+    lo = first ? x : std::min(lo, x);
+    hi = first ? x : std::max(hi, x);
     first = false;
   };
   for (const auto& p : tf.color) {
@@ -79,6 +79,32 @@ TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi) 
   }
   for (const auto& p : tf.opacity) {
     extend(p.x);
+  }
+  return {lo, hi};
+}
+
+void mapPositions(TransferFunction& tf, double from, double to, double scale) {
+  for (auto& p : tf.color) {
+    p.x = to + (p.x - from) * scale;
+  }
+  for (auto& p : tf.opacity) {
+    p.x = to + (p.x - from) * scale;
+  }
+  for (auto& g : tf.gaussians) {
+    g.center = to + (g.center - from) * scale;
+    g.width *= scale;
+  }
+  tf.markChanged();
+}
+
+TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi) {
+  TfCoverage c;
+  const auto [lo, hi] = pointSpan(tf);
+  const double a = tf.toDataX(lo, rangeLo, rangeHi);
+  const double b = tf.toDataX(hi, rangeLo, rangeHi);
+  c.lo = std::min(a, b);
+  c.hi = std::max(a, b);
+  for (const auto& p : tf.opacity) {
     c.anyOpacity |= p.alpha > 0.0;
   }
   for (const auto& g : tf.gaussians) {
@@ -103,49 +129,15 @@ void rescaleToData(TransferFunction& tf, double rangeLo, double rangeHi) {
   const double to0 = tf.toTfX(rangeLo, rangeLo, rangeHi);
   const double to1 = tf.toTfX(rangeHi, rangeLo, rangeHi);
   const double scale = (to1 - to0) / (from1 - from0);
-  auto map = [&](double x) { return to0 + (x - from0) * scale; };
-  for (auto& p : tf.color) {
-    p.x = map(p.x);
-  }
-  for (auto& p : tf.opacity) {
-    p.x = map(p.x);
-  }
-  for (auto& g : tf.gaussians) {
-    g.center = map(g.center);
-    g.width *= scale;
-  }
-  tf.markChanged();
+  mapPositions(tf, from0, to0, scale);
 }
 
 TransferFunction windowLevel(const TransferFunction& base, double shift, double widthFactor) {
   TransferFunction tf = base;
-  double lo = 0.0;
-  double hi = 0.0;
-  bool first = true;
-  for (const auto& p : tf.color) {
-    lo = first ? p.x : std::min(lo, p.x);
-    hi = first ? p.x : std::max(hi, p.x);
-    first = false;
-  }
-  for (const auto& p : tf.opacity) {
-    lo = first ? p.x : std::min(lo, p.x);
-    hi = first ? p.x : std::max(hi, p.x);
-    first = false;
-  }
+  const auto [lo, hi] = pointSpan(tf);
   const double centre = 0.5 * (lo + hi);
   const double k = widthFactor > 0.0 ? widthFactor : 1.0;
-  auto map = [&](double x) { return centre + (x - centre) * k + shift; };
-  for (auto& p : tf.color) {
-    p.x = map(p.x);
-  }
-  for (auto& p : tf.opacity) {
-    p.x = map(p.x);
-  }
-  for (auto& g : tf.gaussians) {
-    g.center = map(g.center);
-    g.width *= k;
-  }
-  tf.markChanged();
+  mapPositions(tf, centre, centre + shift, k);
   return tf;
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -77,6 +78,13 @@ struct TfCoverage {
   bool anyOpacity = false;  ///< some point or Gaussian has an opacity above zero
 };
 TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi);
+
+/// The smallest and largest x of the colour and opacity points, in the TF's own space ({0, 1}
+/// for a TF without points).
+std::pair<double, double> pointSpan(const TransferFunction& tf);
+/// Every point's x (and each Gaussian's centre) becomes to + (x - from)·scale; Gaussian widths
+/// are multiplied by scale (> 0). The one place the TF's positions are moved as a whole.
+void mapPositions(TransferFunction& tf, double from, double to, double scale);
 
 /// Maps every point (and Gaussian) linearly so that the span of the TF's points becomes
 /// [rangeLo, rangeHi] in data units: a TF made for other data, fitted to this volume.
