@@ -211,6 +211,10 @@ void App::pollLoad() {
   if (tfIsDefault_ && !defaultReason_.empty()) {
     message_ += "; transfer function: " + defaultReason_;
   }
+  if (!volume_->warnings.empty()) {
+    message_ += "; " + std::to_string(volume_->warnings.size()) +
+                " warning(s), see the Volume panel: " + volume_->warnings.front();
+  }
   messageUntil_ = glfwGetTime() + 6.0;
 }
 

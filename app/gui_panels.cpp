@@ -138,6 +138,9 @@ void App::drawLeftPanel() {
     ImGui::TextDisabled("values %.6g .. %.6g", volume_->range[0], volume_->range[1]);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("orientation: %s", volume_->orientation.c_str());
+    for (const std::string& w : volume_->warnings) {
+      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "warning: %s", w.c_str());
+    }
     ImGui::PopTextWrapPos();
     ui::tooltip(
         "Oriented volumes are shown as they lie in the patient: azimuth 0, elevation 0 "

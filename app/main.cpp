@@ -61,6 +61,9 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
             << "x" << r.volume.dims[2] << " " << voxelTypeName(r.volume.type) << ", values "
             << r.volume.range[0] << " .. " << r.volume.range[1] << ", orientation "
             << r.volume.orientation << ") in " << loadMs << " ms\n";
+  for (const std::string& w : r.volume.warnings) {
+    std::cerr << "warning: " << w << "\n";
+  }
   noteIneffectiveOptions(o, r.settings);
   HeadlessContext context;
   RayCaster caster;

@@ -10,6 +10,11 @@ file(MAKE_DIRECTORY ${TFS_TEST_OUTPUT_DIR})
 add_library(tfs_reference STATIC support/cpu_reference.cpp)
 target_include_directories(tfs_reference PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_reference PUBLIC tfs_renderer PRIVATE tfs_warnings)
+# Small DICOM files written through GDCM, for the orientation and hostile-input tests.
+add_library(tfs_test_dicom STATIC support/dicom_writer.cpp)
+target_include_directories(tfs_test_dicom PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(tfs_test_dicom SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+target_link_libraries(tfs_test_dicom PUBLIC glm::glm PRIVATE gdcmMSFF tfs_warnings)
 
 add_executable(tfs_unit_tests
   unit/test_transfer_function.cpp
@@ -22,7 +27,7 @@ add_executable(tfs_unit_tests
   unit/test_image_stack.cpp
   unit/test_scene_io.cpp
   unit/test_hostile_input.cpp)
-target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
+target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
@@ -37,9 +42,8 @@ add_executable(tfs_gl_tests
   gl/test_tf_fixtures_render.cpp
   gl/test_views.cpp
   gl/test_orientation.cpp)
-target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_warnings GTest::gtest_main PkgConfig::OIIO
-  gdcmMSFF)
-target_include_directories(tfs_gl_tests SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main
+  PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

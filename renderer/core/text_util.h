@@ -30,6 +30,14 @@ inline std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
+/// `v` as a short human-readable number ("1.5", "1e+400" never: "inf"), for messages.
+inline std::string numberText(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
 /// The white-space separated words of `s`.
 inline std::vector<std::string> splitWords(const std::string& s) {
   std::istringstream in(s);

@@ -35,6 +35,8 @@ struct Volume {
   std::string
       source;  ///< where it came from (file path or synthetic spec), for messages and titles
   std::string modality;  ///< what the file says it is ("CT", "MR", ...); empty when it does not
+  /// What the loader skipped or assumed, one line each ("FILE: skipped, ..."); shown to the user.
+  std::vector<std::string> warnings;
 
   std::size_t voxelCount() const {
     return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *

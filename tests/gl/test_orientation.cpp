@@ -4,10 +4,6 @@
 // the anterior view puts it: patient left on the image's right, superior at the top.
 #include <gtest/gtest.h>
 
-#include <gdcmImageWriter.h>
-#include <gdcmUIDGenerator.h>
-#include <gdcmUIDs.h>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
@@ -21,6 +17,7 @@
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/render/camera.h"
 #include "renderer/volume/synthetic.h"
+#include "tests/support/dicom_writer.h"
 
 namespace tfs::test {
 namespace {
@@ -259,46 +256,6 @@ TEST_F(Orientation, VolumesWithoutOrientationKeepTheVoxelFrame) {
 namespace tfs::test {
 namespace {
 
-/// Writes one 8x8 uint16 MR slice with its Image Position/Orientation (Patient) through GDCM.
-void writeDicomSlice(const fs::path& file, const glm::dvec3& position, const glm::dvec3& row,
-                     const glm::dvec3& col, const std::string& bytes) {
-  gdcm::ImageWriter writer;
-  gdcm::Image& img = writer.GetImage();
-  // Three dimensions (one frame): GDCM keeps only as many origin coordinates as dimensions.
-  img.SetNumberOfDimensions(3);
-  const unsigned int dims[3] = {8, 8, 1};
-  img.SetDimensions(dims);
-  img.SetSpacing(0, 1.0);
-  img.SetSpacing(1, 1.0);
-  img.SetSpacing(2, 1.0);
-  const double origin[3] = {position.x, position.y, position.z};
-  img.SetOrigin(origin);
-  const double cosines[6] = {row.x, row.y, row.z, col.x, col.y, col.z};
-  img.SetDirectionCosines(cosines);
-  img.SetPixelFormat(gdcm::PixelFormat(gdcm::PixelFormat::UINT16));
-  img.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
-  std::string wide;
-  for (char c : bytes) {
-    const std::uint16_t v = static_cast<unsigned char>(c);
-    wide.append(reinterpret_cast<const char*>(&v), 2);
-  }
-  gdcm::DataElement pixels(gdcm::Tag(0x7fe0, 0x0010));
-  pixels.SetByteValue(wide.data(), static_cast<std::uint32_t>(wide.size()));
-  img.SetDataElement(pixels);
-  gdcm::File& f = writer.GetFile();
-  gdcm::DataSet& ds = f.GetDataSet();
-  gdcm::DataElement modality(gdcm::Tag(0x0008, 0x0060));
-  modality.SetByteValue("MR", 2);
-  ds.Insert(modality);
-  gdcm::UIDGenerator uid;
-  gdcm::DataElement sopClass(gdcm::Tag(0x0008, 0x0016));
-  const char* mr = gdcm::UIDs::GetUIDString(gdcm::UIDs::MRImageStorage);
-  sopClass.SetByteValue(mr, static_cast<std::uint32_t>(std::strlen(mr)));
-  ds.Insert(sopClass);
-  writer.SetFileName(file.string().c_str());
-  ASSERT_TRUE(writer.Write()) << file;
-}
-
 TEST_F(Orientation, DicomPhantomsLandWhereTheAnteriorViewPutsThem) {
   struct Case {
     const char* name;
@@ -321,8 +278,11 @@ TEST_F(Orientation, DicomPhantomsLandWhereTheAnteriorViewPutsThem) {
     // Files named against their order along the normal: the loader sorts by position.
     for (int z = 0; z < 8; ++z) {
       const std::string slice = data.substr(static_cast<std::size_t>(z) * 64, 64);
-      writeDicomSlice(dir / ("slice" + std::to_string(7 - z) + ".dcm"), normal * double(z), k.row,
-                      k.col, slice);
+      DicomSliceSpec spec;
+      spec.position = normal * double(z);
+      spec.row = k.row;
+      spec.col = k.col;
+      ASSERT_TRUE(writeDicomSlice(dir / ("slice" + std::to_string(7 - z) + ".dcm"), spec, slice));
     }
     const Volume v = loadVolume(dir.string());
     EXPECT_EQ(v.orientation, "LPS from DICOM") << k.name;

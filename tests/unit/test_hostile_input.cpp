@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "renderer/core/error.h"
 #include "renderer/formats/tf/preset_io.h"
@@ -12,6 +13,7 @@
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/volume/synthetic.h"
 #include "test_support.h"
+#include "tests/support/dicom_writer.h"
 
 namespace tfs {
 namespace {
@@ -140,6 +142,156 @@ TEST(HostileInput, JsonLibraryErrorsNameTheFile) {
   expectContains(
       messageOf<InputError>([&] { loadAnyTransferFunction((dir / "pv.json").string()); }),
       "pv.json");
+}
+
+// --- DICOM: GDCM aborts on some corrupt files; they are read in a child process -----------------
+
+namespace dicom {
+
+std::string ramp(int n) {
+  std::string bytes(static_cast<std::size_t>(n * n), '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    bytes[i] = static_cast<char>(i % 251);
+  }
+  return bytes;
+}
+
+/// A series of `count` slices 2 mm apart along z in `dir`, positions given by `z` (mm).
+void writeSeries(const fs::path& dir, const std::vector<double>& z, const std::string& series) {
+  fs::create_directories(dir);
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    test::DicomSliceSpec spec;
+    spec.position = {0.0, 0.0, z[i]};
+    spec.series = series;
+    ASSERT_TRUE(test::writeDicomSlice(dir / (series + "_" + std::to_string(i) + ".dcm"), spec,
+                                      ramp(spec.size)));
+  }
+}
+
+/// Replaces the first occurrence of `from` in the file by `to` (same length).
+void patch(const fs::path& file, const std::string& from, const std::string& to) {
+  std::string bytes = test::readText(file);
+  const std::size_t at = bytes.find(from);
+  ASSERT_NE(at, std::string::npos) << file;
+  bytes.replace(at, from.size(), to);
+  test::writeText(file, bytes);
+}
+
+}  // namespace dicom
+
+TEST(HostileDicom, FilesCutShortAnywhereAreRefusedNamingTheFile) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir / "good", {0.0}, "1.2.3");
+  const fs::path good = dir / "good" / "1.2.3_0.dcm";
+  const std::string bytes = test::readText(good);
+  // Every length through the header (GDCM asserted on 132 and 523 bytes of a real file), then
+  // the pixel data one byte short.
+  std::vector<std::size_t> lengths;
+  for (std::size_t n = 0; n < bytes.size() - 128; n += 7) {
+    lengths.push_back(n);
+  }
+  lengths.push_back(bytes.size() - 1);
+  for (const std::size_t n : lengths) {
+    const fs::path cut = dir / ("cut" + std::to_string(n) + ".dcm");
+    test::writeText(cut, bytes.substr(0, n));
+    try {
+      loadVolume(cut.string());
+      ADD_FAILURE() << "a file cut at " << n << " of " << bytes.size() << " bytes was accepted";
+    } catch (const InputError& e) {
+      expectContains(e.what(), cut.string());
+    }
+  }
+}
+
+TEST(HostileDicom, BitDepthsGdcmCannotRepresentAreRefused) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0}, "1.2.3");
+  const fs::path file = dir / "1.2.3_0.dcm";
+  // (0028,0100) BitsAllocated, implicit VR little endian (what GDCM writes): tag, length 2,
+  // value 16.
+  const std::string tag16("\x28\x00\x00\x01\x02\x00\x00\x00\x10\x00", 10);
+  for (const char bits : {'\x01', '\x0c'}) {
+    fs::copy_file(file, dir / "odd.dcm", fs::copy_options::overwrite_existing);
+    dicom::patch(dir / "odd.dcm", tag16,
+                 std::string("\x28\x00\x00\x01\x02\x00\x00\x00", 8) + bits + '\0');
+    expectContains(messageOf<InputError>([&] { loadVolume((dir / "odd.dcm").string()); }),
+                   "BitsAllocated " + std::to_string(int(bits)) + " is not supported");
+  }
+}
+
+TEST(HostileDicom, AnElementLengthOf0xFFFFIsRefused) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0}, "1.2.3");
+  const fs::path file = dir / "1.2.3_0.dcm";
+  // The Modality element's length (2, "MR") claimed as 0xFFFF.
+  dicom::patch(file, std::string("\x08\x00\x60\x00\x02\x00\x00\x00", 8),
+               std::string("\x08\x00\x60\x00\xff\xff\x00\x00", 8));
+  expectContains(messageOf<InputError>([&] { loadVolume(file.string()); }), file.string());
+}
+
+TEST(HostileDicom, ACorruptSliceInAFolderIsSkippedWithAWarning) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0, 2.0, 4.0, 6.0}, "1.2.3");
+  test::writeText(dir / "broken.dcm", test::readText(dir / "1.2.3_0.dcm").substr(0, 132));
+  const Volume v = loadVolume(dir.string());
+  EXPECT_EQ(v.dims[2], 4);
+  ASSERT_EQ(v.warnings.size(), 1u);
+  expectContains(v.warnings[0], "broken.dcm");
+}
+
+TEST(HostileDicom, ADuplicateSliceIsKeptOnceWithAWarning) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0, 2.0, 2.0, 4.0}, "1.2.3");
+  const Volume v = loadVolume(dir.string());
+  EXPECT_EQ(v.dims[2], 3);
+  EXPECT_NEAR(v.spacing.z, 2.0, 1e-9);
+  ASSERT_EQ(v.warnings.size(), 1u);
+  expectContains(v.warnings[0], "duplicate slice");
+}
+
+TEST(HostileDicom, AMissingSliceIsRefusedNotAveragedOver) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0, 2.0, 4.0, 8.0, 10.0}, "1.2.3");
+  const std::string message = messageOf<InputError>([&] { loadVolume(dir.string()); });
+  expectContains(message, "not evenly spaced");
+  expectContains(message, "missing slices");
+}
+
+TEST(HostileDicom, MixedSeriesLoadTheLargestWithAWarning) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0, 2.0, 4.0}, "1.2.3");
+  dicom::writeSeries(dir, {0.0, 5.0}, "1.2.4");
+  const Volume v = loadVolume(dir.string());
+  EXPECT_EQ(v.dims[2], 3);
+  EXPECT_NEAR(v.spacing.z, 2.0, 1e-9);
+  ASSERT_EQ(v.warnings.size(), 1u);
+  expectContains(v.warnings[0], "holds 2 series");
+  expectContains(v.warnings[0], "1.2.3");
+}
+
+TEST(HostileDicom, InconsistentOrientationIsRefused) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0, 2.0}, "1.2.3");
+  test::DicomSliceSpec tilted;
+  tilted.position = {0.0, 0.0, 4.0};
+  tilted.series = "1.2.3";
+  tilted.row = {0.0, 1.0, 0.0};
+  tilted.col = {1.0, 0.0, 0.0};
+  ASSERT_TRUE(test::writeDicomSlice(dir / "tilted.dcm", tilted, dicom::ramp(8)));
+  expectContains(messageOf<InputError>([&] { loadVolume(dir.string()); }),
+                 "Image Orientation (Patient) differs");
+}
+
+TEST(HostileDicom, SymlinkLoopsInAFolderAreSkippedWithAWarning) {
+  const fs::path dir = test::scratchDir();
+  dicom::writeSeries(dir, {0.0, 2.0}, "1.2.3");
+  fs::create_symlink("loop_b.dcm", dir / "loop_a.dcm");
+  fs::create_symlink("loop_a.dcm", dir / "loop_b.dcm");
+  const Volume v = loadVolume(dir.string());
+  EXPECT_EQ(v.dims[2], 2);
+  ASSERT_EQ(v.warnings.size(), 2u);
+  expectContains(v.warnings[0] + v.warnings[1], "loop_a.dcm: skipped");
+  expectContains(v.warnings[0], "Too many levels of symbolic links");
 }
 
 }  // namespace

@@ -3,10 +3,15 @@
 
 #include <gdcmImageReader.h>
 #include <gdcmTrace.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +22,7 @@
 #include <vector>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
 
@@ -37,55 +43,33 @@ struct DicomSlice {
   double normal[3] = {0, 0, 1};
   double cosines[6] = {1, 0, 0, 0, 1, 0};  ///< Image Orientation (Patient): row, then column
   std::string modality;                    ///< (0008,0060)
+  std::string series;                      ///< Series Instance UID (0020,000E)
   double slope = 1.0;
   double intercept = 0.0;
-  gdcm::PixelFormat format;
+  VoxelType type = VoxelType::UInt8;
   std::vector<char> pixels;  ///< decoded pixel data
 };
 
-DicomSlice readDicomHeader(const std::string& path, gdcm::ImageReader& reader) {
-  reader.SetFileName(path.c_str());
-  if (!reader.Read()) {
-    throw InputError(path + ": not a readable DICOM image");
+std::string elementText(const gdcm::DataSet& ds, const gdcm::Tag& tag) {
+  if (!ds.FindDataElement(tag)) {
+    return {};
   }
-  const gdcm::Image& img = reader.GetImage();
-  DicomSlice s;
-  s.path = path;
-  const unsigned int* d = img.GetDimensions();
-  s.dims = {d[0], d[1], img.GetNumberOfDimensions() > 2 ? d[2] : 1u};
-  const double* sp = img.GetSpacing();
-  const double* o = img.GetOrigin();
-  const double* dc = img.GetDirectionCosines();
-  for (int a = 0; a < 3; ++a) {
-    s.spacing[a] = sp[a] > 0 ? sp[a] : 1.0;
-    s.origin[a] = o[a];
-  }
-  std::copy(dc, dc + 6, s.cosines);
-  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
-  const gdcm::Tag modality(0x0008, 0x0060);
-  if (ds.FindDataElement(modality)) {
-    if (const gdcm::ByteValue* bv = ds.GetDataElement(modality).GetByteValue(); bv != nullptr) {
-      s.modality = trim(std::string(bv->GetPointer(), bv->GetLength()));
-    }
-  }
-  s.normal[0] = dc[1] * dc[5] - dc[2] * dc[4];
-  s.normal[1] = dc[2] * dc[3] - dc[0] * dc[5];
-  s.normal[2] = dc[0] * dc[4] - dc[1] * dc[3];
-  s.slope = img.GetSlope();
-  s.intercept = img.GetIntercept();
-  s.format = img.GetPixelFormat();
-  if (s.format.GetSamplesPerPixel() != 1) {
-    throw InputError(path + ": colour DICOM images are not supported (samples per pixel " +
-                     std::to_string(s.format.GetSamplesPerPixel()) + ")");
-  }
-  s.pixels.resize(img.GetBufferLength());
-  if (!img.GetBuffer(s.pixels.data())) {
-    throw InputError(path + ": cannot decode the pixel data (unsupported transfer syntax?)");
-  }
-  return s;
+  const gdcm::ByteValue* bv = ds.GetDataElement(tag).GetByteValue();
+  return bv == nullptr ? std::string() : trim(std::string(bv->GetPointer(), bv->GetLength()));
 }
 
 VoxelType dicomType(const gdcm::PixelFormat& f, const std::string& path) {
+  // GDCM asserts (aborts) on bit depths it cannot represent; refuse them before asking it.
+  const unsigned short bits = f.GetBitsAllocated();
+  if (bits != 8 && bits != 16 && bits != 32) {
+    throw InputError(path + ": BitsAllocated " + std::to_string(bits) +
+                     " is not supported (expected 8, 16 or 32)");
+  }
+  if (f.GetBitsStored() > bits || f.GetBitsStored() == 0 || f.GetHighBit() >= bits) {
+    throw InputError(path + ": BitsStored " + std::to_string(f.GetBitsStored()) + " / HighBit " +
+                     std::to_string(f.GetHighBit()) + " do not fit BitsAllocated " +
+                     std::to_string(bits));
+  }
   switch (f.GetScalarType()) {
     case gdcm::PixelFormat::UINT8:
       return VoxelType::UInt8;
@@ -98,6 +82,380 @@ VoxelType dicomType(const gdcm::PixelFormat& f, const std::string& path) {
     default:
       throw InputError(path + ": pixel format " + std::string(f.GetScalarTypeAsString()) +
                        " is not supported");
+  }
+}
+
+/// Whether the file holds all `length` bytes of its (uncompressed) Pixel Data element. GDCM reads
+/// a file cut short in its pixel data without a word, the missing bytes left zero; so the element's
+/// header (tag, then the length as four bytes) is looked for where it must be when the value ends
+/// the file, and anywhere else (a trailing element) when it is not there.
+bool pixelDataFits(const std::string& path, std::uint32_t length) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  const std::uint32_t swapped = ((length & 0xffu) << 24) | ((length & 0xff00u) << 8) |
+                                ((length >> 8) & 0xff00u) | (length >> 24);
+  auto lengthAt = [&](const std::string& bytes, std::size_t at) {
+    std::uint32_t l = 0;
+    std::memcpy(&l, bytes.data() + at, 4);
+    return l == length || l == swapped;
+  };
+  auto tagAt = [&](const std::string& bytes, std::size_t at) {
+    return bytes.compare(at, 4, std::string("\xe0\x7f\x10\x00", 4)) == 0 ||
+           bytes.compare(at, 4, std::string("\x7f\xe0\x00\x10", 4)) == 0;
+  };
+  // The element ends the file: implicit VR (tag, length) or explicit (tag, VR, 0, length).
+  if (size >= std::uint64_t{length} + 12) {
+    std::string tail(12, '\0');
+    in.seekg(static_cast<std::streamoff>(size - length - 12));
+    in.read(tail.data(), 12);
+    if (in && lengthAt(tail, 8) && (tagAt(tail, 4) || tagAt(tail, 0))) {
+      return true;
+    }
+  }
+  // Elsewhere: the last complete header whose value fits.
+  in.clear();
+  in.seekg(0);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at = bytes.find(std::string("\xe0\x7f\x10\x00", 4)); at != std::string::npos;
+       at = bytes.find(std::string("\xe0\x7f\x10\x00", 4), at + 1)) {
+    for (const std::size_t header : {std::size_t{8}, std::size_t{12}}) {
+      if (at + header <= bytes.size() && lengthAt(bytes, at + header - 4) &&
+          at + header + length <= bytes.size()) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// Reads one file with GDCM, in this process. Only the reader process calls it (GDCM aborts on
+/// some corrupt files; see DicomReaderProcess).
+DicomSlice readDicomSlice(const std::string& path) {
+  requireRegularFile(path, "DICOM");
+  gdcm::ImageReader reader;
+  reader.SetFileName(path.c_str());
+  if (!reader.Read()) {
+    throw InputError(path + ": not a readable DICOM image");
+  }
+  const gdcm::Image& img = reader.GetImage();
+  DicomSlice s;
+  s.path = path;
+  const unsigned int* d = img.GetDimensions();
+  s.dims = {d[0], d[1], img.GetNumberOfDimensions() > 2 ? d[2] : 1u};
+  if (s.dims[0] == 0 || s.dims[1] == 0 || s.dims[2] == 0) {
+    throw InputError(path + ": Rows, Columns or NumberOfFrames is 0");
+  }
+  const double* sp = img.GetSpacing();
+  const double* o = img.GetOrigin();
+  const double* dc = img.GetDirectionCosines();
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(sp[a]) || sp[a] < 0 || sp[a] > 1e12) {
+      throw InputError(path + ": pixel spacing " + numberText(sp[a]) +
+                       " is not a positive finite number");
+    }
+    s.spacing[a] = sp[a] > 1e-12 ? sp[a] : 1.0;
+    s.origin[a] = std::isfinite(o[a]) ? o[a] : 0.0;
+  }
+  std::copy(dc, dc + 6, s.cosines);
+  const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+  s.modality = elementText(ds, gdcm::Tag(0x0008, 0x0060));
+  s.series = elementText(ds, gdcm::Tag(0x0020, 0x000e));
+  s.normal[0] = dc[1] * dc[5] - dc[2] * dc[4];
+  s.normal[1] = dc[2] * dc[3] - dc[0] * dc[5];
+  s.normal[2] = dc[0] * dc[4] - dc[1] * dc[3];
+  s.slope = img.GetSlope();
+  s.intercept = img.GetIntercept();
+  if (!std::isfinite(s.slope) || !std::isfinite(s.intercept) || s.slope == 0.0 ||
+      std::abs(s.slope) > 1e30 || std::abs(s.intercept) > 1e30) {
+    throw InputError(path + ": RescaleSlope " + numberText(s.slope) + " / RescaleIntercept " +
+                     numberText(s.intercept) + " are out of range (|value| <= 1e30, slope != 0)");
+  }
+  const gdcm::PixelFormat& format = img.GetPixelFormat();
+  if (format.GetSamplesPerPixel() != 1) {
+    throw InputError(path + ": colour DICOM images are not supported (samples per pixel " +
+                     std::to_string(format.GetSamplesPerPixel()) + ")");
+  }
+  s.type = dicomType(format, path);
+  const std::size_t bytes =
+      checkedVolumeBytes({s.dims[0], s.dims[1], s.dims[2]}, voxelSize(s.type), path);
+  // Uncompressed pixel data must be in the file: a claim of more (65535 x 65535) or data cut
+  // short is refused here, not zero-filled or allocated.
+  if (!img.GetTransferSyntax().IsEncapsulated()) {
+    const gdcm::Tag pixelData(0x7fe0, 0x0010);
+    const gdcm::ByteValue* bv =
+        ds.FindDataElement(pixelData) ? ds.GetDataElement(pixelData).GetByteValue() : nullptr;
+    if (bv == nullptr) {
+      throw InputError(path + ": no pixel data (7FE0,0010)");
+    }
+    if (bv->GetLength() < bytes || fileSizeOrThrow(path) < bytes ||
+        !pixelDataFits(path, bv->GetLength())) {
+      throw InputError(path + ": truncated pixel data: the file ends before the " +
+                       std::to_string(bytes) + " bytes that " + std::to_string(s.dims[0]) + "x" +
+                       std::to_string(s.dims[1]) + "x" + std::to_string(s.dims[2]) +
+                       " voxels need");
+    }
+  }
+  if (img.GetBufferLength() < bytes) {
+    throw InputError(path + ": truncated pixel data");
+  }
+  s.pixels.resize(img.GetBufferLength());
+  if (!img.GetBuffer(s.pixels.data())) {
+    throw InputError(path + ": cannot decode the pixel data (unsupported transfer syntax?)");
+  }
+  s.pixels.resize(bytes);
+  return s;
+}
+
+// --- The reader process ----------------------------------------------------------------------
+// Debian's GDCM keeps its assertions, and some corrupt files (cut short in the header, odd bit
+// depths, mutated element lengths) abort inside it. A library that aborts is a crash of ours, and
+// no check before the call can be complete, so the files are read in a child process: it reads
+// them in order and sends each slice (or the error) through a pipe. When it dies, the file it was
+// reading is reported as one GDCM could not read, and a new child goes on with the next file.
+
+void writeAll(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) {
+      continue;
+    }
+    if (w <= 0) {
+      ::_exit(3);  // the parent is gone or cancelled
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+/// False at end of stream (the child exited or died).
+bool readAll(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) {
+      continue;
+    }
+    if (r <= 0) {
+      return false;
+    }
+    p += r;
+    n -= static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+/// The fixed-size part of a slice on the wire (both ends are this same binary).
+struct WireSlice {
+  std::array<unsigned int, 3> dims;
+  double spacing[3];
+  double origin[3];
+  double normal[3];
+  double cosines[6];
+  double slope;
+  double intercept;
+  int type;
+};
+
+void writeString(int fd, const std::string& s) {
+  const std::uint64_t n = s.size();
+  writeAll(fd, &n, sizeof n);
+  writeAll(fd, s.data(), s.size());
+}
+
+bool readString(int fd, std::string& s, std::uint64_t limit) {
+  std::uint64_t n = 0;
+  if (!readAll(fd, &n, sizeof n) || n > limit) {
+    return false;
+  }
+  s.resize(n);
+  return readAll(fd, s.data(), n);
+}
+
+[[noreturn]] void dicomChild(int fd, const std::vector<std::string>& files, std::size_t from) {
+  for (std::size_t i = from; i < files.size(); ++i) {
+    char status = 0;
+    std::string error;
+    DicomSlice s;
+    try {
+      s = readDicomSlice(files[i]);
+    } catch (const std::bad_alloc&) {
+      status = 1;
+      error = files[i] + ": out of memory decoding the pixel data";
+    } catch (const std::exception& e) {
+      status = 1;
+      error = e.what();
+    }
+    writeAll(fd, &status, 1);
+    if (status != 0) {
+      writeString(fd, error);
+      continue;
+    }
+    WireSlice w{};
+    w.dims = s.dims;
+    std::copy(std::begin(s.spacing), std::end(s.spacing), w.spacing);
+    std::copy(std::begin(s.origin), std::end(s.origin), w.origin);
+    std::copy(std::begin(s.normal), std::end(s.normal), w.normal);
+    std::copy(std::begin(s.cosines), std::end(s.cosines), w.cosines);
+    w.slope = s.slope;
+    w.intercept = s.intercept;
+    w.type = static_cast<int>(s.type);
+    writeAll(fd, &w, sizeof w);
+    writeString(fd, s.modality);
+    writeString(fd, s.series);
+    const std::uint64_t n = s.pixels.size();
+    writeAll(fd, &n, sizeof n);
+    writeAll(fd, s.pixels.data(), s.pixels.size());
+  }
+  ::_exit(0);
+}
+
+/// One child reading files[from...]; the destructor kills it if it still runs (a cancel).
+class DicomReaderProcess {
+ public:
+  DicomReaderProcess(const std::vector<std::string>& files, std::size_t from) {
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      throw Error(std::string("cannot start the DICOM reader: ") + std::strerror(errno));
+    }
+    // The child's stderr goes to a temporary file: the last line GDCM printed before it died
+    // (its assertion) goes into the message.
+    errors_ = std::tmpfile();
+    pid_ = ::fork();
+    if (pid_ < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      throw Error(std::string("cannot start the DICOM reader: ") + std::strerror(errno));
+    }
+    if (pid_ == 0) {
+      ::close(fds[0]);
+      if (errors_ != nullptr) {
+        ::dup2(::fileno(errors_), STDERR_FILENO);
+      }
+      dicomChild(fds[1], files, from);
+    }
+    ::close(fds[1]);
+    fd_ = fds[0];
+  }
+  DicomReaderProcess(const DicomReaderProcess&) = delete;
+  DicomReaderProcess& operator=(const DicomReaderProcess&) = delete;
+  ~DicomReaderProcess() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      finish();
+    }
+    ::close(fd_);
+    if (errors_ != nullptr) {
+      std::fclose(errors_);
+    }
+  }
+
+  /// The next file's result: true with `slice` or `error` set; false when the child died.
+  bool next(const std::string& path, DicomSlice& slice, std::string& error) {
+    char status = 0;
+    if (!readAll(fd_, &status, 1)) {
+      return false;
+    }
+    if (status != 0) {
+      return readString(fd_, error, 1u << 20);
+    }
+    WireSlice w{};
+    std::uint64_t n = 0;
+    if (!readAll(fd_, &w, sizeof w) || !readString(fd_, slice.modality, 1u << 20) ||
+        !readString(fd_, slice.series, 1u << 20) || !readAll(fd_, &n, sizeof n) ||
+        n > kMaxVolumeBytes) {
+      return false;
+    }
+    slice.path = path;
+    slice.dims = w.dims;
+    std::copy(std::begin(w.spacing), std::end(w.spacing), slice.spacing);
+    std::copy(std::begin(w.origin), std::end(w.origin), slice.origin);
+    std::copy(std::begin(w.normal), std::end(w.normal), slice.normal);
+    std::copy(std::begin(w.cosines), std::end(w.cosines), slice.cosines);
+    slice.slope = w.slope;
+    slice.intercept = w.intercept;
+    slice.type = static_cast<VoxelType>(w.type);
+    slice.pixels.resize(n);
+    return readAll(fd_, slice.pixels.data(), n);
+  }
+
+  /// Waits for the child; its fate in words when it did not exit cleanly ("" when it did).
+  std::string finish() {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    if (WIFSIGNALED(status)) {
+      const int sig = WTERMSIG(status);
+      std::string fate = std::string("signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
+      if (const std::string said = lastErrorLine(); !said.empty()) {
+        fate += ": " + said;
+      }
+      return fate;
+    }
+    if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+      return "exit status " + std::to_string(WEXITSTATUS(status));
+    }
+    return {};
+  }
+
+ private:
+  /// The last line the child wrote on stderr (what GDCM said when it asserted), shortened.
+  std::string lastErrorLine() {
+    if (errors_ == nullptr) {
+      return {};
+    }
+    std::string text;
+    std::rewind(errors_);
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, errors_)) > 0) {
+      text.append(buf, n);
+      if (text.size() > 65536) {
+        text.erase(0, text.size() - 4096);
+      }
+    }
+    text = trim(text);
+    const std::size_t nl = text.rfind('\n');
+    std::string line = nl == std::string::npos ? text : text.substr(nl + 1);
+    if (const std::size_t at = line.find("Assertion"); at != std::string::npos) {
+      line = line.substr(at);  // without the program name, file and function signature
+    }
+    return line.size() > 200 ? line.substr(0, 200) + "..." : line;
+  }
+
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  std::FILE* errors_ = nullptr;
+};
+
+/// Reads every file through reader processes. Each result goes to `onSlice` or `onError` (with
+/// the message); a file the library died on is an error that says so.
+template <typename OnSlice, typename OnError>
+void readDicomFiles(const std::vector<std::string>& files, LoadControl* control, OnSlice&& onSlice,
+                    OnError&& onError) {
+  std::size_t i = 0;
+  while (i < files.size()) {
+    DicomReaderProcess reader(files, i);
+    for (; i < files.size(); ++i) {
+      DicomSlice s;
+      std::string error;
+      if (!reader.next(files[i], s, error)) {
+        const std::string fate = reader.finish();
+        onError(files[i] + ": the DICOM library (GDCM) failed reading it (" +
+                (fate.empty() ? std::string("no result") : fate) +
+                "); the file is corrupt or uses an encoding it cannot decode");
+        ++i;
+        break;
+      }
+      if (error.empty()) {
+        onSlice(std::move(s));
+      } else {
+        onError(error);
+      }
+      reportProgress(control,
+                     0.95 * static_cast<double>(i + 1) / static_cast<double>(files.size()));
+    }
   }
 }
 
@@ -119,28 +477,62 @@ void setDicomOrientation(const DicomSlice& first, Volume& v) {
   v.orientation = "LPS from DICOM";
 }
 
-/// The files to read: those of a folder (regular files), or the one file.
-std::vector<std::string> dicomFiles(const std::string& path) {
+/// The files to read: those of a folder (regular files, after symlinks; a link that loops or
+/// dangles is skipped with a warning), or the one file.
+std::vector<std::string> dicomFiles(const std::string& path, std::vector<std::string>& warnings) {
   std::vector<std::string> files;
-  if (fs::is_directory(path)) {
-    for (const auto& e : fs::directory_iterator(path)) {
-      if (e.is_regular_file()) {
-        files.push_back(e.path().string());
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+      std::error_code fileEc;
+      const bool regular = it->is_regular_file(fileEc);
+      if (fileEc) {
+        warnings.push_back(it->path().string() + ": skipped (" + fileEc.message() + ")");
+      } else if (regular) {
+        files.push_back(it->path().string());
       }
+    }
+    if (ec) {
+      throw InputError(path + ": cannot list the folder (" + ec.message() + ")");
     }
     if (files.empty()) {
       throw InputError(path + ": the folder holds no files");
     }
+    std::sort(files.begin(), files.end());
   } else {
     files.push_back(path);
   }
   return files;
 }
 
-/// Stacks single-slice files into v, sorted by position along the first slice's normal.
-void assembleDicomSeries(std::vector<DicomSlice>& slices, const std::string& path, Volume& v) {
-  DicomSlice first = slices.front();
-  first.pixels = {};  // only its header fields are used below
+/// The slices of the folder's largest series (by Series Instance UID); the others are named in
+/// a warning.
+void keepLargestSeries(std::vector<DicomSlice>& slices, const std::string& path,
+                       std::vector<std::string>& warnings) {
+  std::map<std::string, std::size_t> counts;
+  for (const auto& s : slices) {
+    ++counts[s.series];
+  }
+  if (counts.size() < 2) {
+    return;
+  }
+  const auto largest =
+      std::max_element(counts.begin(), counts.end(),
+                       [](const auto& a, const auto& b) { return a.second < b.second; });
+  const std::string keep = largest->first;
+  warnings.push_back(path + ": holds " + std::to_string(counts.size()) +
+                     " series; loaded the largest, " + (keep.empty() ? "(no UID)" : keep) + " (" +
+                     std::to_string(largest->second) + " slices), skipped " +
+                     std::to_string(slices.size() - largest->second) + " files of the others");
+  slices.erase(std::remove_if(slices.begin(), slices.end(),
+                              [&](const DicomSlice& s) { return s.series != keep; }),
+               slices.end());
+}
+
+/// Refuses slices that do not belong to one regular grid: other size, type, orientation, pixel
+/// spacing or rescale.
+void checkSeriesConsistent(const std::vector<DicomSlice>& slices) {
+  const DicomSlice& first = slices.front();
   for (const auto& s : slices) {
     if (s.dims[0] != first.dims[0] || s.dims[1] != first.dims[1] || s.dims[2] != 1) {
       throw InputError(s.path + ": slice size " + std::to_string(s.dims[0]) + "x" +
@@ -148,10 +540,34 @@ void assembleDicomSeries(std::vector<DicomSlice>& slices, const std::string& pat
                        std::to_string(first.dims[0]) + "x" + std::to_string(first.dims[1]) +
                        " of " + first.path + " (mixed series?)");
     }
-    if (s.format != first.format) {
+    if (s.type != first.type) {
       throw InputError(s.path + ": pixel format differs from " + first.path);
     }
+    for (int c = 0; c < 6; ++c) {
+      if (std::abs(s.cosines[c] - first.cosines[c]) > 1e-3) {
+        throw InputError(s.path + ": Image Orientation (Patient) differs from " + first.path +
+                         " (a tilted or mixed series is not supported)");
+      }
+    }
+    for (int a = 0; a < 2; ++a) {
+      if (std::abs(s.spacing[a] - first.spacing[a]) > 1e-4 * first.spacing[a]) {
+        throw InputError(s.path + ": pixel spacing " + numberText(s.spacing[a]) + " differs from " +
+                         numberText(first.spacing[a]) + " of " + first.path);
+      }
+    }
+    if (s.slope != first.slope || s.intercept != first.intercept) {
+      throw InputError(s.path + ": rescale slope/intercept differ from " + first.path +
+                       "; not supported");
+    }
   }
+}
+
+/// Stacks single-slice files into v, sorted by position along the first slice's normal. Slices
+/// at the same position are kept once (warning); a gap (a missing slice) is refused.
+void assembleDicomSeries(std::vector<DicomSlice>& slices, const std::string& path, Volume& v) {
+  checkSeriesConsistent(slices);
+  DicomSlice first = slices.front();
+  first.pixels = {};  // only its header fields are used below
   // Sort by position along the slice normal, not by file name.
   auto along = [&](const DicomSlice& s) {
     return s.origin[0] * first.normal[0] + s.origin[1] * first.normal[1] +
@@ -159,9 +575,28 @@ void assembleDicomSeries(std::vector<DicomSlice>& slices, const std::string& pat
   };
   std::stable_sort(slices.begin(), slices.end(),
                    [&](const DicomSlice& a, const DicomSlice& b) { return along(a) < along(b); });
+  const double tolerance = 1e-3 * std::max(first.spacing[0], first.spacing[1]);
+  std::vector<DicomSlice> unique;
+  for (auto& s : slices) {
+    if (!unique.empty() && std::abs(along(s) - along(unique.back())) <= tolerance) {
+      v.warnings.push_back(s.path + ": skipped, same position as " + unique.back().path +
+                           " (duplicate slice)");
+      continue;
+    }
+    unique.push_back(std::move(s));
+  }
+  slices = std::move(unique);
   double dz = 0.0;
   if (slices.size() > 1) {
     dz = (along(slices.back()) - along(slices.front())) / static_cast<double>(slices.size() - 1);
+    for (std::size_t i = 1; i < slices.size(); ++i) {
+      const double step = along(slices[i]) - along(slices[i - 1]);
+      if (std::abs(step - dz) > 0.1 * dz) {
+        throw InputError(path + ": slice positions are not evenly spaced: " + numberText(step) +
+                         " mm between " + slices[i - 1].path + " and " + slices[i].path +
+                         " where the series averages " + numberText(dz) + " mm (missing slices?)");
+      }
+    }
   }
   if (!(std::abs(dz) > 1e-6)) {
     dz = first.spacing[2];  // positions missing: fall back to the slice spacing
@@ -177,16 +612,11 @@ void assembleDicomSeries(std::vector<DicomSlice>& slices, const std::string& pat
       throw InputError(slices[i].path + ": truncated pixel data");
     }
     std::memcpy(v.data.data() + i * sliceBytes, slices[i].pixels.data(), sliceBytes);
-    if (slices[i].slope != v.slope || slices[i].intercept != v.intercept) {
-      throw InputError(slices[i].path +
-                       ": rescale slope/intercept differ between slices; not supported");
-    }
   }
   v.dims = {static_cast<int>(first.dims[0]), static_cast<int>(first.dims[1]),
             static_cast<int>(slices.size())};
   v.spacing = {first.spacing[0], first.spacing[1], std::abs(dz)};
-  // Sorted ascending along the normal: k runs along +normal (or against it when the positions
-  // decrease, which a negative dz would say; the sort makes it ascending).
+  // Sorted ascending along the normal: k runs along +normal.
   setDicomOrientation(slices.front(), v);
 }
 
@@ -196,28 +626,29 @@ Volume loadDicom(const std::string& path, LoadControl* control) {
   // GDCM reports every oddity of a file it can still read on stderr; errors come back to us anyway.
   gdcm::Trace::WarningOff();
   gdcm::Trace::DebugOff();
-  const std::vector<std::string> files = dicomFiles(path);
+  Volume v;
+  v.source = path;
+  const std::vector<std::string> files = dicomFiles(path, v.warnings);
+  const bool folder = files.size() > 1 || files.front() != path;
   std::vector<DicomSlice> slices;
   std::vector<std::string> skipped;
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    gdcm::ImageReader reader;
-    try {
-      slices.push_back(readDicomHeader(files[i], reader));
-    } catch (const InputError& e) {
-      if (!fs::is_directory(path)) {
-        throw;
-      }
-      skipped.emplace_back(e.what());
-    }
-    reportProgress(control, 0.95 * static_cast<double>(i + 1) / static_cast<double>(files.size()));
-  }
+  readDicomFiles(
+      files, control, [&](DicomSlice&& s) { slices.push_back(std::move(s)); },
+      [&](const std::string& error) {
+        if (!folder) {
+          throw InputError(error);
+        }
+        skipped.push_back(error);
+      });
   if (slices.empty()) {
     throw InputError(path + ": no DICOM image in the folder (" + skipped.front() + ")");
   }
-  Volume v;
-  v.source = path;
+  for (const auto& s : skipped) {
+    v.warnings.push_back("skipped " + s);
+  }
+  keepLargestSeries(slices, path, v.warnings);
   const DicomSlice& first = slices.front();
-  v.type = dicomType(first.format, first.path);
+  v.type = first.type;
   v.slope = first.slope;
   v.modality = first.modality;
   v.intercept = first.intercept;
