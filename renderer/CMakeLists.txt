@@ -13,6 +13,7 @@ add_library(tfs_renderer STATIC
   formats/volume/image_stack.cpp
   formats/volume/invesalius.cpp
   formats/volume/io_util.cpp
+  formats/volume/isolated.cpp
   formats/volume/metaimage.cpp
   formats/volume/nifti.cpp
   formats/volume/nrrd.cpp

@@ -190,6 +190,34 @@ TEST(NrrdLoader, CorruptGzip) {
   expectContains(nrrdError(kHeader + "encoding: gzip\n\n" + gz), "gzip data");
 }
 
+TEST(NrrdLoader, GzipChecksumIsVerified) {
+  std::string gz = gzipped(bytesOf(ramp(24)));
+  gz[gz.size() - 6] = static_cast<char>(gz[gz.size() - 6] ^ 0x01);  // the CRC-32 of the data
+  expectContains(nrrdError(kHeader + "encoding: gzip\n\n" + gz), "incorrect data check");
+  // Cut inside the trailer: the data is complete but its checksum is missing.
+  const std::string whole = gzipped(bytesOf(ramp(24)));
+  expectContains(nrrdError(kHeader + "encoding: gzip\n\n" + whole.substr(0, whole.size() - 5)),
+                 "truncated gzip data");
+}
+
+TEST(NrrdLoader, GzipInflatingPastTheClaimStopsAtTheClaim) {
+  // 48 bytes claimed (4x3x2 shorts), 100 in the stream: the first 48 are the volume.
+  const Volume v = [&] {
+    const fs::path p = test::scratchDir() / "long.nrrd";
+    test::writeText(p, kHeader + "encoding: gzip\n\n" + gzipped(bytesOf(ramp(50))));
+    return loadVolume(p.string());
+  }();
+  EXPECT_EQ(v.data.size(), 48u);
+}
+
+TEST(NrrdLoader, ATinyGzipClaimingGigabytesIsRefusedWithoutAllocatingThem) {
+  // 1600^3 floats (16 GB) claimed by a 100-byte file: refused as truncated, not std::bad_alloc.
+  expectContains(nrrdError("NRRD0004\ntype: float\ndimension: 3\nsizes: 1000 1000 1000\n"
+                           "endian: little\nencoding: gzip\n\n" +
+                           gzipped(std::string(64, 'x'))),
+                 "truncated gzip data: 64 of 4000000000 bytes");
+}
+
 TEST(NrrdLoader, OverflowingDims) {
   expectContains(
       nrrdError("NRRD0004\ntype: float\ndimension: 3\nsizes: 4000000000 4000000000 4000000000\n"

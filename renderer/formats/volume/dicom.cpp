@@ -3,15 +3,10 @@
 
 #include <gdcmImageReader.h>
 #include <gdcmTrace.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <csignal>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +20,7 @@
 #include "renderer/core/files.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
+#include "renderer/formats/volume/isolated.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
@@ -206,44 +202,9 @@ DicomSlice readDicomSlice(const std::string& path) {
   return s;
 }
 
-// --- The reader process ----------------------------------------------------------------------
-// Debian's GDCM keeps its assertions, and some corrupt files (cut short in the header, odd bit
-// depths, mutated element lengths) abort inside it. A library that aborts is a crash of ours, and
-// no check before the call can be complete, so the files are read in a child process: it reads
-// them in order and sends each slice (or the error) through a pipe. When it dies, the file it was
+// --- The reader process (isolated.h): GDCM's assertions end the child, not the app -----------
+// It reads the files in order and sends each slice (or the error); when it dies, the file it was
 // reading is reported as one GDCM could not read, and a new child goes on with the next file.
-
-void writeAll(int fd, const void* data, std::size_t n) {
-  const char* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0 && errno == EINTR) {
-      continue;
-    }
-    if (w <= 0) {
-      ::_exit(3);  // the parent is gone or cancelled
-    }
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-}
-
-/// False at end of stream (the child exited or died).
-bool readAll(int fd, void* data, std::size_t n) {
-  char* p = static_cast<char*>(data);
-  while (n > 0) {
-    const ssize_t r = ::read(fd, p, n);
-    if (r < 0 && errno == EINTR) {
-      continue;
-    }
-    if (r <= 0) {
-      return false;
-    }
-    p += r;
-    n -= static_cast<std::size_t>(r);
-  }
-  return true;
-}
 
 /// The fixed-size part of a slice on the wire (both ends are this same binary).
 struct WireSlice {
@@ -257,22 +218,7 @@ struct WireSlice {
   int type;
 };
 
-void writeString(int fd, const std::string& s) {
-  const std::uint64_t n = s.size();
-  writeAll(fd, &n, sizeof n);
-  writeAll(fd, s.data(), s.size());
-}
-
-bool readString(int fd, std::string& s, std::uint64_t limit) {
-  std::uint64_t n = 0;
-  if (!readAll(fd, &n, sizeof n) || n > limit) {
-    return false;
-  }
-  s.resize(n);
-  return readAll(fd, s.data(), n);
-}
-
-[[noreturn]] void dicomChild(int fd, const std::vector<std::string>& files, std::size_t from) {
+void sendSlices(int fd, const std::vector<std::string>& files, std::size_t from) {
   for (std::size_t i = from; i < files.size(); ++i) {
     char status = 0;
     std::string error;
@@ -307,127 +253,36 @@ bool readString(int fd, std::string& s, std::uint64_t limit) {
     writeAll(fd, &n, sizeof n);
     writeAll(fd, s.pixels.data(), s.pixels.size());
   }
-  ::_exit(0);
 }
 
-/// One child reading files[from...]; the destructor kills it if it still runs (a cancel).
-class DicomReaderProcess {
- public:
-  DicomReaderProcess(const std::vector<std::string>& files, std::size_t from) {
-    int fds[2];
-    if (::pipe(fds) != 0) {
-      throw Error(std::string("cannot start the DICOM reader: ") + std::strerror(errno));
-    }
-    // The child's stderr goes to a temporary file: the last line GDCM printed before it died
-    // (its assertion) goes into the message.
-    errors_ = std::tmpfile();
-    pid_ = ::fork();
-    if (pid_ < 0) {
-      ::close(fds[0]);
-      ::close(fds[1]);
-      throw Error(std::string("cannot start the DICOM reader: ") + std::strerror(errno));
-    }
-    if (pid_ == 0) {
-      ::close(fds[0]);
-      if (errors_ != nullptr) {
-        ::dup2(::fileno(errors_), STDERR_FILENO);
-      }
-      dicomChild(fds[1], files, from);
-    }
-    ::close(fds[1]);
-    fd_ = fds[0];
+/// The next file's result from the child: true with `slice` or `error` set; false when it died.
+bool receiveSlice(int fd, const std::string& path, DicomSlice& slice, std::string& error) {
+  char status = 0;
+  if (!readAll(fd, &status, 1)) {
+    return false;
   }
-  DicomReaderProcess(const DicomReaderProcess&) = delete;
-  DicomReaderProcess& operator=(const DicomReaderProcess&) = delete;
-  ~DicomReaderProcess() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      finish();
-    }
-    ::close(fd_);
-    if (errors_ != nullptr) {
-      std::fclose(errors_);
-    }
+  if (status != 0) {
+    return readString(fd, error, 1u << 20);
   }
-
-  /// The next file's result: true with `slice` or `error` set; false when the child died.
-  bool next(const std::string& path, DicomSlice& slice, std::string& error) {
-    char status = 0;
-    if (!readAll(fd_, &status, 1)) {
-      return false;
-    }
-    if (status != 0) {
-      return readString(fd_, error, 1u << 20);
-    }
-    WireSlice w{};
-    std::uint64_t n = 0;
-    if (!readAll(fd_, &w, sizeof w) || !readString(fd_, slice.modality, 1u << 20) ||
-        !readString(fd_, slice.series, 1u << 20) || !readAll(fd_, &n, sizeof n) ||
-        n > kMaxVolumeBytes) {
-      return false;
-    }
-    slice.path = path;
-    slice.dims = w.dims;
-    std::copy(std::begin(w.spacing), std::end(w.spacing), slice.spacing);
-    std::copy(std::begin(w.origin), std::end(w.origin), slice.origin);
-    std::copy(std::begin(w.normal), std::end(w.normal), slice.normal);
-    std::copy(std::begin(w.cosines), std::end(w.cosines), slice.cosines);
-    slice.slope = w.slope;
-    slice.intercept = w.intercept;
-    slice.type = static_cast<VoxelType>(w.type);
-    slice.pixels.resize(n);
-    return readAll(fd_, slice.pixels.data(), n);
+  WireSlice w{};
+  std::uint64_t n = 0;
+  if (!readAll(fd, &w, sizeof w) || !readString(fd, slice.modality, 1u << 20) ||
+      !readString(fd, slice.series, 1u << 20) || !readAll(fd, &n, sizeof n) ||
+      n > kMaxVolumeBytes) {
+    return false;
   }
-
-  /// Waits for the child; its fate in words when it did not exit cleanly ("" when it did).
-  std::string finish() {
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-    if (WIFSIGNALED(status)) {
-      const int sig = WTERMSIG(status);
-      std::string fate = std::string("signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
-      if (const std::string said = lastErrorLine(); !said.empty()) {
-        fate += ": " + said;
-      }
-      return fate;
-    }
-    if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-      return "exit status " + std::to_string(WEXITSTATUS(status));
-    }
-    return {};
-  }
-
- private:
-  /// The last line the child wrote on stderr (what GDCM said when it asserted), shortened.
-  std::string lastErrorLine() {
-    if (errors_ == nullptr) {
-      return {};
-    }
-    std::string text;
-    std::rewind(errors_);
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, errors_)) > 0) {
-      text.append(buf, n);
-      if (text.size() > 65536) {
-        text.erase(0, text.size() - 4096);
-      }
-    }
-    text = trim(text);
-    const std::size_t nl = text.rfind('\n');
-    std::string line = nl == std::string::npos ? text : text.substr(nl + 1);
-    if (const std::size_t at = line.find("Assertion"); at != std::string::npos) {
-      line = line.substr(at);  // without the program name, file and function signature
-    }
-    return line.size() > 200 ? line.substr(0, 200) + "..." : line;
-  }
-
-  pid_t pid_ = -1;
-  int fd_ = -1;
-  std::FILE* errors_ = nullptr;
-};
+  slice.path = path;
+  slice.dims = w.dims;
+  std::copy(std::begin(w.spacing), std::end(w.spacing), slice.spacing);
+  std::copy(std::begin(w.origin), std::end(w.origin), slice.origin);
+  std::copy(std::begin(w.normal), std::end(w.normal), slice.normal);
+  std::copy(std::begin(w.cosines), std::end(w.cosines), slice.cosines);
+  slice.slope = w.slope;
+  slice.intercept = w.intercept;
+  slice.type = static_cast<VoxelType>(w.type);
+  slice.pixels.resize(n);
+  return readAll(fd, slice.pixels.data(), n);
+}
 
 /// Reads every file through reader processes. Each result goes to `onSlice` or `onError` (with
 /// the message); a file the library died on is an error that says so.
@@ -436,11 +291,11 @@ void readDicomFiles(const std::vector<std::string>& files, LoadControl* control,
                     OnError&& onError) {
   std::size_t i = 0;
   while (i < files.size()) {
-    DicomReaderProcess reader(files, i);
+    ChildProcess reader([&files, i](int fd) { sendSlices(fd, files, i); });
     for (; i < files.size(); ++i) {
       DicomSlice s;
       std::string error;
-      if (!reader.next(files[i], s, error)) {
+      if (!receiveSlice(reader.fd(), files[i], s, error)) {
         const std::string fate = reader.finish();
         onError(files[i] + ": the DICOM library (GDCM) failed reading it (" +
                 (fate.empty() ? std::string("no result") : fate) +

@@ -106,7 +106,8 @@ std::vector<std::uint8_t> readWholeFile(const std::string& path) {
 }
 
 void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compressed,
-                 std::vector<std::uint8_t>& out, LoadControl* control, const char* kind) {
+                 std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
+                 const char* kind) {
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) {  // 15 + 32: accept gzip and zlib headers
     throw InputError(path + ": cannot initialise zlib");
@@ -114,25 +115,31 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
   zs.next_in = const_cast<Bytef*>(compressed.data());
   zs.avail_in = static_cast<uInt>(compressed.size());
   // Inflate in chunks of output (zlib counts in 32 bits; volumes can be larger) so progress is
-  // reported and a cancel is seen.
+  // reported and a cancel is seen. The output grows as data arrives, never to what the header
+  // claims before the stream has shown it holds that much (a 98-byte file may claim 4 GiB).
   constexpr std::size_t kChunk = std::size_t{16} << 20;
+  out.clear();
   std::size_t produced = 0;
   int rc = Z_OK;
+  auto finish = [&] { inflateEnd(&zs); };
   // A gzip file may hold several members; keep inflating until the output is full.
-  while (produced < out.size()) {
+  while (produced < expected) {
+    if (produced == out.size()) {
+      out.resize(std::min(expected, produced + std::max(kChunk, produced)));
+    }
     const std::size_t n = std::min(kChunk, out.size() - produced);
     zs.next_out = out.data() + produced;
     zs.avail_out = static_cast<uInt>(n);
     rc = inflate(&zs, Z_NO_FLUSH);
     produced += n - zs.avail_out;
     try {
-      reportProgress(control, static_cast<double>(produced) / static_cast<double>(out.size()));
+      reportProgress(control, static_cast<double>(produced) / static_cast<double>(expected));
     } catch (const LoadCancelled&) {
-      inflateEnd(&zs);
+      finish();
       throw;
     }
     if (rc == Z_STREAM_END) {
-      if (zs.avail_in == 0 || produced == out.size()) {
+      if (zs.avail_in == 0 || produced == expected) {
         break;
       }
       inflateReset(&zs);
@@ -142,16 +149,31 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
       break;
     }
   }
+  // The output is full: let zlib read the member's trailer, so its checksum (CRC-32 for gzip,
+  // Adler-32 for zlib) is verified. Data beyond the claimed size is not used.
+  if (produced == expected && rc == Z_OK) {
+    std::uint8_t scratch[256];
+    zs.next_out = scratch;
+    zs.avail_out = sizeof scratch;
+    rc = inflate(&zs, Z_FINISH);
+    if (rc == Z_BUF_ERROR && zs.avail_out == 0) {
+      rc = Z_OK;  // more data than the header claims: stop at the claimed size
+    } else if (rc == Z_BUF_ERROR) {
+      finish();
+      throw InputError(path + ": truncated " + kind + " data: the stream ends before its checksum");
+    }
+  }
   const std::string msg = zs.msg != nullptr ? zs.msg : "zlib error " + std::to_string(rc);
-  inflateEnd(&zs);
+  finish();
+  out.resize(produced);
   // Z_BUF_ERROR here means the input ran out before the output was full: a truncated stream.
   if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR) {
     throw InputError(path + ": corrupt " + kind + " data (" + msg + ") after " +
-                     std::to_string(produced) + " of " + std::to_string(out.size()) + " bytes");
+                     std::to_string(produced) + " of " + std::to_string(expected) + " bytes");
   }
-  if (produced != out.size()) {
+  if (produced != expected) {
     throw InputError(path + ": truncated " + kind + " data: " + std::to_string(produced) + " of " +
-                     std::to_string(out.size()) + " bytes");
+                     std::to_string(expected) + " bytes");
   }
 }
 

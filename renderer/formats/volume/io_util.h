@@ -37,11 +37,13 @@ void readExactly(std::ifstream& in, std::uint8_t* dst, std::size_t bytes, const 
 /// The whole file in memory. Throws InputError when it cannot be opened.
 std::vector<std::uint8_t> readWholeFile(const std::string& path);
 
-/// Inflates a zlib or gzip stream (several gzip members allowed) into `out`, which has the size
-/// the header claims: stops there, and throws InputError ("corrupt KIND data", "truncated KIND
-/// data") when the stream is bad or ends early. `kind` names the encoding in messages ("gzip").
+/// Inflates a zlib or gzip stream (several gzip members allowed) into `out`, `expected` bytes (the
+/// size the header claims): `out` grows with the data, stops there, the checksum is verified, and
+/// InputError ("corrupt KIND data", "truncated KIND data") is thrown when the stream is bad or
+/// ends early. `kind` names the encoding in messages ("gzip").
 void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compressed,
-                 std::vector<std::uint8_t>& out, LoadControl* control, const char* kind);
+                 std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
+                 const char* kind);
 
 /// Parses `text` as a finite number; throws InputError "PATH: FIELD: 'TEXT' is not a number".
 double parseNumber(const std::string& path, const std::string& field, const std::string& text);

@@ -212,8 +212,7 @@ void readMetaData(const MetaHeader& h, std::size_t bytes, Volume& v, LoadControl
   } else {
     std::vector<std::uint8_t> packed(static_cast<std::size_t>(total - offset));
     readExactly(data, packed.data(), packed.size(), dataPath, offset);
-    v.data.resize(bytes);
-    inflateInto(dataPath, packed, v.data, control, "compressed");
+    inflateInto(dataPath, packed, bytes, v.data, control, "compressed");
   }
   if (bigEndian) {
     swapBytes(v.data, voxelSize(v.type));

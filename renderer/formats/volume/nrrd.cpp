@@ -367,8 +367,7 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
     if (byteSkip > 0) {
       throw InputError(path + ": byte skip with gzip encoding is not supported");
     }
-    v.data.resize(bytes);
-    inflateInto(dataPath, compressed, v.data, control, "gzip");
+    inflateInto(dataPath, compressed, bytes, v.data, control, "gzip");
   }
   if (bigEndian) {
     swapBytes(v.data, voxelSize(v.type));

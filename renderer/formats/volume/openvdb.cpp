@@ -16,12 +16,15 @@
 #include "renderer/core/error.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
+#include "renderer/formats/volume/isolated.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
 using namespace detail;  // NOLINT(google-build-using-namespace): the loaders' own helpers
 
-Volume loadOpenVdb(const std::string& path, LoadControl* control) {
+namespace {
+
+Volume readOpenVdb(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     throw InputError(path + ": cannot read the OpenVDB file: " + OIIO::geterror());
@@ -60,9 +63,16 @@ Volume loadOpenVdb(const std::string& path, LoadControl* control) {
       }
     }
   }
-  reportProgress(control, 1.0);
   v.updateRange();
   return v;
+}
+
+}  // namespace
+
+Volume loadOpenVdb(const std::string& path, LoadControl* control) {
+  // OpenVDB asserts (aborts) on some corrupt files: read in a child process (isolated.h).
+  return readVolumeIsolated(
+      path, "the OpenVDB library", [&] { return readOpenVdb(path); }, control);
 }
 
 }  // namespace tfs

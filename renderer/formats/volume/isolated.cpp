@@ -1,0 +1,268 @@
+#include "renderer/formats/volume/isolated.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <new>
+
+#include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
+#include "renderer/formats/volume/io_util.h"
+
+namespace tfs::detail {
+
+void writeAll(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) {
+      continue;
+    }
+    if (w <= 0) {
+      ::_exit(3);  // the parent is gone or cancelled the load
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+bool readAll(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) {
+      continue;
+    }
+    if (r <= 0) {
+      return false;
+    }
+    p += r;
+    n -= static_cast<std::size_t>(r);
+  }
+  return true;
+}
+
+void writeString(int fd, const std::string& s) {
+  const std::uint64_t n = s.size();
+  writeAll(fd, &n, sizeof n);
+  writeAll(fd, s.data(), s.size());
+}
+
+bool readString(int fd, std::string& s, std::uint64_t limit) {
+  std::uint64_t n = 0;
+  if (!readAll(fd, &n, sizeof n) || n > limit) {
+    return false;
+  }
+  s.resize(n);
+  return readAll(fd, s.data(), n);
+}
+
+ChildProcess::ChildProcess(const std::function<void(int)>& body) {
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    throw Error(std::string("cannot start a reader process: ") + std::strerror(errno));
+  }
+  // The child's stderr goes to a temporary file: the last line the library printed before it
+  // died (its assertion) goes into the message.
+  errors_ = std::tmpfile();
+  pid_ = ::fork();
+  if (pid_ < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw Error(std::string("cannot start a reader process: ") + std::strerror(errno));
+  }
+  if (pid_ == 0) {
+    ::close(fds[0]);
+    if (errors_ != nullptr) {
+      ::dup2(::fileno(errors_), STDERR_FILENO);
+    }
+    body(fds[1]);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  fd_ = fds[0];
+}
+
+ChildProcess::~ChildProcess() {
+  if (pid_ > 0) {
+    ::kill(pid_, SIGKILL);
+    finish();
+  }
+  ::close(fd_);
+  if (errors_ != nullptr) {
+    std::fclose(errors_);
+  }
+}
+
+std::string ChildProcess::finish() {
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    std::string fate = "signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+    if (const std::string said = lastErrorLine(); !said.empty()) {
+      fate += ": " + said;
+    }
+    return fate;
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+    return "exit status " + std::to_string(WEXITSTATUS(status));
+  }
+  return {};
+}
+
+std::string ChildProcess::lastErrorLine() {
+  if (errors_ == nullptr) {
+    return {};
+  }
+  std::string text;
+  std::rewind(errors_);
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, errors_)) > 0) {
+    text.append(buf, n);
+    if (text.size() > 65536) {
+      text.erase(0, text.size() - 4096);
+    }
+  }
+  text = trim(text);
+  const std::size_t nl = text.rfind('\n');
+  std::string line = nl == std::string::npos ? text : text.substr(nl + 1);
+  if (const std::size_t at = line.find("Assertion"); at != std::string::npos) {
+    line = line.substr(at);  // without the program name, file and function signature
+  }
+  return line.size() > 200 ? line.substr(0, 200) + "..." : line;
+}
+
+namespace {
+
+/// The fixed-size part of a volume on the wire (both ends are this same binary).
+struct WireVolume {
+  std::array<int, 3> dims;
+  double spacing[3];
+  int type;
+  double slope;
+  double intercept;
+  double range[2];
+  int oriented;
+  double directions[9];
+  double origin[3];
+};
+
+void sendVolume(int fd, const Volume& v) {
+  WireVolume w{};
+  w.dims = v.dims;
+  for (int a = 0; a < 3; ++a) {
+    w.spacing[a] = v.spacing[a];
+    w.origin[a] = v.origin[a];
+    for (int b = 0; b < 3; ++b) {
+      w.directions[a * 3 + b] = v.directions[a][b];
+    }
+  }
+  w.type = static_cast<int>(v.type);
+  w.slope = v.slope;
+  w.intercept = v.intercept;
+  w.range[0] = v.range[0];
+  w.range[1] = v.range[1];
+  w.oriented = v.oriented ? 1 : 0;
+  writeAll(fd, &w, sizeof w);
+  writeString(fd, v.source);
+  writeString(fd, v.modality);
+  writeString(fd, v.orientation);
+  const std::uint64_t warnings = v.warnings.size();
+  writeAll(fd, &warnings, sizeof warnings);
+  for (const auto& s : v.warnings) {
+    writeString(fd, s);
+  }
+  const std::uint64_t n = v.data.size();
+  writeAll(fd, &n, sizeof n);
+  writeAll(fd, v.data.data(), v.data.size());
+}
+
+bool receiveVolume(int fd, Volume& v) {
+  WireVolume w{};
+  std::uint64_t warnings = 0;
+  if (!readAll(fd, &w, sizeof w) || !readString(fd, v.source, 1u << 20) ||
+      !readString(fd, v.modality, 1u << 20) || !readString(fd, v.orientation, 1u << 20) ||
+      !readAll(fd, &warnings, sizeof warnings) || warnings > 100000) {
+    return false;
+  }
+  v.warnings.resize(warnings);
+  for (auto& s : v.warnings) {
+    if (!readString(fd, s, 1u << 20)) {
+      return false;
+    }
+  }
+  std::uint64_t n = 0;
+  if (!readAll(fd, &n, sizeof n) || n > kMaxVolumeBytes) {
+    return false;
+  }
+  v.dims = w.dims;
+  for (int a = 0; a < 3; ++a) {
+    v.spacing[a] = w.spacing[a];
+    v.origin[a] = w.origin[a];
+    for (int b = 0; b < 3; ++b) {
+      v.directions[a][b] = w.directions[a * 3 + b];
+    }
+  }
+  v.type = static_cast<VoxelType>(w.type);
+  v.slope = w.slope;
+  v.intercept = w.intercept;
+  v.range = {w.range[0], w.range[1]};
+  v.oriented = w.oriented != 0;
+  v.data.resize(n);
+  return readAll(fd, v.data.data(), n);
+}
+
+}  // namespace
+
+Volume readVolumeIsolated(const std::string& path, const char* library,
+                          const std::function<Volume()>& read, LoadControl* control) {
+  ChildProcess child([&](int fd) {
+    char status = 0;
+    Volume v;
+    std::string error;
+    try {
+      v = read();
+    } catch (const std::bad_alloc&) {
+      status = 1;
+      error = path + ": out of memory reading it";
+    } catch (const std::exception& e) {
+      status = 1;
+      error = e.what();
+    }
+    writeAll(fd, &status, 1);
+    if (status != 0) {
+      writeString(fd, error);
+    } else {
+      sendVolume(fd, v);
+    }
+  });
+  reportProgress(control, 0.1);
+  char status = 0;
+  Volume v;
+  std::string error;
+  bool ok = readAll(child.fd(), &status, 1);
+  if (ok) {
+    ok = status != 0 ? readString(child.fd(), error, 1u << 20) : receiveVolume(child.fd(), v);
+  }
+  if (!ok) {
+    const std::string fate = child.finish();
+    throw InputError(path + ": " + library + " failed reading it (" +
+                     (fate.empty() ? std::string("no result") : fate) +
+                     "); the file is corrupt or uses an encoding it cannot decode");
+  }
+  child.finish();
+  if (status != 0) {
+    throw InputError(error);
+  }
+  reportProgress(control, 1.0);
+  return v;
+}
+
+}  // namespace tfs::detail

@@ -1,0 +1,53 @@
+// Reading through a library that may abort: in a child process. Debian builds GDCM and OpenVDB
+// with their assertions on, and some corrupt files end in abort() inside them. No check before
+// the call can be complete, so such reads run in a forked child that sends its result through a
+// pipe; when it dies, the parent reports the file and what the library said, and goes on.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+#include "renderer/formats/volume/volume_loader.h"
+
+namespace tfs::detail {
+
+/// Writes all of `data` to `fd`; in the child, a failed write (the parent is gone) ends it.
+void writeAll(int fd, const void* data, std::size_t n);
+/// Reads exactly `n` bytes; false at end of stream (the child exited or died).
+bool readAll(int fd, void* data, std::size_t n);
+void writeString(int fd, const std::string& s);
+bool readString(int fd, std::string& s, std::uint64_t limit);
+
+/// A forked child running `body(fd)` (fd: the pipe's write end), then _exit(0). The destructor
+/// kills it when it still runs (a cancelled load).
+class ChildProcess {
+ public:
+  explicit ChildProcess(const std::function<void(int)>& body);
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  ~ChildProcess();
+
+  /// The pipe's read end.
+  int fd() const { return fd_; }
+  /// Waits for the child; its fate in words when it did not exit cleanly ("signal 6 (Aborted):
+  /// Assertion `...' failed."), "" when it did.
+  std::string finish();
+
+ private:
+  std::string lastErrorLine();
+
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  std::FILE* errors_ = nullptr;  ///< the child's stderr
+};
+
+/// Runs `read` in a child process and returns its volume. An InputError there is rethrown here;
+/// a crash becomes InputError "PATH: LIBRARY failed reading it (signal ...: what it said)".
+Volume readVolumeIsolated(const std::string& path, const char* library,
+                          const std::function<Volume()>& read, LoadControl* control);
+
+}  // namespace tfs::detail
