@@ -14,6 +14,21 @@ option(TFS_STRICT "Treat warnings as errors (on in scripts/test)" OFF)
 option(TFS_BUILD_TESTS "Build the tests" ON)
 option(TFS_BUILD_GUI "Build the GLFW/ImGui application" ON)
 
+option(TFS_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TFS_FUZZ "Build the libFuzzer targets (clang; implies coverage instrumentation)" OFF)
+if(TFS_SANITIZE)
+  # Any report fails: no recovery from UB, frames kept for readable stacks.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(TFS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TFS_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_library(tfs_warnings INTERFACE)
 target_compile_options(tfs_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
 if(TFS_STRICT)

@@ -19,6 +19,7 @@ struct GuiOptions {
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
   std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
+  bool restore = false;   ///< restore a crashed session's autosave without asking
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

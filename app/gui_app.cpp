@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 #include <imgui_internal.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -41,9 +42,23 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   if (const char* t = std::getenv("TFS_TEST_THROW_AT_FRAME"); t != nullptr) {
     throwAtFrame_ = std::atoi(t);
   }
+  crashed_ = findCrashedSession();
+  if (options_.screenshot.empty() || options_.remember) {
+    autosave_.emplace(autosavePath(static_cast<long>(::getpid())), 1.0);
+  }
 }
 
 void App::initialLoad(const std::string& volume, const std::string& tfPath) {
+  if (crashed_) {
+    std::cerr << "note: the session of " << crashed_->when << " (process " << crashed_->pid
+              << ") ended without closing; its autosave " << crashed_->file.string()
+              << (options_.restore ? " is restored" : " is offered for restore") << "\n";
+    if (options_.restore) {
+      restoreCrashedSession();
+      return;
+    }
+    showRestore_ = true;
+  }
   if (!options_.scene.empty()) {
     openScene(options_.scene, volume);
   } else {
@@ -201,6 +216,11 @@ void App::pollLoad() {
     chooseDefaultTf();
   }
   pendingScene_.reset();
+  if (fromScene && !restoringFrom_.empty()) {
+    std::error_code ec;
+    fs::remove(restoringFrom_, ec);  // restored: this session's autosave takes over
+    restoringFrom_.clear();
+  }
   editor_.viewSet = false;
   forceInvalidate_ = true;
   if (spec.rfind("synthetic:", 0) != 0) {
@@ -362,6 +382,7 @@ void App::frame() {
   pollLoad();
   buildUi();
   renderView();
+  autosave();
 }
 
 void App::afterFrame() {
@@ -445,6 +466,9 @@ int App::run() {
     writeFrameLog();
   }
   loading_.cancel();
+  if (autosave_) {
+    autosave_->remove();  // a clean exit: nothing to restore
+  }
   if (options_.screenshot.empty() || options_.remember) {
     p_.tf = presetToJson(tf_);
     glfwGetWindowPos(window_, &p_.windowX, &p_.windowY);

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "app/autosave.h"
 #include "app/background_load.h"
 #include "app/gui.h"
 #include "app/persist.h"
@@ -69,6 +70,12 @@ class App {
   void applyScene(const Scene& scene);
   /// Saves the view as a scene (atomic); throws on failure.
   void saveSceneTo(const std::string& path);
+  /// The view as a scene whose volume path is written for a scene file at `sceneFile`.
+  Scene currentScene(const std::string& sceneFile) const;
+  /// Autosaves the state when it has changed and settled (every frame; cheap between ticks).
+  void autosave();
+  /// Opens the crashed session's autosave (its volume, TF, settings and camera).
+  void restoreCrashedSession();
   /// Where the scene dialogs start: the last scene folder, else the latest scene's, else here.
   std::filesystem::path sceneFolder() const;
   void openSceneDialog();
@@ -125,6 +132,13 @@ class App {
   std::string volumeSpec_;             ///< what the volume on show was loaded from
   std::optional<RawSpec> volumeRaw_;   ///< its raw layout, when it is a raw file
   std::optional<Scene> pendingScene_;  ///< applies when the load of pendingSceneSpec_ lands
+  /// Autosave (autosave.h): on in normal runs, off in screenshot runs without --remember.
+  std::optional<Autosaver> autosave_;
+  double lastSnapshot_ = -1.0;
+  bool autosaveFailed_ = false;
+  std::optional<CrashedSession> crashed_;  ///< offered for restore at the start
+  bool showRestore_ = false;
+  std::filesystem::path restoringFrom_;  ///< deleted once its volume has landed
   std::string pendingSceneSpec_;
   nlohmann::json sceneDocument_;  ///< the last scene opened (its unknown keys are kept)
 

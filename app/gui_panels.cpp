@@ -334,6 +334,32 @@ void App::drawPopups() {
     }
     ImGui::EndPopup();
   }
+  if (showRestore_) {
+    ImGui::OpenPopup("Restore the last session?");
+    showRestore_ = false;
+  }
+  if (ImGui::BeginPopupModal("Restore the last session?", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (crashed_) {
+      ImGui::Text("The session of %s ended without closing (a crash?).", crashed_->when.c_str());
+      ImGui::TextUnformatted("Its volume, transfer function, settings and camera were autosaved.");
+      ImGui::TextDisabled("%s", crashed_->file.string().c_str());
+    }
+    if (ImGui::Button("Restore", ImVec2(120, 0))) {
+      restoreCrashedSession();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
+      if (crashed_) {
+        std::error_code ec;
+        fs::remove(crashed_->file, ec);
+        crashed_.reset();
+      }
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
   if (showOutsideData_) {
     ImGui::OpenPopup("Read a file outside the header's folder?");
     showOutsideData_ = false;

@@ -1,10 +1,14 @@
 // Scene files in the GUI: File > Open scene, Open recent scene, Save scene as (DESIGN.md §5). A
 // scene opens only when its volume has landed, so a bad file or a volume that fails to load
 // leaves the current view as it was.
+#include <epoxy/gl.h>
+// epoxy before GLFW
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 
 #include "app/gui_app.h"
 #include "renderer/core/error.h"
@@ -50,13 +54,10 @@ void App::applyScene(const Scene& scene) {
   forceInvalidate_ = true;
 }
 
-void App::saveSceneTo(const std::string& path) {
-  if (!volume_) {
-    throw InputError(path + ": no volume is open, so there is no view to save");
-  }
+Scene App::currentScene(const std::string& sceneFile) const {
   Scene s;
   s.document = sceneDocument_;
-  s.volume.path = sceneRelativeVolume(volumeSpec_, path);
+  s.volume.path = sceneRelativeVolume(volumeSpec_, sceneFile);
   s.volume.raw = volumeRaw_;
   s.tf = tf_;
   s.settings = p_.settings;
@@ -64,9 +65,48 @@ void App::saveSceneTo(const std::string& path) {
   // The view's size in pixels, so that the CLI renders the image the view shows.
   s.width = std::max(1, lastViewW_);
   s.height = std::max(1, lastViewH_);
-  saveScene(s, path);
+  return s;
+}
+
+void App::saveSceneTo(const std::string& path) {
+  if (!volume_) {
+    throw InputError(path + ": no volume is open, so there is no view to save");
+  }
+  saveScene(currentScene(path), path);
   std::error_code ec;
   rememberRecent(p_.recentScenes, fs::absolute(path, ec).lexically_normal().string());
+}
+
+void App::autosave() {
+  // A snapshot every quarter second at most; written once it has settled for a second.
+  const double now = glfwGetTime();
+  if (!autosave_ || !volume_ || loading_.active() || now - lastSnapshot_ < 0.25) {
+    return;
+  }
+  lastSnapshot_ = now;
+  try {
+    const std::string file = autosave_->file().string();
+    Scene s = currentScene(file);
+    s.document["description"] = "TF Studio autosave (restored after a crash; deleted at exit)";
+    autosave_->tick(now, sceneToJson(s).dump(1));
+    autosaveFailed_ = false;
+  } catch (const std::exception& e) {
+    if (!autosaveFailed_) {  // said once, not every tick
+      std::cerr << "warning: autosave failed: " << e.what() << "\n";
+      message_ = std::string("autosave failed: ") + e.what();
+      messageUntil_ = now + 6.0;
+      autosaveFailed_ = true;
+    }
+  }
+}
+
+void App::restoreCrashedSession() {
+  if (!crashed_) {
+    return;
+  }
+  restoringFrom_ = crashed_->file;
+  openScene(crashed_->file.string());
+  crashed_.reset();
 }
 
 fs::path App::sceneFolder() const {

@@ -194,6 +194,9 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_flag("--remember", o.remember,
                "With --screenshot: start from the remembered session (volume, TF, camera, "
                "settings) and remember it at exit, as a normal run does");
+  cli.add_flag("--restore", o.restore,
+               "Restore the autosave of a session that ended without closing (a crash), without "
+               "asking");
   cli.add_option("--frame-log", o.frameLog,
                  "Write each frame's time and state to this file (for measurements)");
   try {

@@ -2,11 +2,13 @@
 // editor and a non-empty volume region.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "renderer/image/image_io.h"
 
@@ -253,4 +255,61 @@ TEST(Gui, TheWorkingTfComesBackOnRelaunch) {
   const std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(scene.find("ramp.nrrd"), std::string::npos) << scene.substr(0, 400);
   EXPECT_NE(scene.find("Marschner"), std::string::npos) << "the band preset, not the default ramp";
+}
+
+TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crash";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const fs::path config = out / "config";
+  const fs::path autosaves = config / "tfstudio" / "autosave";
+  const std::string env = "XDG_CONFIG_HOME='" + config.string() +
+                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  // A normal run (no --screenshot) on a volume and a preset; killed once it has autosaved.
+  int rc = 0;
+  run(env +
+          "synthetic:sphere:24 --size 640x400 --tf '" TFS_SOURCE_DIR
+          "/resources/presets/marschner-lobb-band.json' > '" +
+          (out / "first.log").string() + "' 2>&1 &",
+      rc);
+  std::string pid;  // from the autosave's name, session-PID.scene.json
+  for (int i = 0; i < 240 && pid.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(autosaves, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("session-", 0) == 0 && e.path().extension() == ".json") {
+        pid = name.substr(8, name.find('.') - 8);
+      }
+    }
+  }
+  ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
+  // SIGKILL: no handler runs, nothing is saved at exit; only the autosave is left.
+  run("kill -KILL " + pid, rc);
+  ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // The next start offers it (the popup; in screenshot mode it says so) ...
+  std::string log = run(
+      env + "--screenshot '" + (out / "offered.png").string() + "' --frames 1 --size 640x400 2>&1",
+      rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("ended without closing"), std::string::npos) << log;
+  EXPECT_NE(log.find("offered for restore"), std::string::npos) << log;
+  // ... and restores it: the volume, the preset, as they were.
+  log =
+      run(env + "--restore --screenshot '" + (out / "restored.png").string() + "' --save-scene '" +
+              (out / "restored.scene.json").string() + "' --frames 1 --size 640x400 2>&1",
+          rc);
+  ASSERT_EQ(rc, 0) << log;
+  std::ifstream in(out / "restored.scene.json");
+  const std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(scene.find("synthetic:sphere:24"), std::string::npos) << scene.substr(0, 400);
+  EXPECT_NE(scene.find("Marschner"), std::string::npos) << "the band preset, not the default";
+  // Restored: the crashed session's file is gone, and nothing is offered again.
+  std::error_code ec;
+  int left = 0;
+  for (const auto& e : fs::directory_iterator(autosaves, ec)) {
+    left += e.path().extension() == ".json" ? 1 : 0;
+  }
+  EXPECT_EQ(left, 0);
 }

@@ -47,9 +47,7 @@ bool writeDicomSlice(const std::filesystem::path& file, const DicomSliceSpec& sp
   gdcm::DataSet& ds = writer.GetFile().GetDataSet();
   insertText(ds, gdcm::Tag(0x0008, 0x0060), "MR");
   insertText(ds, gdcm::Tag(0x0008, 0x0016), gdcm::UIDs::GetUIDString(gdcm::UIDs::MRImageStorage));
-  if (!spec.series.empty()) {
-    insertText(ds, gdcm::Tag(0x0020, 0x000e), spec.series);
-  }
+  insertText(ds, gdcm::Tag(0x0020, 0x000e), spec.series);
   writer.SetFileName(file.string().c_str());
   return writer.Write();
 }

@@ -11,8 +11,9 @@ struct DicomSliceSpec {
   glm::dvec3 position{0.0};       ///< Image Position (Patient)
   glm::dvec3 row{1.0, 0.0, 0.0};  ///< Image Orientation (Patient), row direction
   glm::dvec3 col{0.0, 1.0, 0.0};  ///< ... and column direction
-  std::string series;             ///< Series Instance UID; empty: none written
-  int size = 8;                   ///< rows = columns
+  /// Series Instance UID (GDCM makes a new one per file when none is given)
+  std::string series = "1.2.826.0.1.3680043.2.1143.7";
+  int size = 8;  ///< rows = columns
 };
 
 /// Writes one size x size uint16 MR slice; `bytes` (size * size of them) are the pixel values.

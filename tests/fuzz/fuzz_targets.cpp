@@ -1,0 +1,173 @@
+// Fuzz targets: every parser of a file a user may open (presets, scenes, each TF importer, each
+// volume header). One binary; the target is named by TFS_FUZZ_TARGET (libFuzzer build) or by the
+// first argument (replay build). An input is written to a file with the target's name and
+// loaded; an InputError is the expected answer to bad input, anything else (another exception,
+// a crash, a sanitizer report, an allocation over the fuzzer's limit) is a finding.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "renderer/core/error.h"
+#include "renderer/formats/scene/scene_io.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/formats/tf/tf_formats.h"
+#include "renderer/formats/volume/volume_loader.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+enum class Kind { Preset, Scene, Tf, Volume };
+
+struct Target {
+  const char* name;
+  const char* file;  ///< the input's file name (its extension picks the reader)
+  Kind kind;
+};
+
+constexpr Target kTargets[] = {
+    {"preset", "input.json", Kind::Preset},     {"scene", "input.scene.json", Kind::Scene},
+    {"paraview", "input.json", Kind::Tf},       {"slicer-xml", "input.xml", Kind::Tf},
+    {"slicer-vp", "input.vp", Kind::Tf},        {"voreen", "input.tfi", Kind::Tf},
+    {"inviwo", "input.itf", Kind::Tf},          {"imagevis3d", "input.1dt", Kind::Tf},
+    {"nrrd", "input.nrrd", Kind::Volume},       {"nifti", "input.nii", Kind::Volume},
+    {"nifti-gz", "input.nii.gz", Kind::Volume}, {"metaimage", "input.mha", Kind::Volume},
+    {"npy", "input.npy", Kind::Volume},         {"npz", "input.npz", Kind::Volume},
+    {"invesalius", "main.plist", Kind::Volume}, {"dicom", "input.dcm", Kind::Volume},
+    {"tiff", "input.tif", Kind::Volume},        {"png-stack", "stack/slice.png", Kind::Volume},
+    {"vdb", "input.vdb", Kind::Volume},
+};
+
+const Target* gTarget = nullptr;
+std::string gPath;  ///< where inputs are written
+fs::path gDir;      ///< the target's private folder
+
+const Target* findTarget(const char* name) {
+  for (const Target& t : kTargets) {
+    if (name != nullptr && std::strcmp(t.name, name) == 0) {
+      return &t;
+    }
+  }
+  return nullptr;
+}
+
+void listTargets() {
+  for (const Target& t : kTargets) {
+    std::cerr << "  " << t.name << "\n";
+  }
+}
+
+bool setUp(const char* name) {
+  gTarget = findTarget(name);
+  if (gTarget == nullptr) {
+    std::cerr << "unknown fuzz target '" << (name == nullptr ? "" : name) << "'; targets:\n";
+    listTargets();
+    return false;
+  }
+  // A private folder in memory: an input per call, overwritten. The InVesalius target finds a
+  // small matrix.dat beside its plist (its data file), the PNG target a folder of one slice.
+  const fs::path& dir = gDir =
+      fs::temp_directory_path() /
+      ("tfs_fuzz_" + std::string(gTarget->name) + "_" + std::to_string(getpid()));
+  fs::create_directories(dir / "stack");
+  std::ofstream(dir / "matrix.dat", std::ios::binary) << std::string(4096, '\x07');
+  gPath = (dir / gTarget->file).string();
+  return true;
+}
+
+/// Loads one input; "" when it was accepted, else the InputError's message.
+std::string runOne(const std::uint8_t* data, std::size_t size) {
+  {
+    std::ofstream out(gPath, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  try {
+    switch (gTarget->kind) {
+      case Kind::Preset:
+        tfs::loadPreset(gPath);
+        break;
+      case Kind::Scene:
+        tfs::loadScene(gPath);
+        break;
+      case Kind::Tf:
+        tfs::importTransferFunctions(gPath, {64, 64, 64});
+        break;
+      case Kind::Volume: {
+        const bool stack = std::strchr(gTarget->file, '/') != nullptr;
+        tfs::loadVolume(stack ? fs::path(gPath).parent_path().string() : gPath);
+        break;
+      }
+    }
+  } catch (const tfs::InputError& e) {
+    return e.what();  // the expected answer to bad input
+  } catch (const std::exception& e) {
+    std::cerr << "finding: " << gTarget->name
+              << ": an exception other than InputError escaped: " << e.what() << "\n";
+    std::abort();
+  }
+  return {};
+}
+
+}  // namespace
+
+#ifdef TFS_LIBFUZZER
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  if (!setUp(std::getenv("TFS_FUZZ_TARGET"))) {
+    std::cerr << "set TFS_FUZZ_TARGET to one of the targets above\n";
+    std::exit(2);
+  }
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  runOne(data, size);
+  return 0;
+}
+#else
+/// Replay: tfs_fuzz_replay TARGET [--expect-valid] FILE|FOLDER...: runs every input once (the
+/// regression test). With --expect-valid every input must load (the seeds).
+int main(int argc, char** argv) {
+  if (argc < 3 || !setUp(argv[1])) {
+    std::cerr << "usage: tfs_fuzz_replay TARGET [--expect-valid] FILE|FOLDER...\n";
+    return 2;
+  }
+  const bool expectValid = std::strcmp(argv[2], "--expect-valid") == 0;
+  int count = 0;
+  int refused = 0;
+  for (int i = expectValid ? 3 : 2; i < argc; ++i) {
+    std::vector<fs::path> inputs;
+    if (fs::is_directory(argv[i])) {
+      for (const auto& e : fs::directory_iterator(argv[i])) {
+        inputs.push_back(e.path());
+      }
+    } else {
+      inputs.emplace_back(argv[i]);
+    }
+    for (const fs::path& p : inputs) {
+      std::ifstream in(p, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+      const std::string error =
+          runOne(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+      ++count;
+      if (!error.empty()) {
+        ++refused;
+        std::cout << p.filename().string() << ": refused: " << error << "\n";
+      }
+    }
+  }
+  std::cout << gTarget->name << ": " << count << " inputs replayed, " << refused
+            << " refused, no crash\n";
+  std::error_code ec;
+  fs::remove_all(gDir, ec);
+  return expectValid && refused > 0 ? 1 : 0;
+}
+#endif
