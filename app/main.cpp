@@ -49,6 +49,7 @@ void checkOutputFolder(const std::string& out) {
   if (::access(dir.c_str(), W_OK) != 0) {
     throw InputError(out + ": the folder " + dir + " is not writable");
   }
+  checkImageWritable(out);
 }
 
 int runRender(const app::RenderOptions& o, const std::string& out) {

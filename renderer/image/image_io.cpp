@@ -15,9 +15,16 @@
 namespace tfs {
 namespace fs = std::filesystem;
 
+void checkImageWritable(const std::string& path) {
+  if (!OIIO::ImageOutput::create(path)) {
+    throw InputError(path + ": cannot write this image format (" + OIIO::geterror() +
+                     "); use .png, .exr, .tif, ...");
+  }
+}
+
 void writeImage(const std::string& path, int width, int height, const std::vector<float>& rgba) {
   const std::string ext = detail::lowerExtension(path);
-  const bool isFloat = ext == ".exr" || ext == ".tif" || ext == ".tiff";
+  const bool isFloat = ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".hdr";
   // Keep the extension on the temporary name: OpenImageIO picks the writer from it.
   const fs::path target(path);
   const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp" + ext);
@@ -25,27 +32,40 @@ void writeImage(const std::string& path, int width, int height, const std::vecto
   if (!out) {
     throw InputError(path + ": cannot write this image format (" + OIIO::geterror() + ")");
   }
-  OIIO::ImageSpec spec(width, height, 4, isFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  // A format without alpha (.hdr, .jpg) gets the colour alone: the image is associated, so that
+  // is the image over black.
+  const int channels = out->supports("alpha") ? 4 : 3;
+  OIIO::ImageSpec spec(width, height, channels,
+                       isFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   if (!out->open(tmp.string(), spec)) {
     throw Error(path + ": cannot open for writing: " + out->geterror());
   }
   const std::size_t row = static_cast<std::size_t>(width) * 4;
+  const std::size_t outRow = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
   bool ok = true;
+  auto pick = [&](std::size_t i) { return i % 4 < static_cast<std::size_t>(channels); };
   if (isFloat) {
-    std::vector<float> flipped(rgba.size());
+    std::vector<float> flipped(static_cast<std::size_t>(height) * outRow);
     for (int y = 0; y < height; ++y) {
-      std::copy_n(rgba.data() + static_cast<std::size_t>(height - 1 - y) * row, row,
-                  flipped.data() + static_cast<std::size_t>(y) * row);
+      const float* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * row;
+      float* dst = flipped.data() + static_cast<std::size_t>(y) * outRow;
+      for (std::size_t i = 0; i < row; ++i) {
+        if (pick(i)) {
+          *dst++ = src[i];
+        }
+      }
     }
     ok = out->write_image(OIIO::TypeDesc::FLOAT, flipped.data());
   } else {
-    std::vector<unsigned char> bytes(rgba.size());
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(height) * outRow);
     for (int y = 0; y < height; ++y) {
       const float* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * row;
-      unsigned char* dst = bytes.data() + static_cast<std::size_t>(y) * row;
+      unsigned char* dst = bytes.data() + static_cast<std::size_t>(y) * outRow;
       for (std::size_t i = 0; i < row; ++i) {
-        const float v = std::isfinite(src[i]) ? std::clamp(src[i], 0.0f, 1.0f) : 0.0f;
-        dst[i] = static_cast<unsigned char>(std::lround(v * 255.0f));
+        if (pick(i)) {
+          const float v = std::isfinite(src[i]) ? std::clamp(src[i], 0.0f, 1.0f) : 0.0f;
+          *dst++ = static_cast<unsigned char>(std::lround(v * 255.0f));
+        }
       }
     }
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());

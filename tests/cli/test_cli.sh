@@ -163,6 +163,8 @@ check background_two 2 "each in \[0, 1\]" -- "$bin" render "$ml" --background 2,
 check empty_tf 2 "an empty path" -- "$bin" render "$ml" --tf '' -o "$out/x.png"
 check bench_frames 2 "--frames >= 1" -- "$bin" bench "$ml" --frames -5 --size 8x8
 check bench_nan 2 "finite --azimuth-step" -- "$bin" bench "$ml" --azimuth-step nan --size 8x8
+check output_format_unknown 2 "cannot write this image format" -- "$bin" render "$ml" --size 8x8 -o "$out/x.xyz"
+check output_without_alpha 0 "" -- "$bin" render "$ml" --size 8x8 -o "$out/x.hdr"
 check tiny_step 2 "below the smallest step" -- "$bin" render "$ml" --step 1e-7 --size 8x8 -o "$out/x.png"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -142,6 +145,102 @@ TEST(HostileInput, JsonLibraryErrorsNameTheFile) {
   expectContains(
       messageOf<InputError>([&] { loadAnyTransferFunction((dir / "pv.json").string()); }),
       "pv.json");
+}
+
+// --- Headers whose messages misled: each now names the field and what was expected -----------
+
+struct HeaderCase {
+  const char* file;
+  std::string bytes;
+  const char* message;
+};
+
+std::string niftiWith(int at, float value) {
+  std::string h(352, '\0');
+  const std::int32_t size = 348;
+  std::memcpy(h.data(), &size, 4);
+  const std::int16_t dims[8] = {3, 2, 2, 2, 1, 1, 1, 1};
+  std::memcpy(h.data() + 40, dims, sizeof dims);
+  const std::int16_t type[2] = {2, 8};  // uint8
+  std::memcpy(h.data() + 70, type, sizeof type);
+  const float pixdim[4] = {1, 1, 1, 1};
+  std::memcpy(h.data() + 76, pixdim, sizeof pixdim);
+  const float offset = 352;
+  std::memcpy(h.data() + 108, &offset, 4);
+  std::memcpy(h.data() + at, &value, 4);
+  std::memcpy(h.data() + 344, "n+1\0", 4);
+  return h + std::string(8, '\x05');
+}
+
+TEST(HostileInput, HeaderFieldsOutOfRangeAreNamed) {
+  const fs::path dir = test::scratchDir();
+  const std::string mha = "ObjectType = Image\nNDims = 3\nElementType = MET_UCHAR\n";
+  const std::string npy = std::string("\x93NUMPY\x01\x00\x76\x00", 10) +
+                          "{'descr': '|u1', 'fortran_order': False, 'shape': (8.5, 1, 1), }";
+  const HeaderCase cases[] = {
+      {"dim.mha", mha + "DimSize = 1e19 2 2\nElementDataFile = LOCAL\n",
+       "DimSize: '1e19' is not a whole number from 1 to 2147483647"},
+      {"ndims.mha",
+       "ObjectType = Image\nNDims = 2\nDimSize = 2 2\nElementType = MET_UCHAR\n"
+       "ElementDataFile = LOCAL\nxxxx",
+       "NDims: '2': only 3D images are supported"},
+      {"text.mha", mha + "DimSize = 2 2 2\nBinaryData = False\nElementDataFile = LOCAL\n1 2 3",
+       "BinaryData = False (voxels as text) is not supported"},
+      {"skip.mha", mha + "DimSize = 2 2 2\nHeaderSize = 1e9\nElementDataFile = LOCAL\n12345678",
+       "HeaderSize: '1e9' is not -1 or a byte count"},
+      {"nan.nrrd",
+       "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nspace: left-posterior-superior\n"
+       "space directions: (nan,0,0) (0,1,0) (0,0,1)\nencoding: raw\n\n12345678",
+       "space directions: 'nan' is not a finite number"},
+      {"shape.npy", npy + std::string(128 - npy.size() - 1, ' ') + "\n" + std::string(9, '\0'),
+       "shape: '8.5' is not a whole number"},
+      {"offset.nii", niftiWith(108, std::numeric_limits<float>::infinity()),
+       "vox_offset: inf is not a byte offset"},
+      {"slope.nii", niftiWith(112, 1e38f), "scl_slope 1e+38 / scl_inter 0 are out of range"},
+  };
+  for (const HeaderCase& c : cases) {
+    test::writeText(dir / c.file, c.bytes);
+    const std::string message = messageOf<InputError>([&] { loadVolume((dir / c.file).string()); });
+    expectContains(message, c.message);
+    expectContains(message, c.file);
+  }
+}
+
+TEST(HostileInput, MetaImageHeaderSizeSkipsBytesBeforeTheVoxels) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "a.mhd",
+                  "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nHeaderSize = 4\n"
+                  "ElementType = MET_UCHAR\nElementDataFile = a.raw\n");
+  test::writeText(dir / "a.raw", "XXXX12345678");
+  const Volume v = loadVolume((dir / "a.mhd").string());
+  EXPECT_EQ(v.range[0], '1');
+  EXPECT_EQ(v.range[1], '8');
+  // -1: the voxels end the file, whatever precedes them.
+  test::writeText(dir / "b.mhd",
+                  "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nHeaderSize = -1\n"
+                  "ElementType = MET_UCHAR\nElementDataFile = a.raw\n");
+  EXPECT_EQ(loadVolume((dir / "b.mhd").string()).range[0], '1');
+}
+
+TEST(HostileInput, AnalyzeHeaderWithoutItsImageSaysWhichFileIsMissing) {
+  const fs::path dir = test::scratchDir();
+  std::string hdr = niftiWith(112, 0.0f).substr(0, 348);
+  std::memcpy(hdr.data() + 344, "ni1\0", 4);
+  test::writeText(dir / "scan.hdr", hdr);
+  expectContains(messageOf<InputError>([&] { loadVolume((dir / "scan.hdr").string()); }),
+                 "scan.img is missing");
+}
+
+TEST(HostileInput, SlicerVpWithEmptyCurvesIsRefusedNotTheDefault) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "empty.vp", "1\n1\n0.1\n0.9\n0.2\n10\n0\n0\n0\n");
+  expectContains(
+      messageOf<InputError>([&] { importTransferFunctions((dir / "empty.vp").string()); }),
+      "scalarOpacity: the curve is empty");
+  test::writeText(dir / "count.vp", "1\n1\n0.1\n0.9\n0.2\n10\n-1e300 0 0\n0\n4 0 0 0 0\n");
+  expectContains(
+      messageOf<InputError>([&] { importTransferFunctions((dir / "count.vp").string()); }),
+      "scalarOpacity: expected a count");
 }
 
 // --- DICOM: GDCM aborts on some corrupt files; they are read in a child process -----------------

@@ -51,15 +51,24 @@ TransferFunction fromSlicerCurves(const std::string& name, const std::vector<dou
   TransferFunction tf;
   tf.name = name;
   tf.space = TfSpace::Data;
-  if (opacity.empty() || static_cast<std::size_t>(opacity[0]) != opacity.size() - 1 ||
-      (opacity.size() - 1) % 2 != 0) {
+  // A count, then that many values: compared as doubles (a count of -1 or 1e300 must not be
+  // cast), and a curve must hold at least one point.
+  auto countMatches = [](const std::vector<double>& v, std::size_t per) {
+    return !v.empty() && v[0] == static_cast<double>(v.size() - 1) && (v.size() - 1) % per == 0;
+  };
+  if (!countMatches(opacity, 2)) {
     throw InputError(
         where + ": scalarOpacity: expected a count followed by that many values (x, alpha pairs)");
   }
-  if (color.empty() || static_cast<std::size_t>(color[0]) != color.size() - 1 ||
-      (color.size() - 1) % 4 != 0) {
+  if (!countMatches(color, 4)) {
     throw InputError(where +
                      ": colorTransfer: expected a count followed by that many values (x, r, g, b)");
+  }
+  if (opacity.size() < 3) {
+    throw InputError(where + ": scalarOpacity: the curve is empty (no points)");
+  }
+  if (color.size() < 5) {
+    throw InputError(where + ": colorTransfer: the curve is empty (no points)");
   }
   for (std::size_t i = 1; i + 1 < opacity.size(); i += 2) {
     tf.opacity.push_back({opacity[i], opacity[i + 1]});

@@ -82,18 +82,21 @@ MetaHeader readMetaHeader(const std::string& path) {
 std::size_t readMetaGeometry(const MetaHeader& h, Volume& v) {
   const std::string& path = h.path;
   const auto dimWords = splitWords(h.field("DimSize"));
-  const long long ndims =
-      h.has("NDims") ? static_cast<long long>(parseNumber(path, "NDims", h.field("NDims"))) : 3;
-  if (ndims != 3 || dimWords.size() != 3) {
+  const double ndims = h.has("NDims") ? parseNumber(path, "NDims", h.field("NDims")) : 3.0;
+  if (ndims != 3.0) {
+    throw InputError(path + ": NDims: '" + h.field("NDims") +
+                     "': only 3D images are supported (NDims = 3)");
+  }
+  if (dimWords.size() != 3) {
     throw InputError(path + ": DimSize: expected 3 sizes (a 3D image), got '" + h.field("DimSize") +
                      "'");
   }
   std::array<long long, 3> dims{};
   for (int a = 0; a < 3; ++a) {
     const double d = parseNumber(path, "DimSize", dimWords[static_cast<std::size_t>(a)]);
-    if (d != std::floor(d)) {
+    if (d != std::floor(d) || d < 1.0 || d > 2147483647.0) {
       throw InputError(path + ": DimSize: '" + dimWords[static_cast<std::size_t>(a)] +
-                       "' is not an integer");
+                       "' is not a whole number from 1 to 2147483647");
     }
     dims[static_cast<std::size_t>(a)] = static_cast<long long>(d);
   }
@@ -196,6 +199,21 @@ void readMetaData(const MetaHeader& h, std::size_t bytes, Volume& v, LoadControl
   if (ec) {
     throw InputError(path + ": ElementDataFile: '" + dataPath +
                      "' cannot be read: " + ec.message());
+  }
+  if (h.has("BinaryData") && !h.flag("BinaryData")) {
+    throw InputError(path + ": BinaryData = False (voxels as text) is not supported");
+  }
+  // HeaderSize: bytes to skip before the voxels (-1: the voxels end the file).
+  if (h.has("HeaderSize")) {
+    const double skip = parseNumber(path, "HeaderSize", h.field("HeaderSize"));
+    if (skip == -1.0 && !compressed && total >= bytes) {
+      offset = static_cast<std::size_t>(total) - bytes;
+    } else if (skip >= 0.0 && skip == std::floor(skip) && skip <= static_cast<double>(total)) {
+      offset += static_cast<std::size_t>(skip);
+    } else {
+      throw InputError(path + ": HeaderSize: '" + h.field("HeaderSize") +
+                       "' is not -1 or a byte count within " + dataPath);
+    }
   }
   if (total < offset) {
     throw InputError(dataPath + ": truncated data: no bytes after the header");

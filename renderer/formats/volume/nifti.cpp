@@ -2,6 +2,7 @@
 #include "renderer/formats/volume/readers.h"
 
 #include <nifti/nifti2_io.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <array>
@@ -61,10 +62,52 @@ void readNiftiOrientation(const nifti_image& h, Volume& v) {
   v.orientation = std::string("RAS->LPS from NIfTI ") + which;
 }
 
+/// Checks the header's vox_offset before nifticlib converts it to an integer (Inf or 1e30 there
+/// is undefined behaviour): the first 540 bytes, through zlib (plain or gzip).
+void checkNiftiVoxOffset(const std::string& path) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    return;  // nifticlib says why
+  }
+  unsigned char hdr[540] = {};
+  const int n = gzread(f, hdr, sizeof hdr);
+  gzclose(f);
+  if (n < 348) {
+    return;
+  }
+  std::int32_t sizeofHdr = 0;
+  std::memcpy(&sizeofHdr, hdr, 4);
+  const bool swapped = sizeofHdr != 348 && sizeofHdr != 540;
+  auto get = [&](int at, int width) {
+    unsigned char b[8] = {};
+    std::memcpy(b, hdr + at, static_cast<std::size_t>(width));
+    if (swapped) {
+      std::reverse(b, b + width);
+    }
+    if (width == 4) {
+      float v = 0;
+      std::memcpy(&v, b, 4);
+      return static_cast<double>(v);
+    }
+    double v = 0;
+    std::memcpy(&v, b, 8);
+    return v;
+  };
+  const bool two = sizeofHdr == 540 || sizeofHdr == 0x1c020000;
+  if (two && n < 540) {
+    return;
+  }
+  const double offset = two ? get(168, 8) : get(108, 4);
+  if (!std::isfinite(offset) || offset < 0.0 || offset > 1e15) {
+    throw InputError(path + ": vox_offset: " + numberText(offset) + " is not a byte offset");
+  }
+}
+
 }  // namespace
 
 Volume loadNifti(const std::string& path, LoadControl* control) {
   reportProgress(control, 0.0);
+  checkNiftiVoxOffset(path);
   // Header first: sizes are checked before nifticlib allocates the data.
   std::unique_ptr<nifti_image, void (*)(nifti_image*)> header(nifti_image_read(path.c_str(), 0),
                                                               nifti_image_free);
@@ -123,6 +166,10 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
                        std::to_string(h.iname_offset) + ", the file has " + std::to_string(size));
     }
   }
+  if (h.iname != nullptr && !fs::exists(h.iname)) {
+    throw InputError(path + ": its data file " + std::string(h.iname) +
+                     " is missing (a .hdr needs the .img beside it)");
+  }
   reportProgress(control, 0.05);
   if (nifti_image_load(header.get()) != 0 || h.data == nullptr) {
     throw InputError(path + ": cannot read the voxel data (truncated or corrupt file)");
@@ -136,6 +183,10 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   readNiftiOrientation(h, v);
   // scl_slope = 0 means "no scaling" in the NIfTI standard.
   if (std::isfinite(h.scl_slope) && h.scl_slope != 0.0) {
+    if (std::abs(h.scl_slope) > 1e30 || std::abs(h.scl_inter) > 1e30) {
+      throw InputError(path + ": scl_slope " + numberText(h.scl_slope) + " / scl_inter " +
+                       numberText(h.scl_inter) + " are out of range (|value| <= 1e30)");
+    }
     v.slope = h.scl_slope;
     v.intercept = std::isfinite(h.scl_inter) ? h.scl_inter : 0.0;
   }

@@ -131,9 +131,9 @@ std::vector<glm::dvec3> parseSpaceDirections(const std::string& path, const std:
                        s.substr(pos + 1, end - pos - 1) + ")'");
     }
     for (int a = 0; a < 3; ++a) {
-      if (!parseDouble(w[static_cast<std::size_t>(a)], d[a])) {
+      if (!parseDouble(w[static_cast<std::size_t>(a)], d[a]) || !std::isfinite(d[a])) {
         throw InputError(path + ": space directions: '" + w[static_cast<std::size_t>(a)] +
-                         "' is not a number");
+                         "' is not a finite number");
       }
     }
     dirs.push_back(d);

@@ -86,11 +86,11 @@ std::vector<long long> npyShape(const std::string& header, const std::string& wh
   shapeText.erase(std::remove(shapeText.begin(), shapeText.end(), ')'), shapeText.end());
   std::vector<long long> shape;
   for (const auto& w : splitWords(shapeText)) {
-    try {
-      shape.push_back(std::stoll(w));
-    } catch (const std::exception&) {
-      throw InputError(what + ": shape: '" + w + "' is not an integer");
+    long long n = 0;
+    if (!parseLongLong(w, n) || n < 0) {  // the whole word: "8.5" is not 8
+      throw InputError(what + ": shape: '" + w + "' is not a whole number");
     }
+    shape.push_back(n);
   }
   if (shape.size() != 3) {
     throw InputError(what + ": shape: " + std::to_string(shape.size()) +
