@@ -20,6 +20,7 @@ struct GuiOptions {
   std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
   bool restore = false;   ///< restore a crashed session's autosave without asking
+  double soak = 0.0;      ///< random edits for this many seconds, then exit (scripts/soak)
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

@@ -43,6 +43,7 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
     throwAtFrame_ = std::atoi(t);
   }
   crashed_ = findCrashedSession();
+  soakSeconds_ = options_.soak;
   if (options_.screenshot.empty() || options_.remember) {
     autosave_.emplace(autosavePath(static_cast<long>(::getpid())), 1.0);
   }
@@ -380,6 +381,7 @@ void App::frame() {
     pendingDrop_.clear();
   }
   pollLoad();
+  soakStep();
   buildUi();
   renderView();
   autosave();

@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,10 @@ class App {
   void drawPopups();
   void onDialogChosen(const std::string& chosen);
 
+  // gui_soak.cpp (scripts/soak)
+  void soakStep();
+  void soakEditTf();
+
   // gui_view.cpp
   void handleViewInput();
   void renderView();
@@ -137,6 +142,14 @@ class App {
   double lastSnapshot_ = -1.0;
   bool autosaveFailed_ = false;
   std::optional<CrashedSession> crashed_;  ///< offered for restore at the start
+  double soakSeconds_ = 0.0;               ///< --soak: random edits for this long, then exit
+  double soakStart_ = -1.0;
+  double soakLastLoad_ = 0.0;
+  std::mt19937 soakRng_{12345};
+  std::vector<std::string> soakVolumes_;
+  long soakActions_ = 0;
+  long soakLoads_ = 0;
+  long soakGlErrors_ = 0;
   bool showRestore_ = false;
   std::filesystem::path restoringFrom_;  ///< deleted once its volume has landed
   std::string pendingSceneSpec_;

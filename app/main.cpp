@@ -198,6 +198,9 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_flag("--restore", o.restore,
                "Restore the autosave of a session that ended without closing (a crash), without "
                "asking");
+  cli.add_option("--soak", o.soak,
+                 "Edit at random (TF, switches, camera, loads) for this many seconds, count GL "
+                 "errors, exit (scripts/soak)");
   cli.add_option("--frame-log", o.frameLog,
                  "Write each frame's time and state to this file (for measurements)");
   try {

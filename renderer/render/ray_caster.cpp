@@ -114,9 +114,10 @@ VolumeTexture makeVolumeTexture(const Volume& volume) {
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
   for (int a = 0; a < 3; ++a) {
     if (volume.dims[static_cast<std::size_t>(a)] > maxSize) {
-      throw Error(volume.source + ": dimension " +
-                  std::to_string(volume.dims[static_cast<std::size_t>(a)]) +
-                  " exceeds this GL's 3D texture limit of " + std::to_string(maxSize));
+      throw InputError(volume.source + ": dimension " +
+                       std::to_string(volume.dims[static_cast<std::size_t>(a)]) +
+                       " exceeds this GL's 3D texture limit of " + std::to_string(maxSize) +
+                       " voxels (crop or downsample it; bricked volumes are not there yet)");
     }
   }
   GLenum internal = GL_R8;
@@ -161,8 +162,9 @@ VolumeTexture makeVolumeTexture(const Volume& volume) {
   }
   const std::string err = gl::pendingErrors();
   if (!err.empty()) {
-    throw Error(volume.source + ": volume upload failed (" + err +
-                "); is it too large for the GPU?");
+    throw InputError(volume.source + ": volume upload failed (" + err +
+                     "): " + std::to_string(volume.byteSize() >> 20) +
+                     " MiB may be more than the GPU can hold");
   }
   // Done before returning: another context that shares this texture may use it at once.
   glFinish();

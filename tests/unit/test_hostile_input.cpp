@@ -243,6 +243,21 @@ TEST(HostileInput, SlicerVpWithEmptyCurvesIsRefusedNotTheDefault) {
       "scalarOpacity: expected a count");
 }
 
+TEST(HostileInput, ClaimsOfGigabytesInTinyFilesAreRefusedBeforeAllocating) {
+  const fs::path dir = test::scratchDir();
+  const fs::path kept = fs::path(TFS_SOURCE_DIR) / "tests" / "fuzz" / "regressions";
+  // A 69-byte PNG whose header claims 65535 x 65535 (4 GiB of pixels).
+  fs::create_directories(dir / "stack");
+  fs::copy_file(kept / "png-stack" / "claims-65535-squared.png", dir / "stack" / "big.png");
+  expectContains(messageOf<InputError>([&] { loadVolume((dir / "stack").string()); }),
+                 "claims 65535x65535 (4294836225 bytes), more than its 69 bytes can hold");
+  // A 300-byte .npz whose zip directory claims a 3.75 GiB member: read as it comes, and found
+  // short, not allocated up front.
+  fs::copy_file(kept / "npz" / "directory-claims-4-gib.npz", dir / "claim.npz");
+  expectContains(messageOf<InputError>([&] { loadVolume((dir / "claim.npz").string()); }),
+                 "claim.npz");
+}
+
 // --- DICOM: GDCM aborts on some corrupt files; they are read in a child process -----------------
 
 namespace dicom {

@@ -194,6 +194,9 @@ DicomSlice readDicomSlice(const std::string& path) {
   if (img.GetBufferLength() < bytes) {
     throw InputError(path + ": truncated pixel data");
   }
+  checkPlausibleSize(path, img.GetBufferLength(),
+                     std::to_string(s.dims[0]) + "x" + std::to_string(s.dims[1]) + "x" +
+                         std::to_string(s.dims[2]) + " voxels");
   s.pixels.resize(img.GetBufferLength());
   if (!img.GetBuffer(s.pixels.data())) {
     throw InputError(path + ": cannot decode the pixel data (unsupported transfer syntax?)");

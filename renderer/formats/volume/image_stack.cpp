@@ -127,6 +127,8 @@ Volume loadImageStack(const std::string& pathOrGlob, LoadControl* control) {
       checkedVolumeBytes({width, height, 1}, voxelSize(format.type), where);
       sliceBytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
                    voxelSize(format.type);
+      detail::checkPlausibleSize(where, sliceBytes,
+                                 std::to_string(width) + "x" + std::to_string(height));
     } else if (spec.width != width || spec.height != height || formatOf(spec).type != format.type) {
       throw InputError(where + ": " + std::to_string(spec.width) + "x" +
                        std::to_string(spec.height) + " " + spec.format.c_str() +

@@ -177,6 +177,27 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
   }
 }
 
+void checkPlausibleSize(const std::string& path, std::size_t bytes, const std::string& what) {
+  std::string file = path;
+  std::error_code ec;
+  while (!file.empty() && !std::filesystem::is_regular_file(file, ec)) {
+    const std::size_t space = file.rfind(' ');
+    if (space == std::string::npos) {
+      return;  // not a file we can measure
+    }
+    file.resize(space);
+  }
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec) {
+    return;
+  }
+  constexpr std::uintmax_t kMaxRatio = 4096;
+  if (bytes > size * kMaxRatio + (std::uintmax_t{1} << 20)) {
+    throw InputError(path + ": claims " + what + " (" + std::to_string(bytes) +
+                     " bytes), more than its " + std::to_string(size) + " bytes can hold");
+  }
+}
+
 double parseNumber(const std::string& path, const std::string& field, const std::string& text) {
   try {
     std::size_t used = 0;

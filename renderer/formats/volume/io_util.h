@@ -45,6 +45,12 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
                  std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
                  const char* kind);
 
+/// Refuses a header's claim of `bytes` of pixels that the file at `path` cannot hold even
+/// compressed (more than 4096 times its size, beyond what deflate, LZW or JPEG reach): InputError
+/// "PATH: claims WHAT (N bytes), more than its M bytes can hold". `path` may carry a suffix
+/// (" page 2"); the file is the part before it that exists.
+void checkPlausibleSize(const std::string& path, std::size_t bytes, const std::string& what);
+
 /// Parses `text` as a finite number; throws InputError "PATH: FIELD: 'TEXT' is not a number".
 double parseNumber(const std::string& path, const std::string& field, const std::string& text);
 

@@ -217,17 +217,23 @@ Volume loadNpz(const std::string& path, LoadControl* control) {
   if (!file) {
     throw InputError(path + ": " + member + ": cannot open (" + zip_strerror(archive.get()) + ")");
   }
-  std::vector<std::uint8_t> data(st.size);
+  // The buffer grows with the data read, never to the directory's claim before the member has
+  // shown it holds that much (a 300-byte archive may claim 4 GiB).
+  const std::size_t size = st.size;
+  std::vector<std::uint8_t> data;
   std::size_t done = 0;
-  while (done < data.size()) {
+  while (done < size) {
+    if (done == data.size()) {
+      data.resize(std::min(size, done + std::max<std::size_t>(8u << 20, done)));
+    }
     const zip_int64_t got = zip_fread(file.get(), data.data() + done,
                                       std::min<std::size_t>(data.size() - done, 8u << 20));
     if (got <= 0) {
-      throw InputError(path + ": " + member + ": corrupt compressed data after " +
-                       std::to_string(done) + " of " + std::to_string(data.size()) + " bytes");
+      throw InputError(path + ": " + member + ": truncated or corrupt data after " +
+                       std::to_string(done) + " of " + std::to_string(size) + " bytes");
     }
     done += static_cast<std::size_t>(got);
-    reportProgress(control, 0.9 * static_cast<double>(done) / static_cast<double>(data.size()));
+    reportProgress(control, 0.9 * static_cast<double>(done) / static_cast<double>(size));
   }
   Volume v = parseNpy(data.data(), data.size(), path + ": " + member, control);
   v.source = path;
