@@ -258,6 +258,17 @@ TEST(HostileInput, ClaimsOfGigabytesInTinyFilesAreRefusedBeforeAllocating) {
                  "claim.npz");
 }
 
+TEST(HostileInput, TextHeadersOverBinaryZerosEndAtABoundedLine) {
+  const fs::path dir = test::scratchDir();
+  const std::string zeros(1 << 20, '\0');  // what /dev/zero copied into a file looks like
+  test::writeText(dir / "zeros.mha", zeros);
+  expectContains(messageOf<InputError>([&] { loadVolume((dir / "zeros.mha").string()); }),
+                 "not a text header");
+  test::writeText(dir / "zeros.nrrd", "NRRD0004\n" + zeros);
+  expectContains(messageOf<InputError>([&] { loadVolume((dir / "zeros.nrrd").string()); }),
+                 "not a text header");
+}
+
 // --- DICOM: GDCM aborts on some corrupt files; they are read in a child process -----------------
 
 namespace dicom {

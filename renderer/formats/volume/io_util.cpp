@@ -177,6 +177,23 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
   }
 }
 
+bool readHeaderLine(std::istream& in, std::string& line, const std::string& path) {
+  constexpr std::size_t kMaxLine = 64 * 1024;
+  line.clear();
+  std::istream::int_type c = 0;
+  while ((c = in.get()) != std::istream::traits_type::eof()) {
+    if (c == '\n') {
+      return true;
+    }
+    if (line.size() == kMaxLine) {
+      throw InputError(path + ": a header line longer than " + std::to_string(kMaxLine) +
+                       " bytes: not a text header (binary data or a damaged file?)");
+    }
+    line.push_back(static_cast<char>(c));
+  }
+  return !line.empty();
+}
+
 void checkPlausibleSize(const std::string& path, std::size_t bytes, const std::string& what) {
   std::string file = path;
   std::error_code ec;

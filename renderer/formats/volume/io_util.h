@@ -45,6 +45,11 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
                  std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
                  const char* kind);
 
+/// std::getline for text headers, with a bound: a line longer than 64 KiB (a binary file, or
+/// zeros, where a header was expected) throws InputError naming `path` instead of growing the
+/// buffer without end. False at the end of the stream.
+bool readHeaderLine(std::istream& in, std::string& line, const std::string& path);
+
 /// Refuses a header's claim of `bytes` of pixels that the file at `path` cannot hold even
 /// compressed (more than 4096 times its size, beyond what deflate, LZW or JPEG reach): InputError
 /// "PATH: claims WHAT (N bytes), more than its M bytes can hold". `path` may carry a suffix

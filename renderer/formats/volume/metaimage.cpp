@@ -55,7 +55,7 @@ MetaHeader readMetaHeader(const std::string& path) {
   h.path = path;
   std::string line;
   int lineNo = 0;
-  while (std::getline(in, line)) {
+  while (readHeaderLine(in, line, path)) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') {
       line.pop_back();

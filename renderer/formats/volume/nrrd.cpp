@@ -77,13 +77,13 @@ NrrdHeader readNrrdHeader(const std::string& path) {
     throw InputError(path + ": cannot open file");
   }
   std::string line;
-  if (!std::getline(in, line) || line.rfind("NRRD000", 0) != 0) {
+  if (!readHeaderLine(in, line, path) || line.rfind("NRRD000", 0) != 0) {
     throw InputError(path + ": not a NRRD file (missing the NRRD000X magic line)");
   }
   NrrdHeader h;
   h.path = path;
   int lineNo = 1;
-  while (std::getline(in, line)) {
+  while (readHeaderLine(in, line, path)) {
     ++lineNo;
     if (!line.empty() && line.back() == '\r') {
       line.pop_back();
