@@ -1,7 +1,12 @@
 // Hostile input (issue "Robustness"): what must be refused with a clear error naming the file,
 // never block, never allocate what a header claims. One test per kind; later loaders follow it.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <cstdint>
 #include <cstring>
@@ -172,6 +177,11 @@ std::string niftiWith(int at, float value) {
   return h + std::string(8, '\x05');
 }
 
+std::string spacedNrrd(const std::string& spacings) {
+  return "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nspacings: " + spacings +
+         "\nencoding: raw\n\n12345678";
+}
+
 TEST(HostileInput, HeaderFieldsOutOfRangeAreNamed) {
   const fs::path dir = test::scratchDir();
   const std::string mha = "ObjectType = Image\nNDims = 3\nElementType = MET_UCHAR\n";
@@ -194,6 +204,9 @@ TEST(HostileInput, HeaderFieldsOutOfRangeAreNamed) {
        "space directions: 'nan' is not a finite number"},
       {"shape.npy", npy + std::string(128 - npy.size() - 1, ' ') + "\n" + std::string(9, '\0'),
        "shape: '8.5' is not a whole number"},
+      {"tiny.nrrd", spacedNrrd("1e-40 1 1"), "spacing 1e-40 x 1 x 1: each must lie in [1e-9, 1e9]"},
+      {"huge.nrrd", spacedNrrd("1e39 1 1"), "spacing 1e+39 x 1 x 1"},
+      {"ratio.nrrd", spacedNrrd("1 1 1e30"), "at most 1e5 times the smallest"},
       {"offset.nii", niftiWith(108, std::numeric_limits<float>::infinity()),
        "vox_offset: inf is not a byte offset"},
       {"slope.nii", niftiWith(112, 1e38f), "scl_slope 1e+38 / scl_inter 0 are out of range"},
@@ -267,6 +280,42 @@ TEST(HostileInput, TextHeadersOverBinaryZerosEndAtABoundedLine) {
   test::writeText(dir / "zeros.nrrd", "NRRD0004\n" + zeros);
   expectContains(messageOf<InputError>([&] { loadVolume((dir / "zeros.nrrd").string()); }),
                  "not a text header");
+}
+
+TEST(HostileInput, AFullDiskLeavesTheOldFileIntactAndSaysSo) {
+  // A full disk, simulated: in a child process, files may not grow past 64 bytes (RLIMIT_FSIZE;
+  // the write fails with EFBIG, SIGXFSZ ignored). Every save there must fail with a message and
+  // leave the previous file as it was, with no temporary file behind.
+  const fs::path dir = test::scratchDir();
+  const fs::path target = dir / "preset.json";
+  const std::string old = "{\"old\": true}";
+  test::writeText(target, old);
+  TransferFunction tf = loadPreset(fs::path(TFS_SOURCE_DIR) / "resources/presets/ct-bone.json");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{64, 64};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 0;
+    try {
+      savePreset(tf, target.string());
+      code = 1;  // it claimed success
+    } catch (const Error& e) {
+      code = std::string(e.what()).find("preset.json: cannot write") != std::string::npos ? 0 : 2;
+    }
+    _exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: the save claimed success; 2: the message lacks the file";
+  EXPECT_EQ(test::readText(target), old);
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) {
+    ++files;
+  }
+  EXPECT_EQ(files, 1) << "a temporary file was left behind";
 }
 
 // --- DICOM: GDCM aborts on some corrupt files; they are read in a child process -----------------

@@ -171,7 +171,23 @@ std::string volumeFormatSummary() {
          "; synthetic:marschner-lobb[:N], synthetic:sphere[:N], synthetic:constant:NX,NY,NZ:V";
 }
 
-Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
+namespace {
+
+/// Spacings the renderer can march: each in [1e-9, 1e9] and the largest at most 1e5 times the
+/// smallest (a step is in units of the smallest, so 1e-40 next to 1 would mean 1e40 samples).
+Volume checkedSpacing(Volume v) {
+  const double lo = std::min({v.spacing.x, v.spacing.y, v.spacing.z});
+  const double hi = std::max({v.spacing.x, v.spacing.y, v.spacing.z});
+  if (!(lo >= 1e-9) || !(hi <= 1e9) || !(hi <= 1e5 * lo)) {
+    throw InputError(v.source + ": spacing " + detail::numberText(v.spacing.x) + " x " +
+                     detail::numberText(v.spacing.y) + " x " + detail::numberText(v.spacing.z) +
+                     ": each must lie in [1e-9, 1e9] and the largest be at most 1e5 times the "
+                     "smallest");
+  }
+  return v;
+}
+
+Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
                   LoadControl* control) {
   if (spec.rfind("synthetic:", 0) == 0) {
     return makeSynthetic(spec);
@@ -200,6 +216,13 @@ Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
     throw InputError(spec + ": " + format->refusal);
   }
   return format->reader(spec, control);
+}
+
+}  // namespace
+
+Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
+                  LoadControl* control) {
+  return checkedSpacing(readVolume(spec, raw, control));
 }
 
 }  // namespace tfs
