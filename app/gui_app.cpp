@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 #include <imgui_internal.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -211,6 +212,9 @@ void App::pollLoad() {
   volumeSpec_ = spec;
   volumeRaw_ = loaded->raw;
   histogram_ = std::move(loaded->histogram);
+  // The previous volume was freed on this thread, its data allocated on the loader's: give the
+  // freed pages back, so that a session of many loads does not keep the largest ever loaded.
+  malloc_trim(0);
   if (fromScene) {
     applyScene(*pendingScene_);
   } else if (tfIsDefault_) {

@@ -145,6 +145,7 @@ class App {
   double soakSeconds_ = 0.0;               ///< --soak: random edits for this long, then exit
   double soakStart_ = -1.0;
   double soakLastLoad_ = 0.0;
+  double soakLastReport_ = -1e9;
   std::mt19937 soakRng_{12345};
   std::vector<std::string> soakVolumes_;
   long soakActions_ = 0;

@@ -7,6 +7,8 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -80,6 +82,21 @@ void App::soakStep() {
     ++soakGlErrors_;
     std::cerr << "soak: GL error 0x" << std::hex << e << std::dec << " at frame " << frameCount_
               << "\n";
+  }
+  if (now - soakLastReport_ >= 60.0) {
+    soakLastReport_ = now;
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    long rss = 0;
+    while (std::getline(status, line)) {
+      if (line.rfind("VmRSS:", 0) == 0) {
+        rss = std::atol(line.c_str() + 6);
+      }
+    }
+    std::cout << "soak: t=" << static_cast<int>(now - soakStart_) << " s rss=" << rss / 1024
+              << " MiB shader variants=" << caster_.variantCount() << " loads=" << soakLoads_
+              << "\n"
+              << std::flush;
   }
   if (now - soakStart_ > soakSeconds_) {
     std::cout << "soak: " << soakActions_ << " actions, " << soakLoads_ << " loads, " << frameCount_

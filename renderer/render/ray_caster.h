@@ -79,6 +79,9 @@ class RayCaster {
   /// Data-value domain of the baked table: the volume's value range (widened when it is empty).
   std::array<double, 2> tableDomain() const;
 
+  /// How many shader variants have been built (one per combination of switches in use).
+  std::size_t variantCount() const { return programs_.size(); }
+
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
   void createOccupancyTexture();

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <new>
 
@@ -79,6 +80,11 @@ ChildProcess::ChildProcess(const std::function<void(int)>& body) {
     if (errors_ != nullptr) {
       ::dup2(::fileno(errors_), STDERR_FILENO);
     }
+    // The library's abort ends the child at once: no inherited crash handler (a fuzzer's, which
+    // would report the child's death as its own) runs here.
+    for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) {
+      std::signal(sig, SIG_DFL);
+    }
     body(fds[1]);
     ::_exit(0);
   }
@@ -102,6 +108,14 @@ std::string ChildProcess::finish() {
   while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   pid_ = -1;
+  // A sanitizer's report from the child is a bug of ours (our code runs there too): passed on as
+  // a crash of this process, so that the sanitizer build and the fuzzer see it.
+  if (const std::string all = errorText();
+      all.find("ERROR: AddressSanitizer") != std::string::npos ||
+      all.find("runtime error:") != std::string::npos) {
+    std::fputs(all.c_str(), stderr);
+    std::abort();
+  }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     std::string fate = "signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
@@ -116,7 +130,7 @@ std::string ChildProcess::finish() {
   return {};
 }
 
-std::string ChildProcess::lastErrorLine() {
+std::string ChildProcess::errorText() {
   if (errors_ == nullptr) {
     return {};
   }
@@ -126,11 +140,15 @@ std::string ChildProcess::lastErrorLine() {
   std::size_t n = 0;
   while ((n = std::fread(buf, 1, sizeof buf, errors_)) > 0) {
     text.append(buf, n);
-    if (text.size() > 65536) {
-      text.erase(0, text.size() - 4096);
+    if (text.size() > (1u << 20)) {
+      text.erase(0, text.size() - 65536);
     }
   }
-  text = trim(text);
+  return text;
+}
+
+std::string ChildProcess::lastErrorLine() {
+  std::string text = trim(errorText());
   const std::size_t nl = text.rfind('\n');
   std::string line = nl == std::string::npos ? text : text.substr(nl + 1);
   if (const std::size_t at = line.find("Assertion"); at != std::string::npos) {

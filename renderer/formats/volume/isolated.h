@@ -38,6 +38,7 @@ class ChildProcess {
   std::string finish();
 
  private:
+  std::string errorText();  ///< what the child wrote on stderr (its last MiB)
   std::string lastErrorLine();
 
   pid_t pid_ = -1;
