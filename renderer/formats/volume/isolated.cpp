@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <sstream>
 
 #include "renderer/core/error.h"
 #include "renderer/core/text_util.h"
@@ -61,6 +62,33 @@ bool readString(int fd, std::string& s, std::uint64_t limit) {
   return readAll(fd, s.data(), n);
 }
 
+namespace {
+/// Whether a sanitizer report in `text` names our sources (renderer/) in its error line (UBSan)
+/// or in its first three stack frames (ASan).
+bool sanitizerBlamesUs(const std::string& text) {
+  auto ours = [](const std::string& line) { return line.find("/renderer/") != std::string::npos; };
+  std::istringstream in(text);
+  std::string line;
+  int frames = -1;  // counting frames after an ASan error line
+  while (std::getline(in, line)) {
+    if (line.find("runtime error:") != std::string::npos && ours(line)) {
+      return true;
+    }
+    if (line.find("ERROR: AddressSanitizer") != std::string::npos) {
+      frames = 0;
+    } else if (frames >= 0 && line.find("    #") == 0) {
+      if (ours(line)) {
+        return true;
+      }
+      if (++frames == 3) {
+        frames = -1;
+      }
+    }
+  }
+  return false;
+}
+}  // namespace
+
 ChildProcess::ChildProcess(const std::function<void(int)>& body) {
   int fds[2];
   if (::pipe(fds) != 0) {
@@ -108,11 +136,11 @@ std::string ChildProcess::finish() {
   while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
   pid_ = -1;
-  // A sanitizer's report from the child is a bug of ours (our code runs there too): passed on as
-  // a crash of this process, so that the sanitizer build and the fuzzer see it.
-  if (const std::string all = errorText();
-      all.find("ERROR: AddressSanitizer") != std::string::npos ||
-      all.find("runtime error:") != std::string::npos) {
+  // A sanitizer's report from the child that points into our own code (it runs there too) is a
+  // bug of ours: passed on as a crash of this process, so that the sanitizer build and the
+  // fuzzer see it. One inside the library (OpenVDB allocating what a file claims) is the kind of
+  // failure the child is there to contain.
+  if (const std::string all = errorText(); sanitizerBlamesUs(all)) {
     std::fputs(all.c_str(), stderr);
     std::abort();
   }
