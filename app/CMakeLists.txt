@@ -5,6 +5,7 @@ target_include_directories(tfs_app_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_app_options PUBLIC tfs_renderer CLI11::CLI11 PRIVATE tfs_warnings)
 
 add_executable(tfstudio main.cpp)
+add_dependencies(tfstudio tfs-reader)  # the isolated reader it runs (renderer/)
 target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings)
 if(TFS_BUILD_GUI)
   # What the GUI remembers and where (a library so that tests reach it).

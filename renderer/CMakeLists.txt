@@ -45,3 +45,11 @@ tfs_embed_resources(TARGET tfs_renderer NAMESPACE tfs FILES
   ${PROJECT_SOURCE_DIR}/resources/shaders/fullscreen.vert
   ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
   ${TFS_PRESET_FILES})
+
+# The isolated reader (formats/volume/isolated.h): GDCM and OpenVDB run in this helper, exec'd
+# for each load, so that an abort inside them ends it and not the app. Found beside the
+# executable (install it there), through $TFS_READER, or in this build tree.
+add_executable(tfs-reader formats/volume/reader_main.cpp)
+target_link_libraries(tfs-reader PRIVATE tfs_renderer tfs_warnings)
+target_compile_definitions(tfs_renderer PRIVATE
+  TFS_READER_BUILD_PATH="${CMAKE_CURRENT_BINARY_DIR}/tfs-reader")

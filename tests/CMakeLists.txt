@@ -32,6 +32,7 @@ target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_test
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tfs_unit_tests tfs-reader)
 gtest_discover_tests(tfs_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(tfs_gl_tests
@@ -81,6 +82,7 @@ target_link_libraries(tfs_peer_export PRIVATE tfs_renderer tfs_warnings)
 # Fuzz targets (tests/fuzz): the replay build runs every kept finding and seed once, as a test;
 # with TFS_FUZZ (clang) the same source is the libFuzzer binary scripts/fuzz runs.
 add_executable(tfs_fuzz_replay fuzz/fuzz_targets.cpp)
+add_dependencies(tfs_fuzz_replay tfs-reader)
 target_link_libraries(tfs_fuzz_replay PRIVATE tfs_renderer tfs_warnings)
 file(GLOB TFS_FUZZ_INPUT_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/*
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*)

@@ -221,7 +221,13 @@ struct WireSlice {
   int type;
 };
 
-void sendSlices(int fd, const std::vector<std::string>& files, std::size_t from) {
+}  // namespace
+
+void detail::sendDicomSlices(int fd, const std::vector<std::string>& files, std::size_t from) {
+  // GDCM reports every oddity of a file it can still read on stderr (a million lines for some);
+  // errors come back to us anyway.
+  gdcm::Trace::WarningOff();
+  gdcm::Trace::DebugOff();
   for (std::size_t i = from; i < files.size(); ++i) {
     char status = 0;
     std::string error;
@@ -257,6 +263,8 @@ void sendSlices(int fd, const std::vector<std::string>& files, std::size_t from)
     writeAll(fd, s.pixels.data(), s.pixels.size());
   }
 }
+
+namespace {
 
 /// The next file's result from the child: true with `slice` or `error` set; false when it died.
 bool receiveSlice(int fd, const std::string& path, DicomSlice& slice, std::string& error) {
@@ -294,7 +302,9 @@ void readDicomFiles(const std::vector<std::string>& files, LoadControl* control,
                     OnError&& onError) {
   std::size_t i = 0;
   while (i < files.size()) {
-    ChildProcess reader([&files, i](int fd) { sendSlices(fd, files, i); });
+    std::vector<std::string> args = {"dicom", std::to_string(i)};
+    args.insert(args.end(), files.begin(), files.end());
+    ChildProcess reader(args, [&files, i](int fd) { sendDicomSlices(fd, files, i); });
     for (; i < files.size(); ++i) {
       DicomSlice s;
       std::string error;

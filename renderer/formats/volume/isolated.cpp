@@ -3,10 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <new>
 #include <sstream>
 
@@ -66,7 +68,12 @@ namespace {
 /// Whether a sanitizer report in `text` names our sources (renderer/) in its error line (UBSan)
 /// or in its first three stack frames (ASan).
 bool sanitizerBlamesUs(const std::string& text) {
-  auto ours = [](const std::string& line) { return line.find("/renderer/") != std::string::npos; };
+  // A source location of ours ("/renderer/....cpp:12:3"), not a binary's path in the frame.
+  auto ours = [](const std::string& line) {
+    const std::size_t at = line.find("/renderer/");
+    return at != std::string::npos && (line.find(".cpp:", at) != std::string::npos ||
+                                       line.find(".h:", at) != std::string::npos);
+  };
   std::istringstream in(text);
   std::string line;
   int frames = -1;  // counting frames after an ASan error line
@@ -89,7 +96,39 @@ bool sanitizerBlamesUs(const std::string& text) {
 }
 }  // namespace
 
-ChildProcess::ChildProcess(const std::function<void(int)>& body) {
+std::string readerHelperPath() {
+  std::error_code ec;
+  if (const char* env = std::getenv("TFS_READER"); env != nullptr && *env != '\0') {
+    return std::filesystem::is_regular_file(env, ec) ? env : "";
+  }
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto beside = self.parent_path() / "tfs-reader";
+    if (std::filesystem::is_regular_file(beside, ec)) {
+      return beside.string();
+    }
+  }
+#ifdef TFS_READER_BUILD_PATH
+  if (std::filesystem::is_regular_file(TFS_READER_BUILD_PATH, ec)) {
+    return TFS_READER_BUILD_PATH;
+  }
+#endif
+  return {};
+}
+
+ChildProcess::ChildProcess(const std::vector<std::string>& helperArgs,
+                           const std::function<void(int)>& body) {
+  // Everything the child needs is prepared before the fork: after it, only exec (or the body).
+  const std::string helper = readerHelperPath();
+  std::vector<std::string> args;
+  args.push_back(helper);
+  args.insert(args.end(), helperArgs.begin(), helperArgs.end());
+  std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
+  for (auto& a : args) {
+    argv.push_back(a.data());
+  }
+  argv.push_back(nullptr);
   int fds[2];
   if (::pipe(fds) != 0) {
     throw Error(std::string("cannot start a reader process: ") + std::strerror(errno));
@@ -112,6 +151,12 @@ ChildProcess::ChildProcess(const std::function<void(int)>& body) {
     // would report the child's death as its own) runs here.
     for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGILL, SIGFPE}) {
       std::signal(sig, SIG_DFL);
+    }
+    if (!helper.empty()) {
+      ::dup2(fds[1], STDOUT_FILENO);
+      ::close(fds[1]);
+      ::execv(helper.c_str(), argv.data());
+      ::_exit(4);  // exec failed
     }
     body(fds[1]);
     ::_exit(0);
@@ -162,16 +207,12 @@ std::string ChildProcess::errorText() {
   if (errors_ == nullptr) {
     return {};
   }
-  std::string text;
-  std::rewind(errors_);
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, errors_)) > 0) {
-    text.append(buf, n);
-    if (text.size() > (1u << 20)) {
-      text.erase(0, text.size() - 65536);
-    }
-  }
+  // Its last 64 KiB: the report or assertion is at the end.
+  std::fseek(errors_, 0, SEEK_END);
+  const long size = std::ftell(errors_);
+  std::fseek(errors_, std::max(0L, size - 65536L), SEEK_SET);
+  std::string text(static_cast<std::size_t>(std::min(size, 65536L)), '\0');
+  text.resize(std::fread(text.data(), 1, text.size(), errors_));
   return text;
 }
 
@@ -267,28 +308,49 @@ bool receiveVolume(int fd, Volume& v) {
 
 }  // namespace
 
+void sendVolumeResult(int fd, const std::string& path, const std::function<Volume()>& read) {
+  char status = 0;
+  Volume v;
+  std::string error;
+  try {
+    v = read();
+  } catch (const std::bad_alloc&) {
+    status = 1;
+    error = path + ": out of memory reading it";
+  } catch (const std::exception& e) {
+    status = 1;
+    error = e.what();
+  }
+  writeAll(fd, &status, 1);
+  if (status != 0) {
+    writeString(fd, error);
+  } else {
+    sendVolume(fd, v);
+  }
+}
+
+int readerHelperMain(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() >= 3 && args[0] == "dicom") {
+    const auto from = static_cast<std::size_t>(std::strtoull(args[1].c_str(), nullptr, 10));
+    sendDicomSlices(STDOUT_FILENO, std::vector<std::string>(args.begin() + 2, args.end()), from);
+    return 0;
+  }
+  if (args.size() == 2 && args[0] == "vdb") {
+    sendVolumeResult(STDOUT_FILENO, args[1], [&] { return readOpenVdbInProcess(args[1]); });
+    return 0;
+  }
+  std::fputs(
+      "usage: tfs-reader dicom FROM FILE... | tfs-reader vdb FILE (TF Studio's isolated "
+      "reader; it writes to a pipe)\n",
+      stderr);
+  return 2;
+}
+
 Volume readVolumeIsolated(const std::string& path, const char* library,
+                          const std::vector<std::string>& helperArgs,
                           const std::function<Volume()>& read, LoadControl* control) {
-  ChildProcess child([&](int fd) {
-    char status = 0;
-    Volume v;
-    std::string error;
-    try {
-      v = read();
-    } catch (const std::bad_alloc&) {
-      status = 1;
-      error = path + ": out of memory reading it";
-    } catch (const std::exception& e) {
-      status = 1;
-      error = e.what();
-    }
-    writeAll(fd, &status, 1);
-    if (status != 0) {
-      writeString(fd, error);
-    } else {
-      sendVolume(fd, v);
-    }
-  });
+  ChildProcess child(helperArgs, [&](int fd) { sendVolumeResult(fd, path, read); });
   reportProgress(control, 0.1);
   char status = 0;
   Volume v;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "renderer/formats/volume/volume_loader.h"
 
@@ -22,11 +23,14 @@ bool readAll(int fd, void* data, std::size_t n);
 void writeString(int fd, const std::string& s);
 bool readString(int fd, std::string& s, std::uint64_t limit);
 
-/// A forked child running `body(fd)` (fd: the pipe's write end), then _exit(0). The destructor
-/// kills it when it still runs (a cancelled load).
+/// A child process whose output comes through a pipe. It runs the reader helper (`tfs-reader
+/// ARGS...`, writing to its stdout) in a fresh process: exec'd, so that it inherits no threads and
+/// no locks they held (OpenImageIO's and TBB's pools would deadlock a plain fork). Without the
+/// helper (not found) it runs `body(fd)` in the forked copy instead. The destructor kills it
+/// when it still runs (a cancelled load).
 class ChildProcess {
  public:
-  explicit ChildProcess(const std::function<void(int)>& body);
+  ChildProcess(const std::vector<std::string>& helperArgs, const std::function<void(int)>& body);
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
   ~ChildProcess();
@@ -46,9 +50,23 @@ class ChildProcess {
   std::FILE* errors_ = nullptr;  ///< the child's stderr
 };
 
+/// The reader helper's path: $TFS_READER, else tfs-reader beside this executable, else the build
+/// tree's; "" when none exists.
+std::string readerHelperPath();
+
+/// The helper's main: `tfs-reader dicom FROM FILE...` (DICOM slices from index FROM) or
+/// `tfs-reader vdb FILE`; writes the results to stdout in the pipe format.
+int readerHelperMain(int argc, char** argv);
+
+/// The child bodies, shared by the helper and the fork fallback.
+void sendDicomSlices(int fd, const std::vector<std::string>& files, std::size_t from);
+void sendVolumeResult(int fd, const std::string& path, const std::function<Volume()>& read);
+Volume readOpenVdbInProcess(const std::string& path);
+
 /// Runs `read` in a child process and returns its volume. An InputError there is rethrown here;
 /// a crash becomes InputError "PATH: LIBRARY failed reading it (signal ...: what it said)".
 Volume readVolumeIsolated(const std::string& path, const char* library,
+                          const std::vector<std::string>& helperArgs,
                           const std::function<Volume()>& read, LoadControl* control);
 
 }  // namespace tfs::detail

@@ -22,9 +22,7 @@ namespace tfs {
 namespace fs = std::filesystem;
 using namespace detail;  // NOLINT(google-build-using-namespace): the loaders' own helpers
 
-namespace {
-
-Volume readOpenVdb(const std::string& path) {
+Volume detail::readOpenVdbInProcess(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     throw InputError(path + ": cannot read the OpenVDB file: " + OIIO::geterror());
@@ -67,12 +65,11 @@ Volume readOpenVdb(const std::string& path) {
   return v;
 }
 
-}  // namespace
-
 Volume loadOpenVdb(const std::string& path, LoadControl* control) {
   // OpenVDB asserts (aborts) on some corrupt files: read in a child process (isolated.h).
   return readVolumeIsolated(
-      path, "the OpenVDB library", [&] { return readOpenVdb(path); }, control);
+      path, "the OpenVDB library", {"vdb", path}, [&] { return readOpenVdbInProcess(path); },
+      control);
 }
 
 }  // namespace tfs
