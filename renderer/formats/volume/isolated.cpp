@@ -1,5 +1,6 @@
 #include "renderer/formats/volume/isolated.h"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +16,15 @@
 #include "renderer/core/error.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
+
+// AddressSanitizer (gcc says __SANITIZE_ADDRESS__, clang __has_feature) needs its address space.
+#if defined(__SANITIZE_ADDRESS__)
+#define TFS_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TFS_UNDER_ASAN 1
+#endif
+#endif
 
 namespace tfs::detail {
 
@@ -142,8 +152,25 @@ ChildProcess::ChildProcess(const std::vector<std::string>& helperArgs,
     ::close(fds[1]);
     throw Error(std::string("cannot start a reader process: ") + std::strerror(errno));
   }
+  // The helper's address space is bounded: a small corrupt file must not make a library allocate
+  // gigabytes (OpenVDB took 11 GB and 90 s over a 10 KB mutant). 4 GiB plus 64 times the input,
+  // room for any real volume the input can hold. Not under AddressSanitizer, which reserves
+  // terabytes of address space for its shadow.
+  std::uint64_t inputBytes = 0;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    std::error_code ec;
+    const auto n = std::filesystem::file_size(args[i], ec);
+    inputBytes += ec ? 0 : n;
+  }
+  const std::uint64_t limit = (std::uint64_t{4} << 30) + 64 * inputBytes;
   if (pid_ == 0) {
     ::close(fds[0]);
+#ifndef TFS_UNDER_ASAN
+    const rlimit bound{limit, limit};
+    ::setrlimit(RLIMIT_AS, &bound);
+#else
+    (void)limit;
+#endif
     if (errors_ != nullptr) {
       ::dup2(::fileno(errors_), STDERR_FILENO);
     }

@@ -37,6 +37,11 @@ Volume detail::readOpenVdbInProcess(const std::string& path) {
   const std::array<long long, 3> full{spec.full_width, spec.full_height, spec.full_depth};
   const std::size_t readBytes = checkedVolumeBytes(data, 4, path + " (dense grid of its tiles)");
   const std::size_t bytes = checkedVolumeBytes(full, 4, path + " (dense grid)");
+  // A sparse grid may be much larger dense than its file, but not beyond any reason: a 10 KB
+  // mutant claiming 11 GB dense took two minutes to refuse.
+  checkPlausibleSize(path, readBytes,
+                     "a dense grid of " + std::to_string(data[0]) + "x" + std::to_string(data[1]) +
+                         "x" + std::to_string(data[2]) + " voxels");
   std::vector<float> tiles(readBytes / 4);
   if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, tiles.data())) {
     throw InputError(path + ": cannot read the grid: " + in->geterror());
