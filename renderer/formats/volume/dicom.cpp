@@ -229,21 +229,10 @@ void detail::sendDicomSlices(int fd, const std::vector<std::string>& files, std:
   gdcm::Trace::WarningOff();
   gdcm::Trace::DebugOff();
   for (std::size_t i = from; i < files.size(); ++i) {
-    char status = 0;
-    std::string error;
     DicomSlice s;
-    try {
-      s = readDicomSlice(files[i]);
-    } catch (const std::bad_alloc&) {
-      status = 1;
-      error = files[i] + ": out of memory decoding the pixel data";
-    } catch (const std::exception& e) {
-      status = 1;
-      error = e.what();
-    }
-    writeAll(fd, &status, 1);
-    if (status != 0) {
-      writeString(fd, error);
+    if (sendFailure(
+            fd, [&] { s = readDicomSlice(files[i]); },
+            files[i] + ": out of memory decoding the pixel data")) {
       continue;
     }
     WireSlice w{};

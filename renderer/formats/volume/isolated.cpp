@@ -335,15 +335,14 @@ bool receiveVolume(int fd, Volume& v) {
 
 }  // namespace
 
-void sendVolumeResult(int fd, const std::string& path, const std::function<Volume()>& read) {
+bool sendFailure(int fd, const std::function<void()>& read, const std::string& outOfMemory) {
   char status = 0;
-  Volume v;
   std::string error;
   try {
-    v = read();
+    read();
   } catch (const std::bad_alloc&) {
     status = 1;
-    error = path + ": out of memory reading it";
+    error = outOfMemory;
   } catch (const std::exception& e) {
     status = 1;
     error = e.what();
@@ -351,7 +350,14 @@ void sendVolumeResult(int fd, const std::string& path, const std::function<Volum
   writeAll(fd, &status, 1);
   if (status != 0) {
     writeString(fd, error);
-  } else {
+  }
+  return status != 0;
+}
+
+void sendVolumeResult(int fd, const std::string& path, const std::function<Volume()>& read) {
+  Volume v;
+  if (!sendFailure(
+          fd, [&] { v = read(); }, path + ": out of memory reading it")) {
     sendVolume(fd, v);
   }
 }

@@ -58,6 +58,11 @@ std::string readerHelperPath();
 /// `tfs-reader vdb FILE`; writes the results to stdout in the pipe format.
 int readerHelperMain(int argc, char** argv);
 
+/// Runs `read` in the child and writes its status byte: 0 on success (false returned; the caller
+/// sends the result), else 1 and the error message (true returned). std::bad_alloc becomes
+/// `outOfMemory`.
+bool sendFailure(int fd, const std::function<void()>& read, const std::string& outOfMemory);
+
 /// The child bodies, shared by the helper and the fork fallback.
 void sendDicomSlices(int fd, const std::vector<std::string>& files, std::size_t from);
 void sendVolumeResult(int fd, const std::string& path, const std::function<Volume()>& read);
