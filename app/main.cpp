@@ -1,4 +1,4 @@
-// tfstudio: the command line (render, info, bench). Exit codes follow DESIGN.md §4:
+// tfstudio: the command line (render, probe, info, bench). Exit codes follow DESIGN.md §4:
 // 0 success, 2 bad input, 3 no usable OpenGL 4.5, 1 anything else.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
@@ -16,9 +16,11 @@
 #endif
 #include "app/render_options.h"
 #include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/ray_caster.h"
+#include "renderer/render/ray_probe.h"
 
 namespace {
 
@@ -38,7 +40,7 @@ void noteIneffectiveOptions(const app::RenderOptions& o, const RenderSettings& s
   }
 }
 
-/// The output's folder must exist and be writable: found out before the render, not after.
+/// The output's folder must exist and be writable: found out before the work, not after.
 void checkOutputFolder(const std::string& out) {
   const std::filesystem::path folder = std::filesystem::path(out).parent_path();
   const std::string dir = folder.empty() ? "." : folder.string();
@@ -49,11 +51,11 @@ void checkOutputFolder(const std::string& out) {
   if (::access(dir.c_str(), W_OK) != 0) {
     throw InputError(out + ": the folder " + dir + " is not writable");
   }
-  checkImageWritable(out);
 }
 
 int runRender(const app::RenderOptions& o, const std::string& out) {
   checkOutputFolder(out);
+  checkImageWritable(out);
   const auto tLoad = std::chrono::steady_clock::now();
   app::ResolvedRender r = app::resolveRender(o);
   const double loadMs =
@@ -85,6 +87,124 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
   writeImage(out, r.width, r.height, pixels);
   std::cout << "wrote " << out << " (" << r.width << "x" << r.height << ", " << stats.rays
             << " rays, " << stats.samples << " samples, " << ms << " ms)\n";
+  return kExitOk;
+}
+
+struct ProbeOptions {
+  std::string pixel;  ///< X,Y: X right, Y down from the image's top row (as in the PNG)
+  std::string csv;
+  bool table = true;
+  bool gpu = true;
+};
+
+/// Prints the per-sample table of the pixel's ray, its pixel from the discrete model, the GPU's
+/// pixel (one pixel rendered and read back) and the fine-step integral.
+int runProbe(const app::RenderOptions& o, const ProbeOptions& p) {
+  app::ResolvedRender r = app::resolveRender(o);
+  int x = 0;
+  int y = 0;
+  char tail = 0;
+  if (std::sscanf(p.pixel.c_str(), "%d,%d%c", &x, &y, &tail) != 2 || x < 0 || y < 0 ||
+      x >= r.width || y >= r.height) {
+    throw InputError("--pixel " + p.pixel + ": expected X,Y inside the " + std::to_string(r.width) +
+                     "x" + std::to_string(r.height) + " image (X right, Y down from the top row)");
+  }
+  if (!p.csv.empty()) {
+    checkOutputFolder(p.csv);
+  }
+  for (const std::string& w : r.volume.warnings) {
+    std::cerr << "warning: " << w << "\n";
+  }
+  noteIneffectiveOptions(o, r.settings);
+  ProbeRequest request;
+  request.width = r.width;
+  request.height = r.height;
+  request.i = x;
+  request.j = r.height - 1 - y;
+  const BlockRanges blocks =
+      r.settings.emptySpaceSkipping ? computeBlockRanges(r.volume) : BlockRanges{};
+  const ProbeResult probe = probeRay(r.volume, r.tf, r.settings, r.camera, request, blocks);
+  if (!p.csv.empty()) {
+    writeFileAtomically(p.csv, probeCsv(probe));
+  }
+  std::printf("volume: %s %dx%dx%d %s; image %dx%d; pixel %d,%d (from the top left)\n",
+              r.volume.source.c_str(), r.volume.dims[0], r.volume.dims[1], r.volume.dims[2],
+              voxelTypeName(r.volume.type), r.width, r.height, x, y);
+  if (!probe.hit) {
+    std::printf("ray: misses the box\n");
+  } else {
+    int composited = 0;
+    int skipped = 0;
+    int after = 0;
+    for (const ProbeSample& s : probe.samples) {
+      composited += s.fate == SampleFate::Composited ? 1 : 0;
+      skipped += s.fate == SampleFate::Skipped ? 1 : 0;
+      after += s.fate == SampleFate::AfterTermination ? 1 : 0;
+    }
+    std::printf(
+        "ray: enters (%.4g, %.4g, %.4g), leaves (%.4g, %.4g, %.4g), %.6g voxels at step "
+        "%g: %zu samples, %d composited, %d skipped, %d after early termination\n",
+        probe.entry.x, probe.entry.y, probe.entry.z, probe.exit.x, probe.exit.y, probe.exit.z,
+        probe.lengthVoxels, probe.stepVoxels, probe.samples.size(), composited, skipped, after);
+  }
+  if (p.table && probe.hit) {
+    std::printf("%9s %12s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s  %s\n", "t",
+                "value", "alpha", "r", "g", "b", "contrib_r", "contrib_g", "contrib_b", "acc_r",
+                "acc_g", "acc_b", "acc_a", "fate");
+    for (const ProbeSample& s : probe.samples) {
+      std::printf(
+          "%9.4f %12.6g %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f "
+          "%10.6f  %s\n",
+          s.t, s.value, s.alpha, s.color.r, s.color.g, s.color.b, s.contribution.r,
+          s.contribution.g, s.contribution.b, s.accumulated.r, s.accumulated.g, s.accumulated.b,
+          s.accumulated.a, sampleFateName(s.fate));
+    }
+  }
+  if (probe.terminatedAt >= 0) {
+    std::printf("early termination: A' reached %g at sample %d (t = %.4f voxels)\n",
+                r.settings.ertThreshold, probe.terminatedAt,
+                probe.samples[static_cast<std::size_t>(probe.terminatedAt)].t);
+  }
+  const glm::dvec4& c = probe.pixel;
+  std::printf("pixel (CPU, this discrete model): %.7f %.7f %.7f %.7f\n", c.r, c.g, c.b, c.a);
+  if (p.gpu) {
+    try {
+      HeadlessContext context;
+      RayCaster caster;
+      caster.setVolume(r.volume);
+      gl::OffscreenTarget target(r.width, r.height);
+      Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
+      vp.tiled = true;
+      vp.tile = {request.i, request.j, 1, 1};
+      caster.render(r.tf, r.settings, r.camera, vp);
+      float px[4] = {0, 0, 0, 0};
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
+      glReadPixels(request.i, request.j, 1, 1, GL_RGBA, GL_FLOAT, px);
+      gl::checkErrors("probe");
+      double diff = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        diff = std::max(diff, std::abs(px[k] - c[k]));
+      }
+      std::printf("pixel (GPU, read back):           %.7f %.7f %.7f %.7f  (max difference %.3g)\n",
+                  px[0], px[1], px[2], px[3], diff);
+    } catch (const GlUnavailableError& e) {
+      std::printf("pixel (GPU): not rendered, %s\n", e.what());
+    }
+  }
+  if (probe.integralStep > 0.0) {
+    const glm::dvec4& g = probe.integral;
+    double diff = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      diff = std::max(diff, std::abs(g[k] - c[k]));
+    }
+    std::printf(
+        "integral (step %g voxels, exact TF): %.7f %.7f %.7f %.7f  (max difference from "
+        "the pixel %.3g)\n",
+        probe.integralStep, g.r, g.g, g.b, g.a, diff);
+  }
+  if (!p.csv.empty()) {
+    std::printf("wrote %s (%zu samples)\n", p.csv.c_str(), probe.samples.size());
+  }
   return kExitOk;
 }
 
@@ -223,7 +343,8 @@ int runGuiCommand(int argc, char** argv) {
 
 int run(int argc, char** argv) {
   if (argc < 2 || (std::string(argv[1]) != "render" && std::string(argv[1]) != "bench" &&
-                   std::string(argv[1]) != "info" && std::string(argv[1]) != "help")) {
+                   std::string(argv[1]) != "info" && std::string(argv[1]) != "probe" &&
+                   std::string(argv[1]) != "help")) {
     return runGuiCommand(argc, argv);
   }
   CLI::App cli{"TF Studio: direct volume rendering with an exact emission-absorption ray caster"};
@@ -248,6 +369,19 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--azimuth-step", bench.azimuthStep, "Degrees the camera turns per frame")
       ->capture_default_str();
 
+  app::RenderOptions probeOpts;
+  ProbeOptions probe;
+  auto* probeCmd = cli.add_subcommand(
+      "probe",
+      "Print one pixel's ray sample by sample (value, opacity, colour, contribution, "
+      "accumulation) and its pixel");
+  app::addRenderOptions(*probeCmd, probeOpts);
+  probeCmd->add_option("--pixel", probe.pixel, "X,Y: X right, Y down from the image's top row")
+      ->required();
+  probeCmd->add_option("--csv", probe.csv, "Also write the table to this CSV file");
+  probeCmd->add_flag("!--no-table", probe.table, "Print only the summary lines");
+  probeCmd->add_flag("!--no-gpu", probe.gpu, "Do not render the pixel on the GPU to compare");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -265,6 +399,9 @@ int run(int argc, char** argv) {
     }
     if (benchCmd->parsed()) {
       return runBench(benchOpts, bench);
+    }
+    if (probeCmd->parsed()) {
+      return runProbe(probeOpts, probe);
     }
     return runInfo();
   } catch (const InputError& e) {

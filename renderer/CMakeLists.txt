@@ -30,6 +30,7 @@ add_library(tfs_renderer STATIC
   render/empty_space.cpp
   render/progressive_view.cpp
   render/ray_caster.cpp
+  render/ray_probe.cpp
   tf/preset_library.cpp
   tf/transfer_function.cpp
   volume/synthetic.cpp

@@ -43,7 +43,8 @@ add_executable(tfs_gl_tests
   gl/test_tf_fixtures_render.cpp
   gl/test_views.cpp
   gl/test_orientation.cpp
-  gl/test_faults.cpp)
+  gl/test_faults.cpp
+  gl/test_ray_probe.cpp)
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main
   PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"

@@ -18,6 +18,32 @@ double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& 
   return settings.referenceStep.value_or(tf.referenceStep);
 }
 
+BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings& settings) {
+  BakeSettings bake;
+  bake.step = settings.step;
+  bake.referenceStep = effectiveReferenceStep(tf, settings);
+  bake.opacityCorrection = settings.opacityCorrection && settings.mode == RenderMode::Composite;
+  // MIP shows the TF's colour at the maximum, weighted by its opacity: an associated table,
+  // whatever the association switch (which is about compositing).
+  bake.associated = settings.associated || settings.mode == RenderMode::MaximumIntensity;
+  return bake;
+}
+
+int tableEntries(const RenderSettings& settings) {
+  return std::clamp(settings.tableSize, 1024, 16384);
+}
+
+std::array<double, 2> tableDomainFor(const std::array<double, 2>& range) {
+  double lo = range[0];
+  double hi = range[1];
+  if (!(hi > lo)) {
+    // A constant volume: any non-empty domain around the value classifies it exactly.
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  return {lo, hi};
+}
+
 namespace {
 // Bits of a program key, one per compile-time switch of raycast.frag.
 enum Bit : std::uint32_t {
@@ -189,26 +215,11 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   tableValid_ = false;
 }
 
-std::array<double, 2> RayCaster::tableDomain() const {
-  double lo = range_[0];
-  double hi = range_[1];
-  if (!(hi > lo)) {
-    // A constant volume: any non-empty domain around the value classifies it exactly.
-    lo -= 0.5;
-    hi += 0.5;
-  }
-  return {lo, hi};
-}
+std::array<double, 2> RayCaster::tableDomain() const { return tableDomainFor(range_); }
 
 void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& settings) {
-  BakeSettings bake;
-  bake.step = settings.step;
-  bake.referenceStep = effectiveReferenceStep(tf, settings);
-  bake.opacityCorrection = settings.opacityCorrection && settings.mode == RenderMode::Composite;
-  // MIP shows the TF's colour at the maximum, weighted by its opacity: an associated table,
-  // whatever the association switch (which is about compositing).
-  bake.associated = settings.associated || settings.mode == RenderMode::MaximumIntensity;
-  const int size = std::clamp(settings.tableSize, 1024, 16384);
+  const BakeSettings bake = tableBakeSettings(tf, settings);
+  const int size = tableEntries(settings);
   if (tableValid_ && tableTf_ == &tf && tableTfVersion_ == tf.version() && tableSize_ == size &&
       tableRange_ == range_ && tableBake_.step == bake.step &&
       tableBake_.referenceStep == bake.referenceStep &&

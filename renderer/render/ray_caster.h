@@ -79,6 +79,9 @@ class RayCaster {
   /// Data-value domain of the baked table: the volume's value range (widened when it is empty).
   std::array<double, 2> tableDomain() const;
 
+  /// The empty-space block ranges of the current volume (for the ray probe's leap markers).
+  const BlockRanges& blocks() const { return blocks_; }
+
   /// How many shader variants have been built (one per combination of switches in use).
   std::size_t variantCount() const { return programs_.size(); }
 
@@ -118,5 +121,12 @@ class RayCaster {
 
 /// Effective reference step: the settings' override, else the TF's.
 double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& settings);
+/// How the caster bakes its table for `settings` (opacity correction only when compositing; MIP
+/// always associated), and how many entries: the one rule the GPU and the ray probe share.
+BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings& settings);
+int tableEntries(const RenderSettings& settings);
+/// The data-value domain a table is baked over for a volume of value range `range`: the range,
+/// widened when it is empty.
+std::array<double, 2> tableDomainFor(const std::array<double, 2>& range);
 
 }  // namespace tfs

@@ -106,6 +106,35 @@ std::array<double, 2> rangeOf(const std::vector<std::uint8_t>& bytes) {
 }
 }  // namespace
 
+double sampleTrilinear(const Volume& volume, const glm::dvec3& tc) {
+  // Texel i has its centre at (i + 0.5) / n; positions in the outer half texel clamp to the edge.
+  double f[3];
+  int i0[3];
+  int i1[3];
+  for (int a = 0; a < 3; ++a) {
+    const int n = volume.dims[static_cast<std::size_t>(a)];
+    const double x = std::clamp(tc[a] * n - 0.5, 0.0, static_cast<double>(n - 1));
+    const double fl = std::floor(x);
+    i0[a] = static_cast<int>(fl);
+    i1[a] = std::min(i0[a] + 1, n - 1);
+    f[a] = x - fl;
+  }
+  double result = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const int x = (corner & 1) ? i1[0] : i0[0];
+    const int y = (corner & 2) ? i1[1] : i0[1];
+    const int z = (corner & 4) ? i1[2] : i0[2];
+    const double w = ((corner & 1) ? f[0] : 1.0 - f[0]) * ((corner & 2) ? f[1] : 1.0 - f[1]) *
+                     ((corner & 4) ? f[2] : 1.0 - f[2]);
+    const double v = volume.value(x, y, z);
+    if (!std::isfinite(v)) {
+      return std::numeric_limits<double>::quiet_NaN();  // the GPU's mix() spreads it too
+    }
+    result += w * v;
+  }
+  return result;
+}
+
 double Volume::stored(int x, int y, int z) const {
   assert(x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2]);
   const std::size_t index = (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims[1]) +

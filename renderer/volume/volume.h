@@ -71,6 +71,11 @@ struct Volume {
   glm::dmat3 boxToDisplay() const;
 };
 
+/// Trilinear, cell-centred, clamp-to-edge sample of the data value at texture coordinate tc in
+/// [0,1]^3 (DESIGN.md §1 Sampling), in double, as the ray caster's exact filtering does it: NaN
+/// when any of the cell's eight voxels is not finite (such samples render transparent).
+double sampleTrilinear(const Volume& volume, const glm::dvec3& tc);
+
 /// Counts of data values in `bins` equal bins over [lo, hi] (the volume's range when lo >= hi).
 struct Histogram {
   double lo = 0.0;

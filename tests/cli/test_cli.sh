@@ -166,6 +166,28 @@ check bench_nan 2 "finite --azimuth-step" -- "$bin" bench "$ml" --azimuth-step n
 check output_format_unknown 2 "cannot write this image format" -- "$bin" render "$ml" --size 8x8 -o "$out/x.xyz"
 check output_without_alpha 0 "" -- "$bin" render "$ml" --size 8x8 -o "$out/x.hdr"
 check tiny_step 2 "below the smallest step" -- "$bin" render "$ml" --step 1e-7 --size 8x8 -o "$out/x.png"
+# tfstudio probe: the pixel of its table is the rendered pixel (X right, Y down, as in the file).
+probe_args=(synthetic:marschner-lobb:24 --tf "$src/resources/presets/marschner-lobb-band.json" --size 30x20
+  --azimuth 40 --elevation -15 --compositing back-to-front --step 0.8)
+check probe_render 0 "" -- "$bin" render "${probe_args[@]}" -o "$out/probed.exr"
+check probe 0 "" -- "$bin" probe "${probe_args[@]}" --pixel 17,6 --csv "$out/probe.csv"
+check probe_bad_pixel 2 "--pixel 30,0: expected X,Y inside the 30x20 image" -- "$bin" probe "${probe_args[@]}" --pixel 30,0
+check probe_bad_csv 2 "does not exist" -- "$bin" probe "${probe_args[@]}" --pixel 1,1 --csv "$out/no/such/p.csv"
+read -r _ _ _ _ pr pg pb pa < <("$probe" "$out/probed.exr" 17 6) || true
+csv_pixel=$(grep '^# pixel ' "$out/probe.csv" | cut -d' ' -f3 | tr ',' ' ')
+if [ "$(head -1 "$out/probe.csv" | cut -d, -f1-7)" = "t,value,alpha,r,g,b,contribution_r" ] &&
+  awk -v a="${pr:-x} ${pg:-x} ${pb:-x} ${pa:-x}" -v b="$csv_pixel" 'BEGIN {
+    n = split(a, x, " "); m = split(b, y, " "); if (n != 4 || m != 4) exit 1
+    for (i = 1; i <= 4; i++) { d = x[i] - y[i]; if (d < 0) d = -d; if (d > 1e-4) exit 1 } }'; then
+  echo "ok   probe pixel = rendered pixel ($csv_pixel)"; pass=$((pass + 1))
+else
+  echo "FAIL probe pixel '$csv_pixel' vs rendered '${pr:-?} ${pg:-?} ${pb:-?} ${pa:-?}'"; fails=$((fails + 1))
+fi
+if grep -q "pixel (GPU, read back)" "$out/probe.stdout" && grep -q "^integral (step 0.01" "$out/probe.stdout"; then
+  echo "ok   probe prints the GPU's pixel and the fine integral"; pass=$((pass + 1))
+else
+  echo "FAIL probe output lacks the GPU pixel or the integral"; cat "$out/probe.stdout"; fails=$((fails + 1))
+fi
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
 if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then

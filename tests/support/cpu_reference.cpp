@@ -8,33 +8,6 @@
 
 namespace tfs {
 
-double sampleVolume(const Volume& volume, const glm::dvec3& tc) {
-  // Texel i has its centre at (i + 0.5) / n; positions in the outer half texel clamp to the edge.
-  double f[3];
-  int i0[3];
-  int i1[3];
-  for (int a = 0; a < 3; ++a) {
-    const int n = volume.dims[static_cast<std::size_t>(a)];
-    const double x = std::clamp(tc[a] * n - 0.5, 0.0, static_cast<double>(n - 1));
-    const double fl = std::floor(x);
-    i0[a] = static_cast<int>(fl);
-    i1[a] = std::min(i0[a] + 1, n - 1);
-    f[a] = x - fl;
-  }
-  double result = 0.0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const int x = (corner & 1) ? i1[0] : i0[0];
-    const int y = (corner & 2) ? i1[1] : i0[1];
-    const int z = (corner & 4) ? i1[2] : i0[2];
-    const double w = ((corner & 1) ? f[0] : 1.0 - f[0]) * ((corner & 2) ? f[1] : 1.0 - f[1]) *
-                     ((corner & 4) ? f[2] : 1.0 - f[2]);
-    if (w != 0.0) {
-      result += w * volume.value(x, y, z);
-    }
-  }
-  return result;
-}
-
 namespace {
 
 /// Composites the discrete model given a classifier of segment k (returns Ĉ and the table's Ã).
@@ -109,7 +82,7 @@ ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
     const double t = t0 + (k + 0.5 * len) * dt;
     const glm::dvec3 p = ray.origin + ray.dir * t;
     const glm::dvec3 tc = p / extent + 0.5;
-    const glm::dvec4 s = tf.sample(tf.toTfX(sampleVolume(volume, tc), lo, hi));
+    const glm::dvec4 s = tf.sample(tf.toTfX(sampleTrilinear(volume, tc), lo, hi));
     return glm::dvec4(glm::dvec3(s), correctedAlpha(s.a, settings, ref));
   });
 }

@@ -15,10 +15,6 @@
 
 namespace tfs {
 
-/// Trilinear, cell-centred, clamp-to-edge sample of the data value at texture coordinate tc in
-/// [0,1]^3 (DESIGN.md §1 Sampling), in double.
-double sampleVolume(const Volume& volume, const glm::dvec3& tc);
-
 struct ReferenceResult {
   glm::dvec4 rgba{0.0};  ///< final pixel (background applied)
   std::uint64_t samples = 0;

@@ -90,8 +90,8 @@ TEST(SampleVolume, TrilinearCellCentredClampToEdge) {
   Volume v = makeSynthetic("synthetic:constant:2,1,1:0");
   float values[2] = {10.0f, 20.0f};
   std::memcpy(v.data.data(), values, sizeof values);
-  EXPECT_DOUBLE_EQ(sampleVolume(v, {0.25, 0.5, 0.5}), 10.0);  // texel centre
-  EXPECT_DOUBLE_EQ(sampleVolume(v, {0.5, 0.5, 0.5}), 15.0);
-  EXPECT_DOUBLE_EQ(sampleVolume(v, {0.1, 0.5, 0.5}), 10.0);  // outer half texel clamps
-  EXPECT_DOUBLE_EQ(sampleVolume(v, {0.95, 0.5, 0.5}), 20.0);
+  EXPECT_DOUBLE_EQ(sampleTrilinear(v, {0.25, 0.5, 0.5}), 10.0);  // texel centre
+  EXPECT_DOUBLE_EQ(sampleTrilinear(v, {0.5, 0.5, 0.5}), 15.0);
+  EXPECT_DOUBLE_EQ(sampleTrilinear(v, {0.1, 0.5, 0.5}), 10.0);  // outer half texel clamps
+  EXPECT_DOUBLE_EQ(sampleTrilinear(v, {0.95, 0.5, 0.5}), 20.0);
 }

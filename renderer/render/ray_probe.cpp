@@ -1,0 +1,423 @@
+// The ray probe: the GPU's discrete model along one pixel's ray, sample by sample (ray_probe.h).
+// Every step below mirrors resources/shaders/raycast.frag; where the shader works in float, this
+// works in double, so the two agree to float rounding.
+#include "renderer/render/ray_probe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/render/camera.h"
+#include "renderer/render/ray_caster.h"
+
+namespace tfs {
+
+const char* sampleFateName(SampleFate fate) {
+  switch (fate) {
+    case SampleFate::Composited:
+      return "composited";
+    case SampleFate::Skipped:
+      return "skipped";
+    case SampleFate::AfterTermination:
+      return "after-termination";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The shader's per-pixel jitter hash of framebuffer pixel (x, y), in [0, 1).
+double jitterHash(std::uint32_t x, std::uint32_t y) {
+  std::uint32_t h = x * 1664525u + y * 1013904223u;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return static_cast<double>(static_cast<float>(h) * (1.0f / 4294967296.0f));
+}
+
+/// The baked table as the GPU's linear 1D texture reads it (entry centres, clamp to edge).
+glm::dvec4 lookup(const BakedTable& table, double data) {
+  if (!std::isfinite(data)) {
+    return glm::dvec4(0.0);
+  }
+  const double x = std::clamp((data - table.lo) / (table.hi - table.lo) * (table.size - 1), 0.0,
+                              static_cast<double>(table.size - 1));
+  const int i0 = static_cast<int>(std::floor(x));
+  const int i1 = std::min(i0 + 1, table.size - 1);
+  const double f = x - i0;
+  glm::dvec4 out;
+  for (int c = 0; c < 4; ++c) {
+    const double a = table.rgba[static_cast<std::size_t>(i0) * 4 + static_cast<std::size_t>(c)];
+    const double b = table.rgba[static_cast<std::size_t>(i1) * 4 + static_cast<std::size_t>(c)];
+    out[c] = a + (b - a) * f;
+  }
+  return out;
+}
+
+/// Everything a sample needs that is the same along the ray.
+struct RayGeometry {
+  const Volume& volume;
+  glm::dvec3 extent;
+  glm::dvec3 tcO;  ///< texture coordinate along the ray: tc(t) = tcO + tcD * t
+  glm::dvec3 tcD;
+  glm::dvec3 dir;  ///< unit ray direction, box frame
+  double t0 = 0.0;
+  double dt = 0.0;  ///< world units
+};
+
+/// The shader's shade(): central-difference gradient, two-sided headlight Phong.
+glm::dvec3 shade(const RayGeometry& g, const Shading& s, bool associated, const glm::dvec3& tc,
+                 const glm::dvec3& c, double a) {
+  const glm::dvec3 texel = 1.0 / glm::dvec3(g.volume.dims[0], g.volume.dims[1], g.volume.dims[2]);
+  glm::dvec3 grad;
+  for (int axis = 0; axis < 3; ++axis) {
+    glm::dvec3 d(0.0);
+    d[axis] = texel[axis];
+    grad[axis] = sampleTrilinear(g.volume, tc + d) - sampleTrilinear(g.volume, tc - d);
+  }
+  grad *= glm::dvec3(g.volume.dims[0], g.volume.dims[1], g.volume.dims[2]) / g.extent;
+  const double len = glm::length(grad);
+  if (!(len >= 1e-8) || std::isinf(len)) {
+    return c * s.ambient;
+  }
+  const glm::dvec3 n = -grad / len;
+  const glm::dvec3 l = -g.dir;
+  const double ndl = std::abs(glm::dot(n, l));
+  const glm::dvec3 h = glm::normalize(l - g.dir);
+  const double spec = std::pow(std::abs(glm::dot(n, h)), s.shininess) * s.specular;
+  const double w = associated ? a : 1.0;
+  return c * (s.ambient + s.diffuse * ndl) + glm::dvec3(spec * w);
+}
+
+/// Composited opacity and colour of a segment of fraction `len` whose table entry is `e`.
+void segmentColor(const glm::dvec4& e, double len, bool associated, double& a, glm::dvec3& c) {
+  a = e.a;
+  c = glm::dvec3(e);
+  if (len < 1.0) {
+    const double af = 1.0 - std::pow(1.0 - a, len);
+    if (associated) {
+      c *= a > 1e-6 ? af / a : len;
+    }
+    a = af;
+  }
+}
+
+/// The fine-step integral with the exact TF, opacity correction and associated colours, front to
+/// back without termination: the continuous model to within the fine step's error.
+glm::dvec4 fineIntegral(const RayGeometry& g, const TransferFunction& tf,
+                        const RenderSettings& settings, double lengthWorld, double fineVoxels) {
+  const double voxel = g.volume.voxelLength();
+  const double dt = fineVoxels * voxel;
+  const double segments = lengthWorld / dt;
+  const int n = std::max(static_cast<int>(std::ceil(segments - 1e-9)), 1);
+  const double last = std::clamp(segments - (n - 1), 1e-12, 1.0);
+  const double ref = effectiveReferenceStep(tf, settings);
+  const auto& range = g.volume.range;
+  glm::dvec3 C(0.0);
+  double A = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double len = k == n - 1 ? last : 1.0;
+    const glm::dvec3 tc = g.tcO + g.tcD * (g.t0 + (k + 0.5 * len) * dt);
+    const double v = sampleTrilinear(g.volume, tc);
+    if (!std::isfinite(v)) {
+      continue;
+    }
+    const glm::dvec4 s = tf.sample(tf.toTfX(v, range[0], range[1]));
+    const double a = s.a >= 1.0 ? 1.0 : -std::expm1(len * fineVoxels / ref * std::log1p(-s.a));
+    glm::dvec3 c = glm::dvec3(s) * a;
+    if (settings.shading.enabled) {
+      c = shade(g, settings.shading, true, tc, c, a);
+    }
+    C += (1.0 - A) * c;
+    A += (1.0 - A) * a;
+  }
+  return glm::dvec4(C + (1.0 - A) * settings.background, A);
+}
+
+/// The analytic clip of the ray against [lo, hi] (the box or its crop), as the shader does it.
+bool clipRay(const Ray& ray, const glm::dvec3& lo, const glm::dvec3& hi, bool orthographic,
+             double& t0, double& t1) {
+  t0 = -std::numeric_limits<double>::infinity();
+  t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    if (ray.dir[a] == 0.0) {
+      if (ray.origin[a] < lo[a] || ray.origin[a] > hi[a]) {
+        return false;
+      }
+      continue;
+    }
+    double ta = (lo[a] - ray.origin[a]) / ray.dir[a];
+    double tb = (hi[a] - ray.origin[a]) / ray.dir[a];
+    if (ta > tb) {
+      std::swap(ta, tb);
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (!orthographic) {
+    t0 = std::max(t0, 0.0);
+  }
+  return t1 > t0;
+}
+
+}  // namespace
+
+namespace {
+
+/// The shader's clip planes: the box, or the part the crop planes keep (box frame).
+void clipBounds(const Volume& volume, const RenderSettings& settings, glm::dvec3& lo,
+                glm::dvec3& hi) {
+  const glm::dvec3 extent = volume.extent();
+  lo = -0.5 * extent;
+  hi = 0.5 * extent;
+  if (!settings.crop) {
+    return;
+  }
+  for (int a = 0; a < 3; ++a) {
+    const double voxels = volume.dims[static_cast<std::size_t>(a)];
+    const double perVoxel = extent[a] / voxels;
+    lo[a] = -0.5 * extent[a] + std::clamp((*settings.crop)[2 * a], 0.0, voxels) * perVoxel;
+    hi[a] = -0.5 * extent[a] + std::clamp((*settings.crop)[2 * a + 1], 0.0, voxels) * perVoxel;
+  }
+}
+
+/// Whether the sample at texture coordinate tc lies in a block the caster leaps over.
+class EmptyBlocks {
+ public:
+  EmptyBlocks(const Volume& volume, const BlockRanges& blocks, const BakedTable& table)
+      : blocks_(blocks),
+        occupancy_(blockOccupancy(blocks, table)),
+        texToBlock_(glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) /
+                    double(BlockRanges::kBlock)) {}
+  bool empty(const glm::dvec3& tc) const {
+    std::array<std::size_t, 3> b{};
+    for (int a = 0; a < 3; ++a) {
+      const auto i = static_cast<std::size_t>(a);
+      b[i] = static_cast<std::size_t>(std::clamp(
+          static_cast<int>(std::floor(tc[a] * texToBlock_[a])), 0, blocks_.blocks[i] - 1));
+    }
+    const auto nx = static_cast<std::size_t>(blocks_.blocks[0]);
+    const auto ny = static_cast<std::size_t>(blocks_.blocks[1]);
+    return occupancy_[(b[2] * ny + b[1]) * nx + b[0]] == 0;
+  }
+
+ private:
+  const BlockRanges& blocks_;
+  std::vector<std::uint8_t> occupancy_;
+  glm::dvec3 texToBlock_;
+};
+
+/// The switches as the caster resolves them (RayCaster::render's program key).
+struct Switches {
+  bool mip;
+  bool btf;
+  bool associated;
+  bool ert;
+  bool skipping;
+};
+Switches resolveSwitches(const RenderSettings& settings, bool haveBlocks) {
+  Switches w{};
+  w.mip = settings.mode == RenderMode::MaximumIntensity;
+  w.btf = settings.compositing == Compositing::BackToFront && !w.mip;
+  w.associated = settings.associated && !w.mip;
+  w.ert = settings.earlyTermination && !w.btf && !w.mip && settings.ertThreshold < 1.0;
+  w.skipping = settings.emptySpaceSkipping && settings.associated && !w.btf && !w.mip && haveBlocks;
+  return w;
+}
+
+/// Every segment's sample, classified as the shader does, in eye order.
+void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunction& tf,
+                     const RenderSettings& settings, const BakedTable& table, const Switches& w,
+                     const EmptyBlocks* empty, int n, double lastFraction, double offset) {
+  const Volume& volume = g.volume;
+  const double voxel = volume.voxelLength();
+  r.samples.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    ProbeSample& s = r.samples[static_cast<std::size_t>(k)];
+    const double len = k == n - 1 ? lastFraction : 1.0;
+    const double t = g.t0 + (k + offset * len) * g.dt;
+    const glm::dvec3 tc = g.tcO + g.tcD * t;
+    s.segment = k;
+    s.t = (t - g.t0) / voxel;
+    s.length = len * settings.step;
+    s.value = sampleTrilinear(volume, tc);
+    if (std::isfinite(s.value)) {
+      const double x = tf.toTfX(s.value, volume.range[0], volume.range[1]);
+      s.tfColor = tf.sampleColor(x);
+      s.tfAlpha = tf.sampleOpacity(x);
+    }
+    const glm::dvec4 e = lookup(table, s.value);
+    if (w.mip) {
+      s.alpha = e.a;
+      s.color = glm::dvec3(e);
+      continue;
+    }
+    segmentColor(e, len, w.associated, s.alpha, s.color);
+    if (settings.shading.enabled) {
+      s.color = shade(g, settings.shading, w.associated, tc, s.color, s.alpha);
+    }
+    // The shader checks every segment but the last for an empty block.
+    if (empty != nullptr && k < n - 1 && empty->empty(tc)) {
+      s.fate = SampleFate::Skipped;
+    }
+  }
+}
+
+/// Composites the samples in the switches' order; returns (C', A').
+glm::dvec4 compositeSamples(ProbeResult& r, const BakedTable& table, const RenderSettings& settings,
+                            const Switches& w) {
+  glm::dvec3 C(0.0);
+  double A = 0.0;
+  const int n = static_cast<int>(r.samples.size());
+  if (w.mip) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (ProbeSample& s : r.samples) {
+      if (std::isfinite(s.value)) {
+        best = std::max(best, s.value);
+      }
+      s.accumulated = std::isfinite(best) ? lookup(table, best) : glm::dvec4(0.0);
+    }
+    r.maximum = std::isfinite(best) ? best : kNaN;
+    return r.samples.back().accumulated;
+  }
+  if (w.btf) {
+    for (int k = n - 1; k >= 0; --k) {
+      ProbeSample& s = r.samples[static_cast<std::size_t>(k)];
+      C = s.color + (1.0 - s.alpha) * C;
+      A = s.alpha + (1.0 - s.alpha) * A;
+      s.accumulated = glm::dvec4(C, A);
+    }
+    return {C, A};
+  }
+  // The shader compares with the threshold as a float.
+  const double threshold = static_cast<float>(settings.ertThreshold);
+  for (int k = 0; k < n; ++k) {
+    ProbeSample& s = r.samples[static_cast<std::size_t>(k)];
+    if (r.terminatedAt >= 0) {
+      s.fate = SampleFate::AfterTermination;
+    } else if (s.fate == SampleFate::Composited) {
+      C += (1.0 - A) * s.color;
+      A += (1.0 - A) * s.alpha;
+      if (w.ert && k < n - 1 && A >= threshold) {
+        r.terminatedAt = k;
+      }
+    }
+    s.accumulated = glm::dvec4(C, A);
+  }
+  return {C, A};
+}
+
+/// Each composited sample's share of the pixel (its colour times the transmittance in front), and
+/// the runs of skipped samples.
+void markContributionsAndLeaps(ProbeResult& r, bool mip) {
+  double transmittance = 1.0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    ProbeSample& s = r.samples[k];
+    if (!mip && s.fate == SampleFate::Composited) {
+      s.contribution = transmittance * s.color;
+      transmittance *= 1.0 - s.alpha;
+    }
+    if (s.fate != SampleFate::Skipped) {
+      continue;
+    }
+    const int i = static_cast<int>(k);
+    if (!r.leaps.empty() && r.leaps.back()[1] == i - 1) {
+      r.leaps.back()[1] = i;
+    } else {
+      r.leaps.push_back({i, i});
+    }
+  }
+}
+
+}  // namespace
+
+ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
+                     const RenderSettings& settings, const Camera& camera,
+                     const ProbeRequest& request, const BlockRanges& blocks) {
+  ProbeResult r;
+  r.pixel = glm::dvec4(settings.background, 0.0);
+  r.integral = r.pixel;
+  const glm::dvec3 extent = volume.extent();
+  const glm::dmat3 boxToDisplay = volume.boxToDisplay();
+  const CameraFrame frame =
+      inBoxFrame(resolveCamera(camera, extent, request.width, request.height), boxToDisplay);
+  const Ray ray = frame.ray(request.i + 0.5, request.j + 0.5);
+  glm::dvec3 lo;
+  glm::dvec3 hi;
+  clipBounds(volume, settings, lo, hi);
+  double t0 = 0.0;
+  double t1 = 0.0;
+  if (!clipRay(ray, lo, hi, frame.orthographic, t0, t1)) {
+    return r;
+  }
+  r.hit = true;
+  const double voxel = volume.voxelLength();
+  r.entry = boxToDisplay * (ray.origin + ray.dir * t0);
+  r.exit = boxToDisplay * (ray.origin + ray.dir * t1);
+  r.lengthVoxels = (t1 - t0) / voxel;
+  r.stepVoxels = settings.step;
+  const RayGeometry g{volume,  extent, ray.origin / extent + 0.5, ray.dir / extent,
+                      ray.dir, t0,     settings.step * voxel};
+
+  const auto domain = tableDomainFor(volume.range);
+  const BakedTable table =
+      tf.bake(tableEntries(settings), domain[0], domain[1], tableBakeSettings(tf, settings),
+              volume.range[0], volume.range[1]);
+  const double segments = (t1 - t0) / g.dt;
+  const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
+  const double lastFraction = std::clamp(segments - (n - 1), 1e-6, 1.0);
+  const auto fx = static_cast<std::uint32_t>(request.framebufferOrigin[0] + request.i);
+  const auto fy = static_cast<std::uint32_t>(request.framebufferOrigin[1] + request.j);
+  const double offset = settings.jitter ? jitterHash(fx, fy) : 0.5;
+  const Switches w = resolveSwitches(settings, !blocks.empty());
+  std::optional<EmptyBlocks> empty;
+  if (w.skipping) {
+    empty.emplace(volume, blocks, table);
+  }
+  classifySamples(r, g, tf, settings, table, w, empty ? &*empty : nullptr, n, lastFraction, offset);
+  const glm::dvec4 ca = compositeSamples(r, table, settings, w);
+  markContributionsAndLeaps(r, w.mip);
+  r.pixel = glm::dvec4(glm::dvec3(ca) + (1.0 - ca.a) * settings.background, ca.a);
+  if (!w.mip && request.integralStep > 0.0) {
+    // No more than 2^18 fine samples a ray: a coarser fine step on very long rays.
+    r.integralStep = std::max(request.integralStep, r.lengthVoxels / 262144.0);
+    r.integral = fineIntegral(g, tf, settings, t1 - t0, r.integralStep);
+  }
+  return r;
+}
+
+std::string probeCsv(const ProbeResult& result) {
+  std::string out =
+      "t,value,alpha,r,g,b,contribution_r,contribution_g,contribution_b,accumulated_r,"
+      "accumulated_g,accumulated_b,accumulated_a,length,fate\n";
+  char line[512];
+  for (const ProbeSample& s : result.samples) {
+    std::snprintf(line, sizeof line,
+                  "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%s\n", s.t,
+                  s.value, s.alpha, s.color.r, s.color.g, s.color.b, s.contribution.r,
+                  s.contribution.g, s.contribution.b, s.accumulated.r, s.accumulated.g,
+                  s.accumulated.b, s.accumulated.a, s.length, sampleFateName(s.fate));
+    out += line;
+  }
+  std::snprintf(line, sizeof line, "# pixel %.9g,%.9g,%.9g,%.9g\n", result.pixel.r, result.pixel.g,
+                result.pixel.b, result.pixel.a);
+  out += line;
+  if (result.integralStep > 0.0) {
+    std::snprintf(line, sizeof line, "# integral %.9g,%.9g,%.9g,%.9g (step %g voxels)\n",
+                  result.integral.r, result.integral.g, result.integral.b, result.integral.a,
+                  result.integralStep);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace tfs

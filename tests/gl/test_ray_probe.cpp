@@ -1,0 +1,187 @@
+// The ray probe (renderer/render/ray_probe.h) against the GPU's pixels and DESIGN.md §1: its final
+// colour and opacity are the rendered pixel's, and its samples lie where the model says.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "gl_test_support.h"
+#include "renderer/render/ray_probe.h"
+#include "renderer/volume/synthetic.h"
+
+using namespace tfs;
+using namespace tfs::test;
+
+namespace {
+
+class RayProbe : public GlTest {
+ protected:
+  /// The largest |probe - GPU| over every third pixel of a w x h render, with the probe's blocks
+  /// those the caster skips with.
+  static double worstDifference(const Volume& v, const TransferFunction& tf,
+                                const RenderSettings& s, const Camera& cam, int w, int h,
+                                int* terminated = nullptr) {
+    const Image gpu = render(v, tf, s, cam, w, h);
+    double worst = 0.0;
+    for (int j = 1; j < h; j += 3) {
+      for (int i = 1; i < w; i += 3) {
+        ProbeRequest req{w, h, i, j};
+        req.integralStep = 0.0;
+        const ProbeResult p = probeRay(v, tf, s, cam, req, caster_->blocks());
+        if (terminated != nullptr && p.terminatedAt >= 0) {
+          ++*terminated;
+        }
+        for (int c = 0; c < 4; ++c) {
+          worst = std::max(worst, std::abs(p.pixel[c] - gpu.at(i, j, c)));
+        }
+      }
+    }
+    return worst;
+  }
+};
+
+TransferFunction sphereTf() {
+  TransferFunction tf;
+  tf.color = {{-0.5, {1.0, 0.9, 0.8}}, {0.0, {0.9, 0.3, 0.1}}, {0.6, {0.1, 0.2, 0.9}}};
+  tf.opacity = {{-0.5, 0.6}, {0.0, 0.25}, {0.3, 0.0}};
+  return tf;
+}
+
+}  // namespace
+
+TEST_F(RayProbe, FinalPixelIsTheRenderedPixelInEveryOrderAndSwitch) {
+  const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
+  const Volume sphere = makeSynthetic("synthetic:sphere:20");
+  Camera cam;
+  cam.azimuth = 35;
+  cam.elevation = -20;
+  cam.zoom = 1.2;
+  for (const Volume* v : {&ml, &sphere}) {
+    const TransferFunction tf = v == &ml ? marschnerLobbBand() : sphereTf();
+    int terminated = 0;
+    for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+      for (bool ert : {false, true}) {
+        for (bool associated : {true, false}) {
+          RenderSettings s;
+          s.compositing = order;
+          s.earlyTermination = ert;
+          s.ertThreshold = 0.6;  // low enough that rays do stop
+          s.associated = associated;
+          s.step = 0.7;
+          const double d = worstDifference(*v, tf, s, cam, 40, 40, &terminated);
+          std::cout << v->source << " " << nameOf(kCompositingNames, order) << " ert " << ert
+                    << " associated " << associated << ": max |probe - GPU| = " << d << "\n";
+          EXPECT_LE(d, 1e-4);
+        }
+      }
+    }
+    EXPECT_GT(terminated, 0) << "no ray terminated early: the ERT cases tested nothing";
+  }
+}
+
+TEST_F(RayProbe, MatchesTheGpuWithShadingJitterCropAndMip) {
+  const Volume v = makeSynthetic("synthetic:marschner-lobb:24");
+  const TransferFunction tf = marschnerLobbBand();
+  RenderSettings shaded;
+  shaded.shading.enabled = true;
+  RenderSettings jitter;
+  jitter.jitter = true;
+  RenderSettings crop;
+  crop.crop = std::array<double, 6>{3, 20, 0, 24, 2.5, 21};
+  RenderSettings mip;
+  mip.mode = RenderMode::MaximumIntensity;
+  for (const RenderSettings* s : {&shaded, &jitter, &crop, &mip}) {
+    const double d = worstDifference(v, tf, *s, Camera{}, 36, 30);
+    EXPECT_LE(d, 1e-4);
+  }
+}
+
+TEST_F(RayProbe, SamplesFollowTheMidpointRuleWithAPartialLastSegment) {
+  // A 10-voxel box seen straight down z: every ray is 10 voxels long.
+  const Volume v = makeSynthetic("synthetic:constant:10,10,10:1");
+  TransferFunction tf;
+  tf.color = {{0.0, {0.2, 0.6, 1.0}}};
+  tf.opacity = {{0.0, 0.05}};
+  RenderSettings s;
+  s.step = 0.3;
+  s.earlyTermination = false;
+  ProbeRequest req{16, 16, 8, 8};
+  const ProbeResult p = probeRay(v, tf, s, axisCamera(), req, BlockRanges{});
+  ASSERT_TRUE(p.hit);
+  EXPECT_NEAR(p.lengthVoxels, 10.0, 1e-9);
+  // 10 / 0.3 = 33.33: 33 full segments and one of a third.
+  ASSERT_EQ(p.samples.size(), 34u);
+  double total = 0.0;
+  for (std::size_t k = 0; k < 33; ++k) {
+    EXPECT_NEAR(p.samples[k].t, (static_cast<double>(k) + 0.5) * 0.3, 1e-9);
+    EXPECT_NEAR(p.samples[k].length, 0.3, 1e-12);
+    total += p.samples[k].length;
+  }
+  const double f = 10.0 / 0.3 - 33.0;
+  EXPECT_NEAR(p.samples[33].length, f * 0.3, 1e-9);
+  EXPECT_NEAR(p.samples[33].t, 33 * 0.3 + 0.5 * f * 0.3, 1e-9);
+  total += p.samples[33].length;
+  EXPECT_NEAR(total, 10.0, 1e-9);
+  // Exact at any step: the homogeneous slab's closed form C = Ĉ (1 - e^{-κL}), and the fine
+  // integral agrees.
+  const double alpha = 1.0 - std::pow(1.0 - 0.05, 10.0);
+  EXPECT_NEAR(p.pixel.a, alpha, 1e-5);
+  EXPECT_NEAR(p.pixel.b, 1.0 * alpha, 1e-5);
+  EXPECT_NEAR(p.integral.a, alpha, 1e-9);
+  // Each sample adds (1 - A') C_i, and the contributions sum to the pixel.
+  glm::dvec3 sum(0.0);
+  for (const ProbeSample& smp : p.samples) {
+    sum += smp.contribution;
+  }
+  EXPECT_NEAR(sum.g, p.pixel.g, 1e-12);
+  // A step of 0.5 divides the ray: 20 full segments.
+  s.step = 0.5;
+  const ProbeResult q = probeRay(v, tf, s, axisCamera(), req, BlockRanges{});
+  ASSERT_EQ(q.samples.size(), 20u);
+  EXPECT_NEAR(q.samples.back().length, 0.5, 1e-9);
+  EXPECT_NEAR(q.samples.back().t, 9.75, 1e-9);
+}
+
+TEST_F(RayProbe, EarlyTerminationStopsWhereTheThresholdIsReached) {
+  const Volume v = makeSynthetic("synthetic:constant:10,10,40:1");
+  TransferFunction tf;
+  tf.color = {{0.0, {1.0, 1.0, 1.0}}};
+  tf.opacity = {{0.0, 0.3}};
+  RenderSettings s;
+  s.ertThreshold = 0.95;
+  ProbeRequest req{16, 16, 8, 8};
+  const ProbeResult p = probeRay(v, tf, s, axisCamera(), req, BlockRanges{});
+  ASSERT_GE(p.terminatedAt, 1);
+  const auto at = static_cast<std::size_t>(p.terminatedAt);
+  EXPECT_GE(p.samples[at].accumulated.a, 0.95);
+  EXPECT_LT(p.samples[at - 1].accumulated.a, 0.95);
+  EXPECT_EQ(p.samples[at + 1].fate, SampleFate::AfterTermination);
+  EXPECT_EQ(p.samples.back().fate, SampleFate::AfterTermination);
+  // The colour left out is at most 1 - threshold.
+  s.earlyTermination = false;
+  const ProbeResult full = probeRay(v, tf, s, axisCamera(), req, BlockRanges{});
+  EXPECT_LE(full.pixel.r - p.pixel.r, 1.0 - 0.95 + 1e-12);
+  EXPECT_GT(full.pixel.r - p.pixel.r, 0.0);
+}
+
+TEST_F(RayProbe, SkippedSamplesAreTransparentAndLeapsChangeNothing) {
+  const Volume v = makeSynthetic("synthetic:marschner-lobb:32");
+  const TransferFunction tf = marschnerLobbBand();
+  const BlockRanges blocks = computeBlockRanges(v);
+  RenderSettings s;
+  s.earlyTermination = false;
+  ProbeRequest req{32, 32, 20, 17};
+  const ProbeResult with = probeRay(v, tf, s, Camera{}, req, blocks);
+  ASSERT_FALSE(with.leaps.empty()) << "this ray should cross empty blocks";
+  for (const auto& leap : with.leaps) {
+    for (int k = leap[0]; k <= leap[1]; ++k) {
+      EXPECT_EQ(with.samples[static_cast<std::size_t>(k)].alpha, 0.0);
+    }
+  }
+  s.emptySpaceSkipping = false;
+  const ProbeResult without = probeRay(v, tf, s, Camera{}, req, blocks);
+  EXPECT_TRUE(without.leaps.empty());
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(with.pixel[c], without.pixel[c]);  // bit for bit
+  }
+}
