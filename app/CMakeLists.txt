@@ -11,7 +11,7 @@ if(TFS_BUILD_GUI)
   # What the GUI remembers and where (a library so that tests reach it).
   add_library(tfs_gui_state STATIC autosave.cpp persist.cpp user_folders.cpp)
   target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_renderer PRIVATE tfs_warnings)
-  target_sources(tfstudio PRIVATE background_load.cpp gui.cpp gui_app.cpp gui_panels.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)
+  target_sources(tfstudio PRIVATE background_load.cpp gui.cpp gui_app.cpp gui_inspector.cpp gui_panels.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)
   target_compile_definitions(tfstudio PRIVATE TFS_HAVE_GUI=1)
   target_link_libraries(tfstudio PRIVATE tfs_gui_state tfs_ui PkgConfig::GLFW PkgConfig::IMGUI
     ${CMAKE_DL_LIBS})

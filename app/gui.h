@@ -21,6 +21,8 @@ struct GuiOptions {
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
   bool restore = false;   ///< restore a crashed session's autosave without asking
   double soak = 0.0;      ///< random edits for this many seconds, then exit (scripts/soak)
+  std::string pin;        ///< "X,Y": pin this pixel of the view's image (as a Ctrl+click does)
+  std::string probeLog;   ///< append the ray inspector's numbers to this file when they change
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

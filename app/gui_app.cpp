@@ -40,6 +40,16 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   if (!options_.frameLog.empty()) {
     frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
   }
+  if (!options_.pin.empty()) {
+    char tail = 0;
+    if (std::sscanf(options_.pin.c_str(), "%d,%d%c", &pin_.pendingX, &pin_.pendingY, &tail) == 2 &&
+        pin_.pendingX >= 0 && pin_.pendingY >= 0) {
+      pin_.active = true;
+      pin_.pending = true;
+    } else {
+      showError("--pin " + options_.pin + ": expected X,Y (pixels from the view's top left)");
+    }
+  }
   if (const char* t = std::getenv("TFS_TEST_THROW_AT_FRAME"); t != nullptr) {
     throwAtFrame_ = std::atoi(t);
   }
@@ -328,7 +338,20 @@ void App::buildUi() {
   view_.y = ImGui::GetFrameHeight();
   view_.w = std::max(1.0f, io.DisplaySize.x - view_.x);
   view_.h = std::max(1.0f, io.DisplaySize.y - view_.y - p_.editorHeight - ImGui::GetFrameHeight());
+  const bool inspecting = pin_.active;
+  if (inspecting) {
+    view_.w = std::max(1.0f, view_.w - kInspectorWidth);
+  }
   handleViewInput();
+  if (pin_.active && !inspecting) {
+    // Pinned this frame: the panel opens now (the pin keeps its offset from the view's centre).
+    view_.w = std::max(1.0f, view_.w - kInspectorWidth);
+  }
+  if (pin_.active) {
+    updateProbe();
+    drawInspectorPanel(view_.x + view_.w);
+    drawPinOverlay();
+  }
   if (volume_) {
     ui::drawOrientationMarker(ImGui::GetForegroundDrawList(),
                               ImVec2(view_.x + view_.w - 48.0f, view_.y + view_.h - 48.0f), 28.0f,
@@ -388,6 +411,7 @@ void App::frame() {
   soakStep();
   buildUi();
   renderView();
+  readProbeGpuPixel();
   autosave();
 }
 

@@ -24,9 +24,11 @@
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/render/compare_view.h"
 #include "renderer/render/ray_caster.h"
+#include "renderer/render/ray_probe.h"
 #include "renderer/tf/preset_library.h"
 #include "ui/file_dialog.h"
 #include "ui/preset_browser.h"
+#include "ui/ray_inspector.h"
 #include "ui/tf_editor.h"
 
 namespace tfs::app {
@@ -107,6 +109,23 @@ class App {
   // gui_view.cpp
   void handleViewInput();
   void renderView();
+  /// The view's size in framebuffer pixels (the image the caster renders).
+  void viewPixels(int& width, int& height) const;
+
+  // gui_inspector.cpp: the ray inspector (Ctrl+click pins a pixel)
+  /// Pins the pixel under (x, y) (ImGui coordinates) and opens the inspector.
+  void pinAt(float x, float y);
+  /// The pinned pixel of the view's image (i right, j up); false when it lies outside.
+  bool pinnedPixel(int& i, int& j) const;
+  /// Recomputes the probe when its inputs changed; reads the GPU's pixel once it is rendered.
+  void updateProbe();
+  /// The inspector panel, right of the view, at `x`.
+  void drawInspectorPanel(float x);
+  /// The pinned pixel's marker in the view, and the held ray as a line.
+  void drawPinOverlay();
+  /// After the frame's render: the GPU's pixel of the probed ray, once its full image is done.
+  void readProbeGpuPixel();
+  void writeProbeLog();
 
   GLFWwindow* window_;
   GuiOptions options_;
@@ -180,7 +199,8 @@ class App {
     SavePreset,
     ExportTf,
     OpenScene,
-    SaveScene
+    SaveScene,
+    ExportProbe
   } dialogPurpose_ = DialogPurpose::None;
 
   // change tracking
@@ -194,6 +214,37 @@ class App {
   bool cameraDragging_ = false;
 
   ViewRect view_;
+
+  // The ray inspector: the pin, as an offset from the view's centre (ImGui pixels), so that it
+  // stays on the same ray when the panel narrows the view.
+  static constexpr float kInspectorWidth = 430.0f;
+  struct Pin {
+    bool active = false;
+    bool pending = false;  ///< --pin: placed at the first frame, when the view is laid out
+    int pendingX = 0;
+    int pendingY = 0;
+    float dx = 0.0f;
+    float dy = 0.0f;
+    Camera heldCamera;  ///< the camera the held ray was pinned with
+    int heldW = 0;
+    int heldH = 0;
+    int heldI = 0;
+    int heldJ = 0;
+  } pin_;
+  ui::RayInspectorState inspector_;
+  std::optional<ProbeResult> probe_;
+  struct ProbeInputs {
+    const Volume* volume = nullptr;
+    std::uint64_t tfVersion = 0;
+    RenderSettings settings;
+    Camera camera;
+    int w = 0, h = 0, i = 0, j = 0;
+    bool operator==(const ProbeInputs&) const = default;
+  } probeInputs_;
+  std::optional<glm::dvec4> probeGpu_;
+  double probeMs_ = 0.0;
+  double panelMs_ = 0.0;
+  std::unique_ptr<FILE, int (*)(FILE*)> probeLog_{nullptr, &std::fclose};
   double frameMs_ = 0.0;
   int fullFrames_ = 0;
   int frameCount_ = 0;

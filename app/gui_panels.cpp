@@ -103,6 +103,14 @@ void App::drawMenu() {
     if (ImGui::MenuItem("Fit TF range")) {
       editor_.viewSet = false;
     }
+    if (ImGui::MenuItem("Ray inspector", "Ctrl+click", pin_.active)) {
+      if (pin_.active) {
+        pin_.active = false;
+        probe_.reset();
+      } else {
+        pinAt(view_.x + 0.5f * view_.w, view_.y + 0.5f * view_.h);  // the view's centre
+      }
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -411,11 +419,10 @@ void App::drawPopups() {
 }
 
 void App::onDialogChosen(const std::string& chosen) {
-  const std::pair<DialogPurpose, const char*> kinds[] = {{DialogPurpose::OpenVolume, "volume"},
-                                                         {DialogPurpose::LoadPreset, "preset"},
-                                                         {DialogPurpose::ExportTf, "export"},
-                                                         {DialogPurpose::OpenScene, "scene"},
-                                                         {DialogPurpose::SaveScene, "scene"}};
+  const std::pair<DialogPurpose, const char*> kinds[] = {
+      {DialogPurpose::OpenVolume, "volume"}, {DialogPurpose::LoadPreset, "preset"},
+      {DialogPurpose::ExportTf, "export"},   {DialogPurpose::OpenScene, "scene"},
+      {DialogPurpose::SaveScene, "scene"},   {DialogPurpose::ExportProbe, "probe"}};
   for (const auto& [purpose, kind] : kinds) {
     if (purpose == dialogPurpose_) {
       p_.folders[kind] = dialog_.folder().string();
@@ -488,6 +495,21 @@ void App::onDialogChosen(const std::string& chosen) {
         saveSceneTo(path);
         message_ = "saved scene " + path;
         messageUntil_ = glfwGetTime() + 3.0;
+      } catch (const std::exception& e) {
+        showError(e.what());
+      }
+      break;
+    case DialogPurpose::ExportProbe:
+      try {
+        std::string path = chosen;
+        if (fs::path(path).extension() != ".csv") {
+          path += ".csv";
+        }
+        if (probe_) {
+          writeFileAtomically(path, probeCsv(*probe_));
+          message_ = "exported the ray to " + path;
+          messageUntil_ = glfwGetTime() + 3.0;
+        }
       } catch (const std::exception& e) {
         showError(e.what());
       }

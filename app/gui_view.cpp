@@ -24,8 +24,12 @@ void App::handleViewInput() {
   ImGuiIO& io = ImGui::GetIO();
   const bool inView = view_.contains(io.MousePos.x, io.MousePos.y);
   Camera& cam = p_.camera;
-  if (!io.WantCaptureMouse && inView && io.KeyShift &&
+  if (!io.WantCaptureMouse && inView && io.KeyCtrl &&
       ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    // Ctrl+click: pin this pixel for the ray inspector.
+    pinAt(io.MousePos.x, io.MousePos.y);
+  } else if (!io.WantCaptureMouse && inView && io.KeyShift &&
+             ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Shift+drag: window/level of the whole TF (horizontal shifts, vertical spreads), as in
     // Slicer; one undo step when the button is let go.
     editor_.viewAdjusting = true;
@@ -106,6 +110,17 @@ void App::handleViewInput() {
   }
 }
 
+void App::viewPixels(int& width, int& height) const {
+  int fbw = 0;
+  int fbh = 0;
+  glfwGetFramebufferSize(window_, &fbw, &fbh);
+  const ImGuiIO& io = ImGui::GetIO();
+  const float sx = io.DisplaySize.x > 0 ? static_cast<float>(fbw) / io.DisplaySize.x : 1.0f;
+  const float sy = io.DisplaySize.y > 0 ? static_cast<float>(fbh) / io.DisplaySize.y : 1.0f;
+  width = std::max(1, static_cast<int>(view_.w * sx));
+  height = std::max(1, static_cast<int>(view_.h * sy));
+}
+
 void App::renderView() {
   int fbw = 0;
   int fbh = 0;
@@ -116,8 +131,9 @@ void App::renderView() {
   // The view: right of the settings panel, above the editor, below the menu bar (GL: bottom-left
   // origin).
   const int vx = static_cast<int>(view_.x * sx);
-  const int vw = std::max(1, static_cast<int>(view_.w * sx));
-  const int vh = std::max(1, static_cast<int>(view_.h * sy));
+  int vw = 0;
+  int vh = 0;
+  viewPixels(vw, vh);
   const int vy = fbh - static_cast<int>((view_.y + view_.h) * sy);
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -321,6 +321,12 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option("--soak", o.soak,
                  "Edit at random (TF, switches, camera, loads) for this many seconds, count GL "
                  "errors, exit (scripts/soak)");
+  cli.add_option("--pin", o.pin,
+                 "Pin this pixel of the view (X,Y from its top left, as Ctrl+click does) and open "
+                 "the ray inspector");
+  cli.add_option(
+      "--probe-log", o.probeLog,
+      "Append the ray inspector's numbers to this file whenever they change (for tests)");
   cli.add_option("--frame-log", o.frameLog,
                  "Write each frame's time and state to this file (for measurements)");
   try {

@@ -57,8 +57,10 @@ constexpr std::array<KeyBinding, 23> kBindings{{
      "close the topmost dialog or popup (the colour picker drops its change)"},
 }};
 
-constexpr std::array<Gesture, 11> kGestures{{
+constexpr std::array<Gesture, 12> kGestures{{
     {"Left drag (view)", "orbit"},
+    {"Ctrl + left click (view)",
+     "pin the pixel: the ray inspector plots its ray (click its value plot to add a bump)"},
     {"Shift + left drag (view)",
      "window/level of the whole TF: shift (horizontal), width (vertical)"},
     {"Right drag / wheel (view)", "zoom"},

@@ -269,6 +269,22 @@ void drawOpacityCanvas(EditorFrame& frame) {
                   IM_COL32(90, 90, 100, 255));
     }
   }
+  // The ray inspector's selection and the value under its cursor.
+  if (st.highlight) {
+    const float x0 = std::max(dataToScreenX(st, (*st.highlight)[0]), st.canvasMin.x);
+    const float x1 = std::min(dataToScreenX(st, (*st.highlight)[1]), st.canvasMax.x);
+    if (x1 >= x0) {
+      dl->AddRectFilled(ImVec2(x0, st.canvasMin.y), ImVec2(std::max(x1, x0 + 1.0f), st.canvasMax.y),
+                        IM_COL32(255, 210, 60, 45));
+    }
+  }
+  if (st.probeMarker) {
+    const float x = dataToScreenX(st, *st.probeMarker);
+    if (x >= st.canvasMin.x && x <= st.canvasMax.x) {
+      dl->AddLine(ImVec2(x, st.canvasMin.y), ImVec2(x, st.canvasMax.y),
+                  IM_COL32(120, 200, 255, 220), 1.5f);
+    }
+  }
   // Opacity curve (with Gaussians), filled with the TF colour.
   {
     ImVec2 prev;

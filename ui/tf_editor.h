@@ -50,6 +50,10 @@ struct TfEditorState {
   bool rescaleRequested = false;  ///< press "Rescale to the data" (for tests and menus)
   glm::dvec3 pickerBefore{0.0};   ///< the stop's colour when the picker opened (Escape restores it)
   TfHistory history;
+  /// Marks from the ray inspector, in data units: the value under its cursor (a line) and the
+  /// value interval it selected (a band). Set by the app each frame.
+  std::optional<double> probeMarker;
+  std::optional<std::array<double, 2>> highlight;
   // Where the canvas was drawn last frame (screen coordinates), for input mapping and tests.
   ImVec2 canvasMin{0, 0}, canvasMax{0, 0}, barMin{0, 0}, barMax{0, 0};
 };

@@ -156,6 +156,16 @@ std::vector<float> OffscreenTarget::readPixels() const {
   return pixels;
 }
 
+std::array<float, 4> OffscreenTarget::readPixel(int x, int y) const {
+  std::array<float, 4> px{0.0f, 0.0f, 0.0f, 0.0f};
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_FLOAT, px.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  checkErrors("OffscreenTarget::readPixel");
+  return px;
+}
+
 void OffscreenTarget::upload(const std::vector<float>& rgba) {
   const std::size_t expected =
       static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4;

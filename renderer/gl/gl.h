@@ -3,6 +3,7 @@
 
 #include <epoxy/gl.h>
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -86,6 +87,8 @@ class OffscreenTarget {
   int height() const { return height_; }
   /// Reads the image back as RGBA floats, bottom row first (GL order).
   std::vector<float> readPixels() const;
+  /// Reads pixel (x, y) (y upward from the bottom row) as RGBA floats.
+  std::array<float, 4> readPixel(int x, int y) const;
   /// Replaces the image with RGBA floats, bottom row first (width * height * 4 values). Throws
   /// GlError on any other count.
   void upload(const std::vector<float>& rgba);

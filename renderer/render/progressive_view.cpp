@@ -131,6 +131,14 @@ std::vector<float> ProgressiveView::readFull() const {
   return full_->readPixels();
 }
 
+std::optional<std::array<float, 4>> ProgressiveView::readFullPixel(int i, int j) const {
+  if (!full_ || !status_.complete || i < 0 || j < 0 || i >= full_->width() ||
+      j >= full_->height()) {
+    return std::nullopt;
+  }
+  return full_->readPixel(i, j);
+}
+
 std::vector<float> ProgressiveView::readPreview(int& w, int& h) const {
   if (!preview_) {
     w = h = 0;

@@ -4,7 +4,9 @@
 // waits for a whole frame.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "renderer/gl/gl.h"
@@ -45,6 +47,8 @@ class ProgressiveView {
   const ProgressiveStatus& status() const { return status_; }
   /// The finished full image (RGBA float, bottom row first); empty until complete.
   std::vector<float> readFull() const;
+  /// Pixel (i, j) of the finished full image (j upward); none until complete or outside it.
+  std::optional<std::array<float, 4>> readFullPixel(int i, int j) const;
   /// The preview image, its size in `w`, `h`.
   std::vector<float> readPreview(int& w, int& h) const;
 

@@ -1,6 +1,8 @@
 // Transfer-function evaluation and baking (DESIGN.md §1: opacity correction, association).
 #include "renderer/tf/transfer_function.h"
 
+#include <glm/common.hpp>
+
 #include <sstream>
 
 #include <algorithm>
@@ -150,6 +152,46 @@ TransferFunction scaleOpacity(const TransferFunction& base, double factor) {
   for (auto& g : tf.gaussians) {
     g.height = std::clamp(g.height * f, 0.0, 1.0);
   }
+  tf.markChanged();
+  return tf;
+}
+
+namespace {
+
+/// Replaces the points of `pts` strictly between lo and hi (and any at their x) with `added`
+/// (sorted, inside [lo, hi]).
+template <typename Point>
+void replaceSpan(std::vector<Point>& pts, double lo, double hi, const std::vector<Point>& added) {
+  std::erase_if(pts, [&](const Point& p) { return p.x >= lo && p.x <= hi; });
+  auto at = std::lower_bound(pts.begin(), pts.end(), lo,
+                             [](const Point& p, double x) { return p.x < x; });
+  pts.insert(at, added.begin(), added.end());
+}
+
+}  // namespace
+
+TransferFunction withBump(const TransferFunction& base, const Bump& bump, double rangeLo,
+                          double rangeHi) {
+  TransferFunction tf = base;
+  const double c = tf.toTfX(bump.centre, rangeLo, rangeHi);
+  const double w =
+      std::abs(tf.toTfX(bump.centre + std::max(std::abs(bump.width), 1e-9), rangeLo, rangeHi) - c);
+  const double height = std::clamp(bump.height, 0.0, 1.0);
+  if (bump.shape == BumpShape::Gaussian) {
+    tf.gaussians.push_back({c, w, height});
+  } else {
+    // The curve's own opacity at the tent's feet, so that it stays as it was outside them.
+    TransferFunction curve = base;
+    curve.gaussians.clear();
+    replaceSpan(
+        tf.opacity, c - w, c + w,
+        {{c - w, curve.sampleOpacity(c - w)}, {c, height}, {c + w, curve.sampleOpacity(c + w)}});
+  }
+  const glm::dvec3 rgb = glm::clamp(bump.color, 0.0, 1.0);
+  replaceSpan(tf.color, c - 2.0 * w, c + 2.0 * w,
+              {{c - 2.0 * w, base.sampleColor(c - 2.0 * w)},
+               {c, rgb},
+               {c + 2.0 * w, base.sampleColor(c + 2.0 * w)}});
   tf.markChanged();
   return tf;
 }

@@ -97,6 +97,24 @@ TransferFunction windowLevel(const TransferFunction& base, double shift, double 
 /// Every opacity (points and Gaussian heights) times `factor` (>= 0), clamped to [0, 1].
 TransferFunction scaleOpacity(const TransferFunction& base, double factor);
 
+/// A structure picked by its value (the ray inspector): an opacity bump at `centre` of half-width
+/// `width` (data units; a Gaussian's standard deviation, a tent's half base) and `height`, and
+/// its colour there.
+enum class BumpShape { Gaussian, Tent };
+struct Bump {
+  BumpShape shape = BumpShape::Gaussian;
+  double centre = 0.0;
+  double width = 1.0;
+  double height = 0.5;
+  glm::dvec3 color{1.0, 1.0, 1.0};
+};
+/// `base` with the bump added: a Gaussian, or a tent of three opacity points (the opacity points
+/// inside its base are replaced); the colour curve gets `bump.color` at the centre, and keeps its
+/// own colours from two widths away (the stops in between are replaced), so that only values near
+/// the bump change colour. `rangeLo/Hi`: the volume's range, for normalized TFs.
+TransferFunction withBump(const TransferFunction& base, const Bump& bump, double rangeLo,
+                          double rangeHi);
+
 class TransferFunction {
  public:
   std::string name = "untitled";

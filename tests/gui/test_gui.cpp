@@ -313,3 +313,65 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
   }
   EXPECT_EQ(left, 0);
 }
+
+namespace {
+/// The four numbers after `key` in `line` ("cpu 0.1 0.2 0.3 0.4").
+bool numbersAfter(const std::string& line, const std::string& key, double out[4]) {
+  const auto at = line.find(key);
+  if (at == std::string::npos) {
+    return false;
+  }
+  std::istringstream in(line.substr(at + key.size()));
+  return static_cast<bool>(in >> out[0] >> out[1] >> out[2] >> out[3]);
+}
+}  // namespace
+
+TEST(Gui, ACtrlClickPinsThePixelAndThePanelAgreesWithTheCliProbe) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "pin";
+  fs::remove_all(out);
+  const std::string band = TFS_SOURCE_DIR "/resources/presets/marschner-lobb-band.json";
+  // Real X input: Ctrl+click at (780, 230) of the 1280x800 window, in the view (x 370..1280,
+  // y 20..490 before the panel opens). The pin keeps its offset from the view's centre, so in the
+  // narrowed view (x 370..850) it is the image's pixel (195, 210).
+  int rc = 0;
+  const std::string line =
+      run("bash '" TFS_SOURCE_DIR "/tests/gui/pin_by_click.sh' '" TFS_APP "' '" + out.string() +
+              "' 780 230 -- synthetic:marschner-lobb --tf '" + band + "' 2>&1",
+          rc);
+  ASSERT_EQ(rc, 0) << line;
+  int w = 0;
+  int h = 0;
+  int x = 0;
+  int y = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "probe size %dx%d pixel %d,%d", &w, &h, &x, &y), 4) << line;
+  EXPECT_EQ(w, 480);
+  EXPECT_EQ(h, 470);
+  EXPECT_NEAR(x, 195, 1);
+  EXPECT_NEAR(y, 210, 1);
+  double panelCpu[4];
+  double panelGpu[4];
+  double panelIntegral[4];
+  ASSERT_TRUE(numbersAfter(line, "cpu ", panelCpu)) << line;
+  ASSERT_TRUE(numbersAfter(line, "gpu ", panelGpu)) << line;
+  ASSERT_TRUE(numbersAfter(line, "integral ", panelIntegral)) << line;
+  // The same pixel from the command line.
+  const std::string cli =
+      run("'" TFS_APP "' probe synthetic:marschner-lobb --tf '" + band + "' --size " +
+              std::to_string(w) + "x" + std::to_string(h) + " --pixel " + std::to_string(x) + "," +
+              std::to_string(y) + " --no-table 2>&1",
+          rc);
+  ASSERT_EQ(rc, 0) << cli;
+  double cliCpu[4];
+  double cliGpu[4];
+  double cliIntegral[4];
+  ASSERT_TRUE(numbersAfter(cli, "this discrete model): ", cliCpu)) << cli;
+  ASSERT_TRUE(numbersAfter(cli, "(GPU, read back): ", cliGpu)) << cli;
+  ASSERT_TRUE(numbersAfter(cli, "exact TF): ", cliIntegral)) << cli;
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_NEAR(panelCpu[c], cliCpu[c], 2e-7) << "channel " << c;
+    EXPECT_NEAR(panelGpu[c], cliGpu[c], 1e-4) << "channel " << c;
+    EXPECT_NEAR(panelGpu[c], panelCpu[c], 1e-4) << "channel " << c;
+    EXPECT_NEAR(panelIntegral[c], cliIntegral[c], 2e-7) << "channel " << c;
+  }
+  EXPECT_GT(panelCpu[3], 0.1) << "the pinned ray should cross the visible band: " << line;
+}

@@ -1,0 +1,234 @@
+// The ray inspector in the app: Ctrl+click pins a pixel of the view; its ray is probed on the CPU
+// whenever the TF, the settings, the camera or the view change (renderer/render/ray_probe.h), the
+// GPU's pixel is read back once the full image is done, and the panel (ui/ray_inspector.h) shows
+// both. Its picks mark the TF editor and add bumps to the TF (one undo step each).
+#include <epoxy/gl.h>
+// GLFW after epoxy: epoxy provides the GL declarations.
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <glm/geometric.hpp>
+
+#include "app/gui_app.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/render/camera.h"
+
+namespace tfs::app {
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void App::pinAt(float x, float y) {
+  pin_.active = true;
+  pin_.pending = false;
+  pin_.dx = x - (view_.x + 0.5f * view_.w);
+  pin_.dy = y - (view_.y + 0.5f * view_.h);
+  inspector_.holdRay = false;
+  probe_.reset();
+}
+
+bool App::pinnedPixel(int& i, int& j) const {
+  int vw = 0;
+  int vh = 0;
+  viewPixels(vw, vh);
+  const float sx = static_cast<float>(vw) / std::max(view_.w, 1.0f);
+  const float sy = static_cast<float>(vh) / std::max(view_.h, 1.0f);
+  const auto px = static_cast<int>(std::floor((0.5f * view_.w + pin_.dx) * sx));
+  const auto top = static_cast<int>(std::floor((0.5f * view_.h + pin_.dy) * sy));
+  i = px;
+  j = vh - 1 - top;
+  return px >= 0 && px < vw && top >= 0 && top < vh;
+}
+
+void App::updateProbe() {
+  if (!pin_.active || !volume_) {
+    return;
+  }
+  if (pin_.pending) {
+    // --pin X,Y: the pixel of the view's image, now that the view is laid out.
+    int vw = 0;
+    int vh = 0;
+    viewPixels(vw, vh);
+    pin_.dx = (pin_.pendingX + 0.5f) * view_.w / static_cast<float>(vw) - 0.5f * view_.w;
+    pin_.dy = (pin_.pendingY + 0.5f) * view_.h / static_cast<float>(vh) - 0.5f * view_.h;
+    pin_.pending = false;
+  }
+  ProbeInputs in;
+  in.volume = volume_.get();
+  in.tfVersion = tf_.version();
+  in.settings = p_.settings;
+  int i = 0;
+  int j = 0;
+  const bool inside = pinnedPixel(i, j);
+  if (!inspector_.holdRay || pin_.heldW == 0) {
+    viewPixels(pin_.heldW, pin_.heldH);
+    pin_.heldCamera = p_.camera;
+    pin_.heldI = i;
+    pin_.heldJ = j;
+  }
+  in.camera = pin_.heldCamera;
+  in.w = pin_.heldW;
+  in.h = pin_.heldH;
+  in.i = pin_.heldI;
+  in.j = pin_.heldJ;
+  if (!inspector_.holdRay && !inside) {
+    probe_.reset();
+    return;
+  }
+  if (!probe_ || !(in == probeInputs_)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ProbeRequest req;
+    req.width = in.w;
+    req.height = in.h;
+    req.i = in.i;
+    req.j = in.j;
+    probe_ = probeRay(*volume_, tf_, p_.settings, in.camera, req, caster_.blocks());
+    probeMs_ = msSince(t0);
+    probeInputs_ = in;
+    probeGpu_.reset();
+    writeProbeLog();
+  }
+}
+
+void App::readProbeGpuPixel() {
+  if (!pin_.active || !probe_ || probeGpu_) {
+    return;
+  }
+  // After this frame's render: a finished full image is of the current TF, settings and camera.
+  // It must be of this very ray: the same camera and image size as the probe's.
+  const ProgressiveStatus& st = views_.left().status();
+  const ProbeInputs& in = probeInputs_;
+  if (!st.complete || !(in.camera == p_.camera) || st.width != in.w || st.height != in.h ||
+      in.tfVersion != tf_.version() || !(in.settings == p_.settings)) {
+    return;
+  }
+  if (const auto px = views_.left().readFullPixel(in.i, in.j)) {
+    probeGpu_ = glm::dvec4((*px)[0], (*px)[1], (*px)[2], (*px)[3]);
+    writeProbeLog();
+  }
+}
+
+void App::writeProbeLog() {
+  if (options_.probeLog.empty() || !probe_) {
+    return;
+  }
+  if (!probeLog_) {
+    probeLog_.reset(std::fopen(options_.probeLog.c_str(), "a"));
+    if (!probeLog_) {
+      return;
+    }
+  }
+  const ProbeResult& p = *probe_;
+  const int y = probeInputs_.h - 1 - probeInputs_.j;
+  std::fprintf(probeLog_.get(), "probe size %dx%d pixel %d,%d samples %zu cpu %.7f %.7f %.7f %.7f",
+               probeInputs_.w, probeInputs_.h, probeInputs_.i, y, p.samples.size(), p.pixel.r,
+               p.pixel.g, p.pixel.b, p.pixel.a);
+  if (probeGpu_) {
+    std::fprintf(probeLog_.get(), " gpu %.7f %.7f %.7f %.7f", probeGpu_->r, probeGpu_->g,
+                 probeGpu_->b, probeGpu_->a);
+  }
+  std::fprintf(probeLog_.get(), " integral %.7f %.7f %.7f %.7f probe_ms %.3f panel_ms %.3f\n",
+               p.integral.r, p.integral.g, p.integral.b, p.integral.a, probeMs_, panelMs_);
+  std::fflush(probeLog_.get());
+}
+
+void App::drawInspectorPanel(float x) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ImGuiIO& io = ImGui::GetIO();
+  const float top = ImGui::GetFrameHeight();
+  ImGui::SetNextWindowPos(ImVec2(x, top));
+  ImGui::SetNextWindowSize(
+      ImVec2(kInspectorWidth,
+             std::max(100.0f, io.DisplaySize.y - top - p_.editorHeight - ImGui::GetFrameHeight())));
+  ImGui::Begin("Ray inspector", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ui::RayInspectorInput in;
+  in.probe = probe_ ? &*probe_ : nullptr;
+  in.tf = &tf_;
+  in.rangeLo = volume_ ? volume_->range[0] : 0.0;
+  in.rangeHi = volume_ ? volume_->range[1] : 1.0;
+  in.pixelX = probeInputs_.i;
+  in.pixelY = probeInputs_.h - 1 - probeInputs_.j;
+  in.backToFront = p_.settings.compositing == Compositing::BackToFront;
+  in.mip = p_.settings.mode == RenderMode::MaximumIntensity;
+  in.gpuPixel = probeGpu_;
+  in.gpuNote = inspector_.holdRay && !(probeInputs_.camera == p_.camera)
+                   ? "the camera has moved (the ray is held)"
+                   : "rendering...";
+  in.probeMs = probeMs_;
+  const ui::RayInspectorActions act = ui::drawRayInspector(inspector_, in);
+  ImGui::TextDisabled("panel %.2f ms a frame", panelMs_);
+  ImGui::End();
+  editor_.probeMarker = inspector_.hoverValue;
+  editor_.highlight = inspector_.selection;
+  if (act.addBump) {
+    tf_ = withBump(tf_, *act.addBump, in.rangeLo, in.rangeHi);
+    tfIsDefault_ = false;
+    editor_.history.commit(tf_);
+    message_ = "added a bump at " + std::to_string(act.addBump->centre);
+    messageUntil_ = glfwGetTime() + 3.0;
+  }
+  if (act.exportCsv && probe_) {
+    dialogPurpose_ = DialogPurpose::ExportProbe;
+    dialog_.open("Export the ray as CSV", ui::FileDialog::Mode::Save,
+                 dialogFolder("probe", std::filesystem::current_path()), {".csv"}, "ray.csv");
+  }
+  if (act.close) {
+    pin_.active = false;
+    probe_.reset();
+    editor_.probeMarker.reset();
+    editor_.highlight.reset();
+  }
+  panelMs_ = msSince(t0);
+}
+
+void App::drawPinOverlay() {
+  if (!pin_.active || !volume_) {
+    return;
+  }
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  const ImVec2 c(view_.x + 0.5f * view_.w + pin_.dx, view_.y + 0.5f * view_.h + pin_.dy);
+  if (probe_ && inspector_.holdRay && !(probeInputs_.camera == p_.camera)) {
+    // The held ray from the current camera: project its entry and exit into the view.
+    const CameraFrame f = resolveCamera(p_.camera, volume_->extent(), std::max(1, probeInputs_.w),
+                                        std::max(1, probeInputs_.h));
+    auto project = [&](const glm::dvec3& p, ImVec2& out) {
+      const glm::dvec3 d = p - f.eye;
+      const double z = f.orthographic ? 1.0 : glm::dot(d, f.forward);
+      if (z <= 1e-9) {
+        return false;
+      }
+      const double sx = glm::dot(d, f.right) / (z * f.halfHeight * f.aspect);
+      const double sy = glm::dot(d, f.up) / (z * f.halfHeight);
+      out = ImVec2(view_.x + static_cast<float>((sx + 1.0) * 0.5) * view_.w,
+                   view_.y + static_cast<float>((1.0 - sy) * 0.5) * view_.h);
+      return true;
+    };
+    ImVec2 a;
+    ImVec2 b;
+    if (project(probe_->entry, a) && project(probe_->exit, b)) {
+      dl->AddLine(a, b, IM_COL32(120, 200, 255, 230), 2.0f);
+      dl->AddCircleFilled(a, 3.5f, IM_COL32(120, 255, 160, 255));  // entry: nearest the eye
+      dl->AddCircleFilled(b, 3.5f, IM_COL32(255, 120, 120, 255));
+    }
+    return;
+  }
+  dl->AddCircle(c, 6.0f, IM_COL32(120, 200, 255, 255), 16, 1.5f);
+  dl->AddLine(ImVec2(c.x - 11, c.y), ImVec2(c.x - 3, c.y), IM_COL32(120, 200, 255, 255), 1.5f);
+  dl->AddLine(ImVec2(c.x + 3, c.y), ImVec2(c.x + 11, c.y), IM_COL32(120, 200, 255, 255), 1.5f);
+  dl->AddLine(ImVec2(c.x, c.y - 11), ImVec2(c.x, c.y - 3), IM_COL32(120, 200, 255, 255), 1.5f);
+  dl->AddLine(ImVec2(c.x, c.y + 3), ImVec2(c.x, c.y + 11), IM_COL32(120, 200, 255, 255), 1.5f);
+}
+
+}  // namespace tfs::app
