@@ -241,6 +241,7 @@ class App {
     int w = 0, h = 0, i = 0, j = 0;
     bool operator==(const ProbeInputs&) const = default;
   } probeInputs_;
+  bool probeFine_ = false;  ///< the probe has its fine integral (computed once input settles)
   std::optional<glm::dvec4> probeGpu_;
   double probeMs_ = 0.0;
   double panelMs_ = 0.0;

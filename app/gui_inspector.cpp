@@ -86,13 +86,18 @@ void App::updateProbe() {
     probe_.reset();
     return;
   }
-  if (!probe_ || !(in == probeInputs_)) {
+  // While a drag goes on, the fine integral (most of the probe's time on long rays) waits until
+  // the input settles.
+  const bool interacting = cameraDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
+  if (!probe_ || !(in == probeInputs_) || (!interacting && !probeFine_)) {
     const auto t0 = std::chrono::steady_clock::now();
     ProbeRequest req;
     req.width = in.w;
     req.height = in.h;
     req.i = in.i;
     req.j = in.j;
+    req.integralStep = interacting ? 0.0 : 0.01;
+    probeFine_ = !interacting;
     probe_ = probeRay(*volume_, tf_, p_.settings, in.camera, req, caster_.blocks());
     probeMs_ = msSince(t0);
     probeInputs_ = in;

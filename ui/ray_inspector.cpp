@@ -374,6 +374,8 @@ void numbers(const RayInspectorInput& in) {
     tooltip(
         "The same ray integrated at a fine step with the exact TF, opacity correction and "
         "associated colours: how far this step and these switches are from the integral");
+  } else if (!in.mip) {
+    ImGui::TextDisabled("integral (step 0.01): when the input settles");
   }
   ImGui::TextDisabled("probe %.2f ms", in.probeMs);
 }
