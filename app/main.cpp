@@ -16,6 +16,7 @@
 #endif
 #include "app/render_options.h"
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/image/image_io.h"
@@ -227,7 +228,45 @@ struct BenchOptions {
   int warmup = 3;
   int frames = 20;
   double azimuthStep = 1.0;
+  std::string json;  ///< also write the figures and every setting to this file
 };
+
+double median(std::vector<double> v) {
+  if (v.empty()) {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// What `tfstudio bench` measured, and under which settings, as JSON.
+nlohmann::json benchJson(const app::ResolvedRender& r, const BenchOptions& b, const GlInfo& info,
+                         const std::vector<double>& wall, const std::vector<double>& gpu,
+                         const RenderStats& last) {
+  nlohmann::json j;
+  j["median_ms"] = median(wall);
+  j["min_ms"] = wall.empty() ? 0.0 : *std::min_element(wall.begin(), wall.end());
+  j["max_ms"] = wall.empty() ? 0.0 : *std::max_element(wall.begin(), wall.end());
+  j["frame_ms"] = wall;
+  j["gpu_median_ms"] = median(gpu);
+  j["gpu_ms"] = gpu;
+  j["frames"] = b.frames;
+  j["warmup"] = b.warmup;
+  j["azimuth_step"] = b.azimuthStep;
+  j["rays"] = last.rays;
+  j["samples"] = last.samples;
+  j["samples_skipped"] = last.samplesSkipped;
+  j["rays_terminated_early"] = last.raysTerminated;
+  j["gl"] = {{"vendor", info.vendor}, {"renderer", info.renderer}, {"version", info.version}};
+  j["volume"] = {
+      {"source", r.volume.source}, {"dims", r.volume.dims}, {"type", voxelTypeName(r.volume.type)}};
+  j["image"] = {{"width", r.width}, {"height", r.height}};
+  j["transferFunction"] = r.tf.name;
+  j["render"] = renderSettingsToJson(r.settings);
+  j["camera"] = cameraToJson(r.camera);
+  return j;
+}
 
 int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   if (b.frames < 1 || b.warmup < 0 || !std::isfinite(b.azimuthStep)) {
@@ -241,27 +280,35 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   gl::OffscreenTarget target(r.width, r.height);
   const Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
   std::vector<double> times;
+  std::vector<double> gpuTimes;
   RenderStats last;
+  // GPU time of each frame from a GL_TIME_ELAPSED query, beside the wall time to glFinish.
+  const Camera start = r.camera;
+  GLuint query = 0;
+  glGenQueries(1, &query);
   for (int i = 0; i < b.warmup + b.frames; ++i) {
     r.camera.azimuth += b.azimuthStep;
     const auto t0 = std::chrono::steady_clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, query);
     caster.render(r.tf, r.settings, r.camera, vp, false);
+    glEndQuery(GL_TIME_ELAPSED);
     glFinish();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
     if (i >= b.warmup) {
       times.push_back(ms);
+      gpuTimes.push_back(static_cast<double>(ns) * 1e-6);
     }
   }
+  glDeleteQueries(1, &query);
+  // One more frame with the counters on (their atomics cost time, so not in the timed ones).
   last = caster.render(r.tf, r.settings, r.camera, vp, true);
   gl::checkErrors("bench");
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
-  const double median =
-      sorted.empty()
-          ? 0.0
-          : (sorted.size() % 2 ? sorted[sorted.size() / 2]
-                               : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]));
+  const double mid = median(times);
   const double mean =
       sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
   std::printf("GL: %s | %s\n", info.renderer.c_str(), info.version.c_str());
@@ -269,11 +316,21 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
               r.volume.dims[0], r.volume.dims[1], r.volume.dims[2], voxelTypeName(r.volume.type),
               r.width, r.height, r.settings.step);
   std::printf("timed %d frames after %d warm-up: median %.1f ms  min %.1f  mean %.1f  max %.1f\n",
-              b.frames, b.warmup, median, sorted.empty() ? 0.0 : sorted.front(), mean,
+              b.frames, b.warmup, mid, sorted.empty() ? 0.0 : sorted.front(), mean,
               sorted.empty() ? 0.0 : sorted.back());
-  std::printf("samples per frame (last): %llu over %llu rays\n",
-              static_cast<unsigned long long>(last.samples),
-              static_cast<unsigned long long>(last.rays));
+  std::printf("GPU time (GL_TIME_ELAPSED): median %.1f ms\n", median(gpuTimes));
+  std::printf(
+      "samples per frame (last): %llu over %llu rays; %llu skipped; %llu rays terminated "
+      "early\n",
+      static_cast<unsigned long long>(last.samples), static_cast<unsigned long long>(last.rays),
+      static_cast<unsigned long long>(last.samplesSkipped),
+      static_cast<unsigned long long>(last.raysTerminated));
+  if (!b.json.empty()) {
+    app::ResolvedRender first = r;
+    first.camera = start;  // the settings as given: the first frame's camera
+    writeFileAtomically(b.json, benchJson(first, b, info, times, gpuTimes, last).dump(2) + "\n");
+    std::printf("wrote %s\n", b.json.c_str());
+  }
   return kExitOk;
 }
 
@@ -374,6 +431,9 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--frames", bench.frames, "Timed frames")->capture_default_str();
   benchCmd->add_option("--azimuth-step", bench.azimuthStep, "Degrees the camera turns per frame")
       ->capture_default_str();
+  benchCmd->add_option("--json", bench.json,
+                       "Also write the figures (median/min/max ms, GPU ms, samples, skipped, "
+                       "terminated) and every setting to this JSON file");
 
   app::RenderOptions probeOpts;
   ProbeOptions probe;

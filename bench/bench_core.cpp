@@ -1,11 +1,20 @@
 // Micro-benchmarks: TF baking (done on every TF edit), synthetic volume build, and one GPU frame.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "renderer/formats/volume/readers.h"
+#include "renderer/formats/volume/volume_loader.h"
 #include "renderer/gl/headless_context.h"
+#include "renderer/render/empty_space.h"
 #include "renderer/render/ray_caster.h"
+#include "renderer/render/ray_probe.h"
 #include "renderer/volume/synthetic.h"
 
 using namespace tfs;
@@ -42,5 +51,83 @@ static void BM_GpuFrame256(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GpuFrame256)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Empty-space skipping after a TF edit: the occupancy of a 512^3 volume's 64^3 blocks from a new
+// table (the ranges are the volume's, computed once at load; here random ones of that count).
+static void BM_BlockOccupancy512(benchmark::State& state) {
+  BlockRanges ranges;
+  ranges.blocks = {64, 64, 64};
+  const std::size_t n = 64u * 64u * 64u;
+  ranges.min.resize(n);
+  ranges.max.resize(n);
+  std::uint32_t h = 12345;
+  for (std::size_t i = 0; i < n; ++i) {
+    h = h * 1664525u + 1013904223u;
+    const float lo = static_cast<float>(h >> 24);
+    ranges.min[i] = lo;
+    ranges.max[i] = std::min(255.0f, lo + static_cast<float>((h >> 16) & 31u));
+  }
+  TransferFunction tf = TransferFunction::defaultRamp(0.0, 255.0);
+  tf.opacity = {{0.0, 0.0}, {100.0, 0.0}, {128.0, 0.5}, {150.0, 0.0}, {255.0, 0.0}};
+  for (auto _ : state) {
+    tf.markChanged();
+    const BakedTable table = tf.bake(4096, 0.0, 255.0, {0.5, 1.0, true, true}, 0.0, 255.0);
+    benchmark::DoNotOptimize(blockOccupancy(ranges, table));
+  }
+}
+BENCHMARK(BM_BlockOccupancy512)->Unit(benchmark::kMillisecond);
+
+// The block ranges themselves: one pass over every voxel, on the loading thread.
+static void BM_BlockRanges256(benchmark::State& state) {
+  static const Volume v = makeSynthetic("synthetic:marschner-lobb:256");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(computeBlockRanges(v));
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(v.byteSize()));
+}
+BENCHMARK(BM_BlockRanges256)->Unit(benchmark::kMillisecond);
+
+// The ray inspector's probe of one pixel through Marschner-Lobb 128^3 at step 0.5 (arg 1: with
+// the step-0.01 integral, as when the input settles; 0: without, as while dragging).
+static void BM_ProbeRay(benchmark::State& state) {
+  static const Volume v = makeSynthetic("synthetic:marschner-lobb:128");
+  const TransferFunction tf = TransferFunction::defaultRamp(0.0, 255.0);
+  ProbeRequest req{512, 512, 256, 256};
+  req.integralStep = state.range(0) != 0 ? 0.01 : 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(probeRay(v, tf, RenderSettings{}, Camera{}, req, BlockRanges{}));
+  }
+}
+BENCHMARK(BM_ProbeRay)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// A loader's throughput: a 64 MiB uint16 NRRD (raw encoding) read from the page cache.
+static void BM_LoadNrrdRaw64MiB(benchmark::State& state) {
+  const std::string path = std::filesystem::temp_directory_path() / "tfs_bench_volume.nrrd";
+  const int n = 256;
+  const int z = 512;
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "NRRD0004\ntype: uint16\ndimension: 3\nsizes: " << n << " " << n << " " << z
+      << "\nendian: little\nencoding: raw\n\n";
+    std::vector<std::uint16_t> slice(static_cast<std::size_t>(n) * n);
+    for (int k = 0; k < z; ++k) {
+      for (std::size_t i = 0; i < slice.size(); ++i) {
+        slice[i] = static_cast<std::uint16_t>((i * 7 + static_cast<std::size_t>(k) * 13) & 4095u);
+      }
+      f.write(reinterpret_cast<const char*>(slice.data()),
+              static_cast<std::streamsize>(slice.size() * 2));
+    }
+  }
+  std::int64_t bytes = 0;
+  for (auto _ : state) {
+    const Volume v = loadVolume(path);
+    bytes += static_cast<std::int64_t>(v.byteSize());
+    benchmark::DoNotOptimize(v.data.data());
+  }
+  state.SetBytesProcessed(bytes);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_LoadNrrdRaw64MiB)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

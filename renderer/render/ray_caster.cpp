@@ -128,7 +128,7 @@ RayCaster::RayCaster()
     : vao_(gl::createVertexArray()),
       tableTex_(gl::createTexture(GL_TEXTURE_1D)),
       counter_(gl::createBuffer()) {
-  glNamedBufferStorage(counter_.id(), 3 * sizeof(GLuint), nullptr,
+  glNamedBufferStorage(counter_.id(), 6 * sizeof(GLuint), nullptr,
                        GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
   // Build the default variant now, so a broken shader fails at setup, not in the first frame.
   program(kExact | kEarlyTermination | kAssociated);
@@ -246,6 +246,18 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
   tableValid_ = true;
 }
 
+RenderStats RayCaster::readCounters() const {
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  GLuint counts[6] = {0, 0, 0, 0, 0, 0};
+  glGetNamedBufferSubData(counter_.id(), 0, sizeof counts, counts);
+  RenderStats stats;
+  stats.samples = (static_cast<std::uint64_t>(counts[1]) << 32) | counts[0];
+  stats.rays = counts[2];
+  stats.samplesSkipped = (static_cast<std::uint64_t>(counts[4]) << 32) | counts[3];
+  stats.raysTerminated = counts[5];
+  return stats;
+}
+
 RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& settings,
                               const Camera& camera, const Viewport& viewport, bool countSamples) {
   RenderStats stats;
@@ -331,7 +343,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   set3("uGradScale", glm::dvec3(dims_[0], dims_[1], dims_[2]) / extent_ * texToData_[0]);
 
   if (countSamples) {
-    const GLuint zero[3] = {0, 0, 0};
+    const GLuint zero[6] = {0, 0, 0, 0, 0, 0};
     glNamedBufferSubData(counter_.id(), 0, sizeof zero, zero);
   }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
@@ -359,11 +371,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glDisable(GL_SCISSOR_TEST);
 
   if (countSamples) {
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    GLuint counts[3] = {0, 0, 0};
-    glGetNamedBufferSubData(counter_.id(), 0, sizeof counts, counts);
-    stats.samples = (static_cast<std::uint64_t>(counts[1]) << 32) | counts[0];
-    stats.rays = counts[2];
+    stats = readCounters();
   }
   return stats;
 }

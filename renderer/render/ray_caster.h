@@ -31,6 +31,8 @@ struct Viewport {
 struct RenderStats {
   std::uint64_t samples = 0;  ///< volume samples taken, all rays together (when counting is on)
   std::uint64_t rays = 0;     ///< rays that hit the box
+  std::uint64_t samplesSkipped = 0;  ///< samples empty-space skipping leapt over
+  std::uint64_t raysTerminated = 0;  ///< rays early termination stopped
 };
 
 /// A volume's 3D texture at its native precision (R8, R16, R16_SNORM, R32F), and the factor from
@@ -87,6 +89,8 @@ class RayCaster {
 
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
+  /// The counters of the last render with countSamples (after a barrier).
+  RenderStats readCounters() const;
   void createOccupancyTexture();
   void updateOccupancy(const BakedTable& table);
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.

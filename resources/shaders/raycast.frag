@@ -18,6 +18,9 @@ layout(std430, binding = 0) buffer Counters {
   uint samplesLo;
   uint samplesHi;
   uint rays;
+  uint skippedLo;   // samples empty-space skipping leapt over
+  uint skippedHi;
+  uint terminated;  // rays early termination stopped
 };
 
 uniform vec3 uExtent;
@@ -160,8 +163,8 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
 
 // One front-to-back step at segment k (< n - 1): skip an empty block, or composite the segment
 // and check early termination.
-void ftbStep(inout int k, inout bool done, inout int taken, int n, float t0, float offset,
-             vec3 tcO, vec3 tcD, vec3 safeD, vec3 rd, inout vec3 C, inout float A) {
+void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, int n, float t0,
+             float offset, vec3 tcO, vec3 tcD, vec3 safeD, vec3 rd, inout vec3 C, inout float A) {
   if (k >= n - 1 || done) {
     return;
   }
@@ -174,7 +177,9 @@ void ftbStep(inout int k, inout bool done, inout int taken, int n, float t0, flo
     vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
     vec3 tx = max(ta, tb);
     float tExit = min(min(tx.x, tx.y), tx.z);
-    k = max(k + 1, int(ceil((tExit - t0) / uDt - offset)));
+    int next = min(max(k + 1, int(ceil((tExit - t0) / uDt - offset))), n - 1);
+    skipped += next - k;
+    k = next;
     return;
   }
 #endif
@@ -185,7 +190,7 @@ void ftbStep(inout int k, inout bool done, inout int taken, int n, float t0, flo
   done = A >= uErtThreshold;
 #endif
 }
-#define FTB_STEP ftbStep(k, done, taken, n, t0, offset, tcO, tcD, safeD, rd, C, A);
+#define FTB_STEP ftbStep(k, done, taken, skipped, n, t0, offset, tcO, tcD, safeD, rd, C, A);
 // Sample k + u of a maximum intensity projection, and segment k - u of a back-to-front ray.
 #define MIP_STEP(u)                                                   \
   if (k + u < n) {                                                    \
@@ -245,6 +250,8 @@ void main() {
   vec3 C = vec3(0.0);
   float A = 0.0;
   int taken = 0;
+  int skipped = 0;
+  bool stopped = false;  // by early termination
 
   // Some drivers stop a shader's loops after 65535 iterations in all (llvmpipe keeps one counter
   // per invocation), which would cut long rays short. Each iteration of a sample loop therefore
@@ -299,7 +306,9 @@ void main() {
       vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
       vec3 tx = max(ta, tb);
       float tExit = min(min(tx.x, tx.y), tx.z);
-      k = max(k + 1, int(ceil((tExit - t0) / uDt - offset)));
+      int next = min(max(k + 1, int(ceil((tExit - t0) / uDt - offset))), n - 1);
+      skipped += next - k;
+      k = next;
       continue;
     }
 #endif
@@ -318,6 +327,7 @@ void main() {
     composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
     ++taken;
   }
+  stopped = done;
 #endif
 
 #if COUNT_SAMPLES
@@ -326,6 +336,15 @@ void main() {
     atomicAdd(samplesHi, 1u);
   }
   atomicAdd(rays, 1u);
+  if (skipped > 0) {
+    uint oldSkipped = atomicAdd(skippedLo, uint(skipped));
+    if (oldSkipped + uint(skipped) < oldSkipped) {
+      atomicAdd(skippedHi, 1u);
+    }
+  }
+  if (stopped) {
+    atomicAdd(terminated, 1u);
+  }
 #endif
   fragColor = vec4(C + (1.0 - A) * uBackground, A);
 }

@@ -161,6 +161,14 @@ check output_folder_missing 2 "does not exist" -- "$bin" render "$ml" --size 8x8
 check background_range 2 "each in \[0, 1\]" -- "$bin" render "$ml" --background 1e300,0,0 -o "$out/x.png"
 check background_two 2 "each in \[0, 1\]" -- "$bin" render "$ml" --background 2,2,2 -o "$out/x.png"
 check empty_tf 2 "an empty path" -- "$bin" render "$ml" --tf '' -o "$out/x.png"
+check bench_json 0 "" -- "$bin" bench "$ml" --size 16x16 --frames 2 --warmup 0 --json "$out/bench.json"
+if grep -q '"median_ms"' "$out/bench.json" && grep -q '"gpu_median_ms"' "$out/bench.json" &&
+  grep -q '"samples_skipped"' "$out/bench.json" && grep -q '"rays_terminated_early"' "$out/bench.json" &&
+  grep -q '"earlyTermination"' "$out/bench.json" && grep -q '"renderer"' "$out/bench.json"; then
+  echo "ok   bench.json has the figures and the settings"; pass=$((pass + 1))
+else
+  echo "FAIL bench.json lacks a figure or the settings"; cat "$out/bench.json"; fails=$((fails + 1))
+fi
 check bench_frames 2 "--frames >= 1" -- "$bin" bench "$ml" --frames -5 --size 8x8
 check bench_nan 2 "finite --azimuth-step" -- "$bin" bench "$ml" --azimuth-step nan --size 8x8
 check output_format_unknown 2 "cannot write this image format" -- "$bin" render "$ml" --size 8x8 -o "$out/x.xyz"

@@ -255,11 +255,15 @@ TEST_F(Marschner, EarlyTerminationStaysWithinItsBoundAndSavesSamples) {
     EXPECT_LE(d, 1.0 - t + 1e-5) << "threshold " << t;
     EXPECT_GT(d, 0.0) << "threshold " << t << " changed nothing: did it terminate?";
     EXPECT_LT(ert.stats.samples, full.stats.samples) << "threshold " << t;
+    EXPECT_GT(ert.stats.raysTerminated, 0u) << "threshold " << t;
+    EXPECT_LE(ert.stats.raysTerminated, ert.stats.rays);
   }
+  EXPECT_EQ(full.stats.raysTerminated, 0u);
   // Threshold 1 never terminates.
   s.ertThreshold = 1.0;
   const Image never = render(ml(), opaqueRamp(), s, view(), 64, 64);
   EXPECT_EQ(never.stats.samples, full.stats.samples);
+  EXPECT_EQ(never.stats.raysTerminated, 0u);
   // Back-to-front ignores the switch.
   s.ertThreshold = 0.5;
   s.compositing = Compositing::BackToFront;
@@ -323,5 +327,11 @@ TEST_F(Marschner, EmptySpaceSkippingGivesTheSameImageWithFewerSamples) {
               << " without; max difference " << maxAbsDiff(a, b) << "\n";
     EXPECT_LE(maxAbsDiff(a, b), 1e-7) << c.what;
     EXPECT_LT(a.stats.samples, b.stats.samples) << c.what;
+    // Every sample is either taken or leapt over: the counts add up to those without skipping.
+    EXPECT_GT(a.stats.samplesSkipped, 0u) << c.what;
+    EXPECT_EQ(b.stats.samplesSkipped, 0u) << c.what;
+    EXPECT_NEAR(static_cast<double>(a.stats.samples + a.stats.samplesSkipped),
+                static_cast<double>(b.stats.samples), 1e-3 * static_cast<double>(b.stats.samples))
+        << c.what;
   }
 }
