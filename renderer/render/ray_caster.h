@@ -42,6 +42,13 @@ struct VolumeTexture {
   double scale = 1.0;
 };
 
+/// Whether this GL's texture unit filters a 16-bit or float texture as exactly as the shader's own
+/// trilinear (llvmpipe does: it filters in float); then "exact filtering" uses the texture unit on
+/// a 16-bit copy of 8-bit volumes (twice the memory of R8, half the frame time). Elsewhere (GPUs
+/// filter with 8-bit weights) the shader interpolates. TFS_TEXTURE_FILTERING=unit|shader forces
+/// either. Needs a current context.
+bool textureUnitFiltersExactly();
+
 /// Creates and fills `volume`'s texture on the calling thread's current GL context, and finishes
 /// before returning, so that a context sharing objects with it (the caster's) can use the texture
 /// at once. An app calls it on its loading thread with a shared context: llvmpipe takes ~0.5 s
@@ -96,6 +103,7 @@ class RayCaster {
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
   GLuint program(std::uint32_t key);
 
+  bool unitExact_ = false;  ///< textureUnitFiltersExactly() for this context
   std::map<std::uint32_t, gl::Program> programs_;
   gl::VertexArray vao_;
   gl::Texture volumeTex_;
