@@ -228,7 +228,8 @@ struct BenchOptions {
   int warmup = 3;
   int frames = 20;
   double azimuthStep = 1.0;
-  std::string json;  ///< also write the figures and every setting to this file
+  std::string json;      ///< also write the figures and every setting to this file
+  bool ceiling = false;  ///< also time the ceiling: the same samples, no classification/compositing
 };
 
 double median(std::vector<double> v) {
@@ -303,6 +304,24 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
     }
   }
   glDeleteQueries(1, &query);
+  // The ceiling: the same rays and samples (skipping off, no termination), nothing else.
+  std::vector<double> ceilingTimes;
+  if (b.ceiling) {
+    caster.setCeilingMode(true);
+    Camera c = start;
+    for (int i = 0; i < b.warmup + b.frames; ++i) {
+      c.azimuth += b.azimuthStep;
+      const auto t0 = std::chrono::steady_clock::now();
+      caster.render(r.tf, r.settings, c, vp, false);
+      glFinish();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (i >= b.warmup) {
+        ceilingTimes.push_back(ms);
+      }
+    }
+    caster.setCeilingMode(false);
+  }
   // One more frame with the counters on (their atomics cost time, so not in the timed ones).
   last = caster.render(r.tf, r.settings, r.camera, vp, true);
   gl::checkErrors("bench");
@@ -319,6 +338,16 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
               b.frames, b.warmup, mid, sorted.empty() ? 0.0 : sorted.front(), mean,
               sorted.empty() ? 0.0 : sorted.back());
   std::printf("GPU time (GL_TIME_ELAPSED): median %.1f ms\n", median(gpuTimes));
+  if (b.ceiling) {
+    std::printf(
+        "ceiling (the same samples, no classification or compositing): median %.1f ms; "
+        "efficiency %.2f%s\n",
+        median(ceilingTimes), median(ceilingTimes) / std::max(mid, 1e-9),
+        r.settings.emptySpaceSkipping || r.settings.earlyTermination
+            ? " (skipping or termination on: compare with --skipping off "
+              "--early-termination off)"
+            : "");
+  }
   std::printf(
       "samples per frame (last): %llu over %llu rays; %llu skipped; %llu rays terminated "
       "early\n",
@@ -328,7 +357,13 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   if (!b.json.empty()) {
     app::ResolvedRender first = r;
     first.camera = start;  // the settings as given: the first frame's camera
-    writeFileAtomically(b.json, benchJson(first, b, info, times, gpuTimes, last).dump(2) + "\n");
+    nlohmann::json j = benchJson(first, b, info, times, gpuTimes, last);
+    if (b.ceiling) {
+      j["ceiling_median_ms"] = median(ceilingTimes);
+      j["ceiling_ms"] = ceilingTimes;
+      j["efficiency"] = median(ceilingTimes) / std::max(mid, 1e-9);
+    }
+    writeFileAtomically(b.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", b.json.c_str());
   }
   return kExitOk;
@@ -434,6 +469,9 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--json", bench.json,
                        "Also write the figures (median/min/max ms, GPU ms, samples, skipped, "
                        "terminated) and every setting to this JSON file");
+  benchCmd->add_flag("--ceiling", bench.ceiling,
+                     "Also time the ceiling: the same rays and samples with no classification or "
+                     "compositing; prints our efficiency (ceiling ms / our ms)");
 
   app::RenderOptions probeOpts;
   ProbeOptions probe;

@@ -59,6 +59,7 @@ enum Bit : std::uint32_t {
   kCount = 1u << 8,
   kSkipping = 1u << 9,
   kLongRays = 1u << 10,
+  kCeiling = 1u << 11,
 };
 // The shader define each bit sets: the one table program() reads.
 struct ShaderSwitch {
@@ -75,7 +76,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"ORTHO", kOrtho},
                                       {"COUNT_SAMPLES", kCount},
                                       {"SKIPPING", kSkipping},
-                                      {"LONG_RAYS", kLongRays}};
+                                      {"LONG_RAYS", kLongRays},
+                                      {"CEILING", kCeiling}};
 }  // namespace
 
 double RayCaster::maxSamplesPerRay(double step) const {
@@ -316,6 +318,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   key |= countSamples ? kCount : 0u;
   key |= maxSamplesPerRay(settings.step) > kPlainLoopSamples ? kLongRays : 0u;
   key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
+  key |= ceiling_ && !mip ? kCeiling : 0u;
   const GLuint p = program(key);
   glUseProgram(p);
   auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };

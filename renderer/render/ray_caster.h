@@ -91,6 +91,10 @@ class RayCaster {
   /// The empty-space block ranges of the current volume (for the ray probe's leap markers).
   const BlockRanges& blocks() const { return blocks_; }
 
+  /// Benchmark ceiling: every ray takes the same trilinear samples as it would, with no
+  /// classification and no compositing (the image is meaningless). Off by default.
+  void setCeilingMode(bool on) { ceiling_ = on; }
+
   /// How many shader variants have been built (one per combination of switches in use).
   std::size_t variantCount() const { return programs_.size(); }
 
@@ -104,6 +108,7 @@ class RayCaster {
   GLuint program(std::uint32_t key);
 
   bool unitExact_ = false;  ///< textureUnitFiltersExactly() for this context
+  bool ceiling_ = false;
   std::map<std::uint32_t, gl::Program> programs_;
   gl::VertexArray vao_;
   gl::Texture volumeTex_;

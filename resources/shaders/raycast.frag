@@ -9,7 +9,7 @@
 // meets): software rasterisers such as llvmpipe execute both sides of a uniform branch under a
 // mask, and even GPUs keep registers for code they never run. Defines, each 0 or 1:
 // EXACT_FILTERING, SHADING, BACK_TO_FRONT, EARLY_TERMINATION, JITTER, MIP, ASSOCIATED, ORTHO,
-// COUNT_SAMPLES, SKIPPING.
+// COUNT_SAMPLES, SKIPPING, LONG_RAYS, CEILING (tfstudio bench --ceiling: samples only).
 
 layout(binding = 0) uniform sampler3D uVolume;
 layout(binding = 1) uniform sampler1D uTable;
@@ -107,6 +107,8 @@ bool finite(float v) { return !isnan(v) && !isinf(v); }
 
 vec4 classify(vec3 tc) {
   float s = volumeAt(tc);
+  // The texture unit's filtered 1D lookup: on llvmpipe faster than two texelFetch and a mix
+  // (measured: 196 vs 244 ms a frame, band TF, skipping off).
   return finite(s) ? texture(uTable, s * uTableMap.x + uTableMap.y) : vec4(0.0);
 }
 
@@ -138,6 +140,11 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
                inout float A) {
   float t = t0 + (float(k) + offset * len) * uDt;
   vec3 tc = tcO + tcD * t;
+#if CEILING
+  // The benchmark's ceiling: the same sample, no classification, no compositing.
+  C.r += volumeAt(tc);
+  return;
+#endif
   vec4 e = classify(tc);
   float a = e.a;
   vec3 c = e.rgb;

@@ -169,6 +169,13 @@ if grep -q '"median_ms"' "$out/bench.json" && grep -q '"gpu_median_ms"' "$out/be
 else
   echo "FAIL bench.json lacks a figure or the settings"; cat "$out/bench.json"; fails=$((fails + 1))
 fi
+check bench_ceiling 0 "" -- "$bin" bench "$ml" --size 16x16 --frames 2 --warmup 0 --skipping off \
+  --early-termination off --ceiling --json "$out/ceiling.json"
+if grep -q "efficiency" "$out/bench_ceiling.stdout" && grep -q '"ceiling_median_ms"' "$out/ceiling.json"; then
+  echo "ok   bench --ceiling prints the ceiling and the efficiency"; pass=$((pass + 1))
+else
+  echo "FAIL bench --ceiling"; cat "$out/bench_ceiling.stdout"; fails=$((fails + 1))
+fi
 check bench_frames 2 "--frames >= 1" -- "$bin" bench "$ml" --frames -5 --size 8x8
 check bench_nan 2 "finite --azimuth-step" -- "$bin" bench "$ml" --azimuth-step nan --size 8x8
 check output_format_unknown 2 "cannot write this image format" -- "$bin" render "$ml" --size 8x8 -o "$out/x.xyz"
