@@ -264,6 +264,12 @@ TEST(HostileInput, ClaimsOfGigabytesInTinyFilesAreRefusedBeforeAllocating) {
   fs::copy_file(kept / "png-stack" / "claims-65535-squared.png", dir / "stack" / "big.png");
   expectContains(messageOf<InputError>([&] { loadVolume((dir / "stack").string()); }),
                  "claims 65535x65535 (4294836225 bytes), more than its 69 bytes can hold");
+  // A 242-byte PNG (fuzz finding) whose tEXt chunk claims 1.7 GB: libpng allocated and cleared
+  // that much, seconds per file, before finding the file short. Refused from the chunk lengths.
+  fs::create_directories(dir / "text");
+  fs::copy_file(kept / "png-stack" / "text-chunk-claims-1.7-gb.png", dir / "text" / "slice.png");
+  expectContains(messageOf<InputError>([&] { loadVolume((dir / "text").string()); }),
+                 "PNG chunk tEXt at byte 54 claims 1761607801 bytes, more than the file's 242");
   // A 300-byte .npz whose zip directory claims a 3.75 GiB member: read as it comes, and found
   // short, not allocated up front.
   fs::copy_file(kept / "npz" / "directory-claims-4-gib.npz", dir / "claim.npz");

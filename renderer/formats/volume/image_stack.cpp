@@ -149,6 +149,7 @@ Volume loadImageStack(const std::string& pathOrGlob, LoadControl* control) {
     ++slices;
   };
   for (std::size_t i = 0; i < files.size(); ++i) {
+    detail::checkPngChunks(files[i]);
     auto in = OIIO::ImageInput::open(files[i]);
     if (!in) {
       if (files.size() > 1 && fs::is_directory(pathOrGlob, ec)) {

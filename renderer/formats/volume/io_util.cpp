@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "renderer/core/error.h"
 #include "renderer/core/files.h"
@@ -192,6 +195,46 @@ bool readHeaderLine(std::istream& in, std::string& line, const std::string& path
     line.push_back(static_cast<char>(c));
   }
   return !line.empty();
+}
+
+void checkPngChunks(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char signature[8] = {};
+  if (!in.read(reinterpret_cast<char*>(signature), sizeof signature)) {
+    return;
+  }
+  const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!std::equal(std::begin(png), std::end(png), std::begin(signature))) {
+    return;
+  }
+  std::error_code ec;
+  const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path, ec));
+  if (ec) {
+    return;
+  }
+  std::uint64_t at = 8;
+  unsigned char header[8] = {};
+  while (at + 8 <= size && in.seekg(static_cast<std::streamoff>(at)) &&
+         in.read(reinterpret_cast<char*>(header), sizeof header)) {
+    const std::uint64_t length = (std::uint64_t{header[0]} << 24) |
+                                 (std::uint64_t{header[1]} << 16) |
+                                 (std::uint64_t{header[2]} << 8) | std::uint64_t{header[3]};
+    const std::string type(reinterpret_cast<const char*>(header) + 4, 4);
+    // Length, type, data, CRC: the chunk must end inside the file.
+    if (at + 12 + length > size) {
+      std::string printable;
+      for (char c : type) {
+        printable += (c >= 32 && c < 127) ? c : '?';
+      }
+      throw InputError(path + ": PNG chunk " + printable + " at byte " + std::to_string(at) +
+                       " claims " + std::to_string(length) + " bytes, more than the file's " +
+                       std::to_string(size));
+    }
+    if (type == "IEND") {
+      return;
+    }
+    at += 12 + length;
+  }
 }
 
 void checkPlausibleSize(const std::string& path, std::size_t bytes, const std::string& what) {

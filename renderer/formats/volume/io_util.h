@@ -56,6 +56,12 @@ bool readHeaderLine(std::istream& in, std::string& line, const std::string& path
 /// (" page 2"); the file is the part before it that exists.
 void checkPlausibleSize(const std::string& path, std::size_t bytes, const std::string& what);
 
+/// For a PNG file (by its signature; anything else passes): walks its chunks and refuses one whose
+/// length runs past the end of the file, before a decoder believes it (libpng allocates and clears
+/// what a text chunk claims: 1.7 GB and seconds for a 242-byte file). InputError "PATH: PNG chunk
+/// TYPE at byte N claims L bytes, more than the file's M".
+void checkPngChunks(const std::string& path);
+
 /// Parses `text` as a finite number; throws InputError "PATH: FIELD: 'TEXT' is not a number".
 double parseNumber(const std::string& path, const std::string& field, const std::string& text);
 
