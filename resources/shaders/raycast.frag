@@ -113,6 +113,13 @@ vec4 classify(vec3 tc) {
 }
 
 vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
+#if ASSOCIATED
+  // A transparent sample's associated colour is 0 and its highlight is weighted by 0: the shaded
+  // colour is 0 without the six gradient fetches.
+  if (a <= 0.0) {
+    return vec3(0.0);
+  }
+#endif
   vec3 g = vec3(volumeAt(tc + vec3(uVoxel.x, 0, 0)) - volumeAt(tc - vec3(uVoxel.x, 0, 0)),
                 volumeAt(tc + vec3(0, uVoxel.y, 0)) - volumeAt(tc - vec3(0, uVoxel.y, 0)),
                 volumeAt(tc + vec3(0, 0, uVoxel.z)) - volumeAt(tc - vec3(0, 0, uVoxel.z)));
