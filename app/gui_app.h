@@ -109,8 +109,12 @@ class App {
   // gui_view.cpp
   void handleViewInput();
   void renderView();
-  /// The view's size in framebuffer pixels (the image the caster renders).
-  void viewPixels(int& width, int& height) const;
+  /// The view in framebuffer pixels: the framebuffer's size and the view's rectangle in it (GL:
+  /// bottom-left origin), whose size is the image the caster renders.
+  struct ViewPixels {
+    int fbw = 0, fbh = 0, x = 0, y = 0, w = 1, h = 1;
+  };
+  ViewPixels viewPixels() const;
 
   // gui_inspector.cpp: the ray inspector (Ctrl+click pins a pixel)
   /// Pins the pixel under (x, y) (ImGui coordinates) and opens the inspector.

@@ -39,9 +39,9 @@ void App::pinAt(float x, float y) {
 }
 
 bool App::pinnedPixel(int& i, int& j) const {
-  int vw = 0;
-  int vh = 0;
-  viewPixels(vw, vh);
+  const ViewPixels v = viewPixels();
+  const int vw = v.w;
+  const int vh = v.h;
   const float sx = static_cast<float>(vw) / std::max(view_.w, 1.0f);
   const float sy = static_cast<float>(vh) / std::max(view_.h, 1.0f);
   const auto px = static_cast<int>(std::floor((0.5f * view_.w + pin_.dx) * sx));
@@ -57,11 +57,9 @@ void App::updateProbe() {
   }
   if (pin_.pending) {
     // --pin X,Y: the pixel of the view's image, now that the view is laid out.
-    int vw = 0;
-    int vh = 0;
-    viewPixels(vw, vh);
-    pin_.dx = (pin_.pendingX + 0.5f) * view_.w / static_cast<float>(vw) - 0.5f * view_.w;
-    pin_.dy = (pin_.pendingY + 0.5f) * view_.h / static_cast<float>(vh) - 0.5f * view_.h;
+    const ViewPixels v = viewPixels();
+    pin_.dx = (pin_.pendingX + 0.5f) * view_.w / static_cast<float>(v.w) - 0.5f * view_.w;
+    pin_.dy = (pin_.pendingY + 0.5f) * view_.h / static_cast<float>(v.h) - 0.5f * view_.h;
     pin_.pending = false;
   }
   ProbeInputs in;
@@ -72,7 +70,9 @@ void App::updateProbe() {
   int j = 0;
   const bool inside = pinnedPixel(i, j);
   if (!inspector_.holdRay || pin_.heldW == 0) {
-    viewPixels(pin_.heldW, pin_.heldH);
+    const ViewPixels v = viewPixels();
+    pin_.heldW = v.w;
+    pin_.heldH = v.h;
     pin_.heldCamera = p_.camera;
     pin_.heldI = i;
     pin_.heldJ = j;

@@ -110,31 +110,29 @@ void App::handleViewInput() {
   }
 }
 
-void App::viewPixels(int& width, int& height) const {
-  int fbw = 0;
-  int fbh = 0;
-  glfwGetFramebufferSize(window_, &fbw, &fbh);
+App::ViewPixels App::viewPixels() const {
+  ViewPixels v;
+  glfwGetFramebufferSize(window_, &v.fbw, &v.fbh);
   const ImGuiIO& io = ImGui::GetIO();
-  const float sx = io.DisplaySize.x > 0 ? static_cast<float>(fbw) / io.DisplaySize.x : 1.0f;
-  const float sy = io.DisplaySize.y > 0 ? static_cast<float>(fbh) / io.DisplaySize.y : 1.0f;
-  width = std::max(1, static_cast<int>(view_.w * sx));
-  height = std::max(1, static_cast<int>(view_.h * sy));
+  const float sx = io.DisplaySize.x > 0 ? static_cast<float>(v.fbw) / io.DisplaySize.x : 1.0f;
+  const float sy = io.DisplaySize.y > 0 ? static_cast<float>(v.fbh) / io.DisplaySize.y : 1.0f;
+  // The view: right of the settings panel, above the editor, below the menu bar (GL: bottom-left
+  // origin).
+  v.x = static_cast<int>(view_.x * sx);
+  v.y = v.fbh - static_cast<int>((view_.y + view_.h) * sy);
+  v.w = std::max(1, static_cast<int>(view_.w * sx));
+  v.h = std::max(1, static_cast<int>(view_.h * sy));
+  return v;
 }
 
 void App::renderView() {
-  int fbw = 0;
-  int fbh = 0;
-  glfwGetFramebufferSize(window_, &fbw, &fbh);
-  const ImGuiIO& io = ImGui::GetIO();
-  const float sx = io.DisplaySize.x > 0 ? static_cast<float>(fbw) / io.DisplaySize.x : 1.0f;
-  const float sy = io.DisplaySize.y > 0 ? static_cast<float>(fbh) / io.DisplaySize.y : 1.0f;
-  // The view: right of the settings panel, above the editor, below the menu bar (GL: bottom-left
-  // origin).
-  const int vx = static_cast<int>(view_.x * sx);
-  int vw = 0;
-  int vh = 0;
-  viewPixels(vw, vh);
-  const int vy = fbh - static_cast<int>((view_.y + view_.h) * sy);
+  const ViewPixels v = viewPixels();
+  const int fbw = v.fbw;
+  const int fbh = v.fbh;
+  const int vx = v.x;
+  const int vy = v.y;
+  const int vw = v.w;
+  const int vh = v.h;
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fbw, fbh);

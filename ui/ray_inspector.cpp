@@ -59,14 +59,13 @@ struct Plot {
 
 /// Reserves a plot of `height` across the window, with the leaps and the termination marker
 /// shared by every plot, and its label.
-Plot beginPlot(const RayInspectorState& st, const ProbeResult& p, const char* id, float height,
-               const char* label, double lo, double hi) {
+Plot beginPlot(const RayInspectorState& st, const ProbeResult& p, float height, const char* label,
+               double lo, double hi) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float width = std::max(st.valueMax.x - st.valueMin.x, 64.0f);
   Plot plot{ImVec2(st.valueMin.x, origin.y), ImVec2(st.valueMin.x + width, origin.y + height), lo,
             hi};
   ImGui::Dummy(ImVec2(ImGui::GetContentRegionAvail().x, height));
-  (void)id;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(plot.min, plot.max, kPlotBg);
   for (const auto& leap : p.leaps) {
@@ -205,8 +204,7 @@ void valuePlot(RayInspectorState& st, const RayInspectorInput& in, RayInspectorA
   const bool active = ImGui::IsItemActive();
   const bool released = ImGui::IsItemDeactivated();
   ImGui::SetCursorScreenPos(origin);
-  const Plot plot =
-      beginPlot(st, p, "value", height, "value along the ray, TF opacity behind", lo, hi);
+  const Plot plot = beginPlot(st, p, height, "value along the ray, TF opacity behind", lo, hi);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   // The TF along the value axis: its colour, as opaque as its opacity.
   for (float y = plot.min.y; y < plot.max.y; y += 1.0f) {
@@ -274,7 +272,7 @@ void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   char label[96];
   std::snprintf(label, sizeof label, "opacity per sample (0 .. %.3g), colour below", aMax);
   const float scale = st.plotScale;
-  const Plot alpha = beginPlot(st, p, "alpha", 56.0f * scale, label, 0.0, aMax);
+  const Plot alpha = beginPlot(st, p, 56.0f * scale, label, 0.0, aMax);
   plotLine(
       dl, st, p, alpha, [](const ProbeSample& s) { return s.alpha; }, IM_COL32(250, 250, 250, 255));
   colourStrip(st, p, 10.0f, [&](const ProbeSample& s) {
@@ -282,7 +280,7 @@ void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   });
   if (!in.mip) {
     std::snprintf(label, sizeof label, "adds to the pixel, (1 - A') C_i (0 .. %.3g)", cMax);
-    const Plot add = beginPlot(st, p, "contribution", 56.0f * scale, label, 0.0, cMax);
+    const Plot add = beginPlot(st, p, 56.0f * scale, label, 0.0, cMax);
     plotLine(
         dl, st, p, add, [](const ProbeSample& s) { return s.contribution.r; },
         IM_COL32(255, 80, 80, 230));
@@ -296,7 +294,7 @@ void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   const char* accLabel = in.mip           ? "the largest value's classification so far"
                          : in.backToFront ? "accumulated from the back: A' (white), 1 - A' (grey)"
                                           : "accumulated A' (white), transmittance 1 - A' (grey)";
-  const Plot acc = beginPlot(st, p, "accumulated", 64.0f * scale, accLabel, 0.0, 1.0);
+  const Plot acc = beginPlot(st, p, 64.0f * scale, accLabel, 0.0, 1.0);
   plotLine(
       dl, st, p, acc, [](const ProbeSample& s) { return s.accumulated.a; },
       IM_COL32(250, 250, 250, 255));
@@ -306,16 +304,7 @@ void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   colourStrip(st, p, 10.0f, [](const ProbeSample& s) { return rgb(glm::dvec3(s.accumulated)); });
   // The shared x axis.
   const ImVec2 o = ImGui::GetCursorScreenPos();
-  const double step = std::max(1e-9, [&] {
-    const double raw = st.tSpan / 5.0;
-    const double pw = std::pow(10.0, std::floor(std::log10(std::max(raw, 1e-9))));
-    for (double m : {1.0, 2.0, 5.0}) {
-      if (m * pw >= raw) {
-        return m * pw;
-      }
-    }
-    return 10.0 * pw;
-  }());
+  const double step = std::max(1e-9, niceStep(std::max(st.tSpan, 1e-9), 5));
   for (double t = 0.0; t <= st.tSpan + 1e-9; t += step) {
     char tick[32];
     std::snprintf(tick, sizeof tick, "%g", t);

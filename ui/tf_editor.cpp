@@ -24,6 +24,17 @@ void tooltip(const char* text) {
 constexpr float kPadX = 8.0f;
 using editor::kPadY;
 
+double niceStep(double span, int targetTicks) {
+  const double raw = span / std::max(targetTicks, 1);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * p >= raw) {
+      return m * p;
+    }
+  }
+  return 10.0 * p;
+}
+
 float dataToScreenX(const TfEditorState& st, double value) {
   const double t = (value - st.viewLo) / (st.viewHi - st.viewLo);
   return st.canvasMin.x + kPadX +

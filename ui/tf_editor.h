@@ -85,5 +85,8 @@ double screenYToAlpha(const TfEditorState& state, float y);
 
 /// One-line tooltip for the last item, shown on hover.
 void tooltip(const char* text);
+/// An axis tick spacing of 1, 2 or 5 times a power of ten giving about `targetTicks` ticks over
+/// `span` (the TF editor's axis, the ray inspector's).
+double niceStep(double span, int targetTicks);
 
 }  // namespace tfs::ui

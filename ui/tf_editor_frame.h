@@ -69,17 +69,6 @@ inline int insertSorted(std::vector<Point>& pts, const Point& p, double gap) {
   return static_cast<int>(it - pts.begin());
 }
 
-inline double niceStep(double span, int targetTicks) {
-  const double raw = span / std::max(targetTicks, 1);
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= raw) {
-      return m * p;
-    }
-  }
-  return 10.0 * p;
-}
-
 inline void fitView(TfEditorState& st, const TransferFunction& tf, const TfEditorInput& in) {
   double lo = in.rangeLo;
   double hi = in.rangeHi;

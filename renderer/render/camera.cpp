@@ -66,19 +66,19 @@ Ray CameraFrame::ray(double px, double py) const {
   return {eye, glm::normalize(forward + right * sx + up * sy)};
 }
 
-bool intersectBox(const Ray& ray, const glm::dvec3& extent, double& t0, double& t1) {
+bool intersectBounds(const Ray& ray, const glm::dvec3& lo, const glm::dvec3& hi, double& t0,
+                     double& t1) {
   t0 = -std::numeric_limits<double>::infinity();
   t1 = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
-    const double h = extent[a] * 0.5;
     if (ray.dir[a] == 0.0) {
-      if (ray.origin[a] < -h || ray.origin[a] > h) {
+      if (ray.origin[a] < lo[a] || ray.origin[a] > hi[a]) {
         return false;
       }
       continue;
     }
-    double ta = (-h - ray.origin[a]) / ray.dir[a];
-    double tb = (h - ray.origin[a]) / ray.dir[a];
+    double ta = (lo[a] - ray.origin[a]) / ray.dir[a];
+    double tb = (hi[a] - ray.origin[a]) / ray.dir[a];
     if (ta > tb) {
       std::swap(ta, tb);
     }
@@ -86,6 +86,26 @@ bool intersectBox(const Ray& ray, const glm::dvec3& extent, double& t0, double& 
     t1 = std::min(t1, tb);
   }
   return t1 > t0;
+}
+
+bool intersectBox(const Ray& ray, const glm::dvec3& extent, double& t0, double& t1) {
+  return intersectBounds(ray, -0.5 * extent, 0.5 * extent, t0, t1);
+}
+
+void clipBounds(const glm::dvec3& extent, const std::array<int, 3>& dims,
+                const std::optional<std::array<double, 6>>& crop, glm::dvec3& lo, glm::dvec3& hi) {
+  lo = -0.5 * extent;
+  hi = 0.5 * extent;
+  if (!crop) {
+    return;
+  }
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double voxels = dims[a];
+    const auto i = static_cast<glm::length_t>(a);
+    const double perVoxel = extent[i] / voxels;
+    lo[i] = -0.5 * extent[i] + std::clamp((*crop)[2 * a], 0.0, voxels) * perVoxel;
+    hi[i] = -0.5 * extent[i] + std::clamp((*crop)[2 * a + 1], 0.0, voxels) * perVoxel;
+  }
 }
 
 }  // namespace tfs

@@ -2,6 +2,9 @@
 // reference.
 #pragma once
 
+#include <array>
+#include <optional>
+
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
@@ -44,5 +47,14 @@ CameraFrame resolveCamera(const Camera& camera, const glm::dvec3& extent, int wi
 /// Intersects a ray with the box [-extent/2, extent/2]; returns false on a miss. t0 may be negative
 /// when the origin is inside the box.
 bool intersectBox(const Ray& ray, const glm::dvec3& extent, double& t0, double& t1);
+/// The same against the axis-aligned bounds [lo, hi].
+bool intersectBounds(const Ray& ray, const glm::dvec3& lo, const glm::dvec3& hi, double& t0,
+                     double& t1);
+
+/// The part of the box [-extent/2, extent/2] that rays enter and leave: the box, or what the crop
+/// planes (voxel units from the low corner, each clamped to 0..dims) keep. The caster's clip
+/// planes, and the probe's.
+void clipBounds(const glm::dvec3& extent, const std::array<int, 3>& dims,
+                const std::optional<std::array<double, 6>>& crop, glm::dvec3& lo, glm::dvec3& hi);
 
 }  // namespace tfs

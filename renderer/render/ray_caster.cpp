@@ -329,18 +329,9 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
                 static_cast<float>(v.z));
   };
   // Crop planes in voxel units from the low corner become box coordinates.
-  glm::dvec3 clipLo = -0.5 * extent_;
-  glm::dvec3 clipHi = 0.5 * extent_;
-  if (settings.crop) {
-    const auto& c = *settings.crop;
-    for (std::size_t a = 0; a < 3; ++a) {
-      const double voxels = dims_[a];
-      const auto i = static_cast<glm::length_t>(a);
-      const double perVoxel = extent_[i] / voxels;
-      clipLo[i] = -0.5 * extent_[i] + std::clamp(c[2 * a], 0.0, voxels) * perVoxel;
-      clipHi[i] = -0.5 * extent_[i] + std::clamp(c[2 * a + 1], 0.0, voxels) * perVoxel;
-    }
-  }
+  glm::dvec3 clipLo;
+  glm::dvec3 clipHi;
+  clipBounds(extent_, dims_, settings.crop, clipLo, clipHi);
   set3("uClipLo", clipLo);
   set3("uClipHi", clipHi);
   set3("uEye", frame.eye);

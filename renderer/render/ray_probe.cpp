@@ -143,53 +143,6 @@ glm::dvec4 fineIntegral(const RayGeometry& g, const TransferFunction& tf,
   return glm::dvec4(C + (1.0 - A) * settings.background, A);
 }
 
-/// The analytic clip of the ray against [lo, hi] (the box or its crop), as the shader does it.
-bool clipRay(const Ray& ray, const glm::dvec3& lo, const glm::dvec3& hi, bool orthographic,
-             double& t0, double& t1) {
-  t0 = -std::numeric_limits<double>::infinity();
-  t1 = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    if (ray.dir[a] == 0.0) {
-      if (ray.origin[a] < lo[a] || ray.origin[a] > hi[a]) {
-        return false;
-      }
-      continue;
-    }
-    double ta = (lo[a] - ray.origin[a]) / ray.dir[a];
-    double tb = (hi[a] - ray.origin[a]) / ray.dir[a];
-    if (ta > tb) {
-      std::swap(ta, tb);
-    }
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  if (!orthographic) {
-    t0 = std::max(t0, 0.0);
-  }
-  return t1 > t0;
-}
-
-}  // namespace
-
-namespace {
-
-/// The shader's clip planes: the box, or the part the crop planes keep (box frame).
-void clipBounds(const Volume& volume, const RenderSettings& settings, glm::dvec3& lo,
-                glm::dvec3& hi) {
-  const glm::dvec3 extent = volume.extent();
-  lo = -0.5 * extent;
-  hi = 0.5 * extent;
-  if (!settings.crop) {
-    return;
-  }
-  for (int a = 0; a < 3; ++a) {
-    const double voxels = volume.dims[static_cast<std::size_t>(a)];
-    const double perVoxel = extent[a] / voxels;
-    lo[a] = -0.5 * extent[a] + std::clamp((*settings.crop)[2 * a], 0.0, voxels) * perVoxel;
-    hi[a] = -0.5 * extent[a] + std::clamp((*settings.crop)[2 * a + 1], 0.0, voxels) * perVoxel;
-  }
-}
-
 /// Whether the sample at texture coordinate tc lies in a block the caster leaps over.
 class EmptyBlocks {
  public:
@@ -353,10 +306,15 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   const Ray ray = frame.ray(request.i + 0.5, request.j + 0.5);
   glm::dvec3 lo;
   glm::dvec3 hi;
-  clipBounds(volume, settings, lo, hi);
+  clipBounds(extent, volume.dims, settings.crop, lo, hi);
   double t0 = 0.0;
   double t1 = 0.0;
-  if (!clipRay(ray, lo, hi, frame.orthographic, t0, t1)) {
+  // As the shader clips: behind the eye nothing counts in perspective.
+  const bool hit = intersectBounds(ray, lo, hi, t0, t1);
+  if (!frame.orthographic) {
+    t0 = std::max(t0, 0.0);
+  }
+  if (!hit || !(t1 > t0)) {
     return r;
   }
   r.hit = true;
