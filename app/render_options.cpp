@@ -136,6 +136,10 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--crop", o.crop,
                  "Keep the box between the planes X0,X1,Y0,Y1,Z0,Z1 (voxels from the low corner; "
                  "0..nx is the whole box along x)");
+  cmd.add_option("--max-brick", o.maxBrick,
+                 "Split the volume into bricks of at most N voxels per edge (the image does not "
+                 "change; default: only when it exceeds what one GL texture holds)")
+      ->check(CLI::Range(1, 65536));
   cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
   cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
       ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));

@@ -44,6 +44,7 @@ struct RenderOptions {
   double shininess = Shading{}.shininess;
   std::string view;  ///< a named view; overrides azimuth/elevation
   std::string crop;  ///< X0,X1,Y0,Y1,Z0,Z1 in voxels
+  int maxBrick = 0;  ///< --max-brick: cells per brick edge; 0 = brick only when needed
   std::string rawDims;
   std::string rawType;
   std::string rawSpacing = "1,1,1";

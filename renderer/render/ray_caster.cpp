@@ -60,7 +60,10 @@ enum Bit : std::uint32_t {
   kSkipping = 1u << 9,
   kLongRays = 1u << 10,
   kCeiling = 1u << 11,
+  kBricked = 1u << 12,
 };
+// Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
+constexpr int kAtlasShift = 13;
 // The shader define each bit sets: the one table program() reads.
 struct ShaderSwitch {
   const char* define;
@@ -77,7 +80,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"COUNT_SAMPLES", kCount},
                                       {"SKIPPING", kSkipping},
                                       {"LONG_RAYS", kLongRays},
-                                      {"CEILING", kCeiling}};
+                                      {"CEILING", kCeiling},
+                                      {"BRICKED", kBricked}};
 }  // namespace
 
 double RayCaster::maxSamplesPerRay(double step) const {
@@ -101,6 +105,7 @@ GLuint RayCaster::program(std::uint32_t key) {
   for (const ShaderSwitch& sw : kSwitches) {
     text += "#define " + std::string(sw.define) + ((key & sw.bit) != 0 ? " 1\n" : " 0\n");
   }
+  text += "#define ATLASES " + std::to_string(((key >> kAtlasShift) & 7u) + 1u) + "\n";
   text += "#line 2\n";
   text += source.substr(eol + 1);
   gl::Program p = gl::buildProgram("raycast.frag", resource("fullscreen.vert"), text);
@@ -150,58 +155,120 @@ bool textureUnitFiltersExactly() {
          std::string_view(renderer).find("llvmpipe") != std::string_view::npos;
 }
 
-VolumeTexture makeVolumeTexture(const Volume& volume) {
-  GLint maxSize = 0;
-  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
-  for (int a = 0; a < 3; ++a) {
-    if (volume.dims[static_cast<std::size_t>(a)] > maxSize) {
-      throw InputError(volume.source + ": dimension " +
-                       std::to_string(volume.dims[static_cast<std::size_t>(a)]) +
-                       " exceeds this GL's 3D texture limit of " + std::to_string(maxSize) +
-                       " voxels (crop or downsample it; bricked volumes are not there yet)");
-    }
-  }
+namespace {
+// The texture format a volume is stored in, and texel value -> stored value.
+struct TexelFormat {
   GLenum internal = GL_R8;
   GLenum type = GL_UNSIGNED_BYTE;
-  // Texture value -> stored value, so data = (tex * scale) * slope + intercept.
   double scale = 1.0;
-  switch (volume.type) {
+};
+
+TexelFormat texelFormat(VoxelType t, bool bricked) {
+  switch (t) {
     case VoxelType::UInt8:
       // Where the texture unit filters at full precision, a 16-bit copy (c * 257 / 65535 =
       // c / 255: the same texel values) lets it filter exactly; R8 results are rounded to 8 bits.
-      internal = textureUnitFiltersExactly() ? GL_R16 : GL_R8;
-      type = GL_UNSIGNED_BYTE;
-      scale = 255.0;
-      break;
+      // Bricks are always filtered in the shader (texelFetch of R8 is exact): R8 then.
+      return {textureUnitFiltersExactly() && !bricked ? GLenum(GL_R16) : GLenum(GL_R8),
+              GL_UNSIGNED_BYTE, 255.0};
     case VoxelType::UInt16:
-      internal = GL_R16;
-      type = GL_UNSIGNED_SHORT;
-      scale = 65535.0;
-      break;
+      return {GL_R16, GL_UNSIGNED_SHORT, 65535.0};
     case VoxelType::Int16:
       // Signed normalised: c / 32767 (−32768 clamps to −1, one unit off at the very bottom).
-      internal = GL_R16_SNORM;
-      type = GL_SHORT;
-      scale = 32767.0;
-      break;
+      return {GL_R16_SNORM, GL_SHORT, 32767.0};
     case VoxelType::Float32:
-      internal = GL_R32F;
-      type = GL_FLOAT;
-      scale = 1.0;
-      break;
+      return {GL_R32F, GL_FLOAT, 1.0};
   }
-  VolumeTexture out;
-  out.scale = scale;
-  out.texture = gl::createTexture(GL_TEXTURE_3D);
-  const GLuint id = out.texture.id();
-  glTextureStorage3D(id, 1, internal, volume.dims[0], volume.dims[1], volume.dims[2]);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage3D(id, 0, 0, 0, 0, volume.dims[0], volume.dims[1], volume.dims[2], GL_RED, type,
-                      volume.data.data());
+  return {};
+}
+
+gl::Texture allocateVolumeTexture(const TexelFormat& f, const std::array<int, 3>& size) {
+  gl::Texture tex = gl::createTexture(GL_TEXTURE_3D);
+  const GLuint id = tex.id();
+  glTextureStorage3D(id, 1, f.internal, size[0], size[1], size[2]);
   glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
     glTextureParameteri(id, wrap, GL_CLAMP_TO_EDGE);
+  }
+  return tex;
+}
+
+// Each brick straight from the volume's storage (the unpack state picks its rows): no copy.
+void uploadBricks(const Volume& volume, const TexelFormat& f, const BrickLayout& layout,
+                  const std::vector<GLuint>& atlases) {
+  const std::size_t voxel = voxelSize(volume.type);
+  const auto sliceBytes =
+      static_cast<std::size_t>(volume.dims[0]) * static_cast<std::size_t>(volume.dims[1]) * voxel;
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, volume.dims[0]);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, volume.dims[1]);
+  for (int bz = 0; bz < layout.grid[2]; ++bz) {
+    for (int by = 0; by < layout.grid[1]; ++by) {
+      for (int bx = 0; bx < layout.grid[0]; ++bx) {
+        const std::array<int, 3> b{bx, by, bz};
+        const auto n = layout.brickVoxels(b, volume.dims);
+        int atlas = 0;
+        std::array<int, 3> origin{};
+        layout.place(b, atlas, origin);
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, bx * layout.brick);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, by * layout.brick);
+        const std::uint8_t* slab =
+            volume.data.data() + static_cast<std::size_t>(bz * layout.brick) * sliceBytes;
+        glTextureSubImage3D(atlases[static_cast<std::size_t>(atlas)], 0, origin[0], origin[1],
+                            origin[2], n[0], n[1], n[2], GL_RED, f.type, slab);
+      }
+    }
+  }
+  for (GLenum p :
+       {GL_UNPACK_ROW_LENGTH, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS}) {
+    glPixelStorei(p, 0);
+  }
+}
+}  // namespace
+
+VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick) {
+  if (volume.data.size() < volume.byteSize()) {
+    throw InputError(volume.source + ": holds " + std::to_string(volume.data.size()) +
+                     " bytes of voxels where its size needs " + std::to_string(volume.byteSize()));
+  }
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  TexelFormat f = texelFormat(volume.type, false);
+  // The GL's own answer to "could it allocate this?" (llvmpipe caps one texture near 1 GiB).
+  const TextureFits fits = [&f, maxSize](const std::array<int, 3>& n) {
+    if (n[0] > maxSize || n[1] > maxSize || n[2] > maxSize) {
+      return false;
+    }
+    glTexImage3D(GL_PROXY_TEXTURE_3D, 0, static_cast<GLint>(f.internal), n[0], n[1], n[2], 0,
+                 GL_RED, f.type, nullptr);
+    GLint width = 0;
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &width);
+    return width != 0;
+  };
+  VolumeTexture out;
+  out.scale = f.scale;
+  out.layout = planBricks(volume.dims, maxSize, maxBrick, fits, volume.source);
+  if (out.layout.bricked && texelFormat(volume.type, true).internal != f.internal) {
+    f = texelFormat(volume.type, true);
+    out.layout = planBricks(volume.dims, maxSize, out.layout.brick, fits, volume.source);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  if (!out.layout.bricked) {
+    out.texture = allocateVolumeTexture(f, volume.dims);
+    glTextureSubImage3D(out.texture.id(), 0, 0, 0, 0, volume.dims[0], volume.dims[1],
+                        volume.dims[2], GL_RED, f.type, volume.data.data());
+  } else {
+    std::vector<GLuint> ids;
+    for (int a = 0; a < out.layout.atlases; ++a) {
+      gl::Texture t = allocateVolumeTexture(f, out.layout.atlasSize(a));
+      ids.push_back(t.id());
+      if (a == 0) {
+        out.texture = std::move(t);
+      } else {
+        out.atlases.push_back(std::move(t));
+      }
+    }
+    uploadBricks(volume, f, out.layout, ids);
   }
   const std::string err = gl::pendingErrors();
   if (!err.empty()) {
@@ -214,12 +281,14 @@ VolumeTexture makeVolumeTexture(const Volume& volume) {
   return out;
 }
 
-void RayCaster::setVolume(const Volume& volume, BlockRanges blocks) {
-  adoptVolume(volume, makeVolumeTexture(volume), std::move(blocks));
+void RayCaster::setVolume(const Volume& volume, BlockRanges blocks, int maxBrick) {
+  adoptVolume(volume, makeVolumeTexture(volume, maxBrick), std::move(blocks));
 }
 
 void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks) {
   volumeTex_ = std::move(texture.texture);
+  atlases_ = std::move(texture.atlases);
+  layout_ = texture.layout;
   blocks_ = blocks.empty() ? computeBlockRanges(volume) : std::move(blocks);
   createOccupancyTexture();
   extent_ = volume.extent();
@@ -275,6 +344,23 @@ RenderStats RayCaster::readCounters() const {
   return stats;
 }
 
+void RayCaster::bindBricks(GLuint program) const {
+  if (!layout_.bricked) {
+    return;
+  }
+  auto seti3 = [program](const char* name, const std::array<int, 3>& v) {
+    glUniform3i(glGetUniformLocation(program, name), v[0], v[1], v[2]);
+  };
+  seti3("uDims", dims_);
+  glUniform1i(glGetUniformLocation(program, "uBrick"), layout_.brick);
+  seti3("uGrid", layout_.grid);
+  seti3("uSlots", layout_.slots);
+  seti3("uSlotSize", layout_.slot);
+  for (std::size_t a = 0; a < atlases_.size(); ++a) {
+    glBindTextureUnit(3 + static_cast<GLuint>(a), atlases_[a].id());
+  }
+}
+
 RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& settings,
                               const Camera& camera, const Viewport& viewport, bool countSamples) {
   RenderStats stats;
@@ -304,8 +390,10 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   const bool btf = settings.compositing == Compositing::BackToFront;
   std::uint32_t key = 0;
   // Exact filtering: the shader's own trilinear, unless the texture unit is exact here (then the
-  // 16-bit texture it filters gives the same values, twice as fast).
-  key |= settings.exactFiltering && !unitExact_ ? kExact : 0u;
+  // 16-bit texture it filters gives the same values, twice as fast) and the volume is one texture.
+  // Bricks are filtered in the shader: the texture unit's coordinate arithmetic at atlas scale
+  // would differ from the unbricked image in the 5th digit.
+  key |= settings.exactFiltering && (!unitExact_ || layout_.bricked) ? kExact : 0u;
   key |= settings.shading.enabled && !mip ? kShading : 0u;
   key |= btf && !mip ? kBackToFront : 0u;
   key |= settings.earlyTermination && !btf && !mip && settings.ertThreshold < 1.0
@@ -319,6 +407,9 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   key |= maxSamplesPerRay(settings.step) > kPlainLoopSamples ? kLongRays : 0u;
   key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
   key |= ceiling_ && !mip ? kCeiling : 0u;
+  if (layout_.bricked) {
+    key |= kBricked | (static_cast<std::uint32_t>(layout_.atlases - 1) << kAtlasShift);
+  }
   const GLuint p = program(key);
   glUseProgram(p);
   auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
@@ -363,6 +454,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glBindTextureUnit(2, occupancy_.id());
   set3("uTexToBlock",
        glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(BlockRanges::kBlock));
+  bindBricks(p);
   glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   glDisable(GL_BLEND);

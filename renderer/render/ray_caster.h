@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "renderer/gl/gl.h"
+#include "renderer/render/bricks.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
@@ -36,9 +37,12 @@ struct RenderStats {
 };
 
 /// A volume's 3D texture at its native precision (R8, R16, R16_SNORM, R32F), and the factor from
-/// texel value to stored value.
+/// texel value to stored value. A bricked volume (bricks.h) lies in `texture` (atlas 0) and
+/// `atlases` (atlas 1 on).
 struct VolumeTexture {
   gl::Texture texture;
+  std::vector<gl::Texture> atlases;
+  BrickLayout layout;
   double scale = 1.0;
 };
 
@@ -52,9 +56,11 @@ bool textureUnitFiltersExactly();
 /// Creates and fills `volume`'s texture on the calling thread's current GL context, and finishes
 /// before returning, so that a context sharing objects with it (the caster's) can use the texture
 /// at once. An app calls it on its loading thread with a shared context: llvmpipe takes ~0.5 s
-/// just to allocate 512^3 voxels. Throws Error if a dimension exceeds the GL's 3D texture size or
-/// the GL refuses the allocation.
-VolumeTexture makeVolumeTexture(const Volume& volume);
+/// just to allocate 512^3 voxels. A volume that one texture cannot hold (a dimension over the GL's
+/// 3D texture size, or more than it can allocate at once), or any volume when maxBrick > 0, is
+/// uploaded in bricks of at most maxBrick cells per edge (planBricks). Throws InputError if the GL
+/// refuses the allocation or the bricks need more atlases than the shader samples.
+VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick = 0);
 
 class RayCaster {
  public:
@@ -72,10 +78,11 @@ class RayCaster {
   /// Builds the shaders; needs a current GL 4.5 core context. Throws GlError.
   RayCaster();
 
-  /// Uploads the volume at its native precision (R8, R16, R16_SNORM, R32F). Throws Error if it
-  /// exceeds the GL's 3D texture size. `blocks`: the volume's empty-space block ranges when the
-  /// caller computed them already (on a loading thread); computed here when empty.
-  void setVolume(const Volume& volume, BlockRanges blocks = {});
+  /// Uploads the volume at its native precision (R8, R16, R16_SNORM, R32F), bricked where needed
+  /// or asked (makeVolumeTexture). `blocks`: the volume's empty-space block ranges when the
+  /// caller computed them already (on a loading thread); computed here when empty. On an error
+  /// the caster keeps the volume it had.
+  void setVolume(const Volume& volume, BlockRanges blocks = {}, int maxBrick = 0);
   /// Takes in a texture made by makeVolumeTexture(volume) (on any context sharing with this one).
   void adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks = {});
   bool hasVolume() const { return static_cast<bool>(volumeTex_); }
@@ -90,6 +97,8 @@ class RayCaster {
 
   /// The empty-space block ranges of the current volume (for the ray probe's leap markers).
   const BlockRanges& blocks() const { return blocks_; }
+  /// How the current volume is stored on the GPU (bricked or as one texture).
+  const BrickLayout& bricks() const { return layout_; }
 
   /// Benchmark ceiling: every ray takes the same trilinear samples as it would, with no
   /// classification and no compositing (the image is meaningless). Off by default.
@@ -102,6 +111,8 @@ class RayCaster {
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
   /// The counters of the last render with countSamples (after a barrier).
   RenderStats readCounters() const;
+  /// A bricked volume's layout uniforms and atlases 1 on (units 3 on), for `program`.
+  void bindBricks(GLuint program) const;
   void createOccupancyTexture();
   void updateOccupancy(const BakedTable& table);
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
@@ -112,6 +123,8 @@ class RayCaster {
   std::map<std::uint32_t, gl::Program> programs_;
   gl::VertexArray vao_;
   gl::Texture volumeTex_;
+  std::vector<gl::Texture> atlases_;  ///< bricked: atlases 1 on (atlas 0 is volumeTex_)
+  BrickLayout layout_;
   gl::Texture tableTex_;
   gl::Buffer counter_;
   gl::Texture occupancy_;

@@ -9,7 +9,8 @@
 // meets): software rasterisers such as llvmpipe execute both sides of a uniform branch under a
 // mask, and even GPUs keep registers for code they never run. Defines, each 0 or 1:
 // EXACT_FILTERING, SHADING, BACK_TO_FRONT, EARLY_TERMINATION, JITTER, MIP, ASSOCIATED, ORTHO,
-// COUNT_SAMPLES, SKIPPING, LONG_RAYS, CEILING (tfstudio bench --ceiling: samples only).
+// COUNT_SAMPLES, SKIPPING, LONG_RAYS, CEILING (tfstudio bench --ceiling: samples only),
+// BRICKED (the volume lies in bricks across ATLASES textures: bricks.h).
 
 layout(binding = 0) uniform sampler3D uVolume;
 layout(binding = 1) uniform sampler1D uTable;
@@ -50,6 +51,20 @@ uniform vec3 uGradScale;     // texture-value gradient to data units per world u
 layout(binding = 2) uniform usampler3D uOccupancy;
 uniform vec3 uTexToBlock;    // texture coordinates to block coordinates: block = floor(tc * uTexToBlock)
 
+#if BRICKED
+// Bricks of uBrick cells per edge, brick b storing voxels b·N .. b·N + N (the last of them the
+// apron shared with the next brick), in slots of uSlotSize voxels, uSlots per atlas axis, filled
+// in the order of the bricks (x fastest). Atlas 0 is uVolume.
+uniform ivec3 uDims;
+uniform int uBrick;
+uniform ivec3 uGrid;
+uniform ivec3 uSlots;
+uniform ivec3 uSlotSize;
+#if ATLASES > 1
+layout(binding = 3) uniform sampler3D uAtlas[ATLASES - 1];
+#endif
+#endif
+
 out vec4 fragColor;
 
 // LONG_RAYS: rays may take more samples than a driver lets a shader loop (65535 iterations in
@@ -71,21 +86,20 @@ float hash(vec2 p) {
 // Trilinear interpolation with cell-centred texels and clamp-to-edge, as the texture unit does, but
 // in full float: texture units filter with 8-bit weights (and llvmpipe returns R8 results rounded to
 // 8 bits), an error of up to ~1/512 of the step between neighbours that steep TFs amplify.
-float exactTrilinear(vec3 tc) {
-  ivec3 size = textureSize(uVolume, 0);
-  vec3 x = clamp(tc * vec3(size) - 0.5, vec3(0.0), vec3(size - 1));
+float cellTrilinear(sampler3D volume, ivec3 origin, vec3 x, ivec3 size) {
   vec3 base = floor(x);
   vec3 f = x - base;
   ivec3 i0 = ivec3(base);
-  ivec3 i1 = min(i0 + 1, size - 1);
-  float c000 = texelFetch(uVolume, i0, 0).r;
-  float c100 = texelFetch(uVolume, ivec3(i1.x, i0.y, i0.z), 0).r;
-  float c010 = texelFetch(uVolume, ivec3(i0.x, i1.y, i0.z), 0).r;
-  float c110 = texelFetch(uVolume, ivec3(i1.x, i1.y, i0.z), 0).r;
-  float c001 = texelFetch(uVolume, ivec3(i0.x, i0.y, i1.z), 0).r;
-  float c101 = texelFetch(uVolume, ivec3(i1.x, i0.y, i1.z), 0).r;
-  float c011 = texelFetch(uVolume, ivec3(i0.x, i1.y, i1.z), 0).r;
-  float c111 = texelFetch(uVolume, i1, 0).r;
+  ivec3 i1 = min(i0 + 1, size - 1) + origin;
+  i0 += origin;
+  float c000 = texelFetch(volume, i0, 0).r;
+  float c100 = texelFetch(volume, ivec3(i1.x, i0.y, i0.z), 0).r;
+  float c010 = texelFetch(volume, ivec3(i0.x, i1.y, i0.z), 0).r;
+  float c110 = texelFetch(volume, ivec3(i1.x, i1.y, i0.z), 0).r;
+  float c001 = texelFetch(volume, ivec3(i0.x, i0.y, i1.z), 0).r;
+  float c101 = texelFetch(volume, ivec3(i1.x, i0.y, i1.z), 0).r;
+  float c011 = texelFetch(volume, ivec3(i0.x, i1.y, i1.z), 0).r;
+  float c111 = texelFetch(volume, i1, 0).r;
   float c00 = mix(c000, c100, f.x);
   float c10 = mix(c010, c110, f.x);
   float c01 = mix(c001, c101, f.x);
@@ -93,8 +107,67 @@ float exactTrilinear(vec3 tc) {
   return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
 }
 
-float volumeAt(vec3 tc) {
+float exactTrilinear(vec3 tc) {
+  ivec3 size = textureSize(uVolume, 0);
+  vec3 x = clamp(tc * vec3(size) - 0.5, vec3(0.0), vec3(size - 1));
+  return cellTrilinear(uVolume, ivec3(0), x, size);
+}
+
+#if BRICKED
+// The sample at voxel coordinate x (cell i0) from the brick holding that cell: the same eight
+// voxels and weights as from one texture, so the same value. origin + voxel index = atlas voxel.
+float brickSample(sampler3D atlas, ivec3 origin, vec3 x) {
 #if EXACT_FILTERING
+  return cellTrilinear(atlas, origin, x, uDims);
+#else
+  return textureLod(atlas, (vec3(origin) + x + 0.5) / vec3(textureSize(atlas, 0)), 0.0).r;
+#endif
+}
+
+float brickedAt(vec3 tc) {
+  vec3 x = clamp(tc * vec3(uDims) - 0.5, vec3(0.0), vec3(uDims - 1));
+  ivec3 b = min(ivec3(floor(x)) / uBrick, uGrid - 1);
+  int i = b.x + uGrid.x * (b.y + uGrid.y * b.z);
+  int perAtlas = uSlots.x * uSlots.y * uSlots.z;
+  int atlas = i / perAtlas;
+  int j = i - atlas * perAtlas;
+  ivec3 slot = ivec3(j % uSlots.x, (j / uSlots.x) % uSlots.y, j / (uSlots.x * uSlots.y));
+  ivec3 origin = slot * uSlotSize - b * uBrick;
+  // One branch per atlas, written out: sampler arrays take only uniform indices, and a loop
+  // would count against the driver's loop limit.
+#define ATLAS_BRANCH(a)                            \
+  if (atlas == a) {                                \
+    return brickSample(uAtlas[a - 1], origin, x);  \
+  }
+#if ATLASES > 1
+  ATLAS_BRANCH(1)
+#endif
+#if ATLASES > 2
+  ATLAS_BRANCH(2)
+#endif
+#if ATLASES > 3
+  ATLAS_BRANCH(3)
+#endif
+#if ATLASES > 4
+  ATLAS_BRANCH(4)
+#endif
+#if ATLASES > 5
+  ATLAS_BRANCH(5)
+#endif
+#if ATLASES > 6
+  ATLAS_BRANCH(6)
+#endif
+#if ATLASES > 7
+  ATLAS_BRANCH(7)
+#endif
+  return brickSample(uVolume, origin, x);
+}
+#endif
+
+float volumeAt(vec3 tc) {
+#if BRICKED
+  return brickedAt(tc);
+#elif EXACT_FILTERING
   return exactTrilinear(tc);
 #else
   return texture(uVolume, tc).r;

@@ -1,5 +1,5 @@
 // GL faults (issue "Robustness"): a shader that does not build says why (its info log), and a
-// volume the GPU cannot hold is refused with the limit named while the previous one stays.
+// volume that cannot be uploaded is refused with the reason named while the previous one stays.
 #include <gtest/gtest.h>
 
 #include "gl_test_support.h"
@@ -26,7 +26,7 @@ TEST_F(Faults, ABrokenShaderReportsItsInfoLog) {
   EXPECT_EQ(gl::pendingErrors(), "");
 }
 
-TEST_F(Faults, AVolumeBeyondTheTextureLimitIsRefusedAndThePreviousOneStays) {
+TEST_F(Faults, AVolumeThatCannotBeUploadedIsRefusedAndThePreviousOneStays) {
   const Volume good = makeSynthetic("synthetic:marschner-lobb:16");
   const TransferFunction tf = marschnerLobbBand();
   const RenderSettings settings;
@@ -34,18 +34,21 @@ TEST_F(Faults, AVolumeBeyondTheTextureLimitIsRefusedAndThePreviousOneStays) {
   const Image before = render(good, tf, settings, camera, 32, 32);
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  // Wider than the texture limit: once refused, now bricked (test_bricks.cpp renders such one).
+  // With fewer voxels than its size says it is refused before the GL reads past them.
   Volume wide;
   wide.source = "wide.nrrd";
-  wide.dims = {maxSize + 1, 1, 1};
+  wide.dims = {maxSize + 1, 2, 2};
   wide.data.assign(static_cast<std::size_t>(maxSize) + 1, 7);
   wide.updateRange();
   try {
     caster_->setVolume(wide);
-    FAIL() << "a volume wider than the texture limit was accepted";
+    FAIL() << "a volume with fewer voxels than its size was accepted";
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("wide.nrrd"), std::string::npos) << m;
-    EXPECT_NE(m.find(std::to_string(maxSize)), std::string::npos) << "names the limit: " << m;
+    EXPECT_NE(m.find(std::to_string(wide.byteSize())), std::string::npos)
+        << "names the size: " << m;
   }
   EXPECT_EQ(gl::pendingErrors(), "");
   // The caster still holds the good volume: the same image without a new upload.
