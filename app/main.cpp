@@ -16,6 +16,7 @@
 #endif
 #include "app/render_options.h"
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/paraview_export.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/gl/headless_context.h"
@@ -71,7 +72,7 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
   noteIneffectiveOptions(o, r.settings);
   HeadlessContext context;
   RayCaster caster;
-  caster.setVolume(r.volume);
+  caster.setVolume(r.volume, {}, o.maxBrick);
   gl::OffscreenTarget target(r.width, r.height);
   const auto t0 = std::chrono::steady_clock::now();
   const RenderStats stats = caster.render(r.tf, r.settings, r.camera,
@@ -172,7 +173,7 @@ int runProbe(const app::RenderOptions& o, const ProbeOptions& p) {
     try {
       HeadlessContext context;
       RayCaster caster;
-      caster.setVolume(r.volume);
+      caster.setVolume(r.volume, {}, o.maxBrick);
       gl::OffscreenTarget target(r.width, r.height);
       Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
       vp.tiled = true;
@@ -269,6 +270,33 @@ nlohmann::json benchJson(const app::ResolvedRender& r, const BenchOptions& b, co
   return j;
 }
 
+CLI::App* addExportCommand(CLI::App& cli, app::RenderOptions& o, std::string& out) {
+  auto* cmd = cli.add_subcommand(
+      "export-paraview",
+      "Write a pvpython script that renders this view with ParaView (pvbatch SCRIPT.py IMAGE.png, "
+      "or mpiexec -n N pvbatch SCRIPT.py IMAGE.png across N ranks)");
+  app::addRenderOptions(*cmd, o);
+  cmd->add_option("-o,--output", out, "The script to write (.py)")->required();
+  return cmd;
+}
+
+int runExportParaView(const app::RenderOptions& o, const std::string& out) {
+  app::ResolvedRender r = app::resolveRender(o);
+  ParaViewView view;
+  view.volume = &r.volume;
+  view.raw = app::resolveRaw(o);
+  view.tf = r.tf;
+  view.settings = r.settings;
+  view.camera = r.camera;
+  view.width = r.width;
+  view.height = r.height;
+  for (const std::string& f : exportParaView(view, out)) {
+    std::cout << "wrote " << f << "\n";
+  }
+  std::cout << "render it with: pvbatch " << out << " IMAGE.png   (or mpiexec -n N pvbatch ...)\n";
+  return 0;
+}
+
 int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   if (b.frames < 1 || b.warmup < 0 || !std::isfinite(b.azimuthStep)) {
     throw InputError("bench: expected --frames >= 1, --warmup >= 0 and a finite --azimuth-step");
@@ -277,7 +305,7 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   HeadlessContext context;
   const GlInfo info = queryGlInfo();
   RayCaster caster;
-  caster.setVolume(r.volume);
+  caster.setVolume(r.volume, {}, o.maxBrick);
   gl::OffscreenTarget target(r.width, r.height);
   const Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
   std::vector<double> times;
@@ -442,7 +470,7 @@ int runGuiCommand(int argc, char** argv) {
 int run(int argc, char** argv) {
   if (argc < 2 || (std::string(argv[1]) != "render" && std::string(argv[1]) != "bench" &&
                    std::string(argv[1]) != "info" && std::string(argv[1]) != "probe" &&
-                   std::string(argv[1]) != "help")) {
+                   std::string(argv[1]) != "export-paraview" && std::string(argv[1]) != "help")) {
     return runGuiCommand(argc, argv);
   }
   CLI::App cli{"TF Studio: direct volume rendering with an exact emission-absorption ray caster"};
@@ -486,6 +514,10 @@ int run(int argc, char** argv) {
   probeCmd->add_flag("!--no-table", probe.table, "Print only the summary lines");
   probeCmd->add_flag("!--no-gpu", probe.gpu, "Do not render the pixel on the GPU to compare");
 
+  app::RenderOptions exportOpts;
+  std::string exportOut;
+  CLI::App* exportCmd = addExportCommand(cli, exportOpts, exportOut);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -506,6 +538,9 @@ int run(int argc, char** argv) {
     }
     if (probeCmd->parsed()) {
       return runProbe(probeOpts, probe);
+    }
+    if (exportCmd->parsed()) {
+      return runExportParaView(exportOpts, exportOut);
     }
     return runInfo();
   } catch (const InputError& e) {

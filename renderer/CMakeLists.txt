@@ -3,6 +3,7 @@
 # (README "Layout"); headers sit beside their sources and are included from the project root
 # ("renderer/volume/volume.h").
 add_library(tfs_renderer STATIC
+  formats/scene/paraview_export.cpp
   formats/scene/scene_io.cpp
   formats/tf/import_util.cpp
   formats/tf/paraview.cpp
@@ -25,6 +26,7 @@ add_library(tfs_renderer STATIC
   gl/headless_context.cpp
   image/image_diff.cpp
   image/image_io.cpp
+  render/bricks.cpp
   render/camera.cpp
   render/compare_view.cpp
   render/empty_space.cpp

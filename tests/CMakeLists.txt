@@ -26,7 +26,8 @@ add_executable(tfs_unit_tests
   unit/test_tf_formats.cpp
   unit/test_image_stack.cpp
   unit/test_scene_io.cpp
-  unit/test_hostile_input.cpp)
+  unit/test_hostile_input.cpp
+  unit/test_bricks.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
@@ -44,7 +45,8 @@ add_executable(tfs_gl_tests
   gl/test_views.cpp
   gl/test_orientation.cpp
   gl/test_faults.cpp
-  gl/test_ray_probe.cpp)
+  gl/test_ray_probe.cpp
+  gl/test_bricks.cpp)
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main
   PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
@@ -58,6 +60,11 @@ target_link_libraries(tfs_image_probe PRIVATE tfs_warnings PkgConfig::OIIO)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
   ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
+# The ParaView hand-off (issue 13): the exported script rendered by pvbatch on 1 and 2 MPI ranks.
+add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_export_paraview.sh
+  $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/paraview ${PROJECT_SOURCE_DIR}
+  $<TARGET_FILE:tfs_image_probe>)
+set_tests_properties(paraview PROPERTIES LABELS "paraview" TIMEOUT 900)
 
 if(TFS_BUILD_GUI)
   add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_preset_browser.cpp ui/test_file_dialog.cpp ui/test_key_bindings.cpp ui/test_persist.cpp

@@ -360,6 +360,10 @@ TransferFunction loadPreset(const std::string& path) {
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
+  writeBytesAtomically(path, content.data(), content.size());
+}
+
+void writeBytesAtomically(const std::string& path, const void* data, std::size_t size) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
@@ -368,8 +372,8 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
     throw Error(path + ": cannot create a temporary file in " + dir.string() + ": " +
                 std::strerror(errno));
   }
-  const char* p = content.data();
-  std::size_t left = content.size();
+  const char* p = static_cast<const char*>(data);
+  std::size_t left = size;
   bool ok = true;
   std::string why;
   while (left > 0) {

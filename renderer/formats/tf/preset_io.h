@@ -37,5 +37,7 @@ void savePreset(const TransferFunction& tf, const std::string& path);
 
 /// Writes `content` to `path` atomically (temporary file + fsync + rename). Throws Error.
 void writeFileAtomically(const std::string& path, const std::string& content);
+/// The same for `size` bytes at `data` (a volume's voxels).
+void writeBytesAtomically(const std::string& path, const void* data, std::size_t size);
 
 }  // namespace tfs

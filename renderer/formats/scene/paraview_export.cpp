@@ -1,0 +1,267 @@
+// pvpython script export: the volume through ParaView's reader, the TF with opacity per
+// ScalarOpacityUnitDistance, the camera in the data's frame, shading, background and size.
+#include "renderer/formats/scene/paraview_export.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <nlohmann/json.hpp>
+
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/formats/tf/tf_formats.h"
+#include "renderer/render/camera.h"
+
+namespace tfs {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// Whether an NRRD header says "encoding: raw" (ParaView's NRRD reader reads raw and ascii only).
+bool nrrdIsRaw(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < 200 && std::getline(in, line) && !line.empty() && line != "\r"; ++i) {
+    const std::string l = lower(line);
+    if (l.rfind("encoding:", 0) == 0) {
+      return l.find("raw") != std::string::npos;
+    }
+  }
+  return false;
+}
+
+const char* pvScalarType(VoxelType t) {
+  switch (t) {
+    case VoxelType::UInt8:
+      return "unsigned char";
+    case VoxelType::UInt16:
+      return "unsigned short";
+    case VoxelType::Int16:
+      return "short";
+    case VoxelType::Float32:
+      return "float";
+  }
+  return "unsigned char";
+}
+
+std::string py(const json& j) { return j.dump(); }  // JSON literals are Python literals here
+
+json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// The TF as ParaView points over the values ParaView reads (stored values: its readers do not
+// apply a rescale slope): x_stored = (x_data - intercept) / slope.
+json paraViewPoints(const ParaViewView& v) {
+  const Volume& vol = *v.volume;
+  json m = json::parse(exportParaViewJson(v.tf, vol.range[0], vol.range[1]))[0];
+  for (const char* key : {"RGBPoints", "Points"}) {
+    json& pts = m[key];
+    const std::size_t stride = 4;  // x, r, g, b and x, alpha, midpoint, sharpness
+    std::vector<json> groups;
+    for (std::size_t i = 0; i + stride <= pts.size(); i += stride) {
+      json g = json::array();
+      for (std::size_t k = 0; k < stride; ++k) {
+        g.push_back(pts[i + k]);
+      }
+      g[0] = (g[0].get<double>() - vol.intercept) / vol.slope;
+      groups.push_back(g);
+    }
+    if (vol.slope < 0.0) {
+      std::reverse(groups.begin(), groups.end());
+    }
+    json flat = json::array();
+    for (const json& g : groups) {
+      for (const json& x : g) {
+        flat.push_back(x);
+      }
+    }
+    pts = flat;
+  }
+  return m;
+}
+
+}  // namespace
+
+ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scriptPath) {
+  const Volume& vol = *view.volume;
+  ParaViewSource s;
+  const std::string name = lower(vol.source);
+  std::error_code ec;
+  const bool isFile = fs::is_regular_file(vol.source, ec);
+  if (isFile && view.raw && view.raw->headerBytes == 0) {
+    // (ParaView's image reader has no header size: a raw file with a header is copied.)
+    s.kind = ParaViewSource::Kind::Raw;
+    s.bigEndian = view.raw->bigEndian;
+  } else if (isFile &&
+             (endsWith(name, ".nii") || endsWith(name, ".nii.gz") || endsWith(name, ".mha") ||
+              endsWith(name, ".mhd") ||
+              ((endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) && nrrdIsRaw(vol.source)))) {
+    s.kind = ParaViewSource::Kind::File;
+  } else {
+    s.copy = true;
+    s.reason = isFile ? "ParaView has no reader that reads this file as TF Studio does"
+                      : "a built-in volume, not a file";
+  }
+  if (s.copy) {
+    fs::path p(scriptPath);
+    p.replace_extension(".raw");
+    s.path = fs::absolute(p, ec).string();
+  } else {
+    s.path = fs::absolute(vol.source, ec).string();
+  }
+  return s;
+}
+
+std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
+  const Volume& vol = *v.volume;
+  const CameraFrame frame =
+      inBoxFrame(resolveCamera(v.camera, vol.extent(), v.width, v.height), vol.boxToDisplay());
+  // The focal point: where the line of sight passes closest to the box centre.
+  const double focus = std::max(glm::dot(-frame.eye, frame.forward), 1e-6);
+  const glm::dvec3 focal = frame.eye + frame.forward * focus;
+  const RenderSettings& s = v.settings;
+  const double refStep = s.referenceStep.value_or(v.tf.referenceStep);
+  std::ostringstream o;
+  o.precision(17);
+  o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` (DESIGN.md §4).\n"
+    << "# Volume: " << vol.source << " (" << vol.dims[0] << "x" << vol.dims[1] << "x" << vol.dims[2]
+    << " " << voxelTypeName(vol.type) << ")\n"
+    << "#   pvbatch THIS.py IMAGE.png             one process\n"
+    << "#   mpiexec -n N pvbatch THIS.py IMAGE.png  N ranks; ParaView splits the image data and\n"
+    << "#                                           composites the ranks' images with IceT\n"
+    << "import json\nimport os\nimport sys\n\nfrom paraview.simple import *\n\n"
+    << "OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.splitext(os.path.abspath(__file__))[0] "
+       "+ '.png'\n"
+    << "WIDTH, HEIGHT = " << v.width << ", " << v.height << "\n"
+    << "VOLUME = " << py(src.path) << "\n\n";
+  if (src.copy) {
+    o << "# A raw copy of the voxels TF Studio loaded (" << src.reason << ").\n";
+  }
+  if (src.kind == ParaViewSource::Kind::Raw) {
+    o << "reader = ImageReader(FileNames=[VOLUME])\n"
+      << "reader.DataScalarType = " << py(pvScalarType(vol.type)) << "\n"
+      << "reader.DataByteOrder = " << py(src.bigEndian ? "BigEndian" : "LittleEndian") << "\n"
+      << "reader.FileDimensionality = 3\n"
+      << "reader.NumberOfScalarComponents = 1\n"
+      << "reader.DataExtent = [0, " << vol.dims[0] - 1 << ", 0, " << vol.dims[1] - 1 << ", 0, "
+      << vol.dims[2] - 1 << "]\n"
+      << "reader.DataSpacing = " << py(vec(vol.spacing)) << "\n"
+      << "reader.ScalarArrayName = 'values'\n"
+      << "reader.FileLowerLeft = 1  # rows in file order (the default flips y)\n";
+  } else {
+    o << "reader = OpenDataFile(VOLUME)\n";
+  }
+  o << "reader.UpdatePipeline()\n"
+    << "info = reader.GetDataInformation()\n"
+    << "b = info.GetBounds()\n"
+    << "# TF Studio's box is centred on the origin; ParaView's data sits where its reader puts "
+       "it.\n"
+    << "centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]\n"
+    << "array = reader.PointData.keys()[0]\n\n"
+    << "view = CreateView('RenderView')\n"
+    << "view.ViewSize = [WIDTH, HEIGHT]\n"
+    << "view.OrientationAxesVisibility = 0\n"
+    << "try:\n    view.UseColorPaletteForBackground = 0\nexcept AttributeError:\n    pass\n"
+    << "view.Background = " << py(vec(s.background)) << "\n"
+    << "display = Show(reader, view)\n"
+    << "display.SetRepresentationType('Volume')\n"
+    << "ColorBy(display, ('POINTS', array))\n\n"
+    << "# The transfer function over the values the reader gives (stored values). Alpha is the\n"
+    << "# opacity of one sample " << refStep
+    << " voxel(s) long; ScalarOpacityUnitDistance says so in world units.\n"
+    << "tf = json.loads(" << py(paraViewPoints(v).dump()) << ")\n"
+    << "lut = GetColorTransferFunction(array)\n"
+    << "lut.AutomaticRescaleRangeMode = 'Never'\n"
+    << "lut.ColorSpace = 'RGB'\n"
+    << "lut.RGBPoints = tf['RGBPoints']\n"
+    << "pwf = GetOpacityTransferFunction(array)\n"
+    << "pwf.Points = tf['Points']\n"
+    << "lut.ScalarOpacityFunction = pwf\n"
+    << "display.ScalarOpacityFunction = pwf\n"
+    << "display.ScalarOpacityUnitDistance = " << refStep * vol.voxelLength() << "\n";
+  if (s.mode == RenderMode::MaximumIntensity) {
+    o << "display.BlendMode = 'Maximum Intensity'\n";
+  }
+  o << "display.Shade = " << (s.shading.enabled ? 1 : 0) << "\n"
+    << "display.Ambient = " << s.shading.ambient << "\n"
+    << "display.Diffuse = " << s.shading.diffuse << "\n"
+    << "display.Specular = " << s.shading.specular << "\n"
+    << "display.SpecularPower = " << s.shading.shininess << "\n"
+    << "# A headlight only, as TF Studio shades.\n"
+    << "view.UseLight = 0\n"
+    << "light = AddLight(view=view)\n"
+    << "light.Coords = 'Headlight'\n"
+    << "light.Intensity = 1.0\n\n"
+    << "# The camera, in the box's frame, moved onto ParaView's data.\n"
+    << "eye = " << py(vec(frame.eye)) << "\n"
+    << "focal = " << py(vec(focal)) << "\n"
+    << "view.CameraPosition = [centre[i] + eye[i] for i in range(3)]\n"
+    << "view.CameraFocalPoint = [centre[i] + focal[i] for i in range(3)]\n"
+    << "view.CameraViewUp = " << py(vec(frame.up)) << "\n";
+  if (frame.orthographic) {
+    o << "view.CameraParallelProjection = 1\n"
+      << "view.CameraParallelScale = " << frame.halfHeight << "\n";
+  } else {
+    o << "view.CameraParallelProjection = 0\n"
+      << "view.CameraViewAngle = " << 2.0 * std::atan(frame.halfHeight) * 180.0 / M_PI << "\n";
+  }
+  o << "\nRender(view)\n"
+    << "SaveScreenshot(OUT, view, ImageResolution=[WIDTH, HEIGHT])\n";
+  if (glm::determinant(vol.boxToDisplay()) < 0.0) {
+    // A left-handed voxel frame: in it our camera's axes are left-handed too, and ParaView's
+    // (always right-handed) camera sees the picture mirrored left to right.
+    o << "\n# The volume's voxel axes are left-handed (its orientation is a reflection): "
+         "ParaView's\n"
+      << "# right-handed camera sees the view mirrored, so the image is flipped back.\n"
+      << "from paraview import servermanager\n"
+      << "if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() == 0:\n"
+      << "    from vtkmodules.vtkIOImage import (vtkBMPWriter, vtkImageReader2Factory,\n"
+      << "                                       vtkJPEGWriter, vtkPNGWriter, vtkTIFFWriter)\n"
+      << "    from vtkmodules.vtkImagingCore import vtkImageFlip\n"
+      << "    image = vtkImageReader2Factory.CreateImageReader2(OUT)\n"
+      << "    image.SetFileName(OUT)\n"
+      << "    flip = vtkImageFlip()\n"
+      << "    flip.SetFilteredAxis(0)\n"
+      << "    flip.SetInputConnection(image.GetOutputPort())\n"
+      << "    flip.Update()\n"
+      << "    kind = os.path.splitext(OUT)[1].lower()\n"
+      << "    writer = {'.jpg': vtkJPEGWriter, '.jpeg': vtkJPEGWriter, '.tif': vtkTIFFWriter,\n"
+      << "              '.tiff': vtkTIFFWriter, '.bmp': vtkBMPWriter}.get(kind, vtkPNGWriter)()\n"
+      << "    writer.SetFileName(OUT)\n"
+      << "    writer.SetInputData(flip.GetOutput())\n"
+      << "    writer.Write()\n";
+  }
+  return o.str();
+}
+
+std::vector<std::string> exportParaView(const ParaViewView& view, const std::string& scriptPath) {
+  const ParaViewSource src = paraViewSource(view, scriptPath);
+  std::vector<std::string> written;
+  if (src.copy) {
+    const Volume& vol = *view.volume;
+    writeBytesAtomically(src.path, vol.data.data(), vol.byteSize());
+    written.push_back(src.path);
+  }
+  writeFileAtomically(scriptPath, paraViewScript(view, src));
+  written.push_back(scriptPath);
+  return written;
+}
+
+}  // namespace tfs

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The hand-off to ParaView (issue 13, DESIGN.md §4): `tfstudio export-paraview` writes a pvpython
+# script; pvbatch renders it on one process and, through mpiexec, on two ranks (ParaView splits the
+# image data and composites with IceT). The 1- and 2-rank images must agree within 1/255 mean, and
+# both must show our view: the same silhouette (overlap of the lit pixels) and a mean RGB
+# difference within what ParaView's different sampling explains (measured in the README).
+# Usage: test_export_paraview.sh TFSTUDIO WORK_DIR SOURCE_DIR IMAGE_PROBE
+set -euo pipefail
+tfstudio="$1"
+work="$2"
+src="$3"
+probe="$4"
+for tool in pvbatch mpiexec Xvfb; do
+  command -v "$tool" > /dev/null || { echo "FAIL: $tool is missing (scripts/setup installs it)"; exit 1; }
+done
+rm -rf "$work"
+mkdir -p "$work"
+
+# pvbatch needs an X display for its render window: our own Xvfb on a free number, never reset
+# (a server that resets when its last client leaves refuses the next one while it does).
+n=120
+while [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ]; do n=$((n + 1)); done
+Xvfb ":$n" -screen 0 1280x800x24 -nolisten tcp -noreset > "$work/xvfb.log" 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2> /dev/null || true' EXIT
+for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$n" ] && break; sleep 0.1; done
+export DISPLAY=":$n"
+# One llvmpipe thread per rank: two ranks of two threads each on two cores, with MPI's busy
+# polling, starve each other for minutes.
+export LP_NUM_THREADS=1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_rmaps_base_oversubscribe=1
+
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# check NAME VOLUME [render options...]: export, render ours, pvbatch on 1 and 2 ranks, compare.
+check() {
+  local name="$1"
+  shift
+  "$tfstudio" export-paraview "$@" --size 192x192 -o "$work/$name.py" > "$work/$name.export.log"
+  "$tfstudio" render "$@" --size 192x192 -o "$work/$name-tfstudio.png" > /dev/null
+  timeout 120 pvbatch "$work/$name.py" "$work/$name-paraview-1.png" > "$work/$name.pv1.log" 2>&1 ||
+    { cat "$work/$name.pv1.log"; fail "$name: pvbatch failed"; return; }
+  timeout 120 mpiexec -n 2 pvbatch "$work/$name.py" "$work/$name-paraview-2.png" \
+    > "$work/$name.pv2.log" 2>&1 || { cat "$work/$name.pv2.log"; fail "$name: mpiexec -n 2 pvbatch failed"; return; }
+  local ranks ours
+  ranks=$("$probe" --compare "$work/$name-paraview-1.png" "$work/$name-paraview-2.png")
+  ours=$("$probe" --compare "$work/$name-tfstudio.png" "$work/$name-paraview-1.png")
+  echo "$name: 1 vs 2 ranks: mean |diff| and silhouette overlap $ranks; TF Studio vs ParaView: $ours"
+  awk -v r="$ranks" 'BEGIN { split(r, a, " "); exit !(a[1] <= 1.0 / 255.0) }' ||
+    fail "$name: the 1- and 2-rank images differ by more than 1/255 mean ($ranks)"
+  awk -v r="$ours" 'BEGIN { split(r, a, " "); exit !(a[1] <= 0.05 && a[2] >= 0.95) }' ||
+    fail "$name: ParaView's image is not our view (mean diff, silhouette overlap: $ours)"
+}
+
+# Marschner-Lobb 128^3 through ParaView's NRRD reader: a detached header over the raw voxels.
+"$tfstudio" export-paraview synthetic:marschner-lobb:128 -o "$work/ml-synthetic.py" > /dev/null
+grep -q "ImageReader" "$work/ml-synthetic.py" || fail "a synthetic volume is read from its raw copy"
+cat > "$work/ml.nhdr" << 'NRRD'
+NRRD0004
+type: uint8
+dimension: 3
+sizes: 128 128 128
+encoding: raw
+data file: ml-synthetic.raw
+NRRD
+check ml "$work/ml.nhdr" --tf "$src/resources/presets/marschner-lobb-band.json"
+grep -q "OpenDataFile" "$work/ml.py" || fail "an NRRD file is opened with ParaView's reader"
+
+head_ct="${TFS_SAMPLES_DIR:-}/cranium/main.plist"
+if [ -f "$head_ct" ]; then
+  check head-ct "$head_ct" --tf "$src/resources/presets/ct-skin-bone.json" --view anterior
+  check head-ct-left "$head_ct" --tf "$src/resources/presets/ct-bone.json" --view left \
+    --projection orthographic --shading off
+else
+  echo "note: no head CT sample ($head_ct); its cases were not run"
+fi
+
+# Bad input: the script is not written when the volume cannot be read.
+if "$tfstudio" export-paraview "$work/missing.nrrd" -o "$work/missing.py" 2> "$work/missing.err"; then
+  fail "a missing volume was exported"
+fi
+[ ! -e "$work/missing.py" ] || fail "a script was written for a missing volume"
+grep -q "missing.nrrd" "$work/missing.err" || fail "the error names the file: $(cat "$work/missing.err")"
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures failure(s); images in $work"
+  exit 1
+fi
+echo "ParaView hand-off: all cases passed (images in $work)"
