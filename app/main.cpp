@@ -1,5 +1,6 @@
 // tfstudio: the command line (render, probe, info, bench). Exit codes follow DESIGN.md §4:
 // 0 success, 2 bad input, 3 no usable OpenGL 4.5, 1 anything else.
+#include <sys/resource.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <numeric>
 
@@ -270,6 +272,58 @@ nlohmann::json benchJson(const app::ResolvedRender& r, const BenchOptions& b, co
   return j;
 }
 
+// Memory and load figures of a bench run (issue 13, lean memory).
+struct MemoryFigures {
+  double loadMs = 0.0;
+  double uploadMs = 0.0;
+  std::uint64_t voxelBytes = 0;
+  std::uint64_t gpuBytes = 0;
+  int bricks = 0;
+  int atlases = 1;
+  std::uint64_t rssAfterUploadBytes = 0;
+  std::uint64_t peakRssBytes = 0;
+};
+
+// This process's resident set now (/proc/self/statm) and at its peak (getrusage).
+std::uint64_t residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t size = 0;
+  std::uint64_t resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+std::uint64_t peakResidentBytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<std::uint64_t>(u.ru_maxrss) * 1024;  // KiB on Linux
+}
+
+void printMemory(const MemoryFigures& m) {
+  const double mib = 1024.0 * 1024.0;
+  std::printf(
+      "memory: voxels %.1f MiB, on the GPU %.1f MiB (%.2fx; %d bricks in %d atlas(es)); load "
+      "%.0f ms, upload %.0f ms; RSS after upload %.1f MiB, peak RSS %.1f MiB (%.2fx the "
+      "voxels)\n",
+      static_cast<double>(m.voxelBytes) / mib, static_cast<double>(m.gpuBytes) / mib,
+      static_cast<double>(m.gpuBytes) / std::max<double>(static_cast<double>(m.voxelBytes), 1.0),
+      m.bricks, m.atlases, m.loadMs, m.uploadMs, static_cast<double>(m.rssAfterUploadBytes) / mib,
+      static_cast<double>(m.peakRssBytes) / mib,
+      static_cast<double>(m.peakRssBytes) /
+          std::max<double>(static_cast<double>(m.voxelBytes), 1.0));
+}
+
+nlohmann::json memoryJson(const MemoryFigures& m) {
+  return {{"load_ms", m.loadMs},
+          {"upload_ms", m.uploadMs},
+          {"voxel_bytes", m.voxelBytes},
+          {"gpu_bytes", m.gpuBytes},
+          {"bricks", m.bricks},
+          {"atlases", m.atlases},
+          {"rss_after_upload_bytes", m.rssAfterUploadBytes},
+          {"peak_rss_bytes", m.peakRssBytes}};
+}
+
 CLI::App* addExportCommand(CLI::App& cli, app::RenderOptions& o, std::string& out) {
   auto* cmd = cli.add_subcommand(
       "export-paraview",
@@ -301,11 +355,25 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   if (b.frames < 1 || b.warmup < 0 || !std::isfinite(b.azimuthStep)) {
     throw InputError("bench: expected --frames >= 1, --warmup >= 0 and a finite --azimuth-step");
   }
+  const auto tLoad = std::chrono::steady_clock::now();
   app::ResolvedRender r = app::resolveRender(o);
+  const auto tLoaded = std::chrono::steady_clock::now();
   HeadlessContext context;
   const GlInfo info = queryGlInfo();
   RayCaster caster;
+  const auto tUpload = std::chrono::steady_clock::now();
   caster.setVolume(r.volume, {}, o.maxBrick);
+  MemoryFigures mem;
+  mem.loadMs = std::chrono::duration<double, std::milli>(tLoaded - tLoad).count();
+  mem.uploadMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tUpload).count();
+  mem.voxelBytes = r.volume.byteSize();
+  mem.gpuBytes = caster.volumeBytesOnGpu();
+  mem.bricks = caster.bricks().bricked ? caster.bricks().brickCount() : 0;
+  mem.atlases = caster.bricks().atlases;
+  // The caster has what it needs: the CPU copy goes (on llvmpipe the texture is in this process).
+  std::vector<std::uint8_t>().swap(r.volume.data);
+  mem.rssAfterUploadBytes = residentBytes();
   gl::OffscreenTarget target(r.width, r.height);
   const Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
   std::vector<double> times;
@@ -366,6 +434,8 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
               b.frames, b.warmup, mid, sorted.empty() ? 0.0 : sorted.front(), mean,
               sorted.empty() ? 0.0 : sorted.back());
   std::printf("GPU time (GL_TIME_ELAPSED): median %.1f ms\n", median(gpuTimes));
+  mem.peakRssBytes = peakResidentBytes();
+  printMemory(mem);
   if (b.ceiling) {
     std::printf(
         "ceiling (the same samples, no classification or compositing): median %.1f ms; "
@@ -386,6 +456,7 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
     app::ResolvedRender first = r;
     first.camera = start;  // the settings as given: the first frame's camera
     nlohmann::json j = benchJson(first, b, info, times, gpuTimes, last);
+    j["memory"] = memoryJson(mem);
     if (b.ceiling) {
       j["ceiling_median_ms"] = median(ceilingTimes);
       j["ceiling_ms"] = ceilingTimes;

@@ -252,6 +252,9 @@ VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick) {
     f = texelFormat(volume.type, true);
     out.layout = planBricks(volume.dims, maxSize, out.layout.brick, fits, volume.source);
   }
+  const std::uint64_t texel = f.internal == GL_R8 ? 1 : (f.internal == GL_R32F ? 4 : 2);
+  out.bytes = texel * (out.layout.bricked ? out.layout.storedVoxels()
+                                          : static_cast<std::uint64_t>(volume.voxelCount()));
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   if (!out.layout.bricked) {
     out.texture = allocateVolumeTexture(f, volume.dims);
@@ -289,6 +292,7 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   volumeTex_ = std::move(texture.texture);
   atlases_ = std::move(texture.atlases);
   layout_ = texture.layout;
+  volumeBytes_ = texture.bytes;
   blocks_ = blocks.empty() ? computeBlockRanges(volume) : std::move(blocks);
   createOccupancyTexture();
   extent_ = volume.extent();

@@ -44,6 +44,7 @@ struct VolumeTexture {
   std::vector<gl::Texture> atlases;
   BrickLayout layout;
   double scale = 1.0;
+  std::uint64_t bytes = 0;  ///< texel bytes allocated on the GPU (aprons and atlas slack included)
 };
 
 /// Whether this GL's texture unit filters a 16-bit or float texture as exactly as the shader's own
@@ -99,6 +100,8 @@ class RayCaster {
   const BlockRanges& blocks() const { return blocks_; }
   /// How the current volume is stored on the GPU (bricked or as one texture).
   const BrickLayout& bricks() const { return layout_; }
+  /// Bytes the current volume's textures hold on the GPU.
+  std::uint64_t volumeBytesOnGpu() const { return volumeBytes_; }
 
   /// Benchmark ceiling: every ray takes the same trilinear samples as it would, with no
   /// classification and no compositing (the image is meaningless). Off by default.
@@ -125,6 +128,7 @@ class RayCaster {
   gl::Texture volumeTex_;
   std::vector<gl::Texture> atlases_;  ///< bricked: atlases 1 on (atlas 0 is volumeTex_)
   BrickLayout layout_;
+  std::uint64_t volumeBytes_ = 0;
   gl::Texture tableTex_;
   gl::Buffer counter_;
   gl::Texture occupancy_;

@@ -138,6 +138,26 @@ TEST(NrrdLoader, GzipEncoding) {
   EXPECT_DOUBLE_EQ(v.value(3, 2, 1), 23 * 37 - 1000);
 }
 
+TEST(NrrdLoader, GzipLargerThanOneReadChunkInTwoMembersInflatesWhole) {
+  // 6 MiB of incompressible voxels in two gzip members: the compressed bytes arrive through the
+  // loader's 4 MiB buffer in several chunks, and a member may end in the middle of one.
+  const int n = 186;
+  std::string voxels(static_cast<std::size_t>(n) * n * n, '\0');
+  std::uint32_t h = 12345;
+  for (char& c : voxels) {
+    h = h * 1664525u + 1013904223u;
+    c = static_cast<char>(h >> 24);
+  }
+  const std::size_t first = voxels.size() / 3;
+  const fs::path p = test::scratchDir() / "big.nrrd";
+  test::writeText(p, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: " + std::to_string(n) + " " +
+                         std::to_string(n) + " " + std::to_string(n) + "\nencoding: gzip\n\n" +
+                         gzipped(voxels.substr(0, first)) + gzipped(voxels.substr(first)));
+  const Volume v = loadNrrd(p.string());
+  ASSERT_EQ(v.data.size(), voxels.size());
+  EXPECT_EQ(std::memcmp(v.data.data(), voxels.data(), voxels.size()), 0);
+}
+
 TEST(NrrdLoader, FourDimensionalWithScalarAxis) {
   const fs::path p = test::scratchDir() / "4d.nrrd";
   test::writeText(p, "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 1 2 2 2\nencoding: raw\n\n" +

@@ -111,28 +111,79 @@ std::vector<std::uint8_t> readWholeFile(const std::string& path) {
 void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compressed,
                  std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
                  const char* kind) {
+  std::size_t given = 0;
+  // zlib counts input in 32 bits: hand it over in slices.
+  inflateFrom(
+      path, compressed.size(),
+      [&]() -> std::pair<const std::uint8_t*, std::size_t> {
+        const std::size_t n = std::min(compressed.size() - given, std::size_t{1} << 30);
+        const std::uint8_t* p = compressed.data() + given;
+        given += n;
+        return {p, n};
+      },
+      expected, out, control, kind);
+}
+
+void inflateFileInto(const std::string& path, std::ifstream& in, std::size_t offset,
+                     std::size_t compressedBytes, std::size_t expected,
+                     std::vector<std::uint8_t>& out, LoadControl* control, const char* kind) {
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::vector<std::uint8_t> buffer(std::min(compressedBytes, std::size_t{4} << 20));
+  std::size_t left = compressedBytes;
+  inflateFrom(
+      path, compressedBytes,
+      [&]() -> std::pair<const std::uint8_t*, std::size_t> {
+        const std::size_t n = std::min(left, buffer.size());
+        if (n == 0) {
+          return {nullptr, 0};
+        }
+        in.read(reinterpret_cast<char*>(buffer.data()), static_cast<std::streamsize>(n));
+        const auto got = static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0));
+        left = got < n ? 0 : left - got;
+        return {buffer.data(), got};
+      },
+      expected, out, control, kind);
+}
+
+void inflateFrom(const std::string& path, std::size_t compressedBytes, const CompressedChunks& next,
+                 std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
+                 const char* kind) {
   z_stream zs{};
   if (inflateInit2(&zs, 15 + 32) != Z_OK) {  // 15 + 32: accept gzip and zlib headers
     throw InputError(path + ": cannot initialise zlib");
   }
-  zs.next_in = const_cast<Bytef*>(compressed.data());
-  zs.avail_in = static_cast<uInt>(compressed.size());
+  // Input arrives in chunks from `next`, so a file's compressed bytes are never held whole.
+  auto refill = [&] {
+    if (zs.avail_in == 0) {
+      const auto [p, n] = next();
+      zs.next_in = const_cast<Bytef*>(p);
+      zs.avail_in = static_cast<uInt>(n);
+    }
+    return zs.avail_in > 0;
+  };
   // Inflate in chunks of output (zlib counts in 32 bits; volumes can be larger) so progress is
   // reported and a cancel is seen. The output grows as data arrives, never to what the header
-  // claims before the stream has shown it holds that much (a 98-byte file may claim 4 GiB).
+  // claims before the stream has shown it holds that much (a 98-byte file may claim 4 GiB). The
+  // room is reserved once, bounded by deflate's largest ratio (1032:1), so that it grows in place
+  // and the voxels are never copied.
   constexpr std::size_t kChunk = std::size_t{16} << 20;
   out.clear();
+  const double bound = static_cast<double>(compressedBytes) * 1032.0 + 65536.0;
+  out.reserve(bound < static_cast<double>(expected) ? static_cast<std::size_t>(bound) : expected);
   std::size_t produced = 0;
   int rc = Z_OK;
   auto finish = [&] { inflateEnd(&zs); };
+  refill();
   // A gzip file may hold several members; keep inflating until the output is full.
   while (produced < expected) {
     if (produced == out.size()) {
-      out.resize(std::min(expected, produced + std::max(kChunk, produced)));
+      out.resize(std::min(expected, produced + kChunk));
     }
     const std::size_t n = std::min(kChunk, out.size() - produced);
     zs.next_out = out.data() + produced;
     zs.avail_out = static_cast<uInt>(n);
+    refill();
     rc = inflate(&zs, Z_NO_FLUSH);
     produced += n - zs.avail_out;
     try {
@@ -142,7 +193,7 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
       throw;
     }
     if (rc == Z_STREAM_END) {
-      if (zs.avail_in == 0 || produced == expected) {
+      if (!refill() || produced == expected) {
         break;
       }
       inflateReset(&zs);
@@ -158,6 +209,7 @@ void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compr
     std::uint8_t scratch[256];
     zs.next_out = scratch;
     zs.avail_out = sizeof scratch;
+    refill();
     rc = inflate(&zs, Z_FINISH);
     if (rc == Z_BUF_ERROR && zs.avail_out == 0) {
       rc = Z_OK;  // more data than the header claims: stop at the claimed size

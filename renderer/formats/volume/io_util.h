@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "renderer/formats/volume/volume_loader.h"
@@ -44,6 +46,18 @@ std::vector<std::uint8_t> readWholeFile(const std::string& path);
 void inflateInto(const std::string& path, const std::vector<std::uint8_t>& compressed,
                  std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
                  const char* kind);
+
+/// The next chunk of a compressed stream ({nullptr, 0} at its end).
+using CompressedChunks = std::function<std::pair<const std::uint8_t*, std::size_t>()>;
+/// inflateInto with the input in chunks from `next` (`compressedBytes` in all, for the bound).
+void inflateFrom(const std::string& path, std::size_t compressedBytes, const CompressedChunks& next,
+                 std::size_t expected, std::vector<std::uint8_t>& out, LoadControl* control,
+                 const char* kind);
+/// inflateInto reading `compressedBytes` at `offset` of `in` through a 4 MiB buffer: the
+/// compressed bytes are never held whole, the voxels inflate into `out` in place.
+void inflateFileInto(const std::string& path, std::ifstream& in, std::size_t offset,
+                     std::size_t compressedBytes, std::size_t expected,
+                     std::vector<std::uint8_t>& out, LoadControl* control, const char* kind);
 
 /// std::getline for text headers, with a bound: a line longer than 64 KiB (a binary file, or
 /// zeros, where a header was expected) throws InputError naming `path` instead of growing the

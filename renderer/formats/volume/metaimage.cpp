@@ -228,9 +228,8 @@ void readMetaData(const MetaHeader& h, std::size_t bytes, Volume& v, LoadControl
     v.data.resize(bytes);
     readExactly(data, v.data.data(), bytes, dataPath, offset, control);
   } else {
-    std::vector<std::uint8_t> packed(static_cast<std::size_t>(total - offset));
-    readExactly(data, packed.data(), packed.size(), dataPath, offset);
-    inflateInto(dataPath, packed, bytes, v.data, control, "compressed");
+    inflateFileInto(dataPath, data, static_cast<std::size_t>(offset),
+                    static_cast<std::size_t>(total - offset), bytes, v.data, control, "compressed");
   }
   if (bigEndian) {
     swapBytes(v.data, voxelSize(v.type));

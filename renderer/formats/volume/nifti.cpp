@@ -171,11 +171,21 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
                      " is missing (a .hdr needs the .img beside it)");
   }
   reportProgress(control, 0.05);
-  if (nifti_image_load(header.get()) != 0 || h.data == nullptr) {
+  Volume v;
+  if (!convert) {
+    // Straight into the volume's storage (nifticlib swaps bytes and inflates .nii.gz in place):
+    // one copy of the voxels, not nifticlib's and ours.
+    v.data.resize(srcBytes);
+    void* dst = v.data.data();
+    const std::int64_t all[8] = {0, -1, -1, -1, -1, -1, -1, -1};
+    const std::int64_t got = nifti_read_collapsed_image(header.get(), all, &dst);
+    if (got != static_cast<std::int64_t>(srcBytes) || dst != v.data.data()) {
+      throw InputError(path + ": cannot read the voxel data (truncated or corrupt file)");
+    }
+  } else if (nifti_image_load(header.get()) != 0 || h.data == nullptr) {
     throw InputError(path + ": cannot read the voxel data (truncated or corrupt file)");
   }
   reportProgress(control, 0.9);
-  Volume v;
   v.source = path;
   v.dims = {static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2])};
   v.type = type;
@@ -193,7 +203,7 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   const auto* src = static_cast<const std::uint8_t*>(h.data);
   const std::size_t count = v.voxelCount();
   if (!convert) {
-    v.data.assign(src, src + count * voxelSize(type));
+    // Read above.
   } else if (h.datatype == DT_INT8) {
     convertVoxels<std::int8_t>(src, count, v);
   } else if (h.datatype == DT_INT32) {

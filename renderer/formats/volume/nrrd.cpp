@@ -362,12 +362,11 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
     if (total <= start) {
       throw InputError(dataPath + ": truncated gzip data: no compressed bytes");
     }
-    std::vector<std::uint8_t> compressed(static_cast<std::size_t>(total) - start);
-    readExactly(data, compressed.data(), compressed.size(), dataPath, start);
     if (byteSkip > 0) {
       throw InputError(path + ": byte skip with gzip encoding is not supported");
     }
-    inflateInto(dataPath, compressed, bytes, v.data, control, "gzip");
+    inflateFileInto(dataPath, data, start, static_cast<std::size_t>(total) - start, bytes, v.data,
+                    control, "gzip");
   }
   if (bigEndian) {
     swapBytes(v.data, voxelSize(v.type));
