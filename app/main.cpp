@@ -74,7 +74,7 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
   noteIneffectiveOptions(o, r.settings);
   HeadlessContext context;
   RayCaster caster;
-  caster.setVolume(r.volume, {}, o.maxBrick);
+  caster.consumeVolume(r.volume, o.maxBrick);  // no CPU copy is needed after the upload
   gl::OffscreenTarget target(r.width, r.height);
   const auto t0 = std::chrono::steady_clock::now();
   const RenderStats stats = caster.render(r.tf, r.settings, r.camera,
@@ -280,6 +280,7 @@ struct MemoryFigures {
   std::uint64_t gpuBytes = 0;
   int bricks = 0;
   int atlases = 1;
+  std::uint64_t peakAfterLoadBytes = 0;
   std::uint64_t rssAfterUploadBytes = 0;
   std::uint64_t peakRssBytes = 0;
 };
@@ -303,12 +304,12 @@ void printMemory(const MemoryFigures& m) {
   const double mib = 1024.0 * 1024.0;
   std::printf(
       "memory: voxels %.1f MiB, on the GPU %.1f MiB (%.2fx; %d bricks in %d atlas(es)); load "
-      "%.0f ms, upload %.0f ms; RSS after upload %.1f MiB, peak RSS %.1f MiB (%.2fx the "
-      "voxels)\n",
+      "%.0f ms, upload %.0f ms; peak RSS after load %.1f MiB, RSS after upload %.1f MiB, peak RSS "
+      "%.1f MiB (%.2fx the voxels)\n",
       static_cast<double>(m.voxelBytes) / mib, static_cast<double>(m.gpuBytes) / mib,
       static_cast<double>(m.gpuBytes) / std::max<double>(static_cast<double>(m.voxelBytes), 1.0),
-      m.bricks, m.atlases, m.loadMs, m.uploadMs, static_cast<double>(m.rssAfterUploadBytes) / mib,
-      static_cast<double>(m.peakRssBytes) / mib,
+      m.bricks, m.atlases, m.loadMs, m.uploadMs, static_cast<double>(m.peakAfterLoadBytes) / mib,
+      static_cast<double>(m.rssAfterUploadBytes) / mib, static_cast<double>(m.peakRssBytes) / mib,
       static_cast<double>(m.peakRssBytes) /
           std::max<double>(static_cast<double>(m.voxelBytes), 1.0));
 }
@@ -320,6 +321,7 @@ nlohmann::json memoryJson(const MemoryFigures& m) {
           {"gpu_bytes", m.gpuBytes},
           {"bricks", m.bricks},
           {"atlases", m.atlases},
+          {"peak_rss_after_load_bytes", m.peakAfterLoadBytes},
           {"rss_after_upload_bytes", m.rssAfterUploadBytes},
           {"peak_rss_bytes", m.peakRssBytes}};
 }
@@ -362,17 +364,16 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   const GlInfo info = queryGlInfo();
   RayCaster caster;
   const auto tUpload = std::chrono::steady_clock::now();
-  caster.setVolume(r.volume, {}, o.maxBrick);
   MemoryFigures mem;
+  mem.voxelBytes = r.volume.byteSize();
+  mem.peakAfterLoadBytes = peakResidentBytes();
+  caster.consumeVolume(r.volume, o.maxBrick);
   mem.loadMs = std::chrono::duration<double, std::milli>(tLoaded - tLoad).count();
   mem.uploadMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tUpload).count();
-  mem.voxelBytes = r.volume.byteSize();
   mem.gpuBytes = caster.volumeBytesOnGpu();
   mem.bricks = caster.bricks().bricked ? caster.bricks().brickCount() : 0;
   mem.atlases = caster.bricks().atlases;
-  // The caster has what it needs: the CPU copy goes (on llvmpipe the texture is in this process).
-  std::vector<std::uint8_t>().swap(r.volume.data);
   mem.rssAfterUploadBytes = residentBytes();
   gl::OffscreenTarget target(r.width, r.height);
   const Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};

@@ -1,10 +1,14 @@
 // GPU ray caster: volume and TF table upload, uniforms from RenderSettings and Camera, one pass.
 #include "renderer/render/ray_caster.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -195,8 +199,58 @@ gl::Texture allocateVolumeTexture(const TexelFormat& f, const std::array<int, 3>
 }
 
 // Each brick straight from the volume's storage (the unpack state picks its rows): no copy.
+// Gives the pages of voxels [0, upto) back to the system once they are uploaded, for a caller
+// that consumes the volume: the process then never holds the voxels and (on llvmpipe, whose
+// textures live in process memory) the texture whole at once. Only whole pages inside the buffer
+// (never its allocator's header), only for buffers of 64 MiB and more; they read as zeros after.
+class PageRelease {
+ public:
+  PageRelease(const Volume& volume, bool on)
+      : base_(const_cast<std::uint8_t*>(volume.data.data())),
+        size_(volume.data.size()),
+        on_(on && volume.data.size() >= (std::size_t{64} << 20)),
+        page_(static_cast<std::size_t>(sysconf(_SC_PAGESIZE))),
+        misalign_(reinterpret_cast<std::uintptr_t>(base_) % page_),
+        done_((page_ - misalign_) % page_) {}
+  void upTo(std::size_t bytes) {
+    if (!on_) {
+      return;
+    }
+    glFinish();  // the GL has read them (llvmpipe copies at once; a GPU driver may not)
+    // Offsets from base_ of the page boundaries at or below base_ + bytes.
+    const std::size_t end = (misalign_ + std::min(bytes, size_)) / page_ * page_ - misalign_;
+    if (end > done_ && end <= size_) {
+      madvise(base_ + done_, end - done_, MADV_DONTNEED);
+      done_ = end;
+    }
+  }
+
+ private:
+  std::uint8_t* base_;
+  std::size_t size_;
+  bool on_;
+  std::size_t page_;
+  std::size_t misalign_;
+  std::size_t done_;  ///< pages below this offset are released
+};
+
+void uploadWhole(const Volume& volume, const TexelFormat& f, GLuint id, PageRelease& release) {
+  const auto sliceBytes = static_cast<std::size_t>(volume.dims[0]) *
+                          static_cast<std::size_t>(volume.dims[1]) * voxelSize(volume.type);
+  // In slabs of about 64 MiB, so that each can be released once the GL has it.
+  const int slab = static_cast<int>(
+      std::clamp<std::size_t>((std::size_t{64} << 20) / std::max<std::size_t>(sliceBytes, 1), 1,
+                              static_cast<std::size_t>(volume.dims[2])));
+  for (int z = 0; z < volume.dims[2]; z += slab) {
+    const int n = std::min(slab, volume.dims[2] - z);
+    glTextureSubImage3D(id, 0, 0, 0, z, volume.dims[0], volume.dims[1], n, GL_RED, f.type,
+                        volume.data.data() + static_cast<std::size_t>(z) * sliceBytes);
+    release.upTo(static_cast<std::size_t>(z + n) * sliceBytes);
+  }
+}
+
 void uploadBricks(const Volume& volume, const TexelFormat& f, const BrickLayout& layout,
-                  const std::vector<GLuint>& atlases) {
+                  const std::function<GLuint(int)>& atlases, PageRelease& release) {
   const std::size_t voxel = voxelSize(volume.type);
   const auto sliceBytes =
       static_cast<std::size_t>(volume.dims[0]) * static_cast<std::size_t>(volume.dims[1]) * voxel;
@@ -214,10 +268,12 @@ void uploadBricks(const Volume& volume, const TexelFormat& f, const BrickLayout&
         glPixelStorei(GL_UNPACK_SKIP_ROWS, by * layout.brick);
         const std::uint8_t* slab =
             volume.data.data() + static_cast<std::size_t>(bz * layout.brick) * sliceBytes;
-        glTextureSubImage3D(atlases[static_cast<std::size_t>(atlas)], 0, origin[0], origin[1],
-                            origin[2], n[0], n[1], n[2], GL_RED, f.type, slab);
+        glTextureSubImage3D(atlases(atlas), 0, origin[0], origin[1], origin[2], n[0], n[1], n[2],
+                            GL_RED, f.type, slab);
       }
     }
+    // The slices below the next layer of bricks are uploaded (its first slice is their apron).
+    release.upTo(static_cast<std::size_t>((bz + 1) * layout.brick) * sliceBytes);
   }
   for (GLenum p :
        {GL_UNPACK_ROW_LENGTH, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS}) {
@@ -227,6 +283,10 @@ void uploadBricks(const Volume& volume, const TexelFormat& f, const BrickLayout&
 }  // namespace
 
 VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick) {
+  return uploadVolume(volume, maxBrick, false);
+}
+
+VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploaded) {
   if (volume.data.size() < volume.byteSize()) {
     throw InputError(volume.source + ": holds " + std::to_string(volume.data.size()) +
                      " bytes of voxels where its size needs " + std::to_string(volume.byteSize()));
@@ -256,22 +316,22 @@ VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick) {
   out.bytes = texel * (out.layout.bricked ? out.layout.storedVoxels()
                                           : static_cast<std::uint64_t>(volume.voxelCount()));
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  PageRelease release(volume, releaseUploaded);
   if (!out.layout.bricked) {
     out.texture = allocateVolumeTexture(f, volume.dims);
-    glTextureSubImage3D(out.texture.id(), 0, 0, 0, 0, volume.dims[0], volume.dims[1],
-                        volume.dims[2], GL_RED, f.type, volume.data.data());
+    uploadWhole(volume, f, out.texture.id(), release);
   } else {
-    std::vector<GLuint> ids;
-    for (int a = 0; a < out.layout.atlases; ++a) {
-      gl::Texture t = allocateVolumeTexture(f, out.layout.atlasSize(a));
-      ids.push_back(t.id());
-      if (a == 0) {
-        out.texture = std::move(t);
-      } else {
-        out.atlases.push_back(std::move(t));
+    // Each atlas is allocated when its first brick arrives (llvmpipe fills a texture's memory
+    // when it is made): the voxels uploaded before it are released by then.
+    out.atlases.resize(static_cast<std::size_t>(out.layout.atlases - 1));
+    const auto atlas = [&](int a) {
+      gl::Texture& t = a == 0 ? out.texture : out.atlases[static_cast<std::size_t>(a - 1)];
+      if (!t) {
+        t = allocateVolumeTexture(f, out.layout.atlasSize(a));
       }
-    }
-    uploadBricks(volume, f, out.layout, ids);
+      return t.id();
+    };
+    uploadBricks(volume, f, out.layout, atlas, release);
   }
   const std::string err = gl::pendingErrors();
   if (!err.empty()) {
@@ -286,6 +346,13 @@ VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick) {
 
 void RayCaster::setVolume(const Volume& volume, BlockRanges blocks, int maxBrick) {
   adoptVolume(volume, makeVolumeTexture(volume, maxBrick), std::move(blocks));
+}
+
+void RayCaster::consumeVolume(Volume& volume, int maxBrick) {
+  BlockRanges blocks = computeBlockRanges(volume);  // before the voxels go
+  VolumeTexture texture = uploadVolume(volume, maxBrick, true);
+  std::vector<std::uint8_t>().swap(volume.data);
+  adoptVolume(volume, std::move(texture), std::move(blocks));
 }
 
 void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks) {

@@ -62,6 +62,9 @@ bool textureUnitFiltersExactly();
 /// uploaded in bricks of at most maxBrick cells per edge (planBricks). Throws InputError if the GL
 /// refuses the allocation or the bricks need more atlases than the shader samples.
 VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick = 0);
+/// makeVolumeTexture, and with `releaseUploaded` the voxels' memory pages are given back to the
+/// system as they are uploaded (they read as zeros after): for a caller that drops its CPU copy.
+VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploaded);
 
 class RayCaster {
  public:
@@ -84,6 +87,10 @@ class RayCaster {
   /// caller computed them already (on a loading thread); computed here when empty. On an error
   /// the caster keeps the volume it had.
   void setVolume(const Volume& volume, BlockRanges blocks = {}, int maxBrick = 0);
+  /// setVolume for a caller that needs no CPU copy afterwards (the CLI's render and bench): the
+  /// voxels are released as they are uploaded, so the process never holds them twice (on llvmpipe
+  /// the texture lives in process memory); `volume.data` is empty afterwards, even on an error.
+  void consumeVolume(Volume& volume, int maxBrick = 0);
   /// Takes in a texture made by makeVolumeTexture(volume) (on any context sharing with this one).
   void adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks = {});
   bool hasVolume() const { return static_cast<bool>(volumeTex_); }
