@@ -75,6 +75,8 @@ class App {
   void saveSceneTo(const std::string& path);
   /// The view as a scene whose volume path is written for a scene file at `sceneFile`.
   Scene currentScene(const std::string& sceneFile) const;
+  /// File › Export for ParaView: the view as a pvpython script (export-paraview's writer).
+  void exportParaViewTo(const std::string& path);
   /// Autosaves the state when it has changed and settled (every frame; cheap between ticks).
   void autosave();
   /// Opens the crashed session's autosave (its volume, TF, settings and camera).
@@ -204,7 +206,8 @@ class App {
     ExportTf,
     OpenScene,
     SaveScene,
-    ExportProbe
+    ExportProbe,
+    ExportParaView
   } dialogPurpose_ = DialogPurpose::None;
 
   // change tracking

@@ -420,9 +420,10 @@ void App::drawPopups() {
 
 void App::onDialogChosen(const std::string& chosen) {
   const std::pair<DialogPurpose, const char*> kinds[] = {
-      {DialogPurpose::OpenVolume, "volume"}, {DialogPurpose::LoadPreset, "preset"},
-      {DialogPurpose::ExportTf, "export"},   {DialogPurpose::OpenScene, "scene"},
-      {DialogPurpose::SaveScene, "scene"},   {DialogPurpose::ExportProbe, "probe"}};
+      {DialogPurpose::OpenVolume, "volume"},      {DialogPurpose::LoadPreset, "preset"},
+      {DialogPurpose::ExportTf, "export"},        {DialogPurpose::OpenScene, "scene"},
+      {DialogPurpose::SaveScene, "scene"},        {DialogPurpose::ExportProbe, "probe"},
+      {DialogPurpose::ExportParaView, "paraview"}};
   for (const auto& [purpose, kind] : kinds) {
     if (purpose == dialogPurpose_) {
       p_.folders[kind] = dialog_.folder().string();
@@ -510,6 +511,17 @@ void App::onDialogChosen(const std::string& chosen) {
           message_ = "exported the ray to " + path;
           messageUntil_ = glfwGetTime() + 3.0;
         }
+      } catch (const std::exception& e) {
+        showError(e.what());
+      }
+      break;
+    case DialogPurpose::ExportParaView:
+      try {
+        std::string path = chosen;
+        if (fs::path(path).extension() != ".py") {
+          path += ".py";
+        }
+        exportParaViewTo(path);
       } catch (const std::exception& e) {
         showError(e.what());
       }

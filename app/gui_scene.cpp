@@ -12,6 +12,7 @@
 
 #include "app/gui_app.h"
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/paraview_export.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;
@@ -142,6 +143,28 @@ void App::drawSceneMenuItems() {
   if (ImGui::MenuItem("Save scene as...", nullptr, false, volume_ != nullptr)) {
     openSaveSceneDialog();
   }
+  if (ImGui::MenuItem("Export for ParaView...", nullptr, false, volume_ != nullptr)) {
+    dialogPurpose_ = DialogPurpose::ExportParaView;
+    dialog_.open("Export for ParaView (a pvpython script)", ui::FileDialog::Mode::Save,
+                 dialogFolder("paraview", fs::current_path()), {".py"}, "view.py");
+  }
+}
+
+void App::exportParaViewTo(const std::string& path) {
+  if (!volume_) {
+    throw InputError(path + ": no volume is open, so there is no view to export");
+  }
+  ParaViewView view;
+  view.volume = volume_.get();
+  view.raw = volumeRaw_;
+  view.tf = tf_;
+  view.settings = p_.settings;
+  view.camera = p_.camera;
+  view.width = std::max(1, lastViewW_);
+  view.height = std::max(1, lastViewH_);
+  exportParaView(view, path);
+  message_ = "wrote " + path + " (render it with: pvbatch " + path + " IMAGE.png)";
+  messageUntil_ = glfwGetTime() + 5.0;
 }
 
 }  // namespace tfs::app

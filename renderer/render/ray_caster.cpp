@@ -312,6 +312,17 @@ VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploa
     f = texelFormat(volume.type, true);
     out.layout = planBricks(volume.dims, maxSize, out.layout.brick, fits, volume.source);
   }
+  if (out.layout.bricked && releaseUploaded && maxBrick <= 0 &&
+      volume.byteSize() >= (std::size_t{512} << 20)) {
+    // Consumed as it goes up: bricks of 128 and atlases of at most a seventh of the volume, so
+    // that the slabs sent are given back before the next atlas is made (on llvmpipe the peak is
+    // then about the voxels plus one atlas).
+    const double cap = std::ceil(static_cast<double>(volume.voxelCount()) / 7.0);
+    const TextureFits capped = [&fits, cap](const std::array<int, 3>& n) {
+      return static_cast<double>(n[0]) * n[1] * n[2] <= cap && fits(n);
+    };
+    out.layout = planBricks(volume.dims, maxSize, 128, capped, volume.source);
+  }
   const std::uint64_t texel = f.internal == GL_R8 ? 1 : (f.internal == GL_R32F ? 4 : 2);
   out.bytes = texel * (out.layout.bricked ? out.layout.storedVoxels()
                                           : static_cast<std::uint64_t>(volume.voxelCount()));
