@@ -34,7 +34,8 @@ export OMPI_MCA_rmaps_base_oversubscribe=1
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-# check NAME VOLUME [render options...]: export, render ours, pvbatch on 1 and 2 ranks, compare.
+# check NAME VOLUME [render options...]: export, render ours, pvbatch on 1 and 2 ranks, compare
+# (MAX_MEAN: the largest mean difference from ours allowed, default 0.05).
 check() {
   local name="$1"
   shift
@@ -50,7 +51,7 @@ check() {
   echo "$name: 1 vs 2 ranks: mean |diff| and silhouette overlap $ranks; TF Studio vs ParaView: $ours"
   awk -v r="$ranks" 'BEGIN { split(r, a, " "); exit !(a[1] <= 1.0 / 255.0) }' ||
     fail "$name: the 1- and 2-rank images differ by more than 1/255 mean ($ranks)"
-  awk -v r="$ours" 'BEGIN { split(r, a, " "); exit !(a[1] <= 0.05 && a[2] >= 0.95) }' ||
+  awk -v r="$ours" -v m="${MAX_MEAN:-0.05}" 'BEGIN { split(r, a, " "); exit !(a[1] <= m && a[2] >= 0.95) }' ||
     fail "$name: ParaView's image is not our view (mean diff, silhouette overlap: $ours)"
 }
 
@@ -66,6 +67,11 @@ encoding: raw
 data file: ml-synthetic.raw
 NRRD
 check ml "$work/ml.nhdr" --tf "$src/resources/presets/marschner-lobb-band.json"
+# Zoomed and turned: ParaView resets a new view's camera to fit the data on its first render,
+# which a zoom of 1 hides. Close up, ParaView's softer band TF (its 1D TF textures) differs more
+# (measured 0.079 mean) while the silhouette still agrees.
+MAX_MEAN=0.1 check ml-zoomed "$work/ml.nhdr" --tf "$src/resources/presets/marschner-lobb-band.json" \
+  --zoom 1.7 --azimuth -50 --elevation 35 --projection orthographic
 grep -q "OpenDataFile" "$work/ml.py" || fail "an NRRD file is opened with ParaView's reader"
 
 head_ct="${TFS_SAMPLES_DIR:-}/cranium/main.plist"
@@ -73,6 +79,10 @@ if [ -f "$head_ct" ]; then
   check head-ct "$head_ct" --tf "$src/resources/presets/ct-skin-bone.json" --view anterior
   check head-ct-left "$head_ct" --tf "$src/resources/presets/ct-bone.json" --view left \
     --projection orthographic --shading off
+  # A scene (DICOM series through our reader, a raw copy for ParaView), zoomed and oblique.
+  if [ -d "${TFS_SAMPLES_DIR}/cranium" ]; then
+    check head-ct-scene --scene "$src/docs/scenes/head-ct-bone-oblique.scene.json" --background 0,0,0
+  fi
 else
   echo "note: no head CT sample ($head_ct); its cases were not run"
 fi
