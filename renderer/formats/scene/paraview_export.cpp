@@ -97,6 +97,31 @@ json paraViewPoints(const ParaViewView& v) {
   return m;
 }
 
+// A left-handed voxel frame: in it our camera's axes are left-handed too, and ParaView's (always
+// right-handed) camera sees the picture mirrored left to right; the script flips it back.
+void writeMirrorFlip(std::ostringstream& o) {
+  o << "\n# The volume's voxel axes are left-handed (its orientation is a reflection): "
+       "ParaView's\n"
+    << "# right-handed camera sees the view mirrored, so the image is flipped back.\n"
+    << "from paraview import servermanager\n"
+    << "if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() == 0:\n"
+    << "    from vtkmodules.vtkIOImage import (vtkBMPWriter, vtkImageReader2Factory,\n"
+    << "                                       vtkJPEGWriter, vtkPNGWriter, vtkTIFFWriter)\n"
+    << "    from vtkmodules.vtkImagingCore import vtkImageFlip\n"
+    << "    image = vtkImageReader2Factory.CreateImageReader2(OUT)\n"
+    << "    image.SetFileName(OUT)\n"
+    << "    flip = vtkImageFlip()\n"
+    << "    flip.SetFilteredAxis(0)\n"
+    << "    flip.SetInputConnection(image.GetOutputPort())\n"
+    << "    flip.Update()\n"
+    << "    kind = os.path.splitext(OUT)[1].lower()\n"
+    << "    writer = {'.jpg': vtkJPEGWriter, '.jpeg': vtkJPEGWriter, '.tif': vtkTIFFWriter,\n"
+    << "              '.tiff': vtkTIFFWriter, '.bmp': vtkBMPWriter}.get(kind, vtkPNGWriter)()\n"
+    << "    writer.SetFileName(OUT)\n"
+    << "    writer.SetInputData(flip.GetOutput())\n"
+    << "    writer.Write()\n";
+}
+
 }  // namespace
 
 ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scriptPath) {
@@ -228,28 +253,7 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   o << "\nRender(view)\n"
     << "SaveScreenshot(OUT, view, ImageResolution=[WIDTH, HEIGHT])\n";
   if (glm::determinant(vol.boxToDisplay()) < 0.0) {
-    // A left-handed voxel frame: in it our camera's axes are left-handed too, and ParaView's
-    // (always right-handed) camera sees the picture mirrored left to right.
-    o << "\n# The volume's voxel axes are left-handed (its orientation is a reflection): "
-         "ParaView's\n"
-      << "# right-handed camera sees the view mirrored, so the image is flipped back.\n"
-      << "from paraview import servermanager\n"
-      << "if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() == 0:\n"
-      << "    from vtkmodules.vtkIOImage import (vtkBMPWriter, vtkImageReader2Factory,\n"
-      << "                                       vtkJPEGWriter, vtkPNGWriter, vtkTIFFWriter)\n"
-      << "    from vtkmodules.vtkImagingCore import vtkImageFlip\n"
-      << "    image = vtkImageReader2Factory.CreateImageReader2(OUT)\n"
-      << "    image.SetFileName(OUT)\n"
-      << "    flip = vtkImageFlip()\n"
-      << "    flip.SetFilteredAxis(0)\n"
-      << "    flip.SetInputConnection(image.GetOutputPort())\n"
-      << "    flip.Update()\n"
-      << "    kind = os.path.splitext(OUT)[1].lower()\n"
-      << "    writer = {'.jpg': vtkJPEGWriter, '.jpeg': vtkJPEGWriter, '.tif': vtkTIFFWriter,\n"
-      << "              '.tiff': vtkTIFFWriter, '.bmp': vtkBMPWriter}.get(kind, vtkPNGWriter)()\n"
-      << "    writer.SetFileName(OUT)\n"
-      << "    writer.SetInputData(flip.GetOutput())\n"
-      << "    writer.Write()\n";
+    writeMirrorFlip(o);
   }
   return o.str();
 }
