@@ -172,15 +172,21 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   }
   reportProgress(control, 0.05);
   Volume v;
-  if (!convert) {
-    // Straight into the volume's storage (nifticlib swaps bytes and inflates .nii.gz in place):
-    // one copy of the voxels, not nifticlib's and ours.
+  // An uncompressed file is read straight into the volume's storage: one copy of the voxels, not
+  // nifticlib's and ours. (nifti_read_collapsed_image would read into a caller's buffer, but frees
+  // it on a short read.) A .nii.gz goes through nifticlib's inflate.
+  const bool direct = !convert && !fs::path(path).string().ends_with(".gz");
+  if (direct) {
+    const std::string dataPath = h.iname != nullptr ? h.iname : path;
+    std::ifstream in(dataPath, std::ios::binary);
+    if (!in) {
+      throw InputError(dataPath + ": cannot open the voxel data");
+    }
     v.data.resize(srcBytes);
-    void* dst = v.data.data();
-    const std::int64_t all[8] = {0, -1, -1, -1, -1, -1, -1, -1};
-    const std::int64_t got = nifti_read_collapsed_image(header.get(), all, &dst);
-    if (got != static_cast<std::int64_t>(srcBytes) || dst != v.data.data()) {
-      throw InputError(path + ": cannot read the voxel data (truncated or corrupt file)");
+    readExactly(in, v.data.data(), srcBytes, dataPath, static_cast<std::size_t>(h.iname_offset),
+                control);
+    if (h.byteorder != nifti_short_order()) {
+      swapBytes(v.data, static_cast<std::size_t>(h.nbyper));
     }
   } else if (nifti_image_load(header.get()) != 0 || h.data == nullptr) {
     throw InputError(path + ": cannot read the voxel data (truncated or corrupt file)");
@@ -202,8 +208,10 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   }
   const auto* src = static_cast<const std::uint8_t*>(h.data);
   const std::size_t count = v.voxelCount();
-  if (!convert) {
+  if (direct) {
     // Read above.
+  } else if (!convert) {
+    v.data.assign(src, src + count * voxelSize(type));
   } else if (h.datatype == DT_INT8) {
     convertVoxels<std::int8_t>(src, count, v);
   } else if (h.datatype == DT_INT32) {
