@@ -3,7 +3,6 @@
 #include "renderer/formats/scene/paraview_export.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/render/camera.h"
@@ -25,22 +25,12 @@ using nlohmann::json;
 
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // Whether an NRRD header says "encoding: raw" (ParaView's NRRD reader reads raw and ascii only).
 bool nrrdIsRaw(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   for (int i = 0; i < 200 && std::getline(in, line) && !line.empty() && line != "\r"; ++i) {
-    const std::string l = lower(line);
+    const std::string l = detail::lower(line);
     if (l.rfind("encoding:", 0) == 0) {
       return l.find("raw") != std::string::npos;
     }
@@ -127,7 +117,7 @@ void writeMirrorFlip(std::ostringstream& o) {
 ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scriptPath) {
   const Volume& vol = *view.volume;
   ParaViewSource s;
-  const std::string name = lower(vol.source);
+  const std::string name = detail::lower(vol.source);
   std::error_code ec;
   const bool isFile = fs::is_regular_file(vol.source, ec);
   if (isFile && view.raw && view.raw->headerBytes == 0) {
@@ -135,9 +125,9 @@ ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scrip
     s.kind = ParaViewSource::Kind::Raw;
     s.bigEndian = view.raw->bigEndian;
   } else if (isFile &&
-             (endsWith(name, ".nii") || endsWith(name, ".nii.gz") || endsWith(name, ".mha") ||
-              endsWith(name, ".mhd") ||
-              ((endsWith(name, ".nrrd") || endsWith(name, ".nhdr")) && nrrdIsRaw(vol.source)))) {
+             (name.ends_with(".nii") || name.ends_with(".nii.gz") || name.ends_with(".mha") ||
+              name.ends_with(".mhd") ||
+              ((name.ends_with(".nrrd") || name.ends_with(".nhdr")) && nrrdIsRaw(vol.source)))) {
     s.kind = ParaViewSource::Kind::File;
   } else {
     s.copy = true;
