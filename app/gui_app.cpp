@@ -455,10 +455,14 @@ void App::writeFrameLog() {
     return;
   }
   const ProgressiveStatus& st = views_.left().status();
-  std::fprintf(frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d%s\n", frameMs_, st.lastPassMs,
-               editor_.dragging ? "tf-drag" : "-", cameraDragging_ ? "orbit" : "-",
+  // The wall clock (seconds since the epoch) lets a script line frames up with its input marks.
+  const double wall =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  std::fprintf(frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s\n", frameMs_,
+               st.lastPassMs, editor_.dragging ? "tf-drag" : "-", cameraDragging_ ? "orbit" : "-",
                st.complete ? "full" : (st.rowsDone > 0 ? "refine" : "preview"), st.width, st.height,
-               st.previewDivisor, loading_.active() ? " loading" : "");
+               st.previewDivisor, st.previewStep, wall, st.bands, st.worstBandMs,
+               loading_.active() ? " loading" : "");
   std::fflush(frameLog_.get());
 }
 
@@ -466,11 +470,15 @@ int App::run() {
   auto lastFrame = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_)) {
     const bool idle = !loading_.active() && views_.complete() && options_.screenshot.empty();
+    const auto waitStart = std::chrono::steady_clock::now();
     if (idle) {
       glfwWaitEventsTimeout(0.25);  // nothing to refine: do not spin
     } else {
       glfwPollEvents();
     }
+    const auto workStart = std::chrono::steady_clock::now();
+    // The frame's time counts from the event that woke it, not from the idle wait before it.
+    lastFrame += idle ? workStart - waitStart : std::chrono::steady_clock::duration::zero();
     // One try per frame: whatever a frame throws (a shader variant that fails to build, a GPU
     // that refuses a volume, a read-back) is shown, and the app goes on with its last good state.
     try {
@@ -493,6 +501,10 @@ int App::run() {
     const auto now = std::chrono::steady_clock::now();
     frameMs_ = std::chrono::duration<double, std::milli>(now - lastFrame).count();
     lastFrame = now;
+    // What the frame costs besides the view's own rendering (the UI, its drawing, the swap): the
+    // preview gets what is left of the frame-time target.
+    const double busyMs = std::chrono::duration<double, std::milli>(now - workStart).count();
+    uiOverheadMs_ = 0.8 * uiOverheadMs_ + 0.2 * std::max(0.0, busyMs - viewWorkMs_);
     writeFrameLog();
   }
   loading_.cancel();

@@ -215,6 +215,7 @@ class App {
   RenderSettings lastSettings_;
   Camera lastCamera_;
   CompareChoice lastCompare_;
+  double lastChangeTime_ = 0.0;  ///< glfwGetTime() of the last change of what the view shows
   int lastViewW_ = 0;
   int lastViewH_ = 0;
   bool forceInvalidate_ = true;
@@ -254,6 +255,8 @@ class App {
   double panelMs_ = 0.0;
   std::unique_ptr<FILE, int (*)(FILE*)> probeLog_{nullptr, &std::fclose};
   double frameMs_ = 0.0;
+  double viewWorkMs_ = 0.0;    ///< this frame's rendering of the view (preview or bands)
+  double uiOverheadMs_ = 0.0;  ///< smoothed cost of a frame besides that
   int fullFrames_ = 0;
   int frameCount_ = 0;
   int throwAtFrame_ = -1;  ///< TFS_TEST_THROW_AT_FRAME: a test makes frame N throw

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
@@ -18,6 +19,13 @@ namespace tfs::app {
 
 namespace {
 constexpr double kFrameBudgetMs = 40.0;
+// While input changes, a frame should take this long at most: the preview gets what the UI leaves
+// of it (the UI itself costs ~20 ms a frame at 1280x800 on llvmpipe), within these bounds.
+constexpr double kFrameTargetMs = 30.0;
+constexpr double kMinPreviewMs = 5.0;
+constexpr double kPreviewShareOfBudget = 0.6;
+// How long the pointer rests mid-drag before the view starts refining.
+constexpr double kSettleSeconds = 0.1;
 }  // namespace
 
 void App::handleViewInput() {
@@ -166,10 +174,26 @@ void App::renderView() {
   lastViewH_ = vh;
   lastCompare_ = compare;
 
-  // Still changing (a drag in progress or an edit this frame): stay at the preview.
-  const bool interacting =
-      changed && (cameraDragging_ || editor_.dragging || ImGui::IsAnyItemActive());
-  views_.update(caster_, tf_, p_.settings, p_.camera, compare, vw, vh, interacting, kFrameBudgetMs);
+  // Still changing (a drag in progress or an edit this frame): stay at the preview. Between two
+  // motion events of a drag (they come every 10-40 ms) the preview is kept as it is; refinement
+  // starts once the pointer has rested for kSettleSeconds with the button still held, or at once
+  // when the gesture ends.
+  const bool gesture = cameraDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
+  const double now = glfwGetTime();
+  if (changed) {
+    lastChangeTime_ = now;
+  }
+  const bool settling = gesture && !changed && now - lastChangeTime_ < kSettleSeconds;
+  viewWorkMs_ = 0.0;
+  if (!settling) {
+    views_.setPreviewBudget(std::clamp(kFrameTargetMs - uiOverheadMs_, kMinPreviewMs,
+                                       kPreviewShareOfBudget * kFrameBudgetMs));
+    const auto t0 = std::chrono::steady_clock::now();
+    views_.update(caster_, tf_, p_.settings, p_.camera, compare, vw, vh, changed && gesture,
+                  kFrameBudgetMs);
+    viewWorkMs_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
   views_.present(0, vx, vy, vw, vh, p_.compare.split);
   if (views_.complete()) {
     ++fullFrames_;

@@ -88,13 +88,15 @@ void CompareView::update(RayCaster& caster, const TransferFunction& tf,
   const bool wasComplete = complete();
   const bool leftWasPreview = !left_.status().complete && left_.status().rowsDone == 0;
   const double budget = choice.enabled ? budgetMs / 2.0 : budgetMs;
-  // The divisor the left preview renders with this frame (it adapts only after its pass).
-  const int divisor = left_.status().previewDivisor;
+  // The level the left preview renders with this frame (it adapts only after its pass).
+  const int level = left_.status().previewLevel;
+  left_.setPreviewBudget(choice.enabled ? previewBudgetMs_ / 2.0 : previewBudgetMs_);
+  right_.setPreviewBudget(previewBudgetMs_ / 2.0);
   left_.update(caster, tf, settings, camera, width, height, interacting, budget);
   if (choice.enabled) {
     // The right preview takes the left's resolution, so the halves (and their difference) match.
     right_.update(caster, tf, compareSettings(settings, choice.what), camera, width, height,
-                  interacting, budget, divisor);
+                  interacting, budget, level);
   }
   const bool nowComplete = choice.enabled && left_.status().complete && right_.status().complete;
   const bool previewing = !left_.status().complete && left_.status().rowsDone == 0;

@@ -61,6 +61,10 @@ class CompareView {
               const Camera& camera, const CompareChoice& choice, int width, int height,
               bool interacting, double budgetMs);
 
+  /// The time the preview pass may take (both halves together when comparing); see
+  /// ProgressiveView::setPreviewBudget.
+  void setPreviewBudget(double ms) { previewBudgetMs_ = ms; }
+
   /// Draws into (x, y, w, h) of framebuffer `dst`: the left view alone, the two halves split at
   /// `split` (fraction of the width), or the heat map.
   void present(GLuint dst, int x, int y, int w, int h, double split) const;
@@ -94,6 +98,7 @@ class CompareView {
   int diffW_ = 0;
   int diffH_ = 0;
   CompareChoice last_;
+  double previewBudgetMs_ = 0.0;  ///< 0: each view's default
 };
 
 }  // namespace tfs

@@ -2,6 +2,7 @@
 #include "renderer/render/progressive_view.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -11,7 +12,68 @@ namespace {
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
+
+constexpr std::array<PreviewLevel, 13> kLadder{{{1, 1.0},
+                                                {2, 1.0},
+                                                {3, 1.0},
+                                                {4, 1.0},
+                                                {4, 1.5},
+                                                {4, 2.0},
+                                                {4, 3.0},
+                                                {5, 3.0},
+                                                {6, 3.0},
+                                                {8, 3.0},
+                                                {10, 3.0},
+                                                {12, 3.0},
+                                                {16, 3.0}}};
+
+// The coarsest level at a quarter of the resolution.
+constexpr int kQuarterLevel = 6;
+
+// Relative cost of a preview level: rays times samples per ray.
+double levelCost(const PreviewLevel& l) { return 1.0 / (l.divisor * l.divisor * l.stepFactor); }
+
+// The preview pass keeps within this share of the frame budget (the UI and the presentation need
+// the rest); a finer level is taken when its predicted cost stays under the lower share.
+constexpr double kPreviewShareUp = 0.6;
+constexpr double kPreviewShareDown = 0.45;
+// A full-quality row costs at most this many times the preview's average row (rows through the
+// middle of the volume against the average; exact filtering against the preview's).
+constexpr double kRowPessimism = 3.0;
+// Each band is sized to this share of the budget, so that a band whose rows cost twice the
+// prediction still fits.
+constexpr double kBandShare = 0.5;
+// Rows predicted from the last refinement's profile: this margin on top, and the ratio of the
+// preview's cost now to the preview's cost then (only upward: the preview's cost is mostly fixed
+// overhead, so a cheaper preview says little).
+constexpr double kProfileMargin = 1.3;
+constexpr double kMaxProfileScale = 4.0;
+// The profile is dilated (each row takes the dearest row within height / this) so that what moves
+// across rows as the camera turns is still covered.
+constexpr int kProfileRadiusDivisor = 8;
+
+std::vector<double> dilated(const std::vector<double>& v, int radius) {
+  const int n = static_cast<int>(v.size());
+  std::vector<double> out(v.size(), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int lo = std::max(0, i - radius);
+    const int hi = std::min(n - 1, i + radius);
+    out[static_cast<std::size_t>(i)] = *std::max_element(v.begin() + lo, v.begin() + hi + 1);
+  }
+  return out;
+}
+constexpr int kMinBandRows = 2;
 }  // namespace
+
+PreviewLevel previewLevel(int level, bool stepMayGrow) {
+  PreviewLevel l = kLadder[static_cast<std::size_t>(std::clamp(level, 0, previewLevelCount() - 1))];
+  if (!stepMayGrow) {
+    l.stepFactor = 1.0;
+  }
+  return l;
+}
+
+int previewLevelCount() { return static_cast<int>(kLadder.size()); }
 
 void ProgressiveView::ensureTargets(int width, int height, int divisor) {
   if (!full_ || full_->width() != width || full_->height() != height) {
@@ -26,7 +88,7 @@ void ProgressiveView::ensureTargets(int width, int height, int divisor) {
 
 void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
                              const RenderSettings& settings, const Camera& camera, int width,
-                             int height, bool interacting, double budgetMs, int fixedDivisor) {
+                             int height, bool interacting, double budgetMs, int fixedLevel) {
   if (width <= 0 || height <= 0) {
     return;
   }
@@ -38,58 +100,157 @@ void ProgressiveView::update(RayCaster& caster, const TransferFunction& tf,
   if (interacting) {
     stage_ = Stage::Preview;
   }
-  if (fixedDivisor > 0) {
-    status_.previewDivisor = fixedDivisor;
-  }
   if (stage_ == Stage::Preview) {
-    ensureTargets(width, height, status_.previewDivisor);
-    RenderSettings preview = settings;
-    // With opacity correction a larger step leaves the image the same up to sampling; without it,
-    // the step is part of the look and stays. Texture-unit filtering is 2x faster on llvmpipe.
-    if (settings.opacityCorrection) {
-      preview.step = std::max(settings.step, 1.0);
-    }
-    preview.exactFiltering = false;
-    status_.previewStep = preview.step;
-    const auto t0 = std::chrono::steady_clock::now();
-    caster.render(tf, preview, camera,
-                  {preview_->framebuffer(), 0, 0, preview_->width(), preview_->height()});
-    glFinish();
-    status_.lastPassMs = msSince(t0);
-    // Keep the preview pass within 60% of the frame budget: the UI and the presentation need the
-    // rest. Halving the divisor quadruples the cost, so step down only when far under.
-    if (fixedDivisor > 0) {
-      // set by the caller
-    } else if (status_.lastPassMs > 0.6 * budgetMs && status_.previewDivisor < 16) {
-      ++status_.previewDivisor;
-    } else if (status_.lastPassMs < 0.12 * budgetMs && status_.previewDivisor > 1) {
-      --status_.previewDivisor;
-    }
-    status_.rowsDone = 0;
-    status_.fullMs = 0.0;
-    status_.complete = false;
+    renderPreview(caster, tf, settings, camera, budgetMs, fixedLevel);
     if (!interacting) {
       stage_ = Stage::Refining;
     }
-    return;
+  } else if (stage_ == Stage::Refining) {
+    refine(caster, tf, settings, camera, budgetMs);
   }
-  if (stage_ == Stage::Refining) {
-    ensureTargets(width, height, status_.previewDivisor);
-    const int rows = std::min(bandRows_, height - status_.rowsDone);
-    Viewport vp{
-        full_->framebuffer(), 0, 0, width, height, true, {0, status_.rowsDone, width, rows}};
+}
+
+void ProgressiveView::renderPreview(RayCaster& caster, const TransferFunction& tf,
+                                    const RenderSettings& settings, const Camera& camera,
+                                    double budgetMs, int fixedLevel) {
+  // With opacity correction a larger step leaves the image the same up to sampling; without it,
+  // the step is part of the look and stays. Texture-unit filtering is 2x faster on llvmpipe.
+  const bool stepMayGrow = settings.opacityCorrection;
+  if (fixedLevel >= 0) {
+    status_.previewLevel = std::min(fixedLevel, previewLevelCount() - 1);
+  }
+  const PreviewLevel level = previewLevel(status_.previewLevel, stepMayGrow);
+  status_.previewDivisor = level.divisor;
+  ensureTargets(status_.width, status_.height, level.divisor);
+  RenderSettings preview = settings;
+  if (stepMayGrow) {
+    preview.step = std::max(settings.step, 1.0) * level.stepFactor;
+  }
+  preview.exactFiltering = false;
+  status_.previewStep = preview.step;
+  const auto t0 = std::chrono::steady_clock::now();
+  caster.render(tf, preview, camera,
+                {preview_->framebuffer(), 0, 0, preview_->width(), preview_->height()});
+  glFinish();
+  status_.lastPassMs = msSince(t0);
+  status_.bands = 0;
+  status_.worstBandMs = 0.0;
+  // What a full-quality row may cost: the preview's rays scaled to the full image's rays and
+  // samples, spread over its rows, times the pessimism for rows denser than the average.
+  const double scale = static_cast<double>(status_.width) * status_.height /
+                       (static_cast<double>(preview_->width()) * preview_->height()) *
+                       (preview.step / settings.step);
+  estimateRowMs_ = status_.lastPassMs * scale / status_.height * kRowPessimism;
+  previewMs_ = status_.lastPassMs;
+  previewRenderedLevel_ = status_.previewLevel;
+  profileNext_.assign(static_cast<std::size_t>(status_.height), 0.0);
+  status_.rowsDone = 0;
+  status_.fullMs = 0.0;
+  status_.complete = false;
+  if (fixedLevel >= 0) {
+    return;  // set by the caller
+  }
+  // Adapt the level to the budget: one rung coarser when over, finer when the finer rung's
+  // predicted cost fits (skipping rungs that are the same without step growth).
+  int next = status_.previewLevel;
+  const double target = previewBudgetMs_ > 0.0 ? previewBudgetMs_ : kPreviewShareUp * budgetMs;
+  // Coarser than a quarter of the resolution only when the pass takes more than the whole budget.
+  const bool over =
+      next < kQuarterLevel ? status_.lastPassMs > target : status_.lastPassMs > budgetMs;
+  if (over) {
+    while (next + 1 < previewLevelCount()) {
+      ++next;
+      if (levelCost(previewLevel(next, stepMayGrow)) < levelCost(level)) {
+        break;
+      }
+    }
+  } else {
+    for (int finer = next - 1; finer >= 0; --finer) {
+      const double ratio = levelCost(previewLevel(finer, stepMayGrow)) / levelCost(level);
+      if (ratio <= 1.0) {
+        next = finer;  // the same cost (a step rung without step growth): go through it
+        continue;
+      }
+      // Finer when its predicted cost stays under three quarters of the target (a quarter of the
+      // resolution again as soon as it fits the whole budget).
+      const double fits =
+          finer < kQuarterLevel ? kPreviewShareDown / kPreviewShareUp * target : 0.8 * budgetMs;
+      if (status_.lastPassMs * ratio < fits) {
+        next = finer;
+      }
+      break;
+    }
+  }
+  status_.previewLevel = next;
+}
+
+double ProgressiveView::predictRowMs(int row) const {
+  if (profile_.size() != static_cast<std::size_t>(status_.height)) {
+    return estimateRowMs_;
+  }
+  // The previews' costs compare only at the same level.
+  const double scale = profileLevel_ == previewRenderedLevel_ && profilePreviewMs_ > 0.0
+                           ? std::clamp(previewMs_ / profilePreviewMs_, 1.0, kMaxProfileScale)
+                           : 1.0;
+  return std::min(estimateRowMs_, profile_[static_cast<std::size_t>(row)] * scale * kProfileMargin);
+}
+
+int ProgressiveView::bandRows(double budgetMs) const {
+  const int left = status_.height - status_.rowsDone;
+  double ms = 0.0;
+  int rows = 0;
+  while (rows < left) {
+    const double next = predictRowMs(status_.rowsDone + rows);
+    if (rows >= kMinBandRows && ms + next > kBandShare * budgetMs) {
+      break;
+    }
+    ms += next;
+    ++rows;
+  }
+  return std::max(rows, std::min(kMinBandRows, left));
+}
+
+void ProgressiveView::refine(RayCaster& caster, const TransferFunction& tf,
+                             const RenderSettings& settings, const Camera& camera,
+                             double budgetMs) {
+  ensureTargets(status_.width, status_.height, status_.previewDivisor);
+  status_.lastPassMs = 0.0;
+  status_.bands = 0;
+  status_.worstBandMs = 0.0;
+  const int height = status_.height;
+  int rows = bandRows(budgetMs);
+  while (true) {
+    const int row0 = status_.rowsDone;
+    Viewport vp{full_->framebuffer(),          0, 0, status_.width, height, true,
+                {0, row0, status_.width, rows}};
     const auto t0 = std::chrono::steady_clock::now();
     caster.render(tf, settings, camera, vp);
     glFinish();
-    status_.lastPassMs = msSince(t0);
-    status_.fullMs += status_.lastPassMs;
+    const double ms = msSince(t0);
+    status_.lastPassMs += ms;
+    status_.worstBandMs = std::max(status_.worstBandMs, ms);
+    ++status_.bands;
+    status_.fullMs += ms;
     status_.rowsDone += rows;
-    // Size the next band to the budget.
-    const double perRow = status_.lastPassMs / std::max(rows, 1);
-    bandRows_ = std::clamp(static_cast<int>(budgetMs / std::max(perRow, 1e-3)), 2, height);
+    for (int r = row0; r < row0 + rows; ++r) {
+      profileNext_[static_cast<std::size_t>(r)] = ms / rows;
+    }
     if (status_.rowsDone >= height) {
       status_.complete = true;
       stage_ = Stage::Done;
+      profile_ = dilated(profileNext_, std::max(1, height / kProfileRadiusDivisor));
+      profilePreviewMs_ = previewMs_;
+      profileLevel_ = previewRenderedLevel_;
+      return;
+    }
+    // Another band only when its predicted cost still fits this frame's budget.
+    rows = bandRows(budgetMs);
+    double nextMs = 0.0;
+    for (int r = status_.rowsDone; r < status_.rowsDone + rows; ++r) {
+      nextMs += predictRowMs(r);
+    }
+    if (status_.lastPassMs + nextMs > budgetMs) {
+      return;
     }
   }
 }

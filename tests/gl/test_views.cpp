@@ -59,6 +59,72 @@ TEST_F(Views, ProgressiveViewRefinesToTheDirectRender) {
   EXPECT_FALSE(view.status().complete);
 }
 
+// The preview's ladder: the resolution falls to a quarter, then the step grows (only with opacity
+// correction), and only then the resolution falls further.
+TEST(PreviewLadder, QuarterResolutionBeforeTheStepAndTheStepBeforeCoarser) {
+  int lastDivisor = 1;
+  double lastFactor = 1.0;
+  bool reachedQuarter = false;
+  for (int i = 0; i < previewLevelCount(); ++i) {
+    const PreviewLevel l = previewLevel(i, true);
+    EXPECT_GE(l.divisor, lastDivisor);
+    EXPECT_GE(l.stepFactor, lastFactor);
+    if (l.stepFactor > 1.0) {
+      EXPECT_GE(l.divisor, 4) << "the step grows only once the preview is at 1/4";
+    }
+    if (l.divisor > 4) {
+      EXPECT_GE(l.stepFactor, 3.0) << "coarser than 1/4 only after the step has grown";
+    }
+    reachedQuarter = reachedQuarter || l.divisor == 4;
+    EXPECT_EQ(previewLevel(i, false).stepFactor, 1.0) << "without correction the step stays";
+    EXPECT_EQ(previewLevel(i, false).divisor, l.divisor);
+    lastDivisor = l.divisor;
+    lastFactor = l.stepFactor;
+  }
+  EXPECT_TRUE(reachedQuarter);
+}
+
+// However slow the preview is against its own target, it stays at 1/4 of the resolution while each
+// pass fits the frame budget.
+TEST_F(Views, PreviewStaysAtAQuarterWhileItFitsTheBudget) {
+  ProgressiveView view;
+  view.setPreviewBudget(1e-6);  // every preview pass is "over"
+  for (int i = 0; i < 3 * previewLevelCount(); ++i) {
+    view.update(*caster_, tf_, settings_, camera_, 64, 48, true, 1e6);
+    EXPECT_LE(view.status().previewDivisor, 4) << "pass " << i;
+  }
+  EXPECT_EQ(view.status().previewDivisor, 4);
+  EXPECT_DOUBLE_EQ(view.status().previewStep, std::max(settings_.step, 1.0) * 3.0)
+      << "the step grew instead";
+  // A budget no pass fits: coarser than 1/4 after all.
+  for (int i = 0; i < 3; ++i) {
+    view.update(*caster_, tf_, settings_, camera_, 64, 48, true, 1e-6);
+  }
+  EXPECT_GT(view.status().previewDivisor, 4);
+}
+
+// With time to spare the whole refinement runs in one frame, as several bands (each sized to half
+// the budget from its predicted cost), and the bands together are the direct render.
+TEST_F(Views, RefinementFillsTheFrameBudgetWithBands) {
+  ProgressiveView view;
+  constexpr int kW = 48;
+  constexpr int kH = 40;
+  view.update(*caster_, tf_, settings_, camera_, kW, kH, false, 1e6);  // the preview
+  ASSERT_FALSE(view.status().complete);
+  view.update(*caster_, tf_, settings_, camera_, kW, kH, false, 1e6);
+  ASSERT_TRUE(view.status().complete) << "one frame of a huge budget finishes the image";
+  EXPECT_GE(view.status().bands, 1);
+  EXPECT_LE(view.status().worstBandMs, view.status().lastPassMs);
+  const std::vector<float> first = view.readFull();
+  // Again, now with the row profile of the first refinement to size its bands.
+  view.invalidate();
+  for (int i = 0; i < 200 && !view.status().complete; ++i) {
+    view.update(*caster_, tf_, settings_, camera_, kW, kH, false, 1e-6);
+  }
+  ASSERT_TRUE(view.status().complete);
+  EXPECT_EQ(view.readFull(), first) << "banding does not change the image";
+}
+
 // Bug: the right half's preview size was read and dropped, and the two halves chose their preview
 // resolutions independently: after the left view had adapted (compare off), turning compare on
 // compared a 1/4-size left preview with a full-size right one over the shorter buffer.
