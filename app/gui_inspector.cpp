@@ -82,8 +82,8 @@ void App::updateProbe() {
   in.h = pin_.heldH;
   in.i = pin_.heldI;
   in.j = pin_.heldJ;
-  if (!inspector_.holdRay && !inside) {
-    probe_.reset();
+  if ((!inspector_.holdRay && !inside) || preIntegrated(p_.settings)) {
+    probe_.reset();  // the probe models post-classification only
     return;
   }
   // While a drag goes on, the fine integral (most of the probe's time on long rays) waits until
@@ -167,6 +167,7 @@ void App::drawInspectorPanel(float x) {
   in.pixelY = probeInputs_.h - 1 - probeInputs_.j;
   in.backToFront = p_.settings.compositing == Compositing::BackToFront;
   in.mip = p_.settings.mode == RenderMode::MaximumIntensity;
+  in.preIntegrated = preIntegrated(p_.settings);
   in.gpuPixel = probeGpu_;
   in.gpuNote = inspector_.holdRay && !(probeInputs_.camera == p_.camera)
                    ? "the camera has moved (the ray is held)"

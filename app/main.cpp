@@ -42,6 +42,10 @@ void noteIneffectiveOptions(const app::RenderOptions& o, const RenderSettings& s
     std::cerr << "note: early ray termination has no effect with back-to-front compositing "
                  "(the accumulated opacity in front of a sample is not known until the ray ends)\n";
   }
+  if (preIntegrated(s) && s.jitter) {
+    std::cerr << "note: --jitter has no effect with pre-integrated classification (its samples "
+                 "sit at the segments' ends)\n";
+  }
 }
 
 /// The output's folder must exist and be writable: found out before the work, not after.
@@ -120,6 +124,12 @@ int runProbe(const app::RenderOptions& o, const ProbeOptions& p) {
     std::cerr << "warning: " << w << "\n";
   }
   noteIneffectiveOptions(o, r.settings);
+  if (preIntegrated(r.settings)) {
+    throw InputError(
+        "--classification pre-integrated: the probe follows post-classification sample by "
+        "sample; it does not model pre-integrated segments (render with --classification post "
+        "to probe)");
+  }
   ProbeRequest request;
   request.width = r.width;
   request.height = r.height;

@@ -90,6 +90,9 @@ Persisted persistedFromJson(const json& j) {
     std::string order;
     get(*s, "compositing", order);
     r.compositing = valueOf(kCompositingNames, order).value_or(r.compositing);
+    std::string classification;
+    get(*s, "classification", classification);
+    r.classification = valueOf(kClassificationNames, classification).value_or(r.classification);
     get(*s, "earlyTermination", r.earlyTermination);
     get(*s, "ertThreshold", r.ertThreshold);
     r.ertThreshold = std::clamp(r.ertThreshold, 1e-3, 1.0);

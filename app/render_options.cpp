@@ -108,6 +108,11 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
                  "exact: trilinear in float in the shader; hardware: the texture unit's filtering")
       ->check(CLI::IsMember({"exact", "hardware"}))
       ->capture_default_str();
+  cmd.add_option("--classification", o.classification,
+                 "post: look the interpolated sample up in the TF; pre-integrated: integrate the "
+                 "TF over each segment's front and back values (steep TFs at large steps)")
+      ->check(CLI::IsMember(namesOf(kClassificationNames)))
+      ->capture_default_str();
   cmd.add_option("--skipping", o.skipping,
                  "Empty-space skipping on|off (the same image; skips blocks whose samples are all "
                  "transparent)")
@@ -182,6 +187,7 @@ RenderSettings resolveSettings(const RenderOptions& o) {
     s.referenceStep = o.referenceStep;
   }
   s.compositing = valueOf(kCompositingNames, o.compositing).value_or(s.compositing);
+  s.classification = valueOf(kClassificationNames, o.classification).value_or(s.classification);
   s.earlyTermination = onOff("--early-termination", o.earlyTermination);
   if (!(o.ertThreshold > 0.0 && o.ertThreshold <= 1.0)) {
     throw InputError("--ert-threshold: expected a number in (0, 1]");
@@ -334,13 +340,15 @@ struct SettingFlag {
   const char* flag;
   void (*apply)(RenderSettings& to, const RenderSettings& from);
 };
-constexpr std::array<SettingFlag, 18> kSettingFlags{{
+constexpr std::array<SettingFlag, 19> kSettingFlags{{
     {"--crop", [](RenderSettings& t, const RenderSettings& f) { t.crop = f.crop; }},
     {"--step", [](RenderSettings& t, const RenderSettings& f) { t.step = f.step; }},
     {"--reference-step",
      [](RenderSettings& t, const RenderSettings& f) { t.referenceStep = f.referenceStep; }},
     {"--compositing",
      [](RenderSettings& t, const RenderSettings& f) { t.compositing = f.compositing; }},
+    {"--classification",
+     [](RenderSettings& t, const RenderSettings& f) { t.classification = f.classification; }},
     {"--early-termination",
      [](RenderSettings& t, const RenderSettings& f) { t.earlyTermination = f.earlyTermination; }},
     {"--ert-threshold",

@@ -23,6 +23,7 @@ struct RenderOptions {
   double step = RenderSettings{}.step;
   std::optional<double> referenceStep;
   std::string compositing = nameOf(kCompositingNames, RenderSettings{}.compositing);
+  std::string classification = nameOf(kClassificationNames, RenderSettings{}.classification);
   std::string earlyTermination = RenderSettings{}.earlyTermination ? "on" : "off";
   double ertThreshold = RenderSettings{}.ertThreshold;
   std::string opacityCorrection = RenderSettings{}.opacityCorrection ? "on" : "off";

@@ -15,6 +15,7 @@
 #include "renderer/render/empty_space.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
+#include "renderer/tf/preintegration.h"
 #include "renderer/volume/synthetic.h"
 
 using namespace tfs;
@@ -27,6 +28,20 @@ static void BM_Bake4096(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Bake4096);
+
+// The pre-integrated table after a TF edit: the 1D bake at 1024 entries and the 1024² table
+// (associated; arg 1: non-associated).
+static void BM_PreIntegrate1024(benchmark::State& state) {
+  TransferFunction tf = TransferFunction::defaultRamp(0.0, 255.0);
+  tf.gaussians = {{128.0, 2.0, 0.8}, {60.0, 1.0, 0.5}};
+  const bool associated = state.range(0) == 0;
+  for (auto _ : state) {
+    const BakedTable raw =
+        tf.bake(kPreIntegratedEntries, 0.0, 255.0, {0.5, 1.0, false, false}, 0.0, 255.0);
+    benchmark::DoNotOptimize(preIntegrate(raw, 0.5, associated));
+  }
+}
+BENCHMARK(BM_PreIntegrate1024)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 static void BM_MarschnerLobb128(benchmark::State& state) {
   for (auto _ : state) {

@@ -33,13 +33,14 @@ add_library(tfs_renderer STATIC
   render/progressive_view.cpp
   render/ray_caster.cpp
   render/ray_probe.cpp
+  tf/preintegration.cpp
   tf/preset_library.cpp
   tf/transfer_function.cpp
   volume/synthetic.cpp
   volume/volume.cpp)
 target_include_directories(tfs_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_renderer
-  PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::EPOXY
+  PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::EPOXY Threads::Threads
   PRIVATE tfs_warnings PkgConfig::OIIO ZLIB::ZLIB PkgConfig::EGL PkgConfig::LIBZIP PkgConfig::PUGIXML
     tfs_nifti gdcmMSFF)
 target_include_directories(tfs_renderer SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

@@ -27,7 +27,8 @@ add_executable(tfs_unit_tests
   unit/test_image_stack.cpp
   unit/test_scene_io.cpp
   unit/test_hostile_input.cpp
-  unit/test_bricks.cpp)
+  unit/test_bricks.cpp
+  unit/test_preintegration.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
@@ -46,7 +47,8 @@ add_executable(tfs_gl_tests
   gl/test_orientation.cpp
   gl/test_faults.cpp
   gl/test_ray_probe.cpp
-  gl/test_bricks.cpp)
+  gl/test_bricks.cpp
+  gl/test_preintegrated.cpp)
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main
   PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"

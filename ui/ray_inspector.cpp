@@ -415,6 +415,13 @@ RayInspectorActions drawRayInspector(RayInspectorState& st, const RayInspectorIn
     st.widthRange = {in.rangeLo, in.rangeHi};
   }
   controls(st, in, act);
+  if (in.preIntegrated) {
+    ImGui::TextWrapped(
+        "The ray inspector follows post-classification, sample by sample; with pre-integrated "
+        "classification (Render tab) each segment is classified by its two ends through the 2D "
+        "table, which it does not show. Turn pre-integration off to inspect a ray.");
+    return act;
+  }
   if (in.probe == nullptr || in.tf == nullptr) {
     ImGui::TextDisabled("Ctrl+click the volume to pin a pixel");
     return act;

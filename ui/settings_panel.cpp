@@ -138,9 +138,21 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
   tooltip("The step (voxels) at which the TF's opacities are defined; saved with the preset");
 
   section("Sampling");
+  bool preIntegrated = s.classification == Classification::PreIntegrated;
+  ImGui::BeginDisabled(s.mode != RenderMode::Composite);
+  changed |= checkbox(
+      "Pre-integrated classification", preIntegrated,
+      "Classify each segment between two samples by its front and back values through a 2D "
+      "table integrated through the TF: thin features of a steep TF stay visible at large steps "
+      "(step 2 here is closer to a fine-step reference than post-classification at step 0.5 on "
+      "steep TFs). Off: post-classification, the interpolated sample looked up in the TF. The "
+      "table (1024 x 1024) is rebuilt on each TF edit, ~10 ms.");
+  ImGui::EndDisabled();
+  s.classification = preIntegrated ? Classification::PreIntegrated : Classification::Post;
   changed |= checkbox("Jitter", s.jitter,
                       "Offset each ray's samples by a per-pixel random fraction of a step: turns "
-                      "wood-grain artefacts into fine noise");
+                      "wood-grain artefacts into fine noise (no effect with pre-integrated "
+                      "classification, whose samples sit at the segments' ends)");
   changed |= checkbox(
       "Exact filtering", s.exactFiltering,
       "Trilinear interpolation in float in the shader. Off: the texture unit's filtering, "

@@ -8,13 +8,14 @@
 namespace tfs {
 
 namespace {
-constexpr std::array<CompareWhatInfo, 6> kChoices{{
+constexpr std::array<CompareWhatInfo, 7> kChoices{{
     {CompareWhat::Compositing, "compositing", "front-to-back | back-to-front"},
     {CompareWhat::Association, "association", "associated | non-associated"},
     {CompareWhat::OpacityCorrection, "opacity-correction", "opacity correction on | off"},
     {CompareWhat::EarlyTermination, "early-termination", "early termination on | off"},
     {CompareWhat::Filtering, "filtering", "exact | texture-unit filtering"},
     {CompareWhat::Step, "step", "step | 4x step"},
+    {CompareWhat::Classification, "classification", "post | pre-integrated classification"},
 }};
 
 const CompareWhatInfo& infoOf(CompareWhat what) {
@@ -61,6 +62,10 @@ RenderSettings compareSettings(const RenderSettings& a, CompareWhat what) {
       break;
     case CompareWhat::Step:
       b.step = a.step * 4.0;
+      break;
+    case CompareWhat::Classification:
+      b.classification = a.classification == Classification::Post ? Classification::PreIntegrated
+                                                                  : Classification::Post;
       break;
   }
   return b;

@@ -24,6 +24,7 @@ enum class CompareWhat {
   EarlyTermination,   ///< on vs off
   Filtering,          ///< exact vs texture-unit filtering
   Step,               ///< step vs 4x step
+  Classification,     ///< post vs pre-integrated classification
 };
 
 /// One row per CompareWhat: its name (CLI `--compare`, settings files) and its label (GUI).

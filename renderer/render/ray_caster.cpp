@@ -16,6 +16,7 @@
 #include "renderer/core/resources.h"
 #include "renderer/render/camera.h"
 #include "renderer/render/empty_space.h"
+#include "renderer/tf/preintegration.h"
 
 namespace tfs {
 
@@ -36,6 +37,11 @@ BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings&
 
 int tableEntries(const RenderSettings& settings) {
   return std::clamp(settings.tableSize, 1024, 16384);
+}
+
+bool preIntegrated(const RenderSettings& settings) {
+  return settings.classification == Classification::PreIntegrated &&
+         settings.mode == RenderMode::Composite;
 }
 
 std::array<double, 2> tableDomainFor(const std::array<double, 2>& range) {
@@ -65,6 +71,7 @@ enum Bit : std::uint32_t {
   kLongRays = 1u << 10,
   kCeiling = 1u << 11,
   kBricked = 1u << 12,
+  kPreIntegrated = 1u << 16,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -85,7 +92,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"SKIPPING", kSkipping},
                                       {"LONG_RAYS", kLongRays},
                                       {"CEILING", kCeiling},
-                                      {"BRICKED", kBricked}};
+                                      {"BRICKED", kBricked},
+                                      {"PREINTEGRATED", kPreIntegrated}};
 }  // namespace
 
 double RayCaster::maxSamplesPerRay(double step) const {
@@ -387,31 +395,63 @@ std::array<double, 2> RayCaster::tableDomain() const { return tableDomainFor(ran
 
 void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& settings) {
   const BakeSettings bake = tableBakeSettings(tf, settings);
-  const int size = tableEntries(settings);
+  const bool pre = preIntegrated(settings);
+  const int size = pre ? kPreIntegratedEntries : tableEntries(settings);
   if (tableValid_ && tableTf_ == &tf && tableTfVersion_ == tf.version() && tableSize_ == size &&
-      tableRange_ == range_ && tableBake_.step == bake.step &&
+      tablePreIntegrated_ == pre && tableRange_ == range_ && tableBake_.step == bake.step &&
       tableBake_.referenceStep == bake.referenceStep &&
       tableBake_.opacityCorrection == bake.opacityCorrection &&
       tableBake_.associated == bake.associated) {
     return;
   }
   const auto domain = tableDomain();
-  const BakedTable table = tf.bake(size, domain[0], domain[1], bake, range_[0], range_[1]);
-  if (tableSize_ != size) {
-    tableTex_ = gl::createTexture(GL_TEXTURE_1D);
-    glTextureStorage1D(tableTex_.id(), 1, GL_RGBA32F, size);
-    glTextureParameteri(tableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(tableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(tableTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  if (pre) {
+    uploadPreIntegrated(tf, bake, size);
+  } else {
+    const BakedTable table = tf.bake(size, domain[0], domain[1], bake, range_[0], range_[1]);
+    if (tableSize_ != size || tablePreIntegrated_) {
+      tableTex_ = gl::createTexture(GL_TEXTURE_1D);
+      glTextureStorage1D(tableTex_.id(), 1, GL_RGBA32F, size);
+      glTextureParameteri(tableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTextureParameteri(tableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTextureParameteri(tableTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    }
+    glTextureSubImage1D(tableTex_.id(), 0, 0, size, GL_RGBA, GL_FLOAT, table.rgba.data());
+    updateOccupancy(table);
   }
-  glTextureSubImage1D(tableTex_.id(), 0, 0, size, GL_RGBA, GL_FLOAT, table.rgba.data());
-  updateOccupancy(table);
   tableTf_ = &tf;
   tableTfVersion_ = tf.version();
   tableSize_ = size;
+  tablePreIntegrated_ = pre;
   tableRange_ = range_;
   tableBake_ = bake;
   tableValid_ = true;
+}
+
+void RayCaster::uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake,
+                                    int size) {
+  const auto domain = tableDomain();
+  // The TF itself (no correction, not associated), then the segments integrated through it: the
+  // segment is Δt̃/Δt_ref reference steps long with opacity correction, one without (so that a
+  // homogeneous segment keeps the TF's opacity, as post-classification's "off" does).
+  BakeSettings rawBake = bake;
+  rawBake.opacityCorrection = false;
+  rawBake.associated = false;
+  const BakedTable raw = tf.bake(size, domain[0], domain[1], rawBake, range_[0], range_[1]);
+  const double length = bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
+  const PreIntegratedTable table = preIntegrate(raw, length, bake.associated);
+  if (!preTableTex_ || tableSize_ != size || !tablePreIntegrated_) {
+    preTableTex_ = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(preTableTex_.id(), 1, GL_RGBA32F, size, size);
+    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  glTextureSubImage2D(preTableTex_.id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, table.rgba.data());
+  // A segment between two values of a block with every entry in its range (± 1) at opacity 0
+  // integrates to exactly 0 in the 2D table too: the occupancy from the 1D table holds.
+  updateOccupancy(raw);
 }
 
 RenderStats RayCaster::readCounters() const {
@@ -489,6 +529,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   key |= maxSamplesPerRay(settings.step) > kPlainLoopSamples ? kLongRays : 0u;
   key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
   key |= ceiling_ && !mip ? kCeiling : 0u;
+  key |= preIntegrated(settings) && !ceiling_ ? kPreIntegrated : 0u;
   if (layout_.bricked) {
     key |= kBricked | (static_cast<std::uint32_t>(layout_.atlases - 1) << kAtlasShift);
   }
@@ -533,6 +574,9 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
   glBindTextureUnit(0, volumeTex_.id());
   glBindTextureUnit(1, tableTex_.id());
+  if ((key & kPreIntegrated) != 0u) {
+    glBindTextureUnit(11, preTableTex_.id());
+  }
   glBindTextureUnit(2, occupancy_.id());
   set3("uTexToBlock",
        glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(BlockRanges::kBlock));

@@ -125,6 +125,7 @@ class RayCaster {
   void bindBricks(GLuint program) const;
   void createOccupancyTexture();
   void updateOccupancy(const BakedTable& table);
+  void uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake, int size);
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
   GLuint program(std::uint32_t key);
 
@@ -137,6 +138,7 @@ class RayCaster {
   BrickLayout layout_;
   std::uint64_t volumeBytes_ = 0;
   gl::Texture tableTex_;
+  gl::Texture preTableTex_;  ///< pre-integrated classification: the 2D table, made on first use
   gl::Buffer counter_;
   gl::Texture occupancy_;
 
@@ -156,6 +158,7 @@ class RayCaster {
   const TransferFunction* tableTf_ = nullptr;
   BakeSettings tableBake_{};
   int tableSize_ = 0;
+  bool tablePreIntegrated_ = false;
   std::array<double, 2> tableRange_{0.0, 0.0};
   bool tableValid_ = false;
 };
@@ -166,6 +169,8 @@ double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& 
 /// always associated), and how many entries: the one rule the GPU and the ray probe share.
 BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings& settings);
 int tableEntries(const RenderSettings& settings);
+/// Whether `settings` classify pre-integrated (composite mode only: MIP looks up one value).
+bool preIntegrated(const RenderSettings& settings);
 /// The data-value domain a table is baked over for a volume of value range `range`: the range,
 /// widened when it is empty.
 std::array<double, 2> tableDomainFor(const std::array<double, 2>& range);

@@ -17,6 +17,10 @@ namespace tfs {
 enum class Compositing { FrontToBack, BackToFront };
 enum class RenderMode { Composite, MaximumIntensity };
 enum class Projection { Perspective, Orthographic };
+/// How a sample becomes colour and opacity: post-classification looks the interpolated value up in
+/// the 1D table (DESIGN.md §1); pre-integrated classification looks up each segment's (front, back)
+/// values in a 2D table integrated through the TF (renderer/tf/preintegration.h).
+enum class Classification { Post, PreIntegrated };
 
 struct Shading {
   bool enabled = false;
@@ -49,6 +53,7 @@ struct RenderSettings {
   /// whole box along x): rays enter and leave at them. None: the whole box.
   std::optional<std::array<double, 6>> crop;
   int tableSize = 4096;  ///< entries of the baked TF table (>= 1024)
+  Classification classification = Classification::Post;
   bool operator==(const RenderSettings&) const = default;
 };
 
@@ -92,6 +97,8 @@ inline constexpr std::array<EnumName<Compositing>, 2> kCompositingNames{
     {{Compositing::FrontToBack, "front-to-back"}, {Compositing::BackToFront, "back-to-front"}}};
 inline constexpr std::array<EnumName<RenderMode>, 2> kRenderModeNames{
     {{RenderMode::Composite, "composite"}, {RenderMode::MaximumIntensity, "mip"}}};
+inline constexpr std::array<EnumName<Classification>, 2> kClassificationNames{
+    {{Classification::Post, "post"}, {Classification::PreIntegrated, "pre-integrated"}}};
 inline constexpr std::array<EnumName<Projection>, 2> kProjectionNames{
     {{Projection::Perspective, "perspective"}, {Projection::Orthographic, "orthographic"}}};
 

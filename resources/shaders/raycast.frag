@@ -10,10 +10,22 @@
 // mask, and even GPUs keep registers for code they never run. Defines, each 0 or 1:
 // EXACT_FILTERING, SHADING, BACK_TO_FRONT, EARLY_TERMINATION, JITTER, MIP, ASSOCIATED, ORTHO,
 // COUNT_SAMPLES, SKIPPING, LONG_RAYS, CEILING (tfstudio bench --ceiling: samples only),
-// BRICKED (the volume lies in bricks across ATLASES textures: bricks.h).
+// BRICKED (the volume lies in bricks across ATLASES textures: bricks.h), PREINTEGRATED (each
+// segment classified by its front and back values through uPreTable; see below).
 
 layout(binding = 0) uniform sampler3D uVolume;
 layout(binding = 1) uniform sampler1D uTable;
+#if PREINTEGRATED
+// Pre-integrated classification (renderer/tf/preintegration.h): (C, A) of a segment whose value
+// runs linearly from x (front, toward the eye) to y (back), integrated through the TF on the CPU,
+// with opacity correction and association applied. The segments are those of the post-classified
+// march, [t0 + k dt, t0 + (k + 1) dt], the last one partial; the value at each segment boundary is
+// fetched once and shared by the two segments that meet there (gBoundary). Jitter does not apply:
+// the boundaries are where the segments end. Shading is evaluated at the segment's midpoint.
+layout(binding = 11) uniform sampler2D uPreTable;
+float gBoundary = 0.0;
+bool gHaveBoundary = false;
+#endif
 
 layout(std430, binding = 0) buffer Counters {
   uint samplesLo;
@@ -225,7 +237,31 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
   C.r += volumeAt(tc);
   return;
 #endif
+#if PREINTEGRATED
+  // Front and back of the segment; the boundary it shares with the previous segment marched is
+  // kept from that one (back-to-front marches toward the eye: the shared boundary is the back).
+  // Written as t0 + m * dt for both ends, so that a boundary computed as one segment's back and as
+  // the next one's front (after a skip) is the same float.
+  // precise: the compiler may not rewrite (k + 1)·dt as k·dt + dt for one of them.
+  precise float tFront = t0 + float(k) * uDt;
+  precise float tBack = t0 + (len < 1.0 ? float(k) + len : float(k + 1)) * uDt;
+#if BACK_TO_FRONT
+  float sBack = gHaveBoundary ? gBoundary : volumeAt(tcO + tcD * tBack);
+  float sFront = volumeAt(tcO + tcD * tFront);
+  gBoundary = sFront;
+#else
+  float sFront = gHaveBoundary ? gBoundary : volumeAt(tcO + tcD * tFront);
+  float sBack = volumeAt(tcO + tcD * tBack);
+  gBoundary = sBack;
+#endif
+  gHaveBoundary = true;
+  tc = tcO + tcD * (t0 + (float(k) + 0.5 * len) * uDt);
+  vec4 e = finite(sFront) && finite(sBack)
+               ? texture(uPreTable, vec2(sFront, sBack) * uTableMap.x + uTableMap.y)
+               : vec4(0.0);
+#else
   vec4 e = classify(tc);
+#endif
   float a = e.a;
   vec3 c = e.rgb;
   if (len < 1.0) {
@@ -248,6 +284,30 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
 #endif
 }
 
+// Empty-space skipping tests the block at a segment's sample (post-classification) or at its front
+// (pre-integrated), and leaps to the first sample at or past the ray's exit from the block, or
+// past the last segment that ends inside it (pre-integrated: a skipped segment must lie wholly in
+// the empty block). k itself when none may be skipped.
+float skipOffset(float offset) {
+#if PREINTEGRATED
+  return 0.0;
+#else
+  return offset;
+#endif
+}
+
+int skipTo(int k, float tExit, float t0, float offset, int n) {
+#if PREINTEGRATED
+  int next = min(int(floor((tExit - t0) / uDt)), n - 1);
+  if (next > k) {
+    gHaveBoundary = false;  // the next segment's front is fetched again
+  }
+  return max(next, k);
+#else
+  return min(max(k + 1, int(ceil((tExit - t0) / uDt - offset))), n - 1);
+#endif
+}
+
 // One front-to-back step at segment k (< n - 1): skip an empty block, or composite the segment
 // and check early termination.
 void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, int n, float t0,
@@ -256,7 +316,7 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
     return;
   }
 #if SKIPPING
-  vec3 tc = tcO + tcD * (t0 + (float(k) + offset) * uDt);
+  vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
   ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), textureSize(uOccupancy, 0) - 1);
   if (texelFetch(uOccupancy, b, 0).r == 0u) {
     // Leave the block: the first sample at or past the ray's exit from it.
@@ -264,10 +324,12 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
     vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
     vec3 tx = max(ta, tb);
     float tExit = min(min(tx.x, tx.y), tx.z);
-    int next = min(max(k + 1, int(ceil((tExit - t0) / uDt - offset))), n - 1);
-    skipped += next - k;
-    k = next;
-    return;
+    int next = skipTo(k, tExit, t0, offset, n);
+    if (next > k) {
+      skipped += next - k;
+      k = next;
+      return;
+    }
   }
 #endif
   composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
@@ -385,7 +447,7 @@ void main() {
 #endif
   for (int k = 0; k < n - 1;) {
 #if SKIPPING
-    vec3 tc = tcO + tcD * (t0 + (float(k) + offset) * uDt);
+    vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
     ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), lastBlock);
     if (texelFetch(uOccupancy, b, 0).r == 0u) {
       // Leave the block: the first sample at or past the ray's exit from it.
@@ -393,10 +455,12 @@ void main() {
       vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
       vec3 tx = max(ta, tb);
       float tExit = min(min(tx.x, tx.y), tx.z);
-      int next = min(max(k + 1, int(ceil((tExit - t0) / uDt - offset))), n - 1);
-      skipped += next - k;
-      k = next;
-      continue;
+      int next = skipTo(k, tExit, t0, offset, n);
+      if (next > k) {
+        skipped += next - k;
+        k = next;
+        continue;
+      }
     }
 #endif
     composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);

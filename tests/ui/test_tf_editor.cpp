@@ -268,12 +268,16 @@ TEST(CompareSettings, FlipsExactlyOneSwitch) {
         EXPECT_DOUBLE_EQ(b.step, 2.0);
         b.step = a.step;
         break;
+      case CompareWhat::Classification:
+        EXPECT_EQ(b.classification, Classification::PreIntegrated);
+        b.classification = a.classification;
+        break;
     }
     EXPECT_TRUE(b == a) << choice.name << " changes more than its switch";
     EXPECT_EQ(parseCompareName(choice.name), choice.what);
     ++checked;
   }
-  EXPECT_EQ(checked, 6);
+  EXPECT_EQ(checked, 7);
 }
 
 TEST_F(EditorTest, ATfThatMissesTheDataSaysSoAndRescales) {

@@ -142,6 +142,7 @@ void readRender(const Reader& r, const json& doc, Scene& scene) {
     s.referenceStep = v;
   }
   r.name(*render, "compositing", at, kCompositingNames, s.compositing);
+  r.name(*render, "classification", at, kClassificationNames, s.classification);
   r.boolean(*render, "earlyTermination", at, s.earlyTermination);
   r.number(*render, "ertThreshold", at, s.ertThreshold, 0.0, 1.0, true);
   r.boolean(*render, "opacityCorrection", at, s.opacityCorrection);
@@ -272,6 +273,7 @@ json renderSettingsToJson(const RenderSettings& s) {
   json render = {{"mode", nameOf(kRenderModeNames, s.mode)},
                  {"step", s.step},
                  {"compositing", nameOf(kCompositingNames, s.compositing)},
+                 {"classification", nameOf(kClassificationNames, s.classification)},
                  {"earlyTermination", s.earlyTermination},
                  {"ertThreshold", s.ertThreshold},
                  {"opacityCorrection", s.opacityCorrection},
