@@ -82,8 +82,8 @@ void App::updateProbe() {
   in.h = pin_.heldH;
   in.i = pin_.heldI;
   in.j = pin_.heldJ;
-  if ((!inspector_.holdRay && !inside) || preIntegrated(p_.settings)) {
-    probe_.reset();  // the probe models post-classification only
+  if (!inspector_.holdRay && !inside) {
+    probe_.reset();
     return;
   }
   // While a drag goes on, the fine integral (most of the probe's time on long rays) waits until

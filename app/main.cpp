@@ -124,12 +124,6 @@ int runProbe(const app::RenderOptions& o, const ProbeOptions& p) {
     std::cerr << "warning: " << w << "\n";
   }
   noteIneffectiveOptions(o, r.settings);
-  if (preIntegrated(r.settings)) {
-    throw InputError(
-        "--classification pre-integrated: the probe follows post-classification sample by "
-        "sample; it does not model pre-integrated segments (render with --classification post "
-        "to probe)");
-  }
   ProbeRequest request;
   request.width = r.width;
   request.height = r.height;

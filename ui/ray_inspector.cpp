@@ -415,13 +415,6 @@ RayInspectorActions drawRayInspector(RayInspectorState& st, const RayInspectorIn
     st.widthRange = {in.rangeLo, in.rangeHi};
   }
   controls(st, in, act);
-  if (in.preIntegrated) {
-    ImGui::TextWrapped(
-        "The ray inspector follows post-classification, sample by sample; with pre-integrated "
-        "classification (Render tab) each segment is classified by its two ends through the 2D "
-        "table, which it does not show. Turn pre-integration off to inspect a ray.");
-    return act;
-  }
   if (in.probe == nullptr || in.tf == nullptr) {
     ImGui::TextDisabled("Ctrl+click the volume to pin a pixel");
     return act;
@@ -429,6 +422,9 @@ RayInspectorActions drawRayInspector(RayInspectorState& st, const RayInspectorIn
   if (!in.probe->hit || in.probe->samples.empty()) {
     ImGui::Text("pixel %d, %d: the ray misses the volume", in.pixelX, in.pixelY);
     return act;
+  }
+  if (in.preIntegrated) {
+    ImGui::TextDisabled("pre-integrated: each sample is a segment, at its front and its value");
   }
   st.tSpan = std::max(in.probe->lengthVoxels, 1e-9);
   // Plot heights (about 350 pixels at scale 1) fitted to what the panel has left for them after

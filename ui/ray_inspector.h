@@ -47,7 +47,7 @@ struct RayInspectorInput {
   int pixelY = 0;
   bool backToFront = false;
   bool mip = false;
-  bool preIntegrated = false;          ///< the probe models post-classification only
+  bool preIntegrated = false;          ///< samples are segments, shown at their front values
   std::optional<glm::dvec4> gpuPixel;  ///< the rendered pixel, once read back
   const char* gpuNote = "";            ///< why there is none yet
   double probeMs = 0.0;                ///< what computing the probe took

@@ -44,6 +44,17 @@ bool preIntegrated(const RenderSettings& settings) {
          settings.mode == RenderMode::Composite;
 }
 
+BakeSettings preIntegrationRawBake(const BakeSettings& bake) {
+  BakeSettings raw = bake;
+  raw.opacityCorrection = false;
+  raw.associated = false;
+  return raw;
+}
+
+double preIntegrationLength(const BakeSettings& bake) {
+  return bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
+}
+
 std::array<double, 2> tableDomainFor(const std::array<double, 2>& range) {
   double lo = range[0];
   double hi = range[1];
@@ -431,15 +442,11 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
 void RayCaster::uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake,
                                     int size) {
   const auto domain = tableDomain();
-  // The TF itself (no correction, not associated), then the segments integrated through it: the
-  // segment is Δt̃/Δt_ref reference steps long with opacity correction, one without (so that a
-  // homogeneous segment keeps the TF's opacity, as post-classification's "off" does).
-  BakeSettings rawBake = bake;
-  rawBake.opacityCorrection = false;
-  rawBake.associated = false;
-  const BakedTable raw = tf.bake(size, domain[0], domain[1], rawBake, range_[0], range_[1]);
-  const double length = bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
-  const PreIntegratedTable table = preIntegrate(raw, length, bake.associated);
+  // The TF itself, then the segments integrated through it (without correction one reference step
+  // long, so that a homogeneous segment keeps the TF's opacity, as post-classification's "off").
+  const BakedTable raw =
+      tf.bake(size, domain[0], domain[1], preIntegrationRawBake(bake), range_[0], range_[1]);
+  const PreIntegratedTable table = preIntegrate(raw, preIntegrationLength(bake), bake.associated);
   if (!preTableTex_ || tableSize_ != size || !tablePreIntegrated_) {
     preTableTex_ = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(preTableTex_.id(), 1, GL_RGBA32F, size, size);

@@ -171,6 +171,11 @@ BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings&
 int tableEntries(const RenderSettings& settings);
 /// Whether `settings` classify pre-integrated (composite mode only: MIP looks up one value).
 bool preIntegrated(const RenderSettings& settings);
+/// Pre-integrated classification's 1D table is the TF itself (no correction, not associated); the
+/// 2D table is built for segments of this many reference steps: Δt̃/Δt_ref with opacity
+/// correction, 1 without (the caster and the ray probe share both rules).
+BakeSettings preIntegrationRawBake(const BakeSettings& bake);
+double preIntegrationLength(const BakeSettings& bake);
 /// The data-value domain a table is baked over for a volume of value range `range`: the range,
 /// widened when it is empty.
 std::array<double, 2> tableDomainFor(const std::array<double, 2>& range);

@@ -14,6 +14,7 @@
 
 #include "renderer/render/camera.h"
 #include "renderer/render/ray_caster.h"
+#include "renderer/tf/preintegration.h"
 
 namespace tfs {
 
@@ -152,18 +153,36 @@ class EmptyBlocks {
         texToBlock_(glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) /
                     double(BlockRanges::kBlock)) {}
   bool empty(const glm::dvec3& tc) const {
+    const std::array<std::size_t, 3> b = block(tc);
+    const auto nx = static_cast<std::size_t>(blocks_.blocks[0]);
+    const auto ny = static_cast<std::size_t>(blocks_.blocks[1]);
+    return occupancy_[(b[2] * ny + b[1]) * nx + b[0]] == 0;
+  }
+  /// The ray parameter t (world units) at which the ray tc(t) = tcO + tcD·t leaves the block that
+  /// holds tc, as the shader computes it.
+  double exit(const glm::dvec3& tc, const glm::dvec3& tcO, const glm::dvec3& tcD) const {
+    const std::array<std::size_t, 3> b = block(tc);
+    double t = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      const double d = tcD[a] == 0.0 ? 1e-30 : tcD[a];
+      const double lo = static_cast<double>(b[static_cast<std::size_t>(a)]) / texToBlock_[a];
+      const double hi = static_cast<double>(b[static_cast<std::size_t>(a)] + 1) / texToBlock_[a];
+      t = std::min(t, std::max((lo - tcO[a]) / d, (hi - tcO[a]) / d));
+    }
+    return t;
+  }
+
+ private:
+  std::array<std::size_t, 3> block(const glm::dvec3& tc) const {
     std::array<std::size_t, 3> b{};
     for (int a = 0; a < 3; ++a) {
       const auto i = static_cast<std::size_t>(a);
       b[i] = static_cast<std::size_t>(std::clamp(
           static_cast<int>(std::floor(tc[a] * texToBlock_[a])), 0, blocks_.blocks[i] - 1));
     }
-    const auto nx = static_cast<std::size_t>(blocks_.blocks[0]);
-    const auto ny = static_cast<std::size_t>(blocks_.blocks[1]);
-    return occupancy_[(b[2] * ny + b[1]) * nx + b[0]] == 0;
+    return b;
   }
 
- private:
   const BlockRanges& blocks_;
   std::vector<std::uint8_t> occupancy_;
   glm::dvec3 texToBlock_;
@@ -220,6 +239,85 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
     }
     // The shader checks every segment but the last for an empty block.
     if (empty != nullptr && k < n - 1 && empty->empty(tc)) {
+      s.fate = SampleFate::Skipped;
+    }
+  }
+}
+
+/// The 2D table for `raw` (the TF's own table), kept for the next probe of the same TF version and
+/// bake: building it takes ~13 ms, and the inspector probes on every camera change.
+const PreIntegratedTable& preIntegratedFor(const TransferFunction& tf, const BakeSettings& bake,
+                                           const BakedTable& raw) {
+  struct Cached {
+    std::uint64_t version = 0;
+    BakeSettings bake;
+    double lo = 0.0;
+    double hi = 0.0;
+    int size = 0;
+    PreIntegratedTable table;
+  };
+  thread_local Cached cache;
+  const bool same = cache.size == raw.size && cache.version == tf.version() && cache.lo == raw.lo &&
+                    cache.hi == raw.hi && cache.bake.step == bake.step &&
+                    cache.bake.referenceStep == bake.referenceStep &&
+                    cache.bake.opacityCorrection == bake.opacityCorrection &&
+                    cache.bake.associated == bake.associated;
+  if (!same) {
+    cache.table = preIntegrate(raw, preIntegrationLength(bake), bake.associated);
+    cache.version = tf.version();
+    cache.bake = bake;
+    cache.lo = raw.lo;
+    cache.hi = raw.hi;
+    cache.size = raw.size;
+  }
+  return cache.table;
+}
+
+/// Pre-integrated classification, as the shader marches it: segment k from its front value (at
+/// t0 + k·dt) to its back value, looked up in the 2D table; skipping tests a segment's front and
+/// leaps over the segments that end inside the empty block. `value` is the front value.
+void classifySegments(ProbeResult& r, const RayGeometry& g, const TransferFunction& tf,
+                      const RenderSettings& settings, const PreIntegratedTable& table,
+                      const Switches& w, const EmptyBlocks* empty, int n, double lastFraction) {
+  const Volume& volume = g.volume;
+  const double voxel = volume.voxelLength();
+  r.samples.resize(static_cast<std::size_t>(n));
+  auto at = [&](double t) { return sampleTrilinear(volume, g.tcO + g.tcD * t); };
+  int skipUntil = -1;  // segments below this index are leapt over
+  for (int k = 0; k < n; ++k) {
+    ProbeSample& s = r.samples[static_cast<std::size_t>(k)];
+    const double len = k == n - 1 ? lastFraction : 1.0;
+    const double tFront = g.t0 + k * g.dt;
+    const double tBack = g.t0 + (k + len) * g.dt;
+    s.segment = k;
+    s.t = (tFront - g.t0) / voxel;
+    s.length = len * settings.step;
+    s.value = at(tFront);
+    const double back = at(tBack);
+    if (std::isfinite(s.value)) {
+      const double x = tf.toTfX(s.value, volume.range[0], volume.range[1]);
+      s.tfColor = tf.sampleColor(x);
+      s.tfAlpha = tf.sampleOpacity(x);
+    }
+    glm::dvec4 e(0.0);
+    if (std::isfinite(s.value) && std::isfinite(back)) {
+      const auto v = lookupPreIntegrated(table, s.value, back);
+      e = glm::dvec4(v[0], v[1], v[2], v[3]);
+    }
+    segmentColor(e, len, w.associated, s.alpha, s.color);
+    if (settings.shading.enabled) {
+      const glm::dvec3 mid = g.tcO + g.tcD * (g.t0 + (k + 0.5 * len) * g.dt);
+      s.color = shade(g, settings.shading, w.associated, mid, s.color, s.alpha);
+    }
+    if (empty != nullptr && k < n - 1 && k >= skipUntil) {
+      const glm::dvec3 tc = g.tcO + g.tcD * tFront;
+      if (empty->empty(tc)) {
+        const int next = std::min(
+            static_cast<int>(std::floor((empty->exit(tc, g.tcO, g.tcD) - g.t0) / g.dt)), n - 1);
+        skipUntil = std::max(skipUntil, next);
+      }
+    }
+    if (k < skipUntil) {
       s.fate = SampleFate::Skipped;
     }
   }
@@ -327,9 +425,13 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
                       ray.dir, t0,     settings.step * voxel};
 
   const auto domain = tableDomainFor(volume.range);
+  const bool pre = preIntegrated(settings);
+  // Pre-integrated: the TF's own table (no correction, not associated) at the 2D table's size,
+  // from which the caster builds the 2D table and its occupancy.
+  const BakeSettings bake = tableBakeSettings(tf, settings);
   const BakedTable table =
-      tf.bake(tableEntries(settings), domain[0], domain[1], tableBakeSettings(tf, settings),
-              volume.range[0], volume.range[1]);
+      tf.bake(pre ? kPreIntegratedEntries : tableEntries(settings), domain[0], domain[1],
+              pre ? preIntegrationRawBake(bake) : bake, volume.range[0], volume.range[1]);
   const double segments = (t1 - t0) / g.dt;
   const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
   const double lastFraction = std::clamp(segments - (n - 1), 1e-6, 1.0);
@@ -341,7 +443,13 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   if (w.skipping) {
     empty.emplace(volume, blocks, table);
   }
-  classifySamples(r, g, tf, settings, table, w, empty ? &*empty : nullptr, n, lastFraction, offset);
+  if (pre) {
+    const PreIntegratedTable& preTable = preIntegratedFor(tf, bake, table);
+    classifySegments(r, g, tf, settings, preTable, w, empty ? &*empty : nullptr, n, lastFraction);
+  } else {
+    classifySamples(r, g, tf, settings, table, w, empty ? &*empty : nullptr, n, lastFraction,
+                    offset);
+  }
   const glm::dvec4 ca = compositeSamples(r, table, settings, w);
   markContributionsAndLeaps(r, w.mip);
   r.pixel = glm::dvec4(glm::dvec3(ca) + (1.0 - ca.a) * settings.background, ca.a);

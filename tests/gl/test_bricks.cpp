@@ -71,6 +71,11 @@ std::vector<Case> toggleCases() {
   s = base;
   s.ertThreshold = 0.6;
   cases.push_back({"early termination at 0.6", s});
+  s = base;
+  s.classification = Classification::PreIntegrated;
+  s.step = 1.7;
+  s.shading.enabled = true;
+  cases.push_back({"pre-integrated, shading, step 1.7", s});
   return cases;
 }
 

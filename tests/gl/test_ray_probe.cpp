@@ -185,3 +185,58 @@ TEST_F(RayProbe, SkippedSamplesAreTransparentAndLeapsChangeNothing) {
     EXPECT_EQ(with.pixel[c], without.pixel[c]);  // bit for bit
   }
 }
+
+// Pre-integrated classification: the probe marches the same segments (front and back values
+// through the same 2D table, skipping by segment), so its pixel is the GPU's in every order and
+// with shading, skipping and termination; its skips add up to the caster's.
+TEST_F(RayProbe, PreIntegratedSegmentsAreTheGpuPixels) {
+  const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
+  const Volume sphere = makeSynthetic("synthetic:sphere:20");
+  Camera cam;
+  cam.azimuth = 35;
+  cam.elevation = -20;
+  cam.zoom = 1.2;
+  for (const Volume* v : {&ml, &sphere}) {
+    const TransferFunction tf = v == &ml ? marschnerLobbBand() : sphereTf();
+    for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+      for (const double step : {0.7, 2.0}) {
+        {
+          const bool shading = step > 1.0;
+          RenderSettings s;
+          s.classification = Classification::PreIntegrated;
+          s.compositing = order;
+          s.ertThreshold = 0.6;
+          s.step = step;
+          s.shading.enabled = shading;
+          const double d = worstDifference(*v, tf, s, cam, 24, 24);
+          std::cout << v->source << " pre-integrated " << nameOf(kCompositingNames, order)
+                    << " step " << step << " shading " << shading << ": max |probe - GPU| = " << d
+                    << "\n";
+          EXPECT_LE(d, 1e-4);
+        }
+      }
+    }
+  }
+  // The skipped segments the probe marks are the caster's.
+  RenderSettings s;
+  s.classification = Classification::PreIntegrated;
+  s.step = 2.0;
+  s.earlyTermination = false;
+  const TransferFunction band = marschnerLobbBand();  // one TF version: the probe keeps its table
+  const Image gpu = render(ml, band, s, cam, 20, 20);
+  std::uint64_t taken = 0;
+  std::uint64_t skipped = 0;
+  for (int j = 0; j < 20; ++j) {
+    for (int i = 0; i < 20; ++i) {
+      ProbeRequest req{20, 20, i, j};
+      req.integralStep = 0.0;
+      const ProbeResult p = probeRay(ml, band, s, cam, req, caster_->blocks());
+      for (const ProbeSample& x : p.samples) {
+        (x.fate == SampleFate::Skipped ? skipped : taken) += 1;
+      }
+    }
+  }
+  EXPECT_EQ(taken, gpu.stats.samples);
+  EXPECT_EQ(skipped, gpu.stats.samplesSkipped);
+  EXPECT_GT(skipped, 0u);
+}
