@@ -446,16 +446,34 @@ void RayCaster::uploadPreIntegrated(const TransferFunction& tf, const BakeSettin
   // long, so that a homogeneous segment keeps the TF's opacity, as post-classification's "off").
   const BakedTable raw =
       tf.bake(size, domain[0], domain[1], preIntegrationRawBake(bake), range_[0], range_[1]);
-  const PreIntegratedTable table = preIntegrate(raw, preIntegrationLength(bake), bake.associated);
-  if (!preTableTex_ || tableSize_ != size || !tablePreIntegrated_) {
-    preTableTex_ = gl::createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(preTableTex_.id(), 1, GL_RGBA32F, size, size);
-    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(preTableTex_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  const double length = preIntegrationLength(bake);
+  auto same = [&](const PreTable& t) {
+    return t.texture && t.tf == &tf && t.tfVersion == tf.version() && t.range == range_ &&
+           t.length == length && t.associated == bake.associated && t.size == size;
+  };
+  std::size_t slot = same(preTables_[0]) ? 0 : (same(preTables_[1]) ? 1 : 2);
+  if (slot == 2) {
+    slot = preTables_[0].lastUse <= preTables_[1].lastUse ? 0 : 1;  // the least recently used
+    PreTable& t = preTables_[slot];
+    const PreIntegratedTable table = preIntegrate(raw, length, bake.associated);
+    if (!t.texture || t.size != size) {
+      t.texture = gl::createTexture(GL_TEXTURE_2D);
+      glTextureStorage2D(t.texture.id(), 1, GL_RGBA32F, size, size);
+      glTextureParameteri(t.texture.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTextureParameteri(t.texture.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTextureParameteri(t.texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTextureParameteri(t.texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
+    glTextureSubImage2D(t.texture.id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, table.rgba.data());
+    t.tf = &tf;
+    t.tfVersion = tf.version();
+    t.range = range_;
+    t.length = length;
+    t.associated = bake.associated;
+    t.size = size;
   }
-  glTextureSubImage2D(preTableTex_.id(), 0, 0, 0, size, size, GL_RGBA, GL_FLOAT, table.rgba.data());
+  preTables_[slot].lastUse = ++preUses_;
+  preActive_ = slot;
   // A segment between two values of a block with every entry in its range (± 1) at opacity 0
   // integrates to exactly 0 in the 2D table too: the occupancy from the 1D table holds.
   updateOccupancy(raw);
@@ -582,7 +600,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glBindTextureUnit(0, volumeTex_.id());
   glBindTextureUnit(1, tableTex_.id());
   if ((key & kPreIntegrated) != 0u) {
-    glBindTextureUnit(11, preTableTex_.id());
+    glBindTextureUnit(11, preTables_[preActive_].texture.id());
   }
   glBindTextureUnit(2, occupancy_.id());
   set3("uTexToBlock",

@@ -138,7 +138,21 @@ class RayCaster {
   BrickLayout layout_;
   std::uint64_t volumeBytes_ = 0;
   gl::Texture tableTex_;
-  gl::Texture preTableTex_;  ///< pre-integrated classification: the 2D table, made on first use
+  // Pre-integrated classification: the last two 2D tables (the progressive view alternates a
+  // preview step and the full step; each table is ~13 ms to build and 16 MiB to upload).
+  struct PreTable {
+    gl::Texture texture;
+    const TransferFunction* tf = nullptr;
+    std::uint64_t tfVersion = 0;
+    std::array<double, 2> range{0.0, 0.0};
+    double length = 0.0;
+    bool associated = false;
+    int size = 0;
+    std::uint64_t lastUse = 0;
+  };
+  std::array<PreTable, 2> preTables_;
+  std::size_t preActive_ = 0;
+  std::uint64_t preUses_ = 0;
   gl::Buffer counter_;
   gl::Texture occupancy_;
 

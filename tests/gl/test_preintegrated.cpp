@@ -164,3 +164,28 @@ TEST_F(PreIntegrated, AtStepTwoItBeatsPostClassificationAtHalfAStep) {
   EXPECT_LT(e.preTwo * 3.0, e.postTwo) << "at the same step, pre-integration is far closer";
   measure(ml(), marschnerLobbBand());
 }
+
+// The caster keeps the last two 2D tables (the progressive view alternates a preview step and
+// the full step): going back to a step renders what it rendered before, and a TF edit is never
+// served from a kept table.
+TEST_F(PreIntegrated, KeptTablesFollowStepsAndTfEdits) {
+  TransferFunction tf = marschnerLobbBand();
+  RenderSettings a = pre();
+  a.step = 2.0;
+  RenderSettings b = pre();
+  b.step = 0.5;
+  const Image a1 = render(ml(), tf, a, Camera{}, 32, 32);
+  const Image b1 = render(ml(), tf, b, Camera{}, 32, 32);
+  const Image a2 = render(ml(), tf, a, Camera{}, 32, 32);
+  EXPECT_EQ(maxAbsDiff(a1, a2), 0.0);
+  EXPECT_GT(maxAbsDiff(a1, b1), 0.0);
+  tf.opacity.back().alpha = 0.9;  // an edit: the kept tables are of the old TF
+  tf.markChanged();
+  const Image a3 = render(ml(), tf, a, Camera{}, 32, 32);
+  EXPECT_GT(maxAbsDiff(a1, a3), 1e-3);
+  RenderSettings c = a;
+  c.associated = false;  // another table, evicting one
+  render(ml(), tf, c, Camera{}, 32, 32);
+  const Image a4 = render(ml(), tf, a, Camera{}, 32, 32);
+  EXPECT_EQ(maxAbsDiff(a3, a4), 0.0);
+}
