@@ -42,6 +42,12 @@ check missing_volume 2 "nosuch.nrrd: no such file" -- "$bin" render "$out/nosuch
 check bad_size 2 "--size" -- "$bin" render synthetic:sphere:8 --size 0x5 -o "$out/x.png"
 check bad_option 2 "" -- "$bin" render synthetic:sphere:8 --compositing sideways -o "$out/x.png"
 check bad_threshold 2 "--ert-threshold" -- "$bin" render synthetic:sphere:8 --ert-threshold 0 -o "$out/x.png"
+check pre_integrated 0 "" -- "$bin" render synthetic:marschner-lobb:16 --size 16x16 --step 2 \
+  --classification pre-integrated -o "$out/pre.png"
+check pre_jitter_note 0 "no effect with pre-integrated" -- "$bin" render synthetic:marschner-lobb:16 \
+  --size 8x8 --classification pre-integrated --jitter on -o "$out/prej.png"
+check bad_classification 2 "classification" -- "$bin" render synthetic:sphere:8 --classification pre \
+  -o "$out/x.png"
 printf '{"format": "tfstudio.transfer-function", "version": 1, "color": [], "opacity": []}' > "$out/empty.json"
 check bad_tf 2 "empty.json: color: expected at least one point" -- "$bin" render synthetic:sphere:8 \
   --tf "$out/empty.json" -o "$out/x.png"

@@ -37,6 +37,7 @@ Scene exampleScene() {
   s.settings.jitter = true;
   s.settings.exactFiltering = false;
   s.settings.emptySpaceSkipping = false;
+  s.settings.classification = Classification::PreIntegrated;
   s.settings.background = {0.1, 0.2, 0.3};
   s.settings.shading = Shading{true, 0.25, 0.6, 0.2, 12.0};
   s.settings.crop = std::array<double, 6>{1, 7, 0, 8, 2.5, 30};
@@ -69,6 +70,7 @@ TEST(SceneIo, RoundTripKeepsEverySetting) {
   const json doc = json::parse(test::readText(file));
   EXPECT_EQ(doc["render"]["mode"], "mip");
   EXPECT_EQ(doc["render"]["compositing"], "back-to-front");
+  EXPECT_EQ(doc["render"]["classification"], "pre-integrated");
   EXPECT_EQ(doc["camera"]["projection"], "orthographic");
   EXPECT_EQ(doc["format"], kSceneFormat);
 }
@@ -147,6 +149,8 @@ TEST(SceneIo, BadValuesNameTheFileAndTheJsonPath) {
   expectContains(fails(head + R"("render": {"step": -1}})"), "bad.json: render.step: expected");
   expectContains(fails(head + R"("render": {"mode": 2}})"), "render.mode: expected \"composite\"");
   expectContains(fails(head + R"("render": {"jitter": "yes"}})"), "render.jitter: expected true");
+  expectContains(fails(head + R"("render": {"classification": "pre"}})"),
+                 "render.classification: expected \"post\" or \"pre-integrated\"");
   expectContains(fails(head + R"("render": {"background": [0, 0]}})"), "render.background");
   expectContains(fails(head + R"("render": {"shading": {"shininess": 0}}})"),
                  "render.shading.shininess");
