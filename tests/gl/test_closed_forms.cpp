@@ -317,6 +317,18 @@ TEST_F(Marschner, EmptySpaceSkippingGivesTheSameImageWithFewerSamples) {
   top.projection = Projection::Orthographic;
   top.elevation = 90;
   cases.push_back({"orthographic top, no correction", s, top});
+  // Pre-integrated classification skips whole segments inside an empty block.
+  s = base;
+  s.classification = Classification::PreIntegrated;
+  cases.push_back({"pre-integrated", s, Camera{}});
+  s.step = 2.0;
+  cases.push_back({"pre-integrated, step 2", s, Camera{}});
+  s.step = 1.3;
+  s.shading.enabled = true;
+  cases.push_back({"pre-integrated, shading, step 1.3", s, Camera{}});
+  s.earlyTermination = false;
+  s.opacityCorrection = false;
+  cases.push_back({"pre-integrated, orthographic top, no correction", s, top});
   for (const auto& c : cases) {
     RenderSettings on = c.s;
     RenderSettings off = c.s;
@@ -325,7 +337,7 @@ TEST_F(Marschner, EmptySpaceSkippingGivesTheSameImageWithFewerSamples) {
     const Image b = render(ml(), marschnerLobbBand(), off, c.c, 64, 64);
     std::cout << c.what << ": samples " << a.stats.samples << " with skipping, " << b.stats.samples
               << " without; max difference " << maxAbsDiff(a, b) << "\n";
-    EXPECT_LE(maxAbsDiff(a, b), 1e-7) << c.what;
+    EXPECT_EQ(maxAbsDiff(a, b), 0.0) << c.what << ": skipped samples composite as the identity";
     EXPECT_LT(a.stats.samples, b.stats.samples) << c.what;
     // Every sample is either taken or leapt over: the counts add up to those without skipping.
     EXPECT_GT(a.stats.samplesSkipped, 0u) << c.what;
