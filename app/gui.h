@@ -12,11 +12,10 @@ struct GuiOptions {
   int frames = 5;
   int width = 0;  ///< window size (0: remembered or 1280x800)
   int height = 0;
-  std::string compare;   ///< start with the compare view on: compositing, association, ...
-  bool heatmap = false;  ///< ... showing the difference heat map
-  std::string
-      frameLog;       ///< write each frame's times and state to this file (scripts/frame-log-stats)
-  std::string scene;  ///< open this scene file (its volume unless `volume` is given)
+  std::string compare;    ///< start with the compare view on: compositing, association, ...
+  bool heatmap = false;   ///< ... showing the difference heat map
+  std::string frameLog;   ///< each frame's times and state (scripts/frame-log-stats)
+  std::string scene;      ///< open this scene file (its volume unless `volume` is given)
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
   std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does

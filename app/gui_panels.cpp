@@ -20,6 +20,13 @@
 namespace tfs::app {
 namespace fs = std::filesystem;
 
+namespace {
+/// A chosen save path with `ext` appended unless it already ends in it (the dialogs' rule).
+std::string withExtension(const std::string& chosen, const char* ext) {
+  return fs::path(chosen).extension() == ext ? chosen : chosen + ext;
+}
+}  // namespace
+
 // The menu and the shortcuts open the same dialogs, from one place each.
 fs::path App::dialogFolder(const char* kind, const fs::path& fallback) const {
   auto it = p_.folders.find(kind);
@@ -450,10 +457,7 @@ void App::onDialogChosen(const std::string& chosen) {
       break;
     case DialogPurpose::SavePreset:
       try {
-        std::string path = chosen;
-        if (fs::path(path).extension() != ".json") {
-          path += ".json";
-        }
+        const std::string path = withExtension(chosen, ".json");
         savePreset(tf_, path);
         presetPath_ = path;
         rescanUserPresets(true);
@@ -489,10 +493,7 @@ void App::onDialogChosen(const std::string& chosen) {
       break;
     case DialogPurpose::SaveScene:
       try {
-        std::string path = chosen;
-        if (fs::path(path).extension() != ".json") {
-          path += ".json";
-        }
+        const std::string path = withExtension(chosen, ".json");
         saveSceneTo(path);
         message_ = "saved scene " + path;
         messageUntil_ = glfwGetTime() + 3.0;
@@ -502,10 +503,7 @@ void App::onDialogChosen(const std::string& chosen) {
       break;
     case DialogPurpose::ExportProbe:
       try {
-        std::string path = chosen;
-        if (fs::path(path).extension() != ".csv") {
-          path += ".csv";
-        }
+        const std::string path = withExtension(chosen, ".csv");
         if (probe_) {
           writeFileAtomically(path, probeCsv(*probe_));
           message_ = "exported the ray to " + path;
@@ -517,10 +515,7 @@ void App::onDialogChosen(const std::string& chosen) {
       break;
     case DialogPurpose::ExportParaView:
       try {
-        std::string path = chosen;
-        if (fs::path(path).extension() != ".py") {
-          path += ".py";
-        }
+        const std::string path = withExtension(chosen, ".py");
         exportParaViewTo(path);
       } catch (const std::exception& e) {
         showError(e.what());

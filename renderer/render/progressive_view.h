@@ -51,9 +51,10 @@ class ProgressiveView {
   /// Does this frame's share of work: the preview after invalidate(), else bands of the full
   /// image within `budgetMs` together. `interacting` keeps it at the preview (input still
   /// changing). The preview's level adapts to the budget, unless `fixedLevel` >= 0 sets it (a
-  /// compare view's right half follows its left half). Each band is sized from the last band's
-  /// cost per row and a pessimistic estimate from the preview, so no band (and no frame's bands
-  /// together) should exceed the budget; at least one band of two rows is done per frame.
+  /// compare view's right half follows its left half). Each band is sized to half the budget from
+  /// the row profile of the last finished refinement (capped by a pessimistic estimate from the
+  /// preview), and further bands follow while the next one's predicted cost fits; at least one
+  /// band of two rows is done per frame.
   void update(RayCaster& caster, const TransferFunction& tf, const RenderSettings& settings,
               const Camera& camera, int width, int height, bool interacting, double budgetMs,
               int fixedLevel = -1);
