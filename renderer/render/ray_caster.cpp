@@ -83,6 +83,7 @@ enum Bit : std::uint32_t {
   kCeiling = 1u << 11,
   kBricked = 1u << 12,
   kPreIntegrated = 1u << 16,
+  kFloatVolume = 1u << 17,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -104,7 +105,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"LONG_RAYS", kLongRays},
                                       {"CEILING", kCeiling},
                                       {"BRICKED", kBricked},
-                                      {"PREINTEGRATED", kPreIntegrated}};
+                                      {"PREINTEGRATED", kPreIntegrated},
+                                      {"FLOAT_VOLUME", kFloatVolume}};
 }  // namespace
 
 double RayCaster::maxSamplesPerRay(double step) const {
@@ -397,6 +399,7 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   dims_ = volume.dims;
   voxelLength_ = volume.voxelLength();
   range_ = volume.range;
+  floatVolume_ = volume.type == VoxelType::Float32;
   texToData_[0] = texture.scale * volume.slope;
   texToData_[1] = volume.intercept;
   tableValid_ = false;
@@ -555,6 +558,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
   key |= ceiling_ && !mip ? kCeiling : 0u;
   key |= preIntegrated(settings) && !ceiling_ ? kPreIntegrated : 0u;
+  key |= floatVolume_ ? kFloatVolume : 0u;
   if (layout_.bricked) {
     key |= kBricked | (static_cast<std::uint32_t>(layout_.atlases - 1) << kAtlasShift);
   }

@@ -129,7 +129,8 @@ class RayCaster {
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
   GLuint program(std::uint32_t key);
 
-  bool unitExact_ = false;  ///< textureUnitFiltersExactly() for this context
+  bool unitExact_ = false;    ///< textureUnitFiltersExactly() for this context
+  bool floatVolume_ = false;  ///< float voxels, which may be NaN or infinite (FLOAT_VOLUME)
   bool ceiling_ = false;
   std::map<std::uint32_t, gl::Program> programs_;
   gl::VertexArray vao_;
