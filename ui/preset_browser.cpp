@@ -8,6 +8,7 @@
 #include <set>
 
 #include "renderer/core/text_util.h"
+#include "ui/draw_util.h"
 #include "ui/tf_editor.h"
 
 namespace tfs::ui {
@@ -27,31 +28,44 @@ bool presetMatches(const BrowserItem& item, const PresetBrowserState& state) {
 
 void drawTfThumbnail(ImDrawList* dl, const ImVec2& min, const ImVec2& max,
                      const TransferFunction& tf) {
-  auto [lo, hi] = pointSpan(tf);
-  if (!(hi > lo)) {
-    hi = lo + 1.0;
+  const std::pair<double, double> span = pointSpan(tf);
+  const double lo = span.first;
+  const double hi = span.second > span.first ? span.second : span.first + 1.0;
+  const auto toScreen = [&](double x) {
+    return min.x + static_cast<float>((x - lo) / (hi - lo)) * (max.x - min.x);
+  };
+  const auto toTf = [&](float x) { return lo + (hi - lo) * (x - min.x) / (max.x - min.x); };
+  // Both curves are piecewise linear in x: drawn through their own points, exactly.
+  std::vector<float> at;
+  for (const auto& p : tf.color) {
+    at.push_back(toScreen(p.x));
   }
-  constexpr int kSteps = 48;
-  const float w = (max.x - min.x) / kSteps;
-  ImVec2 prev;
-  for (int i = 0; i < kSteps; ++i) {
-    const double x = lo + (hi - lo) * (i + 0.5) / kSteps;
-    const glm::dvec3 c = tf.sampleColor(x);
-    const ImU32 col = IM_COL32(static_cast<int>(c.r * 255.0), static_cast<int>(c.g * 255.0),
-                               static_cast<int>(c.b * 255.0), 255);
-    const float x0 = min.x + w * static_cast<float>(i);
-    dl->AddRectFilled(ImVec2(x0, min.y), ImVec2(x0 + w + 0.5f, max.y), col);
-  }
-  for (int i = 0; i <= kSteps; ++i) {
-    const double x = lo + (hi - lo) * i / kSteps;
-    const float a = static_cast<float>(tf.sampleOpacity(x));
-    const ImVec2 p(min.x + w * static_cast<float>(i), max.y - 1.0f - a * (max.y - min.y - 2.0f));
-    if (i > 0) {
-      dl->AddLine(prev, p, IM_COL32(0, 0, 0, 255), 3.0f);
-      dl->AddLine(prev, p, IM_COL32(255, 255, 255, 255), 1.5f);
+  addGradient(dl, min, max, breakpoints(min.x, max.x, at), [&](float x) {
+    const glm::dvec3 c = tf.sampleColor(toTf(x));
+    return IM_COL32(static_cast<int>(c.r * 255.0), static_cast<int>(c.g * 255.0),
+                    static_cast<int>(c.b * 255.0), 255);
+  });
+  std::vector<float> xs;
+  if (tf.gaussians.empty()) {
+    at.clear();
+    for (const auto& p : tf.opacity) {
+      at.push_back(toScreen(p.x));
     }
-    prev = p;
+    xs = breakpoints(min.x, max.x, at);
+  } else {  // Gaussians are curved: sampled
+    constexpr int kSteps = 48;
+    for (int i = 0; i <= kSteps; ++i) {
+      xs.push_back(min.x + (max.x - min.x) * static_cast<float>(i) / kSteps);
+    }
   }
+  std::vector<ImVec2> curve;
+  for (float x : xs) {
+    const auto a = static_cast<float>(tf.sampleOpacity(toTf(x)));
+    curve.emplace_back(x, max.y - 1.0f - a * (max.y - min.y - 2.0f));
+  }
+  const int n = static_cast<int>(curve.size());
+  dl->AddPolyline(curve.data(), n, IM_COL32(0, 0, 0, 255), ImDrawFlags_None, 3.0f);
+  dl->AddPolyline(curve.data(), n, IM_COL32(255, 255, 255, 255), ImDrawFlags_None, 1.5f);
   dl->AddRect(min, max, IM_COL32(90, 90, 90, 255));
 }
 

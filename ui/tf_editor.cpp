@@ -1,6 +1,7 @@
 // Transfer-function editor canvas: histogram, opacity points and Gaussians, colour bar and stops.
 #include "ui/tf_editor.h"
 
+#include "ui/draw_util.h"
 #include "ui/tf_editor_frame.h"
 
 #include <algorithm>
@@ -232,6 +233,88 @@ void drawCoverageWarning(EditorFrame& frame) {
   tooltip("Map the TF's points linearly from their span onto the data's value range (undoable)");
 }
 
+namespace {
+
+/// The histogram: per pixel column, the largest bin it covers.
+void drawHistogram(ImDrawList* dl, const TfEditorState& st, const TfEditorInput& in) {
+  if (in.histogram == nullptr || in.histogram->counts.empty()) {
+    return;
+  }
+  const Histogram& h = *in.histogram;
+  const double maxCount = static_cast<double>(h.maxCount());
+  const double norm = st.logHistogram ? std::log1p(maxCount) : maxCount;
+  const auto bins = static_cast<double>(h.counts.size());
+  // One rectangle per run of columns of the same height (pixel rows), not a line per column.
+  const ImU32 histColour = IM_COL32(90, 90, 100, 255);
+  float runX = 0.0f;
+  float runTop = st.canvasMax.y;
+  const auto endRun = [&](float x) {
+    if (runTop < st.canvasMax.y) {
+      dl->AddRectFilled(ImVec2(runX, runTop), ImVec2(x, st.canvasMax.y), histColour);
+    }
+  };
+  for (float x = st.canvasMin.x; x < st.canvasMax.x; x += 1.0f) {
+    const double v0 = screenXToData(st, x);
+    const double v1 = screenXToData(st, x + 1.0f);
+    auto b0 = static_cast<long long>(std::floor((v0 - h.lo) / (h.hi - h.lo) * bins));
+    auto b1 = static_cast<long long>(std::floor((v1 - h.lo) / (h.hi - h.lo) * bins));
+    b0 = std::max(b0, 0LL);
+    b1 = std::min(b1, static_cast<long long>(h.counts.size()) - 1);
+    std::uint64_t c = 0;
+    for (long long b = b0; b <= b1; ++b) {
+      c = std::max(c, h.counts[static_cast<std::size_t>(b)]);
+    }
+    float top = st.canvasMax.y;
+    if (c > 0 && norm > 0.0) {
+      const double f =
+          (st.logHistogram ? std::log1p(static_cast<double>(c)) : static_cast<double>(c)) / norm;
+      top = std::round(st.canvasMax.y - static_cast<float>(f) * (st.canvasMax.y - st.canvasMin.y));
+    }
+    if (top != runTop) {
+      endRun(x);
+      runX = x;
+      runTop = top;
+    }
+  }
+  endRun(st.canvasMax.x);
+}
+
+/// The opacity curve (with Gaussians), filled with the TF colour.
+void drawOpacityCurve(ImDrawList* dl, const TfEditorState& st, const TransferFunction& tf,
+                      const TfEditorInput& in) {
+  {
+    // On a linear axis without Gaussians the curve is piecewise linear on screen: drawn through
+    // its points (and the colour stops, for the fill's colour), exactly. Otherwise sampled.
+    std::vector<float> xs;
+    if (st.opacityAxis == OpacityAxis::Linear && tf.gaussians.empty()) {
+      std::vector<float> at;
+      for (const auto& p : tf.opacity) {
+        at.push_back(dataToScreenX(st, tfToData(tf, p.x, in)));
+      }
+      for (const auto& p : tf.color) {
+        at.push_back(dataToScreenX(st, tfToData(tf, p.x, in)));
+      }
+      xs = breakpoints(st.canvasMin.x, st.canvasMax.x, at);
+    } else {
+      for (float x = st.canvasMin.x; x <= st.canvasMax.x; x += 2.0f) {
+        xs.push_back(x);
+      }
+    }
+    std::vector<ImVec2> curve;
+    std::vector<ImU32> colours;
+    for (float x : xs) {
+      const double v = dataToTf(tf, screenXToData(st, x), in);
+      curve.emplace_back(x, alphaToScreenY(st, tf.sampleOpacity(v)));
+      colours.push_back(rgbU32(tf.sampleColor(v), 0.35f));
+    }
+    addFilledUnder(dl, curve, colours, st.canvasMax.y);
+    dl->AddPolyline(curve.data(), static_cast<int>(curve.size()), IM_COL32(240, 240, 240, 255),
+                    ImDrawFlags_None, 1.5f);
+  }
+}
+
+}  // namespace
+
 /// The canvas: histogram, opacity curve filled with the TF colour, points and Gaussians.
 void drawOpacityCanvas(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
@@ -252,34 +335,7 @@ void drawOpacityCanvas(EditorFrame& frame) {
   dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(st.canvasMin, st.canvasMax, IM_COL32(28, 28, 32, 255));
 
-  // Histogram: per pixel column, the largest bin it covers.
-  if (in.histogram != nullptr && !in.histogram->counts.empty()) {
-    const Histogram& h = *in.histogram;
-    const double maxCount = static_cast<double>(h.maxCount());
-    const double norm = st.logHistogram ? std::log1p(maxCount) : maxCount;
-    const auto bins = static_cast<double>(h.counts.size());
-    for (float x = st.canvasMin.x; x < st.canvasMax.x; x += 1.0f) {
-      const double v0 = screenXToData(st, x);
-      const double v1 = screenXToData(st, x + 1.0f);
-      auto b0 = static_cast<long long>(std::floor((v0 - h.lo) / (h.hi - h.lo) * bins));
-      auto b1 = static_cast<long long>(std::floor((v1 - h.lo) / (h.hi - h.lo) * bins));
-      b0 = std::max(b0, 0LL);
-      b1 = std::min(b1, static_cast<long long>(h.counts.size()) - 1);
-      std::uint64_t c = 0;
-      for (long long b = b0; b <= b1; ++b) {
-        c = std::max(c, h.counts[static_cast<std::size_t>(b)]);
-      }
-      if (c == 0 || norm <= 0.0) {
-        continue;
-      }
-      const double f =
-          (st.logHistogram ? std::log1p(static_cast<double>(c)) : static_cast<double>(c)) / norm;
-      dl->AddLine(ImVec2(x + 0.5f, st.canvasMax.y),
-                  ImVec2(x + 0.5f, st.canvasMax.y -
-                                       static_cast<float>(f) * (st.canvasMax.y - st.canvasMin.y)),
-                  IM_COL32(90, 90, 100, 255));
-    }
-  }
+  drawHistogram(dl, st, in);
   // The ray inspector's selection and the value under its cursor.
   if (st.highlight) {
     const float x0 = std::max(dataToScreenX(st, (*st.highlight)[0]), st.canvasMin.x);
@@ -296,22 +352,7 @@ void drawOpacityCanvas(EditorFrame& frame) {
                   IM_COL32(120, 200, 255, 220), 1.5f);
     }
   }
-  // Opacity curve (with Gaussians), filled with the TF colour.
-  {
-    ImVec2 prev;
-    bool first = true;
-    for (float x = st.canvasMin.x; x <= st.canvasMax.x; x += 2.0f) {
-      const double v = dataToTf(tf, screenXToData(st, x), in);
-      const double a = tf.sampleOpacity(v);
-      const ImVec2 p(x, alphaToScreenY(st, a));
-      dl->AddLine(ImVec2(x, st.canvasMax.y), p, rgbU32(tf.sampleColor(v), 0.35f), 2.0f);
-      if (!first) {
-        dl->AddLine(prev, p, IM_COL32(240, 240, 240, 255), 1.5f);
-      }
-      prev = p;
-      first = false;
-    }
-  }
+  drawOpacityCurve(dl, st, tf, in);
   auto opacityScreen = [&](std::size_t i) { return opacityPointScreen(frame, i); };
   auto gaussianScreen = [&](std::size_t i) { return gaussianPointScreen(frame, i); };
   for (std::size_t i = 0; i < tf.opacity.size(); ++i) {
@@ -477,12 +518,16 @@ void drawColorBar(EditorFrame& frame) {
   ImGui::InvisibleButton("color-bar", ImVec2(width, kBarHeight + kStopHeight),
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const bool barHovered = ImGui::IsItemHovered();
-  for (float x = st.barMin.x; x < st.barMax.x; x += 1.0f) {
-    const double v = dataToTf(tf, screenXToData(st, x), in);
-    dl->AddRectFilled(ImVec2(x, st.barMin.y), ImVec2(x + 1.0f, st.barMin.y + kBarHeight),
-                      rgbU32(tf.sampleColor(v)));
-  }
   auto stopX = [&](std::size_t i) { return dataToScreenX(st, tfToData(tf, tf.color[i].x, in)); };
+  // The colour is linear in x between its stops: one gradient quad per piece.
+  std::vector<float> stops;
+  for (std::size_t i = 0; i < tf.color.size(); ++i) {
+    stops.push_back(stopX(i));
+  }
+  addGradient(dl, st.barMin, ImVec2(st.barMax.x, st.barMin.y + kBarHeight),
+              breakpoints(st.barMin.x, st.barMax.x, stops), [&](float x) {
+                return rgbU32(tf.sampleColor(dataToTf(tf, screenXToData(st, x), in)));
+              });
   for (std::size_t i = 0; i < tf.color.size(); ++i) {
     const float x = stopX(i);
     const float y = st.barMin.y + kBarHeight;

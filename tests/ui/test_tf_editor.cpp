@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
+#include <string>
 
 #include "imgui_test_support.h"
 #include "ui/settings_panel.h"
@@ -359,4 +362,34 @@ TEST_F(EditorTest, OpacityScaleAndWindowLevelAreOneUndoStepFromACopy) {
   EXPECT_FLOAT_EQ(state.opacityFactor, 1.0f);
   key(ImGuiKey_Z, true);
   EXPECT_TRUE(tf.sameContent(before));
+}
+
+TEST_F(EditorTest, TheCurveIsDrawnThroughItsPointsInFewVertices) {
+  // A histogram that changes at every pixel column, and a curve with a step inside one pixel.
+  hist.counts.resize(4096);
+  for (std::size_t i = 0; i < hist.counts.size(); ++i) {
+    hist.counts[i] = 1 + (i * 7919) % 1000;
+  }
+  tf.opacity = {{0.0, 0.0}, {100.0, 0.0}, {100.2, 0.8}, {200.0, 0.3}, {255.0, 0.5}};
+  frame();
+  const ImDrawList* editor = nullptr;
+  for (int i = 0; i < ImGui::GetDrawData()->CmdListsCount; ++i) {
+    const ImDrawList* dl = ImGui::GetDrawData()->CmdLists[i];
+    if (dl->_OwnerName != nullptr && std::string(dl->_OwnerName) == "editor") {
+      editor = dl;
+    }
+  }
+  ASSERT_NE(editor, nullptr);
+  for (const auto& p : tf.opacity) {
+    const ImVec2 want = at(p.x, p.alpha);
+    float best = 1e9f;
+    for (const ImDrawVert& v : editor->VtxBuffer) {
+      best = std::min(best, std::abs(v.pos.x - want.x) + std::abs(v.pos.y - want.y));
+    }
+    EXPECT_LT(best, 0.01f) << "no corner of the curve at x = " << p.x;
+  }
+  // About one rectangle per histogram column (4 vertices); the fill and curve take a few per
+  // point. Before: an anti-aliased line per column (8) and two lines per 2 pixels (16).
+  const float width = state.canvasMax.x - state.canvasMin.x;
+  EXPECT_LT(static_cast<float>(editor->VtxBuffer.Size), 4.0f * width + 1500.0f);
 }
