@@ -62,7 +62,11 @@ std::vector<double> dilated(const std::vector<double>& v, int radius) {
   }
   return out;
 }
-constexpr int kMinBandRows = 2;
+// Band edges lie on multiples of this many rows (a band is at least this tall, and the last band
+// takes what is left). Software rasterisers shade pixels in blocks (llvmpipe: 4x4, 8 lanes at a
+// time); a band edge through a block shades it twice, once for each band with the other's lanes
+// masked. With unaligned bands the head CT's refinement took 30% more work than one pass.
+constexpr int kBandAlign = 8;
 }  // namespace
 
 PreviewLevel previewLevel(int level, bool stepMayGrow) {
@@ -201,13 +205,17 @@ int ProgressiveView::bandRows(double budgetMs) const {
   int rows = 0;
   while (rows < left) {
     const double next = predictRowMs(status_.rowsDone + rows);
-    if (rows >= kMinBandRows && ms + next > kBandShare * budgetMs) {
+    if (rows >= kBandAlign && ms + next > kBandShare * budgetMs) {
       break;
     }
     ms += next;
     ++rows;
   }
-  return std::max(rows, std::min(kMinBandRows, left));
+  if (rows >= left) {
+    return left;
+  }
+  const int end = (status_.rowsDone + rows) / kBandAlign * kBandAlign;
+  return std::max(end - status_.rowsDone, std::min(kBandAlign, left));
 }
 
 void ProgressiveView::refine(RayCaster& caster, const TransferFunction& tf,

@@ -31,7 +31,8 @@ TEST_F(Views, ProgressiveViewRefinesToTheDirectRender) {
   ProgressiveView view;
   constexpr int kW = 48;
   constexpr int kH = 40;
-  // A budget so small that every band is two rows: many frames, each a part of the image.
+  // A budget so small that every band is the smallest, 8 rows (band edges are kept on multiples
+  // of 8): a frame for each eighth row, each a part of the image.
   view.update(*caster_, tf_, settings_, camera_, kW, kH, false, 1e-6);
   EXPECT_FALSE(view.status().complete);
   EXPECT_EQ(view.status().rowsDone, 0) << "the first frame is the preview";
@@ -41,7 +42,7 @@ TEST_F(Views, ProgressiveViewRefinesToTheDirectRender) {
     ++frames;
   }
   ASSERT_TRUE(view.status().complete);
-  EXPECT_GT(frames, 5) << "refined in bands, not at once";
+  EXPECT_EQ(frames, kH / 8) << "refined in bands of 8 rows, not at once";
   const std::vector<float> progressive = view.readFull();
   caster_->setVolume(volume_);
   const Image direct = render(volume_, tf_, settings_, camera_, kW, kH);
@@ -120,6 +121,10 @@ TEST_F(Views, RefinementFillsTheFrameBudgetWithBands) {
   view.invalidate();
   for (int i = 0; i < 200 && !view.status().complete; ++i) {
     view.update(*caster_, tf_, settings_, camera_, kW, kH, false, 1e-6);
+    // Band edges on multiples of 8 rows: a rasteriser's pixel blocks are not shaded twice.
+    if (!view.status().complete) {
+      EXPECT_EQ(view.status().rowsDone % 8, 0) << "after " << view.status().rowsDone << " rows";
+    }
   }
   ASSERT_TRUE(view.status().complete);
   EXPECT_EQ(view.readFull(), first) << "banding does not change the image";
