@@ -29,6 +29,8 @@ constexpr std::array<PreviewLevel, 13> kLadder{{{1, 1.0},
 
 // The coarsest level at a quarter of the resolution.
 constexpr int kQuarterLevel = 6;
+// Passes over the whole budget in a row that take the preview coarser than a quarter.
+constexpr int kSlowPassesPastQuarter = 2;
 
 // Relative cost of a preview level: rays times samples per ray.
 double levelCost(const PreviewLevel& l) { return 1.0 / (l.divisor * l.divisor * l.stepFactor); }
@@ -158,9 +160,12 @@ void ProgressiveView::renderPreview(RayCaster& caster, const TransferFunction& t
   // predicted cost fits (skipping rungs that are the same without step growth).
   int next = status_.previewLevel;
   const double target = previewBudgetMs_ > 0.0 ? previewBudgetMs_ : kPreviewShareUp * budgetMs;
-  // Coarser than a quarter of the resolution only when the pass takes more than the whole budget.
-  const bool over =
-      next < kQuarterLevel ? status_.lastPassMs > target : status_.lastPassMs > budgetMs;
+  // Coarser than a quarter of the resolution only when passes take more than the whole budget,
+  // twice running: one slow pass is more often the machine than the view (another process, a
+  // shader built).
+  overWholeBudget_ = status_.lastPassMs > budgetMs ? overWholeBudget_ + 1 : 0;
+  const bool over = next < kQuarterLevel ? status_.lastPassMs > target
+                                         : overWholeBudget_ >= kSlowPassesPastQuarter;
   if (over) {
     while (next + 1 < previewLevelCount()) {
       ++next;

@@ -95,6 +95,7 @@ class ProgressiveView {
   double estimateRowMs_ = 0.0;    ///< pessimistic cost per full-quality row, from the preview
   double previewMs_ = 0.0;        ///< the last preview pass
   int previewRenderedLevel_ = 3;  ///< the level it was rendered at
+  int overWholeBudget_ = 0;       ///< preview passes in a row over the whole budget
   // Cost of each row in the last finished refinement (band time spread over its rows), and the
   // preview time and level it followed: the next refinement of the same size predicts from it.
   std::vector<double> profile_;

@@ -97,6 +97,10 @@ TEST_F(Views, PreviewStaysAtAQuarterWhileItFitsTheBudget) {
   EXPECT_EQ(view.status().previewDivisor, 4);
   EXPECT_DOUBLE_EQ(view.status().previewStep, std::max(settings_.step, 1.0) * 3.0)
       << "the step grew instead";
+  // One pass over the whole budget (a spike: another process, a shader built) keeps the quarter.
+  view.update(*caster_, tf_, settings_, camera_, 64, 48, true, 1e-6);
+  view.update(*caster_, tf_, settings_, camera_, 64, 48, true, 1e6);
+  EXPECT_EQ(view.status().previewDivisor, 4) << "one slow pass";
   // A budget no pass fits: coarser than 1/4 after all.
   for (int i = 0; i < 3; ++i) {
     view.update(*caster_, tf_, settings_, camera_, 64, 48, true, 1e-6);
