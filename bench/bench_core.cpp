@@ -68,7 +68,8 @@ static void BM_GpuFrame256(benchmark::State& state) {
 BENCHMARK(BM_GpuFrame256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Empty-space skipping after a TF edit: the occupancy of a 512^3 volume's 64^3 blocks from a new
-// table (the ranges are the volume's, computed once at load; here random ones of that count).
+// table, and the leaps from it, as RayCaster uploads them (the ranges are the volume's, computed
+// once at load; here random ones of that count).
 static void BM_BlockOccupancy512(benchmark::State& state) {
   BlockRanges ranges;
   ranges.blocks = {64, 64, 64};
@@ -87,10 +88,21 @@ static void BM_BlockOccupancy512(benchmark::State& state) {
   for (auto _ : state) {
     tf.markChanged();
     const BakedTable table = tf.bake(4096, 0.0, 255.0, {0.5, 1.0, true, true}, 0.0, 255.0);
-    benchmark::DoNotOptimize(blockOccupancy(ranges, table));
+    benchmark::DoNotOptimize(blockLeaps(blockOccupancy(ranges, table), ranges.blocks));
   }
 }
 BENCHMARK(BM_BlockOccupancy512)->Unit(benchmark::kMillisecond);
+
+// The leaps' worst case: 64^3 blocks, all empty but one, so every erosion round runs.
+static void BM_BlockLeaps512Sparse(benchmark::State& state) {
+  const std::array<int, 3> blocks{64, 64, 64};
+  std::vector<std::uint8_t> occupancy(64u * 64u * 64u, 0);
+  occupancy[(32u * 64u + 32u) * 64u + 32u] = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(blockLeaps(occupancy, blocks));
+  }
+}
+BENCHMARK(BM_BlockLeaps512Sparse)->Unit(benchmark::kMillisecond);
 
 // The block ranges themselves: one pass over every voxel, on the loading thread.
 static void BM_BlockRanges256(benchmark::State& state) {

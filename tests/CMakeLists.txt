@@ -28,7 +28,8 @@ add_executable(tfs_unit_tests
   unit/test_scene_io.cpp
   unit/test_hostile_input.cpp
   unit/test_bricks.cpp
-  unit/test_preintegration.cpp)
+  unit/test_preintegration.cpp
+  unit/test_empty_space.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace tfs {
@@ -73,6 +74,100 @@ std::vector<std::uint8_t> blockOccupancy(const BlockRanges& ranges, const BakedT
         prefix[static_cast<std::size_t>(i1) + 1] - prefix[static_cast<std::size_t>(i0)] > 0 ? 1 : 0;
   }
   return occ;
+}
+
+namespace {
+// out[i] = a[i] & b[i] & c[i], eight bytes at a time (the build's -O2 does not vectorise these
+// loops, and the leaps must stay within a TF edit's few milliseconds).
+void and3(const std::uint8_t* a, const std::uint8_t* b, const std::uint8_t* c, std::uint8_t* out,
+          std::size_t n) {
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t x = 0;
+    std::uint64_t y = 0;
+    std::uint64_t z = 0;
+    std::memcpy(&x, a + i, 8);
+    std::memcpy(&y, b + i, 8);
+    std::memcpy(&z, c + i, 8);
+    x &= y & z;
+    std::memcpy(out + i, &x, 8);
+  }
+  for (; i < n; ++i) {
+    out[i] = a[i] & b[i] & c[i];
+  }
+}
+
+// The erosion of the set `in` by a 3x3x3 cube (outside the grid counting as set), one axis at a
+// time, into `out`; `tmp` is scratch.
+void erodeByCube(const std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& tmp,
+                 std::vector<std::uint8_t>& out, const std::array<int, 3>& blocks) {
+  const auto nx = static_cast<std::size_t>(blocks[0]);
+  const auto ny = static_cast<std::size_t>(blocks[1]);
+  const auto nz = static_cast<std::size_t>(blocks[2]);
+  // x: within each row.
+  for (std::size_t row = 0; row < ny * nz; ++row) {
+    const std::uint8_t* r = in.data() + row * nx;
+    std::uint8_t* o = tmp.data() + row * nx;
+    if (nx == 1) {
+      o[0] = r[0];
+      continue;
+    }
+    o[0] = r[0] & r[1];
+    and3(r, r + 1, r + 2, o + 1, nx - 2);
+    o[nx - 1] = r[nx - 2] & r[nx - 1];
+  }
+  // y and z: whole rows (planes) against their neighbours.
+  const auto along = [](const std::vector<std::uint8_t>& src, std::vector<std::uint8_t>& dst,
+                        std::size_t stride, std::size_t n, std::size_t outer) {
+    for (std::size_t o = 0; o < outer; ++o) {
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::uint8_t* c = src.data() + (o * n + j) * stride;
+        and3(j > 0 ? c - stride : c, c, j + 1 < n ? c + stride : c,
+             dst.data() + (o * n + j) * stride, stride);
+      }
+    }
+  };
+  along(tmp, out, nx, ny, nz);
+  along(out, tmp, nx * ny, nz, 1);
+  out.swap(tmp);
+}
+}  // namespace
+
+std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
+                                     const std::array<int, 3>& blocks) {
+  // E_1: the empty blocks; E_(r+1), those whose cube of radius r is empty, is E_r eroded by a
+  // 3x3x3 cube. The sets are nested, so an empty block's leap is the number of sets holding it.
+  std::vector<std::uint8_t> set(occupancy.size());
+  for (std::size_t b = 0; b < set.size(); ++b) {
+    set[b] = occupancy[b] != 0 ? 0 : 1;
+  }
+  std::vector<std::uint8_t> leap = set;
+  std::vector<std::uint8_t> tmp(set.size());
+  std::vector<std::uint8_t> next(set.size());
+  for (int r = 1; r < kMaxLeap; ++r) {
+    erodeByCube(set, tmp, next, blocks);
+    set.swap(next);
+    // leap += set, eight bytes at a time: no byte carries (a leap is at most kMaxLeap).
+    std::uint64_t any = 0;
+    std::size_t b = 0;
+    for (; b + 8 <= set.size(); b += 8) {
+      std::uint64_t l = 0;
+      std::uint64_t e = 0;
+      std::memcpy(&l, leap.data() + b, 8);
+      std::memcpy(&e, set.data() + b, 8);
+      l += e;
+      any |= e;
+      std::memcpy(leap.data() + b, &l, 8);
+    }
+    for (; b < set.size(); ++b) {
+      leap[b] = static_cast<std::uint8_t>(leap[b] + set[b]);
+      any |= set[b];
+    }
+    if (any == 0) {
+      break;
+    }
+  }
+  return leap;
 }
 
 }  // namespace tfs

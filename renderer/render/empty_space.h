@@ -28,4 +28,14 @@ BlockRanges computeBlockRanges(const Volume& volume);
 /// one entry for float rounding) has opacity > 0, else 0: skipped blocks composite as the identity.
 std::vector<std::uint8_t> blockOccupancy(const BlockRanges& ranges, const BakedTable& table);
 
+/// The most blocks a leap may cover from its block to each side, plus one.
+constexpr int kMaxLeap = 8;
+
+/// Per block, how far a ray may leap from it: 0 for an occupied block; for an empty one d >= 1,
+/// the chessboard distance to the nearest occupied block capped at kMaxLeap, so that every block
+/// of the cube b - (d - 1) ... b + (d - 1) is empty (outside the grid counts as empty). The
+/// ray then leaves that cube at once instead of block by block.
+std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
+                                     const std::array<int, 3>& blocks);
+
 }  // namespace tfs

@@ -151,7 +151,7 @@ void RayCaster::updateOccupancy(const BakedTable& table) {
   if (!occupancy_) {
     return;
   }
-  const std::vector<std::uint8_t> occ = blockOccupancy(blocks_, table);
+  const std::vector<std::uint8_t> occ = blockLeaps(blockOccupancy(blocks_, table), blocks_.blocks);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage3D(occupancy_.id(), 0, 0, 0, 0, blocks_.blocks[0], blocks_.blocks[1],
                       blocks_.blocks[2], GL_RED_INTEGER, GL_UNSIGNED_BYTE, occ.data());

@@ -149,24 +149,21 @@ class EmptyBlocks {
  public:
   EmptyBlocks(const Volume& volume, const BlockRanges& blocks, const BakedTable& table)
       : blocks_(blocks),
-        occupancy_(blockOccupancy(blocks, table)),
+        leaps_(blockLeaps(blockOccupancy(blocks, table), blocks.blocks)),
         texToBlock_(glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) /
                     double(BlockRanges::kBlock)) {}
-  bool empty(const glm::dvec3& tc) const {
-    const std::array<std::size_t, 3> b = block(tc);
-    const auto nx = static_cast<std::size_t>(blocks_.blocks[0]);
-    const auto ny = static_cast<std::size_t>(blocks_.blocks[1]);
-    return occupancy_[(b[2] * ny + b[1]) * nx + b[0]] == 0;
-  }
-  /// The ray parameter t (world units) at which the ray tc(t) = tcO + tcD·t leaves the block that
-  /// holds tc, as the shader computes it.
+  bool empty(const glm::dvec3& tc) const { return leap(block(tc)) != 0; }
+  /// The ray parameter t (world units) at which the ray tc(t) = tcO + tcD·t leaves the cube of
+  /// empty blocks around the block that holds tc (blockLeaps), as the shader computes it.
   double exit(const glm::dvec3& tc, const glm::dvec3& tcO, const glm::dvec3& tcD) const {
     const std::array<std::size_t, 3> b = block(tc);
+    const double reach = leap(b) - 1.0;
     double t = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
       const double d = tcD[a] == 0.0 ? 1e-30 : tcD[a];
-      const double lo = static_cast<double>(b[static_cast<std::size_t>(a)]) / texToBlock_[a];
-      const double hi = static_cast<double>(b[static_cast<std::size_t>(a)] + 1) / texToBlock_[a];
+      const auto i = static_cast<double>(b[static_cast<std::size_t>(a)]);
+      const double lo = (i - reach) / texToBlock_[a];
+      const double hi = (i + 1.0 + reach) / texToBlock_[a];
       t = std::min(t, std::max((lo - tcO[a]) / d, (hi - tcO[a]) / d));
     }
     return t;
@@ -183,8 +180,14 @@ class EmptyBlocks {
     return b;
   }
 
+  int leap(const std::array<std::size_t, 3>& b) const {
+    const auto nx = static_cast<std::size_t>(blocks_.blocks[0]);
+    const auto ny = static_cast<std::size_t>(blocks_.blocks[1]);
+    return leaps_[(b[2] * ny + b[1]) * nx + b[0]];
+  }
+
   const BlockRanges& blocks_;
-  std::vector<std::uint8_t> occupancy_;
+  std::vector<std::uint8_t> leaps_;
   glm::dvec3 texToBlock_;
 };
 

@@ -57,10 +57,12 @@ uniform vec4 uPhong;         // ambient, diffuse, specular, shininess
 uniform vec3 uVoxel;         // one texel in texture coordinates (for gradients)
 uniform vec3 uGradScale;     // texture-value gradient to data units per world unit
 
-// Empty-space skipping (SKIPPING): one texel per block of voxels, 0 where every sample the block
-// can produce classifies to opacity 0. Skipped samples would composite as the identity (C = Ĉ·0),
-// so the image is the same bit for bit; only with associated colours (off, transparent samples
-// still add colour) and in front-to-back compositing.
+// Empty-space skipping (SKIPPING): one texel per block of voxels, 0 where some sample the block
+// can produce has opacity > 0; else d >= 1, every block of the cube b - (d - 1) ... b + (d - 1)
+// being empty (empty_space.h, blockLeaps): a ray there leaves that cube at once. Skipped samples
+// would composite as the identity (C = Ĉ·0), so the image is the same bit for bit; only with
+// associated colours (off, transparent samples still add colour) and in front-to-back
+// compositing.
 layout(binding = 2) uniform usampler3D uOccupancy;
 uniform vec3 uTexToBlock;    // texture coordinates to block coordinates: block = floor(tc * uTexToBlock)
 
@@ -293,9 +295,10 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
 }
 
 // Empty-space skipping tests the block at a segment's sample (post-classification) or at its front
-// (pre-integrated), and leaps to the first sample at or past the ray's exit from the block, or
-// past the last segment that ends inside it (pre-integrated: a skipped segment must lie wholly in
-// the empty block). k itself when none may be skipped.
+// (pre-integrated), and leaps to the first sample at or past the ray's exit from the cube of empty
+// blocks around it, or past the last segment that ends inside it (pre-integrated: a skipped
+// segment must lie wholly in empty blocks; their value ranges overlap, one voxel of apron, so
+// the values between its two ends all classify to 0). k itself when none may be skipped.
 float skipOffset(float offset) {
 #if PREINTEGRATED
   return 0.0;
@@ -326,10 +329,12 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
 #if SKIPPING
   vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
   ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), textureSize(uOccupancy, 0) - 1);
-  if (texelFetch(uOccupancy, b, 0).r == 0u) {
-    // Leave the block: the first sample at or past the ray's exit from it.
-    vec3 ta = (vec3(b) / uTexToBlock - tcO) / safeD;
-    vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
+  uint leap = texelFetch(uOccupancy, b, 0).r;
+  if (leap != 0u) {
+    // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
+    vec3 reach = vec3(float(leap) - 1.0);
+    vec3 ta = ((vec3(b) - reach) / uTexToBlock - tcO) / safeD;
+    vec3 tb = ((vec3(b + 1) + reach) / uTexToBlock - tcO) / safeD;
     vec3 tx = max(ta, tb);
     float tExit = min(min(tx.x, tx.y), tx.z);
     int next = skipTo(k, tExit, t0, offset, n);
@@ -457,10 +462,12 @@ void main() {
 #if SKIPPING
     vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
     ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), lastBlock);
-    if (texelFetch(uOccupancy, b, 0).r == 0u) {
-      // Leave the block: the first sample at or past the ray's exit from it.
-      vec3 ta = (vec3(b) / uTexToBlock - tcO) / safeD;
-      vec3 tb = (vec3(b + 1) / uTexToBlock - tcO) / safeD;
+    uint leap = texelFetch(uOccupancy, b, 0).r;
+    if (leap != 0u) {
+      // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
+      vec3 reach = vec3(float(leap) - 1.0);
+      vec3 ta = ((vec3(b) - reach) / uTexToBlock - tcO) / safeD;
+      vec3 tb = ((vec3(b + 1) + reach) / uTexToBlock - tcO) / safeD;
       vec3 tx = max(ta, tb);
       float tExit = min(min(tx.x, tx.y), tx.z);
       int next = skipTo(k, tExit, t0, offset, n);
