@@ -93,6 +93,36 @@ static void BM_BlockOccupancy512(benchmark::State& state) {
 }
 BENCHMARK(BM_BlockOccupancy512)->Unit(benchmark::kMillisecond);
 
+// A colour edit after that: the table baked anew, the same entries visible, so LeapCache keeps
+// the leaps (what RayCaster and the ray probe do per TF change).
+static void BM_LeapCacheColourEdit512(benchmark::State& state) {
+  BlockRanges ranges;
+  ranges.blocks = {64, 64, 64};
+  ranges.id = 1;  // stands for computeBlockRanges's own
+  const std::size_t n = 64u * 64u * 64u;
+  ranges.min.resize(n);
+  ranges.max.resize(n);
+  std::uint32_t h = 12345;
+  for (std::size_t i = 0; i < n; ++i) {
+    h = h * 1664525u + 1013904223u;
+    const float lo = static_cast<float>(h >> 24);
+    ranges.min[i] = lo;
+    ranges.max[i] = std::min(255.0f, lo + static_cast<float>((h >> 16) & 31u));
+  }
+  TransferFunction tf = TransferFunction::defaultRamp(0.0, 255.0);
+  tf.opacity = {{0.0, 0.0}, {100.0, 0.0}, {128.0, 0.5}, {150.0, 0.0}, {255.0, 0.0}};
+  LeapCache cache;
+  double g = 0.0;
+  for (auto _ : state) {
+    g = g < 0.5 ? 0.9 : 0.1;
+    tf.color = {{0.0, {1.0, g, 0.0}}, {255.0, {0.0, g, 1.0}}};
+    tf.markChanged();
+    const BakedTable table = tf.bake(4096, 0.0, 255.0, {0.5, 1.0, true, true}, 0.0, 255.0);
+    benchmark::DoNotOptimize(cache.leaps(ranges, table));
+  }
+}
+BENCHMARK(BM_LeapCacheColourEdit512)->Unit(benchmark::kMillisecond);
+
 // The leaps' worst case: 64^3 blocks, all empty but one, so every erosion round runs.
 static void BM_BlockLeaps512Sparse(benchmark::State& state) {
   const std::array<int, 3> blocks{64, 64, 64};

@@ -2,6 +2,7 @@
 #include "renderer/render/empty_space.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -11,6 +12,8 @@ namespace tfs {
 BlockRanges computeBlockRanges(const Volume& volume) {
   constexpr int kBlock = BlockRanges::kBlock;
   BlockRanges r;
+  static std::atomic<std::uint64_t> lastId{0};
+  r.id = ++lastId;
   for (std::size_t a = 0; a < 3; ++a) {
     r.blocks[a] = (volume.dims[a] + kBlock - 1) / kBlock;
   }
@@ -168,6 +171,29 @@ std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
     }
   }
   return leap;
+}
+
+const std::vector<std::uint8_t>& LeapCache::leaps(const BlockRanges& ranges,
+                                                  const BakedTable& table, bool* rebuilt) {
+  std::vector<std::uint8_t> visible(static_cast<std::size_t>(std::max(table.size, 0)));
+  for (std::size_t i = 0; i < visible.size(); ++i) {
+    visible[i] = table.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+  }
+  const bool same = valid_ && ranges.id != 0 && ranges.id == rangesId_ && table.size == size_ &&
+                    table.lo == lo_ && table.hi == hi_ && visible == visible_;
+  if (!same) {
+    leaps_ = blockLeaps(blockOccupancy(ranges, table), ranges.blocks);
+    valid_ = true;
+    rangesId_ = ranges.id;
+    size_ = table.size;
+    lo_ = table.lo;
+    hi_ = table.hi;
+    visible_ = std::move(visible);
+  }
+  if (rebuilt != nullptr) {
+    *rebuilt = !same;
+  }
+  return leaps_;
 }
 
 }  // namespace tfs

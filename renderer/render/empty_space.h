@@ -17,6 +17,10 @@ struct BlockRanges {
   std::array<int, 3> blocks{0, 0, 0};
   std::vector<float> min;  ///< per block, x fastest: the smallest data value a sample can see
   std::vector<float> max;
+  /// Who these ranges are, for caches (LeapCache): computeBlockRanges gives each result an id of
+  /// its own, copies keep it. 0 (ranges filled in by hand): never cached. Whoever changes the
+  /// ranges after computing them sets it to 0.
+  std::uint64_t id = 0;
   bool empty() const { return min.empty(); }
 };
 
@@ -37,5 +41,29 @@ constexpr int kMaxLeap = 8;
 /// ray then leaves that cube at once instead of block by block.
 std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
                                      const std::array<int, 3>& blocks);
+
+/// blockLeaps(blockOccupancy(ranges, table), ranges.blocks), kept while what it depends on stays
+/// the same: the ranges (BlockRanges::id), the table's size and domain, and which of its entries
+/// have opacity > 0. A colour edit, or an opacity edit that leaves the same entries visible, then
+/// costs a comparison of the table's entries instead of a pass over every block (2.3 ms for a
+/// 512^3 volume; bench BM_LeapCacheColourEdit512).
+class LeapCache {
+ public:
+  /// The leaps for `ranges` and `table`; `*rebuilt` (when given) says whether they were computed
+  /// anew, so that a caller holding a copy (a GL texture) knows to refresh it.
+  const std::vector<std::uint8_t>& leaps(const BlockRanges& ranges, const BakedTable& table,
+                                         bool* rebuilt = nullptr);
+  /// Forget the leaps: the next call computes them.
+  void clear() { valid_ = false; }
+
+ private:
+  bool valid_ = false;
+  std::uint64_t rangesId_ = 0;
+  int size_ = 0;
+  double lo_ = 0.0;
+  double hi_ = 0.0;
+  std::vector<std::uint8_t> visible_;  ///< per table entry: opacity > 0
+  std::vector<std::uint8_t> leaps_;
+};
 
 }  // namespace tfs

@@ -141,6 +141,7 @@ GLuint RayCaster::program(std::uint32_t key) {
 
 void RayCaster::createOccupancyTexture() {
   occupancy_ = gl::createTexture(GL_TEXTURE_3D);
+  leapCache_.clear();  // a new texture to fill
   glTextureStorage3D(occupancy_.id(), 1, GL_R8UI, blocks_.blocks[0], blocks_.blocks[1],
                      blocks_.blocks[2]);
   glTextureParameteri(occupancy_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -151,7 +152,11 @@ void RayCaster::updateOccupancy(const BakedTable& table) {
   if (!occupancy_) {
     return;
   }
-  const std::vector<std::uint8_t> occ = blockLeaps(blockOccupancy(blocks_, table), blocks_.blocks);
+  bool rebuilt = false;
+  const std::vector<std::uint8_t>& occ = leapCache_.leaps(blocks_, table, &rebuilt);
+  if (!rebuilt) {
+    return;  // a colour edit: the same entries visible, the same leaps
+  }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage3D(occupancy_.id(), 0, 0, 0, 0, blocks_.blocks[0], blocks_.blocks[1],
                       blocks_.blocks[2], GL_RED_INTEGER, GL_UNSIGNED_BYTE, occ.data());

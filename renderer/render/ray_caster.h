@@ -156,6 +156,7 @@ class RayCaster {
   std::uint64_t preUses_ = 0;
   gl::Buffer counter_;
   gl::Texture occupancy_;
+  LeapCache leapCache_;  ///< what occupancy_ holds
 
   // Empty-space skipping: the value range per block, and the occupancy derived from them and the
   // current table.

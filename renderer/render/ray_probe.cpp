@@ -149,7 +149,7 @@ class EmptyBlocks {
  public:
   EmptyBlocks(const Volume& volume, const BlockRanges& blocks, const BakedTable& table)
       : blocks_(blocks),
-        leaps_(blockLeaps(blockOccupancy(blocks, table), blocks.blocks)),
+        leaps_(leapsFor(blocks, table)),
         texToBlock_(glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) /
                     double(BlockRanges::kBlock)) {}
   bool empty(const glm::dvec3& tc) const { return leap(block(tc)) != 0; }
@@ -186,8 +186,16 @@ class EmptyBlocks {
     return leaps_[(b[2] * ny + b[1]) * nx + b[0]];
   }
 
+  // The leaps as the caster uploads them, kept between probes (a probe per frame while the
+  // pointer moves over the view) until the ranges or the table's visible entries change.
+  static const std::vector<std::uint8_t>& leapsFor(const BlockRanges& blocks,
+                                                   const BakedTable& table) {
+    thread_local LeapCache cache;
+    return cache.leaps(blocks, table);
+  }
+
   const BlockRanges& blocks_;
-  std::vector<std::uint8_t> leaps_;
+  const std::vector<std::uint8_t>& leaps_;
   glm::dvec3 texToBlock_;
 };
 

@@ -292,6 +292,36 @@ TEST_F(Marschner, OpacityCorrectionMakesTheImageIndependentOfTheStep) {
   EXPECT_LT(rmseOn * 10.0, rmseOff);
 }
 
+TEST_F(Marschner, SkippingFollowsTfEditsThatKeepOrChangeTheVisibleEntries) {
+  // The caster keeps its leaps while an edit leaves the same table entries visible (a colour
+  // edit) and rebuilds them when it does not. Stale leaps would jump over samples an opacity edit
+  // made visible: each image must equal the one without skipping, rendered after the same edit.
+  TransferFunction tf = TransferFunction::defaultRamp(0.0, 255.0);
+  tf.color = {{0.0, {1.0, 0.5, 0.2}}, {255.0, {1.0, 0.5, 0.2}}};
+  tf.opacity = {{0.0, 0.0}, {150.0, 0.0}, {160.0, 0.8}, {170.0, 0.0}, {255.0, 0.0}};
+  tf.markChanged();
+  RenderSettings on;
+  RenderSettings off = on;
+  off.emptySpaceSkipping = false;
+  const auto check = [&](const char* what) {
+    Image a = render(ml(), tf, on, view(), 48, 48);
+    const Image b = render(ml(), tf, off, view(), 48, 48);
+    EXPECT_EQ(maxAbsDiff(a, b), 0.0) << what;
+    EXPECT_GT(a.stats.samplesSkipped, 0u) << what;
+    return a;
+  };
+  const Image first = check("the narrow band");
+  tf.color = {{0.0, {0.1, 0.3, 1.0}}, {255.0, {0.1, 0.3, 1.0}}};
+  tf.markChanged();
+  const Image recoloured = check("after a colour edit");
+  EXPECT_GT(maxAbsDiff(first, recoloured), 0.1) << "the colour edit shows";
+  EXPECT_EQ(first.stats.samplesSkipped, recoloured.stats.samplesSkipped);
+  tf.opacity = {{0.0, 0.0}, {130.0, 0.0}, {160.0, 0.8}, {190.0, 0.0}, {255.0, 0.0}};
+  tf.markChanged();
+  const Image widened = check("after widening the band");
+  EXPECT_LT(widened.stats.samplesSkipped, first.stats.samplesSkipped) << "fewer blocks empty";
+}
+
 TEST_F(Marschner, EmptySpaceSkippingGivesTheSameImageWithFewerSamples) {
   // The band TF leaves most of the volume transparent: skipping must not change a single pixel.
   struct Case {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "gl_test_support.h"
 #include "renderer/render/ray_probe.h"
@@ -47,17 +49,29 @@ TransferFunction sphereTf() {
   return tf;
 }
 
+/// The volumes, TFs and oblique camera the probe's pixels are checked against the GPU's with.
+struct ProbeScenes {
+  Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
+  Volume sphere = makeSynthetic("synthetic:sphere:20");
+  Camera cam = [] {
+    Camera c;
+    c.azimuth = 35;
+    c.elevation = -20;
+    c.zoom = 1.2;
+    return c;
+  }();
+  /// Each volume with its TF.
+  std::vector<std::pair<const Volume*, TransferFunction>> cases() const {
+    return {{&ml, marschnerLobbBand()}, {&sphere, sphereTf()}};
+  }
+};
+
 }  // namespace
 
 TEST_F(RayProbe, FinalPixelIsTheRenderedPixelInEveryOrderAndSwitch) {
-  const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
-  const Volume sphere = makeSynthetic("synthetic:sphere:20");
-  Camera cam;
-  cam.azimuth = 35;
-  cam.elevation = -20;
-  cam.zoom = 1.2;
-  for (const Volume* v : {&ml, &sphere}) {
-    const TransferFunction tf = v == &ml ? marschnerLobbBand() : sphereTf();
+  const ProbeScenes scenes;
+  const Camera& cam = scenes.cam;
+  for (const auto& [v, tf] : scenes.cases()) {
     int terminated = 0;
     for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
       for (bool ert : {false, true}) {
@@ -190,14 +204,9 @@ TEST_F(RayProbe, SkippedSamplesAreTransparentAndLeapsChangeNothing) {
 // through the same 2D table, skipping by segment), so its pixel is the GPU's in every order and
 // with shading, skipping and termination; its skips add up to the caster's.
 TEST_F(RayProbe, PreIntegratedSegmentsAreTheGpuPixels) {
-  const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
-  const Volume sphere = makeSynthetic("synthetic:sphere:20");
-  Camera cam;
-  cam.azimuth = 35;
-  cam.elevation = -20;
-  cam.zoom = 1.2;
-  for (const Volume* v : {&ml, &sphere}) {
-    const TransferFunction tf = v == &ml ? marschnerLobbBand() : sphereTf();
+  const ProbeScenes scenes;
+  const Camera& cam = scenes.cam;
+  for (const auto& [v, tf] : scenes.cases()) {
     for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
       for (const double step : {0.7, 2.0}) {
         {
@@ -223,14 +232,14 @@ TEST_F(RayProbe, PreIntegratedSegmentsAreTheGpuPixels) {
   s.step = 2.0;
   s.earlyTermination = false;
   const TransferFunction band = marschnerLobbBand();  // one TF version: the probe keeps its table
-  const Image gpu = render(ml, band, s, cam, 20, 20);
+  const Image gpu = render(scenes.ml, band, s, cam, 20, 20);
   std::uint64_t taken = 0;
   std::uint64_t skipped = 0;
   for (int j = 0; j < 20; ++j) {
     for (int i = 0; i < 20; ++i) {
       ProbeRequest req{20, 20, i, j};
       req.integralStep = 0.0;
-      const ProbeResult p = probeRay(ml, band, s, cam, req, caster_->blocks());
+      const ProbeResult p = probeRay(scenes.ml, band, s, cam, req, caster_->blocks());
       for (const ProbeSample& x : p.samples) {
         (x.fate == SampleFate::Skipped ? skipped : taken) += 1;
       }
