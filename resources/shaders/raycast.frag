@@ -299,6 +299,25 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
 // blocks around it, or past the last segment that ends inside it (pre-integrated: a skipped
 // segment must lie wholly in empty blocks; their value ranges overlap, one voxel of apron, so
 // the values between its two ends all classify to 0). k itself when none may be skipped.
+// Per ray, set by main: the direction's sign per axis, 1 / direction (texture coordinates per
+// world unit; components of 0 made 1e-30, as 0 would make 0/0 at block faces), the size of a
+// block in texture coordinates and 1 / step. Multiplications where there were divisions: a leap
+// is a dozen divisions fewer, and rounding moves an exit by far less than the one voxel of apron
+// by which every block's value range overlaps its neighbours'.
+vec3 gDirSign = vec3(1.0);
+vec3 gInvD = vec3(0.0);
+vec3 gBlockSize = vec3(0.0);
+float gInvDt = 0.0;
+
+// The ray parameter at which the ray tc(t) = tcO + tcD·t leaves the cube of blocks
+// b - (leap - 1) ... b + (leap - 1): per axis the face ahead, b + leap going up, b - (leap - 1)
+// going down.
+float emptyCubeExit(ivec3 b, uint leap, vec3 tcO) {
+  vec3 face = vec3(b) + 0.5 + gDirSign * (float(leap) - 0.5);
+  vec3 tx = (face * gBlockSize - tcO) * gInvD;
+  return min(min(tx.x, tx.y), tx.z);
+}
+
 float skipOffset(float offset) {
 #if PREINTEGRATED
   return 0.0;
@@ -309,20 +328,20 @@ float skipOffset(float offset) {
 
 int skipTo(int k, float tExit, float t0, float offset, int n) {
 #if PREINTEGRATED
-  int next = min(int(floor((tExit - t0) / uDt)), n - 1);
+  int next = min(int(floor((tExit - t0) * gInvDt)), n - 1);
   if (next > k) {
     gHaveBoundary = false;  // the next segment's front is fetched again
   }
   return max(next, k);
 #else
-  return min(max(k + 1, int(ceil((tExit - t0) / uDt - offset))), n - 1);
+  return min(max(k + 1, int(ceil((tExit - t0) * gInvDt - offset))), n - 1);
 #endif
 }
 
 // One front-to-back step at segment k (< n - 1): skip an empty block, or composite the segment
 // and check early termination.
 void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, int n, float t0,
-             float offset, vec3 tcO, vec3 tcD, vec3 safeD, vec3 rd, inout vec3 C, inout float A) {
+             float offset, vec3 tcO, vec3 tcD, vec3 rd, inout vec3 C, inout float A) {
   if (k >= n - 1 || done) {
     return;
   }
@@ -332,12 +351,7 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
   uint leap = texelFetch(uOccupancy, b, 0).r;
   if (leap != 0u) {
     // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
-    vec3 reach = vec3(float(leap) - 1.0);
-    vec3 ta = ((vec3(b) - reach) / uTexToBlock - tcO) / safeD;
-    vec3 tb = ((vec3(b + 1) + reach) / uTexToBlock - tcO) / safeD;
-    vec3 tx = max(ta, tb);
-    float tExit = min(min(tx.x, tx.y), tx.z);
-    int next = skipTo(k, tExit, t0, offset, n);
+    int next = skipTo(k, emptyCubeExit(b, leap, tcO), t0, offset, n);
     if (next > k) {
       skipped += next - k;
       k = next;
@@ -352,7 +366,7 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
   done = A >= uErtThreshold;
 #endif
 }
-#define FTB_STEP ftbStep(k, done, taken, skipped, n, t0, offset, tcO, tcD, safeD, rd, C, A);
+#define FTB_STEP ftbStep(k, done, taken, skipped, n, t0, offset, tcO, tcD, rd, C, A);
 // Sample k + u of a maximum intensity projection, and segment k - u of a back-to-front ray.
 #define MIP_STEP(u)                                                   \
   if (k + u < n) {                                                    \
@@ -438,14 +452,14 @@ void main() {
     BTF_STEP(0) BTF_STEP(1) BTF_STEP(2) BTF_STEP(3) BTF_STEP(4) BTF_STEP(5) BTF_STEP(6) BTF_STEP(7)
   }
 #else
+#if SKIPPING
+  gDirSign = mix(vec3(-1.0), vec3(1.0), greaterThanEqual(tcD, vec3(0.0)));
+  gInvD = 1.0 / mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
+  gBlockSize = 1.0 / uTexToBlock;
+  gInvDt = 1.0 / uDt;
+#endif
 #if LONG_RAYS
   bool done = false;
-#if SKIPPING
-  // Ray direction components of 0 would make 0/0 at block faces.
-  vec3 safeD = mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
-#else
-  vec3 safeD = tcD;
-#endif
   int k = 0;
   while (k < n - 1 && !done) {
     // kUnroll steps written out: a loop here would count against the driver's limit.
@@ -454,8 +468,6 @@ void main() {
 #else
   bool done = false;
 #if SKIPPING
-  // Ray direction components of 0 would make 0/0 at block faces.
-  vec3 safeD = mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
   ivec3 lastBlock = textureSize(uOccupancy, 0) - 1;
 #endif
   for (int k = 0; k < n - 1;) {
@@ -465,12 +477,7 @@ void main() {
     uint leap = texelFetch(uOccupancy, b, 0).r;
     if (leap != 0u) {
       // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
-      vec3 reach = vec3(float(leap) - 1.0);
-      vec3 ta = ((vec3(b) - reach) / uTexToBlock - tcO) / safeD;
-      vec3 tb = ((vec3(b + 1) + reach) / uTexToBlock - tcO) / safeD;
-      vec3 tx = max(ta, tb);
-      float tExit = min(min(tx.x, tx.y), tx.z);
-      int next = skipTo(k, tExit, t0, offset, n);
+      int next = skipTo(k, emptyCubeExit(b, leap, tcO), t0, offset, n);
       if (next > k) {
         skipped += next - k;
         k = next;
