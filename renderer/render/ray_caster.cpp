@@ -139,13 +139,16 @@ GLuint RayCaster::program(std::uint32_t key) {
   return id;
 }
 
-void RayCaster::createOccupancyTexture() {
-  occupancy_ = gl::createTexture(GL_TEXTURE_3D);
-  leapCache_.clear();  // a new texture to fill
-  glTextureStorage3D(occupancy_.id(), 1, GL_R8UI, blocks_.blocks[0], blocks_.blocks[1],
-                     blocks_.blocks[2]);
-  glTextureParameteri(occupancy_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTextureParameteri(occupancy_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+void RayCaster::createOccupancyBuffer() {
+  // One byte per block, x fastest, in 32-bit words (the shader reads words and shifts).
+  const auto count = static_cast<std::size_t>(blocks_.blocks[0]) *
+                     static_cast<std::size_t>(blocks_.blocks[1]) *
+                     static_cast<std::size_t>(blocks_.blocks[2]);
+  occupancyBytes_ = std::max<std::size_t>((count + 3) / 4 * 4, 4);
+  occupancy_ = gl::createBuffer();
+  glNamedBufferStorage(occupancy_.id(), static_cast<GLsizeiptr>(occupancyBytes_), nullptr,
+                       GL_DYNAMIC_STORAGE_BIT);
+  leapCache_.clear();  // a new buffer to fill
 }
 
 void RayCaster::updateOccupancy(const BakedTable& table) {
@@ -157,9 +160,8 @@ void RayCaster::updateOccupancy(const BakedTable& table) {
   if (!rebuilt) {
     return;  // a colour edit: the same entries visible, the same leaps
   }
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage3D(occupancy_.id(), 0, 0, 0, 0, blocks_.blocks[0], blocks_.blocks[1],
-                      blocks_.blocks[2], GL_RED_INTEGER, GL_UNSIGNED_BYTE, occ.data());
+  glNamedBufferSubData(occupancy_.id(), 0,
+                       static_cast<GLsizeiptr>(std::min(occ.size(), occupancyBytes_)), occ.data());
 }
 
 RayCaster::RayCaster()
@@ -398,7 +400,7 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   layout_ = texture.layout;
   volumeBytes_ = texture.bytes;
   blocks_ = blocks.empty() ? computeBlockRanges(volume) : std::move(blocks);
-  createOccupancyTexture();
+  createOccupancyBuffer();
   extent_ = volume.extent();
   boxToDisplay_ = volume.boxToDisplay();
   dims_ = volume.dims;
@@ -497,6 +499,16 @@ RenderStats RayCaster::readCounters() const {
   stats.samplesSkipped = (static_cast<std::uint64_t>(counts[4]) << 32) | counts[3];
   stats.raysTerminated = counts[5];
   return stats;
+}
+
+void RayCaster::bindOccupancy(GLuint program) const {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, occupancy_.id());
+  const glm::vec3 texToBlock =
+      glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(BlockRanges::kBlock);
+  glUniform3f(glGetUniformLocation(program, "uTexToBlock"), texToBlock.x, texToBlock.y,
+              texToBlock.z);
+  glUniform3i(glGetUniformLocation(program, "uBlocks"), blocks_.blocks[0], blocks_.blocks[1],
+              blocks_.blocks[2]);
 }
 
 void RayCaster::bindBricks(GLuint program) const {
@@ -611,9 +623,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   if ((key & kPreIntegrated) != 0u) {
     glBindTextureUnit(11, preTables_[preActive_].texture.id());
   }
-  glBindTextureUnit(2, occupancy_.id());
-  set3("uTexToBlock",
-       glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(BlockRanges::kBlock));
+  bindOccupancy(p);
   bindBricks(p);
   glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);

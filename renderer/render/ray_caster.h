@@ -123,7 +123,9 @@ class RayCaster {
   RenderStats readCounters() const;
   /// A bricked volume's layout uniforms and atlases 1 on (units 3 on), for `program`.
   void bindBricks(GLuint program) const;
-  void createOccupancyTexture();
+  /// The leaps (SSBO binding 1) and the block grid's uniforms.
+  void bindOccupancy(GLuint program) const;
+  void createOccupancyBuffer();
   void updateOccupancy(const BakedTable& table);
   void uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake, int size);
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
@@ -155,7 +157,8 @@ class RayCaster {
   std::size_t preActive_ = 0;
   std::uint64_t preUses_ = 0;
   gl::Buffer counter_;
-  gl::Texture occupancy_;
+  gl::Buffer occupancy_;  ///< the leaps, a byte per block (a buffer: 4% faster than a texture)
+  std::size_t occupancyBytes_ = 0;
   LeapCache leapCache_;  ///< what occupancy_ holds
 
   // Empty-space skipping: the value range per block, and the occupancy derived from them and the

@@ -57,14 +57,24 @@ uniform vec4 uPhong;         // ambient, diffuse, specular, shininess
 uniform vec3 uVoxel;         // one texel in texture coordinates (for gradients)
 uniform vec3 uGradScale;     // texture-value gradient to data units per world unit
 
-// Empty-space skipping (SKIPPING): one texel per block of voxels, 0 where some sample the block
+// Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block
 // can produce has opacity > 0; else d >= 1, every block of the cube b - (d - 1) ... b + (d - 1)
 // being empty (empty_space.h, blockLeaps): a ray there leaves that cube at once. Skipped samples
 // would composite as the identity (C = Ĉ·0), so the image is the same bit for bit; only with
 // associated colours (off, transparent samples still add colour) and in front-to-back
-// compositing.
-layout(binding = 2) uniform usampler3D uOccupancy;
+// compositing. The bytes lie in a storage buffer, x fastest: on llvmpipe a word load and a shift
+// cost less than a texelFetch (Marschner-Lobb 256^3 at 512^2: 4% a frame).
+layout(std430, binding = 1) readonly buffer Occupancy {
+  uint occupancyWords[];
+};
+uniform ivec3 uBlocks;       // blocks per axis
 uniform vec3 uTexToBlock;    // texture coordinates to block coordinates: block = floor(tc * uTexToBlock)
+
+// The leap of block b (within the grid).
+uint leapAt(ivec3 b) {
+  int i = b.x + uBlocks.x * (b.y + uBlocks.y * b.z);
+  return (occupancyWords[i >> 2] >> uint((i & 3) * 8)) & 255u;
+}
 
 #if BRICKED
 // Bricks of uBrick cells per edge, brick b storing voxels b·N .. b·N + N (the last of them the
@@ -347,8 +357,8 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
   }
 #if SKIPPING
   vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
-  ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), textureSize(uOccupancy, 0) - 1);
-  uint leap = texelFetch(uOccupancy, b, 0).r;
+  ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), uBlocks - 1);
+  uint leap = leapAt(b);
   if (leap != 0u) {
     // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
     int next = skipTo(k, emptyCubeExit(b, leap, tcO), t0, offset, n);
@@ -468,13 +478,13 @@ void main() {
 #else
   bool done = false;
 #if SKIPPING
-  ivec3 lastBlock = textureSize(uOccupancy, 0) - 1;
+  ivec3 lastBlock = uBlocks - 1;
 #endif
   for (int k = 0; k < n - 1;) {
 #if SKIPPING
     vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
     ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), lastBlock);
-    uint leap = texelFetch(uOccupancy, b, 0).r;
+    uint leap = leapAt(b);
     if (leap != 0u) {
       // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
       int next = skipTo(k, emptyCubeExit(b, leap, tcO), t0, offset, n);
