@@ -67,12 +67,12 @@ static void BM_GpuFrame256(benchmark::State& state) {
 }
 BENCHMARK(BM_GpuFrame256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Empty-space skipping after a TF edit: the occupancy of a 512^3 volume's 64^3 blocks from a new
-// table, and the leaps from it, as RayCaster uploads them (the ranges are the volume's, computed
-// once at load; here random ones of that count).
-static void BM_BlockOccupancy512(benchmark::State& state) {
+// The value ranges of a 512^3 volume's 64^3 blocks, random ones of 0..255 data, with an id as
+// computeBlockRanges gives.
+static BlockRanges randomRanges512() {
   BlockRanges ranges;
   ranges.blocks = {64, 64, 64};
+  ranges.id = 1;
   const std::size_t n = 64u * 64u * 64u;
   ranges.min.resize(n);
   ranges.max.resize(n);
@@ -83,6 +83,14 @@ static void BM_BlockOccupancy512(benchmark::State& state) {
     ranges.min[i] = lo;
     ranges.max[i] = std::min(255.0f, lo + static_cast<float>((h >> 16) & 31u));
   }
+  return ranges;
+}
+
+// Empty-space skipping after a TF edit: the occupancy of a 512^3 volume's 64^3 blocks from a new
+// table, and the leaps from it, as RayCaster uploads them (the ranges are the volume's, computed
+// once at load; here random ones of that count).
+static void BM_BlockOccupancy512(benchmark::State& state) {
+  const BlockRanges ranges = randomRanges512();
   TransferFunction tf = TransferFunction::defaultRamp(0.0, 255.0);
   tf.opacity = {{0.0, 0.0}, {100.0, 0.0}, {128.0, 0.5}, {150.0, 0.0}, {255.0, 0.0}};
   for (auto _ : state) {
@@ -96,19 +104,7 @@ BENCHMARK(BM_BlockOccupancy512)->Unit(benchmark::kMillisecond);
 // A colour edit after that: the table baked anew, the same entries visible, so LeapCache keeps
 // the leaps (what RayCaster and the ray probe do per TF change).
 static void BM_LeapCacheColourEdit512(benchmark::State& state) {
-  BlockRanges ranges;
-  ranges.blocks = {64, 64, 64};
-  ranges.id = 1;  // stands for computeBlockRanges's own
-  const std::size_t n = 64u * 64u * 64u;
-  ranges.min.resize(n);
-  ranges.max.resize(n);
-  std::uint32_t h = 12345;
-  for (std::size_t i = 0; i < n; ++i) {
-    h = h * 1664525u + 1013904223u;
-    const float lo = static_cast<float>(h >> 24);
-    ranges.min[i] = lo;
-    ranges.max[i] = std::min(255.0f, lo + static_cast<float>((h >> 16) & 31u));
-  }
+  const BlockRanges ranges = randomRanges512();
   TransferFunction tf = TransferFunction::defaultRamp(0.0, 255.0);
   tf.opacity = {{0.0, 0.0}, {100.0, 0.0}, {128.0, 0.5}, {150.0, 0.0}, {255.0, 0.0}};
   LeapCache cache;
