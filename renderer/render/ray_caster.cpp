@@ -144,10 +144,10 @@ void RayCaster::createOccupancyBuffer() {
   const auto count = static_cast<std::size_t>(blocks_.blocks[0]) *
                      static_cast<std::size_t>(blocks_.blocks[1]) *
                      static_cast<std::size_t>(blocks_.blocks[2]);
-  occupancyBytes_ = std::max<std::size_t>((count + 3) / 4 * 4, 4);
   occupancy_ = gl::createBuffer();
-  glNamedBufferStorage(occupancy_.id(), static_cast<GLsizeiptr>(occupancyBytes_), nullptr,
-                       GL_DYNAMIC_STORAGE_BIT);
+  glNamedBufferStorage(occupancy_.id(),
+                       static_cast<GLsizeiptr>(std::max<std::size_t>((count + 3) / 4 * 4, 4)),
+                       nullptr, GL_DYNAMIC_STORAGE_BIT);
   leapCache_.clear();  // a new buffer to fill
 }
 
@@ -160,8 +160,7 @@ void RayCaster::updateOccupancy(const BakedTable& table) {
   if (!rebuilt) {
     return;  // a colour edit: the same entries visible, the same leaps
   }
-  glNamedBufferSubData(occupancy_.id(), 0,
-                       static_cast<GLsizeiptr>(std::min(occ.size(), occupancyBytes_)), occ.data());
+  glNamedBufferSubData(occupancy_.id(), 0, static_cast<GLsizeiptr>(occ.size()), occ.data());
 }
 
 RayCaster::RayCaster()

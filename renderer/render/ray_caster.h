@@ -158,8 +158,7 @@ class RayCaster {
   std::uint64_t preUses_ = 0;
   gl::Buffer counter_;
   gl::Buffer occupancy_;  ///< the leaps, a byte per block (a buffer: 4% faster than a texture)
-  std::size_t occupancyBytes_ = 0;
-  LeapCache leapCache_;  ///< what occupancy_ holds
+  LeapCache leapCache_;   ///< what occupancy_ holds
 
   // Empty-space skipping: the value range per block, and the occupancy derived from them and the
   // current table.

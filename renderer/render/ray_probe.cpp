@@ -154,7 +154,8 @@ class EmptyBlocks {
                     double(BlockRanges::kBlock)) {}
   bool empty(const glm::dvec3& tc) const { return leap(block(tc)) != 0; }
   /// The ray parameter t (world units) at which the ray tc(t) = tcO + tcD·t leaves the cube of
-  /// empty blocks around the block that holds tc (blockLeaps), as the shader computes it.
+  /// empty blocks around the block that holds tc (blockLeaps): the exit the shader computes (it
+  /// takes the face ahead and multiplies by reciprocals in float; here both faces, in double).
   double exit(const glm::dvec3& tc, const glm::dvec3& tcO, const glm::dvec3& tcD) const {
     const std::array<std::size_t, 3> b = block(tc);
     const double reach = leap(b) - 1.0;

@@ -304,11 +304,6 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
 #endif
 }
 
-// Empty-space skipping tests the block at a segment's sample (post-classification) or at its front
-// (pre-integrated), and leaps to the first sample at or past the ray's exit from the cube of empty
-// blocks around it, or past the last segment that ends inside it (pre-integrated: a skipped
-// segment must lie wholly in empty blocks; their value ranges overlap, one voxel of apron, so
-// the values between its two ends all classify to 0). k itself when none may be skipped.
 // Per ray, set by main: the direction's sign per axis, 1 / direction (texture coordinates per
 // world unit; components of 0 made 1e-30, as 0 would make 0/0 at block faces), the size of a
 // block in texture coordinates and 1 / step. Multiplications where there were divisions: a leap
@@ -328,6 +323,11 @@ float emptyCubeExit(ivec3 b, uint leap, vec3 tcO) {
   return min(min(tx.x, tx.y), tx.z);
 }
 
+// Empty-space skipping tests the block at a segment's sample (post-classification) or at its front
+// (pre-integrated), and leaps to the first sample at or past the ray's exit from the cube of empty
+// blocks around it, or past the last segment that ends inside it (pre-integrated: a skipped
+// segment must lie wholly in empty blocks; their value ranges overlap, one voxel of apron, so
+// the values between its two ends all classify to 0). k itself when none may be skipped.
 float skipOffset(float offset) {
 #if PREINTEGRATED
   return 0.0;
