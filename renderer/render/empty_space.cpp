@@ -173,8 +173,8 @@ std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
   return leap;
 }
 
-const std::vector<std::uint8_t>& LeapCache::leaps(const BlockRanges& ranges,
-                                                  const BakedTable& table, bool* rebuilt) {
+LeapCache::Leaps LeapCache::leaps(const BlockRanges& ranges, const BakedTable& table,
+                                  bool* rebuilt) {
   std::vector<std::uint8_t> visible(static_cast<std::size_t>(std::max(table.size, 0)));
   for (std::size_t i = 0; i < visible.size(); ++i) {
     visible[i] = table.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
@@ -182,7 +182,8 @@ const std::vector<std::uint8_t>& LeapCache::leaps(const BlockRanges& ranges,
   const bool same = valid_ && ranges.id != 0 && ranges.id == rangesId_ && table.size == size_ &&
                     table.lo == lo_ && table.hi == hi_ && visible == visible_;
   if (!same) {
-    leaps_ = blockLeaps(blockOccupancy(ranges, table), ranges.blocks);
+    leaps_ = std::make_shared<const std::vector<std::uint8_t>>(
+        blockLeaps(blockOccupancy(ranges, table), ranges.blocks));
     valid_ = true;
     rangesId_ = ranges.id;
     size_ = table.size;

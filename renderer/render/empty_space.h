@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "renderer/tf/transfer_function.h"
@@ -49,10 +50,11 @@ std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
 /// 512^3 volume; bench BM_LeapCacheColourEdit512).
 class LeapCache {
  public:
+  /// Shared, never changed once made: a holder keeps its leaps when the cache makes new ones.
+  using Leaps = std::shared_ptr<const std::vector<std::uint8_t>>;
   /// The leaps for `ranges` and `table`; `*rebuilt` (when given) says whether they were computed
-  /// anew, so that a caller holding a copy (a GL texture) knows to refresh it.
-  const std::vector<std::uint8_t>& leaps(const BlockRanges& ranges, const BakedTable& table,
-                                         bool* rebuilt = nullptr);
+  /// anew, so that a caller holding a copy (a GL buffer) knows to refresh it.
+  Leaps leaps(const BlockRanges& ranges, const BakedTable& table, bool* rebuilt = nullptr);
   /// Forget the leaps: the next call computes them.
   void clear() { valid_ = false; }
 
@@ -63,7 +65,7 @@ class LeapCache {
   double lo_ = 0.0;
   double hi_ = 0.0;
   std::vector<std::uint8_t> visible_;  ///< per table entry: opacity > 0
-  std::vector<std::uint8_t> leaps_;
+  Leaps leaps_;
 };
 
 }  // namespace tfs

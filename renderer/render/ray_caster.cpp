@@ -156,11 +156,11 @@ void RayCaster::updateOccupancy(const BakedTable& table) {
     return;
   }
   bool rebuilt = false;
-  const std::vector<std::uint8_t>& occ = leapCache_.leaps(blocks_, table, &rebuilt);
+  const LeapCache::Leaps occ = leapCache_.leaps(blocks_, table, &rebuilt);
   if (!rebuilt) {
     return;  // a colour edit: the same entries visible, the same leaps
   }
-  glNamedBufferSubData(occupancy_.id(), 0, static_cast<GLsizeiptr>(occ.size()), occ.data());
+  glNamedBufferSubData(occupancy_.id(), 0, static_cast<GLsizeiptr>(occ->size()), occ->data());
 }
 
 RayCaster::RayCaster()

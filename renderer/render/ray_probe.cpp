@@ -184,19 +184,19 @@ class EmptyBlocks {
   int leap(const std::array<std::size_t, 3>& b) const {
     const auto nx = static_cast<std::size_t>(blocks_.blocks[0]);
     const auto ny = static_cast<std::size_t>(blocks_.blocks[1]);
-    return leaps_[(b[2] * ny + b[1]) * nx + b[0]];
+    return (*leaps_)[(b[2] * ny + b[1]) * nx + b[0]];
   }
 
   // The leaps as the caster uploads them, kept between probes (a probe per frame while the
-  // pointer moves over the view) until the ranges or the table's visible entries change.
-  static const std::vector<std::uint8_t>& leapsFor(const BlockRanges& blocks,
-                                                   const BakedTable& table) {
+  // pointer moves over the view) until the ranges or the table's visible entries change. Each
+  // EmptyBlocks shares its own: a later probe on this thread that rebuilds leaves them as they are.
+  static LeapCache::Leaps leapsFor(const BlockRanges& blocks, const BakedTable& table) {
     thread_local LeapCache cache;
     return cache.leaps(blocks, table);
   }
 
   const BlockRanges& blocks_;
-  const std::vector<std::uint8_t>& leaps_;
+  LeapCache::Leaps leaps_;
   glm::dvec3 texToBlock_;
 };
 

@@ -93,7 +93,7 @@ TEST(LeapCache, KeepsTheLeapsWhileTheSameEntriesStayVisible) {
   LeapCache cache;
   bool rebuilt = false;
   const BakedTable red = bakeOf(band(100.0, 140.0, {1.0, 0.0, 0.0}));
-  EXPECT_EQ(cache.leaps(ranges, red, &rebuilt), fresh(ranges, red));
+  EXPECT_EQ(*cache.leaps(ranges, red, &rebuilt), fresh(ranges, red));
   EXPECT_TRUE(rebuilt) << "the first call computes";
   // Some blocks leap and some are occupied: a test that a wrong set of leaps would fail.
   const std::vector<std::uint8_t> leaps = fresh(ranges, red);
@@ -104,7 +104,7 @@ TEST(LeapCache, KeepsTheLeapsWhileTheSameEntriesStayVisible) {
   EXPECT_FALSE(rebuilt) << "the same table";
   // A colour edit: other RGB, the same entries with opacity > 0.
   const BakedTable blue = bakeOf(band(100.0, 140.0, {0.0, 0.2, 1.0}));
-  EXPECT_EQ(cache.leaps(ranges, blue, &rebuilt), fresh(ranges, blue));
+  EXPECT_EQ(*cache.leaps(ranges, blue, &rebuilt), fresh(ranges, blue));
   EXPECT_FALSE(rebuilt) << "a colour edit keeps the leaps";
 }
 
@@ -118,11 +118,11 @@ TEST(LeapCache, RebuildsWhenTheVisibleEntriesTheDomainOrTheRangesChange) {
   const BakedTable wider = bakeOf(band(60.0, 200.0, {1.0, 1.0, 1.0}));
   ASSERT_NE(fresh(ranges, wider), fresh(ranges, bakeOf(band(100.0, 140.0, {1.0, 1.0, 1.0}))))
       << "the edit must change the leaps for this test to mean anything";
-  EXPECT_EQ(cache.leaps(ranges, wider, &rebuilt), fresh(ranges, wider));
+  EXPECT_EQ(*cache.leaps(ranges, wider, &rebuilt), fresh(ranges, wider));
   EXPECT_TRUE(rebuilt) << "an opacity edit that shows other entries";
 
   const BakedTable shifted = bakeOf(band(60.0, 200.0, {1.0, 1.0, 1.0}), -50.0, 255.0);
-  EXPECT_EQ(cache.leaps(ranges, shifted, &rebuilt), fresh(ranges, shifted));
+  EXPECT_EQ(*cache.leaps(ranges, shifted, &rebuilt), fresh(ranges, shifted));
   EXPECT_TRUE(rebuilt) << "another domain";
 
   const BlockRanges again = computeBlockRanges(v);
@@ -141,6 +141,21 @@ TEST(LeapCache, RebuildsWhenTheVisibleEntriesTheDomainOrTheRangesChange) {
   cache.clear();
   cache.leaps(again, shifted, &rebuilt);
   EXPECT_TRUE(rebuilt) << "after clear()";
+}
+
+TEST(LeapCache, AHolderKeepsItsLeapsWhenTheCacheRebuilds) {
+  // The ray probe holds the leaps of one probe while another on the same thread may rebuild.
+  const Volume v = makeSynthetic("synthetic:marschner-lobb:48");
+  const BlockRanges ranges = computeBlockRanges(v);
+  LeapCache cache;
+  const BakedTable narrow = bakeOf(band(100.0, 140.0, {1.0, 1.0, 1.0}));
+  const BakedTable wider = bakeOf(band(60.0, 200.0, {1.0, 1.0, 1.0}));
+  ASSERT_NE(fresh(ranges, narrow), fresh(ranges, wider));
+  const LeapCache::Leaps held = cache.leaps(ranges, narrow);
+  bool rebuilt = false;
+  EXPECT_EQ(*cache.leaps(ranges, wider, &rebuilt), fresh(ranges, wider));
+  ASSERT_TRUE(rebuilt);
+  EXPECT_EQ(*held, fresh(ranges, narrow)) << "the first result, unchanged by the rebuild";
 }
 
 }  // namespace
