@@ -348,6 +348,21 @@ int skipTo(int k, float tExit, float t0, float offset, int n) {
 #endif
 }
 
+#if SKIPPING
+// The segment to go on from at k: past the cube of empty blocks around the block that holds the
+// segment's skip test sample, the first sample at or past the ray's exit from it; k itself when
+// that block is occupied or no sample may be skipped. Both front-to-back loops use it.
+int skipFrom(int k, int n, float t0, float offset, vec3 tcO, vec3 tcD) {
+  vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
+  ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), uBlocks - 1);
+  uint leap = leapAt(b);
+  if (leap == 0u) {
+    return k;
+  }
+  return skipTo(k, emptyCubeExit(b, leap, tcO), t0, offset, n);
+}
+#endif
+
 // One front-to-back step at segment k (< n - 1): skip an empty block, or composite the segment
 // and check early termination.
 void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, int n, float t0,
@@ -356,17 +371,11 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
     return;
   }
 #if SKIPPING
-  vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
-  ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), uBlocks - 1);
-  uint leap = leapAt(b);
-  if (leap != 0u) {
-    // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
-    int next = skipTo(k, emptyCubeExit(b, leap, tcO), t0, offset, n);
-    if (next > k) {
-      skipped += next - k;
-      k = next;
-      return;
-    }
+  int next = skipFrom(k, n, t0, offset, tcO, tcD);
+  if (next > k) {
+    skipped += next - k;
+    k = next;
+    return;
   }
 #endif
   composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
@@ -477,22 +486,13 @@ void main() {
   }
 #else
   bool done = false;
-#if SKIPPING
-  ivec3 lastBlock = uBlocks - 1;
-#endif
   for (int k = 0; k < n - 1;) {
 #if SKIPPING
-    vec3 tc = tcO + tcD * (t0 + (float(k) + skipOffset(offset)) * uDt);
-    ivec3 b = clamp(ivec3(floor(tc * uTexToBlock)), ivec3(0), lastBlock);
-    uint leap = leapAt(b);
-    if (leap != 0u) {
-      // Leave the cube of empty blocks around b: the first sample at or past the ray's exit.
-      int next = skipTo(k, emptyCubeExit(b, leap, tcO), t0, offset, n);
-      if (next > k) {
-        skipped += next - k;
-        k = next;
-        continue;
-      }
+    int next = skipFrom(k, n, t0, offset, tcO, tcD);
+    if (next > k) {
+      skipped += next - k;
+      k = next;
+      continue;
     }
 #endif
     composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
