@@ -388,41 +388,39 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   const Camera start = r.camera;
   GLuint query = 0;
   glGenQueries(1, &query);
-  for (int i = 0; i < b.warmup + b.frames; ++i) {
-    r.camera.azimuth += b.azimuthStep;
+  auto timeFrame = [&](const Camera& camera, std::vector<double>& wall, std::vector<double>& gpu,
+                       bool keep) {
     const auto t0 = std::chrono::steady_clock::now();
     glBeginQuery(GL_TIME_ELAPSED, query);
-    caster.render(r.tf, r.settings, r.camera, vp, false);
+    caster.render(r.tf, r.settings, camera, vp, false);
     glEndQuery(GL_TIME_ELAPSED);
     glFinish();
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     GLuint64 ns = 0;
     glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
-    if (i >= b.warmup) {
-      times.push_back(ms);
-      gpuTimes.push_back(static_cast<double>(ns) * 1e-6);
+    if (keep) {
+      wall.push_back(ms);
+      gpu.push_back(static_cast<double>(ns) * 1e-6);
     }
+  };
+  for (int i = 0; i < b.warmup + b.frames; ++i) {
+    r.camera.azimuth += b.azimuthStep;
+    timeFrame(r.camera, times, gpuTimes, i >= b.warmup);
   }
-  glDeleteQueries(1, &query);
   // The ceiling: the same rays and samples (skipping off, no termination), nothing else.
   std::vector<double> ceilingTimes;
+  std::vector<double> ceilingGpuTimes;
   if (b.ceiling) {
     caster.setCeilingMode(true);
     Camera c = start;
     for (int i = 0; i < b.warmup + b.frames; ++i) {
       c.azimuth += b.azimuthStep;
-      const auto t0 = std::chrono::steady_clock::now();
-      caster.render(r.tf, r.settings, c, vp, false);
-      glFinish();
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if (i >= b.warmup) {
-        ceilingTimes.push_back(ms);
-      }
+      timeFrame(c, ceilingTimes, ceilingGpuTimes, i >= b.warmup);
     }
     caster.setCeilingMode(false);
   }
+  glDeleteQueries(1, &query);
   // One more frame with the counters on (their atomics cost time, so not in the timed ones).
   last = caster.render(r.tf, r.settings, r.camera, vp, true);
   gl::checkErrors("bench");
@@ -466,6 +464,10 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
       j["ceiling_median_ms"] = median(ceilingTimes);
       j["ceiling_ms"] = ceilingTimes;
       j["efficiency"] = median(ceilingTimes) / std::max(mid, 1e-9);
+      // By the GPU's own clock: on a GPU the figure to quote (wall time adds the round trip of
+      // glFinish); on llvmpipe the query does not time the frame (at 512² ≈ 2% of it).
+      j["ceiling_gpu_median_ms"] = median(ceilingGpuTimes);
+      j["gpu_efficiency"] = median(ceilingGpuTimes) / std::max(median(gpuTimes), 1e-9);
     }
     writeFileAtomically(b.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", b.json.c_str());
