@@ -49,7 +49,9 @@ TEST_F(GpuVsCpu, MarschnerLobbUint8) {
   for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
     s.compositing = order;
     const double d = compare(v, marschnerLobbBand(), s, Camera{}, 40, 40);
-    std::cout << "uint8 Marschner-Lobb, max |GPU - CPU| = " << d << "\n";
+    std::cout << "uint8 Marschner-Lobb, "
+              << (order == Compositing::FrontToBack ? "front-to-back" : "back-to-front")
+              << ": max |GPU - CPU| = " << d << "\n";
     EXPECT_LE(d, 2e-3);
   }
 }
@@ -105,8 +107,9 @@ TEST_F(GpuVsCpu, TextureUnitFilteringErrorIsBoundedAndReported) {
   tf.color = {{-0.5, {1.0, 0.9, 0.8}}, {0.6, {0.1, 0.2, 0.9}}};
   tf.opacity = {{-0.5, 0.4}, {0.3, 0.0}};
   const double d32 = compare(sphere, tf, s, Camera{}, 32, 32);
-  std::cout << "texture-unit filtering: max |GPU - CPU| uint8 " << d8 << ", float32 " << d32
-            << "\n";
+  std::cout
+      << "--filtering hardware (the texture unit on the native format): max |GPU - CPU| uint8 "
+      << d8 << ", float32 " << d32 << "\n";
   RecordProperty("hardware_filtering_error_uint8", std::to_string(d8));
   RecordProperty("hardware_filtering_error_float32", std::to_string(d32));
   EXPECT_LT(d8, 0.05);
