@@ -562,7 +562,8 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   key |= settings.exactFiltering && (!unitExact_ || layout_.bricked) ? kExact : 0u;
   key |= settings.shading.enabled && !mip ? kShading : 0u;
   key |= btf && !mip ? kBackToFront : 0u;
-  key |= settings.earlyTermination && !btf && !mip && settings.ertThreshold < 1.0
+  // The ceiling's opacity stays 0: its termination test could never stop a ray, only cost time.
+  key |= settings.earlyTermination && !btf && !mip && settings.ertThreshold < 1.0 && !ceiling_
              ? kEarlyTermination
              : 0u;
   key |= settings.jitter ? kJitter : 0u;

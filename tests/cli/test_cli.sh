@@ -177,7 +177,8 @@ else
 fi
 check bench_ceiling 0 "" -- "$bin" bench "$ml" --size 16x16 --frames 2 --warmup 0 --skipping off \
   --early-termination off --ceiling --json "$out/ceiling.json"
-if grep -q "efficiency" "$out/bench_ceiling.stdout" && grep -q '"ceiling_median_ms"' "$out/ceiling.json"; then
+if grep -q "efficiency" "$out/bench_ceiling.stdout" && grep -q '"ceiling_median_ms"' "$out/ceiling.json" &&
+  grep -q '"ceiling_gpu_median_ms"' "$out/ceiling.json" && grep -q '"gpu_efficiency"' "$out/ceiling.json"; then
   echo "ok   bench --ceiling prints the ceiling and the efficiency"; pass=$((pass + 1))
 else
   echo "FAIL bench --ceiling"; cat "$out/bench_ceiling.stdout"; fails=$((fails + 1))
