@@ -11,6 +11,7 @@
 #include <regex>
 
 #include "app/user_folders.h"
+#include "renderer/core/text_util.h"
 #include "renderer/formats/tf/preset_io.h"
 
 namespace tfs::app {
@@ -45,14 +46,18 @@ std::optional<CrashedSession> findCrashedSession() {
   std::error_code ec;
   std::optional<CrashedSession> newest;
   fs::file_time_type newestTime{};
-  static const std::regex name(R"(session-(\d+)\.scene\.json)");
+  // A process id has at most 7 digits (pid_max <= 2^22): longer names are not ours.
+  static const std::regex name(R"(session-(\d{1,9})\.scene\.json)");
   for (fs::directory_iterator it(autosaveDir(), ec), end; !ec && it != end; it.increment(ec)) {
     std::smatch m;
     const std::string file = it->path().filename().string();
     if (!std::regex_match(file, m, name)) {
       continue;
     }
-    const long pid = std::stol(m[1].str());
+    long long pid = 0;
+    if (!detail::parseLongLong(m[1].str(), pid) || pid < 1) {
+      continue;
+    }
     std::error_code timeEc;
     const fs::file_time_type t = fs::last_write_time(it->path(), timeEc);
     if (timeEc || processRuns(pid) || (newest && t <= newestTime)) {
@@ -61,7 +66,7 @@ std::optional<CrashedSession> findCrashedSession() {
     newestTime = t;
     CrashedSession s;
     s.file = it->path();
-    s.pid = pid;
+    s.pid = static_cast<long>(pid);
     const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(
         t - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
     const std::time_t tt = std::chrono::system_clock::to_time_t(sys);

@@ -53,6 +53,7 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   if (const char* t = std::getenv("TFS_TEST_THROW_AT_FRAME"); t != nullptr) {
     throwAtFrame_ = std::atoi(t);
   }
+  configNote_ = p_.startupNote;
   crashed_ = findCrashedSession();
   soakSeconds_ = options_.soak;
   if (options_.screenshot.empty() || options_.remember) {
@@ -65,11 +66,10 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     std::cerr << "note: the session of " << crashed_->when << " (process " << crashed_->pid
               << ") ended without closing; its autosave " << crashed_->file.string()
               << (options_.restore ? " is restored" : " is offered for restore") << "\n";
-    if (options_.restore) {
-      restoreCrashedSession();
+    if (options_.restore && restoreCrashedSession()) {
       return;
     }
-    showRestore_ = true;
+    showRestore_ = !options_.restore;
   }
   if (!options_.scene.empty()) {
     openScene(options_.scene, volume);
@@ -249,6 +249,10 @@ void App::pollLoad() {
   if (!volume_->warnings.empty()) {
     message_ += "; " + std::to_string(volume_->warnings.size()) +
                 " warning(s), see the Volume panel: " + volume_->warnings.front();
+  }
+  if (!configNote_.empty()) {
+    message_ += "; " + configNote_;  // a configuration file that was moved aside
+    configNote_.clear();
   }
   messageUntil_ = glfwGetTime() + 6.0;
 }

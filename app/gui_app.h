@@ -80,7 +80,8 @@ class App {
   /// Autosaves the state when it has changed and settled (every frame; cheap between ticks).
   void autosave();
   /// Opens the crashed session's autosave (its volume, TF, settings and camera).
-  void restoreCrashedSession();
+  /// Opens the crashed session's autosave; false (with a note) when it is not a good scene.
+  bool restoreCrashedSession();
   /// Where the scene dialogs start: the last scene folder, else the latest scene's, else here.
   std::filesystem::path sceneFolder() const;
   void openSceneDialog();
@@ -197,6 +198,7 @@ class App {
   bool showAbout_ = false;
   std::string message_;
   double messageUntil_ = 0.0;
+  std::string configNote_;  ///< a configuration file moved aside, shown with the first load
   ui::FileDialog dialog_;
   enum class DialogPurpose {
     None,

@@ -101,13 +101,34 @@ void App::autosave() {
   }
 }
 
-void App::restoreCrashedSession() {
+bool App::restoreCrashedSession() {
   if (!crashed_) {
-    return;
+    return false;
   }
-  restoringFrom_ = crashed_->file;
-  openScene(crashed_->file.string());
+  // The autosave is a configuration file: read as settings.json is, and checked as a scene,
+  // before anything changes; a bad one is moved aside and the session starts as usual.
+  const fs::path file = crashed_->file;
   crashed_.reset();
+  std::string note;
+  std::optional<nlohmann::json> doc = readConfigJson(file, note);
+  if (doc) {
+    try {
+      (void)sceneFromJson(*doc, file.string());
+    } catch (const InputError& e) {
+      std::error_code ec;
+      fs::rename(file, file.string() + ".bad", ec);
+      note = std::string(e.what()) + "; moved aside to " + file.string() + ".bad";
+      doc.reset();
+    }
+  }
+  if (!doc) {
+    std::cerr << "warning: the autosave is not restored: " << note << "\n";
+    configNote_ = "the autosave is not restored: " + note;
+    return false;
+  }
+  restoringFrom_ = file;
+  openScene(file.string());
+  return true;
 }
 
 fs::path App::sceneFolder() const {

@@ -17,7 +17,10 @@
 #include "app/gui.h"
 #endif
 #include "app/render_options.h"
+#include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
+#include "renderer/core/output_file.h"
+#include "renderer/core/text_util.h"
 #include "renderer/formats/scene/paraview_export.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
@@ -25,6 +28,7 @@
 #include "renderer/image/image_io.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
+#include "renderer/core/setting_ranges.h"
 
 namespace {
 
@@ -48,22 +52,47 @@ void noteIneffectiveOptions(const app::RenderOptions& o, const RenderSettings& s
   }
 }
 
-/// The output's folder must exist and be writable: found out before the work, not after.
-void checkOutputFolder(const std::string& out) {
-  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
-  const std::string dir = folder.empty() ? "." : folder.string();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
-    throw InputError(out + ": the folder " + dir + " does not exist");
+/// Every output is checked before the work (renderer/core/output_file.h has the rule).
+void checkOutputFolder(const std::string& out) { checkOutput(out); }
+
+/// The memory a WxH render needs in this process: the GL's float framebuffer (llvmpipe keeps it
+/// in process memory), the pixels read back, and a row to convert. Refused up front when the
+/// address-space limit (ulimit -v) leaves less than that, naming both.
+void checkImageMemory(int width, int height) {
+  rlimit lim{};
+  if (getrlimit(RLIMIT_AS, &lim) != 0 || lim.rlim_cur == RLIM_INFINITY) {
+    return;
   }
-  if (::access(dir.c_str(), W_OK) != 0) {
-    throw InputError(out + ": the folder " + dir + " is not writable");
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  statm >> pages;
+  const std::uint64_t used = pages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+  // Two float RGBA copies (framebuffer, read-back) and a margin of a quarter for the driver.
+  const std::uint64_t need = pixels * 16 * 2 + pixels * 4;
+  const std::uint64_t limit = lim.rlim_cur;
+  if (used + need > limit) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "--size %dx%d: needs about %.0f MiB for the image, but the address-space limit "
+                  "(ulimit -v) leaves %.0f MiB",
+                  width, height, static_cast<double>(need) / 1048576.0,
+                  static_cast<double>(limit > used ? limit - used : 0) / 1048576.0);
+    throw InputError(text);
   }
 }
 
 int runRender(const app::RenderOptions& o, const std::string& out) {
   checkOutputFolder(out);
   checkImageWritable(out);
+  {
+    int w = 0;
+    int h = 0;
+    if (o.scenePath.empty()) {
+      app::parseSize(o.size, w, h);
+      checkImageMemory(w, h);
+    }
+  }
   const auto tLoad = std::chrono::steady_clock::now();
   app::ResolvedRender r = app::resolveRender(o);
   const double loadMs =
@@ -76,7 +105,9 @@ int runRender(const app::RenderOptions& o, const std::string& out) {
     std::cerr << "warning: " << w << "\n";
   }
   noteIneffectiveOptions(o, r.settings);
+  checkImageMemory(r.width, r.height);
   HeadlessContext context;
+  gl::checkTargetSize(r.width, r.height);
   RayCaster caster;
   caster.consumeVolume(r.volume, o.maxBrick);  // no CPU copy is needed after the upload
   gl::OffscreenTarget target(r.width, r.height);
@@ -108,17 +139,24 @@ struct ProbeOptions {
 /// Prints the per-sample table of the pixel's ray, its pixel from the discrete model, the GPU's
 /// pixel (one pixel rendered and read back) and the fine-step integral.
 int runProbe(const app::RenderOptions& o, const ProbeOptions& p) {
-  app::ResolvedRender r = app::resolveRender(o);
-  int x = 0;
-  int y = 0;
-  char tail = 0;
-  if (std::sscanf(p.pixel.c_str(), "%d,%d%c", &x, &y, &tail) != 2 || x < 0 || y < 0 ||
-      x >= r.width || y >= r.height) {
-    throw InputError("--pixel " + p.pixel + ": expected X,Y inside the " + std::to_string(r.width) +
-                     "x" + std::to_string(r.height) + " image (X right, Y down from the top row)");
-  }
   if (!p.csv.empty()) {
     checkOutputFolder(p.csv);
+  }
+  app::ResolvedRender r = app::resolveRender(o);
+  const auto comma = p.pixel.find(',');
+  const std::string expected = "--pixel " + p.pixel + ": expected X,Y inside the " +
+                               std::to_string(r.width) + "x" + std::to_string(r.height) +
+                               " image (X right, Y down from the top row)";
+  if (comma == std::string::npos) {
+    throw InputError(expected);
+  }
+  int x = 0;
+  int y = 0;
+  try {
+    x = static_cast<int>(parseInteger(p.pixel.substr(0, comma), "--pixel", 0, r.width - 1));
+    y = static_cast<int>(parseInteger(p.pixel.substr(comma + 1), "--pixel", 0, r.height - 1));
+  } catch (const InputError&) {
+    throw InputError(expected);
   }
   for (const std::string& w : r.volume.warnings) {
     std::cerr << "warning: " << w << "\n";
@@ -266,11 +304,15 @@ nlohmann::json benchJson(const app::ResolvedRender& r, const BenchOptions& b, co
   j["samples"] = last.samples;
   j["samples_skipped"] = last.samplesSkipped;
   j["rays_terminated_early"] = last.raysTerminated;
-  j["gl"] = {{"vendor", info.vendor}, {"renderer", info.renderer}, {"version", info.version}};
-  j["volume"] = {
-      {"source", r.volume.source}, {"dims", r.volume.dims}, {"type", voxelTypeName(r.volume.type)}};
+  j["gl"] = {{"vendor", detail::jsonSafe(info.vendor)},
+             {"renderer", detail::jsonSafe(info.renderer)},
+             {"version", detail::jsonSafe(info.version)}};
+  // File names are bytes: jsonSafe carries those that are not UTF-8 (text_util.h).
+  j["volume"] = {{"source", detail::jsonSafe(r.volume.source)},
+                 {"dims", r.volume.dims},
+                 {"type", voxelTypeName(r.volume.type)}};
   j["image"] = {{"width", r.width}, {"height", r.height}};
-  j["transferFunction"] = r.tf.name;
+  j["transferFunction"] = detail::jsonSafe(r.tf.name);
   j["render"] = renderSettingsToJson(r.settings);
   j["camera"] = cameraToJson(r.camera);
   return j;
@@ -341,6 +383,7 @@ CLI::App* addExportCommand(CLI::App& cli, app::RenderOptions& o, std::string& ou
 }
 
 int runExportParaView(const app::RenderOptions& o, const std::string& out) {
+  checkOutputFolder(out);
   app::ResolvedRender r = app::resolveRender(o);
   ParaViewView view;
   view.volume = &r.volume;
@@ -358,13 +401,14 @@ int runExportParaView(const app::RenderOptions& o, const std::string& out) {
 }
 
 int runBench(const app::RenderOptions& o, const BenchOptions& b) {
-  if (b.frames < 1 || b.warmup < 0 || !std::isfinite(b.azimuthStep)) {
-    throw InputError("bench: expected --frames >= 1, --warmup >= 0 and a finite --azimuth-step");
+  if (!b.json.empty()) {
+    checkOutputFolder(b.json);
   }
   const auto tLoad = std::chrono::steady_clock::now();
   app::ResolvedRender r = app::resolveRender(o);
   const auto tLoaded = std::chrono::steady_clock::now();
   HeadlessContext context;
+  gl::checkTargetSize(r.width, r.height);
   const GlInfo info = queryGlInfo();
   RayCaster caster;
   const auto tUpload = std::chrono::steady_clock::now();
@@ -568,10 +612,11 @@ int run(int argc, char** argv) {
   auto* benchCmd =
       cli.add_subcommand("bench", "Time frames of the ray caster (median ms per frame)");
   app::addRenderOptions(*benchCmd, benchOpts);
-  benchCmd->add_option("--warmup", bench.warmup, "Untimed frames first")->capture_default_str();
-  benchCmd->add_option("--frames", bench.frames, "Timed frames")->capture_default_str();
-  benchCmd->add_option("--azimuth-step", bench.azimuthStep, "Degrees the camera turns per frame")
-      ->capture_default_str();
+  app::addInteger(*benchCmd, "--warmup", bench.warmup, 0, ranges::kMaxBenchWarmup,
+                  "Untimed frames first");
+  app::addInteger(*benchCmd, "--frames", bench.frames, 1, ranges::kMaxBenchFrames, "Timed frames");
+  app::addNumber(*benchCmd, "--azimuth-step", bench.azimuthStep, ranges::kAzimuthStep,
+                 "Degrees the camera turns per frame");
   benchCmd->add_option("--json", bench.json,
                        "Also write the figures (median/min/max ms, GPU ms, samples, skipped, "
                        "terminated) and every setting to this JSON file");
@@ -627,6 +672,9 @@ int run(int argc, char** argv) {
   } catch (const GlUnavailableError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitNoGl;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory (a smaller --size, or a smaller volume, fits)\n";
+    return kExitOther;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitOther;

@@ -7,6 +7,8 @@
 
 #include "app/user_folders.h"
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
+#include "renderer/core/text_util.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/tf/preset_library.h"
@@ -28,15 +30,59 @@ void get(const json& j, const char* key, T& out) {
   }
 }
 
-void getVec3(const json& j, const char* key, glm::dvec3& out) {
-  auto it = j.find(key);
-  if (it != j.end() && it->is_array() && it->size() == 3 && (*it)[0].is_number()) {
-    out = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
+constexpr const char* kSettingsFile = "settings.json";
+
+/// The remembered settings, read key by key with the scene reader (the same names and ranges,
+/// setting_ranges.h): a key it refuses keeps its default, the others are kept.
+RenderSettings lenientSettings(const json& s) {
+  RenderSettings r;
+  for (auto it = s.begin(); it != s.end(); ++it) {
+    if (it.key() == "shading" && it->is_object()) {
+      for (auto sh = it->begin(); sh != it->end(); ++sh) {
+        try {
+          r = renderSettingsFromJson(json{{"shading", json{{sh.key(), sh.value()}}}},
+                                     kSettingsFile, r);
+        } catch (const InputError&) {
+          // keep the default
+        }
+      }
+      continue;
+    }
+    try {
+      r = renderSettingsFromJson(json{{it.key(), it.value()}}, kSettingsFile, r);
+    } catch (const InputError&) {
+      // keep the default
+    }
   }
+  return r;
+}
+
+Camera lenientCamera(const json& c) {
+  Camera r;
+  for (auto it = c.begin(); it != c.end(); ++it) {
+    try {
+      r = cameraFromJson(json{{it.key(), it.value()}}, kSettingsFile, r);
+    } catch (const InputError&) {
+      // keep the default
+    }
+  }
+  return r;
 }
 }  // namespace
 
 json toJson(const Persisted& p) {
+  // File names are bytes; jsonSafe carries those that are not UTF-8 (text_util.h).
+  auto safeList = [](const std::vector<std::string>& list) {
+    json out = json::array();
+    for (const std::string& e : list) {
+      out.push_back(detail::jsonSafe(e));
+    }
+    return out;
+  };
+  json folders = json::object();
+  for (const auto& [kind, folder] : p.folders) {
+    folders[detail::jsonSafe(kind)] = detail::jsonSafe(folder);
+  }
   // The same objects as a scene's "render" and "camera" (DESIGN.md §5).
   const json settings = renderSettingsToJson(p.settings);
   const json camera = cameraToJson(p.camera);
@@ -52,10 +98,10 @@ json toJson(const Persisted& p) {
       {"settings", settings},
       {"camera", camera},
       {"compare", compare},
-      {"lastVolume", p.lastVolume},
-      {"recentScenes", p.recentScenes},
-      {"recentVolumes", p.recentVolumes},
-      {"folders", p.folders},
+      {"lastVolume", detail::jsonSafe(p.lastVolume)},
+      {"recentScenes", safeList(p.recentScenes)},
+      {"recentVolumes", safeList(p.recentVolumes)},
+      {"folders", folders},
       {"tf", p.tf}};
 }
 
@@ -79,51 +125,10 @@ Persisted persistedFromJson(const json& j) {
     p.editorHeight = std::clamp(p.editorHeight, 150.0f, 1200.0f);
   }
   if (auto s = j.find("settings"); s != j.end() && s->is_object()) {
-    RenderSettings& r = p.settings;
-    std::string mode;
-    get(*s, "mode", mode);
-    r.mode = valueOf(kRenderModeNames, mode).value_or(r.mode);
-    get(*s, "step", r.step);
-    if (!(r.step >= 0.01 && r.step <= 16.0)) {
-      r.step = RenderSettings{}.step;
-    }
-    std::string order;
-    get(*s, "compositing", order);
-    r.compositing = valueOf(kCompositingNames, order).value_or(r.compositing);
-    std::string classification;
-    get(*s, "classification", classification);
-    r.classification = valueOf(kClassificationNames, classification).value_or(r.classification);
-    get(*s, "earlyTermination", r.earlyTermination);
-    get(*s, "ertThreshold", r.ertThreshold);
-    r.ertThreshold = std::clamp(r.ertThreshold, 1e-3, 1.0);
-    get(*s, "opacityCorrection", r.opacityCorrection);
-    get(*s, "associated", r.associated);
-    get(*s, "jitter", r.jitter);
-    get(*s, "exactFiltering", r.exactFiltering);
-    getVec3(*s, "background", r.background);
-    if (auto sh = s->find("shading"); sh != s->end() && sh->is_object()) {
-      get(*sh, "enabled", r.shading.enabled);
-      get(*sh, "ambient", r.shading.ambient);
-      get(*sh, "diffuse", r.shading.diffuse);
-      get(*sh, "specular", r.shading.specular);
-      get(*sh, "shininess", r.shading.shininess);
-    }
+    p.settings = lenientSettings(*s);
   }
   if (auto c = j.find("camera"); c != j.end() && c->is_object()) {
-    std::string proj;
-    get(*c, "projection", proj);
-    p.camera.projection = valueOf(kProjectionNames, proj).value_or(p.camera.projection);
-    get(*c, "azimuth", p.camera.azimuth);
-    get(*c, "elevation", p.camera.elevation);
-    get(*c, "zoom", p.camera.zoom);
-    get(*c, "roll", p.camera.roll);
-    if (!(p.camera.zoom > 0.0)) {
-      p.camera.zoom = Camera{}.zoom;
-    }
-    if (auto pan = c->find("pan");
-        pan != c->end() && pan->is_array() && pan->size() == 2 && (*pan)[0].is_number()) {
-      p.camera.pan = {(*pan)[0].get<double>(), (*pan)[1].get<double>()};
-    }
+    p.camera = lenientCamera(*c);
   }
   if (auto c = j.find("compare"); c != j.end() && c->is_object()) {
     get(*c, "enabled", p.compare.enabled);
@@ -142,6 +147,7 @@ Persisted persistedFromJson(const json& j) {
     get(*c, "heatScale", p.compare.heatScale);
   }
   get(j, "lastVolume", p.lastVolume);
+  p.lastVolume = detail::fromJsonSafe(p.lastVolume);
   if (auto t = j.find("tf"); t != j.end() && t->is_object()) {
     p.tf = *t;
   }
@@ -151,7 +157,7 @@ Persisted persistedFromJson(const json& j) {
     if (auto r = j.find(key); r != j.end() && r->is_array()) {
       for (const auto& e : *r) {
         if (e.is_string() && list->size() < kMaxRecentScenes) {
-          list->push_back(e.get<std::string>());
+          list->push_back(detail::fromJsonSafe(e.get<std::string>()));
         }
       }
     }
@@ -159,7 +165,7 @@ Persisted persistedFromJson(const json& j) {
   if (auto f = j.find("folders"); f != j.end() && f->is_object()) {
     for (auto it = f->begin(); it != f->end(); ++it) {
       if (it.value().is_string()) {
-        p.folders[it.key()] = it.value().get<std::string>();
+        p.folders[it.key()] = detail::fromJsonSafe(it.value().get<std::string>());
       }
     }
   }
@@ -174,24 +180,42 @@ void rememberRecent(std::vector<std::string>& recent, const std::string& path) {
   }
 }
 
-Persisted loadPersisted(std::string& warning) {
-  const auto path = configDir() / "settings.json";
-  std::ifstream in(path);
-  if (!in) {
-    return Persisted{};
+std::optional<json> readConfigJson(const std::filesystem::path& path, std::string& note) {
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
+    return std::nullopt;
   }
   try {
-    return persistedFromJson(json::parse(in));
-  } catch (const json::exception& e) {
-    warning = path.string() + ": ignored (" + e.what() + ")";
-    return Persisted{};
+    // The volumes' guards: a regular file (a FIFO would block), at most kMaxConfigBytes.
+    requireRegularFile(path.string(), "configuration");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec || size > kMaxConfigBytes) {
+      throw InputError(path.string() + ": larger than " + std::to_string(kMaxConfigBytes >> 20) +
+                       " MiB, not a configuration file");
+    }
+    return loadJsonFile(path.string(), "configuration");
+  } catch (const Error& e) {
+    const std::filesystem::path aside = path.string() + ".bad";
+    std::filesystem::rename(path, aside, ec);
+    note = std::string(e.what()) + (ec ? "; ignored (it could not be moved aside: " +
+                                             ec.message() + ")"
+                                       : "; moved aside to " + aside.string() +
+                                             ", the defaults are used");
+    return std::nullopt;
   }
+}
+
+Persisted loadPersisted(std::string& warning) {
+  const auto j = readConfigJson(configDir() / kSettingsFile, warning);
+  Persisted p = j ? persistedFromJson(*j) : Persisted{};
+  p.startupNote = warning;
+  return p;
 }
 
 bool savePersisted(const Persisted& p, std::string& error) {
   try {
     std::filesystem::create_directories(configDir());
-    writeFileAtomically((configDir() / "settings.json").string(), toJson(p).dump(2) + "\n");
+    writeFileAtomically((configDir() / kSettingsFile).string(), toJson(p).dump(2) + "\n");
     return true;
   } catch (const std::exception& e) {
     error = e.what();

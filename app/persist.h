@@ -8,6 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <optional>
+
 #include "renderer/render/render_settings.h"
 #include "ui/settings_panel.h"
 
@@ -30,6 +33,8 @@ struct Persisted {
   std::map<std::string, std::string> folders;
   /// The working TF (a preset object), restored with lastVolume on the next launch.
   nlohmann::json tf;
+  /// Not saved: what loading the file said (a bad settings.json moved aside), for the window.
+  std::string startupNote;
 };
 inline constexpr std::size_t kMaxRecentScenes = 8;
 /// Puts `path` first in `recent` (once), keeping at most kMaxRecentScenes.
@@ -39,6 +44,13 @@ nlohmann::json toJson(const Persisted& p);
 /// Reads what it understands and keeps defaults for the rest (an old or hand-edited file
 /// never stops the app).
 Persisted persistedFromJson(const nlohmann::json& j);
+
+/// Every file of the configuration folder is read through this: a regular file (never a FIFO
+/// or device, which would block), at most kMaxConfigBytes, JSON. A file that is none of these is
+/// moved aside to NAME.bad and `note` says so (the caller shows it and starts with defaults).
+/// Nothing there: nullopt and no note.
+inline constexpr std::uintmax_t kMaxConfigBytes = std::uintmax_t{64} << 20;
+std::optional<nlohmann::json> readConfigJson(const std::filesystem::path& path, std::string& note);
 
 /// Loads configDir()/settings.json; defaults when it is missing or unreadable (the problem is
 /// reported in `warning`).

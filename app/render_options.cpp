@@ -5,7 +5,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
@@ -16,26 +18,26 @@ namespace tfs::app {
 
 namespace {
 
+/// `count` comma-separated numbers, each in `range` (the one checked parser: no junk, finite).
 std::vector<double> parseList(const std::string& option, const std::string& text,
-                              std::size_t count) {
+                              std::size_t count, const NumberRange& range = {-1e300, 1e300}) {
   std::vector<double> out;
   std::string item;
   std::istringstream in(text);
   while (std::getline(in, item, ',')) {
-    double v = 0.0;
-    const char* b = item.data();
-    const char* e = b + item.size();
-    auto [p, ec] = std::from_chars(b, e, v);
-    if (ec != std::errc() || p != e || !std::isfinite(v)) {
-      throw InputError(option + ": '" + text + "': '" + item + "' is not a number");
-    }
-    out.push_back(v);
+    out.push_back(parseNumber(item, option + ": '" + text + "'", range));
   }
-  if (out.size() != count) {
+  if (out.size() != count || (!text.empty() && text.back() == ',')) {
     throw InputError(option + ": '" + text + "': expected " + std::to_string(count) +
                      " comma-separated numbers");
   }
   return out;
+}
+
+/// A flag's value against its setting's range (named by the flag).
+double checked(double v, const SettingRange& s) {
+  checkSetting(v, s, s.flag);
+  return v;
 }
 
 bool onOff(const std::string& option, const std::string& value) {
@@ -58,15 +60,32 @@ void addShadingOptions(CLI::App& cmd, RenderOptions& o) {
                  "default: the preset's, else off")
       ->check(CLI::IsMember({"on", "off"}));
   o.shadingTermOpts = {
-      cmd.add_option("--ambient", o.ambient, "Ambient term, >= 0 (default: the preset's)")
-          ->capture_default_str(),
-      cmd.add_option("--diffuse", o.diffuse, "Diffuse (Lambert) term, >= 0")->capture_default_str(),
-      cmd.add_option("--specular", o.specular, "Specular (Blinn-Phong) term, >= 0")
-          ->capture_default_str(),
-      cmd.add_option("--shininess", o.shininess, "Specular exponent, > 0")->capture_default_str()};
+      addNumber(cmd, "--ambient", o.ambient, ranges::kAmbient,
+                "Ambient term (default: the preset's)"),
+      addNumber(cmd, "--diffuse", o.diffuse, ranges::kDiffuse, "Diffuse (Lambert) term"),
+      addNumber(cmd, "--specular", o.specular, ranges::kSpecular, "Specular (Blinn-Phong) term"),
+      addNumber(cmd, "--shininess", o.shininess, ranges::kShininess, "Specular exponent")};
 }
 
 }  // namespace
+
+CLI::Option* addInteger(CLI::App& cmd, const std::string& flag, int& value, long long lo,
+                        long long hi, const std::string& help) {
+  return cmd
+      .add_option(flag, value,
+                  help + " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]")
+      ->check(CLI::Validator(
+          [flag, lo, hi](std::string& in) -> std::string {
+            try {
+              parseInteger(in, flag, lo, hi);
+              return "";
+            } catch (const std::exception& e) {
+              return e.what();
+            }
+          },
+          "INTEGER"))
+      ->capture_default_str();
+}
 
 void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   o.command = &cmd;
@@ -82,9 +101,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       "Transfer function: tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, "
       "Voreen .tfi, ImageVis3D .1dt; FILE#NAME picks one map of many");
   cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
-  cmd.add_option("--step", o.step, "Sample step in voxels")->capture_default_str();
-  cmd.add_option("--reference-step", o.referenceStep,
-                 "Reference step in voxels (overrides the preset's)");
+  addNumber(cmd, "--step", o.step, ranges::kStep, "Sample step in voxels");
+  addNumber(cmd, "--reference-step", o.referenceStep, ranges::kReferenceStep,
+            "Reference step in voxels (overrides the preset's)");
   cmd.add_option("--compositing", o.compositing, "front-to-back or back-to-front")
       ->check(CLI::IsMember(namesOf(kCompositingNames)))
       ->capture_default_str();
@@ -92,9 +111,8 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       cmd.add_option("--early-termination", o.earlyTermination, "Early ray termination on|off")
           ->check(CLI::IsMember({"on", "off"}))
           ->capture_default_str();
-  o.ertThresholdOpt = cmd.add_option("--ert-threshold", o.ertThreshold,
-                                     "Stop when accumulated opacity reaches T, in (0, 1]")
-                          ->capture_default_str();
+  o.ertThresholdOpt = addNumber(cmd, "--ert-threshold", o.ertThreshold, ranges::kErtThreshold,
+                                "Stop when accumulated opacity reaches T");
   cmd.add_option("--opacity-correction", o.opacityCorrection, "Opacity correction on|off")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
@@ -129,22 +147,19 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--view", o.view, "A named view (overrides --azimuth/--elevation)")
       ->check(CLI::IsMember(views));
   addShadingOptions(cmd, o);
-  cmd.add_option("--azimuth", o.azimuth, "Degrees about +y")->capture_default_str();
-  cmd.add_option("--elevation", o.elevation, "Degrees about the camera x axis")
-      ->capture_default_str();
-  cmd.add_option("--zoom", o.zoom, "1 = bounding sphere fits the image height")
-      ->capture_default_str();
-  cmd.add_option("--roll", o.roll,
-                 "Degrees about the line of sight; positive turns the picture clockwise")
-      ->capture_default_str();
+  addNumber(cmd, "--azimuth", o.azimuth, ranges::kAzimuth, "Degrees about +y");
+  addNumber(cmd, "--elevation", o.elevation, ranges::kElevation,
+            "Degrees about the camera x axis");
+  addNumber(cmd, "--zoom", o.zoom, ranges::kZoom, "1 = bounding sphere fits the image height");
+  addNumber(cmd, "--roll", o.roll, ranges::kRoll,
+            "Degrees about the line of sight; positive turns the picture clockwise");
   cmd.add_option("--background", o.background, "Background R,G,B in [0,1]")->capture_default_str();
   cmd.add_option("--crop", o.crop,
                  "Keep the box between the planes X0,X1,Y0,Y1,Z0,Z1 (voxels from the low corner; "
                  "0..nx is the whole box along x)");
-  cmd.add_option("--max-brick", o.maxBrick,
-                 "Split the volume into bricks of at most N voxels per edge (the image does not "
-                 "change; default: only when it exceeds what one GL texture holds)")
-      ->check(CLI::Range(1, 65536));
+  addInteger(cmd, "--max-brick", o.maxBrick, 1, 65536,
+             "Split the volume into bricks of at most N voxels per edge (the image does not "
+             "change; default: only when it exceeds what one GL texture holds)");
   cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
   cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
       ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
@@ -160,71 +175,46 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
 
 void parseSize(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
-  long long w = 0;
-  long long h = 0;
-  auto parse = [](const std::string& s, long long& v) {
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return ec == std::errc() && p == s.data() + s.size();
-  };
-  if (x == std::string::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h) ||
-      w < 1 || h < 1 || w > 16384 || h > 16384) {
-    throw InputError("--size: '" + text + "': expected WxH with 1 <= W, H <= 16384");
+  const std::string expected = "--size: '" + text + "': expected WxH with 1 <= W, H <= " +
+                               std::to_string(ranges::kMaxImageSide);
+  if (x == std::string::npos) {
+    throw InputError(expected);
   }
-  width = static_cast<int>(w);
-  height = static_cast<int>(h);
+  try {
+    width = static_cast<int>(parseInteger(text.substr(0, x), "--size", 1, ranges::kMaxImageSide));
+    height = static_cast<int>(parseInteger(text.substr(x + 1), "--size", 1, ranges::kMaxImageSide));
+  } catch (const InputError&) {
+    throw InputError(expected);
+  }
 }
 
 RenderSettings resolveSettings(const RenderOptions& o) {
   RenderSettings s;
-  if (!(o.step > 0.0) || !std::isfinite(o.step)) {
-    throw InputError("--step: expected a positive number of voxels");
-  }
-  s.step = o.step;
+  s.step = checked(o.step, ranges::kStep);
   if (o.referenceStep) {
-    if (!(*o.referenceStep > 0.0) || !std::isfinite(*o.referenceStep)) {
-      throw InputError("--reference-step: expected a positive number of voxels");
-    }
-    s.referenceStep = o.referenceStep;
+    s.referenceStep = checked(*o.referenceStep, ranges::kReferenceStep);
   }
   s.compositing = valueOf(kCompositingNames, o.compositing).value_or(s.compositing);
   s.classification = valueOf(kClassificationNames, o.classification).value_or(s.classification);
   s.earlyTermination = onOff("--early-termination", o.earlyTermination);
-  if (!(o.ertThreshold > 0.0 && o.ertThreshold <= 1.0)) {
-    throw InputError("--ert-threshold: expected a number in (0, 1]");
-  }
-  s.ertThreshold = o.ertThreshold;
+  s.ertThreshold = checked(o.ertThreshold, ranges::kErtThreshold);
   s.opacityCorrection = onOff("--opacity-correction", o.opacityCorrection);
   s.associated = onOff("--associated", o.associated);
   s.jitter = onOff("--jitter", o.jitter);
   s.exactFiltering = o.filtering == "exact";
   s.emptySpaceSkipping = onOff("--skipping", o.skipping);
-  const auto bg = parseList("--background", o.background, 3);
-  for (const double c : bg) {
-    if (c < 0.0 || c > 1.0) {
-      throw InputError("--background: '" + o.background + "': expected R,G,B each in [0, 1]");
-    }
-  }
+  const auto bg = parseList("--background", o.background, 3, ranges::kBackground.range);
   s.background = {bg[0], bg[1], bg[2]};
   s.mode = valueOf(kRenderModeNames, o.mode).value_or(s.mode);
   s.shading.enabled = !o.shading.empty() && onOff("--shading", o.shading);
-  const std::pair<const char*, double> terms[] = {
-      {"--ambient", o.ambient}, {"--diffuse", o.diffuse}, {"--specular", o.specular}};
-  for (const auto& [name, value] : terms) {
-    if (!(value >= 0.0) || !std::isfinite(value)) {
-      throw InputError(std::string(name) + ": expected a finite number >= 0");
-    }
-  }
-  if (!(o.shininess > 0.0) || !std::isfinite(o.shininess)) {
-    throw InputError("--shininess: expected a positive finite exponent");
-  }
-  s.shading.ambient = o.ambient;
-  s.shading.diffuse = o.diffuse;
-  s.shading.specular = o.specular;
-  s.shading.shininess = o.shininess;
+  s.shading.ambient = checked(o.ambient, ranges::kAmbient);
+  s.shading.diffuse = checked(o.diffuse, ranges::kDiffuse);
+  s.shading.specular = checked(o.specular, ranges::kSpecular);
+  s.shading.shininess = checked(o.shininess, ranges::kShininess);
   if (!o.crop.empty()) {
-    const auto c = parseList("--crop", o.crop, 6);
+    const auto c = parseList("--crop", o.crop, 6, ranges::kCrop.range);
     for (std::size_t a = 0; a < 3; ++a) {
-      if (c[2 * a] < 0.0 || !(c[2 * a + 1] > c[2 * a])) {
+      if (!(c[2 * a + 1] > c[2 * a])) {
         throw InputError("--crop: '" + o.crop +
                          "': expected X0,X1,Y0,Y1,Z0,Z1 with 0 <= low < high");
       }
@@ -237,25 +227,16 @@ RenderSettings resolveSettings(const RenderOptions& o) {
 Camera cameraFromOptions(const RenderOptions& o) {
   Camera c;
   c.projection = valueOf(kProjectionNames, o.projection).value_or(c.projection);
-  if (!std::isfinite(o.azimuth) || !std::isfinite(o.elevation)) {
-    throw InputError("--azimuth/--elevation: expected finite angles in degrees");
-  }
-  c.azimuth = o.azimuth;
-  c.elevation = o.elevation;
+  c.azimuth = checked(o.azimuth, ranges::kAzimuth);
+  c.elevation = checked(o.elevation, ranges::kElevation);
   for (const auto& v : kNamedViews) {
     if (o.view == v.name) {
       c.azimuth = v.azimuth;
       c.elevation = v.elevation;
     }
   }
-  if (!(o.zoom > 0.0) || !std::isfinite(o.zoom)) {
-    throw InputError("--zoom: expected a positive number");
-  }
-  c.zoom = o.zoom;
-  if (!std::isfinite(o.roll)) {
-    throw InputError("--roll: expected a finite angle in degrees");
-  }
-  c.roll = o.roll;
+  c.zoom = checked(o.zoom, ranges::kZoom);
+  c.roll = checked(o.roll, ranges::kRoll);
   return c;
 }
 
@@ -267,16 +248,20 @@ std::optional<RawSpec> resolveRaw(const RenderOptions& o) {
     throw InputError(o.volume + ": a raw volume needs both --raw-dims and --raw-type");
   }
   RawSpec r;
-  const auto d = parseList("--raw-dims", o.rawDims, 3);
-  for (int a = 0; a < 3; ++a) {
-    const double v = d[static_cast<std::size_t>(a)];
-    if (v < 1 || v != std::floor(v) || v > 1e9) {
-      throw InputError("--raw-dims: '" + o.rawDims + "': expected positive integers");
+  std::istringstream dims(o.rawDims);
+  std::string item;
+  std::size_t a = 0;
+  while (std::getline(dims, item, ',')) {
+    if (a == 3) {
+      throw InputError("--raw-dims: '" + o.rawDims + "': expected X,Y,Z");
     }
-    r.dims[static_cast<std::size_t>(a)] = static_cast<int>(v);
+    r.dims[a++] = static_cast<int>(parseInteger(item, "--raw-dims", 1, 1000000000));
+  }
+  if (a != 3 || o.rawDims.back() == ',') {
+    throw InputError("--raw-dims: '" + o.rawDims + "': expected X,Y,Z");
   }
   parseVoxelType(o.rawType, r.type);
-  const auto sp = parseList("--raw-spacing", o.rawSpacing, 3);
+  const auto sp = parseList("--raw-spacing", o.rawSpacing, 3, ranges::kRawSpacing.range);
   r.spacing = {sp[0], sp[1], sp[2]};
   r.bigEndian = o.rawBigEndian;
   return r;

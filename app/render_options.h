@@ -8,7 +8,9 @@
 #include <string>
 
 #include "renderer/formats/volume/volume_loader.h"
+#include "renderer/core/checked_number.h"
 #include "renderer/render/render_settings.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/volume.h"
 
@@ -61,6 +63,29 @@ struct RenderOptions {
   std::array<CLI::Option*, 4> shadingTermOpts{};
   CLI::Option* ertThresholdOpt = nullptr;
 };
+
+/// A numeric flag read through the one checked parser (renderer/core/checked_number.h): no junk,
+/// finite, in the setting's range; a bad value is a parse error (exit 2) naming the flag.
+template <typename T>
+CLI::Option* addNumber(CLI::App& cmd, const std::string& flag, T& value, const SettingRange& s,
+                       const std::string& help) {
+  const NumberRange range = s.range;
+  return cmd.add_option(flag, value, help + " " + rangeText(range))
+      ->check(CLI::Validator(
+          [flag, range](std::string& in) -> std::string {
+            try {
+              parseNumber(in, flag, range);
+              return "";
+            } catch (const std::exception& e) {
+              return e.what();
+            }
+          },
+          "NUMBER"))
+      ->capture_default_str();
+}
+/// An integer flag in [lo, hi] through the checked parser (no wrap-around, no junk).
+CLI::Option* addInteger(CLI::App& cmd, const std::string& flag, int& value, long long lo,
+                        long long hi, const std::string& help);
 
 /// Adds the render options to `cmd` (VOLUME may be left out when --scene names one).
 void addRenderOptions(CLI::App& cmd, RenderOptions& o);

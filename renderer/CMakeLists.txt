@@ -3,7 +3,10 @@
 # (README "Layout"); headers sit beside their sources and are included from the project root
 # ("renderer/volume/volume.h").
 add_library(tfs_renderer STATIC
+  core/checked_number.cpp
+  core/output_file.cpp
   formats/scene/paraview_export.cpp
+  formats/scene/python_literal.cpp
   formats/scene/scene_io.cpp
   formats/tf/import_util.cpp
   formats/tf/paraview.cpp

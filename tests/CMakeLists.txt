@@ -63,6 +63,10 @@ target_link_libraries(tfs_image_probe PRIVATE tfs_warnings PkgConfig::OIIO)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
   ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
+add_test(NAME cli_robustness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robustness.sh
+  $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/cli-robustness ${PROJECT_SOURCE_DIR}
+  $<TARGET_FILE:tfs_image_probe>)
+set_tests_properties(cli_robustness PROPERTIES LABELS "cli;gl")
 # The ParaView hand-off (issue 13): the exported script rendered by pvbatch on 1 and 2 MPI ranks.
 add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_export_paraview.sh
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/paraview ${PROJECT_SOURCE_DIR}

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -76,6 +77,105 @@ inline bool parseDouble(const std::string& s, double& out) {
   const char* e = b + s.size();
   auto [p, ec] = std::from_chars(b, e, out);
   return ec == std::errc() && p == e;
+}
+
+/// Length of the valid UTF-8 sequence at s[i] (1..4), or 0 when the bytes there are not one
+/// (overlong forms, surrogates and code points past U+10FFFF are not valid).
+inline std::size_t utf8SequenceAt(std::string_view s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+  const unsigned char c = b(0);
+  if (c < 0x80) {
+    return 1;
+  }
+  std::size_t n = 0;
+  std::uint32_t cp = 0;
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2;
+    cp = c & 0x1Fu;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    cp = c & 0x0Fu;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    cp = c & 0x07u;
+  } else {
+    return 0;
+  }
+  if (i + n > s.size()) {
+    return 0;
+  }
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(k) & 0xC0u) != 0x80u) {
+      return 0;
+    }
+    cp = (cp << 6) | (b(k) & 0x3Fu);
+  }
+  const bool overlong = (n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000);
+  if (overlong || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) {
+    return 0;
+  }
+  return n;
+}
+
+/// The code point of the valid sequence of `n` bytes at s[i].
+inline std::uint32_t utf8CodePoint(std::string_view s, std::size_t i, std::size_t n) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  if (n == 1) {
+    return c;
+  }
+  std::uint32_t cp = c & (n == 2 ? 0x1Fu : n == 3 ? 0x0Fu : 0x07u);
+  for (std::size_t k = 1; k < n; ++k) {
+    cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3Fu);
+  }
+  return cp;
+}
+
+/// First code point of the private-use block that carries bytes which are not UTF-8 (below).
+inline constexpr std::uint32_t kByteCarrier = 0xEF00;
+
+/// `s` as valid UTF-8 for a JSON string, any bytes accepted: file names on Linux are bytes, and
+/// JSON holds only Unicode. Valid UTF-8 stays as it is; a byte B that is not part of a valid
+/// sequence (a Latin-1 é, 0xE9) becomes the private-use code point U+EF00 + B, which
+/// fromJsonSafe turns back into the byte (so a Latin-1 file name survives a scene or the recent
+/// list). Names that hold U+EF80..U+EFFF themselves are read back as those bytes.
+inline std::string jsonSafe(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8SequenceAt(s, i);
+    if (n > 0) {
+      out.append(s.substr(i, n));
+      i += n;
+      continue;
+    }
+    const std::uint32_t cp = kByteCarrier + static_cast<unsigned char>(s[i]);
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+    ++i;
+  }
+  return out;
+}
+
+/// The bytes jsonSafe wrote `s` for.
+inline std::string fromJsonSafe(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = utf8SequenceAt(s, i);
+    if (n == 3) {
+      const std::uint32_t cp = utf8CodePoint(s, i, n);
+      if (cp >= kByteCarrier + 0x80 && cp <= kByteCarrier + 0xFF) {
+        out += static_cast<char>(cp - kByteCarrier);
+        i += n;
+        continue;
+      }
+    }
+    const std::size_t take = n == 0 ? 1 : n;
+    out.append(s.substr(i, take));
+    i += take;
+  }
+  return out;
 }
 
 }  // namespace tfs::detail

@@ -78,6 +78,11 @@ std::string pendingErrors();
 /// Throws GlError naming `where` if GL reports an error.
 void checkErrors(std::string_view where);
 
+/// Throws InputError naming the limit unless this GL can hold a WxH RGBA32F render target: the
+/// viewport, texture and renderbuffer limits, and the driver's own answer for the allocation
+/// (a proxy texture). Called before any work, so a size past them is exit 2, not a GL failure.
+void checkTargetSize(int width, int height);
+
 /// An RGBA32F colour texture with a framebuffer, for headless rendering and float read-back.
 class OffscreenTarget {
  public:

@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <memory>
 
+#include <unistd.h>
+
 #include "renderer/core/error.h"
+#include "renderer/core/output_file.h"
 #include "renderer/core/text_util.h"
 
 namespace tfs {
@@ -25,9 +28,17 @@ void checkImageWritable(const std::string& path) {
 void writeImage(const std::string& path, int width, int height, const std::vector<float>& rgba) {
   const std::string ext = detail::lowerExtension(path);
   const bool isFloat = ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".hdr";
-  // Keep the extension on the temporary name: OpenImageIO picks the writer from it.
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp" + ext);
+  OutputTarget target;
+  try {
+    target = checkOutput(path);
+  } catch (const InputError& e) {
+    throw Error(e.what());
+  }
+  // Keep the extension on the temporary name: OpenImageIO picks the writer from it. The
+  // process id makes it unique among concurrent renders to the same folder.
+  const fs::path tmp =
+      fs::path(target.tempDir) / ("." + fs::path(target.path).stem().string() + ".tmp-" +
+                                  std::to_string(::getpid()) + ext);
   auto out = OIIO::ImageOutput::create(path);
   if (!out) {
     throw InputError(path + ": cannot write this image format (" + OIIO::geterror() + ")");
@@ -40,35 +51,29 @@ void writeImage(const std::string& path, int width, int height, const std::vecto
   if (!out->open(tmp.string(), spec)) {
     throw Error(path + ": cannot open for writing: " + out->geterror());
   }
+  // Row by row, top row first (the GL's rows start at the bottom): one row of memory beside the
+  // pixels, not a second image, so that the largest images fit where they were rendered.
   const std::size_t row = static_cast<std::size_t>(width) * 4;
   const std::size_t outRow = static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
+  std::vector<float> floats(isFloat ? outRow : 0);
+  std::vector<unsigned char> bytes(isFloat ? 0 : outRow);
   bool ok = true;
-  auto pick = [&](std::size_t i) { return i % 4 < static_cast<std::size_t>(channels); };
-  if (isFloat) {
-    std::vector<float> flipped(static_cast<std::size_t>(height) * outRow);
-    for (int y = 0; y < height; ++y) {
-      const float* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * row;
-      float* dst = flipped.data() + static_cast<std::size_t>(y) * outRow;
-      for (std::size_t i = 0; i < row; ++i) {
-        if (pick(i)) {
-          *dst++ = src[i];
-        }
+  for (int y = 0; y < height && ok; ++y) {
+    const float* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * row;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < row; ++i) {
+      if (i % 4 >= static_cast<std::size_t>(channels)) {
+        continue;
+      }
+      if (isFloat) {
+        floats[k++] = src[i];
+      } else {
+        const float v = std::isfinite(src[i]) ? std::clamp(src[i], 0.0f, 1.0f) : 0.0f;
+        bytes[k++] = static_cast<unsigned char>(std::lround(v * 255.0f));
       }
     }
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, flipped.data());
-  } else {
-    std::vector<unsigned char> bytes(static_cast<std::size_t>(height) * outRow);
-    for (int y = 0; y < height; ++y) {
-      const float* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * row;
-      unsigned char* dst = bytes.data() + static_cast<std::size_t>(y) * outRow;
-      for (std::size_t i = 0; i < row; ++i) {
-        if (pick(i)) {
-          const float v = std::isfinite(src[i]) ? std::clamp(src[i], 0.0f, 1.0f) : 0.0f;
-          *dst++ = static_cast<unsigned char>(std::lround(v * 255.0f));
-        }
-      }
-    }
-    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    ok = isFloat ? out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, floats.data())
+                 : out->write_scanline(y, 0, OIIO::TypeDesc::UINT8, bytes.data());
   }
   const std::string err = ok ? "" : out->geterror();
   if (!out->close()) {
@@ -79,11 +84,7 @@ void writeImage(const std::string& path, int width, int height, const std::vecto
     fs::remove(tmp, ec);
     throw Error(path + ": writing the image failed: " + err);
   }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path + ": cannot move the finished image into place: " + ec.message());
-  }
+  placeOutput(tmp.string(), target);
 }
 
 std::vector<float> readImage(const std::string& path, int& width, int& height) {

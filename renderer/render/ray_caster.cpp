@@ -549,8 +549,16 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   const auto n = static_cast<double>(tableSize_);
   // table coordinate = ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n, with data = tex * a + b.
   const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
-  const double mapX = texToData_[0] * k;
+  double mapX = texToData_[0] * k;
   const double mapY = (texToData_[1] - domain[0]) * k + 0.5 / n;
+  // Float data spanning ~1e38 has a slope near 1e-38, below the smallest normal float, which a
+  // GPU flushes to 0 (every sample would classify as the lowest value). The texture value is then
+  // first scaled by 2^-64 (exact; values up to 3.4e38 stay normal), and the slope by 2^64.
+  double preScale = 1.0;
+  if (mapX != 0.0 && std::abs(mapX) < 0x1p-60) {
+    preScale = 0x1p-64;
+    mapX /= preScale;
+  }
 
   const bool mip = settings.mode == RenderMode::MaximumIntensity;
   const bool btf = settings.compositing == Compositing::BackToFront;
@@ -603,7 +611,8 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glUniform4f(loc("uViewport"), static_cast<float>(viewport.x), static_cast<float>(viewport.y),
               static_cast<float>(viewport.width), static_cast<float>(viewport.height));
   glUniform1f(loc("uDt"), static_cast<float>(settings.step * voxelLength_));
-  glUniform2f(loc("uTableMap"), static_cast<float>(mapX), static_cast<float>(mapY));
+  glUniform3f(loc("uTableMap"), static_cast<float>(mapX), static_cast<float>(mapY),
+              static_cast<float>(preScale));
   glUniform1f(loc("uErtThreshold"), static_cast<float>(settings.ertThreshold));
   set3("uBackground", settings.background);
   glUniform4f(loc("uPhong"), static_cast<float>(settings.shading.ambient),

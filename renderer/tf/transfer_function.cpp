@@ -8,9 +8,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "renderer/core/error.h"
+#include "renderer/core/setting_ranges.h"
+#include "renderer/core/text_util.h"
 
 namespace tfs {
 
@@ -268,6 +271,35 @@ void checkIncreasing(const std::vector<Point>& pts, const std::string& where, co
 }
 }  // namespace
 
+namespace {
+/// Every position (points and Gaussian centres) must lie within a span a double holds: points
+/// at -9e307 and 9e307 are 1.8e308 apart, which is infinity, and every interpolation between
+/// them would be 0 (a blank image).
+void checkSpan(const TransferFunction& tf, const std::string& where) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  auto take = [&](double x) {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  };
+  for (const auto& p : tf.color) {
+    take(p.x);
+  }
+  for (const auto& p : tf.opacity) {
+    take(p.x);
+  }
+  for (const auto& g : tf.gaussians) {
+    take(g.center - g.width);
+    take(g.center + g.width);
+  }
+  if (lo <= hi && !(std::isfinite(hi - lo) && hi - lo <= 1e300)) {
+    throw InputError(where + ": the positions span " + detail::numberText(lo) + " .. " +
+                     detail::numberText(hi) +
+                     ", more than TF Studio can interpolate across (at most 1e300 apart)");
+  }
+}
+}  // namespace
+
 void TransferFunction::validate(const std::string& where) const {
   checkIncreasing(color, where, "color");
   checkIncreasing(opacity, where, "opacity");
@@ -289,6 +321,19 @@ void TransferFunction::validate(const std::string& where) const {
   }
   if (!std::isfinite(referenceStep) || !(referenceStep > 0.0)) {
     throw InputError(where + ": referenceStep: expected a positive number");
+  }
+  checkSpan(*this, where);
+  if (shading) {
+    // The ranges of setting_ranges.h, as the CLI and scene files check them: shading terms of
+    // 1e300 or NaN from any importer would make Inf or NaN pixels.
+    const std::pair<const char*, std::pair<double, const SettingRange*>> terms[] = {
+        {"ambient", {shading->ambient, &ranges::kAmbient}},
+        {"diffuse", {shading->diffuse, &ranges::kDiffuse}},
+        {"specular", {shading->specular, &ranges::kSpecular}},
+        {"shininess", {shading->shininess, &ranges::kShininess}}};
+    for (const auto& [key, term] : terms) {
+      checkSetting(term.first, *term.second, where + ": shading." + key);
+    }
   }
   for (std::size_t i = 0; i < gaussians.size(); ++i) {
     const auto& g = gaussians[i];

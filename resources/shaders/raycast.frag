@@ -49,7 +49,7 @@ uniform float uAspect;
 uniform vec4 uViewport;      // x, y, width, height in framebuffer pixels
 
 uniform float uDt;           // step in world units
-uniform vec2 uTableMap;      // table coordinate = texture value * x + y
+uniform vec3 uTableMap;      // table coordinate = (texture value * z) * x + y; z a power of two
 uniform float uErtThreshold;
 uniform vec3 uBackground;
 
@@ -214,7 +214,7 @@ vec4 classify(vec3 tc) {
   float s = volumeAt(tc);
   // The texture unit's filtered 1D lookup: on llvmpipe faster than two texelFetch and a mix
   // (measured: 196 vs 244 ms a frame, band TF, skipping off).
-  return finite(s) ? texture(uTable, s * uTableMap.x + uTableMap.y) : vec4(0.0);
+  return finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
 }
 
 vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
@@ -277,7 +277,7 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
   gHaveBoundary = true;
   tc = tcO + tcD * (t0 + (float(k) + 0.5 * len) * uDt);
   vec4 e = finite(sFront) && finite(sBack)
-               ? texture(uPreTable, vec2(sFront, sBack) * uTableMap.x + uTableMap.y)
+               ? texture(uPreTable, vec2(sFront, sBack) * uTableMap.z * uTableMap.x + uTableMap.y)
                : vec4(0.0);
 #else
   vec4 e = classify(tc);
@@ -454,13 +454,14 @@ void main() {
   // the compiler unrolls, so that 65535 x kUnroll samples fit (the minimum step is set from it).
 #if MIP
   // Maximum intensity projection: the TF's colour and opacity at the largest value on the ray.
-  float best = -1e30;
+  // -infinity: any finite value, even -3e38, is larger (a sentinel of -1e30 hid such volumes).
+  float best = -uintBitsToFloat(0x7f800000u);
   for (int k = 0; k < n; k += kUnroll) {
     // kUnroll samples written out: a loop here would count against the driver's limit.
     MIP_STEP(0) MIP_STEP(1) MIP_STEP(2) MIP_STEP(3) MIP_STEP(4) MIP_STEP(5) MIP_STEP(6) MIP_STEP(7)
   }
   // The table is baked associated for MIP (RayCaster::updateTable): its RGB is Ĉ·Ã already.
-  vec4 e = best > -1e30 ? texture(uTable, best * uTableMap.x + uTableMap.y) : vec4(0.0);
+  vec4 e = !isinf(best) ? texture(uTable, best * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
   C = e.rgb;
   A = e.a;
 #elif BACK_TO_FRONT

@@ -164,8 +164,8 @@ printf 'NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata f
 check outside_data 2 "outside the header's folder" -- "$bin" render "$out/scan/up.nhdr" --size 8x8 -o "$out/x.png"
 check outside_data_allowed 0 "" -- "$bin" render "$out/scan/up.nhdr" --allow-outside-data --size 8x8 -o "$out/x.png"
 check output_folder_missing 2 "does not exist" -- "$bin" render "$ml" --size 8x8 -o "$out/no/such/folder/x.png"
-check background_range 2 "each in \[0, 1\]" -- "$bin" render "$ml" --background 1e300,0,0 -o "$out/x.png"
-check background_two 2 "each in \[0, 1\]" -- "$bin" render "$ml" --background 2,2,2 -o "$out/x.png"
+check background_range 2 "expected a number in \[0, 1\]" -- "$bin" render "$ml" --background 1e300,0,0 -o "$out/x.png"
+check background_two 2 "expected a number in \[0, 1\]" -- "$bin" render "$ml" --background 2,2,2 -o "$out/x.png"
 check empty_tf 2 "an empty path" -- "$bin" render "$ml" --tf '' -o "$out/x.png"
 check bench_json 0 "" -- "$bin" bench "$ml" --size 16x16 --frames 2 --warmup 0 --json "$out/bench.json"
 if grep -q '"median_ms"' "$out/bench.json" && grep -q '"gpu_median_ms"' "$out/bench.json" &&
@@ -183,8 +183,8 @@ if grep -q "efficiency" "$out/bench_ceiling.stdout" && grep -q '"ceiling_median_
 else
   echo "FAIL bench --ceiling"; cat "$out/bench_ceiling.stdout"; fails=$((fails + 1))
 fi
-check bench_frames 2 "--frames >= 1" -- "$bin" bench "$ml" --frames -5 --size 8x8
-check bench_nan 2 "finite --azimuth-step" -- "$bin" bench "$ml" --azimuth-step nan --size 8x8
+check bench_frames 2 "--frames: expected an integer in \[1, " -- "$bin" bench "$ml" --frames -5 --size 8x8
+check bench_nan 2 "--azimuth-step: expected a number in" -- "$bin" bench "$ml" --azimuth-step nan --size 8x8
 check output_format_unknown 2 "cannot write this image format" -- "$bin" render "$ml" --size 8x8 -o "$out/x.xyz"
 check output_without_alpha 0 "" -- "$bin" render "$ml" --size 8x8 -o "$out/x.hdr"
 check tiny_step 2 "below the smallest step" -- "$bin" render "$ml" --step 1e-7 --size 8x8 -o "$out/x.png"

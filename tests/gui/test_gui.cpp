@@ -375,3 +375,36 @@ TEST(Gui, ACtrlClickPinsThePixelAndThePanelAgreesWithTheCliProbe) {
   }
   EXPECT_GT(panelCpu[3], 0.1) << "the pinned ray should cross the visible band: " << line;
 }
+
+// Files in the configuration folder that are not what they should be (a FIFO for settings.json,
+// an autosave that is not JSON, an autosave named with a 24-digit process id) never hang or stop
+// the app: each is moved aside as NAME.bad, the app starts with defaults and says so.
+TEST(Gui, BadConfigurationFilesAreMovedAsideAndTheAppStarts) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "badconfig";
+  fs::remove_all(out);
+  const fs::path dir = out / "config" / "tfstudio";
+  fs::create_directories(dir / "autosave");
+  const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
+                          "' timeout 300 xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  int rc = 0;
+  run("mkfifo '" + (dir / "settings.json").string() + "'", rc);
+  ASSERT_EQ(rc, 0);
+  {
+    std::ofstream(dir / "autosave" / "session-999999.scene.json") << "this is not JSON {";
+    std::ofstream(dir / "autosave" / "session-123456789012345678901234.scene.json") << "{}";
+  }
+  std::string log = run(env + "synthetic:sphere:16 --size 640x400 --restore --remember "
+                              "--screenshot '" +
+                            (out / "a.png").string() + "' --frames 1 2>&1",
+                        rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_TRUE(fs::exists(dir / "settings.json.bad")) << log;
+  EXPECT_TRUE(fs::exists(dir / "autosave" / "session-999999.scene.json.bad")) << log;
+  EXPECT_NE(log.find("moved aside"), std::string::npos) << log;
+  EXPECT_NE(log.find("the autosave is not restored"), std::string::npos) << log;
+  // The next start reads the settings.json this one wrote at exit.
+  ASSERT_TRUE(fs::is_regular_file(dir / "settings.json")) << log;
+  log = run(env + "--screenshot '" + (out / "b.png").string() + "' --frames 1 --remember 2>&1", rc);
+  EXPECT_EQ(rc, 0) << log;
+  EXPECT_EQ(log.find("moved aside"), std::string::npos) << log;
+}

@@ -14,6 +14,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/text_util.h"
+#include "renderer/formats/scene/python_literal.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/render/camera.h"
@@ -52,9 +53,18 @@ const char* pvScalarType(VoxelType t) {
   return "unsigned char";
 }
 
-std::string py(const json& j) { return j.dump(); }  // JSON literals are Python literals here
+std::string vec(const glm::dvec3& v, const std::string& what) {
+  return pyList({v.x, v.y, v.z}, what);
+}
 
-json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+/// The numbers of one of paraViewPoints' arrays, each checked finite.
+std::string points(const json& m, const char* key) {
+  std::vector<double> out;
+  for (const json& x : m[key]) {
+    out.push_back(x.get<double>());
+  }
+  return pyList(out, std::string("the transfer function's ") + key);
+}
 
 // The TF as ParaView points over the values ParaView reads (stored values: its readers do not
 // apply a rescale slope): x_stored = (x_data - intercept) / slope.
@@ -154,35 +164,36 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   const RenderSettings& s = v.settings;
   const double refStep = s.referenceStep.value_or(v.tf.referenceStep);
   std::ostringstream o;
-  o.precision(17);
-  o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` (DESIGN.md §4).\n"
-    << "# Volume: " << vol.source << " (" << vol.dims[0] << "x" << vol.dims[1] << "x" << vol.dims[2]
-    << " " << voxelTypeName(vol.type) << ")\n"
+  // Every value from the input goes in through pyStr or pyNum (python_literal.h): strings as
+  // literals, never into a comment; numbers only when finite.
+  o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` (DESIGN.md section 4).\n"
     << "#   pvbatch THIS.py IMAGE.png             one process\n"
     << "#   mpiexec -n N pvbatch THIS.py IMAGE.png  N ranks; ParaView splits the image data and\n"
     << "#                                           composites the ranks' images with IceT\n"
-    << "import json\nimport os\nimport sys\n\nfrom paraview.simple import *\n\n"
+    << "import os\nimport sys\n\nfrom paraview.simple import *\n\n"
     << "OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.splitext(os.path.abspath(__file__))[0] "
        "+ '.png'\n"
     << "WIDTH, HEIGHT = " << v.width << ", " << v.height << "\n"
-    << "VOLUME = " << py(src.path) << "\n\n";
+    << "SOURCE = " << pyStr(vol.source) << "  # the volume TF Studio loaded\n"
+    << "DIMS = [" << vol.dims[0] << ", " << vol.dims[1] << ", " << vol.dims[2] << "]\n"
+    << "VOLUME = " << pyStr(src.path) << "\n\n";
   if (src.copy) {
     o << "# A raw copy of the voxels TF Studio loaded (" << src.reason << ").\n";
   }
   if (src.kind == ParaViewSource::Kind::Raw) {
     o << "reader = ImageReader(FileNames=[VOLUME])\n"
-      << "reader.DataScalarType = " << py(pvScalarType(vol.type)) << "\n"
-      << "reader.DataByteOrder = " << py(src.bigEndian ? "BigEndian" : "LittleEndian") << "\n"
+      << "reader.DataScalarType = " << pyStr(pvScalarType(vol.type)) << "\n"
+      << "reader.DataByteOrder = " << pyStr(src.bigEndian ? "BigEndian" : "LittleEndian") << "\n"
       << "reader.FileDimensionality = 3\n"
       << "reader.NumberOfScalarComponents = 1\n"
-      << "reader.DataExtent = [0, " << vol.dims[0] - 1 << ", 0, " << vol.dims[1] - 1 << ", 0, "
-      << vol.dims[2] - 1 << "]\n"
-      << "reader.DataSpacing = " << py(vec(vol.spacing)) << "\n"
+      << "reader.DataExtent = [0, DIMS[0] - 1, 0, DIMS[1] - 1, 0, DIMS[2] - 1]\n"
+      << "reader.DataSpacing = " << vec(vol.spacing, "the spacing") << "\n"
       << "reader.ScalarArrayName = 'values'\n"
       << "reader.FileLowerLeft = 1  # rows in file order (the default flips y)\n";
   } else {
     o << "reader = OpenDataFile(VOLUME)\n";
   }
+  const json tfPoints = paraViewPoints(v);
   o << "reader.UpdatePipeline()\n"
     << "info = reader.GetDataInformation()\n"
     << "b = info.GetBounds()\n"
@@ -194,31 +205,32 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
     << "view.ViewSize = [WIDTH, HEIGHT]\n"
     << "view.OrientationAxesVisibility = 0\n"
     << "try:\n    view.UseColorPaletteForBackground = 0\nexcept AttributeError:\n    pass\n"
-    << "view.Background = " << py(vec(s.background)) << "\n"
+    << "view.Background = " << vec(s.background, "the background") << "\n"
     << "display = Show(reader, view)\n"
     << "display.SetRepresentationType('Volume')\n"
     << "ColorBy(display, ('POINTS', array))\n\n"
     << "# The transfer function over the values the reader gives (stored values). Alpha is the\n"
-    << "# opacity of one sample " << refStep
-    << " voxel(s) long; ScalarOpacityUnitDistance says so in world units.\n"
-    << "tf = json.loads(" << py(paraViewPoints(v).dump()) << ")\n"
+    << "# opacity of one sample REFERENCE_STEP voxels long; ScalarOpacityUnitDistance says so in\n"
+    << "# world units.\n"
+    << "REFERENCE_STEP = " << pyNum(refStep, "the reference step") << "\n"
     << "lut = GetColorTransferFunction(array)\n"
     << "lut.AutomaticRescaleRangeMode = 'Never'\n"
     << "lut.ColorSpace = 'RGB'\n"
-    << "lut.RGBPoints = tf['RGBPoints']\n"
+    << "lut.RGBPoints = " << points(tfPoints, "RGBPoints") << "\n"
     << "pwf = GetOpacityTransferFunction(array)\n"
-    << "pwf.Points = tf['Points']\n"
+    << "pwf.Points = " << points(tfPoints, "Points") << "\n"
     << "lut.ScalarOpacityFunction = pwf\n"
     << "display.ScalarOpacityFunction = pwf\n"
-    << "display.ScalarOpacityUnitDistance = " << refStep * vol.voxelLength() << "\n";
+    << "display.ScalarOpacityUnitDistance = "
+    << pyNum(refStep * vol.voxelLength(), "the opacity unit distance") << "\n";
   if (s.mode == RenderMode::MaximumIntensity) {
     o << "display.BlendMode = 'Maximum Intensity'\n";
   }
   o << "display.Shade = " << (s.shading.enabled ? 1 : 0) << "\n"
-    << "display.Ambient = " << s.shading.ambient << "\n"
-    << "display.Diffuse = " << s.shading.diffuse << "\n"
-    << "display.Specular = " << s.shading.specular << "\n"
-    << "display.SpecularPower = " << s.shading.shininess << "\n"
+    << "display.Ambient = " << pyNum(s.shading.ambient, "the ambient term") << "\n"
+    << "display.Diffuse = " << pyNum(s.shading.diffuse, "the diffuse term") << "\n"
+    << "display.Specular = " << pyNum(s.shading.specular, "the specular term") << "\n"
+    << "display.SpecularPower = " << pyNum(s.shading.shininess, "the shininess") << "\n"
     << "# A headlight only, as TF Studio shades.\n"
     << "view.UseLight = 0\n"
     << "light = AddLight(view=view)\n"
@@ -228,17 +240,18 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
        "ours.\n"
     << "Render(view)\n\n"
     << "# The camera, in the box's frame, moved onto ParaView's data.\n"
-    << "eye = " << py(vec(frame.eye)) << "\n"
-    << "focal = " << py(vec(focal)) << "\n"
+    << "eye = " << vec(frame.eye, "the camera position") << "\n"
+    << "focal = " << vec(focal, "the focal point") << "\n"
     << "view.CameraPosition = [centre[i] + eye[i] for i in range(3)]\n"
     << "view.CameraFocalPoint = [centre[i] + focal[i] for i in range(3)]\n"
-    << "view.CameraViewUp = " << py(vec(frame.up)) << "\n";
+    << "view.CameraViewUp = " << vec(frame.up, "the view up") << "\n";
   if (frame.orthographic) {
     o << "view.CameraParallelProjection = 1\n"
-      << "view.CameraParallelScale = " << frame.halfHeight << "\n";
+      << "view.CameraParallelScale = " << pyNum(frame.halfHeight, "the parallel scale") << "\n";
   } else {
     o << "view.CameraParallelProjection = 0\n"
-      << "view.CameraViewAngle = " << 2.0 * std::atan(frame.halfHeight) * 180.0 / M_PI << "\n";
+      << "view.CameraViewAngle = "
+      << pyNum(2.0 * std::atan(frame.halfHeight) * 180.0 / M_PI, "the view angle") << "\n";
   }
   o << "\nRender(view)\n"
     << "SaveScreenshot(OUT, view, ImageResolution=[WIDTH, HEIGHT])\n";

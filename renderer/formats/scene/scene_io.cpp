@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/formats/tf/preset_io.h"
 
 namespace tfs {
@@ -40,8 +42,9 @@ struct Reader {
     }
     return j;
   }
-  void number(const json& obj, const char* key, const std::string& at, double& out, double lo,
-              double hi, bool openLo = false) const {
+  /// A number checked against its setting's range (setting_ranges.h): the CLI's rule too.
+  void number(const json& obj, const char* key, const std::string& at, double& out,
+              const SettingRange& range) const {
     const json* j = find(obj, key);
     if (j == nullptr) {
       return;
@@ -51,11 +54,8 @@ struct Reader {
       fail(path, "expected a number, got " + describe(*j));
     }
     const double v = j->get<double>();
-    if (!std::isfinite(v) || v > hi || (openLo ? !(v > lo) : v < lo)) {
-      std::ostringstream s;
-      s << "expected a number in " << (openLo ? "(" : "[") << lo << ", " << hi << "], got "
-        << describe(*j);
-      fail(path, s.str());
+    if (!range.range.contains(v)) {
+      fail(path, "expected a number in " + rangeText(range.range) + ", got " + describe(*j));
     }
     out = v;
   }
@@ -86,15 +86,17 @@ struct Reader {
     }
     out = *v;
   }
-  std::vector<double> numbers(const json& j, const std::string& path, std::size_t count) const {
+  std::vector<double> numbers(const json& j, const std::string& path, std::size_t count,
+                              const NumberRange& range = {-1e300, 1e300}) const {
     if (!j.is_array() || j.size() != count) {
       fail(path, "expected an array of " + std::to_string(count) + " numbers, got " + describe(j));
     }
     std::vector<double> out;
     out.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
-      if (!j[i].is_number() || !std::isfinite(j[i].get<double>())) {
-        fail(path + "[" + std::to_string(i) + "]", "expected a number, got " + describe(j[i]));
+      if (!j[i].is_number() || !range.contains(j[i].get<double>())) {
+        fail(path + "[" + std::to_string(i) + "]",
+             "expected a number in " + rangeText(range) + ", got " + describe(j[i]));
       }
       out.push_back(j[i].get<double>());
     }
@@ -117,10 +119,10 @@ struct Reader {
 void readShading(const Reader& r, const json& sh, Shading& s) {
   const std::string at = "render.shading";
   r.boolean(sh, "enabled", at, s.enabled);
-  r.number(sh, "ambient", at, s.ambient, 0.0, 1e6);
-  r.number(sh, "diffuse", at, s.diffuse, 0.0, 1e6);
-  r.number(sh, "specular", at, s.specular, 0.0, 1e6);
-  r.number(sh, "shininess", at, s.shininess, 0.0, 1e6, true);
+  r.number(sh, "ambient", at, s.ambient, ranges::kAmbient);
+  r.number(sh, "diffuse", at, s.diffuse, ranges::kDiffuse);
+  r.number(sh, "specular", at, s.specular, ranges::kSpecular);
+  r.number(sh, "shininess", at, s.shininess, ranges::kShininess);
 }
 
 void readRender(const Reader& r, const json& doc, Scene& scene) {
@@ -135,32 +137,32 @@ void readRender(const Reader& r, const json& doc, Scene& scene) {
   }
   const std::string at = "render";
   r.name(*render, "mode", at, kRenderModeNames, s.mode);
-  r.number(*render, "step", at, s.step, 0.0, 1e4, true);
+  r.number(*render, "step", at, s.step, ranges::kStep);
   if (const json* ref = r.find(*render, "referenceStep"); ref != nullptr && !ref->is_null()) {
     double v = 1.0;
-    r.number(*render, "referenceStep", at, v, 0.0, 1e4, true);
+    r.number(*render, "referenceStep", at, v, ranges::kReferenceStep);
     s.referenceStep = v;
   }
   r.name(*render, "compositing", at, kCompositingNames, s.compositing);
   r.name(*render, "classification", at, kClassificationNames, s.classification);
   r.boolean(*render, "earlyTermination", at, s.earlyTermination);
-  r.number(*render, "ertThreshold", at, s.ertThreshold, 0.0, 1.0, true);
+  r.number(*render, "ertThreshold", at, s.ertThreshold, ranges::kErtThreshold);
   r.boolean(*render, "opacityCorrection", at, s.opacityCorrection);
   r.boolean(*render, "associated", at, s.associated);
   r.boolean(*render, "jitter", at, s.jitter);
   r.boolean(*render, "exactFiltering", at, s.exactFiltering);
   r.boolean(*render, "emptySpaceSkipping", at, s.emptySpaceSkipping);
   if (const json* bg = r.find(*render, "background"); bg != nullptr) {
-    const auto v = r.numbers(*bg, "render.background", 3);
+    const auto v = r.numbers(*bg, "render.background", 3, ranges::kBackground.range);
     s.background = {v[0], v[1], v[2]};
   }
   if (const json* sh = r.object(*render, "shading", "render.shading"); sh != nullptr) {
     readShading(r, *sh, s.shading);
   }
   if (const json* crop = r.find(*render, "crop"); crop != nullptr && !crop->is_null()) {
-    const auto v = r.numbers(*crop, "render.crop", 6);
+    const auto v = r.numbers(*crop, "render.crop", 6, ranges::kCrop.range);
     for (std::size_t a = 0; a < 3; ++a) {
-      if (v[2 * a] < 0.0 || !(v[2 * a + 1] > v[2 * a])) {
+      if (!(v[2 * a + 1] > v[2 * a])) {
         r.fail("render.crop",
                "expected [x0, x1, y0, y1, z0, z1] in voxels with 0 <= low < high, got " +
                    describe(*crop));
@@ -177,12 +179,12 @@ void readCamera(const Reader& r, const json& doc, Camera& c) {
   }
   const std::string at = "camera";
   r.name(*cam, "projection", at, kProjectionNames, c.projection);
-  r.number(*cam, "azimuth", at, c.azimuth, -1e6, 1e6);
-  r.number(*cam, "elevation", at, c.elevation, -Camera::kMaxElevation, Camera::kMaxElevation);
-  r.number(*cam, "zoom", at, c.zoom, 0.0, 1e6, true);
-  r.number(*cam, "roll", at, c.roll, -1e6, 1e6);
+  r.number(*cam, "azimuth", at, c.azimuth, ranges::kAzimuth);
+  r.number(*cam, "elevation", at, c.elevation, ranges::kElevation);
+  r.number(*cam, "zoom", at, c.zoom, ranges::kZoom);
+  r.number(*cam, "roll", at, c.roll, ranges::kRoll);
   if (const json* pan = r.find(*cam, "pan"); pan != nullptr) {
-    const auto v = r.numbers(*pan, "camera.pan", 2);
+    const auto v = r.numbers(*pan, "camera.pan", 2, ranges::kPan.range);
     c.pan = {v[0], v[1]};
   }
 }
@@ -197,7 +199,7 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
     r.fail("volume.path", path == nullptr ? "missing (a file, folder or synthetic:...)"
                                           : "expected a non-empty string, got " + describe(*path));
   }
-  v.path = path->get<std::string>();
+  v.path = detail::fromJsonSafe(path->get<std::string>());
   const json* raw = r.object(*vol, "raw", "volume.raw");
   if (raw == nullptr) {
     return;
@@ -221,7 +223,7 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
                                   (type == nullptr ? std::string("nothing") : describe(*type)));
   }
   if (const json* sp = r.find(*raw, "spacing"); sp != nullptr) {
-    const auto s = r.numbers(*sp, "volume.raw.spacing", 3);
+    const auto s = r.numbers(*sp, "volume.raw.spacing", 3, ranges::kRawSpacing.range);
     spec.spacing = {s[0], s[1], s[2]};
   }
   r.boolean(*raw, "bigEndian", "volume.raw", spec.bigEndian);
@@ -231,6 +233,20 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
 json vec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
 }  // namespace
+
+RenderSettings renderSettingsFromJson(const json& render, const std::string& file,
+                                      const RenderSettings& base) {
+  Scene scene;
+  scene.settings = base;
+  readRender(Reader{file}, json{{"render", render}}, scene);
+  return scene.settings;
+}
+
+Camera cameraFromJson(const json& camera, const std::string& file, const Camera& base) {
+  Camera c = base;
+  readCamera(Reader{file}, json{{"camera", camera}}, c);
+  return c;
+}
 
 Scene sceneFromJson(const json& doc, const std::string& file) {
   const Reader r{file};
@@ -314,7 +330,7 @@ json sceneToJson(const Scene& scene) {
   if (!vol.is_object()) {
     vol = json::object();
   }
-  vol["path"] = scene.volume.path;
+  vol["path"] = detail::jsonSafe(scene.volume.path);
   if (scene.volume.raw) {
     const RawSpec& r = *scene.volume.raw;
     vol["raw"] = {{"dims", json::array({r.dims[0], r.dims[1], r.dims[2]})},

@@ -15,6 +15,9 @@
 #include <sstream>
 
 #include "renderer/core/error.h"
+#include "renderer/core/output_file.h"
+#include "renderer/core/setting_ranges.h"
+#include "renderer/core/text_util.h"
 #include "renderer/core/files.h"
 
 namespace tfs {
@@ -155,9 +158,12 @@ void readShading(const Ctx& ctx, const json& doc, TransferFunction& tf) {
     if (auto v = it->find(key); v != it->end()) {
       const std::string at = std::string("shading.") + key;
       *out = ctx.number(*v, at);
-      if (*out < 0.0 || (std::string(key) == "shininess" && !(*out > 0.0))) {
-        ctx.fail(at, std::string("expected a number ") +
-                         (std::string(key) == "shininess" ? "> 0" : ">= 0") + ", got " + v->dump());
+      const SettingRange& range = std::string(key) == "ambient"    ? ranges::kAmbient
+                                  : std::string(key) == "diffuse"  ? ranges::kDiffuse
+                                  : std::string(key) == "specular" ? ranges::kSpecular
+                                                                   : ranges::kShininess;
+      if (!range.range.contains(*out)) {
+        ctx.fail(at, "expected a number in " + rangeText(range.range) + ", got " + v->dump());
       }
     }
   }
@@ -259,6 +265,8 @@ TransferFunction presetFromJson(const json& doc, const std::string& file,
   checkOrder(ctx, tf.color, "color");
   checkOrder(ctx, tf.opacity, "opacity");
   readShading(ctx, doc, tf);
+  // The model's own checks (the positions' span among them), as every importer runs them.
+  tf.validate(jsonPath.empty() ? file : file + ": " + jsonPath);
 
   static const std::set<std::string> kKnown = {"format",  "version",       "name",
                                                "space",   "referenceStep", "color",
@@ -275,7 +283,7 @@ json presetToJson(const TransferFunction& tf) {
   json doc = json::object();
   doc["format"] = kPresetFormat;
   doc["version"] = kPresetVersion;
-  doc["name"] = tf.name;
+  doc["name"] = detail::jsonSafe(tf.name);
   doc["space"] = tf.space == TfSpace::Data ? "data" : "normalized";
   doc["referenceStep"] = tf.referenceStep;
   json color = json::array();
@@ -364,49 +372,7 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 }
 
 void writeBytesAtomically(const std::string& path, const void* data, std::size_t size) {
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  const int fd = mkstemp(tmpl.data());
-  if (fd < 0) {
-    throw Error(path + ": cannot create a temporary file in " + dir.string() + ": " +
-                std::strerror(errno));
-  }
-  const char* p = static_cast<const char*>(data);
-  std::size_t left = size;
-  bool ok = true;
-  std::string why;
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) {
-        continue;
-      }
-      ok = false;
-      why = std::strerror(errno);
-      break;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (ok && ::fsync(fd) != 0) {
-    ok = false;
-    why = std::strerror(errno);
-  }
-  if (::close(fd) != 0 && ok) {
-    ok = false;
-    why = std::strerror(errno);
-  }
-  // mkstemp makes the file 0600; a preset is an ordinary document.
-  ::chmod(tmpl.c_str(), 0644);
-  if (ok && std::rename(tmpl.c_str(), path.c_str()) != 0) {
-    ok = false;
-    why = std::strerror(errno);
-  }
-  if (!ok) {
-    ::unlink(tmpl.c_str());
-    throw Error(path + ": cannot write: " + why);
-  }
+  writeOutput(path, data, size);
 }
 
 void savePreset(const TransferFunction& tf, const std::string& path) {

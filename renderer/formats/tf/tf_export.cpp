@@ -35,7 +35,7 @@ std::string exportParaViewJson(const TransferFunction& tf, double lo, double hi)
   for (double x : xs) {
     pts.insert(pts.end(), {tf.toDataX(x, lo, hi), tf.sampleOpacity(x), 0.5, 0.0});
   }
-  json m = {{"Name", tf.name},
+  json m = {{"Name", detail::jsonSafe(tf.name)},
             {"ColorSpace", "RGB"},
             {"RGBPoints", rgb},
             {"Points", pts},

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "renderer/core/error.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/tf/import_util.h"
 #include "renderer/formats/tf/preset_io.h"
@@ -28,21 +29,29 @@ namespace {
 
 // ---- Slicer ----
 /// Slicer's shading (vtkVolumeProperty's shade, ambient, diffuse, specular, specular power): the
-/// same Blinn-Phong terms as ours. A missing or bad term keeps our default.
-Shading slicerShading(bool shade, const std::vector<double>& ambient,
+/// same Blinn-Phong terms as ours. A missing term keeps our default; a given one is checked
+/// against the same range as everywhere else (setting_ranges.h): NaN or 1e39 is an error.
+Shading slicerShading(const std::string& where, bool shade, const std::vector<double>& ambient,
                       const std::vector<double>& diffuse, const std::vector<double>& specular,
                       const std::vector<double>& power) {
   Shading s;
   s.enabled = shade;
-  auto take = [](const std::vector<double>& v, double& out, bool positive) {
-    if (v.size() == 1 && std::isfinite(v[0]) && (positive ? v[0] > 0.0 : v[0] >= 0.0)) {
-      out = v[0];
+  auto take = [&where](const std::vector<double>& v, double& out, const SettingRange& range,
+                       const char* key) {
+    if (v.empty()) {
+      return;
     }
+    if (v.size() != 1) {
+      throw InputError(where + ": " + key + ": expected one number, got " +
+                       std::to_string(v.size()));
+    }
+    checkSetting(v[0], range, where + ": " + key);
+    out = v[0];
   };
-  take(ambient, s.ambient, false);
-  take(diffuse, s.diffuse, false);
-  take(specular, s.specular, false);
-  take(power, s.shininess, true);
+  take(ambient, s.ambient, ranges::kAmbient, "ambient");
+  take(diffuse, s.diffuse, ranges::kDiffuse, "diffuse");
+  take(specular, s.specular, ranges::kSpecular, "specular");
+  take(power, s.shininess, ranges::kShininess, "specular power");
   return s;
 }
 
@@ -102,7 +111,7 @@ TransferFunction fromSlicerVp(const std::string& text, const std::string& path) 
   TransferFunction tf =
       fromSlicerCurves(fs::path(path).stem().string(), parseNumbers(lines[6], path + ": line 7"),
                        parseNumbers(lines[8], path + ": line 9"), path);
-  tf.shading = slicerShading(lines[1] == "1", parseNumbers(lines[2], path + ": line 3"),
+  tf.shading = slicerShading(path, lines[1] == "1", parseNumbers(lines[2], path + ": line 3"),
                              parseNumbers(lines[3], path + ": line 4"),
                              parseNumbers(lines[4], path + ": line 5"),
                              parseNumbers(lines[5], path + ": line 6"));
@@ -353,7 +362,8 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
           return parseNumbers(vp.attribute(key).as_string(""), where + ": " + key);
         };
         tf.shading =
-            slicerShading(std::string(vp.attribute("shade").as_string("0")) == "1", attr("ambient"),
+            slicerShading(where, std::string(vp.attribute("shade").as_string("0")) == "1",
+                          attr("ambient"),
                           attr("diffuse"), attr("specular"), attr("specularPower"));
         out.tfs.push_back(std::move(tf));
       };

@@ -3,6 +3,10 @@
 #include "renderer/formats/volume/volume_loader.h"
 
 #include <algorithm>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <limits>
+#include <cmath>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -187,6 +191,58 @@ Volume checkedSpacing(Volume v) {
   return v;
 }
 
+/// The file's field that gave the orientation, for messages ("NIfTI sform", "NRRD space
+/// directions", ...), read from the loader's own description of where it came from.
+std::string orientationField(const Volume& v) {
+  const std::string& o = v.orientation;
+  const auto from = o.find("from ");
+  return from == std::string::npos ? o : o.substr(from + 5);
+}
+
+/// An orientation the display frame can be built from: finite directions whose three axes are
+/// far from parallel (|det| of the unit columns >= 1e-6). A singular or non-finite matrix (two
+/// parallel axes, a 1e308 entry) would give a NaN camera (a blank image, a crashing probe): the
+/// voxel frame is used instead, with a warning that names the file and the field.
+Volume checkedOrientation(Volume v) {
+  if (!v.oriented) {
+    return v;
+  }
+  bool finite = true;
+  glm::dmat3 unit(1.0);
+  for (int c = 0; c < 3; ++c) {
+    const double len = glm::length(v.directions[c]);
+    finite = finite && std::isfinite(len) && len > 0.0 && std::isfinite(v.origin[c]);
+    if (finite) {
+      unit[c] = v.directions[c] / len;
+    }
+  }
+  const double det = finite ? glm::determinant(unit) : 0.0;
+  if (finite && std::abs(det) >= 1e-6) {
+    return v;
+  }
+  v.warnings.push_back(v.source + ": " + orientationField(v) + ": the orientation matrix is " +
+                       (finite ? "singular (two axes are parallel)" : "not finite") +
+                       "; the volume is shown in its voxel frame");
+  v.oriented = false;
+  v.directions = glm::dmat3(1.0);
+  v.origin = glm::dvec3(0.0);
+  v.orientation = "none: voxel axes (the file's orientation is unusable)";
+  return v;
+}
+
+/// Float data whose span (max - min) a 32-bit float cannot hold would overflow on the GPU while
+/// the CPU model, in double, shows it: refused with the numbers.
+Volume checkedValueSpan(Volume v) {
+  if (v.type == VoxelType::Float32 &&
+      !(v.range[1] - v.range[0] <= static_cast<double>(std::numeric_limits<float>::max()))) {
+    throw InputError(v.source + ": values " + detail::numberText(v.range[0]) + " .. " +
+                     detail::numberText(v.range[1]) + " span " +
+                     detail::numberText(v.range[1] - v.range[0]) +
+                     ", more than a 32-bit float holds (3.40282e+38); rescale the data");
+  }
+  return v;
+}
+
 Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
                   LoadControl* control) {
   if (spec.rfind("synthetic:", 0) == 0) {
@@ -222,7 +278,7 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
 
 Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
                   LoadControl* control) {
-  return checkedSpacing(readVolume(spec, raw, control));
+  return checkedValueSpan(checkedOrientation(checkedSpacing(readVolume(spec, raw, control))));
 }
 
 }  // namespace tfs
