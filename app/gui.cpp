@@ -36,6 +36,29 @@ void dropCallback(GLFWwindow* window, int count, const char** paths) {
 
 }  // namespace
 
+namespace {
+/// Whether a window at (x, y) has its title bar on some monitor: a saved position left of or above
+/// the primary monitor is negative and still good; one on a monitor since unplugged is not.
+bool positionOnAMonitor(int x, int y) {
+  if (x == Persisted::kUnsetPosition || y == Persisted::kUnsetPosition) {
+    return false;
+  }
+  int count = 0;
+  GLFWmonitor** monitors = glfwGetMonitors(&count);
+  for (int i = 0; i < count; ++i) {
+    int mx = 0;
+    int my = 0;
+    int mw = 0;
+    int mh = 0;
+    glfwGetMonitorWorkarea(monitors[i], &mx, &my, &mw, &mh);
+    if (x + 40 >= mx && x + 40 < mx + mw && y + 10 >= my && y + 10 < my + mh) {
+      return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
 int runGui(const GuiOptions& options) {
   glfwSetErrorCallback([](int code, const char* text) {
     std::cerr << "GLFW error " << code << ": " << text << "\n";
@@ -76,7 +99,7 @@ int runGui(const GuiOptions& options) {
     glfwTerminate();
     return 3;
   }
-  if (persisted.windowX >= 0 && persisted.windowY >= 0) {
+  if (positionOnAMonitor(persisted.windowX, persisted.windowY)) {
     glfwSetWindowPos(window, persisted.windowX, persisted.windowY);
   }
   // A hidden window whose context shares textures with the main one: volume textures are made on

@@ -18,7 +18,9 @@
 
 #include "app/gui_app.h"
 #include "app/user_folders.h"
+#include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/image/image_diff.h"
@@ -41,9 +43,20 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
     frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
   }
   if (!options_.pin.empty()) {
-    char tail = 0;
-    if (std::sscanf(options_.pin.c_str(), "%d,%d%c", &pin_.pendingX, &pin_.pendingY, &tail) == 2 &&
-        pin_.pendingX >= 0 && pin_.pendingY >= 0) {
+    const auto comma = options_.pin.find(',');
+    bool parsed = false;
+    if (comma != std::string::npos) {
+      try {
+        pin_.pendingX = static_cast<int>(
+            parseInteger(options_.pin.substr(0, comma), "--pin", 0, ranges::kMaxImageSide - 1));
+        pin_.pendingY = static_cast<int>(
+            parseInteger(options_.pin.substr(comma + 1), "--pin", 0, ranges::kMaxImageSide - 1));
+        parsed = true;
+      } catch (const InputError&) {
+        parsed = false;
+      }
+    }
+    if (parsed) {
       pin_.active = true;
       pin_.pending = true;
     } else {

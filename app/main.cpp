@@ -20,15 +20,16 @@
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/scene/paraview_export.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/image/image_io.h"
+#include "renderer/render/compare_view.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
-#include "renderer/core/setting_ranges.h"
 
 namespace {
 
@@ -67,7 +68,8 @@ void checkImageMemory(int width, int height) {
   std::uint64_t pages = 0;
   statm >> pages;
   const std::uint64_t used = pages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
-  const std::uint64_t pixels = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+  const std::uint64_t pixels =
+      static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
   // Two float RGBA copies (framebuffer, read-back) and a margin of a quarter for the driver.
   const std::uint64_t need = pixels * 16 * 2 + pixels * 4;
   const std::uint64_t limit = lim.rlim_cur;
@@ -318,7 +320,7 @@ nlohmann::json benchJson(const app::ResolvedRender& r, const BenchOptions& b, co
   return j;
 }
 
-// Memory and load figures of a bench run (issue 13, lean memory).
+// Memory and load figures of a bench run.
 struct MemoryFigures {
   double loadMs = 0.0;
   double uploadMs = 0.0;
@@ -430,8 +432,8 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   RenderStats last;
   // GPU time of each frame from a GL_TIME_ELAPSED query, beside the wall time to glFinish.
   const Camera start = r.camera;
-  GLuint query = 0;
-  glGenQueries(1, &query);
+  const gl::Query timer = gl::createQuery(GL_TIME_ELAPSED);
+  const GLuint query = timer.id();
   auto timeFrame = [&](const Camera& camera, std::vector<double>& wall, std::vector<double>& gpu,
                        bool keep) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -464,7 +466,6 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
     }
     caster.setCeilingMode(false);
   }
-  glDeleteQueries(1, &query);
   // One more frame with the counters on (their atomics cost time, so not in the timed ones).
   last = caster.render(r.tf, r.settings, r.camera, vp, true);
   gl::checkErrors("bench");
@@ -519,6 +520,10 @@ int runBench(const app::RenderOptions& o, const BenchOptions& b) {
   return kExitOk;
 }
 
+#ifdef TFS_HAVE_GUI
+constexpr SettingRange kSoakSeconds{"gui.soak", "--soak", {0.0, 86400.0}, 0.0};
+#endif
+
 #ifndef TFS_HAVE_GUI
 int runGuiCommand(int /*argc*/, char** /*argv*/) {
   std::cerr << "error: this tfstudio was built without the GUI (TFS_BUILD_GUI=OFF); use "
@@ -529,7 +534,8 @@ int runGuiCommand(int /*argc*/, char** /*argv*/) {
 int runGuiCommand(int argc, char** argv) {
   CLI::App cli{
       "TF Studio: edit a transfer function and see the volume rendered live.\n"
-      "Subcommands: render (headless image), bench (timing), info (GL); see `tfstudio render "
+      "Subcommands: render (headless image), bench (timing), probe (one pixel's ray), "
+      "export-paraview (a pvpython script of the view), info (GL); see `tfstudio render "
       "--help`."};
   app::GuiOptions o;
   std::string size;
@@ -539,12 +545,16 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option(
       "--screenshot", o.screenshot,
       "Render --frames frames at full quality, save the window (UI included) to this PNG, exit");
-  cli.add_option("--frames", o.frames, "Full-quality frames before the screenshot")
-      ->capture_default_str();
+  app::addInteger(cli, "--frames", o.frames, 1, 100000,
+                  "Full-quality frames before the screenshot");
   cli.add_option("--size", size, "Window size WxH (default: remembered, else 1280x800)");
+  // The compare view's own table: every choice the GUI offers, by the name settings files use.
+  std::vector<std::string> compareNames;
+  for (const auto& c : compareChoices()) {
+    compareNames.emplace_back(compareName(c.what));
+  }
   cli.add_option("--compare", o.compare, "Start with the compare view flipping this switch")
-      ->check(CLI::IsMember({"compositing", "association", "opacity-correction",
-                             "early-termination", "filtering", "step"}));
+      ->check(CLI::IsMember(compareNames));
   cli.add_flag("--heatmap", o.heatmap, "With --compare: show the difference heat map");
   cli.add_option("--scene", o.scene,
                  "Open this scene file (its volume, TF, settings and camera; VOLUME, when given, "
@@ -560,7 +570,7 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_flag("--restore", o.restore,
                "Restore the autosave of a session that ended without closing (a crash), without "
                "asking");
-  cli.add_option("--soak", o.soak,
+  app::addNumber(cli, "--soak", o.soak, kSoakSeconds,
                  "Edit at random (TF, switches, camera, loads) for this many seconds, count GL "
                  "errors, exit (scripts/soak)");
   cli.add_option("--pin", o.pin,

@@ -40,8 +40,8 @@ RenderSettings lenientSettings(const json& s) {
     if (it.key() == "shading" && it->is_object()) {
       for (auto sh = it->begin(); sh != it->end(); ++sh) {
         try {
-          r = renderSettingsFromJson(json{{"shading", json{{sh.key(), sh.value()}}}},
-                                     kSettingsFile, r);
+          r = renderSettingsFromJson(json{{"shading", json{{sh.key(), sh.value()}}}}, kSettingsFile,
+                                     r);
         } catch (const InputError&) {
           // keep the default
         }
@@ -197,10 +197,9 @@ std::optional<json> readConfigJson(const std::filesystem::path& path, std::strin
   } catch (const Error& e) {
     const std::filesystem::path aside = path.string() + ".bad";
     std::filesystem::rename(path, aside, ec);
-    note = std::string(e.what()) + (ec ? "; ignored (it could not be moved aside: " +
-                                             ec.message() + ")"
-                                       : "; moved aside to " + aside.string() +
-                                             ", the defaults are used");
+    note = std::string(e.what()) +
+           (ec ? "; ignored (it could not be moved aside: " + ec.message() + ")"
+               : "; moved aside to " + aside.string() + ", the defaults are used");
     return std::nullopt;
   }
 }

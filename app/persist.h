@@ -17,8 +17,11 @@
 namespace tfs::app {
 
 struct Persisted {
-  int windowX = -1;
-  int windowY = -1;
+  /// The window's position on the virtual desktop; negative is a real position (a monitor left of
+  /// or above the primary one). kUnsetPosition: never saved, the window manager places it.
+  static constexpr int kUnsetPosition = -(1 << 30);
+  int windowX = kUnsetPosition;
+  int windowY = kUnsetPosition;
   int windowWidth = 1280;
   int windowHeight = 800;
   float leftPanelWidth = 370.0f;

@@ -19,8 +19,8 @@ namespace tfs::app {
 namespace {
 
 /// `count` comma-separated numbers, each in `range` (the one checked parser: no junk, finite).
-std::vector<double> parseList(const std::string& option, const std::string& text,
-                              std::size_t count, const NumberRange& range = {-1e300, 1e300}) {
+std::vector<double> parseList(const std::string& option, const std::string& text, std::size_t count,
+                              const NumberRange& range = {-1e300, 1e300}) {
   std::vector<double> out;
   std::string item;
   std::istringstream in(text);
@@ -72,8 +72,7 @@ void addShadingOptions(CLI::App& cmd, RenderOptions& o) {
 CLI::Option* addInteger(CLI::App& cmd, const std::string& flag, int& value, long long lo,
                         long long hi, const std::string& help) {
   return cmd
-      .add_option(flag, value,
-                  help + " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]")
+      .add_option(flag, value, help + " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]")
       ->check(CLI::Validator(
           [flag, lo, hi](std::string& in) -> std::string {
             try {
@@ -148,8 +147,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       ->check(CLI::IsMember(views));
   addShadingOptions(cmd, o);
   addNumber(cmd, "--azimuth", o.azimuth, ranges::kAzimuth, "Degrees about +y");
-  addNumber(cmd, "--elevation", o.elevation, ranges::kElevation,
-            "Degrees about the camera x axis");
+  addNumber(cmd, "--elevation", o.elevation, ranges::kElevation, "Degrees about the camera x axis");
   addNumber(cmd, "--zoom", o.zoom, ranges::kZoom, "1 = bounding sphere fits the image height");
   addNumber(cmd, "--roll", o.roll, ranges::kRoll,
             "Degrees about the line of sight; positive turns the picture clockwise");

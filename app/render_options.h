@@ -7,10 +7,10 @@
 #include <optional>
 #include <string>
 
-#include "renderer/formats/volume/volume_loader.h"
 #include "renderer/core/checked_number.h"
-#include "renderer/render/render_settings.h"
 #include "renderer/core/setting_ranges.h"
+#include "renderer/formats/volume/volume_loader.h"
+#include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/volume.h"
 

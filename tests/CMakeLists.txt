@@ -29,14 +29,22 @@ add_executable(tfs_unit_tests
   unit/test_hostile_input.cpp
   unit/test_bricks.cpp
   unit/test_preintegration.cpp
-  unit/test_empty_space.cpp)
+  unit/test_empty_space.cpp
+  unit/test_input_rules.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
   TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tfs_unit_tests tfs-reader)
-gtest_discover_tests(tfs_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# Labels: ctest -L takes a regular expression, and gtest_discover_tests cannot give a test two
+# labels, so a name carries both: unit-quick matches -L unit and -L quick, gui-gl -L gui and -L gl.
+# quick: the unit tests that start no reader process and read no sample (scripts/test --quick).
+set(TFS_SLOW_UNIT_TESTS "HostileDicom.*:Dicom.*:OpenVdb.*:Samples.*")
+gtest_discover_tests(tfs_unit_tests TEST_FILTER "-${TFS_SLOW_UNIT_TESTS}"
+  PROPERTIES LABELS unit-quick DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tfs_unit_tests TEST_FILTER "${TFS_SLOW_UNIT_TESTS}"
+  PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(tfs_gl_tests
   gl/gl_test_support.cpp
@@ -67,25 +75,25 @@ add_test(NAME cli_robustness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_r
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/cli-robustness ${PROJECT_SOURCE_DIR}
   $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli_robustness PROPERTIES LABELS "cli;gl")
-# The ParaView hand-off (issue 13): the exported script rendered by pvbatch on 1 and 2 MPI ranks.
+# The ParaView hand-off: the exported script rendered by pvbatch on 1 and 2 MPI ranks.
 add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_export_paraview.sh
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/paraview ${PROJECT_SOURCE_DIR}
   $<TARGET_FILE:tfs_image_probe>)
-set_tests_properties(paraview PROPERTIES LABELS "paraview" TIMEOUT 900)
+set_tests_properties(paraview PROPERTIES LABELS "paraview;slow" TIMEOUT 900)
 
 if(TFS_BUILD_GUI)
   add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_preset_browser.cpp ui/test_file_dialog.cpp ui/test_key_bindings.cpp ui/test_persist.cpp
     ui/test_orientation_marker.cpp ui/test_ray_inspector.cpp ui/test_draw_util.cpp)
   target_link_libraries(tfs_ui_tests PRIVATE tfs_ui tfs_renderer tfs_gui_state tfs_warnings GTest::gtest_main)
   target_compile_definitions(tfs_ui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}")
-  gtest_discover_tests(tfs_ui_tests PROPERTIES LABELS ui DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(tfs_ui_tests PROPERTIES LABELS ui-quick DISCOVERY_TIMEOUT 60)
 
   add_executable(tfs_gui_tests gui/test_gui.cpp)
   target_link_libraries(tfs_gui_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main)
   target_compile_definitions(tfs_gui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
     TFS_APP="$<TARGET_FILE:tfstudio>" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(tfs_gui_tests tfstudio)
-  gtest_discover_tests(tfs_gui_tests PROPERTIES LABELS "gui;gl" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(tfs_gui_tests PROPERTIES LABELS gui-gl DISCOVERY_TIMEOUT 60)
 endif()
 
 # A small converter for scripts/convert-slicer-presets (not a test).

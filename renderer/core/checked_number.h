@@ -31,7 +31,6 @@ void checkNumber(double v, const std::string& where, const NumberRange& r);
 double parseNumber(std::string_view text, const std::string& where, const NumberRange& r);
 
 /// Parses all of `text` as an integer in [lo, hi] (no wrap-around: 4294967296 is out of range).
-long long parseInteger(std::string_view text, const std::string& where, long long lo,
-                       long long hi);
+long long parseInteger(std::string_view text, const std::string& where, long long lo, long long hi);
 
 }  // namespace tfs

@@ -1,5 +1,6 @@
 // Exceptions for setup failures: one base, so callers can report any of them the same way.
-// Programmer errors are assertions, not exceptions; nothing here is thrown inside a frame loop.
+// Programmer errors are assertions, not exceptions. A render may throw (a shader variant that does
+// not build, a step below the smallest): the GUI catches it around each frame and shows it.
 #pragma once
 
 #include <stdexcept>

@@ -16,9 +16,9 @@
 namespace tfs {
 
 struct OutputTarget {
-  std::string path;      ///< where the bytes go: the path given, with symlinks followed
-  bool stream = false;   ///< a device or FIFO: written through, never renamed over
-  std::string tempDir;   ///< where a temporary copy is made (the target's folder, or $TMPDIR)
+  std::string path;     ///< where the bytes go: the path given, with symlinks followed
+  bool stream = false;  ///< a device or FIFO: written through, never renamed over
+  std::string tempDir;  ///< where a temporary copy is made (the target's folder, or $TMPDIR)
 };
 
 /// Checks that `path` can be written as the rule above says: its folder exists and is writable,

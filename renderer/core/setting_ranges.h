@@ -24,12 +24,9 @@ inline constexpr SettingRange kReferenceStep{
 inline constexpr SettingRange kErtThreshold{
     "render.ertThreshold", "--ert-threshold", {0.0, 1.0, true}, 0.99};
 inline constexpr SettingRange kBackground{"render.background", "--background", {0.0, 1.0}, 0.0};
-inline constexpr SettingRange kAmbient{
-    "render.shading.ambient", "--ambient", {0.0, 100.0}, 0.3};
-inline constexpr SettingRange kDiffuse{
-    "render.shading.diffuse", "--diffuse", {0.0, 100.0}, 0.7};
-inline constexpr SettingRange kSpecular{
-    "render.shading.specular", "--specular", {0.0, 100.0}, 0.3};
+inline constexpr SettingRange kAmbient{"render.shading.ambient", "--ambient", {0.0, 100.0}, 0.3};
+inline constexpr SettingRange kDiffuse{"render.shading.diffuse", "--diffuse", {0.0, 100.0}, 0.7};
+inline constexpr SettingRange kSpecular{"render.shading.specular", "--specular", {0.0, 100.0}, 0.3};
 inline constexpr SettingRange kShininess{
     "render.shading.shininess", "--shininess", {0.0, 1e4, true}, 32.0};
 inline constexpr SettingRange kCrop{"render.crop", "--crop", {0.0, 1e9}, 0.0};
@@ -40,14 +37,13 @@ inline constexpr SettingRange kZoom{"camera.zoom", "--zoom", {0.0, 1e6, true}, 1
 inline constexpr SettingRange kPan{"camera.pan", "", {-1e6, 1e6}, 0.0};
 inline constexpr SettingRange kAzimuthStep{
     "bench.azimuthStep", "--azimuth-step", {-360.0, 360.0}, 1.0};
-inline constexpr SettingRange kRawSpacing{
-    "volume.raw.spacing", "--raw-spacing", {1e-9, 1e9}, 1.0};
+inline constexpr SettingRange kRawSpacing{"volume.raw.spacing", "--raw-spacing", {1e-9, 1e9}, 1.0};
 
 /// Every entry, for the tests and the documentation.
 inline constexpr std::array<SettingRange, 16> kAll{
-    kStep, kReferenceStep, kErtThreshold, kBackground, kAmbient,   kDiffuse,
-    kSpecular, kShininess, kCrop,         kAzimuth,    kElevation, kRoll,
-    kZoom,     kPan,       kAzimuthStep,  kRawSpacing};
+    kStep,     kReferenceStep, kErtThreshold, kBackground, kAmbient,   kDiffuse,
+    kSpecular, kShininess,     kCrop,         kAzimuth,    kElevation, kRoll,
+    kZoom,     kPan,           kAzimuthStep,  kRawSpacing};
 
 /// Integer limits: image sizes, bench frame counts.
 inline constexpr long long kMaxImageSide = 16384;

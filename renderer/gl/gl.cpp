@@ -130,6 +130,12 @@ void checkErrors(std::string_view where) {
   }
 }
 
+Query createQuery(GLenum target) {
+  GLuint id = 0;
+  glCreateQueries(target, 1, &id);
+  return Query(id);
+}
+
 void checkTargetSize(int width, int height) {
   GLint viewport[2] = {0, 0};
   GLint texture = 0;
@@ -138,13 +144,14 @@ void checkTargetSize(int width, int height) {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  const std::pair<const char*, int> limits[] = {{"GL_MAX_VIEWPORT_DIMS", std::min(viewport[0], viewport[1])},
-                                                {"GL_MAX_TEXTURE_SIZE", texture},
-                                                {"GL_MAX_RENDERBUFFER_SIZE", renderbuffer}};
+  const std::pair<const char*, int> limits[] = {
+      {"GL_MAX_VIEWPORT_DIMS", std::min(viewport[0], viewport[1])},
+      {"GL_MAX_TEXTURE_SIZE", texture},
+      {"GL_MAX_RENDERBUFFER_SIZE", renderbuffer}};
   for (const auto& [name, limit] : limits) {
     if (limit > 0 && (width > limit || height > limit)) {
-      throw InputError("--size " + size + ": this OpenGL renders at most " +
-                       std::to_string(limit) + " pixels a side (" + name + ")");
+      throw InputError("--size " + size + ": this OpenGL renders at most " + std::to_string(limit) +
+                       " pixels a side (" + name + ")");
     }
   }
   glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);

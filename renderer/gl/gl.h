@@ -57,7 +57,12 @@ struct ProgramTraits {
   static void destroy(GLuint id) { glDeleteProgram(id); }
 };
 
+struct QueryTraits {
+  static void destroy(GLuint id) { glDeleteQueries(1, &id); }
+};
+
 using Texture = Handle<TextureTraits>;
+using Query = Handle<QueryTraits>;
 using Buffer = Handle<BufferTraits>;
 using Framebuffer = Handle<FramebufferTraits>;
 using VertexArray = Handle<VertexArrayTraits>;
@@ -67,6 +72,9 @@ Texture createTexture(GLenum target);
 Buffer createBuffer();
 Framebuffer createFramebuffer();
 VertexArray createVertexArray();
+/// A query object of `target` (GL_TIME_ELAPSED, ...), deleted when it goes out of scope, also
+/// when a render between its begin and end throws.
+Query createQuery(GLenum target);
 
 /// Compiles and links a program from vertex and fragment sources. Throws GlError with the
 /// info log, naming `label`.

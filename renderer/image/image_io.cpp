@@ -36,9 +36,8 @@ void writeImage(const std::string& path, int width, int height, const std::vecto
   }
   // Keep the extension on the temporary name: OpenImageIO picks the writer from it. The
   // process id makes it unique among concurrent renders to the same folder.
-  const fs::path tmp =
-      fs::path(target.tempDir) / ("." + fs::path(target.path).stem().string() + ".tmp-" +
-                                  std::to_string(::getpid()) + ext);
+  const fs::path tmp = fs::path(target.tempDir) / ("." + fs::path(target.path).stem().string() +
+                                                   ".tmp-" + std::to_string(::getpid()) + ext);
   auto out = OIIO::ImageOutput::create(path);
   if (!out) {
     throw InputError(path + ": cannot write this image format (" + OIIO::geterror() + ")");

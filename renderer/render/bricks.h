@@ -1,4 +1,4 @@
-// Bricked volumes (issue 13): a volume larger than one 3D texture is cut into bricks of at most N
+// Bricked volumes: a volume larger than one 3D texture is cut into bricks of at most N
 // cells per edge, each stored with a one-voxel apron on its high side (the voxels of the next
 // brick's first layer), so that every trilinear cell lies whole inside one brick and the shader
 // reconstructs across brick borders exactly. The bricks sit side by side in slots of one or more

@@ -123,6 +123,22 @@ check mhd_parallel 0 "TransformMatrix" -- "$bin" probe "$out/parallel.mhd" --siz
 check mhd_huge 0 "" -- "$bin" probe "$out/huge.mhd" --size 16x16 --pixel 8,8
 if grep -q "voxel frame\|not finite" "$out/mhd_huge.stderr"; then ok "mhd 1e308: the voxel frame, said so"; else fail "mhd 1e308: $(cat "$out/mhd_huge.stderr")"; fi
 
+# A NIfTI-1 whose sform has parallel first and second columns.
+python3 - "$out/parallel.nii" <<'PY'
+import struct, sys
+hdr = bytearray(348)
+struct.pack_into('<i', hdr, 0, 348)
+struct.pack_into('<8h', hdr, 40, 3, 8, 8, 8, 1, 1, 1, 1)
+struct.pack_into('<hh', hdr, 70, 2, 8)  # uint8
+struct.pack_into('<8f', hdr, 76, 1, 1, 1, 1, 0, 0, 0, 0)
+struct.pack_into('<ff', hdr, 108, 352.0, 1.0)  # vox_offset, scl_slope
+struct.pack_into('<h', hdr, 254, 1)  # sform_code
+struct.pack_into('<12f', hdr, 280, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0)
+hdr[344:348] = b'n+1\0'
+open(sys.argv[1], 'wb').write(bytes(hdr) + bytes(4) + bytes((i * 7) % 256 for i in range(512)))
+PY
+check nifti_parallel 0 "NIfTI sform: the orientation matrix is singular" -- "$bin" probe "$out/parallel.nii" --size 16x16 --pixel 8,8
+
 # ---- 4. float data near the float limit: the GPU agrees with the CPU model ----
 floats() {  # floats PATH A B: 8x8x8 float32, the low half A, the high half B
   python3 -c "import struct, sys; a, b = float(sys.argv[2]), float(sys.argv[3]); open(sys.argv[1], 'wb').write(b''.join(struct.pack('<f', a if i < 256 else b) for i in range(512)))" "$@"

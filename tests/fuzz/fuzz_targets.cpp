@@ -1,10 +1,12 @@
 // Fuzz targets: every parser of a file a user may open (presets, scenes, each TF importer, each
-// volume header). One binary; the target is named by TFS_FUZZ_TARGET (libFuzzer build) or by the
-// first argument (replay build). An input is written to a file with the target's name and
-// loaded; an InputError is the expected answer to bad input, anything else (another exception,
-// a crash, a sanitizer report, an allocation over the fuzzer's limit) is a finding.
+// volume header), and the pvpython script writer (pv-script: strings only as literals). One binary;
+// the target is named by TFS_FUZZ_TARGET (libFuzzer build) or by the first argument (replay build).
+// An input is written to a file with the target's name and loaded; an InputError is the expected
+// answer to bad input, anything else (another exception, a crash, a sanitizer report, an allocation
+// over the fuzzer's limit) is a finding.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +19,8 @@
 #include <vector>
 
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/paraview_export.h"
+#include "renderer/formats/scene/python_literal.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
@@ -25,7 +29,7 @@
 namespace {
 namespace fs = std::filesystem;
 
-enum class Kind { Preset, Scene, Tf, Volume };
+enum class Kind { Preset, Scene, Tf, Volume, PvScript };
 
 struct Target {
   const char* name;
@@ -43,7 +47,7 @@ constexpr Target kTargets[] = {
     {"npy", "input.npy", Kind::Volume},         {"npz", "input.npz", Kind::Volume},
     {"invesalius", "main.plist", Kind::Volume}, {"dicom", "input.dcm", Kind::Volume},
     {"tiff", "input.tif", Kind::Volume},        {"png-stack", "stack/slice.png", Kind::Volume},
-    {"vdb", "input.vdb", Kind::Volume},
+    {"vdb", "input.vdb", Kind::Volume},         {"pv-script", "input.bin", Kind::PvScript},
 };
 
 const Target* gTarget = nullptr;
@@ -83,14 +87,114 @@ bool setUp(const char* name) {
   return true;
 }
 
+/// The script with every string literal replaced by '' (comments skipped: they hold
+/// apostrophes of their own); the literals in `literals`. False when a literal never closes.
+bool blankLiterals(const std::string& script, std::string& blank,
+                   std::vector<std::string>& literals) {
+  blank.clear();
+  for (std::size_t i = 0; i < script.size(); ++i) {
+    const char c = script[i];
+    if (c == '#') {
+      const std::size_t end = script.find('\n', i);
+      const std::size_t stop = end == std::string::npos ? script.size() : end;
+      blank.append(script, i, stop - i);
+      i = stop - 1;
+      continue;
+    }
+    if (c != '\'') {
+      blank += c;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < script.size() && script[j] != '\'' && script[j] != '\n') {
+      j += script[j] == '\\' ? 2 : 1;
+    }
+    if (j >= script.size() || script[j] != '\'') {
+      return false;
+    }
+    literals.push_back(script.substr(i, j - i + 1));
+    blank += "''";
+    i = j;
+  }
+  return true;
+}
+
+/// The script writer's property: whatever the strings of the input (the volume's source, the
+/// script's data path, the TF's name), the script is printable ASCII, holds exactly the code it
+/// holds for empty strings (every string is one literal), and its literals decode back to the
+/// strings. Numbers that are not finite are refused (InputError), never written.
+void checkPvScript(const std::uint8_t* data, std::size_t size) {
+  std::string in(reinterpret_cast<const char*>(data), size);
+  auto part = [&in]() {
+    const std::size_t cut = in.find('\0');
+    std::string p = in.substr(0, cut);
+    in = cut == std::string::npos ? "" : in.substr(cut + 1);
+    return p;
+  };
+  const std::string source = part();
+  const std::string path = part();
+  const std::string name = part();
+  double numbers[6] = {0.3, 0.7, 0.3, 32.0, 30.0, 1.0};
+  std::memcpy(numbers, in.data(), std::min(in.size(), sizeof numbers));
+  tfs::Volume volume = tfs::loadVolume("synthetic:constant:2,2,2:1");
+  tfs::ParaViewView view;
+  view.volume = &volume;
+  view.tf = tfs::TransferFunction::defaultRamp(0.0, 2.0);
+  view.settings.shading = {true, numbers[0], numbers[1], numbers[2], numbers[3]};
+  view.camera.azimuth = numbers[4];
+  view.camera.zoom = numbers[5];
+  tfs::ParaViewSource src;
+  auto script = [&](const std::string& s, const std::string& p, const std::string& n) {
+    volume.source = s;
+    src.path = p;
+    view.tf.name = n;
+    return tfs::paraViewScript(view, src);
+  };
+  const std::string text = script(source, path, name);
+  const std::string plain = script("", "", "");
+  for (const char c : text) {
+    if ((c < 0x20 && c != '\n') || c >= 0x7f) {
+      std::cerr << "finding: pv-script: a byte that is not printable ASCII\n";
+      std::abort();
+    }
+  }
+  std::string blank;
+  std::string blankPlain;
+  std::vector<std::string> literals;
+  std::vector<std::string> plainLiterals;
+  if (!blankLiterals(text, blank, literals) || !blankLiterals(plain, blankPlain, plainLiterals) ||
+      blank != blankPlain) {
+    std::cerr << "finding: pv-script: the strings changed the code around them\n";
+    std::abort();
+  }
+  std::vector<std::string> decoded;
+  for (const std::string& lit : literals) {
+    std::string bytes;
+    if (!tfs::pyStrDecode(lit, bytes)) {
+      std::cerr << "finding: pv-script: a literal that does not decode: " << lit << "\n";
+      std::abort();
+    }
+    decoded.push_back(bytes);
+  }
+  for (const std::string* want : {&source, &path}) {
+    if (std::find(decoded.begin(), decoded.end(), *want) == decoded.end()) {
+      std::cerr << "finding: pv-script: a string did not come back from its literal\n";
+      std::abort();
+    }
+  }
+}
+
 /// Loads one input; "" when it was accepted, else the InputError's message.
 std::string runOne(const std::uint8_t* data, std::size_t size) {
-  {
+  if (gTarget->kind != Kind::PvScript) {
     std::ofstream out(gPath, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
     switch (gTarget->kind) {
+      case Kind::PvScript:
+        checkPvScript(data, size);
+        break;
       case Kind::Preset:
         tfs::loadPreset(gPath);
         break;

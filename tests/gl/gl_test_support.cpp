@@ -43,6 +43,13 @@ Image GlTest::render(const Volume& volume, const TransferFunction& tf,
       caster_->render(tf, settings, camera, {target.framebuffer(), 0, 0, width, height}, true);
   img.rgba = target.readPixels();
   EXPECT_EQ(gl::pendingErrors(), "");
+  // No setting, however extreme, may give a pixel that is not a number (docs/robustness.md).
+  std::size_t notFinite = 0;
+  for (const float v : img.rgba) {
+    notFinite += std::isfinite(v) ? 0 : 1;
+  }
+  EXPECT_EQ(notFinite, 0u) << "values that are NaN or infinite in a " << width << "x" << height
+                           << " render of " << volume.source;
   return img;
 }
 

@@ -1,4 +1,4 @@
-// GL faults (issue "Robustness"): a shader that does not build says why (its info log), and a
+// GL faults: a shader that does not build says why (its info log), and a
 // volume that cannot be uploaded is refused with the reason named while the previous one stays.
 #include <gtest/gtest.h>
 

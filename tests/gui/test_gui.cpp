@@ -393,8 +393,9 @@ TEST(Gui, BadConfigurationFilesAreMovedAsideAndTheAppStarts) {
     std::ofstream(dir / "autosave" / "session-999999.scene.json") << "this is not JSON {";
     std::ofstream(dir / "autosave" / "session-123456789012345678901234.scene.json") << "{}";
   }
-  std::string log = run(env + "synthetic:sphere:16 --size 640x400 --restore --remember "
-                              "--screenshot '" +
+  std::string log = run(env +
+                            "synthetic:sphere:16 --size 640x400 --restore --remember "
+                            "--screenshot '" +
                             (out / "a.png").string() + "' --frames 1 2>&1",
                         rc);
   ASSERT_EQ(rc, 0) << log;

@@ -40,5 +40,57 @@ TEST(Persist, OldFilesWithAnIndexStillLoad) {
   EXPECT_EQ(p.camera.zoom, defaults.camera.zoom);
 }
 
+TEST(Persist, EverySettingSurvivesARelaunch) {
+  // Each render, shading and camera setting away from its default, the whole structs compared:
+  // the remembered settings are read by the scene reader, so none can be left out.
+  Persisted p;
+  RenderSettings& s = p.settings;
+  s.mode = RenderMode::MaximumIntensity;
+  s.step = 0.75;
+  s.referenceStep = 2.5;
+  s.compositing = Compositing::BackToFront;
+  s.earlyTermination = false;
+  s.ertThreshold = 0.5;
+  s.opacityCorrection = false;
+  s.associated = false;
+  s.jitter = true;
+  s.exactFiltering = false;
+  s.emptySpaceSkipping = false;
+  s.background = {0.1, 0.2, 0.3};
+  s.shading = {true, 0.25, 0.5, 0.75, 12.0};
+  s.crop = std::array<double, 6>{1, 9, 2, 8, 3, 7};
+  s.classification = Classification::PreIntegrated;
+  p.camera.projection = Projection::Orthographic;
+  p.camera.azimuth = 12.5;
+  p.camera.elevation = -33.0;
+  p.camera.roll = 15.0;
+  p.camera.zoom = 2.5;
+  p.camera.pan = {0.1, -0.2};
+  const Persisted back = persistedFromJson(nlohmann::json::parse(toJson(p).dump()));
+  EXPECT_TRUE(back.settings == p.settings);
+  EXPECT_TRUE(back.camera == p.camera);
+}
+
+TEST(Persist, ValuesOutsideTheirRangeKeepTheDefault) {
+  const auto j = nlohmann::json::parse(
+      R"({"settings": {"shading": {"ambient": 1e300, "diffuse": 0.5}, "background": [2, 0, 0]},
+          "camera": {"elevation": 400, "zoom": 3}})");
+  const Persisted p = persistedFromJson(j);
+  EXPECT_EQ(p.settings.shading.ambient, Shading{}.ambient);
+  EXPECT_EQ(p.settings.shading.diffuse, 0.5);
+  EXPECT_EQ(p.settings.background, RenderSettings{}.background);
+  EXPECT_EQ(p.camera.elevation, Camera{}.elevation);
+  EXPECT_EQ(p.camera.zoom, 3.0);
+}
+
+TEST(Persist, FileNamesThatAreNotUtf8AreRemembered) {
+  Persisted p;
+  p.lastVolume = "/data/caf\xe9.nrrd";
+  p.recentVolumes = {p.lastVolume};
+  const Persisted back = persistedFromJson(nlohmann::json::parse(toJson(p).dump()));
+  EXPECT_EQ(back.lastVolume, p.lastVolume);
+  EXPECT_EQ(back.recentVolumes, p.recentVolumes);
+}
+
 }  // namespace
 }  // namespace tfs::app

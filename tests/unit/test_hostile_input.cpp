@@ -1,4 +1,4 @@
-// Hostile input (issue "Robustness"): what must be refused with a clear error naming the file,
+// Hostile input: what must be refused with a clear error naming the file,
 // never block, never allocate what a header claims. One test per kind; later loaders follow it.
 #include <gtest/gtest.h>
 #include <sys/resource.h>

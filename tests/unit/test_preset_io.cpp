@@ -235,7 +235,7 @@ TEST(PresetIo, ShadingTravelsWithThePreset) {
   expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 1,
       "color": [{"x": 0, "rgb": [1, 1, 1]}], "opacity": [{"x": 0, "alpha": 0.5}],
       "shading": {"shininess": 0}})"),
-                 "shading.shininess: expected a number > 0");
+                 "shading.shininess: expected a number in (0, 10000]");
 }
 
 TEST(PresetLibrary, TheDefaultTfFollowsWhatTheFileSays) {

@@ -166,7 +166,8 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   std::ostringstream o;
   // Every value from the input goes in through pyStr or pyNum (python_literal.h): strings as
   // literals, never into a comment; numbers only when finite.
-  o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` (DESIGN.md section 4).\n"
+  o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` (DESIGN.md section "
+       "4).\n"
     << "#   pvbatch THIS.py IMAGE.png             one process\n"
     << "#   mpiexec -n N pvbatch THIS.py IMAGE.png  N ranks; ParaView splits the image data and\n"
     << "#                                           composites the ranks' images with IceT\n"

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "renderer/core/error.h"
-#include "renderer/core/text_util.h"
 #include "renderer/core/setting_ranges.h"
+#include "renderer/core/text_util.h"
 #include "renderer/formats/tf/preset_io.h"
 
 namespace tfs {

@@ -15,10 +15,10 @@
 #include <sstream>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 #include "renderer/core/output_file.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/core/text_util.h"
-#include "renderer/core/files.h"
 
 namespace tfs {
 namespace fs = std::filesystem;

@@ -361,10 +361,9 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
         auto attr = [&](const char* key) {
           return parseNumbers(vp.attribute(key).as_string(""), where + ": " + key);
         };
-        tf.shading =
-            slicerShading(where, std::string(vp.attribute("shade").as_string("0")) == "1",
-                          attr("ambient"),
-                          attr("diffuse"), attr("specular"), attr("specularPower"));
+        tf.shading = slicerShading(where, std::string(vp.attribute("shade").as_string("0")) == "1",
+                                   attr("ambient"), attr("diffuse"), attr("specular"),
+                                   attr("specularPower"));
         out.tfs.push_back(std::move(tf));
       };
       if (rootName == "VolumeProperty") {

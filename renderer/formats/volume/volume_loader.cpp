@@ -3,13 +3,13 @@
 #include "renderer/formats/volume/volume_loader.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <limits>
-#include <cmath>
-#include <array>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <string_view>
 
