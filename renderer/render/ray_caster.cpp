@@ -413,6 +413,24 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
 
 std::array<double, 2> RayCaster::tableDomain() const { return tableDomainFor(range_); }
 
+namespace {
+/// The shader's uTableMap: table coordinate = (texture value * z) * x + y, that is
+/// ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n with data = texture value * a + b.
+/// Float data spanning ~1e38 has a slope near 1e-38, below the smallest normal float, which a
+/// GPU flushes to 0 (every sample would classify as the lowest value): the texture value is then
+/// first scaled by z = 2^-64 (exact; values up to 3.4e38 stay normal), and the slope by 2^64.
+glm::dvec3 tableMapping(const std::array<double, 2>& domain, double a, double b, int tableSize) {
+  const auto n = static_cast<double>(tableSize);
+  const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
+  glm::dvec3 map(a * k, (b - domain[0]) * k + 0.5 / n, 1.0);
+  if (map.x != 0.0 && std::abs(map.x) < 0x1p-60) {
+    map.z = 0x1p-64;
+    map.x /= map.z;
+  }
+  return map;
+}
+}  // namespace
+
 void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& settings) {
   const BakeSettings bake = tableBakeSettings(tf, settings);
   const bool pre = preIntegrated(settings);
@@ -545,20 +563,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   // Rays march in the box's own frame: an oriented (even oblique) volume needs only its rotation.
   const CameraFrame frame =
       inBoxFrame(resolveCamera(camera, extent_, viewport.width, viewport.height), boxToDisplay_);
-  const auto domain = tableDomain();
-  const auto n = static_cast<double>(tableSize_);
-  // table coordinate = ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n, with data = tex * a + b.
-  const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
-  double mapX = texToData_[0] * k;
-  const double mapY = (texToData_[1] - domain[0]) * k + 0.5 / n;
-  // Float data spanning ~1e38 has a slope near 1e-38, below the smallest normal float, which a
-  // GPU flushes to 0 (every sample would classify as the lowest value). The texture value is then
-  // first scaled by 2^-64 (exact; values up to 3.4e38 stay normal), and the slope by 2^64.
-  double preScale = 1.0;
-  if (mapX != 0.0 && std::abs(mapX) < 0x1p-60) {
-    preScale = 0x1p-64;
-    mapX /= preScale;
-  }
+  const glm::dvec3 tableMap = tableMapping(tableDomain(), texToData_[0], texToData_[1], tableSize_);
 
   const bool mip = settings.mode == RenderMode::MaximumIntensity;
   const bool btf = settings.compositing == Compositing::BackToFront;
@@ -611,8 +616,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glUniform4f(loc("uViewport"), static_cast<float>(viewport.x), static_cast<float>(viewport.y),
               static_cast<float>(viewport.width), static_cast<float>(viewport.height));
   glUniform1f(loc("uDt"), static_cast<float>(settings.step * voxelLength_));
-  glUniform3f(loc("uTableMap"), static_cast<float>(mapX), static_cast<float>(mapY),
-              static_cast<float>(preScale));
+  set3("uTableMap", tableMap);
   glUniform1f(loc("uErtThreshold"), static_cast<float>(settings.ertThreshold));
   set3("uBackground", settings.background);
   glUniform4f(loc("uPhong"), static_cast<float>(settings.shading.ambient),
