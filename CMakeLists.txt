@@ -64,6 +64,10 @@ endif()
 
 include(cmake/EmbedResources.cmake)
 
+# The layers (cmake/CheckLayers.cmake): checked at every build, before the libraries compile.
+add_custom_target(tfs_check_layers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake
+  COMMENT "Checking the layers' includes")
 add_subdirectory(renderer)
 if(TFS_BUILD_GUI)
   add_subdirectory(ui)

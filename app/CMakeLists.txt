@@ -2,7 +2,7 @@
 # (GLFW + Dear ImGui, wiring ui/ and renderer/) only with TFS_BUILD_GUI.
 add_library(tfs_app_options STATIC render_options.cpp)
 target_include_directories(tfs_app_options PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tfs_app_options PUBLIC tfs_renderer CLI11::CLI11 PRIVATE tfs_warnings)
+target_link_libraries(tfs_app_options PUBLIC tfs_core CLI11::CLI11 PRIVATE tfs_warnings)
 
 add_executable(tfstudio main.cpp)
 add_dependencies(tfstudio tfs-reader)  # the isolated reader it runs (renderer/)
@@ -10,7 +10,7 @@ target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings
 if(TFS_BUILD_GUI)
   # What the GUI remembers and where (a library so that tests reach it).
   add_library(tfs_gui_state STATIC autosave.cpp persist.cpp user_folders.cpp)
-  target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_renderer PRIVATE tfs_warnings)
+  target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_core PRIVATE tfs_warnings)
   target_sources(tfstudio PRIVATE background_load.cpp gui.cpp gui_app.cpp gui_inspector.cpp gui_panels.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)
   target_compile_definitions(tfstudio PRIVATE TFS_HAVE_GUI=1)
   target_link_libraries(tfstudio PRIVATE tfs_gui_state tfs_ui PkgConfig::GLFW PkgConfig::IMGUI

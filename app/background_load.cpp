@@ -30,9 +30,10 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
   job.started = std::chrono::steady_clock::now();
   auto control = job.control;
   const auto started = job.started;
-  job.result = std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_] {
+  job.result = std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_,
+                                               options = options_] {
     LoadedVolume out;
-    out.volume = loadVolume(spec, raw, control.get());
+    out.volume = loadVolume(spec, raw, control.get(), options);
     out.raw = raw;
     out.histogram = computeHistogram(out.volume, 512);
     out.blocks = computeBlockRanges(out.volume);

@@ -39,6 +39,9 @@ class BackgroundLoad {
   /// Cancels every job and waits for them (at exit only).
   ~BackgroundLoad();
 
+  /// The options of the loads started from now on (the GUI allows data outside a header's
+  /// folder for the session once the user said so).
+  void setOptions(const LoadOptions& options) { options_ = options; }
   /// Starts loading `spec`; a load in progress is cancelled (not waited for).
   void start(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt);
   /// Cancels the load in progress; poll() then throws LoadCancelled once.
@@ -64,6 +67,7 @@ class BackgroundLoad {
   void reapAbandoned();
 
   std::function<void(LoadedVolume&)> prepare_;
+  LoadOptions options_;
   std::optional<Job> current_;
   std::vector<Job> abandoned_;
 };

@@ -201,7 +201,7 @@ void App::drawLeftPanel() {
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Compare", nullptr, compareFlag)) {
-      ui::drawCompare(p_.compare, views_);
+      ui::drawCompare(p_.compare, {views_.statsValid(), views_.statsFromPreview(), views_.stats()});
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
@@ -385,7 +385,7 @@ void App::drawPopups() {
     ImGui::TextUnformatted(outsideData_.message.c_str());
     ImGui::PopTextWrapPos();
     if (ImGui::Button("Read it", ImVec2(120, 0))) {
-      allowDataOutsideHeaderFolder(true);  // for this session
+      loading_.setOptions({true});  // for this session
       loading_.start(outsideData_.spec, outsideData_.raw);
       ImGui::CloseCurrentPopup();
     }

@@ -27,7 +27,7 @@
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/image/image_io.h"
-#include "renderer/render/compare_view.h"
+#include "renderer/render/compare_choice.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
 

@@ -11,7 +11,7 @@
 #include "renderer/core/text_util.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
-#include "renderer/tf/preset_library.h"
+#include "renderer/formats/tf/preset_library.h"
 
 namespace tfs::app {
 using nlohmann::json;

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <optional>
 
+#include "renderer/render/compare_choice.h"
 #include "renderer/render/render_settings.h"
-#include "ui/settings_panel.h"
 
 namespace tfs::app {
 
@@ -28,7 +28,7 @@ struct Persisted {
   float editorHeight = 290.0f;
   RenderSettings settings;
   Camera camera;
-  ui::CompareState compare;
+  CompareState compare;
   std::string lastVolume;
   std::vector<std::string> recentScenes;   ///< newest first, at most kMaxRecentScenes
   std::vector<std::string> recentVolumes;  ///< newest first, likewise

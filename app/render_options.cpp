@@ -394,10 +394,11 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
     parseSize(o.size, r.width, r.height);
   }
   if (!o.volume.empty()) {
-    r.volume = loadVolume(o.volume, resolveRaw(o));
+    r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, {o.allowOutsideData});
   } else if (!scene.volume.path.empty()) {
     const auto raw = (o.rawDims.empty() && o.rawType.empty()) ? scene.volume.raw : resolveRaw(o);
-    r.volume = loadVolume(resolveSceneVolume(scene.volume.path, o.scenePath), raw);
+    r.volume = loadVolume(resolveSceneVolume(scene.volume.path, o.scenePath), raw, nullptr,
+                          {o.allowOutsideData});
   } else {
     throw InputError(o.scenePath + ": volume.path: missing, and no VOLUME on the command line");
   }
@@ -413,7 +414,6 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
 }  // namespace
 
 ResolvedRender resolveRender(const RenderOptions& o) {
-  allowDataOutsideHeaderFolder(o.allowOutsideData);
   if (!o.scenePath.empty()) {
     return resolveSceneRender(o);
   }
@@ -424,7 +424,7 @@ ResolvedRender resolveRender(const RenderOptions& o) {
   parseSize(o.size, r.width, r.height);
   r.settings = resolveSettings(o);
   r.camera = cameraFromOptions(o);
-  r.volume = loadVolume(o.volume, resolveRaw(o));
+  r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, {o.allowOutsideData});
   checkCrop(r.settings, r.volume, "--crop");
   r.tf = resolveTransferFunction(o, r.volume);
   if (r.tf.shading) {

@@ -128,3 +128,13 @@ if(TFS_FUZZ)
   target_link_libraries(tfs_fuzz PRIVATE tfs_renderer tfs_warnings)
   target_link_options(tfs_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
+
+# The layer check refuses a ui/ source that includes a GL header (the fixture tree), and passes
+# on the sources as they are.
+add_test(NAME layers_refuse_a_forbidden_include COMMAND ${CMAKE_COMMAND}
+  -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(layers_refuse_a_forbidden_include PROPERTIES LABELS unit-quick
+  PASS_REGULAR_EXPRESSION "ui/forbidden.cpp: #include epoxy/gl.h: ui/ edits models")
+add_test(NAME layers_hold COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+  -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(layers_hold PROPERTIES LABELS unit-quick)

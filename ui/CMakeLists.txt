@@ -2,4 +2,4 @@
 # return whether anything changed; no GL calls here (ImGui's backends live in app/).
 add_library(tfs_ui STATIC key_bindings.cpp orientation_marker.cpp tf_editor.cpp tf_editor_inspector.cpp tf_history.cpp ray_inspector.cpp settings_panel.cpp file_dialog.cpp preset_browser.cpp ui_font.cpp draw_util.cpp)
 target_include_directories(tfs_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tfs_ui PUBLIC tfs_renderer PkgConfig::IMGUI PRIVATE tfs_warnings)
+target_link_libraries(tfs_ui PUBLIC tfs_core PkgConfig::IMGUI PRIVATE tfs_warnings)

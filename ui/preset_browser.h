@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/tf/preset_library.h"
+#include "renderer/formats/tf/preset_library.h"
 
 struct ImDrawList;
 struct ImVec2;

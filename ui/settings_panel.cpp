@@ -170,7 +170,7 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
   return changed;
 }
 
-bool drawCompare(CompareState& c, const CompareView& view) {
+bool drawCompare(CompareState& c, const CompareFigures& figures) {
   bool changed = false;
   changed |= ImGui::Checkbox("Compare view", &c.enabled);
   tooltip("Split the view: left half with these settings, right half with one switch flipped");
@@ -198,9 +198,9 @@ bool drawCompare(CompareState& c, const CompareView& view) {
     ImGui::SliderFloat("Split", &c.split, 0.05f, 0.95f, "%.2f");
     tooltip("Where the two halves meet");
   }
-  if (c.enabled && view.statsValid()) {
-    ImGui::Text("largest %.3g, mean %.3g%s", view.stats().maxAbs, view.stats().meanAbs,
-                view.statsFromPreview() ? "  (preview)" : "");
+  if (c.enabled && figures.valid) {
+    ImGui::Text("largest %.3g, mean %.3g%s", figures.stats.maxAbs, figures.stats.meanAbs,
+                figures.fromPreview ? "  (preview)" : "");
     tooltip(
         "Over the view's pixels: per pixel the largest of |left - right| over R, G and B "
         "(colour values 0..1, so 1 is black against white); the largest such difference "

@@ -5,28 +5,28 @@
 #include <array>
 #include <string>
 
-#include "renderer/render/compare_view.h"
+#include "renderer/image/image_diff.h"
+#include "renderer/render/compare_choice.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
 
 namespace tfs::ui {
 
-/// The compare view's choices (what the user picked; the images and their difference are in
-/// tfs::CompareView).
-struct CompareState {
-  bool enabled = false;
-  CompareWhat what = CompareWhat::OpacityCorrection;
-  bool heatmap = false;
-  float split = 0.5f;       ///< where the halves meet, fraction of the view width
-  float heatScale = 0.05f;  ///< difference shown as full scale in the heat map
-  CompareChoice choice() const { return {enabled, what, heatmap, heatScale}; }
+/// The compare view's choices (renderer/render/compare_choice.h): what the user picked.
+using CompareState = tfs::CompareState;
+
+/// The difference the compare view measured, for the panel; `valid` false while none is known.
+struct CompareFigures {
+  bool valid = false;
+  bool fromPreview = false;
+  DiffStats stats;
 };
 
 /// The render settings panel. `tf` is edited for its reference step (part of the preset).
 bool drawRenderSettings(RenderSettings& settings, TransferFunction& tf);
-/// The compare-view section; returns true when the choice changed. `view` supplies the
+/// The compare-view section; returns true when the choice changed. `figures` are the
 /// difference statistics shown under it.
-bool drawCompare(CompareState& compare, const CompareView& view);
+bool drawCompare(CompareState& compare, const CompareFigures& figures);
 /// Camera values, typed or dragged, and a Reset button; returns true when the camera changed.
 bool drawCamera(Camera& camera);
 /// The crop box: six planes in voxels of a volume of `dims`, dragged or typed; returns true when

@@ -9,6 +9,7 @@
 
 #include "renderer/gl/gl.h"
 #include "renderer/render/bricks.h"
+#include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
@@ -180,22 +181,5 @@ class RayCaster {
   std::array<double, 2> tableRange_{0.0, 0.0};
   bool tableValid_ = false;
 };
-
-/// Effective reference step: the settings' override, else the TF's.
-double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& settings);
-/// How the caster bakes its table for `settings` (opacity correction only when compositing; MIP
-/// always associated), and how many entries: the one rule the GPU and the ray probe share.
-BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings& settings);
-int tableEntries(const RenderSettings& settings);
-/// Whether `settings` classify pre-integrated (composite mode only: MIP looks up one value).
-bool preIntegrated(const RenderSettings& settings);
-/// Pre-integrated classification's 1D table is the TF itself (no correction, not associated); the
-/// 2D table is built for segments of this many reference steps: Δt̃/Δt_ref with opacity
-/// correction, 1 without (the caster and the ray probe share both rules).
-BakeSettings preIntegrationRawBake(const BakeSettings& bake);
-double preIntegrationLength(const BakeSettings& bake);
-/// The data-value domain a table is baked over for a volume of value range `range`: the range,
-/// widened when it is empty.
-std::array<double, 2> tableDomainFor(const std::array<double, 2>& range);
 
 }  // namespace tfs

@@ -13,7 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/render/camera.h"
-#include "renderer/render/ray_caster.h"
+#include "renderer/render/classification.h"
 #include "renderer/tf/preintegration.h"
 
 namespace tfs {

@@ -12,6 +12,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "renderer/tf/shading.h"
+
 namespace tfs {
 
 enum class Compositing { FrontToBack, BackToFront };
@@ -21,15 +23,6 @@ enum class Projection { Perspective, Orthographic };
 /// the 1D table (DESIGN.md §1); pre-integrated classification looks up each segment's (front, back)
 /// values in a 2D table integrated through the TF (renderer/tf/preintegration.h).
 enum class Classification { Post, PreIntegrated };
-
-struct Shading {
-  bool enabled = false;
-  double ambient = 0.3;
-  double diffuse = 0.7;
-  double specular = 0.3;
-  double shininess = 32.0;
-  bool operator==(const Shading&) const = default;
-};
 
 struct RenderSettings {
   RenderMode mode = RenderMode::Composite;

@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "renderer/render/render_settings.h"
+#include "renderer/tf/shading.h"
 
 namespace tfs {
 

@@ -111,9 +111,11 @@ TEST(HostileInput, DetachedDataOutsideTheHeadersFolderIsRefusedUnlessAllowed) {
     expectContains(message, "--allow-outside-data");
   }
   EXPECT_DOUBLE_EQ(loadVolume((dir / "scan" / "ok.nhdr").string()).value(1, 1, 1), 3.0);
-  allowDataOutsideHeaderFolder(true);
-  EXPECT_DOUBLE_EQ(loadVolume((dir / "scan" / "up.nhdr").string()).value(1, 1, 1), 7.0);
-  allowDataOutsideHeaderFolder(false);
+  const LoadOptions allow{true};
+  EXPECT_DOUBLE_EQ(
+      loadVolume((dir / "scan" / "up.nhdr").string(), {}, nullptr, allow).value(1, 1, 1), 7.0);
+  // Only that call: the next one is refused again.
+  EXPECT_THROW(loadVolume((dir / "scan" / "up.nhdr").string()), DataOutsideFolder);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/formats/tf/preset_io.h"
-#include "renderer/tf/preset_library.h"
+#include "renderer/formats/tf/preset_library.h"
 #include "renderer/volume/synthetic.h"
 #include "test_support.h"
 

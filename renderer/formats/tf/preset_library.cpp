@@ -1,5 +1,5 @@
 // Built-in and user presets.
-#include "renderer/tf/preset_library.h"
+#include "renderer/formats/tf/preset_library.h"
 
 #include <algorithm>
 #include <optional>

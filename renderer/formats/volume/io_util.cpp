@@ -28,10 +28,15 @@ void reportProgress(LoadControl* control, double fraction) {
 }
 
 namespace {
-std::atomic<bool> gAllowOutside{false};
+const LoadOptions kDefaultOptions;
+thread_local const LoadOptions* tCurrent = &kDefaultOptions;
 }  // namespace
 
-void setAllowOutside(bool allow) { gAllowOutside = allow; }
+const LoadOptions& currentLoadOptions() { return *tCurrent; }
+ScopedLoadOptions::ScopedLoadOptions(const LoadOptions& options) : previous_(tCurrent) {
+  tCurrent = &options;
+}
+ScopedLoadOptions::~ScopedLoadOptions() { tCurrent = previous_; }
 
 std::string detachedDataPath(const std::string& header, const std::string& field,
                              const std::string& name) {
@@ -45,7 +50,7 @@ std::string detachedDataPath(const std::string& header, const std::string& field
   const fs::path home = fs::weakly_canonical(folder.empty() ? fs::path(".") : folder, ec);
   const fs::path rel = resolved.lexically_relative(home);
   const bool inside = !rel.empty() && *rel.begin() != "..";
-  if (!inside && !gAllowOutside.load()) {
+  if (!inside && !currentLoadOptions().allowDataOutsideHeaderFolder) {
     throw DataOutsideFolder(header + ": " + field + " '" + name + "' is " + resolved.string() +
                                 ", outside the header's folder " + home.string() +
                                 "; refused so that a file cannot make TF Studio read any file "
@@ -325,6 +330,4 @@ double parseNumber(const std::string& path, const std::string& field, const std:
 
 }  // namespace tfs::detail
 
-namespace tfs {
-void allowDataOutsideHeaderFolder(bool allow) { detail::setAllowOutside(allow); }
-}  // namespace tfs
+namespace tfs {}  // namespace tfs

@@ -24,7 +24,19 @@ std::uintmax_t fileSizeOrThrow(const std::string& path);
 /// The data file `name` that header `header` names in `field`, resolved against the header's
 /// folder. Throws DataOutsideFolder when it lies outside that folder (after symlinks) and that
 /// is not allowed.
-void setAllowOutside(bool allow);
+/// The options of the loadVolume call running on this thread (readers run on the caller's
+/// thread); set for the call's length by a ScopedLoadOptions.
+const LoadOptions& currentLoadOptions();
+class ScopedLoadOptions {
+ public:
+  explicit ScopedLoadOptions(const LoadOptions& options);
+  ~ScopedLoadOptions();
+  ScopedLoadOptions(const ScopedLoadOptions&) = delete;
+  ScopedLoadOptions& operator=(const ScopedLoadOptions&) = delete;
+
+ private:
+  const LoadOptions* previous_;
+};
 std::string detachedDataPath(const std::string& header, const std::string& field,
                              const std::string& name);
 

@@ -16,6 +16,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/files.h"
 #include "renderer/core/text_util.h"
+#include "renderer/formats/volume/io_util.h"
 #include "renderer/formats/volume/readers.h"
 #include "renderer/volume/synthetic.h"
 
@@ -276,8 +277,9 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
 
 }  // namespace
 
-Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw,
-                  LoadControl* control) {
+Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw, LoadControl* control,
+                  const LoadOptions& options) {
+  const detail::ScopedLoadOptions scoped(options);
   return checkedValueSpan(checkedOrientation(checkedSpacing(readVolume(spec, raw, control))));
 }
 

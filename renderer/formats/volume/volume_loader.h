@@ -46,9 +46,12 @@ class DataOutsideFolder : public InputError {
       : InputError(message), resolved(std::move(resolvedPath)) {}
   std::string resolved;  ///< the data file it would read
 };
-/// Lets headers name data files outside their folder, for this process (the CLI's
-/// --allow-outside-data; the GUI after the user confirms).
-void allowDataOutsideHeaderFolder(bool allow);
+/// How a load may read: passed to loadVolume, never kept in the process.
+struct LoadOptions {
+  /// Headers may name data files outside their folder (the CLI's --allow-outside-data; the GUI
+  /// after the user confirms).
+  bool allowDataOutsideHeaderFolder = false;
+};
 
 /// Largest volume we agree to allocate (bytes); larger headers are refused before allocating.
 inline constexpr std::size_t kMaxVolumeBytes = std::size_t{16} << 30;
@@ -85,7 +88,7 @@ std::string volumeFormatSummary();
 /// Loads VOLUME as the CLI names it: a synthetic spec, a raw file when `raw` is given, or a file
 /// whose format comes from its magic bytes, then its extension. Throws InputError.
 Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt,
-                  LoadControl* control = nullptr);
+                  LoadControl* control = nullptr, const LoadOptions& options = {});
 
 /// Checked product of three positive dims times a voxel size; throws InputError (naming `what`)
 /// on a non-positive dim, overflow or a size over kMaxVolumeBytes.

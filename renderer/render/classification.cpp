@@ -1,0 +1,54 @@
+// The classification rules the GPU ray caster and the CPU ray probe share; see classification.h.
+#include "renderer/render/classification.h"
+
+#include <algorithm>
+
+namespace tfs {
+
+double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& settings) {
+  return settings.referenceStep.value_or(tf.referenceStep);
+}
+
+BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings& settings) {
+  BakeSettings bake;
+  bake.step = settings.step;
+  bake.referenceStep = effectiveReferenceStep(tf, settings);
+  bake.opacityCorrection = settings.opacityCorrection && settings.mode == RenderMode::Composite;
+  // MIP shows the TF's colour at the maximum, weighted by its opacity: an associated table,
+  // whatever the association switch (which is about compositing).
+  bake.associated = settings.associated || settings.mode == RenderMode::MaximumIntensity;
+  return bake;
+}
+
+int tableEntries(const RenderSettings& settings) {
+  return std::clamp(settings.tableSize, 1024, 16384);
+}
+
+bool preIntegrated(const RenderSettings& settings) {
+  return settings.classification == Classification::PreIntegrated &&
+         settings.mode == RenderMode::Composite;
+}
+
+BakeSettings preIntegrationRawBake(const BakeSettings& bake) {
+  BakeSettings raw = bake;
+  raw.opacityCorrection = false;
+  raw.associated = false;
+  return raw;
+}
+
+double preIntegrationLength(const BakeSettings& bake) {
+  return bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
+}
+
+std::array<double, 2> tableDomainFor(const std::array<double, 2>& range) {
+  double lo = range[0];
+  double hi = range[1];
+  if (!(hi > lo)) {
+    // A constant volume: any non-empty domain around the value classifies it exactly.
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  return {lo, hi};
+}
+
+}  // namespace tfs

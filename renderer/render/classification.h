@@ -1,0 +1,30 @@
+// How a sample is classified, as the GPU ray caster and the CPU ray probe both do it: the TF
+// table's bake for given settings, pre-integration's rules, the table's data-value domain.
+// GL-free, so that the probe (and anything else of the GL-free core) needs nothing of the caster.
+#pragma once
+
+#include <array>
+
+#include "renderer/render/render_settings.h"
+#include "renderer/tf/transfer_function.h"
+
+namespace tfs {
+
+/// Effective reference step: the settings' override, else the TF's.
+double effectiveReferenceStep(const TransferFunction& tf, const RenderSettings& settings);
+/// How the caster bakes its table for `settings` (opacity correction only when compositing; MIP
+/// always associated), and how many entries: the one rule the GPU and the ray probe share.
+BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings& settings);
+int tableEntries(const RenderSettings& settings);
+/// Whether `settings` classify pre-integrated (composite mode only: MIP looks up one value).
+bool preIntegrated(const RenderSettings& settings);
+/// Pre-integrated classification's 1D table is the TF itself (no correction, not associated); the
+/// 2D table is built for segments of this many reference steps: Δt̃/Δt_ref with opacity
+/// correction, 1 without (the caster and the ray probe share both rules).
+BakeSettings preIntegrationRawBake(const BakeSettings& bake);
+double preIntegrationLength(const BakeSettings& bake);
+/// The data-value domain a table is baked over for a volume of value range `range`: the range,
+/// widened when it is empty.
+std::array<double, 2> tableDomainFor(const std::array<double, 2>& range);
+
+}  // namespace tfs
