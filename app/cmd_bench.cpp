@@ -1,0 +1,271 @@
+// tfstudio bench: frame times (wall and GPU clock), memory, and the efficiency against the
+// ceiling (the same samples with nothing else).
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <numeric>
+
+#include "app/commands.h"
+#include "renderer/core/error.h"
+#include "renderer/core/output_file.h"
+#include "renderer/core/setting_ranges.h"
+#include "renderer/core/text_util.h"
+#include "renderer/formats/scene/scene_io.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/render/ray_caster.h"
+
+namespace tfs::app {
+
+namespace {
+
+struct BenchOptions {
+  int warmup = 3;
+  int frames = 20;
+  double azimuthStep = 1.0;
+  std::string json;      ///< also write the figures and every setting to this file
+  bool ceiling = false;  ///< also time the ceiling: the same samples, no classification/compositing
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// What `tfstudio bench` measured, and under which settings, as JSON.
+nlohmann::json benchJson(const ResolvedRender& r, const BenchOptions& b, const GlInfo& info,
+                         const std::vector<double>& wall, const std::vector<double>& gpu,
+                         const RenderStats& last) {
+  nlohmann::json j;
+  j["median_ms"] = median(wall);
+  j["min_ms"] = wall.empty() ? 0.0 : *std::min_element(wall.begin(), wall.end());
+  j["max_ms"] = wall.empty() ? 0.0 : *std::max_element(wall.begin(), wall.end());
+  j["frame_ms"] = wall;
+  j["gpu_median_ms"] = median(gpu);
+  j["gpu_ms"] = gpu;
+  j["frames"] = b.frames;
+  j["warmup"] = b.warmup;
+  j["azimuth_step"] = b.azimuthStep;
+  j["rays"] = last.rays;
+  j["samples"] = last.samples;
+  j["samples_skipped"] = last.samplesSkipped;
+  j["rays_terminated_early"] = last.raysTerminated;
+  j["gl"] = {{"vendor", detail::jsonSafe(info.vendor)},
+             {"renderer", detail::jsonSafe(info.renderer)},
+             {"version", detail::jsonSafe(info.version)}};
+  // File names are bytes: jsonSafe carries those that are not UTF-8 (text_util.h).
+  j["volume"] = {{"source", detail::jsonSafe(r.volume.source)},
+                 {"dims", r.volume.dims},
+                 {"type", voxelTypeName(r.volume.type)}};
+  j["image"] = {{"width", r.width}, {"height", r.height}};
+  j["transferFunction"] = detail::jsonSafe(r.tf.name);
+  j["render"] = renderSettingsToJson(r.settings);
+  j["camera"] = cameraToJson(r.camera);
+  return j;
+}
+
+// Memory and load figures of a bench run.
+struct MemoryFigures {
+  double loadMs = 0.0;
+  double uploadMs = 0.0;
+  std::uint64_t voxelBytes = 0;
+  std::uint64_t gpuBytes = 0;
+  int bricks = 0;
+  int atlases = 1;
+  std::uint64_t peakAfterLoadBytes = 0;
+  std::uint64_t rssAfterUploadBytes = 0;
+  std::uint64_t peakRssBytes = 0;
+};
+
+// This process's resident set now (/proc/self/statm) and at its peak (getrusage).
+std::uint64_t residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t size = 0;
+  std::uint64_t resident = 0;
+  statm >> size >> resident;
+  return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+std::uint64_t peakResidentBytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<std::uint64_t>(u.ru_maxrss) * 1024;  // KiB on Linux
+}
+
+void printMemory(const MemoryFigures& m) {
+  const double mib = 1024.0 * 1024.0;
+  std::printf(
+      "memory: voxels %.1f MiB, on the GPU %.1f MiB (%.2fx; %d bricks in %d atlas(es)); load "
+      "%.0f ms, upload %.0f ms; peak RSS after load %.1f MiB, RSS after upload %.1f MiB, peak RSS "
+      "%.1f MiB (%.2fx the voxels)\n",
+      static_cast<double>(m.voxelBytes) / mib, static_cast<double>(m.gpuBytes) / mib,
+      static_cast<double>(m.gpuBytes) / std::max<double>(static_cast<double>(m.voxelBytes), 1.0),
+      m.bricks, m.atlases, m.loadMs, m.uploadMs, static_cast<double>(m.peakAfterLoadBytes) / mib,
+      static_cast<double>(m.rssAfterUploadBytes) / mib, static_cast<double>(m.peakRssBytes) / mib,
+      static_cast<double>(m.peakRssBytes) /
+          std::max<double>(static_cast<double>(m.voxelBytes), 1.0));
+}
+
+nlohmann::json memoryJson(const MemoryFigures& m) {
+  return {{"load_ms", m.loadMs},
+          {"upload_ms", m.uploadMs},
+          {"voxel_bytes", m.voxelBytes},
+          {"gpu_bytes", m.gpuBytes},
+          {"bricks", m.bricks},
+          {"atlases", m.atlases},
+          {"peak_rss_after_load_bytes", m.peakAfterLoadBytes},
+          {"rss_after_upload_bytes", m.rssAfterUploadBytes},
+          {"peak_rss_bytes", m.peakRssBytes}};
+}
+
+int runBench(const RenderOptions& o, const BenchOptions& b) {
+  if (!b.json.empty()) {
+    checkOutputFolder(b.json);
+  }
+  const auto tLoad = std::chrono::steady_clock::now();
+  ResolvedRender r = resolveRender(o);
+  const auto tLoaded = std::chrono::steady_clock::now();
+  HeadlessContext context;
+  gl::checkTargetSize(r.width, r.height);
+  const GlInfo info = queryGlInfo();
+  RayCaster caster;
+  const auto tUpload = std::chrono::steady_clock::now();
+  MemoryFigures mem;
+  mem.voxelBytes = r.volume.byteSize();
+  mem.peakAfterLoadBytes = peakResidentBytes();
+  caster.consumeVolume(r.volume, o.maxBrick);
+  mem.loadMs = std::chrono::duration<double, std::milli>(tLoaded - tLoad).count();
+  mem.uploadMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tUpload).count();
+  mem.gpuBytes = caster.volumeBytesOnGpu();
+  mem.bricks = caster.bricks().bricked ? caster.bricks().brickCount() : 0;
+  mem.atlases = caster.bricks().atlases;
+  mem.rssAfterUploadBytes = residentBytes();
+  gl::OffscreenTarget target(r.width, r.height);
+  const Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
+  std::vector<double> times;
+  std::vector<double> gpuTimes;
+  RenderStats last;
+  // GPU time of each frame from a GL_TIME_ELAPSED query, beside the wall time to glFinish.
+  const Camera start = r.camera;
+  const gl::Query timer = gl::createQuery(GL_TIME_ELAPSED);
+  const GLuint query = timer.id();
+  auto timeFrame = [&](const Camera& camera, std::vector<double>& wall, std::vector<double>& gpu,
+                       bool keep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, query);
+    caster.render(r.tf, r.settings, camera, vp, false);
+    glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+    if (keep) {
+      wall.push_back(ms);
+      gpu.push_back(static_cast<double>(ns) * 1e-6);
+    }
+  };
+  for (int i = 0; i < b.warmup + b.frames; ++i) {
+    r.camera.azimuth += b.azimuthStep;
+    timeFrame(r.camera, times, gpuTimes, i >= b.warmup);
+  }
+  // The ceiling: the same rays and samples (skipping off, no termination), nothing else.
+  std::vector<double> ceilingTimes;
+  std::vector<double> ceilingGpuTimes;
+  if (b.ceiling) {
+    caster.setCeilingMode(true);
+    Camera c = start;
+    for (int i = 0; i < b.warmup + b.frames; ++i) {
+      c.azimuth += b.azimuthStep;
+      timeFrame(c, ceilingTimes, ceilingGpuTimes, i >= b.warmup);
+    }
+    caster.setCeilingMode(false);
+  }
+  // One more frame with the counters on (their atomics cost time, so not in the timed ones).
+  last = caster.render(r.tf, r.settings, r.camera, vp, true);
+  gl::checkErrors("bench");
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  const double mid = median(times);
+  const double mean =
+      sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
+  std::printf("GL: %s | %s\n", info.renderer.c_str(), info.version.c_str());
+  std::printf("volume: %s %dx%dx%d %s; image %dx%d; step %g voxels\n", r.volume.source.c_str(),
+              r.volume.dims[0], r.volume.dims[1], r.volume.dims[2], voxelTypeName(r.volume.type),
+              r.width, r.height, r.settings.step);
+  std::printf("timed %d frames after %d warm-up: median %.1f ms  min %.1f  mean %.1f  max %.1f\n",
+              b.frames, b.warmup, mid, sorted.empty() ? 0.0 : sorted.front(), mean,
+              sorted.empty() ? 0.0 : sorted.back());
+  std::printf("GPU time (GL_TIME_ELAPSED): median %.1f ms\n", median(gpuTimes));
+  mem.peakRssBytes = peakResidentBytes();
+  printMemory(mem);
+  if (b.ceiling) {
+    std::printf(
+        "ceiling (the same samples, no classification or compositing): median %.1f ms; "
+        "efficiency %.2f%s\n",
+        median(ceilingTimes), median(ceilingTimes) / std::max(mid, 1e-9),
+        r.settings.emptySpaceSkipping || r.settings.earlyTermination
+            ? " (skipping or termination on: compare with --skipping off "
+              "--early-termination off)"
+            : "");
+  }
+  std::printf(
+      "samples per frame (last): %llu over %llu rays; %llu skipped; %llu rays terminated "
+      "early\n",
+      static_cast<unsigned long long>(last.samples), static_cast<unsigned long long>(last.rays),
+      static_cast<unsigned long long>(last.samplesSkipped),
+      static_cast<unsigned long long>(last.raysTerminated));
+  if (!b.json.empty()) {
+    ResolvedRender first = r;
+    first.camera = start;  // the settings as given: the first frame's camera
+    nlohmann::json j = benchJson(first, b, info, times, gpuTimes, last);
+    j["memory"] = memoryJson(mem);
+    if (b.ceiling) {
+      j["ceiling_median_ms"] = median(ceilingTimes);
+      j["ceiling_ms"] = ceilingTimes;
+      j["efficiency"] = median(ceilingTimes) / std::max(mid, 1e-9);
+      // By the GPU's own clock: on a GPU the figure to quote (wall time adds the round trip of
+      // glFinish); on llvmpipe the query does not time the frame (at 512² ≈ 2% of it).
+      j["ceiling_gpu_median_ms"] = median(ceilingGpuTimes);
+      j["gpu_efficiency"] = median(ceilingGpuTimes) / std::max(median(gpuTimes), 1e-9);
+    }
+    writeFileAtomically(b.json, j.dump(2) + "\n");
+    std::printf("wrote %s\n", b.json.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& cli) {
+  struct Args {
+    RenderOptions render;
+    BenchOptions bench;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = cli.add_subcommand("bench", "Time frames of the ray caster (median ms per frame)");
+  addRenderOptions(*cmd, a->render);
+  addInteger(*cmd, "--warmup", a->bench.warmup, 0, ranges::kMaxBenchWarmup, "Untimed frames first");
+  addInteger(*cmd, "--frames", a->bench.frames, 1, ranges::kMaxBenchFrames, "Timed frames");
+  addNumber(*cmd, "--azimuth-step", a->bench.azimuthStep, ranges::kAzimuthStep,
+            "Degrees the camera turns per frame");
+  cmd->add_option("--json", a->bench.json,
+                  "Also write the figures (median/min/max ms, GPU ms, samples, skipped, "
+                  "terminated) and every setting to this JSON file");
+  cmd->add_flag("--ceiling", a->bench.ceiling,
+                "Also time the ceiling: the same rays and samples with no classification or "
+                "compositing; prints our efficiency (ceiling ms / our ms)");
+  return {cmd, [a] { return runBench(a->render, a->bench); }};
+}
+
+}  // namespace tfs::app

@@ -1,0 +1,94 @@
+// tfstudio with no subcommand: the GUI's own flags (DESIGN.md §4 names the subcommands).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "renderer/core/error.h"
+#include "renderer/core/setting_ranges.h"
+#include "renderer/render/compare_choice.h"
+#ifdef TFS_HAVE_GUI
+#include "app/gui.h"
+#endif
+
+namespace tfs::app {
+
+#ifdef TFS_HAVE_GUI
+constexpr SettingRange kSoakSeconds{"gui.soak", "--soak", {0.0, 86400.0}, 0.0};
+#endif
+
+#ifndef TFS_HAVE_GUI
+int runGuiCommand(int /*argc*/, char** /*argv*/) {
+  std::cerr << "error: this tfstudio was built without the GUI (TFS_BUILD_GUI=OFF); use "
+               "`tfstudio render`, `bench` or `info`\n";
+  return kExitNoGl;
+}
+#else
+int runGuiCommand(int argc, char** argv) {
+  CLI::App cli{
+      "TF Studio: edit a transfer function and see the volume rendered live.\n"
+      "Subcommands: render (headless image), bench (timing), probe (one pixel's ray), "
+      "export-paraview (a pvpython script of the view), info (GL); see `tfstudio render "
+      "--help`."};
+  app::GuiOptions o;
+  std::string size;
+  cli.add_option("VOLUME", o.volume,
+                 "Volume to open (default: the last one, else the Marschner-Lobb signal)");
+  cli.add_option("--tf", o.tf, "Transfer-function preset to start with");
+  cli.add_option(
+      "--screenshot", o.screenshot,
+      "Render --frames frames at full quality, save the window (UI included) to this PNG, exit");
+  addInteger(cli, "--frames", o.frames, 1, 100000, "Full-quality frames before the screenshot");
+  cli.add_option("--size", size, "Window size WxH (default: remembered, else 1280x800)");
+  // The compare view's own table: every choice the GUI offers, by the name settings files use.
+  std::vector<std::string> compareNames;
+  for (const auto& c : compareChoices()) {
+    compareNames.emplace_back(compareName(c.what));
+  }
+  cli.add_option("--compare", o.compare, "Start with the compare view flipping this switch")
+      ->check(CLI::IsMember(compareNames));
+  cli.add_flag("--heatmap", o.heatmap, "With --compare: show the difference heat map");
+  cli.add_option("--scene", o.scene,
+                 "Open this scene file (its volume, TF, settings and camera; VOLUME, when given, "
+                 "replaces its volume and --tf its TF)");
+  cli.add_option("--save-scene", o.saveScene,
+                 "With --screenshot: also save the view as a scene file (for `tfstudio render "
+                 "--scene`)");
+  cli.add_option("--panel", o.panel, "The left panel's tab to start on")
+      ->check(CLI::IsMember({"presets", "render", "camera", "compare"}));
+  cli.add_flag("--remember", o.remember,
+               "With --screenshot: start from the remembered session (volume, TF, camera, "
+               "settings) and remember it at exit, as a normal run does");
+  cli.add_flag("--restore", o.restore,
+               "Restore the autosave of a session that ended without closing (a crash), without "
+               "asking");
+  addNumber(cli, "--soak", o.soak, kSoakSeconds,
+            "Edit at random (TF, switches, camera, loads) for this many seconds, count GL "
+            "errors, exit (scripts/soak)");
+  cli.add_option("--pin", o.pin,
+                 "Pin this pixel of the view (X,Y from its top left, as Ctrl+click does) and open "
+                 "the ray inspector");
+  cli.add_option(
+      "--probe-log", o.probeLog,
+      "Append the ray inspector's numbers to this file whenever they change (for tests)");
+  cli.add_option("--frame-log", o.frameLog,
+                 "Write each frame's time and state to this file (for measurements)");
+  try {
+    cli.parse(argc, argv);
+    if (!size.empty()) {
+      parseSize(size, o.width, o.height);
+    }
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return runGui(o);
+}
+#endif
+
+}  // namespace tfs::app

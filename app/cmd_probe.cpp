@@ -1,0 +1,167 @@
+// tfstudio probe: one pixel's ray, sample by sample, beside the GPU's pixel and the integral.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "renderer/core/checked_number.h"
+#include "renderer/core/error.h"
+#include "renderer/core/setting_ranges.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/gl/headless_context.h"
+#include "renderer/render/empty_space.h"
+#include "renderer/render/ray_caster.h"
+#include "renderer/render/ray_probe.h"
+
+namespace tfs::app {
+
+namespace {
+
+struct ProbeOptions {
+  std::string pixel;  ///< X,Y: X right, Y down from the image's top row (as in the PNG)
+  std::string csv;
+  bool table = true;
+  bool gpu = true;
+};
+
+/// Prints the per-sample table of the pixel's ray, its pixel from the discrete model, the GPU's
+/// pixel (one pixel rendered and read back) and the fine-step integral.
+int runProbe(const RenderOptions& o, const ProbeOptions& p) {
+  if (!p.csv.empty()) {
+    checkOutputFolder(p.csv);
+  }
+  ResolvedRender r = resolveRender(o);
+  const auto comma = p.pixel.find(',');
+  const std::string expected = "--pixel " + p.pixel + ": expected X,Y inside the " +
+                               std::to_string(r.width) + "x" + std::to_string(r.height) +
+                               " image (X right, Y down from the top row)";
+  if (comma == std::string::npos) {
+    throw InputError(expected);
+  }
+  int x = 0;
+  int y = 0;
+  try {
+    x = static_cast<int>(parseInteger(p.pixel.substr(0, comma), "--pixel", 0, r.width - 1));
+    y = static_cast<int>(parseInteger(p.pixel.substr(comma + 1), "--pixel", 0, r.height - 1));
+  } catch (const InputError&) {
+    throw InputError(expected);
+  }
+  for (const std::string& w : r.volume.warnings) {
+    std::cerr << "warning: " << w << "\n";
+  }
+  noteIneffectiveOptions(o, r.settings);
+  ProbeRequest request;
+  request.width = r.width;
+  request.height = r.height;
+  request.i = x;
+  request.j = r.height - 1 - y;
+  const BlockRanges blocks =
+      r.settings.emptySpaceSkipping ? computeBlockRanges(r.volume) : BlockRanges{};
+  const ProbeResult probe = probeRay(r.volume, r.tf, r.settings, r.camera, request, blocks);
+  if (!p.csv.empty()) {
+    writeFileAtomically(p.csv, probeCsv(probe));
+  }
+  std::printf("volume: %s %dx%dx%d %s; image %dx%d; pixel %d,%d (from the top left)\n",
+              r.volume.source.c_str(), r.volume.dims[0], r.volume.dims[1], r.volume.dims[2],
+              voxelTypeName(r.volume.type), r.width, r.height, x, y);
+  if (!probe.hit) {
+    std::printf("ray: misses the box\n");
+  } else {
+    int composited = 0;
+    int skipped = 0;
+    int after = 0;
+    for (const ProbeSample& s : probe.samples) {
+      composited += s.fate == SampleFate::Composited ? 1 : 0;
+      skipped += s.fate == SampleFate::Skipped ? 1 : 0;
+      after += s.fate == SampleFate::AfterTermination ? 1 : 0;
+    }
+    std::printf(
+        "ray: enters (%.4g, %.4g, %.4g), leaves (%.4g, %.4g, %.4g), %.6g voxels at step "
+        "%g: %zu samples, %d composited, %d skipped, %d after early termination\n",
+        probe.entry.x, probe.entry.y, probe.entry.z, probe.exit.x, probe.exit.y, probe.exit.z,
+        probe.lengthVoxels, probe.stepVoxels, probe.samples.size(), composited, skipped, after);
+  }
+  if (p.table && probe.hit) {
+    std::printf("%9s %12s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s  %s\n", "t",
+                "value", "alpha", "r", "g", "b", "contrib_r", "contrib_g", "contrib_b", "acc_r",
+                "acc_g", "acc_b", "acc_a", "fate");
+    for (const ProbeSample& s : probe.samples) {
+      std::printf(
+          "%9.4f %12.6g %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f %10.6f "
+          "%10.6f  %s\n",
+          s.t, s.value, s.alpha, s.color.r, s.color.g, s.color.b, s.contribution.r,
+          s.contribution.g, s.contribution.b, s.accumulated.r, s.accumulated.g, s.accumulated.b,
+          s.accumulated.a, sampleFateName(s.fate));
+    }
+  }
+  if (probe.terminatedAt >= 0) {
+    std::printf("early termination: A' reached %g at sample %d (t = %.4f voxels)\n",
+                r.settings.ertThreshold, probe.terminatedAt,
+                probe.samples[static_cast<std::size_t>(probe.terminatedAt)].t);
+  }
+  const glm::dvec4& c = probe.pixel;
+  std::printf("pixel (CPU, this discrete model): %.7f %.7f %.7f %.7f\n", c.r, c.g, c.b, c.a);
+  if (p.gpu) {
+    try {
+      HeadlessContext context;
+      RayCaster caster;
+      caster.setVolume(r.volume, {}, o.maxBrick);
+      gl::OffscreenTarget target(r.width, r.height);
+      Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
+      vp.tiled = true;
+      vp.tile = {request.i, request.j, 1, 1};
+      caster.render(r.tf, r.settings, r.camera, vp);
+      float px[4] = {0, 0, 0, 0};
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
+      glReadPixels(request.i, request.j, 1, 1, GL_RGBA, GL_FLOAT, px);
+      gl::checkErrors("probe");
+      double diff = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        diff = std::max(diff, std::abs(px[k] - c[k]));
+      }
+      std::printf("pixel (GPU, read back):           %.7f %.7f %.7f %.7f  (max difference %.3g)\n",
+                  px[0], px[1], px[2], px[3], diff);
+    } catch (const GlUnavailableError& e) {
+      std::printf("pixel (GPU): not rendered, %s\n", e.what());
+    }
+  }
+  if (probe.integralStep > 0.0) {
+    const glm::dvec4& g = probe.integral;
+    double diff = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      diff = std::max(diff, std::abs(g[k] - c[k]));
+    }
+    std::printf(
+        "integral (step %g voxels, exact TF): %.7f %.7f %.7f %.7f  (max difference from "
+        "the pixel %.3g)\n",
+        probe.integralStep, g.r, g.g, g.b, g.a, diff);
+  }
+  if (!p.csv.empty()) {
+    std::printf("wrote %s (%zu samples)\n", p.csv.c_str(), probe.samples.size());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addProbeCommand(CLI::App& cli) {
+  struct Args {
+    RenderOptions render;
+    ProbeOptions probe;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = cli.add_subcommand(
+      "probe",
+      "Print one pixel's ray sample by sample (value, opacity, colour, contribution, "
+      "accumulation) and its pixel");
+  addRenderOptions(*cmd, a->render);
+  cmd->add_option("--pixel", a->probe.pixel, "X,Y: X right, Y down from the image's top row")
+      ->required();
+  cmd->add_option("--csv", a->probe.csv, "Also write the table to this CSV file");
+  cmd->add_flag("!--no-table", a->probe.table, "Print only the summary lines");
+  cmd->add_flag("!--no-gpu", a->probe.gpu, "Do not render the pixel on the GPU to compare");
+  return {cmd, [a] { return runProbe(a->render, a->probe); }};
+}
+
+}  // namespace tfs::app
