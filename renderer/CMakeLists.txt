@@ -54,7 +54,8 @@ add_library(tfs_renderer STATIC
   gl/headless_context.cpp
   render/ray_caster.cpp
   render/progressive_view.cpp
-  render/compare_view.cpp)
+  render/compare_view.cpp
+  render/volume_texture.cpp)
 target_link_libraries(tfs_renderer
   PUBLIC tfs_core PkgConfig::EPOXY
   PRIVATE tfs_warnings PkgConfig::EGL)

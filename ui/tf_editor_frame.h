@@ -113,6 +113,8 @@ inline ImVec2 gaussianPointScreen(const EditorFrame& f, std::size_t i) {
 }
 
 void drawToolbar(EditorFrame& frame);
+void drawAdjustRow(EditorFrame& frame);
+void drawCoverageWarning(EditorFrame& frame);
 void drawOpacityCanvas(EditorFrame& frame);
 void handleCanvasGestures(EditorFrame& frame);
 void drawColorBar(EditorFrame& frame);

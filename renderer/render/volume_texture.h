@@ -1,0 +1,44 @@
+// A volume's GL texture (or its bricks' atlases): the texel format for each voxel type, and the
+// upload, whole or in bricks, that can give the voxels' pages back as it goes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "renderer/gl/gl.h"
+#include "renderer/render/bricks.h"
+#include "renderer/volume/volume.h"
+
+namespace tfs {
+
+/// A volume's 3D texture at its native precision (R8, R16, R16_SNORM, R32F), and the factor from
+/// texel value to stored value. A bricked volume (bricks.h) lies in `texture` (atlas 0) and
+/// `atlases` (atlas 1 on).
+struct VolumeTexture {
+  gl::Texture texture;
+  std::vector<gl::Texture> atlases;
+  BrickLayout layout;
+  double scale = 1.0;
+  std::uint64_t bytes = 0;  ///< texel bytes allocated on the GPU (aprons and atlas slack included)
+};
+
+/// Whether this GL's texture unit filters a 16-bit or float texture as exactly as the shader's own
+/// trilinear (llvmpipe does: it filters in float); then "exact filtering" uses the texture unit on
+/// a 16-bit copy of 8-bit volumes (twice the memory of R8, half the frame time). Elsewhere (GPUs
+/// filter with 8-bit weights) the shader interpolates. TFS_TEXTURE_FILTERING=unit|shader forces
+/// either. Needs a current context.
+bool textureUnitFiltersExactly();
+
+/// Creates and fills `volume`'s texture on the calling thread's current GL context, and finishes
+/// before returning, so that a context sharing objects with it (the caster's) can use the texture
+/// at once. An app calls it on its loading thread with a shared context: llvmpipe takes ~0.5 s
+/// just to allocate 512^3 voxels. A volume that one texture cannot hold (a dimension over the GL's
+/// 3D texture size, or more than it can allocate at once), or any volume when maxBrick > 0, is
+/// uploaded in bricks of at most maxBrick cells per edge (planBricks). Throws InputError if the GL
+/// refuses the allocation or the bricks need more atlases than the shader samples.
+VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick = 0);
+/// makeVolumeTexture, and with `releaseUploaded` the voxels' memory pages are given back to the
+/// system as they are uploaded (they read as zeros after): for a caller that drops its CPU copy.
+VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploaded);
+
+}  // namespace tfs

@@ -1,0 +1,147 @@
+// The rows above the transfer-function canvas: the toolbar, the opacity axis and window/level
+// row, and the warning for a TF that reaches none of the data.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ui/draw_util.h"
+#include "ui/tf_editor.h"
+#include "ui/tf_editor_frame.h"
+
+namespace tfs::ui::editor {
+
+/// Undo, redo, add Gaussian, fit, histogram scale, typed view range.
+void drawToolbar(EditorFrame& frame) {
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  bool& changed = frame.changed;
+  bool& commitNow = frame.commitNow;
+  // ---- toolbar ----
+  ImGui::BeginDisabled(!st.history.canUndo());
+  if (ImGui::Button("Undo")) {
+    changed |= st.history.undo(tf);
+    st.kind = Selection::None;
+  }
+  ImGui::EndDisabled();
+  tooltip("Undo the last TF edit (Ctrl+Z)");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!st.history.canRedo());
+  if (ImGui::Button("Redo")) {
+    changed |= st.history.redo(tf);
+    st.kind = Selection::None;
+  }
+  ImGui::EndDisabled();
+  tooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
+  ImGui::SameLine();
+  if (ImGui::Button("Add Gaussian")) {
+    const double centre = dataToTf(tf, 0.5 * (st.viewLo + st.viewHi), in);
+    const double sigma = (dataToTf(tf, st.viewHi, in) - dataToTf(tf, st.viewLo, in)) / 20.0;
+    tf.gaussians.push_back({centre, std::max(sigma, 1e-9), 0.3});
+    st.kind = Selection::Gaussian;
+    st.index = static_cast<int>(tf.gaussians.size()) - 1;
+    changed = true;
+    commitNow = true;
+  }
+  tooltip("Add a Gaussian bump to the opacity: drag its diamond to move it, set its width below");
+  ImGui::SameLine();
+  if (ImGui::Button("Fit")) {
+    fitView(st, tf, in);
+  }
+  tooltip("Show the whole data range (and every point)");
+  ImGui::SameLine();
+  ImGui::Checkbox("Log histogram", &st.logHistogram);
+  tooltip("Histogram bar heights: log(1 + count) (on) or count (off)");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 14.0f);
+  double range[2] = {st.viewLo, st.viewHi};
+  if (ImGui::InputScalarN("View range", ImGuiDataType_Double, range, 2, nullptr, nullptr, "%.4g",
+                          ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (range[1] > range[0]) {
+      st.viewLo = range[0];
+      st.viewHi = range[1];
+    }
+  }
+  tooltip("Visible x range in data units. Mouse wheel over the canvas zooms, middle-drag pans");
+}
+
+/// The opacity axis, the global opacity scale and the window/level of the whole TF. The drags work
+/// on a copy taken when they start, so a drag is one undo step and never compounds.
+void drawAdjustRow(EditorFrame& frame) {
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const char* axes[] = {"linear", "square root", "log (1e-4 .. 1)"};
+  int axis = static_cast<int>(st.opacityAxis);
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
+  if (ImGui::Combo("Opacity axis", &axis, axes, 3)) {
+    st.opacityAxis = static_cast<OpacityAxis>(axis);
+  }
+  tooltip(
+      "How opacity maps to the canvas height: square root and log spread the low opacities "
+      "that thin tissue needs");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
+  const bool scaled = ImGui::DragFloat("Opacity ×", &st.opacityFactor, 0.01f, 0.0f, 20.0f, "%.2f");
+  const bool scaleActive = ImGui::IsItemActive();
+  tooltip("Drag: every opacity times this factor (clamped to 1); one undo step per drag");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
+  float wl[2] = {st.levelShift, st.windowWidth};
+  const bool moved = ImGui::DragFloat2("Shift, width ×", wl, 0.002f, -10.0f, 10.0f, "%.3f");
+  const bool wlActive = ImGui::IsItemActive();
+  tooltip(
+      "Window/level of the whole TF: shift moves every point (in units of the points' span), "
+      "width spreads or narrows them about their centre. Also Shift+drag in the view");
+  if ((scaled || moved) && !st.adjustBase) {
+    st.adjustBase = tf;
+  }
+  if (moved) {
+    st.levelShift = wl[0];
+    st.windowWidth = std::max(wl[1], 0.01f);
+  }
+  if (st.adjustBase && (scaled || moved)) {
+    applyAdjustment(st, tf);
+    frame.changed = true;
+  }
+  if (st.adjustBase && !scaleActive && !wlActive && !st.viewAdjusting) {
+    st.adjustBase.reset();
+    st.opacityFactor = 1.0f;
+    st.levelShift = 0.0f;
+    st.windowWidth = 1.0f;
+    frame.commitNow = true;
+  }
+}
+
+/// A TF made for other data (Voreen's walnut TF on a CT) leaves the view black: say so, and offer
+/// to fit its points onto the data range.
+void drawCoverageWarning(EditorFrame& frame) {
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  // Sampled once per TF version and data range, not every frame.
+  if (st.coverageStamp != tf.version() || st.coverageRange[0] != in.rangeLo ||
+      st.coverageRange[1] != in.rangeHi) {
+    st.coverage = coverage(tf, in.rangeLo, in.rangeHi);
+    st.coverageStamp = tf.version();
+    st.coverageRange = {in.rangeLo, in.rangeHi};
+  }
+  const TfCoverage& c = st.coverage;
+  st.outOfRange = c.anyOpacity && !c.reachesData;
+  if (!st.outOfRange) {
+    return;
+  }
+  ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                     "This TF covers %.5g .. %.5g; the data %.5g .. %.5g: no value is visible.",
+                     c.lo, c.hi, in.rangeLo, in.rangeHi);
+  ImGui::SameLine();
+  if (ImGui::Button("Rescale to the data") || st.rescaleRequested) {
+    st.rescaleRequested = false;
+    rescaleToData(tf, in.rangeLo, in.rangeHi);
+    fitView(st, tf, in);
+    frame.changed = true;
+    frame.commitNow = true;
+  }
+  tooltip("Map the TF's points linearly from their span onto the data's value range (undoable)");
+}
+
+}  // namespace tfs::ui::editor
