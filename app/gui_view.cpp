@@ -20,7 +20,7 @@ namespace tfs::app {
 namespace {
 constexpr double kFrameBudgetMs = 40.0;
 // While input changes, a frame should take this long at most: the preview gets what the UI leaves
-// of it (the UI itself costs ~20 ms a frame at 1280x800 on llvmpipe), within these bounds.
+// of it (on llvmpipe the UI itself takes a large share of a frame), within these bounds.
 constexpr double kFrameTargetMs = 30.0;
 constexpr double kMinPreviewMs = 5.0;
 constexpr double kPreviewShareOfBudget = 0.6;

@@ -1,6 +1,6 @@
 // Drawing helpers shared by the TF editor and the preset browser. They keep the geometry small:
 // the UI is drawn again every frame, and a software rasteriser (llvmpipe) pays per triangle (the
-// editor and the preset list were 26k of a frame's 27k vertices, 18 ms of drawing on 2 cores).
+// editor and the preset list once drew nearly all of a frame's vertices).
 #pragma once
 
 #include <imgui.h>

@@ -46,8 +46,8 @@ std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
 /// blockLeaps(blockOccupancy(ranges, table), ranges.blocks), kept while what it depends on stays
 /// the same: the ranges (BlockRanges::id), the table's size and domain, and which of its entries
 /// have opacity > 0. A colour edit, or an opacity edit that leaves the same entries visible, then
-/// costs a comparison of the table's entries instead of a pass over every block (2.3 ms for a
-/// 512^3 volume; bench BM_LeapCacheColourEdit512).
+/// costs a comparison of the table's entries instead of a pass over every block (bench
+/// BM_LeapCacheColourEdit512 times it; docs/performance.md).
 class LeapCache {
  public:
   /// Shared, never changed once made: a holder keeps its leaps when the cache makes new ones.

@@ -114,7 +114,8 @@ class RayCaster {
   std::uint64_t volumeBytes_ = 0;
   gl::Texture tableTex_;
   // Pre-integrated classification: the last two 2D tables (the progressive view alternates a
-  // preview step and the full step; each table is ~13 ms to build and 16 MiB to upload).
+  // preview step and the full step; each table takes a visible part of a frame to build and
+  // 16 MiB to upload).
   struct PreTable {
     gl::Texture texture;
     const TransferFunction* tf = nullptr;

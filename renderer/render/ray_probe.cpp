@@ -257,7 +257,8 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
 }
 
 /// The 2D table for `raw` (the TF's own table), kept for the next probe of the same TF version and
-/// bake: building it takes ~13 ms, and the inspector probes on every camera change.
+/// bake: building it costs more than the probe itself, and the inspector probes on every camera
+/// change.
 const PreIntegratedTable& preIntegratedFor(const TransferFunction& tf, const BakeSettings& bake,
                                            const BakedTable& raw) {
   struct Cached {

@@ -171,8 +171,8 @@ PreIntegratedTable preIntegrate(const BakedTable& raw, double segmentInReference
     p[2] = static_cast<float>(b);
     p[3] = static_cast<float>(a);
   };
-  // Two threads, taking the diagonals in turn (each writes only its own entries): 1024² in ~9 ms
-  // on two cores instead of ~18 on one (tfs_bench BM_PreIntegrate1024).
+  // Two threads, taking the diagonals in turn (each writes only its own entries): about half the
+  // time of one on two cores (tfs_bench BM_PreIntegrate1024).
   std::thread helper([&] { integrate(cells, length, associated, 2, 2, store); });
   integrate(cells, length, associated, 1, 2, store);
   helper.join();

@@ -41,8 +41,8 @@ PreIntegratedTable preIntegrate(const BakedTable& raw, double segmentInReference
 std::array<double, 4> lookupPreIntegrated(const PreIntegratedTable& table, double front,
                                           double back);
 
-/// The entries per axis the renderer uses: rebuilt in ~13 ms on two threads, ~18 ms on one
-/// (tfs_bench BM_PreIntegrate1024), 16 MiB as RGBA32F.
+/// The entries per axis the renderer uses (tfs_bench BM_PreIntegrate1024 times a rebuild),
+/// 16 MiB as RGBA32F.
 inline constexpr int kPreIntegratedEntries = 1024;
 
 }  // namespace tfs

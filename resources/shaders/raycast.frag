@@ -213,7 +213,7 @@ bool finite(float v) {
 vec4 classify(vec3 tc) {
   float s = volumeAt(tc);
   // The texture unit's filtered 1D lookup: on llvmpipe faster than two texelFetch and a mix
-  // (measured: 196 vs 244 ms a frame, band TF, skipping off).
+  // (docs/performance.md).
   return finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
 }
 
