@@ -25,6 +25,54 @@ struct ProbeOptions {
   bool gpu = true;
 };
 
+/// The ray's entry, exit, length and how many samples were composited, skipped and cut off.
+void printRaySummary(const ProbeResult& probe) {
+  if (!probe.hit) {
+    std::printf("ray: misses the box\n");
+  } else {
+    int composited = 0;
+    int skipped = 0;
+    int after = 0;
+    for (const ProbeSample& s : probe.samples) {
+      composited += s.fate == SampleFate::Composited ? 1 : 0;
+      skipped += s.fate == SampleFate::Skipped ? 1 : 0;
+      after += s.fate == SampleFate::AfterTermination ? 1 : 0;
+    }
+    std::printf(
+        "ray: enters (%.4g, %.4g, %.4g), leaves (%.4g, %.4g, %.4g), %.6g voxels at step "
+        "%g: %zu samples, %d composited, %d skipped, %d after early termination\n",
+        probe.entry.x, probe.entry.y, probe.entry.z, probe.exit.x, probe.exit.y, probe.exit.z,
+        probe.lengthVoxels, probe.stepVoxels, probe.samples.size(), composited, skipped, after);
+  }
+}
+
+/// The same pixel rendered on the GPU (one tile of one pixel) and read back, beside the CPU's.
+void printGpuPixel(const ResolvedRender& r, int maxBrick, const ProbeRequest& request,
+                   const glm::dvec4& c) {
+  try {
+    HeadlessContext context;
+    RayCaster caster;
+    caster.setVolume(r.volume, {}, maxBrick);
+    gl::OffscreenTarget target(r.width, r.height);
+    Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
+    vp.tiled = true;
+    vp.tile = {request.i, request.j, 1, 1};
+    caster.render(r.tf, r.settings, r.camera, vp);
+    float px[4] = {0, 0, 0, 0};
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
+    glReadPixels(request.i, request.j, 1, 1, GL_RGBA, GL_FLOAT, px);
+    gl::checkErrors("probe");
+    double diff = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      diff = std::max(diff, std::abs(px[k] - c[k]));
+    }
+    std::printf("pixel (GPU, read back):           %.7f %.7f %.7f %.7f  (max difference %.3g)\n",
+                px[0], px[1], px[2], px[3], diff);
+  } catch (const GlUnavailableError& e) {
+    std::printf("pixel (GPU): not rendered, %s\n", e.what());
+  }
+}
+
 /// Prints the per-sample table of the pixel's ray, its pixel from the discrete model, the GPU's
 /// pixel (one pixel rendered and read back) and the fine-step integral.
 int runProbe(const RenderOptions& o, const ProbeOptions& p) {
@@ -32,20 +80,11 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
     checkOutputFolder(p.csv);
   }
   ResolvedRender r = resolveRender(o);
-  const auto comma = p.pixel.find(',');
-  const std::string expected = "--pixel " + p.pixel + ": expected X,Y inside the " +
-                               std::to_string(r.width) + "x" + std::to_string(r.height) +
-                               " image (X right, Y down from the top row)";
-  if (comma == std::string::npos) {
-    throw InputError(expected);
-  }
   int x = 0;
   int y = 0;
-  try {
-    x = static_cast<int>(parseInteger(p.pixel.substr(0, comma), "--pixel", 0, r.width - 1));
-    y = static_cast<int>(parseInteger(p.pixel.substr(comma + 1), "--pixel", 0, r.height - 1));
-  } catch (const InputError&) {
-    throw InputError(expected);
+  if (!parsePixel(p.pixel, r.width, r.height, x, y)) {
+    throw InputError("--pixel " + p.pixel + ": expected X,Y inside the " + std::to_string(r.width) +
+                     "x" + std::to_string(r.height) + " image (X right, Y down from the top row)");
   }
   for (const std::string& w : r.volume.warnings) {
     std::cerr << "warning: " << w << "\n";
@@ -65,23 +104,7 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
   std::printf("volume: %s %dx%dx%d %s; image %dx%d; pixel %d,%d (from the top left)\n",
               r.volume.source.c_str(), r.volume.dims[0], r.volume.dims[1], r.volume.dims[2],
               voxelTypeName(r.volume.type), r.width, r.height, x, y);
-  if (!probe.hit) {
-    std::printf("ray: misses the box\n");
-  } else {
-    int composited = 0;
-    int skipped = 0;
-    int after = 0;
-    for (const ProbeSample& s : probe.samples) {
-      composited += s.fate == SampleFate::Composited ? 1 : 0;
-      skipped += s.fate == SampleFate::Skipped ? 1 : 0;
-      after += s.fate == SampleFate::AfterTermination ? 1 : 0;
-    }
-    std::printf(
-        "ray: enters (%.4g, %.4g, %.4g), leaves (%.4g, %.4g, %.4g), %.6g voxels at step "
-        "%g: %zu samples, %d composited, %d skipped, %d after early termination\n",
-        probe.entry.x, probe.entry.y, probe.entry.z, probe.exit.x, probe.exit.y, probe.exit.z,
-        probe.lengthVoxels, probe.stepVoxels, probe.samples.size(), composited, skipped, after);
-  }
+  printRaySummary(probe);
   if (p.table && probe.hit) {
     std::printf("%9s %12s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s  %s\n", "t",
                 "value", "alpha", "r", "g", "b", "contrib_r", "contrib_g", "contrib_b", "acc_r",
@@ -103,28 +126,7 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
   const glm::dvec4& c = probe.pixel;
   std::printf("pixel (CPU, this discrete model): %.7f %.7f %.7f %.7f\n", c.r, c.g, c.b, c.a);
   if (p.gpu) {
-    try {
-      HeadlessContext context;
-      RayCaster caster;
-      caster.setVolume(r.volume, {}, o.maxBrick);
-      gl::OffscreenTarget target(r.width, r.height);
-      Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
-      vp.tiled = true;
-      vp.tile = {request.i, request.j, 1, 1};
-      caster.render(r.tf, r.settings, r.camera, vp);
-      float px[4] = {0, 0, 0, 0};
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
-      glReadPixels(request.i, request.j, 1, 1, GL_RGBA, GL_FLOAT, px);
-      gl::checkErrors("probe");
-      double diff = 0.0;
-      for (int k = 0; k < 4; ++k) {
-        diff = std::max(diff, std::abs(px[k] - c[k]));
-      }
-      std::printf("pixel (GPU, read back):           %.7f %.7f %.7f %.7f  (max difference %.3g)\n",
-                  px[0], px[1], px[2], px[3], diff);
-    } catch (const GlUnavailableError& e) {
-      std::printf("pixel (GPU): not rendered, %s\n", e.what());
-    }
+    printGpuPixel(r, o.maxBrick, request, c);
   }
   if (probe.integralStep > 0.0) {
     const glm::dvec4& g = probe.integral;

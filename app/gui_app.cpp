@@ -17,8 +17,8 @@
 #include <iostream>
 
 #include "app/gui_app.h"
+#include "app/render_options.h"
 #include "app/user_folders.h"
-#include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/formats/tf/preset_io.h"
@@ -43,20 +43,8 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
     frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
   }
   if (!options_.pin.empty()) {
-    const auto comma = options_.pin.find(',');
-    bool parsed = false;
-    if (comma != std::string::npos) {
-      try {
-        pin_.pendingX = static_cast<int>(
-            parseInteger(options_.pin.substr(0, comma), "--pin", 0, ranges::kMaxImageSide - 1));
-        pin_.pendingY = static_cast<int>(
-            parseInteger(options_.pin.substr(comma + 1), "--pin", 0, ranges::kMaxImageSide - 1));
-        parsed = true;
-      } catch (const InputError&) {
-        parsed = false;
-      }
-    }
-    if (parsed) {
+    if (parsePixel(options_.pin, static_cast<int>(ranges::kMaxImageSide),
+                   static_cast<int>(ranges::kMaxImageSide), pin_.pendingX, pin_.pendingY)) {
       pin_.active = true;
       pin_.pending = true;
     } else {

@@ -69,20 +69,26 @@ void addShadingOptions(CLI::App& cmd, RenderOptions& o) {
 
 }  // namespace
 
+CLI::Validator checkedValidator(std::function<void(const std::string&)> check,
+                                const std::string& kind) {
+  return CLI::Validator(
+      [check = std::move(check)](std::string& in) -> std::string {
+        try {
+          check(in);
+          return "";
+        } catch (const std::exception& e) {
+          return e.what();
+        }
+      },
+      kind);
+}
+
 CLI::Option* addInteger(CLI::App& cmd, const std::string& flag, int& value, long long lo,
                         long long hi, const std::string& help) {
   return cmd
       .add_option(flag, value, help + " [" + std::to_string(lo) + ", " + std::to_string(hi) + "]")
-      ->check(CLI::Validator(
-          [flag, lo, hi](std::string& in) -> std::string {
-            try {
-              parseInteger(in, flag, lo, hi);
-              return "";
-            } catch (const std::exception& e) {
-              return e.what();
-            }
-          },
-          "INTEGER"))
+      ->check(checkedValidator(
+          [flag, lo, hi](const std::string& in) { parseInteger(in, flag, lo, hi); }, "INTEGER"))
       ->capture_default_str();
 }
 
@@ -184,6 +190,20 @@ void parseSize(const std::string& text, int& width, int& height) {
   } catch (const InputError&) {
     throw InputError(expected);
   }
+}
+
+bool parsePixel(const std::string& text, int width, int height, int& x, int& y) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) {
+    return false;
+  }
+  try {
+    x = static_cast<int>(parseInteger(text.substr(0, comma), "pixel", 0, width - 1));
+    y = static_cast<int>(parseInteger(text.substr(comma + 1), "pixel", 0, height - 1));
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
 }
 
 RenderSettings resolveSettings(const RenderOptions& o) {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -66,21 +67,16 @@ struct RenderOptions {
 
 /// A numeric flag read through the one checked parser (renderer/core/checked_number.h): no junk,
 /// finite, in the setting's range; a bad value is a parse error (exit 2) naming the flag.
+/// A CLI11 validator that runs `check` (which throws InputError) on the flag's text.
+CLI::Validator checkedValidator(std::function<void(const std::string&)> check,
+                                const std::string& kind);
 template <typename T>
 CLI::Option* addNumber(CLI::App& cmd, const std::string& flag, T& value, const SettingRange& s,
                        const std::string& help) {
   const NumberRange range = s.range;
   return cmd.add_option(flag, value, help + " " + rangeText(range))
-      ->check(CLI::Validator(
-          [flag, range](std::string& in) -> std::string {
-            try {
-              parseNumber(in, flag, range);
-              return "";
-            } catch (const std::exception& e) {
-              return e.what();
-            }
-          },
-          "NUMBER"))
+      ->check(checkedValidator(
+          [flag, range](const std::string& in) { parseNumber(in, flag, range); }, "NUMBER"))
       ->capture_default_str();
 }
 /// An integer flag in [lo, hi] through the checked parser (no wrap-around, no junk).
@@ -102,6 +98,9 @@ struct ResolvedRender {
 RenderSettings resolveSettings(const RenderOptions& o);
 Camera cameraFromOptions(const RenderOptions& o);
 void parseSize(const std::string& text, int& width, int& height);
+/// "X,Y" with 0 <= X < width and 0 <= Y < height, through the checked integer parser; false on
+/// anything else (the caller names the flag in its message).
+bool parsePixel(const std::string& text, int width, int height, int& x, int& y);
 std::optional<RawSpec> resolveRaw(const RenderOptions& o);
 /// Loads --tf (or makes the default ramp over the volume's range).
 TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& volume);

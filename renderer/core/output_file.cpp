@@ -122,13 +122,16 @@ OutputTarget checkOutput(const std::string& given) {
   return t;
 }
 
-void writeOutput(const std::string& path, const void* data, std::size_t size) {
-  OutputTarget t;
+OutputTarget outputTargetForWriting(const std::string& path) {
   try {
-    t = checkOutput(path);
+    return checkOutput(path);
   } catch (const InputError& e) {
     throw Error(e.what());
   }
+}
+
+void writeOutput(const std::string& path, const void* data, std::size_t size) {
+  const OutputTarget t = outputTargetForWriting(path);
   std::string why;
   if (t.stream) {
     const int fd = openStream(path, t);

@@ -25,6 +25,10 @@ struct OutputTarget {
 /// it is not a folder or a socket. Throws InputError "PATH: problem". Call it before the work.
 OutputTarget checkOutput(const std::string& path);
 
+/// checkOutput for a writer at work: the same checks, thrown as Error (the work is done, so the
+/// problem is no longer the user's input but the write).
+OutputTarget outputTargetForWriting(const std::string& path);
+
 /// Writes `size` bytes to `path` by the rule above. Throws Error "PATH: cannot write: why".
 void writeOutput(const std::string& path, const void* data, std::size_t size);
 

@@ -28,12 +28,7 @@ void checkImageWritable(const std::string& path) {
 void writeImage(const std::string& path, int width, int height, const std::vector<float>& rgba) {
   const std::string ext = detail::lowerExtension(path);
   const bool isFloat = ext == ".exr" || ext == ".tif" || ext == ".tiff" || ext == ".hdr";
-  OutputTarget target;
-  try {
-    target = checkOutput(path);
-  } catch (const InputError& e) {
-    throw Error(e.what());
-  }
+  const OutputTarget target = outputTargetForWriting(path);
   // Keep the extension on the temporary name: OpenImageIO picks the writer from it. The
   // process id makes it unique among concurrent renders to the same folder.
   const fs::path tmp = fs::path(target.tempDir) / ("." + fs::path(target.path).stem().string() +

@@ -26,11 +26,8 @@
 namespace tfs {
 namespace {
 namespace fs = std::filesystem;
+using test::expectContains;
 using test::messageOf;
-
-void expectContains(const std::string& text, const std::string& part) {
-  EXPECT_NE(text.find(part), std::string::npos) << "'" << text << "' lacks '" << part << "'";
-}
 
 TEST(HostileInput, AFifoOrADeviceIsRefusedNeverReadFrom) {
   const fs::path dir = test::scratchDir();

@@ -25,11 +25,8 @@
 namespace tfs {
 namespace {
 namespace fs = std::filesystem;
+using test::expectContains;
 using test::messageOf;
-
-void expectContains(const std::string& text, const std::string& part) {
-  EXPECT_NE(text.find(part), std::string::npos) << "'" << text << "' lacks '" << part << "'";
-}
 
 TEST(CheckedNumber, RefusesJunkNonFiniteAndOutOfRange) {
   const NumberRange unit{0.0, 1.0};

@@ -41,4 +41,9 @@ std::string messageOf(F&& f) {
   return {};
 }
 
+/// Expects `part` in `text`, showing both when it is not.
+inline void expectContains(const std::string& text, const std::string& part) {
+  EXPECT_NE(text.find(part), std::string::npos) << "'" << text << "' lacks '" << part << "'";
+}
+
 }  // namespace tfs::test
