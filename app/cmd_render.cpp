@@ -20,8 +20,7 @@ namespace tfs::app {
 
 void noteIneffectiveOptions(const RenderOptions& o, const RenderSettings& s) {
   if (s.compositing == Compositing::BackToFront &&
-      ((o.earlyTerminationOpt->count() > 0 && s.earlyTermination) ||
-       o.ertThresholdOpt->count() > 0)) {
+      ((o.given("--early-termination") && s.earlyTermination) || o.given("--ert-threshold"))) {
     std::cerr << "note: early ray termination has no effect with back-to-front compositing "
                  "(the accumulated opacity in front of a sample is not known until the ray ends)\n";
   }

@@ -32,42 +32,6 @@ void get(const json& j, const char* key, T& out) {
 
 constexpr const char* kSettingsFile = "settings.json";
 
-/// The remembered settings, read key by key with the scene reader (the same names and ranges,
-/// setting_ranges.h): a key it refuses keeps its default, the others are kept.
-RenderSettings lenientSettings(const json& s) {
-  RenderSettings r;
-  for (auto it = s.begin(); it != s.end(); ++it) {
-    if (it.key() == "shading" && it->is_object()) {
-      for (auto sh = it->begin(); sh != it->end(); ++sh) {
-        try {
-          r = renderSettingsFromJson(json{{"shading", json{{sh.key(), sh.value()}}}}, kSettingsFile,
-                                     r);
-        } catch (const InputError&) {
-          // keep the default
-        }
-      }
-      continue;
-    }
-    try {
-      r = renderSettingsFromJson(json{{it.key(), it.value()}}, kSettingsFile, r);
-    } catch (const InputError&) {
-      // keep the default
-    }
-  }
-  return r;
-}
-
-Camera lenientCamera(const json& c) {
-  Camera r;
-  for (auto it = c.begin(); it != c.end(); ++it) {
-    try {
-      r = cameraFromJson(json{{it.key(), it.value()}}, kSettingsFile, r);
-    } catch (const InputError&) {
-      // keep the default
-    }
-  }
-  return r;
-}
 }  // namespace
 
 json toJson(const Persisted& p) {
@@ -125,10 +89,11 @@ Persisted persistedFromJson(const json& j) {
     p.editorHeight = std::clamp(p.editorHeight, 150.0f, 1200.0f);
   }
   if (auto s = j.find("settings"); s != j.end() && s->is_object()) {
-    p.settings = lenientSettings(*s);
+    // Read by the field table as a scene's "render" is; a value it refuses keeps its default.
+    p.settings = renderSettingsFromJson(*s, kSettingsFile, RenderSettings{}, true);
   }
   if (auto c = j.find("camera"); c != j.end() && c->is_object()) {
-    p.camera = lenientCamera(*c);
+    p.camera = cameraFromJson(*c, kSettingsFile, Camera{}, true);
   }
   if (auto c = j.find("compare"); c != j.end() && c->is_object()) {
     get(*c, "enabled", p.compare.enabled);

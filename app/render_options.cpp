@@ -11,6 +11,7 @@
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
+#include "renderer/render/setting_fields.h"
 
 #include <iostream>
 
@@ -34,37 +35,55 @@ std::vector<double> parseList(const std::string& option, const std::string& text
   return out;
 }
 
-/// A flag's value against its setting's range (named by the flag).
-double checked(double v, const SettingRange& s) {
-  checkSetting(v, s, s.flag);
-  return v;
+/// One option per field of `fields` with a flag: its help, range and default from the table, its
+/// text checked by the field's own parser (a bad value is a parse error, exit 2, naming the flag).
+template <typename T>
+void addFieldOptions(CLI::App& cmd, RenderOptions& o, std::span<const Field<T>> fields) {
+  for (const auto& f : fields) {
+    if (*f.flag == '\0') {
+      continue;
+    }
+    std::string help = f.help;
+    std::string kind = "TEXT";
+    switch (f.type) {
+      case FieldType::Number:
+      case FieldType::Integer:
+        help += " " + rangeText(f.range);
+        kind = f.type == FieldType::Number ? "NUMBER" : "INTEGER";
+        break;
+      case FieldType::Numbers:
+      case FieldType::Box:
+        help += ", each in " + rangeText(f.range);
+        kind = f.type == FieldType::Box ? "X0,X1,Y0,Y1,Z0,Z1" : "A,B,C";
+        break;
+      case FieldType::Switch:
+      case FieldType::Choice:
+        kind.clear();
+        for (const auto& n : f.names) {
+          kind += (kind.empty() ? "{" : ",") + n;
+        }
+        kind += "}";
+        break;
+    }
+    if (f.type == FieldType::Numbers && f.count == 2) {
+      kind = "A,B";
+    }
+    const FieldInfo& info = f;
+    cmd.add_option(f.flag, o.fieldTexts[f.flag], help)
+        ->check(checkedValidator([&info](const std::string& in) { parseFieldText(info, in); }, ""))
+        ->type_name(kind)
+        ->default_str(fieldText(f, f.get(T{})));
+  }
 }
 
-bool onOff(const std::string& option, const std::string& value) {
-  if (value == "on") {
-    return true;
+/// The fields whose flags were given, from their text, over `out`.
+template <typename T>
+void applyGiven(const RenderOptions& o, std::span<const Field<T>> fields, T& out) {
+  for (const auto& f : fields) {
+    if (*f.flag != '\0' && o.given(f.flag)) {
+      f.set(out, parseFieldText(f, o.fieldTexts.at(f.flag)));
+    }
   }
-  if (value == "off") {
-    return false;
-  }
-  throw InputError(option + ": expected on or off, got '" + value + "'");
-}
-
-/// --mode and the shading model's options (DESIGN.md §4).
-void addShadingOptions(CLI::App& cmd, RenderOptions& o) {
-  cmd.add_option("--mode", o.mode, "composite (emission-absorption) or mip")
-      ->check(CLI::IsMember(namesOf(kRenderModeNames)))
-      ->capture_default_str();
-  cmd.add_option("--shading", o.shading,
-                 "Blinn-Phong gradient shading on|off (on the TF colour, before association); "
-                 "default: the preset's, else off")
-      ->check(CLI::IsMember({"on", "off"}));
-  o.shadingTermOpts = {
-      addNumber(cmd, "--ambient", o.ambient, ranges::kAmbient,
-                "Ambient term (default: the preset's)"),
-      addNumber(cmd, "--diffuse", o.diffuse, ranges::kDiffuse, "Diffuse (Lambert) term"),
-      addNumber(cmd, "--specular", o.specular, ranges::kSpecular, "Specular (Blinn-Phong) term"),
-      addNumber(cmd, "--shininess", o.shininess, ranges::kShininess, "Specular exponent")};
 }
 
 }  // namespace
@@ -77,7 +96,14 @@ CLI::Validator checkedValidator(std::function<void(const std::string&)> check,
           check(in);
           return "";
         } catch (const std::exception& e) {
-          return e.what();
+          // CLI11 puts the option's name in front; the parser's message names it too.
+          std::string message = e.what();
+          if (const auto colon = message.find(": "); message.starts_with("--") &&
+                                                     colon != std::string::npos &&
+                                                     message.find(' ') > colon) {
+            message.erase(0, colon + 2);
+          }
+          return message;
         }
       },
       kind);
@@ -106,44 +132,8 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       "Transfer function: tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, "
       "Voreen .tfi, ImageVis3D .1dt; FILE#NAME picks one map of many");
   cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
-  addNumber(cmd, "--step", o.step, ranges::kStep, "Sample step in voxels");
-  addNumber(cmd, "--reference-step", o.referenceStep, ranges::kReferenceStep,
-            "Reference step in voxels (overrides the preset's)");
-  cmd.add_option("--compositing", o.compositing, "front-to-back or back-to-front")
-      ->check(CLI::IsMember(namesOf(kCompositingNames)))
-      ->capture_default_str();
-  o.earlyTerminationOpt =
-      cmd.add_option("--early-termination", o.earlyTermination, "Early ray termination on|off")
-          ->check(CLI::IsMember({"on", "off"}))
-          ->capture_default_str();
-  o.ertThresholdOpt = addNumber(cmd, "--ert-threshold", o.ertThreshold, ranges::kErtThreshold,
-                                "Stop when accumulated opacity reaches T");
-  cmd.add_option("--opacity-correction", o.opacityCorrection, "Opacity correction on|off")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd.add_option("--associated", o.associated, "Associated (opacity-weighted) colours on|off")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd.add_option("--jitter", o.jitter, "Jitter the sample offset per ray on|off")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd.add_option("--filtering", o.filtering,
-                 "exact: trilinear in float in the shader; hardware: the texture unit's filtering")
-      ->check(CLI::IsMember({"exact", "hardware"}))
-      ->capture_default_str();
-  cmd.add_option("--classification", o.classification,
-                 "post: look the interpolated sample up in the TF; pre-integrated: integrate the "
-                 "TF over each segment's front and back values (steep TFs at large steps)")
-      ->check(CLI::IsMember(namesOf(kClassificationNames)))
-      ->capture_default_str();
-  cmd.add_option("--skipping", o.skipping,
-                 "Empty-space skipping on|off (the same image; skips blocks whose samples are all "
-                 "transparent)")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd.add_option("--projection", o.projection, "perspective or orthographic")
-      ->check(CLI::IsMember(namesOf(kProjectionNames)))
-      ->capture_default_str();
+  addFieldOptions(cmd, o, renderFields());
+  addFieldOptions(cmd, o, cameraFields());
   std::vector<std::string> views;
   views.reserve(kNamedViews.size());
   for (const auto& v : kNamedViews) {
@@ -151,16 +141,6 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   }
   cmd.add_option("--view", o.view, "A named view (overrides --azimuth/--elevation)")
       ->check(CLI::IsMember(views));
-  addShadingOptions(cmd, o);
-  addNumber(cmd, "--azimuth", o.azimuth, ranges::kAzimuth, "Degrees about +y");
-  addNumber(cmd, "--elevation", o.elevation, ranges::kElevation, "Degrees about the camera x axis");
-  addNumber(cmd, "--zoom", o.zoom, ranges::kZoom, "1 = bounding sphere fits the image height");
-  addNumber(cmd, "--roll", o.roll, ranges::kRoll,
-            "Degrees about the line of sight; positive turns the picture clockwise");
-  cmd.add_option("--background", o.background, "Background R,G,B in [0,1]")->capture_default_str();
-  cmd.add_option("--crop", o.crop,
-                 "Keep the box between the planes X0,X1,Y0,Y1,Z0,Z1 (voxels from the low corner; "
-                 "0..nx is the whole box along x)");
   addInteger(cmd, "--max-brick", o.maxBrick, 1, 65536,
              "Split the volume into bricks of at most N voxels per edge (the image does not "
              "change; default: only when it exceeds what one GL texture holds)");
@@ -208,53 +188,19 @@ bool parsePixel(const std::string& text, int width, int height, int& x, int& y) 
 
 RenderSettings resolveSettings(const RenderOptions& o) {
   RenderSettings s;
-  s.step = checked(o.step, ranges::kStep);
-  if (o.referenceStep) {
-    s.referenceStep = checked(*o.referenceStep, ranges::kReferenceStep);
-  }
-  s.compositing = valueOf(kCompositingNames, o.compositing).value_or(s.compositing);
-  s.classification = valueOf(kClassificationNames, o.classification).value_or(s.classification);
-  s.earlyTermination = onOff("--early-termination", o.earlyTermination);
-  s.ertThreshold = checked(o.ertThreshold, ranges::kErtThreshold);
-  s.opacityCorrection = onOff("--opacity-correction", o.opacityCorrection);
-  s.associated = onOff("--associated", o.associated);
-  s.jitter = onOff("--jitter", o.jitter);
-  s.exactFiltering = o.filtering == "exact";
-  s.emptySpaceSkipping = onOff("--skipping", o.skipping);
-  const auto bg = parseList("--background", o.background, 3, ranges::kBackground.range);
-  s.background = {bg[0], bg[1], bg[2]};
-  s.mode = valueOf(kRenderModeNames, o.mode).value_or(s.mode);
-  s.shading.enabled = !o.shading.empty() && onOff("--shading", o.shading);
-  s.shading.ambient = checked(o.ambient, ranges::kAmbient);
-  s.shading.diffuse = checked(o.diffuse, ranges::kDiffuse);
-  s.shading.specular = checked(o.specular, ranges::kSpecular);
-  s.shading.shininess = checked(o.shininess, ranges::kShininess);
-  if (!o.crop.empty()) {
-    const auto c = parseList("--crop", o.crop, 6, ranges::kCrop.range);
-    for (std::size_t a = 0; a < 3; ++a) {
-      if (!(c[2 * a + 1] > c[2 * a])) {
-        throw InputError("--crop: '" + o.crop +
-                         "': expected X0,X1,Y0,Y1,Z0,Z1 with 0 <= low < high");
-      }
-    }
-    s.crop = std::array<double, 6>{c[0], c[1], c[2], c[3], c[4], c[5]};
-  }
+  applyGiven(o, renderFields(), s);
   return s;
 }
 
 Camera cameraFromOptions(const RenderOptions& o) {
   Camera c;
-  c.projection = valueOf(kProjectionNames, o.projection).value_or(c.projection);
-  c.azimuth = checked(o.azimuth, ranges::kAzimuth);
-  c.elevation = checked(o.elevation, ranges::kElevation);
+  applyGiven(o, cameraFields(), c);
   for (const auto& v : kNamedViews) {
     if (o.view == v.name) {
       c.azimuth = v.azimuth;
       c.elevation = v.elevation;
     }
   }
-  c.zoom = checked(o.zoom, ranges::kZoom);
-  c.roll = checked(o.roll, ranges::kRoll);
   return c;
 }
 
@@ -318,99 +264,36 @@ void checkCrop(const RenderSettings& s, const Volume& v, const std::string& wher
   }
 }
 
-bool given(const RenderOptions& o, const char* flag) {
-  return o.command != nullptr && o.command->count(flag) > 0;
-}
-
 /// Where the command line leaves shading open, the preset's holds (DESIGN.md §4).
 void takePresetShading(const RenderOptions& o, const Shading& preset, Shading& s) {
-  if (o.shading.empty()) {
-    s.enabled = preset.enabled;
-  }
-  const std::array<std::pair<double*, double>, 4> terms{{{&s.ambient, preset.ambient},
-                                                         {&s.diffuse, preset.diffuse},
-                                                         {&s.specular, preset.specular},
-                                                         {&s.shininess, preset.shininess}}};
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    if (o.shadingTermOpts[i] == nullptr || o.shadingTermOpts[i]->count() == 0) {
-      *terms[i].first = terms[i].second;
+  RenderSettings given;
+  given.shading = s;
+  RenderSettings fromPreset;
+  fromPreset.shading = preset;
+  for (const auto& f : renderFields()) {
+    if (std::string_view(f.name).starts_with("render.shading.") && !o.given(f.flag)) {
+      f.set(given, f.get(fromPreset));
     }
   }
+  s = given.shading;
 }
-
-/// The settings a flag sets, copied from the flags' settings into the scene's where it was given.
-struct SettingFlag {
-  const char* flag;
-  void (*apply)(RenderSettings& to, const RenderSettings& from);
-};
-constexpr std::array<SettingFlag, 19> kSettingFlags{{
-    {"--crop", [](RenderSettings& t, const RenderSettings& f) { t.crop = f.crop; }},
-    {"--step", [](RenderSettings& t, const RenderSettings& f) { t.step = f.step; }},
-    {"--reference-step",
-     [](RenderSettings& t, const RenderSettings& f) { t.referenceStep = f.referenceStep; }},
-    {"--compositing",
-     [](RenderSettings& t, const RenderSettings& f) { t.compositing = f.compositing; }},
-    {"--classification",
-     [](RenderSettings& t, const RenderSettings& f) { t.classification = f.classification; }},
-    {"--early-termination",
-     [](RenderSettings& t, const RenderSettings& f) { t.earlyTermination = f.earlyTermination; }},
-    {"--ert-threshold",
-     [](RenderSettings& t, const RenderSettings& f) { t.ertThreshold = f.ertThreshold; }},
-    {"--opacity-correction",
-     [](RenderSettings& t, const RenderSettings& f) { t.opacityCorrection = f.opacityCorrection; }},
-    {"--associated",
-     [](RenderSettings& t, const RenderSettings& f) { t.associated = f.associated; }},
-    {"--jitter", [](RenderSettings& t, const RenderSettings& f) { t.jitter = f.jitter; }},
-    {"--filtering",
-     [](RenderSettings& t, const RenderSettings& f) { t.exactFiltering = f.exactFiltering; }},
-    {"--skipping", [](RenderSettings& t,
-                      const RenderSettings& f) { t.emptySpaceSkipping = f.emptySpaceSkipping; }},
-    {"--background",
-     [](RenderSettings& t, const RenderSettings& f) { t.background = f.background; }},
-    {"--mode", [](RenderSettings& t, const RenderSettings& f) { t.mode = f.mode; }},
-    {"--shading",
-     [](RenderSettings& t, const RenderSettings& f) { t.shading.enabled = f.shading.enabled; }},
-    {"--ambient",
-     [](RenderSettings& t, const RenderSettings& f) { t.shading.ambient = f.shading.ambient; }},
-    {"--diffuse",
-     [](RenderSettings& t, const RenderSettings& f) { t.shading.diffuse = f.shading.diffuse; }},
-    {"--specular",
-     [](RenderSettings& t, const RenderSettings& f) { t.shading.specular = f.shading.specular; }},
-    {"--shininess",
-     [](RenderSettings& t, const RenderSettings& f) { t.shading.shininess = f.shading.shininess; }},
-}};
 
 ResolvedRender resolveSceneRender(const RenderOptions& o) {
   const Scene scene = loadScene(o.scenePath);
   ResolvedRender r;
-  // Every flag is validated, given or not; only the given ones override the scene.
-  const RenderSettings flags = resolveSettings(o);
+  // Only the flags given override the scene (each was checked when it was parsed).
   const Camera flagCamera = cameraFromOptions(o);
   r.settings = scene.settings;
-  for (const auto& f : kSettingFlags) {
-    if (given(o, f.flag)) {
-      f.apply(r.settings, flags);
-    }
-  }
+  applyGiven(o, renderFields(), r.settings);
   r.camera = scene.camera;
-  if (given(o, "--projection")) {
-    r.camera.projection = flagCamera.projection;
-  }
-  if (given(o, "--azimuth") || given(o, "--view")) {
+  applyGiven(o, cameraFields(), r.camera);
+  if (o.given("--view")) {
     r.camera.azimuth = flagCamera.azimuth;
-  }
-  if (given(o, "--elevation") || given(o, "--view")) {
     r.camera.elevation = flagCamera.elevation;
-  }
-  if (given(o, "--zoom")) {
-    r.camera.zoom = flagCamera.zoom;
-  }
-  if (given(o, "--roll")) {
-    r.camera.roll = flagCamera.roll;
   }
   r.width = scene.width;
   r.height = scene.height;
-  if (given(o, "--size")) {
+  if (o.given("--size")) {
     parseSize(o.size, r.width, r.height);
   }
   if (!o.volume.empty()) {
@@ -422,7 +305,7 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
   } else {
     throw InputError(o.scenePath + ": volume.path: missing, and no VOLUME on the command line");
   }
-  checkCrop(r.settings, r.volume, given(o, "--crop") ? "--crop" : o.scenePath + ": render.crop");
+  checkCrop(r.settings, r.volume, o.given("--crop") ? "--crop" : o.scenePath + ": render.crop");
   if (!o.tfPath.empty() || !scene.tf) {
     r.tf = resolveTransferFunction(o, r.volume);
   } else {

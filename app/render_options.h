@@ -5,6 +5,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -17,37 +18,16 @@
 
 namespace tfs::app {
 
-/// The options as typed. Defaults come from RenderSettings and Camera (render_settings.h), the
-/// one place they are set; switches are the names DESIGN.md §4 uses.
+/// The options as typed. The settings' flags are the field tables' (setting_fields.h): their
+/// text is kept by flag, and only those given on the command line are applied, over the
+/// defaults of RenderSettings and Camera (or the scene's, with --scene).
 struct RenderOptions {
   std::string volume;
   std::string tfPath;
   std::string size = "512x512";
-  double step = RenderSettings{}.step;
-  std::optional<double> referenceStep;
-  std::string compositing = nameOf(kCompositingNames, RenderSettings{}.compositing);
-  std::string classification = nameOf(kClassificationNames, RenderSettings{}.classification);
-  std::string earlyTermination = RenderSettings{}.earlyTermination ? "on" : "off";
-  double ertThreshold = RenderSettings{}.ertThreshold;
-  std::string opacityCorrection = RenderSettings{}.opacityCorrection ? "on" : "off";
-  std::string associated = RenderSettings{}.associated ? "on" : "off";
-  std::string jitter = RenderSettings{}.jitter ? "on" : "off";
-  std::string filtering = RenderSettings{}.exactFiltering ? "exact" : "hardware";
-  std::string skipping = RenderSettings{}.emptySpaceSkipping ? "on" : "off";
-  std::string projection = nameOf(kProjectionNames, Camera{}.projection);
-  double azimuth = Camera{}.azimuth;
-  double elevation = Camera{}.elevation;
-  double zoom = Camera{}.zoom;
-  double roll = Camera{}.roll;
-  std::string background = "0,0,0";
-  std::string mode = nameOf(kRenderModeNames, RenderSettings{}.mode);
-  std::string shading;  ///< on|off; empty: the preset's shading, else off (DESIGN.md §4)
-  double ambient = Shading{}.ambient;
-  double diffuse = Shading{}.diffuse;
-  double specular = Shading{}.specular;
-  double shininess = Shading{}.shininess;
+  /// The text of each settings flag given ("--step" -> "0.25"), checked when it was parsed.
+  std::map<std::string, std::string> fieldTexts;
   std::string view;  ///< a named view; overrides azimuth/elevation
-  std::string crop;  ///< X0,X1,Y0,Y1,Z0,Z1 in voxels
   int maxBrick = 0;  ///< --max-brick: cells per brick edge; 0 = brick only when needed
   std::string rawDims;
   std::string rawType;
@@ -58,11 +38,8 @@ struct RenderOptions {
   std::string scenePath;  ///< --scene: the scene's values, with the flags given overriding them
 
   const CLI::App* command = nullptr;  ///< the command parsed into these options (which were given)
-
-  CLI::Option* earlyTerminationOpt = nullptr;
-  /// --ambient, --diffuse, --specular, --shininess: given ones override the preset's.
-  std::array<CLI::Option*, 4> shadingTermOpts{};
-  CLI::Option* ertThresholdOpt = nullptr;
+  /// Whether `flag` was given on the command line.
+  bool given(const char* flag) const { return command != nullptr && command->count(flag) > 0; }
 };
 
 /// A numeric flag read through the one checked parser (renderer/core/checked_number.h): no junk,

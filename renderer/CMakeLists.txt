@@ -35,6 +35,7 @@ add_library(tfs_core STATIC
   render/camera.cpp
   render/classification.cpp
   render/compare_choice.cpp
+  render/setting_fields.cpp
   render/empty_space.cpp
   render/ray_probe.cpp
   tf/preintegration.cpp

@@ -4,7 +4,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <variant>
 
+#include "renderer/render/setting_fields.h"
 #include "ui/tf_editor.h"
 
 namespace tfs::ui {
@@ -22,36 +24,46 @@ bool checkbox(const char* label, bool& value, const char* tip) {
   return c;
 }
 
+const char* tipOf(const FieldInfo& f) { return *f.tip != '\0' ? f.tip : f.help; }
+
+/// A switch of the field table as a checkbox, with the table's label and tooltip (or `tip`).
+bool fieldCheckbox(RenderSettings& s, const char* name, const char* tip = nullptr) {
+  const auto& f = renderField(name);
+  bool on = std::get<bool>(f.get(s));
+  const bool changed = checkbox(f.label, on, tip != nullptr ? tip : tipOf(f));
+  if (changed) {
+    f.set(s, on);
+  }
+  return changed;
+}
+
+/// A number of the field table as a slider over [lo, hi] (the widget's span; a typed value is
+/// kept within the field's range).
+bool fieldSlider(RenderSettings& s, const char* name, float lo, float hi, const char* format,
+                 ImGuiSliderFlags flags = 0, const char* label = nullptr) {
+  const auto& f = renderField(name);
+  float v = static_cast<float>(std::get<double>(f.get(s)));
+  const bool changed =
+      ImGui::SliderFloat(label != nullptr ? label : f.label, &v, lo, hi, format, flags);
+  tooltip(tipOf(f));
+  if (changed && f.range.contains(v)) {
+    f.set(s, static_cast<double>(v));
+    return true;
+  }
+  return false;
+}
+
 /// The Blinn-Phong section of the render settings.
-bool drawShading(Shading& sh) {
+bool drawShading(RenderSettings& s) {
   bool changed = false;
   section("Shading");
-  changed |=
-      checkbox("Gradient shading", sh.enabled,
-               "Blinn-Phong with the central-difference gradient as normal, light at the eye");
-  ImGui::BeginDisabled(!sh.enabled);
-  float k[4] = {static_cast<float>(sh.ambient), static_cast<float>(sh.diffuse),
-                static_cast<float>(sh.specular), static_cast<float>(sh.shininess)};
-  if (ImGui::SliderFloat("Ambient", &k[0], 0.0f, 1.0f)) {
-    sh.ambient = k[0];
-    changed = true;
-  }
-  tooltip("Light that reaches every sample");
-  if (ImGui::SliderFloat("Diffuse", &k[1], 0.0f, 1.0f)) {
-    sh.diffuse = k[1];
-    changed = true;
-  }
-  tooltip("Lambert term |n . l|");
-  if (ImGui::SliderFloat("Specular", &k[2], 0.0f, 1.0f)) {
-    sh.specular = k[2];
-    changed = true;
-  }
-  tooltip("Blinn-Phong highlight strength");
-  if (ImGui::SliderFloat("Shininess", &k[3], 1.0f, 128.0f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
-    sh.shininess = k[3];
-    changed = true;
-  }
-  tooltip("Highlight exponent");
+  changed |= fieldCheckbox(s, "render.shading.enabled");
+  ImGui::BeginDisabled(!s.shading.enabled);
+  changed |= fieldSlider(s, "render.shading.ambient", 0.0f, 1.0f, "%.3f");
+  changed |= fieldSlider(s, "render.shading.diffuse", 0.0f, 1.0f, "%.3f");
+  changed |= fieldSlider(s, "render.shading.specular", 0.0f, 1.0f, "%.3f");
+  changed |= fieldSlider(s, "render.shading.shininess", 1.0f, 128.0f, "%.0f",
+                         ImGuiSliderFlags_Logarithmic);
   ImGui::EndDisabled();
   return changed;
 }
@@ -71,22 +83,10 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
       "Maximum intensity projection: the TF's colour and opacity at the largest value on each ray");
   s.mode = mode == 0 ? RenderMode::Composite : RenderMode::MaximumIntensity;
 
-  float step = static_cast<float>(s.step);
-  if (ImGui::SliderFloat("Step (voxels)", &step, 0.05f, 4.0f, "%.3f",
-                         ImGuiSliderFlags_Logarithmic)) {
-    s.step = step;
-    changed = true;
-  }
-  tooltip(
-      "Distance between samples along a ray, in voxels (the smallest spacing). Ctrl+click to type");
+  changed |= fieldSlider(s, "render.step", 0.05f, 4.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
 
   section("Optical model");
-  changed |= checkbox(
-      "Associated colours", s.associated,
-      "On: each sample emits Ĉ·A (opacity-weighted), as the compositing equations "
-      "require. Off: the non-associated colour Ĉ goes in as it is. This is physically wrong "
-      "for these equations: transparent samples still add colour, so the image "
-      "brightens and fringes.");
+  changed |= fieldCheckbox(s, "render.associated");
   if (!s.associated) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1.0f), "(physically wrong)");
@@ -102,30 +102,21 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
 
   const bool btf = s.compositing == Compositing::BackToFront;
   ImGui::BeginDisabled(btf);
-  changed |=
-      checkbox("Early ray termination", s.earlyTermination,
-               btf ? "Unavailable in back-to-front: the opacity in front of a sample is not known "
-                     "until the ray has ended, so there is nothing to stop on."
-                   : "Stop marching when the accumulated opacity reaches the threshold; the colour "
-                     "left out is at most (1 - threshold) per channel.");
+  changed |= fieldCheckbox(
+      s, "render.earlyTermination",
+      btf ? "Unavailable in back-to-front: the opacity in front of a sample is not known until "
+            "the ray has ended, so there is nothing to stop on."
+          : "Stop marching when the accumulated opacity reaches the threshold; the colour left "
+            "out is at most (1 - threshold) per channel.");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
-  float thr = static_cast<float>(s.ertThreshold);
-  if (ImGui::SliderFloat("##ert", &thr, 0.5f, 1.0f, "%.3f")) {
-    s.ertThreshold = std::clamp(thr, 1e-3f, 1.0f);
-    changed = true;
-  }
-  tooltip("Termination threshold T in (0, 1]; 1 never terminates");
+  changed |= fieldSlider(s, "render.ertThreshold", 0.5f, 1.0f, "%.3f", 0, "##ert");
   ImGui::EndDisabled();
   if (btf) {
     ImGui::TextDisabled("  early termination needs front-to-back");
   }
 
-  changed |=
-      checkbox("Opacity correction", s.opacityCorrection,
-               "On: A = 1 - (1 - alpha)^(step / reference step), so the image does not change "
-               "with the step. Off: alpha is used as it is and the image darkens or fades as the "
-               "step changes.");
+  changed |= fieldCheckbox(s, "render.opacityCorrection");
   float ref = static_cast<float>(s.referenceStep.value_or(tf.referenceStep));
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
   if (ImGui::SliderFloat("Reference step", &ref, 0.05f, 4.0f, "%.3f",
@@ -140,25 +131,15 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
   section("Sampling");
   bool preIntegrated = s.classification == Classification::PreIntegrated;
   ImGui::BeginDisabled(s.mode != RenderMode::Composite);
-  changed |= checkbox(
-      "Pre-integrated classification", preIntegrated,
-      "Classify each segment between two samples by its front and back values through a 2D "
-      "table integrated through the TF: thin features of a steep TF stay visible at large steps "
-      "(step 2 here is closer to a fine-step reference than post-classification at step 0.5 on "
-      "steep TFs). Off: post-classification, the interpolated sample looked up in the TF. The "
-      "table (1024 x 1024) is rebuilt on each TF edit, ~10 ms.");
+  const auto& classification = renderField("render.classification");
+  changed |= checkbox("Pre-integrated classification", preIntegrated, tipOf(classification));
   ImGui::EndDisabled();
   s.classification = preIntegrated ? Classification::PreIntegrated : Classification::Post;
-  changed |= checkbox("Jitter", s.jitter,
-                      "Offset each ray's samples by a per-pixel random fraction of a step: turns "
-                      "wood-grain artefacts into fine noise (no effect with pre-integrated "
-                      "classification, whose samples sit at the segments' ends)");
-  changed |= checkbox(
-      "Exact filtering", s.exactFiltering,
-      "Trilinear interpolation in float in the shader. Off: the texture unit's filtering, "
-      "faster but with fixed-point weights (llvmpipe also rounds 8-bit results to 8 bits)");
+  changed |= fieldCheckbox(s, "render.jitter");
+  changed |= fieldCheckbox(s, "render.exactFiltering");
+  changed |= fieldCheckbox(s, "render.emptySpaceSkipping");
 
-  changed |= drawShading(s.shading);
+  changed |= drawShading(s);
 
   float bg[3] = {static_cast<float>(s.background.r), static_cast<float>(s.background.g),
                  static_cast<float>(s.background.b)};

@@ -35,15 +35,16 @@ inline constexpr SettingRange kElevation{"camera.elevation", "--elevation", {-90
 inline constexpr SettingRange kRoll{"camera.roll", "--roll", {-1e6, 1e6}, 0.0};
 inline constexpr SettingRange kZoom{"camera.zoom", "--zoom", {0.0, 1e6, true}, 1.0};
 inline constexpr SettingRange kPan{"camera.pan", "", {-1e6, 1e6}, 0.0};
+inline constexpr SettingRange kTableSize{"render.tableSize", "", {1024, 16384}, 4096};
 inline constexpr SettingRange kAzimuthStep{
     "bench.azimuthStep", "--azimuth-step", {-360.0, 360.0}, 1.0};
 inline constexpr SettingRange kRawSpacing{"volume.raw.spacing", "--raw-spacing", {1e-9, 1e9}, 1.0};
 
 /// Every entry, for the tests and the documentation.
-inline constexpr std::array<SettingRange, 16> kAll{
-    kStep,     kReferenceStep, kErtThreshold, kBackground, kAmbient,   kDiffuse,
-    kSpecular, kShininess,     kCrop,         kAzimuth,    kElevation, kRoll,
-    kZoom,     kPan,           kAzimuthStep,  kRawSpacing};
+inline constexpr std::array<SettingRange, 17> kAll{
+    kStep,     kReferenceStep, kErtThreshold, kBackground,  kAmbient,   kDiffuse,
+    kSpecular, kShininess,     kCrop,         kAzimuth,     kElevation, kRoll,
+    kZoom,     kPan,           kTableSize,    kAzimuthStep, kRawSpacing};
 
 /// Integer limits: image sizes, bench frame counts.
 inline constexpr long long kMaxImageSide = 16384;

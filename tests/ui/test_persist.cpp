@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "app/persist.h"
+#include "tests/support/field_values.h"
 
 namespace tfs::app {
 namespace {
@@ -41,31 +42,12 @@ TEST(Persist, OldFilesWithAnIndexStillLoad) {
 }
 
 TEST(Persist, EverySettingSurvivesARelaunch) {
-  // Each render, shading and camera setting away from its default, the whole structs compared:
-  // the remembered settings are read by the scene reader, so none can be left out.
+  // Every field of the tables away from its default, the whole structs compared: the remembered
+  // settings are read and written by walking the same tables, so none can be left out.
   Persisted p;
-  RenderSettings& s = p.settings;
-  s.mode = RenderMode::MaximumIntensity;
-  s.step = 0.75;
-  s.referenceStep = 2.5;
-  s.compositing = Compositing::BackToFront;
-  s.earlyTermination = false;
-  s.ertThreshold = 0.5;
-  s.opacityCorrection = false;
-  s.associated = false;
-  s.jitter = true;
-  s.exactFiltering = false;
-  s.emptySpaceSkipping = false;
-  s.background = {0.1, 0.2, 0.3};
-  s.shading = {true, 0.25, 0.5, 0.75, 12.0};
-  s.crop = std::array<double, 6>{1, 9, 2, 8, 3, 7};
-  s.classification = Classification::PreIntegrated;
-  p.camera.projection = Projection::Orthographic;
-  p.camera.azimuth = 12.5;
-  p.camera.elevation = -33.0;
-  p.camera.roll = 15.0;
-  p.camera.zoom = 2.5;
-  p.camera.pan = {0.1, -0.2};
+  p.settings = test::awayFromDefaults(renderFields());
+  p.camera = test::awayFromDefaults(cameraFields());
+  ASSERT_TRUE(p.settings.crop && p.settings.referenceStep && !p.settings.emptySpaceSkipping);
   const Persisted back = persistedFromJson(nlohmann::json::parse(toJson(p).dump()));
   EXPECT_TRUE(back.settings == p.settings);
   EXPECT_TRUE(back.camera == p.camera);

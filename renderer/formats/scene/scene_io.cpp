@@ -7,11 +7,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <type_traits>
+#include <variant>
 
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/tf/preset_io.h"
+#include "renderer/render/setting_fields.h"
 
 namespace tfs {
 namespace fs = std::filesystem;
@@ -42,23 +45,6 @@ struct Reader {
     }
     return j;
   }
-  /// A number checked against its setting's range (setting_ranges.h): the CLI's rule too.
-  void number(const json& obj, const char* key, const std::string& at, double& out,
-              const SettingRange& range) const {
-    const json* j = find(obj, key);
-    if (j == nullptr) {
-      return;
-    }
-    const std::string path = at + "." + key;
-    if (!j->is_number()) {
-      fail(path, "expected a number, got " + describe(*j));
-    }
-    const double v = j->get<double>();
-    if (!range.range.contains(v)) {
-      fail(path, "expected a number in " + rangeText(range.range) + ", got " + describe(*j));
-    }
-    out = v;
-  }
   void boolean(const json& obj, const char* key, const std::string& at, bool& out) const {
     const json* j = find(obj, key);
     if (j == nullptr) {
@@ -68,23 +54,6 @@ struct Reader {
       fail(at + "." + key, "expected true or false, got " + describe(*j));
     }
     out = j->get<bool>();
-  }
-  template <typename E, std::size_t N>
-  void name(const json& obj, const char* key, const std::string& at,
-            const std::array<EnumName<E>, N>& table, E& out) const {
-    const json* j = find(obj, key);
-    if (j == nullptr) {
-      return;
-    }
-    std::string choices;
-    for (const auto& e : table) {
-      choices += std::string(choices.empty() ? "" : " or ") + "\"" + e.name + "\"";
-    }
-    const auto v = j->is_string() ? valueOf(table, j->get<std::string>()) : std::nullopt;
-    if (!v) {
-      fail(at + "." + key, "expected " + choices + ", got " + describe(*j));
-    }
-    out = *v;
   }
   std::vector<double> numbers(const json& j, const std::string& path, std::size_t count,
                               const NumberRange& range = {-1e300, 1e300}) const {
@@ -116,76 +85,116 @@ struct Reader {
   }
 };
 
-void readShading(const Reader& r, const json& sh, Shading& s) {
-  const std::string at = "render.shading";
-  r.boolean(sh, "enabled", at, s.enabled);
-  r.number(sh, "ambient", at, s.ambient, ranges::kAmbient);
-  r.number(sh, "diffuse", at, s.diffuse, ranges::kDiffuse);
-  r.number(sh, "specular", at, s.specular, ranges::kSpecular);
-  r.number(sh, "shininess", at, s.shininess, ranges::kShininess);
+/// A field's JSON value as the field table carries it, or a failure naming the JSON path.
+FieldValue jsonValue(const Reader& r, const FieldInfo& f, const json& j, const std::string& path) {
+  if (j.is_null() && f.optional) {
+    return {};
+  }
+  switch (f.type) {
+    case FieldType::Number:
+      if (!j.is_number()) {
+        r.fail(path, "expected a number, got " + describe(j));
+      }
+      return j.get<double>();
+    case FieldType::Integer:
+      if (!j.is_number_integer()) {
+        r.fail(path, "expected an integer in " + rangeText(f.range) + ", got " + describe(j));
+      }
+      return j.get<long long>();
+    case FieldType::Switch:
+      if (!j.is_boolean()) {
+        r.fail(path, "expected true or false, got " + describe(j));
+      }
+      return j.get<bool>();
+    case FieldType::Choice:
+      return j.is_string() ? FieldValue{j.get<std::string>()} : FieldValue{};
+    case FieldType::Numbers:
+    case FieldType::Box:
+      return r.numbers(j, path, f.count, f.range);
+  }
+  return {};
 }
 
-void readRender(const Reader& r, const json& doc, Scene& scene) {
+/// Reads each field of `fields` that `obj` holds (keys relative to the object, "shading.ambient"
+/// inside "render"). Strict: a bad value fails naming FILE and the JSON path. Lenient (remembered
+/// settings): a bad value keeps what `out` had and the other fields are still read.
+template <typename T>
+void readFields(const Reader& r, const json& obj, const std::string& at,
+                std::span<const Field<T>> fields, T& out, bool lenient) {
+  for (const auto& f : fields) {
+    try {
+      // "shading.ambient": through the "shading" object, which must be one.
+      const std::string key = f.key();
+      const json* j = &obj;
+      std::string path = at;
+      std::size_t from = 0;
+      for (auto dot = key.find('.'); j != nullptr && dot != std::string::npos;
+           dot = key.find('.', from)) {
+        path += "." + key.substr(from, dot - from);
+        j = r.object(*j, key.substr(from, dot - from).c_str(), path);
+        from = dot + 1;
+      }
+      j = j == nullptr ? nullptr : r.find(*j, key.substr(from).c_str());
+      if (j == nullptr) {
+        continue;
+      }
+      path += "." + key.substr(from);
+      const FieldValue v = jsonValue(r, f, *j, path);
+      if (auto problem = fieldProblem(f, v)) {
+        r.fail(path, *problem + ", got " + describe(*j));
+      }
+      f.set(out, v);
+    } catch (const InputError&) {
+      if (!lenient) {
+        throw;
+      }
+    }
+  }
+}
+
+/// Writes each field into `obj` (kept: the keys it does not know), removing unset ones.
+template <typename T>
+void writeFields(const T& s, std::span<const Field<T>> fields, json& obj) {
+  for (const auto& f : fields) {
+    const std::string key = f.key();
+    json* parent = &obj;
+    std::size_t from = 0;
+    for (auto dot = key.find('.'); dot != std::string::npos; dot = key.find('.', from)) {
+      json& child = (*parent)[key.substr(from, dot - from)];
+      if (!child.is_object()) {
+        child = json::object();
+      }
+      parent = &child;
+      from = dot + 1;
+    }
+    const std::string leaf = key.substr(from);
+    const FieldValue v = f.get(s);
+    std::visit(
+        [&](const auto& x) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>) {
+            parent->erase(leaf);
+          } else {
+            (*parent)[leaf] = x;
+          }
+        },
+        v);
+  }
+}
+
+void readRender(const Reader& r, const json& doc, Scene& scene, bool lenient = false) {
   RenderSettings& s = scene.settings;
   // Without render.shading the TF's shading holds, as on the command line.
   if (scene.tf && scene.tf->shading) {
     s.shading = *scene.tf->shading;
   }
-  const json* render = r.object(doc, "render", "render");
-  if (render == nullptr) {
-    return;
-  }
-  const std::string at = "render";
-  r.name(*render, "mode", at, kRenderModeNames, s.mode);
-  r.number(*render, "step", at, s.step, ranges::kStep);
-  if (const json* ref = r.find(*render, "referenceStep"); ref != nullptr && !ref->is_null()) {
-    double v = 1.0;
-    r.number(*render, "referenceStep", at, v, ranges::kReferenceStep);
-    s.referenceStep = v;
-  }
-  r.name(*render, "compositing", at, kCompositingNames, s.compositing);
-  r.name(*render, "classification", at, kClassificationNames, s.classification);
-  r.boolean(*render, "earlyTermination", at, s.earlyTermination);
-  r.number(*render, "ertThreshold", at, s.ertThreshold, ranges::kErtThreshold);
-  r.boolean(*render, "opacityCorrection", at, s.opacityCorrection);
-  r.boolean(*render, "associated", at, s.associated);
-  r.boolean(*render, "jitter", at, s.jitter);
-  r.boolean(*render, "exactFiltering", at, s.exactFiltering);
-  r.boolean(*render, "emptySpaceSkipping", at, s.emptySpaceSkipping);
-  if (const json* bg = r.find(*render, "background"); bg != nullptr) {
-    const auto v = r.numbers(*bg, "render.background", 3, ranges::kBackground.range);
-    s.background = {v[0], v[1], v[2]};
-  }
-  if (const json* sh = r.object(*render, "shading", "render.shading"); sh != nullptr) {
-    readShading(r, *sh, s.shading);
-  }
-  if (const json* crop = r.find(*render, "crop"); crop != nullptr && !crop->is_null()) {
-    const auto v = r.numbers(*crop, "render.crop", 6, ranges::kCrop.range);
-    for (std::size_t a = 0; a < 3; ++a) {
-      if (!(v[2 * a + 1] > v[2 * a])) {
-        r.fail("render.crop",
-               "expected [x0, x1, y0, y1, z0, z1] in voxels with 0 <= low < high, got " +
-                   describe(*crop));
-      }
-    }
-    s.crop = std::array<double, 6>{v[0], v[1], v[2], v[3], v[4], v[5]};
+  if (const json* render = r.object(doc, "render", "render"); render != nullptr) {
+    readFields(r, *render, "render", renderFields(), s, lenient);
   }
 }
 
-void readCamera(const Reader& r, const json& doc, Camera& c) {
-  const json* cam = r.object(doc, "camera", "camera");
-  if (cam == nullptr) {
-    return;
-  }
-  const std::string at = "camera";
-  r.name(*cam, "projection", at, kProjectionNames, c.projection);
-  r.number(*cam, "azimuth", at, c.azimuth, ranges::kAzimuth);
-  r.number(*cam, "elevation", at, c.elevation, ranges::kElevation);
-  r.number(*cam, "zoom", at, c.zoom, ranges::kZoom);
-  r.number(*cam, "roll", at, c.roll, ranges::kRoll);
-  if (const json* pan = r.find(*cam, "pan"); pan != nullptr) {
-    const auto v = r.numbers(*pan, "camera.pan", 2, ranges::kPan.range);
-    c.pan = {v[0], v[1]};
+void readCamera(const Reader& r, const json& doc, Camera& c, bool lenient = false) {
+  if (const json* cam = r.object(doc, "camera", "camera"); cam != nullptr) {
+    readFields(r, *cam, "camera", cameraFields(), c, lenient);
   }
 }
 
@@ -235,16 +244,17 @@ json vec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 }  // namespace
 
 RenderSettings renderSettingsFromJson(const json& render, const std::string& file,
-                                      const RenderSettings& base) {
+                                      const RenderSettings& base, bool lenient) {
   Scene scene;
   scene.settings = base;
-  readRender(Reader{file}, json{{"render", render}}, scene);
+  readRender(Reader{file}, json{{"render", render}}, scene, lenient);
   return scene.settings;
 }
 
-Camera cameraFromJson(const json& camera, const std::string& file, const Camera& base) {
+Camera cameraFromJson(const json& camera, const std::string& file, const Camera& base,
+                      bool lenient) {
   Camera c = base;
-  readCamera(Reader{file}, json{{"camera", camera}}, c);
+  readCamera(Reader{file}, json{{"camera", camera}}, c, lenient);
   return c;
 }
 
@@ -286,40 +296,15 @@ Scene sceneFromJson(const json& doc, const std::string& file) {
 }
 
 json renderSettingsToJson(const RenderSettings& s) {
-  json render = {{"mode", nameOf(kRenderModeNames, s.mode)},
-                 {"step", s.step},
-                 {"compositing", nameOf(kCompositingNames, s.compositing)},
-                 {"classification", nameOf(kClassificationNames, s.classification)},
-                 {"earlyTermination", s.earlyTermination},
-                 {"ertThreshold", s.ertThreshold},
-                 {"opacityCorrection", s.opacityCorrection},
-                 {"associated", s.associated},
-                 {"jitter", s.jitter},
-                 {"exactFiltering", s.exactFiltering},
-                 {"emptySpaceSkipping", s.emptySpaceSkipping},
-                 {"shading",
-                  {{"enabled", s.shading.enabled},
-                   {"ambient", s.shading.ambient},
-                   {"diffuse", s.shading.diffuse},
-                   {"specular", s.shading.specular},
-                   {"shininess", s.shading.shininess}}},
-                 {"background", vec3(s.background)}};
-  if (s.referenceStep) {
-    render["referenceStep"] = *s.referenceStep;
-  }
-  if (s.crop) {
-    render["crop"] = *s.crop;
-  }
+  json render = json::object();
+  writeFields(s, renderFields(), render);
   return render;
 }
 
 json cameraToJson(const Camera& c) {
-  return {{"projection", nameOf(kProjectionNames, c.projection)},
-          {"azimuth", c.azimuth},
-          {"elevation", c.elevation},
-          {"zoom", c.zoom},
-          {"roll", c.roll},
-          {"pan", json::array({c.pan.x, c.pan.y})}};
+  json camera = json::object();
+  writeFields(c, cameraFields(), camera);
+  return camera;
 }
 
 json sceneToJson(const Scene& scene) {
@@ -343,26 +328,14 @@ json sceneToJson(const Scene& scene) {
   if (scene.tf) {
     doc["transferFunction"] = presetToJson(*scene.tf);
   }
-  json render =
-      doc.contains("render") && doc["render"].is_object() ? doc["render"] : json::object();
-  const json known = renderSettingsToJson(scene.settings);
-  for (auto it = known.begin(); it != known.end(); ++it) {
-    render[it.key()] = it.value();
+  // Written over what the file held, so that keys this version does not know survive.
+  for (const char* key : {"render", "camera"}) {
+    if (!doc.contains(key) || !doc[key].is_object()) {
+      doc[key] = json::object();
+    }
   }
-  if (!scene.settings.referenceStep) {
-    render.erase("referenceStep");
-  }
-  if (!scene.settings.crop) {
-    render.erase("crop");
-  }
-  doc["render"] = render;
-  json camera =
-      doc.contains("camera") && doc["camera"].is_object() ? doc["camera"] : json::object();
-  const json knownCamera = cameraToJson(scene.camera);
-  for (auto it = knownCamera.begin(); it != knownCamera.end(); ++it) {
-    camera[it.key()] = it.value();
-  }
-  doc["camera"] = camera;
+  writeFields(scene.settings, renderFields(), doc["render"]);
+  writeFields(scene.camera, cameraFields(), doc["camera"]);
   json& image = doc["image"];
   if (!image.is_object()) {
     image = json::object();

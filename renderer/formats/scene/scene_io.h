@@ -60,11 +60,13 @@ std::string sceneRelativeVolume(const std::string& volumePath, const std::string
 nlohmann::json renderSettingsToJson(const RenderSettings& s);
 /// The "camera" object of a scene.
 nlohmann::json cameraToJson(const Camera& c);
-/// A "render" object read as a scene's is (the same ranges, setting_ranges.h) over `base`: the
-/// keys it holds replace base's. Throws InputError "FILE: render.KEY: problem".
+/// A "render" object read as a scene's is (the field table, setting_fields.h) over `base`: the
+/// keys it holds replace base's. Throws InputError "FILE: render.KEY: problem"; lenient (the
+/// GUI's remembered settings): a bad value keeps base's and the rest is read.
 RenderSettings renderSettingsFromJson(const nlohmann::json& render, const std::string& file,
-                                      const RenderSettings& base);
+                                      const RenderSettings& base, bool lenient = false);
 /// A "camera" object read as a scene's is, over `base`.
-Camera cameraFromJson(const nlohmann::json& camera, const std::string& file, const Camera& base);
+Camera cameraFromJson(const nlohmann::json& camera, const std::string& file, const Camera& base,
+                      bool lenient = false);
 
 }  // namespace tfs
