@@ -36,6 +36,7 @@ add_library(tfs_core STATIC
   render/classification.cpp
   render/compare_choice.cpp
   render/setting_fields.cpp
+  render/shader_variant.cpp
   render/empty_space.cpp
   render/ray_probe.cpp
   tf/preintegration.cpp

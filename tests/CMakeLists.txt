@@ -58,7 +58,8 @@ add_executable(tfs_gl_tests
   gl/test_faults.cpp
   gl/test_ray_probe.cpp
   gl/test_bricks.cpp
-  gl/test_preintegrated.cpp)
+  gl/test_preintegrated.cpp
+  gl/test_shader_variants.cpp)
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main
   PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"

@@ -17,52 +17,10 @@
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
+#include "renderer/render/shader_variant.h"
 #include "renderer/tf/preintegration.h"
 
 namespace tfs {
-
-namespace {
-// Bits of a program key, one per compile-time switch of raycast.frag.
-enum Bit : std::uint32_t {
-  kExact = 1u << 0,
-  kShading = 1u << 1,
-  kBackToFront = 1u << 2,
-  kEarlyTermination = 1u << 3,
-  kJitter = 1u << 4,
-  kMip = 1u << 5,
-  kAssociated = 1u << 6,
-  kOrtho = 1u << 7,
-  kCount = 1u << 8,
-  kSkipping = 1u << 9,
-  kLongRays = 1u << 10,
-  kCeiling = 1u << 11,
-  kBricked = 1u << 12,
-  kPreIntegrated = 1u << 16,
-  kFloatVolume = 1u << 17,
-};
-// Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
-constexpr int kAtlasShift = 13;
-// The shader define each bit sets: the one table program() reads.
-struct ShaderSwitch {
-  const char* define;
-  Bit bit;
-};
-constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
-                                      {"SHADING", kShading},
-                                      {"BACK_TO_FRONT", kBackToFront},
-                                      {"EARLY_TERMINATION", kEarlyTermination},
-                                      {"JITTER", kJitter},
-                                      {"MIP", kMip},
-                                      {"ASSOCIATED", kAssociated},
-                                      {"ORTHO", kOrtho},
-                                      {"COUNT_SAMPLES", kCount},
-                                      {"SKIPPING", kSkipping},
-                                      {"LONG_RAYS", kLongRays},
-                                      {"CEILING", kCeiling},
-                                      {"BRICKED", kBricked},
-                                      {"PREINTEGRATED", kPreIntegrated},
-                                      {"FLOAT_VOLUME", kFloatVolume}};
-}  // namespace
 
 double RayCaster::maxSamplesPerRay(double step) const {
   const double diagonal = std::sqrt(glm::dot(extent_, extent_)) / std::max(voxelLength_, 1e-300);
@@ -82,13 +40,11 @@ GLuint RayCaster::program(std::uint32_t key) {
   const std::string_view source = resource("raycast.frag");
   const auto eol = source.find('\n');  // after "#version 450 core"
   std::string text(source.substr(0, eol + 1));
-  for (const ShaderSwitch& sw : kSwitches) {
-    text += "#define " + std::string(sw.define) + ((key & sw.bit) != 0 ? " 1\n" : " 0\n");
-  }
-  text += "#define ATLASES " + std::to_string(((key >> kAtlasShift) & 7u) + 1u) + "\n";
+  text += shaderDefines(key);
   text += "#line 2\n";
   text += source.substr(eol + 1);
-  gl::Program p = gl::buildProgram("raycast.frag", resource("fullscreen.vert"), text);
+  gl::Program p = gl::buildProgram("raycast.frag (" + describeShaderKey(key) + ")",
+                                   resource("fullscreen.vert"), text);
   const GLuint id = p.id();
   programs_.emplace(key, std::move(p));
   return id;
@@ -126,7 +82,7 @@ RayCaster::RayCaster()
   glNamedBufferStorage(counter_.id(), 6 * sizeof(GLuint), nullptr,
                        GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
   // Build the default variant now, so a broken shader fails at setup, not in the first frame.
-  program(kExact | kEarlyTermination | kAssociated);
+  program(shaderKey(ShaderInputs{}));
   gl::checkErrors("RayCaster setup");
 }
 
@@ -313,33 +269,26 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
       inBoxFrame(resolveCamera(camera, extent_, viewport.width, viewport.height), boxToDisplay_);
   const glm::dvec3 tableMap = tableMapping(tableDomain(), texToData_[0], texToData_[1], tableSize_);
 
-  const bool mip = settings.mode == RenderMode::MaximumIntensity;
-  const bool btf = settings.compositing == Compositing::BackToFront;
-  std::uint32_t key = 0;
-  // Exact filtering: the shader's own trilinear, unless the texture unit is exact here (then the
-  // 16-bit texture it filters gives the same values, twice as fast) and the volume is one texture.
-  // Bricks are filtered in the shader: the texture unit's coordinate arithmetic at atlas scale
-  // would differ from the unbricked image in the 5th digit.
-  key |= settings.exactFiltering && (!unitExact_ || layout_.bricked) ? kExact : 0u;
-  key |= settings.shading.enabled && !mip ? kShading : 0u;
-  key |= btf && !mip ? kBackToFront : 0u;
-  // The ceiling's opacity stays 0: its termination test could never stop a ray, only cost time.
-  key |= settings.earlyTermination && !btf && !mip && settings.ertThreshold < 1.0 && !ceiling_
-             ? kEarlyTermination
-             : 0u;
-  key |= settings.jitter ? kJitter : 0u;
-  key |= mip ? kMip : 0u;
-  key |= settings.associated && !mip ? kAssociated : 0u;
-  key |= frame.orthographic ? kOrtho : 0u;
-  key |= countSamples ? kCount : 0u;
-  key |= maxSamplesPerRay(settings.step) > kPlainLoopSamples ? kLongRays : 0u;
-  key |= settings.emptySpaceSkipping && settings.associated && !btf && !mip ? kSkipping : 0u;
-  key |= ceiling_ && !mip ? kCeiling : 0u;
-  key |= preIntegrated(settings) && !ceiling_ ? kPreIntegrated : 0u;
-  key |= floatVolume_ ? kFloatVolume : 0u;
-  if (layout_.bricked) {
-    key |= kBricked | (static_cast<std::uint32_t>(layout_.atlases - 1) << kAtlasShift);
-  }
+  ShaderInputs in;
+  in.exactFiltering = settings.exactFiltering;
+  in.unitExact = unitExact_;
+  in.bricked = layout_.bricked;
+  in.atlases = layout_.atlases;
+  in.shading = settings.shading.enabled;
+  in.mip = settings.mode == RenderMode::MaximumIntensity;
+  in.backToFront = settings.compositing == Compositing::BackToFront;
+  in.earlyTermination = settings.earlyTermination;
+  in.ertBelowOne = settings.ertThreshold < 1.0;
+  in.ceiling = ceiling_;
+  in.jitter = settings.jitter;
+  in.associated = settings.associated;
+  in.orthographic = frame.orthographic;
+  in.countSamples = countSamples;
+  in.longRays = maxSamplesPerRay(settings.step) > kPlainLoopSamples;
+  in.skipping = settings.emptySpaceSkipping;
+  in.preIntegrated = preIntegrated(settings);
+  in.floatVolume = floatVolume_;
+  const std::uint32_t key = shaderKey(in);
   const GLuint p = program(key);
   glUseProgram(p);
   auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
@@ -381,7 +330,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
   glBindTextureUnit(0, volumeTex_.id());
   glBindTextureUnit(1, tableTex_.id());
-  if ((key & kPreIntegrated) != 0u) {
+  if (keyUsesPreIntegration(key)) {
     glBindTextureUnit(11, preTables_[preActive_].texture.id());
   }
   bindOccupancy(p);

@@ -88,6 +88,9 @@ class RayCaster {
 
   /// How many shader variants have been built (one per combination of switches in use).
   std::size_t variantCount() const { return programs_.size(); }
+  /// Builds the variant `key` (shader_variant.h) now; throws GlError with the compiler's log and
+  /// the variant's switches when it does not compile or link.
+  void buildVariant(std::uint32_t key) { program(key); }
 
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);

@@ -1,0 +1,156 @@
+// Shader variant keys: one bit per compile-time switch of raycast.frag.
+#include "renderer/render/shader_variant.h"
+
+#include <algorithm>
+#include <set>
+
+namespace tfs {
+
+namespace {
+enum Bit : std::uint32_t {
+  kExact = 1u << 0,
+  kShading = 1u << 1,
+  kBackToFront = 1u << 2,
+  kEarlyTermination = 1u << 3,
+  kJitter = 1u << 4,
+  kMip = 1u << 5,
+  kAssociated = 1u << 6,
+  kOrtho = 1u << 7,
+  kCount = 1u << 8,
+  kSkipping = 1u << 9,
+  kLongRays = 1u << 10,
+  kCeiling = 1u << 11,
+  kBricked = 1u << 12,
+  kPreIntegrated = 1u << 16,
+  kFloatVolume = 1u << 17,
+};
+// Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
+constexpr int kAtlasShift = 13;
+
+struct ShaderSwitch {
+  const char* define;
+  Bit bit;
+};
+constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
+                                      {"SHADING", kShading},
+                                      {"BACK_TO_FRONT", kBackToFront},
+                                      {"EARLY_TERMINATION", kEarlyTermination},
+                                      {"JITTER", kJitter},
+                                      {"MIP", kMip},
+                                      {"ASSOCIATED", kAssociated},
+                                      {"ORTHO", kOrtho},
+                                      {"COUNT_SAMPLES", kCount},
+                                      {"SKIPPING", kSkipping},
+                                      {"LONG_RAYS", kLongRays},
+                                      {"CEILING", kCeiling},
+                                      {"BRICKED", kBricked},
+                                      {"PREINTEGRATED", kPreIntegrated},
+                                      {"FLOAT_VOLUME", kFloatVolume}};
+
+int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
+}  // namespace
+
+std::uint32_t shaderKey(const ShaderInputs& in) {
+  const bool mip = in.mip;
+  const bool btf = in.backToFront;
+  std::uint32_t key = 0;
+  // Exact filtering: the shader's own trilinear, unless the texture unit is exact here (then the
+  // 16-bit texture it filters gives the same values, twice as fast) and the volume is one texture.
+  // Bricks are filtered in the shader: the texture unit's coordinate arithmetic at atlas scale
+  // would differ from the unbricked image in the 5th digit.
+  key |= in.exactFiltering && (!in.unitExact || in.bricked) ? kExact : 0u;
+  key |= in.shading && !mip ? kShading : 0u;
+  key |= btf && !mip ? kBackToFront : 0u;
+  // The ceiling's opacity stays 0: its termination test could never stop a ray, only cost time.
+  key |=
+      in.earlyTermination && !btf && !mip && in.ertBelowOne && !in.ceiling ? kEarlyTermination : 0u;
+  key |= in.jitter ? kJitter : 0u;
+  key |= mip ? kMip : 0u;
+  key |= in.associated && !mip ? kAssociated : 0u;
+  key |= in.orthographic ? kOrtho : 0u;
+  key |= in.countSamples ? kCount : 0u;
+  key |= in.longRays ? kLongRays : 0u;
+  key |= in.skipping && in.associated && !btf && !mip ? kSkipping : 0u;
+  key |= in.ceiling && !mip ? kCeiling : 0u;
+  key |= in.preIntegrated && !mip && !in.ceiling ? kPreIntegrated : 0u;
+  key |= in.floatVolume ? kFloatVolume : 0u;
+  if (in.bricked) {
+    const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
+    key |= kBricked | ((atlases - 1) << kAtlasShift);
+  }
+  return key;
+}
+
+bool keyUsesPreIntegration(std::uint32_t key) { return (key & kPreIntegrated) != 0u; }
+
+std::string shaderDefines(std::uint32_t key) {
+  std::string text;
+  for (const ShaderSwitch& sw : kSwitches) {
+    text += "#define " + std::string(sw.define) + ((key & sw.bit) != 0 ? " 1\n" : " 0\n");
+  }
+  text += "#define ATLASES " + std::to_string(atlasesOf(key)) + "\n";
+  return text;
+}
+
+std::string describeShaderKey(std::uint32_t key) {
+  std::string text;
+  for (const ShaderSwitch& sw : kSwitches) {
+    if ((key & sw.bit) != 0) {
+      text += std::string(text.empty() ? "" : " ") + sw.define;
+    }
+  }
+  if ((key & kBricked) != 0) {
+    text += " ATLASES=" + std::to_string(atlasesOf(key));
+  }
+  return text.empty() ? "(no switches)" : text;
+}
+
+std::vector<std::uint32_t> shaderKeysToCheck() {
+  std::set<std::uint32_t> keys;
+  // The shaping switches: every combination of the inputs, reduced by shaderKey's own rules.
+  for (std::uint32_t bits = 0; bits < (1u << 10); ++bits) {
+    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
+    for (const bool independent : {false, true}) {
+      ShaderInputs in;
+      in.bricked = on(0);
+      in.shading = on(1);
+      in.mip = on(2);
+      in.backToFront = on(3);
+      in.earlyTermination = on(4);
+      in.ertBelowOne = on(5);
+      in.ceiling = on(6);
+      in.associated = on(7);
+      in.skipping = on(8);
+      in.preIntegrated = on(9);
+      in.exactFiltering = independent;
+      in.jitter = independent;
+      in.orthographic = independent;
+      in.countSamples = independent;
+      in.longRays = independent;
+      in.floatVolume = independent;
+      in.atlases = independent ? 8 : 1;
+      keys.insert(shaderKey(in));
+    }
+  }
+  // Each independent switch alone over the default variant (and each atlas count).
+  const ShaderInputs plain;
+  for (int i = 0; i < 7; ++i) {
+    ShaderInputs in = plain;
+    in.exactFiltering = i == 0 ? !plain.exactFiltering : plain.exactFiltering;
+    in.jitter = i == 1;
+    in.orthographic = i == 2;
+    in.countSamples = i == 3;
+    in.longRays = i == 4;
+    in.floatVolume = i == 5;
+    keys.insert(shaderKey(in));
+  }
+  for (int atlases = 1; atlases <= 8; ++atlases) {
+    ShaderInputs in = plain;
+    in.bricked = true;
+    in.atlases = atlases;
+    keys.insert(shaderKey(in));
+  }
+  return {keys.begin(), keys.end()};
+}
+
+}  // namespace tfs

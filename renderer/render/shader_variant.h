@@ -1,0 +1,51 @@
+// The ray caster's shader variants: which compile-time switches of raycast.frag a render needs
+// (the key), the #define lines a key stands for, and the keys the variant test compiles. GL-free,
+// so that the rule is one function that the caster and the tests share.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tfs {
+
+/// What decides a render's variant: its settings, the volume's storage and the context.
+struct ShaderInputs {
+  bool exactFiltering = true;  ///< the setting
+  bool unitExact = false;      ///< the texture unit filters exactly here (then it is used)
+  bool bricked = false;
+  int atlases = 1;  ///< bricked: 1..8 textures
+  bool shading = false;
+  bool mip = false;
+  bool backToFront = false;
+  bool earlyTermination = true;
+  bool ertBelowOne = true;  ///< the threshold is below 1 (1 never terminates)
+  bool ceiling = false;     ///< the benchmark ceiling mode
+  bool jitter = false;
+  bool associated = true;
+  bool orthographic = false;
+  bool countSamples = false;
+  bool longRays = false;  ///< more samples per ray than the plain loop's counter holds
+  bool skipping = true;
+  bool preIntegrated = false;  ///< pre-integrated classification in composite mode
+  bool floatVolume = false;
+};
+
+/// The variant `in` needs. Switches that cannot matter are off (MIP neither shades nor
+/// composites), so that one image never needs two programs.
+std::uint32_t shaderKey(const ShaderInputs& in);
+/// Whether the variant `key` reads the pre-integration table (which must then be bound).
+bool keyUsesPreIntegration(std::uint32_t key);
+/// The #define lines of `key`, one per switch of raycast.frag, and ATLASES.
+std::string shaderDefines(std::uint32_t key);
+/// The defines of `key` on one line ("SHADING BACK_TO_FRONT ATLASES=2"), for messages.
+std::string describeShaderKey(std::uint32_t key);
+
+/// The keys the variant test compiles: every reachable combination of the switches that shape
+/// classification and compositing (shading, order, termination, MIP, association, skipping,
+/// ceiling, pre-integration, bricks), each once with the independent switches (filtering,
+/// jitter, projection, counters, long rays, float volumes, atlases) all off and once all on, and
+/// each independent switch on alone over the default variant.
+std::vector<std::uint32_t> shaderKeysToCheck();
+
+}  // namespace tfs

@@ -1,0 +1,67 @@
+// Every shader variant a render can reach compiles and links here (a broken combination of
+// switches is met by this test, not by a user), and the key rules keep the variants few.
+#include <chrono>
+#include <cstdio>
+
+#include "renderer/render/shader_variant.h"
+#include "tests/gl/gl_test_support.h"
+
+namespace tfs::test {
+namespace {
+
+class ShaderVariants : public GlTest {};
+
+TEST_F(ShaderVariants, EveryCheckedVariantCompilesAndLinks) {
+  const auto keys = shaderKeysToCheck();
+  const auto start = std::chrono::steady_clock::now();
+  for (const std::uint32_t key : keys) {
+    EXPECT_NO_THROW(caster_->buildVariant(key)) << describeShaderKey(key);
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%zu variants compiled in %.1f s\n", keys.size(), seconds);
+  EXPECT_GE(caster_->variantCount(), keys.size());
+}
+
+TEST(ShaderKeys, SwitchesThatCannotMatterAreOff) {
+  ShaderInputs mip;
+  mip.mip = true;
+  ShaderInputs mipShaded = mip;
+  mipShaded.shading = true;
+  mipShaded.backToFront = true;
+  mipShaded.preIntegrated = true;
+  EXPECT_EQ(shaderKey(mip), shaderKey(mipShaded)) << "MIP neither shades nor composites";
+  ShaderInputs btf;
+  btf.backToFront = true;
+  ShaderInputs btfTerminating = btf;
+  btfTerminating.earlyTermination = true;
+  btfTerminating.skipping = true;
+  EXPECT_EQ(shaderKey(btf), shaderKey(btfTerminating)) << "back-to-front cannot terminate early";
+  ShaderInputs unit;
+  unit.unitExact = true;
+  EXPECT_NE(shaderKey(unit), shaderKey(ShaderInputs{})) << "an exact texture unit is used";
+  unit.bricked = true;
+  ShaderInputs bricked;
+  bricked.bricked = true;
+  EXPECT_EQ(shaderKey(unit), shaderKey(bricked)) << "bricks filter in the shader";
+  EXPECT_TRUE(keyUsesPreIntegration(shaderKey([] {
+    ShaderInputs pre;
+    pre.preIntegrated = true;
+    return pre;
+  }())));
+}
+
+TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
+  const auto keys = shaderKeysToCheck();
+  // 86 reachable combinations of the shaping switches, twice (independent switches off, on),
+  // with the single-switch and atlas variants; the exact count guards the rules in shaderKey.
+  EXPECT_GE(keys.size(), 2u * 86u);
+  EXPECT_LE(keys.size(), 2u * 86u + 16u);
+  for (const std::uint32_t key : keys) {
+    EXPECT_NE(shaderDefines(key).find("#define ATLASES"), std::string::npos);
+  }
+  EXPECT_NE(describeShaderKey(shaderKey(ShaderInputs{})).find("ASSOCIATED"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tfs::test
