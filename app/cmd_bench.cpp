@@ -127,6 +127,48 @@ nlohmann::json memoryJson(const MemoryFigures& m) {
           {"peak_rss_bytes", m.peakRssBytes}};
 }
 
+/// The figures of a bench run as they are timed.
+struct BenchTimes {
+  const std::vector<double>& wall;
+  const std::vector<double>& gpu;
+  const std::vector<double>& ceiling;
+  const RenderStats& last;
+};
+
+void printBench(const GlInfo& info, const ResolvedRender& r, const BenchOptions& b,
+                const BenchTimes& t, const MemoryFigures& mem) {
+  std::vector<double> sorted = t.wall;
+  std::sort(sorted.begin(), sorted.end());
+  const double mid = median(t.wall);
+  const double mean =
+      sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
+  std::printf("GL: %s | %s\n", info.renderer.c_str(), info.version.c_str());
+  std::printf("volume: %s %dx%dx%d %s; image %dx%d; step %g voxels\n", r.volume.source.c_str(),
+              r.volume.dims[0], r.volume.dims[1], r.volume.dims[2], voxelTypeName(r.volume.type),
+              r.width, r.height, r.settings.step);
+  std::printf("timed %d frames after %d warm-up: median %.1f ms  min %.1f  mean %.1f  max %.1f\n",
+              b.frames, b.warmup, mid, sorted.empty() ? 0.0 : sorted.front(), mean,
+              sorted.empty() ? 0.0 : sorted.back());
+  std::printf("GPU time (GL_TIME_ELAPSED): median %.1f ms\n", median(t.gpu));
+  printMemory(mem);
+  if (b.ceiling) {
+    std::printf(
+        "ceiling (the same samples, no classification or compositing): median %.1f ms; "
+        "efficiency %.2f%s\n",
+        median(t.ceiling), median(t.ceiling) / std::max(mid, 1e-9),
+        r.settings.emptySpaceSkipping || r.settings.earlyTermination
+            ? " (skipping or termination on: compare with --skipping off "
+              "--early-termination off)"
+            : "");
+  }
+  std::printf(
+      "samples per frame (last): %llu over %llu rays; %llu skipped; %llu rays terminated "
+      "early\n",
+      static_cast<unsigned long long>(t.last.samples), static_cast<unsigned long long>(t.last.rays),
+      static_cast<unsigned long long>(t.last.samplesSkipped),
+      static_cast<unsigned long long>(t.last.raysTerminated));
+}
+
 int runBench(const RenderOptions& o, const BenchOptions& b) {
   if (!b.json.empty()) {
     checkOutputFolder(b.json);
@@ -194,37 +236,9 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
   // One more frame with the counters on (their atomics cost time, so not in the timed ones).
   last = caster.render(r.tf, r.settings, r.camera, vp, true);
   gl::checkErrors("bench");
-  std::vector<double> sorted = times;
-  std::sort(sorted.begin(), sorted.end());
-  const double mid = median(times);
-  const double mean =
-      sorted.empty() ? 0.0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
-  std::printf("GL: %s | %s\n", info.renderer.c_str(), info.version.c_str());
-  std::printf("volume: %s %dx%dx%d %s; image %dx%d; step %g voxels\n", r.volume.source.c_str(),
-              r.volume.dims[0], r.volume.dims[1], r.volume.dims[2], voxelTypeName(r.volume.type),
-              r.width, r.height, r.settings.step);
-  std::printf("timed %d frames after %d warm-up: median %.1f ms  min %.1f  mean %.1f  max %.1f\n",
-              b.frames, b.warmup, mid, sorted.empty() ? 0.0 : sorted.front(), mean,
-              sorted.empty() ? 0.0 : sorted.back());
-  std::printf("GPU time (GL_TIME_ELAPSED): median %.1f ms\n", median(gpuTimes));
   mem.peakRssBytes = peakResidentBytes();
-  printMemory(mem);
-  if (b.ceiling) {
-    std::printf(
-        "ceiling (the same samples, no classification or compositing): median %.1f ms; "
-        "efficiency %.2f%s\n",
-        median(ceilingTimes), median(ceilingTimes) / std::max(mid, 1e-9),
-        r.settings.emptySpaceSkipping || r.settings.earlyTermination
-            ? " (skipping or termination on: compare with --skipping off "
-              "--early-termination off)"
-            : "");
-  }
-  std::printf(
-      "samples per frame (last): %llu over %llu rays; %llu skipped; %llu rays terminated "
-      "early\n",
-      static_cast<unsigned long long>(last.samples), static_cast<unsigned long long>(last.rays),
-      static_cast<unsigned long long>(last.samplesSkipped),
-      static_cast<unsigned long long>(last.raysTerminated));
+  printBench(info, r, b, {times, gpuTimes, ceilingTimes, last}, mem);
+  const double mid = median(times);
   if (!b.json.empty()) {
     ResolvedRender first = r;
     first.camera = start;  // the settings as given: the first frame's camera

@@ -57,19 +57,9 @@ bool positionOnAMonitor(int x, int y) {
   }
   return false;
 }
-}  // namespace
-
-int runGui(const GuiOptions& options) {
-  glfwSetErrorCallback([](int code, const char* text) {
-    std::cerr << "GLFW error " << code << ": " << text << "\n";
-  });
-  if (!glfwInit()) {
-    std::cerr << "error: no display for the GUI (is DISPLAY set?). Render headless instead:\n"
-                 "  tfstudio render VOLUME -o image.png [--tf PRESET]\n"
-                 "or run the GUI under a virtual display: xvfb-run -a -s \"-screen 0 1280x800x24\" "
-                 "tfstudio\n";
-    return 3;
-  }
+/// What the window starts with: the remembered state (none in screenshot runs without
+/// --remember), with --compare and --size over it.
+Persisted startupState(const GuiOptions& options) {
   std::string warning;
   Persisted persisted =
       options.screenshot.empty() || options.remember ? loadPersisted(warning) : Persisted{};
@@ -87,6 +77,48 @@ int runGui(const GuiOptions& options) {
     persisted.windowWidth = options.width;
     persisted.windowHeight = options.height;
   }
+  return persisted;
+}
+
+/// Dear ImGui's context, style, font (for the display's scale) and backends for `window`.
+void setUpImGui(GLFWwindow* window, const GuiOptions& options) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  std::error_code ec;
+  fs::create_directories(configDir(), ec);
+  static std::string iniPath = (configDir() / "imgui.ini").string();
+  io.IniFilename = options.screenshot.empty() ? iniPath.c_str() : nullptr;
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0.0f;
+  // A font with the glyphs the UI writes, sized for the display's scale (HiDPI screens).
+  float xscale = 1.0f;
+  float yscale = 1.0f;
+  glfwGetWindowContentScale(window, &xscale, &yscale);
+  const float scale = std::clamp(std::max(xscale, yscale), 1.0f, 4.0f);
+  if (ui::loadUiFont(io, std::round(14.0f * scale)).empty()) {
+    std::cerr << "note: no DejaVu Sans (apt-get install fonts-dejavu-core): the built-in ASCII "
+                 "font is used\n";
+  }
+  ImGui::GetStyle().ScaleAllSizes(scale);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ui::setFunctionKeyBase(GLFW_KEY_F1);  // the GLFW backend indexes keys by GLFW key codes
+  ImGui_ImplOpenGL3_Init("#version 450 core");
+}
+}  // namespace
+
+int runGui(const GuiOptions& options) {
+  glfwSetErrorCallback([](int code, const char* text) {
+    std::cerr << "GLFW error " << code << ": " << text << "\n";
+  });
+  if (!glfwInit()) {
+    std::cerr << "error: no display for the GUI (is DISPLAY set?). Render headless instead:\n"
+                 "  tfstudio render VOLUME -o image.png [--tf PRESET]\n"
+                 "or run the GUI under a virtual display: xvfb-run -a -s \"-screen 0 1280x800x24\" "
+                 "tfstudio\n";
+    return 3;
+  }
+  Persisted persisted = startupState(options);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -111,28 +143,7 @@ int runGui(const GuiOptions& options) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(options.screenshot.empty() ? 1 : 0);
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  std::error_code ec;
-  fs::create_directories(configDir(), ec);
-  static std::string iniPath = (configDir() / "imgui.ini").string();
-  io.IniFilename = options.screenshot.empty() ? iniPath.c_str() : nullptr;
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().WindowRounding = 0.0f;
-  // A font with the glyphs the UI writes, sized for the display's scale (HiDPI screens).
-  float xscale = 1.0f;
-  float yscale = 1.0f;
-  glfwGetWindowContentScale(window, &xscale, &yscale);
-  const float scale = std::clamp(std::max(xscale, yscale), 1.0f, 4.0f);
-  if (ui::loadUiFont(io, std::round(14.0f * scale)).empty()) {
-    std::cerr << "note: no DejaVu Sans (apt-get install fonts-dejavu-core): the built-in ASCII "
-                 "font is used\n";
-  }
-  ImGui::GetStyle().ScaleAllSizes(scale);
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ui::setFunctionKeyBase(GLFW_KEY_F1);  // the GLFW backend indexes keys by GLFW key codes
-  ImGui_ImplOpenGL3_Init("#version 450 core");
+  setUpImGui(window, options);
 
   int code = 0;
   try {

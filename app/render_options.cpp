@@ -54,7 +54,7 @@ void addFieldOptions(CLI::App& cmd, RenderOptions& o, std::span<const Field<T>> 
       case FieldType::Numbers:
       case FieldType::Box:
         help += ", each in " + rangeText(f.range);
-        kind = f.type == FieldType::Box ? "X0,X1,Y0,Y1,Z0,Z1" : "A,B,C";
+        kind = f.type == FieldType::Box ? "X0,X1,Y0,Y1,Z0,Z1" : "R,G,B";
         break;
       case FieldType::Switch:
       case FieldType::Choice:

@@ -249,6 +249,30 @@ void RayCaster::bindBricks(GLuint program) const {
   }
 }
 
+ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthographic,
+                                     bool countSamples) const {
+  ShaderInputs in;
+  in.exactFiltering = settings.exactFiltering;
+  in.unitExact = unitExact_;
+  in.bricked = layout_.bricked;
+  in.atlases = layout_.atlases;
+  in.shading = settings.shading.enabled;
+  in.mip = settings.mode == RenderMode::MaximumIntensity;
+  in.backToFront = settings.compositing == Compositing::BackToFront;
+  in.earlyTermination = settings.earlyTermination;
+  in.ertBelowOne = settings.ertThreshold < 1.0;
+  in.ceiling = ceiling_;
+  in.jitter = settings.jitter;
+  in.associated = settings.associated;
+  in.orthographic = orthographic;
+  in.countSamples = countSamples;
+  in.longRays = maxSamplesPerRay(settings.step) > kPlainLoopSamples;
+  in.skipping = settings.emptySpaceSkipping;
+  in.preIntegrated = preIntegrated(settings);
+  in.floatVolume = floatVolume_;
+  return in;
+}
+
 RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& settings,
                               const Camera& camera, const Viewport& viewport, bool countSamples) {
   RenderStats stats;
@@ -269,26 +293,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
       inBoxFrame(resolveCamera(camera, extent_, viewport.width, viewport.height), boxToDisplay_);
   const glm::dvec3 tableMap = tableMapping(tableDomain(), texToData_[0], texToData_[1], tableSize_);
 
-  ShaderInputs in;
-  in.exactFiltering = settings.exactFiltering;
-  in.unitExact = unitExact_;
-  in.bricked = layout_.bricked;
-  in.atlases = layout_.atlases;
-  in.shading = settings.shading.enabled;
-  in.mip = settings.mode == RenderMode::MaximumIntensity;
-  in.backToFront = settings.compositing == Compositing::BackToFront;
-  in.earlyTermination = settings.earlyTermination;
-  in.ertBelowOne = settings.ertThreshold < 1.0;
-  in.ceiling = ceiling_;
-  in.jitter = settings.jitter;
-  in.associated = settings.associated;
-  in.orthographic = frame.orthographic;
-  in.countSamples = countSamples;
-  in.longRays = maxSamplesPerRay(settings.step) > kPlainLoopSamples;
-  in.skipping = settings.emptySpaceSkipping;
-  in.preIntegrated = preIntegrated(settings);
-  in.floatVolume = floatVolume_;
-  const std::uint32_t key = shaderKey(in);
+  const std::uint32_t key = shaderKey(shaderInputs(settings, frame.orthographic, countSamples));
   const GLuint p = program(key);
   glUseProgram(p);
   auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };

@@ -12,6 +12,7 @@
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/render/render_settings.h"
+#include "renderer/render/shader_variant.h"
 #include "renderer/render/volume_texture.h"
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/volume.h"
@@ -103,6 +104,9 @@ class RayCaster {
   void createOccupancyBuffer();
   void updateOccupancy(const BakedTable& table);
   void uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake, int size);
+  /// What decides the shader variant of a render with `settings` on the current volume.
+  ShaderInputs shaderInputs(const RenderSettings& settings, bool orthographic,
+                            bool countSamples) const;
   /// The program specialised for the switches in `key` (see raycast.frag), built on first use.
   GLuint program(std::uint32_t key);
 

@@ -134,8 +134,32 @@ Field<T> box(FieldInfo i, A a) {
 
 using R = RenderSettings;
 
-std::vector<Field<R>> makeRenderFields() {
+std::vector<Field<R>> makeShadingFields() {
   return {
+      toggle<R>(
+          plain("render.shading.enabled", "--shading", "Gradient shading",
+                "Blinn-Phong gradient shading on|off (on the TF colour, before "
+                "association); default: the preset's, else off",
+                "Blinn-Phong with the central-difference gradient as normal, light at the "
+                "eye"),
+          [](auto& s) -> auto& { return s.shading.enabled; }),
+      number<R>(
+          ranged(ranges::kAmbient, "Ambient", "Ambient term (default: the preset's)"),
+          [](auto& s) -> auto& { return s.shading.ambient; }),
+      number<R>(
+          ranged(ranges::kDiffuse, "Diffuse", "Diffuse (Lambert) term"),
+          [](auto& s) -> auto& { return s.shading.diffuse; }),
+      number<R>(
+          ranged(ranges::kSpecular, "Specular", "Specular (Blinn-Phong) term"),
+          [](auto& s) -> auto& { return s.shading.specular; }),
+      number<R>(
+          ranged(ranges::kShininess, "Shininess", "Specular exponent"),
+          [](auto& s) -> auto& { return s.shading.shininess; }),
+  };
+}
+
+std::vector<Field<R>> makeRenderFields() {
+  std::vector<Field<R>> fields = {
       choice<R>(
           plain("render.mode", "--mode", "Mode", "composite (emission-absorption) or mip"),
           kRenderModeNames, [](auto& s) -> auto& { return s.mode; }),
@@ -210,35 +234,20 @@ std::vector<Field<R>> makeRenderFields() {
       numbers<R, 3>(
           ranged(ranges::kBackground, "Background", "Background R,G,B"),
           [](auto& s) -> auto& { return s.background; }),
-      toggle<R>(
-          plain("render.shading.enabled", "--shading", "Gradient shading",
-                "Blinn-Phong gradient shading on|off (on the TF colour, before "
-                "association); default: the preset's, else off",
-                "Blinn-Phong with the central-difference gradient as normal, light at the "
-                "eye"),
-          [](auto& s) -> auto& { return s.shading.enabled; }),
-      number<R>(
-          ranged(ranges::kAmbient, "Ambient", "Ambient term (default: the preset's)"),
-          [](auto& s) -> auto& { return s.shading.ambient; }),
-      number<R>(
-          ranged(ranges::kDiffuse, "Diffuse", "Diffuse (Lambert) term"),
-          [](auto& s) -> auto& { return s.shading.diffuse; }),
-      number<R>(
-          ranged(ranges::kSpecular, "Specular", "Specular (Blinn-Phong) term"),
-          [](auto& s) -> auto& { return s.shading.specular; }),
-      number<R>(
-          ranged(ranges::kShininess, "Shininess", "Specular exponent"),
-          [](auto& s) -> auto& { return s.shading.shininess; }),
-      box<R>(
-          ranged(ranges::kCrop, "Crop box",
-                 "Keep the box between the planes X0,X1,Y0,Y1,Z0,Z1 (voxels from the low "
-                 "corner; 0..nx is the whole box along x)"),
-          [](auto& s) -> auto& { return s.crop; }),
-      integer<R>(
-          ranged(ranges::kTableSize, "TF table size",
-                 "Entries of the baked TF table (more: finer steep TFs)"),
-          [](auto& s) -> auto& { return s.tableSize; }),
   };
+  for (auto& f : makeShadingFields()) {
+    fields.push_back(std::move(f));
+  }
+  fields.push_back(box<R>(
+      ranged(ranges::kCrop, "Crop box",
+             "Keep the box between the planes X0,X1,Y0,Y1,Z0,Z1 (voxels from the low "
+             "corner; 0..nx is the whole box along x)"),
+      [](auto& s) -> auto& { return s.crop; }));
+  fields.push_back(integer<R>(
+      ranged(ranges::kTableSize, "TF table size",
+             "Entries of the baked TF table (more: finer steep TFs)"),
+      [](auto& s) -> auto& { return s.tableSize; }));
+  return fields;
 }
 
 std::vector<Field<Camera>> makeCameraFields() {

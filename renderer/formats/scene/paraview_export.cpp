@@ -154,6 +154,26 @@ ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scrip
   return s;
 }
 
+/// The reader of the volume: ParaView's ImageReader for raw voxels, else its own reader.
+void writeReader(std::ostream& o, const Volume& vol, const ParaViewSource& src) {
+  if (src.copy) {
+    o << "# A raw copy of the voxels TF Studio loaded (" << src.reason << ").\n";
+  }
+  if (src.kind == ParaViewSource::Kind::Raw) {
+    o << "reader = ImageReader(FileNames=[VOLUME])\n"
+      << "reader.DataScalarType = " << pyStr(pvScalarType(vol.type)) << "\n"
+      << "reader.DataByteOrder = " << pyStr(src.bigEndian ? "BigEndian" : "LittleEndian") << "\n"
+      << "reader.FileDimensionality = 3\n"
+      << "reader.NumberOfScalarComponents = 1\n"
+      << "reader.DataExtent = [0, DIMS[0] - 1, 0, DIMS[1] - 1, 0, DIMS[2] - 1]\n"
+      << "reader.DataSpacing = " << vec(vol.spacing, "the spacing") << "\n"
+      << "reader.ScalarArrayName = 'values'\n"
+      << "reader.FileLowerLeft = 1  # rows in file order (the default flips y)\n";
+  } else {
+    o << "reader = OpenDataFile(VOLUME)\n";
+  }
+}
+
 std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   const Volume& vol = *v.volume;
   const CameraFrame frame =
@@ -178,22 +198,7 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
     << "SOURCE = " << pyStr(vol.source) << "  # the volume TF Studio loaded\n"
     << "DIMS = [" << vol.dims[0] << ", " << vol.dims[1] << ", " << vol.dims[2] << "]\n"
     << "VOLUME = " << pyStr(src.path) << "\n\n";
-  if (src.copy) {
-    o << "# A raw copy of the voxels TF Studio loaded (" << src.reason << ").\n";
-  }
-  if (src.kind == ParaViewSource::Kind::Raw) {
-    o << "reader = ImageReader(FileNames=[VOLUME])\n"
-      << "reader.DataScalarType = " << pyStr(pvScalarType(vol.type)) << "\n"
-      << "reader.DataByteOrder = " << pyStr(src.bigEndian ? "BigEndian" : "LittleEndian") << "\n"
-      << "reader.FileDimensionality = 3\n"
-      << "reader.NumberOfScalarComponents = 1\n"
-      << "reader.DataExtent = [0, DIMS[0] - 1, 0, DIMS[1] - 1, 0, DIMS[2] - 1]\n"
-      << "reader.DataSpacing = " << vec(vol.spacing, "the spacing") << "\n"
-      << "reader.ScalarArrayName = 'values'\n"
-      << "reader.FileLowerLeft = 1  # rows in file order (the default flips y)\n";
-  } else {
-    o << "reader = OpenDataFile(VOLUME)\n";
-  }
+  writeReader(o, vol, src);
   const json tfPoints = paraViewPoints(v);
   o << "reader.UpdatePipeline()\n"
     << "info = reader.GetDataInformation()\n"

@@ -35,6 +35,31 @@ double vtkSegment(double v1, double v2, double s, double midpoint, double sharpn
 }
 
 // ---- ParaView ----
+
+/// A categorical map's RGBPoints: colour i at value i (or the Annotations' values), as steps.
+std::vector<double> indexedColorPoints(const json& m, const std::string& at) {
+  std::vector<double> rgb;
+  auto it = m.find("IndexedColors");
+  if (it == m.end() || !it->is_array() || it->empty() || it->size() % 3 != 0) {
+    throw InputError(at + ": neither RGBPoints nor IndexedColors: nothing to import");
+  }
+  std::vector<double> values;
+  if (auto an = m.find("Annotations"); an != m.end() && an->is_array()) {
+    for (std::size_t i = 0; i + 1 < an->size(); i += 2) {
+      const auto& v = (*an)[i];
+      values.push_back(v.is_number() ? v.get<double>() : std::atof(v.get<std::string>().c_str()));
+    }
+  }
+  const std::size_t n = it->size() / 3;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = i < values.size() ? values[i] : static_cast<double>(i);
+    const glm::dvec3 c((*it)[3 * i].get<double>(), (*it)[3 * i + 1].get<double>(),
+                       (*it)[3 * i + 2].get<double>());
+    rgb.insert(rgb.end(), {x - 0.49, c.r, c.g, c.b, x + 0.49, c.r, c.g, c.b});
+  }
+  return rgb;
+}
+
 }  // namespace
 
 TransferFunction fromParaView(const json& m, const std::string& where,
@@ -73,25 +98,7 @@ TransferFunction fromParaView(const json& m, const std::string& where,
     }
   }
   if (rgb.empty()) {
-    auto it = m.find("IndexedColors");
-    if (it == m.end() || !it->is_array() || it->empty() || it->size() % 3 != 0) {
-      throw InputError(at + ": neither RGBPoints nor IndexedColors: nothing to import");
-    }
-    // A categorical map: colour i at value i (or the Annotations' values), as steps.
-    std::vector<double> values;
-    if (auto an = m.find("Annotations"); an != m.end() && an->is_array()) {
-      for (std::size_t i = 0; i + 1 < an->size(); i += 2) {
-        const auto& v = (*an)[i];
-        values.push_back(v.is_number() ? v.get<double>() : std::atof(v.get<std::string>().c_str()));
-      }
-    }
-    const std::size_t n = it->size() / 3;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x = i < values.size() ? values[i] : static_cast<double>(i);
-      const glm::dvec3 c((*it)[3 * i].get<double>(), (*it)[3 * i + 1].get<double>(),
-                         (*it)[3 * i + 2].get<double>());
-      rgb.insert(rgb.end(), {x - 0.49, c.r, c.g, c.b, x + 0.49, c.r, c.g, c.b});
-    }
+    rgb = indexedColorPoints(m, at);
     tf.space = TfSpace::Data;
     warnings.push_back(tf.name +
                        ": indexed (categorical) colours imported as steps at their values");

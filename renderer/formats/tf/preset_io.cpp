@@ -170,6 +170,29 @@ void readShading(const Ctx& ctx, const json& doc, TransferFunction& tf) {
   tf.shading = s;
 }
 
+/// The preset's Gaussian bumps (optional): centre, width > 0, height in [0, 1].
+void readGaussians(const Ctx& ctx, const json& doc, TransferFunction& tf) {
+  auto it = doc.find("gaussians");
+  if (it == doc.end()) {
+    return;
+  }
+  const json& g = ctx.array(*it, "gaussians");
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const std::string at = "gaussians[" + std::to_string(i) + "]";
+    if (!g[i].is_object()) {
+      ctx.fail(at, "expected an object {\"center\", \"width\", \"height\"}, got " + typeName(g[i]));
+    }
+    GaussianBump b;
+    b.center = ctx.number(ctx.member(g[i], "center", at), at + ".center");
+    b.width = ctx.number(ctx.member(g[i], "width", at), at + ".width");
+    if (!(b.width > 0.0)) {
+      ctx.fail(at + ".width", "expected a positive number, got " + g[i]["width"].dump());
+    }
+    b.height = ctx.unit(ctx.member(g[i], "height", at), at + ".height");
+    tf.gaussians.push_back(b);
+  }
+}
+
 TransferFunction presetFromJson(const json& doc, const std::string& file) {
   return presetFromJson(doc, file, "");
 }
@@ -244,24 +267,7 @@ TransferFunction presetFromJson(const json& doc, const std::string& file,
     op.alpha = ctx.unit(ctx.member(p, "alpha", at), at + ".alpha");
     tf.opacity.push_back(op);
   }
-  if (auto it = doc.find("gaussians"); it != doc.end()) {
-    const json& g = ctx.array(*it, "gaussians");
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      const std::string at = "gaussians[" + std::to_string(i) + "]";
-      if (!g[i].is_object()) {
-        ctx.fail(at,
-                 "expected an object {\"center\", \"width\", \"height\"}, got " + typeName(g[i]));
-      }
-      GaussianBump b;
-      b.center = ctx.number(ctx.member(g[i], "center", at), at + ".center");
-      b.width = ctx.number(ctx.member(g[i], "width", at), at + ".width");
-      if (!(b.width > 0.0)) {
-        ctx.fail(at + ".width", "expected a positive number, got " + g[i]["width"].dump());
-      }
-      b.height = ctx.unit(ctx.member(g[i], "height", at), at + ".height");
-      tf.gaussians.push_back(b);
-    }
-  }
+  readGaussians(ctx, doc, tf);
   checkOrder(ctx, tf.color, "color");
   checkOrder(ctx, tf.opacity, "opacity");
   readShading(ctx, doc, tf);

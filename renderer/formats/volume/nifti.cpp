@@ -103,6 +103,32 @@ void checkNiftiVoxOffset(const std::string& path) {
   }
 }
 
+/// The volume's voxel type for NIfTI's datatype; `convert`: the voxels are converted to it
+/// (int8 to int16; int32, uint32 and float64 to float32).
+VoxelType niftiVoxelType(const nifti_image& h, const std::string& path, bool& convert) {
+  switch (h.datatype) {
+    case DT_UINT8:
+      return VoxelType::UInt8;
+    case DT_INT16:
+      return VoxelType::Int16;
+    case DT_UINT16:
+      return VoxelType::UInt16;
+    case DT_FLOAT32:
+      return VoxelType::Float32;
+    case DT_INT8:
+      convert = true;
+      return VoxelType::Int16;
+    case DT_INT32:
+    case DT_UINT32:
+    case DT_FLOAT64:
+      convert = true;
+      return VoxelType::Float32;
+    default:
+      throw InputError(path + ": datatype: " + std::string(nifti_datatype_string(h.datatype)) +
+                       " is not supported (scalar integer or float volumes only)");
+  }
+}
+
 }  // namespace
 
 Volume loadNifti(const std::string& path, LoadControl* control) {
@@ -126,35 +152,8 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
     }
   }
   const std::array<long long, 3> dims{h.nx, h.ny, std::max<long long>(h.nz, 1)};
-  VoxelType type{};
   bool convert = false;
-  switch (h.datatype) {
-    case DT_UINT8:
-      type = VoxelType::UInt8;
-      break;
-    case DT_INT16:
-      type = VoxelType::Int16;
-      break;
-    case DT_UINT16:
-      type = VoxelType::UInt16;
-      break;
-    case DT_FLOAT32:
-      type = VoxelType::Float32;
-      break;
-    case DT_INT8:
-      type = VoxelType::Int16;
-      convert = true;
-      break;
-    case DT_INT32:
-    case DT_UINT32:
-    case DT_FLOAT64:
-      type = VoxelType::Float32;
-      convert = true;
-      break;
-    default:
-      throw InputError(path + ": datatype: " + std::string(nifti_datatype_string(h.datatype)) +
-                       " is not supported (scalar integer or float volumes only)");
-  }
+  const VoxelType type = niftiVoxelType(h, path, convert);
   const std::size_t srcBytes = checkedVolumeBytes(dims, static_cast<std::size_t>(h.nbyper), path);
   if (!fs::path(path).string().ends_with(".gz")) {
     std::error_code ec;
