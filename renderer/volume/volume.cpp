@@ -4,12 +4,18 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
 namespace tfs {
+
+std::uint64_t VolumeId::next() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 std::size_t voxelSize(VoxelType type) {
   switch (type) {

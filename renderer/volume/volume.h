@@ -22,6 +22,29 @@ const char* voxelTypeName(VoxelType type);
 /// Parses the names above; returns false on anything else.
 bool parseVoxelType(const std::string& name, VoxelType& out);
 
+/// An id no other volume object holds: every construction, copy and assignment takes a new one.
+/// What caches of uploaded volumes key on (an address can be reused by the next volume).
+class VolumeId {
+ public:
+  VolumeId() : value_(next()) {}
+  VolumeId(const VolumeId& /*other*/) : value_(next()) {}
+  VolumeId(VolumeId&& /*other*/) noexcept : value_(next()) {}
+  VolumeId& operator=(const VolumeId& /*other*/) {
+    value_ = next();
+    return *this;
+  }
+  VolumeId& operator=(VolumeId&& /*other*/) noexcept {
+    value_ = next();
+    return *this;
+  }
+  ~VolumeId() = default;
+  std::uint64_t value() const { return value_; }
+
+ private:
+  static std::uint64_t next();
+  std::uint64_t value_;
+};
+
 /// A scalar volume, x fastest, then y, then z, little-endian in memory as the host (x86) is.
 /// Data values (what transfer functions see) are stored * slope + intercept; for most files slope =
 /// 1, intercept = 0, and for a CT they turn stored integers into Hounsfield units.
@@ -37,6 +60,9 @@ struct Volume {
   std::string modality;  ///< what the file says it is ("CT", "MR", ...); empty when it does not
   /// What the loader skipped or assumed, one line each ("FILE: skipped, ..."); shown to the user.
   std::vector<std::string> warnings;
+  /// This object's id; changed() gives it a new one after its voxels are edited in place.
+  VolumeId id;
+  void changed() { id = VolumeId{}; }
 
   std::size_t voxelCount() const {
     return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *

@@ -12,13 +12,12 @@ namespace tfs::test {
 
 std::unique_ptr<HeadlessContext> GlTest::context_;
 std::unique_ptr<RayCaster> GlTest::caster_;
-const Volume* GlTest::uploaded_ = nullptr;
-std::string GlTest::uploadedSource_;
+std::uint64_t GlTest::uploaded_ = 0;
 
 void GlTest::SetUpTestSuite() {
   context_ = std::make_unique<HeadlessContext>();
   caster_ = std::make_unique<RayCaster>();
-  uploaded_ = nullptr;
+  uploaded_ = 0;
 }
 
 void GlTest::TearDownTestSuite() {
@@ -30,10 +29,9 @@ void GlTest::TearDown() { EXPECT_EQ(gl::pendingErrors(), ""); }
 
 Image GlTest::render(const Volume& volume, const TransferFunction& tf,
                      const RenderSettings& settings, const Camera& camera, int width, int height) {
-  if (uploaded_ != &volume || uploadedSource_ != volume.source) {
+  if (uploaded_ != volume.id.value()) {
     caster_->setVolume(volume);
-    uploaded_ = &volume;
-    uploadedSource_ = volume.source;
+    uploaded_ = volume.id.value();
   }
   gl::OffscreenTarget target(width, height);
   Image img;

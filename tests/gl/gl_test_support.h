@@ -42,8 +42,8 @@ class GlTest : public ::testing::Test {
 
   static std::unique_ptr<HeadlessContext> context_;
   static std::unique_ptr<RayCaster> caster_;
-  static const Volume* uploaded_;
-  static std::string uploadedSource_;
+  /// The id (Volume::id) of the volume the caster holds; 0: none, or not as render() uploads it.
+  static std::uint64_t uploaded_;
 };
 
 /// The band TF of the VTK peer's tf_default.json, in data units 0..255 of the ML volume, read

@@ -25,10 +25,9 @@ class Bricks : public GlTest {
                              const RenderSettings& s, const Camera& cam, int w, int h) {
     caster_->setVolume(v, {}, maxBrick);
     EXPECT_TRUE(caster_->bricks().bricked);
-    uploaded_ = &v;
-    uploadedSource_ = v.source;
+    uploaded_ = v.id.value();
     Image img = render(v, tf, s, cam, w, h);
-    uploaded_ = nullptr;
+    uploaded_ = 0;
     return img;
   }
 };
@@ -203,10 +202,9 @@ TEST_F(Bricks, AVolumeWiderThanTheTextureLimitRendersAsTheCpuReference) {
   const int h = 24;
   caster_->setVolume(wide);
   ASSERT_TRUE(caster_->bricks().bricked) << "a volume wider than the texture limit is bricked";
-  uploaded_ = &wide;
-  uploadedSource_ = wide.source;
+  uploaded_ = wide.id.value();
   const Image gpu = render(wide, tf, s, cam, w, h);
-  uploaded_ = nullptr;
+  uploaded_ = 0;
   double worst = 0.0;
   double maxAlpha = 0.0;
   for (int j = 0; j < h; ++j) {

@@ -18,7 +18,7 @@ class Views : public GlTest {
   void SetUp() override {
     volume_ = makeSynthetic("synthetic:marschner-lobb:24");
     caster_->setVolume(volume_);
-    uploaded_ = nullptr;  // the fixture's render() uploads its own again
+    uploaded_ = 0;  // the fixture's render() uploads its own again
     tf_ = marschnerLobbBand();
   }
   Volume volume_;
