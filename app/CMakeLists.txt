@@ -9,10 +9,13 @@ add_dependencies(tfstudio tfs-reader)  # the isolated reader it runs (renderer/)
 target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings)
 if(TFS_BUILD_GUI)
   # What the GUI remembers and where (a library so that tests reach it).
-  add_library(tfs_gui_state STATIC autosave.cpp persist.cpp user_folders.cpp)
+  add_library(tfs_gui_state STATIC autosave.cpp document.cpp persist.cpp soak_driver.cpp user_folders.cpp)
   target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_core PRIVATE tfs_warnings)
-  target_sources(tfstudio PRIVATE background_load.cpp gui.cpp gui_app.cpp gui_inspector.cpp gui_panels.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)
+  # The window, its frame loop and controllers (GLFW, ImGui, GL), wiring the document and ui/.
+  add_library(tfs_gui STATIC background_load.cpp gui.cpp gui_app.cpp gui_inspector.cpp
+    gui_panels.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)
+  target_link_libraries(tfs_gui PUBLIC tfs_gui_state tfs_app_options tfs_renderer tfs_ui
+    PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS} PRIVATE tfs_warnings)
   target_compile_definitions(tfstudio PRIVATE TFS_HAVE_GUI=1)
-  target_link_libraries(tfstudio PRIVATE tfs_gui_state tfs_ui PkgConfig::GLFW PkgConfig::IMGUI
-    ${CMAKE_DL_LIBS})
+  target_link_libraries(tfstudio PRIVATE tfs_gui)
 endif()

@@ -37,6 +37,8 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
       p_(std::move(persisted)),
       glRenderer_(std::move(glRenderer)),
       uploadWindow_(uploadWindow) {
+  doc_.settings = p_.settings;
+  doc_.camera = p_.camera;
   presets_ = builtInPresets();
   rescanUserPresets(true);
   if (!options_.frameLog.empty()) {
@@ -81,8 +83,8 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
       try {
         Scene restore;
         restore.tf = presetFromJson(p_.tf, "settings.json", "tf");
-        restore.settings = p_.settings;
-        restore.camera = p_.camera;
+        restore.settings = doc_.settings;
+        restore.camera = doc_.camera;
         pendingScene_ = std::move(restore);
         pendingSceneSpec_ = volume;
       } catch (const InputError& e) {
@@ -147,22 +149,22 @@ void App::rescanUserPresets(bool force) {
 
 void App::chooseDefaultTf() {
   // What the file says it is picks the first TF (shown, and one undo step away from the last).
-  if (!volume_) {
-    tf_ = TransferFunction::defaultRamp(0.0, 1.0);
-    tfIsDefault_ = true;
+  if (!doc_.volume) {
+    doc_.tf = TransferFunction::defaultRamp(0.0, 1.0);
+    doc_.tfIsDefault = true;
     return;
   }
-  DefaultChoice choice = defaultTransferFunction(*volume_, histogram_, presets_);
-  tf_ = std::move(choice.tf);
-  tf_.markChanged();
-  if (tf_.shading) {
-    p_.settings.shading = *tf_.shading;
+  DefaultChoice choice = defaultTransferFunction(*doc_.volume, doc_.histogram, presets_);
+  doc_.tf = std::move(choice.tf);
+  doc_.tf.markChanged();
+  if (doc_.tf.shading) {
+    doc_.settings.shading = *doc_.tf.shading;
   }
-  tfIsDefault_ = true;
+  doc_.tfIsDefault = true;
   if (editor_.history.size() > 0) {
-    editor_.history.commit(tf_);
+    editor_.history.commit(doc_.tf);
   }
-  defaultReason_ = choice.reason;
+  doc_.defaultReason = choice.reason;
 }
 
 void App::pollLoad() {
@@ -211,24 +213,24 @@ void App::pollLoad() {
   const bool fromScene = pendingScene_ && pendingSceneSpec_ == spec;
   // Patient data opens in the anterior view (DESIGN.md §2) when it is new to this session (a
   // scene brings its own camera).
-  if (!fromScene && v->oriented && (!volume_ || volume_->source != v->source)) {
-    p_.camera.azimuth = 0.0;
-    p_.camera.elevation = 0.0;
-    p_.camera.pan = {0.0, 0.0};
+  if (!fromScene && v->oriented && (!doc_.volume || doc_.volume->source != v->source)) {
+    doc_.camera.azimuth = 0.0;
+    doc_.camera.elevation = 0.0;
+    doc_.camera.pan = {0.0, 0.0};
   }
-  if (!fromScene && (!volume_ || volume_->source != v->source)) {
-    p_.settings.crop.reset();  // crop planes belong to the volume they were set on
+  if (!fromScene && (!doc_.volume || doc_.volume->source != v->source)) {
+    doc_.settings.crop.reset();  // crop planes belong to the volume they were set on
   }
-  volume_ = v;
-  volumeSpec_ = spec;
-  volumeRaw_ = loaded->raw;
-  histogram_ = std::move(loaded->histogram);
+  doc_.volume = v;
+  doc_.volumeSpec = spec;
+  doc_.volumeRaw = loaded->raw;
+  doc_.histogram = std::move(loaded->histogram);
   // The previous volume was freed on this thread, its data allocated on the loader's: give the
   // freed pages back, so that a session of many loads does not keep the largest ever loaded.
   malloc_trim(0);
   if (fromScene) {
     applyScene(*pendingScene_);
-  } else if (tfIsDefault_) {
+  } else if (doc_.tfIsDefault) {
     chooseDefaultTf();
   }
   pendingScene_.reset();
@@ -244,12 +246,12 @@ void App::pollLoad() {
     rememberRecent(p_.recentVolumes, spec);
   }
   message_ = "loaded " + spec + " in " + std::to_string(loaded->seconds).substr(0, 5) + " s";
-  if (tfIsDefault_ && !defaultReason_.empty()) {
-    message_ += "; transfer function: " + defaultReason_;
+  if (doc_.tfIsDefault && !doc_.defaultReason.empty()) {
+    message_ += "; transfer function: " + doc_.defaultReason;
   }
-  if (!volume_->warnings.empty()) {
-    message_ += "; " + std::to_string(volume_->warnings.size()) +
-                " warning(s), see the Volume panel: " + volume_->warnings.front();
+  if (!doc_.volume->warnings.empty()) {
+    message_ += "; " + std::to_string(doc_.volume->warnings.size()) +
+                " warning(s), see the Volume panel: " + doc_.volume->warnings.front();
   }
   if (!configNote_.empty()) {
     message_ += "; " + configNote_;  // a configuration file that was moved aside
@@ -264,8 +266,8 @@ void App::loadPresetFile(const std::string& path) {
     // picks one (loading the first would be a guess).
     std::error_code ec;
     if (fs::is_regular_file(path, ec)) {
-      TfImport imp =
-          importTransferFunctions(path, volume_ ? volume_->dims : std::array<int, 3>{0, 0, 0});
+      TfImport imp = importTransferFunctions(
+          path, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
       importNotes_ = imp.warnings;
       if (imp.tfs.size() > 1) {
         std::vector<PresetEntry> entries;
@@ -292,19 +294,19 @@ void App::loadPresetFile(const std::string& path) {
       }
     }
     std::vector<std::string> warnings;
-    tf_ = loadAnyTransferFunction(path, &warnings,
-                                  volume_ ? volume_->dims : std::array<int, 3>{0, 0, 0});
+    doc_.tf = loadAnyTransferFunction(
+        path, &warnings, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
     for (const auto& w : warnings) {
       std::cerr << "note: " << path << ": " << w << "\n";
     }
     importNotes_ = warnings;
-    tf_.markChanged();
-    if (tf_.shading) {
-      p_.settings.shading = *tf_.shading;  // a preset made with shading brings it along
+    doc_.tf.markChanged();
+    if (doc_.tf.shading) {
+      doc_.settings.shading = *doc_.tf.shading;  // a preset made with shading brings it along
     }
-    tfIsDefault_ = false;
+    doc_.tfIsDefault = false;
     presetPath_ = path;
-    editor_.history.commit(tf_);
+    editor_.history.commit(doc_.tf);
     editor_.viewSet = false;
     message_ = "loaded preset " + path;
     messageUntil_ = glfwGetTime() + 3.0;
@@ -357,10 +359,10 @@ void App::buildUi() {
     drawInspectorPanel(view_.x + view_.w);
     drawPinOverlay();
   }
-  if (volume_) {
+  if (doc_.volume) {
     ui::drawOrientationMarker(ImGui::GetForegroundDrawList(),
                               ImVec2(view_.x + view_.w - 48.0f, view_.y + view_.h - 48.0f), 28.0f,
-                              p_.camera, volume_->oriented);
+                              doc_.camera, doc_.volume->oriented);
   }
   if (p_.compare.enabled) {
     drawCompareOverlay();
@@ -517,7 +519,9 @@ int App::run() {
     autosave_->remove();  // a clean exit: nothing to restore
   }
   if (options_.screenshot.empty() || options_.remember) {
-    p_.tf = presetToJson(tf_);
+    p_.tf = presetToJson(doc_.tf);
+    p_.settings = doc_.settings;
+    p_.camera = doc_.camera;
     glfwGetWindowPos(window_, &p_.windowX, &p_.windowY);
     glfwGetWindowSize(window_, &p_.windowWidth, &p_.windowHeight);
     std::string err;

@@ -19,8 +19,10 @@
 
 #include "app/autosave.h"
 #include "app/background_load.h"
+#include "app/document.h"
 #include "app/gui.h"
 #include "app/persist.h"
+#include "app/soak_driver.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_library.h"
 #include "renderer/render/compare_view.h"
@@ -107,7 +109,6 @@ class App {
 
   // gui_soak.cpp (scripts/soak)
   void soakStep();
-  void soakEditTf();
 
   // gui_view.cpp
   void handleViewInput();
@@ -136,16 +137,14 @@ class App {
 
   GLFWwindow* window_;
   GuiOptions options_;
+  /// The session store's record (window, panels, recent files, folders); its settings and camera
+  /// are the document's, copied in when it is saved.
   Persisted p_;
+  Document doc_;
   std::string glRenderer_;
 
   RayCaster caster_;
   CompareView views_;
-  std::shared_ptr<Volume> volume_;
-  Histogram histogram_;
-  TransferFunction tf_;
-  bool tfIsDefault_ = true;
-  std::string defaultReason_;  ///< why the default TF was chosen (shown when a volume loads)
   ui::TfEditorState editor_;
   std::vector<PresetEntry> presets_;
   std::vector<PresetEntry> userPresets_;
@@ -160,8 +159,6 @@ class App {
   ui::PresetBrowserState browser_;
   bool selectPresetsTab_ = false;
   int exportFormat_ = 0;               ///< the Export dialog's format, kept while the app runs
-  std::string volumeSpec_;             ///< what the volume on show was loaded from
-  std::optional<RawSpec> volumeRaw_;   ///< its raw layout, when it is a raw file
   std::optional<Scene> pendingScene_;  ///< applies when the load of pendingSceneSpec_ lands
   /// Autosave (autosave.h): on in normal runs, off in screenshot runs without --remember.
   std::optional<Autosaver> autosave_;
@@ -170,17 +167,12 @@ class App {
   std::optional<CrashedSession> crashed_;  ///< offered for restore at the start
   double soakSeconds_ = 0.0;               ///< --soak: random edits for this long, then exit
   double soakStart_ = -1.0;
-  double soakLastLoad_ = 0.0;
   double soakLastReport_ = -1e9;
-  std::mt19937 soakRng_{12345};
-  std::vector<std::string> soakVolumes_;
-  long soakActions_ = 0;
-  long soakLoads_ = 0;
+  std::optional<SoakDriver> soak_;  ///< made when the soak starts
   long soakGlErrors_ = 0;
   bool showRestore_ = false;
   std::filesystem::path restoringFrom_;  ///< deleted once its volume has landed
   std::string pendingSceneSpec_;
-  nlohmann::json sceneDocument_;  ///< the last scene opened (its unknown keys are kept)
 
   GLFWwindow* uploadWindow_;
   std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context

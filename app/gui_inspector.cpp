@@ -52,7 +52,7 @@ bool App::pinnedPixel(int& i, int& j) const {
 }
 
 void App::updateProbe() {
-  if (!pin_.active || !volume_) {
+  if (!pin_.active || !doc_.volume) {
     return;
   }
   if (pin_.pending) {
@@ -63,9 +63,9 @@ void App::updateProbe() {
     pin_.pending = false;
   }
   ProbeInputs in;
-  in.volume = volume_.get();
-  in.tfVersion = tf_.version();
-  in.settings = p_.settings;
+  in.volume = doc_.volume.get();
+  in.tfVersion = doc_.tf.version();
+  in.settings = doc_.settings;
   int i = 0;
   int j = 0;
   const bool inside = pinnedPixel(i, j);
@@ -73,7 +73,7 @@ void App::updateProbe() {
     const ViewPixels v = viewPixels();
     pin_.heldW = v.w;
     pin_.heldH = v.h;
-    pin_.heldCamera = p_.camera;
+    pin_.heldCamera = doc_.camera;
     pin_.heldI = i;
     pin_.heldJ = j;
   }
@@ -98,7 +98,7 @@ void App::updateProbe() {
     req.j = in.j;
     req.integralStep = interacting ? 0.0 : 0.01;
     probeFine_ = !interacting;
-    probe_ = probeRay(*volume_, tf_, p_.settings, in.camera, req, caster_.blocks());
+    probe_ = probeRay(*doc_.volume, doc_.tf, doc_.settings, in.camera, req, caster_.blocks());
     probeMs_ = msSince(t0);
     probeInputs_ = in;
     probeGpu_.reset();
@@ -114,8 +114,8 @@ void App::readProbeGpuPixel() {
   // It must be of this very ray: the same camera and image size as the probe's.
   const ProgressiveStatus& st = views_.left().status();
   const ProbeInputs& in = probeInputs_;
-  if (!st.complete || !(in.camera == p_.camera) || st.width != in.w || st.height != in.h ||
-      in.tfVersion != tf_.version() || !(in.settings == p_.settings)) {
+  if (!st.complete || !(in.camera == doc_.camera) || st.width != in.w || st.height != in.h ||
+      in.tfVersion != doc_.tf.version() || !(in.settings == doc_.settings)) {
     return;
   }
   if (const auto px = views_.left().readFullPixel(in.i, in.j)) {
@@ -160,16 +160,16 @@ void App::drawInspectorPanel(float x) {
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ui::RayInspectorInput in;
   in.probe = probe_ ? &*probe_ : nullptr;
-  in.tf = &tf_;
-  in.rangeLo = volume_ ? volume_->range[0] : 0.0;
-  in.rangeHi = volume_ ? volume_->range[1] : 1.0;
+  in.tf = &doc_.tf;
+  in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
+  in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
   in.pixelX = probeInputs_.i;
   in.pixelY = probeInputs_.h - 1 - probeInputs_.j;
-  in.backToFront = p_.settings.compositing == Compositing::BackToFront;
-  in.mip = p_.settings.mode == RenderMode::MaximumIntensity;
-  in.preIntegrated = preIntegrated(p_.settings);
+  in.backToFront = doc_.settings.compositing == Compositing::BackToFront;
+  in.mip = doc_.settings.mode == RenderMode::MaximumIntensity;
+  in.preIntegrated = preIntegrated(doc_.settings);
   in.gpuPixel = probeGpu_;
-  in.gpuNote = inspector_.holdRay && !(probeInputs_.camera == p_.camera)
+  in.gpuNote = inspector_.holdRay && !(probeInputs_.camera == doc_.camera)
                    ? "the camera has moved (the ray is held)"
                    : "rendering...";
   in.probeMs = probeMs_;
@@ -179,9 +179,9 @@ void App::drawInspectorPanel(float x) {
   editor_.probeMarker = inspector_.hoverValue;
   editor_.highlight = inspector_.selection;
   if (act.addBump) {
-    tf_ = withBump(tf_, *act.addBump, in.rangeLo, in.rangeHi);
-    tfIsDefault_ = false;
-    editor_.history.commit(tf_);
+    doc_.tf = withBump(doc_.tf, *act.addBump, in.rangeLo, in.rangeHi);
+    doc_.tfIsDefault = false;
+    editor_.history.commit(doc_.tf);
     message_ = "added a bump at " + std::to_string(act.addBump->centre);
     messageUntil_ = glfwGetTime() + 3.0;
   }
@@ -200,15 +200,15 @@ void App::drawInspectorPanel(float x) {
 }
 
 void App::drawPinOverlay() {
-  if (!pin_.active || !volume_) {
+  if (!pin_.active || !doc_.volume) {
     return;
   }
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   const ImVec2 c(view_.x + 0.5f * view_.w + pin_.dx, view_.y + 0.5f * view_.h + pin_.dy);
-  if (probe_ && inspector_.holdRay && !(probeInputs_.camera == p_.camera)) {
+  if (probe_ && inspector_.holdRay && !(probeInputs_.camera == doc_.camera)) {
     // The held ray from the current camera: project its entry and exit into the view.
-    const CameraFrame f = resolveCamera(p_.camera, volume_->extent(), std::max(1, probeInputs_.w),
-                                        std::max(1, probeInputs_.h));
+    const CameraFrame f = resolveCamera(doc_.camera, doc_.volume->extent(),
+                                        std::max(1, probeInputs_.w), std::max(1, probeInputs_.h));
     auto project = [&](const glm::dvec3& p, ImVec2& out) {
       const glm::dvec3 d = p - f.eye;
       const double z = f.orthographic ? 1.0 : glm::dot(d, f.forward);

@@ -49,7 +49,8 @@ void App::openVolumeDialog() {
 void App::openExportDialog() {
   dialogPurpose_ = DialogPurpose::ExportTf;
   dialog_.open("Export transfer function", ui::FileDialog::Mode::Save,
-               dialogFolder("export", fs::current_path()), {".json", ".1dt"}, tf_.name + ".json");
+               dialogFolder("export", fs::current_path()), {".json", ".1dt"},
+               doc_.tf.name + ".json");
   dialog_.setFormats({{"ParaView / VTK colour map (.json)", ".json"},
                       {"ImageVis3D 1D TF (.1dt)", ".1dt"},
                       {"TF Studio preset (.json)", ".json"}},
@@ -61,7 +62,7 @@ void App::openSavePresetDialog() {
   std::error_code ec;
   fs::create_directories(userPresetDir(), ec);
   dialog_.open("Save preset", ui::FileDialog::Mode::Save, userPresetDir(), {".json"},
-               tf_.name + ".json");
+               doc_.tf.name + ".json");
 }
 
 void App::drawMenu() {
@@ -105,7 +106,7 @@ void App::drawMenu() {
   }
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Reset camera", "R")) {
-      p_.camera = Camera{};
+      doc_.camera = Camera{};
     }
     if (ImGui::MenuItem("Fit TF range")) {
       editor_.viewSet = false;
@@ -141,19 +142,19 @@ void App::drawLeftPanel() {
                            ImGuiCond_Always);
   ImGui::Begin("Settings", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
-  if (volume_) {
+  if (doc_.volume) {
     // Short lines that fit the panel; the whole text in the tooltips.
-    const std::string name = fs::path(volume_->source).filename().string();
-    ImGui::TextUnformatted(name.empty() ? volume_->source.c_str() : name.c_str());
-    ui::tooltip(volume_->source.c_str());
-    ImGui::TextDisabled("%d x %d x %d %s", volume_->dims[0], volume_->dims[1], volume_->dims[2],
-                        voxelTypeName(volume_->type));
-    ImGui::TextDisabled("spacing %.4g x %.4g x %.4g", volume_->spacing.x, volume_->spacing.y,
-                        volume_->spacing.z);
-    ImGui::TextDisabled("values %.6g .. %.6g", volume_->range[0], volume_->range[1]);
+    const std::string name = fs::path(doc_.volume->source).filename().string();
+    ImGui::TextUnformatted(name.empty() ? doc_.volume->source.c_str() : name.c_str());
+    ui::tooltip(doc_.volume->source.c_str());
+    ImGui::TextDisabled("%d x %d x %d %s", doc_.volume->dims[0], doc_.volume->dims[1],
+                        doc_.volume->dims[2], voxelTypeName(doc_.volume->type));
+    ImGui::TextDisabled("spacing %.4g x %.4g x %.4g", doc_.volume->spacing.x,
+                        doc_.volume->spacing.y, doc_.volume->spacing.z);
+    ImGui::TextDisabled("values %.6g .. %.6g", doc_.volume->range[0], doc_.volume->range[1]);
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("orientation: %s", volume_->orientation.c_str());
-    for (const std::string& w : volume_->warnings) {
+    ImGui::TextDisabled("orientation: %s", doc_.volume->orientation.c_str());
+    for (const std::string& w : doc_.volume->warnings) {
       ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "warning: %s", w.c_str());
     }
     ImGui::PopTextWrapPos();
@@ -189,15 +190,15 @@ void App::drawLeftPanel() {
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Render", nullptr, renderFlag)) {
-      ui::drawRenderSettings(p_.settings, tf_);
-      if (volume_) {
+      ui::drawRenderSettings(doc_.settings, doc_.tf);
+      if (doc_.volume) {
         ImGui::Separator();
-        ui::drawCrop(p_.settings, volume_->dims);
+        ui::drawCrop(doc_.settings, doc_.volume->dims);
       }
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Camera", nullptr, cameraFlag)) {
-      ui::drawCamera(p_.camera);
+      ui::drawCamera(doc_.camera);
       ImGui::EndTabItem();
     }
     if (ImGui::BeginTabItem("Compare", nullptr, compareFlag)) {
@@ -247,15 +248,15 @@ void App::drawPresetList() {
     return;
   }
   const PresetEntry& e = *items[static_cast<std::size_t>(clicked)].entry;
-  const double lo = volume_ ? volume_->range[0] : 0.0;
-  const double hi = volume_ ? volume_->range[1] : 1.0;
-  applyPreset(e, tf_, lo, hi);
+  const double lo = doc_.volume ? doc_.volume->range[0] : 0.0;
+  const double hi = doc_.volume ? doc_.volume->range[1] : 1.0;
+  applyPreset(e, doc_.tf, lo, hi);
   if (!e.colormapOnly && e.tf.shading) {
-    p_.settings.shading = *e.tf.shading;  // a preset made with shading brings it along
+    doc_.settings.shading = *e.tf.shading;  // a preset made with shading brings it along
   }
-  tfIsDefault_ = false;
+  doc_.tfIsDefault = false;
   presetPath_ = e.path;
-  editor_.history.commit(tf_);
+  editor_.history.commit(doc_.tf);
   editor_.viewSet = false;  // a new preset: the editor shows it whole
 }
 
@@ -268,23 +269,23 @@ void App::drawEditorPanel() {
   ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - x, p_.editorHeight), ImGuiCond_Always);
   ImGui::Begin("Transfer function", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
   char name[256];
-  std::snprintf(name, sizeof name, "%s", tf_.name.c_str());
+  std::snprintf(name, sizeof name, "%s", doc_.tf.name.c_str());
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
   if (ImGui::InputText("Name", name, sizeof name)) {
-    tf_.name = name;
+    doc_.tf.name = name;
   }
   ui::tooltip("Preset name, saved with it");
   ImGui::SameLine();
-  int space = tf_.space == TfSpace::Data ? 0 : 1;
+  int space = doc_.tf.space == TfSpace::Data ? 0 : 1;
   ImGui::TextDisabled(space == 0 ? "x in data units" : "x normalised over the value range");
   ui::TfEditorInput in;
-  in.histogram = volume_ ? &histogram_ : nullptr;
-  in.rangeLo = volume_ ? volume_->range[0] : 0.0;
-  in.rangeHi = volume_ ? volume_->range[1] : 1.0;
+  in.histogram = doc_.volume ? &doc_.histogram : nullptr;
+  in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
+  in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
   in.canvasHeight = std::max(
       60.0f, ImGui::GetContentRegionAvail().y - 4.0f * ImGui::GetFrameHeightWithSpacing() - 30.0f);
-  if (ui::drawTfEditor(tf_, editor_, in)) {
-    tfIsDefault_ = false;
+  if (ui::drawTfEditor(doc_.tf, editor_, in)) {
+    doc_.tfIsDefault = false;
   }
   const float h = ImGui::GetWindowSize().y;
   if (std::abs(h - p_.editorHeight) > 0.5f) {
@@ -307,11 +308,11 @@ void App::drawStatusBar() {
   char quality[160];
   if (st.complete) {
     std::snprintf(quality, sizeof quality, "full %dx%d, step %.3g, rendered in %.0f ms", st.width,
-                  st.height, p_.settings.step, st.fullMs);
+                  st.height, doc_.settings.step, st.fullMs);
   } else if (st.rowsDone > 0) {
     std::snprintf(quality, sizeof quality, "refining %d%% of %dx%d, step %.3g",
                   100 * st.rowsDone / std::max(st.height, 1), st.width, st.height,
-                  p_.settings.step);
+                  doc_.settings.step);
   } else {
     std::snprintf(quality, sizeof quality, "preview %dx%d, step %.3g",
                   st.width / std::max(st.previewDivisor, 1),
@@ -458,7 +459,7 @@ void App::onDialogChosen(const std::string& chosen) {
     case DialogPurpose::SavePreset:
       try {
         const std::string path = withExtension(chosen, ".json");
-        savePreset(tf_, path);
+        savePreset(doc_.tf, path);
         presetPath_ = path;
         rescanUserPresets(true);
         message_ = "saved " + path;
@@ -471,7 +472,7 @@ void App::onDialogChosen(const std::string& chosen) {
       try {
         exportFormat_ = dialog_.formatIndex();
         if (exportFormat_ == 2) {
-          savePreset(tf_, chosen);
+          savePreset(doc_.tf, chosen);
         } else {
           // The format chosen, whatever the name's extension says.
           std::string path = chosen;
@@ -479,8 +480,8 @@ void App::onDialogChosen(const std::string& chosen) {
           if (fs::path(path).extension() != ext) {
             path += ext;
           }
-          exportTransferFunction(tf_, path, volume_ ? volume_->range[0] : 0.0,
-                                 volume_ ? volume_->range[1] : 1.0);
+          exportTransferFunction(doc_.tf, path, doc_.volume ? doc_.volume->range[0] : 0.0,
+                                 doc_.volume ? doc_.volume->range[1] : 1.0);
         }
         message_ = "exported " + chosen;
         messageUntil_ = glfwGetTime() + 3.0;

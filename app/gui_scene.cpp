@@ -40,37 +40,24 @@ void App::openScene(const std::string& path, const std::string& volumeOverride) 
 }
 
 void App::applyScene(const Scene& scene) {
-  if (scene.tf) {
-    tf_ = *scene.tf;
-    tf_.markChanged();
-    tfIsDefault_ = false;
-    editor_.history.commit(tf_);
-  } else if (tfIsDefault_) {
+  // A default TF first: the scene's settings (its shading) then hold over the default's.
+  if (!scene.tf && doc_.tfIsDefault) {
     chooseDefaultTf();
   }
-  p_.settings = scene.settings;
-  p_.camera = scene.camera;
+  if (doc_.apply(scene)) {
+    editor_.history.commit(doc_.tf);
+  }
   editor_.viewSet = false;
-  sceneDocument_ = scene.document;
   forceInvalidate_ = true;
 }
 
 Scene App::currentScene(const std::string& sceneFile) const {
-  Scene s;
-  s.document = sceneDocument_;
-  s.volume.path = sceneRelativeVolume(volumeSpec_, sceneFile);
-  s.volume.raw = volumeRaw_;
-  s.tf = tf_;
-  s.settings = p_.settings;
-  s.camera = p_.camera;
   // The view's size in pixels, so that the CLI renders the image the view shows.
-  s.width = std::max(1, lastViewW_);
-  s.height = std::max(1, lastViewH_);
-  return s;
+  return doc_.toScene(sceneFile, lastViewW_, lastViewH_);
 }
 
 void App::saveSceneTo(const std::string& path) {
-  if (!volume_) {
+  if (!doc_.volume) {
     throw InputError(path + ": no volume is open, so there is no view to save");
   }
   saveScene(currentScene(path), path);
@@ -81,7 +68,7 @@ void App::saveSceneTo(const std::string& path) {
 void App::autosave() {
   // A snapshot every quarter second at most; written once it has settled for a second.
   const double now = glfwGetTime();
-  if (!autosave_ || !volume_ || loading_.active() || now - lastSnapshot_ < 0.25) {
+  if (!autosave_ || !doc_.volume || loading_.active() || now - lastSnapshot_ < 0.25) {
     return;
   }
   lastSnapshot_ = now;
@@ -147,8 +134,8 @@ void App::openSaveSceneDialog() {
   dialogPurpose_ = DialogPurpose::SaveScene;
   const fs::path start = sceneFolder();
   std::string name = "view";
-  if (volume_ && volumeSpec_.rfind("synthetic:", 0) != 0) {
-    name = fs::path(volumeSpec_).stem().string();
+  if (doc_.volume && doc_.volumeSpec.rfind("synthetic:", 0) != 0) {
+    name = fs::path(doc_.volumeSpec).stem().string();
   }
   dialog_.open("Save scene", ui::FileDialog::Mode::Save, start, {".json"}, name + ".scene.json");
 }
@@ -161,10 +148,10 @@ void App::drawSceneMenuItems() {
       !recent.empty()) {
     openScene(recent);
   }
-  if (ImGui::MenuItem("Save scene as...", nullptr, false, volume_ != nullptr)) {
+  if (ImGui::MenuItem("Save scene as...", nullptr, false, doc_.volume != nullptr)) {
     openSaveSceneDialog();
   }
-  if (ImGui::MenuItem("Export for ParaView...", nullptr, false, volume_ != nullptr)) {
+  if (ImGui::MenuItem("Export for ParaView...", nullptr, false, doc_.volume != nullptr)) {
     dialogPurpose_ = DialogPurpose::ExportParaView;
     dialog_.open("Export for ParaView (a pvpython script)", ui::FileDialog::Mode::Save,
                  dialogFolder("paraview", fs::current_path()), {".py"}, "view.py");
@@ -172,15 +159,15 @@ void App::drawSceneMenuItems() {
 }
 
 void App::exportParaViewTo(const std::string& path) {
-  if (!volume_) {
+  if (!doc_.volume) {
     throw InputError(path + ": no volume is open, so there is no view to export");
   }
   ParaViewView view;
-  view.volume = volume_.get();
-  view.raw = volumeRaw_;
-  view.tf = tf_;
-  view.settings = p_.settings;
-  view.camera = p_.camera;
+  view.volume = doc_.volume.get();
+  view.raw = doc_.volumeRaw;
+  view.tf = doc_.tf;
+  view.settings = doc_.settings;
+  view.camera = doc_.camera;
   view.width = std::max(1, lastViewW_);
   view.height = std::max(1, lastViewH_);
   exportParaView(view, path);

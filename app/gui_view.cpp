@@ -31,7 +31,7 @@ constexpr double kSettleSeconds = 0.1;
 void App::handleViewInput() {
   ImGuiIO& io = ImGui::GetIO();
   const bool inView = view_.contains(io.MousePos.x, io.MousePos.y);
-  Camera& cam = p_.camera;
+  Camera& cam = doc_.camera;
   if (!io.WantCaptureMouse && inView && io.KeyCtrl &&
       ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Ctrl+click: pin this pixel for the ray inspector.
@@ -42,7 +42,7 @@ void App::handleViewInput() {
     // Slicer; one undo step when the button is let go.
     editor_.viewAdjusting = true;
     if (!editor_.adjustBase) {
-      editor_.adjustBase = tf_;
+      editor_.adjustBase = doc_.tf;
     }
   } else if (!io.WantCaptureMouse && inView) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
@@ -62,7 +62,7 @@ void App::handleViewInput() {
       editor_.levelShift += io.MouseDelta.x / std::max(view_.w, 1.0f);
       editor_.windowWidth =
           std::clamp(editor_.windowWidth * std::exp(-io.MouseDelta.y * 0.005f), 0.01f, 100.0f);
-      ui::applyAdjustment(editor_, tf_);
+      ui::applyAdjustment(editor_, doc_.tf);
     }
   }
   if (cameraDragging_) {
@@ -145,11 +145,11 @@ void App::renderView() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fbw, fbh);
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(static_cast<float>(p_.settings.background.r),
-               static_cast<float>(p_.settings.background.g),
-               static_cast<float>(p_.settings.background.b), 1.0f);
+  glClearColor(static_cast<float>(doc_.settings.background.r),
+               static_cast<float>(doc_.settings.background.g),
+               static_cast<float>(doc_.settings.background.b), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  if (!volume_) {
+  if (!doc_.volume) {
     return;
   }
   if (throwAtFrame_ >= 0 && frameCount_ == throwAtFrame_) {
@@ -157,8 +157,8 @@ void App::renderView() {
   }
 
   const CompareChoice compare = p_.compare.choice();
-  const bool changed = forceInvalidate_ || tf_.version() != lastTfVersion_ ||
-                       !(p_.settings == lastSettings_) || !(p_.camera == lastCamera_) ||
+  const bool changed = forceInvalidate_ || doc_.tf.version() != lastTfVersion_ ||
+                       !(doc_.settings == lastSettings_) || !(doc_.camera == lastCamera_) ||
                        vw != lastViewW_ || vh != lastViewH_ ||
                        compare.enabled != lastCompare_.enabled ||
                        compare.what != lastCompare_.what || compare.heatmap != lastCompare_.heatmap;
@@ -167,9 +167,9 @@ void App::renderView() {
     fullFrames_ = 0;
   }
   forceInvalidate_ = false;
-  lastTfVersion_ = tf_.version();
-  lastSettings_ = p_.settings;
-  lastCamera_ = p_.camera;
+  lastTfVersion_ = doc_.tf.version();
+  lastSettings_ = doc_.settings;
+  lastCamera_ = doc_.camera;
   lastViewW_ = vw;
   lastViewH_ = vh;
   lastCompare_ = compare;
@@ -189,7 +189,7 @@ void App::renderView() {
     views_.setPreviewBudget(std::clamp(kFrameTargetMs - uiOverheadMs_, kMinPreviewMs,
                                        kPreviewShareOfBudget * kFrameBudgetMs));
     const auto t0 = std::chrono::steady_clock::now();
-    views_.update(caster_, tf_, p_.settings, p_.camera, compare, vw, vh, changed && gesture,
+    views_.update(caster_, doc_.tf, doc_.settings, doc_.camera, compare, vw, vh, changed && gesture,
                   kFrameBudgetMs);
     viewWorkMs_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
