@@ -14,7 +14,7 @@ struct GuiOptions {
   int height = 0;
   std::string compare;    ///< start with the compare view on: compositing, association, ...
   bool heatmap = false;   ///< ... showing the difference heat map
-  std::string frameLog;   ///< each frame's times and state (scripts/frame-log-stats)
+  std::string frameLog;   ///< each frame's times and state (scripts/measure/frame-log-stats)
   std::string scene;      ///< open this scene file (its volume unless `volume` is given)
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
   std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare

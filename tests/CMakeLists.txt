@@ -67,9 +67,6 @@ target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_
   TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 
-# Reads a pixel of an image for the CLI test (which checks values, not only exit codes).
-add_executable(tfs_image_probe tools_image_probe.cpp)
-target_link_libraries(tfs_image_probe PRIVATE tfs_warnings PkgConfig::OIIO)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
   ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
@@ -98,11 +95,6 @@ if(TFS_BUILD_GUI)
   gtest_discover_tests(tfs_gui_tests PROPERTIES LABELS gui-gl DISCOVERY_TIMEOUT 60)
 endif()
 
-# A small converter for scripts/convert-slicer-presets (not a test).
-add_executable(tfs_convert_tf tools_convert_tf.cpp)
-target_link_libraries(tfs_convert_tf PRIVATE tfs_renderer tfs_warnings)
-add_executable(tfs_peer_export tools_peer_export.cpp)
-target_link_libraries(tfs_peer_export PRIVATE tfs_renderer tfs_warnings)
 
 # Fuzz targets (tests/fuzz): the replay build runs every kept finding and seed once, as a test;
 # with TFS_FUZZ (clang) the same source is the libFuzzer binary scripts/fuzz runs.

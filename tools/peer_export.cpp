@@ -4,7 +4,7 @@
 // prints the peer's arguments for the same view: the eye and up directions in voxel axes (the peer
 // knows no patient orientation), the step and opacity unit in world units. "mirror" is printed
 // when the scene's display frame is a reflection of the voxel frame, so the peer's image must be
-// flipped left to right to compare. Used by scripts/compare-vtk-peer.
+// flipped left to right to compare. Used by scripts/measure/compare-vtk-peer.
 // Usage: tfs_peer_export SCENE OUTDIR
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,10 @@
+# Small programs the scripts and the CLI tests run (not shipped, not tests themselves).
+# Reads a pixel of an image, for the CLI tests (which check values, not only exit codes).
+add_executable(tfs_image_probe image_probe.cpp)
+target_link_libraries(tfs_image_probe PRIVATE tfs_warnings PkgConfig::OIIO)
+# Converts a TF file of another tool to a preset, for scripts/convert-slicer-presets.
+add_executable(tfs_convert_tf convert_tf.cpp)
+target_link_libraries(tfs_convert_tf PRIVATE tfs_renderer tfs_warnings)
+# Writes a scene's volume and TF as the VTK peer reads them, for scripts/measure/*-vtk*.
+add_executable(tfs_peer_export peer_export.cpp)
+target_link_libraries(tfs_peer_export PRIVATE tfs_renderer tfs_warnings)
