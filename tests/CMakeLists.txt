@@ -74,6 +74,12 @@ add_test(NAME cli_robustness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_r
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/cli-robustness ${PROJECT_SOURCE_DIR}
   $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli_robustness PROPERTIES LABELS "cli;gl")
+# The lean GPU benchmark's whole path (prepare, run, the JSON) at 96x54 on this machine's GL, so
+# that the script a lent machine runs cannot rot.
+add_test(NAME gpu_bench_local COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/measure/gpu-bench local
+  ${CMAKE_BINARY_DIR})
+set_tests_properties(gpu_bench_local PROPERTIES LABELS "cli;gl"
+  ENVIRONMENT "TFS_GPU_BENCH_DIR=${TFS_TEST_OUTPUT_DIR}/gpu-bench;OUT=${TFS_TEST_OUTPUT_DIR}/gpu-bench-out")
 # The ParaView hand-off: the exported script rendered by pvbatch on 1 and 2 MPI ranks.
 add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_export_paraview.sh
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/paraview ${PROJECT_SOURCE_DIR}
