@@ -62,9 +62,25 @@ target_link_libraries(tfs_renderer
   PUBLIC tfs_core PkgConfig::EPOXY
   PRIVATE tfs_warnings PkgConfig::EGL)
 file(GLOB TFS_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
+# The ray caster's shader, assembled from its chunks in this order (a message "N:L" from the GLSL
+# compiler names line L of chunk N, counting the header as 0).
+set(RAYCAST_CHUNKS header interface filtering bricks sampling classification shading compositing
+  skipping march)
+list(TRANSFORM RAYCAST_CHUNKS PREPEND ${PROJECT_SOURCE_DIR}/resources/shaders/raycast/)
+list(TRANSFORM RAYCAST_CHUNKS APPEND .glsl)
+set(RAYCAST_FRAG ${CMAKE_CURRENT_BINARY_DIR}/shaders/raycast.frag)
+string(REPLACE ";" "|" raycast_chunk_list "${RAYCAST_CHUNKS}")
+add_custom_command(
+  OUTPUT ${RAYCAST_FRAG}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/shaders
+  COMMAND ${CMAKE_COMMAND} -DOUT=${RAYCAST_FRAG} "-DFILES=${raycast_chunk_list}"
+    -P ${PROJECT_SOURCE_DIR}/cmake/assemble_shader.cmake
+  DEPENDS ${RAYCAST_CHUNKS} ${PROJECT_SOURCE_DIR}/cmake/assemble_shader.cmake
+  COMMENT "Assembling raycast.frag from its chunks"
+  VERBATIM)
 tfs_embed_resources(TARGET tfs_core NAMESPACE tfs FILES
   ${PROJECT_SOURCE_DIR}/resources/shaders/fullscreen.vert
-  ${PROJECT_SOURCE_DIR}/resources/shaders/raycast.frag
+  ${RAYCAST_FRAG}
   ${TFS_PRESET_FILES})
 
 # The isolated reader (formats/volume/isolated.h): GDCM and OpenVDB run in this helper, exec'd

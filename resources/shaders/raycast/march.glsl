@@ -1,0 +1,171 @@
+// raycast.frag, march: The ray: its set-up, the march in each mode, the counters, the pixel.
+
+// One front-to-back step at segment k (< n - 1): skip an empty block, or composite the segment
+// and check early termination.
+void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, int n, float t0,
+             float offset, vec3 tcO, vec3 tcD, vec3 rd, inout vec3 C, inout float A) {
+  if (k >= n - 1 || done) {
+    return;
+  }
+#if SKIPPING
+  int next = skipFrom(k, n, t0, offset, tcO, tcD);
+  if (next > k) {
+    skipped += next - k;
+    k = next;
+    return;
+  }
+#endif
+  composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
+  ++taken;
+  ++k;
+#if EARLY_TERMINATION
+  done = A >= uErtThreshold;
+#endif
+}
+#define FTB_STEP ftbStep(k, done, taken, skipped, n, t0, offset, tcO, tcD, rd, C, A);
+// Sample k + u of a maximum intensity projection, and segment k - u of a back-to-front ray.
+#define MIP_STEP(u)                                                   \
+  if (k + u < n) {                                                    \
+    float len = (k + u == n - 1) ? lastFraction : 1.0;                \
+    float v = volumeAt(tcO + tcD * (t0 + (float(k + u) + offset * len) * uDt)); \
+    best = finite(v) ? max(best, v) : best;                           \
+    ++taken;                                                          \
+  }
+#define BTF_STEP(u)                                          \
+  if (k - u >= 0) {                                          \
+    composite(k - u, 1.0, t0, offset, tcO, tcD, rd, C, A);   \
+    ++taken;                                                 \
+  }
+
+void main() {
+  vec2 pixel = gl_FragCoord.xy - uViewport.xy;
+  vec2 ndc = pixel / uViewport.zw * 2.0 - 1.0;
+  vec2 s = vec2(ndc.x * uAspect, ndc.y) * uHalfHeight;
+  vec3 ro;
+  vec3 rd;
+#if ORTHO
+  ro = uEye + uRight * s.x + uUp * s.y;
+  rd = uForward;
+#else
+  ro = uEye;
+  rd = normalize(uForward + uRight * s.x + uUp * s.y);
+#endif
+
+  // Analytic slab clipping against the box, or the part the crop planes keep.
+  vec3 inv = 1.0 / rd;
+  vec3 ta = (uClipLo - ro) * inv;
+  vec3 tb = (uClipHi - ro) * inv;
+  vec3 tmin = min(ta, tb);
+  vec3 tmax = max(ta, tb);
+  float t0 = max(max(tmin.x, tmin.y), tmin.z);
+  float t1 = min(min(tmax.x, tmax.y), tmax.z);
+#if !ORTHO
+  t0 = max(t0, 0.0);
+#endif
+  if (!(t1 > t0)) {
+    fragColor = vec4(uBackground, 0.0);
+    return;
+  }
+
+  float segments = (t1 - t0) / uDt;
+  // Rounding must not turn an exact multiple into one more sliver of a segment.
+  int n = max(int(ceil(segments - 1e-4)), 1);
+  float lastFraction = clamp(segments - float(n - 1), 1e-6, 1.0);
+#if JITTER
+  float offset = hash(gl_FragCoord.xy);
+#else
+  float offset = 0.5;
+#endif
+  // Texture coordinate along the ray: tc(t) = tcO + tcD * t.
+  vec3 tcO = ro / uExtent + 0.5;
+  vec3 tcD = rd / uExtent;
+  vec3 C = vec3(0.0);
+  float A = 0.0;
+  int taken = 0;
+  int skipped = 0;
+  bool stopped = false;  // by early termination
+
+  // Some drivers stop a shader's loops after 65535 iterations in all (llvmpipe keeps one counter
+  // per invocation), which would cut long rays short. Each iteration of a sample loop therefore
+  // takes kUnroll samples: an inner loop of constant trip count without break or continue, which
+  // the compiler unrolls, so that 65535 x kUnroll samples fit (the minimum step is set from it).
+#if MIP
+  // Maximum intensity projection: the TF's colour and opacity at the largest value on the ray.
+  // -infinity: any finite value, even -3e38, is larger (a sentinel of -1e30 hid such volumes).
+  float best = -uintBitsToFloat(0x7f800000u);
+  for (int k = 0; k < n; k += kUnroll) {
+    // kUnroll samples written out: a loop here would count against the driver's limit.
+    MIP_STEP(0) MIP_STEP(1) MIP_STEP(2) MIP_STEP(3) MIP_STEP(4) MIP_STEP(5) MIP_STEP(6) MIP_STEP(7)
+  }
+  // The table is baked associated for MIP (RayCaster::updateTable): its RGB is Ĉ·Ã already.
+  vec4 e = !isinf(best) ? texture(uTable, best * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
+  C = e.rgb;
+  A = e.a;
+#elif BACK_TO_FRONT
+  // i = 0 at the back: the partial segment first, then the full ones toward the eye.
+  composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
+  ++taken;
+  for (int k = n - 2; k >= 0; k -= kUnroll) {
+    BTF_STEP(0) BTF_STEP(1) BTF_STEP(2) BTF_STEP(3) BTF_STEP(4) BTF_STEP(5) BTF_STEP(6) BTF_STEP(7)
+  }
+#else
+#if SKIPPING
+  gDirSign = mix(vec3(-1.0), vec3(1.0), greaterThanEqual(tcD, vec3(0.0)));
+  gInvD = 1.0 / mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
+  gBlockSize = 1.0 / uTexToBlock;
+  gInvDt = 1.0 / uDt;
+#endif
+#if LONG_RAYS
+  bool done = false;
+  int k = 0;
+  while (k < n - 1 && !done) {
+    // kUnroll steps written out: a loop here would count against the driver's limit.
+    FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP
+  }
+#else
+  bool done = false;
+  for (int k = 0; k < n - 1;) {
+#if SKIPPING
+    int next = skipFrom(k, n, t0, offset, tcO, tcD);
+    if (next > k) {
+      skipped += next - k;
+      k = next;
+      continue;
+    }
+#endif
+    composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
+    ++taken;
+    ++k;
+#if EARLY_TERMINATION
+    if (A >= uErtThreshold) {
+      done = true;
+      break;
+    }
+#endif
+  }
+#endif
+  if (!done) {
+    composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
+    ++taken;
+  }
+  stopped = done;
+#endif
+
+#if COUNT_SAMPLES
+  uint old = atomicAdd(samplesLo, uint(taken));
+  if (old + uint(taken) < old) {
+    atomicAdd(samplesHi, 1u);
+  }
+  atomicAdd(rays, 1u);
+  if (skipped > 0) {
+    uint oldSkipped = atomicAdd(skippedLo, uint(skipped));
+    if (oldSkipped + uint(skipped) < oldSkipped) {
+      atomicAdd(skippedHi, 1u);
+    }
+  }
+  if (stopped) {
+    atomicAdd(terminated, 1u);
+  }
+#endif
+  fragColor = vec4(C + (1.0 - A) * uBackground, A);
+}

@@ -1,0 +1,30 @@
+// raycast.frag, shading: Blinn-Phong gradient shading with a headlight (SHADING).
+
+vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
+#if ASSOCIATED
+  // A transparent sample's associated colour is 0 and its highlight is weighted by 0: the shaded
+  // colour is 0 without the six gradient fetches.
+  if (a <= 0.0) {
+    return vec3(0.0);
+  }
+#endif
+  vec3 g = vec3(volumeAt(tc + vec3(uVoxel.x, 0, 0)) - volumeAt(tc - vec3(uVoxel.x, 0, 0)),
+                volumeAt(tc + vec3(0, uVoxel.y, 0)) - volumeAt(tc - vec3(0, uVoxel.y, 0)),
+                volumeAt(tc + vec3(0, 0, uVoxel.z)) - volumeAt(tc - vec3(0, 0, uVoxel.z)));
+  g *= uGradScale;
+  float len = length(g);
+  if (!(len >= 1e-8) || isinf(len)) {  // also NaN: a neighbour that is not a number
+    return c * uPhong.x;
+  }
+  // Headlight: the light comes from the eye. The normal points against the gradient (toward lower
+  // values); two-sided, as for a boundary seen from either side.
+  vec3 n = -g / len;
+  vec3 l = -rd;
+  float ndl = abs(dot(n, l));
+  vec3 h = normalize(l - rd);
+  float ndh = abs(dot(n, h));
+  float spec = pow(ndh, uPhong.w) * uPhong.z;
+  // With associated colours the highlight is weighted by the sample opacity like the colour.
+  float w = ASSOCIATED != 0 ? a : 1.0;
+  return c * (uPhong.x + uPhong.y * ndl) + vec3(spec * w);
+}
