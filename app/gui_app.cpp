@@ -120,6 +120,26 @@ void App::prepareTexture(LoadedVolume& loaded) {
   loaded.texture = makeVolumeTexture(loaded.volume);
 }
 
+void App::warmVariants() {
+  if (uploadWindow_ == nullptr || warming_.exchange(true)) {
+    return;
+  }
+  if (warmer_.joinable()) {
+    warmer_.join();  // the last batch, finished (warming_ was false)
+  }
+  warmer_ = std::jthread([this, keys = caster_.commonVariants()] {
+    const std::lock_guard<std::mutex> lock(uploadMutex_);
+    glfwMakeContextCurrent(uploadWindow_);
+    try {
+      programs_->prepare(keys);
+    } catch (const std::exception&) {
+      // A variant that does not build is reported when a frame needs it.
+    }
+    glfwMakeContextCurrent(nullptr);
+    warming_ = false;
+  });
+}
+
 void App::showError(const std::string& message) {
   error_ = message;
   showError_ = true;
@@ -210,6 +230,7 @@ void App::pollLoad() {
   } else {
     caster_.setVolume(*v, std::move(loaded->blocks));
   }
+  warmVariants();
   const bool fromScene = pendingScene_ && pendingSceneSpec_ == spec;
   // Patient data opens in the anterior view (DESIGN.md §2) when it is new to this session (a
   // scene brings its own camera).

@@ -8,6 +8,7 @@
 // GLFW after epoxy: epoxy provides the GL declarations.
 #include <GLFW/glfw3.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -15,6 +16,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/autosave.h"
@@ -64,6 +66,9 @@ class App {
   void showError(const std::string& message);
   void pollLoad();
   void prepareTexture(LoadedVolume& loaded);
+  /// Starts building the current volume's common shader variants on another thread (when the
+  /// app has an upload context and no such build is running).
+  void warmVariants();
   void chooseDefaultTf();
   void loadPresetFile(const std::string& path);
 
@@ -143,7 +148,9 @@ class App {
   Document doc_;
   std::string glRenderer_;
 
-  RayCaster caster_;
+  /// The shader variants, shared by the caster and the thread that builds the common ones.
+  std::shared_ptr<ProgramCache> programs_ = std::make_shared<ProgramCache>();
+  RayCaster caster_{programs_};
   CompareView views_;
   ui::TfEditorState editor_;
   std::vector<PresetEntry> presets_;
@@ -258,6 +265,10 @@ class App {
   bool wantScreenshot_ = false;
   int exitCode_ = 0;
   std::unique_ptr<FILE, int (*)(FILE*)> frameLog_{nullptr, &std::fclose};
+  /// Builds the common shader variants of a volume that has landed, with the upload context, so
+  /// that a switch flipped later needs no compile in a frame. Last: joined before the rest goes.
+  std::atomic<bool> warming_{false};
+  std::jthread warmer_;
 };
 
 }  // namespace tfs::app

@@ -54,6 +54,7 @@ add_dependencies(tfs_core tfs_check_layers)
 add_library(tfs_renderer STATIC
   gl/gl.cpp
   gl/headless_context.cpp
+  render/program_cache.cpp
   render/ray_caster.cpp
   render/progressive_view.cpp
   render/compare_view.cpp

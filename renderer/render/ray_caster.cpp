@@ -17,6 +17,7 @@
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
+#include "renderer/render/program_cache.h"
 #include "renderer/render/shader_variant.h"
 #include "renderer/tf/preintegration.h"
 
@@ -32,22 +33,15 @@ double RayCaster::minimumStep() const {
   return diagonal / (kMaxSamplesPerRay - 2.0);
 }
 
-GLuint RayCaster::program(std::uint32_t key) {
-  auto it = programs_.find(key);
-  if (it != programs_.end()) {
-    return it->second.id();
-  }
-  const std::string_view source = resource("raycast.frag");
-  const auto eol = source.find('\n');  // after "#version 450 core"
-  std::string text(source.substr(0, eol + 1));
-  text += shaderDefines(key);
-  text += "#line 2\n";
-  text += source.substr(eol + 1);
-  gl::Program p = gl::buildProgram("raycast.frag (" + describeShaderKey(key) + ")",
-                                   resource("fullscreen.vert"), text);
-  const GLuint id = p.id();
-  programs_.emplace(key, std::move(p));
-  return id;
+GLuint RayCaster::program(std::uint32_t key) { return programs_->get(key); }
+
+std::vector<std::uint32_t> RayCaster::commonVariants() const {
+  ShaderInputs base;
+  base.unitExact = unitExact_;
+  base.bricked = layout_.bricked;
+  base.atlases = layout_.atlases;
+  base.floatVolume = floatVolume_;
+  return commonShaderKeys(base);
 }
 
 void RayCaster::createOccupancyBuffer() {
@@ -74,11 +68,14 @@ void RayCaster::updateOccupancy(const BakedTable& table) {
   glNamedBufferSubData(occupancy_.id(), 0, static_cast<GLsizeiptr>(occ->size()), occ->data());
 }
 
-RayCaster::RayCaster()
+RayCaster::RayCaster(std::shared_ptr<ProgramCache> programs)
     : unitExact_(textureUnitFiltersExactly()),
+      programs_(programs ? std::move(programs) : std::make_shared<ProgramCache>()),
       vao_(gl::createVertexArray()),
       tableTex_(gl::createTexture(GL_TEXTURE_1D)),
-      counter_(gl::createBuffer()) {
+      counter_(gl::createBuffer()),
+      frameBuffer_(gl::createBuffer()) {
+  glNamedBufferStorage(frameBuffer_.id(), sizeof(FrameUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT);
   glNamedBufferStorage(counter_.id(), 6 * sizeof(GLuint), nullptr,
                        GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
   // Build the default variant now, so a broken shader fails at setup, not in the first frame.
@@ -222,31 +219,57 @@ RenderStats RayCaster::readCounters() const {
   return stats;
 }
 
-void RayCaster::bindOccupancy(GLuint program) const {
+void RayCaster::bindOccupancy() const {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, occupancy_.id());
-  const glm::vec3 texToBlock =
-      glm::dvec3(dims_[0], dims_[1], dims_[2]) / static_cast<double>(BlockRanges::kBlock);
-  glUniform3f(glGetUniformLocation(program, "uTexToBlock"), texToBlock.x, texToBlock.y,
-              texToBlock.z);
-  glUniform3i(glGetUniformLocation(program, "uBlocks"), blocks_.blocks[0], blocks_.blocks[1],
-              blocks_.blocks[2]);
 }
 
-void RayCaster::bindBricks(GLuint program) const {
-  if (!layout_.bricked) {
-    return;
-  }
-  auto seti3 = [program](const char* name, const std::array<int, 3>& v) {
-    glUniform3i(glGetUniformLocation(program, name), v[0], v[1], v[2]);
-  };
-  seti3("uDims", dims_);
-  glUniform1i(glGetUniformLocation(program, "uBrick"), layout_.brick);
-  seti3("uGrid", layout_.grid);
-  seti3("uSlots", layout_.slots);
-  seti3("uSlotSize", layout_.slot);
+void RayCaster::bindBricks() const {
   for (std::size_t a = 0; a < atlases_.size(); ++a) {
     glBindTextureUnit(3 + static_cast<GLuint>(a), atlases_[a].id());
   }
+}
+
+FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const CameraFrame& frame,
+                                       const Viewport& viewport, const glm::dvec3& tableMap) const {
+  auto v3 = [](const glm::dvec3& v) {
+    return std::array<float, 3>{static_cast<float>(v.x), static_cast<float>(v.y),
+                                static_cast<float>(v.z)};
+  };
+  FrameUniforms u;
+  u.extent = v3(extent_);
+  // Crop planes in voxel units from the low corner become box coordinates.
+  glm::dvec3 clipLo;
+  glm::dvec3 clipHi;
+  clipBounds(extent_, dims_, settings.crop, clipLo, clipHi);
+  u.clipLo = v3(clipLo);
+  u.clipHi = v3(clipHi);
+  u.eye = v3(frame.eye);
+  u.right = v3(frame.right);
+  u.up = v3(frame.up);
+  u.forward = v3(frame.forward);
+  u.halfHeight = static_cast<float>(frame.halfHeight);
+  u.aspect = static_cast<float>(frame.aspect);
+  u.viewport = {static_cast<float>(viewport.x), static_cast<float>(viewport.y),
+                static_cast<float>(viewport.width), static_cast<float>(viewport.height)};
+  u.dt = static_cast<float>(settings.step * voxelLength_);
+  u.tableMap = v3(tableMap);
+  u.ertThreshold = static_cast<float>(settings.ertThreshold);
+  u.background = v3(settings.background);
+  u.phong = {static_cast<float>(settings.shading.ambient),
+             static_cast<float>(settings.shading.diffuse),
+             static_cast<float>(settings.shading.specular),
+             static_cast<float>(settings.shading.shininess)};
+  const glm::dvec3 dims(dims_[0], dims_[1], dims_[2]);
+  u.voxel = v3(1.0 / dims);
+  u.gradScale = v3(dims / extent_ * texToData_[0]);
+  u.texToBlock = v3(dims / static_cast<double>(BlockRanges::kBlock));
+  u.blocks = blocks_.blocks;
+  u.dims = dims_;
+  u.brick = layout_.brick;
+  u.grid = layout_.grid;
+  u.slots = layout_.slots;
+  u.slotSize = layout_.slot;
+  return u;
 }
 
 ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthographic,
@@ -296,37 +319,9 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   const std::uint32_t key = shaderKey(shaderInputs(settings, frame.orthographic, countSamples));
   const GLuint p = program(key);
   glUseProgram(p);
-  auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
-  glUniform3f(loc("uExtent"), static_cast<float>(extent_.x), static_cast<float>(extent_.y),
-              static_cast<float>(extent_.z));
-  auto set3 = [&](const char* name, const glm::dvec3& v) {
-    glUniform3f(loc(name), static_cast<float>(v.x), static_cast<float>(v.y),
-                static_cast<float>(v.z));
-  };
-  // Crop planes in voxel units from the low corner become box coordinates.
-  glm::dvec3 clipLo;
-  glm::dvec3 clipHi;
-  clipBounds(extent_, dims_, settings.crop, clipLo, clipHi);
-  set3("uClipLo", clipLo);
-  set3("uClipHi", clipHi);
-  set3("uEye", frame.eye);
-  set3("uRight", frame.right);
-  set3("uUp", frame.up);
-  set3("uForward", frame.forward);
-  glUniform1f(loc("uHalfHeight"), static_cast<float>(frame.halfHeight));
-  glUniform1f(loc("uAspect"), static_cast<float>(frame.aspect));
-  glUniform4f(loc("uViewport"), static_cast<float>(viewport.x), static_cast<float>(viewport.y),
-              static_cast<float>(viewport.width), static_cast<float>(viewport.height));
-  glUniform1f(loc("uDt"), static_cast<float>(settings.step * voxelLength_));
-  set3("uTableMap", tableMap);
-  glUniform1f(loc("uErtThreshold"), static_cast<float>(settings.ertThreshold));
-  set3("uBackground", settings.background);
-  glUniform4f(loc("uPhong"), static_cast<float>(settings.shading.ambient),
-              static_cast<float>(settings.shading.diffuse),
-              static_cast<float>(settings.shading.specular),
-              static_cast<float>(settings.shading.shininess));
-  set3("uVoxel", glm::dvec3(1.0 / dims_[0], 1.0 / dims_[1], 1.0 / dims_[2]));
-  set3("uGradScale", glm::dvec3(dims_[0], dims_[1], dims_[2]) / extent_ * texToData_[0]);
+  const FrameUniforms u = frameUniforms(settings, frame, viewport, tableMap);
+  glNamedBufferSubData(frameBuffer_.id(), 0, sizeof u, &u);
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, frameBuffer_.id());
 
   if (countSamples) {
     const GLuint zero[6] = {0, 0, 0, 0, 0, 0};
@@ -338,8 +333,8 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   if (keyUsesPreIntegration(key)) {
     glBindTextureUnit(11, preTables_[preActive_].texture.id());
   }
-  bindOccupancy(p);
-  bindBricks(p);
+  bindOccupancy();
+  bindBricks();
   glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   glDisable(GL_BLEND);

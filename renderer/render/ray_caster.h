@@ -5,12 +5,16 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "renderer/gl/gl.h"
 #include "renderer/render/bricks.h"
+#include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
+#include "renderer/render/frame_uniforms.h"
+#include "renderer/render/program_cache.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/render/shader_variant.h"
 #include "renderer/render/volume_texture.h"
@@ -53,7 +57,9 @@ class RayCaster {
   double minimumStep() const;
 
   /// Builds the shaders; needs a current GL 4.5 core context. Throws GlError.
-  RayCaster();
+  /// `programs`: the shader variants to share (with a loading thread that prepares them); null:
+  /// a cache of its own.
+  explicit RayCaster(std::shared_ptr<ProgramCache> programs = nullptr);
 
   /// Uploads the volume at its native precision (R8, R16, R16_SNORM, R32F), bricked where needed
   /// or asked (makeVolumeTexture). `blocks`: the volume's empty-space block ranges when the
@@ -88,19 +94,25 @@ class RayCaster {
   void setCeilingMode(bool on) { ceiling_ = on; }
 
   /// How many shader variants have been built (one per combination of switches in use).
-  std::size_t variantCount() const { return programs_.size(); }
+  std::size_t variantCount() const { return programs_->size(); }
+  /// The variants a GUI session is likely to meet on the current volume (the default settings and
+  /// each common switch flipped), for ProgramCache::prepare on another thread.
+  std::vector<std::uint32_t> commonVariants() const;
   /// Builds the variant `key` (shader_variant.h) now; throws GlError with the compiler's log and
   /// the variant's switches when it does not compile or link.
-  void buildVariant(std::uint32_t key) { program(key); }
+  GLuint buildVariant(std::uint32_t key) { return program(key); }
 
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
   /// The counters of the last render with countSamples (after a barrier).
   RenderStats readCounters() const;
-  /// A bricked volume's layout uniforms and atlases 1 on (units 3 on), for `program`.
-  void bindBricks(GLuint program) const;
-  /// The leaps (SSBO binding 1) and the block grid's uniforms.
-  void bindOccupancy(GLuint program) const;
+  /// A bricked volume's atlases 1 on (units 3 on).
+  void bindBricks() const;
+  /// The leaps (SSBO binding 1).
+  void bindOccupancy() const;
+  /// The shader's Frame block for this render.
+  FrameUniforms frameUniforms(const RenderSettings& settings, const CameraFrame& frame,
+                              const Viewport& viewport, const glm::dvec3& tableMap) const;
   void createOccupancyBuffer();
   void updateOccupancy(const BakedTable& table);
   void uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake, int size);
@@ -113,7 +125,7 @@ class RayCaster {
   bool unitExact_ = false;    ///< textureUnitFiltersExactly() for this context
   bool floatVolume_ = false;  ///< float voxels, which may be NaN or infinite (FLOAT_VOLUME)
   bool ceiling_ = false;
-  std::map<std::uint32_t, gl::Program> programs_;
+  std::shared_ptr<ProgramCache> programs_;
   gl::VertexArray vao_;
   gl::Texture volumeTex_;
   std::vector<gl::Texture> atlases_;  ///< bricked: atlases 1 on (atlas 0 is volumeTex_)
@@ -137,8 +149,9 @@ class RayCaster {
   std::size_t preActive_ = 0;
   std::uint64_t preUses_ = 0;
   gl::Buffer counter_;
-  gl::Buffer occupancy_;  ///< the leaps, a byte per block (a buffer: 4% faster than a texture)
-  LeapCache leapCache_;   ///< what occupancy_ holds
+  gl::Buffer frameBuffer_;  ///< the Frame uniform block (binding 0)
+  gl::Buffer occupancy_;    ///< the leaps, a byte per block (a buffer: 4% faster than a texture)
+  LeapCache leapCache_;     ///< what occupancy_ holds
 
   // Empty-space skipping: the value range per block, and the occupancy derived from them and the
   // current table.

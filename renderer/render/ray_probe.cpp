@@ -1,6 +1,6 @@
 // The ray probe: the GPU's discrete model along one pixel's ray, sample by sample (ray_probe.h).
-// Every step below mirrors the ray caster's shader (resources/shaders/raycast/); where the shader works in float, this
-// works in double, so the two agree to float rounding.
+// Every step below mirrors the ray caster's shader (resources/shaders/raycast/); where the shader
+// works in float, this works in double, so the two agree to float rounding.
 #include "renderer/render/ray_probe.h"
 
 #include <algorithm>

@@ -105,6 +105,25 @@ std::string describeShaderKey(std::uint32_t key) {
   return text.empty() ? "(no switches)" : text;
 }
 
+std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base) {
+  std::vector<std::uint32_t> keys{shaderKey(base)};
+  for (int i = 0; i < 7; ++i) {
+    ShaderInputs in = base;
+    in.shading = i == 0;
+    in.backToFront = i == 1;
+    in.mip = i == 2;
+    in.preIntegrated = i == 3;
+    in.jitter = i == 4;
+    in.associated = i != 5;
+    in.orthographic = i == 6;
+    const std::uint32_t key = shaderKey(in);
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      keys.push_back(key);
+    }
+  }
+  return keys;
+}
+
 std::vector<std::uint32_t> shaderKeysToCheck() {
   std::set<std::uint32_t> keys;
   // The shaping switches: every combination of the inputs, reduced by shaderKey's own rules.

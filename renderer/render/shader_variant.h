@@ -41,6 +41,11 @@ std::string shaderDefines(std::uint32_t key);
 /// The defines of `key` on one line ("SHADING BACK_TO_FRONT ATLASES=2"), for messages.
 std::string describeShaderKey(std::uint32_t key);
 
+/// The variants a session is likely to meet on a volume stored as `base` says (its storage and
+/// the context): the default settings and each common switch flipped alone (shading,
+/// back-to-front, MIP, pre-integration, jitter, non-associated colours, orthographic).
+std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
+
 /// The keys the variant test compiles: every reachable combination of the switches that shape
 /// classification and compositing (shading, order, termination, MIP, association, skipping,
 /// ceiling, pre-integration, bricks), each once with the independent switches (filtering,

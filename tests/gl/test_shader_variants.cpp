@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "renderer/render/frame_uniforms.h"
 #include "renderer/render/shader_variant.h"
 #include "tests/gl/gl_test_support.h"
 
@@ -21,6 +22,29 @@ TEST_F(ShaderVariants, EveryCheckedVariantCompilesAndLinks) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%zu variants compiled in %.1f s\n", keys.size(), seconds);
   EXPECT_GE(caster_->variantCount(), keys.size());
+}
+
+TEST_F(ShaderVariants, TheFrameBlockMatchesItsMirror) {
+  // The driver's offsets of the std140 block are the C++ mirror's, member by member.
+  ShaderInputs bricked;
+  bricked.bricked = true;
+  for (const ShaderInputs& in : {ShaderInputs{}, bricked}) {
+    const GLuint p = caster_->buildVariant(shaderKey(in));
+    const GLuint block = glGetProgramResourceIndex(p, GL_UNIFORM_BLOCK, "Frame");
+    ASSERT_NE(block, GL_INVALID_INDEX);
+    const GLenum sizeProp = GL_BUFFER_DATA_SIZE;
+    GLint size = 0;
+    glGetProgramResourceiv(p, GL_UNIFORM_BLOCK, block, 1, &sizeProp, 1, nullptr, &size);
+    EXPECT_EQ(size, static_cast<GLint>(sizeof(FrameUniforms)));
+    for (const FrameMember& m : kFrameMembers) {
+      const GLuint index = glGetProgramResourceIndex(p, GL_UNIFORM, m.name);
+      ASSERT_NE(index, GL_INVALID_INDEX) << m.name;
+      const GLenum offsetProp = GL_OFFSET;
+      GLint offset = -1;
+      glGetProgramResourceiv(p, GL_UNIFORM, index, 1, &offsetProp, 1, nullptr, &offset);
+      EXPECT_EQ(offset, static_cast<GLint>(m.offset)) << m.name;
+    }
+  }
 }
 
 TEST(ShaderKeys, SwitchesThatCannotMatterAreOff) {

@@ -23,25 +23,50 @@ layout(std430, binding = 0) buffer Counters {
   uint terminated;  // rays early termination stopped
 };
 
-uniform vec3 uExtent;
-uniform vec3 uClipLo;        // the part of the box rays enter and leave (crop planes), box frame
-uniform vec3 uClipHi;
-uniform vec3 uEye;
-uniform vec3 uRight;
-uniform vec3 uUp;
-uniform vec3 uForward;
-uniform float uHalfHeight;
-uniform float uAspect;
-uniform vec4 uViewport;      // x, y, width, height in framebuffer pixels
-
-uniform float uDt;           // step in world units
-uniform vec3 uTableMap;      // table coordinate = (texture value * z) * x + y; z a power of two
-uniform float uErtThreshold;
-uniform vec3 uBackground;
-
-uniform vec4 uPhong;         // ambient, diffuse, specular, shininess
-uniform vec3 uVoxel;         // one texel in texture coordinates (for gradients)
-uniform vec3 uGradScale;     // texture-value gradient to data units per world unit
+// Every uniform of a frame in one std140 block, written by one buffer update per render; the C++
+// mirror is FrameUniforms (renderer/render/frame_uniforms.h), whose offsets a test checks against
+// the driver's. Each vec3 shares its 16 bytes with the scalar after it.
+layout(std140, binding = 0) uniform Frame {
+  vec3 uExtent;
+  float uHalfHeight;
+  vec3 uClipLo;        // the part of the box rays enter and leave (crop planes), box frame
+  float uAspect;
+  vec3 uClipHi;
+  float uDt;           // step in world units
+  vec3 uEye;
+  float uErtThreshold;
+  vec3 uRight;
+  float uPad0;
+  vec3 uUp;
+  float uPad1;
+  vec3 uForward;
+  float uPad2;
+  vec4 uViewport;      // x, y, width, height in framebuffer pixels
+  vec3 uTableMap;      // table coordinate = (texture value * z) * x + y; z a power of two
+  float uPad3;
+  vec3 uBackground;
+  float uPad4;
+  vec4 uPhong;         // ambient, diffuse, specular, shininess
+  vec3 uVoxel;         // one texel in texture coordinates (for gradients)
+  float uPad5;
+  vec3 uGradScale;     // texture-value gradient to data units per world unit
+  float uPad6;
+  ivec3 uBlocks;       // empty-space skipping: blocks per axis
+  int uBrick;          // bricks (BRICKED): cells per brick edge
+  vec3 uTexToBlock;    // texture coordinates to block coordinates: block = floor(tc * uTexToBlock)
+  float uPad7;
+  // Bricks of uBrick cells per edge, brick b storing voxels b·N .. b·N + N (the last of them the
+  // apron shared with the next brick), in slots of uSlotSize voxels, uSlots per atlas axis,
+  // filled in the order of the bricks (x fastest). Atlas 0 is uVolume.
+  ivec3 uDims;
+  int uPad8;
+  ivec3 uGrid;
+  int uPad9;
+  ivec3 uSlots;
+  int uPad10;
+  ivec3 uSlotSize;
+  int uPad11;
+};
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block
 // can produce has opacity > 0; else d >= 1, every block of the cube b - (d - 1) ... b + (d - 1)
@@ -53,21 +78,9 @@ uniform vec3 uGradScale;     // texture-value gradient to data units per world u
 layout(std430, binding = 1) readonly buffer Occupancy {
   uint occupancyWords[];
 };
-uniform ivec3 uBlocks;       // blocks per axis
-uniform vec3 uTexToBlock;    // texture coordinates to block coordinates: block = floor(tc * uTexToBlock)
 
-#if BRICKED
-// Bricks of uBrick cells per edge, brick b storing voxels b·N .. b·N + N (the last of them the
-// apron shared with the next brick), in slots of uSlotSize voxels, uSlots per atlas axis, filled
-// in the order of the bricks (x fastest). Atlas 0 is uVolume.
-uniform ivec3 uDims;
-uniform int uBrick;
-uniform ivec3 uGrid;
-uniform ivec3 uSlots;
-uniform ivec3 uSlotSize;
-#if ATLASES > 1
+#if BRICKED && ATLASES > 1
 layout(binding = 3) uniform sampler3D uAtlas[ATLASES - 1];
-#endif
 #endif
 
 out vec4 fragColor;
