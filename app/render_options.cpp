@@ -19,22 +19,6 @@ namespace tfs::app {
 
 namespace {
 
-/// `count` comma-separated numbers, each in `range` (the one checked parser: no junk, finite).
-std::vector<double> parseList(const std::string& option, const std::string& text, std::size_t count,
-                              const NumberRange& range = {-1e300, 1e300}) {
-  std::vector<double> out;
-  std::string item;
-  std::istringstream in(text);
-  while (std::getline(in, item, ',')) {
-    out.push_back(parseNumber(item, option + ": '" + text + "'", range));
-  }
-  if (out.size() != count || (!text.empty() && text.back() == ',')) {
-    throw InputError(option + ": '" + text + "': expected " + std::to_string(count) +
-                     " comma-separated numbers");
-  }
-  return out;
-}
-
 /// One option per field of `fields` with a flag: its help, range and default from the table, its
 /// text checked by the field's own parser (a bad value is a parse error, exit 2, naming the flag).
 template <typename T>
@@ -225,7 +209,7 @@ std::optional<RawSpec> resolveRaw(const RenderOptions& o) {
     throw InputError("--raw-dims: '" + o.rawDims + "': expected X,Y,Z");
   }
   parseVoxelType(o.rawType, r.type);
-  const auto sp = parseList("--raw-spacing", o.rawSpacing, 3, ranges::kRawSpacing.range);
+  const auto sp = parseNumberList(o.rawSpacing, "--raw-spacing", 3, ranges::kRawSpacing.range);
   r.spacing = {sp[0], sp[1], sp[2]};
   r.bigEndian = o.rawBigEndian;
   return r;

@@ -75,4 +75,19 @@ long long parseInteger(std::string_view text, const std::string& where, long lon
   return v;
 }
 
+std::vector<double> parseNumberList(const std::string& text, const std::string& option,
+                                    std::size_t count, const NumberRange& r) {
+  const std::string where = option + ": '" + text + "'";
+  std::vector<double> out;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    out.push_back(parseNumber(item, where, r));
+  }
+  if (out.size() != count || (!text.empty() && text.back() == ',')) {
+    throw InputError(where + ": expected " + std::to_string(count) + " comma-separated numbers");
+  }
+  return out;
+}
+
 }  // namespace tfs

@@ -6,6 +6,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tfs {
 
@@ -29,6 +30,11 @@ void checkNumber(double v, const std::string& where, const NumberRange& r);
 
 /// Parses all of `text` (no leading or trailing junk, no hex, no "inf"/"nan") as a number in `r`.
 double parseNumber(std::string_view text, const std::string& where, const NumberRange& r);
+
+/// Parses `text` as exactly `count` comma-separated numbers, each through parseNumber in `r`.
+/// Throws InputError "OPTION: 'TEXT': ..." naming what is wrong.
+std::vector<double> parseNumberList(const std::string& text, const std::string& option,
+                                    std::size_t count, const NumberRange& r);
 
 /// Parses all of `text` as an integer in [lo, hi] (no wrap-around: 4294967296 is out of range).
 long long parseInteger(std::string_view text, const std::string& where, long long lo, long long hi);

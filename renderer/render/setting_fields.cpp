@@ -405,16 +405,7 @@ FieldValue parseFieldText(const FieldInfo& f, const std::string& text) {
       break;
     case FieldType::Numbers:
     case FieldType::Box: {
-      std::vector<double> list;
-      std::string item;
-      std::istringstream in(text);
-      while (std::getline(in, item, ',')) {
-        list.push_back(parseNumber(item, where, f.range));
-      }
-      if (list.size() != f.count || (!text.empty() && text.back() == ',')) {
-        throw InputError(where + ": expected " + std::to_string(f.count) +
-                         " comma-separated numbers");
-      }
+      std::vector<double> list = parseNumberList(text, f.flag, f.count, f.range);
       if (f.type == FieldType::Box) {
         if (std::string p = boxProblem(list); !p.empty()) {
           throw InputError(where + ": expected X0,X1,Y0,Y1,Z0,Z1 with 0 <= low < high");
