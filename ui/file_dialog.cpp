@@ -23,6 +23,8 @@ void FileDialog::open(const std::string& title, Mode mode, const fs::path& dir,
   dir_ = fs::is_directory(dir, ec) ? fs::absolute(dir, ec) : fs::current_path(ec);
   extensions_ = std::move(extensions);
   fileName_ = fileName;
+  selectedDir_.clear();
+  folders_ = false;
   error_.clear();
   formats_.clear();
   format_ = 0;
@@ -33,6 +35,7 @@ void FileDialog::open(const std::string& title, Mode mode, const fs::path& dir,
 
 void FileDialog::refresh() {
   entries_.clear();
+  selectedDir_.clear();
   error_.clear();
   std::error_code ec;
   for (const auto& e :
@@ -64,6 +67,20 @@ void FileDialog::refresh() {
               }
               return a.path().filename() < b.path().filename();
             });
+}
+
+void FileDialog::selectEntry(const std::string& name) {
+  if (!name.empty() && name.back() == '/') {
+    selectedDir_ = name.substr(0, name.size() - 1);
+  } else {
+    fileName_ = name;
+    selectedDir_.clear();
+  }
+}
+
+bool FileDialog::chooseFolder(std::string& chosen) const {
+  chosen = (selectedDir_.empty() ? dir_ : (dir_ / selectedDir_).lexically_normal()).string();
+  return true;
 }
 
 bool FileDialog::chosenIsRaw() const { return detail::lowerExtension(fileName_) == ".raw"; }
@@ -190,14 +207,14 @@ void FileDialog::drawEntries(std::string& chosen, bool& confirmed) {
     std::error_code ec;
     const bool isDir = e.is_directory(ec);
     const std::string name = e.path().filename().string() + (isDir ? "/" : "");
-    if (ImGui::Selectable(name.c_str(), !isDir && name == fileName_,
-                          ImGuiSelectableFlags_AllowDoubleClick)) {
+    const bool selected = isDir ? name == selectedDir_ + "/" : name == fileName_;
+    if (ImGui::Selectable(name.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
+      selectEntry(name);
       if (isDir) {
         if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
           enter = e.path();
         }
       } else {
-        fileName_ = e.path().filename().string();
         if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && !chosenIsRaw()) {
           chosen = (dir_ / fileName_).string();
           confirmed = true;
@@ -229,8 +246,7 @@ void FileDialog::drawNameRow(std::string& chosen, bool& confirmed, bool& keepOpe
   }
   char name[512];
   std::snprintf(name, sizeof name, "%s", fileName_.c_str());
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x -
-                          (mode_ == Mode::Open ? 260.0f : 160.0f));
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - (offersFolders() ? 260.0f : 160.0f));
   const bool enter =
       ImGui::InputText("##name", name, sizeof name, ImGuiInputTextFlags_EnterReturnsTrue);
   fileName_ = name;
@@ -243,15 +259,16 @@ void FileDialog::drawNameRow(std::string& chosen, bool& confirmed, bool& keepOpe
       fileName_.clear();  // it named a folder: now shown
     }
   }
-  if (mode_ == Mode::Open) {
+  if (offersFolders()) {
     ImGui::SameLine();
     if (ImGui::Button("Open folder")) {
-      chosen = dir_.string();
-      confirmed = true;
+      confirmed = chooseFolder(chosen);
     }
-    tooltip(
-        "Open the folder shown as one volume: a DICOM series, an image stack or an "
-        "extracted InVesalius project");
+    tooltip(selectedDir_.empty()
+                ? "Open the folder shown as one volume: a DICOM series, an image stack or an "
+                  "extracted InVesalius project"
+                : "Open the selected folder as one volume: a DICOM series, an image stack or an "
+                  "extracted InVesalius project");
   }
   ImGui::SameLine();
   if (ImGui::Button("Cancel", ImVec2(70, 0)) || actionPressed(Action::Cancel)) {

@@ -37,6 +37,17 @@ class FileDialog {
   bool submitPath(const std::string& typed, std::string& chosen) {
     return goTo(typed, chosen, false);
   }
+  /// Open mode: offer "Open folder", which opens the folder selected in the list (one click
+  /// selects a folder, a double click goes into it) or, with none selected, the folder shown.
+  /// Call after open(); off for every dialog that opens single files.
+  void allowFolders(bool on) { folders_ = on; }
+  bool offersFolders() const { return mode_ == Mode::Open && folders_; }
+  /// One click on an entry of the list (a folder's name ends in '/').
+  void selectEntry(const std::string& name);
+  /// What "Open folder" does: returns true with the folder's path in `chosen`.
+  bool chooseFolder(std::string& chosen) const;
+  /// The folder selected in the list ("" when none).
+  const std::string& selectedFolder() const { return selectedDir_; }
   /// The folder shown (to remember per kind of file).
   const std::filesystem::path& folder() const { return dir_; }
 
@@ -69,6 +80,8 @@ class FileDialog {
   std::vector<std::string> extensions_;
   std::vector<std::filesystem::directory_entry> entries_;
   std::string fileName_;
+  std::string selectedDir_;  ///< a folder of the list selected with one click
+  bool folders_ = false;
   std::string error_;
   bool showAll_ = false;
   std::string pathText_;

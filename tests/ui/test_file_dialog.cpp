@@ -90,6 +90,34 @@ TEST_F(DialogTest, AFolderNameGoesIntoTheFolderAndAFileNameOpensIt) {
   EXPECT_FALSE(dialog.submitPath((dir / "nothing-here").string(), chosen));
 }
 
+// One click on a folder selects it and "Open folder" opens that folder, not the one shown; with
+// nothing selected it opens the folder shown. Going into a folder clears the selection.
+TEST_F(DialogTest, OpenFolderOpensTheSelectedFolder) {
+  dialog.open("Open volume", FileDialog::Mode::Open, dir, {".nrrd", ".dcm"});
+  dialog.allowFolders(true);
+  frame();
+  std::string chosen;
+  EXPECT_TRUE(dialog.chooseFolder(chosen));
+  EXPECT_EQ(fs::path(chosen), fs::absolute(dir)) << "nothing selected: the folder shown";
+  dialog.selectEntry("series/");
+  EXPECT_EQ(dialog.selectedFolder(), "series");
+  EXPECT_TRUE(dialog.chooseFolder(chosen));
+  EXPECT_EQ(fs::path(chosen), fs::absolute(dir / "series").lexically_normal());
+  dialog.selectEntry("head.nrrd");
+  EXPECT_EQ(dialog.selectedFolder(), "") << "selecting a file drops the folder selection";
+  dialog.selectEntry("series/");
+  EXPECT_FALSE(dialog.submitName("series", chosen));
+  EXPECT_EQ(dialog.selectedFolder(), "") << "inside the folder nothing is selected";
+}
+
+TEST_F(DialogTest, OnlyTheVolumeDialogOffersFolders) {
+  dialog.open("Open volume", FileDialog::Mode::Open, dir, {".nrrd"});
+  dialog.allowFolders(true);
+  EXPECT_TRUE(dialog.offersFolders());
+  dialog.open("Load preset", FileDialog::Mode::Open, dir, {".json"});
+  EXPECT_FALSE(dialog.offersFolders()) << "each open() starts without the folder button";
+}
+
 TEST_F(DialogTest, SaveModeTakesANewName) {
   dialog.open("Save preset", FileDialog::Mode::Save, dir, {".json"});
   std::string chosen;
