@@ -5,9 +5,12 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iterator>
 #include <stdexcept>
@@ -28,14 +31,60 @@ constexpr double kPreviewShareOfBudget = 0.6;
 constexpr double kSettleSeconds = 0.1;
 }  // namespace
 
+void App::showWindowLevel() {
+  const TfWindow w = windowOf(doc_.tf);
+  const double lo = doc_.volume ? doc_.volume->range[0] : 0.0;
+  const double hi = doc_.volume ? doc_.volume->range[1] : 1.0;
+  const double scale = doc_.tf.space == TfSpace::Normalized ? hi - lo : 1.0;
+  const bool ct = doc_.volume && doc_.volume->modality == "CT";
+  char text[160];
+  std::snprintf(text, sizeof text, "TF level %.5g, width %.5g%s; peak opacity x %.3g",
+                doc_.tf.toDataX(w.level, lo, hi), w.width * scale, ct ? " HU" : "",
+                static_cast<double>(editor_.opacityFactor));
+  message_ = text;
+  messageUntil_ = glfwGetTime() + 3.0;
+}
+
+void App::handleCtrlDrag() {
+  if (!ctrlPress_) {
+    return;
+  }
+  ImGuiIO& io = ImGui::GetIO();
+  const glm::vec2 at(io.MousePos.x, io.MousePos.y);
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    if (!opacityDragging_) {
+      pinAt(ctrlPress_->x, ctrlPress_->y);  // a click, not a drag
+    }
+    ctrlPress_.reset();
+    opacityDragging_ = false;
+    editor_.viewAdjusting = false;  // the editor commits the step on its next frame
+    return;
+  }
+  if (!opacityDragging_ && glm::distance(at, *ctrlPress_) > 4.0f) {
+    opacityDragging_ = true;
+    editor_.viewAdjusting = true;
+    if (!editor_.adjustBase) {
+      editor_.adjustBase = doc_.tf;
+    }
+  }
+  if (opacityDragging_ && io.MouseDelta.y != 0.0f) {
+    // Up: more opaque; 100 pixels double or halve every opacity.
+    editor_.opacityFactor =
+        std::clamp(editor_.opacityFactor * std::exp2(-io.MouseDelta.y / 100.0f), 0.0f, 1000.0f);
+    ui::applyAdjustment(editor_, doc_.tf);
+    showWindowLevel();
+  }
+}
+
 void App::handleViewInput() {
   ImGuiIO& io = ImGui::GetIO();
   const bool inView = view_.contains(io.MousePos.x, io.MousePos.y);
   Camera& cam = doc_.camera;
   if (!io.WantCaptureMouse && inView && io.KeyCtrl &&
       ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    // Ctrl+click: pin this pixel for the ray inspector.
-    pinAt(io.MousePos.x, io.MousePos.y);
+    // Ctrl+click pins this pixel for the ray inspector; Ctrl+drag up or down scales the opacity
+    // (Slicer's gesture): which one is known when the button is let go or the mouse moves.
+    ctrlPress_ = glm::vec2(io.MousePos.x, io.MousePos.y);
   } else if (!io.WantCaptureMouse && inView && io.KeyShift &&
              ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Shift+drag: window/level of the whole TF (horizontal shifts, vertical spreads), as in
@@ -55,14 +104,18 @@ void App::handleViewInput() {
                             Camera::kMinZoom, Camera::kMaxZoom);
     }
   }
-  if (editor_.viewAdjusting) {
+  handleCtrlDrag();
+  if (editor_.viewAdjusting && !opacityDragging_) {
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       editor_.viewAdjusting = false;  // the editor commits the step on its next frame
-    } else if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
-      editor_.levelShift += io.MouseDelta.x / std::max(view_.w, 1.0f);
-      editor_.windowWidth =
-          std::clamp(editor_.windowWidth * std::exp(-io.MouseDelta.y * 0.005f), 0.01f, 100.0f);
+    } else if ((io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) && editor_.adjustBase) {
+      // A drag across the view moves the level by the window's width.
+      const double width = windowOf(*editor_.adjustBase).width;
+      editor_.levelShift += io.MouseDelta.x / std::max(view_.w, 1.0f) * (width > 0.0 ? width : 1.0);
+      editor_.windowWidth = std::clamp(
+          editor_.windowWidth * std::exp(-static_cast<double>(io.MouseDelta.y) * 0.005), 1e-3, 1e3);
       ui::applyAdjustment(editor_, doc_.tf);
+      showWindowLevel();
     }
   }
   if (cameraDragging_) {
@@ -94,10 +147,7 @@ void App::handleViewInput() {
     static_assert(std::size(views) == kNamedViews.size());
     for (std::size_t i = 0; i < kNamedViews.size(); ++i) {
       if (ui::actionPressed(views[i])) {
-        cam.azimuth = kNamedViews[i].azimuth;
-        cam.elevation = kNamedViews[i].elevation;
-        cam.roll = 0.0;
-        cam.pan = {0.0, 0.0};
+        lookFrom(cam, kNamedViews[i]);
       }
     }
     if (ui::actionPressed(ui::Action::RollLeft)) {

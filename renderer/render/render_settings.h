@@ -67,18 +67,29 @@ struct Camera {
 };
 
 /// A named view (DESIGN.md §2): the camera angles that look at a patient from that side. Volumes
-/// without orientation use the same angles on their voxel frame.
+/// without orientation use the same angles on their voxel frame. The superior view is rolled 180
+/// degrees so that anterior is at the top of both it and the inferior view (3D Slicer's
+/// convention).
 struct NamedView {
   const char* name;
   double azimuth;
   double elevation;
+  double roll;
 };
-inline constexpr std::array<NamedView, 6> kNamedViews{{{"anterior", 0.0, 0.0},
-                                                       {"posterior", 180.0, 0.0},
-                                                       {"left", 90.0, 0.0},
-                                                       {"right", -90.0, 0.0},
-                                                       {"superior", 0.0, 90.0},
-                                                       {"inferior", 0.0, -90.0}}};
+inline constexpr std::array<NamedView, 6> kNamedViews{{{"anterior", 0.0, 0.0, 0.0},
+                                                       {"posterior", 180.0, 0.0, 0.0},
+                                                       {"left", 90.0, 0.0, 0.0},
+                                                       {"right", -90.0, 0.0, 0.0},
+                                                       {"superior", 0.0, 90.0, 180.0},
+                                                       {"inferior", 0.0, -90.0, 0.0}}};
+
+/// Points `cam` along `view`, upright and centred; projection and zoom stay.
+inline void lookFrom(Camera& cam, const NamedView& view) {
+  cam.azimuth = view.azimuth;
+  cam.elevation = view.elevation;
+  cam.roll = view.roll;
+  cam.pan = {0.0, 0.0};
+}
 
 /// An enum value and its name on the command line and in settings and scene files.
 template <typename E>

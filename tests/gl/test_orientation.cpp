@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 
 #include "gl_test_support.h"
 #include "renderer/formats/volume/volume_loader.h"
@@ -40,14 +41,20 @@ class Orientation : public GlTest {
  protected:
   /// Where the bright voxels land in an anterior, orthographic view: the centroid of the pixels
   /// with alpha > 0.5, x to the right and y up, in [0, 1].
-  static glm::dvec2 markerInAnteriorView(const Volume& v) {
+  static glm::dvec2 markerInAnteriorView(const Volume& v) { return markerInView(v, "anterior"); }
+
+  /// Where the marker's visible pixels centre in the named view (x right, y up, in [0, 1]).
+  static glm::dvec2 markerInView(const Volume& v, std::string_view view) {
     TransferFunction tf;
     tf.color = {{0.0, {1.0, 1.0, 1.0}}};
     tf.opacity = {{0.0, 0.0}, {0.5, 0.0}, {0.6, 1.0}};
     Camera cam;
     cam.projection = Projection::Orthographic;
-    cam.azimuth = 0.0;
-    cam.elevation = 0.0;
+    for (const NamedView& n : kNamedViews) {
+      if (n.name == view) {
+        lookFrom(cam, n);
+      }
+    }
     RenderSettings s;
     constexpr int kSize = 64;
     const Image img = render(v, tf, s, cam, kSize, kSize);  // uploads: each has its own source
@@ -180,6 +187,26 @@ TEST_F(Orientation, NrrdPhantomsLandWhereTheAnteriorViewPutsThem) {
     EXPECT_TRUE(v.oriented) << c.name;
     expectUpperRight(markerInAnteriorView(v), std::string(c.name) + " (" + v.orientation + ")");
   }
+}
+
+// Slicer's convention (CTK's lookFromAxis): anterior at the top of both the superior and the
+// inferior view; seen from above, the patient's left is on the image's left, from below on its
+// right.
+TEST_F(Orientation, SuperiorAndInferiorViewsPutAnteriorAtTheTop) {
+  const fs::path file = scratch() / "las.nrrd";
+  std::ofstream out(file, std::ios::binary);
+  out << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 8\nencoding: raw\n"
+         "space: left-posterior-superior\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n"
+         "space origin: (0,0,0)\n\n"
+      << phantomBytes(lasCorner(glm::dmat3(1.0)));
+  out.close();
+  const Volume v = loadVolume(file.string());
+  const glm::dvec2 sup = markerInView(v, "superior");
+  EXPECT_GT(sup.y, 0.6) << "superior view: anterior must be at the top";
+  EXPECT_LT(sup.x, 0.4) << "superior view: patient left must be on the image's left";
+  const glm::dvec2 inf = markerInView(v, "inferior");
+  EXPECT_GT(inf.y, 0.6) << "inferior view: anterior must be at the top";
+  EXPECT_GT(inf.x, 0.6) << "inferior view: patient left must be on the image's right";
 }
 
 void putShort(std::string& h, std::size_t at, short v) { std::memcpy(h.data() + at, &v, 2); }
