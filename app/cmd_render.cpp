@@ -15,18 +15,19 @@
 #include "renderer/gl/headless_context.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/ray_caster.h"
+#include "renderer/render/setting_fields.h"
 
 namespace tfs::app {
 
 void noteIneffectiveOptions(const RenderOptions& o, const RenderSettings& s) {
-  if (s.compositing == Compositing::BackToFront &&
-      ((o.given("--early-termination") && s.earlyTermination) || o.given("--ert-threshold"))) {
-    std::cerr << "note: early ray termination has no effect with back-to-front compositing "
-                 "(the accumulated opacity in front of a sample is not known until the ray ends)\n";
-  }
-  if (preIntegrated(s) && s.jitter) {
-    std::cerr << "note: --jitter has no effect with pre-integrated classification (its samples "
-                 "sit at the segments' ends)\n";
+  // The rule the settings panel greys its fields by (setting_fields.h).
+  for (const auto& f : renderFields()) {
+    if (*f.flag == '\0' || !o.given(f.flag)) {
+      continue;
+    }
+    if (const char* why = inactiveReason(s, f.name)) {
+      std::cerr << "note: " << f.flag << " has no effect here. " << why << "\n";
+    }
   }
 }
 

@@ -26,11 +26,16 @@ bool checkbox(const char* label, bool& value, const char* tip) {
 
 const char* tipOf(const FieldInfo& f) { return *f.tip != '\0' ? f.tip : f.help; }
 
-/// A switch of the field table as a checkbox, with the table's label and tooltip (or `tip`).
+/// A switch of the field table as a checkbox, with the table's label and tooltip (or `tip`);
+/// greyed, its tooltip saying why, where the other settings leave it without effect.
 bool fieldCheckbox(RenderSettings& s, const char* name, const char* tip = nullptr) {
   const auto& f = renderField(name);
+  const char* idle = inactiveReason(s, name);
   bool on = std::get<bool>(f.get(s));
-  const bool changed = checkbox(f.label, on, tip != nullptr ? tip : tipOf(f));
+  ImGui::BeginDisabled(idle != nullptr);
+  const bool changed =
+      checkbox(f.label, on, idle != nullptr ? idle : (tip != nullptr ? tip : tipOf(f)));
+  ImGui::EndDisabled();
   if (changed) {
     f.set(s, on);
   }
@@ -38,14 +43,17 @@ bool fieldCheckbox(RenderSettings& s, const char* name, const char* tip = nullpt
 }
 
 /// A number of the field table as a slider over [lo, hi] (the widget's span; a typed value is
-/// kept within the field's range).
+/// kept within the field's range); greyed where it has no effect, as fieldCheckbox.
 bool fieldSlider(RenderSettings& s, const char* name, float lo, float hi, const char* format,
                  ImGuiSliderFlags flags = 0, const char* label = nullptr) {
   const auto& f = renderField(name);
+  const char* idle = inactiveReason(s, name);
   float v = static_cast<float>(std::get<double>(f.get(s)));
+  ImGui::BeginDisabled(idle != nullptr);
   const bool changed =
       ImGui::SliderFloat(label != nullptr ? label : f.label, &v, lo, hi, format, flags);
-  tooltip(tipOf(f));
+  ImGui::EndDisabled();
+  tooltip(idle != nullptr ? idle : tipOf(f));
   if (changed && f.range.contains(v)) {
     f.set(s, static_cast<double>(v));
     return true;
@@ -56,15 +64,13 @@ bool fieldSlider(RenderSettings& s, const char* name, float lo, float hi, const 
 /// The Blinn-Phong section of the render settings.
 bool drawShading(RenderSettings& s) {
   bool changed = false;
-  section("Shading");
+  section(s.mode == RenderMode::MaximumIntensity ? "Shading (not used by MIP)" : "Shading");
   changed |= fieldCheckbox(s, "render.shading.enabled");
-  ImGui::BeginDisabled(!s.shading.enabled);
   changed |= fieldSlider(s, "render.shading.ambient", 0.0f, 1.0f, "%.3f");
   changed |= fieldSlider(s, "render.shading.diffuse", 0.0f, 1.0f, "%.3f");
   changed |= fieldSlider(s, "render.shading.specular", 0.0f, 1.0f, "%.3f");
   changed |= fieldSlider(s, "render.shading.shininess", 1.0f, 128.0f, "%.0f",
                          ImGuiSliderFlags_Logarithmic);
-  ImGui::EndDisabled();
   return changed;
 }
 
@@ -85,40 +91,45 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
 
   changed |= fieldSlider(s, "render.step", 0.05f, 4.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
 
-  section("Optical model");
+  const bool mip = s.mode == RenderMode::MaximumIntensity;
+  // The reason stands in the section's title: a line that came and went would move the panel.
+  section(mip ? "Optical model (not used by MIP: no compositing)" : "Optical model");
   changed |= fieldCheckbox(s, "render.associated");
-  if (!s.associated) {
-    ImGui::SameLine();
+  ImGui::SameLine();
+  if (!s.associated && !mip) {
     ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.3f, 1.0f), "(physically wrong)");
+  } else {
+    ImGui::NewLine();
   }
+  const char* orderIdle = inactiveReason(s, "render.compositing");
   int order = s.compositing == Compositing::FrontToBack ? 0 : 1;
+  ImGui::BeginDisabled(orderIdle != nullptr);
   changed |= ImGui::RadioButton("Front-to-back", &order, 0);
-  tooltip("C' += (1 - A') C_i, A' += (1 - A') A_i, starting at the eye; allows early termination");
+  tooltip(orderIdle != nullptr
+              ? orderIdle
+              : "C' += (1 - A') C_i, A' += (1 - A') A_i, starting at the eye; allows early "
+                "termination");
   ImGui::SameLine();
   changed |= ImGui::RadioButton("Back-to-front", &order, 1);
-  tooltip(
-      "C' = C_i + (1 - A_i) C', starting at the back; the same image without early termination");
+  tooltip(orderIdle != nullptr
+              ? orderIdle
+              : "C' = C_i + (1 - A_i) C', starting at the back; the same image without early "
+                "termination");
+  ImGui::EndDisabled();
   s.compositing = order == 0 ? Compositing::FrontToBack : Compositing::BackToFront;
 
-  const bool btf = s.compositing == Compositing::BackToFront;
-  ImGui::BeginDisabled(btf);
-  changed |= fieldCheckbox(
-      s, "render.earlyTermination",
-      btf ? "Unavailable in back-to-front: the opacity in front of a sample is not known until "
-            "the ray has ended, so there is nothing to stop on."
-          : "Stop marching when the accumulated opacity reaches the threshold; the colour left "
-            "out is at most (1 - threshold) per channel.");
+  changed |= fieldCheckbox(s, "render.earlyTermination",
+                           "Stop marching when the accumulated opacity reaches the threshold; the "
+                           "colour left out is at most (1 - threshold) per channel.");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
   changed |= fieldSlider(s, "render.ertThreshold", 0.5f, 1.0f, "%.3f", 0, "##ert");
-  ImGui::EndDisabled();
-  if (btf) {
-    ImGui::TextDisabled("  early termination needs front-to-back");
-  }
 
   changed |= fieldCheckbox(s, "render.opacityCorrection");
+  const char* refIdle = inactiveReason(s, "render.referenceStep");
   float ref = static_cast<float>(s.referenceStep.value_or(tf.referenceStep));
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+  ImGui::BeginDisabled(refIdle != nullptr);
   if (ImGui::SliderFloat("Reference step", &ref, 0.05f, 4.0f, "%.3f",
                          ImGuiSliderFlags_Logarithmic)) {
     tf.referenceStep = ref;
@@ -126,13 +137,18 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
     s.referenceStep.reset();
     changed = true;
   }
-  tooltip("The step (voxels) at which the TF's opacities are defined; saved with the preset");
+  ImGui::EndDisabled();
+  tooltip(refIdle != nullptr
+              ? refIdle
+              : "The step (voxels) at which the TF's opacities are defined; saved with the preset");
 
   section("Sampling");
   bool preIntegrated = s.classification == Classification::PreIntegrated;
-  ImGui::BeginDisabled(s.mode != RenderMode::Composite);
+  const char* classIdle = inactiveReason(s, "render.classification");
+  ImGui::BeginDisabled(classIdle != nullptr);
   const auto& classification = renderField("render.classification");
-  changed |= checkbox("Pre-integrated classification", preIntegrated, tipOf(classification));
+  changed |= checkbox("Pre-integrated classification", preIntegrated,
+                      classIdle != nullptr ? classIdle : tipOf(classification));
   ImGui::EndDisabled();
   s.classification = preIntegrated ? Classification::PreIntegrated : Classification::Post;
   changed |= fieldCheckbox(s, "render.jitter");
@@ -228,10 +244,7 @@ bool drawCamera(Camera& cam) {
   for (const NamedView& v : kNamedViews) {
     const char label[2] = {static_cast<char>(v.name[0] - 'a' + 'A'), '\0'};
     if (ImGui::Button(label)) {
-      cam.azimuth = v.azimuth;
-      cam.elevation = v.elevation;
-      cam.roll = 0.0;
-      cam.pan = {0.0, 0.0};
+      lookFrom(cam, v);
       changed = true;
     }
     tooltip(v.name);

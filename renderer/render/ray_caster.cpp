@@ -274,24 +274,14 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
 
 ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthographic,
                                      bool countSamples) const {
-  ShaderInputs in;
-  in.exactFiltering = settings.exactFiltering;
+  ShaderInputs in = shaderInputsFor(settings);
   in.unitExact = unitExact_;
   in.bricked = layout_.bricked;
   in.atlases = layout_.atlases;
-  in.shading = settings.shading.enabled;
-  in.mip = settings.mode == RenderMode::MaximumIntensity;
-  in.backToFront = settings.compositing == Compositing::BackToFront;
-  in.earlyTermination = settings.earlyTermination;
-  in.ertBelowOne = settings.ertThreshold < 1.0;
   in.ceiling = ceiling_;
-  in.jitter = settings.jitter;
-  in.associated = settings.associated;
   in.orthographic = orthographic;
   in.countSamples = countSamples;
   in.longRays = maxSamplesPerRay(settings.step) > kPlainLoopSamples;
-  in.skipping = settings.emptySpaceSkipping;
-  in.preIntegrated = preIntegrated(settings);
   in.floatVolume = floatVolume_;
   return in;
 }

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
+#include "renderer/render/classification.h"
 
 namespace tfs {
 
@@ -447,6 +449,48 @@ std::string fieldText(const FieldInfo& f, const FieldValue& v) {
     return out.str();
   }
   return "";
+}
+
+const char* inactiveReason(const RenderSettings& s, std::string_view name) {
+  const auto is = [&](std::initializer_list<std::string_view> names) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  const bool mip = s.mode == RenderMode::MaximumIntensity;
+  if (mip && is({"render.compositing", "render.earlyTermination", "render.ertThreshold",
+                 "render.opacityCorrection", "render.referenceStep", "render.associated",
+                 "render.emptySpaceSkipping", "render.classification"})) {
+    return "Not used by MIP: it takes the TF's colour and opacity at the largest value on each "
+           "ray, with no compositing along it.";
+  }
+  if (mip && name.starts_with("render.shading.")) {
+    return "Not used by MIP: it shows the TF's colour at the largest value, unshaded.";
+  }
+  const bool btf = s.compositing == Compositing::BackToFront;
+  if (btf && is({"render.earlyTermination", "render.ertThreshold"})) {
+    return "Unavailable in back-to-front: the opacity in front of a sample is not known until "
+           "the ray has ended, so there is nothing to stop on.";
+  }
+  if (name == "render.ertThreshold" && !s.earlyTermination) {
+    return "Early termination is off.";
+  }
+  if (name == "render.emptySpaceSkipping" && btf) {
+    return "Empty-space skipping leaps ahead along the ray: it works front-to-back only.";
+  }
+  if (name == "render.emptySpaceSkipping" && !s.associated) {
+    return "Empty-space skipping needs associated colours (a sample of opacity 0 then adds "
+           "nothing).";
+  }
+  if (name == "render.referenceStep" && !s.opacityCorrection) {
+    return "Opacity correction is off: the TF's opacities apply per sample as they are.";
+  }
+  if (name == "render.jitter" && preIntegrated(s)) {
+    return "Pre-integrated classification samples at the segments' ends: nothing to jitter.";
+  }
+  if (name.starts_with("render.shading.") && name != "render.shading.enabled" &&
+      !s.shading.enabled) {
+    return "Shading is off.";
+  }
+  return nullptr;
 }
 
 }  // namespace tfs

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -64,6 +65,12 @@ std::span<const Field<Camera>> cameraFields();
 const FieldInfo* findField(std::string_view name);
 /// The render field called `name`; a name not in the table is a programming error (throws).
 const Field<RenderSettings>& renderField(std::string_view name);
+
+/// Why the render setting `name` does nothing with the rest of `s` ("MIP does not composite"), or
+/// null when it is in effect. The settings panel disables such a field and says why; a test
+/// holds it to the caster: flipping a field marked so changes neither the shader variant nor the
+/// table's bake, and flipping one not marked changes one of them.
+const char* inactiveReason(const RenderSettings& s, std::string_view name);
 
 /// Why `v` is not a valid value of `f` ("expected a number in (0, 10000]"), or nullopt.
 std::optional<std::string> fieldProblem(const FieldInfo& f, const FieldValue& v);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <set>
 
+#include "renderer/render/classification.h"
+
 namespace tfs {
 
 namespace {
@@ -50,6 +52,21 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
 
+ShaderInputs shaderInputsFor(const RenderSettings& settings) {
+  ShaderInputs in;
+  in.exactFiltering = settings.exactFiltering;
+  in.shading = settings.shading.enabled;
+  in.mip = settings.mode == RenderMode::MaximumIntensity;
+  in.backToFront = settings.compositing == Compositing::BackToFront;
+  in.earlyTermination = settings.earlyTermination;
+  in.ertBelowOne = settings.ertThreshold < 1.0;
+  in.jitter = settings.jitter;
+  in.associated = settings.associated;
+  in.skipping = settings.emptySpaceSkipping;
+  in.preIntegrated = preIntegrated(settings);
+  return in;
+}
+
 std::uint32_t shaderKey(const ShaderInputs& in) {
   const bool mip = in.mip;
   const bool btf = in.backToFront;
@@ -64,7 +81,8 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   // The ceiling's opacity stays 0: its termination test could never stop a ray, only cost time.
   key |=
       in.earlyTermination && !btf && !mip && in.ertBelowOne && !in.ceiling ? kEarlyTermination : 0u;
-  key |= in.jitter ? kJitter : 0u;
+  // Pre-integrated segments run from end to end: no sample offset to jitter.
+  key |= in.jitter && !(in.preIntegrated && !mip && !in.ceiling) ? kJitter : 0u;
   key |= mip ? kMip : 0u;
   key |= in.associated && !mip ? kAssociated : 0u;
   key |= in.orthographic ? kOrtho : 0u;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "renderer/render/render_settings.h"
+
 namespace tfs {
 
 /// What decides a render's variant: its settings, the volume's storage and the context.
@@ -30,6 +32,10 @@ struct ShaderInputs {
   bool preIntegrated = false;  ///< pre-integrated classification in composite mode
   bool floatVolume = false;
 };
+
+/// The inputs that `settings` decide (the switches); the volume's storage, the context, the
+/// projection and the counters keep their defaults, for the caller to fill in.
+ShaderInputs shaderInputsFor(const RenderSettings& settings);
 
 /// The variant `in` needs. Switches that cannot matter are off (MIP neither shades nor
 /// composites), so that one image never needs two programs.

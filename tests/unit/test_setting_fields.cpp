@@ -8,7 +8,9 @@
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/formats/scene/scene_io.h"
+#include "renderer/render/classification.h"
 #include "renderer/render/setting_fields.h"
+#include "renderer/render/shader_variant.h"
 #include "tests/support/field_values.h"
 
 namespace tfs {
@@ -134,6 +136,114 @@ TEST(SettingFields, TheCommandLineRefusesWhatTheSceneRefuses) {
   EXPECT_THROW(parseFieldText(*findField("render.crop"), "5,2,0,1,0,1"), InputError);
   EXPECT_THROW(parseFieldText(*findField("render.jitter"), "yes"), InputError);
   EXPECT_THROW(parseFieldText(*findField("render.mode"), "volume"), InputError);
+}
+
+}  // namespace
+}  // namespace tfs
+
+namespace tfs {
+namespace {
+
+/// What the caster makes of `s`: the shader variant and the table's bake (its step and reference
+/// step only where opacity correction uses them).
+struct Effect {
+  std::uint32_t key = 0;
+  bool preIntegrated = false;
+  BakeSettings bake;
+  bool operator==(const Effect& o) const {
+    return key == o.key && preIntegrated == o.preIntegrated &&
+           bake.associated == o.bake.associated &&
+           bake.opacityCorrection == o.bake.opacityCorrection &&
+           (!bake.opacityCorrection ||
+            (bake.step == o.bake.step && bake.referenceStep == o.bake.referenceStep));
+  }
+};
+
+Effect effectOf(const RenderSettings& s) {
+  const TransferFunction tf = TransferFunction::defaultRamp(0.0, 1.0);
+  return {shaderKey(shaderInputsFor(s)), preIntegrated(s), tableBakeSettings(tf, s)};
+}
+
+struct Flip {
+  const char* name;
+  void (*apply)(RenderSettings&);
+  bool throughTheKey;  ///< its effect shows in the variant or the bake (not only in a uniform)
+};
+
+// The panel greys a field and the CLI notes it when inactiveReason() says it does nothing: hold
+// that to the caster, in MIP, back-to-front, pre-integrated and the other modes that leave
+// settings idle. A field marked idle must change neither the variant nor the bake; a switch not
+// marked must change one of them.
+TEST(SettingFields, ASettingMarkedIdleChangesNothingAndOneNotMarkedDoes) {
+  const Flip flips[] = {
+      {"render.compositing",
+       [](RenderSettings& s) {
+         s.compositing = s.compositing == Compositing::FrontToBack ? Compositing::BackToFront
+                                                                   : Compositing::FrontToBack;
+       },
+       true},
+      {"render.earlyTermination",
+       [](RenderSettings& s) { s.earlyTermination = !s.earlyTermination; }, true},
+      {"render.ertThreshold", [](RenderSettings& s) { s.ertThreshold = 1.0; }, true},
+      {"render.opacityCorrection",
+       [](RenderSettings& s) { s.opacityCorrection = !s.opacityCorrection; }, true},
+      {"render.referenceStep", [](RenderSettings& s) { s.referenceStep = 2.5; }, true},
+      {"render.associated", [](RenderSettings& s) { s.associated = !s.associated; }, true},
+      {"render.emptySpaceSkipping",
+       [](RenderSettings& s) { s.emptySpaceSkipping = !s.emptySpaceSkipping; }, true},
+      {"render.classification",
+       [](RenderSettings& s) {
+         s.classification = s.classification == Classification::Post ? Classification::PreIntegrated
+                                                                     : Classification::Post;
+       },
+       true},
+      {"render.jitter", [](RenderSettings& s) { s.jitter = !s.jitter; }, true},
+      {"render.shading.enabled", [](RenderSettings& s) { s.shading.enabled = !s.shading.enabled; },
+       true},
+      {"render.shading.ambient", [](RenderSettings& s) { s.shading.ambient = 0.77; }, false},
+      {"render.shading.specular", [](RenderSettings& s) { s.shading.specular = 0.11; }, false},
+  };
+  struct Mode {
+    const char* what;
+    void (*apply)(RenderSettings&);
+  };
+  const Mode modes[] = {
+      {"default", [](RenderSettings&) {}},
+      {"MIP", [](RenderSettings& s) { s.mode = RenderMode::MaximumIntensity; }},
+      {"MIP, shaded",
+       [](RenderSettings& s) {
+         s.mode = RenderMode::MaximumIntensity;
+         s.shading.enabled = true;
+       }},
+      {"back-to-front", [](RenderSettings& s) { s.compositing = Compositing::BackToFront; }},
+      {"non-associated", [](RenderSettings& s) { s.associated = false; }},
+      {"pre-integrated",
+       [](RenderSettings& s) { s.classification = Classification::PreIntegrated; }},
+      {"shaded", [](RenderSettings& s) { s.shading.enabled = true; }},
+      {"no termination", [](RenderSettings& s) { s.earlyTermination = false; }},
+      {"no correction", [](RenderSettings& s) { s.opacityCorrection = false; }},
+  };
+  int marked = 0;
+  for (const Mode& m : modes) {
+    RenderSettings base;
+    m.apply(base);
+    for (const Flip& f : flips) {
+      RenderSettings flipped = base;
+      f.apply(flipped);
+      const bool same = effectOf(base) == effectOf(flipped);
+      const char* why = inactiveReason(base, f.name);
+      if (why != nullptr) {
+        ++marked;
+        EXPECT_TRUE(same) << m.what << ": " << f.name << " is marked idle (" << why
+                          << ") but changes the render";
+      } else if (f.throughTheKey) {
+        EXPECT_FALSE(same) << m.what << ": " << f.name
+                           << " changes nothing here: inactiveReason() should say why";
+      }
+    }
+  }
+  EXPECT_GE(marked, 12) << "MIP alone leaves eight fields idle";
+  EXPECT_EQ(inactiveReason(RenderSettings{}, "render.step"), nullptr) << "the step always matters";
 }
 
 }  // namespace
