@@ -1,16 +1,17 @@
 # app: the tfstudio executable. The command line (render, bench, info) always builds; the GUI
 # (GLFW + Dear ImGui, wiring ui/ and renderer/) only with TFS_BUILD_GUI.
-add_library(tfs_app_options STATIC render_options.cpp)
+add_library(tfs_app_options STATIC render_options.cpp tf_argument.cpp user_folders.cpp)
 target_include_directories(tfs_app_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_app_options PUBLIC tfs_core CLI11::CLI11 PRIVATE tfs_warnings)
 
-add_executable(tfstudio main.cpp cmd_bench.cpp cmd_gui.cpp cmd_probe.cpp cmd_render.cpp)
+add_executable(tfstudio main.cpp cmd_bench.cpp cmd_gui.cpp cmd_presets.cpp cmd_probe.cpp
+  cmd_render.cpp)
 add_dependencies(tfstudio tfs-reader)  # the isolated reader it runs (renderer/)
 target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings)
 if(TFS_BUILD_GUI)
   # What the GUI remembers and where (a library so that tests reach it).
-  add_library(tfs_gui_state STATIC autosave.cpp document.cpp persist.cpp soak_driver.cpp user_folders.cpp)
-  target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_core PRIVATE tfs_warnings)
+  add_library(tfs_gui_state STATIC autosave.cpp document.cpp persist.cpp soak_driver.cpp)
+  target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_core tfs_app_options PRIVATE tfs_warnings)
   # The window, its frame loop and controllers (GLFW, ImGui, GL), wiring the document and ui/.
   add_library(tfs_gui STATIC background_load.cpp gui.cpp gui_app.cpp gui_inspector.cpp
     gui_panels.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)

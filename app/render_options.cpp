@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "app/tf_argument.h"
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
@@ -113,8 +114,9 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
                  "flags given beside it override its values");
   cmd.add_option(
       "--tf", o.tfPath,
-      "Transfer function: tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, "
-      "Voreen .tfi, ImageVis3D .1dt; FILE#NAME picks one map of many");
+      "Transfer function: a preset's name or file stem (tfstudio presets lists them), or a file: "
+      "tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, Voreen .tfi, "
+      "ImageVis3D .1dt; FILE#NAME picks one map of many");
   cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
   addFieldOptions(cmd, o, renderFields());
   addFieldOptions(cmd, o, cameraFields());
@@ -181,8 +183,12 @@ Camera cameraFromOptions(const RenderOptions& o) {
   applyGiven(o, cameraFields(), c);
   for (const auto& v : kNamedViews) {
     if (o.view == v.name) {
-      c.azimuth = v.azimuth;
-      c.elevation = v.elevation;
+      // --roll still turns the named view's picture; pan stays as given.
+      const double roll = c.roll;
+      const glm::dvec2 pan = c.pan;
+      lookFrom(c, v);
+      c.roll = std::remainder(v.roll + roll, 360.0);
+      c.pan = pan;
     }
   }
   return c;
@@ -223,7 +229,7 @@ TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& v
     return TransferFunction::defaultRamp(volume.range[0], volume.range[1]);
   }
   std::vector<std::string> warnings;
-  TransferFunction tf = loadAnyTransferFunction(o.tfPath, &warnings, volume.dims);
+  TransferFunction tf = loadTfArgument(o.tfPath, &warnings, volume.dims);
   for (const auto& w : warnings) {
     std::cerr << "note: " << o.tfPath << ": " << w << "\n";
   }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <set>
 
 #include "renderer/core/text_util.h"
@@ -24,6 +25,23 @@ bool presetMatches(const BrowserItem& item, const PresetBrowserState& state) {
     }
   }
   return true;
+}
+
+std::string browserLabel(const std::vector<BrowserItem>& items, std::size_t index) {
+  const BrowserItem& item = items[index];
+  std::string label = item.entry->name + (item.entry->colormapOnly ? "  (colour map)" : "");
+  const std::string name = detail::lower(item.entry->name);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i != index && detail::lower(items[i].entry->name) == name) {
+      const std::string file = item.entry->path.empty()
+                                   ? std::string()
+                                   : std::filesystem::path(item.entry->path).filename().string();
+      label += "  (" + item.source +
+               (file.empty() || file == item.source ? std::string() : ": " + file) + ")";
+      break;
+    }
+  }
+  return label;
 }
 
 void drawTfThumbnail(ImDrawList* dl, const ImVec2& min, const ImVec2& max,
@@ -110,7 +128,7 @@ int drawPresetBrowser(const std::vector<BrowserItem>& items, PresetBrowserState&
     ++shown;
     ImGui::PushID(static_cast<int>(i));
     const ImVec2 at = ImGui::GetCursorScreenPos();
-    const std::string label = item.entry->name + (item.entry->colormapOnly ? "  (colour map)" : "");
+    const std::string label = browserLabel(items, i);
     ImGui::SetCursorScreenPos(ImVec2(at.x + thumbW + 8.0f, at.y));
     if (ImGui::Selectable(label.c_str(), false, 0, ImVec2(0, rowH - 4.0f))) {
       clicked = static_cast<int>(i);

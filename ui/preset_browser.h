@@ -26,6 +26,10 @@ struct PresetBrowserState {
 /// True when `item` passes the browser's filter and source choice.
 bool presetMatches(const BrowserItem& item, const PresetBrowserState& state);
 
+/// The row's label: the preset's name, with "(colour map)" for a colour map, and where it comes
+/// from ("yours: my-ct.json", "built-in") when another row's name looks the same (any case).
+std::string browserLabel(const std::vector<BrowserItem>& items, std::size_t index);
+
 /// Draws the browser; returns the index in `items` of the preset clicked this frame, or -1.
 int drawPresetBrowser(const std::vector<BrowserItem>& items, PresetBrowserState& state);
 

@@ -36,15 +36,17 @@ check exr 0 "" -- "$bin" render synthetic:constant:4,4,8:1 --size 16x16 --projec
 check tf 0 "" -- "$bin" render synthetic:marschner-lobb:24 --size 32x32 --tf "$src/resources/presets/marschner-lobb-band.json" \
   --compositing back-to-front --early-termination off --opacity-correction off --associated off \
   --jitter on --step 1.3 --reference-step 0.5 --background 0.1,0.2,0.3 --zoom 1.5 -o "$out/toggles.tif"
-check btf_note 0 "no effect with back-to-front" -- "$bin" render synthetic:marschner-lobb:16 --size 8x8 \
+check btf_note 0 "--early-termination has no effect here. Unavailable in back-to-front" -- "$bin" render synthetic:marschner-lobb:16 --size 8x8 \
   --compositing back-to-front --early-termination on -o "$out/note.png"
+check mip_note 0 "--shading has no effect here. Not used by MIP" -- "$bin" render synthetic:marschner-lobb:16 \
+  --size 8x8 --mode mip --shading on -o "$out/mipnote.png"
 check missing_volume 2 "nosuch.nrrd: no such file" -- "$bin" render "$out/nosuch.nrrd" -o "$out/x.png"
 check bad_size 2 "--size" -- "$bin" render synthetic:sphere:8 --size 0x5 -o "$out/x.png"
 check bad_option 2 "" -- "$bin" render synthetic:sphere:8 --compositing sideways -o "$out/x.png"
 check bad_threshold 2 "--ert-threshold" -- "$bin" render synthetic:sphere:8 --ert-threshold 0 -o "$out/x.png"
 check pre_integrated 0 "" -- "$bin" render synthetic:marschner-lobb:16 --size 16x16 --step 2 \
   --classification pre-integrated -o "$out/pre.png"
-check pre_jitter_note 0 "no effect with pre-integrated" -- "$bin" render synthetic:marschner-lobb:16 \
+check pre_jitter_note 0 "--jitter has no effect here. Pre-integrated classification" -- "$bin" render synthetic:marschner-lobb:16 \
   --size 8x8 --classification pre-integrated --jitter on -o "$out/prej.png"
 check bad_classification 2 "classification" -- "$bin" render synthetic:sphere:8 --classification pre \
   -o "$out/x.png"
@@ -167,6 +169,27 @@ check output_folder_missing 2 "does not exist" -- "$bin" render "$ml" --size 8x8
 check background_range 2 "expected a number in \[0, 1\]" -- "$bin" render "$ml" --background 1e300,0,0 -o "$out/x.png"
 check background_two 2 "expected a number in \[0, 1\]" -- "$bin" render "$ml" --background 2,2,2 -o "$out/x.png"
 check empty_tf 2 "an empty path" -- "$bin" render "$ml" --tf '' -o "$out/x.png"
+# --tf names a preset by the name the browser shows or by its file stem, the same TF as its file.
+check tf_by_file 0 "" -- "$bin" render "$ml" --size 16x16 --tf "$src/resources/presets/ct-bone.json" -o "$out/tf-file.png"
+check tf_by_name 0 "" -- "$bin" render "$ml" --size 16x16 --tf "CT bone" -o "$out/tf-name.png"
+check tf_by_stem 0 "" -- "$bin" render "$ml" --size 16x16 --tf ct-bone -o "$out/tf-stem.png"
+if cmp -s "$out/tf-file.png" "$out/tf-name.png" && cmp -s "$out/tf-file.png" "$out/tf-stem.png"; then
+  echo "ok   --tf NAME and --tf STEM render what --tf FILE renders"; pass=$((pass + 1))
+else
+  echo "FAIL --tf NAME or STEM renders another picture than the file"; fails=$((fails + 1))
+fi
+check tf_near 2 'near: "CT skin + bone" (ct-skin-bone)' -- "$bin" render "$ml" --tf "skin bone" -o "$out/x.png"
+check tf_missing_file 2 "no-such.json" -- "$bin" render "$ml" --tf "$out/no-such.json" -o "$out/x.png"
+mkdir -p "$out/config/tfstudio/presets"
+sed 's/"name": "flat"/"name": "My flat"/' "$out/flat.json" > "$out/config/tfstudio/presets/my-flat.json"
+check presets 0 "" -- env XDG_CONFIG_HOME="$out/config" "$bin" presets
+if grep -q "^CT skin + bone  *ct-skin-bone  *built-in" "$out/presets.stdout" &&
+  grep -q "^My flat  *my-flat  *$out/config/tfstudio/presets/my-flat.json" "$out/presets.stdout"; then
+  echo "ok   presets lists name, stem and source"; pass=$((pass + 1))
+else
+  echo "FAIL presets"; cat "$out/presets.stdout"; fails=$((fails + 1))
+fi
+check tf_user_stem 0 "" -- env XDG_CONFIG_HOME="$out/config" "$bin" render "$ml" --size 8x8 --tf my-flat -o "$out/x.png"
 check bench_json 0 "" -- "$bin" bench "$ml" --size 16x16 --frames 2 --warmup 0 --json "$out/bench.json"
 if grep -q '"median_ms"' "$out/bench.json" && grep -q '"gpu_median_ms"' "$out/bench.json" &&
   grep -q '"samples_skipped"' "$out/bench.json" && grep -q '"rays_terminated_early"' "$out/bench.json" &&

@@ -44,6 +44,19 @@ TEST(PresetBrowser, FiltersByWordsAndSource) {
   EXPECT_EQ(shown(), "");
 }
 
+// Two rows that look alike say where each comes from; a name of its own shows alone.
+TEST(PresetBrowser, RowsThatLookAlikeSayWhereTheyComeFrom) {
+  const PresetEntry slicers = entry("CT-X-ray");
+  PresetEntry mine = entry("ct-x-ray");
+  mine.path = "/home/u/.config/tfstudio/presets/my xray turbo.json";
+  const PresetEntry other = entry("MR-Default");
+  const std::vector<BrowserItem> items = {
+      {&slicers, "presets.xml"}, {&mine, "yours"}, {&other, "built-in"}};
+  EXPECT_EQ(browserLabel(items, 0), "CT-X-ray  (presets.xml)");
+  EXPECT_EQ(browserLabel(items, 1), "ct-x-ray  (yours: my xray turbo.json)");
+  EXPECT_EQ(browserLabel(items, 2), "MR-Default");
+}
+
 TEST(PresetBrowser, AClickPicksTheRow) {
   test::createTestImGuiContext(ImVec2(400, 400));
   const PresetEntry a = entry("first");

@@ -176,6 +176,34 @@ TEST(PresetLibrary, BuiltInPresetsParseAndCoverTheRequiredSet) {
   }
 }
 
+// --tf and scenes name a preset by the name the browser shows or by its file stem, in any case;
+// a near miss lists the near ones, the nearest first.
+TEST(PresetLibrary, PresetsAreFoundByNameOrStem) {
+  const auto presets = builtInPresets();
+  for (const char* text : {"CT skin + bone", "ct skin + bone", "ct-skin-bone", " CT-Skin-Bone "}) {
+    const PresetLookup found = findPreset(presets, text);
+    ASSERT_NE(found.entry, nullptr) << text;
+    EXPECT_EQ(found.entry->name, "CT skin + bone") << text;
+    EXPECT_EQ(found.entry->stem, "ct-skin-bone");
+    EXPECT_EQ(presetSource(*found.entry), "built-in");
+  }
+  const PresetLookup miss = findPreset(presets, "skin bone");
+  EXPECT_EQ(miss.entry, nullptr);
+  ASSERT_FALSE(miss.near.empty());
+  EXPECT_EQ(miss.near.front()->name, "CT skin + bone");
+  const PresetLookup typo = findPreset(presets, "viridsi");
+  ASSERT_FALSE(typo.near.empty());
+  EXPECT_EQ(typo.near.front()->stem, "viridis");
+  EXPECT_TRUE(findPreset(presets, "qqqqqqqqqqqqqqqq").near.empty()) << "nothing near";
+  EXPECT_LE(findPreset(presets, "ct").near.size(), 5u);
+}
+
+TEST(PresetLibrary, ASavedPresetIsNamedAsItsFile) {
+  EXPECT_EQ(presetNameForFile("/home/u/presets/my xray turbo.json"), "my xray turbo");
+  EXPECT_EQ(presetNameForFile("bone.v2.json"), "bone.v2");
+  EXPECT_EQ(presetNameForFile("noext"), "noext");
+}
+
 TEST(PresetLibrary, UserFolderIsScannedAndBadFilesReported) {
   const fs::path dir = test::scratchDir();
   test::writeText(dir / "good.json", kGood);

@@ -2,7 +2,10 @@
 #include "renderer/formats/tf/preset_library.h"
 
 #include <algorithm>
+#include <cctype>
 #include <optional>
+
+#include "renderer/core/text_util.h"
 
 #include "renderer/core/error.h"
 #include "renderer/core/resources.h"
@@ -12,9 +15,10 @@ namespace tfs {
 namespace fs = std::filesystem;
 
 namespace {
-PresetEntry makeEntry(TransferFunction tf, std::string path, bool builtIn) {
+PresetEntry makeEntry(TransferFunction tf, std::string path, bool builtIn, std::string stem) {
   PresetEntry e;
   e.name = tf.name;
+  e.stem = std::move(stem);
   e.path = std::move(path);
   e.builtIn = builtIn;
   auto it = tf.extra.find("tfstudio.kind");
@@ -33,7 +37,7 @@ std::vector<PresetEntry> builtInPresets() {
     // Built-in presets are checked by the tests; a broken one is a build defect.
     TransferFunction tf =
         presetFromJson(nlohmann::json::parse(content), "built-in preset " + std::string(name));
-    out.push_back(makeEntry(std::move(tf), "", true));
+    out.push_back(makeEntry(std::move(tf), "", true, fs::path(name).stem().string()));
   }
   std::sort(out.begin(), out.end(), [](const PresetEntry& a, const PresetEntry& b) {
     return a.colormapOnly != b.colormapOnly ? !a.colormapOnly : a.name < b.name;
@@ -52,7 +56,8 @@ std::vector<PresetEntry> scanPresetDir(const fs::path& dir, std::vector<std::str
       continue;
     }
     try {
-      out.push_back(makeEntry(loadPreset(entry.path().string()), entry.path().string(), false));
+      out.push_back(makeEntry(loadPreset(entry.path().string()), entry.path().string(), false,
+                              entry.path().stem().string()));
     } catch (const Error& e) {
       errors.emplace_back(e.what());
     }
@@ -60,6 +65,96 @@ std::vector<PresetEntry> scanPresetDir(const fs::path& dir, std::vector<std::str
   std::sort(out.begin(), out.end(),
             [](const PresetEntry& a, const PresetEntry& b) { return a.name < b.name; });
   return out;
+}
+
+namespace {
+/// Letters to change, insert or delete to turn `a` into `b` (Levenshtein).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The words of a name or stem: letters and digits, lower case ("CT skin + bone" -> ct skin bone).
+std::vector<std::string> wordsOf(const std::string& s) {
+  std::vector<std::string> out;
+  std::string word;
+  for (const char c : detail::lower(s) + " ") {
+    if (std::isalnum(static_cast<unsigned char>(c)) != 0) {
+      word += c;
+    } else if (!word.empty()) {
+      out.push_back(word);
+      word.clear();
+    }
+  }
+  return out;
+}
+
+/// How far `text` is from `entry` (smaller is nearer; 0 shares every word).
+std::size_t distanceTo(const PresetEntry& entry, const std::string& text) {
+  const std::string t = detail::lower(text);
+  std::size_t best =
+      std::min(editDistance(t, detail::lower(entry.name)), editDistance(t, entry.stem));
+  const std::vector<std::string> mine = wordsOf(entry.name + " " + entry.stem);
+  std::size_t missing = 0;
+  for (const std::string& w : wordsOf(text)) {
+    missing += std::find(mine.begin(), mine.end(), w) == mine.end() ? 1 : 0;
+  }
+  if (!wordsOf(text).empty() && missing < wordsOf(text).size()) {
+    best = std::min(best, missing);  // a word in common
+  }
+  return best;
+}
+}  // namespace
+
+PresetLookup findPreset(const std::vector<PresetEntry>& entries, const std::string& text) {
+  PresetLookup out;
+  const std::string t = detail::lower(detail::trim(text));
+  for (const PresetEntry& e : entries) {
+    if (detail::lower(e.name) == t) {
+      out.entry = &e;
+      return out;
+    }
+  }
+  for (const PresetEntry& e : entries) {
+    if (!e.stem.empty() && detail::lower(e.stem) == t) {
+      out.entry = &e;
+      return out;
+    }
+  }
+  std::vector<std::pair<std::size_t, const PresetEntry*>> ranked;
+  const std::size_t limit = std::max<std::size_t>(2, t.size() / 3);
+  for (const PresetEntry& e : entries) {
+    if (const std::size_t d = distanceTo(e, text); d <= limit) {
+      ranked.emplace_back(d, &e);
+    }
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < ranked.size() && i < 5; ++i) {
+    out.near.push_back(ranked[i].second);
+  }
+  return out;
+}
+
+std::string presetNameForFile(const std::string& path) {
+  const fs::path p(path);
+  return p.extension() == ".json" ? p.stem().string() : p.filename().string();
+}
+
+std::string presetSource(const PresetEntry& entry) {
+  return entry.builtIn ? std::string("built-in") : entry.path;
 }
 
 namespace {

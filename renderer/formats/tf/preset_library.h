@@ -14,6 +14,7 @@ namespace tfs {
 struct PresetEntry {
   std::string name;
   std::string path;  ///< file path; empty for built-in presets
+  std::string stem;  ///< the file's name without ".json" (built-ins: their resource's)
   bool builtIn = false;
   bool colormapOnly =
       false;  ///< "tfstudio.kind": "colormap": applying it replaces only the colour curve
@@ -26,6 +27,20 @@ std::vector<PresetEntry> builtInPresets();
 /// ("file: problem") and skipped.
 std::vector<PresetEntry> scanPresetDir(const std::filesystem::path& dir,
                                        std::vector<std::string>& errors);
+
+/// The preset a user named on the command line or in a scene: the one whose name or file stem is
+/// `text` (any case; a name before a stem, built-ins first as `entries` lists them), else none
+/// with up to five near ones (a word in common, or a few letters off) for the error message.
+struct PresetLookup {
+  const PresetEntry* entry = nullptr;
+  std::vector<const PresetEntry*> near;
+};
+PresetLookup findPreset(const std::vector<PresetEntry>& entries, const std::string& text);
+/// The name a preset saved as `path` is listed under: the file's name without ".json", as the
+/// user typed it ("my xray turbo.json" -> "my xray turbo").
+std::string presetNameForFile(const std::string& path);
+/// Where a preset comes from, for lists and messages: "built-in" or its file.
+std::string presetSource(const PresetEntry& entry);
 
 /// The transfer function a volume opens with when the user has not picked one, and why (shown
 /// to the user): the band for the Marschner-Lobb signal; "CT skin + bone" for modality CT or a
