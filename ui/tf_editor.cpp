@@ -91,10 +91,11 @@ void applyAdjustment(TfEditorState& st, TransferFunction& tf) {
   if (!st.adjustBase) {
     return;
   }
-  const auto [lo, hi] = pointSpan(*st.adjustBase);
-  const double span = hi > lo ? hi - lo : 1.0;
-  tf = scaleOpacity(windowLevel(*st.adjustBase, st.levelShift * span, st.windowWidth),
-                    st.opacityFactor);
+  TransferFunction moved = *st.adjustBase;
+  const TfWindow w = windowOf(moved);
+  mapPositions(moved, w.level, w.level + st.levelShift,
+               st.windowWidth > 0.0 ? st.windowWidth : 1.0);
+  tf = scaleOpacity(moved, st.opacityFactor);
 }
 
 namespace editor {
@@ -263,6 +264,31 @@ void handleCanvasZoomPan(EditorFrame& frame) {
   }
 }
 
+/// The value under the cursor and the canvas's gestures, in the canvas's top corner away from the
+/// cursor: a tooltip at the cursor covered the curve being worked on.
+void drawReadout(EditorFrame& frame, ImVec2 mouse) {
+  const TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const double v = screenXToData(st, mouse.x);
+  char line[128];
+  std::snprintf(line, sizeof line, "x = %.5g, opacity %.3f", v,
+                tf.sampleOpacity(dataToTf(tf, v, frame.in)));
+  const char* hint = "click: add  drag: move  right-click: delete  wheel: zoom";
+  const ImVec2 a = ImGui::CalcTextSize(line);
+  const ImVec2 b = ImGui::CalcTextSize(hint);
+  const float pad = 4.0f;
+  const ImVec2 size(std::max(a.x, b.x) + 2 * pad, a.y + b.y + 2 * pad);
+  const bool cursorLeft = mouse.x < 0.5f * (st.canvasMin.x + st.canvasMax.x);
+  const float x = cursorLeft ? st.canvasMax.x - size.x - pad : st.canvasMin.x + pad;
+  st.readoutMin = ImVec2(x, st.canvasMin.y + pad);
+  st.readoutMax = ImVec2(x + size.x, st.canvasMin.y + pad + size.y);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(st.readoutMin, st.readoutMax, IM_COL32(20, 20, 20, 210), 3.0f);
+  dl->AddText(ImVec2(x + pad, st.readoutMin.y + pad), ImGui::GetColorU32(ImGuiCol_Text), line);
+  dl->AddText(ImVec2(x + pad, st.readoutMin.y + pad + a.y),
+              ImGui::GetColorU32(ImGuiCol_TextDisabled), hint);
+}
+
 /// Clicks and drags on the canvas: select, add, move, delete; zoom and pan.
 void handleCanvasGestures(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
@@ -356,12 +382,9 @@ void handleCanvasGestures(EditorFrame& frame) {
     }
   }
   handleCanvasZoomPan(frame);
+  st.readoutMin = st.readoutMax = ImVec2(0, 0);
   if (canvasHovered && !st.dragging) {
-    const double v = screenXToData(st, mouse.x);
-    ImGui::BeginTooltip();
-    ImGui::Text("x = %.4g, opacity %.3f", v, tf.sampleOpacity(dataToTf(tf, v, in)));
-    ImGui::TextDisabled("click: add point  drag: move  right-click: delete  wheel: zoom");
-    ImGui::EndTooltip();
+    drawReadout(frame, mouse);
   }
 }
 

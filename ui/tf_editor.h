@@ -38,10 +38,10 @@ struct TfEditorState {
   /// A drag of the opacity scale or the window/level (in the editor or Shift+drag in the view)
   /// works on this copy, taken when it starts; the drag's values below apply to it.
   std::optional<TransferFunction> adjustBase;
-  float opacityFactor = 1.0f;
-  float levelShift = 0.0f;     ///< in units of the points' span
-  float windowWidth = 1.0f;    ///< factor on the points' spread
-  bool viewAdjusting = false;  ///< a Shift+drag in the view is under way
+  float opacityFactor = 1.0f;  ///< every opacity of the copy times this
+  double levelShift = 0.0;     ///< the copy's level (windowOf) moved by this, in TF units
+  double windowWidth = 1.0;    ///< the copy's window width times this
+  bool viewAdjusting = false;  ///< a Shift+drag or Ctrl+drag in the view is under way
   bool outOfRange = false;
   TfCoverage coverage;  ///< of the TF version and data range below (computed when they change)
   std::uint64_t coverageStamp = 0;
@@ -56,6 +56,8 @@ struct TfEditorState {
   std::optional<std::array<double, 2>> highlight;
   // Where the canvas was drawn last frame (screen coordinates), for input mapping and tests.
   ImVec2 canvasMin{0, 0}, canvasMax{0, 0}, barMin{0, 0}, barMax{0, 0};
+  ImVec2 windowFieldMin{0, 0}, windowFieldMax{0, 0};  ///< the level, width field with its label
+  ImVec2 readoutMin{0, 0}, readoutMax{0, 0};  ///< the hover readout in the canvas (0 when none)
 };
 
 /// What the editor needs to know of the volume.
@@ -64,6 +66,7 @@ struct TfEditorInput {
   double rangeLo = 0.0;                  ///< the volume's data range (for normalized TFs, "Fit")
   double rangeHi = 1.0;
   float canvasHeight = 150.0f;
+  const char* unit = "";  ///< the data's unit where known ("HU" on a CT), for labels
 };
 
 /// Draws the editor into the current ImGui window. Returns true when `tf` changed this frame (it
@@ -73,7 +76,8 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& state, const TfEditorInpu
 /// Opacity <-> [0, 1] of the canvas height on `axis`.
 double opacityToAxis(OpacityAxis axis, double alpha);
 double axisToOpacity(OpacityAxis axis, double y);
-/// Applies state.adjustBase's opacity factor and window/level to `tf` (from the copy).
+/// Applies the opacity factor and window/level to `tf`, from the copy state.adjustBase: the copy's
+/// window (windowOf) moved by levelShift and spread by windowWidth about its level.
 void applyAdjustment(TfEditorState& state, TransferFunction& tf);
 
 /// Data value <-> screen x of the canvas drawn last (exposed for tests).

@@ -140,6 +140,9 @@ void drawInspector(EditorFrame& frame) {
   bool& commitNow = frame.commitNow;
   // ---- inspector of the selected point ----
   ImGui::Spacing();
+  // Every branch is one row of frame height, so that selecting a point moves nothing below or
+  // above (the text rows too: aligned to the frame padding).
+  ImGui::AlignTextToFramePadding();
   auto editDone = [&] { commitNow |= ImGui::IsItemDeactivatedAfterEdit(); };
   if (st.kind == Selection::Opacity && st.index >= 0 &&
       st.index < static_cast<int>(tf.opacity.size())) {

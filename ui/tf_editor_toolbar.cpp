@@ -65,11 +65,27 @@ void drawToolbar(EditorFrame& frame) {
   tooltip("Visible x range in data units. Mouse wheel over the canvas zooms, middle-drag pans");
 }
 
-/// The opacity axis, the global opacity scale and the window/level of the whole TF. The drags work
-/// on a copy taken when they start, so a drag is one undo step and never compounds.
+namespace {
+/// The largest opacity of the TF: of its points and its Gaussians' heights.
+double peakOpacity(const TransferFunction& tf) {
+  double peak = 0.0;
+  for (const auto& p : tf.opacity) {
+    peak = std::max(peak, p.alpha);
+  }
+  for (const auto& g : tf.gaussians) {
+    peak = std::max(peak, g.height);
+  }
+  return peak;
+}
+}  // namespace
+
+/// The opacity axis, the peak opacity and the window/level of the whole TF, in data units (HU on
+/// a CT). Each shows the TF's current value; a drag works on a copy taken when it starts, so a
+/// drag is one undo step and never compounds.
 void drawAdjustRow(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
   TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
   const char* axes[] = {"linear", "square root", "log (1e-4 .. 1)"};
   int axis = static_cast<int>(st.opacityAxis);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
@@ -79,25 +95,48 @@ void drawAdjustRow(EditorFrame& frame) {
   tooltip(
       "How opacity maps to the canvas height: square root and log spread the low opacities "
       "that thin tissue needs");
+  const TransferFunction& ref = st.adjustBase ? *st.adjustBase : tf;
   ImGui::SameLine();
+  const double peakBase = peakOpacity(ref);
+  auto peak = static_cast<float>(peakOpacity(tf));
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
-  const bool scaled = ImGui::DragFloat("Opacity ×", &st.opacityFactor, 0.01f, 0.0f, 20.0f, "%.2f");
+  ImGui::BeginDisabled(peakBase <= 0.0);
+  const bool scaled = ImGui::SliderFloat("Peak opacity", &peak, 0.0f, 1.0f, "%.3f");
+  ImGui::EndDisabled();
   const bool scaleActive = ImGui::IsItemActive();
-  tooltip("Drag: every opacity times this factor (clamped to 1); one undo step per drag");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
-  float wl[2] = {st.levelShift, st.windowWidth};
-  const bool moved = ImGui::DragFloat2("Shift, width ×", wl, 0.002f, -10.0f, 10.0f, "%.3f");
-  const bool wlActive = ImGui::IsItemActive();
   tooltip(
-      "Window/level of the whole TF: shift moves every point (in units of the points' span), "
-      "width spreads or narrows them about their centre. Also Shift+drag in the view");
+      "The largest opacity of the TF: dragging it scales every opacity by the same factor "
+      "(one undo step per drag). Also Ctrl+drag up or down in the view");
+  ImGui::SameLine();
+  // The window in data units: the level is the centre of the part of the TF that is seen, the
+  // width its extent.
+  const TfWindow base = windowOf(ref);
+  const TfWindow now = windowOf(tf);
+  const double toData = tf.space == TfSpace::Normalized ? in.rangeHi - in.rangeLo : 1.0;
+  double lw[2] = {tfToData(tf, now.level, in), now.width * toData};
+  char label[64];
+  std::snprintf(label, sizeof label, "Level, width%s%s%s", *in.unit != '\0' ? " (" : "", in.unit,
+                *in.unit != '\0' ? ")" : "");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 13.0f);
+  const float speed = static_cast<float>(std::max(base.width * toData, 1e-9) * 0.002);
+  const bool moved =
+      ImGui::DragScalarN(label, ImGuiDataType_Double, lw, 2, speed, nullptr, nullptr, "%.5g");
+  const bool wlActive = ImGui::IsItemActive();
+  st.windowFieldMin = ImGui::GetItemRectMin();
+  st.windowFieldMax = ImGui::GetItemRectMax();
+  tooltip(
+      "Window/level of the whole TF in data units: the level is the centre of the part that is "
+      "seen (opacity above zero), the width its extent; every point moves with them. Drag, or "
+      "double-click to type. Also Shift+drag in the view (horizontal: level, vertical: width)");
   if ((scaled || moved) && !st.adjustBase) {
     st.adjustBase = tf;
   }
+  if (scaled && peakBase > 0.0) {
+    st.opacityFactor = std::max(peak, 0.0f) / static_cast<float>(peakBase);
+  }
   if (moved) {
-    st.levelShift = wl[0];
-    st.windowWidth = std::max(wl[1], 0.01f);
+    st.levelShift = dataToTf(tf, lw[0], in) - base.level;
+    st.windowWidth = base.width > 0.0 ? std::max(lw[1] / toData, 1e-9) / base.width : 1.0;
   }
   if (st.adjustBase && (scaled || moved)) {
     applyAdjustment(st, tf);
@@ -106,8 +145,8 @@ void drawAdjustRow(EditorFrame& frame) {
   if (st.adjustBase && !scaleActive && !wlActive && !st.viewAdjusting) {
     st.adjustBase.reset();
     st.opacityFactor = 1.0f;
-    st.levelShift = 0.0f;
-    st.windowWidth = 1.0f;
+    st.levelShift = 0.0;
+    st.windowWidth = 1.0;
     frame.commitNow = true;
   }
 }
@@ -128,8 +167,11 @@ void drawCoverageWarning(EditorFrame& frame) {
   const TfCoverage& c = st.coverage;
   st.outOfRange = c.anyOpacity && !c.reachesData;
   if (!st.outOfRange) {
+    // The row stays, empty: the warning coming or going must not move the canvas.
+    ImGui::Dummy(ImVec2(1.0f, ImGui::GetFrameHeight()));
     return;
   }
+  ImGui::AlignTextToFramePadding();
   ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
                      "This TF covers %.5g .. %.5g; the data %.5g .. %.5g: no value is visible.",
                      c.lo, c.hi, in.rangeLo, in.rangeHi);

@@ -137,6 +137,42 @@ void rescaleToData(TransferFunction& tf, double rangeLo, double rangeHi) {
   mapPositions(tf, from0, to0, scale);
 }
 
+std::pair<double, double> visibleSpan(const TransferFunction& tf) {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool any = false;
+  const auto include = [&](double a, double b) {
+    lo = any ? std::min(lo, a) : a;
+    hi = any ? std::max(hi, b) : b;
+    any = true;
+  };
+  const std::size_t n = tf.opacity.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (tf.opacity[i].alpha > 0.0) {
+      include(tf.opacity[i == 0 ? 0 : i - 1].x, tf.opacity[i + 1 < n ? i + 1 : i].x);
+    }
+  }
+  for (const GaussianBump& g : tf.gaussians) {
+    if (g.height > 0.0) {
+      include(g.center - 2.0 * g.width, g.center + 2.0 * g.width);
+    }
+  }
+  return any ? std::pair{lo, hi} : pointSpan(tf);
+}
+
+TfWindow windowOf(const TransferFunction& tf) {
+  const auto [lo, hi] = visibleSpan(tf);
+  return {0.5 * (lo + hi), hi - lo};
+}
+
+TransferFunction withWindow(const TransferFunction& base, const TfWindow& target) {
+  TransferFunction tf = base;
+  const TfWindow w = windowOf(base);
+  const double scale = w.width > 0.0 && target.width > 0.0 ? target.width / w.width : 1.0;
+  mapPositions(tf, w.level, target.level, scale);
+  return tf;
+}
+
 TransferFunction windowLevel(const TransferFunction& base, double shift, double widthFactor) {
   TransferFunction tf = base;
   const auto [lo, hi] = pointSpan(tf);

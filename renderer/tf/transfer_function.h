@@ -90,6 +90,23 @@ void mapPositions(TransferFunction& tf, double from, double to, double scale);
 /// [rangeLo, rangeHi] in data units: a TF made for other data, fitted to this volume.
 void rescaleToData(TransferFunction& tf, double rangeLo, double rangeHi);
 
+/// The part of the TF that is seen, in its own space: from the left neighbour of the first opacity
+/// point above zero to the right neighbour of the last (the opacity is linear in between), and
+/// two widths about each Gaussian of height above zero; the points' span when nothing is seen.
+std::pair<double, double> visibleSpan(const TransferFunction& tf);
+
+/// A TF's window as window/level controls show it: the centre (level) and width of its visible
+/// span, in the TF's own space.
+struct TfWindow {
+  double level = 0.0;
+  double width = 0.0;
+};
+TfWindow windowOf(const TransferFunction& tf);
+/// `base` moved and spread so that its window becomes `target` (width > 0): every point's x
+/// (colour, opacity, Gaussians) becomes target.level + (x - level)·target.width / width. A TF
+/// whose visible span is one point keeps its spread (only the level moves).
+TransferFunction withWindow(const TransferFunction& base, const TfWindow& target);
+
 /// The whole TF moved and spread as a window/level does: every point's x (colour, opacity,
 /// Gaussians) becomes centre + (x - centre)·widthFactor + shift, the centre being the middle of
 /// the points' span (in the TF's own space). widthFactor > 0.

@@ -59,6 +59,7 @@ class EditorTest : public ::testing::Test {
     ImGui::SetNextWindowSize(ImVec2(1000, 600));
     ImGui::Begin("editor");
     const bool changed = drawTfEditor(tf, state, input);
+    after = ImGui::GetCursorScreenPos();
     ImGui::End();
     if (focusElsewhere) {  // as after a click in the 3D view: another window has the focus
       ImGui::SetNextWindowPos(ImVec2(0, 0));
@@ -92,6 +93,7 @@ class EditorTest : public ::testing::Test {
   }
 
   bool focusElsewhere = false;
+  ImVec2 after{0, 0};  ///< where the editor's last row ended, last frame
   TransferFunction tf;
   TfEditorState state;
   Histogram hist;
@@ -355,7 +357,8 @@ TEST_F(EditorTest, OpacityScaleAndWindowLevelAreOneUndoStepFromACopy) {
   }
   EXPECT_NEAR(tf.opacity[1].alpha, 2.0 * before.opacity[1].alpha, 1e-9)
       << "from the copy: x 2, not compounded";
-  EXPECT_NEAR(tf.opacity[1].x, 127.5 + (before.opacity[1].x - 127.5) * 0.5, 1e-9);
+  const TfWindow w = windowOf(before);  // about the centre of what is seen
+  EXPECT_NEAR(tf.opacity[1].x, w.level + (before.opacity[1].x - w.level) * 0.5, 1e-9);
   EXPECT_DOUBLE_EQ(tf.opacity.back().alpha, 1.0) << "clamped";
   frame();  // nothing active: the editor commits the step
   EXPECT_FALSE(state.adjustBase);
@@ -392,4 +395,113 @@ TEST_F(EditorTest, TheCurveIsDrawnThroughItsPointsInFewVertices) {
   // point. Before: an anti-aliased line per column (8) and two lines per 2 pixels (16).
   const float width = state.canvasMax.x - state.canvasMin.x;
   EXPECT_LT(static_cast<float>(editor->VtxBuffer.Size), 4.0f * width + 1500.0f);
+}
+
+// The level and width stand in data units (the issue: typing -440 in "Shift" moved the TF by
+// 1.8 million HU). The field shows the TF's own window, so it stays after each use; typing a
+// level moves the seen part's centre there, a drag is one undo step.
+TEST_F(EditorTest, TheLevelAndWidthAreInDataUnitsAndStay) {
+  tf.color = {{-1000.0, {0, 0, 0}}, {3000.0, {1, 1, 1}}};
+  tf.opacity = {{-1000.0, 0.0}, {150.0, 0.0}, {350.0, 0.25}, {1200.0, 0.7}, {3000.0, 0.8}};
+  tf.markChanged();
+  input.rangeLo = -1024.0;
+  input.rangeHi = 3071.0;
+  input.unit = "HU";
+  state.history.reset(tf);
+  frame();
+  const TfWindow w0 = windowOf(tf);
+  EXPECT_DOUBLE_EQ(w0.level, 1575.0) << "the centre of 150 .. 3000, the part that is seen";
+  EXPECT_DOUBLE_EQ(w0.width, 2850.0);
+  ASSERT_GT(state.windowFieldMax.x, state.windowFieldMin.x);
+  const float y = 0.5f * (state.windowFieldMin.y + state.windowFieldMax.y);
+  const ImVec2 level(state.windowFieldMin.x + 20.0f, y);
+  // Double-click the level, type -440, Enter.
+  frame(level);
+  frame(level, true);
+  frame(level);
+  frame(level, true);
+  frame(level);
+  ImGui::GetIO().AddInputCharactersUTF8("-440");
+  frame(level);
+  frame(level, false, false, [](ImGuiIO& io) { io.KeysDown[io.KeyMap[ImGuiKey_Enter]] = true; });
+  frame();
+  EXPECT_NEAR(windowOf(tf).level, -440.0, 1e-6) << "the level in HU, not in spans";
+  EXPECT_NEAR(windowOf(tf).width, 2850.0, 1e-6);
+  EXPECT_NEAR(tf.opacity[2].x, 350.0 - 2015.0, 1e-6) << "every point moved by the same HU";
+  // A drag of the level to the right: one undo step, and the field keeps the new level.
+  const TransferFunction typed = tf;
+  const std::size_t steps = state.history.size();
+  frame(level);
+  frame(level, true);
+  for (int i = 1; i <= 10; ++i) {
+    frame(ImVec2(level.x + 5.0f * static_cast<float>(i), y), true);
+  }
+  frame(ImVec2(level.x + 50.0f, y));
+  frame();
+  const double moved = windowOf(tf).level - windowOf(typed).level;
+  EXPECT_GT(moved, 0.0);
+  EXPECT_LT(moved, 50.0 * 0.002 * 2850.0 + 1e-6) << "0.2 % of the width per pixel";
+  EXPECT_NEAR(windowOf(tf).width, 2850.0, 1e-6) << "the width stays";
+  EXPECT_EQ(state.history.size(), steps + 1) << "one undo step for the drag";
+  EXPECT_FALSE(state.adjustBase);
+  key(ImGuiKey_Z, true);
+  EXPECT_TRUE(tf.sameContent(typed));
+}
+
+// Nothing moves under the cursor: selecting an opacity point, a colour stop or a Gaussian, and a
+// TF that reaches no data (its warning row), leave the canvas and the rows below where they were.
+TEST_F(EditorTest, SelectingAPointMovesNothing) {
+  frame();
+  const ImVec2 canvasMin = state.canvasMin;
+  const ImVec2 canvasMax = state.canvasMax;
+  const ImVec2 end = after;
+  const auto same = [&](const char* what) {
+    EXPECT_FLOAT_EQ(state.canvasMin.x, canvasMin.x) << what;
+    EXPECT_FLOAT_EQ(state.canvasMin.y, canvasMin.y) << what;
+    EXPECT_FLOAT_EQ(state.canvasMax.x, canvasMax.x) << what;
+    EXPECT_FLOAT_EQ(state.canvasMax.y, canvasMax.y) << what;
+    EXPECT_FLOAT_EQ(after.y, end.y) << what << ": the rows below";
+  };
+  click(at(100.0, 0.4));
+  ASSERT_EQ(state.kind, Selection::Opacity);
+  frame();
+  same("an opacity point selected");
+  click(ImVec2(dataToScreenX(state, 60.0), 0.5f * (state.barMin.y + state.barMax.y)));
+  ASSERT_EQ(state.kind, Selection::Color);
+  frame();
+  same("a colour stop selected");
+  tf.gaussians.push_back({128.0, 10.0, 0.3});
+  state.kind = Selection::Gaussian;
+  state.index = 0;
+  frame();
+  same("a Gaussian selected");
+  state.kind = Selection::None;
+  tf.gaussians.clear();
+  for (auto& p : tf.opacity) {
+    p.x += 10000.0;  // far from the data: the warning row
+  }
+  tf.markChanged();
+  frame();
+  frame();
+  EXPECT_TRUE(state.outOfRange);
+  same("the coverage warning shown");
+}
+
+// The value under the cursor stands in the canvas's top corner away from the cursor, not in a
+// tooltip over the curve being worked on.
+TEST_F(EditorTest, TheHoverReadoutStaysAwayFromTheCursor) {
+  for (const double value : {20.0, 235.0}) {
+    const ImVec2 mouse = at(value, 0.95);
+    frame(mouse);
+    frame(mouse);
+    ASSERT_GT(state.readoutMax.x, state.readoutMin.x) << "a readout while hovering";
+    const bool inside = mouse.x >= state.readoutMin.x && mouse.x <= state.readoutMax.x &&
+                        mouse.y >= state.readoutMin.y && mouse.y <= state.readoutMax.y;
+    EXPECT_FALSE(inside) << "the readout covers the cursor at x = " << value;
+    EXPECT_EQ(mouse.x<500.0f, state.readoutMin.x> 500.0f) << "the other half of the canvas";
+    EXPECT_GE(state.readoutMin.x, state.canvasMin.x);
+    EXPECT_LE(state.readoutMax.x, state.canvasMax.x);
+  }
+  frame();
+  EXPECT_EQ(state.readoutMax.x, 0.0f) << "none when the cursor is elsewhere";
 }
