@@ -18,6 +18,48 @@ Scene Document::toScene(const std::string& sceneFile, int width, int height) con
   return s;
 }
 
+bool tfSuits(const TransferFunction& tf, const Volume* previous, const Volume& next) {
+  if (tf.space == TfSpace::Normalized) {
+    return true;
+  }
+  if (previous != nullptr && !previous->modality.empty() && !next.modality.empty() &&
+      previous->modality != next.modality) {
+    return false;
+  }
+  const auto [lo, hi] = visibleSpan(tf);
+  const double dataLo = next.range[0];
+  const double dataHi = next.range[1];
+  const double overlap = std::min(hi, dataHi) - std::max(lo, dataLo);
+  if (dataHi <= dataLo || hi <= lo) {  // a constant volume, or a single point
+    return lo <= dataHi && hi >= dataLo;
+  }
+  return overlap >= 0.25 * (hi - lo);
+}
+
+TfOnOpen Document::openVolume(const Volume& next) {
+  previousTf.reset();
+  if (!volume) {  // the first volume: a TF chosen before it landed (--tf) was chosen for it
+    return tfIsDefault ? TfOnOpen::Default : TfOnOpen::Keep;
+  }
+  if (volume && !tfIsDefault) {
+    tfByVolume[volume->source] = tf;
+  }
+  if (const auto it = tfByVolume.find(next.source); it != tfByVolume.end()) {
+    tf = it->second;
+    tf.markChanged();
+    tfIsDefault = false;
+    return TfOnOpen::Remembered;
+  }
+  if (tfIsDefault) {
+    return TfOnOpen::Default;
+  }
+  if (!tfSuits(tf, volume.get(), next)) {
+    previousTf = tf;
+    return TfOnOpen::Default;
+  }
+  return TfOnOpen::Keep;
+}
+
 bool Document::apply(const Scene& scene) {
   settings = scene.settings;
   camera = scene.camera;

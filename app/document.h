@@ -4,6 +4,7 @@
 // windows or GL, so tests drive it without a display.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,19 @@
 
 namespace tfs::app {
 
+/// True when `tf` suits data like `next`: a normalized TF always; a TF in data units when the
+/// modality did not change (where both volumes say) and at least a quarter of its visible span
+/// (the points with an opacity above zero and their neighbours) lies within `next`'s value range
+/// (CT bone's 150..3000 on an MRI's 0..130 does not).
+bool tfSuits(const TransferFunction& tf, const Volume* previous, const Volume& next);
+
+/// What a newly opened volume (another source than the one on show) starts with.
+enum class TfOnOpen {
+  Keep,        ///< the TF on show suits it
+  Remembered,  ///< the TF it had earlier in this session (`Document::tf` holds it now)
+  Default,     ///< the default for its modality (the caller picks it)
+};
+
 struct Document {
   std::shared_ptr<Volume> volume;    ///< null until the first volume lands
   Histogram histogram;               ///< of `volume`, for the editor
@@ -29,6 +43,16 @@ struct Document {
   RenderSettings settings;
   Camera camera;
   nlohmann::json sceneDocument;  ///< the last scene opened (its unknown keys are kept)
+  /// The TF each volume of this session had when another replaced it (by source): each volume
+  /// keeps its own, as in 3D Slicer.
+  std::map<std::string, TransferFunction> tfByVolume;
+  /// The user's TF that a newly opened volume did not suit: "Keep the previous TF" brings it back.
+  std::optional<TransferFunction> previousTf;
+
+  /// Called before `next` (another source) replaces the volume on show: remembers the TF of the
+  /// one on show, and says what `next` opens with (Remembered: `tf` is already its own again).
+  /// The first volume keeps a TF the user chose before it landed.
+  TfOnOpen openVolume(const Volume& next);
 
   /// The document as a scene to be saved at `sceneFile` (the volume's path relative to it when
   /// it lies beside or below), rendering `width` x `height` as the view does.

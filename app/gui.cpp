@@ -10,7 +10,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -27,6 +29,22 @@ namespace {
 
 constexpr const char* kDefaultVolume = "synthetic:marschner-lobb:128";
 
+// Set by the signal handler (lock-free: async-signal-safe), read by the frame loop, which wakes
+// at least every 0.25 s.
+std::atomic<bool> gCloseRequested{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void onCloseSignal(int /*signal*/) { gCloseRequested.store(true); }
+
+void installCloseHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onCloseSignal;
+  sigemptyset(&action.sa_mask);
+  for (const int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    sigaction(sig, &action, nullptr);
+  }
+}
+
 void dropCallback(GLFWwindow* window, int count, const char** paths) {
   auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
   if (app != nullptr && count > 0) {
@@ -35,6 +53,8 @@ void dropCallback(GLFWwindow* window, int count, const char** paths) {
 }
 
 }  // namespace
+
+bool closeRequestedBySignal() { return gCloseRequested.load(); }
 
 namespace {
 /// Whether a window at (x, y) has its title bar on some monitor: a saved position left of or above
@@ -148,13 +168,16 @@ int runGui(const GuiOptions& options) {
   int code = 0;
   try {
     const GlInfo info = queryGlInfo();
+    installCloseHandlers();
     App app(window, uploadWindow, options, persisted, info.renderer);
     glfwSetWindowUserPointer(window, &app);
     glfwSetDropCallback(window, dropCallback);
     std::string volume = options.volume;
     if (volume.empty() && options.scene.empty()) {
-      volume = !persisted.lastVolume.empty() && fs::exists(persisted.lastVolume)
-                   ? persisted.lastVolume
+      // A synthetic volume is remembered as a file is (its spec is the whole volume).
+      const std::string& last = persisted.lastVolume;
+      volume = !last.empty() && (last.rfind("synthetic:", 0) == 0 || fs::exists(last))
+                   ? last
                    : kDefaultVolume;
     }
     app.initialLoad(volume, options.tf);

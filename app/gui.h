@@ -30,4 +30,8 @@ struct GuiOptions {
 /// or OpenGL 4.5).
 int runGui(const GuiOptions& options);
 
+/// True once SIGTERM, SIGINT or SIGHUP asked the app to quit: it then closes as from the window's
+/// close button (settings saved, the autosave removed), not as a crash.
+bool closeRequestedBySignal();
+
 }  // namespace tfs::app

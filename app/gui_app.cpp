@@ -18,6 +18,7 @@
 
 #include "app/gui_app.h"
 #include "app/render_options.h"
+#include "app/tf_argument.h"
 #include "app/user_folders.h"
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
@@ -239,9 +240,13 @@ void App::pollLoad() {
     doc_.camera.elevation = 0.0;
     doc_.camera.pan = {0.0, 0.0};
   }
-  if (!fromScene && (!doc_.volume || doc_.volume->source != v->source)) {
+  const bool another = !doc_.volume || doc_.volume->source != v->source;
+  if (!fromScene && another) {
     doc_.settings.crop.reset();  // crop planes belong to the volume they were set on
   }
+  // Each volume its own TF: the one it had this session, else the TF on show when it suits the
+  // data, else the default for its modality (the user's TF one click and one undo away).
+  const TfOnOpen onOpen = !fromScene && another ? doc_.openVolume(*v) : TfOnOpen::Keep;
   doc_.volume = v;
   doc_.volumeSpec = spec;
   doc_.volumeRaw = loaded->raw;
@@ -251,7 +256,9 @@ void App::pollLoad() {
   malloc_trim(0);
   if (fromScene) {
     applyScene(*pendingScene_);
-  } else if (doc_.tfIsDefault) {
+  } else if (onOpen == TfOnOpen::Remembered) {
+    editor_.history.commit(doc_.tf);
+  } else if (onOpen == TfOnOpen::Default || doc_.tfIsDefault) {
     chooseDefaultTf();
   }
   pendingScene_.reset();
@@ -262,13 +269,20 @@ void App::pollLoad() {
   }
   editor_.viewSet = false;
   forceInvalidate_ = true;
+  p_.lastVolume = spec;  // a synthetic spec too: a relaunch opens it again
   if (spec.rfind("synthetic:", 0) != 0) {
-    p_.lastVolume = spec;
     rememberRecent(p_.recentVolumes, spec);
   }
-  message_ = "loaded " + spec + " in " + std::to_string(loaded->seconds).substr(0, 5) + " s";
+  announceLoad(spec, loaded->seconds, onOpen);
+}
+
+void App::announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen) {
+  message_ = "loaded " + spec + " in " + std::to_string(seconds).substr(0, 5) + " s";
   if (doc_.tfIsDefault && !doc_.defaultReason.empty()) {
     message_ += "; transfer function: " + doc_.defaultReason;
+  }
+  if (onOpen == TfOnOpen::Remembered) {
+    message_ += "; transfer function: the one it had earlier in this session";
   }
   if (!doc_.volume->warnings.empty()) {
     message_ += "; " + std::to_string(doc_.volume->warnings.size()) +
@@ -315,8 +329,9 @@ void App::loadPresetFile(const std::string& path) {
       }
     }
     std::vector<std::string> warnings;
-    doc_.tf = loadAnyTransferFunction(
-        path, &warnings, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
+    // A file, or a preset by name or stem (--tf "CT skin + bone", --tf ct-skin-bone).
+    doc_.tf = loadTfArgument(path, &warnings,
+                             doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
     for (const auto& w : warnings) {
       std::cerr << "note: " << path << ": " << w << "\n";
     }
@@ -496,7 +511,7 @@ void App::writeFrameLog() {
 
 int App::run() {
   auto lastFrame = std::chrono::steady_clock::now();
-  while (!glfwWindowShouldClose(window_)) {
+  while (!glfwWindowShouldClose(window_) && !closeRequestedBySignal()) {
     const bool idle = !loading_.active() && views_.complete() && options_.screenshot.empty();
     const auto waitStart = std::chrono::steady_clock::now();
     if (idle) {

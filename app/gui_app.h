@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "app/autosave.h"
 #include "app/background_load.h"
 #include "app/document.h"
@@ -65,6 +67,8 @@ class App {
   void afterFrame();
   void showError(const std::string& message);
   void pollLoad();
+  /// The status line's word on a volume that landed: the time, its TF and its warnings.
+  void announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen);
   void prepareTexture(LoadedVolume& loaded);
   /// Starts building the current volume's common shader variants on another thread (when the
   /// app has an upload context and no such build is running).
@@ -109,6 +113,13 @@ class App {
   void drawPresetList();
   void drawEditorPanel();
   void drawStatusBar();
+  void drawPreviousTfOffer();
+  /// Saves the TF as a user preset at `chosen`, named as the file.
+  void savePresetAs(const std::string& chosen);
+  /// Ctrl in the view: a click pins the pixel, a drag scales the opacity.
+  void handleCtrlDrag();
+  /// The TF's level, width and opacity factor in the status line (during a drag in the view).
+  void showWindowLevel();
   void drawPopups();
   void onDialogChosen(const std::string& chosen);
 
@@ -221,6 +232,8 @@ class App {
   int lastViewH_ = 0;
   bool forceInvalidate_ = true;
   bool cameraDragging_ = false;
+  std::optional<glm::vec2> ctrlPress_;  ///< where a Ctrl+press in the view began
+  bool opacityDragging_ = false;        ///< that press became a Ctrl+drag (opacity)
 
   ViewRect view_;
 

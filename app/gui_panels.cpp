@@ -44,6 +44,7 @@ void App::openVolumeDialog() {
       dialogFolder("volume", p_.lastVolume.empty() ? fs::current_path()
                                                    : fs::path(p_.lastVolume).parent_path()),
       volumeFileExtensions());
+  dialog_.allowFolders(true);
 }
 
 void App::openExportDialog() {
@@ -267,7 +268,11 @@ void App::drawEditorPanel() {
   ImGui::SetNextWindowPos(ImVec2(x, io.DisplaySize.y - statusH - p_.editorHeight),
                           ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - x, p_.editorHeight), ImGuiCond_Always);
-  ImGui::Begin("Transfer function", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  // No scroll bar: one coming and going would narrow the canvas and rescale its axis under the
+  // cursor; the canvas takes the height the rows leave instead.
+  ImGui::Begin("Transfer function", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   char name[256];
   std::snprintf(name, sizeof name, "%s", doc_.tf.name.c_str());
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
@@ -278,12 +283,14 @@ void App::drawEditorPanel() {
   ImGui::SameLine();
   int space = doc_.tf.space == TfSpace::Data ? 0 : 1;
   ImGui::TextDisabled(space == 0 ? "x in data units" : "x normalised over the value range");
+  drawPreviousTfOffer();
   ui::TfEditorInput in;
   in.histogram = doc_.volume ? &doc_.histogram : nullptr;
   in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
   in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
+  in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
   in.canvasHeight = std::max(
-      60.0f, ImGui::GetContentRegionAvail().y - 4.0f * ImGui::GetFrameHeightWithSpacing() - 30.0f);
+      60.0f, ImGui::GetContentRegionAvail().y - 5.0f * ImGui::GetFrameHeightWithSpacing() - 30.0f);
   if (ui::drawTfEditor(doc_.tf, editor_, in)) {
     doc_.tfIsDefault = false;
   }
@@ -292,6 +299,34 @@ void App::drawEditorPanel() {
     p_.editorHeight = std::clamp(h, 180.0f, io.DisplaySize.y * 0.7f);
   }
   ImGui::End();
+}
+
+void App::drawPreviousTfOffer() {
+  // On the name's row, so that the editor below does not move when the offer comes or goes.
+  if (!doc_.previousTf) {
+    return;
+  }
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                     "\"%s\" does not suit these data:", doc_.previousTf->name.c_str());
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Keep the previous TF")) {
+    doc_.tf = *doc_.previousTf;
+    doc_.tf.markChanged();
+    doc_.tfIsDefault = false;
+    doc_.previousTf.reset();
+    editor_.history.commit(doc_.tf);
+    editor_.viewSet = false;
+    return;
+  }
+  ui::tooltip(
+      "The volume opened with the default TF for its data; this brings back the TF you had "
+      "(also one Undo away)");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("x##dismiss-previous")) {
+    doc_.previousTf.reset();
+  }
+  ui::tooltip("Dismiss: keep the TF on show");
 }
 
 void App::drawStatusBar() {
@@ -426,6 +461,23 @@ void App::drawPopups() {
   }
 }
 
+void App::savePresetAs(const std::string& chosen) {
+  try {
+    const std::string path = withExtension(chosen, ".json");
+    // Listed under the name the user typed: the file's stem becomes the preset's name.
+    TransferFunction named = doc_.tf;
+    named.name = presetNameForFile(path);
+    savePreset(named, path);
+    doc_.tf.name = named.name;
+    presetPath_ = path;
+    rescanUserPresets(true);
+    message_ = "saved " + path + " as \"" + named.name + "\"";
+    messageUntil_ = glfwGetTime() + 3.0;
+  } catch (const std::exception& e) {
+    showError(e.what());  // nothing written: the old file, if any, stays
+  }
+}
+
 void App::onDialogChosen(const std::string& chosen) {
   const std::pair<DialogPurpose, const char*> kinds[] = {
       {DialogPurpose::OpenVolume, "volume"},      {DialogPurpose::LoadPreset, "preset"},
@@ -457,16 +509,7 @@ void App::onDialogChosen(const std::string& chosen) {
       loadPresetFile(chosen);
       break;
     case DialogPurpose::SavePreset:
-      try {
-        const std::string path = withExtension(chosen, ".json");
-        savePreset(doc_.tf, path);
-        presetPath_ = path;
-        rescanUserPresets(true);
-        message_ = "saved " + path;
-        messageUntil_ = glfwGetTime() + 3.0;
-      } catch (const std::exception& e) {
-        showError(e.what());
-      }
+      savePresetAs(chosen);
       break;
     case DialogPurpose::ExportTf:
       try {

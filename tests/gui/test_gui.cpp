@@ -314,6 +314,55 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
   EXPECT_EQ(left, 0);
 }
 
+// SIGTERM (a logout, a `kill`) is a normal close: the settings are saved, the autosave goes, the
+// next start offers nothing; and a synthetic volume comes back like a file.
+TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "sigterm";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const fs::path config = out / "config";
+  const fs::path autosaves = config / "tfstudio" / "autosave";
+  const std::string env = "XDG_CONFIG_HOME='" + config.string() +
+                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  int rc = 0;
+  run(env + "synthetic:sphere:20 --size 640x400 > '" + (out / "first.log").string() + "' 2>&1 &",
+      rc);
+  std::string pid;
+  for (int i = 0; i < 240 && pid.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(autosaves, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("session-", 0) == 0 && e.path().extension() == ".json") {
+        pid = name.substr(8, name.find('.') - 8);
+      }
+    }
+  }
+  ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
+  run("kill -TERM " + pid, rc);
+  ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
+  for (int i = 0; i < 120 && fs::exists("/proc/" + pid); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  ASSERT_FALSE(fs::exists("/proc/" + pid)) << "SIGTERM did not close the app";
+  std::error_code ec;
+  int left = 0;
+  for (const auto& e : fs::directory_iterator(autosaves, ec)) {
+    left += e.path().extension() == ".json" ? 1 : 0;
+  }
+  EXPECT_EQ(left, 0) << "a normal close removes its autosave";
+  const std::string log =
+      run(env + "--screenshot '" + (out / "next.png").string() + "' --save-scene '" +
+              (out / "next.scene.json").string() + "' --frames 1 --size 640x400 --remember 2>&1",
+          rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_EQ(log.find("ended without closing"), std::string::npos) << log;
+  std::ifstream in(out / "next.scene.json");
+  const std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(scene.find("synthetic:sphere:20"), std::string::npos)
+      << "the synthetic volume of the last session: " << scene.substr(0, 400);
+}
+
 namespace {
 /// The four numbers after `key` in `line` ("cpu 0.1 0.2 0.3 0.4").
 bool numbersAfter(const std::string& line, const std::string& key, double out[4]) {
