@@ -52,6 +52,26 @@ void dropCallback(GLFWwindow* window, int count, const char** paths) {
   }
 }
 
+void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods) {
+  auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+  if (app == nullptr) {
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+  } else if (action != GLFW_REPEAT) {  // ImGui repeats held keys itself
+    app->queueInput(
+        {InputEvent::Kind::Key, key, scancode, action == GLFW_PRESS, mods, glfwGetTime()});
+  }
+}
+
+void mouseButtonCallback(GLFWwindow* window, int button, int action, int mods) {
+  auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+  if (app == nullptr) {
+    ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);
+  } else {
+    app->queueInput(
+        {InputEvent::Kind::MouseButton, button, 0, action == GLFW_PRESS, mods, glfwGetTime()});
+  }
+}
+
 }  // namespace
 
 bool closeRequestedBySignal() { return gCloseRequested.load(); }
@@ -172,6 +192,10 @@ int runGui(const GuiOptions& options) {
     App app(window, uploadWindow, options, persisted, info.renderer);
     glfwSetWindowUserPointer(window, &app);
     glfwSetDropCallback(window, dropCallback);
+    // Keys and mouse buttons go through the app's queue (the backend's own callbacks are called
+    // from it, frame by frame).
+    glfwSetKeyCallback(window, keyCallback);
+    glfwSetMouseButtonCallback(window, mouseButtonCallback);
     std::string volume = options.volume;
     if (volume.empty() && options.scene.empty()) {
       // A synthetic volume is remembered as a file is (its spec is the whole volume).

@@ -27,6 +27,7 @@
 #include "renderer/image/image_diff.h"
 #include "renderer/image/image_io.h"
 #include "ui/orientation_marker.h"
+#include "ui/text_clipping.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;
@@ -56,6 +57,21 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   }
   if (const char* t = std::getenv("TFS_TEST_THROW_AT_FRAME"); t != nullptr) {
     throwAtFrame_ = std::atoi(t);
+  }
+  // A test's switches: report clipped text with the screenshot (glyph quads are then the only
+  // font-atlas quads: lines are drawn as polygons), and open the shortcuts window.
+  checkClipping_ = std::getenv("TFS_CHECK_TEXT_CLIPPING") != nullptr;
+  if (checkClipping_) {
+    ImGui::GetStyle().AntiAliasedLinesUseTex = false;
+  }
+  showShortcuts_ = std::getenv("TFS_TEST_SHOW_SHORTCUTS") != nullptr;
+  // Slow frames and a log of the key presses and double-clicks ImGui sees: the input queue's
+  // test.
+  if (const char* ms = std::getenv("TFS_TEST_SLOW_FRAMES_MS"); ms != nullptr) {
+    slowFrameMs_ = std::atoi(ms);
+  }
+  if (const char* log = std::getenv("TFS_TEST_KEY_LOG"); log != nullptr) {
+    keyLog_.reset(std::fopen(log, "w"));
   }
   configNote_ = p_.startupNote;
   crashed_ = findCrashedSession();
@@ -366,11 +382,41 @@ void App::saveScreenshot(const std::string& path) {
   writeImage(path, fbw, fbh, pixels);
 }
 
+void App::deliverInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  io.MouseDoubleClickTime = kDoubleClickSeconds;
+  for (const InputEvent& e : input_.takeFrame()) {
+    if (e.kind == InputEvent::Kind::Key) {
+      ImGui_ImplGlfw_KeyCallback(window_, e.code, e.scancode, e.down ? GLFW_PRESS : GLFW_RELEASE,
+                                 e.mods);
+      continue;
+    }
+    const auto b = static_cast<std::size_t>(e.code);
+    if (b >= buttonDown_.size()) {
+      continue;
+    }
+    if (e.down) {
+      // A double-click by the clock of the clicks, not of the frames: the two presses reach
+      // ImGui frames apart when frames are slow.
+      io.MouseDoubleClickTime = e.time - lastPress_[b] < kDoubleClickSeconds ? 1e9f : 0.0f;
+      lastPress_[b] = e.time;
+    }
+    buttonDown_[b] = e.down;
+  }
+}
+
 void App::buildUi() {
   ImGui_ImplOpenGL3_NewFrame();
+  deliverInput();
   ImGui_ImplGlfw_NewFrame();
+  // The buttons as the queue has them (the backend read the live state, which may be a later
+  // press of the same button).
+  for (std::size_t b = 0; b < buttonDown_.size(); ++b) {
+    ImGui::GetIO().MouseDown[b] = buttonDown_[b];
+  }
   ImGui::NewFrame();
   inImGuiFrame_ = true;
+  logInputForTests();
   drawMenu();
   drawLeftPanel();
   drawEditorPanel();
@@ -446,6 +492,9 @@ void App::drawCompareOverlay() {
 }
 
 void App::frame() {
+  if (slowFrameMs_ > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(slowFrameMs_));
+  }
   if (!pendingDrop_.empty()) {
     loading_.start(pendingDrop_);
     pendingDrop_.clear();
@@ -468,6 +517,12 @@ void App::afterFrame() {
       }
       saveScreenshot(options_.screenshot);
       std::cout << "wrote " << options_.screenshot << "\n";
+      if (checkClipping_) {
+        for (const ui::ClippedText& c : ui::findClippedText()) {
+          std::cout << "clipped text: window '" << c.window << "' at " << c.x << "," << c.y << ": "
+                    << c.what << "\n";
+        }
+      }
       std::cout << "layout: view " << view_.x << " " << view_.y << " " << view_.w << " " << view_.h
                 << " editor " << p_.leftPanelWidth << " "
                 << io.DisplaySize.y - ImGui::GetFrameHeight() - p_.editorHeight << " "
@@ -491,6 +546,21 @@ void App::afterFrame() {
     }
     messageUntil_ = glfwGetTime() + 4.0;
   }
+}
+
+void App::logInputForTests() {
+  if (!keyLog_) {
+    return;
+  }
+  for (int k = 0; k < 512; ++k) {
+    if (ImGui::IsKeyPressed(k, false)) {
+      std::fprintf(keyLog_.get(), "key %d frame %d\n", k, frameCount_);
+    }
+  }
+  if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+    std::fprintf(keyLog_.get(), "double-click frame %d\n", frameCount_);
+  }
+  std::fflush(keyLog_.get());
 }
 
 void App::writeFrameLog() {

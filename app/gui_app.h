@@ -8,6 +8,7 @@
 // GLFW after epoxy: epoxy provides the GL declarations.
 #include <GLFW/glfw3.h>
 
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include "app/background_load.h"
 #include "app/document.h"
 #include "app/gui.h"
+#include "app/input_queue.h"
 #include "app/persist.h"
 #include "app/soak_driver.h"
 #include "renderer/formats/scene/scene_io.h"
@@ -56,6 +58,9 @@ class App {
   /// mode).
   void initialLoad(const std::string& volume, const std::string& tfPath);
   void onDrop(const std::string& path) { pendingDrop_ = path; }
+  /// A key or mouse-button event from GLFW: delivered to ImGui at the next frames, one transition
+  /// per key and button per frame (input_queue.h).
+  void queueInput(const InputEvent& e) { input_.push(e); }
   /// Runs frames until the window closes; saves the settings. Returns the exit code.
   int run();
 
@@ -274,6 +279,18 @@ class App {
   int fullFrames_ = 0;
   int frameCount_ = 0;
   int throwAtFrame_ = -1;  ///< TFS_TEST_THROW_AT_FRAME: a test makes frame N throw
+  void deliverInput();
+  void logInputForTests();
+  static constexpr double kDoubleClickSeconds = 0.30;  ///< ImGui's default
+  InputQueue input_;
+  std::array<bool, 5> buttonDown_{};
+  std::array<double, 5> lastPress_{-1e9, -1e9, -1e9, -1e9, -1e9};
+  int slowFrameMs_ = 0;  ///< TFS_TEST_SLOW_FRAMES_MS: each frame sleeps this long (tests)
+  struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, FileCloser> keyLog_;  ///< TFS_TEST_KEY_LOG
+  bool checkClipping_ = false;  ///< TFS_CHECK_TEXT_CLIPPING: report clipped text at the screenshot
   bool inImGuiFrame_ = false;
   bool wantScreenshot_ = false;
   int exitCode_ = 0;

@@ -13,6 +13,7 @@
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/formats/volume/volume_loader.h"
+#include "ui/draw_util.h"
 #include "ui/key_bindings.h"
 #include "ui/preset_browser.h"
 #include "ui/settings_panel.h"
@@ -290,7 +291,7 @@ void App::drawEditorPanel() {
   in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
   in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
   in.canvasHeight = std::max(
-      60.0f, ImGui::GetContentRegionAvail().y - 5.0f * ImGui::GetFrameHeightWithSpacing() - 30.0f);
+      60.0f, ImGui::GetContentRegionAvail().y - 5.0f * ImGui::GetFrameHeightWithSpacing() - 40.0f);
   if (ui::drawTfEditor(doc_.tf, editor_, in)) {
     doc_.tfIsDefault = false;
   }
@@ -307,8 +308,12 @@ void App::drawPreviousTfOffer() {
     return;
   }
   ImGui::SameLine();
-  ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
-                     "\"%s\" does not suit these data:", doc_.previousTf->name.c_str());
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float buttons = ImGui::CalcTextSize("Keep the previous TF").x + ImGui::CalcTextSize("x").x +
+                        4.0f * style.FramePadding.x + 2.0f * style.ItemSpacing.x;
+  const std::string text = "\"" + doc_.previousTf->name + "\" does not suit these data:";
+  ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s",
+                     ui::fitText(text, ImGui::GetContentRegionAvail().x - buttons).c_str());
   ImGui::SameLine();
   if (ImGui::SmallButton("Keep the previous TF")) {
     doc_.tf = *doc_.previousTf;
@@ -354,17 +359,27 @@ void App::drawStatusBar() {
                   st.height / std::max(st.previewDivisor, 1), st.previewStep);
   }
   // Render times, not the wait between frames: an idle app sleeps between them.
-  if (st.complete) {
-    ImGui::Text("%s | %s", quality, glRenderer_.c_str());
-  } else {
-    ImGui::Text("pass %.1f ms | %s | %s", st.lastPassMs, quality, glRenderer_.c_str());
+  std::string status =
+      st.complete ? std::string(quality)
+                  : "pass " + std::to_string(static_cast<int>(st.lastPassMs)) + " ms | " + quality;
+  // One line, nothing cut: the message before the renderer's name, which goes first when short
+  // of room; a message too long ends in "..." (whole in its tooltip).
+  const bool message = glfwGetTime() < messageUntil_ && !message_.empty();
+  const float room = ImGui::GetContentRegionAvail().x;
+  const std::string renderer = " | " + glRenderer_;
+  if (!message || ImGui::CalcTextSize((status + renderer + " | " + message_).c_str()).x <= room) {
+    status += renderer;
   }
+  ImGui::TextUnformatted(status.c_str());
   ui::tooltip(
       "The full image is rendered in bands within a 40 ms budget per frame; 'rendered in' is "
       "the sum of its bands, 'pass' the last band or preview");
-  if (glfwGetTime() < messageUntil_) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.6f, 0.9f, 0.6f, 1), " | %s", message_.c_str());
+  if (message) {
+    ImGui::SameLine(0.0f, 0.0f);
+    const float left = ImGui::GetContentRegionAvail().x;
+    ImGui::TextColored(ImVec4(0.6f, 0.9f, 0.6f, 1), "%s",
+                       ui::fitText(" | " + message_, left).c_str());
+    ui::tooltip(message_.c_str());
   }
   ImGui::End();
   ImGui::PopStyleVar();
@@ -433,8 +448,7 @@ void App::drawPopups() {
     ImGui::EndPopup();
   }
   if (showShortcuts_) {
-    ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_Appearing);
-    if (ImGui::Begin("Shortcuts", &showShortcuts_)) {
+    if (ImGui::Begin("Shortcuts", &showShortcuts_, ImGuiWindowFlags_AlwaysAutoResize)) {
       ui::drawShortcutsTable();
       if (ImGui::IsWindowFocused() && ui::actionPressed(ui::Action::Cancel)) {
         showShortcuts_ = false;

@@ -56,4 +56,22 @@ void addFilledUnder(ImDrawList* dl, const std::vector<ImVec2>& points,
   }
 }
 
+std::string fitText(const std::string& text, float width) {
+  if (ImGui::CalcTextSize(text.c_str()).x <= width) {
+    return text;
+  }
+  std::size_t n = text.size();
+  while (n > 0) {
+    --n;
+    while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0u) == 0x80u) {
+      --n;  // a continuation byte: back to the sequence's start
+    }
+    std::string cut = text.substr(0, n) + "...";
+    if (ImGui::CalcTextSize(cut.c_str()).x <= width) {
+      return cut;
+    }
+  }
+  return ImGui::CalcTextSize("...").x <= width ? "..." : "";
+}
+
 }  // namespace tfs::ui

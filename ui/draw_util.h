@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace tfs::ui {
@@ -25,5 +26,9 @@ void addGradient(ImDrawList* dl, ImVec2 min, ImVec2 max, const std::vector<float
 /// `colours` (one per point).
 void addFilledUnder(ImDrawList* dl, const std::vector<ImVec2>& points,
                     const std::vector<ImU32>& colours, float bottom);
+
+/// `text` as it fits in `width` pixels of the current font: whole, or its start (cut between
+/// UTF-8 sequences) followed by "...".
+std::string fitText(const std::string& text, float width);
 
 }  // namespace tfs::ui

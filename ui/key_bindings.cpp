@@ -57,12 +57,13 @@ constexpr std::array<KeyBinding, 23> kBindings{{
      "close the topmost dialog or popup (the colour picker drops its change)"},
 }};
 
-constexpr std::array<Gesture, 12> kGestures{{
+constexpr std::array<Gesture, 13> kGestures{{
     {"Left drag (view)", "orbit"},
     {"Ctrl + left click (view)",
      "pin the pixel: the ray inspector plots its ray (click its value plot to add a bump)"},
     {"Shift + left drag (view)",
-     "window/level of the whole TF: shift (horizontal), width (vertical)"},
+     "window/level of the whole TF: level (horizontal), width (vertical)"},
+    {"Ctrl + left drag (view)", "scale every opacity of the TF (up: more opaque)"},
     {"Right drag / wheel (view)", "zoom"},
     {"Middle drag (view)", "pan"},
     {"Click canvas", "add an opacity point"},
@@ -120,7 +121,8 @@ bool actionPressed(Action action) {
 }
 
 void drawShortcutsTable() {
-  if (!ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+  // Columns as wide as their longest text, in a window that fits them: nothing is cut.
+  if (!ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
     return;
   }
   auto row = [](const char* a, const char* b) {

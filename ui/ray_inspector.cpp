@@ -304,16 +304,22 @@ void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   colourStrip(st, p, 10.0f, [](const ProbeSample& s) { return rgb(glm::dvec3(s.accumulated)); });
   // The shared x axis.
   const ImVec2 o = ImGui::GetCursorScreenPos();
+  const float right = o.x + ImGui::GetContentRegionAvail().x;
   const double step = std::max(1e-9, niceStep(std::max(st.tSpan, 1e-9), 5));
   for (double t = 0.0; t <= st.tSpan + 1e-9; t += step) {
     char tick[32];
     std::snprintf(tick, sizeof tick, "%g", t);
     const float x = rayTToScreenX(st, t);
+    const float w = ImGui::CalcTextSize(tick).x;
     dl->AddLine(ImVec2(x, o.y), ImVec2(x, o.y + 4), kLabel);
-    dl->AddText(ImVec2(x - ImGui::CalcTextSize(tick).x * 0.5f, o.y + 4), kLabel, tick);
+    // Centred on the tick, kept within the panel: the end labels stay whole.
+    dl->AddText(ImVec2(std::clamp(x - 0.5f * w, o.x, std::max(o.x, right - w)), o.y + 4), kLabel,
+                tick);
   }
   ImGui::Dummy(ImVec2(1, ImGui::GetTextLineHeight() + 6));
+  ImGui::PushTextWrapPos(0.0f);  // wrapped at the panel's edge, never cut
   ImGui::TextDisabled("distance from the ray's entry (voxels); shaded: skipped; red: stopped");
+  ImGui::PopTextWrapPos();
 }
 
 void pixelRow(const char* label, const glm::dvec4& c) {
@@ -434,7 +440,9 @@ RayInspectorActions drawRayInspector(RayInspectorState& st, const RayInspectorIn
   valuePlot(st, in, act);
   samplePlots(st, in);
   ImGui::Separator();
+  ImGui::PushTextWrapPos(0.0f);
   numbers(in);
+  ImGui::PopTextWrapPos();
   return act;
 }
 

@@ -212,6 +212,10 @@ bool drawCompare(CompareState& c, const CompareFigures& figures) {
 bool drawCamera(Camera& cam) {
   bool changed = false;
   float ae[2] = {static_cast<float>(cam.azimuth), static_cast<float>(cam.elevation)};
+  // The fields take what the label leaves: the label stays whole in a narrow panel.
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x -
+                          ImGui::CalcTextSize("Azimuth, elevation").x -
+                          ImGui::GetStyle().ItemInnerSpacing.x);
   if (ImGui::DragFloat2("Azimuth, elevation", ae, 0.5f, -360.0f, 360.0f, "%.1f°")) {
     cam.azimuth = ae[0];
     cam.elevation =

@@ -491,8 +491,12 @@ void drawAxis(EditorFrame& frame) {
       std::snprintf(label, sizeof label, "%g", std::abs(v) < step * 1e-6 ? 0.0 : v);
       dl->AddLine(ImVec2(x, st.canvasMax.y - 4.0f), ImVec2(x, st.canvasMax.y),
                   IM_COL32(200, 200, 200, 160));
-      dl->AddText(ImVec2(x - ImGui::CalcTextSize(label).x * 0.5f, textPos.y),
-                  IM_COL32(200, 200, 200, 255), label);
+      // Centred on its tick, but kept inside the canvas: the end labels ("-1000", "3000") stay
+      // whole.
+      const float w = ImGui::CalcTextSize(label).x;
+      const float left =
+          std::clamp(x - 0.5f * w, st.canvasMin.x, std::max(st.canvasMin.x, st.canvasMax.x - w));
+      dl->AddText(ImVec2(left, textPos.y), IM_COL32(200, 200, 200, 255), label);
     }
     ImGui::Dummy(ImVec2(width, ImGui::GetTextLineHeight()));
   }

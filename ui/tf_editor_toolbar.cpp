@@ -10,6 +10,17 @@
 
 namespace tfs::ui::editor {
 
+namespace {
+/// A field's width on a row: `ems` font sizes, or what the row has left beside its label when
+/// that is less (a narrow window cuts neither).
+float fieldWidth(const char* label, float ems) {
+  const float left = ImGui::GetContentRegionAvail().x -
+                     ImGui::CalcTextSize(label, nullptr, true).x -
+                     ImGui::GetStyle().ItemInnerSpacing.x;
+  return std::max(ImGui::GetFontSize() * 4.0f, std::min(ImGui::GetFontSize() * ems, left));
+}
+}  // namespace
+
 /// Undo, redo, add Gaussian, fit, histogram scale, typed view range.
 void drawToolbar(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
@@ -53,7 +64,7 @@ void drawToolbar(EditorFrame& frame) {
   ImGui::Checkbox("Log histogram", &st.logHistogram);
   tooltip("Histogram bar heights: log(1 + count) (on) or count (off)");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 14.0f);
+  ImGui::SetNextItemWidth(fieldWidth("View range", 14.0f));
   double range[2] = {st.viewLo, st.viewHi};
   if (ImGui::InputScalarN("View range", ImGuiDataType_Double, range, 2, nullptr, nullptr, "%.4g",
                           ImGuiInputTextFlags_EnterReturnsTrue)) {
@@ -117,7 +128,7 @@ void drawAdjustRow(EditorFrame& frame) {
   char label[64];
   std::snprintf(label, sizeof label, "Level, width%s%s%s", *in.unit != '\0' ? " (" : "", in.unit,
                 *in.unit != '\0' ? ")" : "");
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 13.0f);
+  ImGui::SetNextItemWidth(fieldWidth(label, 13.0f));
   const float speed = static_cast<float>(std::max(base.width * toData, 1e-9) * 0.002);
   const bool moved =
       ImGui::DragScalarN(label, ImGuiDataType_Double, lw, 2, speed, nullptr, nullptr, "%.5g");

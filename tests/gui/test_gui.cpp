@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -363,6 +364,55 @@ TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
       << "the synthetic volume of the last session: " << scene.substr(0, 400);
 }
 
+// No text in the main windows is cut: each panel, the shortcuts window and the ray inspector, at
+// 1280x800 and at 1024x640, on a CT-like volume (its axis runs from -1000 to 3000).
+TEST(Gui, NoTextIsClippedInTheMainWindows) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "clipping";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  {
+    std::ofstream nrrd(out / "ct.nrrd", std::ios::binary);
+    nrrd << "NRRD0004\ntype: int16\ndimension: 3\nsizes: 16 16 16\nencoding: raw\n"
+            "endian: little\n\n";
+    for (int i = 0; i < 16 * 16 * 16; ++i) {
+      const auto v = static_cast<std::int16_t>(-1000 + (i * 37) % 4001);
+      nrrd.write(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+  }
+  struct Run {
+    const char* size;
+    const char* args;
+  };
+  const Run runs[] = {
+      {"1280x800", "--panel presets"},
+      {"1280x800", "--panel render"},
+      {"1280x800", "--panel camera"},
+      {"1280x800", "--panel compare --compare filtering"},
+      {"1280x800", "--pin 200,150"},
+      {"1024x640", "--panel presets"},
+      {"1024x640", "--panel render"},
+      {"1024x640", "--panel camera"},
+      {"1024x640", "--panel compare --compare filtering"},
+      {"1024x640", "--pin 150,120"},
+  };
+  int n = 0;
+  for (const Run& r : runs) {
+    int rc = 0;
+    const std::string shot = (out / ("shot" + std::to_string(n++) + ".png")).string();
+    const std::string log = run(
+        "TFS_CHECK_TEXT_CLIPPING=1 TFS_TEST_SHOW_SHORTCUTS=1 XDG_CONFIG_HOME='" +
+            (out / "config").string() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' '" +
+            (out / "ct.nrrd").string() + "' --size " + r.size + " " + r.args + " --screenshot '" +
+            shot + "' --frames 2 2>&1",
+        rc);
+    ASSERT_EQ(rc, 0) << log;
+    EXPECT_NE(log.find("wrote " + shot), std::string::npos) << log;
+    EXPECT_EQ(log.find("clipped text"), std::string::npos)
+        << r.size << " " << r.args << " (" << shot << "):\n"
+        << log;
+  }
+}
+
 namespace {
 /// The four numbers after `key` in `line` ("cpu 0.1 0.2 0.3 0.4").
 bool numbersAfter(const std::string& line, const std::string& key, double out[4]) {
@@ -374,6 +424,37 @@ bool numbersAfter(const std::string& line, const std::string& key, double out[4]
   return static_cast<bool>(in >> out[0] >> out[1] >> out[2] >> out[3]);
 }
 }  // namespace
+
+// Key taps shorter than a frame and a double-click with an 80 ms gap, while every frame takes
+// 250 ms: the input queue hands ImGui each one (Debian's ImGui 1.86 lost them).
+TEST(Gui, KeyTapsAndDoubleClicksWithinOneSlowFrameAreAllSeen) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "taps";
+  fs::remove_all(out);
+  int rc = 0;
+  const std::string log = run("bash '" TFS_SOURCE_DIR "/tests/gui/tap_keys.sh' '" TFS_APP "' '" +
+                                  out.string() + "' -- synthetic:sphere:16 2>&1",
+                              rc);
+  ASSERT_EQ(rc, 0) << log;
+  // GLFW's F5 .. F11: 294 .. 300; F5 twice.
+  int seen[8] = {};
+  std::istringstream lines(log);
+  std::string line;
+  int doubleClicks = 0;
+  while (std::getline(lines, line)) {
+    int key = 0;
+    int frame = 0;
+    if (std::sscanf(line.c_str(), "key %d frame %d", &key, &frame) == 2 && key >= 294 &&
+        key <= 300) {
+      ++seen[key - 294];
+    }
+    doubleClicks += line.rfind("double-click", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(seen[0], 2) << "F5, tapped twice\n" << log;
+  for (int k = 1; k < 7; ++k) {
+    EXPECT_EQ(seen[k], 1) << "F" << (k + 5) << "\n" << log;
+  }
+  EXPECT_EQ(doubleClicks, 1) << log;
+}
 
 TEST(Gui, ACtrlClickPinsThePixelAndThePanelAgreesWithTheCliProbe) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "pin";
