@@ -3,9 +3,14 @@
 // or the largest channel difference between two images of the same size; or (--compare) the mean
 // RGB difference and the overlap of the two silhouettes (pixels brighter than 8/255 in a channel
 // sum), for images from different renderers.
-// Usage: tfs_image_probe IMAGE X Y
+// Or (--preview) how a reduced-resolution preview stands against the final image it previews:
+// the preview upsampled bilinearly to the final's size (as the view draws it), the mean |RGB|
+// difference over pixels and channels, and the "holes": pixels where the final's alpha is at
+// least 0.5 but the preview's below 0.3, as a fraction of all pixels and of the final's opaque
+// ones. Usage: tfs_image_probe IMAGE X Y
 //        tfs_image_probe --max-diff A B
 //        tfs_image_probe --compare A B   prints "MEAN_RGB_DIFF SILHOUETTE_IOU"
+//        tfs_image_probe --preview FINAL PREVIEW   prints "MEAN_RGB_DIFF HOLES HOLES_OF_OPAQUE"
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -95,9 +100,68 @@ int compare(const char* a, const char* b) {
   return 0;
 }
 
+/// `px` (w x h, n channels) sampled bilinearly at pixel-centre coordinates (x, y), channel c.
+float bilinear(const std::vector<float>& px, int w, int h, int n, double x, double y, int c) {
+  const double fx = std::clamp(x, 0.0, static_cast<double>(w - 1));
+  const double fy = std::clamp(y, 0.0, static_cast<double>(h - 1));
+  const int x0 = static_cast<int>(fx);
+  const int y0 = static_cast<int>(fy);
+  const int x1 = std::min(x0 + 1, w - 1);
+  const int y1 = std::min(y0 + 1, h - 1);
+  const double tx = fx - x0;
+  const double ty = fy - y0;
+  const auto at = [&](int i, int j) {
+    return static_cast<double>(px[(static_cast<std::size_t>(j) * w + i) * n + c]);
+  };
+  return static_cast<float>((1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x1, y0)) +
+                            ty * ((1 - tx) * at(x0, y1) + tx * at(x1, y1)));
+}
+
+int preview(const char* finalPath, const char* previewPath) {
+  OIIO::ImageSpec sf;
+  OIIO::ImageSpec sp;
+  std::vector<float> pf;
+  std::vector<float> pp;
+  if (!readAll(finalPath, sf, pf, true) || !readAll(previewPath, sp, pp, true)) {
+    return 2;
+  }
+  if (sf.nchannels < 4 || sp.nchannels < 4 || sp.width > sf.width || sp.height > sf.height) {
+    std::fprintf(stderr, "%s (%dx%dx%d) and %s (%dx%dx%d): RGBA, the preview no larger\n",
+                 finalPath, sf.width, sf.height, sf.nchannels, previewPath, sp.width, sp.height,
+                 sp.nchannels);
+    return 2;
+  }
+  double sum = 0.0;
+  std::size_t holes = 0;
+  std::size_t opaque = 0;
+  const double kx = static_cast<double>(sp.width) / sf.width;
+  const double ky = static_cast<double>(sp.height) / sf.height;
+  for (int y = 0; y < sf.height; ++y) {
+    for (int x = 0; x < sf.width; ++x) {
+      const float* f = &pf[(static_cast<std::size_t>(y) * sf.width + x) * sf.nchannels];
+      const double px = (x + 0.5) * kx - 0.5;
+      const double py = (y + 0.5) * ky - 0.5;
+      for (int c = 0; c < 3; ++c) {
+        sum += std::fabs(static_cast<double>(f[c]) -
+                         bilinear(pp, sp.width, sp.height, sp.nchannels, px, py, c));
+      }
+      const float a = bilinear(pp, sp.width, sp.height, sp.nchannels, px, py, 3);
+      opaque += f[3] >= 0.5f ? 1 : 0;
+      holes += f[3] >= 0.5f && a < 0.3f ? 1 : 0;
+    }
+  }
+  const double n = static_cast<double>(sf.width) * sf.height;
+  std::printf("%.6f %.6f %.6f\n", sum / (3.0 * n), static_cast<double>(holes) / n,
+              opaque > 0 ? static_cast<double>(holes) / static_cast<double>(opaque) : 0.0);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::strcmp(argv[1], "--preview") == 0) {
+    return preview(argv[2], argv[3]);
+  }
   if (argc == 4 && std::strcmp(argv[1], "--max-diff") == 0) {
     return maxDiff(argv[2], argv[3]);
   }
@@ -105,7 +169,10 @@ int main(int argc, char** argv) {
     return compare(argv[2], argv[3]);
   }
   if (argc != 4) {
-    std::fputs("usage: tfs_image_probe IMAGE X Y | --max-diff A B | --compare A B\n", stderr);
+    std::fputs(
+        "usage: tfs_image_probe IMAGE X Y | --max-diff A B | --compare A B | --preview FINAL "
+        "PREVIEW\n",
+        stderr);
     return 2;
   }
   OIIO::ImageSpec spec;

@@ -13,22 +13,23 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-constexpr std::array<PreviewLevel, 13> kLadder{{{1, 1.0},
+// The step grows to 1.5 times at most: at 1/4 of the resolution, the shaded head CT's preview at
+// step 3 left holes in the skull (3.1 % of its opaque pixels against 0.35 % at step 1.5, for 4 ms
+// more on llvmpipe; docs/performance.md), and a coarser resolution costs less of the picture.
+constexpr std::array<PreviewLevel, 11> kLadder{{{1, 1.0},
                                                 {2, 1.0},
                                                 {3, 1.0},
                                                 {4, 1.0},
                                                 {4, 1.5},
-                                                {4, 2.0},
-                                                {4, 3.0},
-                                                {5, 3.0},
-                                                {6, 3.0},
-                                                {8, 3.0},
-                                                {10, 3.0},
-                                                {12, 3.0},
-                                                {16, 3.0}}};
+                                                {5, 1.5},
+                                                {6, 1.5},
+                                                {8, 1.5},
+                                                {10, 1.5},
+                                                {12, 1.5},
+                                                {16, 1.5}}};
 
 // The coarsest level at a quarter of the resolution.
-constexpr int kQuarterLevel = 6;
+constexpr int kQuarterLevel = 4;
 // Passes over the whole budget in a row that take the preview coarser than a quarter.
 constexpr int kSlowPassesPastQuarter = 2;
 

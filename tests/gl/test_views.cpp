@@ -74,8 +74,9 @@ TEST(PreviewLadder, QuarterResolutionBeforeTheStepAndTheStepBeforeCoarser) {
       EXPECT_GE(l.divisor, 4) << "the step grows only once the preview is at 1/4";
     }
     if (l.divisor > 4) {
-      EXPECT_GE(l.stepFactor, 3.0) << "coarser than 1/4 only after the step has grown";
+      EXPECT_GE(l.stepFactor, 1.5) << "coarser than 1/4 only after the step has grown";
     }
+    EXPECT_LE(l.stepFactor, 1.5) << "a larger step leaves holes in thin bone";
     reachedQuarter = reachedQuarter || l.divisor == 4;
     EXPECT_EQ(previewLevel(i, false).stepFactor, 1.0) << "without correction the step stays";
     EXPECT_EQ(previewLevel(i, false).divisor, l.divisor);
@@ -95,7 +96,7 @@ TEST_F(Views, PreviewStaysAtAQuarterWhileItFitsTheBudget) {
     EXPECT_LE(view.status().previewDivisor, 4) << "pass " << i;
   }
   EXPECT_EQ(view.status().previewDivisor, 4);
-  EXPECT_DOUBLE_EQ(view.status().previewStep, std::max(settings_.step, 1.0) * 3.0)
+  EXPECT_DOUBLE_EQ(view.status().previewStep, std::max(settings_.step, 1.0) * 1.5)
       << "the step grew instead";
   // One pass over the whole budget (a spike: another process, a shader built) keeps the quarter.
   view.update(*caster_, tf_, settings_, camera_, 64, 48, true, 1e-6);
