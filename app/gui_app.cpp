@@ -42,6 +42,7 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   doc_.settings = p_.settings;
   doc_.camera = p_.camera;
   presets_ = builtInPresets();
+  reimportPresetFiles();
   rescanUserPresets(true);
   if (!options_.frameLog.empty()) {
     frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
@@ -311,6 +312,41 @@ void App::announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen)
   messageUntil_ = glfwGetTime() + 6.0;
 }
 
+bool App::listPresetFile(const std::string& path, TfImport& imp) {
+  if (imp.tfs.size() <= 1) {
+    return false;
+  }
+  std::vector<PresetEntry> entries;
+  entries.reserve(imp.tfs.size());
+  for (auto& t : imp.tfs) {
+    PresetEntry e;
+    e.name = t.name;
+    e.path = path + "#" + t.name;
+    auto kind = t.extra.find("tfstudio.kind");
+    e.colormapOnly = kind != t.extra.end() && kind->second == "\"colormap\"";
+    e.tf = std::move(t);
+    entries.push_back(std::move(e));
+  }
+  std::erase_if(imported_, [&](const auto& f) { return f.first == path; });
+  imported_.emplace_back(path, std::move(entries));
+  rememberRecent(p_.importedPresets, path);  // listed again at the next start
+  return true;
+}
+
+void App::reimportPresetFiles() {
+  // The files of the last session, quietly: one that moved or broke is dropped from the list.
+  const std::vector<std::string> files = p_.importedPresets;
+  p_.importedPresets.clear();
+  for (auto it = files.rbegin(); it != files.rend(); ++it) {
+    try {
+      TfImport imp = importTransferFunctions(*it, {0, 0, 0});
+      listPresetFile(*it, imp);
+    } catch (const std::exception& e) {
+      std::cerr << "note: the preset file " << *it << " is no longer listed: " << e.what() << "\n";
+    }
+  }
+}
+
 void App::loadPresetFile(const std::string& path) {
   try {
     // A file of many maps goes into the preset browser, each map listed, none applied: the user
@@ -320,21 +356,8 @@ void App::loadPresetFile(const std::string& path) {
       TfImport imp = importTransferFunctions(
           path, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
       importNotes_ = imp.warnings;
-      if (imp.tfs.size() > 1) {
-        std::vector<PresetEntry> entries;
-        entries.reserve(imp.tfs.size());
-        for (auto& t : imp.tfs) {
-          PresetEntry e;
-          e.name = t.name;
-          e.path = path + "#" + t.name;
-          auto kind = t.extra.find("tfstudio.kind");
-          e.colormapOnly = kind != t.extra.end() && kind->second == "\"colormap\"";
-          e.tf = std::move(t);
-          entries.push_back(std::move(e));
-        }
-        const std::size_t n = entries.size();
-        std::erase_if(imported_, [&](const auto& f) { return f.first == path; });
-        imported_.emplace_back(path, std::move(entries));
+      const std::size_t n = imp.tfs.size();
+      if (listPresetFile(path, imp)) {
         browser_.source = fs::path(path).filename().string();
         browser_.filter.clear();
         selectPresetsTab_ = true;

@@ -31,6 +31,7 @@
 #include "app/soak_driver.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_library.h"
+#include "renderer/formats/tf/tf_formats.h"
 #include "renderer/render/compare_view.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
@@ -119,6 +120,10 @@ class App {
   void drawEditorPanel();
   void drawStatusBar();
   void drawPreviousTfOffer();
+  /// A file of many maps into the preset browser (and the list the next start re-imports);
+  /// false when it holds one map (then it is applied instead).
+  bool listPresetFile(const std::string& path, TfImport& imp);
+  void reimportPresetFiles();
   /// Saves the TF as a user preset at `chosen`, named as the file.
   void savePresetAs(const std::string& chosen);
   /// Ctrl in the view: a click pins the pixel, a drag scales the opacity.

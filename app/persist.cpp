@@ -65,6 +65,7 @@ json toJson(const Persisted& p) {
       {"lastVolume", detail::jsonSafe(p.lastVolume)},
       {"recentScenes", safeList(p.recentScenes)},
       {"recentVolumes", safeList(p.recentVolumes)},
+      {"importedPresets", safeList(p.importedPresets)},
       {"folders", folders},
       {"tf", p.tf}};
 }
@@ -117,7 +118,9 @@ Persisted persistedFromJson(const json& j) {
     p.tf = *t;
   }
   const std::pair<const char*, std::vector<std::string>*> lists[] = {
-      {"recentScenes", &p.recentScenes}, {"recentVolumes", &p.recentVolumes}};
+      {"recentScenes", &p.recentScenes},
+      {"recentVolumes", &p.recentVolumes},
+      {"importedPresets", &p.importedPresets}};
   for (const auto& [key, list] : lists) {
     if (auto r = j.find(key); r != j.end() && r->is_array()) {
       for (const auto& e : *r) {

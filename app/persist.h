@@ -32,6 +32,9 @@ struct Persisted {
   std::string lastVolume;
   std::vector<std::string> recentScenes;   ///< newest first, at most kMaxRecentScenes
   std::vector<std::string> recentVolumes;  ///< newest first, likewise
+  /// Files of many presets loaded into the preset browser (Slicer's presets.xml, a ParaView
+  /// colour-map file), listed again at the next start; newest first, likewise.
+  std::vector<std::string> importedPresets;
   /// The folder each kind of file dialog showed last ("volume", "preset", "scene", "export").
   std::map<std::string, std::string> folders;
   /// The working TF (a preset object), restored with lastVolume on the next launch.

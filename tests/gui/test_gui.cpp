@@ -258,6 +258,41 @@ TEST(Gui, TheWorkingTfComesBackOnRelaunch) {
   EXPECT_NE(scene.find("Marschner"), std::string::npos) << "the band preset, not the default ramp";
 }
 
+// A file of many presets loaded into the browser is listed again at the next start (it is
+// re-imported, and stays in the list the session saves).
+TEST(Gui, APresetFileLoadedIntoTheBrowserComesBackOnRelaunch) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "imported";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(out / "presets.xml")
+      << "<?xml version=\"1.0\"?>\n<MRML>\n"
+         "<VolumeProperty name=\"CT-One\" scalarOpacity=\"4 -1024 0 3071 1\" "
+         "colorTransfer=\"8 -1024 0 0 0 3071 1 1 1\" shade=\"0\"/>\n"
+         "<VolumeProperty name=\"CT-Two\" scalarOpacity=\"4 -1024 0 3071 0.5\" "
+         "colorTransfer=\"8 -1024 1 0 0 3071 1 1 0\" shade=\"0\"/>\n</MRML>\n";
+  const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
+                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  int rc = 0;
+  std::string log =
+      run(env + "synthetic:sphere:16 --tf '" + (out / "presets.xml").string() + "' --screenshot '" +
+              (out / "a.png").string() + "' --frames 1 --remember 2>&1",
+          rc);
+  ASSERT_EQ(rc, 0) << log;
+  const auto settingsText = [&] {
+    std::ifstream in(out / "config" / "tfstudio" / "settings.json");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_NE(settingsText().find("presets.xml"), std::string::npos) << "listed at the first exit";
+  log = run(env + "--panel presets --screenshot '" + (out / "b.png").string() +
+                "' --frames 1 --remember 2>&1",
+            rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_EQ(log.find("no longer listed"), std::string::npos) << log;
+  const std::string settings = settingsText();
+  EXPECT_NE(settings.find("importedPresets"), std::string::npos) << settings.substr(0, 600);
+  EXPECT_NE(settings.find("presets.xml"), std::string::npos) << "still listed after the relaunch";
+}
+
 TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crash";
   fs::remove_all(out);

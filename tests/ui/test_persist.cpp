@@ -69,9 +69,11 @@ TEST(Persist, FileNamesThatAreNotUtf8AreRemembered) {
   Persisted p;
   p.lastVolume = "/data/caf\xe9.nrrd";
   p.recentVolumes = {p.lastVolume};
+  p.importedPresets = {"/data/presets.xml", "/data/paraview maps.json"};
   const Persisted back = persistedFromJson(nlohmann::json::parse(toJson(p).dump()));
   EXPECT_EQ(back.lastVolume, p.lastVolume);
   EXPECT_EQ(back.recentVolumes, p.recentVolumes);
+  EXPECT_EQ(back.importedPresets, p.importedPresets) << "the browser's files come back";
 }
 
 }  // namespace

@@ -290,7 +290,7 @@ TEST(LoadVolume, UnknownAndMissingFiles) {
   expectContains(messageOf<InputError>([] { loadVolume("/nonexistent.nrrd"); }), "no such file");
   const fs::path p = test::scratchDir() / "v.xyz";
   test::writeText(p, "hello");
-  expectContains(messageOf<InputError>([&] { loadVolume(p.string()); }), "unknown volume format");
+  expectContains(messageOf<InputError>([&] { loadVolume(p.string()); }), "not a volume format");
 }
 
 // One table drives detection, the Open dialog's filter and the help: every extension a reader
@@ -306,6 +306,14 @@ TEST(LoadVolume, TheFormatTableDrivesDetectionAndTheFilter) {
     EXPECT_NE(summary.find(f.label), std::string::npos) << f.label;
     EXPECT_TRUE(f.reader != nullptr || f.refusal != nullptr) << f.label;
   }
+  // An unknown file's error names the formats on one line, without the synthetic specs' syntax.
+  const fs::path text = test::scratchDir() / "notes.txt";
+  test::writeText(text, "hello");
+  const std::string unknown = messageOf<InputError>([&] { loadVolume(text.string()); });
+  expectContains(unknown, "notes.txt: not a volume format");
+  expectContains(unknown, "NRRD, NIfTI");
+  EXPECT_EQ(unknown.find("marschner-lobb"), std::string::npos) << unknown;
+  EXPECT_EQ(unknown.find('\n'), std::string::npos) << unknown;
   // A NRRD named .npy is read as NRRD (magic bytes first).
   const fs::path p = test::scratchDir() / "really-nrrd.npy";
   test::writeText(p, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n" +

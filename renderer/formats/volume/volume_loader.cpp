@@ -176,6 +176,14 @@ std::string volumeFormatSummary() {
          "; synthetic:marschner-lobb[:N], synthetic:sphere[:N], synthetic:constant:NX,NY,NZ:V";
 }
 
+std::string volumeFormatNames() {
+  std::string out;
+  for (const auto& f : kFormats) {
+    out += (out.empty() ? "" : ", ") + std::string(f.label);
+  }
+  return out + ", or a synthetic: spec";
+}
+
 namespace {
 
 /// Spacings the renderer can march: each in [1e-9, 1e9] and the largest at most 1e5 times the
@@ -267,7 +275,8 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
   requireRegularFile(spec, "volume");  // a FIFO or /dev/zero would block or never end
   const VolumeFormat* format = formatOf(fileHead(spec), lowerExtension(spec));
   if (format == nullptr) {
-    throw InputError(spec + ": unknown volume format (supported: " + volumeFormatSummary() + ")");
+    throw InputError(spec + ": not a volume format TF Studio reads (" + volumeFormatNames() +
+                     "; tfstudio render --help has the details)");
   }
   if (format->reader == nullptr) {
     throw InputError(spec + ": " + format->refusal);

@@ -84,6 +84,9 @@ std::span<const VolumeFormat> volumeFormats();
 std::vector<std::string> volumeFileExtensions();
 /// One line naming the formats and their extensions, for help and error texts.
 std::string volumeFormatSummary();
+/// The formats by name on one line, for an error message ("NRRD, NIfTI-1/2, ..."; the details are
+/// in --help).
+std::string volumeFormatNames();
 
 /// Loads VOLUME as the CLI names it: a synthetic spec, a raw file when `raw` is given, or a file
 /// whose format comes from its magic bytes, then its extension. Throws InputError.
