@@ -335,14 +335,16 @@ bool App::listPresetFile(const std::string& path, TfImport& imp) {
 
 void App::reimportPresetFiles() {
   // The files of the last session, quietly: one that moved or broke is dropped from the list.
-  const std::vector<std::string> files = p_.importedPresets;
+  // Oldest first, so that each re-import puts the list back in its order (newest first).
+  std::vector<std::string> files = p_.importedPresets;
+  std::reverse(files.begin(), files.end());
   p_.importedPresets.clear();
-  for (auto it = files.rbegin(); it != files.rend(); ++it) {
+  for (const std::string& file : files) {
     try {
-      TfImport imp = importTransferFunctions(*it, {0, 0, 0});
-      listPresetFile(*it, imp);
+      TfImport imp = importTransferFunctions(file, {0, 0, 0});
+      listPresetFile(file, imp);
     } catch (const std::exception& e) {
-      std::cerr << "note: the preset file " << *it << " is no longer listed: " << e.what() << "\n";
+      std::cerr << "note: the preset file " << file << " is no longer listed: " << e.what() << "\n";
     }
   }
 }
