@@ -232,10 +232,24 @@ void App::drawPresetList() {
     }
   }
   if (!importNotes_.empty()) {
-    if (ImGui::TreeNode("import-notes", "Import notes (%zu)", importNotes_.size())) {
+    const std::vector<ui::NoteGroup> groups = ui::groupNotes(importNotes_);
+    if (ImGui::TreeNode("import-notes", "Import notes (%zu kinds, %zu in all)", groups.size(),
+                        importNotes_.size())) {
       ImGui::PushTextWrapPos(0.0f);
-      for (const auto& n : importNotes_) {
-        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s", n.c_str());
+      for (const auto& g : groups) {
+        std::string names;
+        for (std::size_t i = 0; i < g.names.size() && i < 3; ++i) {
+          names += (i == 0 ? "" : ", ") + g.names[i];
+        }
+        if (g.names.size() > 3) {
+          names += ", ...";
+        }
+        if (g.names.empty()) {
+          ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s", g.what.c_str());
+        } else {
+          ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s: %zu map%s (%s)", g.what.c_str(),
+                             g.names.size(), g.names.size() == 1 ? "" : "s", names.c_str());
+        }
       }
       ImGui::PopTextWrapPos();
       ImGui::TreePop();

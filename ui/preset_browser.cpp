@@ -27,6 +27,25 @@ bool presetMatches(const BrowserItem& item, const PresetBrowserState& state) {
   return true;
 }
 
+std::vector<NoteGroup> groupNotes(const std::vector<std::string>& notes) {
+  std::vector<NoteGroup> out;
+  for (const std::string& note : notes) {
+    const std::size_t colon = note.find(": ");
+    const std::string name = colon == std::string::npos ? std::string() : note.substr(0, colon);
+    const std::string what = colon == std::string::npos ? note : note.substr(colon + 2);
+    auto it =
+        std::find_if(out.begin(), out.end(), [&](const NoteGroup& g) { return g.what == what; });
+    if (it == out.end()) {
+      out.push_back({what, {}});
+      it = out.end() - 1;
+    }
+    if (!name.empty()) {
+      it->names.push_back(name);
+    }
+  }
+  return out;
+}
+
 std::string browserLabel(const std::vector<BrowserItem>& items, std::size_t index) {
   const BrowserItem& item = items[index];
   std::string label = item.entry->name + (item.entry->colormapOnly ? "  (colour map)" : "");

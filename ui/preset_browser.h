@@ -30,6 +30,14 @@ bool presetMatches(const BrowserItem& item, const PresetBrowserState& state);
 /// from ("yours: my-ct.json", "built-in") when another row's name looks the same (any case).
 std::string browserLabel(const std::vector<BrowserItem>& items, std::size_t index);
 
+/// Import notes grouped by kind: "NAME: what" notes with the same `what` become one group naming
+/// its maps (a ParaView file of 184 maps in Lab says so once, not 184 times). In first-seen order.
+struct NoteGroup {
+  std::string what;
+  std::vector<std::string> names;  ///< the maps it concerns (empty for a note without a name)
+};
+std::vector<NoteGroup> groupNotes(const std::vector<std::string>& notes);
+
 /// Draws the browser; returns the index in `items` of the preset clicked this frame, or -1.
 int drawPresetBrowser(const std::vector<BrowserItem>& items, PresetBrowserState& state);
 

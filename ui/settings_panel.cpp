@@ -201,7 +201,10 @@ bool drawCompare(CompareState& c, const CompareFigures& figures) {
     tooltip(
         "Over the view's pixels: per pixel the largest of |left - right| over R, G and B "
         "(colour values 0..1, so 1 is black against white); the largest such difference "
-        "and their mean. (preview): measured on the reduced-resolution preview");
+        "and their mean. (preview): measured on the reduced-resolution preview. Early "
+        "termination leaves out at most (1 - threshold) x the brightest colour behind: 1 - T "
+        "per channel while colours stay within 0..1, more with shading, whose specular term "
+        "can raise a colour above 1");
   } else if (c.enabled) {
     ImGui::TextDisabled("difference: rendering...");
   }

@@ -57,7 +57,9 @@ struct TfEditorState {
   // Where the canvas was drawn last frame (screen coordinates), for input mapping and tests.
   ImVec2 canvasMin{0, 0}, canvasMax{0, 0}, barMin{0, 0}, barMax{0, 0};
   ImVec2 windowFieldMin{0, 0}, windowFieldMax{0, 0};  ///< the level, width field with its label
-  ImVec2 readoutMin{0, 0}, readoutMax{0, 0};  ///< the hover readout in the canvas (0 when none)
+  ImVec2 readoutMin{0, 0}, readoutMax{0, 0};
+  ImVec2 swatchMin{0, 0}, swatchMax{0, 0};  ///< the selected stop's swatch in the inspector  ///<
+                                            ///< the hover readout in the canvas (0 when none)
 };
 
 /// What the editor needs to know of the volume.

@@ -182,12 +182,23 @@ void drawInspector(EditorFrame& frame) {
     ImGui::SameLine();
     float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
                     static_cast<float>(c.rgb.b)};
-    if (ImGui::ColorEdit3("colour##col", rgb)) {
+    // The swatch opens the editor's own picker, the one a double-click or Enter opens: one
+    // picker, whose change is one undo step and which Escape drops (ImGui's own ignored Escape).
+    if (ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f),
+                           ImGuiColorEditFlags_NoTooltip)) {
+      st.openPicker = true;
+    }
+    st.swatchMin = ImGui::GetItemRectMin();
+    st.swatchMax = ImGui::GetItemRectMax();
+    tooltip("Pick the colour (as a double-click on the stop or Enter does; Escape drops it)");
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    if (ImGui::ColorEdit3("colour##col", rgb,
+                          ImGuiColorEditFlags_NoPicker | ImGuiColorEditFlags_NoSmallPreview)) {
       c.rgb = {rgb[0], rgb[1], rgb[2]};
       changed = true;
     }
     editDone();
-    tooltip("Non-associated colour Ĉ at this value (click the swatch for a picker)");
+    tooltip("Non-associated colour Ĉ at this value");
   } else if (st.kind == Selection::Gaussian && st.index >= 0 &&
              st.index < static_cast<int>(tf.gaussians.size())) {
     auto& g = tf.gaussians[static_cast<std::size_t>(st.index)];

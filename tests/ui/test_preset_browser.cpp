@@ -57,6 +57,24 @@ TEST(PresetBrowser, RowsThatLookAlikeSayWhereTheyComeFrom) {
   EXPECT_EQ(browserLabel(items, 2), "MR-Default");
 }
 
+// 184 maps in Lab are one note of one kind, with the maps it concerns; other kinds stay apart.
+TEST(PresetBrowser, ImportNotesAreGroupedByKind) {
+  std::vector<std::string> notes;
+  for (int i = 0; i < 184; ++i) {
+    notes.push_back("map" + std::to_string(i) +
+                    ": ColorSpace Lab approximated by RGB interpolation between the points");
+  }
+  notes.push_back("Jet: indexed (categorical) colours imported as steps at their values");
+  notes.push_back("a trailing comma was ignored");
+  const auto groups = groupNotes(notes);
+  ASSERT_EQ(groups.size(), 3u);
+  EXPECT_EQ(groups[0].what, "ColorSpace Lab approximated by RGB interpolation between the points");
+  EXPECT_EQ(groups[0].names.size(), 184u);
+  EXPECT_EQ(groups[0].names.front(), "map0");
+  EXPECT_EQ(groups[1].names, std::vector<std::string>{"Jet"});
+  EXPECT_TRUE(groups[2].names.empty());
+}
+
 TEST(PresetBrowser, AClickPicksTheRow) {
   test::createTestImGuiContext(ImVec2(400, 400));
   const PresetEntry a = entry("first");

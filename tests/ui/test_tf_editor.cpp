@@ -202,6 +202,25 @@ TEST_F(EditorTest, TheColourPickersChangeIsOneStepThatEscapeOrUndoDrops) {
   EXPECT_EQ(tf.color.size(), 2u);
 }
 
+// The inspector's swatch opens the same picker as a double-click or Enter: Escape drops its
+// change there too (ImGui's own swatch picker ignored Escape).
+TEST_F(EditorTest, TheSwatchOpensTheSamePickerThatEscapeReverts) {
+  const float y = state.barMin.y + 8.0f;
+  click(ImVec2(dataToScreenX(state, 128.0), y));
+  ASSERT_EQ(state.kind, Selection::Color);
+  frame();
+  ASSERT_GT(state.swatchMax.x, state.swatchMin.x);
+  const glm::dvec3 before = tf.color[1].rgb;
+  click(ImVec2(0.5f * (state.swatchMin.x + state.swatchMax.x),
+               0.5f * (state.swatchMin.y + state.swatchMax.y)));
+  frame();
+  ASSERT_TRUE(state.pickerOpen) << "the editor's picker";
+  tf.color[1].rgb = {0.9, 0.1, 0.1};
+  key(ImGuiKey_Escape);
+  EXPECT_FALSE(state.pickerOpen);
+  EXPECT_EQ(tf.color[1].rgb, before) << "Escape drops the change";
+}
+
 TEST_F(EditorTest, ArrowKeysNudgeTheSelectedPoint) {
   click(at(100.0, 0.5));
   const double x = tf.opacity[1].x;
