@@ -130,6 +130,47 @@ void drawColorPicker(EditorFrame& frame) {
   }
 }
 
+/// The selected colour stop's row: its x, the swatch that opens the picker, its RGB.
+void drawColourStopRow(EditorFrame& frame) {
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  const double gap = frame.gap;
+  bool& changed = frame.changed;
+  auto editDone = [&] { frame.commitNow |= ImGui::IsItemDeactivatedAfterEdit(); };
+  auto& c = tf.color[static_cast<std::size_t>(st.index)];
+  double x = tfToData(tf, c.x, in);
+  ImGui::Text("Colour stop %d", st.index);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
+  if (ImGui::InputDouble("x##col", &x, 0.0, 0.0, "%.6g")) {
+    c.x = clampX(tf.color, st.index, dataToTf(tf, x, in), gap);
+    changed = true;
+  }
+  editDone();
+  tooltip("Data value of the colour stop");
+  ImGui::SameLine();
+  float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
+                  static_cast<float>(c.rgb.b)};
+  // The swatch opens the editor's own picker, the one a double-click or Enter opens: one
+  // picker, whose change is one undo step and which Escape drops (ImGui's own ignored Escape).
+  if (ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f),
+                         ImGuiColorEditFlags_NoTooltip)) {
+    st.openPicker = true;
+  }
+  st.swatchMin = ImGui::GetItemRectMin();
+  st.swatchMax = ImGui::GetItemRectMax();
+  tooltip("Pick the colour (as a double-click on the stop or Enter does; Escape drops it)");
+  ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+  if (ImGui::ColorEdit3("colour##col", rgb,
+                        ImGuiColorEditFlags_NoPicker | ImGuiColorEditFlags_NoSmallPreview)) {
+    c.rgb = {rgb[0], rgb[1], rgb[2]};
+    changed = true;
+  }
+  editDone();
+  tooltip("Non-associated colour Ĉ at this value");
+}
+
 /// Typed values of the selected point.
 void drawInspector(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
@@ -168,37 +209,7 @@ void drawInspector(EditorFrame& frame) {
     tooltip("Opacity of one sample at the reference step");
   } else if (st.kind == Selection::Color && st.index >= 0 &&
              st.index < static_cast<int>(tf.color.size())) {
-    auto& c = tf.color[static_cast<std::size_t>(st.index)];
-    double x = tfToData(tf, c.x, in);
-    ImGui::Text("Colour stop %d", st.index);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-    if (ImGui::InputDouble("x##col", &x, 0.0, 0.0, "%.6g")) {
-      c.x = clampX(tf.color, st.index, dataToTf(tf, x, in), gap);
-      changed = true;
-    }
-    editDone();
-    tooltip("Data value of the colour stop");
-    ImGui::SameLine();
-    float rgb[3] = {static_cast<float>(c.rgb.r), static_cast<float>(c.rgb.g),
-                    static_cast<float>(c.rgb.b)};
-    // The swatch opens the editor's own picker, the one a double-click or Enter opens: one
-    // picker, whose change is one undo step and which Escape drops (ImGui's own ignored Escape).
-    if (ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f),
-                           ImGuiColorEditFlags_NoTooltip)) {
-      st.openPicker = true;
-    }
-    st.swatchMin = ImGui::GetItemRectMin();
-    st.swatchMax = ImGui::GetItemRectMax();
-    tooltip("Pick the colour (as a double-click on the stop or Enter does; Escape drops it)");
-    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
-    if (ImGui::ColorEdit3("colour##col", rgb,
-                          ImGuiColorEditFlags_NoPicker | ImGuiColorEditFlags_NoSmallPreview)) {
-      c.rgb = {rgb[0], rgb[1], rgb[2]};
-      changed = true;
-    }
-    editDone();
-    tooltip("Non-associated colour Ĉ at this value");
+    drawColourStopRow(frame);
   } else if (st.kind == Selection::Gaussian && st.index >= 0 &&
              st.index < static_cast<int>(tf.gaussians.size())) {
     auto& g = tf.gaussians[static_cast<std::size_t>(st.index)];
