@@ -11,6 +11,7 @@ add_library(tfs_core STATIC
   formats/scene/paraview_export.cpp
   formats/scene/python_literal.cpp
   formats/scene/scene_io.cpp
+  formats/tf/color_space.cpp
   formats/tf/import_util.cpp
   formats/tf/paraview.cpp
   formats/tf/preset_io.cpp

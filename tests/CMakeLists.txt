@@ -31,7 +31,8 @@ add_executable(tfs_unit_tests
   unit/test_preintegration.cpp
   unit/test_empty_space.cpp
   unit/test_input_rules.cpp
-  unit/test_setting_fields.cpp)
+  unit/test_setting_fields.cpp
+  unit/test_color_space.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_app_options tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"

@@ -118,6 +118,29 @@ TEST(TfRoundTrip, ParaViewMidpointAndSharpnessAreFollowed) {
   expectContains(warnings[0], "midpoint/sharpness");
 }
 
+// ParaView's cool-warm in its Diverging space: white half way, as ParaView shows it (0.865 per
+// channel), not the grey-purple that linear RGB between the two ends gives; Lab likewise.
+TEST(TfRoundTrip, ParaViewLabAndDivergingMapsFollowParaViewsCurve) {
+  const fs::path dir = test::scratchDir();
+  for (const char* space : {"Diverging", "Lab"}) {
+    test::writeText(dir / "cw.json",
+                    std::string(R"([{"Name": "cw", "ColorSpace": ")") + space +
+                        R"(", "RGBPoints": [0, 0.23, 0.299, 0.754, 1, 0.706, 0.016, 0.15]}])");
+    std::vector<std::string> warnings;
+    const TransferFunction tf = loadAnyTransferFunction((dir / "cw.json").string(), &warnings);
+    EXPECT_GT(tf.color.size(), 2u) << space << ": stops added";
+    const glm::dvec3 mid = tf.sampleColor(0.5);
+    const glm::dvec3 want = std::string(space) == "Diverging"
+                                ? glm::dvec3(0.865395, 0.86541, 0.865396)
+                                : glm::dvec3(0.580618, 0.203233, 0.443999);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(mid[c], want[c], 1.0 / 255.0) << space << " channel " << c;
+    }
+    ASSERT_FALSE(warnings.empty());
+    expectContains(warnings[0], "within 0.5/255 of ParaView's curve");
+  }
+}
+
 TEST(TfRoundTrip, ImageVis3D1dt) {
   const fs::path dir = test::scratchDir();
   TransferFunction tf;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "renderer/core/error.h"
+#include "renderer/formats/tf/color_space.h"
 #include "renderer/formats/tf/import_util.h"
 
 namespace tfs::detail {
@@ -60,6 +61,32 @@ std::vector<double> indexedColorPoints(const json& m, const std::string& at) {
   return rgb;
 }
 
+/// ParaView's RGBPoints (x, r, g, b, ...) in `rgb`, for a map in `space`: Lab and Diverging
+/// curves followed by stops added between the points (TF Studio's colour curve is linear in
+/// RGB); other spaces approximated by RGB, with a note.
+void followColorSpace(const std::string& space, const std::string& name, std::vector<double>& rgb,
+                      std::vector<std::string>& warnings) {
+  if (space == "Lab" || space == "Diverging") {
+    std::vector<ColorPoint> stops;
+    for (std::size_t i = 0; i + 3 < rgb.size(); i += 4) {
+      stops.push_back({rgb[i], {rgb[i + 1], rgb[i + 2], rgb[i + 3]}});
+    }
+    const std::vector<ColorPoint> dense = resampleColors(
+        space == "Lab" ? ColorSpace::Lab : ColorSpace::Diverging, stops, 0.5 / 255.0);
+    rgb.clear();
+    for (const ColorPoint& p : dense) {
+      rgb.insert(rgb.end(), {p.x, p.rgb.r, p.rgb.g, p.rgb.b});
+    }
+    // One text per kind (the browser groups the notes of many maps by it).
+    warnings.push_back(name + ": ColorSpace " + space +
+                       " followed by stops added between the points (within 0.5/255 of "
+                       "ParaView's curve per channel)");
+  } else if (space != "RGB") {
+    warnings.push_back(name + ": ColorSpace " + space +
+                       " approximated by RGB interpolation between the points");
+  }
+}
+
 }  // namespace
 
 TransferFunction fromParaView(const json& m, const std::string& where,
@@ -103,11 +130,7 @@ TransferFunction fromParaView(const json& m, const std::string& where,
     warnings.push_back(tf.name +
                        ": indexed (categorical) colours imported as steps at their values");
   }
-  const std::string space = m.value("ColorSpace", "RGB");
-  if (space != "RGB") {
-    warnings.push_back(tf.name + ": ColorSpace " + space +
-                       " approximated by RGB interpolation between the points");
-  }
+  followColorSpace(m.value("ColorSpace", "RGB"), tf.name, rgb, warnings);
   double lo = rgb[0];
   double hi = rgb[0];
   for (std::size_t i = 0; i < rgb.size(); i += 4) {
