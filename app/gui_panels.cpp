@@ -195,7 +195,13 @@ void App::drawLeftPanel() {
       ui::drawRenderSettings(doc_.settings, doc_.tf);
       if (doc_.volume) {
         ImGui::Separator();
-        ui::drawCrop(doc_.settings, doc_.volume->dims);
+        // Named by the patient's axes on an oriented volume (R-L, A-P, S-I), as in Slicer.
+        if (doc_.volume->oriented) {
+          ui::drawCrop(doc_.settings, doc_.volume->dims,
+                       ui::patientPlaneNames(doc_.volume->boxToDisplay()));
+        } else {
+          ui::drawCrop(doc_.settings, doc_.volume->dims);
+        }
       }
       ImGui::EndTabItem();
     }

@@ -153,7 +153,7 @@ int drawPresetBrowser(const std::vector<BrowserItem>& items, PresetBrowserState&
       clicked = static_cast<int>(i);
     }
     tooltip(item.entry->colormapOnly
-                ? "Colour map: replaces only the colour curve, spread over the opacity's range"
+                ? "Colour map: replaces only the colour curve, spread over the data's value range"
                 : item.source.c_str());
     drawTfThumbnail(ImGui::GetWindowDrawList(), ImVec2(at.x, at.y + 1.0f),
                     ImVec2(at.x + thumbW, at.y + rowH - 5.0f), item.entry->tf);

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 #include "renderer/render/setting_fields.h"
@@ -266,7 +267,26 @@ bool drawCamera(Camera& cam) {
   return changed;
 }
 
-bool drawCrop(RenderSettings& s, const std::array<int, 3>& dims) {
+std::array<std::string, 3> patientPlaneNames(const glm::dmat3& boxToDisplay) {
+  // Display axis -> the patient's side at its low and its high end.
+  const char* low[] = {"R", "I", "P"};
+  const char* high[] = {"L", "S", "A"};
+  std::array<std::string, 3> names;
+  for (int a = 0; a < 3; ++a) {
+    const glm::dvec3 d = boxToDisplay[a];  // where voxel axis a points in the display frame
+    int c = 0;
+    for (int k = 1; k < 3; ++k) {
+      c = std::abs(d[k]) > std::abs(d[c]) ? k : c;
+    }
+    const bool up = d[c] > 0.0;
+    names[static_cast<std::size_t>(a)] =
+        std::string(up ? low[c] : high[c]) + "-" + (up ? high[c] : low[c]) + " planes";
+  }
+  return names;
+}
+
+bool drawCrop(RenderSettings& s, const std::array<int, 3>& dims,
+              const std::array<std::string, 3>& planeNames) {
   bool on = s.crop.has_value();
   bool changed = ImGui::Checkbox("Crop box", &on);
   tooltip(
@@ -282,13 +302,12 @@ bool drawCrop(RenderSettings& s, const std::array<int, 3>& dims) {
   if (!s.crop) {
     return changed;
   }
-  const char* labels[] = {"x planes", "y planes", "z planes"};
   for (std::size_t a = 0; a < 3; ++a) {
     auto& c = *s.crop;
     float lo = static_cast<float>(c[2 * a]);
     float hi = static_cast<float>(c[2 * a + 1]);
     const float n = static_cast<float>(dims[a]);
-    if (ImGui::DragFloatRange2(labels[a], &lo, &hi, 0.25f, 0.0f, n, "%.1f", "%.1f",
+    if (ImGui::DragFloatRange2(planeNames[a].c_str(), &lo, &hi, 0.25f, 0.0f, n, "%.1f", "%.1f",
                                ImGuiSliderFlags_AlwaysClamp)) {
       c[2 * a] = std::clamp(lo, 0.0f, n - 0.5f);
       c[2 * a + 1] = std::clamp(hi, static_cast<float>(c[2 * a]) + 0.5f, n);

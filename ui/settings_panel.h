@@ -2,6 +2,8 @@
 // panel and the compare-view choices. Edit models, return whether anything changed.
 #pragma once
 
+#include <glm/mat3x3.hpp>
+
 #include <array>
 #include <string>
 
@@ -31,6 +33,13 @@ bool drawCompare(CompareState& compare, const CompareFigures& figures);
 bool drawCamera(Camera& camera);
 /// The crop box: six planes in voxels of a volume of `dims`, dragged or typed; returns true when
 /// the crop changed.
-bool drawCrop(RenderSettings& settings, const std::array<int, 3>& dims);
+/// `planeNames`: what each voxel axis's pair of planes is called ("x planes", or "R-L planes"
+/// on a volume with patient orientation: patientAxisNames()).
+bool drawCrop(RenderSettings& settings, const std::array<int, 3>& dims,
+              const std::array<std::string, 3>& planeNames = {"x planes", "y planes", "z planes"});
+/// The crop planes' names along each voxel axis for a volume whose box turns into the display
+/// frame (x patient Left, y Superior, z Anterior) by `boxToDisplay`: the patient axis the voxel
+/// axis runs along, from its low planes to its high ones ("R-L planes", "A-P planes", ...).
+std::array<std::string, 3> patientPlaneNames(const glm::dmat3& boxToDisplay);
 
 }  // namespace tfs::ui

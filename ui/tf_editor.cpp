@@ -87,6 +87,10 @@ double screenYToAlpha(const TfEditorState& st, float y) {
                                            (st.canvasMax.y - st.canvasMin.y - 2 * kPadY));
 }
 
+bool colourMapMode(const TfEditorState& st, const TransferFunction& tf) {
+  return tf.color.size() > kColourMapStops && !st.editStops;
+}
+
 void applyAdjustment(TfEditorState& st, TransferFunction& tf) {
   if (!st.adjustBase) {
     return;
@@ -417,7 +421,10 @@ void drawColorBar(EditorFrame& frame) {
               breakpoints(st.barMin.x, st.barMax.x, stops), [&](float x) {
                 return rgbU32(tf.sampleColor(dataToTf(tf, screenXToData(st, x), in)));
               });
-  for (std::size_t i = 0; i < tf.color.size(); ++i) {
+  // A colour map of many stops (ParaView's Turbo has 256) is one object: no handle per stop
+  // until the user asks to edit them.
+  const bool asMap = colourMapMode(st, tf);
+  for (std::size_t i = 0; i < tf.color.size() && !asMap; ++i) {
     const float x = stopX(i);
     const float y = st.barMin.y + kBarHeight;
     const bool sel = st.kind == Selection::Color && st.index == static_cast<int>(i);
@@ -428,6 +435,15 @@ void drawColorBar(EditorFrame& frame) {
                       rgbU32(tf.color[i].rgb));
   }
   int hitStop = -1;
+  if (asMap) {
+    if (barHovered && !st.dragging) {
+      ImGui::SetTooltip(
+          "A colour map of %zu stops, edited as one: tick \"Edit stops\" above to "
+          "change them one by one",
+          tf.color.size());
+    }
+    return;
+  }
   if (barHovered) {
     float bestDx = kHitRadius;
     for (std::size_t i = 0; i < tf.color.size(); ++i) {

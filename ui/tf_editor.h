@@ -46,7 +46,9 @@ struct TfEditorState {
   TfCoverage coverage;  ///< of the TF version and data range below (computed when they change)
   std::uint64_t coverageStamp = 0;
   std::array<double, 2> coverageRange{
-      0.0, 0.0};                  ///< no data value gets any opacity (the warning is shown)
+      0.0, 0.0};  ///< no data value gets any opacity (the warning is shown)
+  /// Show a handle per colour stop even for a colour map of many stops (colourMapMode).
+  bool editStops = false;
   bool rescaleRequested = false;  ///< press "Rescale to the data" (for tests and menus)
   glm::dvec3 pickerBefore{0.0};   ///< the stop's colour when the picker opened (Escape restores it)
   TfHistory history;
@@ -78,6 +80,11 @@ bool drawTfEditor(TransferFunction& tf, TfEditorState& state, const TfEditorInpu
 /// Opacity <-> [0, 1] of the canvas height on `axis`.
 double opacityToAxis(OpacityAxis axis, double alpha);
 double axisToOpacity(OpacityAxis axis, double y);
+/// A colour curve of more stops than this is a colour map, edited as one object by default.
+inline constexpr std::size_t kColourMapStops = 32;
+/// True when the colour bar shows `tf`'s colour curve as one map: no handle per stop, no stop
+/// added by a click (more than kColourMapStops stops, and state.editStops off).
+bool colourMapMode(const TfEditorState& state, const TransferFunction& tf);
 /// Applies the opacity factor and window/level to `tf`, from the copy state.adjustBase: the copy's
 /// window (windowOf) moved by levelShift and spread by windowWidth about its level.
 void applyAdjustment(TfEditorState& state, TransferFunction& tf);

@@ -61,6 +61,13 @@ void drawToolbar(EditorFrame& frame) {
   }
   tooltip("Show the whole data range (and every point)");
   ImGui::SameLine();
+  ImGui::BeginDisabled(tf.color.size() <= kColourMapStops);
+  ImGui::Checkbox("Edit stops", &st.editStops);
+  ImGui::EndDisabled();
+  tooltip(
+      "A colour map of many stops (ParaView's Turbo has 256) is edited as one; tick this to "
+      "show and change its stops one by one");
+  ImGui::SameLine();
   ImGui::Checkbox("Log histogram", &st.logHistogram);
   tooltip("Histogram bar heights: log(1 + count) (on) or count (off)");
   ImGui::SameLine();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ui/orientation_marker.h"
+#include "ui/settings_panel.h"
 
 namespace tfs::ui {
 namespace {
@@ -34,6 +35,27 @@ TEST(OrientationMarker, AnteriorAndLeftViews) {
   EXPECT_NEAR(find(axes, "L").depth, 1.0f, 1e-6f);
   const auto voxel = markerAxes(cam, false);
   EXPECT_NEAR(find(voxel, "+x").depth, 1.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace tfs::ui
+
+namespace tfs::ui {
+namespace {
+
+// The crop planes are named by the patient's axes on an oriented volume, from the voxel axis's
+// low end to its high end (Slicer's R-L, A-P, S-I).
+TEST(CropPlanes, AreNamedByThePatientsAxes) {
+  const auto identity = patientPlaneNames(glm::dmat3(1.0));
+  EXPECT_EQ(identity[0], "R-L planes");
+  EXPECT_EQ(identity[1], "I-S planes");
+  EXPECT_EQ(identity[2], "P-A planes");
+  // An axial scan as DICOM stores it: i to the patient's left, j to the back, k up.
+  const glm::dmat3 axial(glm::dvec3(1, 0, 0), glm::dvec3(0, 0, -1), glm::dvec3(0, 1, 0));
+  const auto names = patientPlaneNames(axial);
+  EXPECT_EQ(names[0], "R-L planes");
+  EXPECT_EQ(names[1], "A-P planes");
+  EXPECT_EQ(names[2], "I-S planes");
 }
 
 }  // namespace

@@ -524,3 +524,24 @@ TEST_F(EditorTest, TheHoverReadoutStaysAwayFromTheCursor) {
   frame();
   EXPECT_EQ(state.readoutMax.x, 0.0f) << "none when the cursor is elsewhere";
 }
+
+// A colour map of 256 stops (ParaView's Turbo) is one object on the colour bar: a click neither
+// selects nor adds a stop until "Edit stops" is ticked.
+TEST_F(EditorTest, AColourMapOfManyStopsIsEditedAsOne) {
+  tf.color.clear();
+  for (int i = 0; i < 256; ++i) {
+    const double t = i / 255.0;
+    tf.color.push_back({255.0 * t, {t, 1.0 - t, 0.5}});
+  }
+  tf.markChanged();
+  frame();
+  EXPECT_TRUE(colourMapMode(state, tf));
+  const float y = state.barMin.y + 8.0f;
+  click(ImVec2(dataToScreenX(state, 100.0), y));
+  EXPECT_EQ(tf.color.size(), 256u) << "no stop added to the map";
+  EXPECT_NE(state.kind, Selection::Color);
+  state.editStops = true;
+  EXPECT_FALSE(colourMapMode(state, tf));
+  click(ImVec2(dataToScreenX(state, 100.0), y));
+  EXPECT_EQ(state.kind, Selection::Color) << "its stops one by one";
+}

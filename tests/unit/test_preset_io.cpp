@@ -227,10 +227,11 @@ TEST(PresetLibrary, ColourMapReplacesOnlyTheColourCurve) {
   ASSERT_TRUE(viridis.colormapOnly);
   TransferFunction tf = TransferFunction::defaultRamp(100.0, 300.0);
   const auto opacity = tf.opacity;
-  applyPreset(viridis, tf, 100.0, 300.0);
+  applyPreset(viridis, tf, 0.0, 1000.0);
   EXPECT_EQ(tf.opacity, opacity);
-  EXPECT_DOUBLE_EQ(tf.color.front().x, 100.0);
-  EXPECT_DOUBLE_EQ(tf.color.back().x, 300.0);
+  // Over the data's range, as ParaView rescales a colour map to the data, not the opacity's span.
+  EXPECT_DOUBLE_EQ(tf.color.front().x, 0.0);
+  EXPECT_DOUBLE_EQ(tf.color.back().x, 1000.0);
   EXPECT_NEAR(tf.color.back().rgb.r, 0.993248, 1e-9);
 }
 

@@ -227,17 +227,11 @@ void applyPreset(const PresetEntry& entry, TransferFunction& tf, double lo, doub
     tf.markChanged();
     return;
   }
-  // Spread the colour map over what the current TF covers (in its own space).
-  double a = lo;
-  double b = hi;
-  if (tf.space == TfSpace::Normalized) {
-    a = 0.0;
-    b = 1.0;
-  }
-  if (tf.opacity.size() >= 2) {
-    a = tf.opacity.front().x;
-    b = tf.opacity.back().x;
-  }
+  // Spread the colour map over the data's value range (in the TF's own space), as ParaView
+  // rescales a colour map to the data: spread over the opacity's points, a part of it fell
+  // outside the data and was never seen.
+  double a = tf.toTfX(lo, lo, hi);
+  double b = tf.toTfX(hi, lo, hi);
   if (!(b > a)) {
     b = a + 1.0;
   }

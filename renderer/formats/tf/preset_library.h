@@ -54,7 +54,7 @@ DefaultChoice defaultTransferFunction(const Volume& volume, const Histogram& his
                                       const std::vector<PresetEntry>& builtIns);
 
 /// Applies `entry` to `tf`: the whole TF, or only its colour curve for a colour map (the colour
-/// map's normalized x is mapped onto the x span of `tf`'s opacity curve, or [lo, hi]).
+/// map's normalized x is mapped onto the data's value range [lo, hi], as ParaView does).
 void applyPreset(const PresetEntry& entry, TransferFunction& tf, double lo, double hi);
 
 }  // namespace tfs
