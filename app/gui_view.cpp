@@ -136,7 +136,11 @@ void App::handleViewInput() {
       }
     }
   }
-  if (!io.WantCaptureKeyboard) {
+  // Keys act on the view only when no dialog, menu or other popup is open: a modal dialog
+  // leaves the view as it is (typing "r" or "5" while browsing a folder moved the camera).
+  const bool popupOpen =
+      ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (!io.WantCaptureKeyboard && !popupOpen) {
     if (ui::actionPressed(ui::Action::ResetCamera)) {
       cam = Camera{};
     }
