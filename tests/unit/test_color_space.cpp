@@ -85,6 +85,14 @@ TEST(ColorSpace, ResampledStopsStayWithinOneLevel) {
     }
     EXPECT_LE(worst, 1.0 / 255.0) << "the largest deviation over 1001 values";
   }
+  // A hostile map: many segments, colours far outside [0, 1], a NaN; bounded work and stops.
+  std::vector<ColorPoint> many;
+  for (int i = 0; i < 20000; ++i) {
+    many.push_back(
+        {static_cast<double>(i), {i % 2 == 0 ? 1e300 : -1e300, 0.5, i == 7 ? NAN : 0.1}});
+  }
+  const std::vector<ColorPoint> bounded = resampleColors(ColorSpace::Diverging, many, 0.5 / 255.0);
+  EXPECT_LE(bounded.size(), many.size() + 8192u);
   // Linear RGB stays as it is.
   const std::vector<ColorPoint> rgb{{0.0, kCool}, {1.0, kWarm}};
   EXPECT_EQ(resampleColors(ColorSpace::Rgb, rgb, 0.5 / 255.0).size(), 2u);

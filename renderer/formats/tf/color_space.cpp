@@ -137,15 +137,21 @@ double pieceError(ColorSpace space, const glm::dvec3& a, const glm::dvec3& b, do
 /// Splits [t0, t1] in halves until each piece is within `tolerance` (or 1/4096 of the segment),
 /// appending the inner breakpoints to `ts` in order; returns the largest error left.
 double subdivide(ColorSpace space, const glm::dvec3& a, const glm::dvec3& b, double t0, double t1,
-                 double tolerance, int depth, std::vector<double>& ts) {
+                 double tolerance, int depth, std::vector<double>& ts, std::size_t& budget) {
   const double e = pieceError(space, a, b, t0, t1);
-  if (e <= tolerance || depth >= 12) {
+  if (e <= tolerance || depth >= 12 || budget == 0) {
     return e;
   }
+  --budget;
   const double mid = 0.5 * (t0 + t1);
-  const double left = subdivide(space, a, b, t0, mid, tolerance, depth + 1, ts);
+  const double left = subdivide(space, a, b, t0, mid, tolerance, depth + 1, ts, budget);
   ts.push_back(mid);
-  return std::max(left, subdivide(space, a, b, mid, t1, tolerance, depth + 1, ts));
+  return std::max(left, subdivide(space, a, b, mid, t1, tolerance, depth + 1, ts, budget));
+}
+
+bool finite(const ColorPoint& p) {
+  return std::isfinite(p.x) && std::isfinite(p.rgb.r) && std::isfinite(p.rgb.g) &&
+         std::isfinite(p.rgb.b);
 }
 }  // namespace
 
@@ -153,17 +159,24 @@ std::vector<ColorPoint> resampleColors(ColorSpace space, const std::vector<Color
                                        double tolerance, double* error) {
   std::vector<ColorPoint> out;
   double worst = 0.0;
+  // At most this many stops added in all, whatever a file holds (a hostile map of a million
+  // segments must not cost a million subdivisions).
+  std::size_t budget = 8192;
   for (std::size_t i = 0; i < stops.size(); ++i) {
     out.push_back(stops[i]);
-    if (space == ColorSpace::Rgb || i + 1 == stops.size()) {
-      continue;
+    if (space == ColorSpace::Rgb || i + 1 == stops.size() || !finite(stops[i]) ||
+        !finite(stops[i + 1])) {
+      continue;  // what is not a colour is left to the importer's checks
     }
     const ColorPoint& a = stops[i];
     const ColorPoint& b = stops[i + 1];
+    // The curve between the colours as they will be shown (the importer clamps them).
+    const glm::dvec3 ca = glm::clamp(a.rgb, 0.0, 1.0);
+    const glm::dvec3 cb = glm::clamp(b.rgb, 0.0, 1.0);
     std::vector<double> ts;
-    worst = std::max(worst, subdivide(space, a.rgb, b.rgb, 0.0, 1.0, tolerance, 0, ts));
+    worst = std::max(worst, subdivide(space, ca, cb, 0.0, 1.0, tolerance, 0, ts, budget));
     for (const double t : ts) {
-      out.push_back({a.x + t * (b.x - a.x), interpolateColor(space, a.rgb, b.rgb, t)});
+      out.push_back({a.x + t * (b.x - a.x), interpolateColor(space, ca, cb, t)});
     }
   }
   if (error != nullptr) {

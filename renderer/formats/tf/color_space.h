@@ -21,8 +21,9 @@ glm::dvec3 interpolateColor(ColorSpace space, const glm::dvec3& a, const glm::dv
 
 /// `stops` (sorted by x) with stops added inside each segment where linear RGB interpolation
 /// strays more than `tolerance` per channel from `space`'s curve (halving pieces until it does
-/// not, down to 1/4096 of a segment). `error`, when given, receives the largest deviation left
-/// (checked at 7 points per piece).
+/// not, down to 1/4096 of a segment; 8192 stops added at most in all). Colours are taken clamped
+/// to [0, 1]; a segment with a non-finite value is left as it is. `error`, when given, receives
+/// the largest deviation left (checked at 7 points per piece).
 std::vector<ColorPoint> resampleColors(ColorSpace space, const std::vector<ColorPoint>& stops,
                                        double tolerance, double* error = nullptr);
 
