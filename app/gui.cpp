@@ -131,6 +131,9 @@ void setUpImGui(GLFWwindow* window, const GuiOptions& options) {
   io.IniFilename = options.screenshot.empty() ? iniPath.c_str() : nullptr;
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0.0f;
+  // A modal dialog leaves the view as it is: no haze over the picture behind it (ImGui dims
+  // everything behind a modal by default), so what is rendered stays what is judged.
+  ImGui::GetStyle().Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.0f);
   // A font with the glyphs the UI writes, sized for the display's scale (HiDPI screens).
   float xscale = 1.0f;
   float yscale = 1.0f;

@@ -491,6 +491,50 @@ TEST(Gui, KeyTapsAndDoubleClicksWithinOneSlowFrameAreAllSeen) {
   EXPECT_EQ(doubleClicks, 1) << log;
 }
 
+// Keys act on the view only when no dialog is open: "5" (the superior view) with the Open
+// dialog up leaves the camera as it was; without the dialog it turns the view.
+TEST(Gui, ADialogLeavesTheViewAsItIs) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "dialog-keys";
+  double elevation[2] = {0.0, 0.0};
+  const char* modes[2] = {"with-dialog", "without-dialog"};
+  for (int m = 0; m < 2; ++m) {
+    int rc = 0;
+    const std::string log =
+        run("bash '" TFS_SOURCE_DIR "/tests/gui/keys_under_dialog.sh' '" TFS_APP "' '" +
+                (out / modes[m]).string() + "' " + modes[m] + " -- synthetic:sphere:16 2>&1",
+            rc);
+    ASSERT_EQ(rc, 0) << log;
+    const auto at = log.find("elevation ");
+    ASSERT_NE(at, std::string::npos) << log;
+    elevation[m] = std::stod(log.substr(at + 10));
+  }
+  EXPECT_NEAR(elevation[0], 20.0, 1e-9) << "the dialog was open: the default camera stays";
+  EXPECT_NEAR(elevation[1], 90.0, 1e-9) << "without it, 5 looks from above";
+  // No haze over the view behind the dialog: a pixel of the view outside the dialog (1200, 60)
+  // is the same in the screenshots with and without it.
+  float pixel[2][3] = {};
+  for (int m = 0; m < 2; ++m) {
+    fs::path shot;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out / modes[m], ec)) {
+      if (e.path().filename().string().rfind("tfstudio-", 0) == 0) {
+        shot = e.path();
+      }
+    }
+    ASSERT_FALSE(shot.empty()) << "no F12 screenshot in " << (out / modes[m]).string();
+    int w = 0;
+    int h = 0;
+    const std::vector<float> img = tfs::readImage(shot.string(), w, h);
+    ASSERT_EQ(w, 1280);
+    for (int c = 0; c < 3; ++c) {
+      pixel[m][c] = img[(static_cast<std::size_t>(h - 1 - 60) * w + 1200) * 4 + c];
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(pixel[0][c], pixel[1][c], 0.02) << "channel " << c << ": the view was dimmed";
+  }
+}
+
 TEST(Gui, ACtrlClickPinsThePixelAndThePanelAgreesWithTheCliProbe) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "pin";
   fs::remove_all(out);
