@@ -163,28 +163,6 @@ void App::showError(const std::string& message) {
   showError_ = true;
 }
 
-void App::rescanUserPresets(bool force) {
-  // Re-parse only when the folder's listing (names, sizes, times) changed; a listing is cheap.
-  const double now = glfwGetTime();
-  if (!force && now - lastPresetScan_ < 2.0) {
-    return;
-  }
-  lastPresetScan_ = now;
-  std::string stamp;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(userPresetDir(), ec)) {
-    std::error_code ec2;
-    stamp += e.path().filename().string() + ":" + std::to_string(e.file_size(ec2)) + ":" +
-             std::to_string(e.last_write_time(ec2).time_since_epoch().count()) + ";";
-  }
-  if (!force && stamp == presetDirStamp_) {
-    return;
-  }
-  presetDirStamp_ = stamp;
-  presetErrors_.clear();
-  userPresets_ = scanPresetDir(userPresetDir(), presetErrors_);
-}
-
 void App::chooseDefaultTf() {
   // What the file says it is picks the first TF (shown, and one undo step away from the last).
   if (!doc_.volume) {
@@ -310,86 +288,6 @@ void App::announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen)
     configNote_.clear();
   }
   messageUntil_ = glfwGetTime() + 6.0;
-}
-
-bool App::listPresetFile(const std::string& path, TfImport& imp) {
-  if (imp.tfs.size() <= 1) {
-    return false;
-  }
-  std::vector<PresetEntry> entries;
-  entries.reserve(imp.tfs.size());
-  for (auto& t : imp.tfs) {
-    PresetEntry e;
-    e.name = t.name;
-    e.path = path + "#" + t.name;
-    auto kind = t.extra.find("tfstudio.kind");
-    e.colormapOnly = kind != t.extra.end() && kind->second == "\"colormap\"";
-    e.tf = std::move(t);
-    entries.push_back(std::move(e));
-  }
-  std::erase_if(imported_, [&](const auto& f) { return f.first == path; });
-  imported_.emplace_back(path, std::move(entries));
-  rememberRecent(p_.importedPresets, path);  // listed again at the next start
-  return true;
-}
-
-void App::reimportPresetFiles() {
-  // The files of the last session, quietly: one that moved or broke is dropped from the list.
-  // Oldest first, so that each re-import puts the list back in its order (newest first).
-  std::vector<std::string> files = p_.importedPresets;
-  std::reverse(files.begin(), files.end());
-  p_.importedPresets.clear();
-  for (const std::string& file : files) {
-    try {
-      TfImport imp = importTransferFunctions(file, {0, 0, 0});
-      listPresetFile(file, imp);
-    } catch (const std::exception& e) {
-      std::cerr << "note: the preset file " << file << " is no longer listed: " << e.what() << "\n";
-    }
-  }
-}
-
-void App::loadPresetFile(const std::string& path) {
-  try {
-    // A file of many maps goes into the preset browser, each map listed, none applied: the user
-    // picks one (loading the first would be a guess).
-    std::error_code ec;
-    if (fs::is_regular_file(path, ec)) {
-      TfImport imp = importTransferFunctions(
-          path, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
-      importNotes_ = imp.warnings;
-      const std::size_t n = imp.tfs.size();
-      if (listPresetFile(path, imp)) {
-        browser_.source = fs::path(path).filename().string();
-        browser_.filter.clear();
-        selectPresetsTab_ = true;
-        message_ = path + " holds " + std::to_string(n) +
-                   " transfer functions: pick one in Presets (filter by name)";
-        messageUntil_ = glfwGetTime() + 8.0;
-        return;
-      }
-    }
-    std::vector<std::string> warnings;
-    // A file, or a preset by name or stem (--tf "CT skin + bone", --tf ct-skin-bone).
-    doc_.tf = loadTfArgument(path, &warnings,
-                             doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
-    for (const auto& w : warnings) {
-      std::cerr << "note: " << path << ": " << w << "\n";
-    }
-    importNotes_ = warnings;
-    doc_.tf.markChanged();
-    if (doc_.tf.shading) {
-      doc_.settings.shading = *doc_.tf.shading;  // a preset made with shading brings it along
-    }
-    doc_.tfIsDefault = false;
-    presetPath_ = path;
-    editor_.history.commit(doc_.tf);
-    editor_.viewSet = false;
-    message_ = "loaded preset " + path;
-    messageUntil_ = glfwGetTime() + 3.0;
-  } catch (const std::exception& e) {
-    showError(e.what());  // the current TF stays
-  }
 }
 
 void App::saveScreenshot(const std::string& path) {

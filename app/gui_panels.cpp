@@ -222,66 +222,6 @@ void App::drawLeftPanel() {
   ImGui::End();
 }
 
-void App::drawPresetList() {
-  rescanUserPresets(false);
-  std::vector<ui::BrowserItem> items;
-  items.reserve(presets_.size() + userPresets_.size());
-  for (const auto& e : presets_) {
-    items.push_back({&e, "built-in"});
-  }
-  for (const auto& e : userPresets_) {
-    items.push_back({&e, "yours"});
-  }
-  for (const auto& [file, entries] : imported_) {
-    for (const auto& e : entries) {
-      items.push_back({&e, fs::path(file).filename().string()});
-    }
-  }
-  if (!importNotes_.empty()) {
-    const std::vector<ui::NoteGroup> groups = ui::groupNotes(importNotes_);
-    if (ImGui::TreeNode("import-notes", "Import notes (%zu kinds, %zu in all)", groups.size(),
-                        importNotes_.size())) {
-      ImGui::PushTextWrapPos(0.0f);
-      for (const auto& g : groups) {
-        std::string names;
-        for (std::size_t i = 0; i < g.names.size() && i < 3; ++i) {
-          names += (i == 0 ? "" : ", ") + g.names[i];
-        }
-        if (g.names.size() > 3) {
-          names += ", ...";
-        }
-        if (g.names.empty()) {
-          ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s", g.what.c_str());
-        } else {
-          ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s: %zu map%s (%s)", g.what.c_str(),
-                             g.names.size(), g.names.size() == 1 ? "" : "s", names.c_str());
-        }
-      }
-      ImGui::PopTextWrapPos();
-      ImGui::TreePop();
-    }
-    ui::tooltip("What the last import approximated (trailing commas, colour spaces, ...)");
-  }
-  for (const auto& e : presetErrors_) {
-    ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "%s", e.c_str());
-  }
-  const int clicked = ui::drawPresetBrowser(items, browser_);
-  if (clicked < 0) {
-    return;
-  }
-  const PresetEntry& e = *items[static_cast<std::size_t>(clicked)].entry;
-  const double lo = doc_.volume ? doc_.volume->range[0] : 0.0;
-  const double hi = doc_.volume ? doc_.volume->range[1] : 1.0;
-  applyPreset(e, doc_.tf, lo, hi);
-  if (!e.colormapOnly && e.tf.shading) {
-    doc_.settings.shading = *e.tf.shading;  // a preset made with shading brings it along
-  }
-  doc_.tfIsDefault = false;
-  presetPath_ = e.path;
-  editor_.history.commit(doc_.tf);
-  editor_.viewSet = false;  // a new preset: the editor shows it whole
-}
-
 void App::drawEditorPanel() {
   const ImGuiIO& io = ImGui::GetIO();
   const float statusH = ImGui::GetFrameHeight();
@@ -320,38 +260,6 @@ void App::drawEditorPanel() {
     p_.editorHeight = std::clamp(h, 180.0f, io.DisplaySize.y * 0.7f);
   }
   ImGui::End();
-}
-
-void App::drawPreviousTfOffer() {
-  // On the name's row, so that the editor below does not move when the offer comes or goes.
-  if (!doc_.previousTf) {
-    return;
-  }
-  ImGui::SameLine();
-  const ImGuiStyle& style = ImGui::GetStyle();
-  const float buttons = ImGui::CalcTextSize("Keep the previous TF").x + ImGui::CalcTextSize("x").x +
-                        4.0f * style.FramePadding.x + 2.0f * style.ItemSpacing.x;
-  const std::string text = "\"" + doc_.previousTf->name + "\" does not suit these data:";
-  ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s",
-                     ui::fitText(text, ImGui::GetContentRegionAvail().x - buttons).c_str());
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Keep the previous TF")) {
-    doc_.tf = *doc_.previousTf;
-    doc_.tf.markChanged();
-    doc_.tfIsDefault = false;
-    doc_.previousTf.reset();
-    editor_.history.commit(doc_.tf);
-    editor_.viewSet = false;
-    return;
-  }
-  ui::tooltip(
-      "The volume opened with the default TF for its data; this brings back the TF you had "
-      "(also one Undo away)");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("x##dismiss-previous")) {
-    doc_.previousTf.reset();
-  }
-  ui::tooltip("Dismiss: keep the TF on show");
 }
 
 void App::drawStatusBar() {
