@@ -25,14 +25,16 @@ xdotool windowmove "$win" 0 0
 sleep 4
 xdotool mousemove 1200 60
 sleep 0.3
+# Generous waits: on a loaded machine llvmpipe's frames are slow, and the dialog must be up before
+# the keys that test it.
 if [ "$mode" = with-dialog ]; then
   xdotool key ctrl+o
-  sleep 1
+  sleep 4
 fi
 xdotool key F12
-sleep 1.5
+sleep 3
 xdotool key 5
-sleep 1
+sleep 3
 xdotool key Escape
 sleep 0.5
 kill -TERM "$pid"
