@@ -57,8 +57,9 @@ void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods
   if (app == nullptr) {
     ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
   } else if (action != GLFW_REPEAT) {  // ImGui repeats held keys itself
-    app->queueInput(
-        {InputEvent::Kind::Key, key, scancode, action == GLFW_PRESS, mods, glfwGetTime()});
+    const bool modifier = key >= GLFW_KEY_LEFT_SHIFT && key <= GLFW_KEY_RIGHT_SUPER;
+    app->queueInput({InputEvent::Kind::Key, key, scancode, action == GLFW_PRESS, mods,
+                     glfwGetTime(), modifier});
   }
 }
 

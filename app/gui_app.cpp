@@ -305,6 +305,11 @@ void App::saveScreenshot(const std::string& path) {
   writeImage(path, fbw, fbh, pixels);
 }
 
+void App::queueInput(InputEvent e) {
+  e.earliest = std::min(e.time, polledAt_);
+  input_.push(e);
+}
+
 void App::deliverInput() {
   ImGuiIO& io = ImGui::GetIO();
   io.MouseDoubleClickTime = kDoubleClickSeconds;
@@ -320,8 +325,10 @@ void App::deliverInput() {
     }
     if (e.down) {
       // A double-click by the clock of the clicks, not of the frames: the two presses reach
-      // ImGui frames apart when frames are slow.
-      io.MouseDoubleClickTime = e.time - lastPress_[b] < kDoubleClickSeconds ? 1e9f : 0.0f;
+      // ImGui frames apart when frames are slow. GLFW gives no event times, only when they were
+      // polled, so the gap is the least it can have been: from the first press's poll to the
+      // poll before the second's.
+      io.MouseDoubleClickTime = e.earliest - lastPress_[b] < kDoubleClickSeconds ? 1e9f : 0.0f;
       lastPress_[b] = e.time;
     }
     buttonDown_[b] = e.down;
@@ -477,11 +484,23 @@ void App::logInputForTests() {
   }
   for (int k = 0; k < 512; ++k) {
     if (ImGui::IsKeyPressed(k, false)) {
-      std::fprintf(keyLog_.get(), "key %d frame %d\n", k, frameCount_);
+      std::fprintf(keyLog_.get(), "key %d frame %d%s\n", k, frameCount_,
+                   ImGui::GetIO().KeyCtrl ? " ctrl" : "");
     }
   }
   if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
     std::fprintf(keyLog_.get(), "double-click frame %d\n", frameCount_);
+  }
+  // What a test's input script waits for instead of sleeping: the first frames drawn, and a
+  // dialog up or gone.
+  if (frameCount_ == 3) {
+    std::fprintf(keyLog_.get(), "ready frame %d\n", frameCount_);
+  }
+  const bool popup =
+      ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (popup != popupLogged_) {
+    std::fprintf(keyLog_.get(), "popup %s frame %d\n", popup ? "open" : "closed", frameCount_);
+    popupLogged_ = popup;
   }
   std::fflush(keyLog_.get());
 }
@@ -512,6 +531,7 @@ int App::run() {
     } else {
       glfwPollEvents();
     }
+    polledAt_ = glfwGetTime();
     const auto workStart = std::chrono::steady_clock::now();
     // The frame's time counts from the event that woke it, not from the idle wait before it.
     lastFrame += idle ? workStart - waitStart : std::chrono::steady_clock::duration::zero();

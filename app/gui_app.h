@@ -61,7 +61,7 @@ class App {
   void onDrop(const std::string& path) { pendingDrop_ = path; }
   /// A key or mouse-button event from GLFW: delivered to ImGui at the next frames, one transition
   /// per key and button per frame (input_queue.h).
-  void queueInput(const InputEvent& e) { input_.push(e); }
+  void queueInput(InputEvent e);
   /// Runs frames until the window closes; saves the settings. Returns the exit code.
   int run();
 
@@ -290,11 +290,13 @@ class App {
   InputQueue input_;
   std::array<bool, 5> buttonDown_{};
   std::array<double, 5> lastPress_{-1e9, -1e9, -1e9, -1e9, -1e9};
-  int slowFrameMs_ = 0;  ///< TFS_TEST_SLOW_FRAMES_MS: each frame sleeps this long (tests)
+  double polledAt_ = 0.0;  ///< when the last poll for events returned (glfwGetTime)
+  int slowFrameMs_ = 0;    ///< TFS_TEST_SLOW_FRAMES_MS: each frame sleeps this long (tests)
   struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
   std::unique_ptr<std::FILE, FileCloser> keyLog_;  ///< TFS_TEST_KEY_LOG
+  bool popupLogged_ = false;                       ///< a popup was open when the key log last said
   bool checkClipping_ = false;  ///< TFS_CHECK_TEXT_CLIPPING: report clipped text at the screenshot
   bool inImGuiFrame_ = false;
   bool wantScreenshot_ = false;

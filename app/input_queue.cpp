@@ -17,6 +17,11 @@ std::vector<InputEvent> InputQueue::takeFrame() {
     if (seen) {
       break;  // its second transition goes to the next frame, so that ImGui sees both
     }
+    const bool afterAPress = std::any_of(frame.begin(), frame.end(),
+                                         [](const InputEvent& f) { return f.down && !f.modifier; });
+    if (e.modifier && afterAPress) {
+      break;  // the press is seen with the modifiers it was made with
+    }
     frame.push_back(e);
     events_.pop_front();
   }

@@ -8,36 +8,30 @@
 set -euo pipefail
 app="$1" work="$2" mode="$3"
 shift 4
-command -v xdotool > /dev/null || { echo "xdotool is missing (scripts/setup installs it)"; exit 1; }
+# shellcheck source=tests/gui/x_session.sh disable=SC2034
+source "$(dirname "${BASH_SOURCE[0]}")/x_session.sh"
 rm -rf "$work"
 mkdir -p "$work"
-display=":$((RANDOM % 400 + 100))"
-Xvfb "$display" -screen 0 1280x800x24 > "$work/xvfb.log" 2>&1 &
-xvfb=$!
-pid=""
-trap 'kill $pid $xvfb 2> /dev/null || true' EXIT
-export DISPLAY="$display"
-for _ in $(seq 1 50); do xdotool getdisplaygeometry > /dev/null 2>&1 && break; sleep 0.2; done
-(cd "$work" && XDG_CONFIG_HOME="$work/config" exec "$app" "$@" --size 1280x800 > "$work/app.log" 2>&1) &
-pid=$!
-win=$(timeout 60 xdotool search --sync --name "TF Studio" | head -1)
-xdotool windowmove "$win" 0 0
-sleep 4
-xdotool mousemove 1200 60
-sleep 0.3
-# Generous waits: on a loaded machine llvmpipe's frames are slow, and the dialog must be up before
-# the keys that test it.
+log="$work/keys.log"
+x_start "$work"
+(cd "$work" && TFS_TEST_KEY_LOG="$log" XDG_CONFIG_HOME="$work/config" exec "$app" "$@" \
+  --size 1280x800 > "$work/app.log" 2>&1) &
+tfs_pid=$!
+app_window "$log"
+# Each key waits until the app has seen the one before (GLFW's key codes: F12 301, 5 53,
+# Escape 256).
 if [ "$mode" = with-dialog ]; then
   xdotool key ctrl+o
-  sleep 4
+  wait_for "$log" '^popup open' 60
 fi
 xdotool key F12
-sleep 3
+for _ in $(seq 1 600); do compgen -G "$work/tfstudio-*.png" > /dev/null && break; sleep 0.1; done
 xdotool key 5
-sleep 3
+wait_for "$log" '^key 53 ' 60
 xdotool key Escape
-sleep 0.5
-kill -TERM "$pid"
-for _ in $(seq 1 40); do kill -0 "$pid" 2> /dev/null || break; sleep 0.25; done
+wait_for "$log" '^key 256 ' 60
+sleep 0.5  # the frame after Escape
+kill -TERM "$tfs_pid"
+for _ in $(seq 1 100); do kill -0 "$tfs_pid" 2> /dev/null || break; sleep 0.25; done
 python3 -c "import json,sys; print('elevation', json.load(open(sys.argv[1]))['camera']['elevation'])" \
   "$work/config/tfstudio/settings.json"

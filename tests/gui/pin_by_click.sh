@@ -5,26 +5,17 @@
 set -euo pipefail
 app="$1" work="$2" x="$3" y="$4"
 shift 5
-command -v xdotool > /dev/null || { echo "xdotool is missing (scripts/setup installs it)"; exit 1; }
+# shellcheck source=tests/gui/x_session.sh disable=SC2034
+source "$(dirname "${BASH_SOURCE[0]}")/x_session.sh"
 mkdir -p "$work"
-display=":$((RANDOM % 400 + 500))"
-Xvfb "$display" -screen 0 1280x800x24 > "$work/xvfb.log" 2>&1 &
-xvfb=$!
-pid=""
-trap 'kill $pid $xvfb 2> /dev/null || true' EXIT
-export DISPLAY="$display"
-for _ in $(seq 1 50); do xdotool getdisplaygeometry > /dev/null 2>&1 && break; sleep 0.2; done
-XDG_CONFIG_HOME="$work/config" "$app" "$@" --size 1280x800 --probe-log "$work/probe.log" \
-  > "$work/app.log" 2>&1 &
-pid=$!
-win=$(timeout 60 xdotool search --sync --name "TF Studio" | head -1)
-xdotool windowmove "$win" 0 0
-sleep 4  # the volume loads and the first full frame is drawn
+rm -f "$work/keys.log"
+x_start "$work"
+TFS_TEST_KEY_LOG="$work/keys.log" XDG_CONFIG_HOME="$work/config" "$app" "$@" --size 1280x800 \
+  --probe-log "$work/probe.log" > "$work/app.log" 2>&1 &
+tfs_pid=$!
+app_window "$work/keys.log"
 xdotool mousemove "$x" "$y"
 sleep 0.3
 xdotool keydown ctrl click 1 keyup ctrl
-for _ in $(seq 1 120); do
-  grep -q " gpu " "$work/probe.log" 2> /dev/null && break
-  sleep 0.5
-done
+wait_for "$work/probe.log" ' gpu ' 60 || true
 grep " gpu " "$work/probe.log" | tail -1

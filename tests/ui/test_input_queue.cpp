@@ -8,7 +8,8 @@ namespace tfs::app {
 namespace {
 
 InputEvent key(int code, bool down, double t = 0.0) {
-  return {InputEvent::Kind::Key, code, 0, down, 0, t};
+  const bool modifier = code >= 340 && code <= 347;  // GLFW's Shift, Ctrl, Alt, Super
+  return {InputEvent::Kind::Key, code, 0, down, 0, t, modifier};
 }
 InputEvent button(int code, bool down, double t) {
   return {InputEvent::Kind::MouseButton, code, 0, down, 0, t};
@@ -41,6 +42,40 @@ TEST(InputQueue, CtrlZTappedInOneFrameArrivesWithCtrlHeld) {
   ASSERT_EQ(f.size(), 2u) << "then both up";
   EXPECT_FALSE(f[0].down);
   EXPECT_FALSE(f[1].down);
+}
+
+// xdotool's "key ctrl+o" (and a quick hand) lets Ctrl go before O: within one slow frame ImGui
+// would see O pressed with Ctrl already up.
+TEST(InputQueue, CtrlLetGoBeforeOIsStillCtrlO) {
+  InputQueue q;
+  for (const InputEvent& e : {key(341, true), key(79, true), key(341, false), key(79, false)}) {
+    q.push(e);
+  }
+  auto f = q.takeFrame();
+  ASSERT_EQ(f.size(), 2u) << "Ctrl and O down together";
+  EXPECT_TRUE(f[0].down && f[1].down);
+  f = q.takeFrame();
+  ASSERT_EQ(f.size(), 2u) << "then both up";
+  EXPECT_FALSE(f[0].down || f[1].down);
+}
+
+// O pressed before Ctrl is O, not Ctrl+O; a Ctrl+click keeps its Ctrl the same way.
+TEST(InputQueue, AModifierChangeAfterAPressWaitsForTheNextFrame) {
+  InputQueue q;
+  q.push(key(79, true));
+  q.push(key(341, true));
+  EXPECT_EQ(q.takeFrame().size(), 1u) << "O alone";
+  EXPECT_EQ(q.takeFrame().size(), 1u) << "then Ctrl";
+  q.push(key(341, false));
+  q.takeFrame();
+  q.push(key(341, true));
+  q.push(button(0, true, 1.0));
+  q.push(key(341, false));
+  q.push(button(0, false, 1.1));
+  auto f = q.takeFrame();
+  ASSERT_EQ(f.size(), 2u) << "Ctrl and the click";
+  f = q.takeFrame();
+  ASSERT_EQ(f.size(), 2u) << "then Ctrl up and the release";
 }
 
 TEST(InputQueue, ADoubleClickWithinOneFrameIsFourFrames) {

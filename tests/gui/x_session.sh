@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Sourced by the GUI tests' input scripts: an Xvfb display of their own, tfstudio's window on it,
+# and waits on the app's test log (TFS_TEST_KEY_LOG) instead of fixed sleeps, so that a loaded
+# machine's slow frames only make a test slower.
+command -v xdotool > /dev/null || { echo "xdotool is missing (scripts/setup installs it)"; exit 1; }
+tfs_pid=""
+tfs_xvfb=""
+trap 'kill $tfs_pid $tfs_xvfb 2> /dev/null || true' EXIT
+
+# x_start WORK: Xvfb picks a free display (-displayfd), exported as DISPLAY.
+x_start() {
+  rm -f "$1/display"
+  Xvfb -displayfd 3 -screen 0 1280x800x24 3> "$1/display" > "$1/xvfb.log" 2>&1 &
+  tfs_xvfb=$!
+  for _ in $(seq 1 100); do [ -s "$1/display" ] && break; sleep 0.1; done
+  [ -s "$1/display" ] || { echo "Xvfb did not start:"; cat "$1/xvfb.log"; exit 1; }
+  export DISPLAY=":$(head -1 "$1/display")"
+}
+
+# wait_for FILE REGEX SECONDS: until a line of FILE matches; fails after SECONDS.
+wait_for() {
+  local tries=$(($3 * 10))
+  for _ in $(seq 1 "$tries"); do
+    grep -Eq "$2" "$1" 2> /dev/null && return 0
+    sleep 0.1
+  done
+  echo "waited $3 s for '$2' in $1"
+  return 1
+}
+
+# app_window KEYLOG: the window at the screen's top left, its first frames drawn, the pointer
+# over the view's empty top right corner (no widget there takes keys or clicks).
+app_window() {
+  local win
+  win=$(timeout 60 xdotool search --sync --name "TF Studio" | head -1)
+  xdotool windowmove "$win" 0 0
+  wait_for "$1" '^ready' 60
+  xdotool mousemove 1200 60
+  sleep 0.3
+}
