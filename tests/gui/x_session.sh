@@ -14,7 +14,8 @@ x_start() {
   tfs_xvfb=$!
   for _ in $(seq 1 100); do [ -s "$1/display" ] && break; sleep 0.1; done
   [ -s "$1/display" ] || { echo "Xvfb did not start:"; cat "$1/xvfb.log"; exit 1; }
-  export DISPLAY=":$(head -1 "$1/display")"
+  DISPLAY=":$(head -1 "$1/display")"
+  export DISPLAY
 }
 
 # wait_for FILE REGEX SECONDS: until a line of FILE matches; fails after SECONDS.
