@@ -314,6 +314,7 @@ bool drawCrop(RenderSettings& s, const std::array<int, 3>& dims,
       changed = true;
     }
   }
+  changed |= fieldCheckbox(s, "render.cropInverse");
   if (ImGui::Button("Whole volume")) {
     s.crop = std::array<double, 6>{0.0, 1.0 * dims[0], 0.0, 1.0 * dims[1], 0.0, 1.0 * dims[2]};
     changed = true;

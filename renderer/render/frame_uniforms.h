@@ -46,15 +46,19 @@ struct alignas(16) FrameUniforms {
   int pad10 = 0;
   std::array<int, 3> slotSize{};
   int pad11 = 0;
+  std::array<float, 3> cutLo{};
+  float pad12 = 0.0f;
+  std::array<float, 3> cutHi{};
+  float pad13 = 0.0f;
 };
-static_assert(sizeof(FrameUniforms) == 304, "std140: 19 rows of 16 bytes");
+static_assert(sizeof(FrameUniforms) == 336, "std140: 21 rows of 16 bytes");
 
 /// Each member of the block by its GLSL name and its offset in FrameUniforms (for the test).
 struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 24> kFrameMembers{{
+inline constexpr std::array<FrameMember, 26> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -79,6 +83,8 @@ inline constexpr std::array<FrameMember, 24> kFrameMembers{{
     {"uGrid", offsetof(FrameUniforms, grid)},
     {"uSlots", offsetof(FrameUniforms, slots)},
     {"uSlotSize", offsetof(FrameUniforms, slotSize)},
+    {"uCutLo", offsetof(FrameUniforms, cutLo)},
+    {"uCutHi", offsetof(FrameUniforms, cutHi)},
 }};
 
 }  // namespace tfs

@@ -241,6 +241,12 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
   glm::dvec3 clipLo;
   glm::dvec3 clipHi;
   clipBounds(extent_, dims_, settings.crop, clipLo, clipHi);
+  if (settings.cropInverse) {
+    // The crop box is cut out: rays enter and leave the whole box and skip the crop box.
+    u.cutLo = v3(clipLo);
+    u.cutHi = v3(clipHi);
+    clipBounds(extent_, dims_, std::nullopt, clipLo, clipHi);
+  }
   u.clipLo = v3(clipLo);
   u.clipHi = v3(clipHi);
   u.eye = v3(frame.eye);

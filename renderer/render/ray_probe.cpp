@@ -70,9 +70,10 @@ struct RayGeometry {
   glm::dvec3 extent;
   glm::dvec3 tcO;  ///< texture coordinate along the ray: tc(t) = tcO + tcD * t
   glm::dvec3 tcD;
-  glm::dvec3 dir;  ///< unit ray direction, box frame
-  double t0 = 0.0;
-  double dt = 0.0;  ///< world units
+  glm::dvec3 dir;      ///< unit ray direction, box frame
+  double t0 = 0.0;     ///< where this span of the ray starts
+  double dt = 0.0;     ///< world units
+  double entry = 0.0;  ///< where the ray enters (its first span's start): samples' t count from it
 };
 
 /// The shader's shade(): central-difference gradient, two-sided headlight Phong.
@@ -112,8 +113,9 @@ void segmentColor(const glm::dvec4& e, double len, bool associated, double& a, g
   }
 }
 
-/// The fine-step integral with the exact TF, opacity correction and associated colours, front to
-/// back without termination: the continuous model to within the fine step's error.
+/// The fine-step integral of one span with the exact TF, opacity correction and associated
+/// colours, front to back without termination: the continuous model to within the fine step's
+/// error. (C, A), without the background.
 glm::dvec4 fineIntegral(const RayGeometry& g, const TransferFunction& tf,
                         const RenderSettings& settings, double lengthWorld, double fineVoxels) {
   const double voxel = g.volume.voxelLength();
@@ -141,7 +143,7 @@ glm::dvec4 fineIntegral(const RayGeometry& g, const TransferFunction& tf,
     C += (1.0 - A) * c;
     A += (1.0 - A) * a;
   }
-  return glm::dvec4(C + (1.0 - A) * settings.background, A);
+  return {C, A};
 }
 
 /// Whether the sample at texture coordinate tc lies in a block the caster leaps over.
@@ -224,14 +226,16 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
                      const EmptyBlocks* empty, int n, double lastFraction, double offset) {
   const Volume& volume = g.volume;
   const double voxel = volume.voxelLength();
-  r.samples.resize(static_cast<std::size_t>(n));
+  const std::size_t base = r.samples.size();
+  r.samples.resize(base + static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
-    ProbeSample& s = r.samples[static_cast<std::size_t>(k)];
+    ProbeSample& s = r.samples[base + static_cast<std::size_t>(k)];
     const double len = k == n - 1 ? lastFraction : 1.0;
     const double t = g.t0 + (k + offset * len) * g.dt;
     const glm::dvec3 tc = g.tcO + g.tcD * t;
-    s.segment = k;
-    s.t = (t - g.t0) / voxel;
+    s.segment = static_cast<int>(base) + k;
+    s.spanEnd = k == n - 1;
+    s.t = (t - g.entry) / voxel;
     s.length = len * settings.step;
     s.value = sampleTrilinear(volume, tc);
     if (std::isfinite(s.value)) {
@@ -294,16 +298,18 @@ void classifySegments(ProbeResult& r, const RayGeometry& g, const TransferFuncti
                       const Switches& w, const EmptyBlocks* empty, int n, double lastFraction) {
   const Volume& volume = g.volume;
   const double voxel = volume.voxelLength();
-  r.samples.resize(static_cast<std::size_t>(n));
+  const std::size_t base = r.samples.size();
+  r.samples.resize(base + static_cast<std::size_t>(n));
   auto at = [&](double t) { return sampleTrilinear(volume, g.tcO + g.tcD * t); };
   int skipUntil = -1;  // segments below this index are leapt over
   for (int k = 0; k < n; ++k) {
-    ProbeSample& s = r.samples[static_cast<std::size_t>(k)];
+    ProbeSample& s = r.samples[base + static_cast<std::size_t>(k)];
     const double len = k == n - 1 ? lastFraction : 1.0;
     const double tFront = g.t0 + k * g.dt;
     const double tBack = g.t0 + (k + len) * g.dt;
-    s.segment = k;
-    s.t = (tFront - g.t0) / voxel;
+    s.segment = static_cast<int>(base) + k;
+    s.spanEnd = k == n - 1;
+    s.t = (tFront - g.entry) / voxel;
     s.length = len * settings.step;
     s.value = at(tFront);
     const double back = at(tBack);
@@ -371,7 +377,8 @@ glm::dvec4 compositeSamples(ProbeResult& r, const BakedTable& table, const Rende
     } else if (s.fate == SampleFate::Composited) {
       C += (1.0 - A) * s.color;
       A += (1.0 - A) * s.alpha;
-      if (w.ert && k < n - 1 && A >= threshold) {
+      // Not after the last segment of a span: the shader checks only the full ones.
+      if (w.ert && !s.spanEnd && A >= threshold) {
         r.terminatedAt = k;
       }
     }
@@ -402,6 +409,38 @@ void markContributionsAndLeaps(ProbeResult& r, bool mip) {
   }
 }
 
+/// The ray's spans in eye order as the shader clips it, each [start, end] in world units (empty
+/// where end <= start): the box, or what the crop planes keep, in the first; with the inverse crop,
+/// the parts in front of and behind the crop box. Behind the eye nothing counts in perspective.
+using Spans = std::array<std::array<double, 2>, 2>;
+Spans raySpans(const Ray& ray, const Volume& volume, const RenderSettings& settings,
+               bool orthographic) {
+  const glm::dvec3 extent = volume.extent();
+  glm::dvec3 lo;
+  glm::dvec3 hi;
+  clipBounds(extent, volume.dims, settings.crop, lo, hi);
+  const bool inverse = settings.cropInverse && settings.crop.has_value();
+  const glm::dvec3 cutLo = lo;
+  const glm::dvec3 cutHi = hi;
+  if (inverse) {
+    clipBounds(extent, volume.dims, std::nullopt, lo, hi);
+  }
+  double t0 = 0.0;
+  double t1 = 0.0;
+  if (!intersectBounds(ray, lo, hi, t0, t1)) {
+    return {};
+  }
+  if (!orthographic) {
+    t0 = std::max(t0, 0.0);
+  }
+  double c0 = 0.0;
+  double c1 = 0.0;
+  if (inverse && intersectBounds(ray, cutLo, cutHi, c0, c1) && c1 > t0 && c0 < t1) {
+    return {{{t0, std::max(c0, t0)}, {std::min(c1, t1), t1}}};
+  }
+  return {{{t0, t1}, {t1, t1}}};
+}
+
 }  // namespace
 
 ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
@@ -415,27 +454,22 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   const CameraFrame frame =
       inBoxFrame(resolveCamera(camera, extent, request.width, request.height), boxToDisplay);
   const Ray ray = frame.ray(request.i + 0.5, request.j + 0.5);
-  glm::dvec3 lo;
-  glm::dvec3 hi;
-  clipBounds(extent, volume.dims, settings.crop, lo, hi);
-  double t0 = 0.0;
-  double t1 = 0.0;
-  // As the shader clips: behind the eye nothing counts in perspective.
-  const bool hit = intersectBounds(ray, lo, hi, t0, t1);
-  if (!frame.orthographic) {
-    t0 = std::max(t0, 0.0);
-  }
-  if (!hit || !(t1 > t0)) {
+  const Spans spans = raySpans(ray, volume, settings, frame.orthographic);
+  const bool front = spans[0][1] > spans[0][0];
+  const bool back = spans[1][1] > spans[1][0];
+  if (!front && !back) {
     return r;
   }
   r.hit = true;
   const double voxel = volume.voxelLength();
-  r.entry = boxToDisplay * (ray.origin + ray.dir * t0);
-  r.exit = boxToDisplay * (ray.origin + ray.dir * t1);
-  r.lengthVoxels = (t1 - t0) / voxel;
+  const double entry = front ? spans[0][0] : spans[1][0];
+  const double exit = back ? spans[1][1] : spans[0][1];
+  r.entry = boxToDisplay * (ray.origin + ray.dir * entry);
+  r.exit = boxToDisplay * (ray.origin + ray.dir * exit);
+  r.lengthVoxels = (spans[0][1] - spans[0][0] + spans[1][1] - spans[1][0]) / voxel;
   r.stepVoxels = settings.step;
-  const RayGeometry g{volume,  extent, ray.origin / extent + 0.5, ray.dir / extent,
-                      ray.dir, t0,     settings.step * voxel};
+  RayGeometry g{volume,  extent, ray.origin / extent + 0.5, ray.dir / extent,
+                ray.dir, entry,  settings.step * voxel,     entry};
 
   const auto domain = tableDomainFor(volume.range);
   const bool pre = preIntegrated(settings);
@@ -445,9 +479,6 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   const BakedTable table =
       tf.bake(pre ? kPreIntegratedEntries : tableEntries(settings), domain[0], domain[1],
               pre ? preIntegrationRawBake(bake) : bake, volume.range[0], volume.range[1]);
-  const double segments = (t1 - t0) / g.dt;
-  const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
-  const double lastFraction = std::clamp(segments - (n - 1), 1e-6, 1.0);
   const auto fx = static_cast<std::uint32_t>(request.framebufferOrigin[0] + request.i);
   const auto fy = static_cast<std::uint32_t>(request.framebufferOrigin[1] + request.j);
   const double offset = settings.jitter ? jitterHash(fx, fy) : 0.5;
@@ -456,12 +487,21 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   if (w.skipping) {
     empty.emplace(volume, blocks, table);
   }
-  if (pre) {
-    const PreIntegratedTable& preTable = preIntegratedFor(tf, bake, table);
-    classifySegments(r, g, tf, settings, preTable, w, empty ? &*empty : nullptr, n, lastFraction);
-  } else {
-    classifySamples(r, g, tf, settings, table, w, empty ? &*empty : nullptr, n, lastFraction,
-                    offset);
+  for (const auto& span : spans) {
+    if (!(span[1] > span[0])) {
+      continue;
+    }
+    g.t0 = span[0];
+    const double segments = (span[1] - span[0]) / g.dt;
+    const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
+    const double lastFraction = std::clamp(segments - (n - 1), 1e-6, 1.0);
+    if (pre) {
+      const PreIntegratedTable& preTable = preIntegratedFor(tf, bake, table);
+      classifySegments(r, g, tf, settings, preTable, w, empty ? &*empty : nullptr, n, lastFraction);
+    } else {
+      classifySamples(r, g, tf, settings, table, w, empty ? &*empty : nullptr, n, lastFraction,
+                      offset);
+    }
   }
   const glm::dvec4 ca = compositeSamples(r, table, settings, w);
   markContributionsAndLeaps(r, w.mip);
@@ -469,7 +509,15 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   if (!w.mip && request.integralStep > 0.0) {
     // No more than 2^18 fine samples a ray: a coarser fine step on very long rays.
     r.integralStep = std::max(request.integralStep, r.lengthVoxels / 262144.0);
-    r.integral = fineIntegral(g, tf, settings, t1 - t0, r.integralStep);
+    glm::dvec4 sum(0.0);
+    for (const auto& span : spans) {
+      if (span[1] > span[0]) {
+        g.t0 = span[0];
+        // Front to back: the span behind shows through the one in front.
+        sum += (1.0 - sum.a) * fineIntegral(g, tf, settings, span[1] - span[0], r.integralStep);
+      }
+    }
+    r.integral = glm::dvec4(glm::dvec3(sum) + (1.0 - sum.a) * settings.background, sum.a);
   }
   return r;
 }

@@ -45,6 +45,9 @@ struct ProbeSample {
   /// (C', A') after this sample in the compositing order (back-to-front: from the back up to it).
   glm::dvec4 accumulated{0.0};
   SampleFate fate = SampleFate::Composited;
+  /// The last segment of its span (the ray's, or of one of the two an inverse crop leaves):
+  /// partial, and never followed by a termination test.
+  bool spanEnd = false;
 };
 
 /// Which pixel, in which image. The pixel is (i, j), i to the right and j upward from the bottom

@@ -45,6 +45,9 @@ struct RenderSettings {
   /// Crop planes x0, x1, y0, y1, z0, z1 in voxel units from the box's low corner (0..nx is the
   /// whole box along x): rays enter and leave at them. None: the whole box.
   std::optional<std::array<double, 6>> crop;
+  /// Crop away the inside of the crop box instead: rays cross the whole box but not the crop box,
+  /// entering and leaving its faces exactly as they do the planes. No effect without a crop box.
+  bool cropInverse = false;
   int tableSize = 4096;  ///< entries of the baked TF table (>= 1024)
   Classification classification = Classification::Post;
   bool operator==(const RenderSettings&) const = default;

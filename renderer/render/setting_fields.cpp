@@ -245,6 +245,12 @@ std::vector<Field<R>> makeRenderFields() {
              "Keep the box between the planes X0,X1,Y0,Y1,Z0,Z1 (voxels from the low "
              "corner; 0..nx is the whole box along x)"),
       [](auto& s) -> auto& { return s.crop; }));
+  fields.push_back(toggle<R>(
+      plain("render.cropInverse", "--crop-inverse", "Crop away the inside",
+            "Inverse crop on|off: keep the volume outside the crop box instead of inside",
+            "Cut the crop box out of the volume: rays cross the whole box but not the crop "
+            "box, entering and leaving its faces with the exact last segment"),
+      [](auto& s) -> auto& { return s.cropInverse; }));
   fields.push_back(integer<R>(
       ranged(ranges::kTableSize, "TF table size",
              "Entries of the baked TF table (more: finer steep TFs)"),
@@ -479,6 +485,9 @@ const char* inactiveReason(const RenderSettings& s, std::string_view name) {
   if (name == "render.emptySpaceSkipping" && !s.associated) {
     return "Empty-space skipping needs associated colours (a sample of opacity 0 then adds "
            "nothing).";
+  }
+  if (name == "render.cropInverse" && !s.crop) {
+    return "There is no crop box.";
   }
   if (name == "render.referenceStep" && !s.opacityCorrection) {
     return "Opacity correction is off: the TF's opacities apply per sample as they are.";

@@ -25,6 +25,7 @@ enum Bit : std::uint32_t {
   kBricked = 1u << 12,
   kPreIntegrated = 1u << 16,
   kFloatVolume = 1u << 17,
+  kCropInverse = 1u << 18,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -47,7 +48,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"CEILING", kCeiling},
                                       {"BRICKED", kBricked},
                                       {"PREINTEGRATED", kPreIntegrated},
-                                      {"FLOAT_VOLUME", kFloatVolume}};
+                                      {"FLOAT_VOLUME", kFloatVolume},
+                                      {"CROP_INVERSE", kCropInverse}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
@@ -64,6 +66,7 @@ ShaderInputs shaderInputsFor(const RenderSettings& settings) {
   in.associated = settings.associated;
   in.skipping = settings.emptySpaceSkipping;
   in.preIntegrated = preIntegrated(settings);
+  in.cropInverse = settings.cropInverse && settings.crop.has_value();
   return in;
 }
 
@@ -92,6 +95,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   key |= in.ceiling && !mip ? kCeiling : 0u;
   key |= in.preIntegrated && !mip && !in.ceiling ? kPreIntegrated : 0u;
   key |= in.floatVolume ? kFloatVolume : 0u;
+  key |= in.cropInverse ? kCropInverse : 0u;
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -165,6 +169,7 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
       in.countSamples = independent;
       in.longRays = independent;
       in.floatVolume = independent;
+      in.cropInverse = independent;
       in.atlases = independent ? 8 : 1;
       keys.insert(shaderKey(in));
     }
@@ -179,6 +184,7 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     in.countSamples = i == 3;
     in.longRays = i == 4;
     in.floatVolume = i == 5;
+    in.cropInverse = i == 6;
     keys.insert(shaderKey(in));
   }
   for (int atlases = 1; atlases <= 8; ++atlases) {

@@ -31,6 +31,7 @@ struct ShaderInputs {
   bool skipping = true;
   bool preIntegrated = false;  ///< pre-integrated classification in composite mode
   bool floatVolume = false;
+  bool cropInverse = false;  ///< the crop box is cut out (there is one and the setting is on)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -55,7 +56,8 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// The keys the variant test compiles: every reachable combination of the switches that shape
 /// classification and compositing (shading, order, termination, MIP, association, skipping,
 /// ceiling, pre-integration, bricks), each once with the independent switches (filtering,
-/// jitter, projection, counters, long rays, float volumes, atlases) all off and once all on, and
+/// jitter, projection, counters, long rays, float volumes, atlases, the inverse crop) all off and
+/// once all on, and
 /// each independent switch on alone over the default variant.
 std::vector<std::uint32_t> shaderKeysToCheck();
 

@@ -91,6 +91,40 @@ TEST_F(ClosedForms, CropPlanesCutTheSlabExactlyAtAnyStep) {
   expectColour(centre(s), 0.0, 0.0, "crop past the far face");
 }
 
+TEST_F(ClosedForms, AnInverseCropCutsTheCropBoxOutExactlyAtAnyStep) {
+  // Cut z 10..26 out of the 40 voxels: every central ray crosses 10 + 14 = 24 voxels, in two
+  // spans that end and start at the crop box's faces, each with its exact last segment.
+  const double expected = 1.0 - std::pow(1.0 - kAlpha, 24.0);
+  for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+    for (double step : {0.3, 0.7, 1.0, 1.7, 3.0}) {
+      RenderSettings s;
+      s.step = step;
+      s.compositing = order;
+      s.earlyTermination = false;
+      s.crop = std::array<double, 6>{0, 8, 0, 8, 10, 26};
+      s.cropInverse = true;
+      expectColour(centre(s), expected, expected,
+                   std::string("cut out, ") + name(order) + ", step " + std::to_string(step));
+    }
+  }
+  const double whole = 1.0 - std::pow(1.0 - kAlpha, kL);
+  RenderSettings s;
+  s.earlyTermination = false;
+  s.cropInverse = true;
+  expectColour(centre(s), whole, whole, "no crop box: nothing is cut");
+  // The central ray (x = 4) misses a crop box of x 0..2: its whole length stays.
+  s.crop = std::array<double, 6>{0, 2, 0, 8, 10, 26};
+  expectColour(centre(s), whole, whole, "a crop box beside the ray");
+  // Cut at the near and the far end: one span of 30 voxels.
+  s.crop = std::array<double, 6>{0, 8, 0, 8, 0, 10};
+  const double thirty = 1.0 - std::pow(1.0 - kAlpha, 30.0);
+  expectColour(centre(s), thirty, thirty, "cut at one end");
+  s.crop = std::array<double, 6>{0, 8, 0, 8, 30, 40};
+  expectColour(centre(s), thirty, thirty, "cut at the other end");
+  s.crop = std::array<double, 6>{0, 8, 0, 8, 0, 40};
+  expectColour(centre(s), 0.0, 0.0, "everything cut");
+}
+
 TEST_F(ClosedForms, RaysOfMoreThanSixtyFiveThousandSamplesAreNotCutShort) {
   // llvmpipe stops a loop after 65535 iterations: at step 0.0005 the 40 voxels take 80000
   // samples, so the ray caster marches in nested loops of at most 32768.

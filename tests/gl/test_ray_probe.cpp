@@ -9,6 +9,7 @@
 
 #include "gl_test_support.h"
 #include "renderer/render/ray_probe.h"
+#include "renderer/render/shader_variant.h"
 #include "renderer/volume/synthetic.h"
 
 using namespace tfs;
@@ -104,10 +105,51 @@ TEST_F(RayProbe, MatchesTheGpuWithShadingJitterCropAndMip) {
   crop.crop = std::array<double, 6>{3, 20, 0, 24, 2.5, 21};
   RenderSettings mip;
   mip.mode = RenderMode::MaximumIntensity;
-  for (const RenderSettings* s : {&shaded, &jitter, &crop, &mip}) {
+  // The crop box cut out: two spans per ray, shaded, in both orders, with early termination and
+  // empty-space skipping (a low threshold, so that some rays stop in their first span).
+  RenderSettings cut = crop;
+  cut.cropInverse = true;
+  cut.shading.enabled = true;
+  cut.ertThreshold = 0.5;
+  RenderSettings cutBack = cut;
+  cutBack.compositing = Compositing::BackToFront;
+  RenderSettings cutMip = cut;
+  cutMip.mode = RenderMode::MaximumIntensity;
+  RenderSettings cutPre = cut;
+  cutPre.classification = Classification::PreIntegrated;
+  for (const RenderSettings* s :
+       {&shaded, &jitter, &crop, &mip, &cut, &cutBack, &cutMip, &cutPre}) {
     const double d = worstDifference(v, tf, *s, Camera{}, 36, 30);
-    EXPECT_LE(d, 1e-4);
+    EXPECT_LE(d, 1e-4) << describeShaderKey(shaderKey(shaderInputsFor(*s)));
   }
+}
+
+TEST_F(RayProbe, AnInverseCropLeavesTwoSpansEachEndingAtTheCropBoxFaces) {
+  // A 10-voxel box seen straight down z with z 3..7 cut out: spans of 3 and 3 voxels.
+  const Volume v = makeSynthetic("synthetic:constant:10,10,10:1");
+  TransferFunction tf;
+  tf.color = {{0.0, {0.2, 0.6, 1.0}}};
+  tf.opacity = {{0.0, 0.05}};
+  RenderSettings s;
+  s.step = 0.7;
+  s.earlyTermination = false;
+  s.crop = std::array<double, 6>{0, 10, 0, 10, 3, 7};
+  s.cropInverse = true;
+  const ProbeResult p = probeRay(v, tf, s, axisCamera(), ProbeRequest{16, 16, 8, 8}, {});
+  ASSERT_TRUE(p.hit);
+  EXPECT_NEAR(p.lengthVoxels, 6.0, 1e-9);
+  // 3 / 0.7 = 4.29: five segments a span, the fifth partial, the second span's from 7 voxels.
+  ASSERT_EQ(p.samples.size(), 10u);
+  double total = 0.0;
+  for (const ProbeSample& smp : p.samples) {
+    total += smp.length;
+  }
+  EXPECT_NEAR(total, 6.0, 1e-9);
+  EXPECT_TRUE(p.samples[4].spanEnd && p.samples[9].spanEnd && !p.samples[5].spanEnd);
+  EXPECT_NEAR(p.samples[5].t, 7.0 + 0.35, 1e-9) << "t counts from the entry, across the cut";
+  const double alpha = 1.0 - std::pow(1.0 - 0.05, 6.0);
+  EXPECT_NEAR(p.pixel.a, alpha, 1e-5);
+  EXPECT_NEAR(p.integral.a, alpha, 1e-9);
 }
 
 TEST_F(RayProbe, SamplesFollowTheMidpointRuleWithAPartialLastSegment) {

@@ -68,7 +68,7 @@ TEST(SettingFields, EachFieldReadsAndWritesItsOwnMember) {
   }
   // A member added to the structs needs its row in the table (and then every reader, writer and
   // round-trip test has it). Update the sizes here once the row is there.
-  EXPECT_EQ(sizeof(RenderSettings), 184u) << "RenderSettings changed: is each member a field?";
+  EXPECT_EQ(sizeof(RenderSettings), 192u) << "RenderSettings changed: is each member a field?";
   EXPECT_EQ(sizeof(Camera), 56u) << "Camera changed: is each member a field?";
 }
 

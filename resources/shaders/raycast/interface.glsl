@@ -66,6 +66,10 @@ layout(std140, binding = 0) uniform Frame {
   int uPad10;
   ivec3 uSlotSize;
   int uPad11;
+  vec3 uCutLo;         // CROP_INVERSE: the crop box, cut out of the box (box frame)
+  float uPad12;
+  vec3 uCutHi;
+  float uPad13;
 };
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block

@@ -37,70 +37,31 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
     ++taken;                                                 \
   }
 
-void main() {
-  vec2 pixel = gl_FragCoord.xy - uViewport.xy;
-  vec2 ndc = pixel / uViewport.zw * 2.0 - 1.0;
-  vec2 s = vec2(ndc.x * uAspect, ndc.y) * uHalfHeight;
-  vec3 ro;
-  vec3 rd;
-#if ORTHO
-  ro = uEye + uRight * s.x + uUp * s.y;
-  rd = uForward;
-#else
-  ro = uEye;
-  rd = normalize(uForward + uRight * s.x + uUp * s.y);
-#endif
-
-  // Analytic slab clipping against the box, or the part the crop planes keep.
-  vec3 inv = 1.0 / rd;
-  vec3 ta = (uClipLo - ro) * inv;
-  vec3 tb = (uClipHi - ro) * inv;
-  vec3 tmin = min(ta, tb);
-  vec3 tmax = max(ta, tb);
-  float t0 = max(max(tmin.x, tmin.y), tmin.z);
-  float t1 = min(min(tmax.x, tmax.y), tmax.z);
-#if !ORTHO
-  t0 = max(t0, 0.0);
-#endif
-  if (!(t1 > t0)) {
-    fragColor = vec4(uBackground, 0.0);
+// One span [t0, t1] of the ray marched in this variant's mode: n segments of uDt from t0, the
+// last one cut to end at t1 (the exact last segment), composited into (C, A); MIP keeps the
+// largest value in `best`. A ray is one span, or two where the inverse crop cuts the box out.
+void marchSpan(float t0, float t1, float offset, vec3 tcO, vec3 tcD, vec3 rd, inout vec3 C,
+               inout float A, inout float best, inout int taken, inout int skipped,
+               inout bool done) {
+  if (!(t1 > t0) || done) {
     return;
   }
-
   float segments = (t1 - t0) / uDt;
   // Rounding must not turn an exact multiple into one more sliver of a segment.
   int n = max(int(ceil(segments - 1e-4)), 1);
   float lastFraction = clamp(segments - float(n - 1), 1e-6, 1.0);
-#if JITTER
-  float offset = hash(gl_FragCoord.xy);
-#else
-  float offset = 0.5;
+#if PREINTEGRATED
+  gHaveBoundary = false;  // the span's first segment fetches both its ends
 #endif
-  // Texture coordinate along the ray: tc(t) = tcO + tcD * t.
-  vec3 tcO = ro / uExtent + 0.5;
-  vec3 tcD = rd / uExtent;
-  vec3 C = vec3(0.0);
-  float A = 0.0;
-  int taken = 0;
-  int skipped = 0;
-  bool stopped = false;  // by early termination
-
   // Some drivers stop a shader's loops after 65535 iterations in all (llvmpipe keeps one counter
   // per invocation), which would cut long rays short. Each iteration of a sample loop therefore
   // takes kUnroll samples: an inner loop of constant trip count without break or continue, which
   // the compiler unrolls, so that 65535 x kUnroll samples fit (the minimum step is set from it).
 #if MIP
-  // Maximum intensity projection: the TF's colour and opacity at the largest value on the ray.
-  // -infinity: any finite value, even -3e38, is larger (a sentinel of -1e30 hid such volumes).
-  float best = -uintBitsToFloat(0x7f800000u);
   for (int k = 0; k < n; k += kUnroll) {
     // kUnroll samples written out: a loop here would count against the driver's limit.
     MIP_STEP(0) MIP_STEP(1) MIP_STEP(2) MIP_STEP(3) MIP_STEP(4) MIP_STEP(5) MIP_STEP(6) MIP_STEP(7)
   }
-  // The table is baked associated for MIP (RayCaster::updateTable): its RGB is Ĉ·Ã already.
-  vec4 e = !isinf(best) ? texture(uTable, best * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
-  C = e.rgb;
-  A = e.a;
 #elif BACK_TO_FRONT
   // i = 0 at the back: the partial segment first, then the full ones toward the eye.
   composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
@@ -109,21 +70,13 @@ void main() {
     BTF_STEP(0) BTF_STEP(1) BTF_STEP(2) BTF_STEP(3) BTF_STEP(4) BTF_STEP(5) BTF_STEP(6) BTF_STEP(7)
   }
 #else
-#if SKIPPING
-  gDirSign = mix(vec3(-1.0), vec3(1.0), greaterThanEqual(tcD, vec3(0.0)));
-  gInvD = 1.0 / mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
-  gBlockSize = 1.0 / uTexToBlock;
-  gInvDt = 1.0 / uDt;
-#endif
 #if LONG_RAYS
-  bool done = false;
   int k = 0;
   while (k < n - 1 && !done) {
     // kUnroll steps written out: a loop here would count against the driver's limit.
     FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP
   }
 #else
-  bool done = false;
   for (int k = 0; k < n - 1;) {
 #if SKIPPING
     int next = skipFrom(k, n, t0, offset, tcO, tcD);
@@ -148,8 +101,97 @@ void main() {
     composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
     ++taken;
   }
-  stopped = done;
 #endif
+}
+
+// Where the ray [ro + t rd] enters and leaves the box lo..hi (analytic slab clipping).
+void slab(vec3 lo, vec3 hi, vec3 ro, vec3 inv, out float t0, out float t1) {
+  vec3 ta = (lo - ro) * inv;
+  vec3 tb = (hi - ro) * inv;
+  vec3 tmin = min(ta, tb);
+  vec3 tmax = max(ta, tb);
+  t0 = max(max(tmin.x, tmin.y), tmin.z);
+  t1 = min(min(tmax.x, tmax.y), tmax.z);
+}
+
+void main() {
+  vec2 pixel = gl_FragCoord.xy - uViewport.xy;
+  vec2 ndc = pixel / uViewport.zw * 2.0 - 1.0;
+  vec2 s = vec2(ndc.x * uAspect, ndc.y) * uHalfHeight;
+  vec3 ro;
+  vec3 rd;
+#if ORTHO
+  ro = uEye + uRight * s.x + uUp * s.y;
+  rd = uForward;
+#else
+  ro = uEye;
+  rd = normalize(uForward + uRight * s.x + uUp * s.y);
+#endif
+
+  // The box, or the part the crop planes keep.
+  vec3 inv = 1.0 / rd;
+  float t0;
+  float t1;
+  slab(uClipLo, uClipHi, ro, inv, t0, t1);
+#if !ORTHO
+  t0 = max(t0, 0.0);
+#endif
+  if (!(t1 > t0)) {
+    fragColor = vec4(uBackground, 0.0);
+    return;
+  }
+  // The inverse crop: the crop box cut out of the box. The ray's spans in front of it and behind
+  // it each end exactly at its faces; a ray that misses it is one span.
+  float frontEnd = t1;
+  float backStart = t1;
+#if CROP_INVERSE
+  float c0;
+  float c1;
+  slab(uCutLo, uCutHi, ro, inv, c0, c1);
+  if (c1 > c0 && c1 > t0 && c0 < t1) {
+    frontEnd = max(c0, t0);
+    backStart = min(c1, t1);
+  }
+#endif
+
+#if JITTER
+  float offset = hash(gl_FragCoord.xy);
+#else
+  float offset = 0.5;
+#endif
+  // Texture coordinate along the ray: tc(t) = tcO + tcD * t.
+  vec3 tcO = ro / uExtent + 0.5;
+  vec3 tcD = rd / uExtent;
+  vec3 C = vec3(0.0);
+  float A = 0.0;
+  int taken = 0;
+  int skipped = 0;
+  bool done = false;  // stopped by early termination
+  // MIP: -infinity, so that any finite value, even -3e38, is larger (a sentinel of -1e30 hid such
+  // volumes).
+  float best = -uintBitsToFloat(0x7f800000u);
+#if SKIPPING && !MIP && !BACK_TO_FRONT
+  gDirSign = mix(vec3(-1.0), vec3(1.0), greaterThanEqual(tcD, vec3(0.0)));
+  gInvD = 1.0 / mix(tcD, vec3(1e-30), equal(tcD, vec3(0.0)));
+  gBlockSize = 1.0 / uTexToBlock;
+  gInvDt = 1.0 / uDt;
+#endif
+#if BACK_TO_FRONT && !MIP
+  // From the back: the span behind the cut first.
+  marchSpan(backStart, t1, offset, tcO, tcD, rd, C, A, best, taken, skipped, done);
+  marchSpan(t0, frontEnd, offset, tcO, tcD, rd, C, A, best, taken, skipped, done);
+#else
+  marchSpan(t0, frontEnd, offset, tcO, tcD, rd, C, A, best, taken, skipped, done);
+  marchSpan(backStart, t1, offset, tcO, tcD, rd, C, A, best, taken, skipped, done);
+#endif
+#if MIP
+  // Maximum intensity projection: the TF's colour and opacity at the largest value on the ray.
+  // The table is baked associated for MIP (RayCaster::updateTable): its RGB is Ĉ·Ã already.
+  vec4 e = !isinf(best) ? texture(uTable, best * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
+  C = e.rgb;
+  A = e.a;
+#endif
+  bool stopped = done;
 
 #if COUNT_SAMPLES
   uint old = atomicAdd(samplesLo, uint(taken));
