@@ -35,6 +35,7 @@
 #include "renderer/render/compare_view.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
+#include "ui/crop_handles.h"
 #include "ui/file_dialog.h"
 #include "ui/preset_browser.h"
 #include "ui/ray_inspector.h"
@@ -242,6 +243,10 @@ class App {
   int lastViewH_ = 0;
   bool forceInvalidate_ = true;
   bool cameraDragging_ = false;
+  ui::CropHandles cropHandles_;  ///< the crop box's face handles in the view
+  /// Draws the crop box's handles over the view and drags its faces; true while they have the
+  /// pointer (the camera then keeps still).
+  bool handleCropHandles(bool inView);
   std::optional<glm::vec2> ctrlPress_;  ///< where a Ctrl+press in the view began
   bool opacityDragging_ = false;        ///< that press became a Ctrl+drag (opacity)
 

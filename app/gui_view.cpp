@@ -76,24 +76,47 @@ void App::handleCtrlDrag() {
   }
 }
 
+bool App::handleCropHandles(bool inView) {
+  if (!doc_.volume || !doc_.settings.crop || p_.compare.enabled) {
+    cropHandles_ = {};
+    return false;
+  }
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool popupOpen =
+      ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  // A drag begins on a handle only: not over a window, not with Ctrl or Shift (the view's own
+  // gestures), not while the camera turns.
+  const bool mayStart = !io.WantCaptureMouse && inView && !popupOpen && !cameraDragging_ &&
+                        !io.KeyCtrl && !io.KeyShift;
+  const glm::dvec3 extent = doc_.volume->extent();
+  const CameraFrame frame =
+      inBoxFrame(resolveCamera(doc_.camera, extent, std::max(1, static_cast<int>(view_.w)),
+                               std::max(1, static_cast<int>(view_.h))),
+                 doc_.volume->boxToDisplay());
+  ui::editCropInView(ImGui::GetBackgroundDrawList(), {view_.x, view_.y, view_.w, view_.h}, frame,
+                     extent, doc_.volume->dims, *doc_.settings.crop, cropHandles_, mayStart,
+                     doc_.settings.cropInverse);
+  return cropHandles_.dragging >= 0 || (mayStart && cropHandles_.hovered >= 0);
+}
+
 void App::handleViewInput() {
   ImGuiIO& io = ImGui::GetIO();
   const bool inView = view_.contains(io.MousePos.x, io.MousePos.y);
   Camera& cam = doc_.camera;
-  if (!io.WantCaptureMouse && inView && io.KeyCtrl &&
-      ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  // The crop box's handles take the pointer first; the view's gestures get it when they do not.
+  const bool pointerFree = !handleCropHandles(inView) && !io.WantCaptureMouse && inView;
+  if (pointerFree && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Ctrl+click pins this pixel for the ray inspector; Ctrl+drag up or down scales the opacity
     // (Slicer's gesture): which one is known when the button is let go or the mouse moves.
     ctrlPress_ = glm::vec2(io.MousePos.x, io.MousePos.y);
-  } else if (!io.WantCaptureMouse && inView && io.KeyShift &&
-             ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  } else if (pointerFree && io.KeyShift && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Shift+drag: window/level of the whole TF (horizontal shifts, vertical spreads), as in
     // Slicer; one undo step when the button is let go.
     editor_.viewAdjusting = true;
     if (!editor_.adjustBase) {
       editor_.adjustBase = doc_.tf;
     }
-  } else if (!io.WantCaptureMouse && inView) {
+  } else if (pointerFree) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
         ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
         ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {

@@ -66,6 +66,23 @@ Ray CameraFrame::ray(double px, double py) const {
   return {eye, glm::normalize(forward + right * sx + up * sy)};
 }
 
+bool CameraFrame::project(const glm::dvec3& p, double& px, double& py) const {
+  const glm::dvec3 d = p - eye;
+  double sx = glm::dot(d, right);
+  double sy = glm::dot(d, up);
+  if (!orthographic) {
+    const double z = glm::dot(d, forward);
+    if (!(z > 1e-12)) {
+      return false;
+    }
+    sx /= z;
+    sy /= z;
+  }
+  px = (sx / (aspect * halfHeight) + 1.0) * 0.5 * width;
+  py = (sy / halfHeight + 1.0) * 0.5 * height;
+  return true;
+}
+
 bool intersectBounds(const Ray& ray, const glm::dvec3& lo, const glm::dvec3& hi, double& t0,
                      double& t1) {
   t0 = -std::numeric_limits<double>::infinity();

@@ -32,6 +32,9 @@ struct CameraFrame {
   /// The ray through pixel (i, j), i to the right, j upward from the bottom row; (i + 0.5, j + 0.5)
   /// is the pixel centre.
   Ray ray(double px, double py) const;
+  /// The inverse of ray(): where the point p (the frame's coordinates) shows in the image, in the
+  /// same pixel units. False for a point on or behind the eye's plane (perspective).
+  bool project(const glm::dvec3& p, double& px, double& py) const;
 };
 
 inline constexpr double kFovYDegrees = 30.0;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -73,6 +74,37 @@ TEST(Camera, PixelCentresAndBoxClipping) {
   ASSERT_TRUE(intersectBox(r, extent, t0, t1));
   EXPECT_NEAR(t1 - t0, 40.0, 1e-9);
   EXPECT_FALSE(intersectBox(f.ray(0.5, 0.5), extent, t0, t1));
+}
+
+// project() undoes ray(): any point on the ray through (px, py) shows at (px, py), in both
+// projections, rolled and panned; a point behind the eye does not show.
+TEST(Camera, APointOnAPixelsRayProjectsToThatPixel) {
+  const glm::dvec3 extent(8.0, 12.0, 40.0);
+  for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+    Camera c;
+    c.projection = p;
+    c.azimuth = 37.0;
+    c.elevation = -21.0;
+    c.roll = 15.0;
+    c.zoom = 1.7;
+    c.pan = {0.1, -0.05};
+    const CameraFrame f = resolveCamera(c, extent, 320, 200);
+    for (const auto& [px, py] : {std::pair{10.5, 20.25}, {160.0, 100.0}, {300.0, 190.5}}) {
+      const Ray r = f.ray(px, py);
+      for (double t : {1.0, 30.0, 80.0}) {
+        double qx = 0;
+        double qy = 0;
+        ASSERT_TRUE(f.project(r.origin + r.dir * t, qx, qy));
+        EXPECT_NEAR(qx, px, 1e-9);
+        EXPECT_NEAR(qy, py, 1e-9);
+      }
+    }
+    double qx = 0;
+    double qy = 0;
+    if (p == Projection::Perspective) {
+      EXPECT_FALSE(f.project(f.eye - f.forward, qx, qy));
+    }
+  }
 }
 
 TEST(Camera, RollTurnsThePictureAboutTheLineOfSight) {
