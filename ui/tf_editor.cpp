@@ -392,6 +392,73 @@ void handleCanvasGestures(EditorFrame& frame) {
   }
 }
 
+/// A colour map shown as one object (colourMapMode): dragged inside, it moves as a whole; dragged
+/// by an end (a bracket), it stretches with the other end fixed. Each drag is one undo step.
+void dragColourMap(EditorFrame& frame, bool barHovered, float firstX, float lastX) {
+  TransferFunction& tf = frame.tf;
+  TfEditorState& st = frame.st;
+  const TfEditorInput& in = frame.in;
+  const float mouse = frame.io.MousePos.x;
+  const float top = st.barMin.y;
+  const float bottom = st.barMin.y + kBarHeight + kStopHeight;
+  for (const float x : {firstX, lastX}) {
+    const float inward = x == firstX ? 5.0f : -5.0f;
+    frame.dl->AddLine(ImVec2(x, top), ImVec2(x, bottom), IM_COL32(240, 240, 240, 255), 2.0f);
+    frame.dl->AddLine(ImVec2(x, bottom), ImVec2(x + inward, bottom), IM_COL32(240, 240, 240, 255),
+                      2.0f);
+  }
+  if (!st.dragging) {
+    st.mapDrag = MapDrag::None;
+  }
+  if (barHovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    const float toFirst = std::abs(mouse - firstX);
+    const float toLast = std::abs(mouse - lastX);
+    if (toFirst <= kHitRadius && toFirst <= toLast) {
+      st.mapDrag = MapDrag::StretchLow;
+    } else if (toLast <= kHitRadius) {
+      st.mapDrag = MapDrag::StretchHigh;
+    } else if (mouse > firstX && mouse < lastX) {
+      st.mapDrag = MapDrag::Move;
+    }
+    if (st.mapDrag != MapDrag::None) {
+      st.kind = Selection::None;  // the canvas's drag moves nothing of its own meanwhile
+      st.dragging = true;
+      st.mapBase = tf.color;
+      st.mapPressX = dataToTf(tf, screenXToData(st, mouse), in);
+    }
+  }
+  if (st.dragging && st.mapDrag != MapDrag::None && ImGui::IsMouseDown(ImGuiMouseButton_Left) &&
+      frame.io.MouseDelta.x != 0.0f && st.mapBase.size() >= 2) {
+    const double d = dataToTf(tf, screenXToData(st, mouse), in) - st.mapPressX;
+    const double lo = st.mapBase.front().x;
+    const double hi = st.mapBase.back().x;
+    // The map keeps at least a hundredth of its span: its stops stay in order and apart.
+    const double least = 0.01 * (hi - lo);
+    double newLo = lo;
+    double newHi = hi;
+    if (st.mapDrag == MapDrag::Move) {
+      newLo += d;
+      newHi += d;
+    } else if (st.mapDrag == MapDrag::StretchLow) {
+      newLo = std::min(lo + d, hi - least);
+    } else {
+      newHi = std::max(hi + d, lo + least);
+    }
+    for (std::size_t i = 0; i < tf.color.size() && i < st.mapBase.size(); ++i) {
+      const double u = (st.mapBase[i].x - lo) / (hi - lo);
+      tf.color[i].x = i + 1 == st.mapBase.size() ? newHi : newLo + u * (newHi - newLo);
+    }
+    frame.changed = true;
+    st.dragChanged = true;
+  }
+  if (barHovered && !st.dragging) {
+    ImGui::SetTooltip(
+        "A colour map of %zu stops, edited as one: drag it to move it, drag an end to "
+        "stretch it; tick \"Edit stops\" above to change them one by one",
+        tf.color.size());
+  }
+}
+
 /// The colour bar and its stops, with their gestures.
 void drawColorBar(EditorFrame& frame) {
   TransferFunction& tf = frame.tf;
@@ -436,12 +503,7 @@ void drawColorBar(EditorFrame& frame) {
   }
   int hitStop = -1;
   if (asMap) {
-    if (barHovered && !st.dragging) {
-      ImGui::SetTooltip(
-          "A colour map of %zu stops, edited as one: tick \"Edit stops\" above to "
-          "change them one by one",
-          tf.color.size());
-    }
+    dragColourMap(frame, barHovered, stopX(0), stopX(tf.color.size() - 1));
     return;
   }
   if (barHovered) {

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/volume.h"
@@ -17,6 +18,8 @@
 namespace tfs::ui {
 
 enum class Selection { None, Opacity, Color, Gaussian };
+/// A drag of a colour map shown as one object: moving it, or stretching it by one end.
+enum class MapDrag { None, Move, StretchLow, StretchHigh };
 /// How opacity maps to the canvas height.
 enum class OpacityAxis { Linear, Sqrt, Log };
 inline constexpr double kLogAxisFloor = 1e-4;  ///< the log axis's bottom
@@ -49,8 +52,11 @@ struct TfEditorState {
       0.0, 0.0};  ///< no data value gets any opacity (the warning is shown)
   /// Show a handle per colour stop even for a colour map of many stops (colourMapMode).
   bool editStops = false;
-  bool rescaleRequested = false;  ///< press "Rescale to the data" (for tests and menus)
-  glm::dvec3 pickerBefore{0.0};   ///< the stop's colour when the picker opened (Escape restores it)
+  MapDrag mapDrag = MapDrag::None;
+  std::vector<ColorPoint> mapBase;  ///< the map's stops when its drag began
+  double mapPressX = 0.0;           ///< TF x under the pointer when it began
+  bool rescaleRequested = false;    ///< press "Rescale to the data" (for tests and menus)
+  glm::dvec3 pickerBefore{0.0};  ///< the stop's colour when the picker opened (Escape restores it)
   TfHistory history;
   /// Marks from the ray inspector, in data units: the value under its cursor (a line) and the
   /// value interval it selected (a band). Set by the app each frame.

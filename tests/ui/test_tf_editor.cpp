@@ -545,3 +545,41 @@ TEST_F(EditorTest, AColourMapOfManyStopsIsEditedAsOne) {
   click(ImVec2(dataToScreenX(state, 100.0), y));
   EXPECT_EQ(state.kind, Selection::Color) << "its stops one by one";
 }
+
+// The map as one object: dragged inside it moves as a whole, dragged by an end it stretches with
+// the other end fixed; each drag one undo step.
+TEST_F(EditorTest, AColourMapMovesAndStretchesAsOne) {
+  tf.color.clear();
+  for (int i = 0; i < 256; ++i) {
+    const double t = i / 255.0;
+    tf.color.push_back({50.0 + 100.0 * t, {t, 1.0 - t, 0.5}});
+  }
+  tf.markChanged();
+  state.history.reset(tf);
+  frame();
+  const TransferFunction original = tf;
+  const float y = state.barMin.y + 8.0f;
+  auto drag = [&](double from, double to) {
+    const ImVec2 p(dataToScreenX(state, from), y);
+    const ImVec2 q(dataToScreenX(state, to), y);
+    frame(p);
+    frame(p, true);
+    frame(ImVec2(0.5f * (p.x + q.x), y), true);
+    frame(q, true);
+    frame(q);
+  };
+  drag(100.0, 130.0);
+  EXPECT_NEAR(tf.color.front().x, 80.0, 0.5) << "moved by 30";
+  EXPECT_NEAR(tf.color.back().x, 180.0, 0.5);
+  EXPECT_NEAR(tf.color[128].x - tf.color[127].x, 100.0 / 255.0, 1e-9) << "its spacing kept";
+  drag(180.0, 230.0);
+  EXPECT_NEAR(tf.color.front().x, 80.0, 0.5) << "the low end stays";
+  EXPECT_NEAR(tf.color.back().x, 230.0, 0.5) << "the high end stretched";
+  EXPECT_NEAR(tf.color[51].x, 80.0 + 150.0 * 51.0 / 255.0, 0.5) << "stops spread evenly";
+  EXPECT_EQ(tf.color.size(), 256u);
+  EXPECT_NE(state.kind, Selection::Color);
+  key(ImGuiKey_Z, true);
+  EXPECT_NEAR(tf.color.back().x, 180.0, 0.5) << "one undo: the stretch";
+  key(ImGuiKey_Z, true);
+  EXPECT_TRUE(tf.sameContent(original)) << "two: the move";
+}
