@@ -239,6 +239,10 @@ void drawInspector(EditorFrame& frame) {
       changed = true;
     }
     editDone();
+  } else if (colourMapMode(st, tf)) {
+    ImGui::TextDisabled(
+        "Click the canvas to add an opacity point; drag the colour map to move it, an end to "
+        "stretch it.");
   } else {
     ImGui::TextDisabled(
         "Click the canvas to add an opacity point, the colour bar to add a colour stop.");
