@@ -2,7 +2,9 @@
 // editor and a non-empty volume region.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -11,7 +13,11 @@
 #include <string>
 #include <thread>
 
+#include <glm/vec3.hpp>
+
 #include "renderer/image/image_io.h"
+#include "renderer/render/camera.h"
+#include "renderer/volume/synthetic.h"
 
 namespace fs = std::filesystem;
 
@@ -617,4 +623,58 @@ TEST(Gui, BadConfigurationFilesAreMovedAsideAndTheAppStarts) {
   log = run(env + "--screenshot '" + (out / "b.png").string() + "' --frames 1 --remember 2>&1", rc);
   EXPECT_EQ(rc, 0) << log;
   EXPECT_EQ(log.find("moved aside"), std::string::npos) << log;
+}
+
+// Real X input: the crop box's handle on its x1 face, dragged six voxels inward, moves that face
+// and leaves the camera as it was (the handle takes the press, not the orbit).
+TEST(Gui, DraggingACropHandleMovesItsFaceAndNotTheCamera) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crop-drag";
+  fs::create_directories(out);
+  const fs::path scene = out / "crop.scene.json";
+  std::ofstream(scene) << R"({"format": "tfstudio.scene", "version": 1,
+    "volume": {"path": "synthetic:sphere:32"}, "render": {"crop": [4, 24, 0, 32, 0, 32]}})";
+  // Where the handle shows: the default camera on the view at x 370..1280, y 20..490 of the
+  // 1280x800 window (the pin test's layout), the face's centre projected as the app does.
+  const tfs::Volume v = tfs::makeSynthetic("synthetic:sphere:32");
+  const tfs::CameraFrame f =
+      tfs::inBoxFrame(tfs::resolveCamera(tfs::Camera{}, v.extent(), 910, 470), v.boxToDisplay());
+  glm::dvec3 lo;
+  glm::dvec3 hi;
+  tfs::clipBounds(v.extent(), v.dims, std::array<double, 6>{4, 24, 0, 32, 0, 32}, lo, hi);
+  glm::dvec3 face = 0.5 * (lo + hi);
+  face.x = hi.x;
+  glm::dvec3 inward = face;
+  inward.x -= 6.0 * v.extent().x / v.dims[0];
+  double px[2] = {};
+  double py[2] = {};
+  ASSERT_TRUE(f.project(face, px[0], py[0]) && f.project(inward, px[1], py[1]));
+  const auto sx = [&](int i) { return static_cast<int>(std::lround(370.0 + px[i])); };
+  const auto sy = [&](int i) { return static_cast<int>(std::lround(20.0 + 470.0 - py[i])); };
+  const double pixelsPerVoxel = std::hypot(px[1] - px[0], py[1] - py[0]) / 6.0;
+  ASSERT_GT(pixelsPerVoxel, 2.0) << "the face is seen nearly edge-on: pick another";
+  int rc = 0;
+  const std::string log = run(
+      "bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" + (out / "run").string() +
+          "' " + std::to_string(sx(0)) + " " + std::to_string(sy(0)) + " " + std::to_string(sx(1)) +
+          " " + std::to_string(sy(1)) + " -- --scene '" + scene.string() + "' 2>&1",
+      rc);
+  ASSERT_EQ(rc, 0) << log;
+  double crop[6] = {};
+  const auto at = log.find("crop ");
+  ASSERT_NE(at, std::string::npos) << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + at, "crop %lf %lf %lf %lf %lf %lf", &crop[0], &crop[1],
+                        &crop[2], &crop[3], &crop[4], &crop[5]),
+            6)
+      << log;
+  // To within the rounding of the two ends to whole pixels.
+  EXPECT_NEAR(crop[1], 18.0, 1.5 / pixelsPerVoxel) << log;
+  EXPECT_EQ(crop[0], 4.0) << log;
+  EXPECT_EQ(crop[3], 32.0) << log;
+  double azimuth = 0.0;
+  double elevation = 0.0;
+  const auto cam = log.find("camera ");
+  ASSERT_NE(cam, std::string::npos) << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + cam, "camera %lf %lf", &azimuth, &elevation), 2) << log;
+  EXPECT_EQ(azimuth, tfs::Camera{}.azimuth) << "the drag turned the camera";
+  EXPECT_EQ(elevation, tfs::Camera{}.elevation);
 }
