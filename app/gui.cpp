@@ -68,8 +68,22 @@ void mouseButtonCallback(GLFWwindow* window, int button, int action, int mods) {
   if (app == nullptr) {
     ImGui_ImplGlfw_MouseButtonCallback(window, button, action, mods);
   } else {
-    app->queueInput(
-        {InputEvent::Kind::MouseButton, button, 0, action == GLFW_PRESS, mods, glfwGetTime()});
+    // Where the pointer was when the button changed: the last motion GLFW reported before it
+    // (glfwGetCursorPos asks the server, which may be past it), or, before any motion, now.
+    glm::dvec2 at(0.0);
+    if (const auto p = app->pointerFromEvents()) {
+      at = *p;
+    } else {
+      glfwGetCursorPos(window, &at.x, &at.y);
+    }
+    app->queueInput({InputEvent::Kind::MouseButton, button, 0, action == GLFW_PRESS, mods,
+                     glfwGetTime(), false, 0.0, at.x, at.y});
+  }
+}
+
+void cursorPosCallback(GLFWwindow* window, double x, double y) {
+  if (auto* app = static_cast<App*>(glfwGetWindowUserPointer(window)); app != nullptr) {
+    app->notePointer(x, y);
   }
 }
 
@@ -200,6 +214,7 @@ int runGui(const GuiOptions& options) {
     // from it, frame by frame).
     glfwSetKeyCallback(window, keyCallback);
     glfwSetMouseButtonCallback(window, mouseButtonCallback);
+    glfwSetCursorPosCallback(window, cursorPosCallback);
     std::string volume = options.volume;
     if (volume.empty() && options.scene.empty()) {
       // A synthetic volume is remembered as a file is (its spec is the whole volume).

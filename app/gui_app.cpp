@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -313,6 +314,18 @@ void App::queueInput(InputEvent e) {
 void App::deliverInput() {
   ImGuiIO& io = ImGui::GetIO();
   io.MouseDoubleClickTime = kDoubleClickSeconds;
+  buttonPointer_.reset();
+  // A button let go elsewhere than ImGui last saw the pointer (a drag and its release within one
+  // slow frame): first a frame with the button still held at the release point, so that the drag
+  // gets there, then the release.
+  if (const InputEvent* next = input_.peek();
+      next != nullptr && next->kind == InputEvent::Kind::MouseButton && !next->down &&
+      static_cast<std::size_t>(next->code) < buttonDown_.size() &&
+      buttonDown_[static_cast<std::size_t>(next->code)] &&
+      (std::abs(next->x - io.MousePos.x) > 0.5 || std::abs(next->y - io.MousePos.y) > 0.5)) {
+    buttonPointer_ = glm::dvec2(next->x, next->y);
+    return;
+  }
   for (const InputEvent& e : input_.takeFrame()) {
     if (e.kind == InputEvent::Kind::Key) {
       ImGui_ImplGlfw_KeyCallback(window_, e.code, e.scancode, e.down ? GLFW_PRESS : GLFW_RELEASE,
@@ -332,6 +345,7 @@ void App::deliverInput() {
       lastPress_[b] = e.time;
     }
     buttonDown_[b] = e.down;
+    buttonPointer_ = glm::dvec2(e.x, e.y);
   }
 }
 
@@ -343,6 +357,10 @@ void App::buildUi() {
   // press of the same button).
   for (std::size_t b = 0; b < buttonDown_.size(); ++b) {
     ImGui::GetIO().MouseDown[b] = buttonDown_[b];
+  }
+  if (buttonPointer_) {
+    ImGui::GetIO().MousePos =
+        ImVec2(static_cast<float>(buttonPointer_->x), static_cast<float>(buttonPointer_->y));
   }
   ImGui::NewFrame();
   inImGuiFrame_ = true;

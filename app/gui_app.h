@@ -63,6 +63,9 @@ class App {
   /// A key or mouse-button event from GLFW: delivered to ImGui at the next frames, one transition
   /// per key and button per frame (input_queue.h).
   void queueInput(InputEvent e);
+  /// The pointer as GLFW's motion events report it, in their order (window coordinates).
+  void notePointer(double x, double y) { pointer_ = {x, y}; }
+  std::optional<glm::dvec2> pointerFromEvents() const { return pointer_; }
   /// Runs frames until the window closes; saves the settings. Returns the exit code.
   int run();
 
@@ -295,8 +298,12 @@ class App {
   InputQueue input_;
   std::array<bool, 5> buttonDown_{};
   std::array<double, 5> lastPress_{-1e9, -1e9, -1e9, -1e9, -1e9};
-  double polledAt_ = 0.0;  ///< when the last poll for events returned (glfwGetTime)
-  int slowFrameMs_ = 0;    ///< TFS_TEST_SLOW_FRAMES_MS: each frame sleeps this long (tests)
+  double polledAt_ = 0.0;              ///< when the last poll for events returned (glfwGetTime)
+  std::optional<glm::dvec2> pointer_;  ///< notePointer; none before the first motion
+  /// The pointer of the last button event handed to ImGui this frame: a press is seen where it
+  /// was made, though the pointer may have moved on within the same slow frame.
+  std::optional<glm::dvec2> buttonPointer_;
+  int slowFrameMs_ = 0;  ///< TFS_TEST_SLOW_FRAMES_MS: each frame sleeps this long (tests)
   struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };

@@ -22,6 +22,8 @@ struct InputEvent {
   double time = 0.0;      ///< seconds: when it was polled (the latest it can have happened)
   bool modifier = false;  ///< keys: Ctrl, Shift, Alt or Super
   double earliest = 0.0;  ///< seconds: the earliest it can have happened (the poll before)
+  double x = 0.0;         ///< buttons: the pointer when it happened (window coordinates)
+  double y = 0.0;
 };
 
 class InputQueue {
@@ -32,6 +34,8 @@ class InputQueue {
   /// or a button; the rest wait for the next frame.
   std::vector<InputEvent> takeFrame();
   bool empty() const { return events_.empty(); }
+  /// The next event takeFrame would hand out, or null.
+  const InputEvent* peek() const { return events_.empty() ? nullptr : &events_.front(); }
 
  private:
   std::deque<InputEvent> events_;

@@ -2,6 +2,8 @@
 # Real X input for the crop handles' GUI test: starts tfstudio on its own Xvfb display, drags
 # with the left button from (X0, Y0) to (X1, Y1) in small steps, closes the app with SIGTERM (a
 # normal close, which saves the session) and prints the saved crop planes and camera angles.
+# DRAG_QUICK=1: press, move and let go within a few milliseconds (with TFS_TEST_SLOW_FRAMES_MS,
+# within one slow frame).
 # Usage: drag.sh APP WORKDIR X0 Y0 X1 Y1 -- APP_ARGS...
 set -euo pipefail
 app="$1" work="$2" x0="$3" y0="$4" x1="$5" y1="$6"
@@ -15,17 +17,23 @@ x_start "$work"
   --size 1280x800 > "$work/app.log" 2>&1) &
 tfs_pid=$!
 app_window "$work/keys.log"
+quick="${DRAG_QUICK:-0}"
 xdotool mousemove "$x0" "$y0"
 sleep 0.5  # the handle under the pointer is found in the next frame
-xdotool mousedown 1
-sleep 0.5
-for i in 1 2 3 4 5 6 7 8; do
-  xdotool mousemove $((x0 + (x1 - x0) * i / 8)) $((y0 + (y1 - y0) * i / 8))
-  sleep 0.15
-done
-sleep 0.5
-xdotool mouseup 1
-sleep 1
+if [ "$quick" = 1 ]; then
+  xdotool mousedown 1 mousemove $(((x0 + x1) / 2)) $(((y0 + y1) / 2)) mousemove "$x1" "$y1" mouseup 1
+  sleep 2  # the queue hands the press, the drag and the release over three frames
+else
+  xdotool mousedown 1
+  sleep 0.5
+  for i in 1 2 3 4 5 6 7 8; do
+    xdotool mousemove $((x0 + (x1 - x0) * i / 8)) $((y0 + (y1 - y0) * i / 8))
+    sleep 0.15
+  done
+  sleep 0.5
+  xdotool mouseup 1
+  sleep 1
+fi
 kill -TERM "$tfs_pid"
 for _ in $(seq 1 100); do kill -0 "$tfs_pid" 2> /dev/null || break; sleep 0.25; done
 python3 -c "

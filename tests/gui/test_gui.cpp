@@ -625,10 +625,11 @@ TEST(Gui, BadConfigurationFilesAreMovedAsideAndTheAppStarts) {
   EXPECT_EQ(log.find("moved aside"), std::string::npos) << log;
 }
 
-// Real X input: the crop box's handle on its x1 face, dragged six voxels inward, moves that face
-// and leaves the camera as it was (the handle takes the press, not the orbit).
-TEST(Gui, DraggingACropHandleMovesItsFaceAndNotTheCamera) {
-  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crop-drag";
+namespace {
+/// Real X input: the crop box's handle on its x1 face dragged six voxels inward (by drag.sh, with
+/// `env` before it) moves that face and leaves the camera as it was.
+void dragTheCropHandle(const std::string& name, const std::string& env) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / name;
   fs::create_directories(out);
   const fs::path scene = out / "crop.scene.json";
   std::ofstream(scene) << R"({"format": "tfstudio.scene", "version": 1,
@@ -653,11 +654,12 @@ TEST(Gui, DraggingACropHandleMovesItsFaceAndNotTheCamera) {
   const double pixelsPerVoxel = std::hypot(px[1] - px[0], py[1] - py[0]) / 6.0;
   ASSERT_GT(pixelsPerVoxel, 2.0) << "the face is seen nearly edge-on: pick another";
   int rc = 0;
-  const std::string log = run(
-      "bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" + (out / "run").string() +
-          "' " + std::to_string(sx(0)) + " " + std::to_string(sy(0)) + " " + std::to_string(sx(1)) +
-          " " + std::to_string(sy(1)) + " -- --scene '" + scene.string() + "' 2>&1",
-      rc);
+  const std::string log =
+      run(env + " bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
+              (out / "run").string() + "' " + std::to_string(sx(0)) + " " + std::to_string(sy(0)) +
+              " " + std::to_string(sx(1)) + " " + std::to_string(sy(1)) + " -- --scene '" +
+              scene.string() + "' 2>&1",
+          rc);
   ASSERT_EQ(rc, 0) << log;
   double crop[6] = {};
   const auto at = log.find("crop ");
@@ -677,4 +679,14 @@ TEST(Gui, DraggingACropHandleMovesItsFaceAndNotTheCamera) {
   ASSERT_EQ(std::sscanf(log.c_str() + cam, "camera %lf %lf", &azimuth, &elevation), 2) << log;
   EXPECT_EQ(azimuth, tfs::Camera{}.azimuth) << "the drag turned the camera";
   EXPECT_EQ(elevation, tfs::Camera{}.elevation);
+}
+}  // namespace
+
+// The handle takes the press, not the orbit.
+TEST(Gui, DraggingACropHandleMovesItsFaceAndNotTheCamera) { dragTheCropHandle("crop-drag", ""); }
+
+// Press, drag and release within one 250 ms frame: the press is seen where it was made (on the
+// handle), and the drag reaches the release point before the release.
+TEST(Gui, ACropDragWithinOneSlowFrameStillMovesTheFace) {
+  dragTheCropHandle("crop-drag-quick", "TFS_TEST_SLOW_FRAMES_MS=250 DRAG_QUICK=1");
 }
