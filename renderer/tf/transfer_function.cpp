@@ -165,23 +165,6 @@ TfWindow windowOf(const TransferFunction& tf) {
   return {0.5 * (lo + hi), hi - lo};
 }
 
-TransferFunction withWindow(const TransferFunction& base, const TfWindow& target) {
-  TransferFunction tf = base;
-  const TfWindow w = windowOf(base);
-  const double scale = w.width > 0.0 && target.width > 0.0 ? target.width / w.width : 1.0;
-  mapPositions(tf, w.level, target.level, scale);
-  return tf;
-}
-
-TransferFunction windowLevel(const TransferFunction& base, double shift, double widthFactor) {
-  TransferFunction tf = base;
-  const auto [lo, hi] = pointSpan(tf);
-  const double centre = 0.5 * (lo + hi);
-  const double k = widthFactor > 0.0 ? widthFactor : 1.0;
-  mapPositions(tf, centre, centre + shift, k);
-  return tf;
-}
-
 TransferFunction scaleOpacity(const TransferFunction& base, double factor) {
   TransferFunction tf = base;
   const double f = std::max(factor, 0.0);

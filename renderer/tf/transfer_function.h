@@ -102,15 +102,6 @@ struct TfWindow {
   double width = 0.0;
 };
 TfWindow windowOf(const TransferFunction& tf);
-/// `base` moved and spread so that its window becomes `target` (width > 0): every point's x
-/// (colour, opacity, Gaussians) becomes target.level + (x - level)·target.width / width. A TF
-/// whose visible span is one point keeps its spread (only the level moves).
-TransferFunction withWindow(const TransferFunction& base, const TfWindow& target);
-
-/// The whole TF moved and spread as a window/level does: every point's x (colour, opacity,
-/// Gaussians) becomes centre + (x - centre)·widthFactor + shift, the centre being the middle of
-/// the points' span (in the TF's own space). widthFactor > 0.
-TransferFunction windowLevel(const TransferFunction& base, double shift, double widthFactor);
 /// Every opacity (points and Gaussian heights) times `factor` (>= 0), clamped to [0, 1].
 TransferFunction scaleOpacity(const TransferFunction& base, double factor);
 

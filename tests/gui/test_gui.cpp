@@ -299,6 +299,34 @@ TEST(Gui, APresetFileLoadedIntoTheBrowserComesBackOnRelaunch) {
   EXPECT_NE(settings.find("presets.xml"), std::string::npos) << "still listed after the relaunch";
 }
 
+namespace {
+/// The process id of the running app's autosave (session-PID.scene.json in `autosaves`), once it
+/// has written one; empty after 120 s without.
+std::string waitForAutosave(const fs::path& autosaves) {
+  for (int i = 0; i < 240; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(autosaves, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("session-", 0) == 0 && e.path().extension() == ".json") {
+        return name.substr(8, name.find('.') - 8);
+      }
+    }
+  }
+  return {};
+}
+
+/// How many autosaves are left in `autosaves`.
+int autosavesIn(const fs::path& autosaves) {
+  std::error_code ec;
+  int left = 0;
+  for (const auto& e : fs::directory_iterator(autosaves, ec)) {
+    left += e.path().extension() == ".json" ? 1 : 0;
+  }
+  return left;
+}
+}  // namespace
+
 TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crash";
   fs::remove_all(out);
@@ -314,17 +342,7 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
           "/resources/presets/marschner-lobb-band.json' > '" +
           (out / "first.log").string() + "' 2>&1 &",
       rc);
-  std::string pid;  // from the autosave's name, session-PID.scene.json
-  for (int i = 0; i < 240 && pid.empty(); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(autosaves, ec)) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("session-", 0) == 0 && e.path().extension() == ".json") {
-        pid = name.substr(8, name.find('.') - 8);
-      }
-    }
-  }
+  const std::string pid = waitForAutosave(autosaves);
   ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
   // SIGKILL: no handler runs, nothing is saved at exit; only the autosave is left.
   run("kill -KILL " + pid, rc);
@@ -348,11 +366,7 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
   EXPECT_NE(scene.find("synthetic:sphere:24"), std::string::npos) << scene.substr(0, 400);
   EXPECT_NE(scene.find("Marschner"), std::string::npos) << "the band preset, not the default";
   // Restored: the crashed session's file is gone, and nothing is offered again.
-  std::error_code ec;
-  int left = 0;
-  for (const auto& e : fs::directory_iterator(autosaves, ec)) {
-    left += e.path().extension() == ".json" ? 1 : 0;
-  }
+  const int left = autosavesIn(autosaves);
   EXPECT_EQ(left, 0);
 }
 
@@ -369,17 +383,7 @@ TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
   int rc = 0;
   run(env + "synthetic:sphere:20 --size 640x400 > '" + (out / "first.log").string() + "' 2>&1 &",
       rc);
-  std::string pid;
-  for (int i = 0; i < 240 && pid.empty(); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(autosaves, ec)) {
-      const std::string name = e.path().filename().string();
-      if (name.rfind("session-", 0) == 0 && e.path().extension() == ".json") {
-        pid = name.substr(8, name.find('.') - 8);
-      }
-    }
-  }
+  const std::string pid = waitForAutosave(autosaves);
   ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
   run("kill -TERM " + pid, rc);
   ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
@@ -387,11 +391,7 @@ TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
   ASSERT_FALSE(fs::exists("/proc/" + pid)) << "SIGTERM did not close the app";
-  std::error_code ec;
-  int left = 0;
-  for (const auto& e : fs::directory_iterator(autosaves, ec)) {
-    left += e.path().extension() == ".json" ? 1 : 0;
-  }
+  const int left = autosavesIn(autosaves);
   EXPECT_EQ(left, 0) << "a normal close removes its autosave";
   const std::string log =
       run(env + "--screenshot '" + (out / "next.png").string() + "' --save-scene '" +

@@ -122,19 +122,11 @@ TEST(TransferFunction, VersionChangesOnEditAndIsUniqueAcrossObjects) {
   EXPECT_TRUE(c.sameContent(a));
 }
 
-TEST(TransferFunctionAdjust, WindowLevelMovesAndSpreadsEveryPointAboutTheCentre) {
+TEST(TransferFunctionAdjust, ScaleOpacityScalesEveryOpacityAndClamps) {
   TransferFunction tf;
   tf.color = {{100.0, {0, 0, 0}}, {300.0, {1, 1, 1}}};
   tf.opacity = {{100.0, 0.0}, {150.0, 0.5}, {300.0, 0.2}};
   tf.gaussians = {{200.0, 10.0, 0.3}};
-  const TransferFunction w = windowLevel(tf, 50.0, 0.5);  // centre 200
-  EXPECT_DOUBLE_EQ(w.color[0].x, 200.0 + (100.0 - 200.0) * 0.5 + 50.0);
-  EXPECT_DOUBLE_EQ(w.opacity[1].x, 200.0 + (150.0 - 200.0) * 0.5 + 50.0);
-  EXPECT_DOUBLE_EQ(w.opacity[2].x, 300.0);
-  EXPECT_DOUBLE_EQ(w.gaussians[0].center, 250.0);
-  EXPECT_DOUBLE_EQ(w.gaussians[0].width, 5.0);
-  EXPECT_DOUBLE_EQ(w.opacity[1].alpha, 0.5) << "opacity untouched";
-  EXPECT_NO_THROW(w.validate("window/level"));
   const TransferFunction s = scaleOpacity(tf, 3.0);
   EXPECT_DOUBLE_EQ(s.opacity[1].alpha, 1.0) << "clamped";
   EXPECT_NEAR(s.opacity[2].alpha, 0.6, 1e-12);
