@@ -1,6 +1,7 @@
 // Private to the TF editor (ui/tf_editor*.cpp): the state its sections share during one frame,
-// its geometry constants and helpers, and the sections themselves (canvas, colour bar and axis in
-// tf_editor.cpp; keyboard, colour picker and inspector in tf_editor_inspector.cpp).
+// its geometry constants and helpers, and the sections themselves (canvas and axis in
+// tf_editor.cpp; colour bar in tf_editor_colour_bar.cpp; keyboard, colour picker and inspector in
+// tf_editor_inspector.cpp).
 #pragma once
 
 #include <imgui.h>
