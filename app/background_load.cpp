@@ -37,6 +37,7 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
     out.raw = raw;
     out.histogram = computeHistogram(out.volume, 512);
     out.blocks = computeBlockRanges(out.volume);
+    out.joint = computeJointHistogram(out.volume, 256, 128, out.blocks.gradientMax);
     if (control->cancel) {
       throw LoadCancelled();  // stop before the upload
     }

@@ -22,6 +22,7 @@ namespace tfs::app {
 struct LoadedVolume {
   Volume volume;
   Histogram histogram;
+  JointHistogram joint;  ///< value × gradient magnitude, for the 2D editor
   BlockRanges blocks;
   std::optional<VolumeTexture> texture;  ///< made on the worker when the app can; else empty
   std::optional<RawSpec> raw;            ///< the raw layout it was read with, if any

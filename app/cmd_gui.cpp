@@ -56,6 +56,9 @@ int runGuiCommand(int argc, char** argv) {
                  "--scene`)");
   cli.add_option("--panel", o.panel, "The left panel's tab to start on")
       ->check(CLI::IsMember({"presets", "render", "camera", "compare"}));
+  cli.add_option("--editor", o.editorTab,
+                 "The TF editor's tab to start on: the 1D curves or value x gradient")
+      ->check(CLI::IsMember({"curves", "gradient"}));
   cli.add_flag("--remember", o.remember,
                "With --screenshot: start from the remembered session (volume, TF, camera, "
                "settings) and remember it at exit, as a normal run does");

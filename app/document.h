@@ -35,6 +35,8 @@ enum class TfOnOpen {
 struct Document {
   std::shared_ptr<Volume> volume;    ///< null until the first volume lands
   Histogram histogram;               ///< of `volume`, for the editor
+  JointHistogram joint;              ///< of `volume` over value and gradient, for the 2D editor
+  double gradientMax = 1.0;          ///< `volume`'s largest gradient (per mm)
   std::string volumeSpec;            ///< what the volume on show was loaded from
   std::optional<RawSpec> volumeRaw;  ///< its raw layout, when it is a raw file
   TransferFunction tf;

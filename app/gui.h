@@ -18,6 +18,7 @@ struct GuiOptions {
   std::string scene;      ///< open this scene file (its volume unless `volume` is given)
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
   std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare
+  std::string editorTab;  ///< the TF editor's tab to start on: curves, gradient
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
   bool restore = false;   ///< restore a crashed session's autosave without asking
   double soak = 0.0;      ///< random edits for this many seconds, then exit (scripts/soak)

@@ -247,6 +247,8 @@ void App::pollLoad() {
   doc_.volumeSpec = spec;
   doc_.volumeRaw = loaded->raw;
   doc_.histogram = std::move(loaded->histogram);
+  doc_.joint = std::move(loaded->joint);
+  doc_.gradientMax = doc_.joint.gHi;
   // The previous volume was freed on this thread, its data allocated on the loader's: give the
   // freed pages back, so that a session of many loads does not keep the largest ever loaded.
   malloc_trim(0);

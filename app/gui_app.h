@@ -40,6 +40,7 @@
 #include "ui/preset_browser.h"
 #include "ui/ray_inspector.h"
 #include "ui/tf_editor.h"
+#include "ui/tf_editor_2d.h"
 
 namespace tfs::app {
 
@@ -178,6 +179,7 @@ class App {
   RayCaster caster_{programs_};
   CompareView views_;
   ui::TfEditorState editor_;
+  ui::Tf2DEditorState editor2D_;
   std::vector<PresetEntry> presets_;
   std::vector<PresetEntry> userPresets_;
   std::vector<std::string> presetErrors_;

@@ -245,15 +245,50 @@ void App::drawEditorPanel() {
   int space = doc_.tf.space == TfSpace::Data ? 0 : 1;
   ImGui::TextDisabled(space == 0 ? "x in data units" : "x normalised over the value range");
   drawPreviousTfOffer();
-  ui::TfEditorInput in;
-  in.histogram = doc_.volume ? &doc_.histogram : nullptr;
-  in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
-  in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
-  in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
-  in.canvasHeight = std::max(
-      60.0f, ImGui::GetContentRegionAvail().y - 5.0f * ImGui::GetFrameHeightWithSpacing() - 40.0f);
-  if (ui::drawTfEditor(doc_.tf, editor_, in)) {
-    doc_.tfIsDefault = false;
+  // The 1D curves, and the classification by value and gradient over the same value axis.
+  if (ImGui::BeginTabBar("##tfTabs")) {
+    const ImGuiTabItemFlags curvesFlag =
+        options_.editorTab == "curves" ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+    const ImGuiTabItemFlags gradientFlag =
+        options_.editorTab == "gradient" ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
+    options_.editorTab.clear();  // selected once
+    if (ImGui::BeginTabItem("Curves", nullptr, curvesFlag)) {
+      ui::TfEditorInput in;
+      in.histogram = doc_.volume ? &doc_.histogram : nullptr;
+      in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
+      in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
+      in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
+      in.canvasHeight = std::max(60.0f, ImGui::GetContentRegionAvail().y -
+                                            5.0f * ImGui::GetFrameHeightWithSpacing() - 40.0f);
+      if (ui::drawTfEditor(doc_.tf, editor_, in)) {
+        doc_.tfIsDefault = false;
+      }
+      ImGui::EndTabItem();
+    }
+    const char* label =
+        doc_.tf.usesGradient() ? "Value x gradient (in use)###tf2d" : "Value x gradient###tf2d";
+    if (ImGui::BeginTabItem(label, nullptr, gradientFlag)) {
+      ui::Tf2DEditorInput in;
+      in.histogram = doc_.volume ? &doc_.joint : nullptr;
+      in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
+      in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
+      in.gradientMax = doc_.gradientMax;
+      // The 1D editor's value axis once it has one (it fits it when first drawn), else the data.
+      in.viewLo = editor_.viewSet ? editor_.viewLo : in.rangeLo;
+      in.viewHi = editor_.viewSet ? editor_.viewHi : in.rangeHi;
+      if (!(in.viewHi > in.viewLo)) {
+        in.viewHi = in.viewLo + 1.0;
+      }
+      in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
+      // Below the canvas: the gradient-opacity row and its strip (ui/tf_editor_2d.cpp).
+      in.canvasHeight = std::max(60.0f, ImGui::GetContentRegionAvail().y -
+                                            2.0f * ImGui::GetFrameHeightWithSpacing() - 64.0f);
+      if (ui::drawTf2DEditor(doc_.tf, editor2D_, editor_.history, in)) {
+        doc_.tfIsDefault = false;
+      }
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
   }
   const float h = ImGui::GetWindowSize().y;
   if (std::abs(h - p_.editorHeight) > 0.5f) {

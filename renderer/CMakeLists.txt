@@ -42,6 +42,7 @@ add_library(tfs_core STATIC
   render/ray_probe.cpp
   tf/preintegration.cpp
   tf/transfer_function.cpp
+  tf/gradient_classification.cpp
   volume/synthetic.cpp
   volume/volume.cpp)
 target_include_directories(tfs_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -19,6 +19,7 @@ target_link_libraries(tfs_test_dicom PUBLIC glm::glm PRIVATE gdcmMSFF tfs_warnin
 add_executable(tfs_unit_tests
   unit/test_transfer_function.cpp
   unit/test_preset_io.cpp
+  unit/test_gradient_tf.cpp
   unit/test_volume_io.cpp
   unit/test_cpu_reference.cpp
   unit/test_camera.cpp
@@ -51,6 +52,7 @@ gtest_discover_tests(tfs_unit_tests TEST_FILTER "${TFS_SLOW_UNIT_TESTS}"
 add_executable(tfs_gl_tests
   gl/gl_test_support.cpp
   gl/test_closed_forms.cpp
+  gl/test_gradient_classification.cpp
   gl/test_reference.cpp
   gl/test_baselines.cpp
   gl/test_tf_fixtures_render.cpp

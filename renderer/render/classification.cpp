@@ -2,6 +2,9 @@
 #include "renderer/render/classification.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "renderer/core/error.h"
 
 namespace tfs {
 
@@ -38,6 +41,19 @@ BakeSettings preIntegrationRawBake(const BakeSettings& bake) {
 
 double preIntegrationLength(const BakeSettings& bake) {
   return bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
+}
+
+double gradientDomainFor(double gradientMax) {
+  return gradientMax > 0.0 && std::isfinite(gradientMax) ? gradientMax : 1.0;
+}
+
+void checkClassification(const TransferFunction& tf, const RenderSettings& settings) {
+  if (tf.usesGradient() && preIntegrated(settings)) {
+    throw InputError(
+        "pre-integrated classification does not take a transfer function with gradient opacity "
+        "or 2D widgets (\"" +
+        tf.name + "\"): choose post-classification, or a TF without them");
+  }
 }
 
 std::array<double, 2> tableDomainFor(const std::array<double, 2>& range) {

@@ -23,6 +23,18 @@ bool preIntegrated(const RenderSettings& settings);
 /// correction, 1 without (the caster and the ray probe share both rules).
 BakeSettings preIntegrationRawBake(const BakeSettings& bake);
 double preIntegrationLength(const BakeSettings& bake);
+/// The table over (value, gradient) of a TF that classifies by gradient (DESIGN.md §6): this many
+/// values over the same domain as the 1D table, and gradients from 0 to gradientDomainFor().
+inline constexpr int kGradientTableValues = 1024;
+inline constexpr int kGradientTableGradients = 256;
+/// The gradient axis's top for a volume whose largest voxel gradient is `gradientMax` (per mm,
+/// BlockRanges::gradientMax): that bound itself, which no sample's g exceeds, so that every row
+/// is a gradient some sample can have; 1 for a volume without any gradient.
+double gradientDomainFor(double gradientMax);
+/// Throws InputError when `tf` and `settings` ask for what the renderer cannot do: a TF with
+/// gradient opacity or widgets under pre-integrated classification (no 2D pre-integration).
+void checkClassification(const TransferFunction& tf, const RenderSettings& settings);
+
 /// The data-value domain a table is baked over for a volume of value range `range`: the range,
 /// widened when it is empty.
 std::array<double, 2> tableDomainFor(const std::array<double, 2>& range);

@@ -9,8 +9,151 @@
 
 namespace tfs {
 
+namespace {
+constexpr int kBlock = BlockRanges::kBlock;
+
+/// The blocks whose samples read voxel c along one axis: trilinear samples in block b (voxels
+/// [8b, 8b + 8)) read voxels 8b - 1 ... 8b + 8.
+int firstBlock(int c) {
+  return std::max(0, static_cast<int>(std::ceil((c - kBlock) / double(kBlock))));
+}
+int lastBlock(int c, int blocks) { return std::min(blocks - 1, (c + 1) / kBlock); }
+
+/// The data values of slices z - 1, z, z + 1 (clamped to the volume, as the texture clamps), as
+/// floats, so that the central differences read each voxel from memory once per slice.
+class SliceRing {
+ public:
+  explicit SliceRing(const Volume& volume) : v_(volume) {}
+  /// Makes slices z - 1, z, z + 1 available to at(-1 | 0 | 1, ...); a slice held already is
+  /// kept, not read again.
+  void moveTo(int z) {
+    std::array<std::vector<float>, 3> next;
+    std::array<int, 3> nextLoaded{-1, -1, -1};
+    std::array<bool, 3> taken{false, false, false};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const int want = std::clamp(z + static_cast<int>(k) - 1, 0, v_.dims[2] - 1);
+      nextLoaded[k] = want;
+      if (k > 0 && nextLoaded[k - 1] == want) {
+        next[k] = next[k - 1];  // clamped at a face: the same slice twice
+        continue;
+      }
+      for (std::size_t o = 0; o < 3 && next[k].empty(); ++o) {
+        if (!taken[o] && loaded_[o] == want) {
+          next[k] = std::move(slices_[o]);
+          taken[o] = true;
+        }
+      }
+      if (next[k].empty()) {
+        load(want, next[k]);
+      }
+    }
+    slices_ = std::move(next);
+    loaded_ = nextLoaded;
+  }
+  float at(int k, int x, int y) const {
+    x = std::clamp(x, 0, v_.dims[0] - 1);
+    y = std::clamp(y, 0, v_.dims[1] - 1);
+    return slices_[static_cast<std::size_t>(k + 1)]
+                  [static_cast<std::size_t>(y) * static_cast<std::size_t>(v_.dims[0]) +
+                   static_cast<std::size_t>(x)];
+  }
+
+ private:
+  void load(int z, std::vector<float>& out) const {
+    out.resize(static_cast<std::size_t>(v_.dims[0]) * static_cast<std::size_t>(v_.dims[1]));
+    for (int y = 0; y < v_.dims[1]; ++y) {
+      for (int x = 0; x < v_.dims[0]; ++x) {
+        out[static_cast<std::size_t>(y) * static_cast<std::size_t>(v_.dims[0]) +
+            static_cast<std::size_t>(x)] = static_cast<float>(v_.value(x, y, z));
+      }
+    }
+  }
+
+  const Volume& v_;
+  std::array<std::vector<float>, 3> slices_;
+  std::array<int, 3> loaded_{-1, -1, -1};
+};
+
+/// Per block: the range of each component of the voxels' central differences, and the largest
+/// magnitude.
+struct GradientBox {
+  std::array<float, 3> lo{std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                          std::numeric_limits<float>::max()};
+  std::array<float, 3> hi{std::numeric_limits<float>::lowest(),
+                          std::numeric_limits<float>::lowest(),
+                          std::numeric_limits<float>::lowest()};
+  float magnitude = 0.0f;
+  void take(const std::array<float, 3>& d, float m) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], d[a]);
+      hi[a] = std::max(hi[a], d[a]);
+    }
+    magnitude = std::max(magnitude, m);
+  }
+};
+
+/// The distance from 0 to the box lo..hi of vectors: the smallest magnitude in it.
+float distanceToZero(const GradientBox& box) {
+  double d2 = 0.0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double gap = box.lo[a] > 0.0f ? box.lo[a] : (box.hi[a] < 0.0f ? -box.hi[a] : 0.0);
+    d2 += gap * gap;
+  }
+  return static_cast<float>(std::sqrt(d2));
+}
+
+/// The gradient bounds of every block from its boxes, with 0 in each component along which the
+/// block touches the box's faces: there a sample's difference reaches past the last voxel, and
+/// the texture's clamp makes part of it 0.
+void finishGradients(BlockRanges& r, std::vector<GradientBox>& boxes) {
+  for (int bz = 0; bz < r.blocks[2]; ++bz) {
+    for (int by = 0; by < r.blocks[1]; ++by) {
+      for (int bx = 0; bx < r.blocks[0]; ++bx) {
+        const std::size_t i = (static_cast<std::size_t>(bz) * r.blocks[1] + by) * r.blocks[0] + bx;
+        GradientBox& box = boxes[i];
+        const std::array<bool, 3> face{bx == 0 || bx == r.blocks[0] - 1,
+                                       by == 0 || by == r.blocks[1] - 1,
+                                       bz == 0 || bz == r.blocks[2] - 1};
+        for (std::size_t a = 0; a < 3; ++a) {
+          if (face[a] && box.lo[a] <= box.hi[a]) {
+            box.lo[a] = std::min(box.lo[a], 0.0f);
+            box.hi[a] = std::max(box.hi[a], 0.0f);
+          }
+        }
+        const bool any = box.lo[0] <= box.hi[0];
+        r.gradMin[i] = any ? distanceToZero(box) : 0.0f;
+        r.gradMax[i] = box.magnitude;
+        r.gradientMax = std::max(r.gradientMax, static_cast<double>(box.magnitude));
+      }
+    }
+  }
+}
+
+/// Widens the value and gradient ranges of every block whose samples read voxel (x, y, z).
+void takeVoxel(BlockRanges& r, std::vector<GradientBox>& boxes, int x, int y, int z, float v,
+               const std::array<float, 3>& d, float m, bool gradientFinite) {
+  const int bz0 = firstBlock(z);
+  const int bz1 = lastBlock(z, r.blocks[2]);
+  const int by0 = firstBlock(y);
+  const int by1 = lastBlock(y, r.blocks[1]);
+  const int bx0 = firstBlock(x);
+  const int bx1 = lastBlock(x, r.blocks[0]);
+  for (int bz = bz0; bz <= bz1; ++bz) {
+    for (int by = by0; by <= by1; ++by) {
+      for (int bx = bx0; bx <= bx1; ++bx) {
+        const std::size_t i = (static_cast<std::size_t>(bz) * r.blocks[1] + by) * r.blocks[0] + bx;
+        r.min[i] = std::min(r.min[i], v);
+        r.max[i] = std::max(r.max[i], v);
+        if (gradientFinite) {
+          boxes[i].take(d, m);
+        }
+      }
+    }
+  }
+}
+}  // namespace
+
 BlockRanges computeBlockRanges(const Volume& volume) {
-  constexpr int kBlock = BlockRanges::kBlock;
   BlockRanges r;
   static std::atomic<std::uint64_t> lastId{0};
   r.id = ++lastId;
@@ -20,37 +163,36 @@ BlockRanges computeBlockRanges(const Volume& volume) {
   const std::size_t count = static_cast<std::size_t>(r.blocks[0]) * r.blocks[1] * r.blocks[2];
   r.min.assign(count, std::numeric_limits<float>::max());
   r.max.assign(count, std::numeric_limits<float>::lowest());
-  // Each voxel widens the ranges of every block whose samples it can reach: trilinear samples in
-  // block b (voxels [8b, 8b + 8)) read voxels 8b - 1 ... 8b + 8.
-  auto firstBlock = [](int c) {
-    return std::max(0, static_cast<int>(std::ceil((c - kBlock) / double(kBlock))));
-  };
+  r.gradMin.assign(count, 0.0f);
+  r.gradMax.assign(count, 0.0f);
+  if (count == 0) {
+    return r;
+  }
+  std::vector<GradientBox> boxes(count);
+  // Central differences in data units per mm, D_a = (v(+1) - v(-1)) / (2 s_a), the neighbours
+  // clamped to the volume as the texture clamps them.
+  const std::array<double, 3> half{0.5 / volume.spacing.x, 0.5 / volume.spacing.y,
+                                   0.5 / volume.spacing.z};
+  SliceRing ring(volume);
   for (int z = 0; z < volume.dims[2]; ++z) {
-    const int bz0 = firstBlock(z);
-    const int bz1 = std::min(r.blocks[2] - 1, (z + 1) / kBlock);
+    ring.moveTo(z);
     for (int y = 0; y < volume.dims[1]; ++y) {
-      const int by0 = firstBlock(y);
-      const int by1 = std::min(r.blocks[1] - 1, (y + 1) / kBlock);
       for (int x = 0; x < volume.dims[0]; ++x) {
-        const auto v = static_cast<float>(volume.value(x, y, z));
+        const float v = ring.at(0, x, y);
         if (!std::isfinite(v)) {
           continue;  // NaN and infinite voxels render transparent: they occupy nothing
         }
-        const int bx0 = firstBlock(x);
-        const int bx1 = std::min(r.blocks[0] - 1, (x + 1) / kBlock);
-        for (int bz = bz0; bz <= bz1; ++bz) {
-          for (int by = by0; by <= by1; ++by) {
-            for (int bx = bx0; bx <= bx1; ++bx) {
-              const std::size_t i =
-                  (static_cast<std::size_t>(bz) * r.blocks[1] + by) * r.blocks[0] + bx;
-              r.min[i] = std::min(r.min[i], v);
-              r.max[i] = std::max(r.max[i], v);
-            }
-          }
-        }
+        const std::array<float, 3> d{
+            static_cast<float>((ring.at(0, x + 1, y) - ring.at(0, x - 1, y)) * half[0]),
+            static_cast<float>((ring.at(0, x, y + 1) - ring.at(0, x, y - 1)) * half[1]),
+            static_cast<float>((ring.at(1, x, y) - ring.at(-1, x, y)) * half[2])};
+        const auto m = static_cast<float>(
+            std::sqrt(double(d[0]) * d[0] + double(d[1]) * d[1] + double(d[2]) * d[2]));
+        takeVoxel(r, boxes, x, y, z, v, d, m, std::isfinite(m));
       }
     }
   }
+  finishGradients(r, boxes);
   return r;
 }
 
@@ -75,6 +217,46 @@ std::vector<std::uint8_t> blockOccupancy(const BlockRanges& ranges, const BakedT
     const int i1 = std::clamp(static_cast<int>(std::ceil(u1)) + 1, 0, table.size - 1);
     occ[b] =
         prefix[static_cast<std::size_t>(i1) + 1] - prefix[static_cast<std::size_t>(i0)] > 0 ? 1 : 0;
+  }
+  return occ;
+}
+
+std::vector<std::uint8_t> blockOccupancy(const BlockRanges& ranges, const BakedTable2D& table) {
+  // Entries with opacity > 0 as a summed-area table: any visible entry in a rectangle of entries
+  // is then four lookups.
+  const auto nv = static_cast<std::size_t>(table.nv);
+  const auto ng = static_cast<std::size_t>(table.ng);
+  std::vector<int> sat((nv + 1) * (ng + 1), 0);
+  for (std::size_t j = 0; j < ng; ++j) {
+    int row = 0;
+    for (std::size_t i = 0; i < nv; ++i) {
+      row += table.rgba[(j * nv + i) * 4 + 3] > 0.0f ? 1 : 0;
+      sat[(j + 1) * (nv + 1) + i + 1] = sat[j * (nv + 1) + i + 1] + row;
+    }
+  }
+  const double vScale = (table.nv - 1) / (table.hi - table.lo);
+  const double gScale = table.gHi > 0.0 ? (table.ng - 1) / table.gHi : 0.0;
+  // The entries a range can interpolate between, widened by one for float rounding.
+  auto span = [](double u0, double u1, int n) {
+    return std::array<std::size_t, 2>{
+        static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor(u0)) - 1, 0, n - 1)),
+        static_cast<std::size_t>(std::clamp(static_cast<int>(std::ceil(u1)) + 1, 0, n - 1))};
+  };
+  std::vector<std::uint8_t> occ(ranges.min.size());
+  for (std::size_t b = 0; b < occ.size(); ++b) {
+    if (!(ranges.min[b] <= ranges.max[b])) {
+      occ[b] = 0;  // no finite voxel
+      continue;
+    }
+    const auto iv =
+        span((ranges.min[b] - table.lo) * vScale, (ranges.max[b] - table.lo) * vScale, table.nv);
+    // Ranges filled in by hand may have no gradients: then every row.
+    const bool haveG = ranges.gradMin.size() == occ.size() && ranges.gradMax.size() == occ.size();
+    const auto ig = haveG ? span(ranges.gradMin[b] * gScale, ranges.gradMax[b] * gScale, table.ng)
+                          : std::array<std::size_t, 2>{0, ng - 1};
+    const int count = sat[(ig[1] + 1) * (nv + 1) + iv[1] + 1] - sat[ig[0] * (nv + 1) + iv[1] + 1] -
+                      sat[(ig[1] + 1) * (nv + 1) + iv[0]] + sat[ig[0] * (nv + 1) + iv[0]];
+    occ[b] = count > 0 ? 1 : 0;
   }
   return occ;
 }
@@ -173,28 +355,44 @@ std::vector<std::uint8_t> blockLeaps(const std::vector<std::uint8_t>& occupancy,
   return leap;
 }
 
-LeapCache::Leaps LeapCache::leaps(const BlockRanges& ranges, const BakedTable& table,
-                                  bool* rebuilt) {
-  std::vector<std::uint8_t> visible(static_cast<std::size_t>(std::max(table.size, 0)));
-  for (std::size_t i = 0; i < visible.size(); ++i) {
-    visible[i] = table.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
-  }
-  const bool same = valid_ && ranges.id != 0 && ranges.id == rangesId_ && table.size == size_ &&
-                    table.lo == lo_ && table.hi == hi_ && visible == visible_;
+LeapCache::Leaps LeapCache::cached(const BlockRanges& ranges, std::vector<std::uint8_t> visible,
+                                   const std::array<double, 5>& shape, bool* rebuilt,
+                                   const std::function<std::vector<std::uint8_t>()>& make) {
+  const bool same =
+      valid_ && ranges.id != 0 && ranges.id == rangesId_ && shape == shape_ && visible == visible_;
   if (!same) {
-    leaps_ = std::make_shared<const std::vector<std::uint8_t>>(
-        blockLeaps(blockOccupancy(ranges, table), ranges.blocks));
+    leaps_ = std::make_shared<const std::vector<std::uint8_t>>(blockLeaps(make(), ranges.blocks));
     valid_ = true;
     rangesId_ = ranges.id;
-    size_ = table.size;
-    lo_ = table.lo;
-    hi_ = table.hi;
+    shape_ = shape;
     visible_ = std::move(visible);
   }
   if (rebuilt != nullptr) {
     *rebuilt = !same;
   }
   return leaps_;
+}
+
+LeapCache::Leaps LeapCache::leaps(const BlockRanges& ranges, const BakedTable& table,
+                                  bool* rebuilt) {
+  std::vector<std::uint8_t> visible(static_cast<std::size_t>(std::max(table.size, 0)));
+  for (std::size_t i = 0; i < visible.size(); ++i) {
+    visible[i] = table.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+  }
+  // A 1D table's shape: no gradient axis (-1 there tells it from any 2D table).
+  return cached(ranges, std::move(visible), {double(table.size), -1.0, table.lo, table.hi, 0.0},
+                rebuilt, [&] { return blockOccupancy(ranges, table); });
+}
+
+LeapCache::Leaps LeapCache::leaps(const BlockRanges& ranges, const BakedTable2D& table,
+                                  bool* rebuilt) {
+  std::vector<std::uint8_t> visible(table.rgba.size() / 4);
+  for (std::size_t i = 0; i < visible.size(); ++i) {
+    visible[i] = table.rgba[i * 4 + 3] > 0.0f ? 1 : 0;
+  }
+  return cached(ranges, std::move(visible),
+                {double(table.nv), double(table.ng), table.lo, table.hi, table.gHi}, rebuilt,
+                [&] { return blockOccupancy(ranges, table); });
 }
 
 }  // namespace tfs

@@ -50,15 +50,16 @@ struct alignas(16) FrameUniforms {
   float pad12 = 0.0f;
   std::array<float, 3> cutHi{};
   float pad13 = 0.0f;
+  std::array<float, 4> gradMap{};
 };
-static_assert(sizeof(FrameUniforms) == 336, "std140: 21 rows of 16 bytes");
+static_assert(sizeof(FrameUniforms) == 352, "std140: 22 rows of 16 bytes");
 
 /// Each member of the block by its GLSL name and its offset in FrameUniforms (for the test).
 struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 26> kFrameMembers{{
+inline constexpr std::array<FrameMember, 27> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -85,6 +86,7 @@ inline constexpr std::array<FrameMember, 26> kFrameMembers{{
     {"uSlotSize", offsetof(FrameUniforms, slotSize)},
     {"uCutLo", offsetof(FrameUniforms, cutLo)},
     {"uCutHi", offsetof(FrameUniforms, cutHi)},
+    {"uGradMap", offsetof(FrameUniforms, gradMap)},
 }};
 
 }  // namespace tfs

@@ -133,12 +133,15 @@ glm::dvec3 tableMapping(const std::array<double, 2>& domain, double a, double b,
 }  // namespace
 
 void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& settings) {
+  checkClassification(tf, settings);
   const BakeSettings bake = tableBakeSettings(tf, settings);
   const bool pre = preIntegrated(settings);
-  const int size = pre ? kPreIntegratedEntries : tableEntries(settings);
+  const bool gradient = tf.usesGradient();
+  const int size =
+      pre ? kPreIntegratedEntries : (gradient ? kGradientTableValues : tableEntries(settings));
   if (tableValid_ && tableTf_ == &tf && tableTfVersion_ == tf.version() && tableSize_ == size &&
-      tablePreIntegrated_ == pre && tableRange_ == range_ && tableBake_.step == bake.step &&
-      tableBake_.referenceStep == bake.referenceStep &&
+      tablePreIntegrated_ == pre && tableGradient_ == gradient && tableRange_ == range_ &&
+      tableBake_.step == bake.step && tableBake_.referenceStep == bake.referenceStep &&
       tableBake_.opacityCorrection == bake.opacityCorrection &&
       tableBake_.associated == bake.associated) {
     return;
@@ -146,6 +149,8 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
   const auto domain = tableDomain();
   if (pre) {
     uploadPreIntegrated(tf, bake, size);
+  } else if (gradient) {
+    upload2D(tf, bake);
   } else {
     const BakedTable table = tf.bake(size, domain[0], domain[1], bake, range_[0], range_[1]);
     if (tableSize_ != size || tablePreIntegrated_) {
@@ -162,9 +167,34 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
   tableTfVersion_ = tf.version();
   tableSize_ = size;
   tablePreIntegrated_ = pre;
+  tableGradient_ = gradient;
   tableRange_ = range_;
   tableBake_ = bake;
   tableValid_ = true;
+}
+
+void RayCaster::upload2D(const TransferFunction& tf, const BakeSettings& bake) {
+  const auto domain = tableDomain();
+  tableGHi_ = gradientDomainFor(blocks_.gradientMax);
+  const BakedTable2D table = tf.bake2D(kGradientTableValues, kGradientTableGradients, domain[0],
+                                       domain[1], tableGHi_, bake, range_[0], range_[1]);
+  if (!table2DTex_) {
+    table2DTex_ = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(table2DTex_.id(), 1, GL_RGBA32F, table.nv, table.ng);
+    glTextureParameteri(table2DTex_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(table2DTex_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(table2DTex_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(table2DTex_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  glTextureSubImage2D(table2DTex_.id(), 0, 0, 0, table.nv, table.ng, GL_RGBA, GL_FLOAT,
+                      table.rgba.data());
+  if (occupancy_) {
+    bool rebuilt = false;
+    const LeapCache::Leaps occ = leapCache_.leaps(blocks_, table, &rebuilt);
+    if (rebuilt) {
+      glNamedBufferSubData(occupancy_.id(), 0, static_cast<GLsizeiptr>(occ->size()), occ->data());
+    }
+  }
 }
 
 void RayCaster::uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake,
@@ -275,6 +305,9 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
   u.grid = layout_.grid;
   u.slots = layout_.slots;
   u.slotSize = layout_.slot;
+  const auto ng = static_cast<double>(kGradientTableGradients);
+  u.gradMap = {static_cast<float>((ng - 1.0) / (ng * tableGHi_)), static_cast<float>(0.5 / ng),
+               0.5f, 0.0f};
   return u;
 }
 
@@ -289,6 +322,7 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.countSamples = countSamples;
   in.longRays = maxSamplesPerRay(settings.step) > kPlainLoopSamples;
   in.floatVolume = floatVolume_;
+  in.gradientTf = tableGradient_;
   return in;
 }
 
@@ -326,6 +360,9 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
   glBindTextureUnit(0, volumeTex_.id());
   glBindTextureUnit(1, tableTex_.id());
+  if (tableGradient_) {
+    glBindTextureUnit(12, table2DTex_.id());
+  }
   if (keyUsesPreIntegration(key)) {
     glBindTextureUnit(11, preTables_[preActive_].texture.id());
   }

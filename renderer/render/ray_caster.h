@@ -116,6 +116,7 @@ class RayCaster {
   void createOccupancyBuffer();
   void updateOccupancy(const BakedTable& table);
   void uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake, int size);
+  void upload2D(const TransferFunction& tf, const BakeSettings& bake);
   /// What decides the shader variant of a render with `settings` on the current volume.
   ShaderInputs shaderInputs(const RenderSettings& settings, bool orthographic,
                             bool countSamples) const;
@@ -132,6 +133,7 @@ class RayCaster {
   BrickLayout layout_;
   std::uint64_t volumeBytes_ = 0;
   gl::Texture tableTex_;
+  gl::Texture table2DTex_;  ///< the table over (value, gradient) of a TF that needs it
   // Pre-integrated classification: the last two 2D tables (the progressive view alternates a
   // preview step and the full step; each table takes a visible part of a frame to build and
   // 16 MiB to upload).
@@ -170,6 +172,8 @@ class RayCaster {
   BakeSettings tableBake_{};
   int tableSize_ = 0;
   bool tablePreIntegrated_ = false;
+  bool tableGradient_ = false;  ///< the table is table2DTex_ (GRADIENT_TF)
+  double tableGHi_ = 1.0;       ///< its gradient axis's top
   std::array<double, 2> tableRange_{0.0, 0.0};
   bool tableValid_ = false;
 };

@@ -64,6 +64,67 @@ glm::dvec4 lookup(const BakedTable& table, double data) {
   return out;
 }
 
+/// The 2D table as the GPU's linear 2D texture reads it (entry centres, clamp to edge).
+glm::dvec4 lookup2D(const BakedTable2D& table, double data, double g) {
+  if (!std::isfinite(data) || !std::isfinite(g)) {
+    return glm::dvec4(0.0);
+  }
+  const double x = std::clamp((data - table.lo) / (table.hi - table.lo) * (table.nv - 1), 0.0,
+                              static_cast<double>(table.nv - 1));
+  const double y =
+      std::clamp(g / table.gHi * (table.ng - 1), 0.0, static_cast<double>(table.ng - 1));
+  const int i0 = static_cast<int>(std::floor(x));
+  const int j0 = static_cast<int>(std::floor(y));
+  const int i1 = std::min(i0 + 1, table.nv - 1);
+  const int j1 = std::min(j0 + 1, table.ng - 1);
+  const double fx = x - i0;
+  const double fy = y - j0;
+  auto at = [&](int i, int j, int c) {
+    return static_cast<double>(
+        table.rgba[(static_cast<std::size_t>(j) * static_cast<std::size_t>(table.nv) +
+                    static_cast<std::size_t>(i)) *
+                       4 +
+                   static_cast<std::size_t>(c)]);
+  };
+  glm::dvec4 out;
+  for (int c = 0; c < 4; ++c) {
+    const double lo = at(i0, j0, c) + (at(i1, j0, c) - at(i0, j0, c)) * fx;
+    const double hi = at(i0, j1, c) + (at(i1, j1, c) - at(i0, j1, c)) * fx;
+    out[c] = lo + (hi - lo) * fy;
+  }
+  return out;
+}
+
+/// The caster's table for a render: over values, or over (value, gradient) for a TF that
+/// classifies by gradient (DESIGN.md §6).
+struct Classifier {
+  BakedTable one;
+  std::optional<BakedTable2D> two;
+  glm::dvec4 at(double value, double gradient) const {
+    return two ? lookup2D(*two, value, gradient) : lookup(one, value);
+  }
+};
+
+/// The gradient magnitude the caster classifies by at tc: DESIGN.md §6's g, per mm.
+double gradientAt(const Volume& volume, const glm::dvec3& tc) {
+  return glm::length(sampleGradient(volume, tc));
+}
+
+/// The volume's largest voxel gradient, the 2D table's gradient axis as the caster sets it: from
+/// the block ranges when the caller has them, else computed once per volume and kept.
+double volumeGradientMax(const Volume& volume, const BlockRanges& blocks) {
+  if (!blocks.empty()) {
+    return blocks.gradientMax;
+  }
+  thread_local std::uint64_t id = 0;
+  thread_local double value = 0.0;
+  if (id != volume.id.value()) {
+    value = computeBlockRanges(volume).gradientMax;
+    id = volume.id.value();
+  }
+  return value;
+}
+
 /// Everything a sample needs that is the same along the ray.
 struct RayGeometry {
   const Volume& volume;
@@ -134,7 +195,12 @@ glm::dvec4 fineIntegral(const RayGeometry& g, const TransferFunction& tf,
     if (!std::isfinite(v)) {
       continue;
     }
-    const glm::dvec4 s = tf.sample(tf.toTfX(v, range[0], range[1]));
+    const double x = tf.toTfX(v, range[0], range[1]);
+    const glm::dvec4 s =
+        tf.usesGradient() ? tf.sample2D(x, gradientAt(g.volume, tc)) : tf.sample(x);
+    if (!std::isfinite(s.a)) {
+      continue;  // a gradient that is not a number: transparent, as on the GPU
+    }
     const double a = s.a >= 1.0 ? 1.0 : -std::expm1(len * fineVoxels / ref * std::log1p(-s.a));
     glm::dvec3 c = glm::dvec3(s) * a;
     if (settings.shading.enabled) {
@@ -149,9 +215,9 @@ glm::dvec4 fineIntegral(const RayGeometry& g, const TransferFunction& tf,
 /// Whether the sample at texture coordinate tc lies in a block the caster leaps over.
 class EmptyBlocks {
  public:
-  EmptyBlocks(const Volume& volume, const BlockRanges& blocks, const BakedTable& table)
+  EmptyBlocks(const Volume& volume, const BlockRanges& blocks, const Classifier& table)
       : blocks_(blocks),
-        leaps_(leapsFor(blocks, table)),
+        leaps_(table.two ? leapsFor(blocks, *table.two) : leapsFor(blocks, table.one)),
         texToBlock_(glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) /
                     double(BlockRanges::kBlock)) {}
   bool empty(const glm::dvec3& tc) const { return leap(block(tc)) != 0; }
@@ -192,7 +258,8 @@ class EmptyBlocks {
   // The leaps as the caster uploads them, kept between probes (a probe per frame while the
   // pointer moves over the view) until the ranges or the table's visible entries change. Each
   // EmptyBlocks shares its own: a later probe on this thread that rebuilds leaves them as they are.
-  static LeapCache::Leaps leapsFor(const BlockRanges& blocks, const BakedTable& table) {
+  template <typename Table>
+  static LeapCache::Leaps leapsFor(const BlockRanges& blocks, const Table& table) {
     thread_local LeapCache cache;
     return cache.leaps(blocks, table);
   }
@@ -222,7 +289,7 @@ Switches resolveSwitches(const RenderSettings& settings, bool haveBlocks) {
 
 /// Every segment's sample, classified as the shader does, in eye order.
 void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunction& tf,
-                     const RenderSettings& settings, const BakedTable& table, const Switches& w,
+                     const RenderSettings& settings, const Classifier& table, const Switches& w,
                      const EmptyBlocks* empty, int n, double lastFraction, double offset) {
   const Volume& volume = g.volume;
   const double voxel = volume.voxelLength();
@@ -238,12 +305,14 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
     s.t = (t - g.entry) / voxel;
     s.length = len * settings.step;
     s.value = sampleTrilinear(volume, tc);
+    s.gradient = gradientAt(volume, tc);
     if (std::isfinite(s.value)) {
       const double x = tf.toTfX(s.value, volume.range[0], volume.range[1]);
-      s.tfColor = tf.sampleColor(x);
-      s.tfAlpha = tf.sampleOpacity(x);
+      const glm::dvec4 own = tf.usesGradient() ? tf.sample2D(x, s.gradient) : tf.sample(x);
+      s.tfColor = glm::dvec3(own);
+      s.tfAlpha = std::isfinite(own.a) ? own.a : 0.0;
     }
-    const glm::dvec4 e = lookup(table, s.value);
+    const glm::dvec4 e = table.at(s.value, s.gradient);
     if (w.mip) {
       s.alpha = e.a;
       s.color = glm::dvec3(e);
@@ -343,18 +412,21 @@ void classifySegments(ProbeResult& r, const RayGeometry& g, const TransferFuncti
 }
 
 /// Composites the samples in the switches' order; returns (C', A').
-glm::dvec4 compositeSamples(ProbeResult& r, const BakedTable& table, const RenderSettings& settings,
+glm::dvec4 compositeSamples(ProbeResult& r, const Classifier& table, const RenderSettings& settings,
                             const Switches& w) {
   glm::dvec3 C(0.0);
   double A = 0.0;
   const int n = static_cast<int>(r.samples.size());
   if (w.mip) {
+    // The first largest value, with its gradient (the caster keeps the first maximum too).
     double best = -std::numeric_limits<double>::infinity();
+    double bestGradient = 0.0;
     for (ProbeSample& s : r.samples) {
-      if (std::isfinite(s.value)) {
-        best = std::max(best, s.value);
+      if (std::isfinite(s.value) && s.value > best) {
+        best = s.value;
+        bestGradient = s.gradient;
       }
-      s.accumulated = std::isfinite(best) ? lookup(table, best) : glm::dvec4(0.0);
+      s.accumulated = std::isfinite(best) ? table.at(best, bestGradient) : glm::dvec4(0.0);
     }
     r.maximum = std::isfinite(best) ? best : kNaN;
     return r.samples.back().accumulated;
@@ -475,10 +547,17 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   const bool pre = preIntegrated(settings);
   // Pre-integrated: the TF's own table (no correction, not associated) at the 2D table's size,
   // from which the caster builds the 2D table and its occupancy.
+  checkClassification(tf, settings);
   const BakeSettings bake = tableBakeSettings(tf, settings);
-  const BakedTable table =
-      tf.bake(pre ? kPreIntegratedEntries : tableEntries(settings), domain[0], domain[1],
-              pre ? preIntegrationRawBake(bake) : bake, volume.range[0], volume.range[1]);
+  Classifier table;
+  if (tf.usesGradient()) {
+    table.two = tf.bake2D(kGradientTableValues, kGradientTableGradients, domain[0], domain[1],
+                          gradientDomainFor(volumeGradientMax(volume, blocks)), bake,
+                          volume.range[0], volume.range[1]);
+  } else {
+    table.one = tf.bake(pre ? kPreIntegratedEntries : tableEntries(settings), domain[0], domain[1],
+                        pre ? preIntegrationRawBake(bake) : bake, volume.range[0], volume.range[1]);
+  }
   const auto fx = static_cast<std::uint32_t>(request.framebufferOrigin[0] + request.i);
   const auto fy = static_cast<std::uint32_t>(request.framebufferOrigin[1] + request.j);
   const double offset = settings.jitter ? jitterHash(fx, fy) : 0.5;
@@ -496,7 +575,7 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
     const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
     const double lastFraction = std::clamp(segments - (n - 1), 1e-6, 1.0);
     if (pre) {
-      const PreIntegratedTable& preTable = preIntegratedFor(tf, bake, table);
+      const PreIntegratedTable& preTable = preIntegratedFor(tf, bake, table.one);
       classifySegments(r, g, tf, settings, preTable, w, empty ? &*empty : nullptr, n, lastFraction);
     } else {
       classifySamples(r, g, tf, settings, table, w, empty ? &*empty : nullptr, n, lastFraction,

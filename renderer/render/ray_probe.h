@@ -31,10 +31,11 @@ const char* sampleFateName(SampleFate fate);
 
 /// One segment of the ray, listed from the eye.
 struct ProbeSample {
-  int segment = 0;      ///< k, 0 at the eye
-  double t = 0.0;       ///< the sample's distance from the ray's entry, in voxels
-  double length = 0.0;  ///< the segment's length in voxels (the step, or f·step for the last)
-  double value = 0.0;   ///< interpolated data value (NaN when the cell holds a non-finite voxel)
+  int segment = 0;        ///< k, 0 at the eye
+  double t = 0.0;         ///< the sample's distance from the ray's entry, in voxels
+  double length = 0.0;    ///< the segment's length in voxels (the step, or f·step for the last)
+  double value = 0.0;     ///< interpolated data value (NaN when the cell holds a non-finite voxel)
+  double gradient = 0.0;  ///< g = |∇v| there, per mm (DESIGN.md §6), what a 2D TF classifies by
   glm::dvec3 tfColor{0.0};  ///< Ĉ from the table (non-associated)
   double tfAlpha = 0.0;     ///< α(v) of the TF itself (at the reference step, uncorrected)
   double alpha = 0.0;       ///< the opacity composited for this segment: Ã, or 1 − (1 − Ã)^f

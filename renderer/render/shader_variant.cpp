@@ -26,6 +26,7 @@ enum Bit : std::uint32_t {
   kPreIntegrated = 1u << 16,
   kFloatVolume = 1u << 17,
   kCropInverse = 1u << 18,
+  kGradientTf = 1u << 19,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -49,7 +50,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"BRICKED", kBricked},
                                       {"PREINTEGRATED", kPreIntegrated},
                                       {"FLOAT_VOLUME", kFloatVolume},
-                                      {"CROP_INVERSE", kCropInverse}};
+                                      {"CROP_INVERSE", kCropInverse},
+                                      {"GRADIENT_TF", kGradientTf}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
@@ -96,6 +98,9 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   key |= in.preIntegrated && !mip && !in.ceiling ? kPreIntegrated : 0u;
   key |= in.floatVolume ? kFloatVolume : 0u;
   key |= in.cropInverse ? kCropInverse : 0u;
+  // Pre-integration has no 2D table (the caster refuses the pair before it gets here); the
+  // ceiling classifies nothing.
+  key |= in.gradientTf && !(in.preIntegrated && !mip) && !(in.ceiling && !mip) ? kGradientTf : 0u;
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -185,6 +190,20 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     in.longRays = i == 4;
     in.floatVolume = i == 5;
     in.cropInverse = i == 6;
+    keys.insert(shaderKey(in));
+  }
+  // The 2D classification with each switch it meets in its code: shading (which shares its
+  // gradient), MIP (which classifies once), the order, skipping, bricks, floats.
+  for (std::uint32_t bits = 0; bits < (1u << 6); ++bits) {
+    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
+    ShaderInputs in = plain;
+    in.gradientTf = true;
+    in.shading = on(0);
+    in.mip = on(1);
+    in.backToFront = on(2);
+    in.skipping = on(3);
+    in.bricked = on(4);
+    in.floatVolume = on(5);
     keys.insert(shaderKey(in));
   }
   for (int atlases = 1; atlases <= 8; ++atlases) {

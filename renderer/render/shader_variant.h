@@ -32,6 +32,7 @@ struct ShaderInputs {
   bool preIntegrated = false;  ///< pre-integrated classification in composite mode
   bool floatVolume = false;
   bool cropInverse = false;  ///< the crop box is cut out (there is one and the setting is on)
+  bool gradientTf = false;   ///< the TF classifies by value and gradient (DESIGN.md §6)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -58,7 +59,8 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// ceiling, pre-integration, bricks), each once with the independent switches (filtering,
 /// jitter, projection, counters, long rays, float volumes, atlases, the inverse crop) all off and
 /// once all on, and
-/// each independent switch on alone over the default variant.
+/// each independent switch on alone over the default variant, and the 2D classification with
+/// each combination of shading, MIP, order, skipping, bricks and float volumes.
 std::vector<std::uint32_t> shaderKeysToCheck();
 
 }  // namespace tfs

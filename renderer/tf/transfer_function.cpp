@@ -99,6 +99,16 @@ void mapPositions(TransferFunction& tf, double from, double to, double scale) {
     g.center = to + (g.center - from) * scale;
     g.width *= scale;
   }
+  // Widgets lie over (v, g): their values move with the points, their gradients stay.
+  auto map = [&](double& x) { x = to + (x - from) * scale; };
+  for (auto& w : tf.widgets) {
+    map(w.v0);
+    map(w.v1);
+    map(w.c);
+    map(w.cv);
+    w.w *= scale;
+    w.sv *= scale;
+  }
   tf.markChanged();
 }
 
@@ -114,6 +124,17 @@ TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi) 
   }
   for (const auto& g : tf.gaussians) {
     c.anyOpacity |= g.height > 0.0;
+  }
+  for (const auto& w : tf.widgets) {
+    c.anyOpacity |= w.alpha > 0.0;
+  }
+  const double x0 =
+      std::min(tf.toTfX(rangeLo, rangeLo, rangeHi), tf.toTfX(rangeHi, rangeLo, rangeHi));
+  const double x1 =
+      std::max(tf.toTfX(rangeLo, rangeLo, rangeHi), tf.toTfX(rangeHi, rangeLo, rangeHi));
+  for (const auto& w : tf.widgets) {
+    const auto box = w.bounds();
+    c.reachesData |= w.alpha > 0.0 && box[1] >= x0 && box[0] <= x1;
   }
   constexpr int kSamples = 4096;
   for (int i = 0; i <= kSamples && !c.reachesData; ++i) {
@@ -311,6 +332,11 @@ void checkSpan(const TransferFunction& tf, const std::string& where) {
     take(g.center - g.width);
     take(g.center + g.width);
   }
+  for (const auto& w : tf.widgets) {
+    const auto b = w.bounds();
+    take(b[0]);
+    take(b[1]);
+  }
   if (lo <= hi && !(std::isfinite(hi - lo) && hi - lo <= 1e300)) {
     throw InputError(where + ": the positions span " + detail::numberText(lo) + " .. " +
                      detail::numberText(hi) +
@@ -342,6 +368,7 @@ void TransferFunction::validate(const std::string& where) const {
     throw InputError(where + ": referenceStep: expected a positive number");
   }
   checkSpan(*this, where);
+  validateGradientParts(*this, where);
   if (shading) {
     // The ranges of setting_ranges.h, as the CLI and scene files check them: shading terms of
     // 1e300 or NaN from any importer would make Inf or NaN pixels.
@@ -372,7 +399,7 @@ void TransferFunction::validate(const std::string& where) const {
 bool TransferFunction::sameContent(const TransferFunction& o) const {
   return name == o.name && space == o.space && referenceStep == o.referenceStep &&
          color == o.color && opacity == o.opacity && gaussians == o.gaussians && extra == o.extra &&
-         shading == o.shading;
+         shading == o.shading && gradientOpacity == o.gradientOpacity && widgets == o.widgets;
 }
 
 TransferFunction TransferFunction::defaultRamp(double lo, double hi) {

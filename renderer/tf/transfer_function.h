@@ -2,6 +2,7 @@
 // opacity bumps, as in ParaView and Slicer. Plain data, no GL; the renderer bakes it into a table.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -36,6 +37,46 @@ struct GaussianBump {
   bool operator==(const GaussianBump&) const = default;
 };
 
+/// A point of the gradient-opacity curve γ(g) (3D Slicer's): g in data units per millimetre.
+struct GradientOpacityPoint {
+  double g = 0.0;
+  double factor = 1.0;  ///< in [0, 1]
+  bool operator==(const GradientOpacityPoint&) const = default;
+};
+
+/// A 2D widget over (value, gradient magnitude) (DESIGN.md §6). Values v are in the TF's space
+/// (as its points' x), gradients g in data units per millimetre. Which members count depends on
+/// the shape: rectangle v0..v1 × g0..g1; triangle (Kniss) centre c, half width w at g1, g0..g1;
+/// gaussian centre (cv, cg), standard deviations (sv, sg).
+enum class WidgetShape { Rectangle, Triangle, Gaussian };
+struct TfWidget {
+  WidgetShape shape = WidgetShape::Rectangle;
+  double v0 = 0.0;
+  double v1 = 1.0;
+  double g0 = 0.0;
+  double g1 = 1.0;
+  double c = 0.0;
+  double w = 1.0;
+  double cv = 0.0;
+  double cg = 0.0;
+  double sv = 1.0;
+  double sg = 1.0;
+  glm::dvec3 rgb{1.0};
+  double alpha = 0.5;  ///< peak opacity, one sample at the reference step
+  bool operator==(const TfWidget&) const = default;
+
+  /// α_w(v, g) of §6.
+  double opacityAt(double v, double g) const;
+  /// The widget's extent over (v, g): [vLo, vHi] × [gLo, gHi] outside which its opacity is 0
+  /// (a Gaussian's: four standard deviations, beyond which it is below 3.4e-4 of its peak; only
+  /// for drawing and hit tests, never for classification).
+  std::array<double, 4> bounds() const;
+  /// Moves the widget by (dv, dg) in (v, g).
+  void translate(double dv, double dg);
+};
+/// "rectangle", "triangle", "gaussian".
+const char* widgetShapeName(WidgetShape shape);
+
 /// "data": x in data units; "normalized": x in [0,1] over the volume's value range.
 enum class TfSpace { Data, Normalized };
 
@@ -53,6 +94,18 @@ struct BakedTable {
   int size = 0;
   double lo = 0.0;
   double hi = 1.0;
+  std::vector<float> rgba;
+};
+
+/// A table baked over (value, gradient magnitude): `nv` × `ng` RGBA entries, v fastest; entry
+/// (i, j) holds the classification of data value lo + i·(hi − lo)/(nv − 1) at gradient
+/// j·gHi/(ng − 1) (data units per mm), with opacity correction and association as BakedTable.
+struct BakedTable2D {
+  int nv = 0;
+  int ng = 0;
+  double lo = 0.0;
+  double hi = 1.0;
+  double gHi = 1.0;
   std::vector<float> rgba;
 };
 
@@ -78,6 +131,10 @@ struct TfCoverage {
   bool anyOpacity = false;  ///< some point or Gaussian has an opacity above zero
 };
 TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi);
+/// Throws InputError (prefixed by `where`, naming the JSON path) when the gradient-opacity curve
+/// or a widget is malformed: g not increasing, a factor, colour or opacity outside [0, 1], an
+/// empty rectangle, a width that is not positive. Part of TransferFunction::validate.
+void validateGradientParts(const TransferFunction& tf, const std::string& where);
 
 /// The smallest and largest x of the colour and opacity points, in the TF's own space ({0, 1}
 /// for a TF without points).
@@ -131,6 +188,10 @@ class TransferFunction {
   std::vector<ColorPoint> color;
   std::vector<OpacityPoint> opacity;
   std::vector<GaussianBump> gaussians;
+  /// γ(g) (DESIGN.md §6), piecewise linear over g, end values held; empty = 1 everywhere.
+  std::vector<GradientOpacityPoint> gradientOpacity;
+  /// 2D widgets over (v, g), united with the 1D curves (DESIGN.md §6).
+  std::vector<TfWidget> widgets;
   /// The shading the preset was made with (Slicer's presets carry one); applied with the preset
   /// when set. Not part of the TF proper: sampling and baking ignore it.
   std::optional<Shading> shading;
@@ -145,6 +206,15 @@ class TransferFunction {
   /// (r, g, b, alpha) at x.
   glm::dvec4 sample(double x) const { return {sampleColor(x), sampleOpacity(x)}; }
 
+  /// Whether classification needs the gradient: a gradient-opacity curve or a widget. Without
+  /// either the TF is the 1D TF of §1, bit for bit.
+  bool usesGradient() const { return !gradientOpacity.empty() || !widgets.empty(); }
+  /// γ(g): 1 without a curve.
+  double gradientFactor(double g) const;
+  /// (r, g, b, alpha) at x (this TF's space) and gradient magnitude g (per mm): the 1D curves
+  /// times γ, united with the widgets (DESIGN.md §6). sample(x) where usesGradient() is false.
+  glm::dvec4 sample2D(double x, double g) const;
+
   /// Maps a data value to this TF's x, given the volume's value range (used for "normalized").
   double toTfX(double dataValue, double rangeLo, double rangeHi) const;
   /// The inverse: the data value of this TF's x. The one place the normalized <-> data mapping is
@@ -155,6 +225,11 @@ class TransferFunction {
   /// needed for normalized TFs. Applies opacity correction and association exactly as DESIGN.md §1.
   BakedTable bake(int n, double lo, double hi, const BakeSettings& settings, double rangeLo,
                   double rangeHi) const;
+
+  /// bake() over (value, gradient): `nv` × `ng` entries (each >= 2), values [lo, hi] (data
+  /// units), gradients [0, gHi] (per mm).
+  BakedTable2D bake2D(int nv, int ng, double lo, double hi, double gHi,
+                      const BakeSettings& settings, double rangeLo, double rangeHi) const;
 
   /// Sorts points by x; called by editors after moving a point.
   void sortPoints();

@@ -141,6 +141,61 @@ double sampleTrilinear(const Volume& volume, const glm::dvec3& tc) {
   return result;
 }
 
+glm::dvec3 sampleGradient(const Volume& volume, const glm::dvec3& tc) {
+  glm::dvec3 g(0.0);
+  for (int a = 0; a < 3; ++a) {
+    glm::dvec3 e(0.0);
+    e[a] = 1.0 / volume.dims[static_cast<std::size_t>(a)];
+    g[a] = (sampleTrilinear(volume, tc + e) - sampleTrilinear(volume, tc - e)) /
+           (2.0 * volume.spacing[a]);
+  }
+  return g;
+}
+
+JointHistogram computeJointHistogram(const Volume& volume, int valueBins, int gradientBins,
+                                     double gradientHi) {
+  JointHistogram h;
+  h.lo = volume.range[0];
+  h.hi = volume.range[1] > volume.range[0] ? volume.range[1] : volume.range[0] + 1.0;
+  h.gHi = gradientHi > 0.0 ? gradientHi : 1.0;
+  h.nv = std::max(valueBins, 1);
+  h.ng = std::max(gradientBins, 1);
+  h.counts.assign(static_cast<std::size_t>(h.nv) * static_cast<std::size_t>(h.ng), 0);
+  const auto& d = volume.dims;
+  // The voxels' central differences, neighbours clamped as the texture clamps: each voxel's g.
+  auto at = [&](int x, int y, int z) {
+    return volume.value(std::clamp(x, 0, d[0] - 1), std::clamp(y, 0, d[1] - 1),
+                        std::clamp(z, 0, d[2] - 1));
+  };
+  for (int z = 0; z < d[2]; ++z) {
+    for (int y = 0; y < d[1]; ++y) {
+      for (int x = 0; x < d[0]; ++x) {
+        const double v = volume.value(x, y, z);
+        const glm::dvec3 g((at(x + 1, y, z) - at(x - 1, y, z)) / (2.0 * volume.spacing.x),
+                           (at(x, y + 1, z) - at(x, y - 1, z)) / (2.0 * volume.spacing.y),
+                           (at(x, y, z + 1) - at(x, y, z - 1)) / (2.0 * volume.spacing.z));
+        const double m = std::sqrt(glm::dot(g, g));
+        if (!std::isfinite(v) || !std::isfinite(m)) {
+          continue;
+        }
+        const int i = std::clamp(static_cast<int>((v - h.lo) / (h.hi - h.lo) * h.nv), 0, h.nv - 1);
+        const int j = std::clamp(static_cast<int>(m / h.gHi * h.ng), 0, h.ng - 1);
+        ++h.counts[static_cast<std::size_t>(j) * static_cast<std::size_t>(h.nv) +
+                   static_cast<std::size_t>(i)];
+      }
+    }
+  }
+  return h;
+}
+
+std::uint64_t JointHistogram::maxCount() const {
+  std::uint64_t m = 0;
+  for (const auto c : counts) {
+    m = std::max(m, c);
+  }
+  return m;
+}
+
 double Volume::stored(int x, int y, int z) const {
   assert(x >= 0 && y >= 0 && z >= 0 && x < dims[0] && y < dims[1] && z < dims[2]);
   const std::size_t index = (static_cast<std::size_t>(z) * static_cast<std::size_t>(dims[1]) +

@@ -102,6 +102,27 @@ struct Volume {
 /// when any of the cell's eight voxels is not finite (such samples render transparent).
 double sampleTrilinear(const Volume& volume, const glm::dvec3& tc);
 
+/// The gradient at tc as the ray caster takes it (DESIGN.md §6): central differences of the
+/// trilinear field one voxel either side along each axis, in data units per millimetre. Its
+/// length is the g of the 2D classification.
+glm::dvec3 sampleGradient(const Volume& volume, const glm::dvec3& tc);
+
+/// Counts of voxels by (value, gradient magnitude): `nv` value bins over the volume's range, `ng`
+/// gradient bins over [0, gHi] (per mm), v fastest. The canvas of the 2D TF editor shows it:
+/// boundaries between materials make arches (Kindlmann & Durkin 1998).
+struct JointHistogram {
+  double lo = 0.0;
+  double hi = 1.0;
+  double gHi = 1.0;
+  int nv = 0;
+  int ng = 0;
+  std::vector<std::uint64_t> counts;
+  std::uint64_t maxCount() const;
+};
+/// Each voxel's g from its central differences (neighbours clamped to the volume).
+JointHistogram computeJointHistogram(const Volume& volume, int valueBins, int gradientBins,
+                                     double gradientHi);
+
 /// Counts of data values in `bins` equal bins over [lo, hi] (the volume's range when lo >= hi).
 struct Histogram {
   double lo = 0.0;

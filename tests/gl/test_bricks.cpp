@@ -222,4 +222,40 @@ TEST_F(Bricks, AVolumeWiderThanTheTextureLimitRendersAsTheCpuReference) {
   EXPECT_LE(worst, 2e-3);
 }
 
+TEST_F(Bricks, AGradientTfRendersTheUnbrickedImage) {
+  // The 2D classification's gradient takes its six neighbours across brick borders.
+  const Volume ml = makeSynthetic("synthetic:marschner-lobb:25");
+  TransferFunction tf = marschnerLobbBand();
+  tf.gradientOpacity = {{0.0, 0.3}, {5.0, 1.0}};
+  TfWidget w;
+  w.shape = WidgetShape::Triangle;
+  w.c = 180.0;
+  w.w = 30.0;
+  w.g0 = 1.0;
+  w.g1 = 10.0;
+  w.rgb = {1.0, 0.4, 0.1};
+  w.alpha = 0.3;
+  tf.widgets = {w};
+  tf.markChanged();
+  for (const auto& [camName, cam] : cameras()) {
+    for (const Case& c : toggleCases()) {
+      if (c.s.classification == Classification::PreIntegrated) {
+        continue;  // refused with widgets (GradientTf.PreIntegrationWithWidgetsIsRefusedAndSaysWhy)
+      }
+      const std::string what = std::string("2D TF, bricks of 6, ") + camName + ", " + c.what;
+      const Image one = render(ml, tf, c.s, cam, 33, 33);
+      const Image bricked = renderBricked(ml, 6, tf, c.s, cam, 33, 33);
+      double d = 0.0;
+      for (std::size_t k = 0; k < one.rgba.size(); ++k) {
+        d = std::max(d, std::abs(static_cast<double>(one.rgba[k]) - bricked.rgba[k]) /
+                            std::max(1.0, std::abs(static_cast<double>(one.rgba[k]))));
+      }
+      // The gradient is a difference of two values, each as close as the 1D case's (1e-5):
+      // its rounding, through the triangle's edges over g, may move an opacity ten times more.
+      EXPECT_LE(d, 1e-4) << what;
+      EXPECT_EQ(one.stats.samples, bricked.stats.samples) << what;
+    }
+  }
+}
+
 }  // namespace tfs::test

@@ -78,9 +78,16 @@ TEST(ShaderKeys, SwitchesThatCannotMatterAreOff) {
 TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   const auto keys = shaderKeysToCheck();
   // 86 reachable combinations of the shaping switches, twice (independent switches off, on),
-  // with the single-switch and atlas variants; the exact count guards the rules in shaderKey.
-  EXPECT_GE(keys.size(), 2u * 86u);
-  EXPECT_LE(keys.size(), 2u * 86u + 16u);
+  // with the single-switch and atlas variants, and the 2D classification's; the exact count
+  // guards the rules in shaderKey.
+  std::size_t gradient = 0;
+  for (const std::uint32_t key : keys) {
+    gradient += describeShaderKey(key).find("GRADIENT_TF") != std::string::npos ? 1 : 0;
+  }
+  // (shading × order, skipping front-to-back only: 6; MIP, which folds them: 1) × bricks × floats.
+  EXPECT_EQ(gradient, 7u * 2u * 2u);
+  EXPECT_GE(keys.size(), 2u * 86u + gradient);
+  EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient);
   for (const std::uint32_t key : keys) {
     EXPECT_NE(shaderDefines(key).find("#define ATLASES"), std::string::npos);
   }

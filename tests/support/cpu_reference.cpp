@@ -6,6 +6,8 @@
 #include <cassert>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 namespace tfs {
 
 namespace {
@@ -82,7 +84,14 @@ ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
     const double t = t0 + (k + 0.5 * len) * dt;
     const glm::dvec3 p = ray.origin + ray.dir * t;
     const glm::dvec3 tc = p / extent + 0.5;
-    const glm::dvec4 s = tf.sample(tf.toTfX(sampleTrilinear(volume, tc), lo, hi));
+    const double v = sampleTrilinear(volume, tc);
+    glm::dvec4 s = tf.sample(tf.toTfX(v, lo, hi));
+    if (tf.usesGradient()) {
+      // DESIGN.md §6: classified at (v, g); a sample whose g is not a number is transparent.
+      const double g = glm::length(sampleGradient(volume, tc));
+      s = std::isfinite(g) && std::isfinite(v) ? tf.sample2D(tf.toTfX(v, lo, hi), g)
+                                               : glm::dvec4(0.0);
+    }
     return glm::dvec4(glm::dvec3(s), correctedAlpha(s.a, settings, ref));
   });
 }

@@ -115,9 +115,9 @@ TEST(PresetIo, EmptyCurve) {
 }
 
 TEST(PresetIo, UnknownVersion) {
-  expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 2,
+  expectContains(loadError(R"({"format": "tfstudio.transfer-function", "version": 3,
                                 "color": [], "opacity": []})"),
-                 "version: unknown version 2");
+                 "version: unknown version 3; this TF Studio reads versions 1 and 2");
 }
 
 TEST(PresetIo, WrongFormatAndMissingKeys) {

@@ -283,7 +283,9 @@ Scene sceneFromJson(const json& doc, const std::string& file) {
     // An embedded preset may leave out the file header the preset format starts with.
     json preset = *tf;
     preset.emplace("format", kPresetFormat);
-    preset.emplace("version", kPresetVersion);
+    preset.emplace("version", preset.contains("gradientOpacity") || preset.contains("widgets")
+                                  ? kPresetVersionGradient
+                                  : kPresetVersion);
     scene.tf = presetFromJson(preset, file, "transferFunction");
   }
   readRender(r, doc, scene);

@@ -193,6 +193,104 @@ void readGaussians(const Ctx& ctx, const json& doc, TransferFunction& tf) {
   }
 }
 
+/// Version 2's "gradientOpacity": [{"g", "factor"}] and "widgets": [{"type", ...}] (DESIGN.md §6).
+/// The model's validate() checks the values (order, ranges, widths); this reads their shape.
+void readGradientParts(const Ctx& ctx, const json& doc, TransferFunction& tf) {
+  if (auto it = doc.find("gradientOpacity"); it != doc.end()) {
+    const json& pts = ctx.array(*it, "gradientOpacity");
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::string at = "gradientOpacity[" + std::to_string(i) + "]";
+      if (!pts[i].is_object()) {
+        ctx.fail(at, "expected an object {\"g\", \"factor\"}, got " + typeName(pts[i]));
+      }
+      GradientOpacityPoint p;
+      p.g = ctx.number(ctx.member(pts[i], "g", at), at + ".g");
+      p.factor = ctx.unit(ctx.member(pts[i], "factor", at), at + ".factor");
+      tf.gradientOpacity.push_back(p);
+    }
+  }
+  auto it = doc.find("widgets");
+  if (it == doc.end()) {
+    return;
+  }
+  const json& list = ctx.array(*it, "widgets");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = "widgets[" + std::to_string(i) + "]";
+    const json& j = list[i];
+    if (!j.is_object()) {
+      ctx.fail(at, "expected an object {\"type\", ...}, got " + typeName(j));
+    }
+    const json& type = ctx.member(j, "type", at);
+    TfWidget w;
+    auto num = [&](const char* key, double& out) {
+      out = ctx.number(ctx.member(j, key, at), at + "." + key);
+    };
+    if (type == "rectangle") {
+      w.shape = WidgetShape::Rectangle;
+      num("v0", w.v0);
+      num("v1", w.v1);
+      num("g0", w.g0);
+      num("g1", w.g1);
+    } else if (type == "triangle") {
+      w.shape = WidgetShape::Triangle;
+      num("c", w.c);
+      num("w", w.w);
+      num("g0", w.g0);
+      num("g1", w.g1);
+    } else if (type == "gaussian") {
+      w.shape = WidgetShape::Gaussian;
+      num("cv", w.cv);
+      num("cg", w.cg);
+      num("sv", w.sv);
+      num("sg", w.sg);
+    } else {
+      ctx.fail(at + ".type",
+               "expected \"rectangle\", \"triangle\" or \"gaussian\", got " + type.dump());
+    }
+    const json& rgb = ctx.array(ctx.member(j, "rgb", at), at + ".rgb");
+    if (rgb.size() != 3) {
+      ctx.fail(at + ".rgb", "expected 3 numbers, got " + std::to_string(rgb.size()));
+    }
+    for (int c = 0; c < 3; ++c) {
+      w.rgb[c] = ctx.unit(rgb[static_cast<std::size_t>(c)], at + ".rgb[" + std::to_string(c) + "]");
+    }
+    w.alpha = ctx.unit(ctx.member(j, "alpha", at), at + ".alpha");
+    tf.widgets.push_back(w);
+  }
+}
+
+json gradientPartsToJson(const TransferFunction& tf, json doc) {
+  if (!tf.gradientOpacity.empty()) {
+    json pts = json::array();
+    for (const auto& p : tf.gradientOpacity) {
+      pts.push_back({{"g", p.g}, {"factor", p.factor}});
+    }
+    doc["gradientOpacity"] = pts;
+  }
+  if (!tf.widgets.empty()) {
+    json list = json::array();
+    for (const TfWidget& w : tf.widgets) {
+      json j = {{"type", widgetShapeName(w.shape)}};
+      switch (w.shape) {
+        case WidgetShape::Rectangle:
+          j.update({{"v0", w.v0}, {"v1", w.v1}, {"g0", w.g0}, {"g1", w.g1}});
+          break;
+        case WidgetShape::Triangle:
+          j.update({{"c", w.c}, {"w", w.w}, {"g0", w.g0}, {"g1", w.g1}});
+          break;
+        case WidgetShape::Gaussian:
+          j.update({{"cv", w.cv}, {"cg", w.cg}, {"sv", w.sv}, {"sg", w.sg}});
+          break;
+      }
+      j["rgb"] = {w.rgb.r, w.rgb.g, w.rgb.b};
+      j["alpha"] = w.alpha;
+      list.push_back(j);
+    }
+    doc["widgets"] = list;
+  }
+  return doc;
+}
+
 TransferFunction presetFromJson(const json& doc, const std::string& file) {
   return presetFromJson(doc, file, "");
 }
@@ -211,9 +309,11 @@ TransferFunction presetFromJson(const json& doc, const std::string& file,
   if (!version.is_number_integer()) {
     ctx.fail("version", "expected an integer, got " + typeName(version));
   }
-  if (version.get<long long>() != kPresetVersion) {
-    ctx.fail("version", "unknown version " + version.dump() + "; this TF Studio reads version " +
-                            std::to_string(kPresetVersion));
+  const long long versionNumber = version.get<long long>();
+  if (versionNumber != kPresetVersion && versionNumber != kPresetVersionGradient) {
+    ctx.fail("version", "unknown version " + version.dump() + "; this TF Studio reads versions " +
+                            std::to_string(kPresetVersion) + " and " +
+                            std::to_string(kPresetVersionGradient));
   }
   TransferFunction tf;
   if (auto it = doc.find("name"); it != doc.end()) {
@@ -271,14 +371,20 @@ TransferFunction presetFromJson(const json& doc, const std::string& file,
   checkOrder(ctx, tf.color, "color");
   checkOrder(ctx, tf.opacity, "opacity");
   readShading(ctx, doc, tf);
+  if (versionNumber >= kPresetVersionGradient) {
+    readGradientParts(ctx, doc, tf);
+  }
   // The model's own checks (the positions' span among them), as every importer runs them.
   tf.validate(jsonPath.empty() ? file : file + ": " + jsonPath);
 
   static const std::set<std::string> kKnown = {"format",  "version",       "name",
                                                "space",   "referenceStep", "color",
                                                "opacity", "gaussians",     "shading"};
+  // Version 1 knows no gradient keys: a version-1 file's "widgets" is someone else's, kept.
+  static const std::set<std::string> kKnownGradient = {"gradientOpacity", "widgets"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
-    if (!kKnown.count(it.key())) {
+    if (!kKnown.count(it.key()) &&
+        !(versionNumber >= kPresetVersionGradient && kKnownGradient.count(it.key()))) {
       tf.extra[it.key()] = it.value().dump();
     }
   }
@@ -288,7 +394,8 @@ TransferFunction presetFromJson(const json& doc, const std::string& file,
 json presetToJson(const TransferFunction& tf) {
   json doc = json::object();
   doc["format"] = kPresetFormat;
-  doc["version"] = kPresetVersion;
+  // Version 1 where it says all: every reader of version 1 then still takes our files.
+  doc["version"] = tf.usesGradient() ? kPresetVersionGradient : kPresetVersion;
   doc["name"] = detail::jsonSafe(tf.name);
   doc["space"] = tf.space == TfSpace::Data ? "data" : "normalized";
   doc["referenceStep"] = tf.referenceStep;
@@ -317,6 +424,7 @@ json presetToJson(const TransferFunction& tf) {
                       {"specular", s.specular},
                       {"shininess", s.shininess}};
   }
+  doc = gradientPartsToJson(tf, std::move(doc));
   for (const auto& [key, text] : tf.extra) {
     if (!doc.contains(key)) {
       doc[key] = json::parse(text, nullptr, false);  // written by dump(): always valid

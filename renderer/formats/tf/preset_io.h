@@ -1,4 +1,5 @@
-// Preset files in the "tfstudio.transfer-function" JSON format, version 1 (DESIGN.md §3).
+// Preset files in the "tfstudio.transfer-function" JSON format (DESIGN.md §3), version 1, and
+// version 2 with gradient opacity and 2D widgets (§6).
 #pragma once
 
 #include <string>
@@ -10,7 +11,10 @@
 namespace tfs {
 
 inline constexpr const char* kPresetFormat = "tfstudio.transfer-function";
+/// The version a preset without gradient opacity or widgets is written as (every reader of
+/// version 1 takes it), and the newest this build reads and writes.
 inline constexpr int kPresetVersion = 1;
+inline constexpr int kPresetVersionGradient = 2;
 
 /// Parses a preset document. Throws InputError "FILE: PATH: problem" (e.g.
 /// "bone.json: opacity[3].alpha: expected a number in [0, 1], got 1.5") on any malformed field.

@@ -89,6 +89,43 @@ TransferFunction fromSlicerCurves(const std::string& name, const std::vector<dou
   return tf;
 }
 
+/// Slicer's gradient opacity ("count g factor ..."), vtkVolumeProperty's curve over the gradient
+/// magnitude in data units per mm, as γ (DESIGN.md §6). Repeated g make a step, as in VTK (the
+/// repeat moves a hair to the right). A curve that is 1 at every g >= 0 (most of Slicer's presets
+/// carry "4 0 1 255 1") changes nothing and is left out: the TF stays one-dimensional.
+void setSlicerGradientOpacity(TransferFunction& tf, const std::vector<double>& numbers,
+                              const std::string& where) {
+  if (numbers.empty() || numbers[0] != static_cast<double>(numbers.size() - 1) ||
+      (numbers.size() - 1) % 2 != 0 || numbers.size() < 3) {
+    throw InputError(where +
+                     ": gradientOpacity: expected a count followed by that many values (g, "
+                     "factor pairs)");
+  }
+  std::vector<GradientOpacityPoint> pts;
+  for (std::size_t i = 1; i + 1 < numbers.size(); i += 2) {
+    pts.push_back({numbers[i], std::clamp(numbers[i + 1], 0.0, 1.0)});
+  }
+  std::stable_sort(
+      pts.begin(), pts.end(),
+      [](const GradientOpacityPoint& a, const GradientOpacityPoint& b) { return a.g < b.g; });
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (!(pts[i].g > pts[i - 1].g)) {
+      const double span = std::max(1.0, std::abs(pts.back().g - pts.front().g));
+      pts[i].g = pts[i - 1].g + span * 1e-9;
+    }
+  }
+  TransferFunction probe;
+  probe.gradientOpacity = pts;
+  bool effect = probe.gradientFactor(0.0) != 1.0;
+  for (const auto& p : pts) {
+    effect |= p.g > 0.0 && p.factor != 1.0;
+  }
+  if (effect) {
+    tf.gradientOpacity = std::move(pts);
+    tf.validate(where);
+  }
+}
+
 TransferFunction fromSlicerVp(const std::string& text, const std::string& path) {
   std::istringstream in(text);
   std::vector<std::string> lines;
@@ -115,6 +152,7 @@ TransferFunction fromSlicerVp(const std::string& text, const std::string& path) 
                              parseNumbers(lines[3], path + ": line 4"),
                              parseNumbers(lines[4], path + ": line 5"),
                              parseNumbers(lines[5], path + ": line 6"));
+  setSlicerGradientOpacity(tf, parseNumbers(lines[7], path + ": line 8"), path + ": line 8");
   return tf;
 }
 
@@ -364,6 +402,9 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
         tf.shading = slicerShading(where, std::string(vp.attribute("shade").as_string("0")) == "1",
                                    attr("ambient"), attr("diffuse"), attr("specular"),
                                    attr("specularPower"));
+        if (vp.attribute("gradientOpacity")) {
+          setSlicerGradientOpacity(tf, attr("gradientOpacity"), where);
+        }
         out.tfs.push_back(std::move(tf));
       };
       if (rootName == "VolumeProperty") {

@@ -14,6 +14,13 @@ float gBoundary = 0.0;
 bool gHaveBoundary = false;
 #endif
 
+#if GRADIENT_TF
+// Classification by value and gradient magnitude (DESIGN.md §6): the table over (v, g) baked with
+// opacity correction and association, v along x as uTable, g from 0 to the volume's largest
+// gradient along y.
+layout(binding = 12) uniform sampler2D uTable2D;
+#endif
+
 layout(std430, binding = 0) buffer Counters {
   uint samplesLo;
   uint samplesHi;
@@ -70,6 +77,8 @@ layout(std140, binding = 0) uniform Frame {
   float uPad12;
   vec3 uCutHi;
   float uPad13;
+  vec4 uGradMap;       // GRADIENT_TF: 2D table row coordinate = g * x + y; g * z: the gradient
+                       // magnitude (data units per mm) from a difference over two voxels
 };
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block

@@ -24,11 +24,24 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
 }
 #define FTB_STEP ftbStep(k, done, taken, skipped, n, t0, offset, tcO, tcD, rd, C, A);
 // Sample k + u of a maximum intensity projection, and segment k - u of a back-to-front ray.
+#if GRADIENT_TF
+// MIP with a 2D TF classifies the largest value at the first place along the ray it is taken,
+// with the gradient there.
+float gBestT = 0.0;
+#define MIP_TAKE(v, t)         \
+  if (finite(v) && v > best) { \
+    best = v;                  \
+    gBestT = t;                \
+  }
+#else
+#define MIP_TAKE(v, t) best = finite(v) ? max(best, v) : best;
+#endif
 #define MIP_STEP(u)                                                   \
   if (k + u < n) {                                                    \
     float len = (k + u == n - 1) ? lastFraction : 1.0;                \
-    float v = volumeAt(tcO + tcD * (t0 + (float(k + u) + offset * len) * uDt)); \
-    best = finite(v) ? max(best, v) : best;                           \
+    float tm = t0 + (float(k + u) + offset * len) * uDt;              \
+    float v = volumeAt(tcO + tcD * tm);                               \
+    MIP_TAKE(v, tm)                                                   \
     ++taken;                                                          \
   }
 #define BTF_STEP(u)                                          \
@@ -187,7 +200,11 @@ void main() {
 #if MIP
   // Maximum intensity projection: the TF's colour and opacity at the largest value on the ray.
   // The table is baked associated for MIP (RayCaster::updateTable): its RGB is Ĉ·Ã already.
+#if GRADIENT_TF
+  vec4 e = !isinf(best) ? classify2D(best, differencesAt(tcO + tcD * gBestT)) : vec4(0.0);
+#else
   vec4 e = !isinf(best) ? texture(uTable, best * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
+#endif
   C = e.rgb;
   A = e.a;
 #endif

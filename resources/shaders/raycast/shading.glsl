@@ -8,10 +8,12 @@ vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
     return vec3(0.0);
   }
 #endif
-  vec3 g = vec3(volumeAt(tc + vec3(uVoxel.x, 0, 0)) - volumeAt(tc - vec3(uVoxel.x, 0, 0)),
-                volumeAt(tc + vec3(0, uVoxel.y, 0)) - volumeAt(tc - vec3(0, uVoxel.y, 0)),
-                volumeAt(tc + vec3(0, 0, uVoxel.z)) - volumeAt(tc - vec3(0, 0, uVoxel.z)));
-  g *= uGradScale;
+#if GRADIENT_TF
+  // classify() took these differences at this sample: no second six fetches.
+  vec3 g = gDifferences * uGradScale;
+#else
+  vec3 g = differencesAt(tc) * uGradScale;
+#endif
   float len = length(g);
   if (!(len >= 1e-8) || isinf(len)) {  // also NaN: a neighbour that is not a number
     return c * uPhong.x;

@@ -1,0 +1,294 @@
+// The 2D classification's model without GL (DESIGN.md §6): widgets, γ, the union rule, the 2D
+// table, preset version 2, and the block gradient bounds that keep skipping exact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "renderer/core/error.h"
+#include "renderer/formats/tf/preset_io.h"
+#include "renderer/formats/tf/tf_formats.h"
+#include "renderer/render/empty_space.h"
+#include "renderer/volume/synthetic.h"
+
+using namespace tfs;
+using nlohmann::json;
+
+namespace {
+
+TransferFunction flat(double alpha, glm::dvec3 rgb) {
+  TransferFunction tf;
+  tf.color = {{0.0, rgb}};
+  tf.opacity = {{0.0, alpha}};
+  return tf;
+}
+
+TfWidget rect(double v0, double v1, double g0, double g1, glm::dvec3 rgb, double alpha) {
+  TfWidget w;
+  w.v0 = v0;
+  w.v1 = v1;
+  w.g0 = g0;
+  w.g1 = g1;
+  w.rgb = rgb;
+  w.alpha = alpha;
+  return w;
+}
+
+std::string errorOf(const json& doc) {
+  try {
+    presetFromJson(doc, "p.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+json v2(json widgets) {
+  return {{"format", kPresetFormat},
+          {"version", 2},
+          {"color", {{{"x", 0}, {"rgb", {1, 1, 1}}}}},
+          {"opacity", {{{"x", 0}, {"alpha", 0}}}},
+          {"widgets", std::move(widgets)}};
+}
+
+}  // namespace
+
+TEST(GradientModel, WidgetShapesFollowTheirFormulas) {
+  TfWidget t;
+  t.shape = WidgetShape::Triangle;
+  t.c = 100.0;
+  t.w = 20.0;
+  t.g0 = 10.0;
+  t.g1 = 40.0;
+  t.alpha = 0.8;
+  // At g = 20 the half width is 10: half way out, half the peak.
+  EXPECT_DOUBLE_EQ(t.opacityAt(105.0, 20.0), 0.4);
+  EXPECT_DOUBLE_EQ(t.opacityAt(100.0, 40.0), 0.8);
+  EXPECT_DOUBLE_EQ(t.opacityAt(111.0, 20.0), 0.0);  // outside the half width at that g
+  EXPECT_DOUBLE_EQ(t.opacityAt(100.0, 5.0), 0.0);   // below g0
+  EXPECT_DOUBLE_EQ(t.opacityAt(100.0, 41.0), 0.0);  // above g1
+  TfWidget g;
+  g.shape = WidgetShape::Gaussian;
+  g.cv = 10.0;
+  g.cg = 5.0;
+  g.sv = 2.0;
+  g.sg = 1.0;
+  g.alpha = 0.5;
+  EXPECT_DOUBLE_EQ(g.opacityAt(10.0, 5.0), 0.5);
+  EXPECT_NEAR(g.opacityAt(12.0, 6.0), 0.5 * std::exp(-1.0), 1e-15);
+  const TfWidget r = rect(0, 10, 1, 2, glm::dvec3(1), 0.3);
+  EXPECT_DOUBLE_EQ(r.opacityAt(5, 1.5), 0.3);
+  EXPECT_DOUBLE_EQ(r.opacityAt(5, 2.5), 0.0);
+  EXPECT_DOUBLE_EQ(r.opacityAt(11, 1.5), 0.0);
+}
+
+TEST(GradientModel, TheUnionRuleMixesColoursByOpacity) {
+  const glm::dvec3 c1(0.0, 0.0, 1.0);
+  const glm::dvec3 cw(1.0, 0.0, 0.0);
+  TransferFunction tf = flat(0.2, c1);
+  tf.gradientOpacity = {{0.0, 0.0}, {10.0, 1.0}};
+  tf.widgets = {rect(0, 10, 0, 100, cw, 0.6)};
+  // γ(5) = 0.5: α1 = 0.1; α = 1 - 0.9·0.4 = 0.64; Ĉ = (0.1·c1 + 0.6·cw) / 0.7.
+  const glm::dvec4 s = tf.sample2D(5.0, 5.0);
+  EXPECT_NEAR(s.a, 0.64, 1e-15);
+  EXPECT_NEAR(s.r, 0.6 / 0.7, 1e-15);
+  EXPECT_NEAR(s.b, 0.1 / 0.7, 1e-15);
+  // Where every term is 0, the 1D colour.
+  const glm::dvec4 none = tf.sample2D(50.0, 0.0);
+  EXPECT_EQ(none.a, 0.0);
+  EXPECT_EQ(glm::dvec3(none), c1);
+  // Without γ and widgets, sample2D is sample().
+  const TransferFunction plain = flat(0.3, c1);
+  EXPECT_FALSE(plain.usesGradient());
+  EXPECT_EQ(plain.sample2D(1.0, 123.0), plain.sample(1.0));
+}
+
+TEST(GradientModel, TheTwoDimensionalTableIsCorrectedAndAssociatedPerEntry) {
+  TransferFunction tf = flat(0.0, glm::dvec3(1.0));
+  tf.widgets = {rect(-1e9, 1e9, 2.0, 4.0, glm::dvec3(0.5, 1.0, 0.25), 0.3)};
+  BakeSettings bake;
+  bake.step = 0.5;
+  bake.referenceStep = 1.0;
+  const BakedTable2D t = tf.bake2D(8, 5, 0.0, 7.0, 8.0, bake, 0.0, 7.0);
+  ASSERT_EQ(t.rgba.size(), 8u * 5u * 4u);
+  // Rows g = 0, 2, 4, 6, 8: rows 1 and 2 inside the rectangle.
+  const double a = 1.0 - std::pow(0.7, 0.5);
+  for (int j = 0; j < 5; ++j) {
+    const float* e = t.rgba.data() + (static_cast<std::size_t>(j) * 8 + 3) * 4;
+    const double want = j == 1 || j == 2 ? a : 0.0;
+    EXPECT_NEAR(e[3], want, 1e-7) << "row " << j;
+    EXPECT_NEAR(e[0], 0.5 * want, 1e-7) << "row " << j;
+    EXPECT_NEAR(e[2], 0.25 * want, 1e-7) << "row " << j;
+  }
+}
+
+TEST(GradientModel, BadWidgetsAndCurvesAreNamedByTheirPath) {
+  TransferFunction tf = flat(0.1, glm::dvec3(1.0));
+  tf.widgets = {rect(5, 4, 0, 1, glm::dvec3(1), 0.5)};
+  EXPECT_THROW(tf.validate("t"), InputError);
+  try {
+    tf.validate("t");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("widgets[0].v1"), std::string::npos) << e.what();
+  }
+  tf.widgets = {};
+  tf.gradientOpacity = {{5.0, 0.5}, {5.0, 1.0}};
+  try {
+    tf.validate("t");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gradientOpacity[1].g"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PresetV2, RoundTripsWidgetsAndGradientOpacity) {
+  TransferFunction tf = flat(0.1, glm::dvec3(0.5));
+  tf.name = "two";
+  tf.gradientOpacity = {{0.0, 0.0}, {150.0, 1.0}};
+  tf.widgets = {rect(-100, 50, 20, 400, glm::dvec3(1, 0.8, 0.6), 0.4)};
+  TfWidget t;
+  t.shape = WidgetShape::Triangle;
+  t.c = 300;
+  t.w = 80;
+  t.g0 = 10;
+  t.g1 = 500;
+  t.rgb = {1, 1, 0.9};
+  t.alpha = 0.7;
+  TfWidget g;
+  g.shape = WidgetShape::Gaussian;
+  g.cv = 40;
+  g.cg = 60;
+  g.sv = 10;
+  g.sg = 20;
+  g.rgb = {0.2, 0.3, 0.4};
+  g.alpha = 0.2;
+  tf.widgets.push_back(t);
+  tf.widgets.push_back(g);
+  const json doc = presetToJson(tf);
+  EXPECT_EQ(doc["version"], 2);
+  EXPECT_EQ(doc["widgets"][1]["type"], "triangle");
+  EXPECT_EQ(doc["widgets"][2]["sg"], 20);
+  const TransferFunction back = presetFromJson(doc, "two.json");
+  EXPECT_TRUE(back.sameContent(tf));
+  // A TF without them stays version 1, which every reader of version 1 takes.
+  EXPECT_EQ(presetToJson(flat(0.1, glm::dvec3(0.5)))["version"], 1);
+}
+
+TEST(PresetV2, ErrorsNameTheFileAndTheJsonPath) {
+  EXPECT_NE(errorOf(v2({{{"type", "hexagon"}}})).find("p.json: widgets[0].type"),
+            std::string::npos);
+  EXPECT_NE(errorOf(v2({{{"type", "rectangle"},
+                         {"v0", 0},
+                         {"v1", 1},
+                         {"g0", 0},
+                         {"rgb", {1, 1, 1}},
+                         {"alpha", 0.5}}}))
+                .find("widgets[0]: missing key \"g1\""),
+            std::string::npos);
+  EXPECT_NE(errorOf(v2({{{"type", "gaussian"},
+                         {"cv", 0},
+                         {"cg", 1},
+                         {"sv", 0},
+                         {"sg", 1},
+                         {"rgb", {1, 1, 1}},
+                         {"alpha", 0.5}}}))
+                .find("widgets[0].sv"),
+            std::string::npos);
+  EXPECT_NE(errorOf(v2({{{"type", "triangle"},
+                         {"c", 0},
+                         {"w", 1},
+                         {"g0", 0},
+                         {"g1", 1},
+                         {"rgb", {1, 1}},
+                         {"alpha", 0.5}}}))
+                .find("widgets[0].rgb"),
+            std::string::npos);
+  json bad = v2(json::array());
+  bad["gradientOpacity"] = {{{"g", 0}, {"factor", 1.5}}};
+  EXPECT_NE(errorOf(bad).find("gradientOpacity[0].factor"), std::string::npos) << errorOf(bad);
+  bad["version"] = 3;
+  EXPECT_NE(errorOf(bad).find("versions 1 and 2"), std::string::npos) << errorOf(bad);
+}
+
+TEST(PresetV2, AVersionOneFileKeepsAWidgetsKeyAsSomeoneElses) {
+  json doc = v2({{{"type", "rectangle"},
+                  {"v0", 0},
+                  {"v1", 1},
+                  {"g0", 0},
+                  {"g1", 1},
+                  {"rgb", {1, 1, 1}},
+                  {"alpha", 0.5}}});
+  doc["version"] = 1;
+  const TransferFunction tf = presetFromJson(doc, "one.json");
+  EXPECT_FALSE(tf.usesGradient());
+  ASSERT_EQ(tf.extra.count("widgets"), 1u);
+  EXPECT_EQ(presetToJson(tf)["widgets"], doc["widgets"]);
+}
+
+TEST(BlockGradients, EverySamplesGradientLiesWithinItsBlocksBounds) {
+  // Random samples of the Marschner-Lobb volume (anisotropic spacing): g from the same central
+  // differences the GPU takes, against the block that holds the sample.
+  Volume v = makeSynthetic("synthetic:marschner-lobb:20");
+  v.spacing = {0.7, 1.0, 1.6};
+  const BlockRanges r = computeBlockRanges(v);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double tightest = 1e9;
+  for (int k = 0; k < 20000; ++k) {
+    const glm::dvec3 tc(u(rng), u(rng), u(rng));
+    const double g = glm::length(sampleGradient(v, tc));
+    std::array<int, 3> b{};
+    for (int a = 0; a < 3; ++a) {
+      b[static_cast<std::size_t>(a)] =
+          std::min(static_cast<int>(tc[a] * v.dims[static_cast<std::size_t>(a)]) / 8,
+                   r.blocks[static_cast<std::size_t>(a)] - 1);
+    }
+    const std::size_t i =
+        (static_cast<std::size_t>(b[2]) * r.blocks[1] + b[1]) * r.blocks[0] + b[0];
+    ASSERT_LE(g, r.gradMax[i] * (1 + 1e-6) + 1e-9) << "sample " << k;
+    ASSERT_GE(g, r.gradMin[i] * (1 - 1e-6) - 1e-9) << "sample " << k;
+    ASSERT_LE(g, r.gradientMax * (1 + 1e-6));
+    tightest = std::min(tightest, r.gradMax[i] - g);
+  }
+  EXPECT_LT(tightest, 0.05 * r.gradientMax) << "the bound is loose everywhere";
+}
+
+TEST(SlicerGradientOpacity, ACurveThatChangesSomethingIsImportedAsGamma) {
+  const std::string presets = std::string(TFS_SHARED_FIXTURES) + "/slicer-presets.xml";
+  // "10 0 1 0 1 46.96 0.1 128.36 1 255 1": a dip to 0.1 at g = 47 per mm (the repeated 0 is a
+  // step, as in VTK).
+  const TransferFunction skull = loadAnyTransferFunction(presets + "#uCT-Skull");
+  ASSERT_TRUE(skull.usesGradient());
+  EXPECT_NEAR(skull.gradientFactor(46.9644546508789), 0.1, 1e-9);
+  EXPECT_NEAR(skull.gradientFactor(0.0), 1.0, 1e-9);
+  EXPECT_NEAR(skull.gradientFactor(300.0), 1.0, 1e-9);
+  // "4 0 1 255 1" and US-Fetal's curve, 1 at every g >= 0: nothing to carry, the TF stays 1D.
+  EXPECT_FALSE(loadAnyTransferFunction(presets + "#CT-AAA").usesGradient());
+  EXPECT_FALSE(loadAnyTransferFunction(presets + "#US-Fetal").usesGradient());
+  EXPECT_FALSE(
+      loadAnyTransferFunction(std::string(TFS_SHARED_FIXTURES) + "/slicer-VolumeProperty.vp")
+          .usesGradient());
+}
+
+TEST(SlicerGradientOpacity, AVpFileCarriesItsLineEight) {
+  const std::string path = std::string(TFS_TEST_OUTPUT_DIR) + "/gradient.vp";
+  {
+    std::ofstream out(path);
+    out << "1\n1\n0.2\n0.7\n0.3\n20\n4 0 0 100 1\n4 0 0 200 1\n8 0 0 0 0 100 1 1 1\n";
+  }
+  const TransferFunction tf = loadAnyTransferFunction(path);
+  ASSERT_EQ(tf.gradientOpacity.size(), 2u);
+  EXPECT_DOUBLE_EQ(tf.gradientFactor(50.0), 0.25);
+  {
+    std::ofstream out(path);
+    out << "1\n1\n0.2\n0.7\n0.3\n20\n4 0 0 100 1\n3 0 0 200\n8 0 0 0 0 100 1 1 1\n";
+  }
+  try {
+    loadAnyTransferFunction(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gradient.vp: line 8: gradientOpacity"), std::string::npos)
+        << e.what();
+  }
+}
