@@ -90,7 +90,7 @@ add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_ex
 set_tests_properties(paraview PROPERTIES LABELS "paraview;slow" TIMEOUT 900)
 
 if(TFS_BUILD_GUI)
-  add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_preset_browser.cpp ui/test_file_dialog.cpp ui/test_key_bindings.cpp ui/test_persist.cpp
+  add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_tf_editor_2d.cpp ui/test_preset_browser.cpp ui/test_file_dialog.cpp ui/test_key_bindings.cpp ui/test_persist.cpp
     ui/test_orientation_marker.cpp ui/test_ray_inspector.cpp ui/test_draw_util.cpp ui/test_document.cpp
     ui/test_text_clipping.cpp ui/test_input_queue.cpp ui/test_crop_handles.cpp)
   target_link_libraries(tfs_ui_tests PRIVATE tfs_ui tfs_renderer tfs_gui_state tfs_warnings GTest::gtest_main)

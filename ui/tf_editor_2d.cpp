@@ -381,7 +381,9 @@ void drawGammaStrip(Frame2D& f) {
       auto it = std::lower_bound(pts.begin(), pts.end(), p.g,
                                  [](const GradientOpacityPoint& q, double g) { return q.g < g; });
       if (it == pts.end() || it->g != p.g) {
-        near = static_cast<int>(pts.insert(it, p) - pts.begin());
+        const auto index = it - pts.begin();  // before the insert moves the points
+        pts.insert(it, p);
+        near = static_cast<int>(index);
         f.changed = true;
       }
     }
@@ -461,7 +463,12 @@ bool drawTf2DEditor(TransferFunction& tf, Tf2DEditorState& st, TfHistory& histor
   if (history.size() == 0) {
     history.reset(tf);
   }
+  // The toolbar's row keeps one height whatever it shows, so that the canvas below does not move
+  // when a widget is selected (a drag's press and its moves must map alike).
+  const float toolbarTop = ImGui::GetCursorPosY();
   drawToolbar(f);
+  ImGui::SetCursorPosY(std::max(ImGui::GetCursorPosY(),
+                                toolbarTop + ImGui::GetFrameHeightWithSpacing() + 2.0f));
   const float width = ImGui::GetContentRegionAvail().x;
   f.p0 = ImGui::GetCursorScreenPos();
   f.p1 = ImVec2(f.p0.x + width, f.p0.y + in.canvasHeight);
