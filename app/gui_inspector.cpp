@@ -185,6 +185,21 @@ void App::drawInspectorPanel(float x) {
     message_ = "added a bump at " + std::to_string(act.addBump->centre);
     messageUntil_ = glfwGetTime() + 3.0;
   }
+  if (act.addTriangle) {
+    const auto [v, g] = *act.addTriangle;
+    doc_.tf.widgets.push_back(ui::triangleAt(doc_.tf, v, g, in.rangeLo, in.rangeHi));
+    doc_.tf.markChanged();
+    doc_.tfIsDefault = false;
+    editor_.history.commit(doc_.tf);
+    editor2D_.selected = static_cast<int>(doc_.tf.widgets.size()) - 1;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "added a 2D triangle at v = %.5g, g = %.4g per mm (the editor's Value x "
+                  "gradient tab edits it)",
+                  v, g);
+    message_ = text;
+    messageUntil_ = glfwGetTime() + 4.0;
+  }
   if (act.exportCsv && probe_) {
     dialogPurpose_ = DialogPurpose::ExportProbe;
     dialog_.open("Export the ray as CSV", ui::FileDialog::Mode::Save,

@@ -260,6 +260,43 @@ void valuePlot(RayInspectorState& st, const RayInspectorInput& in, RayInspectorA
 }
 
 /// Per-sample opacity and colour, each sample's share of the pixel, and the accumulation.
+/// Each sample's gradient magnitude g, what a 2D TF classifies by (DESIGN.md §6); a click asks
+/// for a triangle at the nearest sample's (v, g).
+void gradientPlot(RayInspectorState& st, const RayInspectorInput& in, RayInspectorActions& act) {
+  const ProbeResult& p = *in.probe;
+  double gMax = 1e-9;
+  for (const ProbeSample& s : p.samples) {
+    if (std::isfinite(s.gradient)) {
+      gMax = std::max(gMax, s.gradient);
+    }
+  }
+  char label[128];
+  std::snprintf(label, sizeof label, "gradient g per mm (0 .. %.4g); click: a 2D triangle there",
+                gMax);
+  const Plot plot = beginPlot(st, p, 44.0f * st.plotScale, label, 0.0, gMax);
+  st.gradientMin = plot.min;
+  st.gradientMax = plot.max;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  plotLine(
+      dl, st, p, plot, [](const ProbeSample& s) { return s.gradient; },
+      IM_COL32(120, 220, 140, 255));
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  const bool over =
+      m.x >= plot.min.x && m.x <= plot.max.x && m.y >= plot.min.y && m.y <= plot.max.y;
+  if (over && ImGui::IsWindowHovered()) {
+    const int k = nearestSample(p, screenXToRayT(st, m.x));
+    if (k >= 0) {
+      const ProbeSample& s = p.samples[static_cast<std::size_t>(k)];
+      ImGui::SetTooltip("v = %.5g, g = %.4g per mm\nclick: a triangle over this boundary", s.value,
+                        s.gradient);
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && std::isfinite(s.value) &&
+          std::isfinite(s.gradient)) {
+        act.addTriangle = std::array<double, 2>{s.value, s.gradient};
+      }
+    }
+  }
+}
+
 void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   const ProbeResult& p = *in.probe;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -438,6 +475,7 @@ RayInspectorActions drawRayInspector(RayInspectorState& st, const RayInspectorIn
   const float line = ImGui::GetTextLineHeightWithSpacing();
   st.plotScale = std::clamp((ImGui::GetContentRegionAvail().y - 9.0f * line) / 350.0f, 0.55f, 1.6f);
   valuePlot(st, in, act);
+  gradientPlot(st, in, act);
   samplePlots(st, in);
   ImGui::Separator();
   ImGui::PushTextWrapPos(0.0f);

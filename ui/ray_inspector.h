@@ -1,8 +1,9 @@
 // The ray inspector: one pixel's ray as plots along its length (the interpolated value over the
 // TF's opacity, each sample's opacity, colour and share of the pixel, the accumulation, where
 // early termination stopped and where skipping leapt) and the pixel's numbers (GPU, CPU model,
-// fine integral). Its value plot picks: hover shows the value (the app marks it in the TF
-// editor), a click asks for a bump at that value, a drag selects a value interval.
+// fine integral), and each sample's gradient magnitude g (a click there asks for a 2D triangle
+// at that sample's value and gradient). Its value plot picks: hover shows the value (the app marks
+// it in the TF editor), a click asks for a bump at that value, a drag selects a value interval.
 // Draws a ProbeResult (renderer/render/ray_probe.h); the app computes it and applies the actions.
 #pragma once
 
@@ -33,6 +34,7 @@ struct RayInspectorState {
   double dragToT = 0.0;
   // Where the plots were drawn last (screen coordinates), for input mapping and tests.
   ImVec2 valueMin{0, 0}, valueMax{0, 0};
+  ImVec2 gradientMin{0, 0}, gradientMax{0, 0};
   double tSpan = 1.0;      ///< the x axis: 0 .. tSpan voxels from the ray's entry
   float plotScale = 1.0f;  ///< plot heights fitted to the panel's height
   std::array<double, 2> widthRange{0.0, 0.0};  ///< the data range bumpWidth's default was set for
@@ -55,6 +57,8 @@ struct RayInspectorInput {
 
 struct RayInspectorActions {
   std::optional<Bump> addBump;  ///< a click on the value plot
+  /// A click on the gradient plot: the (v, g) of the sample there, for a 2D widget over it.
+  std::optional<std::array<double, 2>> addTriangle;
   bool exportCsv = false;
   bool close = false;
 };

@@ -467,8 +467,8 @@ bool drawTf2DEditor(TransferFunction& tf, Tf2DEditorState& st, TfHistory& histor
   // when a widget is selected (a drag's press and its moves must map alike).
   const float toolbarTop = ImGui::GetCursorPosY();
   drawToolbar(f);
-  ImGui::SetCursorPosY(std::max(ImGui::GetCursorPosY(),
-                                toolbarTop + ImGui::GetFrameHeightWithSpacing() + 2.0f));
+  ImGui::SetCursorPosY(
+      std::max(ImGui::GetCursorPosY(), toolbarTop + ImGui::GetFrameHeightWithSpacing() + 2.0f));
   const float width = ImGui::GetContentRegionAvail().x;
   f.p0 = ImGui::GetCursorScreenPos();
   f.p1 = ImVec2(f.p0.x + width, f.p0.y + in.canvasHeight);

@@ -291,3 +291,49 @@ TEST_F(RayProbe, PreIntegratedSegmentsAreTheGpuPixels) {
   EXPECT_EQ(skipped, gpu.stats.samplesSkipped);
   EXPECT_GT(skipped, 0u);
 }
+
+TEST_F(RayProbe, ATwoDimensionalTfIsClassifiedAsTheGpuDoes) {
+  // Gradient opacity, a triangle and a rectangle on the band: the probe reads the same 2D table
+  // at the same (v, g), in every order, with shading, skipping, crops and MIP.
+  const Volume v = makeSynthetic("synthetic:marschner-lobb:24");
+  TransferFunction tf = marschnerLobbBand();
+  tf.gradientOpacity = {{0.0, 0.3}, {6.0, 1.0}};
+  TfWidget t;
+  t.shape = WidgetShape::Triangle;
+  t.c = 170.0;
+  t.w = 30.0;
+  t.g0 = 1.0;
+  t.g1 = 12.0;
+  t.rgb = {1.0, 0.4, 0.1};
+  t.alpha = 0.3;
+  TfWidget r;
+  r.v0 = 60.0;
+  r.v1 = 90.0;
+  r.g0 = 2.0;
+  r.g1 = 9.0;
+  r.rgb = {0.1, 0.9, 0.4};
+  r.alpha = 0.2;
+  tf.widgets = {t, r};
+  tf.markChanged();
+  RenderSettings plain;
+  RenderSettings back;
+  back.compositing = Compositing::BackToFront;
+  RenderSettings shaded;
+  shaded.shading.enabled = true;
+  shaded.ertThreshold = 0.5;
+  RenderSettings cut;
+  cut.crop = std::array<double, 6>{3, 20, 0, 24, 2.5, 21};
+  cut.cropInverse = true;
+  RenderSettings mip;
+  mip.mode = RenderMode::MaximumIntensity;
+  for (const RenderSettings* s : {&plain, &back, &shaded, &cut, &mip}) {
+    const double d = worstDifference(v, tf, *s, Camera{}, 36, 30);
+    EXPECT_LE(d, 1e-4) << describeShaderKey(shaderKey(shaderInputsFor(*s)));
+  }
+  ProbeRequest req{36, 30, 18, 15};
+  const ProbeResult p = probeRay(v, tf, plain, Camera{}, req, caster_->blocks());
+  ASSERT_TRUE(p.hit);
+  const ProbeSample& s = p.samples[p.samples.size() / 2];
+  EXPECT_NEAR(s.tfAlpha, tf.sample2D(s.value, s.gradient).a,
+              1e-12);  // the TF's own α(v, g), uncorrected
+}

@@ -132,3 +132,18 @@ TEST_F(InspectorTest, ADragSelectsTheValuesAlongAStretchAndAddsNothing) {
   EXPECT_NEAR((*state.selection)[0], lo, 1e-9);
   EXPECT_NEAR((*state.selection)[1], hi, 1e-9);
 }
+
+TEST_F(InspectorTest, AClickOnTheGradientPlotAsksForATriangleAtThatSamplesValueAndGradient) {
+  const ProbeSample& s = probe.samples[probe.samples.size() / 2];
+  // g is the length of the central differences the caster takes, per mm.
+  EXPECT_GT(s.gradient, 0.0);
+  const ImVec2 p(rayTToScreenX(state, s.t), 0.5f * (state.gradientMin.y + state.gradientMax.y));
+  ASSERT_GT(state.gradientMax.y, state.gradientMin.y);
+  frame(p);
+  const RayInspectorActions act = frame(p, true);
+  frame(p);
+  ASSERT_TRUE(act.addTriangle.has_value());
+  EXPECT_DOUBLE_EQ((*act.addTriangle)[0], s.value);
+  EXPECT_DOUBLE_EQ((*act.addTriangle)[1], s.gradient);
+  EXPECT_FALSE(act.addBump.has_value());
+}
