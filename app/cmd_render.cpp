@@ -141,6 +141,10 @@ int runExportParaView(const RenderOptions& o, const std::string& out) {
     std::cout << "wrote " << f << "\n";
   }
   std::cout << "render it with: pvbatch " << out << " IMAGE.png   (or mpiexec -n N pvbatch ...)\n";
+  if (r.tf.usesGradient()) {
+    std::cerr << "note: the script carries the TF's 1D curves only; its gradient opacity and 2D "
+                 "widgets are left out (the script says so)\n";
+  }
   return 0;
 }
 

@@ -29,6 +29,43 @@ static void BM_Bake4096(benchmark::State& state) {
 }
 BENCHMARK(BM_Bake4096);
 
+// The 2D table (1024 values x 256 gradients) after a widget drag: the head CT's 2D preset
+// (the CT skin surface triangle over the 1D bone curve) and the same with three more widgets.
+static void BM_Bake2D(benchmark::State& state) {
+  TransferFunction tf = TransferFunction::defaultRamp(-1024.0, 3071.0);
+  tf.opacity = {{-1024.0, 0.0}, {220.0, 0.0}, {600.0, 0.5}, {3071.0, 0.8}};
+  TfWidget skin;
+  skin.shape = WidgetShape::Triangle;
+  skin.c = -450.0;
+  skin.w = 450.0;
+  skin.g0 = 80.0;
+  skin.g1 = 650.0;
+  skin.alpha = 0.5;
+  tf.widgets = {skin};
+  if (state.range(0) != 0) {
+    TfWidget r;
+    r.v0 = 300.0;
+    r.v1 = 2000.0;
+    r.g0 = 0.0;
+    r.g1 = 500.0;
+    TfWidget g;
+    g.shape = WidgetShape::Gaussian;
+    g.cv = 100.0;
+    g.cg = 300.0;
+    g.sv = 200.0;
+    g.sg = 100.0;
+    tf.widgets.push_back(r);
+    tf.widgets.push_back(g);
+    tf.widgets.push_back(skin);
+    tf.gradientOpacity = {{0.0, 0.2}, {400.0, 1.0}};
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        tf.bake2D(1024, 256, -1024.0, 3071.0, 1757.0, {0.5, 1.0, true, true}, -1024.0, 3071.0));
+  }
+}
+BENCHMARK(BM_Bake2D)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // The pre-integrated table after a TF edit: the 1D bake at 1024 entries and the 1024² table
 // (associated; arg 1: non-associated).
 static void BM_PreIntegrate1024(benchmark::State& state) {

@@ -53,7 +53,8 @@ class SliceRing {
   float at(int k, int x, int y) const {
     x = std::clamp(x, 0, v_.dims[0] - 1);
     y = std::clamp(y, 0, v_.dims[1] - 1);
-    return slices_[static_cast<std::size_t>(k + 1)]
+    const int slot = k + 1;  // below, at, above
+    return slices_[static_cast<std::size_t>(slot)]
                   [static_cast<std::size_t>(y) * static_cast<std::size_t>(v_.dims[0]) +
                    static_cast<std::size_t>(x)];
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "renderer/core/error.h"
 #include "renderer/core/text_util.h"
@@ -122,9 +123,26 @@ BakedTable2D TransferFunction::bake2D(int nv, int ng, double lo, double hi, doub
     xs[static_cast<std::size_t>(i)] = toTfX(v, rangeLo, rangeHi);
     column[static_cast<std::size_t>(i)] = sample(xs[static_cast<std::size_t>(i)]);
   }
+  // A Gaussian widget is separable: exp over v once per column and over g once per row, not an
+  // exp per entry (a quarter of a million of them).
+  std::vector<std::vector<double>> gaussColumns(widgets.size());
+  for (std::size_t k = 0; k < widgets.size(); ++k) {
+    if (widgets[k].shape == WidgetShape::Gaussian) {
+      gaussColumns[k].resize(xs.size());
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const double d = (xs[i] - widgets[k].cv) / widgets[k].sv;
+        gaussColumns[k][i] = std::exp(-0.5 * d * d);
+      }
+    }
+  }
+  std::vector<double> gaussRow(widgets.size(), 0.0);
   for (int j = 0; j < table.ng; ++j) {
     const double g = gHi * static_cast<double>(j) / static_cast<double>(table.ng - 1);
     const double gamma = gradientFactor(g);
+    for (std::size_t k = 0; k < widgets.size(); ++k) {
+      const double d = (g - widgets[k].cg) / widgets[k].sg;
+      gaussRow[k] = widgets[k].alpha * std::exp(-0.5 * d * d);
+    }
     float* row = table.rgba.data() + static_cast<std::size_t>(j) * table.nv * 4;
     for (int i = 0; i < table.nv; ++i) {
       const glm::dvec4& s1 = column[static_cast<std::size_t>(i)];
@@ -132,8 +150,12 @@ BakedTable2D TransferFunction::bake2D(int nv, int ng, double lo, double hi, doub
       double transmit = 1.0 - a1;
       double weight = a1;
       glm::dvec3 colour = glm::dvec3(s1) * a1;
-      for (const TfWidget& w : widgets) {
-        const double aw = std::clamp(w.opacityAt(xs[static_cast<std::size_t>(i)], g), 0.0, 1.0);
+      for (std::size_t k = 0; k < widgets.size(); ++k) {
+        const TfWidget& w = widgets[k];
+        const double raw = w.shape == WidgetShape::Gaussian
+                               ? gaussRow[k] * gaussColumns[k][static_cast<std::size_t>(i)]
+                               : w.opacityAt(xs[static_cast<std::size_t>(i)], g);
+        const double aw = std::clamp(raw, 0.0, 1.0);
         transmit *= 1.0 - aw;
         weight += aw;
         colour += w.rgb * aw;

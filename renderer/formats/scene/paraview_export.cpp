@@ -229,6 +229,14 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
     << "display.ScalarOpacityFunction = pwf\n"
     << "display.ScalarOpacityUnitDistance = "
     << pyNum(refStep * vol.voxelLength(), "the opacity unit distance") << "\n";
+  if (v.tf.usesGradient()) {
+    // Said in the script, so that an image that differs from TF Studio's says why.
+    o << "# Left out: this TF classifies by value and gradient (DESIGN.md section 6): "
+      << v.tf.gradientOpacity.size() << " gradient-opacity points and " << v.tf.widgets.size()
+      << " 2D widgets.\n# ParaView's volume mapper takes its gradient opacity and 2D transfer "
+         "functions with other\n# gradient units and blending, so this script carries only the "
+         "1D curves above: its image\n# shows what they alone classify.\n";
+  }
   if (s.mode == RenderMode::MaximumIntensity) {
     o << "display.BlendMode = 'Maximum Intensity'\n";
   }
