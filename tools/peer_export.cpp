@@ -4,7 +4,9 @@
 // prints the peer's arguments for the same view: the eye and up directions in voxel axes (the peer
 // knows no patient orientation), the step and opacity unit in world units. "mirror" is printed
 // when the scene's display frame is a reflection of the voxel frame, so the peer's image must be
-// flipped left to right to compare. Used by scripts/measure/compare-vtk-peer.
+// flipped left to right to compare. A gradient-opacity curve goes along as "gradient_opacity"
+// (widgets have no VTK counterpart here and are left out). Used by scripts/measure/compare-vtk-peer
+// and bench-vs-vtk.
 // Usage: tfs_peer_export SCENE OUTDIR
 #include <algorithm>
 #include <cmath>
@@ -72,8 +74,17 @@ int main(int argc, char** argv) {
       const glm::dvec4 c = tf.sample(tf.toTfX(x, v.range[0], v.range[1]));
       points.push_back({{"x", (x - lo) / span}, {"r", c.r}, {"g", c.g}, {"b", c.b}, {"a", c.a}});
     }
-    std::ofstream(out / "tf.json")
-        << nlohmann::json{{"points", points}, {"range", {0.0, span * scale}}}.dump(1);
+    nlohmann::json doc{{"points", points}, {"range", {0.0, span * scale}}};
+    if (!tf.gradientOpacity.empty()) {
+      // γ over the converted values' gradient (the raw copy is the data times `scale`), for
+      // scripts/measure/vtk-gradient-peer; the peer itself reads only "points".
+      nlohmann::json g = nlohmann::json::array();
+      for (const auto& p : tf.gradientOpacity) {
+        g.push_back({p.g * scale, p.factor});
+      }
+      doc["gradient_opacity"] = g;
+    }
+    std::ofstream(out / "tf.json") << doc.dump(1);
 
     const double minSpacing = std::min({v.spacing.x, v.spacing.y, v.spacing.z});
     const double refStep = scene.settings.referenceStep.value_or(tf.referenceStep);

@@ -3,7 +3,8 @@
 # with the left button from (X0, Y0) to (X1, Y1) in small steps, closes the app with SIGTERM (a
 # normal close, which saves the session) and prints the saved crop planes and camera angles.
 # DRAG_QUICK=1: press, move and let go within a few milliseconds (with TFS_TEST_SLOW_FRAMES_MS,
-# within one slow frame).
+# within one slow frame). DRAG_DOUBLE=1: a double-click at (X0, Y0) instead of a drag. It also
+# prints the saved TF's 2D widgets, one line each.
 # Usage: drag.sh APP WORKDIR X0 Y0 X1 Y1 -- APP_ARGS...
 set -euo pipefail
 app="$1" work="$2" x0="$3" y0="$4" x1="$5" y1="$6"
@@ -20,7 +21,10 @@ app_window "$work/keys.log"
 quick="${DRAG_QUICK:-0}"
 xdotool mousemove "$x0" "$y0"
 sleep 0.5  # the handle under the pointer is found in the next frame
-if [ "$quick" = 1 ]; then
+if [ "${DRAG_DOUBLE:-0}" = 1 ]; then
+  xdotool click --repeat 2 --delay 80 1
+  sleep 1.5
+elif [ "$quick" = 1 ]; then
   xdotool mousedown 1 mousemove $(((x0 + x1) / 2)) $(((y0 + y1) / 2)) mousemove "$x1" "$y1" mouseup 1
   sleep 2  # the queue hands the press, the drag and the release over three frames
 else
@@ -40,4 +44,6 @@ python3 -c "
 import json, sys
 d = json.load(open(sys.argv[1]))
 print('crop', *d['settings'].get('crop', []))
-print('camera', d['camera']['azimuth'], d['camera']['elevation'])" "$work/config/tfstudio/settings.json"
+print('camera', d['camera']['azimuth'], d['camera']['elevation'])
+for w in d.get('tf', {}).get('widgets', []):
+    print('widget', w['type'], *(w.get(k, 0) for k in ('c', 'w', 'g0', 'g1')))" "$work/config/tfstudio/settings.json"

@@ -17,6 +17,7 @@
 
 #include "renderer/image/image_io.h"
 #include "renderer/render/camera.h"
+#include "renderer/render/empty_space.h"
 #include "renderer/volume/synthetic.h"
 
 namespace fs = std::filesystem;
@@ -689,4 +690,38 @@ TEST(Gui, DraggingACropHandleMovesItsFaceAndNotTheCamera) { dragTheCropHandle("c
 // handle), and the drag reaches the release point before the release.
 TEST(Gui, ACropDragWithinOneSlowFrameStillMovesTheFace) {
   dragTheCropHandle("crop-drag-quick", "TFS_TEST_SLOW_FRAMES_MS=250 DRAG_QUICK=1");
+}
+
+// A double-click on the editor's value x gradient canvas adds a triangle over the boundary there,
+// and the TF the session saves at exit carries it (version 2).
+TEST(Gui, ADoubleClickOnTheGradientCanvasAddsATriangleThatTheSessionKeeps) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "gradient-canvas";
+  fs::create_directories(out);
+  // The 1280x800 layout: the editor at x 370..1280, y 490..780; its 2D canvas, under the name
+  // row, the tabs and the widget row, spans x 378..1272, y 583..677 (docs/images/
+  // gradient-histogram.png is that panel). Its middle: half the data range, half the largest g.
+  const int x = 825;
+  const int y = 630;
+  int rc = 0;
+  const std::string log =
+      run("DRAG_DOUBLE=1 bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
+              (out / "run").string() + "' " + std::to_string(x) + " " + std::to_string(y) + " " +
+              std::to_string(x) + " " + std::to_string(y) +
+              " -- synthetic:marschner-lobb:32 --editor gradient 2>&1",
+          rc);
+  ASSERT_EQ(rc, 0) << log;
+  const auto at = log.find("widget triangle ");
+  ASSERT_NE(at, std::string::npos) << "no triangle saved:\n" << log;
+  double c = 0.0;
+  double w = 0.0;
+  double g0 = 0.0;
+  double g1 = 0.0;
+  ASSERT_EQ(std::sscanf(log.c_str() + at, "widget triangle %lf %lf %lf %lf", &c, &w, &g0, &g1), 4)
+      << log;
+  const tfs::Volume v = tfs::makeSynthetic("synthetic:marschner-lobb:32");
+  const double gMax = tfs::computeBlockRanges(v).gradientMax;
+  EXPECT_NEAR(c, 0.5 * (v.range[0] + v.range[1]), 0.08 * (v.range[1] - v.range[0])) << log;
+  EXPECT_NEAR(g0, 0.25 * gMax, 0.08 * gMax) << log;
+  EXPECT_NEAR(g1, 0.75 * gMax, 0.2 * gMax) << log;
+  EXPECT_GT(w, 0.0);
 }

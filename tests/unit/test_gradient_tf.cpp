@@ -7,6 +7,7 @@
 #include <random>
 
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/render/empty_space.h"
@@ -291,4 +292,23 @@ TEST(SlicerGradientOpacity, AVpFileCarriesItsLineEight) {
     EXPECT_NE(std::string(e.what()).find("gradient.vp: line 8: gradientOpacity"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(PresetV2, AScenesTransferFunctionCarriesItsWidgets) {
+  Scene scene;
+  scene.volume.path = "synthetic:marschner-lobb:32";
+  TransferFunction tf = flat(0.1, glm::dvec3(0.5));
+  tf.widgets = {rect(10, 60, 2, 9, glm::dvec3(1, 0, 0), 0.4)};
+  tf.gradientOpacity = {{0.0, 0.5}, {10.0, 1.0}};
+  scene.tf = tf;
+  const json doc = sceneToJson(scene);
+  EXPECT_EQ(doc["transferFunction"]["version"], 2);
+  const Scene back = sceneFromJson(doc, "s.scene.json");
+  ASSERT_TRUE(back.tf.has_value());
+  EXPECT_TRUE(back.tf->sameContent(tf));
+  // An embedded preset may leave the header out: its widgets still load (as version 2).
+  json bare = doc;
+  bare["transferFunction"].erase("format");
+  bare["transferFunction"].erase("version");
+  EXPECT_EQ(sceneFromJson(bare, "s.scene.json").tf->widgets.size(), 1u);
 }
