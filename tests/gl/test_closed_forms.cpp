@@ -37,6 +37,26 @@ class ClosedForms : public GlTest {
     const Image img = render(box(), flatTf(), s, axisCamera(), 16, 16);
     return {img.at(8, 8, 0), img.at(8, 8, 1), img.at(8, 8, 2), img.at(8, 8, 3)};
   }
+  /// The central ray through the box cropped to `crop` (cut out when `inverse`) crosses
+  /// `length` voxels: in both orders and at steps 0.3 … 3 its pixel is the slab's closed form.
+  void expectSlabInEveryOrderAndStep(const std::array<double, 6>& crop, bool inverse, double length,
+                                     const std::string& what) {
+    const double expected = 1.0 - std::pow(1.0 - kAlpha, length);
+    for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+      for (double step : {0.3, 0.7, 1.0, 1.5, 1.7, 3.0}) {
+        RenderSettings s;
+        s.step = step;
+        s.compositing = order;
+        s.earlyTermination = false;
+        s.crop = crop;
+        s.cropInverse = inverse;
+        expectColour(centre(s), expected, expected,
+                     what + ", " +
+                         (order == Compositing::FrontToBack ? "front-to-back" : "back-to-front") +
+                         ", step " + std::to_string(step));
+      }
+    }
+  }
   void expectColour(const glm::dvec4& got, double opacityFactor, double alpha,
                     const std::string& what) {
     for (int c = 0; c < 3; ++c) {
@@ -69,18 +89,7 @@ TEST_F(ClosedForms, HomogeneousBoxWithOpacityCorrectionIsExactAtAnyStep) {
 TEST_F(ClosedForms, CropPlanesCutTheSlabExactlyAtAnyStep) {
   // Crop z to [10, 26] of the 40 voxels: every central ray now crosses L = 16 voxels, entering
   // and leaving at crop planes, and the exact last segment makes it exact at any step.
-  const double expected = 1.0 - std::pow(1.0 - kAlpha, 16.0);
-  for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
-    for (double step : {0.3, 0.7, 1.0, 1.5, 3.0}) {
-      RenderSettings s;
-      s.step = step;
-      s.compositing = order;
-      s.earlyTermination = false;
-      s.crop = std::array<double, 6>{0, 8, 0, 8, 10, 26};
-      expectColour(centre(s), expected, expected,
-                   std::string("cropped, ") + name(order) + ", step " + std::to_string(step));
-    }
-  }
+  expectSlabInEveryOrderAndStep({0, 8, 0, 8, 10, 26}, false, 16.0, "cropped");
   // Crop planes outside the box change nothing; a crop that keeps nothing leaves the background.
   RenderSettings s;
   s.earlyTermination = false;
@@ -94,19 +103,7 @@ TEST_F(ClosedForms, CropPlanesCutTheSlabExactlyAtAnyStep) {
 TEST_F(ClosedForms, AnInverseCropCutsTheCropBoxOutExactlyAtAnyStep) {
   // Cut z 10..26 out of the 40 voxels: every central ray crosses 10 + 14 = 24 voxels, in two
   // spans that end and start at the crop box's faces, each with its exact last segment.
-  const double expected = 1.0 - std::pow(1.0 - kAlpha, 24.0);
-  for (Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
-    for (double step : {0.3, 0.7, 1.0, 1.7, 3.0}) {
-      RenderSettings s;
-      s.step = step;
-      s.compositing = order;
-      s.earlyTermination = false;
-      s.crop = std::array<double, 6>{0, 8, 0, 8, 10, 26};
-      s.cropInverse = true;
-      expectColour(centre(s), expected, expected,
-                   std::string("cut out, ") + name(order) + ", step " + std::to_string(step));
-    }
-  }
+  expectSlabInEveryOrderAndStep({0, 8, 0, 8, 10, 26}, true, 24.0, "cut out");
   const double whole = 1.0 - std::pow(1.0 - kAlpha, kL);
   RenderSettings s;
   s.earlyTermination = false;
