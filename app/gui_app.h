@@ -180,6 +180,7 @@ class App {
   CompareView views_;
   ui::TfEditorState editor_;
   ui::Tf2DEditorState editor2D_;
+  bool editorGradientTab_ = false;  ///< the editor shows value x gradient, not the curves
   std::vector<PresetEntry> presets_;
   std::vector<PresetEntry> userPresets_;
   std::vector<std::string> presetErrors_;

@@ -244,51 +244,57 @@ void App::drawEditorPanel() {
   ImGui::SameLine();
   int space = doc_.tf.space == TfSpace::Data ? 0 : 1;
   ImGui::TextDisabled(space == 0 ? "x in data units" : "x normalised over the value range");
+  // The 1D curves, or the classification by value and gradient over the same value axis: two
+  // switches on the name's row (a tab bar would take a row from the canvases).
+  if (options_.editorTab == "curves" || options_.editorTab == "gradient") {
+    editorGradientTab_ = options_.editorTab == "gradient";
+    options_.editorTab.clear();  // chosen once
+  }
+  ImGui::SameLine(0.0f, ImGui::GetFontSize() * 1.5f);
+  if (ImGui::RadioButton("Curves", !editorGradientTab_)) {
+    editorGradientTab_ = false;
+  }
+  ui::tooltip("The opacity and colour curves over the value histogram");
+  ImGui::SameLine();
+  if (ImGui::RadioButton(
+          doc_.tf.usesGradient() ? "Value x gradient (in use)###tf2d" : "Value x gradient###tf2d",
+          editorGradientTab_)) {
+    editorGradientTab_ = true;
+  }
+  ui::tooltip(
+      "Widgets over value and gradient magnitude, on their joint histogram, and the "
+      "gradient-opacity curve (DESIGN.md section 6)");
   drawPreviousTfOffer();
-  // The 1D curves, and the classification by value and gradient over the same value axis.
-  if (ImGui::BeginTabBar("##tfTabs")) {
-    const ImGuiTabItemFlags curvesFlag =
-        options_.editorTab == "curves" ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
-    const ImGuiTabItemFlags gradientFlag =
-        options_.editorTab == "gradient" ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
-    options_.editorTab.clear();  // selected once
-    if (ImGui::BeginTabItem("Curves", nullptr, curvesFlag)) {
-      ui::TfEditorInput in;
-      in.histogram = doc_.volume ? &doc_.histogram : nullptr;
-      in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
-      in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
-      in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
-      in.canvasHeight = std::max(60.0f, ImGui::GetContentRegionAvail().y -
-                                            5.0f * ImGui::GetFrameHeightWithSpacing() - 40.0f);
-      if (ui::drawTfEditor(doc_.tf, editor_, in)) {
-        doc_.tfIsDefault = false;
-      }
-      ImGui::EndTabItem();
+  if (!editorGradientTab_) {
+    ui::TfEditorInput in;
+    in.histogram = doc_.volume ? &doc_.histogram : nullptr;
+    in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
+    in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
+    in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
+    in.canvasHeight = std::max(60.0f, ImGui::GetContentRegionAvail().y -
+                                          5.0f * ImGui::GetFrameHeightWithSpacing() - 40.0f);
+    if (ui::drawTfEditor(doc_.tf, editor_, in)) {
+      doc_.tfIsDefault = false;
     }
-    const char* label =
-        doc_.tf.usesGradient() ? "Value x gradient (in use)###tf2d" : "Value x gradient###tf2d";
-    if (ImGui::BeginTabItem(label, nullptr, gradientFlag)) {
-      ui::Tf2DEditorInput in;
-      in.histogram = doc_.volume ? &doc_.joint : nullptr;
-      in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
-      in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
-      in.gradientMax = doc_.gradientMax;
-      // The 1D editor's value axis once it has one (it fits it when first drawn), else the data.
-      in.viewLo = editor_.viewSet ? editor_.viewLo : in.rangeLo;
-      in.viewHi = editor_.viewSet ? editor_.viewHi : in.rangeHi;
-      if (!(in.viewHi > in.viewLo)) {
-        in.viewHi = in.viewLo + 1.0;
-      }
-      in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
-      // Below the canvas: the gradient-opacity row and its strip (ui/tf_editor_2d.cpp).
-      in.canvasHeight = std::max(60.0f, ImGui::GetContentRegionAvail().y -
-                                            2.0f * ImGui::GetFrameHeightWithSpacing() - 64.0f);
-      if (ui::drawTf2DEditor(doc_.tf, editor2D_, editor_.history, in)) {
-        doc_.tfIsDefault = false;
-      }
-      ImGui::EndTabItem();
+  } else {
+    ui::Tf2DEditorInput in;
+    in.histogram = doc_.volume ? &doc_.joint : nullptr;
+    in.rangeLo = doc_.volume ? doc_.volume->range[0] : 0.0;
+    in.rangeHi = doc_.volume ? doc_.volume->range[1] : 1.0;
+    in.gradientMax = doc_.gradientMax;
+    // The 1D editor's value axis once it has one (it fits it when first drawn), else the data.
+    in.viewLo = editor_.viewSet ? editor_.viewLo : in.rangeLo;
+    in.viewHi = editor_.viewSet ? editor_.viewHi : in.rangeHi;
+    if (!(in.viewHi > in.viewLo)) {
+      in.viewHi = in.viewLo + 1.0;
     }
-    ImGui::EndTabBar();
+    in.unit = doc_.volume && doc_.volume->modality == "CT" ? "HU" : "";
+    // Below the canvas: the gradient-opacity row and its strip (ui/tf_editor_2d.cpp).
+    in.canvasHeight = std::max(60.0f, ImGui::GetContentRegionAvail().y -
+                                          2.0f * ImGui::GetFrameHeightWithSpacing() - 64.0f);
+    if (ui::drawTf2DEditor(doc_.tf, editor2D_, editor_.history, in)) {
+      doc_.tfIsDefault = false;
+    }
   }
   const float h = ImGui::GetWindowSize().y;
   if (std::abs(h - p_.editorHeight) > 0.5f) {

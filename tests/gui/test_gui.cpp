@@ -698,10 +698,11 @@ TEST(Gui, ADoubleClickOnTheGradientCanvasAddsATriangleThatTheSessionKeeps) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "gradient-canvas";
   fs::create_directories(out);
   // The 1280x800 layout: the editor at x 370..1280, y 490..780; its 2D canvas, under the name
-  // row, the tabs and the widget row, spans x 378..1272, y 583..677 (docs/images/
-  // gradient-histogram.png is that panel). Its middle: half the data range, half the largest g.
+  // row (with the Curves / Value x gradient switch) and the widget row, spans x 378..1272,
+  // y 567..685 (docs/images/gradient-histogram.png is that panel). Its middle: half the data
+  // range, half the largest g.
   const int x = 825;
-  const int y = 630;
+  const int y = 626;
   int rc = 0;
   const std::string log =
       run("DRAG_DOUBLE=1 bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
