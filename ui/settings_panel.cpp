@@ -75,6 +75,33 @@ bool drawShading(RenderSettings& s) {
   return changed;
 }
 
+/// Post-classification or pre-integrated. There is no 2D pre-integration: with a 2D TF the switch
+/// can only be turned off (the renderer refuses the pair, and says so, rather than render
+/// something else).
+bool drawClassificationSwitch(RenderSettings& s, const TransferFunction& tf) {
+  bool changed = false;
+  bool preIntegrated = s.classification == Classification::PreIntegrated;
+  const char* classIdle = inactiveReason(s, "render.classification");
+  if (classIdle == nullptr && tf.usesGradient() && !preIntegrated) {
+    classIdle =
+        "Pre-integration has no table over value and gradient: this TF classifies by "
+        "gradient (its widgets or gradient opacity)";
+  }
+  ImGui::BeginDisabled(classIdle != nullptr);
+  const auto& classification = renderField("render.classification");
+  changed |= checkbox("Pre-integrated classification", preIntegrated,
+                      classIdle != nullptr ? classIdle : tipOf(classification));
+  ImGui::EndDisabled();
+  s.classification = preIntegrated ? Classification::PreIntegrated : Classification::Post;
+  if (preIntegrated && tf.usesGradient()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f),
+                       "Pre-integration does not take this TF's gradient widgets: untick it to "
+                       "render the TF");
+    ImGui::PopTextWrapPos();
+  }
+  return changed;
+}
 }  // namespace
 
 bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
@@ -144,28 +171,7 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
               : "The step (voxels) at which the TF's opacities are defined; saved with the preset");
 
   section("Sampling");
-  bool preIntegrated = s.classification == Classification::PreIntegrated;
-  const char* classIdle = inactiveReason(s, "render.classification");
-  // There is no 2D pre-integration: with a 2D TF the switch can only be turned off (the renderer
-  // refuses the pair, and says so, rather than render something else).
-  if (classIdle == nullptr && tf.usesGradient() && !preIntegrated) {
-    classIdle =
-        "Pre-integration has no table over value and gradient: this TF classifies by "
-        "gradient (its widgets or gradient opacity)";
-  }
-  ImGui::BeginDisabled(classIdle != nullptr);
-  const auto& classification = renderField("render.classification");
-  changed |= checkbox("Pre-integrated classification", preIntegrated,
-                      classIdle != nullptr ? classIdle : tipOf(classification));
-  ImGui::EndDisabled();
-  s.classification = preIntegrated ? Classification::PreIntegrated : Classification::Post;
-  if (preIntegrated && tf.usesGradient()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f),
-                       "Pre-integration does not take this TF's gradient widgets: untick it to "
-                       "render the TF");
-    ImGui::PopTextWrapPos();
-  }
+  changed |= drawClassificationSwitch(s, tf);
   changed |= fieldCheckbox(s, "render.jitter");
   changed |= fieldCheckbox(s, "render.exactFiltering");
   changed |= fieldCheckbox(s, "render.emptySpaceSkipping");

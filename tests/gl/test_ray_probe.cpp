@@ -67,6 +67,16 @@ struct ProbeScenes {
   }
 };
 
+/// The centre ray of a 10-voxel box of κ such that one voxel has opacity 0.05, seen straight
+/// down z (orthographic, 16², pixel 8, 8), probed with `s`.
+ProbeResult probeTenVoxelBox(const RenderSettings& s) {
+  static const Volume v = makeSynthetic("synthetic:constant:10,10,10:1");
+  TransferFunction tf;
+  tf.color = {{0.0, {0.2, 0.6, 1.0}}};
+  tf.opacity = {{0.0, 0.05}};
+  return probeRay(v, tf, s, axisCamera(), ProbeRequest{16, 16, 8, 8}, BlockRanges{});
+}
+
 }  // namespace
 
 TEST_F(RayProbe, FinalPixelIsTheRenderedPixelInEveryOrderAndSwitch) {
@@ -126,16 +136,12 @@ TEST_F(RayProbe, MatchesTheGpuWithShadingJitterCropAndMip) {
 
 TEST_F(RayProbe, AnInverseCropLeavesTwoSpansEachEndingAtTheCropBoxFaces) {
   // A 10-voxel box seen straight down z with z 3..7 cut out: spans of 3 and 3 voxels.
-  const Volume v = makeSynthetic("synthetic:constant:10,10,10:1");
-  TransferFunction tf;
-  tf.color = {{0.0, {0.2, 0.6, 1.0}}};
-  tf.opacity = {{0.0, 0.05}};
   RenderSettings s;
   s.step = 0.7;
   s.earlyTermination = false;
   s.crop = std::array<double, 6>{0, 10, 0, 10, 3, 7};
   s.cropInverse = true;
-  const ProbeResult p = probeRay(v, tf, s, axisCamera(), ProbeRequest{16, 16, 8, 8}, {});
+  const ProbeResult p = probeTenVoxelBox(s);
   ASSERT_TRUE(p.hit);
   EXPECT_NEAR(p.lengthVoxels, 6.0, 1e-9);
   // 3 / 0.7 = 4.29: five segments a span, the fifth partial, the second span's from 7 voxels.
@@ -154,15 +160,10 @@ TEST_F(RayProbe, AnInverseCropLeavesTwoSpansEachEndingAtTheCropBoxFaces) {
 
 TEST_F(RayProbe, SamplesFollowTheMidpointRuleWithAPartialLastSegment) {
   // A 10-voxel box seen straight down z: every ray is 10 voxels long.
-  const Volume v = makeSynthetic("synthetic:constant:10,10,10:1");
-  TransferFunction tf;
-  tf.color = {{0.0, {0.2, 0.6, 1.0}}};
-  tf.opacity = {{0.0, 0.05}};
   RenderSettings s;
   s.step = 0.3;
   s.earlyTermination = false;
-  ProbeRequest req{16, 16, 8, 8};
-  const ProbeResult p = probeRay(v, tf, s, axisCamera(), req, BlockRanges{});
+  const ProbeResult p = probeTenVoxelBox(s);
   ASSERT_TRUE(p.hit);
   EXPECT_NEAR(p.lengthVoxels, 10.0, 1e-9);
   // 10 / 0.3 = 33.33: 33 full segments and one of a third.
@@ -192,7 +193,7 @@ TEST_F(RayProbe, SamplesFollowTheMidpointRuleWithAPartialLastSegment) {
   EXPECT_NEAR(sum.g, p.pixel.g, 1e-12);
   // A step of 0.5 divides the ray: 20 full segments.
   s.step = 0.5;
-  const ProbeResult q = probeRay(v, tf, s, axisCamera(), req, BlockRanges{});
+  const ProbeResult q = probeTenVoxelBox(s);
   ASSERT_EQ(q.samples.size(), 20u);
   EXPECT_NEAR(q.samples.back().length, 0.5, 1e-9);
   EXPECT_NEAR(q.samples.back().t, 9.75, 1e-9);
