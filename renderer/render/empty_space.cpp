@@ -93,6 +93,19 @@ struct GradientBox {
   }
 };
 
+/// `x` as a float, infinite beyond the float range (a cast would be undefined there): a voxel
+/// whose gradient a float cannot hold has an infinite g on the GPU too, and is transparent.
+float toFloat(double x) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (x > kMax) {
+    return std::numeric_limits<float>::infinity();
+  }
+  if (x < -kMax) {
+    return -std::numeric_limits<float>::infinity();
+  }
+  return static_cast<float>(x);
+}
+
 /// The distance from 0 to the box lo..hi of vectors: the smallest magnitude in it.
 float distanceToZero(const GradientBox& box) {
   double d2 = 0.0;
@@ -100,7 +113,8 @@ float distanceToZero(const GradientBox& box) {
     const double gap = box.lo[a] > 0.0f ? box.lo[a] : (box.hi[a] < 0.0f ? -box.hi[a] : 0.0);
     d2 += gap * gap;
   }
-  return static_cast<float>(std::sqrt(d2));
+  // A lower bound: rounded down to the largest float where it is larger.
+  return static_cast<float>(std::min(std::sqrt(d2), double(std::numeric_limits<float>::max())));
 }
 
 /// The gradient bounds of every block from its boxes, with 0 in each component along which the
@@ -184,11 +198,11 @@ BlockRanges computeBlockRanges(const Volume& volume) {
           continue;  // NaN and infinite voxels render transparent: they occupy nothing
         }
         const std::array<float, 3> d{
-            static_cast<float>((ring.at(0, x + 1, y) - ring.at(0, x - 1, y)) * half[0]),
-            static_cast<float>((ring.at(0, x, y + 1) - ring.at(0, x, y - 1)) * half[1]),
-            static_cast<float>((ring.at(1, x, y) - ring.at(-1, x, y)) * half[2])};
-        const auto m = static_cast<float>(
-            std::sqrt(double(d[0]) * d[0] + double(d[1]) * d[1] + double(d[2]) * d[2]));
+            toFloat((double(ring.at(0, x + 1, y)) - ring.at(0, x - 1, y)) * half[0]),
+            toFloat((double(ring.at(0, x, y + 1)) - ring.at(0, x, y - 1)) * half[1]),
+            toFloat((double(ring.at(1, x, y)) - ring.at(-1, x, y)) * half[2])};
+        const float m =
+            toFloat(std::sqrt(double(d[0]) * d[0] + double(d[1]) * d[1] + double(d[2]) * d[2]));
         takeVoxel(r, boxes, x, y, z, v, d, m, std::isfinite(m));
       }
     }

@@ -178,8 +178,11 @@ JointHistogram computeJointHistogram(const Volume& volume, int valueBins, int gr
         if (!std::isfinite(v) || !std::isfinite(m)) {
           continue;
         }
-        const int i = std::clamp(static_cast<int>((v - h.lo) / (h.hi - h.lo) * h.nv), 0, h.nv - 1);
-        const int j = std::clamp(static_cast<int>(m / h.gHi * h.ng), 0, h.ng - 1);
+        // Clamped before the cast: a gradient of 1e300 (a hostile spacing) is no int.
+        const auto i = static_cast<int>(
+            std::clamp((v - h.lo) / (h.hi - h.lo) * h.nv, 0.0, static_cast<double>(h.nv - 1)));
+        const auto j =
+            static_cast<int>(std::clamp(m / h.gHi * h.ng, 0.0, static_cast<double>(h.ng - 1)));
         ++h.counts[static_cast<std::size_t>(j) * static_cast<std::size_t>(h.nv) +
                    static_cast<std::size_t>(i)];
       }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <random>
 
@@ -311,4 +312,25 @@ TEST(PresetV2, AScenesTransferFunctionCarriesItsWidgets) {
   bare["transferFunction"].erase("format");
   bare["transferFunction"].erase("version");
   EXPECT_EQ(sceneFromJson(bare, "s.scene.json").tf->widgets.size(), 1u);
+}
+
+TEST(BlockGradients, GradientsBeyondTheFloatRangeAreInfiniteAndBoundNothing) {
+  // ±3e38 a voxel apart at a spacing of 1e-30 mm: differences no float (nor int) holds.
+  Volume v;
+  v.dims = {3, 2, 2};
+  v.spacing = {1e-30, 1.0, 1.0};
+  v.type = VoxelType::Float32;
+  const float values[12] = {-3e38f, 3e38f,  -3e38f, 1.0f, 2.0f, 3.0f,
+                            3e38f,  -3e38f, 0.0f,   5.0f, 6.0f, 7.0f};
+  v.data.resize(sizeof values);
+  std::memcpy(v.data.data(), values, sizeof values);
+  v.updateRange();
+  const BlockRanges r = computeBlockRanges(v);
+  EXPECT_TRUE(std::isfinite(r.gradientMax));
+  const JointHistogram h = computeJointHistogram(v, 16, 8, r.gradientMax);
+  std::uint64_t total = 0;
+  for (const auto c : h.counts) {
+    total += c;
+  }
+  EXPECT_LE(total, 12u);
 }
