@@ -240,5 +240,25 @@ if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" =
 else
   echo "FAIL ml.png: ${w:-?}x${h:-?}, ${nc:-?} channels of ${fmt:-?}"; fails=$((fails + 1))
 fi
+# The 2D preset that leaves the head rest out (DESIGN.md §6; docs/guide.md): seen from behind, the
+# head rest stands left and right of the skull. CT bone (1D) draws it (alpha > 0.4 there); the
+# rectangle over bone's values at low gradients does not (0), and keeps the skull (> 0.9).
+head="${TFS_SAMPLES_DIR:-$HOME/.cache/tfstudio/samples}/cranium/main.plist"
+if [ -f "$head" ]; then
+  "$bin" render "$head" --tf ct-bone --size 60x60 --view posterior -o "$out/rest-1d.exr" > /dev/null 2>&1
+  "$bin" render "$head" --tf ct-bone-2d --size 60x60 --view posterior -o "$out/rest-2d.exr" > /dev/null 2>&1
+  alpha() { "$probe" "$1" "$2" 30 | cut -d' ' -f8; }
+  if python3 -c "import sys; a = [float(x) for x in sys.argv[1:]]; sys.exit(not (min(a[0:2]) > 0.4 and max(a[2:4]) == 0 and a[4] > 0.9))" \
+    "$(alpha "$out/rest-1d.exr" 15)" "$(alpha "$out/rest-1d.exr" 45)" "$(alpha "$out/rest-2d.exr" 15)" \
+    "$(alpha "$out/rest-2d.exr" 45)" "$(alpha "$out/rest-2d.exr" 30)"; then
+    echo "ok   ct-bone-2d leaves the head rest out and keeps the skull"; pass=$((pass + 1))
+  else
+    echo "FAIL ct-bone-2d: head rest alpha 1D $(alpha "$out/rest-1d.exr" 15) $(alpha "$out/rest-1d.exr" 45)," \
+      "2D $(alpha "$out/rest-2d.exr" 15) $(alpha "$out/rest-2d.exr" 45), skull $(alpha "$out/rest-2d.exr" 30)"
+    fails=$((fails + 1))
+  fi
+else
+  echo "skip ct-bone-2d: no head CT sample ($head)"
+fi
 echo "$pass passed, $fails failed"
 [ "$fails" -eq 0 ]
