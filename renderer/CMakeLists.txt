@@ -40,6 +40,7 @@ add_library(tfs_core STATIC
   render/shader_variant.cpp
   render/empty_space.cpp
   render/ray_probe.cpp
+  render/table_lookup.cpp
   tf/preintegration.cpp
   tf/transfer_function.cpp
   tf/gradient_classification.cpp

@@ -9,6 +9,7 @@
 
 #include "ui/draw_util.h"
 #include "ui/tf_editor.h"
+#include "ui/tf_editor_frame.h"
 
 namespace tfs::ui {
 
@@ -17,10 +18,7 @@ namespace {
 constexpr float kHandle = 5.0f;  ///< half the side of a handle's square, pixels
 constexpr float kGammaHeight = 56.0f;
 
-ImU32 rgbU32(const glm::dvec3& c, float a) {
-  return ImGui::ColorConvertFloat4ToU32(
-      ImVec4(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), a));
-}
+using editor::rgbU32;  // the curves editor's colour conversion
 
 /// One frame of the editor: the model, the canvas's place and its (v, g) mapping.
 struct Frame2D {

@@ -14,6 +14,7 @@
 
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
+#include "renderer/render/table_lookup.h"
 #include "renderer/tf/preintegration.h"
 
 namespace tfs {
@@ -45,70 +46,15 @@ double jitterHash(std::uint32_t x, std::uint32_t y) {
   return static_cast<double>(static_cast<float>(h) * (1.0f / 4294967296.0f));
 }
 
-/// The baked table as the GPU's linear 1D texture reads it (entry centres, clamp to edge).
-glm::dvec4 lookup(const BakedTable& table, double data) {
-  if (!std::isfinite(data)) {
-    return glm::dvec4(0.0);
-  }
-  const double x = std::clamp((data - table.lo) / (table.hi - table.lo) * (table.size - 1), 0.0,
-                              static_cast<double>(table.size - 1));
-  const int i0 = static_cast<int>(std::floor(x));
-  const int i1 = std::min(i0 + 1, table.size - 1);
-  const double f = x - i0;
-  glm::dvec4 out;
-  for (int c = 0; c < 4; ++c) {
-    const double a = table.rgba[static_cast<std::size_t>(i0) * 4 + static_cast<std::size_t>(c)];
-    const double b = table.rgba[static_cast<std::size_t>(i1) * 4 + static_cast<std::size_t>(c)];
-    out[c] = a + (b - a) * f;
-  }
-  return out;
-}
-
-/// The 2D table as the GPU's linear 2D texture reads it (entry centres, clamp to edge).
-glm::dvec4 lookup2D(const BakedTable2D& table, double data, double g) {
-  if (!std::isfinite(data) || !std::isfinite(g)) {
-    return glm::dvec4(0.0);
-  }
-  const double x = std::clamp((data - table.lo) / (table.hi - table.lo) * (table.nv - 1), 0.0,
-                              static_cast<double>(table.nv - 1));
-  const double y =
-      std::clamp(g / table.gHi * (table.ng - 1), 0.0, static_cast<double>(table.ng - 1));
-  const int i0 = static_cast<int>(std::floor(x));
-  const int j0 = static_cast<int>(std::floor(y));
-  const int i1 = std::min(i0 + 1, table.nv - 1);
-  const int j1 = std::min(j0 + 1, table.ng - 1);
-  const double fx = x - i0;
-  const double fy = y - j0;
-  auto at = [&](int i, int j, int c) {
-    return static_cast<double>(
-        table.rgba[(static_cast<std::size_t>(j) * static_cast<std::size_t>(table.nv) +
-                    static_cast<std::size_t>(i)) *
-                       4 +
-                   static_cast<std::size_t>(c)]);
-  };
-  glm::dvec4 out;
-  for (int c = 0; c < 4; ++c) {
-    const double lo = at(i0, j0, c) + (at(i1, j0, c) - at(i0, j0, c)) * fx;
-    const double hi = at(i0, j1, c) + (at(i1, j1, c) - at(i0, j1, c)) * fx;
-    out[c] = lo + (hi - lo) * fy;
-  }
-  return out;
-}
-
 /// The caster's table for a render: over values, or over (value, gradient) for a TF that
 /// classifies by gradient (DESIGN.md §6).
 struct Classifier {
   BakedTable one;
   std::optional<BakedTable2D> two;
   glm::dvec4 at(double value, double gradient) const {
-    return two ? lookup2D(*two, value, gradient) : lookup(one, value);
+    return two ? lookupTable2D(*two, value, gradient) : lookupTable(one, value);
   }
 };
-
-/// The gradient magnitude the caster classifies by at tc: DESIGN.md §6's g, per mm.
-double gradientAt(const Volume& volume, const glm::dvec3& tc) {
-  return glm::length(sampleGradient(volume, tc));
-}
 
 /// The volume's largest voxel gradient, the 2D table's gradient axis as the caster sets it: from
 /// the block ranges when the caller has them, else computed once per volume and kept.
@@ -137,17 +83,13 @@ struct RayGeometry {
   double entry = 0.0;  ///< where the ray enters (its first span's start): samples' t count from it
 };
 
-/// The shader's shade(): central-difference gradient, two-sided headlight Phong.
-glm::dvec3 shade(const RayGeometry& g, const Shading& s, bool associated, const glm::dvec3& tc,
-                 const glm::dvec3& c, double a) {
-  const glm::dvec3 texel = 1.0 / glm::dvec3(g.volume.dims[0], g.volume.dims[1], g.volume.dims[2]);
-  glm::dvec3 grad;
-  for (int axis = 0; axis < 3; ++axis) {
-    glm::dvec3 d(0.0);
-    d[axis] = texel[axis];
-    grad[axis] = sampleTrilinear(g.volume, tc + d) - sampleTrilinear(g.volume, tc - d);
-  }
-  grad *= glm::dvec3(g.volume.dims[0], g.volume.dims[1], g.volume.dims[2]) / g.extent;
+/// The shader's shade(): two-sided headlight Phong with the sample's gradient `gradient`
+/// (sampleGradient's, per mm, which the 2D classification takes too).
+glm::dvec3 shade(const RayGeometry& g, const Shading& s, bool associated,
+                 const glm::dvec3& gradient, const glm::dvec3& c, double a) {
+  // The shader's differences over two voxels per world unit: twice the per-mm gradient (its
+  // threshold below is on that length).
+  const glm::dvec3 grad = 2.0 * gradient;
   const double len = glm::length(grad);
   if (!(len >= 1e-8) || std::isinf(len)) {
     return c * s.ambient;
@@ -196,15 +138,18 @@ glm::dvec4 fineIntegral(const RayGeometry& g, const TransferFunction& tf,
       continue;
     }
     const double x = tf.toTfX(v, range[0], range[1]);
-    const glm::dvec4 s =
-        tf.usesGradient() ? tf.sample2D(x, gradientAt(g.volume, tc)) : tf.sample(x);
+    // The gradient once, for the 2D classification and the shading.
+    const glm::dvec3 grad = tf.usesGradient() || settings.shading.enabled
+                                ? sampleGradient(g.volume, tc)
+                                : glm::dvec3(0.0);
+    const glm::dvec4 s = tf.usesGradient() ? tf.sample2D(x, glm::length(grad)) : tf.sample(x);
     if (!std::isfinite(s.a)) {
       continue;  // a gradient that is not a number: transparent, as on the GPU
     }
     const double a = s.a >= 1.0 ? 1.0 : -std::expm1(len * fineVoxels / ref * std::log1p(-s.a));
     glm::dvec3 c = glm::dvec3(s) * a;
     if (settings.shading.enabled) {
-      c = shade(g, settings.shading, true, tc, c, a);
+      c = shade(g, settings.shading, true, grad, c, a);
     }
     C += (1.0 - A) * c;
     A += (1.0 - A) * a;
@@ -305,7 +250,8 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
     s.t = (t - g.entry) / voxel;
     s.length = len * settings.step;
     s.value = sampleTrilinear(volume, tc);
-    s.gradient = gradientAt(volume, tc);
+    const glm::dvec3 grad = sampleGradient(volume, tc);
+    s.gradient = glm::length(grad);
     if (std::isfinite(s.value)) {
       const double x = tf.toTfX(s.value, volume.range[0], volume.range[1]);
       const glm::dvec4 own = tf.usesGradient() ? tf.sample2D(x, s.gradient) : tf.sample(x);
@@ -320,7 +266,7 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
     }
     segmentColor(e, len, w.associated, s.alpha, s.color);
     if (settings.shading.enabled) {
-      s.color = shade(g, settings.shading, w.associated, tc, s.color, s.alpha);
+      s.color = shade(g, settings.shading, w.associated, grad, s.color, s.alpha);
     }
     // The shader checks every segment but the last for an empty block.
     if (empty != nullptr && k < n - 1 && empty->empty(tc)) {
@@ -395,7 +341,8 @@ void classifySegments(ProbeResult& r, const RayGeometry& g, const TransferFuncti
     segmentColor(e, len, w.associated, s.alpha, s.color);
     if (settings.shading.enabled) {
       const glm::dvec3 mid = g.tcO + g.tcD * (g.t0 + (k + 0.5 * len) * g.dt);
-      s.color = shade(g, settings.shading, w.associated, mid, s.color, s.alpha);
+      s.color =
+          shade(g, settings.shading, w.associated, sampleGradient(g.volume, mid), s.color, s.alpha);
     }
     if (empty != nullptr && k < n - 1 && k >= skipUntil) {
       const glm::dvec3 tc = g.tcO + g.tcD * tFront;
