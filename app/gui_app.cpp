@@ -16,6 +16,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "app/gui_app.h"
 #include "app/render_options.h"
@@ -111,7 +112,9 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
       }
     }
   }
-  if (!tfPath.empty()) {
+  if (!tfPath.empty() && needsVolumeGradientMax(tfPath) && loading_.active()) {
+    pendingTfPath_ = tfPath;  // its gradient axis is relative to the volume on its way
+  } else if (!tfPath.empty()) {
     loadPresetFile(tfPath);
     if (pendingScene_) {
       pendingScene_->tf.reset();  // --tf beside --scene replaces the scene's TF
@@ -272,6 +275,9 @@ void App::pollLoad() {
     rememberRecent(p_.recentVolumes, spec);
   }
   announceLoad(spec, loaded->seconds, onOpen);
+  if (!pendingTfPath_.empty()) {
+    loadPresetFile(std::exchange(pendingTfPath_, {}));
+  }
 }
 
 void App::announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen) {

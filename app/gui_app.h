@@ -195,6 +195,7 @@ class App {
   bool selectPresetsTab_ = false;
   int exportFormat_ = 0;               ///< the Export dialog's format, kept while the app runs
   std::optional<Scene> pendingScene_;  ///< applies when the load of pendingSceneSpec_ lands
+  std::string pendingTfPath_;  ///< a TF read against its volume (.2dt), loaded when the volume is
   /// Autosave (autosave.h): on in normal runs, off in screenshot runs without --remember.
   std::optional<Autosaver> autosave_;
   double lastSnapshot_ = -1.0;

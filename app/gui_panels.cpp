@@ -83,11 +83,11 @@ void App::drawMenu() {
       dialogPurpose_ = DialogPurpose::LoadPreset;
       dialog_.open("Load preset", ui::FileDialog::Mode::Open,
                    dialogFolder("preset", userPresetDir()),
-                   {".json", ".vp", ".xml", ".itf", ".tfi", ".1dt"});
+                   {".json", ".vp", ".xml", ".itf", ".tfi", ".1dt", ".2dt"});
     }
     ui::tooltip(
         "tfstudio presets, ParaView colour maps (.json), Slicer (.vp, presets.xml), Inviwo (.itf), "
-        "Voreen (.tfi), ImageVis3D (.1dt)");
+        "Voreen (.tfi), ImageVis3D (.1dt, .2dt)");
     if (ImGui::MenuItem("Export TF...")) {
       openExportDialog();
     }

@@ -85,7 +85,8 @@ void App::loadPresetFile(const std::string& path) {
     std::error_code ec;
     if (fs::is_regular_file(path, ec)) {
       TfImport imp = importTransferFunctions(
-          path, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
+          path, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0},
+          doc_.volume ? doc_.gradientMax : 0.0);
       importNotes_ = imp.warnings;
       const std::size_t n = imp.tfs.size();
       if (listPresetFile(path, imp)) {
@@ -101,7 +102,8 @@ void App::loadPresetFile(const std::string& path) {
     std::vector<std::string> warnings;
     // A file, or a preset by name or stem (--tf "CT skin + bone", --tf ct-skin-bone).
     doc_.tf = loadTfArgument(path, &warnings,
-                             doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0});
+                             doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0},
+                             doc_.volume ? doc_.gradientMax : 0.0);
     for (const auto& w : warnings) {
       std::cerr << "note: " << path << ": " << w << "\n";
     }

@@ -12,6 +12,7 @@
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
+#include "renderer/render/empty_space.h"
 #include "renderer/render/setting_fields.h"
 
 #include <iostream>
@@ -116,7 +117,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       "--tf", o.tfPath,
       "Transfer function: a preset's name or file stem (tfstudio presets lists them), or a file: "
       "tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, Voreen .tfi, "
-      "ImageVis3D .1dt; FILE#NAME picks one map of many");
+      "ImageVis3D .1dt/.2dt; FILE#NAME picks one map of many");
   cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
   addFieldOptions(cmd, o, renderFields());
   addFieldOptions(cmd, o, cameraFields());
@@ -229,7 +230,9 @@ TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& v
     return TransferFunction::defaultRamp(volume.range[0], volume.range[1]);
   }
   std::vector<std::string> warnings;
-  TransferFunction tf = loadTfArgument(o.tfPath, &warnings, volume.dims);
+  const double gradientMax =
+      needsVolumeGradientMax(o.tfPath) ? computeBlockRanges(volume).gradientMax : 0.0;
+  TransferFunction tf = loadTfArgument(o.tfPath, &warnings, volume.dims, gradientMax);
   for (const auto& w : warnings) {
     std::cerr << "note: " << o.tfPath << ": " << w << "\n";
   }

@@ -38,9 +38,9 @@ bool looksLikeAPath(const std::string& arg) {
 }  // namespace
 
 TransferFunction loadTfArgument(const std::string& arg, std::vector<std::string>* warnings,
-                                std::array<int, 3> dims) {
+                                std::array<int, 3> dims, double gradientMax) {
   if (namesAFile(arg) || looksLikeAPath(arg)) {
-    return loadAnyTransferFunction(arg, warnings, dims);
+    return loadAnyTransferFunction(arg, warnings, dims, gradientMax);
   }
   const std::vector<PresetEntry> presets = knownPresets();
   const PresetLookup found = findPreset(presets, arg);

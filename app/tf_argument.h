@@ -17,8 +17,10 @@ std::vector<PresetEntry> knownPresets();
 
 /// The transfer function `arg` names. A path that exists is read as a file; otherwise a preset's
 /// name or stem. Neither: InputError naming the argument and listing the near presets. Import
-/// notes go to `warnings`; `dims` checks formats that store voxel positions.
+/// notes go to `warnings`; `dims` checks formats that store voxel positions, `gradientMax` (the
+/// volume's largest gradient per mm, 0 when unknown) scales formats whose gradient axis is
+/// relative.
 TransferFunction loadTfArgument(const std::string& arg, std::vector<std::string>* warnings,
-                                std::array<int, 3> dims);
+                                std::array<int, 3> dims, double gradientMax = 0.0);
 
 }  // namespace tfs::app

@@ -13,6 +13,7 @@ add_library(tfs_core STATIC
   formats/scene/scene_io.cpp
   formats/tf/color_space.cpp
   formats/tf/import_util.cpp
+  formats/tf/imagevis3d_2dt.cpp
   formats/tf/paraview.cpp
   formats/tf/preset_io.cpp
   formats/tf/preset_library.cpp

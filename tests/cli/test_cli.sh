@@ -51,6 +51,12 @@ check pre_jitter_note 0 "--jitter has no effect here. Pre-integrated classificat
 check bad_classification 2 "classification" -- "$bin" render synthetic:sphere:8 --classification pre \
   -o "$out/x.png"
 printf '{"format": "tfstudio.transfer-function", "version": 1, "color": [], "opacity": []}' > "$out/empty.json"
+# An ImageVis3D 2D TF: its gradient axis is the volume's (read after the volume), and what is
+# approximated is said.
+printf '64 64\n0\n1\n1\n4\n0 0\n1 0\n1 1\n0 1\n0.5 0.5 0.6 0.5\n2\n0 1 1 1 0.3\n1 1 1 1 0\n' \
+  > "$out/blob.2dt"
+check imagevis3d_2dt 0 "blob: swatch 0: a radial swatch, approximated by a Gaussian" -- "$bin" render \
+  synthetic:marschner-lobb:16 --size 16x16 --tf "$out/blob.2dt" -o "$out/blob.png"
 check bad_tf 2 "empty.json: color: expected at least one point" -- "$bin" render synthetic:sphere:8 \
   --tf "$out/empty.json" -o "$out/x.png"
 check raw_missing_type 2 "needs both" -- "$bin" render "$out/empty.json" --raw-dims 2,2,2 -o "$out/x.png"

@@ -48,6 +48,7 @@ constexpr Target kTargets[] = {
     {"invesalius", "main.plist", Kind::Volume}, {"dicom", "input.dcm", Kind::Volume},
     {"tiff", "input.tif", Kind::Volume},        {"png-stack", "stack/slice.png", Kind::Volume},
     {"vdb", "input.vdb", Kind::Volume},         {"pv-script", "input.bin", Kind::PvScript},
+    {"imagevis3d-2dt", "input.2dt", Kind::Tf},
 };
 
 const Target* gTarget = nullptr;
@@ -202,7 +203,7 @@ std::string runOne(const std::uint8_t* data, std::size_t size) {
         tfs::loadScene(gPath);
         break;
       case Kind::Tf:
-        tfs::importTransferFunctions(gPath, {64, 64, 64});
+        tfs::importTransferFunctions(gPath, {64, 64, 64}, 100.0);
         break;
       case Kind::Volume: {
         const bool stack = std::strchr(gTarget->file, '/') != nullptr;

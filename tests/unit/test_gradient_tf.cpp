@@ -334,3 +334,102 @@ TEST(BlockGradients, GradientsBeyondTheFloatRangeAreInfiniteAndBoundNothing) {
   }
   EXPECT_LE(total, 12u);
 }
+
+namespace {
+std::string write2dt(const std::string& name, const std::string& text) {
+  std::string path = std::string(TFS_TEST_OUTPUT_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+std::string importErrorOf(const std::string& path, double gradientMax) {
+  try {
+    importTransferFunctions(path, {0, 0, 0}, gradientMax);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+// ImageVis3D's layout (Tuvok's TransferFunction2D): canvas size, the 1D TF, then swatches in
+// normalized (value, gradient) coordinates, gradient 1 being the volume's largest.
+TEST(ImageVis3D2dt, ABoxSwatchIsARectangleOverTheVolumesGradientRange) {
+  const std::string path = write2dt("box.2dt",
+                                    "256 128\n"
+                                    "2\n0 0 0 0\n1 1 1 0.25\n"
+                                    "2\n"
+                                    "0\n4\n0.25 0.1\n0.5 0.1\n0.5 0.6\n0.25 0.6\n"
+                                    "0.25 0.1 0.5 0.1\n2\n0  1 0.5 0 0.8\n1  1 0.5 0 0.8\n"
+                                    "1\n3\n0.7 0.2\n0.9 0.2\n0.8 0.5\n"
+                                    "0.8 0.3 0.8 0.4\n2\n0  0 0 1 0.6\n1  0 0 1 0\n");
+  const TfImport imp = importTransferFunctions(path, {0, 0, 0}, 1000.0);
+  EXPECT_EQ(imp.format, "imagevis3d-2dt");
+  const TransferFunction& tf = imp.tfs.front();
+  EXPECT_EQ(tf.space, TfSpace::Normalized);
+  EXPECT_DOUBLE_EQ(tf.sampleOpacity(1.0), 0.25);  // the 1D part, over every gradient
+  ASSERT_EQ(tf.widgets.size(), 2u);
+  const TfWidget& box = tf.widgets[0];
+  EXPECT_EQ(box.shape, WidgetShape::Rectangle);
+  EXPECT_DOUBLE_EQ(box.v0, 0.25);
+  EXPECT_DOUBLE_EQ(box.v1, 0.5);
+  EXPECT_DOUBLE_EQ(box.g0, 100.0);
+  EXPECT_DOUBLE_EQ(box.g1, 600.0);
+  EXPECT_DOUBLE_EQ(box.alpha, 0.8);
+  EXPECT_EQ(box.rgb, glm::dvec3(1.0, 0.5, 0.0));
+  // The radial swatch: a Gaussian at its centre, σ half its radius (0.1 of 128 pixels = 12.8).
+  const TfWidget& blob = tf.widgets[1];
+  EXPECT_EQ(blob.shape, WidgetShape::Gaussian);
+  EXPECT_DOUBLE_EQ(blob.cv, 0.8);
+  EXPECT_DOUBLE_EQ(blob.cg, 300.0);
+  EXPECT_NEAR(blob.sv, 6.4 / 256.0, 1e-12);
+  EXPECT_NEAR(blob.sg, 0.05 * 1000.0, 1e-9);
+  EXPECT_DOUBLE_EQ(blob.alpha, 0.6);
+  // What was approximated is said: the Gaussian and the painter's order against the union.
+  std::string all;
+  for (const std::string& w : imp.warnings) {
+    all += w + "\n";
+  }
+  EXPECT_NE(all.find("swatch 1: a radial swatch, approximated by a Gaussian"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("united"), std::string::npos) << all;
+  EXPECT_EQ(all.find("swatch 0"), std::string::npos) << all;  // the box is exact
+}
+
+TEST(ImageVis3D2dt, TheOlderLayoutWithoutRadialFlagsReadsToo) {
+  const std::string path = write2dt("old.2dt",
+                                    "64 64\n1\n0 0 0 0\n1\n"
+                                    "3\n0.1 0\n0.3 0\n0.2 0.5\n"
+                                    "0.1 0 0.3 0\n3\n0  1 1 1 0\n0.5  1 1 1 0.5\n1  1 1 1 0\n");
+  const TfImport imp = importTransferFunctions(path, {0, 0, 0}, 10.0);
+  ASSERT_EQ(imp.tfs.front().widgets.size(), 1u);
+  const TfWidget& w = imp.tfs.front().widgets[0];
+  EXPECT_EQ(w.shape, WidgetShape::Rectangle);  // a triangle, by its bounding rectangle
+  EXPECT_DOUBLE_EQ(w.v0, 0.1);
+  EXPECT_DOUBLE_EQ(w.v1, 0.3);
+  EXPECT_DOUBLE_EQ(w.g1, 5.0);
+  EXPECT_DOUBLE_EQ(w.alpha, 0.5);
+  ASSERT_EQ(imp.warnings.size(), 2u);
+  EXPECT_NE(imp.warnings[0].find("bounding rectangle"), std::string::npos) << imp.warnings[0];
+  EXPECT_NE(imp.warnings[1].find("one colour at its peak"), std::string::npos) << imp.warnings[1];
+}
+
+TEST(ImageVis3D2dt, BadFilesNameTheFileAndWhatIsWrong) {
+  const std::string swatch = "0\n4\n0 0\n1 0\n1 1\n0 1\n0 0 1 0\n1\n0 1 1 1 1\n";
+  const std::string good = write2dt("good.2dt", "8 8\n0\n1\n" + swatch);
+  EXPECT_NE(importErrorOf(good, 0.0).find("good.2dt: an ImageVis3D 2D TF's gradient axis"),
+            std::string::npos)
+      << "without the volume's gradients there is no g axis";
+  EXPECT_EQ(importErrorOf(good, 5.0), "(no error)");
+  auto expectError = [](const std::string& name, const std::string& text, const std::string& part) {
+    const std::string msg = importErrorOf(write2dt(name, text), 5.0);
+    EXPECT_NE(msg.find(name + ": " + part), std::string::npos) << name << ": " << msg;
+  };
+  expectError("cut.2dt", "8 8\n0\n1\n0\n4\n0 0\n1 0\n", "the swatch count 1 is not a count");
+  expectError("count.2dt", "8 8\n1e300\n", "the 1D TF's number of entries 1e+300");
+  expectError("size.2dt", "0 8\n0\n0\n", "line 1: expected the canvas size");
+  expectError("flag.2dt", "8 8\n0\n1\n7\n" + swatch.substr(2), "swatch 0: radial flag 7");
+  expectError("word.2dt", "8 8\nzero\n", "'zero' is not a number");
+  expectError("nan.2dt", "8 8\n0\n1\n0\n4\n0 0\n1 nan\n1 1\n0 1\n0 0 1 0\n1\n0 1 1 1 1\n",
+              "swatch 0 point 1: nan is not a finite number");
+  expectError("more.2dt", "8 8\n0\n1\n" + swatch + "3\n", "numbers left over");
+}

@@ -22,4 +22,10 @@ std::vector<double> parseNumbers(const std::string& text, const std::string& whe
 TransferFunction fromParaView(const nlohmann::json& m, const std::string& where,
                               std::vector<std::string>& warnings);
 
+/// ImageVis3D .2dt: the 1D part as in .1dt, each swatch as the closest widget (what was
+/// approximated goes to `warnings`). Its gradient axis is relative to the volume's largest
+/// gradient `gradientMax` (per mm): without it (0) a file with swatches is an InputError.
+TransferFunction from2dt(const std::string& text, const std::string& path, double gradientMax,
+                         std::vector<std::string>& warnings);
+
 }  // namespace tfs::detail

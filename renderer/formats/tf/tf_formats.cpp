@@ -362,7 +362,8 @@ TfImport importJsonDocument(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-TfImport importTransferFunctions(const std::string& path, std::array<int, 3> volumeDims) {
+TfImport importTransferFunctions(const std::string& path, std::array<int, 3> volumeDims,
+                                 double volumeGradientMax) {
   const std::string text = readText(path);
   const std::string ext = lowerExtension(path);
   TfImport out;
@@ -439,6 +440,11 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
                      "> is not a transfer function TF Studio reads "
                      "(Slicer MRML/VolumeProperty, Voreen TransFuncIntensity, Inviwo Points)");
   }
+  if (ext == ".2dt") {
+    out.format = "imagevis3d-2dt";
+    out.tfs.push_back(detail::from2dt(text, path, volumeGradientMax, out.warnings));
+    return out;
+  }
   if (std::isdigit(static_cast<unsigned char>(c)) != 0 && ext != ".vp") {
     out.format = "imagevis3d-1dt";
     out.tfs.push_back(from1dt(text, path));
@@ -452,12 +458,14 @@ TfImport importTransferFunctions(const std::string& path, std::array<int, 3> vol
   throw InputError(
       path +
       ": not a transfer function TF Studio reads (tfstudio JSON, ParaView JSON, Slicer .vp or "
-      "presets.xml, Inviwo .itf, Voreen .tfi, ImageVis3D .1dt)");
+      "presets.xml, Inviwo .itf, Voreen .tfi, ImageVis3D .1dt or .2dt)");
 }
+
+bool needsVolumeGradientMax(const std::string& spec) { return lowerExtension(spec) == ".2dt"; }
 
 TransferFunction loadAnyTransferFunction(const std::string& spec,
                                          std::vector<std::string>* warnings,
-                                         std::array<int, 3> volumeDims) {
+                                         std::array<int, 3> volumeDims, double volumeGradientMax) {
   std::string path = spec;
   std::string name;
   std::error_code ec;
@@ -469,7 +477,7 @@ TransferFunction loadAnyTransferFunction(const std::string& spec,
     }
   }
   // A .1dt file starting with its count would also parse as .vp: the extension decides there.
-  TfImport imp = importTransferFunctions(path, volumeDims);
+  TfImport imp = importTransferFunctions(path, volumeDims, volumeGradientMax);
   const TransferFunction* pick = name.empty() ? &imp.tfs.front() : nullptr;
   for (const auto& tf : imp.tfs) {
     if (pick == nullptr && tf.name == name) {

@@ -1,6 +1,6 @@
 // Transfer-function interchange with other tools: import ParaView/VTK colour-map JSON, 3D Slicer
-// volume properties (.vp and presets.xml), Inviwo .itf, Voreen .tfi, ImageVis3D .1dt and our own
-// presets; export ParaView JSON and .1dt. The format is detected from the content, then the
+// volume properties (.vp and presets.xml), Inviwo .itf, Voreen .tfi, ImageVis3D .1dt and .2dt and
+// our own presets; export ParaView JSON and .1dt. The format is detected from the content, then the
 // extension.
 //
 // Opacity semantics (see README "Transfer-function interchange"): every imported alpha is taken as
@@ -24,16 +24,23 @@ struct TfImport {
 };
 
 /// Reads every transfer function in `path`. `volumeDims` (optional, all > 0) lets formats whose
-/// opacity is relative to the volume size (Inviwo) convert to a reference step in voxels.
-/// Throws InputError naming the file and the problem.
-TfImport importTransferFunctions(const std::string& path,
-                                 std::array<int, 3> volumeDims = {0, 0, 0});
+/// opacity is relative to the volume size (Inviwo) convert to a reference step in voxels;
+/// `volumeGradientMax` (optional, > 0: the volume's largest gradient per mm) does the same for
+/// formats whose gradient axis is relative (ImageVis3D .2dt). Throws InputError naming the file
+/// and the problem.
+TfImport importTransferFunctions(const std::string& path, std::array<int, 3> volumeDims = {0, 0, 0},
+                                 double volumeGradientMax = 0.0);
 
 /// The TF `path` names: "FILE" (the first one in it) or "FILE#NAME" (the one called NAME).
 /// Throws InputError when there is none by that name (listing a few that exist).
 TransferFunction loadAnyTransferFunction(const std::string& spec,
                                          std::vector<std::string>* warnings = nullptr,
-                                         std::array<int, 3> volumeDims = {0, 0, 0});
+                                         std::array<int, 3> volumeDims = {0, 0, 0},
+                                         double volumeGradientMax = 0.0);
+
+/// True when the file `spec` names is read against its volume's largest gradient (an ImageVis3D
+/// .2dt): callers compute that only then.
+bool needsVolumeGradientMax(const std::string& spec);
 
 /// ParaView colour-map JSON (a list with one map): RGBPoints and Points in data units (a normalized
 /// TF is mapped onto [lo, hi]); Gaussians are sampled into the opacity points.
