@@ -141,9 +141,13 @@ int runExportParaView(const RenderOptions& o, const std::string& out) {
     std::cout << "wrote " << f << "\n";
   }
   std::cout << "render it with: pvbatch " << out << " IMAGE.png   (or mpiexec -n N pvbatch ...)\n";
-  if (r.tf.usesGradient()) {
-    std::cerr << "note: the script carries the TF's 1D curves only; its gradient opacity and 2D "
-                 "widgets are left out (the script says so)\n";
+  if (!r.tf.widgets.empty()) {
+    std::cerr << "note: ParaView's 2D boxes are Gaussians cut at their edges: the script carries "
+                 "the widgets as the nearest boxes and says what differs\n";
+  }
+  if (!r.tf.gradientOpacity.empty()) {
+    std::cerr << "note: the gradient opacity goes onto VTK's volume property of the process that "
+                 "runs the script: under mpiexec, run pvbatch --symmetric\n";
   }
   return 0;
 }

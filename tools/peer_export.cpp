@@ -76,11 +76,13 @@ int main(int argc, char** argv) {
     }
     nlohmann::json doc{{"points", points}, {"range", {0.0, span * scale}}};
     if (!tf.gradientOpacity.empty()) {
-      // γ over the converted values' gradient (the raw copy is the data times `scale`), for
-      // scripts/measure/vtk-gradient-peer; the peer itself reads only "points".
+      // γ on VTK's gradient axis, for scripts/measure/vtk-gradient-peer (the peer itself reads
+      // only "points"): VTK's gradient is the per-mm gradient of the values it holds (the data
+      // times `scale`) times the mean spacing.
+      const double meanSpacing = (v.spacing.x + v.spacing.y + v.spacing.z) / 3.0;
       nlohmann::json g = nlohmann::json::array();
       for (const auto& p : tf.gradientOpacity) {
-        g.push_back({p.g * scale, p.factor});
+        g.push_back({p.g * scale * meanSpacing, p.factor});
       }
       doc["gradient_opacity"] = g;
     }

@@ -74,6 +74,55 @@ MAX_MEAN=0.1 check ml-zoomed "$work/ml.nhdr" --tf "$src/resources/presets/marsch
   --zoom 1.7 --azimuth -50 --elevation 35 --projection orthographic
 grep -q "OpenDataFile" "$work/ml.py" || fail "an NRRD file is opened with ParaView's reader"
 
+# Classification by gradient (DESIGN.md section 6) on a linear ramp v = 4 i along x, spacing 0.5:
+# g = 8 per mm everywhere inside. A 2D rectangle that holds g = 8 shows the ramp in ParaView as in
+# TF Studio, on one rank and two; one that misses it shows nothing; a gradient-opacity curve that
+# is 1 at g = 8 keeps the inside, one that is 0 there leaves only the faces along x (where both
+# difference one-sidedly).
+python3 - "$work" << 'PY'
+import struct, sys
+n = 32
+with open(sys.argv[1] + "/ramp.raw", "wb") as f:
+    f.write(struct.pack("<%df" % n, *[4.0 * i for i in range(n)]) * (n * n))
+with open(sys.argv[1] + "/ramp.nhdr", "w") as f:
+    f.write("NRRD0004\ntype: float\ndimension: 3\nsizes: 32 32 32\nspacings: 0.5 1 1\n"
+            "encoding: raw\nendian: little\ndata file: ramp.raw\n")
+PY
+ramp_tf() {  # ramp_tf NAME OPACITY EXTRA_JSON
+  printf '{"format": "tfstudio.transfer-function", "version": 2, "name": "%s", "space": "data",
+ "color": [{"x": 0, "rgb": [1, 0.6, 0.3]}], "opacity": [{"x": 0, "alpha": %s}], %s}\n' \
+    "$1" "$2" "$3" > "$work/$1.json"
+}
+ramp_tf ramp-2d-in 0 '"widgets": [{"type": "rectangle", "v0": 0, "v1": 124, "g0": 6, "g1": 10, "rgb": [1, 0.6, 0.3], "alpha": 0.3}]'
+ramp_tf ramp-2d-out 0 '"widgets": [{"type": "rectangle", "v0": 0, "v1": 124, "g0": 9, "g1": 13, "rgb": [1, 0.6, 0.3], "alpha": 0.3}]'
+ramp_tf ramp-gamma-in 0.3 '"gradientOpacity": [{"g": 8.5, "factor": 1}, {"g": 8.6, "factor": 0}]'
+ramp_tf ramp-gamma-out 0.3 '"gradientOpacity": [{"g": 7.4, "factor": 1}, {"g": 7.5, "factor": 0}]'
+check ramp-2d-in "$work/ramp.nhdr" --tf "$work/ramp-2d-in.json"
+grep -q "UseTransfer2D = 1" "$work/ramp-2d-in.py" || fail "the 2D widgets are not switched on"
+# one_rank NAME: export and render on one process, looking down z (the faces along x edge-on).
+one_rank() {
+  local view=(--size 96x96 --azimuth 0 --elevation 0)
+  "$tfstudio" export-paraview "$work/ramp.nhdr" --tf "$work/$1.json" "${view[@]}" -o "$work/$1.py" \
+    > "$work/$1.export.log" 2>&1
+  "$tfstudio" render "$work/ramp.nhdr" --tf "$work/$1.json" "${view[@]}" -o "$work/$1-tfstudio.png" \
+    > /dev/null
+  timeout 120 pvbatch "$work/$1.py" "$work/$1-paraview-1.png" > "$work/$1.pv1.log" 2>&1 ||
+    { cat "$work/$1.pv1.log"; fail "$1: pvbatch failed"; }
+}
+centre_red() { "$probe" "$1" 48 48 | cut -d' ' -f5; }  # "W H CHANNELS TYPE R G B [A]"
+for name in ramp-2d-out ramp-gamma-in ramp-gamma-out; do
+  one_rank "$name"
+  pv=$(centre_red "$work/$name-paraview-1.png")
+  ours=$(centre_red "$work/$name-tfstudio.png")
+  echo "$name: the centre pixel's red, TF Studio $ours, ParaView $pv"
+  case "$name" in
+    *-in) want='a > 0.9 && b > 0.9' ;;
+    *) want='a == 0 && b == 0' ;;
+  esac
+  awk -v a="$ours" -v b="$pv" "BEGIN { exit !($want) }" ||
+    fail "$name: the centre pixel is $ours here and $pv in ParaView (expected $want)"
+done
+
 head_ct="${TFS_SAMPLES_DIR:-}/cranium/main.plist"
 if [ -f "$head_ct" ]; then
   check head-ct "$head_ct" --tf "$src/resources/presets/ct-skin-bone.json" --view anterior

@@ -154,6 +154,127 @@ ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scrip
   return s;
 }
 
+/// VTK's gradient axis for this volume: its GPU mapper differences the stored values one voxel
+/// either side and divides by 2·s_i / s̄ (s̄ the mean spacing), so its magnitude is s̄ times the
+/// per-millimetre gradient of the stored values; it looks tables up over 0 … a quarter of the
+/// stored value range, clamping above.
+struct GradientAxis {
+  double perMm = 1.0;  ///< VTK's gradient per (data units per mm)
+  double top = 1.0;    ///< the end of VTK's gradient axis
+  double lo = 0.0;     ///< the stored value range
+  double hi = 1.0;
+};
+
+GradientAxis gradientAxis(const Volume& vol) {
+  GradientAxis a;
+  const double meanSpacing = (vol.spacing.x + vol.spacing.y + vol.spacing.z) / 3.0;
+  a.perMm = meanSpacing / std::abs(vol.slope);
+  const double s0 = (vol.range[0] - vol.intercept) / vol.slope;
+  const double s1 = (vol.range[1] - vol.intercept) / vol.slope;
+  a.lo = std::min(s0, s1);
+  a.hi = std::max(s0, s1);
+  a.top = 0.25 * (a.hi > a.lo ? a.hi - a.lo : 1.0);
+  return a;
+}
+
+/// Whether a flat ParaView Points list (x, alpha, midpoint, sharpness) has any alpha above 0.
+bool anyVisible(const json& points) {
+  for (std::size_t i = 1; i < points.size(); i += 4) {
+    if (points[i].get<double>() > 0.0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// γ on VTK's gradient axis, set on the VTK volume property (ParaView 5.11 has no property for
+/// it).
+void writeGradientOpacity(std::ostream& o, const TransferFunction& tf, const GradientAxis& axis) {
+  std::vector<double> flat;
+  bool beyond = false;
+  for (const GradientOpacityPoint& p : tf.gradientOpacity) {
+    flat.push_back(p.g * axis.perMm);
+    flat.push_back(p.factor);
+    beyond = beyond || p.g * axis.perMm > axis.top;
+  }
+  o << "# The gradient-opacity curve (g per mm times " << pyNum(axis.perMm, "the gradient scale")
+    << " on VTK's gradient axis: the mean spacing over\n"
+    << "# the stored values' scale). ParaView 5.11 has no property for it: it goes onto this\n"
+    << "# process's VTK volume property (under mpiexec, `pvbatch --symmetric` sets it on every "
+       "rank).\n";
+  if (beyond) {
+    o << "# VTK clamps gradients at a quarter of the value range ("
+      << pyNum(axis.top, "the gradient axis") << "): the points beyond act as that one.\n";
+  }
+  o << "from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction\n"
+    << "GAMMA = " << pyList(flat, "the gradient-opacity points") << "\n"
+    << "gamma = vtkPiecewiseFunction()\n"
+    << "for i in range(0, len(GAMMA), 2):\n"
+    << "    gamma.AddPoint(GAMMA[i], GAMMA[i + 1])\n"
+    << "volumeProperty = "
+       "display.GetClientSideObject().GetActiveRepresentation().GetActor().GetProperty()\n"
+    << "volumeProperty.SetGradientOpacity(gamma)\n"
+    << "volumeProperty.DisableGradientOpacityOff()\n\n";
+}
+
+/// The widgets as ParaView's 2D transfer function boxes over (stored value, VTK gradient). A box
+/// is a Gaussian of σ 0.3 of its sides, cut at its edges: a Gaussian widget is exact inside its
+/// box (±1.67σ), a rectangle or triangle becomes a box over its extent.
+void writeTransfer2D(std::ostream& o, const ParaViewView& v, const GradientAxis& axis, bool use) {
+  const Volume& vol = *v.volume;
+  auto stored = [&](double x) {
+    return (v.tf.toDataX(x, vol.range[0], vol.range[1]) - vol.intercept) / vol.slope;
+  };
+  std::vector<double> boxes;
+  int reshaped = 0;
+  for (const TfWidget& w : v.tf.widgets) {
+    double x0 = 0.0;
+    double x1 = 0.0;
+    double g0 = 0.0;
+    double g1 = 0.0;
+    if (w.shape == WidgetShape::Gaussian) {
+      const double k = 1.0 / (2.0 * 0.3);  // half a side, in σ
+      x0 = stored(w.cv - k * w.sv);
+      x1 = stored(w.cv + k * w.sv);
+      g0 = w.cg - k * w.sg;
+      g1 = w.cg + k * w.sg;
+    } else {
+      const std::array<double, 4> b = w.bounds();
+      x0 = stored(b[0]);
+      x1 = stored(b[1]);
+      g0 = b[2];
+      g1 = b[3];
+      ++reshaped;
+    }
+    boxes.insert(boxes.end(), {std::min(x0, x1), g0 * axis.perMm, std::abs(x1 - x0),
+                               (g1 - g0) * axis.perMm, w.rgb.r, w.rgb.g, w.rgb.b, w.alpha});
+  }
+  o << "\n# The 2D widgets as ParaView's 2D transfer function: boxes (x, y, width, height, r, g, "
+       "b, a)\n"
+    << "# over the stored values and VTK's gradient axis (g per mm times "
+    << pyNum(axis.perMm, "the gradient scale") << ", up to a quarter of the\n"
+    << "# value range). Each box is a Gaussian of sigma 0.3 of its sides, cut at its edges";
+  if (reshaped > 0) {
+    o << ":\n# " << reshaped
+      << " rectangle or triangle widget(s) become boxes over their extent, their opacity falling "
+         "off\n# toward the edges";
+  }
+  o << ".\n";
+  if (!use) {
+    o << "# Left off: with a 2D transfer function VTK ignores the 1D curves and the gradient "
+         "opacity,\n# which this TF also has; set UseTransfer2D = 1 to see the widgets "
+         "alone.\n";
+  }
+  o << "tf2 = GetTransferFunction2D(array)\n"
+    << "tf2.AutomaticRescaleRangeMode = 'Never'\n"
+    << "tf2.OutputDimensions = [512, 256]\n"
+    << "tf2.Range = " << pyList({axis.lo, axis.hi, 0.0, axis.top}, "the 2D range") << "\n"
+    << "tf2.Boxes = " << pyList(boxes, "the 2D boxes") << "\n"
+    << "display.TransferFunction2D = tf2\n"
+    << "display.UseGradientForTransfer2D = 1\n"
+    << "display.UseTransfer2D = " << (use ? 1 : 0) << "\n";
+}
+
 /// The reader of the volume: ParaView's ImageReader for raw voxels, else its own reader.
 void writeReader(std::ostream& o, const Volume& vol, const ParaViewSource& src) {
   if (src.copy) {
@@ -229,13 +350,10 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
     << "display.ScalarOpacityFunction = pwf\n"
     << "display.ScalarOpacityUnitDistance = "
     << pyNum(refStep * vol.voxelLength(), "the opacity unit distance") << "\n";
-  if (v.tf.usesGradient()) {
-    // Said in the script, so that an image that differs from TF Studio's says why.
-    o << "# Left out: this TF classifies by value and gradient (DESIGN.md section 6): "
-      << v.tf.gradientOpacity.size() << " gradient-opacity points and " << v.tf.widgets.size()
-      << " 2D widgets.\n# ParaView's volume mapper takes its gradient opacity and 2D transfer "
-         "functions with other\n# gradient units and blending, so this script carries only the "
-         "1D curves above: its image\n# shows what they alone classify.\n";
+  const GradientAxis axis = gradientAxis(vol);
+  const bool oneDSeen = anyVisible(tfPoints["Points"]);
+  if (!v.tf.widgets.empty()) {
+    writeTransfer2D(o, v, axis, !oneDSeen);
   }
   if (s.mode == RenderMode::MaximumIntensity) {
     o << "display.BlendMode = 'Maximum Intensity'\n";
@@ -252,8 +370,11 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
     << "light.Intensity = 1.0\n\n"
     << "# The first render resets a new view's camera to fit the data: render once, then set "
        "ours.\n"
-    << "Render(view)\n\n"
-    << "# The camera, in the box's frame, moved onto ParaView's data.\n"
+    << "Render(view)\n\n";
+  if (!v.tf.gradientOpacity.empty() && (v.tf.widgets.empty() || oneDSeen)) {
+    writeGradientOpacity(o, v.tf, axis);
+  }
+  o << "# The camera, in the box's frame, moved onto ParaView's data.\n"
     << "eye = " << vec(frame.eye, "the camera position") << "\n"
     << "focal = " << vec(focal, "the focal point") << "\n"
     << "view.CameraPosition = [centre[i] + eye[i] for i in range(3)]\n"
