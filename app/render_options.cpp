@@ -50,6 +50,9 @@ void addFieldOptions(CLI::App& cmd, RenderOptions& o, std::span<const Field<T>> 
         }
         kind += "}";
         break;
+      case FieldType::Light:
+        kind = "camera:AZ,EL|world:X,Y,Z";
+        break;
     }
     if (f.type == FieldType::Numbers && f.count == 2) {
       kind = "A,B";

@@ -53,6 +53,7 @@ add_executable(tfs_gl_tests
   gl/gl_test_support.cpp
   gl/test_closed_forms.cpp
   gl/test_gradient_classification.cpp
+  gl/test_shadows.cpp
   gl/test_reference.cpp
   gl/test_baselines.cpp
   gl/test_tf_fixtures_render.cpp

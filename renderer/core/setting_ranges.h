@@ -29,6 +29,10 @@ inline constexpr SettingRange kDiffuse{"render.shading.diffuse", "--diffuse", {0
 inline constexpr SettingRange kSpecular{"render.shading.specular", "--specular", {0.0, 100.0}, 0.3};
 inline constexpr SettingRange kShininess{
     "render.shading.shininess", "--shininess", {0.0, 1e4, true}, 32.0};
+inline constexpr SettingRange kShadowAmbient{
+    "render.shadows.ambient", "--shadow-ambient", {0.0, 1.0}, 0.3};
+inline constexpr SettingRange kAnisotropy{
+    "render.shadows.anisotropy", "--anisotropy", {-1.0, 1.0, true, true}, 0.0};
 inline constexpr SettingRange kCrop{"render.crop", "--crop", {0.0, 1e9}, 0.0};
 inline constexpr SettingRange kAzimuth{"camera.azimuth", "--azimuth", {-1e6, 1e6}, 30.0};
 inline constexpr SettingRange kElevation{"camera.elevation", "--elevation", {-90.0, 90.0}, 20.0};
@@ -41,10 +45,10 @@ inline constexpr SettingRange kAzimuthStep{
 inline constexpr SettingRange kRawSpacing{"volume.raw.spacing", "--raw-spacing", {1e-9, 1e9}, 1.0};
 
 /// Every entry, for the tests and the documentation.
-inline constexpr std::array<SettingRange, 17> kAll{
-    kStep,     kReferenceStep, kErtThreshold, kBackground,  kAmbient,   kDiffuse,
-    kSpecular, kShininess,     kCrop,         kAzimuth,     kElevation, kRoll,
-    kZoom,     kPan,           kTableSize,    kAzimuthStep, kRawSpacing};
+inline constexpr std::array<SettingRange, 19> kAll{
+    kStep,      kReferenceStep, kErtThreshold, kBackground,  kAmbient,   kDiffuse,   kSpecular,
+    kShininess, kShadowAmbient, kAnisotropy,   kCrop,        kAzimuth,   kElevation, kRoll,
+    kZoom,      kPan,           kTableSize,    kAzimuthStep, kRawSpacing};
 
 /// Integer limits: image sizes, bench frame counts.
 inline constexpr long long kMaxImageSide = 16384;

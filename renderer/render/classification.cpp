@@ -48,6 +48,12 @@ double gradientDomainFor(double gradientMax) {
 }
 
 void checkClassification(const TransferFunction& tf, const RenderSettings& settings) {
+  if (settings.shadows.enabled && preIntegrated(settings) &&
+      settings.mode == RenderMode::Composite) {
+    throw InputError(
+        "shadows take post-classification: the shadow rays classify samples, not segments "
+        "(choose --classification post, or shadows off)");
+  }
   if (tf.usesGradient() && preIntegrated(settings)) {
     throw InputError(
         "pre-integrated classification does not take a transfer function with gradient opacity "

@@ -51,15 +51,18 @@ struct alignas(16) FrameUniforms {
   std::array<float, 3> cutHi{};
   float pad13 = 0.0f;
   std::array<float, 4> gradMap{};
+  std::array<float, 3> light{};
+  float pad14 = 0.0f;
+  std::array<float, 4> shadow{};
 };
-static_assert(sizeof(FrameUniforms) == 352, "std140: 22 rows of 16 bytes");
+static_assert(sizeof(FrameUniforms) == 384, "std140: 24 rows of 16 bytes");
 
 /// Each member of the block by its GLSL name and its offset in FrameUniforms (for the test).
 struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 27> kFrameMembers{{
+inline constexpr std::array<FrameMember, 29> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -87,6 +90,8 @@ inline constexpr std::array<FrameMember, 27> kFrameMembers{{
     {"uCutLo", offsetof(FrameUniforms, cutLo)},
     {"uCutHi", offsetof(FrameUniforms, cutHi)},
     {"uGradMap", offsetof(FrameUniforms, gradMap)},
+    {"uLight", offsetof(FrameUniforms, light)},
+    {"uShadow", offsetof(FrameUniforms, shadow)},
 }};
 
 }  // namespace tfs

@@ -28,6 +28,24 @@ double RayCaster::maxSamplesPerRay(double step) const {
   return diagonal / std::max(step, 1e-300) + 2.0;
 }
 
+void RayCaster::checkShadowLoops(const RenderSettings& settings) const {
+  if (!settings.shadows.enabled || settings.mode != RenderMode::Composite) {
+    return;
+  }
+  // Each sample's shadow ray takes up to as many samples as the longest camera ray, 16 per loop
+  // iteration (light.glsl), against the 65535 iterations some drivers allow a shader in all.
+  const double n = maxSamplesPerRay(settings.step);
+  if (n * (n / 16.0 + 2.0) + n / 8.0 > kMaxShadowIterations) {
+    const double nMax = std::sqrt(16.0 * kMaxShadowIterations) - 40.0;
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  "step %g voxels: exact shadows march a shadow ray of up to %.0f samples from "
+                  "each sample, more than the shader may loop; use a step of at least %.3g voxels",
+                  settings.step, n, settings.step * n / nMax);
+    throw InputError(text);
+  }
+}
+
 double RayCaster::minimumStep() const {
   const double diagonal = std::sqrt(glm::dot(extent_, extent_)) / std::max(voxelLength_, 1e-300);
   return diagonal / (kMaxSamplesPerRay - 2.0);
@@ -308,6 +326,10 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
   const auto ng = static_cast<double>(kGradientTableGradients);
   u.gradMap = {static_cast<float>((ng - 1.0) / (ng * tableGHi_)), static_cast<float>(0.5 / ng),
                0.5f, 0.0f};
+  const Shadows& sh = settings.shadows;
+  u.light = v3(lightDirection(sh.light, frame.forward, frame.right, frame.up, boxToDisplay_));
+  u.shadow = {static_cast<float>(sh.ambient), static_cast<float>(1.0 - sh.ambient),
+              static_cast<float>(sh.anisotropy), 0.0f};
   return u;
 }
 
@@ -340,6 +362,7 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
                   settings.step, minimumStep(), kMaxSamplesPerRay);
     throw InputError(text);
   }
+  checkShadowLoops(settings);
   updateTable(tf, settings);
   // Rays march in the box's own frame: an oriented (even oblique) volume needs only its rotation.
   const CameraFrame frame =

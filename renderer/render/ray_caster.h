@@ -51,6 +51,10 @@ class RayCaster {
   static constexpr double kPlainLoopSamples = 60000.0;
   /// The most samples a ray can take at all (65535 iterations of 8): smaller steps are refused.
   static constexpr double kMaxSamplesPerRay = 65000.0 * 8.0;
+  /// The shader loop iterations exact shadows may take per pixel (light.glsl).
+  static constexpr double kMaxShadowIterations = 65000.0;
+  /// Refuses exact shadows at a step whose shadow rays would exceed kMaxShadowIterations.
+  void checkShadowLoops(const RenderSettings& settings) const;
   /// The samples the longest ray through the current volume takes at `step` (voxels).
   double maxSamplesPerRay(double step) const;
   /// The smallest step (voxels) at which no ray through the current volume is cut short.

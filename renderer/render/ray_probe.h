@@ -39,7 +39,10 @@ struct ProbeSample {
   glm::dvec3 tfColor{0.0};  ///< Ĉ from the table (non-associated)
   double tfAlpha = 0.0;     ///< α(v) of the TF itself (at the reference step, uncorrected)
   double alpha = 0.0;       ///< the opacity composited for this segment: Ã, or 1 − (1 − Ã)^f
-  glm::dvec3 color{0.0};    ///< the colour composited: Ĉ·alpha (associated) or Ĉ; shaded if on
+  glm::dvec3 color{0.0};    ///< the colour composited: Ĉ·alpha (associated) or Ĉ; lit if on
+  /// T_L, the transmittance toward the light (DESIGN.md §7) with shadows on (1 when off; 0 for a
+  /// transparent sample, whose light the shader never marches).
+  double light = 1.0;
   /// What this sample adds to the final pixel: the transmittance in front of it times its colour
   /// (front-to-back: (1 − A') · C_i with A' accumulated before it).
   glm::dvec3 contribution{0.0};

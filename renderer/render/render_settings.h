@@ -12,6 +12,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "renderer/render/light.h"
 #include "renderer/tf/shading.h"
 
 namespace tfs {
@@ -42,6 +43,8 @@ struct RenderSettings {
   bool emptySpaceSkipping = true;
   glm::dvec3 background{0.0, 0.0, 0.0};
   Shading shading;
+  /// Shadows and single scattering from one directional light (DESIGN.md §7); off: §1 exactly.
+  Shadows shadows;
   /// Crop planes x0, x1, y0, y1, z0, z1 in voxel units from the box's low corner (0..nx is the
   /// whole box along x): rays enter and leave at them. None: the whole box.
   std::optional<std::array<double, 6>> crop;

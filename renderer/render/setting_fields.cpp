@@ -134,7 +134,43 @@ Field<T> box(FieldInfo i, A a) {
           }};
 }
 
+template <typename T, typename A>
+Field<T> light(FieldInfo i, A a) {
+  i.type = FieldType::Light;
+  return {std::move(i), [a](const T& s) -> FieldValue { return lightText(a(s)); },
+          [a](T& s, const FieldValue& v) {
+            a(s) = parseLight(std::get<std::string>(v)).value_or(a(s));
+          }};
+}
+
 using R = RenderSettings;
+
+std::vector<Field<R>> makeShadowFields() {
+  return {
+      toggle<R>(
+          plain("render.shadows.enabled", "--shadows", "Shadows",
+                "Shadows and single scattering from one directional light on|off (DESIGN.md "
+                "section 7)",
+                "Each sample's light is dimmed by the transmittance toward the light through "
+                "the same TF (exact mode: a shadow ray marched per sample). Off: the "
+                "emission-absorption model alone."),
+          [](auto& s) -> auto& { return s.shadows.enabled; }),
+      light<R>(
+          plain("render.shadows.light", "--light", "Light",
+                "The light: camera:AZ,EL (degrees from the line of sight; camera:0,0 is "
+                "the headlight) or world:X,Y,Z (toward the light, display frame)"),
+          [](auto& s) -> auto& { return s.shadows.light; }),
+      number<R>(
+          ranged(ranges::kShadowAmbient, "Shadow ambient",
+                 "The part of the light that no shadow takes (shadows never go black)"),
+          [](auto& s) -> auto& { return s.shadows.ambient; }),
+      number<R>(
+          ranged(ranges::kAnisotropy, "Anisotropy",
+                 "Henyey-Greenstein G: 0 scatters evenly, > 0 forward (toward the eye from a "
+                 "light behind)"),
+          [](auto& s) -> auto& { return s.shadows.anisotropy; }),
+  };
+}
 
 std::vector<Field<R>> makeShadingFields() {
   return {
@@ -238,6 +274,9 @@ std::vector<Field<R>> makeRenderFields() {
           [](auto& s) -> auto& { return s.background; }),
   };
   for (auto& f : makeShadingFields()) {
+    fields.push_back(std::move(f));
+  }
+  for (auto& f : makeShadowFields()) {
     fields.push_back(std::move(f));
   }
   fields.push_back(box<R>(
@@ -389,6 +428,13 @@ std::optional<std::string> fieldProblem(const FieldInfo& f, const FieldValue& v)
       }
       return std::nullopt;
     }
+    case FieldType::Light: {
+      const auto* s = std::get_if<std::string>(&v);
+      if (s == nullptr || !parseLight(*s)) {
+        return std::string("expected camera:AZ,EL (|EL| <= 90) or world:X,Y,Z (not 0,0,0)");
+      }
+      return std::nullopt;
+    }
   }
   return std::string("unknown field type");
 }
@@ -409,6 +455,7 @@ FieldValue parseFieldText(const FieldInfo& f, const std::string& text) {
       throw InputError(std::string(f.flag) + ": expected " + f.names[0] + " or " + f.names[1] +
                        ", got '" + text + "'");
     case FieldType::Choice:
+    case FieldType::Light:
       v = text;
       break;
     case FieldType::Numbers:
@@ -467,6 +514,13 @@ const char* inactiveReason(const RenderSettings& s, std::string_view name) {
                  "render.emptySpaceSkipping", "render.classification"})) {
     return "Not used by MIP: it takes the TF's colour and opacity at the largest value on each "
            "ray, with no compositing along it.";
+  }
+  if (mip && name.starts_with("render.shadows.")) {
+    return "Not used by MIP: it shows the TF's colour at the largest value, unlit.";
+  }
+  if (name.starts_with("render.shadows.") && name != "render.shadows.enabled" &&
+      !s.shadows.enabled) {
+    return "Shadows are off.";
   }
   if (mip && name.starts_with("render.shading.")) {
     return "Not used by MIP: it shows the TF's colour at the largest value, unshaded.";

@@ -25,6 +25,7 @@ enum class FieldType {
   Choice,   ///< an enum by one of `names`
   Numbers,  ///< `count` doubles, each in `range` (a colour, a pan)
   Box,      ///< six doubles in `range`, low < high along each axis (a crop box)
+  Light,    ///< a light's direction as text: "camera:AZ,EL" or "world:X,Y,Z" (light.h)
 };
 
 /// A field's value as files and the command line carry it: unset (an optional field left out),

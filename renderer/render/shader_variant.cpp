@@ -27,6 +27,7 @@ enum Bit : std::uint32_t {
   kFloatVolume = 1u << 17,
   kCropInverse = 1u << 18,
   kGradientTf = 1u << 19,
+  kShadows = 1u << 20,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -51,7 +52,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"PREINTEGRATED", kPreIntegrated},
                                       {"FLOAT_VOLUME", kFloatVolume},
                                       {"CROP_INVERSE", kCropInverse},
-                                      {"GRADIENT_TF", kGradientTf}};
+                                      {"GRADIENT_TF", kGradientTf},
+                                      {"SHADOWS", kShadows}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
@@ -69,6 +71,7 @@ ShaderInputs shaderInputsFor(const RenderSettings& settings) {
   in.skipping = settings.emptySpaceSkipping;
   in.preIntegrated = preIntegrated(settings);
   in.cropInverse = settings.cropInverse && settings.crop.has_value();
+  in.shadows = settings.shadows.enabled;
   return in;
 }
 
@@ -101,6 +104,9 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   // Pre-integration has no 2D table (the caster refuses the pair before it gets here); the
   // ceiling classifies nothing.
   key |= in.gradientTf && !(in.preIntegrated && !mip) && !(in.ceiling && !mip) ? kGradientTf : 0u;
+  // MIP lights nothing; the ceiling classifies nothing (pre-integration with shadows is refused
+  // before a key is asked for).
+  key |= in.shadows && !mip && !in.ceiling ? kShadows : 0u;
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -204,6 +210,19 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     in.skipping = on(3);
     in.bricked = on(4);
     in.floatVolume = on(5);
+    keys.insert(shaderKey(in));
+  }
+  // Shadows with each switch their code meets: shading (the lit terms), the order, the 2D
+  // classification (its own differences per shadow sample), bricks, the inverse crop.
+  for (std::uint32_t bits = 0; bits < (1u << 5); ++bits) {
+    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
+    ShaderInputs in = plain;
+    in.shadows = true;
+    in.shading = on(0);
+    in.backToFront = on(1);
+    in.gradientTf = on(2);
+    in.bricked = on(3);
+    in.cropInverse = on(4);
     keys.insert(shaderKey(in));
   }
   for (int atlases = 1; atlases <= 8; ++atlases) {

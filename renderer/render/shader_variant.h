@@ -33,6 +33,7 @@ struct ShaderInputs {
   bool floatVolume = false;
   bool cropInverse = false;  ///< the crop box is cut out (there is one and the setting is on)
   bool gradientTf = false;   ///< the TF classifies by value and gradient (DESIGN.md §6)
+  bool shadows = false;      ///< shadows from one light, exact mode (DESIGN.md §7)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -59,8 +60,9 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// ceiling, pre-integration, bricks), each once with the independent switches (filtering,
 /// jitter, projection, counters, long rays, float volumes, atlases, the inverse crop) all off and
 /// once all on, and
-/// each independent switch on alone over the default variant, and the 2D classification with
-/// each combination of shading, MIP, order, skipping, bricks and float volumes.
+/// each independent switch on alone over the default variant, the 2D classification with
+/// each combination of shading, MIP, order, skipping, bricks and float volumes, and shadows with
+/// each combination of shading, order, the 2D classification, bricks and the inverse crop.
 std::vector<std::uint32_t> shaderKeysToCheck();
 
 }  // namespace tfs

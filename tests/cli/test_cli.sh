@@ -57,6 +57,13 @@ printf '64 64\n0\n1\n1\n4\n0 0\n1 0\n1 1\n0 1\n0.5 0.5 0.6 0.5\n2\n0 1 1 1 0.3\n
   > "$out/blob.2dt"
 check imagevis3d_2dt 0 "blob: swatch 0: a radial swatch, approximated by a Gaussian" -- "$bin" render \
   synthetic:marschner-lobb:16 --size 16x16 --tf "$out/blob.2dt" -o "$out/blob.png"
+# Shadows (DESIGN.md §7): the flags, and a light that is not one.
+check shadows 0 "" -- "$bin" render synthetic:marschner-lobb:16 --size 16x16 --shadows on \
+  --light world:1,1,0 --shadow-ambient 0.2 --anisotropy 0.3 --shading on -o "$out/shadows.png"
+check bad_light 2 "--light: 'camera:10': expected camera:AZ,EL" -- "$bin" render \
+  synthetic:marschner-lobb:16 --size 8x8 --shadows on --light camera:10 -o "$out/x.png"
+check shadows_mip_note 0 "--light has no effect here" -- "$bin" render synthetic:marschner-lobb:16 \
+  --size 8x8 --mode mip --shadows on --light camera:30,0 -o "$out/shadows-mip.png"
 check bad_tf 2 "empty.json: color: expected at least one point" -- "$bin" render synthetic:sphere:8 \
   --tf "$out/empty.json" -o "$out/x.png"
 check raw_missing_type 2 "needs both" -- "$bin" render "$out/empty.json" --raw-dims 2,2,2 -o "$out/x.png"

@@ -338,3 +338,45 @@ TEST_F(RayProbe, ATwoDimensionalTfIsClassifiedAsTheGpuDoes) {
   EXPECT_NEAR(s.tfAlpha, tf.sample2D(s.value, s.gradient).a,
               1e-12);  // the TF's own α(v, g), uncorrected
 }
+
+TEST_F(RayProbe, ShadowsLightEachSampleAsTheGpuDoes) {
+  // The probe marches the same shadow rays through the same tables: its pixel is the GPU's with
+  // the light from the side, behind, with shading, back-to-front, a 2D TF and the inverse crop.
+  const Volume v = makeSynthetic("synthetic:marschner-lobb:24");
+  TransferFunction band = marschnerLobbBand();
+  TransferFunction twoD = band;
+  twoD.gradientOpacity = {{0.0, 0.3}, {6.0, 1.0}};
+  twoD.markChanged();
+  auto lit = [](const char* light) {
+    RenderSettings s;
+    s.shadows.enabled = true;
+    s.shadows.light = *parseLight(light);
+    s.shadows.anisotropy = 0.2;
+    return s;
+  };
+  RenderSettings side = lit("camera:80,10");
+  RenderSettings behind = lit("world:-1,-2,-3");
+  behind.compositing = Compositing::BackToFront;
+  RenderSettings shaded = lit("camera:-40,30");
+  shaded.shading.enabled = true;
+  RenderSettings cut = lit("camera:30,60");
+  cut.crop = std::array<double, 6>{3, 20, 0, 24, 2.5, 21};
+  cut.cropInverse = true;
+  for (const RenderSettings* s : {&side, &behind, &shaded, &cut}) {
+    for (const TransferFunction* tf : {&band, &twoD}) {
+      const double d = worstDifference(v, *tf, *s, Camera{}, 24, 20);
+      EXPECT_LE(d, 1e-4) << describeShaderKey(shaderKey(shaderInputsFor(*s))) << ", "
+                         << (tf == &band ? "1D" : "2D");
+    }
+  }
+  ProbeRequest req{24, 20, 12, 10};
+  const ProbeResult p = probeRay(v, band, side, Camera{}, req, caster_->blocks());
+  ASSERT_TRUE(p.hit);
+  double least = 1.0;
+  for (const ProbeSample& s : p.samples) {
+    EXPECT_GE(s.light, 0.0);
+    EXPECT_LE(s.light, 1.0);
+    least = s.alpha > 0.0 ? std::min(least, s.light) : least;
+  }
+  EXPECT_LT(least, 0.9) << "some sample on the centre ray lies in a shadow";
+}

@@ -78,16 +78,22 @@ TEST(ShaderKeys, SwitchesThatCannotMatterAreOff) {
 TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   const auto keys = shaderKeysToCheck();
   // 86 reachable combinations of the shaping switches, twice (independent switches off, on),
-  // with the single-switch and atlas variants, and the 2D classification's; the exact count
-  // guards the rules in shaderKey.
+  // with the single-switch and atlas variants, the 2D classification's and the shadows'; the exact
+  // count guards the rules in shaderKey.
   std::size_t gradient = 0;
+  std::size_t shadows = 0;
   for (const std::uint32_t key : keys) {
-    gradient += describeShaderKey(key).find("GRADIENT_TF") != std::string::npos ? 1 : 0;
+    const std::string d = describeShaderKey(key);
+    const bool lit = d.find("SHADOWS") != std::string::npos;
+    shadows += lit ? 1 : 0;
+    gradient += !lit && d.find("GRADIENT_TF") != std::string::npos ? 1 : 0;
   }
   // (shading × order, skipping front-to-back only: 6; MIP, which folds them: 1) × bricks × floats.
   EXPECT_EQ(gradient, 7u * 2u * 2u);
-  EXPECT_GE(keys.size(), 2u * 86u + gradient);
-  EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient);
+  // Shadows: shading × order × 2D classification × bricks × inverse crop.
+  EXPECT_EQ(shadows, 32u);
+  EXPECT_GE(keys.size(), 2u * 86u + gradient + shadows);
+  EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + shadows);
   for (const std::uint32_t key : keys) {
     EXPECT_NE(shaderDefines(key).find("#define ATLASES"), std::string::npos);
   }

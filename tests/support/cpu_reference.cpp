@@ -53,12 +53,57 @@ double correctedAlpha(double alpha, const RenderSettings& settings, double refer
   return alpha >= 1.0 ? 1.0 : -std::expm1((settings.step / referenceStep) * std::log1p(-alpha));
 }
 
+/// (Ĉ, α) of one sample at tc, the TF classified exactly (DESIGN.md §1, §6), α at the reference
+/// step.
+glm::dvec4 classifyAt(const Volume& volume, const TransferFunction& tf, const glm::dvec3& tc) {
+  const double lo = volume.range[0];
+  const double hi = volume.range[1];
+  const double v = sampleTrilinear(volume, tc);
+  if (!tf.usesGradient()) {
+    return tf.sample(tf.toTfX(v, lo, hi));
+  }
+  // A sample whose g is not a number is transparent.
+  const double g = glm::length(sampleGradient(volume, tc));
+  return std::isfinite(g) && std::isfinite(v) ? tf.sample2D(tf.toTfX(v, lo, hi), g)
+                                              : glm::dvec4(0.0);
+}
+
+/// T_L at p (box frame) toward `ell` (DESIGN.md §7): segments of dt from p to the box's face, the
+/// last one cut there, each sampled at its midpoint with the corrected opacity.
+double lightTransmittance(const Volume& volume, const TransferFunction& tf,
+                          const RenderSettings& settings, const glm::dvec3& p,
+                          const glm::dvec3& ell, double dt, double ref) {
+  const glm::dvec3 half = volume.extent() * 0.5;
+  double u1 = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    if (ell[a] != 0.0) {
+      u1 = std::min(u1, std::max((-half[a] - p[a]) / ell[a], (half[a] - p[a]) / ell[a]));
+    }
+  }
+  const double segments = u1 / dt;
+  if (!(segments > 0.0)) {
+    return 1.0;
+  }
+  const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
+  const double last = std::clamp(segments - (n - 1), 1e-6, 1.0);
+  double T = 1.0;
+  for (int k = 0; k < n; ++k) {
+    const double len = k == n - 1 ? last : 1.0;
+    const glm::dvec3 q = p + ell * ((k + 0.5 * len) * dt);
+    const double a =
+        correctedAlpha(classifyAt(volume, tf, q / volume.extent() + 0.5).a, settings, ref);
+    T *= a >= 1.0 ? 0.0 : std::exp(len * std::log1p(-a));
+  }
+  return T;
+}
+
 }  // namespace
 
 ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
                                const RenderSettings& settings, const Camera& camera, int width,
                                int height, int i, int j) {
-  assert(!settings.jitter && settings.mode == RenderMode::Composite && !settings.shading.enabled);
+  assert(!settings.jitter && settings.mode == RenderMode::Composite && !settings.shading.enabled &&
+         !settings.crop);
   const glm::dvec3 extent = volume.extent();
   const CameraFrame frame =
       inBoxFrame(resolveCamera(camera, extent, width, height), volume.boxToDisplay());
@@ -78,21 +123,22 @@ ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
   const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
   const double last = std::clamp(segments - (n - 1), 1e-6, 1.0);
   const double ref = settings.referenceStep.value_or(tf.referenceStep);
-  const double lo = volume.range[0];
-  const double hi = volume.range[1];
+  const Shadows& sh = settings.shadows;
+  const glm::dvec3 ell =
+      lightDirection(sh.light, frame.forward, frame.right, frame.up, volume.boxToDisplay());
+  const double phase = phaseFactor(sh.anisotropy, glm::dot(ell, ray.dir));
   return composite(n, last, settings, [&](int k, double len) {
     const double t = t0 + (k + 0.5 * len) * dt;
     const glm::dvec3 p = ray.origin + ray.dir * t;
-    const glm::dvec3 tc = p / extent + 0.5;
-    const double v = sampleTrilinear(volume, tc);
-    glm::dvec4 s = tf.sample(tf.toTfX(v, lo, hi));
-    if (tf.usesGradient()) {
-      // DESIGN.md §6: classified at (v, g); a sample whose g is not a number is transparent.
-      const double g = glm::length(sampleGradient(volume, tc));
-      s = std::isfinite(g) && std::isfinite(v) ? tf.sample2D(tf.toTfX(v, lo, hi), g)
-                                               : glm::dvec4(0.0);
+    const glm::dvec4 s = classifyAt(volume, tf, p / extent + 0.5);
+    glm::dvec3 c(s);
+    if (sh.enabled) {
+      // DESIGN.md §7: q = κ·Ĉ·(k_a + k_d·T_L·P).
+      const double lit =
+          s.a > 0.0 ? lightTransmittance(volume, tf, settings, p, ell, dt, ref) * phase : 0.0;
+      c *= sh.ambient + (1.0 - sh.ambient) * lit;
     }
-    return glm::dvec4(glm::dvec3(s), correctedAlpha(s.a, settings, ref));
+    return glm::dvec4(c, correctedAlpha(s.a, settings, ref));
   });
 }
 

@@ -23,7 +23,8 @@ struct ReferenceResult {
 /// The discrete model along the ray of pixel (i, j) of a width x height image: same clipping,
 /// segments, midpoint samples, partial last segment, opacity correction, association, compositing
 /// order and early termination as the GPU. Classification samples the TF exactly (no table).
-/// Jitter is not modelled (asserted off).
+/// Shadows (DESIGN.md §7) are: each sample's shadow ray marched to the box's face. Jitter, shading
+/// and crop planes are not modelled (asserted off).
 ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
                                const RenderSettings& settings, const Camera& camera, int width,
                                int height, int i, int j);

@@ -47,6 +47,8 @@ inline FieldValue otherValue(const FieldInfo& f, const FieldValue& current) {
     }
     case FieldType::Box:
       return std::vector<double>{1, 9, 2, 8, 3, 7};
+    case FieldType::Light:
+      return std::string("world:1,-2,0.5");
   }
   return current;
 }

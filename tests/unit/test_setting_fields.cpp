@@ -68,7 +68,7 @@ TEST(SettingFields, EachFieldReadsAndWritesItsOwnMember) {
   }
   // A member added to the structs needs its row in the table (and then every reader, writer and
   // round-trip test has it). Update the sizes here once the row is there.
-  EXPECT_EQ(sizeof(RenderSettings), 192u) << "RenderSettings changed: is each member a field?";
+  EXPECT_EQ(sizeof(RenderSettings), 248u) << "RenderSettings changed: is each member a field?";
   EXPECT_EQ(sizeof(Camera), 56u) << "Camera changed: is each member a field?";
 }
 
@@ -201,6 +201,9 @@ TEST(SettingFields, ASettingMarkedIdleChangesNothingAndOneNotMarkedDoes) {
       {"render.shading.enabled", [](RenderSettings& s) { s.shading.enabled = !s.shading.enabled; },
        true},
       {"render.shading.ambient", [](RenderSettings& s) { s.shading.ambient = 0.77; }, false},
+      {"render.shadows.enabled", [](RenderSettings& s) { s.shadows.enabled = !s.shadows.enabled; },
+       true},
+      {"render.shadows.ambient", [](RenderSettings& s) { s.shadows.ambient = 0.61; }, false},
       {"render.shading.specular", [](RenderSettings& s) { s.shading.specular = 0.11; }, false},
   };
   struct Mode {

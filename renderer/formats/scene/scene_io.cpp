@@ -107,6 +107,7 @@ FieldValue jsonValue(const Reader& r, const FieldInfo& f, const json& j, const s
       }
       return j.get<bool>();
     case FieldType::Choice:
+    case FieldType::Light:
       return j.is_string() ? FieldValue{j.get<std::string>()} : FieldValue{};
     case FieldType::Numbers:
     case FieldType::Box:

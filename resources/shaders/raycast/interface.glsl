@@ -79,6 +79,9 @@ layout(std140, binding = 0) uniform Frame {
   float uPad13;
   vec4 uGradMap;       // GRADIENT_TF: 2D table row coordinate = g * x + y; g * z: the gradient
                        // magnitude (data units per mm) from a difference over two voxels
+  vec3 uLight;         // SHADOWS: the unit vector toward the light (box frame)
+  float uPad14;
+  vec4 uShadow;        // SHADOWS: shadow ambient k_a, k_d = 1 - k_a, anisotropy G
 };
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block

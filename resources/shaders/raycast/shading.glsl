@@ -1,6 +1,8 @@
-// raycast.frag, shading: Blinn-Phong gradient shading with a headlight (SHADING).
+// raycast.frag, shading: Blinn-Phong gradient shading (SHADING): a headlight, or the light of SHADOWS.
 
-vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
+// `lit` scales the light's diffuse and specular terms (T_L·P with shadows, else 1); the ambient
+// term is not shadowed.
+vec3 shade(vec3 tc, vec3 c, float a, vec3 rd, float lit) {
 #if ASSOCIATED
   // A transparent sample's associated colour is 0 and its highlight is weighted by 0: the shaded
   // colour is 0 without the six gradient fetches.
@@ -18,15 +20,19 @@ vec3 shade(vec3 tc, vec3 c, float a, vec3 rd) {
   if (!(len >= 1e-8) || isinf(len)) {  // also NaN: a neighbour that is not a number
     return c * uPhong.x;
   }
-  // Headlight: the light comes from the eye. The normal points against the gradient (toward lower
-  // values); two-sided, as for a boundary seen from either side.
+  // The normal points against the gradient (toward lower values); two-sided, as for a boundary
+  // seen from either side. Without shadows the light comes from the eye.
   vec3 n = -g / len;
+#if SHADOWS
+  vec3 l = uLight;
+#else
   vec3 l = -rd;
+#endif
   float ndl = abs(dot(n, l));
   vec3 h = normalize(l - rd);
   float ndh = abs(dot(n, h));
   float spec = pow(ndh, uPhong.w) * uPhong.z;
   // With associated colours the highlight is weighted by the sample opacity like the colour.
   float w = ASSOCIATED != 0 ? a : 1.0;
-  return c * (uPhong.x + uPhong.y * ndl) + vec3(spec * w);
+  return c * (uPhong.x + uPhong.y * ndl * lit) + vec3(spec * w * lit);
 }

@@ -1,0 +1,94 @@
+// The light of DESIGN.md §7: its text form, its direction, the phase factor.
+#include "renderer/render/light.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "renderer/core/text_util.h"
+
+namespace tfs {
+
+namespace {
+
+/// The comma-separated finite numbers of `text`, or an empty list when one is not a number.
+std::vector<double> numbersOf(std::string_view text) {
+  std::vector<double> out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string_view part = text.substr(at, comma - at);
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (part.empty() || ec != std::errc() || end != part.data() + part.size() ||
+        !std::isfinite(v)) {
+      return {};
+    }
+    out.push_back(v);
+    at = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Light> parseLight(std::string_view text) {
+  Light light;
+  std::size_t expected = 0;
+  if (text.rfind("camera:", 0) == 0) {
+    light.frame = LightFrame::Camera;
+    text.remove_prefix(7);
+    expected = 2;
+  } else if (text.rfind("world:", 0) == 0) {
+    light.frame = LightFrame::World;
+    text.remove_prefix(6);
+    expected = 3;
+  } else {
+    return std::nullopt;
+  }
+  const std::vector<double> v = numbersOf(text);
+  if (v.size() != expected) {
+    return std::nullopt;
+  }
+  light.value = {v[0], v[1], expected == 3 ? v[2] : 0.0};
+  if (light.frame == LightFrame::World && !(glm::length(light.value) > 1e-12)) {
+    return std::nullopt;
+  }
+  if (light.frame == LightFrame::Camera && std::abs(light.value.y) > 90.0) {
+    return std::nullopt;
+  }
+  return light;
+}
+
+std::string lightText(const Light& light) {
+  const glm::dvec3& v = light.value;
+  if (light.frame == LightFrame::Camera) {
+    return "camera:" + detail::numberText(v.x) + "," + detail::numberText(v.y);
+  }
+  return "world:" + detail::numberText(v.x) + "," + detail::numberText(v.y) + "," +
+         detail::numberText(v.z);
+}
+
+glm::dvec3 lightDirection(const Light& light, const glm::dvec3& forward, const glm::dvec3& right,
+                          const glm::dvec3& up, const glm::dmat3& boxToDisplay) {
+  if (light.frame == LightFrame::World) {
+    // boxToDisplay is a rotation or a reflection: its inverse is its transpose.
+    return glm::normalize(glm::transpose(boxToDisplay) * light.value);
+  }
+  const double az = glm::radians(light.value.x);
+  const double el = glm::radians(light.value.y);
+  return glm::normalize(std::cos(el) * std::sin(az) * right + std::sin(el) * up -
+                        std::cos(el) * std::cos(az) * forward);
+}
+
+double phaseFactor(double g, double mu) {
+  const double d = 1.0 + g * g - 2.0 * g * mu;
+  return (1.0 - g * g) / (d * std::sqrt(d));
+}
+
+}  // namespace tfs

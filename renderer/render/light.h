@@ -1,0 +1,49 @@
+// The light of DESIGN.md §7: one directional light given in the camera or the display frame, the
+// shadow settings, and the Henyey–Greenstein phase factor. GL-free: the caster, the CPU reference
+// and the probe share it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+namespace tfs {
+
+/// Where the light's direction is given: the camera frame (azimuth and elevation in degrees from
+/// the line of sight, camera:0,0 the headlight) or the display frame of §2 (a vector toward the
+/// light).
+enum class LightFrame { Camera, World };
+
+struct Light {
+  LightFrame frame = LightFrame::Camera;
+  /// Camera: (azimuth, elevation, 0) in degrees; world: (x, y, z), not zero.
+  glm::dvec3 value{0.0};
+  bool operator==(const Light&) const = default;
+};
+
+/// "camera:AZ,EL" or "world:X,Y,Z" (numbers finite, a world vector not zero), else nullopt.
+std::optional<Light> parseLight(std::string_view text);
+/// The text parseLight reads back.
+std::string lightText(const Light& light);
+
+struct Shadows {
+  bool enabled = false;
+  Light light;
+  double ambient = 0.3;     ///< k_a: the part of the light that no shadow takes
+  double anisotropy = 0.0;  ///< G of the Henyey–Greenstein phase function, in (-1, 1)
+  bool operator==(const Shadows&) const = default;
+};
+
+/// ℓ, the unit vector toward the light, in the box frame, given the camera's axes in that frame
+/// and the box-to-display rotation (world lights are given in the display frame).
+glm::dvec3 lightDirection(const Light& light, const glm::dvec3& forward, const glm::dvec3& right,
+                          const glm::dvec3& up, const glm::dmat3& boxToDisplay);
+
+/// P = 4π·p_HG(μ) with anisotropy g: 1 for g = 0; μ the cosine between the light's direction of
+/// travel and the direction toward the eye.
+double phaseFactor(double g, double mu);
+
+}  // namespace tfs

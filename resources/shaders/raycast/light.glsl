@@ -1,0 +1,79 @@
+// raycast.frag, light: Shadows (SHADOWS, DESIGN.md §7): each sample's transmittance toward the light, marched by the rule of §1.
+
+#if SHADOWS
+// The corrected opacity of one full segment at tc, classified as the camera ray's samples are;
+// gDifferences (the camera sample's, which shade() takes) is left alone.
+float shadowAlpha(vec3 tc) {
+  float s = volumeAt(tc);
+#if GRADIENT_TF
+  return classify2D(s, differencesAt(tc)).a;
+#else
+  return finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y).a : 0.0;
+#endif
+}
+
+// Where the ray from p (inside lo..hi) along d leaves that box.
+float exitAlong(vec3 lo, vec3 hi, vec3 p, vec3 d) {
+  vec3 inv = 1.0 / d;
+  vec3 t = max((lo - p) * inv, (hi - p) * inv);
+  return min(min(t.x, t.y), t.z);
+}
+
+#define SHADOW_STEP(u)                                                            \
+  if (k + u < n - 1) {                                                            \
+    T *= 1.0 - shadowAlpha(tcP + tcL * (a + (float(k + u) + 0.5) * uDt));         \
+  }
+#define SHADOW_STEPS_8(o)                                                         \
+  SHADOW_STEP(o + 0) SHADOW_STEP(o + 1) SHADOW_STEP(o + 2) SHADOW_STEP(o + 3)     \
+  SHADOW_STEP(o + 4) SHADOW_STEP(o + 5) SHADOW_STEP(o + 6) SHADOW_STEP(o + 7)
+
+// The transmittance of [a, b] along p + uLight u: segments of uDt from a, the last one cut to end
+// at b, each sampled at its midpoint (the camera ray's rule). 16 samples per iteration: drivers
+// that stop a shader after 65535 loop iterations in all (llvmpipe) then allow rays of ~1000 steps
+// lit through ~1000 more (RayCaster refuses what exceeds that).
+float shadowSpan(vec3 p, float a, float b) {
+  float segments = (b - a) / uDt;
+  if (!(segments > 0.0)) {
+    return 1.0;
+  }
+  int n = max(int(ceil(segments - 1e-4)), 1);
+  float lastFraction = clamp(segments - float(n - 1), 1e-6, 1.0);
+  vec3 tcP = p / uExtent + 0.5;
+  vec3 tcL = uLight / uExtent;
+  float T = 1.0;
+  for (int k = 0; k < n - 1; k += 16) {
+    SHADOW_STEPS_8(0) SHADOW_STEPS_8(8)
+    if (T < 1e-7) {
+      return 0.0;  // what is left would change no pixel
+    }
+  }
+  float last = shadowAlpha(tcP + tcL * (a + (float(n - 1) + 0.5 * lastFraction) * uDt));
+  return T * pow(1.0 - last, lastFraction);
+}
+
+// T_L at p (box frame): from p to where the ray toward the light leaves the box or the crop
+// planes; with the inverse crop, the part inside the crop box holds nothing.
+float lightTransmittance(vec3 p) {
+  float u1 = exitAlong(uClipLo, uClipHi, p, uLight);
+#if CROP_INVERSE
+  vec3 inv = 1.0 / uLight;
+  vec3 ta = (uCutLo - p) * inv;
+  vec3 tb = (uCutHi - p) * inv;
+  vec3 tmin = min(ta, tb);
+  vec3 tmax = max(ta, tb);
+  float c0 = max(max(tmin.x, tmin.y), tmin.z);
+  float c1 = min(min(tmax.x, tmax.y), tmax.z);
+  if (c1 > c0 && c1 > 0.0 && c0 < u1) {
+    return shadowSpan(p, 0.0, max(c0, 0.0)) * shadowSpan(p, min(c1, u1), u1);
+  }
+#endif
+  return shadowSpan(p, 0.0, u1);
+}
+
+// P = 4π p_HG(μ), μ between the light's direction of travel (-uLight) and the way to the eye (-rd).
+float phaseFactor(vec3 rd) {
+  float g = uShadow.z;
+  float d = 1.0 + g * g - 2.0 * g * dot(uLight, rd);
+  return (1.0 - g * g) / (d * sqrt(d));
+}
+#endif
