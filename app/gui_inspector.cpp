@@ -168,6 +168,7 @@ void App::drawInspectorPanel(float x) {
   in.backToFront = doc_.settings.compositing == Compositing::BackToFront;
   in.mip = doc_.settings.mode == RenderMode::MaximumIntensity;
   in.preIntegrated = preIntegrated(doc_.settings);
+  in.shadows = doc_.settings.shadows.enabled && !in.mip;
   in.gpuPixel = probeGpu_;
   in.gpuNote = inspector_.holdRay && !(probeInputs_.camera == doc_.camera)
                    ? "the camera has moved (the ray is held)"

@@ -297,6 +297,26 @@ void gradientPlot(RayInspectorState& st, const RayInspectorInput& in, RayInspect
   }
 }
 
+/// Each sample's transmittance toward the light, T_L (DESIGN.md §7), 0 .. 1.
+void lightPlot(const RayInspectorState& st, const RayInspectorInput& in) {
+  const ProbeResult& p = *in.probe;
+  const Plot plot =
+      beginPlot(st, p, 36.0f * st.plotScale, "light reaching each sample, T_L (0 .. 1)", 0.0, 1.0);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  plotLine(
+      dl, st, p, plot, [](const ProbeSample& s) { return s.light; }, IM_COL32(255, 220, 110, 255));
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (m.x >= plot.min.x && m.x <= plot.max.x && m.y >= plot.min.y && m.y <= plot.max.y &&
+      ImGui::IsWindowHovered()) {
+    const int k = nearestSample(p, screenXToRayT(st, m.x));
+    if (k >= 0) {
+      const ProbeSample& s = p.samples[static_cast<std::size_t>(k)];
+      ImGui::SetTooltip("T_L = %.4f at %.2f voxels%s", s.light, s.t,
+                        s.alpha > 0.0 ? "" : " (transparent: not lit)");
+    }
+  }
+}
+
 void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   const ProbeResult& p = *in.probe;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -476,6 +496,9 @@ RayInspectorActions drawRayInspector(RayInspectorState& st, const RayInspectorIn
   st.plotScale = std::clamp((ImGui::GetContentRegionAvail().y - 9.0f * line) / 350.0f, 0.55f, 1.6f);
   valuePlot(st, in, act);
   gradientPlot(st, in, act);
+  if (in.shadows) {
+    lightPlot(st, in);
+  }
   samplePlots(st, in);
   ImGui::Separator();
   ImGui::PushTextWrapPos(0.0f);

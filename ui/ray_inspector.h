@@ -50,6 +50,7 @@ struct RayInspectorInput {
   bool backToFront = false;
   bool mip = false;
   bool preIntegrated = false;          ///< samples are segments, shown at their front values
+  bool shadows = false;                ///< each sample's T_L toward the light is plotted
   std::optional<glm::dvec4> gpuPixel;  ///< the rendered pixel, once read back
   const char* gpuNote = "";            ///< why there is none yet
   double probeMs = 0.0;                ///< what computing the probe took

@@ -75,6 +75,77 @@ bool drawShading(RenderSettings& s) {
   return changed;
 }
 
+/// The light's direction: in the camera frame (it turns with the view) or fixed in the scene.
+bool drawLightDirection(RenderSettings& s) {
+  const char* idle = inactiveReason(s, "render.shadows.light");
+  Light& light = s.shadows.light;
+  bool changed = false;
+  ImGui::BeginDisabled(idle != nullptr);
+  int frame = light.frame == LightFrame::Camera ? 0 : 1;
+  const bool turned = ImGui::RadioButton("Light from the camera", &frame, 0);
+  tooltip(idle != nullptr ? idle
+                          : "The light turns with the view: azimuth and elevation from the line "
+                            "of sight (0, 0 is the headlight)");
+  const bool fixed = ImGui::RadioButton("Light fixed in the scene", &frame, 1);
+  tooltip(idle != nullptr ? idle
+                          : "The light stays put as the view turns: a direction toward it in "
+                            "the display frame (x right, y up, z toward the first view)");
+  if (turned && light.frame != LightFrame::Camera) {
+    light = {LightFrame::Camera, {30.0, 30.0, 0.0}};
+    changed = true;
+  }
+  if (fixed && light.frame != LightFrame::World) {
+    light = {LightFrame::World, {1.0, 1.0, 1.0}};
+    changed = true;
+  }
+  if (light.frame == LightFrame::Camera) {
+    float az = static_cast<float>(light.value.x);
+    float el = static_cast<float>(light.value.y);
+    if (ImGui::SliderFloat("Light azimuth", &az, -180.0f, 180.0f, "%.0f deg")) {
+      light.value.x = az;
+      changed = true;
+    }
+    tooltip(idle != nullptr ? idle : "Degrees to the right of the line of sight");
+    if (ImGui::SliderFloat("Light elevation", &el, -90.0f, 90.0f, "%.0f deg")) {
+      light.value.y = el;
+      changed = true;
+    }
+    tooltip(idle != nullptr ? idle : "Degrees above the line of sight");
+  } else {
+    float v[3] = {static_cast<float>(light.value.x), static_cast<float>(light.value.y),
+                  static_cast<float>(light.value.z)};
+    if (ImGui::DragFloat3("Toward the light", v, 0.01f, -1.0f, 1.0f, "%.2f") &&
+        (v[0] != 0.0f || v[1] != 0.0f || v[2] != 0.0f)) {
+      light.value = {v[0], v[1], v[2]};
+      changed = true;
+    }
+    tooltip(idle != nullptr ? idle : "A vector toward the light, display frame");
+  }
+  ImGui::EndDisabled();
+  return changed;
+}
+
+/// Shadows and single scattering (DESIGN.md §7).
+bool drawShadows(RenderSettings& s) {
+  bool changed = false;
+  section(s.mode == RenderMode::MaximumIntensity ? "Light (not used by MIP)" : "Light");
+  changed |= fieldCheckbox(s, "render.shadows.enabled");
+  // Narrower sliders: this section's labels are the panel's longest.
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.58f);
+  changed |= drawLightDirection(s);
+  changed |= fieldSlider(s, "render.shadows.ambient", 0.0f, 1.0f, "%.2f");
+  changed |= fieldSlider(s, "render.shadows.anisotropy", -0.9f, 0.9f, "%.2f");
+  ImGui::PopItemWidth();
+  if (s.shadows.enabled && s.classification == Classification::PreIntegrated &&
+      s.mode == RenderMode::Composite) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.4f, 1.0f),
+                       "Shadows take post-classification: untick pre-integration to render them");
+    ImGui::PopTextWrapPos();
+  }
+  return changed;
+}
+
 /// Post-classification or pre-integrated. There is no 2D pre-integration: with a 2D TF the switch
 /// can only be turned off (the renderer refuses the pair, and says so, rather than render
 /// something else).
@@ -177,6 +248,7 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
   changed |= fieldCheckbox(s, "render.emptySpaceSkipping");
 
   changed |= drawShading(s);
+  changed |= drawShadows(s);
 
   float bg[3] = {static_cast<float>(s.background.r), static_cast<float>(s.background.g),
                  static_cast<float>(s.background.b)};
