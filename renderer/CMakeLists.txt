@@ -41,6 +41,7 @@ add_library(tfs_core STATIC
   render/setting_fields.cpp
   render/shader_variant.cpp
   render/empty_space.cpp
+  render/probe_light.cpp
   render/ray_probe.cpp
   render/table_lookup.cpp
   tf/preintegration.cpp

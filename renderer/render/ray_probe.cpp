@@ -14,6 +14,7 @@
 
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
+#include "renderer/render/probe_light.h"
 #include "renderer/render/table_lookup.h"
 #include "renderer/tf/preintegration.h"
 
@@ -81,17 +82,7 @@ struct RayGeometry {
   double t0 = 0.0;     ///< where this span of the ray starts
   double dt = 0.0;     ///< world units
   double entry = 0.0;  ///< where the ray enters (its first span's start): samples' t count from it
-  // Shadows (DESIGN.md §7): the light, and the box its rays leave (the crop planes', less the
-  // crop box with the inverse crop).
-  bool shadows = false;
-  glm::dvec3 light{0.0};  ///< unit, toward the light, box frame
-  double phase = 1.0;     ///< the phase factor P along this ray
-  double ambient = 0.3;   ///< k_a
-  glm::dvec3 clipLo{0.0};
-  glm::dvec3 clipHi{0.0};
-  bool inverse = false;
-  glm::dvec3 cutLo{0.0};
-  glm::dvec3 cutHi{0.0};
+  std::optional<LightPath> lit;  ///< with shadows (DESIGN.md §7): the light this ray meets
 };
 
 /// The shader's shade(): two-sided Phong with the sample's gradient `gradient` (sampleGradient's,
@@ -107,61 +98,12 @@ glm::dvec3 shade(const RayGeometry& g, const Shading& s, bool associated,
     return c * s.ambient;
   }
   const glm::dvec3 n = -grad / len;
-  const glm::dvec3 l = g.shadows ? g.light : -g.dir;
+  const glm::dvec3 l = g.lit ? g.lit->light : -g.dir;
   const double ndl = std::abs(glm::dot(n, l));
   const glm::dvec3 h = glm::normalize(l - g.dir);
   const double spec = std::pow(std::abs(glm::dot(n, h)), s.shininess) * s.specular;
   const double w = associated ? a : 1.0;
   return c * (s.ambient + s.diffuse * ndl * lit) + glm::dvec3(spec * w * lit);
-}
-
-/// The shader's shadowSpan(): the transmittance of [a, b] along p + ℓu in segments of dt, each
-/// sampled at its midpoint through the same table, the last one cut at b.
-double shadowSpan(const RayGeometry& g, const Classifier& table, const glm::dvec3& p, double a,
-                  double b) {
-  const double segments = (b - a) / g.dt;
-  if (!(segments > 0.0)) {
-    return 1.0;
-  }
-  const int n = std::max(static_cast<int>(std::ceil(segments - 1e-4)), 1);
-  const double last = std::clamp(segments - (n - 1), 1e-6, 1.0);
-  double T = 1.0;
-  for (int k = 0; k < n; ++k) {
-    const double len = k == n - 1 ? last : 1.0;
-    const glm::dvec3 tc = (p + g.light * (a + (k + 0.5 * len) * g.dt)) / g.extent + 0.5;
-    const double e =
-        table.at(sampleTrilinear(g.volume, tc), glm::length(sampleGradient(g.volume, tc))).a;
-    T *= std::pow(1.0 - e, len);
-    if (k % 16 == 15 && T < 1e-7) {
-      return 0.0;  // as the shader: what is left would change no pixel
-    }
-  }
-  return T;
-}
-
-/// The shader's lightTransmittance(): T_L at p (box frame) to where the light's ray leaves the
-/// box, less the crop box with the inverse crop.
-double lightTransmittance(const RayGeometry& g, const Classifier& table, const glm::dvec3& p) {
-  double u1 = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) {
-    u1 = std::min(u1,
-                  std::max((g.clipLo[i] - p[i]) / g.light[i], (g.clipHi[i] - p[i]) / g.light[i]));
-  }
-  if (g.inverse) {
-    double c0 = -std::numeric_limits<double>::infinity();
-    double c1 = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < 3; ++i) {
-      const double ta = (g.cutLo[i] - p[i]) / g.light[i];
-      const double tb = (g.cutHi[i] - p[i]) / g.light[i];
-      c0 = std::max(c0, std::min(ta, tb));
-      c1 = std::min(c1, std::max(ta, tb));
-    }
-    if (c1 > c0 && c1 > 0.0 && c0 < u1) {
-      return shadowSpan(g, table, p, 0.0, std::max(c0, 0.0)) *
-             shadowSpan(g, table, p, std::min(c1, u1), u1);
-    }
-  }
-  return shadowSpan(g, table, p, 0.0, u1);
 }
 
 /// Composited opacity and colour of a segment of fraction `len` whose table entry is `e`.
@@ -327,14 +269,17 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
     }
     segmentColor(e, len, w.associated, s.alpha, s.color);
     double lit = 1.0;
-    if (g.shadows) {
-      s.light = s.alpha > 0.0 ? lightTransmittance(g, table, (tc - 0.5) * g.extent) : 0.0;
-      lit = s.light * g.phase;
+    if (g.lit) {
+      const auto alphaAt = [&](const glm::dvec3& q) {
+        return table.at(sampleTrilinear(volume, q), glm::length(sampleGradient(volume, q))).a;
+      };
+      s.light = s.alpha > 0.0 ? lightTransmittance(*g.lit, (tc - 0.5) * g.extent, alphaAt) : 0.0;
+      lit = s.light * g.lit->phase;
     }
     if (settings.shading.enabled) {
       s.color = shade(g, settings.shading, w.associated, grad, s.color, s.alpha, lit);
-    } else if (g.shadows) {
-      s.color *= g.ambient + (1.0 - g.ambient) * lit;
+    } else if (g.lit) {
+      s.color *= g.lit->ambient + (1.0 - g.lit->ambient) * lit;
     }
     // The shader checks every segment but the last for an empty block.
     if (empty != nullptr && k < n - 1 && empty->empty(tc)) {
@@ -555,22 +500,15 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   r.exit = boxToDisplay * (ray.origin + ray.dir * exit);
   r.lengthVoxels = (spans[0][1] - spans[0][0] + spans[1][1] - spans[1][0]) / voxel;
   r.stepVoxels = settings.step;
-  RayGeometry g{volume,  extent, ray.origin / extent + 0.5, ray.dir / extent,
-                ray.dir, entry,  settings.step * voxel,     entry};
-  if (settings.shadows.enabled && settings.mode == RenderMode::Composite) {
-    const Shadows& sh = settings.shadows;
-    g.shadows = true;
-    g.light = lightDirection(sh.light, frame.forward, frame.right, frame.up, boxToDisplay);
-    g.phase = phaseFactor(sh.anisotropy, glm::dot(g.light, ray.dir));
-    g.ambient = sh.ambient;
-    clipBounds(extent, volume.dims, settings.crop, g.clipLo, g.clipHi);
-    g.inverse = settings.cropInverse && settings.crop.has_value();
-    if (g.inverse) {
-      g.cutLo = g.clipLo;
-      g.cutHi = g.clipHi;
-      clipBounds(extent, volume.dims, std::nullopt, g.clipLo, g.clipHi);
-    }
-  }
+  RayGeometry g{volume,
+                extent,
+                ray.origin / extent + 0.5,
+                ray.dir / extent,
+                ray.dir,
+                entry,
+                settings.step * voxel,
+                entry,
+                lightPathFor(volume, settings, frame, ray.dir)};
 
   const auto domain = tableDomainFor(volume.range);
   const bool pre = preIntegrated(settings);
@@ -616,7 +554,7 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   r.pixel = glm::dvec4(glm::dvec3(ca) + (1.0 - ca.a) * settings.background, ca.a);
   // The fine-step integral is of the emission-absorption model alone: with shadows it is left out
   // (integralStep stays 0), not shown against a pixel it does not model.
-  if (!w.mip && !g.shadows && request.integralStep > 0.0) {
+  if (!w.mip && !g.lit && request.integralStep > 0.0) {
     // No more than 2^18 fine samples a ray: a coarser fine step on very long rays.
     r.integralStep = std::max(request.integralStep, r.lengthVoxels / 262144.0);
     glm::dvec4 sum(0.0);
