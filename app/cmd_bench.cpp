@@ -169,6 +169,32 @@ void printBench(const GlInfo& info, const ResolvedRender& r, const BenchOptions&
       static_cast<unsigned long long>(t.last.raysTerminated));
 }
 
+/// The light volume of volume shadows built alone, warm-up and timed as the frames are (a frame
+/// rebuilds it only when the TF, the light in the box or the crop changed); none without it.
+std::vector<double> timeLightBuilds(RayCaster& caster, const ResolvedRender& r,
+                                    const BenchOptions& b, const Viewport& vp) {
+  std::vector<double> lightTimes;
+  const bool lightVolume = r.settings.shadows.enabled &&
+                           r.settings.shadows.mode == ShadowMode::Volume &&
+                           r.settings.mode == RenderMode::Composite;
+  for (int i = 0; lightVolume && i < b.warmup + b.frames; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    caster.buildLightVolume(r.tf, r.settings, r.camera, vp);
+    glFinish();
+    if (i >= b.warmup) {
+      lightTimes.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  if (lightVolume) {
+    const auto g = caster.lightVolume().grid();
+    std::printf("light volume %dx%dx%d (%.1f MiB): built in median %.1f ms\n", g[0], g[1], g[2],
+                static_cast<double>(caster.lightVolume().bytesOnGpu()) / 1048576.0,
+                median(lightTimes));
+  }
+  return lightTimes;
+}
+
 int runBench(const RenderOptions& o, const BenchOptions& b) {
   if (!b.json.empty()) {
     checkOutputFolder(b.json);
@@ -233,6 +259,8 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
     }
     caster.setCeilingMode(false);
   }
+  const std::vector<double> lightTimes = timeLightBuilds(caster, r, b, vp);
+  const bool lightVolume = !lightTimes.empty();
   // One more frame with the counters on (their atomics cost time, so not in the timed ones).
   last = caster.render(r.tf, r.settings, r.camera, vp, true);
   gl::checkErrors("bench");
@@ -252,6 +280,13 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
       // glFinish); on llvmpipe the query does not time the frame (at 512² ≈ 2% of it).
       j["ceiling_gpu_median_ms"] = median(ceilingGpuTimes);
       j["gpu_efficiency"] = median(ceilingGpuTimes) / std::max(median(gpuTimes), 1e-9);
+    }
+    if (lightVolume) {
+      const auto g = caster.lightVolume().grid();
+      j["light_volume"] = {{"grid", {g[0], g[1], g[2]}},
+                           {"bytes", caster.lightVolume().bytesOnGpu()},
+                           {"build_median_ms", median(lightTimes)},
+                           {"build_ms", lightTimes}};
     }
     writeFileAtomically(b.json, j.dump(2) + "\n");
     std::printf("wrote %s\n", b.json.c_str());

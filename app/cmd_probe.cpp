@@ -1,8 +1,11 @@
 // tfstudio probe: one pixel's ray, sample by sample, beside the GPU's pixel and the integral.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "app/commands.h"
 #include "renderer/core/checked_number.h"
@@ -57,17 +60,34 @@ void printGpuPixel(const ResolvedRender& r, int maxBrick, const ProbeRequest& re
     Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
     vp.tiled = true;
     vp.tile = {request.i, request.j, 1, 1};
-    caster.render(r.tf, r.settings, r.camera, vp);
-    float px[4] = {0, 0, 0, 0};
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
-    glReadPixels(request.i, request.j, 1, 1, GL_RGBA, GL_FLOAT, px);
-    gl::checkErrors("probe");
-    double diff = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      diff = std::max(diff, std::abs(px[k] - c[k]));
-    }
+    auto pixel = [&](const RenderSettings& s) {
+      caster.render(r.tf, s, r.camera, vp);
+      std::array<float, 4> px{0, 0, 0, 0};
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
+      glReadPixels(request.i, request.j, 1, 1, GL_RGBA, GL_FLOAT, px.data());
+      gl::checkErrors("probe");
+      double diff = 0.0;
+      for (std::size_t k = 0; k < 4; ++k) {
+        diff = std::max(diff, std::abs(px[k] - c[static_cast<int>(k)]));
+      }
+      return std::pair{px, diff};
+    };
+    // The probe marches each shadow ray: its pixel is the exact mode's, which the GPU renders
+    // too; the light volume's pixel is shown beside it.
+    RenderSettings exact = r.settings;
+    const bool volume = exact.shadows.enabled && exact.shadows.mode == ShadowMode::Volume &&
+                        exact.mode == RenderMode::Composite;
+    exact.shadows.mode = ShadowMode::Exact;
+    const auto [px, diff] = pixel(exact);
     std::printf("pixel (GPU, read back):           %.7f %.7f %.7f %.7f  (max difference %.3g)\n",
                 px[0], px[1], px[2], px[3], diff);
+    if (volume) {
+      const auto [pv, dv] = pixel(r.settings);
+      std::printf(
+          "pixel (GPU, light volume):        %.7f %.7f %.7f %.7f  (max difference %.3g: "
+          "the interactive mode's error)\n",
+          pv[0], pv[1], pv[2], pv[3], dv);
+    }
   } catch (const GlUnavailableError& e) {
     std::printf("pixel (GPU): not rendered, %s\n", e.what());
   }

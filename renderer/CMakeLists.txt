@@ -36,6 +36,7 @@ add_library(tfs_core STATIC
   render/bricks.cpp
   render/camera.cpp
   render/light.cpp
+  render/light_volume.cpp
   render/classification.cpp
   render/compare_choice.cpp
   render/setting_fields.cpp
@@ -72,7 +73,7 @@ file(GLOB TFS_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/pre
 # The ray caster's shader, assembled from its chunks in this order (a message "N:L" from the GLSL
 # compiler names line L of chunk N, counting the header as 0).
 set(RAYCAST_CHUNKS header interface filtering bricks sampling classification light shading
-  compositing skipping march)
+  compositing skipping march light_pass)
 list(TRANSFORM RAYCAST_CHUNKS PREPEND ${PROJECT_SOURCE_DIR}/resources/shaders/raycast/)
 list(TRANSFORM RAYCAST_CHUNKS APPEND .glsl)
 set(RAYCAST_FRAG ${CMAKE_CURRENT_BINARY_DIR}/shaders/raycast.frag)

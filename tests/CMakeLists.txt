@@ -23,6 +23,7 @@ add_executable(tfs_unit_tests
   unit/test_volume_io.cpp
   unit/test_cpu_reference.cpp
   unit/test_camera.cpp
+  unit/test_light.cpp
   unit/test_volume_formats.cpp
   unit/test_tf_formats.cpp
   unit/test_image_stack.cpp
@@ -54,6 +55,7 @@ add_executable(tfs_gl_tests
   gl/test_closed_forms.cpp
   gl/test_gradient_classification.cpp
   gl/test_shadows.cpp
+  gl/test_shadow_volume.cpp
   gl/test_reference.cpp
   gl/test_baselines.cpp
   gl/test_tf_fixtures_render.cpp

@@ -2,6 +2,7 @@
 #include "renderer/gl/gl.h"
 
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 
 #include "renderer/core/error.h"
@@ -68,13 +69,13 @@ GLuint compile(std::string_view label, GLenum stage, std::string_view source) {
 }
 }  // namespace
 
-Program buildProgram(std::string_view label, std::string_view vertexSource,
-                     std::string_view fragmentSource) {
-  const ShaderGuard vs{compile(label, GL_VERTEX_SHADER, vertexSource)};
-  const ShaderGuard fs{compile(label, GL_FRAGMENT_SHADER, fragmentSource)};
+namespace {
+// Links the compiled shaders into a program; throws GlError with the log, naming `label`.
+Program link(std::string_view label, std::initializer_list<GLuint> shaders) {
   Program program(glCreateProgram());
-  glAttachShader(program.id(), vs.id);
-  glAttachShader(program.id(), fs.id);
+  for (const GLuint s : shaders) {
+    glAttachShader(program.id(), s);
+  }
   glLinkProgram(program.id());
   GLint ok = GL_FALSE;
   glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
@@ -85,9 +86,23 @@ Program buildProgram(std::string_view label, std::string_view vertexSource,
     glGetProgramInfoLog(program.id(), len, nullptr, log.data());
     throw GlError(std::string(label) + ": program link failed:\n" + log);
   }
-  glDetachShader(program.id(), vs.id);
-  glDetachShader(program.id(), fs.id);
+  for (const GLuint s : shaders) {
+    glDetachShader(program.id(), s);
+  }
   return program;
+}
+}  // namespace
+
+Program buildProgram(std::string_view label, std::string_view vertexSource,
+                     std::string_view fragmentSource) {
+  const ShaderGuard vs{compile(label, GL_VERTEX_SHADER, vertexSource)};
+  const ShaderGuard fs{compile(label, GL_FRAGMENT_SHADER, fragmentSource)};
+  return link(label, {vs.id, fs.id});
+}
+
+Program buildComputeProgram(std::string_view label, std::string_view source) {
+  const ShaderGuard cs{compile(label, GL_COMPUTE_SHADER, source)};
+  return link(label, {cs.id});
 }
 
 std::string pendingErrors() {

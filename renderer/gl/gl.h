@@ -80,6 +80,8 @@ Query createQuery(GLenum target);
 /// info log, naming `label`.
 Program buildProgram(std::string_view label, std::string_view vertexSource,
                      std::string_view fragmentSource);
+/// Compiles and links a compute program. Throws GlError with the info log, naming `label`.
+Program buildComputeProgram(std::string_view label, std::string_view source);
 
 /// Returns "" when glGetError reports nothing, else the names of all pending errors.
 std::string pendingErrors();

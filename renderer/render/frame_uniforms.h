@@ -54,15 +54,18 @@ struct alignas(16) FrameUniforms {
   std::array<float, 3> light{};
   float pad14 = 0.0f;
   std::array<float, 4> shadow{};
+  std::array<float, 4> lightU{};
+  std::array<float, 4> lightV{};
+  std::array<float, 4> lightW{};
 };
-static_assert(sizeof(FrameUniforms) == 384, "std140: 24 rows of 16 bytes");
+static_assert(sizeof(FrameUniforms) == 432, "std140: 27 rows of 16 bytes");
 
 /// Each member of the block by its GLSL name and its offset in FrameUniforms (for the test).
 struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 29> kFrameMembers{{
+inline constexpr std::array<FrameMember, 32> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -92,6 +95,9 @@ inline constexpr std::array<FrameMember, 29> kFrameMembers{{
     {"uGradMap", offsetof(FrameUniforms, gradMap)},
     {"uLight", offsetof(FrameUniforms, light)},
     {"uShadow", offsetof(FrameUniforms, shadow)},
+    {"uLightU", offsetof(FrameUniforms, lightU)},
+    {"uLightV", offsetof(FrameUniforms, lightV)},
+    {"uLightW", offsetof(FrameUniforms, lightW)},
 }};
 
 }  // namespace tfs

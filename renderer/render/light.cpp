@@ -86,6 +86,29 @@ glm::dvec3 lightDirection(const Light& light, const glm::dvec3& forward, const g
                         std::cos(el) * std::cos(az) * forward);
 }
 
+namespace {
+// v turned by `degrees` about the unit axis k (right-handed; Rodrigues).
+glm::dvec3 turned(const glm::dvec3& v, const glm::dvec3& k, double degrees) {
+  const double a = glm::radians(degrees);
+  return v * std::cos(a) + glm::cross(k, v) * std::sin(a) +
+         k * glm::dot(k, v) * (1.0 - std::cos(a));
+}
+}  // namespace
+
+Light turnLight(const Light& light, double dAzimuth, double dElevation, const glm::dvec3& right,
+                const glm::dvec3& up) {
+  Light out = light;
+  if (light.frame == LightFrame::Camera) {
+    out.value.x = std::remainder(light.value.x + dAzimuth, 360.0);
+    out.value.y = std::clamp(light.value.y + dElevation, -90.0, 90.0);
+    return out;
+  }
+  // About up, a vector toward the eye (−forward) moves to the right; about right, to −up.
+  out.value =
+      turned(turned(light.value, glm::normalize(up), dAzimuth), glm::normalize(right), -dElevation);
+  return out;
+}
+
 double phaseFactor(double g, double mu) {
   const double d = 1.0 + g * g - 2.0 * g * mu;
   return (1.0 - g * g) / (d * std::sqrt(d));

@@ -29,8 +29,14 @@ std::optional<Light> parseLight(std::string_view text);
 /// The text parseLight reads back.
 std::string lightText(const Light& light);
 
+/// How T_L is found: each sample's shadow ray marched (the reference), or looked up in a light
+/// volume built once per change of TF, light or crop (the interactive mode; its error against
+/// the exact mode is in docs/performance.md and bounded by ShadowVolume tests).
+enum class ShadowMode { Exact, Volume };
+
 struct Shadows {
   bool enabled = false;
+  ShadowMode mode = ShadowMode::Volume;
   Light light;
   double ambient = 0.3;     ///< k_a: the part of the light that no shadow takes
   double anisotropy = 0.0;  ///< G of the Henyey–Greenstein phase function, in (-1, 1)
@@ -41,6 +47,13 @@ struct Shadows {
 /// and the box-to-display rotation (world lights are given in the display frame).
 glm::dvec3 lightDirection(const Light& light, const glm::dvec3& forward, const glm::dvec3& right,
                           const glm::dvec3& up, const glm::dmat3& boxToDisplay);
+
+/// `light` turned by a drag in the view: dAzimuth degrees to the right and dElevation up, as seen
+/// by a camera whose right and up axes (display frame) are given. A camera light's azimuth wraps
+/// to [-180, 180] and its elevation stops at ±90; a world light's vector turns about the view's
+/// up and right axes, keeping its length.
+Light turnLight(const Light& light, double dAzimuth, double dElevation, const glm::dvec3& right,
+                const glm::dvec3& up);
 
 /// P = 4π·p_HG(μ) with anisotropy g: 1 for g = 0; μ the cosine between the light's direction of
 /// travel and the direction toward the eye.

@@ -16,6 +16,9 @@ gl::Program buildRaycastProgram(std::uint32_t key) {
   text += shaderDefines(key);
   text += "#line 2\n";
   text += source.substr(eol + 1);
+  if (keyIsLightPass(key)) {
+    return gl::buildComputeProgram("light pass (" + describeShaderKey(key) + ")", text);
+  }
   return gl::buildProgram("raycast.frag (" + describeShaderKey(key) + ")",
                           resource("fullscreen.vert"), text);
 }

@@ -29,7 +29,8 @@ double RayCaster::maxSamplesPerRay(double step) const {
 }
 
 void RayCaster::checkShadowLoops(const RenderSettings& settings) const {
-  if (!settings.shadows.enabled || settings.mode != RenderMode::Composite) {
+  if (!settings.shadows.enabled || settings.shadows.mode != ShadowMode::Exact ||
+      settings.mode != RenderMode::Composite) {
     return;
   }
   // Each sample's shadow ray takes up to as many samples as the longest camera ray, 16 per loop
@@ -40,7 +41,8 @@ void RayCaster::checkShadowLoops(const RenderSettings& settings) const {
     char text[240];
     std::snprintf(text, sizeof text,
                   "step %g voxels: exact shadows march a shadow ray of up to %.0f samples from "
-                  "each sample, more than the shader may loop; use a step of at least %.3g voxels",
+                  "each sample, more than the shader may loop; use a step of at least %.3g voxels "
+                  "or --shadow-mode volume",
                   settings.step, n, settings.step * n / nMax);
     throw InputError(text);
   }
@@ -128,6 +130,7 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   texToData_[0] = texture.scale * volume.slope;
   texToData_[1] = volume.intercept;
   tableValid_ = false;
+  ++volumeStamp_;
 }
 
 std::array<double, 2> RayCaster::tableDomain() const { return tableDomainFor(range_); }
@@ -189,6 +192,19 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
   tableRange_ = range_;
   tableBake_ = bake;
   tableValid_ = true;
+  // What T_L depends on: not the step while opacity correction keeps κ.
+  const ClassKey now{&tf,
+                     tf.version(),
+                     gradient,
+                     pre,
+                     range_,
+                     bake.referenceStep,
+                     bake.opacityCorrection,
+                     bake.opacityCorrection ? 0.0 : bake.step};
+  if (!(now == classKey_)) {
+    classKey_ = now;
+    ++classStamp_;
+  }
 }
 
 void RayCaster::upload2D(const TransferFunction& tf, const BakeSettings& bake) {
@@ -328,9 +344,34 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
                0.5f, 0.0f};
   const Shadows& sh = settings.shadows;
   u.light = v3(lightDirection(sh.light, frame.forward, frame.right, frame.up, boxToDisplay_));
+  const LightGrid grid = lightGridOf(u);
   u.shadow = {static_cast<float>(sh.ambient), static_cast<float>(1.0 - sh.ambient),
-              static_cast<float>(sh.anisotropy), 0.0f};
+              static_cast<float>(sh.anisotropy), static_cast<float>(grid.texel)};
+  u.lightU = grid.rows[0];
+  u.lightV = grid.rows[1];
+  u.lightW = grid.rows[2];
   return u;
+}
+
+LightGrid RayCaster::lightGridOf(const FrameUniforms& u) const {
+  const auto d3 = [](const std::array<float, 3>& v) { return glm::dvec3(v[0], v[1], v[2]); };
+  return lightGridFor(d3(u.light), d3(u.clipLo), d3(u.clipHi), voxelLength_, lightTexels_);
+}
+
+void RayCaster::updateLightVolume(std::uint32_t key, const FrameUniforms& u) {
+  LightVolumeInputs in;
+  in.passKey = lightPassKey(key);
+  in.volumeStamp = volumeStamp_;
+  in.classStamp = classStamp_;
+  in.texels = lightTexels_;
+  in.light = u.light;
+  in.clipLo = u.clipLo;
+  in.clipHi = u.clipHi;
+  in.cutLo = u.cutLo;
+  in.cutHi = u.cutHi;
+  in.voxel = static_cast<float>(voxelLength_);
+  light_.update(in, lightGridOf(u), program(in.passKey));
+  glBindTextureUnit(13, light_.texture());
 }
 
 ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthographic,
@@ -348,12 +389,8 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   return in;
 }
 
-RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& settings,
-                              const Camera& camera, const Viewport& viewport, bool countSamples) {
-  RenderStats stats;
-  if (!volumeTex_ || viewport.width <= 0 || viewport.height <= 0) {
-    return stats;
-  }
+void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& settings,
+                           const Camera& camera, const Viewport& viewport, bool countSamples) {
   if (!(settings.step > 0.0) || maxSamplesPerRay(settings.step) > kMaxSamplesPerRay) {
     char text[200];
     std::snprintf(text, sizeof text,
@@ -391,6 +428,29 @@ RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& 
   }
   bindOccupancy();
   bindBricks();
+  if (keyUsesLightVolume(key)) {
+    updateLightVolume(key, u);
+    glUseProgram(p);
+  }
+}
+
+void RayCaster::buildLightVolume(const TransferFunction& tf, const RenderSettings& settings,
+                                 const Camera& camera, const Viewport& viewport) {
+  if (!volumeTex_ || viewport.width <= 0 || viewport.height <= 0) {
+    return;
+  }
+  light_.invalidate();
+  setUpFrame(tf, settings, camera, viewport, false);
+  glUseProgram(0);
+}
+
+RenderStats RayCaster::render(const TransferFunction& tf, const RenderSettings& settings,
+                              const Camera& camera, const Viewport& viewport, bool countSamples) {
+  RenderStats stats;
+  if (!volumeTex_ || viewport.width <= 0 || viewport.height <= 0) {
+    return stats;
+  }
+  setUpFrame(tf, settings, camera, viewport, countSamples);
   glBindFramebuffer(GL_FRAMEBUFFER, viewport.framebuffer);
   glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
   glDisable(GL_BLEND);

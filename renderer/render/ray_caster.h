@@ -14,6 +14,7 @@
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/render/frame_uniforms.h"
+#include "renderer/render/light_volume.h"
 #include "renderer/render/program_cache.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/render/shader_variant.h"
@@ -83,6 +84,11 @@ class RayCaster {
   RenderStats render(const TransferFunction& tf, const RenderSettings& settings,
                      const Camera& camera, const Viewport& viewport, bool countSamples = false);
 
+  /// Builds the light volume that render() with these arguments reads (volume shadows), even
+  /// when it is up to date: for timing a build. Does nothing when the render needs none.
+  void buildLightVolume(const TransferFunction& tf, const RenderSettings& settings,
+                        const Camera& camera, const Viewport& viewport);
+
   /// Data-value domain of the baked table: the volume's value range (widened when it is empty).
   std::array<double, 2> tableDomain() const;
 
@@ -92,6 +98,12 @@ class RayCaster {
   const BrickLayout& bricks() const { return layout_; }
   /// Bytes the current volume's textures hold on the GPU.
   std::uint64_t volumeBytesOnGpu() const { return volumeBytes_; }
+  /// The interactive shadow mode's light volume: built by the render that needs it.
+  const LightVolume& lightVolume() const { return light_; }
+  /// Makes the next render with volume shadows rebuild the light volume (for timing a build).
+  void invalidateLightVolume() { light_.invalidate(); }
+  /// The light volume's texel budget for the renders that follow (previews take a coarser one).
+  void setLightVolumeTexels(std::int64_t texels) { lightTexels_ = texels; }
 
   /// Benchmark ceiling: every ray takes the same trilinear samples as it would, with no
   /// classification and no compositing (the image is meaningless). Off by default.
@@ -108,6 +120,10 @@ class RayCaster {
 
  private:
   void updateTable(const TransferFunction& tf, const RenderSettings& settings);
+  /// Everything a render does before its draw: the checks, the table, the variant (left in use),
+  /// its uniforms and textures, the light volume.
+  void setUpFrame(const TransferFunction& tf, const RenderSettings& settings, const Camera& camera,
+                  const Viewport& viewport, bool countSamples);
   /// The counters of the last render with countSamples (after a barrier).
   RenderStats readCounters() const;
   /// A bricked volume's atlases 1 on (units 3 on).
@@ -118,6 +134,10 @@ class RayCaster {
   FrameUniforms frameUniforms(const RenderSettings& settings, const CameraFrame& frame,
                               const Viewport& viewport, const glm::dvec3& tableMap) const;
   void createOccupancyBuffer();
+  /// Rebuilds the light volume that the variant `key` reads when its inputs changed, and binds it.
+  void updateLightVolume(std::uint32_t key, const FrameUniforms& u);
+  /// The light volume's grid for the light and crop box of `u`.
+  LightGrid lightGridOf(const FrameUniforms& u) const;
   void updateOccupancy(const BakedTable& table);
   void uploadPreIntegrated(const TransferFunction& tf, const BakeSettings& bake, int size);
   void upload2D(const TransferFunction& tf, const BakeSettings& bake);
@@ -180,6 +200,23 @@ class RayCaster {
   double tableGHi_ = 1.0;       ///< its gradient axis's top
   std::array<double, 2> tableRange_{0.0, 0.0};
   bool tableValid_ = false;
+  /// The table's classification as the light volume sees it (light_volume.h), and its count.
+  struct ClassKey {
+    const TransferFunction* tf = nullptr;
+    std::uint64_t version = 0;
+    bool gradient = false;
+    bool preIntegrated = false;
+    std::array<double, 2> range{0.0, 0.0};
+    double referenceStep = 0.0;
+    bool opacityCorrection = false;
+    double step = 0.0;
+    bool operator==(const ClassKey&) const = default;
+  };
+  ClassKey classKey_;
+  std::uint64_t classStamp_ = 0;
+  std::int64_t lightTexels_ = kLightVolumeTexels;
+  std::uint64_t volumeStamp_ = 0;  ///< counts the volumes taken in
+  LightVolume light_;
 };
 
 }  // namespace tfs

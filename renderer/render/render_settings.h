@@ -111,6 +111,8 @@ inline constexpr std::array<EnumName<Classification>, 2> kClassificationNames{
     {{Classification::Post, "post"}, {Classification::PreIntegrated, "pre-integrated"}}};
 inline constexpr std::array<EnumName<Projection>, 2> kProjectionNames{
     {{Projection::Perspective, "perspective"}, {Projection::Orthographic, "orthographic"}}};
+inline constexpr std::array<EnumName<ShadowMode>, 2> kShadowModeNames{
+    {{ShadowMode::Exact, "exact"}, {ShadowMode::Volume, "volume"}}};
 
 /// The name of `value` in `table` ("?" when missing, which a test rules out).
 template <typename E, std::size_t N>

@@ -152,9 +152,18 @@ std::vector<Field<R>> makeShadowFields() {
                 "Shadows and single scattering from one directional light on|off (DESIGN.md "
                 "section 7)",
                 "Each sample's light is dimmed by the transmittance toward the light through "
-                "the same TF (exact mode: a shadow ray marched per sample). Off: the "
-                "emission-absorption model alone."),
+                "the same TF. Off: the emission-absorption model alone."),
           [](auto& s) -> auto& { return s.shadows.enabled; }),
+      choice<R>(
+          plain("render.shadows.mode", "--shadow-mode", "Shadow mode",
+                "exact (a shadow ray marched per sample: the reference) or volume (a light "
+                "volume built when the TF, light or crop changes: interactive)",
+                "volume: the transmittance toward the light is computed once per texel of a "
+                "grid over the volume and looked up, so a frame costs little more than without "
+                "shadows; it is a little softer than exact (docs/performance.md gives the "
+                "error). exact: every sample marches its own shadow ray, the reference, many "
+                "times slower."),
+          kShadowModeNames, [](auto& s) -> auto& { return s.shadows.mode; }),
       light<R>(
           plain("render.shadows.light", "--light", "Light",
                 "The light: camera:AZ,EL (degrees from the line of sight; camera:0,0 is "

@@ -28,6 +28,8 @@ enum Bit : std::uint32_t {
   kCropInverse = 1u << 18,
   kGradientTf = 1u << 19,
   kShadows = 1u << 20,
+  kShadowVolume = 1u << 21,
+  kLightPass = 1u << 22,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -53,7 +55,9 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"FLOAT_VOLUME", kFloatVolume},
                                       {"CROP_INVERSE", kCropInverse},
                                       {"GRADIENT_TF", kGradientTf},
-                                      {"SHADOWS", kShadows}};
+                                      {"SHADOWS", kShadows},
+                                      {"SHADOW_VOLUME", kShadowVolume},
+                                      {"LIGHT_PASS", kLightPass}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
@@ -72,6 +76,7 @@ ShaderInputs shaderInputsFor(const RenderSettings& settings) {
   in.preIntegrated = preIntegrated(settings);
   in.cropInverse = settings.cropInverse && settings.crop.has_value();
   in.shadows = settings.shadows.enabled;
+  in.shadowVolume = settings.shadows.mode == ShadowMode::Volume;
   return in;
 }
 
@@ -107,6 +112,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   // MIP lights nothing; the ceiling classifies nothing (pre-integration with shadows is refused
   // before a key is asked for).
   key |= in.shadows && !mip && !in.ceiling ? kShadows : 0u;
+  key |= (key & kShadows) != 0u && in.shadowVolume ? kShadowVolume : 0u;
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -115,6 +121,16 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
 }
 
 bool keyUsesPreIntegration(std::uint32_t key) { return (key & kPreIntegrated) != 0u; }
+bool keyUsesLightVolume(std::uint32_t key) { return (key & kShadowVolume) != 0u; }
+bool keyIsLightPass(std::uint32_t key) { return (key & kLightPass) != 0u; }
+
+std::uint32_t lightPassKey(std::uint32_t renderKey) {
+  // What the light pass's classification (shadowAlpha) and clipping read, and nothing else.
+  constexpr std::uint32_t kAtlasBits = 7u << kAtlasShift;
+  const std::uint32_t kept =
+      kExact | kBricked | kAtlasBits | kFloatVolume | kCropInverse | kGradientTf | kShadows;
+  return (renderKey & kept) | kLightPass;
+}
 
 std::string shaderDefines(std::uint32_t key) {
   std::string text;
@@ -224,6 +240,29 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     in.bricked = on(3);
     in.cropInverse = on(4);
     keys.insert(shaderKey(in));
+  }
+  // The light volume read with shading, order and the 2D classification; its light pass (a
+  // compute program) over each storage, classification and crop it samples.
+  for (std::uint32_t bits = 0; bits < (1u << 3); ++bits) {
+    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
+    ShaderInputs in = plain;
+    in.shadows = true;
+    in.shadowVolume = true;
+    in.shading = on(0);
+    in.backToFront = on(1);
+    in.gradientTf = on(2);
+    keys.insert(shaderKey(in));
+  }
+  for (std::uint32_t bits = 0; bits < (1u << 4); ++bits) {
+    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
+    ShaderInputs in = plain;
+    in.shadows = true;
+    in.shadowVolume = true;
+    in.gradientTf = on(0);
+    in.bricked = on(1);
+    in.cropInverse = on(2);
+    in.floatVolume = on(3);
+    keys.insert(lightPassKey(shaderKey(in)));
   }
   for (int atlases = 1; atlases <= 8; ++atlases) {
     ShaderInputs in = plain;

@@ -31,9 +31,10 @@ struct ShaderInputs {
   bool skipping = true;
   bool preIntegrated = false;  ///< pre-integrated classification in composite mode
   bool floatVolume = false;
-  bool cropInverse = false;  ///< the crop box is cut out (there is one and the setting is on)
-  bool gradientTf = false;   ///< the TF classifies by value and gradient (DESIGN.md §6)
-  bool shadows = false;      ///< shadows from one light, exact mode (DESIGN.md §7)
+  bool cropInverse = false;   ///< the crop box is cut out (there is one and the setting is on)
+  bool gradientTf = false;    ///< the TF classifies by value and gradient (DESIGN.md §6)
+  bool shadows = false;       ///< shadows from one light (DESIGN.md §7)
+  bool shadowVolume = false;  ///< with shadows: T_L from the light volume (the interactive mode)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -45,6 +46,13 @@ ShaderInputs shaderInputsFor(const RenderSettings& settings);
 std::uint32_t shaderKey(const ShaderInputs& in);
 /// Whether the variant `key` reads the pre-integration table (which must then be bound).
 bool keyUsesPreIntegration(std::uint32_t key);
+/// Whether the variant `key` reads the light volume (which must then be built and bound).
+bool keyUsesLightVolume(std::uint32_t key);
+/// Whether `key` is a light pass (a compute program: light_pass.glsl), not a render.
+bool keyIsLightPass(std::uint32_t key);
+/// The light pass that builds the light volume `renderKey` reads: the same volume storage,
+/// filtering, classification and crop.
+std::uint32_t lightPassKey(std::uint32_t renderKey);
 /// The #define lines of `key`, one per switch of raycast.frag, and ATLASES.
 std::string shaderDefines(std::uint32_t key);
 /// The defines of `key` on one line ("SHADING BACK_TO_FRONT ATLASES=2"), for messages.
@@ -62,7 +70,9 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// once all on, and
 /// each independent switch on alone over the default variant, the 2D classification with
 /// each combination of shading, MIP, order, skipping, bricks and float volumes, and shadows with
-/// each combination of shading, order, the 2D classification, bricks and the inverse crop.
+/// each combination of shading, order, the 2D classification, bricks and the inverse crop; the
+/// light volume read with each combination of shading, order and the 2D classification, and its
+/// light pass with each of the 2D classification, bricks, the inverse crop and float volumes.
 std::vector<std::uint32_t> shaderKeysToCheck();
 
 }  // namespace tfs

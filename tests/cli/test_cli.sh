@@ -62,6 +62,10 @@ check shadows 0 "" -- "$bin" render synthetic:marschner-lobb:16 --size 16x16 --s
   --light world:1,1,0 --shadow-ambient 0.2 --anisotropy 0.3 --shading on -o "$out/shadows.png"
 check bad_light 2 "--light: 'camera:10': expected camera:AZ,EL" -- "$bin" render \
   synthetic:marschner-lobb:16 --size 8x8 --shadows on --light camera:10 -o "$out/x.png"
+check shadows_exact 0 "" -- "$bin" render synthetic:marschner-lobb:16 --size 16x16 --shadows on \
+  --shadow-mode exact --light camera:-40,30 -o "$out/shadows-exact.png"
+check bad_shadow_mode 2 "--shadow-mode" -- "$bin" render synthetic:marschner-lobb:16 --size 8x8 \
+  --shadows on --shadow-mode fast -o "$out/x.png"
 check shadows_mip_note 0 "--light has no effect here" -- "$bin" render synthetic:marschner-lobb:16 \
   --size 8x8 --mode mip --shadows on --light camera:30,0 -o "$out/shadows-mip.png"
 check bad_tf 2 "empty.json: color: expected at least one point" -- "$bin" render synthetic:sphere:8 \

@@ -350,6 +350,7 @@ TEST_F(RayProbe, ShadowsLightEachSampleAsTheGpuDoes) {
   auto lit = [](const char* light) {
     RenderSettings s;
     s.shadows.enabled = true;
+    s.shadows.mode = ShadowMode::Exact;  // the probe marches each shadow ray
     s.shadows.light = *parseLight(light);
     s.shadows.anisotropy = 0.2;
     return s;

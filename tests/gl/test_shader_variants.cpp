@@ -82,18 +82,31 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   // count guards the rules in shaderKey.
   std::size_t gradient = 0;
   std::size_t shadows = 0;
+  std::size_t volumeShadows = 0;
+  std::size_t lightPasses = 0;
   for (const std::uint32_t key : keys) {
     const std::string d = describeShaderKey(key);
     const bool lit = d.find("SHADOWS") != std::string::npos;
-    shadows += lit ? 1 : 0;
+    const bool pass = d.find("LIGHT_PASS") != std::string::npos;
+    const bool volume = d.find("SHADOW_VOLUME") != std::string::npos;
+    EXPECT_EQ(pass, keyIsLightPass(key)) << d;
+    EXPECT_EQ(volume, keyUsesLightVolume(key)) << d;
+    lightPasses += pass ? 1 : 0;
+    volumeShadows += volume ? 1 : 0;
+    shadows += lit && !pass && !volume ? 1 : 0;
     gradient += !lit && d.find("GRADIENT_TF") != std::string::npos ? 1 : 0;
   }
   // (shading × order, skipping front-to-back only: 6; MIP, which folds them: 1) × bricks × floats.
   EXPECT_EQ(gradient, 7u * 2u * 2u);
   // Shadows: shading × order × 2D classification × bricks × inverse crop.
   EXPECT_EQ(shadows, 32u);
-  EXPECT_GE(keys.size(), 2u * 86u + gradient + shadows);
-  EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + shadows);
+  // The light volume: shading × order × 2D classification; its pass: 2D classification × bricks
+  // × inverse crop × floats.
+  EXPECT_EQ(volumeShadows, 8u);
+  EXPECT_EQ(lightPasses, 16u);
+  const std::size_t lit = shadows + volumeShadows + lightPasses;
+  EXPECT_GE(keys.size(), 2u * 86u + gradient + lit);
+  EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + lit);
   for (const std::uint32_t key : keys) {
     EXPECT_NE(shaderDefines(key).find("#define ATLASES"), std::string::npos);
   }

@@ -1,6 +1,7 @@
-// Shadows and single scattering (DESIGN.md §7), exact mode, on the GPU: the three closed forms of
-// a homogeneous slab, the phase factor, the light's two frames, shadows off as before, and the
-// CPU reference on a sphere over a plane and on the Marschner–Lobb volume.
+// Shadows and single scattering (DESIGN.md §7) on the GPU: the three closed forms of a homogeneous
+// slab (exact mode, and the light volume within its error), the phase factor, the light's two
+// frames, shadows off as before, and the CPU reference on a sphere over a plane and on the
+// Marschner–Lobb volume. The light volume against the exact mode: test_shadow_volume.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,6 +68,7 @@ RenderSettings shadowed(const char* light, double step, Compositing order) {
   s.step = step;
   s.compositing = order;
   s.shadows.enabled = true;
+  s.shadows.mode = ShadowMode::Exact;
   s.shadows.light = *parseLight(light);
   return s;
 }
@@ -78,9 +80,10 @@ const char* orderName(Compositing c) {
 class ShadowTest : public GlTest {
  protected:
   /// The centre pixel in both orders at steps 0.5 and 0.25 against the continuous `expected`
-  /// brightness (times Ĉ) within 2e-3, and against the CPU model of the same discrete march
-  /// within 1e-5.
-  void expectCentre(const char* light, double anisotropy, double expected) {
+  /// brightness (times Ĉ) within `tolerance`, and (exact mode) against the CPU model of the same
+  /// discrete march within 1e-5.
+  void expectCentre(const char* light, double anisotropy, double expected,
+                    ShadowMode mode = ShadowMode::Exact, double tolerance = 2e-3) {
     const double kappa = -std::log1p(-kAlpha);
     const double alpha = 1.0 - std::exp(-kappa * kDepth);
     const TransferFunction tf = flat(kAlpha, kColour);
@@ -88,20 +91,28 @@ class ShadowTest : public GlTest {
       for (double step : {0.5, 0.25}) {
         RenderSettings s = shadowed(light, step, order);
         s.shadows.anisotropy = anisotropy;
+        s.shadows.mode = mode;
         const Image img = render(slab(), tf, s, axisCamera(), kPixels, kPixels);
         const int c = kPixels / 2;
         const ReferenceResult cpu =
             referencePixel(slab(), tf, s, axisCamera(), kPixels, kPixels, c, c);
         const std::string at = std::string(light) + ", G " + std::to_string(anisotropy) + ", " +
-                               orderName(order) + ", step " + std::to_string(step);
+                               orderName(order) + ", step " + std::to_string(step) + ", " +
+                               nameOf(kShadowModeNames, mode);
         for (int ch = 0; ch < 3; ++ch) {
-          EXPECT_NEAR(img.at(c, c, ch), kColour[ch] * expected, 2e-3) << at << " channel " << ch;
-          EXPECT_NEAR(img.at(c, c, ch), cpu.rgba[ch], 1e-5) << at << " channel " << ch << " (CPU)";
+          EXPECT_NEAR(img.at(c, c, ch), kColour[ch] * expected, tolerance)
+              << at << " channel " << ch;
+          if (mode == ShadowMode::Exact) {
+            EXPECT_NEAR(img.at(c, c, ch), cpu.rgba[ch], 1e-5)
+                << at << " channel " << ch << " (CPU)";
+          }
         }
+        worst_ = std::max(worst_, std::abs(img.at(c, c, 0) - kColour[0] * expected));
         EXPECT_NEAR(img.at(c, c, 3), alpha, 2e-3) << at << " alpha";
       }
     }
   }
+  double worst_ = 0.0;  ///< the largest error of expectCentre's red channel so far
 };
 
 }  // namespace
@@ -131,6 +142,27 @@ TEST_F(ShadowTest, ALightFromTheSideDimsTheAxisByItsDistanceFromTheFace) {
   const double lit = ka + (1.0 - ka) * std::exp(-k * kSide / 2.0);
   expectCentre("camera:90,0", 0.0, (1.0 - std::exp(-k * kDepth)) * lit);
   expectCentre("camera:0,90", 0.0, (1.0 - std::exp(-k * kDepth)) * lit);
+}
+
+TEST_F(ShadowTest, TheLightVolumeMeetsTheThreeClosedFormsWithinItsError) {
+  // The light volume holds T_L at the voxel centres of this small slab (the grid is the voxel
+  // grid), exactly for lights along an axis; between them it interpolates e^(−κu) linearly, and
+  // the samples within half a voxel of the face the light enters take the edge texel's value:
+  // measured 1e-3 at most, so the exact mode's 2e-3 holds.
+  const double k = -std::log1p(-kAlpha);
+  const double ka = 0.3;
+  const double d = kDepth;
+  const double tol = 2e-3;
+  expectCentre("camera:0,0", 0.0,
+               ka * (1.0 - std::exp(-k * d)) + (1.0 - ka) * (1.0 - std::exp(-2.0 * k * d)) / 2.0,
+               ShadowMode::Volume, tol);
+  expectCentre("camera:180,0", 0.0,
+               ka * (1.0 - std::exp(-k * d)) + (1.0 - ka) * k * d * std::exp(-k * d),
+               ShadowMode::Volume, tol);
+  const double lit = ka + (1.0 - ka) * std::exp(-k * kSide / 2.0);
+  expectCentre("camera:90,0", 0.0, (1.0 - std::exp(-k * d)) * lit, ShadowMode::Volume, tol);
+  expectCentre("camera:0,90", 0.0, (1.0 - std::exp(-k * d)) * lit, ShadowMode::Volume, tol);
+  std::cout << "light volume, slab closed forms: largest error " << worst_ << "\n";
 }
 
 TEST_F(ShadowTest, AnisotropyScalesTheBacklitSlabByThePhaseFactor) {

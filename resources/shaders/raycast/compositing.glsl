@@ -49,7 +49,7 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
 #if SHADOWS
   // The light that reaches the sample: T_L toward the light times the phase factor (a sample of
   // opacity 0 emits nothing, lit or not).
-  float lit = a > 0.0 ? lightTransmittance((tc - 0.5) * uExtent) * phaseFactor(rd) : 0.0;
+  float lit = a > 0.0 ? lightAt(tc) * phaseFactor(rd) : 0.0;
 #else
   float lit = 1.0;
 #endif

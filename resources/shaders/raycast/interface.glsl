@@ -81,7 +81,11 @@ layout(std140, binding = 0) uniform Frame {
                        // magnitude (data units per mm) from a difference over two voxels
   vec3 uLight;         // SHADOWS: the unit vector toward the light (box frame)
   float uPad14;
-  vec4 uShadow;        // SHADOWS: shadow ambient k_a, k_d = 1 - k_a, anisotropy G
+  vec4 uShadow;        // SHADOWS: shadow ambient k_a, k_d = 1 - k_a, anisotropy G, and
+                       // (SHADOW_VOLUME) the length marched before the light volume is read
+  vec4 uLightU;        // SHADOW_VOLUME: light-volume texture coordinate u = dot(xyz, p) + w
+  vec4 uLightV;
+  vec4 uLightW;
 };
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block
@@ -99,7 +103,9 @@ layout(std430, binding = 1) readonly buffer Occupancy {
 layout(binding = 3) uniform sampler3D uAtlas[ATLASES - 1];
 #endif
 
+#if !LIGHT_PASS
 out vec4 fragColor;
+#endif
 
 // LONG_RAYS: rays may take more samples than a driver lets a shader loop (65535 iterations in
 // all on llvmpipe); the sample loops then take kUnroll samples per iteration.

@@ -1,6 +1,13 @@
 // raycast.frag, light: Shadows (SHADOWS, DESIGN.md §7): each sample's transmittance toward the light, marched by the rule of §1.
 
 #if SHADOWS
+#if SHADOW_VOLUME
+// The interactive mode: T_L at the texel centres of a grid aligned with the light, built by the
+// light pass (light_pass.glsl) and filtered trilinearly here; uLightU/V/W map the box frame to
+// its texture coordinates.
+layout(binding = 13) uniform sampler3D uLightVolume;
+#endif
+
 // The corrected opacity of one full segment at tc, classified as the camera ray's samples are;
 // gDifferences (the camera sample's, which shade() takes) is left alone.
 float shadowAlpha(vec3 tc) {
@@ -68,6 +75,31 @@ float lightTransmittance(vec3 p) {
   }
 #endif
   return shadowSpan(p, 0.0, u1);
+}
+
+// T_L at tc (texture coordinates), from the light volume or marched (SHADOW_VOLUME off).
+float lightAt(vec3 tc) {
+#if SHADOW_VOLUME
+  // The first texel of the way (uShadow.w) sampled twice, the rest looked up where it ends: a
+  // sample on a lit face would otherwise read the darker texels behind the face (it halves the
+  // error on the head CT; docs/performance.md).
+  vec3 p = (tc - 0.5) * uExtent;
+  float u1 = exitAlong(uClipLo, uClipHi, p, uLight);
+  float near = min(uShadow.w, u1);
+  // Two samples, unrolled: a loop here (shadowSpan's) cost llvmpipe three times the frame.
+  vec3 tcP = p / uExtent + 0.5;
+  vec3 tcL = near * uLight / uExtent;
+  float T = pow((1.0 - shadowAlpha(tcP + 0.25 * tcL)) * (1.0 - shadowAlpha(tcP + 0.75 * tcL)),
+                near / (2.0 * uDt));
+  if (near < u1) {
+    vec3 q = p + near * uLight;
+    T *= texture(uLightVolume, vec3(dot(uLightU.xyz, q), dot(uLightV.xyz, q),
+                                    dot(uLightW.xyz, q)) + vec3(uLightU.w, uLightV.w, uLightW.w)).r;
+  }
+  return T;
+#else
+  return lightTransmittance((tc - 0.5) * uExtent);
+#endif
 }
 
 // P = 4π p_HG(μ), μ between the light's direction of travel (-uLight) and the way to the eye (-rd).

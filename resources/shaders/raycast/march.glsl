@@ -127,6 +127,7 @@ void slab(vec3 lo, vec3 hi, vec3 ro, vec3 inv, out float t0, out float t1) {
   t1 = min(min(tmax.x, tmax.y), tmax.z);
 }
 
+#if !LIGHT_PASS
 void main() {
   vec2 pixel = gl_FragCoord.xy - uViewport.xy;
   vec2 ndc = pixel / uViewport.zw * 2.0 - 1.0;
@@ -228,3 +229,4 @@ void main() {
 #endif
   fragColor = vec4(C + (1.0 - A) * uBackground, A);
 }
+#endif
