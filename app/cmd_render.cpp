@@ -145,6 +145,12 @@ int runExportParaView(const RenderOptions& o, const std::string& out) {
     std::cerr << "note: ParaView's 2D boxes are Gaussians cut at their edges: the script carries "
                  "the widgets as the nearest boxes and says what differs\n";
   }
+  if (r.settings.shadows.enabled && r.settings.mode == RenderMode::Composite) {
+    std::cerr << "note: shadows become VTK's volumetric scattering (GlobalIlluminationReach 1, "
+                 "VolumetricScatteringBlending "
+              << (r.settings.shading.enabled ? "1" : "2")
+              << "): the nearest ParaView has; the script says what differs\n";
+  }
   if (!r.tf.gradientOpacity.empty()) {
     std::cerr << "note: the gradient opacity goes onto VTK's volume property of the process that "
                  "runs the script: under mpiexec, run pvbatch --symmetric\n";

@@ -472,7 +472,7 @@ void App::writeFrameLog() {
   std::fprintf(
       frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s\n", frameMs_, st.lastPassMs,
       editor_.dragging || editor2D_.drag != ui::Tf2DEditorState::Drag::None ? "tf-drag" : "-",
-      cameraDragging_ ? "orbit" : "-",
+      cameraDragging_ ? "orbit" : (lightDragging_ ? "light" : "-"),
       st.complete ? "full" : (st.rowsDone > 0 ? "refine" : "preview"), st.width, st.height,
       st.previewDivisor, st.previewStep, wall, st.bands, st.worstBandMs,
       loading_.active() ? " loading" : "");

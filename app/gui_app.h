@@ -250,6 +250,11 @@ class App {
   int lastViewH_ = 0;
   bool forceInvalidate_ = true;
   bool cameraDragging_ = false;
+  bool lightDragging_ = false;  ///< an Alt+drag in the view turns the light
+  /// Turns the light by the pointer's motion while an Alt+drag lasts.
+  void handleLightDrag();
+  /// Orbits, zooms or pans while a plain drag in the view lasts.
+  void handleCameraDrag();
   ui::CropHandles cropHandles_;  ///< the crop box's face handles in the view
   /// Draws the crop box's handles over the view and drags its faces; true while they have the
   /// pointer (the camera then keeps still).

@@ -88,7 +88,8 @@ void App::updateProbe() {
   }
   // While a drag goes on, the fine integral (most of the probe's time on long rays) waits until
   // the input settles.
-  const bool interacting = cameraDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
+  const bool interacting =
+      cameraDragging_ || lightDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
   if (!probe_ || !(in == probeInputs_) || (!interacting && !probeFine_)) {
     const auto t0 = std::chrono::steady_clock::now();
     ProbeRequest req;

@@ -76,6 +76,38 @@ void App::handleCtrlDrag() {
   }
 }
 
+void App::handleLightDrag() {
+  if (!lightDragging_) {
+    return;
+  }
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    lightDragging_ = false;
+    return;
+  }
+  const ImVec2 d = ImGui::GetIO().MouseDelta;
+  if (d.x == 0.0f && d.y == 0.0f) {
+    return;
+  }
+  // As the orbit's 0.4 degrees a pixel: right turns the light right, up turns it up.
+  const glm::dvec3 extent = doc_.volume ? doc_.volume->extent() : glm::dvec3(1.0);
+  const CameraFrame frame =
+      resolveCamera(doc_.camera, extent, std::max(1, static_cast<int>(view_.w)),
+                    std::max(1, static_cast<int>(view_.h)));
+  Light& light = doc_.settings.shadows.light;
+  light = turnLight(light, d.x * 0.4, -d.y * 0.4, frame.right, frame.up);
+  char text[120];
+  if (light.frame == LightFrame::Camera) {
+    std::snprintf(text, sizeof text, "Light from the camera: azimuth %.0f deg, elevation %.0f deg",
+                  light.value.x, light.value.y);
+  } else {
+    const glm::dvec3 v = glm::normalize(light.value);
+    std::snprintf(text, sizeof text, "Light fixed in the scene: toward %.2f, %.2f, %.2f", v.x, v.y,
+                  v.z);
+  }
+  message_ = text;
+  messageUntil_ = glfwGetTime() + 3.0;
+}
+
 bool App::handleCropHandles(bool inView) {
   if (!doc_.volume || !doc_.settings.crop || p_.compare.enabled) {
     cropHandles_ = {};
@@ -99,6 +131,29 @@ bool App::handleCropHandles(bool inView) {
   return cropHandles_.dragging >= 0 || (mayStart && cropHandles_.hovered >= 0);
 }
 
+void App::handleCameraDrag() {
+  if (!cameraDragging_) {
+    return;
+  }
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
+      !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+    cameraDragging_ = false;
+    return;
+  }
+  Camera& cam = doc_.camera;
+  const ImVec2 d = ImGui::GetIO().MouseDelta;
+  if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    cam.azimuth -= d.x * 0.4;
+    cam.elevation =
+        std::clamp(cam.elevation + d.y * 0.4, -Camera::kMaxElevation, Camera::kMaxElevation);
+  } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+    cam.zoom = std::clamp(cam.zoom * std::exp(-d.y * 0.01), Camera::kMinZoom, Camera::kMaxZoom);
+  } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+    cam.pan.x -= d.x / view_.h / cam.zoom;
+    cam.pan.y += d.y / view_.h / cam.zoom;
+  }
+}
+
 void App::handleViewInput() {
   ImGuiIO& io = ImGui::GetIO();
   const bool inView = view_.contains(io.MousePos.x, io.MousePos.y);
@@ -109,6 +164,14 @@ void App::handleViewInput() {
     // Ctrl+click pins this pixel for the ray inspector; Ctrl+drag up or down scales the opacity
     // (Slicer's gesture): which one is known when the button is let go or the mouse moves.
     ctrlPress_ = glm::vec2(io.MousePos.x, io.MousePos.y);
+  } else if (pointerFree && io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    // Alt+drag turns the light (DESIGN.md §7), turning shadows on if they were off.
+    lightDragging_ = true;
+    if (!doc_.settings.shadows.enabled) {
+      doc_.settings.shadows.enabled = true;
+      message_ = "Shadows on: Alt+drag turns the light";
+      messageUntil_ = glfwGetTime() + 3.0;
+    }
   } else if (pointerFree && io.KeyShift && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Shift+drag: window/level of the whole TF (horizontal shifts, vertical spreads), as in
     // Slicer; one undo step when the button is let go.
@@ -141,24 +204,8 @@ void App::handleViewInput() {
       showWindowLevel();
     }
   }
-  if (cameraDragging_) {
-    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
-        !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-      cameraDragging_ = false;
-    } else {
-      const ImVec2 d = io.MouseDelta;
-      if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-        cam.azimuth -= d.x * 0.4;
-        cam.elevation =
-            std::clamp(cam.elevation + d.y * 0.4, -Camera::kMaxElevation, Camera::kMaxElevation);
-      } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
-        cam.zoom = std::clamp(cam.zoom * std::exp(-d.y * 0.01), Camera::kMinZoom, Camera::kMaxZoom);
-      } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-        cam.pan.x -= d.x / view_.h / cam.zoom;
-        cam.pan.y += d.y / view_.h / cam.zoom;
-      }
-    }
-  }
+  handleLightDrag();
+  handleCameraDrag();
   // Keys act on the view only when no dialog, menu or other popup is open: a modal dialog
   // leaves the view as it is (typing "r" or "5" while browsing a folder moved the camera).
   const bool popupOpen =
@@ -255,7 +302,8 @@ void App::renderView() {
   // motion events of a drag (they come every 10-40 ms) the preview is kept as it is; refinement
   // starts once the pointer has rested for kSettleSeconds with the button still held, or at once
   // when the gesture ends.
-  const bool gesture = cameraDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
+  const bool gesture =
+      cameraDragging_ || lightDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
   const double now = glfwGetTime();
   if (changed) {
     lastChangeTime_ = now;

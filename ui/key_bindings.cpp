@@ -57,13 +57,14 @@ constexpr std::array<KeyBinding, 23> kBindings{{
      "close the topmost dialog or popup (the colour picker drops its change)"},
 }};
 
-constexpr std::array<Gesture, 13> kGestures{{
+constexpr std::array<Gesture, 14> kGestures{{
     {"Left drag (view)", "orbit"},
     {"Ctrl + left click (view)",
      "pin the pixel: the ray inspector plots its ray (click its value plot to add a bump)"},
     {"Shift + left drag (view)",
      "window/level of the whole TF: level (horizontal), width (vertical)"},
     {"Ctrl + left drag (view)", "scale every opacity of the TF (up: more opaque)"},
+    {"Alt + left drag (view)", "turn the light (shadows): right, left, up, down as seen"},
     {"Right drag / wheel (view)", "zoom"},
     {"Middle drag (view)", "pan"},
     {"Click canvas", "add an opacity point"},

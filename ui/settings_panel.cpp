@@ -130,6 +130,15 @@ bool drawShadows(RenderSettings& s) {
   bool changed = false;
   section(s.mode == RenderMode::MaximumIntensity ? "Light (not used by MIP)" : "Light");
   changed |= fieldCheckbox(s, "render.shadows.enabled");
+  bool exact = s.shadows.mode == ShadowMode::Exact;
+  const char* modeIdle = inactiveReason(s, "render.shadows.mode");
+  ImGui::BeginDisabled(modeIdle != nullptr);
+  if (checkbox("Exact shadows (slow)", exact,
+               modeIdle != nullptr ? modeIdle : tipOf(renderField("render.shadows.mode")))) {
+    s.shadows.mode = exact ? ShadowMode::Exact : ShadowMode::Volume;
+    changed = true;
+  }
+  ImGui::EndDisabled();
   // Narrower sliders: this section's labels are the panel's longest.
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.58f);
   changed |= drawLightDirection(s);

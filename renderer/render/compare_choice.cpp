@@ -6,7 +6,7 @@
 namespace tfs {
 
 namespace {
-constexpr std::array<CompareWhatInfo, 7> kChoices{{
+constexpr std::array<CompareWhatInfo, 8> kChoices{{
     {CompareWhat::Compositing, "compositing", "front-to-back | back-to-front"},
     {CompareWhat::Association, "association", "associated | non-associated"},
     {CompareWhat::OpacityCorrection, "opacity-correction", "opacity correction on | off"},
@@ -14,6 +14,7 @@ constexpr std::array<CompareWhatInfo, 7> kChoices{{
     {CompareWhat::Filtering, "filtering", "exact | texture-unit filtering"},
     {CompareWhat::Step, "step", "step | 4x step"},
     {CompareWhat::Classification, "classification", "post | pre-integrated classification"},
+    {CompareWhat::Shadows, "shadows", "local light | shadows"},
 }};
 
 const CompareWhatInfo& infoOf(CompareWhat what) {
@@ -64,6 +65,9 @@ RenderSettings compareSettings(const RenderSettings& a, CompareWhat what) {
     case CompareWhat::Classification:
       b.classification = a.classification == Classification::Post ? Classification::PreIntegrated
                                                                   : Classification::Post;
+      break;
+    case CompareWhat::Shadows:
+      b.shadows.enabled = !a.shadows.enabled;
       break;
   }
   return b;

@@ -20,6 +20,7 @@ enum class CompareWhat {
   Filtering,          ///< exact vs texture-unit filtering
   Step,               ///< step vs 4x step
   Classification,     ///< post vs pre-integrated classification
+  Shadows,            ///< shadows off (the light local to each sample) vs on
 };
 
 /// One row per CompareWhat: its name (CLI `--compare`, settings files) and its label (GUI).

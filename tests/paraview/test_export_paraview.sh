@@ -132,6 +132,26 @@ if [ -f "$head_ct" ]; then
   if [ -d "${TFS_SAMPLES_DIR}/cranium" ]; then
     check head-ct-scene --scene "$src/docs/scenes/head-ct-bone-oblique.scene.json" --background 0,0,0
   fi
+  # Shadows as VTK's volumetric scattering: ParaView's image is nearer ours with shadows than
+  # ours without them, from the same light.
+  lit=(--scene "$src/docs/scenes/head-ct-bone-shadows.scene.json" --shading off --size 160x160)
+  "$tfstudio" export-paraview "${lit[@]}" -o "$work/head-lit.py" > "$work/head-lit.export.log" 2>&1
+  for line in "VolumetricScatteringBlending = 2.0" "GlobalIlluminationReach = 1.0" \
+    "light.Type = 'Directional'"; do
+    grep -qF "$line" "$work/head-lit.py" || fail "shadows as scattering: no \"$line\" in the script"
+  done
+  "$tfstudio" render "${lit[@]}" -o "$work/head-lit-tfstudio.png" > /dev/null
+  "$tfstudio" render "${lit[@]}" --shadows off -o "$work/head-unlit-tfstudio.png" > /dev/null
+  if timeout 120 pvbatch "$work/head-lit.py" "$work/head-lit-paraview-1.png" > "$work/head-lit.pv1.log" 2>&1; then
+    with=$("$probe" --compare "$work/head-lit-tfstudio.png" "$work/head-lit-paraview-1.png" | cut -d' ' -f1)
+    without=$("$probe" --compare "$work/head-unlit-tfstudio.png" "$work/head-lit-paraview-1.png" | cut -d' ' -f1)
+    echo "head-lit: ParaView's scattering against ours: with shadows $with, without $without (mean |diff|)"
+    awk -v a="$with" -v b="$without" 'BEGIN { exit !(a < 0.7 * b) }' ||
+      fail "head-lit: ParaView's scattering is not nearer our shadows ($with) than our unlit image ($without)"
+  else
+    cat "$work/head-lit.pv1.log"
+    fail "head-lit: pvbatch failed"
+  fi
 else
   echo "note: no head CT sample ($head_ct); its cases were not run"
 fi

@@ -296,12 +296,16 @@ TEST(CompareSettings, FlipsExactlyOneSwitch) {
         EXPECT_EQ(b.classification, Classification::PreIntegrated);
         b.classification = a.classification;
         break;
+      case CompareWhat::Shadows:
+        EXPECT_TRUE(b.shadows.enabled);
+        b.shadows.enabled = a.shadows.enabled;
+        break;
     }
     EXPECT_TRUE(b == a) << choice.name << " changes more than its switch";
     EXPECT_EQ(parseCompareName(choice.name), choice.what);
     ++checked;
   }
-  EXPECT_EQ(checked, 7);
+  EXPECT_EQ(checked, 8);
 }
 
 TEST_F(EditorTest, ATfThatMissesTheDataSaysSoAndRescales) {

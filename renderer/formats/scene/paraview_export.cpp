@@ -18,6 +18,7 @@
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/render/camera.h"
+#include "renderer/render/light.h"
 
 namespace tfs {
 
@@ -295,6 +296,70 @@ void writeReader(std::ostream& o, const Volume& vol, const ParaViewSource& src) 
   }
 }
 
+namespace {
+/// Shadows (DESIGN.md §7) as VTK's volumetric scattering, the nearest ParaView 5.11 has, and a
+/// comment on what differs. ℓ: toward the light, in the box frame (ParaView's data frame).
+void writeScattering(std::ostream& o, const RenderSettings& s, const glm::dvec3& l) {
+  const bool shaded = s.shading.enabled;
+  o << "# TF Studio's shadows as VTK's volumetric scattering (ParaView 5.11). What differs:\n"
+    << "# - VTK marches each shadow ray on its own coarser steps (it does not say how many), not\n"
+    << "#   TF Studio's midpoint rule; GlobalIlluminationReach = 1 lets it run to the box's face\n"
+    << "#   as ours does (VTK clips it at the volume's bounds, not at TF Studio's crop planes).\n"
+    << "# - The shadow ambient k_a is VTK's Ambient and k_d its Diffuse: VTK scales the lit\n"
+    << "#   part by its own diffuse term and adds ambient light unshadowed, as §7 does.\n";
+  if (shaded) {
+    o << "# - With gradient shading, VolumetricScatteringBlending = 1 mixes VTK's gradient and\n"
+      << "#   volumetric terms by the gradient's magnitude; §7 keeps Phong and multiplies its\n"
+      << "#   diffuse and specular terms by T_L. They agree on strong surfaces, not in between.\n";
+  } else {
+    o << "# - VolumetricScatteringBlending = 2: volumetric only, as §7 without shading.\n";
+  }
+  o << "# - VolumeAnisotropy is the Henyey-Greenstein G of both.\n"
+    << "display.Shade = 1\n"
+    << "display.VolumetricScatteringBlending = " << (shaded ? "1.0" : "2.0") << "\n"
+    << "display.GlobalIlluminationReach = 1.0\n"
+    << "display.VolumeAnisotropy = " << pyNum(s.shadows.anisotropy, "the anisotropy") << "\n";
+  if (shaded) {
+    o << "display.Ambient = " << pyNum(s.shading.ambient, "the ambient term") << "\n"
+      << "display.Diffuse = " << pyNum(s.shading.diffuse, "the diffuse term") << "\n"
+      << "display.Specular = " << pyNum(s.shading.specular, "the specular term") << "\n"
+      << "display.SpecularPower = " << pyNum(s.shading.shininess, "the shininess") << "\n";
+  } else {
+    o << "display.Ambient = " << pyNum(s.shadows.ambient, "the shadow ambient") << "\n"
+      << "display.Diffuse = " << pyNum(1.0 - s.shadows.ambient, "the shadow diffuse") << "\n"
+      << "display.Specular = 0.0\n";
+  }
+  o << "# One directional light from TF Studio's direction (" << pyStr(lightText(s.shadows.light))
+    << "), fixed on the data.\n"
+    << "view.UseLight = 0\n"
+    << "light = AddLight(view=view)\n"
+    << "light.Coords = 'Scene'\n"
+    << "light.Type = 'Directional'\n"
+    << "light.Intensity = 1.0\n"
+    << "TOWARD_LIGHT = " << vec(l, "the light's direction") << "\n"
+    << "light.FocalPoint = centre\n"
+    << "light.Position = [centre[i] + TOWARD_LIGHT[i] for i in range(3)]\n\n";
+}
+
+/// The shading and the light: TF Studio's headlight, or with shadows VTK's scattering.
+void writeLighting(std::ostream& o, const RenderSettings& s, const glm::dvec3& towardLight) {
+  if (s.shadows.enabled && s.mode == RenderMode::Composite) {
+    writeScattering(o, s, towardLight);
+    return;
+  }
+  o << "display.Shade = " << (s.shading.enabled ? 1 : 0) << "\n"
+    << "display.Ambient = " << pyNum(s.shading.ambient, "the ambient term") << "\n"
+    << "display.Diffuse = " << pyNum(s.shading.diffuse, "the diffuse term") << "\n"
+    << "display.Specular = " << pyNum(s.shading.specular, "the specular term") << "\n"
+    << "display.SpecularPower = " << pyNum(s.shading.shininess, "the shininess") << "\n"
+    << "# A headlight only, as TF Studio shades.\n"
+    << "view.UseLight = 0\n"
+    << "light = AddLight(view=view)\n"
+    << "light.Coords = 'Headlight'\n"
+    << "light.Intensity = 1.0\n\n";
+}
+}  // namespace
+
 std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   const Volume& vol = *v.volume;
   const CameraFrame frame =
@@ -358,17 +423,10 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   if (s.mode == RenderMode::MaximumIntensity) {
     o << "display.BlendMode = 'Maximum Intensity'\n";
   }
-  o << "display.Shade = " << (s.shading.enabled ? 1 : 0) << "\n"
-    << "display.Ambient = " << pyNum(s.shading.ambient, "the ambient term") << "\n"
-    << "display.Diffuse = " << pyNum(s.shading.diffuse, "the diffuse term") << "\n"
-    << "display.Specular = " << pyNum(s.shading.specular, "the specular term") << "\n"
-    << "display.SpecularPower = " << pyNum(s.shading.shininess, "the shininess") << "\n"
-    << "# A headlight only, as TF Studio shades.\n"
-    << "view.UseLight = 0\n"
-    << "light = AddLight(view=view)\n"
-    << "light.Coords = 'Headlight'\n"
-    << "light.Intensity = 1.0\n\n"
-    << "# The first render resets a new view's camera to fit the data: render once, then set "
+  writeLighting(
+      o, s,
+      lightDirection(s.shadows.light, frame.forward, frame.right, frame.up, vol.boxToDisplay()));
+  o << "# The first render resets a new view's camera to fit the data: render once, then set "
        "ours.\n"
     << "Render(view)\n\n";
   if (!v.tf.gradientOpacity.empty() && (v.tf.widgets.empty() || oneDSeen)) {
