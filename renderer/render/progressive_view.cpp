@@ -136,12 +136,13 @@ void ProgressiveView::renderPreview(RayCaster& caster, const TransferFunction& t
   preview.exactFiltering = false;
   status_.previewStep = preview.step;
   const auto t0 = std::chrono::steady_clock::now();
-  // A coarser light volume (volume shadows): orbiting with a camera light rebuilds it each frame.
+  // A coarser light volume, read more simply (volume shadows): orbiting with a camera light
+  // rebuilds it each frame.
   struct FullLightAfter {
     RayCaster& caster;
-    ~FullLightAfter() { caster.setLightVolumeTexels(kLightVolumeTexels); }
+    ~FullLightAfter() { caster.setPreviewLight(false); }
   } fullAfter{caster};
-  caster.setLightVolumeTexels(kPreviewLightVolumeTexels);
+  caster.setPreviewLight(true);
   caster.render(tf, preview, camera,
                 {preview_->framebuffer(), 0, 0, preview_->width(), preview_->height()});
   glFinish();

@@ -386,6 +386,7 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.longRays = maxSamplesPerRay(settings.step) > kPlainLoopSamples;
   in.floatVolume = floatVolume_;
   in.gradientTf = tableGradient_;
+  in.shadowNear = !previewLight_;
   return in;
 }
 

@@ -102,8 +102,12 @@ class RayCaster {
   const LightVolume& lightVolume() const { return light_; }
   /// Makes the next render with volume shadows rebuild the light volume (for timing a build).
   void invalidateLightVolume() { light_.invalidate(); }
-  /// The light volume's texel budget for the renders that follow (previews take a coarser one).
-  void setLightVolumeTexels(std::int64_t texels) { lightTexels_ = texels; }
+  /// For the renders that follow (the interactive view's previews): a light volume of
+  /// kPreviewLightVolumeTexels, read without sampling its first texel toward the light.
+  void setPreviewLight(bool on) {
+    previewLight_ = on;
+    lightTexels_ = on ? kPreviewLightVolumeTexels : kLightVolumeTexels;
+  }
 
   /// Benchmark ceiling: every ray takes the same trilinear samples as it would, with no
   /// classification and no compositing (the image is meaningless). Off by default.
@@ -215,6 +219,7 @@ class RayCaster {
   ClassKey classKey_;
   std::uint64_t classStamp_ = 0;
   std::int64_t lightTexels_ = kLightVolumeTexels;
+  bool previewLight_ = false;
   std::uint64_t volumeStamp_ = 0;  ///< counts the volumes taken in
   LightVolume light_;
 };

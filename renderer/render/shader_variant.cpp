@@ -30,6 +30,7 @@ enum Bit : std::uint32_t {
   kShadows = 1u << 20,
   kShadowVolume = 1u << 21,
   kLightPass = 1u << 22,
+  kShadowNear = 1u << 23,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -57,7 +58,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"GRADIENT_TF", kGradientTf},
                                       {"SHADOWS", kShadows},
                                       {"SHADOW_VOLUME", kShadowVolume},
-                                      {"LIGHT_PASS", kLightPass}};
+                                      {"LIGHT_PASS", kLightPass},
+                                      {"SHADOW_NEAR", kShadowNear}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
@@ -113,6 +115,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   // before a key is asked for).
   key |= in.shadows && !mip && !in.ceiling ? kShadows : 0u;
   key |= (key & kShadows) != 0u && in.shadowVolume ? kShadowVolume : 0u;
+  key |= (key & kShadowVolume) != 0u && in.shadowNear ? kShadowNear : 0u;
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -168,6 +171,24 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base) {
     const std::uint32_t key = shaderKey(in);
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
       keys.push_back(key);
+    }
+  }
+  // Volume shadows, unshaded and shaded: the full image, the preview (texture-unit filtering, no
+  // near samples) and their light passes, so that turning shadows on or orbiting with them
+  // first does not wait on a compile.
+  for (const bool shaded : {false, true}) {
+    for (const bool preview : {false, true}) {
+      ShaderInputs in = base;
+      in.shadows = true;
+      in.shadowVolume = true;
+      in.shading = shaded;
+      in.shadowNear = !preview;
+      in.exactFiltering = !preview;
+      for (const std::uint32_t key : {shaderKey(in), lightPassKey(shaderKey(in))}) {
+        if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+          keys.push_back(key);
+        }
+      }
     }
   }
   return keys;
@@ -241,9 +262,10 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     in.cropInverse = on(4);
     keys.insert(shaderKey(in));
   }
-  // The light volume read with shading, order and the 2D classification; its light pass (a
+  // The light volume read with shading, order, the 2D classification and (previews) without its
+  // near texel's samples; its light pass (a
   // compute program) over each storage, classification and crop it samples.
-  for (std::uint32_t bits = 0; bits < (1u << 3); ++bits) {
+  for (std::uint32_t bits = 0; bits < (1u << 4); ++bits) {
     auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
     ShaderInputs in = plain;
     in.shadows = true;
@@ -251,6 +273,7 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     in.shading = on(0);
     in.backToFront = on(1);
     in.gradientTf = on(2);
+    in.shadowNear = on(3);
     keys.insert(shaderKey(in));
   }
   for (std::uint32_t bits = 0; bits < (1u << 4); ++bits) {

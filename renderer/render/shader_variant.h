@@ -35,6 +35,7 @@ struct ShaderInputs {
   bool gradientTf = false;    ///< the TF classifies by value and gradient (DESIGN.md §6)
   bool shadows = false;       ///< shadows from one light (DESIGN.md §7)
   bool shadowVolume = false;  ///< with shadows: T_L from the light volume (the interactive mode)
+  bool shadowNear = true;  ///< the light volume read past its first texel, sampled (not previews)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -60,7 +61,8 @@ std::string describeShaderKey(std::uint32_t key);
 
 /// The variants a session is likely to meet on a volume stored as `base` says (its storage and
 /// the context): the default settings and each common switch flipped alone (shading,
-/// back-to-front, MIP, pre-integration, jitter, non-associated colours, orthographic).
+/// back-to-front, MIP, pre-integration, jitter, non-associated colours, orthographic), and volume
+/// shadows (shaded or not, full and preview, with their light passes).
 std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 
 /// The keys the variant test compiles: every reachable combination of the switches that shape
@@ -71,7 +73,8 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// each independent switch on alone over the default variant, the 2D classification with
 /// each combination of shading, MIP, order, skipping, bricks and float volumes, and shadows with
 /// each combination of shading, order, the 2D classification, bricks and the inverse crop; the
-/// light volume read with each combination of shading, order and the 2D classification, and its
+/// light volume read with each combination of shading, order, the 2D classification and the near
+/// texel's samples, and its
 /// light pass with each of the 2D classification, bricks, the inverse crop and float volumes.
 std::vector<std::uint32_t> shaderKeysToCheck();
 

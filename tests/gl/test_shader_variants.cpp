@@ -100,9 +100,10 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   EXPECT_EQ(gradient, 7u * 2u * 2u);
   // Shadows: shading × order × 2D classification × bricks × inverse crop.
   EXPECT_EQ(shadows, 32u);
-  // The light volume: shading × order × 2D classification; its pass: 2D classification × bricks
+  // The light volume: shading × order × 2D classification × near samples; its pass: 2D
+  // classification × bricks
   // × inverse crop × floats.
-  EXPECT_EQ(volumeShadows, 8u);
+  EXPECT_EQ(volumeShadows, 16u);
   EXPECT_EQ(lightPasses, 16u);
   const std::size_t lit = shadows + volumeShadows + lightPasses;
   EXPECT_GE(keys.size(), 2u * 86u + gradient + lit);

@@ -97,6 +97,23 @@ TEST_F(ShadowVolume, TheHeadCtIsWithinItsStatedErrorOfTheExactMode) {
   }
 }
 
+TEST_F(ShadowVolume, ATfByValueAndGradientIsWithinItsStatedErrorOfTheExactMode) {
+  // The light pass classifies by value and gradient as the camera's samples do (GRADIENT_TF).
+  const Volume head = loadVolume(samples() + "/cranium");
+  const TransferFunction tf = loadPreset(TFS_SOURCE_DIR "/resources/presets/ct-bone-2d.json");
+  ASSERT_TRUE(tf.usesGradient());
+  Camera front;
+  front.azimuth = 0.0;
+  front.elevation = 0.0;
+  const ImageError e =
+      against(head, tf, "camera:-50,35", false, front, 96, "head CT, CT bone (2D)");
+  // Measured: mean 0.049, max 0.35. The gradient's shells are a voxel or two thick, thinner than
+  // the light volume's texels, so the exact mode's self-shadowing speckles where the volume's
+  // is smooth: the larger error of the two classifications, stated in docs/performance.md.
+  EXPECT_LE(e.mean, 0.07);
+  EXPECT_LE(e.max, 0.45);
+}
+
 TEST_F(ShadowVolume, TheMarschnerLobbVolumeIsWithinItsStatedErrorOfTheExactMode) {
   const Volume ml = makeSynthetic("synthetic:marschner-lobb:48");
   const TransferFunction tf = marschnerLobbBand();
@@ -127,10 +144,10 @@ TEST_F(ShadowVolume, ItIsRebuiltWhenTheTfTheLightOrTheCropChangesAndOnlyThen) {
   s.step = 0.75;
   render(ml, tf, s, cam, 24, 24);
   EXPECT_EQ(builds(), n) << "with opacity correction a new step keeps every κ";
-  caster_->setLightVolumeTexels(kPreviewLightVolumeTexels);
+  caster_->setPreviewLight(true);
   render(ml, tf, s, cam, 24, 24);
   EXPECT_EQ(builds(), ++n) << "a preview's coarser grid";
-  caster_->setLightVolumeTexels(kLightVolumeTexels);
+  caster_->setPreviewLight(false);
   s.step = 0.5;
   s.shadows.light = *parseLight("camera:30,10");
   render(ml, tf, s, cam, 24, 24);

@@ -80,10 +80,11 @@ float lightTransmittance(vec3 p) {
 // T_L at tc (texture coordinates), from the light volume or marched (SHADOW_VOLUME off).
 float lightAt(vec3 tc) {
 #if SHADOW_VOLUME
+  vec3 p = (tc - 0.5) * uExtent;
+#if SHADOW_NEAR
   // The first texel of the way (uShadow.w) sampled twice, the rest looked up where it ends: a
   // sample on a lit face would otherwise read the darker texels behind the face (it halves the
-  // error on the head CT; docs/performance.md).
-  vec3 p = (tc - 0.5) * uExtent;
+  // error on the head CT; docs/performance.md). Previews skip it (SHADOW_NEAR 0).
   float u1 = exitAlong(uClipLo, uClipHi, p, uLight);
   float near = min(uShadow.w, u1);
   // Two samples, unrolled: a loop here (shadowSpan's) cost llvmpipe three times the frame.
@@ -91,12 +92,17 @@ float lightAt(vec3 tc) {
   vec3 tcL = near * uLight / uExtent;
   float T = pow((1.0 - shadowAlpha(tcP + 0.25 * tcL)) * (1.0 - shadowAlpha(tcP + 0.75 * tcL)),
                 near / (2.0 * uDt));
-  if (near < u1) {
-    vec3 q = p + near * uLight;
-    T *= texture(uLightVolume, vec3(dot(uLightU.xyz, q), dot(uLightV.xyz, q),
-                                    dot(uLightW.xyz, q)) + vec3(uLightU.w, uLightV.w, uLightW.w)).r;
+  if (near >= u1) {
+    return T;
   }
-  return T;
+  vec3 q = p + near * uLight;
+#else
+  float T = 1.0;
+  vec3 q = p;
+#endif
+  return T * texture(uLightVolume, vec3(dot(uLightU.xyz, q), dot(uLightV.xyz, q),
+                                        dot(uLightW.xyz, q)) +
+                                       vec3(uLightU.w, uLightV.w, uLightW.w)).r;
 #else
   return lightTransmittance((tc - 0.5) * uExtent);
 #endif
