@@ -134,7 +134,8 @@ TEST(Gui, NoDisplaySaysHowToRenderHeadless) {
 // shows the error, and the app goes on: it still renders its full-quality frames, takes its
 // screenshot and exits 0.
 TEST(Gui, ExceptionInAFrameIsShownAndTheAppKeepsRunning) {
-  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui";
+  // A folder of its own: ctest runs tests side by side, and two apps must not share a config.
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "frame-error";
   fs::create_directories(out);
   const fs::path png = out / "after-frame-error.png";
   fs::remove(png);
