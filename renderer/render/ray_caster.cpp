@@ -344,12 +344,16 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
                0.5f, 0.0f};
   const Shadows& sh = settings.shadows;
   u.light = v3(lightDirection(sh.light, frame.forward, frame.right, frame.up, boxToDisplay_));
-  const LightGrid grid = lightGridOf(u);
   u.shadow = {static_cast<float>(sh.ambient), static_cast<float>(1.0 - sh.ambient),
-              static_cast<float>(sh.anisotropy), static_cast<float>(grid.texel)};
-  u.lightU = grid.rows[0];
-  u.lightV = grid.rows[1];
-  u.lightW = grid.rows[2];
+              static_cast<float>(sh.anisotropy), 0.0f};
+  if (sh.enabled && sh.mode == ShadowMode::Volume) {
+    // Only the light volume's variants read these.
+    const LightGrid grid = lightGridOf(u);
+    u.shadow[3] = static_cast<float>(grid.texel);
+    u.lightU = grid.rows[0];
+    u.lightV = grid.rows[1];
+    u.lightW = grid.rows[2];
+  }
   return u;
 }
 

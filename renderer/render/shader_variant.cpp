@@ -2,6 +2,7 @@
 #include "renderer/render/shader_variant.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <set>
 
 #include "renderer/render/classification.h"
@@ -194,104 +195,79 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base) {
   return keys;
 }
 
-std::vector<std::uint32_t> shaderKeysToCheck() {
-  std::set<std::uint32_t> keys;
-  // The shaping switches: every combination of the inputs, reduced by shaderKey's own rules.
-  for (std::uint32_t bits = 0; bits < (1u << 10); ++bits) {
-    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
-    for (const bool independent : {false, true}) {
-      ShaderInputs in;
-      in.bricked = on(0);
-      in.shading = on(1);
-      in.mip = on(2);
-      in.backToFront = on(3);
-      in.earlyTermination = on(4);
-      in.ertBelowOne = on(5);
-      in.ceiling = on(6);
-      in.associated = on(7);
-      in.skipping = on(8);
-      in.preIntegrated = on(9);
-      in.exactFiltering = independent;
-      in.jitter = independent;
-      in.orthographic = independent;
-      in.countSamples = independent;
-      in.longRays = independent;
-      in.floatVolume = independent;
-      in.cropInverse = independent;
-      in.atlases = independent ? 8 : 1;
-      keys.insert(shaderKey(in));
+namespace {
+using Switch = bool ShaderInputs::*;
+
+/// Every combination of `switches` on `base`, each handed to `add`.
+template <typename F>
+void eachCombination(const ShaderInputs& base, std::initializer_list<Switch> switches, F add) {
+  for (std::uint32_t bits = 0; bits < (1u << switches.size()); ++bits) {
+    ShaderInputs in = base;
+    std::uint32_t i = 0;
+    for (const Switch s : switches) {
+      in.*s = (bits >> i++ & 1u) != 0;
     }
+    add(in);
   }
+}
+}  // namespace
+
+std::vector<std::uint32_t> shaderKeysToCheck() {
+  using S = ShaderInputs;
+  std::set<std::uint32_t> keys;
+  const auto insert = [&keys](const ShaderInputs& in) { keys.insert(shaderKey(in)); };
+  // The shaping switches: every combination of the inputs, reduced by shaderKey's own rules,
+  // once with the independent switches all off and once all on.
+  const std::initializer_list<Switch> shaping{
+      &S::bricked,     &S::shading, &S::mip,        &S::backToFront, &S::earlyTermination,
+      &S::ertBelowOne, &S::ceiling, &S::associated, &S::skipping,    &S::preIntegrated};
+  ShaderInputs allOff;
+  for (const Switch s : {&S::exactFiltering, &S::jitter, &S::orthographic, &S::countSamples,
+                         &S::longRays, &S::floatVolume, &S::cropInverse}) {
+    allOff.*s = false;
+  }
+  ShaderInputs allOn = allOff;
+  for (const Switch s : {&S::exactFiltering, &S::jitter, &S::orthographic, &S::countSamples,
+                         &S::longRays, &S::floatVolume, &S::cropInverse}) {
+    allOn.*s = true;
+  }
+  allOn.atlases = 8;
+  eachCombination(allOff, shaping, insert);
+  eachCombination(allOn, shaping, insert);
   // Each independent switch alone over the default variant (and each atlas count).
   const ShaderInputs plain;
-  for (int i = 0; i < 7; ++i) {
+  for (const Switch s : {&S::exactFiltering, &S::jitter, &S::orthographic, &S::countSamples,
+                         &S::longRays, &S::floatVolume, &S::cropInverse}) {
     ShaderInputs in = plain;
-    in.exactFiltering = i == 0 ? !plain.exactFiltering : plain.exactFiltering;
-    in.jitter = i == 1;
-    in.orthographic = i == 2;
-    in.countSamples = i == 3;
-    in.longRays = i == 4;
-    in.floatVolume = i == 5;
-    in.cropInverse = i == 6;
-    keys.insert(shaderKey(in));
+    in.*s = !(plain.*s);
+    insert(in);
   }
   // The 2D classification with each switch it meets in its code: shading (which shares its
   // gradient), MIP (which classifies once), the order, skipping, bricks, floats.
-  for (std::uint32_t bits = 0; bits < (1u << 6); ++bits) {
-    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
-    ShaderInputs in = plain;
-    in.gradientTf = true;
-    in.shading = on(0);
-    in.mip = on(1);
-    in.backToFront = on(2);
-    in.skipping = on(3);
-    in.bricked = on(4);
-    in.floatVolume = on(5);
-    keys.insert(shaderKey(in));
-  }
+  ShaderInputs gradient = plain;
+  gradient.gradientTf = true;
+  eachCombination(
+      gradient, {&S::shading, &S::mip, &S::backToFront, &S::skipping, &S::bricked, &S::floatVolume},
+      insert);
   // Shadows with each switch their code meets: shading (the lit terms), the order, the 2D
   // classification (its own differences per shadow sample), bricks, the inverse crop.
-  for (std::uint32_t bits = 0; bits < (1u << 5); ++bits) {
-    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
-    ShaderInputs in = plain;
-    in.shadows = true;
-    in.shading = on(0);
-    in.backToFront = on(1);
-    in.gradientTf = on(2);
-    in.bricked = on(3);
-    in.cropInverse = on(4);
-    keys.insert(shaderKey(in));
-  }
+  ShaderInputs lit = plain;
+  lit.shadows = true;
+  eachCombination(lit, {&S::shading, &S::backToFront, &S::gradientTf, &S::bricked, &S::cropInverse},
+                  insert);
   // The light volume read with shading, order, the 2D classification and (previews) without its
-  // near texel's samples; its light pass (a
-  // compute program) over each storage, classification and crop it samples.
-  for (std::uint32_t bits = 0; bits < (1u << 4); ++bits) {
-    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
-    ShaderInputs in = plain;
-    in.shadows = true;
-    in.shadowVolume = true;
-    in.shading = on(0);
-    in.backToFront = on(1);
-    in.gradientTf = on(2);
-    in.shadowNear = on(3);
-    keys.insert(shaderKey(in));
-  }
-  for (std::uint32_t bits = 0; bits < (1u << 4); ++bits) {
-    auto on = [bits](int i) { return (bits >> i & 1u) != 0; };
-    ShaderInputs in = plain;
-    in.shadows = true;
-    in.shadowVolume = true;
-    in.gradientTf = on(0);
-    in.bricked = on(1);
-    in.cropInverse = on(2);
-    in.floatVolume = on(3);
-    keys.insert(lightPassKey(shaderKey(in)));
-  }
+  // near texel's samples; its light pass (a compute program) over each storage, classification
+  // and crop it samples.
+  ShaderInputs volume = lit;
+  volume.shadowVolume = true;
+  eachCombination(volume, {&S::shading, &S::backToFront, &S::gradientTf, &S::shadowNear}, insert);
+  eachCombination(volume, {&S::gradientTf, &S::bricked, &S::cropInverse, &S::floatVolume},
+                  [&keys](const ShaderInputs& in) { keys.insert(lightPassKey(shaderKey(in))); });
   for (int atlases = 1; atlases <= 8; ++atlases) {
     ShaderInputs in = plain;
     in.bricked = true;
     in.atlases = atlases;
-    keys.insert(shaderKey(in));
+    insert(in);
   }
   return {keys.begin(), keys.end()};
 }
