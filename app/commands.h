@@ -1,6 +1,6 @@
 // The subcommands of tfstudio (DESIGN.md §4), one file each: cmd_render.cpp (render, info,
-// export-paraview), cmd_probe.cpp, cmd_bench.cpp, cmd_presets.cpp, and cmd_gui.cpp for the GUI's
-// own flags. main.cpp holds the table of them and maps exceptions to exit codes.
+// export-paraview), cmd_probe.cpp, cmd_bench.cpp, cmd_presets.cpp, cmd_movie.cpp, and cmd_gui.cpp
+// for the GUI's own flags. main.cpp holds the table of them and maps exceptions to exit codes.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -30,6 +30,7 @@ Command addBenchCommand(CLI::App& cli);
 Command addProbeCommand(CLI::App& cli);
 Command addExportCommand(CLI::App& cli);
 Command addPresetsCommand(CLI::App& cli);
+Command addMovieCommand(CLI::App& cli);
 
 /// One row per subcommand: the name on the command line and how it is added.
 struct CommandEntry {
@@ -39,7 +40,8 @@ struct CommandEntry {
 inline constexpr CommandEntry kCommands[] = {
     {"render", addRenderCommand}, {"bench", addBenchCommand},
     {"probe", addProbeCommand},   {"export-paraview", addExportCommand},
-    {"info", addInfoCommand},     {"presets", addPresetsCommand}};
+    {"info", addInfoCommand},     {"presets", addPresetsCommand},
+    {"movie", addMovieCommand}};
 
 /// The GUI: its own flags (no subcommand).
 int runGuiCommand(int argc, char** argv);

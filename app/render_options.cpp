@@ -242,8 +242,6 @@ TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& v
   return tf;
 }
 
-namespace {
-
 /// The crop planes must lie within the volume (checked once its size is known).
 void checkCrop(const RenderSettings& s, const Volume& v, const std::string& where) {
   if (!s.crop) {
@@ -259,6 +257,8 @@ void checkCrop(const RenderSettings& s, const Volume& v, const std::string& wher
     }
   }
 }
+
+namespace {
 
 /// Where the command line leaves shading open, the preset's holds (DESIGN.md §4).
 void takePresetShading(const RenderOptions& o, const Shading& preset, Shading& s) {
@@ -277,21 +277,11 @@ void takePresetShading(const RenderOptions& o, const Shading& preset, Shading& s
 ResolvedRender resolveSceneRender(const RenderOptions& o) {
   const Scene scene = loadScene(o.scenePath);
   ResolvedRender r;
-  // Only the flags given override the scene (each was checked when it was parsed).
-  const Camera flagCamera = cameraFromOptions(o);
   r.settings = scene.settings;
-  applyGiven(o, renderFields(), r.settings);
   r.camera = scene.camera;
-  applyGiven(o, cameraFields(), r.camera);
-  if (o.given("--view")) {
-    r.camera.azimuth = flagCamera.azimuth;
-    r.camera.elevation = flagCamera.elevation;
-  }
   r.width = scene.width;
   r.height = scene.height;
-  if (o.given("--size")) {
-    parseSize(o.size, r.width, r.height);
-  }
+  applyGivenFlags(o, r.settings, r.camera, r.width, r.height);
   if (!o.volume.empty()) {
     r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, {o.allowOutsideData});
   } else if (!scene.volume.path.empty()) {
@@ -311,6 +301,21 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
 }
 
 }  // namespace
+
+void applyGivenFlags(const RenderOptions& o, RenderSettings& settings, Camera& camera, int& width,
+                     int& height) {
+  // Only the flags given override (each was checked when it was parsed).
+  const Camera flagCamera = cameraFromOptions(o);
+  applyGiven(o, renderFields(), settings);
+  applyGiven(o, cameraFields(), camera);
+  if (o.given("--view")) {
+    camera.azimuth = flagCamera.azimuth;
+    camera.elevation = flagCamera.elevation;
+  }
+  if (o.given("--size")) {
+    parseSize(o.size, width, height);
+  }
+}
 
 ResolvedRender resolveRender(const RenderOptions& o) {
   if (!o.scenePath.empty()) {

@@ -81,6 +81,12 @@ bool parsePixel(const std::string& text, int width, int height, int& x, int& y);
 std::optional<RawSpec> resolveRaw(const RenderOptions& o);
 /// Loads --tf (or makes the default ramp over the volume's range).
 TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& volume);
+/// The flags given on the command line over a scene's settings, camera and size, as `render
+/// --scene` applies them (a named view sets the azimuth and elevation).
+void applyGivenFlags(const RenderOptions& o, RenderSettings& settings, Camera& camera, int& width,
+                     int& height);
+/// Throws InputError "WHERE: ..." when the crop box reaches beyond the volume.
+void checkCrop(const RenderSettings& s, const Volume& v, const std::string& where);
 /// The render the options describe: from the flags alone, or (--scene) from the scene file with
 /// every flag given on the command line overriding the scene's value (DESIGN.md §4, §5).
 ResolvedRender resolveRender(const RenderOptions& o);

@@ -8,6 +8,7 @@
 add_library(tfs_core STATIC
   core/checked_number.cpp
   core/output_file.cpp
+  formats/scene/animation.cpp
   formats/scene/paraview_export.cpp
   formats/scene/python_literal.cpp
   formats/scene/scene_io.cpp
@@ -33,6 +34,7 @@ add_library(tfs_core STATIC
   formats/volume/volume_loader.cpp
   image/image_diff.cpp
   image/image_io.cpp
+  image/movie_file.cpp
   render/bricks.cpp
   render/camera.cpp
   render/light.cpp
@@ -46,6 +48,7 @@ add_library(tfs_core STATIC
   render/ray_probe.cpp
   render/table_lookup.cpp
   tf/preintegration.cpp
+  tf/tf_blend.cpp
   tf/transfer_function.cpp
   tf/gradient_classification.cpp
   volume/synthetic.cpp
@@ -53,7 +56,7 @@ add_library(tfs_core STATIC
 target_include_directories(tfs_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE tfs_warnings PkgConfig::OIIO ZLIB::ZLIB PkgConfig::LIBZIP PkgConfig::PUGIXML
+  PRIVATE tfs_warnings PkgConfig::OIIO PkgConfig::LIBAV ZLIB::ZLIB PkgConfig::LIBZIP PkgConfig::PUGIXML
     tfs_nifti gdcmMSFF)
 target_include_directories(tfs_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 add_dependencies(tfs_core tfs_check_layers)
@@ -61,6 +64,7 @@ add_dependencies(tfs_core tfs_check_layers)
 add_library(tfs_renderer STATIC
   gl/gl.cpp
   gl/headless_context.cpp
+  render/movie.cpp
   render/program_cache.cpp
   render/ray_caster.cpp
   render/progressive_view.cpp

@@ -28,6 +28,7 @@ add_executable(tfs_unit_tests
   unit/test_tf_formats.cpp
   unit/test_image_stack.cpp
   unit/test_scene_io.cpp
+  unit/test_animation.cpp
   unit/test_hostile_input.cpp
   unit/test_bricks.cpp
   unit/test_preintegration.cpp
@@ -76,6 +77,9 @@ gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
   ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
+add_test(NAME cli_movie COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_movie.sh $<TARGET_FILE:tfstudio>
+  ${TFS_TEST_OUTPUT_DIR}/cli_movie $<TARGET_FILE:tfs_image_probe>)
+set_tests_properties(cli_movie PROPERTIES LABELS "cli;gl")
 add_test(NAME cli_robustness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robustness.sh
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/cli-robustness ${PROJECT_SOURCE_DIR}
   $<TARGET_FILE:tfs_image_probe>)

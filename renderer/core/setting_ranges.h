@@ -43,6 +43,10 @@ inline constexpr SettingRange kTableSize{"render.tableSize", "", {1024, 16384}, 
 inline constexpr SettingRange kAzimuthStep{
     "bench.azimuthStep", "--azimuth-step", {-360.0, 360.0}, 1.0};
 inline constexpr SettingRange kRawSpacing{"volume.raw.spacing", "--raw-spacing", {1e-9, 1e9}, 1.0};
+// Movies (DESIGN.md §8): the animation file's keys and the movie command's flags.
+inline constexpr SettingRange kMovieDuration{"duration", "--duration", {0.0, 1e6, true}, 2.0};
+inline constexpr SettingRange kMovieFps{"fps", "--fps", {0.0, 1000.0, true}, 30.0};
+inline constexpr SettingRange kMovieOrbit{"orbit", "--orbit", {-36000.0, 36000.0}, 0.0};
 
 /// Every entry, for the tests and the documentation.
 inline constexpr std::array<SettingRange, 19> kAll{

@@ -1,9 +1,9 @@
-// Fuzz targets: every parser of a file a user may open (presets, scenes, each TF importer, each
-// volume header), and the pvpython script writer (pv-script: strings only as literals). One binary;
-// the target is named by TFS_FUZZ_TARGET (libFuzzer build) or by the first argument (replay build).
-// An input is written to a file with the target's name and loaded; an InputError is the expected
-// answer to bad input, anything else (another exception, a crash, a sanitizer report, an allocation
-// over the fuzzer's limit) is a finding.
+// Fuzz targets: every parser of a file a user may open (presets, scenes, animations, each TF
+// importer, each volume header), and the pvpython script writer (pv-script: strings only as
+// literals). One binary; the target is named by TFS_FUZZ_TARGET (libFuzzer build) or by the first
+// argument (replay build). An input is written to a file with the target's name and loaded; an
+// InputError is the expected answer to bad input, anything else (another exception, a crash, a
+// sanitizer report, an allocation over the fuzzer's limit) is a finding.
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "renderer/core/error.h"
+#include "renderer/formats/scene/animation.h"
 #include "renderer/formats/scene/paraview_export.h"
 #include "renderer/formats/scene/python_literal.h"
 #include "renderer/formats/scene/scene_io.h"
@@ -29,7 +30,7 @@
 namespace {
 namespace fs = std::filesystem;
 
-enum class Kind { Preset, Scene, Tf, Volume, PvScript };
+enum class Kind { Preset, Scene, Animation, Tf, Volume, PvScript };
 
 struct Target {
   const char* name;
@@ -48,7 +49,7 @@ constexpr Target kTargets[] = {
     {"invesalius", "main.plist", Kind::Volume}, {"dicom", "input.dcm", Kind::Volume},
     {"tiff", "input.tif", Kind::Volume},        {"png-stack", "stack/slice.png", Kind::Volume},
     {"vdb", "input.vdb", Kind::Volume},         {"pv-script", "input.bin", Kind::PvScript},
-    {"imagevis3d-2dt", "input.2dt", Kind::Tf},
+    {"imagevis3d-2dt", "input.2dt", Kind::Tf},  {"animation", "input.json", Kind::Animation},
 };
 
 const Target* gTarget = nullptr;
@@ -201,6 +202,9 @@ std::string runOne(const std::uint8_t* data, std::size_t size) {
         break;
       case Kind::Scene:
         tfs::loadScene(gPath);
+        break;
+      case Kind::Animation:
+        tfs::loadAnimation(gPath);
         break;
       case Kind::Tf:
         tfs::importTransferFunctions(gPath, {64, 64, 64}, 100.0);

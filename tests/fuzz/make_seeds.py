@@ -143,6 +143,16 @@ with open(os.path.join(here, "..", "..", "resources", "presets", "ct-bone.json")
     put("preset", "ct-bone.json", f.read())
 with open(os.path.join(here, "..", "..", "docs", "scenes", "stent.scene.json"), "rb") as f:
     put("scene", "stent.scene.json", f.read())
+put("animation", "turntable.json", """{"format": "tfstudio.animation", "version": 1, "fps": 10, "orbit": 90, "size": [32, 24],
+ "keyframes": [
+  {"time": 0, "scene": {"format": "tfstudio.scene", "version": 1,
+    "volume": {"path": "synthetic:sphere:8"},
+    "transferFunction": {"space": "normalized", "color": [{"x": 0, "rgb": [1, 1, 1]}],
+                         "opacity": [{"x": 0, "alpha": 0}, {"x": 1, "alpha": 0.5}]},
+    "camera": {"azimuth": 350, "zoom": 1}}},
+  {"time": 1.5, "scene": {"format": "tfstudio.scene", "version": 1,
+    "volume": {"path": "synthetic:sphere:8"}, "camera": {"azimuth": 20, "zoom": 2}}}]}
+""")
 put("paraview", "map.json", """[{"Name": "m", "ColorSpace": "Diverging", "NanColor": [1, 1, 0],
  "RGBPoints": [0, 0.23, 0.3, 0.75, 0.5, 0.86, 0.86, 0.86, 1, 0.7, 0.016, 0.15],
  "Points": [0, 0, 0.5, 0, 1, 1, 0.5, 0]}]

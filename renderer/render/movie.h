@@ -1,0 +1,65 @@
+// Renders an animation (DESIGN.md §8) frame by frame into an MP4 or an image sequence: the one
+// loop that `tfstudio movie` and the GUI's Export movie run. Frame k is rendered from its
+// interpolated scene read back from the scene document it would be saved as, so it is exactly
+// what `tfstudio render --scene` makes of that document. A second thread encodes or writes frame
+// k while frame k + 1 renders.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "renderer/formats/scene/animation.h"
+#include "renderer/render/ray_caster.h"
+
+namespace tfs {
+
+struct MovieJob {       // NOLINT(bugprone-exception-escape): as Animation's
+  Animation animation;  ///< checked; every keyframe has a TF
+  /// The volume's value range (for normalized TFs) and the path frame scenes name.
+  std::array<double, 2> range{0.0, 1.0};
+  std::string volumePath;
+  std::string output;  ///< *.mp4, or a pattern with one %04d
+  /// Where each frame's scene is saved (a pattern with one %04d), or "" for none.
+  std::string scenesPattern;
+  int width = 0;
+  int height = 0;
+  /// Applied to every frame's scene after the blend (the command line's flags), or empty.
+  std::function<void(Scene&)> adjust;
+};
+
+/// Before any frame: the output (and scenes) folders exist and can be written, a sequence's
+/// pattern has one %04d, an MP4's size is even. Throws InputError naming the problem.
+void checkMovieOutput(const MovieJob& job);
+
+struct MovieProgress {
+  int done = 0;          ///< frames written
+  int total = 0;         ///< N
+  double elapsed = 0.0;  ///< seconds since the first frame began
+};
+
+struct MovieStats {
+  int frames = 0;
+  double renderSeconds = 0.0;  ///< rendering and reading back, summed over frames
+  double encodeSeconds = 0.0;  ///< encoding or writing, summed (on the second thread)
+  double waitSeconds = 0.0;    ///< the render thread waiting for the writer
+  double totalSeconds = 0.0;
+  bool cancelled = false;
+  std::string encoder;               ///< "libx264", or "" for a sequence
+  std::vector<std::string> written;  ///< the files made (none when cancelled)
+};
+
+/// The scene of frame k exactly as it is rendered and saved: the interpolated scene with
+/// job.adjust applied, passed through its scene document.
+Scene movieFrameScene(const MovieJob& job, int k);
+
+/// Renders every frame with `caster` (which holds the volume) on the current GL context.
+/// `progress` is called after each frame is written. When `cancel` becomes true the loop stops
+/// after the frame in hand and removes what it wrote: no partial movie, no frames, no scenes.
+/// Throws Error on a failed write (also removing what was written).
+MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
+                       const std::function<void(const MovieProgress&)>& progress,
+                       const std::atomic<bool>& cancel);
+
+}  // namespace tfs
