@@ -55,7 +55,15 @@ int runGuiCommand(int argc, char** argv) {
                  "With --screenshot: also save the view as a scene file (for `tfstudio render "
                  "--scene`)");
   cli.add_option("--panel", o.panel, "The left panel's tab to start on")
-      ->check(CLI::IsMember({"presets", "render", "camera", "compare"}));
+      ->check(CLI::IsMember({"presets", "render", "camera", "compare", "animation"}));
+  cli.add_option("--animation", o.animation,
+                 "Open this animation file (tfstudio.animation) in the Animation tab, with its "
+                 "volume");
+  addNumber(cli, "--animation-time", o.animationTime, ranges::kMovieTime,
+            "With --animation: show the animation at this time (seconds)");
+  cli.add_option("--export-movie", o.exportMovie,
+                 "With --animation: export the movie to this file (.mp4, or a %04d pattern) as "
+                 "Export movie does; with --screenshot the app waits for it before it exits");
   cli.add_option("--editor", o.editorTab,
                  "The TF editor's tab to start on: the 1D curves or value x gradient")
       ->check(CLI::IsMember({"curves", "gradient"}));

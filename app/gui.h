@@ -17,13 +17,17 @@ struct GuiOptions {
   std::string frameLog;   ///< each frame's times and state (scripts/measure/frame-log-stats)
   std::string scene;      ///< open this scene file (its volume unless `volume` is given)
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
-  std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare
+  std::string
+      panel;  ///< the left panel's tab to start on: presets, render, camera, compare, animation
   std::string editorTab;  ///< the TF editor's tab to start on: curves, gradient
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
   bool restore = false;   ///< restore a crashed session's autosave without asking
   double soak = 0.0;      ///< random edits for this many seconds, then exit (scripts/soak)
   std::string pin;        ///< "X,Y": pin this pixel of the view's image (as a Ctrl+click does)
   std::string probeLog;   ///< append the ray inspector's numbers to this file when they change
+  std::string animation;  ///< open this animation file (its keyframes and volume)
+  double animationTime = 0.0;  ///< with `animation`: the time shown
+  std::string exportMovie;     ///< with `animation`: export the movie here once the volume lands
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

@@ -94,7 +94,11 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     }
     showRestore_ = !options_.restore;
   }
-  if (!options_.scene.empty()) {
+  if (!options_.animation.empty()) {
+    animPanel_.time = options_.animationTime;
+    pendingExport_ = options_.exportMovie;
+    openAnimation(options_.animation);
+  } else if (!options_.scene.empty()) {
     openScene(options_.scene, volume);
   } else {
     loading_.start(volume);
@@ -414,6 +418,7 @@ void App::frame() {
   }
   pollLoad();
   soakStep();
+  stepAnimation();
   buildUi();
   renderView();
   readProbeGpuPixel();
@@ -422,7 +427,8 @@ void App::frame() {
 
 void App::afterFrame() {
   const ImGuiIO& io = ImGui::GetIO();
-  if (!options_.screenshot.empty() && fullFrames_ >= options_.frames && !loading_.active()) {
+  if (!options_.screenshot.empty() && fullFrames_ >= options_.frames && !loading_.active() &&
+      !movieExport_.running() && pendingExport_.empty() && !showAnimationOnLoad_) {
     try {
       if (!options_.saveScene.empty()) {
         saveSceneTo(options_.saveScene);

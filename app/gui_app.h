@@ -27,14 +27,17 @@
 #include "app/document.h"
 #include "app/gui.h"
 #include "app/input_queue.h"
+#include "app/movie_export.h"
 #include "app/persist.h"
 #include "app/soak_driver.h"
+#include "renderer/formats/scene/animation.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_library.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/render/compare_view.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
+#include "ui/animation_panel.h"
 #include "ui/crop_handles.h"
 #include "ui/file_dialog.h"
 #include "ui/preset_browser.h"
@@ -138,6 +141,24 @@ class App {
   void drawPopups();
   void onDialogChosen(const std::string& chosen);
 
+  // gui_animation.cpp: keyframes and movies (DESIGN.md §8)
+  void drawAnimationTab();
+  /// Each frame: playback, an export that ended, --animation and --export-movie once the
+  /// volume has landed.
+  void stepAnimation();
+  /// The view shows the animation at the panel's time (TF, settings and camera).
+  void showAnimationTime();
+  /// The view as a keyframe at `time`.
+  Keyframe viewKeyframe(double time) const;
+  /// Adds the view as a keyframe at the panel's time, or (replace >= 0) puts it in that one.
+  void addViewKeyframe(int replace);
+  /// Keyframes without a TF get the volume's default ramp (as the movie command gives them).
+  void completeKeyframes();
+  void openAnimation(const std::string& path);
+  void saveAnimationTo(const std::string& path);
+  /// Starts Export movie to `chosen` (a sequence's name is numbered); errors shown.
+  void startMovieExport(const std::string& chosen);
+
   // gui_soak.cpp (scripts/soak)
   void soakStep();
 
@@ -209,6 +230,11 @@ class App {
   bool showRestore_ = false;
   std::filesystem::path restoringFrom_;  ///< deleted once its volume has landed
   std::string pendingSceneSpec_;
+  Animation animation_;
+  ui::AnimationPanelState animPanel_;
+  MovieExport movieExport_;
+  std::string pendingExport_;         ///< --export-movie: starts once the volume has landed
+  bool showAnimationOnLoad_ = false;  ///< an animation's volume is loading: show it when it lands
 
   GLFWwindow* uploadWindow_;
   std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context
@@ -237,7 +263,10 @@ class App {
     OpenScene,
     SaveScene,
     ExportProbe,
-    ExportParaView
+    ExportParaView,
+    OpenAnimation,
+    SaveAnimation,
+    ExportMovie
   } dialogPurpose_ = DialogPurpose::None;
 
   // change tracking

@@ -186,6 +186,7 @@ void App::drawLeftPanel() {
     const ImGuiTabItemFlags renderFlag = flag("render");
     const ImGuiTabItemFlags cameraFlag = flag("camera");
     const ImGuiTabItemFlags compareFlag = flag("compare");
+    const ImGuiTabItemFlags animationFlag = flag("animation");
     options_.panel.clear();  // selected once
     if (ImGui::BeginTabItem("Presets", nullptr, presetsFlag)) {
       drawPresetList();
@@ -211,6 +212,10 @@ void App::drawLeftPanel() {
     }
     if (ImGui::BeginTabItem("Compare", nullptr, compareFlag)) {
       ui::drawCompare(p_.compare, {views_.statsValid(), views_.statsFromPreview(), views_.stats()});
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Animation", nullptr, animationFlag)) {
+      drawAnimationTab();
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
@@ -463,10 +468,11 @@ void App::savePresetAs(const std::string& chosen) {
 
 void App::onDialogChosen(const std::string& chosen) {
   const std::pair<DialogPurpose, const char*> kinds[] = {
-      {DialogPurpose::OpenVolume, "volume"},      {DialogPurpose::LoadPreset, "preset"},
-      {DialogPurpose::ExportTf, "export"},        {DialogPurpose::OpenScene, "scene"},
-      {DialogPurpose::SaveScene, "scene"},        {DialogPurpose::ExportProbe, "probe"},
-      {DialogPurpose::ExportParaView, "paraview"}};
+      {DialogPurpose::OpenVolume, "volume"},       {DialogPurpose::LoadPreset, "preset"},
+      {DialogPurpose::ExportTf, "export"},         {DialogPurpose::OpenScene, "scene"},
+      {DialogPurpose::SaveScene, "scene"},         {DialogPurpose::ExportProbe, "probe"},
+      {DialogPurpose::ExportParaView, "paraview"}, {DialogPurpose::OpenAnimation, "animation"},
+      {DialogPurpose::SaveAnimation, "animation"}, {DialogPurpose::ExportMovie, "movie"}};
   for (const auto& [purpose, kind] : kinds) {
     if (purpose == dialogPurpose_) {
       p_.folders[kind] = dialog_.folder().string();
@@ -547,6 +553,19 @@ void App::onDialogChosen(const std::string& chosen) {
       } catch (const std::exception& e) {
         showError(e.what());
       }
+      break;
+    case DialogPurpose::OpenAnimation:
+      openAnimation(chosen);
+      break;
+    case DialogPurpose::SaveAnimation:
+      try {
+        saveAnimationTo(withExtension(chosen, ".json"));
+      } catch (const std::exception& e) {
+        showError(e.what());
+      }
+      break;
+    case DialogPurpose::ExportMovie:
+      startMovieExport(chosen);
       break;
     case DialogPurpose::None:
       break;

@@ -302,8 +302,8 @@ void App::renderView() {
   // motion events of a drag (they come every 10-40 ms) the preview is kept as it is; refinement
   // starts once the pointer has rested for kSettleSeconds with the button still held, or at once
   // when the gesture ends.
-  const bool gesture =
-      cameraDragging_ || lightDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
+  const bool gesture = cameraDragging_ || lightDragging_ || editor_.dragging ||
+                       ImGui::IsAnyItemActive() || animPanel_.playing;
   const double now = glfwGetTime();
   if (changed) {
     lastChangeTime_ = now;

@@ -46,6 +46,7 @@ inline constexpr SettingRange kRawSpacing{"volume.raw.spacing", "--raw-spacing",
 // Movies (DESIGN.md §8): the animation file's keys and the movie command's flags.
 inline constexpr SettingRange kMovieDuration{"duration", "--duration", {0.0, 1e6, true}, 2.0};
 inline constexpr SettingRange kMovieFps{"fps", "--fps", {0.0, 1000.0, true}, 30.0};
+inline constexpr SettingRange kMovieTime{"time", "--animation-time", {0.0, 1e6}, 0.0};
 inline constexpr SettingRange kMovieOrbit{"orbit", "--orbit", {-36000.0, 36000.0}, 0.0};
 
 /// Every entry, for the tests and the documentation.

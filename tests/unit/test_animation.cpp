@@ -269,6 +269,31 @@ TEST(AnimationFile, ErrorsNameTheFileAndTheJsonPath) {
                  "bad.json: format: expected \"tfstudio.animation\"");
 }
 
+TEST(AnimationEditing, KeyframesInsertInOrderReplaceAtTheSameTimeAndRetimeBetweenNeighbours) {
+  Animation anim = twoKeys(0.0, 2.0);
+  Keyframe k = anim.keyframes[0];
+  k.scene.camera.azimuth = 45.0;
+  k.time = 1.0;
+  EXPECT_EQ(insertKeyframe(anim, k), 1u);
+  ASSERT_EQ(anim.keyframes.size(), 3u);
+  k.scene.camera.azimuth = 50.0;
+  k.time = 1.0004;  // within the gap: replaces
+  EXPECT_EQ(insertKeyframe(anim, k), 1u);
+  EXPECT_EQ(anim.keyframes.size(), 3u);
+  EXPECT_DOUBLE_EQ(anim.keyframes[1].scene.camera.azimuth, 50.0);
+  EXPECT_DOUBLE_EQ(anim.keyframes[1].time, 1.0);
+  k.time = 5.0;
+  EXPECT_EQ(insertKeyframe(anim, k), 3u);
+  retimeKeyframe(anim, 1, 2.5);  // not past keyframe 2 at 2 s
+  EXPECT_DOUBLE_EQ(anim.keyframes[1].time, 2.0 - kMinKeyframeGap);
+  retimeKeyframe(anim, 0, -3.0);
+  EXPECT_DOUBLE_EQ(anim.keyframes[0].time, 0.0);
+  swapKeyframes(anim, 0, 1);
+  EXPECT_DOUBLE_EQ(anim.keyframes[0].scene.camera.azimuth, 50.0);
+  EXPECT_DOUBLE_EQ(anim.keyframes[0].time, 0.0);
+  EXPECT_NO_THROW(checkAnimation(anim, "edited"));
+}
+
 TEST(MovieFiles, PatternsTakeOneFrameNumberAndMp4SizesAreEven) {
   EXPECT_EQ(framePath("out/f%04d.png", 7), "out/f0007.png");
   EXPECT_EQ(framePath("f%d.exr", 12), "f12.exr");

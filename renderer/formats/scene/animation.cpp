@@ -1,5 +1,6 @@
 #include "renderer/formats/scene/animation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <variant>
@@ -226,6 +227,41 @@ Scene sceneAt(const Animation& animation, double time, double rangeLo, double ra
 
 Scene frameScene(const Animation& animation, int k, double rangeLo, double rangeHi) {
   return sceneAt(animation, static_cast<double>(k) / animation.fps, rangeLo, rangeHi);
+}
+
+std::size_t insertKeyframe(Animation& animation, Keyframe key) {
+  auto& keys = animation.keyframes;
+  key.time = std::max(key.time, 0.0);
+  std::size_t i = 0;
+  while (i < keys.size() && keys[i].time < key.time - kMinKeyframeGap) {
+    ++i;
+  }
+  if (i < keys.size() && std::abs(keys[i].time - key.time) < kMinKeyframeGap) {
+    key.time = keys[i].time;
+    keys[i] = std::move(key);
+    return i;
+  }
+  keys.insert(keys.begin() + static_cast<std::ptrdiff_t>(i), std::move(key));
+  return i;
+}
+
+void retimeKeyframe(Animation& animation, std::size_t i, double time) {
+  auto& keys = animation.keyframes;
+  if (i >= keys.size() || !std::isfinite(time)) {
+    return;
+  }
+  const double lo = i > 0 ? keys[i - 1].time + kMinKeyframeGap : 0.0;
+  const double hi = i + 1 < keys.size() ? keys[i + 1].time - kMinKeyframeGap : 1e6;
+  keys[i].time = std::clamp(time, lo, std::max(lo, hi));
+}
+
+void swapKeyframes(Animation& animation, std::size_t i, std::size_t j) {
+  auto& keys = animation.keyframes;
+  if (i >= keys.size() || j >= keys.size() || i == j) {
+    return;
+  }
+  std::swap(keys[i].scene, keys[j].scene);
+  std::swap(keys[i].source, keys[j].source);
 }
 
 void checkAnimation(const Animation& animation, const std::string& where) {

@@ -63,6 +63,16 @@ Scene sceneAt(const Animation& animation, double time, double rangeLo, double ra
 /// Frame k's scene (time k / fps).
 Scene frameScene(const Animation& animation, int k, double rangeLo, double rangeHi);
 
+/// Editing the keyframes (the GUI's animation panel): times stay strictly increasing.
+/// The smallest gap between two keyframes' times.
+inline constexpr double kMinKeyframeGap = 1e-3;
+/// Inserts `key` at its time, replacing a keyframe within kMinKeyframeGap of it; returns where.
+std::size_t insertKeyframe(Animation& animation, Keyframe key);
+/// Moves keyframe i to `time`, kept at least kMinKeyframeGap from its neighbours and >= 0.
+void retimeKeyframe(Animation& animation, std::size_t i, double time);
+/// Swaps the views of keyframes i and j; their times stay (the order of what is shown changes).
+void swapKeyframes(Animation& animation, std::size_t i, std::size_t j);
+
 /// Throws InputError "WHERE: problem" unless there is a keyframe, times are finite, at least 0
 /// and strictly increasing, fps and the duration are positive, and every keyframe names the
 /// same volume (DESIGN.md §8).

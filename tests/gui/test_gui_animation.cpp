@@ -1,0 +1,143 @@
+// The Animation tab end to end: the real app under Xvfb opens an animation file, shows the
+// interpolated view at a time, and exports the movie on its own thread; the frames equal the
+// movie command's, and the view equals `render --scene` of that time's scene.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "renderer/image/image_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string runCommand(const std::string& cmd, int& rc) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) {
+    rc = -1;
+    return out;
+  }
+  char buf[512];
+  while (fgets(buf, sizeof buf, p) != nullptr) {
+    out += buf;
+  }
+  const int status = pclose(p);
+  rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+double maxDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  double worst = a.size() == b.size() ? 0.0 : 1e9;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    worst = std::max(worst, static_cast<double>(std::abs(a[i] - b[i])));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(GuiAnimation, TheTabShowsTheInterpolatedViewAndExportsTheMoviesFrames) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "animation";
+  fs::remove_all(out);
+  fs::create_directories(out / "gui");
+  fs::create_directories(out / "cli");
+  writeFile(out / "a.scene.json", R"({"format": "tfstudio.scene", "version": 1,
+    "volume": {"path": "synthetic:marschner-lobb:32"},
+    "transferFunction": {"space": "normalized", "referenceStep": 1,
+      "color": [{"x": 0, "rgb": [1, 0.3, 0.1]}, {"x": 1, "rgb": [1, 1, 0.5]}],
+      "opacity": [{"x": 0.2, "alpha": 0}, {"x": 0.8, "alpha": 0.4}]},
+    "render": {"background": [0.05, 0.05, 0.1]},
+    "camera": {"azimuth": -40, "elevation": 10, "zoom": 1}})");
+  writeFile(out / "b.scene.json", R"({"format": "tfstudio.scene", "version": 1,
+    "volume": {"path": "synthetic:marschner-lobb:32"},
+    "transferFunction": {"space": "normalized", "referenceStep": 0.5,
+      "color": [{"x": 0, "rgb": [0.1, 0.4, 1]}, {"x": 1, "rgb": [0.8, 1, 1]}],
+      "opacity": [{"x": 0.4, "alpha": 0}, {"x": 0.9, "alpha": 0.3}]},
+    "render": {"background": [0.2, 0.1, 0.05], "shading": {"enabled": true}},
+    "camera": {"azimuth": 50, "elevation": 30, "zoom": 1.5}})");
+  writeFile(out / "anim.json", R"({"format": "tfstudio.animation", "version": 1, "fps": 10,
+    "size": [64, 48], "keyframes": [{"time": 0, "scene": "a.scene.json"},
+                                    {"time": 1, "scene": "b.scene.json"}]})");
+  int rc = 0;
+  const std::string log = runCommand(
+      "XDG_CONFIG_HOME='" + (out / "config").string() +
+          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --animation '" +
+          (out / "anim.json").string() + "' --animation-time 0.5 --panel animation " +
+          "--export-movie '" + (out / "gui" / "f%04d.png").string() + "' --screenshot '" +
+          (out / "shot.png").string() + "' --size 960x700 --frames 3 2>&1",
+      rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("wrote " + (out / "gui" / "f%04d.png").string() + " (11 frames"),
+            std::string::npos)
+      << log;
+  const std::string cliLog =
+      runCommand("'" TFS_APP "' movie --animation '" + (out / "anim.json").string() + "' -o '" +
+                     (out / "cli" / "f%04d.png").string() + "' --write-scenes '" +
+                     (out / "cli" / "s%04d.scene.json").string() + "' 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << cliLog;
+  // Every frame the GUI exported is the movie command's, to the last bit.
+  for (int k = 0; k <= 10; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "f%04d.png", k);
+    int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+    const auto g = tfs::readImage((out / "gui" / name).string(), w1, h1);
+    const auto c = tfs::readImage((out / "cli" / name).string(), w2, h2);
+    ASSERT_EQ(w1, 64);
+    ASSERT_EQ(h1, 48);
+    EXPECT_EQ(maxDifference(g, c), 0.0) << name;
+  }
+  EXPECT_FALSE(fs::exists(out / "gui" / "f0011.png"));
+
+  // The view at 0.5 s is frame 5's scene, rendered at the view's size.
+  const auto pos = log.find("layout: view");
+  ASSERT_NE(pos, std::string::npos) << log;
+  std::istringstream in(log.substr(pos + 12));
+  float v[4];
+  in >> v[0] >> v[1] >> v[2] >> v[3];
+  const fs::path cli = out / "cli" / "view.exr";
+  const std::string size =
+      std::to_string(static_cast<int>(v[2])) + "x" + std::to_string(static_cast<int>(v[3]));
+  const std::string renderLog =
+      runCommand("'" TFS_APP "' render --scene '" + (out / "cli" / "s0005.scene.json").string() +
+                     "' --size " + size + " -o '" + cli.string() + "' 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << renderLog;
+  int gw = 0, gh = 0, cw = 0, ch = 0;
+  const auto gui = tfs::readImage((out / "shot.png").string(), gw, gh);
+  const auto img = tfs::readImage(cli.string(), cw, ch);
+  const int vx = static_cast<int>(v[0]);
+  const int vy = static_cast<int>(v[1]);
+  constexpr int kMarkerCorner = 96;  // the orientation marker in the bottom-right corner
+  double worst = 0.0;
+  long long lit = 0;
+  long long compared = 0;
+  for (int y = 0; y < ch; ++y) {
+    for (int x = 0; x < cw; ++x) {
+      if (x >= cw - kMarkerCorner && y >= ch - kMarkerCorner) {
+        continue;
+      }
+      const float* c = &img[(static_cast<std::size_t>(ch - 1 - y) * cw + x) * 4];
+      const float* g = &gui[(static_cast<std::size_t>(gh - 1 - (vy + y)) * gw + vx + x) * 4];
+      for (int k = 0; k < 3; ++k) {
+        worst = std::max(worst, static_cast<double>(std::abs(c[k] - g[k])));
+      }
+      lit += c[0] + c[1] + c[2] > 0.6f ? 1 : 0;
+      ++compared;
+    }
+  }
+  EXPECT_GT(lit, compared / 50) << "the volume is in view";
+  EXPECT_LE(worst, 1.0 / 255.0 + 1e-6) << "the view at 0.5 s vs render --scene of frame 5";
+}
