@@ -64,6 +64,8 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option("--export-movie", o.exportMovie,
                  "With --animation: export the movie to this file (.mp4, or a %04d pattern) as "
                  "Export movie does; with --screenshot the app waits for it before it exits");
+  cli.add_option("--save-animation", o.saveAnimation,
+                 "Save the Animation tab's keyframes to this animation file when the app closes");
   cli.add_option("--editor", o.editorTab,
                  "The TF editor's tab to start on: the 1D curves or value x gradient")
       ->check(CLI::IsMember({"curves", "gradient"}));

@@ -28,6 +28,7 @@ struct GuiOptions {
   std::string animation;  ///< open this animation file (its keyframes and volume)
   double animationTime = 0.0;  ///< with `animation`: the time shown
   std::string exportMovie;     ///< with `animation`: export the movie here once the volume lands
+  std::string saveAnimation;   ///< save the Animation tab's keyframes here when the app closes
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

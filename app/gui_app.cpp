@@ -488,7 +488,8 @@ void App::writeFrameLog() {
 int App::run() {
   auto lastFrame = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_) && !closeRequestedBySignal()) {
-    const bool idle = !loading_.active() && views_.complete() && options_.screenshot.empty();
+    const bool idle = !loading_.active() && views_.complete() && options_.screenshot.empty() &&
+                      !animPanel_.playing && !movieExport_.running();
     const auto waitStart = std::chrono::steady_clock::now();
     if (idle) {
       glfwWaitEventsTimeout(0.25);  // nothing to refine: do not spin
@@ -528,6 +529,13 @@ int App::run() {
     writeFrameLog();
   }
   loading_.cancel();
+  if (!options_.saveAnimation.empty()) {
+    try {
+      saveAnimationTo(options_.saveAnimation);
+    } catch (const std::exception& e) {
+      std::cerr << "warning: the animation is not saved: " << e.what() << "\n";
+    }
+  }
   if (autosave_) {
     autosave_->remove();  // a clean exit: nothing to restore
   }

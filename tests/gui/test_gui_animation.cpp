@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "renderer/image/image_io.h"
 
@@ -140,4 +142,33 @@ TEST(GuiAnimation, TheTabShowsTheInterpolatedViewAndExportsTheMoviesFrames) {
   }
   EXPECT_GT(lit, compared / 50) << "the volume is in view";
   EXPECT_LE(worst, 1.0 / 255.0 + 1e-6) << "the view at 0.5 s vs render --scene of frame 5";
+}
+
+// Real clicks: "Add keyframe", an orbit in the view, "Add keyframe" again: two keyframes, 2 s
+// apart (the slider moves a segment on after each), with the two cameras.
+TEST(GuiAnimation, AddKeyframeTakesTheViewAndTheNextGoesASegmentLater) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "animation-clicks";
+  int rc = 0;
+  // "Add keyframe" at 1280x800 with a volume's five lines of facts above the tabs.
+  const std::string log =
+      runCommand("bash '" TFS_SOURCE_DIR "/tests/gui/animation_clicks.sh' '" TFS_APP "' '" +
+                     out.string() + "' 54 152 -- synthetic:marschner-lobb:32 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << log;
+  std::istringstream in(log);
+  std::string word;
+  std::vector<std::array<double, 2>> keys;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    double t = 0.0;
+    double azimuth = 0.0;
+    if (l >> word && word == "keyframe" && l >> t >> azimuth) {
+      keys.push_back({t, azimuth});
+    }
+  }
+  ASSERT_EQ(keys.size(), 2u) << log;
+  EXPECT_DOUBLE_EQ(keys[0][0], 0.0);
+  EXPECT_DOUBLE_EQ(keys[1][0], 2.0);
+  EXPECT_GT(std::abs(keys[1][1] - keys[0][1]), 5.0) << "the orbit between the two: " << log;
 }
