@@ -177,6 +177,7 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
   }
   job.output = a.out;
   job.scenesPattern = a.scenesOut;
+  job.opaque = a.render.opaque;
   checkMovieOutput(job);
   checkImageMemory(job.width, job.height);
 

@@ -178,6 +178,21 @@ void App::openAnimation(const std::string& path) {
   }
 }
 
+void App::onAnimationDialogChosen(const std::string& chosen) {
+  if (dialogPurpose_ == DialogPurpose::OpenAnimation) {
+    openAnimation(chosen);
+  } else if (dialogPurpose_ == DialogPurpose::ExportMovie) {
+    startMovieExport(chosen);
+  } else {
+    try {
+      const std::string path = fs::path(chosen).extension() == ".json" ? chosen : chosen + ".json";
+      saveAnimationTo(path);
+    } catch (const std::exception& e) {
+      showError(e.what());
+    }
+  }
+}
+
 void App::saveAnimationTo(const std::string& path) {
   Animation anim = animation_;
   anim.size = std::array<int, 2>{animPanel_.exportWidth, animPanel_.exportHeight};

@@ -155,6 +155,8 @@ class App {
   /// Keyframes without a TF get the volume's default ramp (as the movie command gives them).
   void completeKeyframes();
   void openAnimation(const std::string& path);
+  /// The Animation tab's dialogs: Open, Save and Export movie.
+  void onAnimationDialogChosen(const std::string& chosen);
   void saveAnimationTo(const std::string& path);
   /// Starts Export movie to `chosen` (a sequence's name is numbered); errors shown.
   void startMovieExport(const std::string& chosen);

@@ -555,17 +555,9 @@ void App::onDialogChosen(const std::string& chosen) {
       }
       break;
     case DialogPurpose::OpenAnimation:
-      openAnimation(chosen);
-      break;
     case DialogPurpose::SaveAnimation:
-      try {
-        saveAnimationTo(withExtension(chosen, ".json"));
-      } catch (const std::exception& e) {
-        showError(e.what());
-      }
-      break;
     case DialogPurpose::ExportMovie:
-      startMovieExport(chosen);
+      onAnimationDialogChosen(chosen);
       break;
     case DialogPurpose::None:
       break;

@@ -240,6 +240,11 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
                     {image.framebuffer(), 0, 0, job.width, job.height}, true);
       std::vector<float> pixels = image.readPixels();
       gl::checkErrors("movie frame");
+      if (job.opaque) {
+        for (std::size_t i = 3; i < pixels.size(); i += 4) {
+          pixels[i] = 1.0f;
+        }
+      }
       stats.renderSeconds += secondsSince(tRender);
       stats.waitSeconds += writer->push(k, std::move(pixels));
       stats.frames = k + 1;

@@ -25,6 +25,7 @@ struct MovieJob {       // NOLINT(bugprone-exception-escape): as Animation's
   std::string scenesPattern;
   int width = 0;
   int height = 0;
+  bool opaque = false;  ///< alpha = 1 in every frame (render's --opaque; an MP4 has no alpha)
   /// Applied to every frame's scene after the blend (the command line's flags), or empty.
   std::function<void(Scene&)> adjust;
 };
