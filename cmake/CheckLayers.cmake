@@ -9,7 +9,7 @@ endif()
 # Triples: the files a rule is for (a regular expression on the path from ROOT), the includes
 # they may not name, and why.
 set(gl_headers "epoxy/|EGL/|GL/|renderer/gl/|renderer/render/(ray_caster|progressive_view|compare_view|volume_texture|program_cache|movie)[.]h")
-set(core_files "^renderer/(core|volume|tf|formats|image)/|^renderer/render/(bricks|camera|classification|compare_choice|empty_space|frame_uniforms|ray_probe|render_settings|setting_fields|shader_variant)[.]")
+set(core_files "^renderer/(core|volume|tf|formats|image)/|^renderer/render/(bricks|camera|classification|compare_choice|empty_space|frame_uniforms|ray_probe|render_settings|setting_fields|shader_variant|slice)[.]")
 set(rules
   "^renderer/" "^(imgui|GLFW/|ui/|app/)"
   "renderer/ has no ImGui or GLFW and knows nothing of ui/ or app/"

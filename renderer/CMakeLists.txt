@@ -42,6 +42,7 @@ add_library(tfs_core STATIC
   render/classification.cpp
   render/compare_choice.cpp
   render/setting_fields.cpp
+  render/slice.cpp
   render/shader_variant.cpp
   render/empty_space.cpp
   render/probe_light.cpp

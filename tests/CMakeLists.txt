@@ -29,6 +29,7 @@ add_executable(tfs_unit_tests
   unit/test_image_stack.cpp
   unit/test_scene_io.cpp
   unit/test_animation.cpp
+  unit/test_slice.cpp
   unit/test_hostile_input.cpp
   unit/test_bricks.cpp
   unit/test_preintegration.cpp

@@ -250,6 +250,31 @@ if grep -q "pixel (GPU, read back)" "$out/probe.stdout" && grep -q "^integral (s
 else
   echo "FAIL probe output lacks the GPU pixel or the integral"; cat "$out/probe.stdout"; fails=$((fails + 1))
 fi
+# tfstudio slice (DESIGN.md §9): one pixel per in-plane voxel; bad planes, indices and looks refused.
+check slice_axial 0 "" -- "$bin" slice synthetic:constant:5,3,4:7 --plane axial --index 2 -o "$out/slice.png"
+read -r w h _ < <("$probe" "$out/slice.png" 0 0) || true
+if [ "${w:-}" = 5 ] && [ "${h:-}" = 4 ]; then
+  echo "ok   slice.png: 5x4, one pixel per voxel of the x-z plane"; pass=$((pass + 1))
+else
+  echo "FAIL slice.png: ${w:-?}x${h:-?}, expected 5x4"; fails=$((fails + 1))
+fi
+check slice_tf 0 "" -- "$bin" slice synthetic:marschner-lobb:16 --plane sagittal --tf "$out/flat.json" \
+  --background 0,0,1 -o "$out/slice-tf.exr"
+read -r _ _ _ _ sr sg sb sa < <("$probe" "$out/slice-tf.exr" 3 3) || true
+if python3 -c "import sys; r,g,b,a=map(float,sys.argv[1:]); sys.exit(not (abs(r-0.1)<1e-6 and abs(g-0.05)<1e-6 and abs(b-0.925)<1e-6 and a==1))" \
+  "${sr:-9}" "${sg:-9}" "${sb:-9}" "${sa:-9}"; then
+  echo "ok   slice through flat.json: alpha 0.1 of (1, 0.5, 0.25) over blue"; pass=$((pass + 1))
+else
+  echo "FAIL slice through flat.json: $sr $sg $sb $sa"; fails=$((fails + 1))
+fi
+check slice_bad_plane 2 "--plane: 'transverse': expected axial, coronal or sagittal" -- "$bin" slice \
+  synthetic:sphere:8 --plane transverse -o "$out/x.png"
+check slice_bad_index 2 "--index 8: the coronal plane of synthetic:sphere:8 has 8 slices (0..7)" -- "$bin" slice \
+  synthetic:sphere:8 --plane coronal --index 8 -o "$out/x.png"
+check slice_two_looks 2 "--window and --tf: give one" -- "$bin" slice synthetic:sphere:8 --plane axial \
+  --window 0,1 --tf "$out/flat.json" -o "$out/x.png"
+check slice_bad_window 2 "the width must be above 0" -- "$bin" slice synthetic:sphere:8 --plane axial \
+  --window 0,0 -o "$out/x.png"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
 if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then

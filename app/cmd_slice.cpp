@@ -1,0 +1,115 @@
+// tfstudio slice (DESIGN.md §4, §9): one patient plane of a volume to an image, one pixel per
+// in-plane voxel, through the TF or a window.
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "renderer/core/checked_number.h"
+#include "renderer/core/error.h"
+#include "renderer/image/image_io.h"
+#include "renderer/render/setting_fields.h"
+#include "renderer/render/slice.h"
+
+namespace tfs::app {
+
+namespace {
+
+struct SliceArgs {
+  RenderOptions render;  ///< the volume, --tf, --raw-*, --background
+  std::string plane;
+  int index = -1;
+  std::string window;
+  std::string out;
+};
+
+int runSlice(const SliceArgs& a) {
+  const std::optional<SlicePlane> plane = parseSlicePlane(a.plane);
+  if (!plane) {
+    throw InputError("--plane: '" + a.plane + "': expected axial, coronal or sagittal");
+  }
+  if (!a.window.empty() && !a.render.tfPath.empty()) {
+    throw InputError("--window and --tf: give one (a window shows grey, a TF its colours)");
+  }
+  if (a.render.volume.empty()) {
+    throw InputError("VOLUME is required (a file, folder, glob or synthetic:...)");
+  }
+  checkOutputFolder(a.out);
+  checkImageWritable(a.out);
+  std::vector<double> window;
+  if (!a.window.empty()) {
+    window = parseNumberList(a.window, "--window", 2, {-1e300, 1e300});
+    if (!(window[1] > 0.0)) {
+      throw InputError("--window: '" + a.window + "': the width must be above 0");
+    }
+  }
+  Volume volume =
+      loadVolume(a.render.volume, resolveRaw(a.render), nullptr, {a.render.allowOutsideData});
+  const SliceAxes axes = sliceAxes(volume, *plane);
+  const int index = a.index < 0 ? axes.count / 2 : a.index;
+  if (index >= axes.count) {
+    throw InputError("--index " + std::to_string(index) + ": the " + a.plane + " plane of " +
+                     volume.source + " has " + std::to_string(axes.count) + " slices (0.." +
+                     std::to_string(axes.count - 1) + ")");
+  }
+  SliceLook look;
+  TransferFunction tf;
+  if (!a.render.tfPath.empty()) {
+    tf = resolveTransferFunction(a.render, volume);
+    look.tf = &tf;
+  } else if (!window.empty()) {
+    look.windowCentre = window[0];
+    look.windowWidth = window[1];
+  } else {
+    // The whole value range, as a viewer opens a scan it knows nothing of.
+    look.windowCentre = 0.5 * (volume.range[0] + volume.range[1]);
+    look.windowWidth = std::max(volume.range[1] - volume.range[0], 1e-12);
+  }
+  if (a.render.given("--background")) {
+    const FieldValue bg =
+        parseFieldText(renderField("render.background"), a.render.fieldTexts.at("--background"));
+    const auto& v = std::get<std::vector<double>>(bg);
+    look.background = {v[0], v[1], v[2]};
+  }
+  writeImage(a.out, axes.width, axes.height, renderSlice(volume, axes, index, look));
+  const char* axisNames = "ijk";
+  std::cout << "wrote " << a.out << " (" << a.plane << " slice " << index << " of " << axes.count
+            << " along voxel axis " << axisNames[axes.normal] << ", " << axes.width << "x"
+            << axes.height << "; left " << axes.edges[0] << ", right " << axes.edges[1] << ", top "
+            << axes.edges[2] << ", bottom " << axes.edges[3] << ")\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addSliceCommand(CLI::App& cli) {
+  auto a = std::make_shared<SliceArgs>();
+  auto* cmd = cli.add_subcommand(
+      "slice",
+      "Write one patient plane of a volume as an image (DESIGN.md §9): axial from the feet, "
+      "coronal from the front, sagittal from the left; one pixel per in-plane voxel");
+  a->render.command = cmd;
+  cmd->add_option("VOLUME", a->render.volume, "Volume: a file, folder, glob or synthetic:...")
+      ->required();
+  cmd->add_option("--plane", a->plane, "axial, coronal or sagittal")->required();
+  addInteger(*cmd, "--index", a->index, 0, 1 << 20,
+             "The slice (from 0) along the voxel axis closest to the plane's normal (default: "
+             "the middle one)");
+  cmd->add_option("--tf", a->render.tfPath,
+                  "Colour the slice by this TF (its colour with its opacity over the background)");
+  cmd->add_option("--window", a->window,
+                  "Grey through a window CENTRE,WIDTH in data units (default: the value range)");
+  cmd->add_option("--background", a->render.fieldTexts["--background"],
+                  "Behind the TF's colours: R,G,B in [0, 1] (default 0,0,0)");
+  cmd->add_option("--raw-dims", a->render.rawDims, "Raw volume dimensions X,Y,Z");
+  cmd->add_option("--raw-type", a->render.rawType, "Raw voxel type")
+      ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
+  cmd->add_option("--raw-spacing", a->render.rawSpacing, "Raw voxel spacing x,y,z");
+  cmd->add_flag("--raw-big-endian", a->render.rawBigEndian, "Raw data is big-endian");
+  cmd->add_flag("--allow-outside-data", a->render.allowOutsideData,
+                "Let a header read a data file outside its own folder");
+  cmd->add_option("-o,--output", a->out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")
+      ->required();
+  return {cmd, [a] { return runSlice(*a); }};
+}
+
+}  // namespace tfs::app

@@ -1,0 +1,139 @@
+#include "renderer/render/slice.h"
+
+#include <glm/mat3x3.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfs {
+
+namespace {
+
+/// What each plane's image needs of the display frame (x patient Left, y Superior, z Anterior):
+/// the display axis of its normal, and the display axis and sign its right and up run along.
+struct PlaneFrame {
+  int normal;
+  int right;
+  double rightSign;
+  int up;
+  double upSign;
+};
+constexpr PlaneFrame kFrames[] = {
+    {1, 0, 1.0, 2, 1.0},   // axial, seen from the feet: left on the right, anterior up
+    {2, 0, 1.0, 1, 1.0},   // coronal, from the front: left on the right, superior up
+    {0, 2, -1.0, 1, 1.0},  // sagittal, from the left: anterior on the left, superior up
+};
+
+/// For each display axis, the voxel axis that runs closest to it: the permutation that keeps the
+/// most of the directions (an oblique volume gets the nearest axis-aligned frame).
+std::array<int, 3> voxelAxisOf(const glm::dmat3& boxToDisplay) {
+  static constexpr std::array<std::array<int, 3>, 6> kPerms{
+      {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
+  std::array<int, 3> best = kPerms[0];
+  double bestScore = -1.0;
+  for (const auto& p : kPerms) {
+    // p[d]: the voxel axis for display axis d; column a of the matrix is voxel axis a.
+    double score = 1.0;
+    for (int d = 0; d < 3; ++d) {
+      score *= std::abs(boxToDisplay[p[static_cast<std::size_t>(d)]][d]);
+    }
+    if (score > bestScore) {
+      bestScore = score;
+      best = p;
+    }
+  }
+  return best;
+}
+
+std::string sideName(bool oriented, int displayAxis, double sign) {
+  static const char* const kPatient[3][2] = {{"R", "L"}, {"I", "S"}, {"P", "A"}};
+  static const char* const kVoxel[3][2] = {{"-x", "+x"}, {"-y", "+y"}, {"-z", "+z"}};
+  const int side = sign > 0.0 ? 1 : 0;
+  return oriented ? kPatient[displayAxis][side] : kVoxel[displayAxis][side];
+}
+
+double gradientMagnitude(const Volume& v, const std::array<int, 3>& p) {
+  // Central differences of the voxel values, the edge voxel repeated beyond the box (the
+  // texture's clamp), per millimetre: the caster's gradient at a voxel centre.
+  double sum = 0.0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    std::array<int, 3> lo = p;
+    std::array<int, 3> hi = p;
+    lo[a] = std::max(p[a] - 1, 0);
+    hi[a] = std::min(p[a] + 1, v.dims[a] - 1);
+    const double d = (v.value(hi[0], hi[1], hi[2]) - v.value(lo[0], lo[1], lo[2])) /
+                     (2.0 * v.spacing[static_cast<glm::length_t>(a)]);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+}  // namespace
+
+std::optional<SlicePlane> parseSlicePlane(const std::string& name) {
+  for (std::size_t i = 0; i < std::size(kSlicePlaneNames); ++i) {
+    if (name == kSlicePlaneNames[i]) {
+      return static_cast<SlicePlane>(i);
+    }
+  }
+  return std::nullopt;
+}
+
+SliceAxes sliceAxes(const Volume& volume, SlicePlane plane) {
+  const glm::dmat3 m = volume.boxToDisplay();
+  const std::array<int, 3> axisOf = voxelAxisOf(m);
+  const PlaneFrame& f = kFrames[static_cast<int>(plane)];
+  SliceAxes s;
+  s.normal = axisOf[static_cast<std::size_t>(f.normal)];
+  s.right = axisOf[static_cast<std::size_t>(f.right)];
+  s.up = axisOf[static_cast<std::size_t>(f.up)];
+  s.rightFlip = m[s.right][f.right] * f.rightSign < 0.0;
+  s.upFlip = m[s.up][f.up] * f.upSign < 0.0;
+  s.width = volume.dims[static_cast<std::size_t>(s.right)];
+  s.height = volume.dims[static_cast<std::size_t>(s.up)];
+  s.count = volume.dims[static_cast<std::size_t>(s.normal)];
+  const bool o = volume.oriented;
+  s.edges = {sideName(o, f.right, -f.rightSign), sideName(o, f.right, f.rightSign),
+             sideName(o, f.up, f.upSign), sideName(o, f.up, -f.upSign)};
+  return s;
+}
+
+std::array<int, 3> sliceVoxel(const SliceAxes& axes, int index, int x, int y) {
+  std::array<int, 3> v{0, 0, 0};
+  v[static_cast<std::size_t>(axes.normal)] = index;
+  v[static_cast<std::size_t>(axes.right)] = axes.rightFlip ? axes.width - 1 - x : x;
+  v[static_cast<std::size_t>(axes.up)] = axes.upFlip ? y : axes.height - 1 - y;
+  return v;
+}
+
+std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int index,
+                               const SliceLook& look) {
+  const auto w = static_cast<std::size_t>(axes.width);
+  const auto h = static_cast<std::size_t>(axes.height);
+  std::vector<float> rgba(w * h * 4, 1.0f);
+  const bool gradient = look.tf != nullptr && look.tf->usesGradient();
+  for (int y = 0; y < axes.height; ++y) {
+    for (int x = 0; x < axes.width; ++x) {
+      const std::array<int, 3> p = sliceVoxel(axes, index, x, y);
+      const double v = volume.value(p[0], p[1], p[2]);
+      glm::dvec3 c;
+      if (look.tf != nullptr) {
+        const double tx = look.tf->toTfX(v, volume.range[0], volume.range[1]);
+        const glm::dvec4 s =
+            gradient ? look.tf->sample2D(tx, gradientMagnitude(volume, p)) : look.tf->sample(tx);
+        c = glm::dvec3(s) * s.a + look.background * (1.0 - s.a);
+      } else {
+        const double lo = look.windowCentre - 0.5 * look.windowWidth;
+        c = glm::dvec3(std::clamp((v - lo) / look.windowWidth, 0.0, 1.0));
+      }
+      float* out = rgba.data() +
+                   ((h - 1 - static_cast<std::size_t>(y)) * w + static_cast<std::size_t>(x)) * 4;
+      out[0] = static_cast<float>(c.r);
+      out[1] = static_cast<float>(c.g);
+      out[2] = static_cast<float>(c.b);
+    }
+  }
+  return rgba;
+}
+
+}  // namespace tfs

@@ -1,0 +1,59 @@
+// Slices through a volume on the patient planes (DESIGN.md §9): axial seen from the feet
+// (patient left on the image's right, anterior up), coronal from the front (superior up, left on
+// the right), sagittal from the patient's left (superior up, anterior on the image's left).
+// Volumes without orientation use the voxel frame of §2 by the same rules. A slice has one pixel
+// per in-plane voxel: the voxel axes nearest to the plane's image axes, flipped as the
+// orientation says. CPU only: `tfstudio slice` and the tests use it.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "renderer/tf/transfer_function.h"
+#include "renderer/volume/volume.h"
+
+namespace tfs {
+
+enum class SlicePlane { Axial, Coronal, Sagittal };
+inline constexpr const char* kSlicePlaneNames[] = {"axial", "coronal", "sagittal"};
+/// The plane called `name`, or nullopt.
+std::optional<SlicePlane> parseSlicePlane(const std::string& name);
+
+/// How a plane's image runs over the voxel grid.
+struct SliceAxes {
+  int normal = 2;          ///< the voxel axis closest to the plane's normal (slices along it)
+  int right = 0;           ///< the voxel axis along the image's rows, left to right
+  bool rightFlip = false;  ///< its index falls from left to right
+  int up = 1;              ///< the voxel axis along the image's columns, bottom to top
+  bool upFlip = false;     ///< its index falls from bottom to top
+  int width = 1;           ///< voxels along `right`
+  int height = 1;          ///< voxels along `up`
+  int count = 1;           ///< slices along `normal`
+  /// The patient (or voxel-frame) side at each edge of the image: left, right, top, bottom
+  /// ("R", "L", "A", "P", "S", "I"; "-x", "+x", ... without orientation).
+  std::array<std::string, 4> edges;
+};
+SliceAxes sliceAxes(const Volume& volume, SlicePlane plane);
+
+/// The voxel at pixel (x, y) (x right, y down from the top row) of slice `index`.
+std::array<int, 3> sliceVoxel(const SliceAxes& axes, int index, int x, int y);
+
+/// How slice values become colours: the TF's colour with its opacity over `background`
+/// (α·Ĉ + (1 − α)·background; a 2D TF sees each voxel's gradient magnitude), or grey through a
+/// window (centre, width): 0 at centre − width/2, 1 at centre + width/2.
+struct SliceLook {
+  const TransferFunction* tf = nullptr;
+  double windowCentre = 0.0;
+  double windowWidth = 1.0;
+  glm::dvec3 background{0.0};
+};
+
+/// Slice `index` as RGBA floats, bottom row first (GL order, as writeImage takes), alpha 1.
+std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int index,
+                               const SliceLook& look);
+
+}  // namespace tfs
