@@ -18,6 +18,7 @@
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/gl/headless_context.h"
+#include "renderer/render/classification.h"
 #include "renderer/render/ray_caster.h"
 
 namespace tfs::app {
@@ -174,9 +175,7 @@ void printBench(const GlInfo& info, const ResolvedRender& r, const BenchOptions&
 std::vector<double> timeLightBuilds(RayCaster& caster, const ResolvedRender& r,
                                     const BenchOptions& b, const Viewport& vp) {
   std::vector<double> lightTimes;
-  const bool lightVolume = r.settings.shadows.enabled &&
-                           r.settings.shadows.mode == ShadowMode::Volume &&
-                           r.settings.mode == RenderMode::Composite;
+  const bool lightVolume = usesLightVolume(r.settings);
   for (int i = 0; lightVolume && i < b.warmup + b.frames; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     caster.buildLightVolume(r.tf, r.settings, r.camera, vp);

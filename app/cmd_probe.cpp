@@ -13,6 +13,7 @@
 #include "renderer/core/setting_ranges.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/gl/headless_context.h"
+#include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
@@ -75,8 +76,7 @@ void printGpuPixel(const ResolvedRender& r, int maxBrick, const ProbeRequest& re
     // The probe marches each shadow ray: its pixel is the exact mode's, which the GPU renders
     // too; the light volume's pixel is shown beside it.
     RenderSettings exact = r.settings;
-    const bool volume = exact.shadows.enabled && exact.shadows.mode == ShadowMode::Volume &&
-                        exact.mode == RenderMode::Composite;
+    const bool volume = usesLightVolume(exact);
     exact.shadows.mode = ShadowMode::Exact;
     const auto [px, diff] = pixel(exact);
     std::printf("pixel (GPU, read back):           %.7f %.7f %.7f %.7f  (max difference %.3g)\n",

@@ -100,13 +100,7 @@ Command addSliceCommand(CLI::App& cli) {
                   "Grey through a window CENTRE,WIDTH in data units (default: the value range)");
   cmd->add_option("--background", a->render.fieldTexts["--background"],
                   "Behind the TF's colours: R,G,B in [0, 1] (default 0,0,0)");
-  cmd->add_option("--raw-dims", a->render.rawDims, "Raw volume dimensions X,Y,Z");
-  cmd->add_option("--raw-type", a->render.rawType, "Raw voxel type")
-      ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
-  cmd->add_option("--raw-spacing", a->render.rawSpacing, "Raw voxel spacing x,y,z");
-  cmd->add_flag("--raw-big-endian", a->render.rawBigEndian, "Raw data is big-endian");
-  cmd->add_flag("--allow-outside-data", a->render.allowOutsideData,
-                "Let a header read a data file outside its own folder");
+  addVolumeReadOptions(*cmd, a->render);
   cmd->add_option("-o,--output", a->out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")
       ->required();
   return {cmd, [a] { return runSlice(*a); }};

@@ -218,16 +218,8 @@ void App::startMovieExport(const std::string& chosen) {
     job.volumePath = keyframeVolumePath(doc_.volumeSpec);
     job.width = animPanel_.exportWidth;
     job.height = animPanel_.exportHeight;
-    job.output = chosen;
-    // A sequence: the name chosen, numbered ("frame.png" -> "frame-0000.png").
-    if (!isMp4Path(chosen) && chosen.find('%') == std::string::npos) {
-      const fs::path p(chosen);
-      std::string ext = p.extension().string();
-      if (ext.empty()) {
-        ext = animPanel_.format == ui::MovieFormat::ExrSequence ? ".exr" : ".png";
-      }
-      job.output = (p.parent_path() / (p.stem().string() + "-%04d" + ext)).string();
-    }
+    job.output =
+        movieOutputFor(chosen, animPanel_.format == ui::MovieFormat::ExrSequence ? ".exr" : ".png");
     checkMovieOutput(job);
     movieExport_.start(std::move(job), doc_.volume);
   } catch (const std::exception& e) {

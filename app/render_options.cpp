@@ -107,6 +107,17 @@ CLI::Option* addInteger(CLI::App& cmd, const std::string& flag, int& value, long
       ->capture_default_str();
 }
 
+void addVolumeReadOptions(CLI::App& cmd, RenderOptions& o) {
+  cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
+  cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
+      ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
+  cmd.add_option("--raw-spacing", o.rawSpacing, "Raw voxel spacing x,y,z")->capture_default_str();
+  cmd.add_flag("--raw-big-endian", o.rawBigEndian, "Raw data is big-endian");
+  cmd.add_flag("--allow-outside-data", o.allowOutsideData,
+               "Let a header (detached NRRD, MetaImage, InVesalius) read a data file outside its "
+               "own folder (refused by default)");
+}
+
 void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   o.command = &cmd;
   // The formats come from loadVolume's own table, so the help cannot fall behind it.
@@ -134,14 +145,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   addInteger(cmd, "--max-brick", o.maxBrick, 1, 65536,
              "Split the volume into bricks of at most N voxels per edge (the image does not "
              "change; default: only when it exceeds what one GL texture holds)");
-  cmd.add_option("--raw-dims", o.rawDims, "Raw volume dimensions X,Y,Z");
-  cmd.add_option("--raw-type", o.rawType, "Raw voxel type")
-      ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
-  cmd.add_option("--raw-spacing", o.rawSpacing, "Raw voxel spacing x,y,z")->capture_default_str();
-  cmd.add_flag("--raw-big-endian", o.rawBigEndian, "Raw data is big-endian");
-  cmd.add_flag("--allow-outside-data", o.allowOutsideData,
-               "Let a header (detached NRRD, MetaImage, InVesalius) read a data file outside its "
-               "own folder (refused by default)");
+  addVolumeReadOptions(cmd, o);
   cmd.add_flag("--opaque", o.opaque,
                "Write alpha = 1 (the RGB already holds the background), for viewers that would "
                "composite the image over their own background");

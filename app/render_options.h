@@ -60,6 +60,8 @@ CLI::Option* addNumber(CLI::App& cmd, const std::string& flag, T& value, const S
 CLI::Option* addInteger(CLI::App& cmd, const std::string& flag, int& value, long long lo,
                         long long hi, const std::string& help);
 
+/// Adds how VOLUME is read: the raw layout (--raw-*) and --allow-outside-data.
+void addVolumeReadOptions(CLI::App& cmd, RenderOptions& o);
 /// Adds the render options to `cmd` (VOLUME may be left out when --scene names one).
 void addRenderOptions(CLI::App& cmd, RenderOptions& o);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -117,6 +118,15 @@ std::string framePath(const std::string& pattern, int k) {
     }
   }
   return out;
+}
+
+std::string movieOutputFor(const std::string& chosen, const std::string& extension) {
+  if (isMp4Path(chosen) || chosen.find('%') != std::string::npos) {
+    return chosen;
+  }
+  const std::filesystem::path p(chosen);
+  const std::string ext = p.has_extension() ? p.extension().string() : extension;
+  return (p.parent_path() / (p.stem().string() + "-%04d" + ext)).string();
 }
 
 struct Mp4Writer::State {

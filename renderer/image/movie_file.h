@@ -20,6 +20,10 @@ void checkFramePattern(const std::string& pattern);
 /// The pattern with frame k in place of its %d (checkFramePattern holds).
 std::string framePath(const std::string& pattern, int k);
 
+/// What a movie named `chosen` in a save dialog is written as: an MP4 or a pattern as it is, else
+/// the name numbered ("frame.png" -> "frame-%04d.png"; `extension` where it has none).
+std::string movieOutputFor(const std::string& chosen, const std::string& extension);
+
 /// An H.264 MP4 being written. Frames are RGBA floats bottom row first (GL order), clamped to
 /// [0, 1] and rounded to 8 bits as PNGs are, alpha dropped; converted to BT.709 limited-range
 /// yuv420p. finish() flushes the encoder and writes the index; a writer destroyed before finish()

@@ -27,6 +27,11 @@ int tableEntries(const RenderSettings& settings) {
   return std::clamp(settings.tableSize, 1024, 16384);
 }
 
+bool usesLightVolume(const RenderSettings& settings) {
+  return settings.shadows.enabled && settings.shadows.mode == ShadowMode::Volume &&
+         settings.mode == RenderMode::Composite;
+}
+
 bool preIntegrated(const RenderSettings& settings) {
   return settings.classification == Classification::PreIntegrated &&
          settings.mode == RenderMode::Composite;

@@ -18,6 +18,9 @@ BakeSettings tableBakeSettings(const TransferFunction& tf, const RenderSettings&
 int tableEntries(const RenderSettings& settings);
 /// Whether `settings` classify pre-integrated (composite mode only: MIP looks up one value).
 bool preIntegrated(const RenderSettings& settings);
+/// Whether the render reads a light volume: shadows on in volume mode, compositing (MIP has no
+/// shadows).
+bool usesLightVolume(const RenderSettings& settings);
 /// Pre-integrated classification's 1D table is the TF itself (no correction, not associated); the
 /// 2D table is built for segments of this many reference steps: Δt̃/Δt_ref with opacity
 /// correction, 1 without (the caster and the ray probe share both rules).

@@ -113,24 +113,20 @@ std::vector<GradientOpacityPoint> blendGradientOpacity(const TransferFunction& a
   return out;
 }
 
-std::vector<GaussianBump> blendGaussians(const TransferFunction& a, const TransferFunction& b,
-                                         double u) {
-  std::vector<GaussianBump> out;
-  const std::size_t n = std::max(a.gaussians.size(), b.gaussians.size());
+/// a's and b's items paired by index: a pair blended, one without a partner faded (`fade` scales
+/// its opacity: by 1 − u for a's, by u for b's).
+template <typename T, typename Blend, typename Fade>
+std::vector<T> pairByIndex(const std::vector<T>& a, const std::vector<T>& b, double u, Blend blend,
+                           Fade fade) {
+  std::vector<T> out;
+  const std::size_t n = std::max(a.size(), b.size());
   for (std::size_t i = 0; i < n; ++i) {
-    if (i >= b.gaussians.size()) {
-      GaussianBump g = a.gaussians[i];
-      g.height *= 1.0 - u;
-      out.push_back(g);
-    } else if (i >= a.gaussians.size()) {
-      GaussianBump g = b.gaussians[i];
-      g.height *= u;
-      out.push_back(g);
+    if (i >= b.size()) {
+      out.push_back(fade(a[i], 1.0 - u));
+    } else if (i >= a.size()) {
+      out.push_back(fade(b[i], u));
     } else {
-      const GaussianBump& ga = a.gaussians[i];
-      const GaussianBump& gb = b.gaussians[i];
-      out.push_back({lerp(ga.center, gb.center, u), lerp(ga.width, gb.width, u),
-                     lerp(ga.height, gb.height, u)});
+      out.push_back(blend(a[i], b[i], u));
     }
   }
   return out;
@@ -146,25 +142,6 @@ TfWidget blendWidget(const TfWidget& a, const TfWidget& b, double u) {
   w.rgb = glm::mix(a.rgb, b.rgb, u);
   w.alpha = lerp(a.alpha, b.alpha, u);
   return w;
-}
-
-std::vector<TfWidget> blendWidgets(const TransferFunction& a, const TransferFunction& b, double u) {
-  std::vector<TfWidget> out;
-  const std::size_t n = std::max(a.widgets.size(), b.widgets.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i >= b.widgets.size()) {
-      TfWidget w = a.widgets[i];
-      w.alpha *= 1.0 - u;
-      out.push_back(w);
-    } else if (i >= a.widgets.size()) {
-      TfWidget w = b.widgets[i];
-      w.alpha *= u;
-      out.push_back(w);
-    } else {
-      out.push_back(blendWidget(a.widgets[i], b.widgets[i], u));
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -189,8 +166,20 @@ TransferFunction blendTransferFunctions(const TransferFunction& a, const Transfe
   out.color = blendColor(a, bb, u);
   out.opacity = blendOpacity(a, bb, u);
   out.gradientOpacity = blendGradientOpacity(a, bb, u);
-  out.gaussians = blendGaussians(a, bb, u);
-  out.widgets = blendWidgets(a, bb, u);
+  out.gaussians = pairByIndex(
+      a.gaussians, bb.gaussians, u,
+      [](const GaussianBump& ga, const GaussianBump& gb, double t) {
+        return GaussianBump{lerp(ga.center, gb.center, t), lerp(ga.width, gb.width, t),
+                            lerp(ga.height, gb.height, t)};
+      },
+      [](GaussianBump g, double f) {
+        g.height *= f;
+        return g;
+      });
+  out.widgets = pairByIndex(a.widgets, bb.widgets, u, blendWidget, [](TfWidget w, double f) {
+    w.alpha *= f;
+    return w;
+  });
   out.markChanged();
   return out;
 }

@@ -10,19 +10,8 @@ mkdir -p "$out"
 fails=0
 pass=0
 
-check() {  # check NAME EXPECTED_RC PATTERN_IN_STDERR -- command...
-  local name="$1" want="$2" pattern="$3"
-  shift 4
-  "$@" > "$out/$name.stdout" 2> "$out/$name.stderr"
-  local rc=$?
-  if [ "$rc" != "$want" ]; then
-    echo "FAIL $name: exit $rc, expected $want"; cat "$out/$name.stderr"; fails=$((fails + 1)); return
-  fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$out/$name.stderr"; then
-    echo "FAIL $name: stderr lacks '$pattern'"; cat "$out/$name.stderr"; fails=$((fails + 1)); return
-  fi
-  echo "ok   $name"; pass=$((pass + 1))
-}
+# shellcheck source=tests/cli/check.sh
+source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 
 check png 0 "" -- "$bin" render synthetic:marschner-lobb:24 --size 32x24 -o "$out/ml.png"
 # A homogeneous box seen along z: the centre ray crosses 8 voxels of alpha 0.1 (reference step 1),

@@ -10,22 +10,9 @@ rm -rf "$out"
 mkdir -p "$out"
 fails=0
 pass=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-fail() { echo "FAIL $1"; fails=$((fails + 1)); }
 
-check() {  # check NAME EXPECTED_RC PATTERN_IN_STDERR -- command...
-  local name="$1" want="$2" pattern="$3"
-  shift 4
-  "$@" > "$out/$name.stdout" 2> "$out/$name.stderr"
-  local rc=$?
-  if [ "$rc" != "$want" ]; then
-    fail "$name: exit $rc, expected $want"; cat "$out/$name.stderr"; return
-  fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$out/$name.stderr"; then
-    fail "$name: stderr lacks '$pattern'"; cat "$out/$name.stderr"; return
-  fi
-  ok "$name"
-}
+# shellcheck source=tests/cli/check.sh
+source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 
 # Three keyframes that differ in camera, TF (colour, opacity and reference step), a number
 # (the background) and a switch (shading).

@@ -13,21 +13,8 @@ fails=0
 pass=0
 ml="synthetic:marschner-lobb:16"
 
-check() {  # check NAME EXPECTED_RC PATTERN_IN_STDERR -- command...
-  local name="$1" want="$2" pattern="$3"
-  shift 4
-  "$@" > "$out/$name.stdout" 2> "$out/$name.stderr"
-  local rc=$?
-  if [ "$rc" != "$want" ]; then
-    echo "FAIL $name: exit $rc, expected $want"; cat "$out/$name.stderr"; fails=$((fails + 1)); return
-  fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$out/$name.stderr"; then
-    echo "FAIL $name: stderr lacks '$pattern'"; cat "$out/$name.stderr"; fails=$((fails + 1)); return
-  fi
-  echo "ok   $name"; pass=$((pass + 1))
-}
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-fail() { echo "FAIL $1"; fails=$((fails + 1)); }
+# shellcheck source=tests/cli/check.sh
+source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 
 # A small NRRD (uint8 ramp) and its header text, for names and orientations.
 nrrd() {  # nrrd PATH [EXTRA HEADER LINES]

@@ -15,6 +15,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "gui_test_support.h"
 #include "renderer/image/image_io.h"
 #include "renderer/render/camera.h"
 #include "renderer/render/empty_space.h"
@@ -23,21 +24,7 @@
 namespace fs = std::filesystem;
 
 namespace {
-std::string run(const std::string& cmd, int& rc) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) {
-    rc = -1;
-    return out;
-  }
-  char buf[512];
-  while (fgets(buf, sizeof buf, p) != nullptr) {
-    out += buf;
-  }
-  const int status = pclose(p);
-  rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using tfs::test::runCommand;
 
 struct Region {
   int x, y, w, h;  // top-left origin, pixels
@@ -77,7 +64,7 @@ TEST(Gui, ScreenshotShowsTheEditorAndTheVolume) {
                           "' synthetic:marschner-lobb --screenshot '" +
                           png.string() + "' --frames 5 2>&1";
   int rc = 0;
-  const std::string log = run(cmd, rc);
+  const std::string log = runCommand(cmd, rc);
   ASSERT_EQ(rc, 0) << log;
   ASSERT_TRUE(fs::exists(png)) << log;
   // "layout: view X Y W H editor X Y W H"
@@ -115,9 +102,10 @@ TEST(Gui, ScreenshotShowsTheEditorAndTheVolume) {
 
 TEST(Gui, BadVolumeInScreenshotModeExitsWithTwo) {
   int rc = 0;
-  const std::string log = run("xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
-                              "' /nonexistent.nrrd --screenshot /tmp/never.png --frames 1 2>&1",
-                              rc);
+  const std::string log =
+      runCommand("xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
+                 "' /nonexistent.nrrd --screenshot /tmp/never.png --frames 1 2>&1",
+                 rc);
   EXPECT_EQ(rc, 2) << log;
   EXPECT_NE(log.find("/nonexistent.nrrd: no such file"), std::string::npos) << log;
 }
@@ -125,7 +113,7 @@ TEST(Gui, BadVolumeInScreenshotModeExitsWithTwo) {
 TEST(Gui, NoDisplaySaysHowToRenderHeadless) {
   int rc = 0;
   const std::string log =
-      run("env -u DISPLAY -u WAYLAND_DISPLAY '" TFS_APP "' synthetic:sphere 2>&1", rc);
+      runCommand("env -u DISPLAY -u WAYLAND_DISPLAY '" TFS_APP "' synthetic:sphere 2>&1", rc);
   EXPECT_EQ(rc, 3) << log;
   EXPECT_NE(log.find("tfstudio render"), std::string::npos) << log;
 }
@@ -141,11 +129,11 @@ TEST(Gui, ExceptionInAFrameIsShownAndTheAppKeepsRunning) {
   fs::remove(png);
   int rc = 0;
   const std::string log =
-      run("TFS_TEST_THROW_AT_FRAME=3 XDG_CONFIG_HOME='" + (out / "config").string() +
-              "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
-              "' synthetic:marschner-lobb:32 --screenshot '" +
-              png.string() + "' --frames 3 2>&1",
-          rc);
+      runCommand("TFS_TEST_THROW_AT_FRAME=3 XDG_CONFIG_HOME='" + (out / "config").string() +
+                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
+                     "' synthetic:marschner-lobb:32 --screenshot '" +
+                     png.string() + "' --frames 3 2>&1",
+                 rc);
   EXPECT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("error (shown in the window): injected test failure"), std::string::npos)
       << log;
@@ -176,11 +164,11 @@ TEST(Gui, SceneSavedFromTheGuiRendersTheSameImageInTheCli) {
   const fs::path saved = out / "saved.scene.json";
   int rc = 0;
   const std::string log =
-      run("XDG_CONFIG_HOME='" + (out / "config").string() +
-              "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --scene '" +
-              (out / "in.scene.json").string() + "' --size 720x560 --screenshot '" + png.string() +
-              "' --save-scene '" + saved.string() + "' --frames 3 2>&1",
-          rc);
+      runCommand("XDG_CONFIG_HOME='" + (out / "config").string() +
+                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --scene '" +
+                     (out / "in.scene.json").string() + "' --size 720x560 --screenshot '" +
+                     png.string() + "' --save-scene '" + saved.string() + "' --frames 3 2>&1",
+                 rc);
   ASSERT_EQ(rc, 0) << log;
   ASSERT_TRUE(fs::exists(saved)) << log;
   const std::string text = [&] {
@@ -190,7 +178,7 @@ TEST(Gui, SceneSavedFromTheGuiRendersTheSameImageInTheCli) {
   EXPECT_NE(text.find("\"note\": \"kept\""), std::string::npos) << "unknown keys survive";
   EXPECT_NE(text.find("\"azimuth\": -35"), std::string::npos) << text;
   const fs::path cli = out / "cli.exr";  // float: no 8-bit rounding or alpha games on read
-  const std::string cliLog = run(
+  const std::string cliLog = runCommand(
       "'" TFS_APP "' render --scene '" + saved.string() + "' -o '" + cli.string() + "' 2>&1", rc);
   ASSERT_EQ(rc, 0) << cliLog;
 
@@ -249,16 +237,16 @@ TEST(Gui, TheWorkingTfComesBackOnRelaunch) {
   const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
                           "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
   int rc = 0;
-  std::string log = run(env + "'" + (out / "ramp.nrrd").string() +
-                            "' --tf '" TFS_SOURCE_DIR
-                            "/resources/presets/marschner-lobb-band.json' --screenshot '" +
-                            (out / "a.png").string() + "' --frames 1 --remember 2>&1",
-                        rc);
+  std::string log = runCommand(env + "'" + (out / "ramp.nrrd").string() +
+                                   "' --tf '" TFS_SOURCE_DIR
+                                   "/resources/presets/marschner-lobb-band.json' --screenshot '" +
+                                   (out / "a.png").string() + "' --frames 1 --remember 2>&1",
+                               rc);
   ASSERT_EQ(rc, 0) << log;
   // The second launch names nothing: the last volume, with its TF.
-  log = run(env + "--screenshot '" + (out / "b.png").string() + "' --save-scene '" +
-                (out / "b.scene.json").string() + "' --frames 1 --remember 2>&1",
-            rc);
+  log = runCommand(env + "--screenshot '" + (out / "b.png").string() + "' --save-scene '" +
+                       (out / "b.scene.json").string() + "' --frames 1 --remember 2>&1",
+                   rc);
   ASSERT_EQ(rc, 0) << log;
   std::ifstream in(out / "b.scene.json");
   const std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -282,18 +270,18 @@ TEST(Gui, APresetFileLoadedIntoTheBrowserComesBackOnRelaunch) {
                           "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
   int rc = 0;
   std::string log =
-      run(env + "synthetic:sphere:16 --tf '" + (out / "presets.xml").string() + "' --screenshot '" +
-              (out / "a.png").string() + "' --frames 1 --remember 2>&1",
-          rc);
+      runCommand(env + "synthetic:sphere:16 --tf '" + (out / "presets.xml").string() +
+                     "' --screenshot '" + (out / "a.png").string() + "' --frames 1 --remember 2>&1",
+                 rc);
   ASSERT_EQ(rc, 0) << log;
   const auto settingsText = [&] {
     std::ifstream in(out / "config" / "tfstudio" / "settings.json");
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
   EXPECT_NE(settingsText().find("presets.xml"), std::string::npos) << "listed at the first exit";
-  log = run(env + "--panel presets --screenshot '" + (out / "b.png").string() +
-                "' --frames 1 --remember 2>&1",
-            rc);
+  log = runCommand(env + "--panel presets --screenshot '" + (out / "b.png").string() +
+                       "' --frames 1 --remember 2>&1",
+                   rc);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_EQ(log.find("no longer listed"), std::string::npos) << log;
   const std::string settings = settingsText();
@@ -339,29 +327,29 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
                           "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
   // A normal run (no --screenshot) on a volume and a preset; killed once it has autosaved.
   int rc = 0;
-  run(env +
-          "synthetic:sphere:24 --size 640x400 --tf '" TFS_SOURCE_DIR
-          "/resources/presets/marschner-lobb-band.json' > '" +
-          (out / "first.log").string() + "' 2>&1 &",
-      rc);
+  runCommand(env +
+                 "synthetic:sphere:24 --size 640x400 --tf '" TFS_SOURCE_DIR
+                 "/resources/presets/marschner-lobb-band.json' > '" +
+                 (out / "first.log").string() + "' 2>&1 &",
+             rc);
   const std::string pid = waitForAutosave(autosaves);
   ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
   // SIGKILL: no handler runs, nothing is saved at exit; only the autosave is left.
-  run("kill -KILL " + pid, rc);
+  runCommand("kill -KILL " + pid, rc);
   ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   // The next start offers it (the popup; in screenshot mode it says so) ...
-  std::string log = run(
+  std::string log = runCommand(
       env + "--screenshot '" + (out / "offered.png").string() + "' --frames 1 --size 640x400 2>&1",
       rc);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_NE(log.find("ended without closing"), std::string::npos) << log;
   EXPECT_NE(log.find("offered for restore"), std::string::npos) << log;
   // ... and restores it: the volume, the preset, as they were.
-  log =
-      run(env + "--restore --screenshot '" + (out / "restored.png").string() + "' --save-scene '" +
-              (out / "restored.scene.json").string() + "' --frames 1 --size 640x400 2>&1",
-          rc);
+  log = runCommand(env + "--restore --screenshot '" + (out / "restored.png").string() +
+                       "' --save-scene '" + (out / "restored.scene.json").string() +
+                       "' --frames 1 --size 640x400 2>&1",
+                   rc);
   ASSERT_EQ(rc, 0) << log;
   std::ifstream in(out / "restored.scene.json");
   const std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -383,11 +371,12 @@ TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
   const std::string env = "XDG_CONFIG_HOME='" + config.string() +
                           "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
   int rc = 0;
-  run(env + "synthetic:sphere:20 --size 640x400 > '" + (out / "first.log").string() + "' 2>&1 &",
+  runCommand(
+      env + "synthetic:sphere:20 --size 640x400 > '" + (out / "first.log").string() + "' 2>&1 &",
       rc);
   const std::string pid = waitForAutosave(autosaves);
   ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
-  run("kill -TERM " + pid, rc);
+  runCommand("kill -TERM " + pid, rc);
   ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
   for (int i = 0; i < 120 && fs::exists("/proc/" + pid); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
@@ -395,10 +384,10 @@ TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
   ASSERT_FALSE(fs::exists("/proc/" + pid)) << "SIGTERM did not close the app";
   const int left = autosavesIn(autosaves);
   EXPECT_EQ(left, 0) << "a normal close removes its autosave";
-  const std::string log =
-      run(env + "--screenshot '" + (out / "next.png").string() + "' --save-scene '" +
-              (out / "next.scene.json").string() + "' --frames 1 --size 640x400 --remember 2>&1",
-          rc);
+  const std::string log = runCommand(env + "--screenshot '" + (out / "next.png").string() +
+                                         "' --save-scene '" + (out / "next.scene.json").string() +
+                                         "' --frames 1 --size 640x400 --remember 2>&1",
+                                     rc);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_EQ(log.find("ended without closing"), std::string::npos) << log;
   std::ifstream in(out / "next.scene.json");
@@ -442,7 +431,7 @@ TEST(Gui, NoTextIsClippedInTheMainWindows) {
   for (const Run& r : runs) {
     int rc = 0;
     const std::string shot = (out / ("shot" + std::to_string(n++) + ".png")).string();
-    const std::string log = run(
+    const std::string log = runCommand(
         "TFS_CHECK_TEXT_CLIPPING=1 TFS_TEST_SHOW_SHORTCUTS=1 XDG_CONFIG_HOME='" +
             (out / "config").string() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' '" +
             (out / "ct.nrrd").string() + "' --size " + r.size + " " + r.args + " --screenshot '" +
@@ -474,9 +463,10 @@ TEST(Gui, KeyTapsAndDoubleClicksWithinOneSlowFrameAreAllSeen) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "taps";
   fs::remove_all(out);
   int rc = 0;
-  const std::string log = run("bash '" TFS_SOURCE_DIR "/tests/gui/tap_keys.sh' '" TFS_APP "' '" +
-                                  out.string() + "' -- synthetic:sphere:16 2>&1",
-                              rc);
+  const std::string log =
+      runCommand("bash '" TFS_SOURCE_DIR "/tests/gui/tap_keys.sh' '" TFS_APP "' '" + out.string() +
+                     "' -- synthetic:sphere:16 2>&1",
+                 rc);
   ASSERT_EQ(rc, 0) << log;
   // GLFW's F5 .. F11: 294 .. 300; F5 twice.
   int seen[8] = {};
@@ -508,9 +498,9 @@ TEST(Gui, ADialogLeavesTheViewAsItIs) {
   for (int m = 0; m < 2; ++m) {
     int rc = 0;
     const std::string log =
-        run("bash '" TFS_SOURCE_DIR "/tests/gui/keys_under_dialog.sh' '" TFS_APP "' '" +
-                (out / modes[m]).string() + "' " + modes[m] + " -- synthetic:sphere:16 2>&1",
-            rc);
+        runCommand("bash '" TFS_SOURCE_DIR "/tests/gui/keys_under_dialog.sh' '" TFS_APP "' '" +
+                       (out / modes[m]).string() + "' " + modes[m] + " -- synthetic:sphere:16 2>&1",
+                   rc);
     ASSERT_EQ(rc, 0) << log;
     const auto at = log.find("elevation ");
     ASSERT_NE(at, std::string::npos) << log;
@@ -551,10 +541,10 @@ TEST(Gui, ACtrlClickPinsThePixelAndThePanelAgreesWithTheCliProbe) {
   // y 20..490 before the panel opens). The pin keeps its offset from the view's centre, so in the
   // narrowed view (x 370..850) it is the image's pixel (195, 210).
   int rc = 0;
-  const std::string line =
-      run("bash '" TFS_SOURCE_DIR "/tests/gui/pin_by_click.sh' '" TFS_APP "' '" + out.string() +
-              "' 780 230 -- synthetic:marschner-lobb --tf '" + band + "' 2>&1",
-          rc);
+  const std::string line = runCommand(
+      "bash '" TFS_SOURCE_DIR "/tests/gui/pin_by_click.sh' '" TFS_APP "' '" + out.string() +
+          "' 780 230 -- synthetic:marschner-lobb --tf '" + band + "' 2>&1",
+      rc);
   ASSERT_EQ(rc, 0) << line;
   int w = 0;
   int h = 0;
@@ -573,10 +563,10 @@ TEST(Gui, ACtrlClickPinsThePixelAndThePanelAgreesWithTheCliProbe) {
   ASSERT_TRUE(numbersAfter(line, "integral ", panelIntegral)) << line;
   // The same pixel from the command line.
   const std::string cli =
-      run("'" TFS_APP "' probe synthetic:marschner-lobb --tf '" + band + "' --size " +
-              std::to_string(w) + "x" + std::to_string(h) + " --pixel " + std::to_string(x) + "," +
-              std::to_string(y) + " --no-table 2>&1",
-          rc);
+      runCommand("'" TFS_APP "' probe synthetic:marschner-lobb --tf '" + band + "' --size " +
+                     std::to_string(w) + "x" + std::to_string(h) + " --pixel " + std::to_string(x) +
+                     "," + std::to_string(y) + " --no-table 2>&1",
+                 rc);
   ASSERT_EQ(rc, 0) << cli;
   double cliCpu[4];
   double cliGpu[4];
@@ -604,17 +594,17 @@ TEST(Gui, BadConfigurationFilesAreMovedAsideAndTheAppStarts) {
   const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
                           "' timeout 300 xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
   int rc = 0;
-  run("mkfifo '" + (dir / "settings.json").string() + "'", rc);
+  runCommand("mkfifo '" + (dir / "settings.json").string() + "'", rc);
   ASSERT_EQ(rc, 0);
   {
     std::ofstream(dir / "autosave" / "session-999999.scene.json") << "this is not JSON {";
     std::ofstream(dir / "autosave" / "session-123456789012345678901234.scene.json") << "{}";
   }
-  std::string log = run(env +
-                            "synthetic:sphere:16 --size 640x400 --restore --remember "
-                            "--screenshot '" +
-                            (out / "a.png").string() + "' --frames 1 2>&1",
-                        rc);
+  std::string log = runCommand(env +
+                                   "synthetic:sphere:16 --size 640x400 --restore --remember "
+                                   "--screenshot '" +
+                                   (out / "a.png").string() + "' --frames 1 2>&1",
+                               rc);
   ASSERT_EQ(rc, 0) << log;
   EXPECT_TRUE(fs::exists(dir / "settings.json.bad")) << log;
   EXPECT_TRUE(fs::exists(dir / "autosave" / "session-999999.scene.json.bad")) << log;
@@ -622,7 +612,8 @@ TEST(Gui, BadConfigurationFilesAreMovedAsideAndTheAppStarts) {
   EXPECT_NE(log.find("the autosave is not restored"), std::string::npos) << log;
   // The next start reads the settings.json this one wrote at exit.
   ASSERT_TRUE(fs::is_regular_file(dir / "settings.json")) << log;
-  log = run(env + "--screenshot '" + (out / "b.png").string() + "' --frames 1 --remember 2>&1", rc);
+  log = runCommand(
+      env + "--screenshot '" + (out / "b.png").string() + "' --frames 1 --remember 2>&1", rc);
   EXPECT_EQ(rc, 0) << log;
   EXPECT_EQ(log.find("moved aside"), std::string::npos) << log;
 }
@@ -657,11 +648,11 @@ void dragTheCropHandle(const std::string& name, const std::string& env) {
   ASSERT_GT(pixelsPerVoxel, 2.0) << "the face is seen nearly edge-on: pick another";
   int rc = 0;
   const std::string log =
-      run(env + " bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
-              (out / "run").string() + "' " + std::to_string(sx(0)) + " " + std::to_string(sy(0)) +
-              " " + std::to_string(sx(1)) + " " + std::to_string(sy(1)) + " -- --scene '" +
-              scene.string() + "' 2>&1",
-          rc);
+      runCommand(env + " bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
+                     (out / "run").string() + "' " + std::to_string(sx(0)) + " " +
+                     std::to_string(sy(0)) + " " + std::to_string(sx(1)) + " " +
+                     std::to_string(sy(1)) + " -- --scene '" + scene.string() + "' 2>&1",
+                 rc);
   ASSERT_EQ(rc, 0) << log;
   double crop[6] = {};
   const auto at = log.find("crop ");
@@ -706,11 +697,11 @@ TEST(Gui, ADoubleClickOnTheGradientCanvasAddsATriangleThatTheSessionKeeps) {
   const int y = 626;
   int rc = 0;
   const std::string log =
-      run("DRAG_DOUBLE=1 bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
-              (out / "run").string() + "' " + std::to_string(x) + " " + std::to_string(y) + " " +
-              std::to_string(x) + " " + std::to_string(y) +
-              " -- synthetic:marschner-lobb:32 --editor gradient 2>&1",
-          rc);
+      runCommand("DRAG_DOUBLE=1 bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
+                     (out / "run").string() + "' " + std::to_string(x) + " " + std::to_string(y) +
+                     " " + std::to_string(x) + " " + std::to_string(y) +
+                     " -- synthetic:marschner-lobb:32 --editor gradient 2>&1",
+                 rc);
   ASSERT_EQ(rc, 0) << log;
   const auto at = log.find("widget triangle ");
   ASSERT_NE(at, std::string::npos) << "no triangle saved:\n" << log;

@@ -13,27 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "gui_test_support.h"
 #include "renderer/image/image_io.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string runCommand(const std::string& cmd, int& rc) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) {
-    rc = -1;
-    return out;
-  }
-  char buf[512];
-  while (fgets(buf, sizeof buf, p) != nullptr) {
-    out += buf;
-  }
-  const int status = pclose(p);
-  rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
+using tfs::test::runCommand;
 
 void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path);

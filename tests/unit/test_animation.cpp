@@ -307,6 +307,9 @@ TEST(MovieFiles, PatternsTakeOneFrameNumberAndMp4SizesAreEven) {
   expectContains(messageOf<InputError>([] { checkMp4Size("m.mp4", 641, 480); }),
                  "m.mp4: H.264 in yuv420p needs an even width and height, and 641x480 is not "
                  "(try --size 642x480");
+  EXPECT_EQ(movieOutputFor("out/frame.png", ".exr"), "out/frame-%04d.png");
+  EXPECT_EQ(movieOutputFor("out/frame", ".exr"), "out/frame-%04d.exr");
+  EXPECT_EQ(movieOutputFor("out/m.mp4", ".png"), "out/m.mp4");
   EXPECT_TRUE(isMp4Path("a/B.MP4"));
   EXPECT_FALSE(isMp4Path("a/f%04d.png"));
 }

@@ -23,11 +23,6 @@ namespace {
 
 double lerp(double a, double b, double u) { return a + (b - a) * u; }
 
-std::string describe(const json& j) {
-  std::string text = j.dump();
-  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
-}
-
 /// From a toward b along the shorter way round (degrees): a exactly at u = 0 and, where a and b
 /// are equal, everywhere.
 double arc(double a, double b, double u) { return a + std::remainder(b - a, 360.0) * u; }
@@ -99,7 +94,7 @@ bool sameRaw(const std::optional<RawSpec>& a, const std::optional<RawSpec>& b) {
 
 double number(const json& j, const std::string& file, const std::string& path) {
   if (!j.is_number() || !std::isfinite(j.get<double>())) {
-    fail(file, path, "expected a number, got " + describe(j));
+    fail(file, path, "expected a number, got " + describeJson(j));
   }
   return j.get<double>();
 }
@@ -107,7 +102,7 @@ double number(const json& j, const std::string& file, const std::string& path) {
 Keyframe keyframeFromJson(const json& k, const std::string& file, std::size_t i) {
   const std::string at = "keyframes[" + std::to_string(i) + "]";
   if (!k.is_object()) {
-    fail(file, at, "expected an object with \"time\" and \"scene\", got " + describe(k));
+    fail(file, at, "expected an object with \"time\" and \"scene\", got " + describeJson(k));
   }
   Keyframe key;
   if (!k.contains("time")) {
@@ -129,7 +124,7 @@ Keyframe keyframeFromJson(const json& k, const std::string& file, std::size_t i)
   } else if (s.is_object()) {
     key.scene = sceneFromJson(s, file + ": " + at + ".scene");
   } else {
-    fail(file, at + ".scene", "expected a scene object or a path, got " + describe(s));
+    fail(file, at + ".scene", "expected a scene object or a path, got " + describeJson(s));
   }
   const std::string& base = key.source.empty() ? file : key.source;
   if (!key.scene.volume.path.empty()) {
@@ -302,18 +297,18 @@ void checkAnimation(const Animation& animation, const std::string& where) {
 
 Animation animationFromJson(const json& doc, const std::string& file) {
   if (!doc.is_object()) {
-    fail(file, "(document)", "expected a JSON object, got " + describe(doc));
+    fail(file, "(document)", "expected a JSON object, got " + describeJson(doc));
   }
   if (!doc.contains("format") || doc["format"] != kAnimationFormat) {
     fail(file, "format",
          std::string("expected \"") + kAnimationFormat + "\", got " +
-             (doc.contains("format") ? describe(doc["format"]) : std::string("nothing")));
+             (doc.contains("format") ? describeJson(doc["format"]) : std::string("nothing")));
   }
   if (!doc.contains("version") || !doc["version"].is_number_integer() ||
       doc["version"].get<long long>() != kAnimationVersion) {
     fail(file, "version",
          "expected " + std::to_string(kAnimationVersion) + ", got " +
-             (doc.contains("version") ? describe(doc["version"]) : std::string("nothing")));
+             (doc.contains("version") ? describeJson(doc["version"]) : std::string("nothing")));
   }
   Animation a;
   a.document = doc;
@@ -331,14 +326,14 @@ Animation animationFromJson(const json& doc, const std::string& file) {
     if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer() ||
         s[0].get<long long>() < 1 || s[1].get<long long>() < 1 || s[0].get<long long>() > 16384 ||
         s[1].get<long long>() > 16384) {
-      fail(file, "size", "expected [W, H], two integers in [1, 16384], got " + describe(s));
+      fail(file, "size", "expected [W, H], two integers in [1, 16384], got " + describeJson(s));
     }
     a.size = std::array<int, 2>{s[0].get<int>(), s[1].get<int>()};
   }
   if (!doc.contains("keyframes") || !doc["keyframes"].is_array()) {
     fail(file, "keyframes",
          "expected an array of keyframes, got " +
-             (doc.contains("keyframes") ? describe(doc["keyframes"]) : std::string("nothing")));
+             (doc.contains("keyframes") ? describeJson(doc["keyframes"]) : std::string("nothing")));
   }
   for (std::size_t i = 0; i < doc["keyframes"].size(); ++i) {
     a.keyframes.push_back(keyframeFromJson(doc["keyframes"][i], file, i));

@@ -22,11 +22,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string describe(const json& j) {
-  std::string text = j.dump();
-  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
-}
-
 /// Reads typed values, failing with "FILE: PATH: expected ..., got ...".
 struct Reader {
   const std::string& file;
@@ -41,7 +36,7 @@ struct Reader {
   const json* object(const json& parent, const char* key, const std::string& path) const {
     const json* j = find(parent, key);
     if (j != nullptr && !j->is_object()) {
-      fail(path, "expected an object, got " + describe(*j));
+      fail(path, "expected an object, got " + describeJson(*j));
     }
     return j;
   }
@@ -51,21 +46,22 @@ struct Reader {
       return;
     }
     if (!j->is_boolean()) {
-      fail(at + "." + key, "expected true or false, got " + describe(*j));
+      fail(at + "." + key, "expected true or false, got " + describeJson(*j));
     }
     out = j->get<bool>();
   }
   std::vector<double> numbers(const json& j, const std::string& path, std::size_t count,
                               const NumberRange& range = {-1e300, 1e300}) const {
     if (!j.is_array() || j.size() != count) {
-      fail(path, "expected an array of " + std::to_string(count) + " numbers, got " + describe(j));
+      fail(path,
+           "expected an array of " + std::to_string(count) + " numbers, got " + describeJson(j));
     }
     std::vector<double> out;
     out.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
       if (!j[i].is_number() || !range.contains(j[i].get<double>())) {
         fail(path + "[" + std::to_string(i) + "]",
-             "expected a number in " + rangeText(range) + ", got " + describe(j[i]));
+             "expected a number in " + rangeText(range) + ", got " + describeJson(j[i]));
       }
       out.push_back(j[i].get<double>());
     }
@@ -79,7 +75,7 @@ struct Reader {
     }
     if (!j->is_number_integer() || j->get<long long>() < lo || j->get<long long>() > hi) {
       fail(at + "." + key, "expected an integer in [" + std::to_string(lo) + ", " +
-                               std::to_string(hi) + "], got " + describe(*j));
+                               std::to_string(hi) + "], got " + describeJson(*j));
     }
     return static_cast<int>(j->get<long long>());
   }
@@ -93,17 +89,17 @@ FieldValue jsonValue(const Reader& r, const FieldInfo& f, const json& j, const s
   switch (f.type) {
     case FieldType::Number:
       if (!j.is_number()) {
-        r.fail(path, "expected a number, got " + describe(j));
+        r.fail(path, "expected a number, got " + describeJson(j));
       }
       return j.get<double>();
     case FieldType::Integer:
       if (!j.is_number_integer()) {
-        r.fail(path, "expected an integer in " + rangeText(f.range) + ", got " + describe(j));
+        r.fail(path, "expected an integer in " + rangeText(f.range) + ", got " + describeJson(j));
       }
       return j.get<long long>();
     case FieldType::Switch:
       if (!j.is_boolean()) {
-        r.fail(path, "expected true or false, got " + describe(j));
+        r.fail(path, "expected true or false, got " + describeJson(j));
       }
       return j.get<bool>();
     case FieldType::Choice:
@@ -142,7 +138,7 @@ void readFields(const Reader& r, const json& obj, const std::string& at,
       path += "." + key.substr(from);
       const FieldValue v = jsonValue(r, f, *j, path);
       if (auto problem = fieldProblem(f, v)) {
-        r.fail(path, *problem + ", got " + describe(*j));
+        r.fail(path, *problem + ", got " + describeJson(*j));
       }
       f.set(out, v);
     } catch (const InputError&) {
@@ -206,8 +202,9 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
   }
   const json* path = r.find(*vol, "path");
   if (path == nullptr || !path->is_string() || path->get<std::string>().empty()) {
-    r.fail("volume.path", path == nullptr ? "missing (a file, folder or synthetic:...)"
-                                          : "expected a non-empty string, got " + describe(*path));
+    r.fail("volume.path", path == nullptr
+                              ? "missing (a file, folder or synthetic:...)"
+                              : "expected a non-empty string, got " + describeJson(*path));
   }
   v.path = detail::fromJsonSafe(path->get<std::string>());
   const json* raw = r.object(*vol, "raw", "volume.raw");
@@ -230,7 +227,7 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
   if (type == nullptr || !type->is_string() ||
       !parseVoxelType(type->get<std::string>(), spec.type)) {
     r.fail("volume.raw.type", "expected \"uint8\", \"int16\", \"uint16\" or \"float32\", got " +
-                                  (type == nullptr ? std::string("nothing") : describe(*type)));
+                                  (type == nullptr ? std::string("nothing") : describeJson(*type)));
   }
   if (const json* sp = r.find(*raw, "spacing"); sp != nullptr) {
     const auto s = r.numbers(*sp, "volume.raw.spacing", 3, ranges::kRawSpacing.range);
@@ -259,15 +256,20 @@ Camera cameraFromJson(const json& camera, const std::string& file, const Camera&
   return c;
 }
 
+std::string describeJson(const json& j) {
+  std::string text = j.dump();
+  return text.size() > 40 ? text.substr(0, 37) + "..." : text;
+}
+
 Scene sceneFromJson(const json& doc, const std::string& file) {
   const Reader r{file};
   if (!doc.is_object()) {
-    r.fail("(document)", "expected a JSON object, got " + describe(doc));
+    r.fail("(document)", "expected a JSON object, got " + describeJson(doc));
   }
   const json* format = r.find(doc, "format");
   if (format == nullptr || !format->is_string() || *format != kSceneFormat) {
     r.fail("format", std::string("expected \"") + kSceneFormat + "\", got " +
-                         (format == nullptr ? std::string("nothing") : describe(*format)));
+                         (format == nullptr ? std::string("nothing") : describeJson(*format)));
   }
   const json* version = r.find(doc, "version");
   if (version == nullptr || !version->is_number_integer() ||
@@ -275,7 +277,7 @@ Scene sceneFromJson(const json& doc, const std::string& file) {
     r.fail("version", "expected " + std::to_string(kSceneVersion) +
                           " (this TF Studio reads version " + std::to_string(kSceneVersion) +
                           "), got " +
-                          (version == nullptr ? std::string("nothing") : describe(*version)));
+                          (version == nullptr ? std::string("nothing") : describeJson(*version)));
   }
   Scene scene;
   scene.document = doc;

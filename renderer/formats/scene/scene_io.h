@@ -42,6 +42,10 @@ Scene sceneFromJson(const nlohmann::json& doc, const std::string& file);
 /// The scene's document: scene.document with every key this version knows written over.
 nlohmann::json sceneToJson(const Scene& scene);
 
+/// A JSON value as the errors of scene and animation files quote it (its text, cut at 40
+/// characters).
+std::string describeJson(const nlohmann::json& j);
+
 /// Loads a scene file (errors name the file and the JSON path).
 Scene loadScene(const std::string& path);
 /// Saves atomically (temporary file in the same folder, then rename). Throws Error.
