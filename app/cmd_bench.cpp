@@ -210,6 +210,7 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
   mem.voxelBytes = r.volume.byteSize();
   mem.peakAfterLoadBytes = peakResidentBytes();
   caster.consumeVolume(r.volume, o.maxBrick);
+  applyLabels(r, caster);
   mem.loadMs = std::chrono::duration<double, std::milli>(tLoaded - tLoad).count();
   mem.uploadMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tUpload).count();

@@ -57,6 +57,7 @@ void printGpuPixel(const ResolvedRender& r, int maxBrick, const ProbeRequest& re
     HeadlessContext context;
     RayCaster caster;
     caster.setVolume(r.volume, {}, maxBrick);
+    applyLabels(r, caster);
     gl::OffscreenTarget target(r.width, r.height);
     Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
     vp.tiled = true;
@@ -115,6 +116,10 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
   request.height = r.height;
   request.i = x;
   request.j = r.height - 1 - y;
+  if (r.labels && r.labelMode == LabelMode::Mask) {
+    request.labels = &*r.labels;
+    request.labelTable = &r.labelTable;
+  }
   const BlockRanges blocks =
       r.settings.emptySpaceSkipping ? computeBlockRanges(r.volume) : BlockRanges{};
   const ProbeResult probe = probeRay(r.volume, r.tf, r.settings, r.camera, request, blocks);

@@ -86,12 +86,22 @@ int runRender(const RenderOptions& o, const std::string& out) {
   for (const std::string& w : r.volume.warnings) {
     std::cerr << "warning: " << w << "\n";
   }
+  if (r.labels) {
+    std::cout << "labels " << r.labels->source << ": " << r.labels->present.size()
+              << " ids (largest " << r.labels->maxId() << "), table "
+              << (r.labelTable.source.empty() ? "distinct colours" : r.labelTable.source)
+              << ", mode " << kLabelModeNames[static_cast<int>(r.labelMode)] << "\n";
+    for (const std::string& w : r.labels->warnings) {
+      std::cerr << "warning: " << w << "\n";
+    }
+  }
   noteIneffectiveOptions(o, r.settings);
   checkImageMemory(r.width, r.height);
   HeadlessContext context;
   gl::checkTargetSize(r.width, r.height);
   RayCaster caster;
   caster.consumeVolume(r.volume, o.maxBrick);  // no CPU copy is needed after the upload
+  applyLabels(r, caster);
   gl::OffscreenTarget target(r.width, r.height);
   const auto t0 = std::chrono::steady_clock::now();
   const RenderStats stats = caster.render(r.tf, r.settings, r.camera,
@@ -137,6 +147,9 @@ int runExportParaView(const RenderOptions& o, const std::string& out) {
   view.camera = r.camera;
   view.width = r.width;
   view.height = r.height;
+  if (r.labels && r.labelMode == LabelMode::Mask) {
+    view.labelsNotCarried = r.labels->source;
+  }
   for (const std::string& f : exportParaView(view, out)) {
     std::cout << "wrote " << f << "\n";
   }
@@ -150,6 +163,10 @@ int runExportParaView(const RenderOptions& o, const std::string& out) {
                  "VolumetricScatteringBlending "
               << (r.settings.shading.enabled ? "1" : "2")
               << "): the nearest ParaView has; the script says what differs\n";
+  }
+  if (!view.labelsNotCarried.empty()) {
+    std::cerr << "note: the label map is not carried (ParaView's volume representation classifies "
+                 "one array through one TF): the script renders the TF alone and says so\n";
   }
   if (!r.tf.gradientOpacity.empty()) {
     std::cerr << "note: the gradient opacity goes onto VTK's volume property of the process that "

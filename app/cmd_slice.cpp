@@ -70,12 +70,24 @@ int runSlice(const SliceArgs& a) {
     const auto& v = std::get<std::vector<double>>(bg);
     look.background = {v[0], v[1], v[2]};
   }
-  writeImage(a.out, axes.width, axes.height, renderSlice(volume, axes, index, look));
+  ResolvedRender labelled;
+  labelled.volume = std::move(volume);
+  resolveLabels(a.render, std::nullopt, "", labelled);
+  if (labelled.labels && labelled.labelMode == LabelMode::Mask) {
+    look.labels = &*labelled.labels;
+    look.labelTable = &labelled.labelTable;
+    for (const std::string& w : labelled.labels->warnings) {
+      std::cerr << "warning: " << w << "\n";
+    }
+  }
+  const Volume& v = labelled.volume;
+  writeImage(a.out, axes.width, axes.height, renderSlice(v, axes, index, look));
   const char* axisNames = "ijk";
   std::cout << "wrote " << a.out << " (" << a.plane << " slice " << index << " of " << axes.count
             << " along voxel axis " << axisNames[axes.normal] << ", " << axes.width << "x"
-            << axes.height << "; left " << axes.edges[0] << ", right " << axes.edges[1] << ", top "
-            << axes.edges[2] << ", bottom " << axes.edges[3] << ")\n";
+            << axes.height << (look.labels != nullptr ? ", labels over it" : "") << "; left "
+            << axes.edges[0] << ", right " << axes.edges[1] << ", top " << axes.edges[2]
+            << ", bottom " << axes.edges[3] << ")\n";
   return kExitOk;
 }
 
@@ -101,6 +113,7 @@ Command addSliceCommand(CLI::App& cli) {
   cmd->add_option("--background", a->render.fieldTexts["--background"],
                   "Behind the TF's colours: R,G,B in [0, 1] (default 0,0,0)");
   addVolumeReadOptions(*cmd, a->render);
+  addLabelOptions(*cmd, a->render);
   cmd->add_option("-o,--output", a->out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")
       ->required();
   return {cmd, [a] { return runSlice(*a); }};

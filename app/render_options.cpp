@@ -9,6 +9,7 @@
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
+#include "renderer/formats/labels/label_io.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
@@ -118,6 +119,20 @@ void addVolumeReadOptions(CLI::App& cmd, RenderOptions& o) {
                "own folder (refused by default)");
 }
 
+void addLabelOptions(CLI::App& cmd, RenderOptions& o) {
+  cmd.add_option("--labels", o.labelsPath,
+                 "Label map: an integer volume on VOLUME's grid (any format VOLUME may be); each "
+                 "label gets its own colour and opacity factor (DESIGN.md §9)");
+  cmd.add_option(
+      "--label-table", o.labelTablePath,
+      "Label table: 3D Slicer's colour table (.ctbl/.txt: id name R G B A) or ITK-SNAP's "
+      "label description file (default: a distinct colour per label)");
+  cmd.add_option("--label-mode", o.labelMode,
+                 "mask: the TF's opacity times the label's factor, in the label's colour; off: "
+                 "the TF alone (default mask)")
+      ->check(CLI::IsMember({"mask", "off"}));
+}
+
 void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   o.command = &cmd;
   // The formats come from loadVolume's own table, so the help cannot fall behind it.
@@ -146,6 +161,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
              "Split the volume into bricks of at most N voxels per edge (the image does not "
              "change; default: only when it exceeds what one GL texture holds)");
   addVolumeReadOptions(cmd, o);
+  addLabelOptions(cmd, o);
   cmd.add_flag("--opaque", o.opaque,
                "Write alpha = 1 (the RGB already holds the background), for viewers that would "
                "composite the image over their own background");
@@ -301,6 +317,7 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
   } else {
     r.tf = *scene.tf;
   }
+  resolveLabels(o, scene.volume.labels, o.scenePath, r);
   return r;
 }
 
@@ -321,6 +338,44 @@ void applyGivenFlags(const RenderOptions& o, RenderSettings& settings, Camera& c
   }
 }
 
+void resolveLabels(const RenderOptions& o, const std::optional<SceneLabels>& scene,
+                   const std::string& scenePath, ResolvedRender& r) {
+  std::optional<SceneLabels> l;
+  if (!o.labelsPath.empty()) {
+    l = SceneLabels{};
+    l->path = o.labelsPath;
+  } else if (scene) {
+    l = scene;
+    l->path = resolveSceneVolume(scene->path, scenePath);
+    if (!l->tablePath.empty()) {
+      l->tablePath = resolveSceneVolume(l->tablePath, scenePath);
+    }
+  } else {
+    if (!o.labelTablePath.empty() || !o.labelMode.empty()) {
+      throw InputError(std::string(o.labelTablePath.empty() ? "--label-mode" : "--label-table") +
+                       ": needs a label map (--labels FILE)");
+    }
+    return;
+  }
+  if (!o.labelTablePath.empty()) {
+    l->tablePath = o.labelTablePath;
+    l->table.reset();
+  }
+  if (!o.labelMode.empty()) {
+    l->mode = *parseLabelMode(o.labelMode);
+  }
+  r.labels = loadLabelMap(l->path, r.volume);
+  LabelTable table;
+  if (l->table) {
+    table = *l->table;
+  } else if (!l->tablePath.empty()) {
+    table = loadLabelTable(l->tablePath);
+  }
+  r.labelTable = completeLabelTable(table, *r.labels);
+  r.labelMode = l->mode;
+  r.labelsScene = l;
+}
+
 ResolvedRender resolveRender(const RenderOptions& o) {
   if (!o.scenePath.empty()) {
     return resolveSceneRender(o);
@@ -338,6 +393,7 @@ ResolvedRender resolveRender(const RenderOptions& o) {
   if (r.tf.shading) {
     takePresetShading(o, *r.tf.shading, r.settings.shading);
   }
+  resolveLabels(o, std::nullopt, "", r);
   return r;
 }
 

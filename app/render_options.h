@@ -11,9 +11,11 @@
 
 #include "renderer/core/checked_number.h"
 #include "renderer/core/setting_ranges.h"
+#include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs::app {
@@ -35,7 +37,10 @@ struct RenderOptions {
   bool rawBigEndian = false;
   bool opaque = false;
   bool allowOutsideData = false;  ///< headers may name data files outside their folder
-  std::string scenePath;  ///< --scene: the scene's values, with the flags given overriding them
+  std::string scenePath;   ///< --scene: the scene's values, with the flags given overriding them
+  std::string labelsPath;  ///< --labels: a label map on VOLUME's grid
+  std::string labelTablePath;  ///< --label-table: Slicer's colour table or ITK-SNAP's label file
+  std::string labelMode;       ///< --label-mode: mask or off (empty: the scene's, else mask)
 
   const CLI::App* command = nullptr;  ///< the command parsed into these options (which were given)
   /// Whether `flag` was given on the command line.
@@ -73,6 +78,12 @@ struct ResolvedRender {
   Camera camera;
   int width = 512;
   int height = 512;
+  /// The label map (checked against the volume), its table completed for every id it holds, and
+  /// the mode; `labelsScene` is what a scene saves of them.
+  std::optional<LabelMap> labels;
+  LabelTable labelTable;
+  LabelMode labelMode = LabelMode::Mask;
+  std::optional<SceneLabels> labelsScene;
 };
 RenderSettings resolveSettings(const RenderOptions& o);
 Camera cameraFromOptions(const RenderOptions& o);
@@ -89,6 +100,21 @@ void applyGivenFlags(const RenderOptions& o, RenderSettings& settings, Camera& c
                      int& height);
 /// Throws InputError "WHERE: ..." when the crop box reaches beyond the volume.
 void checkCrop(const RenderSettings& s, const Volume& v, const std::string& where);
+/// Adds --labels, --label-table and --label-mode.
+void addLabelOptions(CLI::App& cmd, RenderOptions& o);
+/// Loads the labels of `r.volume`: --labels (its table and mode from the flags), else the scene's
+/// `volume.labels` (`scene`, resolved against `scenePath`) with the flags given overriding them.
+/// Throws InputError naming the file and the problem.
+void resolveLabels(const RenderOptions& o, const std::optional<SceneLabels>& scene,
+                   const std::string& scenePath, ResolvedRender& r);
+/// Hands the resolved labels to a caster (nothing when there are none).
+template <typename Caster>
+void applyLabels(const ResolvedRender& r, Caster& caster) {
+  if (r.labels) {
+    caster.setLabels(*r.labels);
+    caster.setLabelTable(r.labelTable, r.labelMode);
+  }
+}
 /// The render the options describe: from the flags alone, or (--scene) from the scene file with
 /// every flag given on the command line overriding the scene's value (DESIGN.md §4, §5).
 ResolvedRender resolveRender(const RenderOptions& o);

@@ -8,6 +8,7 @@
 add_library(tfs_core STATIC
   core/checked_number.cpp
   core/output_file.cpp
+  formats/labels/label_io.cpp
   formats/scene/animation.cpp
   formats/scene/paraview_export.cpp
   formats/scene/python_literal.cpp
@@ -52,6 +53,7 @@ add_library(tfs_core STATIC
   tf/tf_blend.cpp
   tf/transfer_function.cpp
   tf/gradient_classification.cpp
+  volume/labels.cpp
   volume/synthetic.cpp
   volume/volume.cpp)
 target_include_directories(tfs_core PUBLIC ${PROJECT_SOURCE_DIR})

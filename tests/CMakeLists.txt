@@ -30,6 +30,7 @@ add_executable(tfs_unit_tests
   unit/test_scene_io.cpp
   unit/test_animation.cpp
   unit/test_slice.cpp
+  unit/test_labels.cpp
   unit/test_hostile_input.cpp
   unit/test_bricks.cpp
   unit/test_preintegration.cpp
@@ -67,6 +68,7 @@ add_executable(tfs_gl_tests
   gl/test_ray_probe.cpp
   gl/test_bricks.cpp
   gl/test_preintegrated.cpp
+  gl/test_labels.cpp
   gl/test_shader_variants.cpp)
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main
   PkgConfig::OIIO)

@@ -19,7 +19,7 @@ struct alignas(16) FrameUniforms {
   std::array<float, 3> eye{};
   float ertThreshold = 0.0f;
   std::array<float, 3> right{};
-  float pad0 = 0.0f;
+  float labelRatio = 1.0f;
   std::array<float, 3> up{};
   float pad1 = 0.0f;
   std::array<float, 3> forward{};
@@ -65,7 +65,7 @@ struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 32> kFrameMembers{{
+inline constexpr std::array<FrameMember, 33> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -75,6 +75,7 @@ inline constexpr std::array<FrameMember, 32> kFrameMembers{{
     {"uEye", offsetof(FrameUniforms, eye)},
     {"uErtThreshold", offsetof(FrameUniforms, ertThreshold)},
     {"uRight", offsetof(FrameUniforms, right)},
+    {"uLabelRatio", offsetof(FrameUniforms, labelRatio)},
     {"uUp", offsetof(FrameUniforms, up)},
     {"uForward", offsetof(FrameUniforms, forward)},
     {"uViewport", offsetof(FrameUniforms, viewport)},

@@ -131,6 +131,81 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   texToData_[1] = volume.intercept;
   tableValid_ = false;
   ++volumeStamp_;
+  clearLabels();
+}
+
+void RayCaster::setLabels(const LabelMap& map) {
+  if (map.dims != dims_ || map.ids.size() != static_cast<std::size_t>(dims_[0]) *
+                                                 static_cast<std::size_t>(dims_[1]) *
+                                                 static_cast<std::size_t>(dims_[2])) {
+    throw InputError(map.source + ": the label map's grid is not the volume's");
+  }
+  GLint max3D = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3D);
+  if (*std::max_element(dims_.begin(), dims_.end()) > max3D) {
+    throw InputError(map.source + ": the label map is larger than this GL's 3D textures (" +
+                     std::to_string(max3D) + " voxels a side)");
+  }
+  const bool bytes = map.maxId() <= 255;
+  gl::Texture tex = gl::createTexture(GL_TEXTURE_3D);
+  glTextureStorage3D(tex.id(), 1, bytes ? GL_R8UI : GL_R16UI, dims_[0], dims_[1], dims_[2]);
+  glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const std::size_t slice = static_cast<std::size_t>(dims_[0]) * static_cast<std::size_t>(dims_[1]);
+  std::vector<std::uint8_t> narrow(bytes ? slice : 0);
+  for (int z = 0; z < dims_[2]; ++z) {
+    const std::uint16_t* src = map.ids.data() + slice * static_cast<std::size_t>(z);
+    if (bytes) {
+      std::transform(src, src + slice, narrow.begin(),
+                     [](std::uint16_t id) { return static_cast<std::uint8_t>(id); });
+      glTextureSubImage3D(tex.id(), 0, 0, 0, z, dims_[0], dims_[1], 1, GL_RED_INTEGER,
+                          GL_UNSIGNED_BYTE, narrow.data());
+    } else {
+      glTextureSubImage3D(tex.id(), 0, 0, 0, z, dims_[0], dims_[1], 1, GL_RED_INTEGER,
+                          GL_UNSIGNED_SHORT, src);
+    }
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  gl::checkErrors("label map upload");
+  labelsTex_ = std::move(tex);
+  labelMaxId_ = map.maxId();
+  uploadLabelTable();
+}
+
+void RayCaster::clearLabels() {
+  labelsTex_ = gl::Texture{};
+  labelTableTex_ = gl::Texture{};
+  labelMaxId_ = 0;
+  labelTableRows_ = 0;
+  ++labelStamp_;
+}
+
+void RayCaster::setLabelTable(const LabelTable& table, LabelMode mode) {
+  if (table == labelTable_ && mode == labelMode_ && (labelTableTex_ || !labelsTex_)) {
+    return;
+  }
+  labelTable_ = table;
+  labelMode_ = mode;
+  uploadLabelTable();
+}
+
+void RayCaster::uploadLabelTable() {
+  ++labelStamp_;
+  if (!labelsTex_) {
+    return;
+  }
+  int rows = 0;
+  const std::vector<float> texels = labelTableTexels(labelTable_, labelMaxId_, rows);
+  if (!labelTableTex_ || rows != labelTableRows_) {
+    labelTableTex_ = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(labelTableTex_.id(), 1, GL_RGBA32F, kLabelTableWidth, rows);
+    glTextureParameteri(labelTableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(labelTableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    labelTableRows_ = rows;
+  }
+  glTextureSubImage2D(labelTableTex_.id(), 0, 0, 0, kLabelTableWidth, rows, GL_RGBA, GL_FLOAT,
+                      texels.data());
 }
 
 std::array<double, 2> RayCaster::tableDomain() const { return tableDomainFor(range_); }
@@ -165,6 +240,12 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
       tableBake_.step == bake.step && tableBake_.referenceStep == bake.referenceStep &&
       tableBake_.opacityCorrection == bake.opacityCorrection &&
       tableBake_.associated == bake.associated) {
+    // The labels are part of what the light volume classifies by.
+    const std::uint64_t labels = labelsActive() ? labelStamp_ : 0;
+    if (classKey_.labels != labels) {
+      classKey_.labels = labels;
+      ++classStamp_;
+    }
     return;
   }
   const auto domain = tableDomain();
@@ -200,7 +281,8 @@ void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& se
                      range_,
                      bake.referenceStep,
                      bake.opacityCorrection,
-                     bake.opacityCorrection ? 0.0 : bake.step};
+                     bake.opacityCorrection ? 0.0 : bake.step,
+                     labelsActive() ? labelStamp_ : 0};
   if (!(now == classKey_)) {
     classKey_ = now;
     ++classStamp_;
@@ -324,6 +406,9 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
   u.dt = static_cast<float>(settings.step * voxelLength_);
   u.tableMap = v3(tableMap);
   u.ertThreshold = static_cast<float>(settings.ertThreshold);
+  u.labelRatio = tableBake_.opacityCorrection
+                     ? static_cast<float>(tableBake_.step / tableBake_.referenceStep)
+                     : 1.0f;
   u.background = v3(settings.background);
   u.phong = {static_cast<float>(settings.shading.ambient),
              static_cast<float>(settings.shading.diffuse),
@@ -391,6 +476,7 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.floatVolume = floatVolume_;
   in.gradientTf = tableGradient_;
   in.shadowNear = !previewLight_;
+  in.labels = labelsActive();
   return in;
 }
 
@@ -430,6 +516,10 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   }
   if (keyUsesPreIntegration(key)) {
     glBindTextureUnit(11, preTables_[preActive_].texture.id());
+  }
+  if (labelsActive()) {
+    glBindTextureUnit(14, labelsTex_.id());
+    glBindTextureUnit(15, labelTableTex_.id());
   }
   bindOccupancy();
   bindBricks();

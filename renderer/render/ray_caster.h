@@ -20,6 +20,7 @@
 #include "renderer/render/shader_variant.h"
 #include "renderer/render/volume_texture.h"
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs {
@@ -78,6 +79,18 @@ class RayCaster {
   /// Takes in a texture made by makeVolumeTexture(volume) (on any context sharing with this one).
   void adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks = {});
   bool hasVolume() const { return static_cast<bool>(volumeTex_); }
+
+  /// Takes in a label map on the current volume's grid (labelMapFromVolume checked it against
+  /// the volume): ids as 8-bit integers where they fit, else 16-bit. A new volume drops it.
+  /// Throws InputError when the grid is not the current volume's or exceeds the GL's 3D limit.
+  void setLabels(const LabelMap& map);
+  void clearLabels();
+  bool hasLabels() const { return static_cast<bool>(labelsTex_); }
+  /// The label table and mode of the renders that follow (DESIGN.md §9): in mode mask, with a
+  /// label map, each sample's opacity is scaled by its label's m and takes its colour.
+  void setLabelTable(const LabelTable& table, LabelMode mode);
+  /// Whether renders now classify by label (a map, and mode mask).
+  bool labelsActive() const { return labelsTex_ && labelMode_ == LabelMode::Mask; }
 
   /// Renders into `viewport`. Re-bakes and re-uploads the TF table only when the TF version or the
   /// bake inputs changed. With `countSamples`, fills RenderStats (costs one atomic add per ray).
@@ -214,12 +227,23 @@ class RayCaster {
     double referenceStep = 0.0;
     bool opacityCorrection = false;
     double step = 0.0;
+    std::uint64_t labels = 0;  ///< labelStamp_ while labels classify, else 0
     bool operator==(const ClassKey&) const = default;
   };
   ClassKey classKey_;
   std::uint64_t classStamp_ = 0;
   std::int64_t lightTexels_ = kLightVolumeTexels;
   bool previewLight_ = false;
+  // Labels: the map's ids, the table's entries (RGB colour, A = m), and what the light volume
+  // depends on (labelStamp_ counts the maps, tables and modes taken in).
+  gl::Texture labelsTex_;
+  gl::Texture labelTableTex_;
+  int labelMaxId_ = 0;
+  int labelTableRows_ = 0;
+  LabelMode labelMode_ = LabelMode::Mask;
+  LabelTable labelTable_;
+  std::uint64_t labelStamp_ = 0;
+  void uploadLabelTable();
   std::uint64_t volumeStamp_ = 0;  ///< counts the volumes taken in
   LightVolume light_;
 };

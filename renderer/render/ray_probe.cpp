@@ -52,10 +52,31 @@ double jitterHash(std::uint32_t x, std::uint32_t y) {
 struct Classifier {
   BakedTable one;
   std::optional<BakedTable2D> two;
+  // Labels (mode mask): the map, its table, and Δt̃/Δt_ref (1 without opacity correction).
+  const LabelMap* labels = nullptr;
+  const LabelTable* labelTable = nullptr;
+  double labelRatio = 1.0;
   glm::dvec4 at(double value, double gradient) const {
     return two ? lookupTable2D(*two, value, gradient) : lookupTable(one, value);
   }
+  /// The label table's entry at tc (all shown, m = 1, no colour without labels).
+  glm::vec4 labelEntry(const glm::dvec3& tc) const {
+    return labels != nullptr ? labelLookup(*labelTable, labelAt(*labels, tc))
+                             : glm::vec4(-1.0f, -1.0f, -1.0f, 1.0f);
+  }
+  /// Classification e at tc under its label, as the shader's labelled().
+  glm::dvec4 labelled(const glm::dvec4& e, const glm::dvec3& tc, bool associated) const {
+    return labels != nullptr ? applyLabel(e, labelEntry(tc), labelRatio, associated) : e;
+  }
 };
+
+/// The probe sample's label fields at tc.
+void noteLabel(ProbeSample& s, const Classifier& table, const glm::dvec3& tc) {
+  if (table.labels != nullptr) {
+    s.label = labelAt(*table.labels, tc);
+    s.labelShown = table.labelEntry(tc).a > 0.0f;
+  }
+}
 
 /// The volume's largest voxel gradient, the 2D table's gradient axis as the caster sets it: from
 /// the block ranges when the caller has them, else computed once per volume and kept.
@@ -261,7 +282,8 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
       s.tfColor = glm::dvec3(own);
       s.tfAlpha = std::isfinite(own.a) ? own.a : 0.0;
     }
-    const glm::dvec4 e = table.at(s.value, s.gradient);
+    noteLabel(s, table, tc);
+    const glm::dvec4 e = table.labelled(table.at(s.value, s.gradient), tc, w.mip || w.associated);
     if (w.mip) {
       s.alpha = e.a;
       s.color = glm::dvec3(e);
@@ -271,7 +293,10 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
     double lit = 1.0;
     if (g.lit) {
       const auto alphaAt = [&](const glm::dvec3& q) {
-        return table.at(sampleTrilinear(volume, q), glm::length(sampleGradient(volume, q))).a;
+        return table
+            .labelled(table.at(sampleTrilinear(volume, q), glm::length(sampleGradient(volume, q))),
+                      q, w.associated)
+            .a;
       };
       s.light = s.alpha > 0.0 ? lightTransmittance(*g.lit, (tc - 0.5) * g.extent, alphaAt) : 0.0;
       lit = s.light * g.lit->phase;
@@ -323,7 +348,8 @@ const PreIntegratedTable& preIntegratedFor(const TransferFunction& tf, const Bak
 /// leaps over the segments that end inside the empty block. `value` is the front value.
 void classifySegments(ProbeResult& r, const RayGeometry& g, const TransferFunction& tf,
                       const RenderSettings& settings, const PreIntegratedTable& table,
-                      const Switches& w, const EmptyBlocks* empty, int n, double lastFraction) {
+                      const Classifier& labels, const Switches& w, const EmptyBlocks* empty, int n,
+                      double lastFraction) {
   const Volume& volume = g.volume;
   const double voxel = volume.voxelLength();
   const std::size_t base = r.samples.size();
@@ -351,9 +377,11 @@ void classifySegments(ProbeResult& r, const RayGeometry& g, const TransferFuncti
       const auto v = lookupPreIntegrated(table, s.value, back);
       e = glm::dvec4(v[0], v[1], v[2], v[3]);
     }
+    const glm::dvec3 mid = g.tcO + g.tcD * (g.t0 + (k + 0.5 * len) * g.dt);
+    noteLabel(s, labels, mid);
+    e = labels.labelled(e, mid, w.associated);
     segmentColor(e, len, w.associated, s.alpha, s.color);
     if (settings.shading.enabled) {
-      const glm::dvec3 mid = g.tcO + g.tcD * (g.t0 + (k + 0.5 * len) * g.dt);
       s.color =
           shade(g, settings.shading, w.associated, sampleGradient(g.volume, mid), s.color, s.alpha);
     }
@@ -381,12 +409,16 @@ glm::dvec4 compositeSamples(ProbeResult& r, const Classifier& table, const Rende
     // The first largest value, with its gradient (the caster keeps the first maximum too).
     double best = -std::numeric_limits<double>::infinity();
     double bestGradient = 0.0;
+    glm::dvec4 bestLabelled(0.0);  // with labels: the largest shown sample's own classification
     for (ProbeSample& s : r.samples) {
-      if (std::isfinite(s.value) && s.value > best) {
+      if (std::isfinite(s.value) && s.value > best && s.labelShown) {
         best = s.value;
         bestGradient = s.gradient;
+        bestLabelled = glm::dvec4(s.color, s.alpha);
       }
-      s.accumulated = std::isfinite(best) ? table.at(best, bestGradient) : glm::dvec4(0.0);
+      s.accumulated = !std::isfinite(best)      ? glm::dvec4(0.0)
+                      : table.labels == nullptr ? table.at(best, bestGradient)
+                                                : bestLabelled;
     }
     r.maximum = std::isfinite(best) ? best : kNaN;
     return r.samples.back().accumulated;
@@ -525,6 +557,11 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
     table.one = tf.bake(pre ? kPreIntegratedEntries : tableEntries(settings), domain[0], domain[1],
                         pre ? preIntegrationRawBake(bake) : bake, volume.range[0], volume.range[1]);
   }
+  if (request.labels != nullptr && request.labelTable != nullptr) {
+    table.labels = request.labels;
+    table.labelTable = request.labelTable;
+    table.labelRatio = bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
+  }
   const auto fx = static_cast<std::uint32_t>(request.framebufferOrigin[0] + request.i);
   const auto fy = static_cast<std::uint32_t>(request.framebufferOrigin[1] + request.j);
   const double offset = settings.jitter ? jitterHash(fx, fy) : 0.5;
@@ -543,7 +580,8 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
     const double lastFraction = std::clamp(segments - (n - 1), 1e-6, 1.0);
     if (pre) {
       const PreIntegratedTable& preTable = preIntegratedFor(tf, bake, table.one);
-      classifySegments(r, g, tf, settings, preTable, w, empty ? &*empty : nullptr, n, lastFraction);
+      classifySegments(r, g, tf, settings, preTable, table, w, empty ? &*empty : nullptr, n,
+                       lastFraction);
     } else {
       classifySamples(r, g, tf, settings, table, w, empty ? &*empty : nullptr, n, lastFraction,
                       offset);

@@ -17,6 +17,7 @@
 #include "renderer/render/empty_space.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs {
@@ -49,6 +50,10 @@ struct ProbeSample {
   /// (C', A') after this sample in the compositing order (back-to-front: from the back up to it).
   glm::dvec4 accumulated{0.0};
   SampleFate fate = SampleFate::Composited;
+  /// The nearest voxel's label with a label map (DESIGN.md §9), else -1; `labelShown`: its entry
+  /// lets it show (a hidden label's sample is transparent, and MIP passes it by).
+  int label = -1;
+  bool labelShown = true;
   /// The last segment of its span (the ray's, or of one of the two an inverse crop leaves):
   /// partial, and never followed by a termination test.
   bool spanEnd = false;
@@ -66,6 +71,9 @@ struct ProbeRequest {
   /// Also integrate the ray at this fine step (voxels), with the exact TF and opacity correction:
   /// the continuous integral to the discretisation's error. 0: skip it.
   double integralStep = 0.01;
+  /// A label map on the volume's grid and its table: the ray classified in mode mask.
+  const LabelMap* labels = nullptr;
+  const LabelTable* labelTable = nullptr;
 };
 
 struct ProbeResult {

@@ -32,6 +32,7 @@ enum Bit : std::uint32_t {
   kShadowVolume = 1u << 21,
   kLightPass = 1u << 22,
   kShadowNear = 1u << 23,
+  kLabels = 1u << 24,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -60,7 +61,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"SHADOWS", kShadows},
                                       {"SHADOW_VOLUME", kShadowVolume},
                                       {"LIGHT_PASS", kLightPass},
-                                      {"SHADOW_NEAR", kShadowNear}};
+                                      {"SHADOW_NEAR", kShadowNear},
+                                      {"LABELS", kLabels}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
@@ -117,6 +119,8 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   key |= in.shadows && !mip && !in.ceiling ? kShadows : 0u;
   key |= (key & kShadows) != 0u && in.shadowVolume ? kShadowVolume : 0u;
   key |= (key & kShadowVolume) != 0u && in.shadowNear ? kShadowNear : 0u;
+  // The ceiling classifies nothing.
+  key |= in.labels && !(in.ceiling && !mip) ? kLabels : 0u;
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -131,8 +135,8 @@ bool keyIsLightPass(std::uint32_t key) { return (key & kLightPass) != 0u; }
 std::uint32_t lightPassKey(std::uint32_t renderKey) {
   // What the light pass's classification (shadowAlpha) and clipping read, and nothing else.
   constexpr std::uint32_t kAtlasBits = 7u << kAtlasShift;
-  const std::uint32_t kept =
-      kExact | kBricked | kAtlasBits | kFloatVolume | kCropInverse | kGradientTf | kShadows;
+  const std::uint32_t kept = kExact | kBricked | kAtlasBits | kFloatVolume | kCropInverse |
+                             kGradientTf | kShadows | kLabels;
   return (renderKey & kept) | kLightPass;
 }
 
@@ -263,6 +267,25 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
   eachCombination(volume, {&S::shading, &S::backToFront, &S::gradientTf, &S::shadowNear}, insert);
   eachCombination(volume, {&S::gradientTf, &S::bricked, &S::cropInverse, &S::floatVolume},
                   [&keys](const ShaderInputs& in) { keys.insert(lightPassKey(shaderKey(in))); });
+  // Labels with each switch their code meets: classification (1D, 2D, pre-integrated), MIP,
+  // shading, order, skipping, association, bricks, and shadows (exact, and the light volume with
+  // its light pass).
+  ShaderInputs labelled = plain;
+  labelled.labels = true;
+  eachCombination(labelled,
+                  {&S::shading, &S::mip, &S::backToFront, &S::skipping, &S::associated,
+                   &S::gradientTf, &S::bricked},
+                  insert);
+  labelled.preIntegrated = true;
+  insert(labelled);
+  labelled.preIntegrated = false;
+  labelled.shadows = true;
+  insert(labelled);
+  labelled.shadowVolume = true;
+  eachCombination(labelled, {&S::gradientTf, &S::bricked}, [&keys](const ShaderInputs& in) {
+    keys.insert(shaderKey(in));
+    keys.insert(lightPassKey(shaderKey(in)));
+  });
   for (int atlases = 1; atlases <= 8; ++atlases) {
     ShaderInputs in = plain;
     in.bricked = true;

@@ -36,6 +36,7 @@ struct ShaderInputs {
   bool shadows = false;       ///< shadows from one light (DESIGN.md §7)
   bool shadowVolume = false;  ///< with shadows: T_L from the light volume (the interactive mode)
   bool shadowNear = true;  ///< the light volume read past its first texel, sampled (not previews)
+  bool labels = false;     ///< a label map classifies in mode mask (DESIGN.md §9)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -75,7 +76,9 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// each combination of shading, order, the 2D classification, bricks and the inverse crop; the
 /// light volume read with each combination of shading, order, the 2D classification and the near
 /// texel's samples, and its
-/// light pass with each of the 2D classification, bricks, the inverse crop and float volumes.
+/// light pass with each of the 2D classification, bricks, the inverse crop and float volumes;
+/// labels with each of shading, MIP, order, skipping, association, pre-integration, the 2D
+/// classification, bricks and shadows (and the light pass).
 std::vector<std::uint32_t> shaderKeysToCheck();
 
 }  // namespace tfs

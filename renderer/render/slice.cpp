@@ -106,6 +106,36 @@ std::array<int, 3> sliceVoxel(const SliceAxes& axes, int index, int x, int y) {
   return v;
 }
 
+glm::dvec3 overlayLabel(const SliceAxes& axes, int index, int x, int y, const SliceLook& look,
+                        const glm::dvec3& c) {
+  if (look.labels == nullptr || look.labelTable == nullptr) {
+    return c;
+  }
+  const LabelMap& map = *look.labels;
+  const auto idAt = [&](int px, int py) {
+    const std::array<int, 3> v = sliceVoxel(axes, index, px, py);
+    return map.at(v[0], v[1], v[2]);
+  };
+  const int id = idAt(x, y);
+  const glm::vec4 l = labelLookup(*look.labelTable, id);
+  if (!(l.a > 0.0f) || l.r < 0.0f) {
+    return c;  // hidden, or no colour of its own
+  }
+  const glm::dvec3 lc(l.r, l.g, l.b);
+  if (look.labelOutline) {
+    const int nx[4] = {x - 1, x + 1, x, x};
+    const int ny[4] = {y, y, y - 1, y + 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] >= 0 && nx[k] < axes.width && ny[k] >= 0 && ny[k] < axes.height &&
+          idAt(nx[k], ny[k]) != id) {
+        return lc;
+      }
+    }
+  }
+  const double f = std::clamp(look.labelFill * static_cast<double>(l.a), 0.0, 1.0);
+  return c * (1.0 - f) + lc * f;
+}
+
 std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int index,
                                const SliceLook& look) {
   const auto w = static_cast<std::size_t>(axes.width);
@@ -126,6 +156,7 @@ std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int 
         const double lo = look.windowCentre - 0.5 * look.windowWidth;
         c = glm::dvec3(std::clamp((v - lo) / look.windowWidth, 0.0, 1.0));
       }
+      c = overlayLabel(axes, index, x, y, look, c);
       float* out = rgba.data() +
                    ((h - 1 - static_cast<std::size_t>(y)) * w + static_cast<std::size_t>(x)) * 4;
       out[0] = static_cast<float>(c.r);

@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs {
@@ -45,12 +46,24 @@ std::array<int, 3> sliceVoxel(const SliceAxes& axes, int index, int x, int y);
 /// How slice values become colours: the TF's colour with its opacity over `background`
 /// (α·Ĉ + (1 − α)·background; a 2D TF sees each voxel's gradient magnitude), or grey through a
 /// window (centre, width): 0 at centre − width/2, 1 at centre + width/2.
+/// Labels over it (a label map on the volume's grid and its table): each shown label with a
+/// colour fills its voxels with that colour at labelFill·m over the look, and its outline (voxels
+/// with a 4-neighbour in the slice of another label) in the colour itself, as Slicer and ITK-SNAP
+/// draw segmentations.
 struct SliceLook {
   const TransferFunction* tf = nullptr;
   double windowCentre = 0.0;
   double windowWidth = 1.0;
   glm::dvec3 background{0.0};
+  const LabelMap* labels = nullptr;
+  const LabelTable* labelTable = nullptr;
+  double labelFill = 0.5;
+  bool labelOutline = true;
 };
+
+/// Pixel (x, y)'s colour `c` with the labels of `look` over it (no change without labels).
+glm::dvec3 overlayLabel(const SliceAxes& axes, int index, int x, int y, const SliceLook& look,
+                        const glm::dvec3& c);
 
 /// Slice `index` as RGBA floats, bottom row first (GL order, as writeImage takes), alpha 1.
 std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int index,

@@ -264,6 +264,66 @@ check slice_two_looks 2 "--window and --tf: give one" -- "$bin" slice synthetic:
   --window 0,1 --tf "$out/flat.json" -o "$out/x.png"
 check slice_bad_window 2 "the width must be above 0" -- "$bin" slice synthetic:sphere:8 --plane axial \
   --window 0,0 -o "$out/x.png"
+# Label maps (DESIGN.md §9): the box seen along z, its front half (z < 20) label 1 in Slicer's
+# table at (51, 102, 204) and m = 1, its back half label 2 hidden: A = 1 - 0.9^20, C = colour * A
+# (at a step whose samples avoid the boundary at z = 20, which a sample's nearest voxel decides).
+python3 - "$out" <<'PY'
+import sys
+out = sys.argv[1]
+header = b"NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 40\nencoding: raw\n\n"
+ids = bytes((1 if z < 20 else 2) for z in range(40) for y in range(8) for x in range(8))
+open(out + "/seg.nrrd", "wb").write(header + ids)
+open(out + "/seg.ctbl", "w").write("# id name R G B A\n0 Background 0 0 0 0\n1 front 51 102 204 255\n2 back 255 0 0 0\n")
+open(out + "/seg.label", "w").write('    1  51 102 204  1 1 1 "front half"\n    2 255 0 0  1 0 1 "back half"\n')
+PY
+for table in seg.ctbl seg.label; do
+  check "labels_${table#seg.}" 0 "" -- "$bin" render synthetic:constant:8,8,40:1 --size 16x16 \
+    --projection orthographic --azimuth 0 --elevation 0 --tf "$out/flat.json" --step 0.25 \
+    --labels "$out/seg.nrrd" --label-table "$out/$table" -o "$out/labels.exr"
+  read -r _ _ _ _ lr lg lb la < <("$probe" "$out/labels.exr" 8 8) || true
+  if python3 -c "import sys; r,g,b,a=map(float,sys.argv[1:]); A=1-0.9**20; sys.exit(not (abs(a-A)<2e-6 and abs(r-0.2*A)<2e-6 and abs(g-0.4*A)<2e-6 and abs(b-0.8*A)<2e-6))" \
+    "${lr:-9}" "${lg:-9}" "${lb:-9}" "${la:-9}"; then
+    ok "labels through $table: the front half in its colour, the back half hidden"
+  else
+    fail "labels through $table: $lr $lg $lb $la"
+  fi
+done
+check labels_off 0 "" -- "$bin" render synthetic:constant:8,8,40:1 --size 16x16 --projection orthographic \
+  --azimuth 0 --elevation 0 --tf "$out/flat.json" --labels "$out/seg.nrrd" --label-mode off -o "$out/labels-off.exr"
+read -r _ _ _ _ _ _ _ la < <("$probe" "$out/labels-off.exr" 8 8) || true
+if python3 -c "import sys; sys.exit(not abs(float(sys.argv[1]) - (1 - 0.9**40)) < 2e-6)" "${la:-9}"; then
+  ok "--label-mode off: the TF alone"
+else
+  fail "--label-mode off: alpha ${la:-?}"
+fi
+check labels_grid 2 "seg.nrrd: the label map is 8x8x40 voxels but the volume synthetic:constant:8,8,41:1 is 8x8x41" -- \
+  "$bin" render synthetic:constant:8,8,41:1 --labels "$out/seg.nrrd" -o "$out/x.png"
+check labels_float 2 "holds 0.5; a label map holds integer ids" -- "$bin" render synthetic:constant:8,8,40:1 \
+  --labels synthetic:constant:8,8,40:0.5 -o "$out/x.png"
+printf '1 front 51 102\n' > "$out/bad.ctbl"
+check labels_bad_table 2 "bad.ctbl: line 1: expected id name R G B A" -- "$bin" render synthetic:constant:8,8,40:1 \
+  --labels "$out/seg.nrrd" --label-table "$out/bad.ctbl" -o "$out/x.png"
+check labels_no_map 2 "--label-table: needs a label map (--labels FILE)" -- "$bin" render synthetic:sphere:8 \
+  --label-table "$out/seg.ctbl" -o "$out/x.png"
+check labels_paraview 0 "note: the label map is not carried" -- "$bin" export-paraview synthetic:constant:8,8,40:1 \
+  --labels "$out/seg.nrrd" -o "$out/labels-pv.py"
+if grep -q "^LABELS_NOT_CARRIED = '.*seg.nrrd'" "$out/labels-pv.py"; then
+  ok "export-paraview names the label map it does not carry"
+else
+  fail "export-paraview: the script does not name the label map"
+fi
+# A slice shows a label's fill over the window and its outline: slice 5 of the coronal plane lies
+# in the front half (fill: half of (0.2, 0.4, 0.8) over the grey of a flat window), slice 19 at the
+# boundary (every pixel has a neighbour of another label only across the slice, so no outline).
+check slice_labels 0 "" -- "$bin" slice synthetic:constant:8,8,40:1 --plane coronal --index 5 \
+  --window 1,2 --labels "$out/seg.nrrd" --label-table "$out/seg.ctbl" -o "$out/slice-labels.exr"
+read -r _ _ _ _ sr sg sb _ < <("$probe" "$out/slice-labels.exr" 3 3) || true
+if python3 -c "import sys; r,g,b=map(float,sys.argv[1:]); sys.exit(not (abs(r-0.35)<1e-6 and abs(g-0.45)<1e-6 and abs(b-0.65)<1e-6))" \
+  "${sr:-9}" "${sg:-9}" "${sb:-9}"; then
+  ok "slice with labels: half the label's colour over the window's grey"
+else
+  fail "slice with labels: $sr $sg $sb"
+fi
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
 if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then

@@ -68,11 +68,27 @@ glm::dvec4 classifyAt(const Volume& volume, const TransferFunction& tf, const gl
                                               : glm::dvec4(0.0);
 }
 
+/// classifyAt under the labels (when given): α·m, the label's colour where it has one.
+glm::dvec4 labelledAt(const Volume& volume, const TransferFunction& tf, const glm::dvec3& tc,
+                      const ReferenceLabels& labels) {
+  const glm::dvec4 s = classifyAt(volume, tf, tc);
+  if (labels.map == nullptr) {
+    return s;
+  }
+  const glm::vec4 l = labelLookup(*labels.table, labelAt(*labels.map, tc));
+  if (!(l.a > 0.0f)) {
+    return glm::dvec4(0.0);
+  }
+  const glm::dvec3 c = l.r >= 0.0f ? glm::dvec3(l.r, l.g, l.b) : glm::dvec3(s);
+  return {c, s.a * static_cast<double>(l.a)};
+}
+
 /// T_L at p (box frame) toward `ell` (DESIGN.md §7): segments of dt from p to the box's face, the
 /// last one cut there, each sampled at its midpoint with the corrected opacity.
 double lightTransmittance(const Volume& volume, const TransferFunction& tf,
                           const RenderSettings& settings, const glm::dvec3& p,
-                          const glm::dvec3& ell, double dt, double ref) {
+                          const glm::dvec3& ell, double dt, double ref,
+                          const ReferenceLabels& labels) {
   const glm::dvec3 half = volume.extent() * 0.5;
   double u1 = 1e300;
   for (int a = 0; a < 3; ++a) {
@@ -91,7 +107,7 @@ double lightTransmittance(const Volume& volume, const TransferFunction& tf,
     const double len = k == n - 1 ? last : 1.0;
     const glm::dvec3 q = p + ell * ((k + 0.5 * len) * dt);
     const double a =
-        correctedAlpha(classifyAt(volume, tf, q / volume.extent() + 0.5).a, settings, ref);
+        correctedAlpha(labelledAt(volume, tf, q / volume.extent() + 0.5, labels).a, settings, ref);
     T *= a >= 1.0 ? 0.0 : std::exp(len * std::log1p(-a));
   }
   return T;
@@ -101,7 +117,7 @@ double lightTransmittance(const Volume& volume, const TransferFunction& tf,
 
 ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
                                const RenderSettings& settings, const Camera& camera, int width,
-                               int height, int i, int j) {
+                               int height, int i, int j, ReferenceLabels labels) {
   assert(!settings.jitter && settings.mode == RenderMode::Composite && !settings.shading.enabled &&
          !settings.crop);
   const glm::dvec3 extent = volume.extent();
@@ -130,12 +146,13 @@ ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
   return composite(n, last, settings, [&](int k, double len) {
     const double t = t0 + (k + 0.5 * len) * dt;
     const glm::dvec3 p = ray.origin + ray.dir * t;
-    const glm::dvec4 s = classifyAt(volume, tf, p / extent + 0.5);
+    const glm::dvec4 s = labelledAt(volume, tf, p / extent + 0.5, labels);
     glm::dvec3 c(s);
     if (sh.enabled) {
       // DESIGN.md §7: q = κ·Ĉ·(k_a + k_d·T_L·P).
       const double lit =
-          s.a > 0.0 ? lightTransmittance(volume, tf, settings, p, ell, dt, ref) * phase : 0.0;
+          s.a > 0.0 ? lightTransmittance(volume, tf, settings, p, ell, dt, ref, labels) * phase
+                    : 0.0;
       c *= sh.ambient + (1.0 - sh.ambient) * lit;
     }
     return glm::dvec4(c, correctedAlpha(s.a, settings, ref));

@@ -11,6 +11,7 @@
 #include "renderer/render/camera.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs {
@@ -25,9 +26,15 @@ struct ReferenceResult {
 /// order and early termination as the GPU. Classification samples the TF exactly (no table).
 /// Shadows (DESIGN.md §7) are: each sample's shadow ray marched to the box's face. Jitter, shading
 /// and crop planes are not modelled (asserted off).
+/// With `labels` (mode mask, DESIGN.md §9): each sample's α at the reference step times its
+/// nearest voxel's m (0 hidden), its colour the label's where it has one.
+struct ReferenceLabels {
+  const LabelMap* map = nullptr;
+  const LabelTable* table = nullptr;
+};
 ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
                                const RenderSettings& settings, const Camera& camera, int width,
-                               int height, int i, int j);
+                               int height, int i, int j, ReferenceLabels labels = {});
 
 /// A piece of a piecewise-constant medium along a ray, listed from the eye.
 struct MediumSegment {

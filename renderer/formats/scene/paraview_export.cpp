@@ -384,6 +384,12 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
     << "SOURCE = " << pyStr(vol.source) << "  # the volume TF Studio loaded\n"
     << "DIMS = [" << vol.dims[0] << ", " << vol.dims[1] << ", " << vol.dims[2] << "]\n"
     << "VOLUME = " << pyStr(src.path) << "\n\n";
+  if (!v.labelsNotCarried.empty()) {
+    o << "# The label map is not carried: ParaView 5.11's volume representation classifies one "
+         "array\n# through one TF, so the labels' colours and opacity factors (TF Studio's mask "
+         "mode,\n# DESIGN.md section 9) are left out and this image is the TF alone.\n"
+      << "LABELS_NOT_CARRIED = " << pyStr(v.labelsNotCarried) << "\n\n";
+  }
   writeReader(o, vol, src);
   const json tfPoints = paraViewPoints(v);
   o << "reader.UpdatePipeline()\n"

@@ -22,6 +22,9 @@ struct ParaViewView {
   Camera camera;
   int width = 512;
   int height = 512;
+  /// A label map in mode mask: not carried (ParaView's volume representation classifies one
+  /// array through one TF); the script names it and says so.
+  std::string labelsNotCarried;
 };
 
 /// How the script opens the volume: with ParaView's reader for the file's format (NRRD with raw

@@ -13,6 +13,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/core/text_util.h"
+#include "renderer/formats/labels/label_io.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/render/setting_fields.h"
 
@@ -195,6 +196,40 @@ void readCamera(const Reader& r, const json& doc, Camera& c, bool lenient = fals
   }
 }
 
+void readLabels(const Reader& r, const json& vol, SceneVolume& v) {
+  const json* labels = r.object(vol, "labels", "volume.labels");
+  if (labels == nullptr) {
+    return;
+  }
+  SceneLabels l;
+  const json* path = r.find(*labels, "path");
+  if (path == nullptr || !path->is_string() || path->get<std::string>().empty()) {
+    r.fail("volume.labels.path", path == nullptr
+                                     ? "missing (the label map's file)"
+                                     : "expected a non-empty string, got " + describeJson(*path));
+  }
+  l.path = detail::fromJsonSafe(path->get<std::string>());
+  if (const json* table = r.find(*labels, "table"); table != nullptr) {
+    if (table->is_string() && !table->get<std::string>().empty()) {
+      l.tablePath = detail::fromJsonSafe(table->get<std::string>());
+    } else if (table->is_object()) {
+      l.table = labelTableFromJson(*table, r.file + ": volume.labels.table");
+    } else {
+      r.fail("volume.labels.table",
+             "expected a label table's path or an object {\"labels\": [...]}, got " +
+                 describeJson(*table));
+    }
+  }
+  if (const json* mode = r.find(*labels, "mode"); mode != nullptr) {
+    const auto m = mode->is_string() ? parseLabelMode(mode->get<std::string>()) : std::nullopt;
+    if (!m) {
+      r.fail("volume.labels.mode", "expected \"mask\" or \"off\", got " + describeJson(*mode));
+    }
+    l.mode = *m;
+  }
+  v.labels = l;
+}
+
 void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
   const json* vol = r.object(doc, "volume", "volume");
   if (vol == nullptr) {
@@ -207,6 +242,7 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
                               : "expected a non-empty string, got " + describeJson(*path));
   }
   v.path = detail::fromJsonSafe(path->get<std::string>());
+  readLabels(r, *vol, v);
   const json* raw = r.object(*vol, "raw", "volume.raw");
   if (raw == nullptr) {
     return;
@@ -329,6 +365,24 @@ json sceneToJson(const Scene& scene) {
                   {"bigEndian", r.bigEndian}};
   } else {
     vol.erase("raw");
+  }
+  if (scene.volume.labels) {
+    const SceneLabels& l = *scene.volume.labels;
+    json& labels = vol["labels"];
+    if (!labels.is_object()) {
+      labels = json::object();
+    }
+    labels["path"] = detail::jsonSafe(l.path);
+    if (l.table) {
+      labels["table"] = labelTableToJson(*l.table);
+    } else if (!l.tablePath.empty()) {
+      labels["table"] = detail::jsonSafe(l.tablePath);
+    } else {
+      labels.erase("table");
+    }
+    labels["mode"] = kLabelModeNames[static_cast<int>(l.mode)];
+  } else {
+    vol.erase("labels");
   }
   if (scene.tf) {
     doc["transferFunction"] = presetToJson(*scene.tf);

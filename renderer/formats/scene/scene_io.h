@@ -11,16 +11,28 @@
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/labels.h"
 
 namespace tfs {
 
 inline constexpr const char* kSceneFormat = "tfstudio.scene";
 inline constexpr int kSceneVersion = 1;
 
+/// `volume.labels` (DESIGN.md §10): the label map, its table and the mode.
+struct SceneLabels {
+  std::string path;       ///< as the file writes it (resolved as the volume's path is)
+  std::string tablePath;  ///< "table" given as a path; empty when embedded or absent
+  /// "table" given as an object (what the GUI saves: the table as edited); none: tablePath's
+  /// file, else the distinct colours.
+  std::optional<LabelTable> table;
+  LabelMode mode = LabelMode::Mask;
+};
+
 struct SceneVolume {
   /// As the file writes it: relative to the scene file's folder, absolute, or synthetic:...
   std::string path;
   std::optional<RawSpec> raw;  ///< a raw volume's layout ("raw" beside "path")
+  std::optional<SceneLabels> labels;
 };
 
 struct Scene {

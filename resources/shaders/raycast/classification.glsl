@@ -23,14 +23,57 @@ vec4 classify2D(float s, vec3 d) {
 }
 #endif
 
+#if LABELS
+// The label table's entry for the voxel nearest tc: voxel i's centre lies at (i + 0.5) / n, so
+// the nearest is floor(tc · n) and the boundary lies halfway between centres (ids are never
+// interpolated).
+vec4 labelEntry(vec3 tc) {
+  ivec3 v = clamp(ivec3(floor(tc * vec3(uDims))), ivec3(0), uDims - 1);
+  uint id = texelFetch(uLabels, v, 0).r;
+  return texelFetch(uLabelTable, ivec2(int(id & 255u), int(id >> 8u)), 0);
+}
+
+// The corrected opacity a of one step under label entry l: α = α_TF · m at the reference step,
+// then corrected again, so that opacity correction stays invariant (renderer/volume/labels.h).
+float labelledAlpha(float a, vec4 l) {
+  if (!(l.a > 0.0)) {
+    return 0.0;
+  }
+  if (l.a >= 1.0) {
+    return a;
+  }
+  float alphaRef = 1.0 - pow(1.0 - a, 1.0 / uLabelRatio);
+  return 1.0 - pow(1.0 - l.a * alphaRef, uLabelRatio);
+}
+
+// Classification e (RGB Ĉ·Ã when `assoc`, else Ĉ) under label entry l: the mask of DESIGN.md §9,
+// the label's colour where it has one.
+vec4 labelled(vec4 e, vec4 l, bool assoc) {
+  if (!(l.a > 0.0)) {
+    return vec4(0.0);
+  }
+  if (l.a >= 1.0 && l.r < 0.0) {
+    return e;
+  }
+  float a = labelledAlpha(e.a, l);
+  vec3 c = l.r >= 0.0 ? l.rgb : (assoc ? (e.a > 0.0 ? e.rgb / e.a : vec3(0.0)) : e.rgb);
+  return vec4(assoc ? c * a : c, a);
+}
+#endif
+
 vec4 classify(vec3 tc) {
   float s = volumeAt(tc);
+  vec4 e;
 #if GRADIENT_TF
   gDifferences = differencesAt(tc);
-  return classify2D(s, gDifferences);
+  e = classify2D(s, gDifferences);
 #else
   // The texture unit's filtered 1D lookup: on llvmpipe faster than two texelFetch and a mix
   // (docs/performance.md).
-  return finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
+  e = finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
 #endif
+#if LABELS
+  e = labelled(e, labelEntry(tc), ASSOCIATED != 0);
+#endif
+  return e;
 }

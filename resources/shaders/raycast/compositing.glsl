@@ -33,6 +33,9 @@ void composite(int k, float len, float t0, float offset, vec3 tcO, vec3 tcD, vec
   vec4 e = finite(sFront) && finite(sBack)
                ? texture(uPreTable, vec2(sFront, sBack) * uTableMap.z * uTableMap.x + uTableMap.y)
                : vec4(0.0);
+#if LABELS
+  e = labelled(e, labelEntry(tc), ASSOCIATED != 0);
+#endif
 #else
   vec4 e = classify(tc);
 #endif

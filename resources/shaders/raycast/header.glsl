@@ -13,7 +13,8 @@
 // BRICKED (the volume lies in bricks across ATLASES textures: bricks.h), PREINTEGRATED (each
 // segment classified by its front and back values through uPreTable; see below), FLOAT_VOLUME
 // (float voxels: samples may be NaN or infinite, and finite() tests them), CROP_INVERSE (the crop
-// box is cut out of the box: two spans per ray).
+// box is cut out of the box: two spans per ray), LABELS (a label map classifies with the TF:
+// DESIGN.md §9, classification.glsl).
 //
 // This file is assembled from the chunks in resources/shaders/raycast/ when it is embedded
 // (cmake/assemble_shader.cmake). Each chunk starts with #line 1 N: a compiler message "N:L"

@@ -21,6 +21,14 @@ bool gHaveBoundary = false;
 layout(binding = 12) uniform sampler2D uTable2D;
 #endif
 
+#if LABELS
+// The label map (one id per voxel, 8 or 16 bits) and the label table: entry id at texel
+// (id % 256, id / 256), RGB the label's colour (negative: none, the TF's shows), A its opacity
+// factor m (0: hidden).
+layout(binding = 14) uniform usampler3D uLabels;
+layout(binding = 15) uniform sampler2D uLabelTable;
+#endif
+
 layout(std430, binding = 0) buffer Counters {
   uint samplesLo;
   uint samplesHi;
@@ -43,7 +51,7 @@ layout(std140, binding = 0) uniform Frame {
   vec3 uEye;
   float uErtThreshold;
   vec3 uRight;
-  float uPad0;
+  float uLabelRatio;   // LABELS: Δt̃ / Δt_ref with opacity correction, else 1
   vec3 uUp;
   float uPad1;
   vec3 uForward;

@@ -13,10 +13,14 @@ layout(binding = 13) uniform sampler3D uLightVolume;
 float shadowAlpha(vec3 tc) {
   float s = volumeAt(tc);
 #if GRADIENT_TF
-  return classify2D(s, differencesAt(tc)).a;
+  float a = classify2D(s, differencesAt(tc)).a;
 #else
-  return finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y).a : 0.0;
+  float a = finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y).a : 0.0;
 #endif
+#if LABELS
+  a = labelledAlpha(a, labelEntry(tc));
+#endif
+  return a;
 }
 
 // Where the ray from p (inside lo..hi) along d leaves that box.

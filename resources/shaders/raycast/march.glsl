@@ -24,7 +24,16 @@ void ftbStep(inout int k, inout bool done, inout int taken, inout int skipped, i
 }
 #define FTB_STEP ftbStep(k, done, taken, skipped, n, t0, offset, tcO, tcD, rd, C, A);
 // Sample k + u of a maximum intensity projection, and segment k - u of a back-to-front ray.
-#if GRADIENT_TF
+#if LABELS
+// MIP with labels: the largest value among the samples whose label is shown, classified at the
+// first place along the ray it is taken (with its label, and a 2D TF's gradient there).
+float gBestT = 0.0;
+#define MIP_TAKE(v, t)                                            \
+  if (finite(v) && v > best && labelEntry(tcO + tcD * t).a > 0.0) { \
+    best = v;                                                     \
+    gBestT = t;                                                   \
+  }
+#elif GRADIENT_TF
 // MIP with a 2D TF classifies the largest value at the first place along the ray it is taken,
 // with the gradient there.
 float gBestT = 0.0;
@@ -205,6 +214,9 @@ void main() {
   vec4 e = !isinf(best) ? classify2D(best, differencesAt(tcO + tcD * gBestT)) : vec4(0.0);
 #else
   vec4 e = !isinf(best) ? texture(uTable, best * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
+#endif
+#if LABELS
+  e = !isinf(best) ? labelled(e, labelEntry(tcO + tcD * gBestT), true) : vec4(0.0);
 #endif
   C = e.rgb;
   A = e.a;
