@@ -55,7 +55,12 @@ int runGuiCommand(int argc, char** argv) {
                  "With --screenshot: also save the view as a scene file (for `tfstudio render "
                  "--scene`)");
   cli.add_option("--panel", o.panel, "The left panel's tab to start on")
-      ->check(CLI::IsMember({"presets", "render", "camera", "compare", "animation"}));
+      ->check(CLI::IsMember({"presets", "render", "camera", "compare", "animation", "labels"}));
+  cli.add_option("--labels", o.labels,
+                 "Open this label map (an integer volume on VOLUME's grid) once the volume has "
+                 "landed: the Labels tab colours the volume label by label");
+  cli.add_option("--label-table", o.labelTable,
+                 "With --labels: its table (3D Slicer's colour table or ITK-SNAP's label file)");
   cli.add_option("--animation", o.animation,
                  "Open this animation file (tfstudio.animation) in the Animation tab, with its "
                  "volume");

@@ -13,6 +13,14 @@ Scene Document::toScene(const std::string& sceneFile, int width, int height) con
   s.tf = tf;
   s.settings = settings;
   s.camera = camera;
+  if (labels) {
+    // The table as edited, embedded: the scene stands alone.
+    SceneLabels l;
+    l.path = sceneRelativeVolume(labelsSpec, sceneFile);
+    l.table = labelTable;
+    l.mode = labelMode;
+    s.volume.labels = l;
+  }
   s.width = std::max(1, width);
   s.height = std::max(1, height);
   return s;

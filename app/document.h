@@ -15,6 +15,7 @@
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
+#include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs::app {
@@ -44,6 +45,13 @@ struct Document {
   std::string defaultReason;  ///< why that default was chosen (shown on load)
   RenderSettings settings;
   Camera camera;
+  /// The label map on the volume's grid (DESIGN.md §9), its table as edited, and the mode; null
+  /// without one. A volume of another source drops it.
+  std::shared_ptr<const LabelMap> labels;
+  LabelTable labelTable;
+  LabelMode labelMode = LabelMode::Mask;
+  std::string labelsSpec;        ///< the file the map was opened from
+  std::string labelTablePath;    ///< the table file opened for it (empty: distinct colours)
   nlohmann::json sceneDocument;  ///< the last scene opened (its unknown keys are kept)
   /// The TF each volume of this session had when another replaced it (by source): each volume
   /// keeps its own, as in 3D Slicer.

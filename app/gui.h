@@ -17,8 +17,8 @@ struct GuiOptions {
   std::string frameLog;   ///< each frame's times and state (scripts/measure/frame-log-stats)
   std::string scene;      ///< open this scene file (its volume unless `volume` is given)
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
-  std::string
-      panel;  ///< the left panel's tab to start on: presets, render, camera, compare, animation
+  std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare,
+                      ///< animation, labels
   std::string editorTab;  ///< the TF editor's tab to start on: curves, gradient
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
   bool restore = false;   ///< restore a crashed session's autosave without asking
@@ -29,6 +29,8 @@ struct GuiOptions {
   double animationTime = 0.0;  ///< with `animation`: the time shown
   std::string exportMovie;     ///< with `animation`: export the movie here once the volume lands
   std::string saveAnimation;   ///< save the Animation tab's keyframes here when the app closes
+  std::string labels;          ///< a label map on the volume's grid, opened once it has landed
+  std::string labelTable;      ///< with `labels`: its table (Slicer's or ITK-SNAP's)
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

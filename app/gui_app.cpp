@@ -102,6 +102,12 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     openScene(options_.scene, volume);
   } else {
     loading_.start(volume);
+    if (!options_.labels.empty()) {
+      SceneLabels l;
+      l.path = options_.labels;
+      l.tablePath = options_.labelTable;
+      pendingLabels_ = l;
+    }
     // Relaunched on the last volume: its working TF, settings and camera come back with it.
     if (tfPath.empty() && volume == p_.lastVolume && p_.tf.is_object()) {
       try {
@@ -272,6 +278,7 @@ void App::pollLoad() {
     fs::remove(restoringFrom_, ec);  // restored: this session's autosave takes over
     restoringFrom_.clear();
   }
+  labelsAfterLoad(another);
   editor_.viewSet = false;
   forceInvalidate_ = true;
   p_.lastVolume = spec;  // a synthetic spec too: a relaunch opens it again

@@ -40,6 +40,7 @@
 #include "ui/animation_panel.h"
 #include "ui/crop_handles.h"
 #include "ui/file_dialog.h"
+#include "ui/labels_panel.h"
 #include "ui/preset_browser.h"
 #include "ui/ray_inspector.h"
 #include "ui/tf_editor.h"
@@ -161,6 +162,21 @@ class App {
   /// Starts Export movie to `chosen` (a sequence's name is numbered); errors shown.
   void startMovieExport(const std::string& chosen);
 
+  // gui_labels.cpp: label maps (DESIGN.md §9)
+  void drawLabelsTab();
+  /// Opens the label map at `path` (and its table, when given) on the volume on show; on an
+  /// error the labels on show stay and the error is shown.
+  void openLabels(const std::string& path, const std::string& tablePath,
+                  const std::optional<LabelTable>& table = std::nullopt,
+                  LabelMode mode = LabelMode::Mask);
+  void closeLabels();
+  /// After a volume landed: a volume of another source drops the labels, the same one takes
+  /// them again (the caster dropped them), and labels asked for (--labels, a scene) open now.
+  void labelsAfterLoad(bool another);
+  /// Hands the table as edited to the caster before a render (cheap when it did not change).
+  void syncLabels();
+  void onLabelsDialogChosen(const std::string& chosen);
+
   // gui_soak.cpp (scripts/soak)
   void soakStep();
 
@@ -237,6 +253,9 @@ class App {
   MovieExport movieExport_;
   std::string pendingExport_;         ///< --export-movie: starts once the volume has landed
   bool showAnimationOnLoad_ = false;  ///< an animation's volume is loading: show it when it lands
+  ui::LabelsPanelState labelsPanel_;
+  /// Labels to open once the volume loading now lands (--labels, a scene's volume.labels).
+  std::optional<SceneLabels> pendingLabels_;
 
   GLFWwindow* uploadWindow_;
   std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context
@@ -268,7 +287,10 @@ class App {
     ExportParaView,
     OpenAnimation,
     SaveAnimation,
-    ExportMovie
+    ExportMovie,
+    OpenLabels,
+    OpenLabelTable,
+    SaveLabelTable
   } dialogPurpose_ = DialogPurpose::None;
 
   // change tracking
@@ -319,6 +341,8 @@ class App {
     RenderSettings settings;
     Camera camera;
     int w = 0, h = 0, i = 0, j = 0;
+    const LabelMap* labels = nullptr;  ///< in mode mask, with its table
+    LabelTable labelTable;
     bool operator==(const ProbeInputs&) const = default;
   } probeInputs_;
   bool probeFine_ = false;  ///< the probe has its fine integral (computed once input settles)

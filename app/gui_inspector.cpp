@@ -66,6 +66,10 @@ void App::updateProbe() {
   in.volume = doc_.volume.get();
   in.tfVersion = doc_.tf.version();
   in.settings = doc_.settings;
+  if (doc_.labels && doc_.labelMode == LabelMode::Mask) {
+    in.labels = doc_.labels.get();
+    in.labelTable = doc_.labelTable;
+  }
   int i = 0;
   int j = 0;
   const bool inside = pinnedPixel(i, j);
@@ -98,6 +102,8 @@ void App::updateProbe() {
     req.i = in.i;
     req.j = in.j;
     req.integralStep = interacting ? 0.0 : 0.01;
+    req.labels = in.labels;
+    req.labelTable = in.labels != nullptr ? &doc_.labelTable : nullptr;
     probeFine_ = !interacting;
     probe_ = probeRay(*doc_.volume, doc_.tf, doc_.settings, in.camera, req, caster_.blocks());
     probeMs_ = msSince(t0);

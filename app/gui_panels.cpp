@@ -187,6 +187,7 @@ void App::drawLeftPanel() {
     const ImGuiTabItemFlags cameraFlag = flag("camera");
     const ImGuiTabItemFlags compareFlag = flag("compare");
     const ImGuiTabItemFlags animationFlag = flag("animation");
+    const ImGuiTabItemFlags labelsFlag = flag("labels");
     options_.panel.clear();  // selected once
     if (ImGui::BeginTabItem("Presets", nullptr, presetsFlag)) {
       drawPresetList();
@@ -216,6 +217,10 @@ void App::drawLeftPanel() {
     }
     if (ImGui::BeginTabItem("Animation", nullptr, animationFlag)) {
       drawAnimationTab();
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Labels", nullptr, labelsFlag)) {
+      drawLabelsTab();
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
@@ -558,6 +563,11 @@ void App::onDialogChosen(const std::string& chosen) {
     case DialogPurpose::SaveAnimation:
     case DialogPurpose::ExportMovie:
       onAnimationDialogChosen(chosen);
+      break;
+    case DialogPurpose::OpenLabels:
+    case DialogPurpose::OpenLabelTable:
+    case DialogPurpose::SaveLabelTable:
+      onLabelsDialogChosen(chosen);
       break;
     case DialogPurpose::None:
       break;

@@ -29,6 +29,14 @@ void App::openScene(const std::string& path, const std::string& volumeOverride) 
       volume = resolveSceneVolume(scene.volume.path, path);
       raw = scene.volume.raw;
     }
+    if (scene.volume.labels) {
+      // Resolved now, as the volume's path is: the scene's folder is known only here.
+      SceneLabels& l = *scene.volume.labels;
+      l.path = resolveSceneVolume(l.path, path);
+      if (!l.tablePath.empty()) {
+        l.tablePath = resolveSceneVolume(l.tablePath, path);
+      }
+    }
     loading_.start(volume, raw);
     pendingScene_ = std::move(scene);
     pendingSceneSpec_ = volume;
@@ -46,6 +54,10 @@ void App::applyScene(const Scene& scene) {
   }
   if (doc_.apply(scene)) {
     editor_.history.commit(doc_.tf);
+  }
+  if (scene.volume.labels) {
+    // Opened by labelsAfterLoad once this returns (openScene resolved its paths).
+    pendingLabels_ = scene.volume.labels;
   }
   editor_.viewSet = false;
   forceInvalidate_ = true;

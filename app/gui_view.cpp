@@ -314,6 +314,7 @@ void App::renderView() {
     views_.setPreviewBudget(std::clamp(kFrameTargetMs - uiOverheadMs_, kMinPreviewMs,
                                        kPreviewShareOfBudget * kFrameBudgetMs));
     const auto t0 = std::chrono::steady_clock::now();
+    syncLabels();
     views_.update(caster_, doc_.tf, doc_.settings, doc_.camera, compare, vw, vh, changed && gesture,
                   kFrameBudgetMs);
     viewWorkMs_ =

@@ -72,8 +72,13 @@ vec4 classify(vec3 tc) {
   // (docs/performance.md).
   e = finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
 #endif
-#if LABELS
-  e = labelled(e, labelEntry(tc), ASSOCIATED != 0);
+#if LABELS && ASSOCIATED
+  // A sample the TF leaves transparent stays so under any label (C = Ĉ·0): no label fetched.
+  if (e.a > 0.0) {
+    e = labelled(e, labelEntry(tc), true);
+  }
+#elif LABELS
+  e = labelled(e, labelEntry(tc), false);
 #endif
   return e;
 }

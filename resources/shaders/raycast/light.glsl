@@ -18,7 +18,7 @@ float shadowAlpha(vec3 tc) {
   float a = finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y).a : 0.0;
 #endif
 #if LABELS
-  a = labelledAlpha(a, labelEntry(tc));
+  a = a > 0.0 ? labelledAlpha(a, labelEntry(tc)) : 0.0;
 #endif
   return a;
 }
