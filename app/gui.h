@@ -17,8 +17,8 @@ struct GuiOptions {
   std::string frameLog;   ///< each frame's times and state (scripts/measure/frame-log-stats)
   std::string scene;      ///< open this scene file (its volume unless `volume` is given)
   std::string saveScene;  ///< with `screenshot`: also save the view as a scene file here
-  std::string panel;      ///< the left panel's tab to start on: presets, render, camera, compare,
-                      ///< animation, labels
+  /// The left panel's tab to start on: presets, render, camera, compare, animation, labels.
+  std::string panel;
   std::string editorTab;  ///< the TF editor's tab to start on: curves, gradient
   bool remember = false;  ///< with `screenshot`: read and save the session as a normal run does
   bool restore = false;   ///< restore a crashed session's autosave without asking
