@@ -56,6 +56,10 @@ int runGuiCommand(int argc, char** argv) {
                  "--scene`)");
   cli.add_option("--panel", o.panel, "The left panel's tab to start on")
       ->check(CLI::IsMember({"presets", "render", "camera", "compare", "animation", "labels"}));
+  cli.add_option("--layout", o.layout,
+                 "four: the 3D view beside the axial, coronal and sagittal slices through one "
+                 "cursor; 3d: the 3D view alone (default)")
+      ->check(CLI::IsMember({"3d", "four"}));
   cli.add_option("--labels", o.labels,
                  "Open this label map (an integer volume on VOLUME's grid) once the volume has "
                  "landed: the Labels tab colours the volume label by label");

@@ -29,6 +29,7 @@ struct GuiOptions {
   double animationTime = 0.0;  ///< with `animation`: the time shown
   std::string exportMovie;     ///< with `animation`: export the movie here once the volume lands
   std::string saveAnimation;   ///< save the Animation tab's keyframes here when the app closes
+  std::string layout;          ///< "four": the 3D view and the three slices; "3d" (default)
   std::string labels;          ///< a label map on the volume's grid, opened once it has landed
   std::string labelTable;      ///< with `labels`: its table (Slicer's or ITK-SNAP's)
 };

@@ -43,6 +43,7 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
       uploadWindow_(uploadWindow) {
   doc_.settings = p_.settings;
   doc_.camera = p_.camera;
+  fourViews_ = options_.layout == "four";
   presets_ = builtInPresets();
   reimportPresetFiles();
   rescanUserPresets(true);
@@ -355,7 +356,9 @@ void App::buildUi() {
   if (inspecting) {
     view_.w = std::max(1.0f, view_.w - kInspectorWidth);
   }
+  layoutSliceViews();
   handleViewInput();
+  drawSliceViews();
   if (pin_.active && !inspecting) {
     // Pinned this frame: the panel opens now (the pin keeps its offset from the view's centre).
     view_.w = std::max(1.0f, view_.w - kInspectorWidth);
@@ -453,6 +456,15 @@ void App::afterFrame() {
                 << " editor " << p_.leftPanelWidth << " "
                 << io.DisplaySize.y - ImGui::GetFrameHeight() - p_.editorHeight << " "
                 << io.DisplaySize.x - p_.leftPanelWidth << " " << p_.editorHeight << "\n";
+      if (fourViews_ && doc_.volume) {
+        // Each slice image's top-left corner and one voxel's size on the screen (for tests).
+        std::cout << "slices:";
+        for (const SlicePane& pane : panes_) {
+          std::cout << " " << pane.image0.x << " " << pane.image0.y << " " << pane.pixel.x << " "
+                    << pane.pixel.y;
+        }
+        std::cout << " cursor " << cursor_[0] << " " << cursor_[1] << " " << cursor_[2] << "\n";
+      }
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
       exitCode_ = 1;

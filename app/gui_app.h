@@ -37,6 +37,7 @@
 #include "renderer/render/compare_view.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
+#include "renderer/render/slice.h"
 #include "ui/animation_panel.h"
 #include "ui/crop_handles.h"
 #include "ui/file_dialog.h"
@@ -177,6 +178,17 @@ class App {
   void syncLabels();
   void onLabelsDialogChosen(const std::string& chosen);
 
+  // gui_slices.cpp: the four-view layout (DESIGN.md §9)
+  /// With the four-view layout: the 3D view takes the top-left quarter of the view's area, the
+  /// axial, coronal and sagittal slices the others.
+  void layoutSliceViews();
+  /// The three slices through the cursor: their images (made again when what they show
+  /// changed), the cursor, orientation letters, hover readouts and clicks.
+  void drawSliceViews();
+  /// The planes' outlines through the cursor in the 3D view.
+  void drawPlaneOutlines();
+  void updateSliceImages();
+
   // gui_soak.cpp (scripts/soak)
   void soakStep();
 
@@ -254,6 +266,27 @@ class App {
   std::string pendingExport_;         ///< --export-movie: starts once the volume has landed
   bool showAnimationOnLoad_ = false;  ///< an animation's volume is loading: show it when it lands
   ui::LabelsPanelState labelsPanel_;
+
+  // The four-view layout: the slices through a shared cursor (a voxel of the volume).
+  bool fourViews_ = false;
+  std::array<int, 3> cursor_{-1, -1, -1};
+  bool sliceWindow_ = false;  ///< grey through a window, not the TF's colours
+  double sliceCentre_ = 0.0;
+  double sliceWidth_ = 1.0;
+  struct SlicePane {
+    gl::Texture texture;
+    SliceAxes axes;
+    int index = -1;
+    ViewRect rect;        ///< the pane (ImGui coordinates)
+    ImVec2 image0{0, 0};  ///< the image's top-left corner in it
+    ImVec2 pixel{1, 1};   ///< one slice pixel on the screen
+    std::string key;      ///< what the image shows (remade when it changes)
+    int texWidth = 0;
+    int texHeight = 0;
+  };
+  std::array<SlicePane, 3> panes_;
+  double slicesMs_ = 0.0;     ///< the last remake of the slice images
+  double sliceDrawMs_ = 0.0;  ///< this frame's slice views (images, overlays, input)
   /// Labels to open once the volume loading now lands (--labels, a scene's volume.labels).
   std::optional<SceneLabels> pendingLabels_;
 

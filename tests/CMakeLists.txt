@@ -108,7 +108,7 @@ if(TFS_BUILD_GUI)
   target_compile_definitions(tfs_ui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}")
   gtest_discover_tests(tfs_ui_tests PROPERTIES LABELS ui-quick DISCOVERY_TIMEOUT 60)
 
-  add_executable(tfs_gui_tests gui/test_gui.cpp gui/test_gui_animation.cpp)
+  add_executable(tfs_gui_tests gui/test_gui.cpp gui/test_gui_animation.cpp gui/test_gui_slices.cpp)
   target_link_libraries(tfs_gui_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main)
   target_compile_definitions(tfs_gui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
     TFS_APP="$<TARGET_FILE:tfstudio>" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -481,6 +481,12 @@ bool drawTf2DEditor(TransferFunction& tf, Tf2DEditorState& st, TfHistory& histor
   for (std::size_t i = 0; i < tf.widgets.size(); ++i) {
     drawWidget(f, dl, tf.widgets[i], static_cast<int>(i) == st.selected);
   }
+  if (st.probePoint) {
+    // A ring with a cross: seen over any widget colour.
+    const ImVec2 c = f.at(st.probePoint->x, st.probePoint->y);
+    dl->AddCircle(c, 6.0f, IM_COL32(0, 0, 0, 255), 12, 3.0f);
+    dl->AddCircle(c, 6.0f, IM_COL32(255, 255, 0, 255), 12, 1.5f);
+  }
   char label[96];
   std::snprintf(label, sizeof label, "g up to %.4g %s/mm (wheel zooms)", f.gHi,
                 in.unit[0] != 0 ? in.unit : "units");

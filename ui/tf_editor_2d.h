@@ -6,6 +6,8 @@
 
 #include <imgui.h>
 
+#include <optional>
+
 #include <glm/vec2.hpp>
 
 #include "renderer/tf/transfer_function.h"
@@ -24,6 +26,9 @@ struct Tf2DEditorState {
   bool dragChanged = false;
   double gViewHi = 0.0;  ///< top of the gradient axis; 0: the volume's largest gradient
   WidgetShape shapeToAdd = WidgetShape::Triangle;
+  /// A point to mark on the canvas (v in data units, g per mm): the voxel under the pointer in a
+  /// slice view. Set by the app each frame.
+  std::optional<glm::dvec2> probePoint;
   /// Where the canvas and the γ strip were drawn last frame (screen coordinates), for tests.
   ImVec2 canvasMin{0, 0}, canvasMax{0, 0}, gammaMin{0, 0}, gammaMax{0, 0};
 };

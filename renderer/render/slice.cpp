@@ -106,6 +106,37 @@ std::array<int, 3> sliceVoxel(const SliceAxes& axes, int index, int x, int y) {
   return v;
 }
 
+std::array<int, 2> slicePixel(const SliceAxes& axes, const std::array<int, 3>& voxel) {
+  const int r = voxel[static_cast<std::size_t>(axes.right)];
+  const int u = voxel[static_cast<std::size_t>(axes.up)];
+  return {axes.rightFlip ? axes.width - 1 - r : r, axes.upFlip ? u : axes.height - 1 - u};
+}
+
+std::array<glm::dvec3, 4> sliceOutline(const Volume& volume, const SliceAxes& axes, int index) {
+  const glm::dvec3 extent = volume.extent();
+  // A voxel's centre i sits at (i + 0.5) * spacing - extent / 2 in the box frame; the outline
+  // runs along the box's faces in the plane.
+  const auto corner = [&](int x, int y) {
+    std::array<int, 3> v = sliceVoxel(axes, index, x, y);
+    glm::dvec3 p;
+    for (int a = 0; a < 3; ++a) {
+      const auto i = static_cast<std::size_t>(a);
+      p[a] = (v[i] + 0.5) * volume.spacing[a] - 0.5 * extent[a];
+    }
+    return p;
+  };
+  std::array<glm::dvec3, 4> c = {corner(0, 0), corner(axes.width - 1, 0),
+                                 corner(axes.width - 1, axes.height - 1),
+                                 corner(0, axes.height - 1)};
+  // Out from the edge voxels' centres to the faces.
+  for (glm::dvec3& p : c) {
+    for (const int a : {axes.right, axes.up}) {
+      p[a] += (p[a] > 0.0 ? 0.5 : -0.5) * volume.spacing[a];
+    }
+  }
+  return c;
+}
+
 glm::dvec3 overlayLabel(const SliceAxes& axes, int index, int x, int y, const SliceLook& look,
                         const glm::dvec3& c) {
   if (look.labels == nullptr || look.labelTable == nullptr) {

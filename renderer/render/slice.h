@@ -42,6 +42,13 @@ SliceAxes sliceAxes(const Volume& volume, SlicePlane plane);
 
 /// The voxel at pixel (x, y) (x right, y down from the top row) of slice `index`.
 std::array<int, 3> sliceVoxel(const SliceAxes& axes, int index, int x, int y);
+/// The pixel (x right, y down from the top row) that shows `voxel` in its slice (the inverse of
+/// sliceVoxel in the plane; the slice is voxel[axes.normal]).
+std::array<int, 2> slicePixel(const SliceAxes& axes, const std::array<int, 3>& voxel);
+/// The edges of slice `index` through the box (box frame, millimetres from the centre), in the
+/// order of the image's top-left, top-right, bottom-right and bottom-left corners: the plane's
+/// outline as the 3D view draws it.
+std::array<glm::dvec3, 4> sliceOutline(const Volume& volume, const SliceAxes& axes, int index);
 
 /// How slice values become colours: the TF's colour with its opacity over `background`
 /// (α·Ĉ + (1 − α)·background; a 2D TF sees each voxel's gradient magnitude), or grey through a

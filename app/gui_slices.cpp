@@ -1,0 +1,260 @@
+// The four-view layout (DESIGN.md §9): the 3D view and the axial, coronal and sagittal slices
+// through one cursor. A slice's image is made on the CPU (renderSlice, as `tfstudio slice`
+// makes it) only when what it shows changes; a frame otherwise draws three textured quads and
+// their overlays.
+#include <chrono>
+#include <cstdio>
+
+#include "app/gui_app.h"
+#include "renderer/formats/labels/label_io.h"
+#include "renderer/render/camera.h"
+
+namespace tfs::app {
+
+namespace {
+
+constexpr const char* kPaneNames[] = {"Axial", "Coronal", "Sagittal"};
+// Slicer's colours: axial red, coronal green, sagittal yellow.
+constexpr ImU32 kPaneColours[] = {IM_COL32(240, 90, 80, 255), IM_COL32(110, 200, 90, 255),
+                                  IM_COL32(235, 210, 80, 255)};
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void App::layoutSliceViews() {
+  if (!fourViews_ || !doc_.volume) {
+    return;
+  }
+  const ViewRect all = view_;
+  const float w = std::floor(0.5f * all.w);
+  const float h = std::floor(0.5f * all.h);
+  view_ = {all.x, all.y, std::max(1.0f, w - 1.0f), std::max(1.0f, h - 1.0f)};
+  panes_[0].rect = {all.x + w + 1.0f, all.y, std::max(1.0f, all.w - w - 1.0f), h - 1.0f};
+  panes_[1].rect = {all.x, all.y + h + 1.0f, std::max(1.0f, w - 1.0f), all.h - h - 1.0f};
+  panes_[2].rect = {all.x + w + 1.0f, all.y + h + 1.0f, std::max(1.0f, all.w - w - 1.0f),
+                    all.h - h - 1.0f};
+}
+
+void App::updateSliceImages() {
+  const Volume& v = *doc_.volume;
+  for (int a = 0; a < 3; ++a) {
+    if (cursor_[static_cast<std::size_t>(a)] < 0 ||
+        cursor_[static_cast<std::size_t>(a)] >= v.dims[static_cast<std::size_t>(a)]) {
+      cursor_ = {v.dims[0] / 2, v.dims[1] / 2, v.dims[2] / 2};
+    }
+  }
+  const bool labels = doc_.labels && doc_.labelMode == LabelMode::Mask;
+  for (int p = 0; p < 3; ++p) {
+    SlicePane& pane = panes_[static_cast<std::size_t>(p)];
+    pane.axes = sliceAxes(v, static_cast<SlicePlane>(p));
+    pane.index = cursor_[static_cast<std::size_t>(pane.axes.normal)];
+    // What the image depends on, as text: cheap to build and compare once a frame.
+    char key[256];
+    std::snprintf(
+        key, sizeof key, "%p %d %d %llu %d %.17g %.17g %p %.9g %.9g %.9g",
+        static_cast<const void*>(&v), p, pane.index,
+        static_cast<unsigned long long>(doc_.tf.version()), sliceWindow_ ? 1 : 0, sliceCentre_,
+        sliceWidth_, labels ? static_cast<const void*>(doc_.labels.get()) : nullptr,
+        doc_.settings.background.r, doc_.settings.background.g, doc_.settings.background.b);
+    std::string k = key;
+    if (labels) {
+      k += labelTableToJson(doc_.labelTable).dump();
+    }
+    if (pane.texture && k == pane.key) {
+      continue;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    SliceLook look;
+    if (sliceWindow_) {
+      look.windowCentre = sliceCentre_;
+      look.windowWidth = std::max(sliceWidth_, 1e-12);
+    } else {
+      look.tf = &doc_.tf;
+    }
+    look.background = doc_.settings.background;
+    if (labels) {
+      look.labels = doc_.labels.get();
+      look.labelTable = &doc_.labelTable;
+    }
+    const std::vector<float> rgba = renderSlice(v, pane.axes, pane.index, look);
+    std::vector<std::uint8_t> bytes(rgba.size());
+    for (std::size_t i = 0; i < rgba.size(); ++i) {
+      bytes[i] = static_cast<std::uint8_t>(std::lround(std::clamp(rgba[i], 0.0f, 1.0f) * 255.0f));
+    }
+    if (!pane.texture || pane.axes.width != pane.texWidth || pane.axes.height != pane.texHeight) {
+      pane.texture = gl::createTexture(GL_TEXTURE_2D);
+      glTextureStorage2D(pane.texture.id(), 1, GL_RGBA8, pane.axes.width, pane.axes.height);
+      // Nearest: one screen block per voxel, as a slice viewer shows voxels.
+      glTextureParameteri(pane.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTextureParameteri(pane.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glTextureParameteri(pane.texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTextureParameteri(pane.texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      pane.texWidth = pane.axes.width;
+      pane.texHeight = pane.axes.height;
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(pane.texture.id(), 0, 0, 0, pane.axes.width, pane.axes.height, GL_RGBA,
+                        GL_UNSIGNED_BYTE, bytes.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    pane.key = k;
+    slicesMs_ = msSince(t0);
+  }
+}
+
+void App::drawSliceViews() {
+  if (!fourViews_ || !doc_.volume) {
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  updateSliceImages();
+  const Volume& v = *doc_.volume;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool free = !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
+                    !ImGui::IsAnyItemActive() && !dialog_.isOpen();
+  std::optional<double> hoverValue;
+  for (int p = 0; p < 3; ++p) {
+    SlicePane& pane = panes_[static_cast<std::size_t>(p)];
+    const ViewRect& r = pane.rect;
+    const SliceAxes& ax = pane.axes;
+    dl->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + r.h), IM_COL32(0, 0, 0, 255));
+    // Square millimetres: the image keeps the voxels' physical aspect.
+    const double mmW = ax.width * v.spacing[ax.right];
+    const double mmH = ax.height * v.spacing[ax.up];
+    const float margin = 18.0f;
+    const auto scale =
+        static_cast<float>(std::min((r.w - 2.0f * margin) / mmW, (r.h - 2.0f * margin) / mmH));
+    pane.pixel = ImVec2(scale * static_cast<float>(v.spacing[ax.right]),
+                        scale * static_cast<float>(v.spacing[ax.up]));
+    const ImVec2 size(pane.pixel.x * static_cast<float>(ax.width),
+                      pane.pixel.y * static_cast<float>(ax.height));
+    pane.image0 = ImVec2(r.x + 0.5f * (r.w - size.x), r.y + 0.5f * (r.h - size.y));
+    const ImVec2 image1(pane.image0.x + size.x, pane.image0.y + size.y);
+    // The texture's first row is the image's bottom row (GL order): v runs from 1 to 0.
+    dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(pane.texture.id())),
+                 pane.image0, image1, ImVec2(0, 1), ImVec2(1, 0));
+    // The cursor: lines through its voxel's centre, in the other planes' colours.
+    const std::array<int, 2> c = slicePixel(ax, cursor_);
+    const float cx = pane.image0.x + (static_cast<float>(c[0]) + 0.5f) * pane.pixel.x;
+    const float cy = pane.image0.y + (static_cast<float>(c[1]) + 0.5f) * pane.pixel.y;
+    dl->AddLine(ImVec2(pane.image0.x, cy), ImVec2(image1.x, cy), IM_COL32(255, 255, 255, 150));
+    dl->AddLine(ImVec2(cx, pane.image0.y), ImVec2(cx, image1.y), IM_COL32(255, 255, 255, 150));
+    dl->AddRect(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + r.h), kPaneColours[p]);
+    char title[96];
+    std::snprintf(title, sizeof title, "%s %d / %d", kPaneNames[p], pane.index + 1, ax.count);
+    dl->AddText(ImVec2(r.x + 6, r.y + 4), kPaneColours[p], title);
+    // Orientation letters at the image's edges (DESIGN.md §2, §9).
+    const ImU32 letter = IM_COL32(230, 230, 230, 230);
+    const float lh = ImGui::GetTextLineHeight();
+    const auto text = [&](const std::string& s, ImVec2 at) { dl->AddText(at, letter, s.c_str()); };
+    const float midY = 0.5f * (pane.image0.y + image1.y) - 0.5f * lh;
+    const float midX = 0.5f * (pane.image0.x + image1.x);
+    text(ax.edges[0], ImVec2(pane.image0.x - ImGui::CalcTextSize(ax.edges[0].c_str()).x - 3, midY));
+    text(ax.edges[1], ImVec2(image1.x + 3, midY));
+    text(ax.edges[2],
+         ImVec2(midX - 0.5f * ImGui::CalcTextSize(ax.edges[2].c_str()).x, pane.image0.y - lh - 1));
+    text(ax.edges[3],
+         ImVec2(midX - 0.5f * ImGui::CalcTextSize(ax.edges[3].c_str()).x, image1.y + 1));
+
+    const ImVec2 m = io.MousePos;
+    if (!free || !r.contains(m.x, m.y)) {
+      continue;
+    }
+    // The wheel steps through the slices; a click moves the cursor there; Ctrl+click also pins
+    // the ray inspector on the 3D view's pixel through that point.
+    if (io.MouseWheel != 0.0f) {
+      const int step = io.MouseWheel > 0.0f ? 1 : -1;
+      const auto n = static_cast<std::size_t>(ax.normal);
+      cursor_[n] = std::clamp(cursor_[n] + step, 0, ax.count - 1);
+    }
+    const int px = static_cast<int>(std::floor((m.x - pane.image0.x) / pane.pixel.x));
+    const int py = static_cast<int>(std::floor((m.y - pane.image0.y) / pane.pixel.y));
+    if (px < 0 || py < 0 || px >= ax.width || py >= ax.height) {
+      continue;
+    }
+    const std::array<int, 3> voxel = sliceVoxel(ax, pane.index, px, py);
+    const double value = v.value(voxel[0], voxel[1], voxel[2]);
+    hoverValue = value;
+    std::string readout;
+    char line[160];
+    std::snprintf(line, sizeof line, "voxel (%d, %d, %d)  value %.6g", voxel[0], voxel[1], voxel[2],
+                  value);
+    readout = line;
+    if (doc_.tf.usesGradient()) {
+      const glm::dvec3 tc = (glm::dvec3(voxel[0], voxel[1], voxel[2]) + 0.5) /
+                            glm::dvec3(v.dims[0], v.dims[1], v.dims[2]);
+      const double g = glm::length(sampleGradient(v, tc));
+      editor2D_.probePoint = glm::dvec2(value, g);
+      std::snprintf(line, sizeof line, "  g %.4g per mm", g);
+      readout += line;
+    }
+    if (doc_.labels) {
+      const int id = doc_.labels->at(voxel[0], voxel[1], voxel[2]);
+      const auto it = doc_.labelTable.entries.find(id);
+      readout += "  label " + std::to_string(id) +
+                 (it != doc_.labelTable.entries.end() ? " " + it->second.name : "");
+    }
+    dl->AddText(ImVec2(r.x + 6, r.y + r.h - lh - 4), IM_COL32(255, 255, 255, 230), readout.c_str());
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      cursor_ = voxel;
+      if (io.KeyCtrl) {
+        // The cursor's centre in the box frame, projected into the 3D view.
+        const glm::dvec3 extent = v.extent();
+        glm::dvec3 q;
+        for (int a = 0; a < 3; ++a) {
+          q[a] = (voxel[static_cast<std::size_t>(a)] + 0.5) * v.spacing[a] - 0.5 * extent[a];
+        }
+        const CameraFrame frame =
+            inBoxFrame(resolveCamera(doc_.camera, extent, std::max(1, static_cast<int>(view_.w)),
+                                     std::max(1, static_cast<int>(view_.h))),
+                       v.boxToDisplay());
+        double fx = 0.0;
+        double fy = 0.0;
+        if (frame.project(q, fx, fy)) {
+          pinAt(view_.x + static_cast<float>(fx / frame.width) * view_.w,
+                view_.y + view_.h - static_cast<float>(fy / frame.height) * view_.h);
+        }
+      }
+    }
+  }
+  if (hoverValue) {
+    editor_.probeMarker = hoverValue;
+  } else if (!pin_.active) {
+    editor_.probeMarker.reset();
+    editor2D_.probePoint.reset();
+  }
+  drawPlaneOutlines();
+  sliceDrawMs_ = msSince(t0);
+}
+
+void App::drawPlaneOutlines() {
+  const Volume& v = *doc_.volume;
+  const CameraFrame frame =
+      inBoxFrame(resolveCamera(doc_.camera, v.extent(), std::max(1, static_cast<int>(view_.w)),
+                               std::max(1, static_cast<int>(view_.h))),
+                 v.boxToDisplay());
+  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  dl->PushClipRect(ImVec2(view_.x, view_.y), ImVec2(view_.x + view_.w, view_.y + view_.h));
+  for (int p = 0; p < 3; ++p) {
+    const SlicePane& pane = panes_[static_cast<std::size_t>(p)];
+    const std::array<glm::dvec3, 4> corners = sliceOutline(v, pane.axes, pane.index);
+    ImVec2 pts[4];
+    bool ok = true;
+    for (int k = 0; k < 4; ++k) {
+      double fx = 0.0;
+      double fy = 0.0;
+      ok = ok && frame.project(corners[static_cast<std::size_t>(k)], fx, fy);
+      pts[k] = ImVec2(view_.x + static_cast<float>(fx / frame.width) * view_.w,
+                      view_.y + view_.h - static_cast<float>(fy / frame.height) * view_.h);
+    }
+    if (ok) {
+      dl->AddPolyline(pts, 4, kPaneColours[p], ImDrawFlags_Closed, 1.5f);
+    }
+  }
+  dl->PopClipRect();
+}
+
+}  // namespace tfs::app

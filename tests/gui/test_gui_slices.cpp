@@ -1,0 +1,73 @@
+// The four-view layout end to end: the real app under Xvfb shows the three slices; a Ctrl+click
+// on a voxel of the coronal slice moves the cursor there and pins the ray inspector on the 3D
+// view's pixel through that voxel's centre, where the camera projects it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "gui_test_support.h"
+
+namespace fs = std::filesystem;
+using tfs::test::runCommand;
+
+TEST(GuiSlices, ACtrlClickOnASliceMovesTheCursorAndPinsTheRayThroughIt) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "slices";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  // Seen from the front, orthographic: the 3D view's x is the box's x, its y the box's y.
+  {
+    std::ofstream scene(out / "front.scene.json");
+    scene << R"({"format": "tfstudio.scene", "version": 1,
+      "volume": {"path": "synthetic:sphere:32"},
+      "camera": {"projection": "orthographic", "azimuth": 0, "elevation": 0, "zoom": 1}})";
+  }
+  int rc = 0;
+  // Where the slices lie: the screenshot run prints each image's corner and voxel size.
+  const std::string shot =
+      runCommand("XDG_CONFIG_HOME='" + (out / "config").string() +
+                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --scene '" +
+                     (out / "front.scene.json").string() + "' --layout four --screenshot '" +
+                     (out / "four.png").string() + "' --size 1280x800 --frames 2 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << shot;
+  const std::size_t at = shot.find("slices:");
+  ASSERT_NE(at, std::string::npos) << shot;
+  double pane[3][4];
+  int cursor[3];
+  ASSERT_EQ(std::sscanf(shot.c_str() + at,
+                        "slices: %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf cursor %d %d %d",
+                        &pane[0][0], &pane[0][1], &pane[0][2], &pane[0][3], &pane[1][0],
+                        &pane[1][1], &pane[1][2], &pane[1][3], &pane[2][0], &pane[2][1],
+                        &pane[2][2], &pane[2][3], &cursor[0], &cursor[1], &cursor[2]),
+            15)
+      << shot;
+  EXPECT_EQ(cursor[0], 16);
+  EXPECT_EQ(cursor[2], 16);
+  // The coronal slice (seen from the front: x to the right, y up) at voxel i = 8, j = 25.
+  const int i = 8;
+  const int j = 25;
+  const int row = 31 - j;
+  const int x = static_cast<int>(std::lround(pane[1][0] + (i + 0.5) * pane[1][2]));
+  const int y = static_cast<int>(std::lround(pane[1][1] + (row + 0.5) * pane[1][3]));
+  const std::string line =
+      runCommand("bash '" TFS_SOURCE_DIR "/tests/gui/pin_by_click.sh' '" TFS_APP "' '" +
+                     (out / "click").string() + "' " + std::to_string(x) + " " + std::to_string(y) +
+                     " -- --scene '" + (out / "front.scene.json").string() + "' --layout four 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << line;
+  int w = 0;
+  int h = 0;
+  int px = 0;
+  int py = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "probe size %dx%d pixel %d,%d", &w, &h, &px, &py), 4) << line;
+  // The voxel's centre (i + 0.5 - 16, j + 0.5 - 16) mm from the box's centre; the box's bounding
+  // sphere (radius 16·√3) fits the view's height.
+  const double perMm = 0.5 * h / (16.0 * std::sqrt(3.0));
+  EXPECT_NEAR(px, 0.5 * w + (i + 0.5 - 16.0) * perMm, 1.5) << line;
+  EXPECT_NEAR(py, 0.5 * h - (j + 0.5 - 16.0) * perMm, 1.5) << line;
+}
