@@ -491,16 +491,22 @@ void App::writeFrameLog() {
     return;
   }
   const ProgressiveStatus& st = views_.left().status();
+  // The four-view layout: the slice views' cost this frame (images remade or not).
+  char slicesText[48] = "";
+  if (fourViews_) {
+    std::snprintf(slicesText, sizeof slicesText, " slices=%.3f", sliceDrawMs_);
+  }
   // The wall clock (seconds since the epoch) lets a script line frames up with its input marks.
   const double wall =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   std::fprintf(
-      frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s\n", frameMs_, st.lastPassMs,
+      frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s%s\n", frameMs_,
+      st.lastPassMs,
       editor_.dragging || editor2D_.drag != ui::Tf2DEditorState::Drag::None ? "tf-drag" : "-",
       cameraDragging_ ? "orbit" : (lightDragging_ ? "light" : "-"),
       st.complete ? "full" : (st.rowsDone > 0 ? "refine" : "preview"), st.width, st.height,
       st.previewDivisor, st.previewStep, wall, st.bands, st.worstBandMs,
-      loading_.active() ? " loading" : "");
+      loading_.active() ? " loading" : "", slicesText);
   std::fflush(frameLog_.get());
 }
 

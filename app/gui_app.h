@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -285,6 +286,17 @@ class App {
     int texHeight = 0;
   };
   std::array<SlicePane, 3> panes_;
+  /// The slice images being made on another thread (renderSlice: milliseconds for a head CT).
+  struct SliceImage {
+    std::vector<std::uint8_t> rgba;
+    int width = 0;
+    int height = 0;
+    std::string key;  ///< empty: this pane was not remade
+    double ms = 0.0;
+  };
+  struct SliceJob {
+    std::future<std::array<SliceImage, 3>> result;
+  } sliceJob_;
   double slicesMs_ = 0.0;     ///< the last remake of the slice images
   double sliceDrawMs_ = 0.0;  ///< this frame's slice views (images, overlays, input)
   /// Labels to open once the volume loading now lands (--labels, a scene's volume.labels).

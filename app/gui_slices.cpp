@@ -4,6 +4,8 @@
 // their overlays.
 #include <chrono>
 #include <cstdio>
+#include <future>
+#include <memory>
 
 #include "app/gui_app.h"
 #include "renderer/formats/labels/label_io.h"
@@ -38,8 +40,22 @@ void App::layoutSliceViews() {
                     all.h - h - 1.0f};
 }
 
+namespace {
+
+/// RGBA floats (bottom row first) as 8-bit RGBA.
+std::vector<std::uint8_t> toBytes(const std::vector<float>& rgba) {
+  std::vector<std::uint8_t> bytes(rgba.size());
+  for (std::size_t i = 0; i < rgba.size(); ++i) {
+    bytes[i] = static_cast<std::uint8_t>(std::lround(std::clamp(rgba[i], 0.0f, 1.0f) * 255.0f));
+  }
+  return bytes;
+}
+
+}  // namespace
+
 void App::updateSliceImages() {
-  const Volume& v = *doc_.volume;
+  const std::shared_ptr<Volume> volume = doc_.volume;
+  const Volume& v = *volume;
   for (int a = 0; a < 3; ++a) {
     if (cursor_[static_cast<std::size_t>(a)] < 0 ||
         cursor_[static_cast<std::size_t>(a)] >= v.dims[static_cast<std::size_t>(a)]) {
@@ -47,6 +63,7 @@ void App::updateSliceImages() {
     }
   }
   const bool labels = doc_.labels && doc_.labelMode == LabelMode::Mask;
+  std::array<std::string, 3> wanted;
   for (int p = 0; p < 3; ++p) {
     SlicePane& pane = panes_[static_cast<std::size_t>(p)];
     pane.axes = sliceAxes(v, static_cast<SlicePlane>(p));
@@ -59,48 +76,100 @@ void App::updateSliceImages() {
         static_cast<unsigned long long>(doc_.tf.version()), sliceWindow_ ? 1 : 0, sliceCentre_,
         sliceWidth_, labels ? static_cast<const void*>(doc_.labels.get()) : nullptr,
         doc_.settings.background.r, doc_.settings.background.g, doc_.settings.background.b);
-    std::string k = key;
+    wanted[static_cast<std::size_t>(p)] = key;
     if (labels) {
-      k += labelTableToJson(doc_.labelTable).dump();
+      wanted[static_cast<std::size_t>(p)] += labelTableToJson(doc_.labelTable).dump();
     }
-    if (pane.texture && k == pane.key) {
-      continue;
+  }
+  // A finished job's images go up (each texture a few hundred kilobytes).
+  if (sliceJob_.result.valid() &&
+      sliceJob_.result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    std::array<SliceImage, 3> images = sliceJob_.result.get();
+    for (std::size_t p = 0; p < 3; ++p) {
+      SlicePane& pane = panes_[p];
+      const SliceImage& img = images[p];
+      if (img.key.empty()) {
+        continue;
+      }
+      if (!pane.texture || img.width != pane.texWidth || img.height != pane.texHeight) {
+        pane.texture = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(pane.texture.id(), 1, GL_RGBA8, img.width, img.height);
+        // Nearest: one screen block per voxel, as a slice viewer shows voxels.
+        glTextureParameteri(pane.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(pane.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTextureParameteri(pane.texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(pane.texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        pane.texWidth = img.width;
+        pane.texHeight = img.height;
+      }
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTextureSubImage2D(pane.texture.id(), 0, 0, 0, img.width, img.height, GL_RGBA,
+                          GL_UNSIGNED_BYTE, img.rgba.data());
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      pane.key = img.key;
     }
+    slicesMs_ = images[0].ms;
+  }
+  if (sliceJob_.result.valid()) {
+    return;  // one job at a time; the next one takes what changed meanwhile
+  }
+  bool stale = false;
+  for (std::size_t p = 0; p < 3; ++p) {
+    stale |= panes_[p].key != wanted[p];
+  }
+  if (!stale) {
+    return;
+  }
+  // The images are made on another thread from copies (the TF, the table) and shared, immutable
+  // data (the volume, the map), so that a TF drag's frames pay only for the upload.
+  SliceLook look;
+  if (sliceWindow_) {
+    look.windowCentre = sliceCentre_;
+    look.windowWidth = std::max(sliceWidth_, 1e-12);
+  }
+  look.background = doc_.settings.background;
+  std::array<SliceAxes, 3> axes;
+  std::array<int, 3> index{};
+  for (std::size_t p = 0; p < 3; ++p) {
+    axes[p] = panes_[p].axes;
+    index[p] = panes_[p].index;
+    if (panes_[p].key == wanted[p]) {
+      wanted[p].clear();  // up to date: not made again
+    }
+  }
+  auto tf = std::make_shared<const TransferFunction>(doc_.tf);
+  const bool window = sliceWindow_;
+  std::shared_ptr<const LabelMap> map = labels ? doc_.labels : nullptr;
+  auto table = std::make_shared<const LabelTable>(doc_.labelTable);
+  auto make = [volume, tf, window, map, table, look, axes, index, wanted]() mutable {
     const auto t0 = std::chrono::steady_clock::now();
-    SliceLook look;
-    if (sliceWindow_) {
-      look.windowCentre = sliceCentre_;
-      look.windowWidth = std::max(sliceWidth_, 1e-12);
-    } else {
-      look.tf = &doc_.tf;
+    if (!window) {
+      look.tf = tf.get();
     }
-    look.background = doc_.settings.background;
-    if (labels) {
-      look.labels = doc_.labels.get();
-      look.labelTable = &doc_.labelTable;
+    if (map) {
+      look.labels = map.get();
+      look.labelTable = table.get();
     }
-    const std::vector<float> rgba = renderSlice(v, pane.axes, pane.index, look);
-    std::vector<std::uint8_t> bytes(rgba.size());
-    for (std::size_t i = 0; i < rgba.size(); ++i) {
-      bytes[i] = static_cast<std::uint8_t>(std::lround(std::clamp(rgba[i], 0.0f, 1.0f) * 255.0f));
+    std::array<SliceImage, 3> out;
+    for (std::size_t p = 0; p < 3; ++p) {
+      if (wanted[p].empty()) {
+        continue;
+      }
+      out[p].rgba = toBytes(renderSlice(*volume, axes[p], index[p], look));
+      out[p].width = axes[p].width;
+      out[p].height = axes[p].height;
+      out[p].key = wanted[p];
     }
-    if (!pane.texture || pane.axes.width != pane.texWidth || pane.axes.height != pane.texHeight) {
-      pane.texture = gl::createTexture(GL_TEXTURE_2D);
-      glTextureStorage2D(pane.texture.id(), 1, GL_RGBA8, pane.axes.width, pane.axes.height);
-      // Nearest: one screen block per voxel, as a slice viewer shows voxels.
-      glTextureParameteri(pane.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTextureParameteri(pane.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      glTextureParameteri(pane.texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      glTextureParameteri(pane.texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      pane.texWidth = pane.axes.width;
-      pane.texHeight = pane.axes.height;
-    }
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(pane.texture.id(), 0, 0, 0, pane.axes.width, pane.axes.height, GL_RGBA,
-                        GL_UNSIGNED_BYTE, bytes.data());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    pane.key = k;
-    slicesMs_ = msSince(t0);
+    out[0].ms = msSince(t0);
+    return out;
+  };
+  if (!options_.screenshot.empty()) {
+    // A screenshot shows what was asked for in the frame it is taken: made here.
+    std::promise<std::array<SliceImage, 3>> done;
+    done.set_value(make());
+    sliceJob_.result = done.get_future();
+  } else {
+    sliceJob_.result = std::async(std::launch::async, std::move(make));
   }
 }
 

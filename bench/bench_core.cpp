@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "renderer/render/empty_space.h"
 #include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
+#include "renderer/render/slice.h"
 #include "renderer/tf/preintegration.h"
 #include "renderer/volume/synthetic.h"
 
@@ -86,6 +88,44 @@ static void BM_MarschnerLobb128(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MarschnerLobb128)->Unit(benchmark::kMillisecond);
+
+// The four-view layout's three slices of a volume the head CT's size (256 x 256 x 108, int16),
+// remade as a TF drag remakes them (on the GUI's slice thread): the TF alone (Arg 0), and with a
+// 4-label map's fill and outlines over it (Arg 1).
+static void BM_ThreeSlicesHeadSize(benchmark::State& state) {
+  Volume v;
+  v.dims = {256, 256, 108};
+  v.type = VoxelType::Int16;
+  v.data.resize(v.byteSize());
+  for (std::size_t i = 0; i < v.voxelCount(); ++i) {
+    const auto x = static_cast<std::int16_t>(static_cast<int>((i * 2654435761u) % 4000u) - 1024);
+    std::memcpy(v.data.data() + 2 * i, &x, 2);
+  }
+  v.updateRange();
+  TransferFunction tf = TransferFunction::defaultRamp(v.range[0], v.range[1]);
+  tf.gaussians = {{300.0, 200.0, 0.4}};
+  LabelMap labels;
+  labels.dims = v.dims;
+  labels.ids.resize(v.voxelCount());
+  for (std::size_t i = 0; i < labels.ids.size(); ++i) {
+    labels.ids[i] = static_cast<std::uint16_t>(i / 65536 % 4);
+  }
+  labels.present = {0, 1, 2, 3};
+  const LabelTable table = completeLabelTable({}, labels);
+  SliceLook look;
+  look.tf = &tf;
+  if (state.range(0) == 1) {
+    look.labels = &labels;
+    look.labelTable = &table;
+  }
+  for (auto _ : state) {
+    for (const SlicePlane p : {SlicePlane::Axial, SlicePlane::Coronal, SlicePlane::Sagittal}) {
+      const SliceAxes axes = sliceAxes(v, p);
+      benchmark::DoNotOptimize(renderSlice(v, axes, axes.count / 2, look));
+    }
+  }
+}
+BENCHMARK(BM_ThreeSlicesHeadSize)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 static void BM_GpuFrame256(benchmark::State& state) {
   HeadlessContext context;

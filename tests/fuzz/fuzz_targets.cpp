@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "renderer/core/error.h"
+#include "renderer/formats/labels/label_io.h"
 #include "renderer/formats/scene/animation.h"
 #include "renderer/formats/scene/paraview_export.h"
 #include "renderer/formats/scene/python_literal.h"
@@ -30,7 +31,7 @@
 namespace {
 namespace fs = std::filesystem;
 
-enum class Kind { Preset, Scene, Animation, Tf, Volume, PvScript };
+enum class Kind { Preset, Scene, Animation, Tf, Volume, PvScript, LabelTable };
 
 struct Target {
   const char* name;
@@ -39,17 +40,29 @@ struct Target {
 };
 
 constexpr Target kTargets[] = {
-    {"preset", "input.json", Kind::Preset},     {"scene", "input.scene.json", Kind::Scene},
-    {"paraview", "input.json", Kind::Tf},       {"slicer-xml", "input.xml", Kind::Tf},
-    {"slicer-vp", "input.vp", Kind::Tf},        {"voreen", "input.tfi", Kind::Tf},
-    {"inviwo", "input.itf", Kind::Tf},          {"imagevis3d", "input.1dt", Kind::Tf},
-    {"nrrd", "input.nrrd", Kind::Volume},       {"nifti", "input.nii", Kind::Volume},
-    {"nifti-gz", "input.nii.gz", Kind::Volume}, {"metaimage", "input.mha", Kind::Volume},
-    {"npy", "input.npy", Kind::Volume},         {"npz", "input.npz", Kind::Volume},
-    {"invesalius", "main.plist", Kind::Volume}, {"dicom", "input.dcm", Kind::Volume},
-    {"tiff", "input.tif", Kind::Volume},        {"png-stack", "stack/slice.png", Kind::Volume},
-    {"vdb", "input.vdb", Kind::Volume},         {"pv-script", "input.bin", Kind::PvScript},
-    {"imagevis3d-2dt", "input.2dt", Kind::Tf},  {"animation", "input.json", Kind::Animation},
+    {"preset", "input.json", Kind::Preset},
+    {"scene", "input.scene.json", Kind::Scene},
+    {"paraview", "input.json", Kind::Tf},
+    {"slicer-xml", "input.xml", Kind::Tf},
+    {"slicer-vp", "input.vp", Kind::Tf},
+    {"voreen", "input.tfi", Kind::Tf},
+    {"inviwo", "input.itf", Kind::Tf},
+    {"imagevis3d", "input.1dt", Kind::Tf},
+    {"nrrd", "input.nrrd", Kind::Volume},
+    {"nifti", "input.nii", Kind::Volume},
+    {"nifti-gz", "input.nii.gz", Kind::Volume},
+    {"metaimage", "input.mha", Kind::Volume},
+    {"npy", "input.npy", Kind::Volume},
+    {"npz", "input.npz", Kind::Volume},
+    {"invesalius", "main.plist", Kind::Volume},
+    {"dicom", "input.dcm", Kind::Volume},
+    {"tiff", "input.tif", Kind::Volume},
+    {"png-stack", "stack/slice.png", Kind::Volume},
+    {"vdb", "input.vdb", Kind::Volume},
+    {"pv-script", "input.bin", Kind::PvScript},
+    {"imagevis3d-2dt", "input.2dt", Kind::Tf},
+    {"animation", "input.json", Kind::Animation},
+    {"label-table", "input.ctbl", Kind::LabelTable},
 };
 
 const Target* gTarget = nullptr;
@@ -205,6 +218,9 @@ std::string runOne(const std::uint8_t* data, std::size_t size) {
         break;
       case Kind::Animation:
         tfs::loadAnimation(gPath);
+        break;
+      case Kind::LabelTable:
+        tfs::loadLabelTable(gPath);
         break;
       case Kind::Tf:
         tfs::importTransferFunctions(gPath, {64, 64, 64}, 100.0);

@@ -143,6 +143,13 @@ with open(os.path.join(here, "..", "..", "resources", "presets", "ct-bone.json")
     put("preset", "ct-bone.json", f.read())
 with open(os.path.join(here, "..", "..", "docs", "scenes", "stent.scene.json"), "rb") as f:
     put("scene", "stent.scene.json", f.read())
+# Label tables: 3D Slicer's colour table and ITK-SNAP's label description file.
+put("label-table", "slicer.ctbl", "# id name R G B A\n0 Background 0 0 0 0\n1 bone 241 214 145 255\n"
+    "7 vessel 216 101 79 128\n")
+put("label-table", "itksnap.label", "# ITK-SnAP Label Description File\n"
+    '    0     0    0    0        0  0  0    "Clear Label"\n'
+    '    1   255    0    0        1  1  1    "Label 1"\n'
+    '    2     0  255    0      0.5  1  1    "Label 2"\n')
 put("animation", "turntable.json", """{"format": "tfstudio.animation", "version": 1, "fps": 10, "orbit": 90, "size": [32, 24],
  "keyframes": [
   {"time": 0, "scene": {"format": "tfstudio.scene", "version": 1,
