@@ -86,6 +86,13 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
 }
 
 void App::initialLoad(const std::string& volume, const std::string& tfPath) {
+  if (!options_.labels.empty()) {
+    // Opened once the first volume lands (over a scene's own labels).
+    SceneLabels l;
+    l.path = options_.labels;
+    l.tablePath = options_.labelTable;
+    pendingLabels_ = l;
+  }
   if (crashed_) {
     std::cerr << "note: the session of " << crashed_->when << " (process " << crashed_->pid
               << ") ended without closing; its autosave " << crashed_->file.string()
@@ -103,12 +110,6 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     openScene(options_.scene, volume);
   } else {
     loading_.start(volume);
-    if (!options_.labels.empty()) {
-      SceneLabels l;
-      l.path = options_.labels;
-      l.tablePath = options_.labelTable;
-      pendingLabels_ = l;
-    }
     // Relaunched on the last volume: its working TF, settings and camera come back with it.
     if (tfPath.empty() && volume == p_.lastVolume && p_.tf.is_object()) {
       try {

@@ -55,8 +55,9 @@ void App::applyScene(const Scene& scene) {
   if (doc_.apply(scene)) {
     editor_.history.commit(doc_.tf);
   }
-  if (scene.volume.labels) {
-    // Opened by labelsAfterLoad once this returns (openScene resolved its paths).
+  if (scene.volume.labels && !pendingLabels_) {
+    // Opened by labelsAfterLoad once this returns (openScene resolved its paths); --labels
+    // given beside the scene wins.
     pendingLabels_ = scene.volume.labels;
   }
   editor_.viewSet = false;
