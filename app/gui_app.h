@@ -188,6 +188,16 @@ class App {
   void drawSliceViews();
   /// The planes' outlines through the cursor in the 3D view.
   void drawPlaneOutlines();
+  /// Pane p's image, cursor, title and orientation letters.
+  void drawSlicePane(int p);
+  /// The pointer over pane p: the wheel, a click, the readout; the value under it, if any.
+  std::optional<double> sliceInput(int p);
+  /// Pins the ray inspector on the 3D view's pixel through the voxel's centre.
+  void pinThroughVoxel(const std::array<int, 3>& voxel);
+  /// Each pane's wanted image (as a key), the finished job's images, and a job for what is stale.
+  std::array<std::string, 3> sliceKeys();
+  void takeSliceImages();
+  void startSliceJob(std::array<std::string, 3> wanted);
   void updateSliceImages();
 
   // gui_soak.cpp (scripts/soak)

@@ -53,9 +53,8 @@ std::vector<std::uint8_t> toBytes(const std::vector<float>& rgba) {
 
 }  // namespace
 
-void App::updateSliceImages() {
-  const std::shared_ptr<Volume> volume = doc_.volume;
-  const Volume& v = *volume;
+std::array<std::string, 3> App::sliceKeys() {
+  const Volume& v = *doc_.volume;
   for (int a = 0; a < 3; ++a) {
     if (cursor_[static_cast<std::size_t>(a)] < 0 ||
         cursor_[static_cast<std::size_t>(a)] >= v.dims[static_cast<std::size_t>(a)]) {
@@ -81,6 +80,10 @@ void App::updateSliceImages() {
       wanted[static_cast<std::size_t>(p)] += labelTableToJson(doc_.labelTable).dump();
     }
   }
+  return wanted;
+}
+
+void App::takeSliceImages() {
   // A finished job's images go up (each texture a few hundred kilobytes).
   if (sliceJob_.result.valid() &&
       sliceJob_.result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
@@ -110,6 +113,11 @@ void App::updateSliceImages() {
     }
     slicesMs_ = images[0].ms;
   }
+}
+
+void App::updateSliceImages() {
+  std::array<std::string, 3> wanted = sliceKeys();
+  takeSliceImages();
   if (sliceJob_.result.valid()) {
     return;  // one job at a time; the next one takes what changed meanwhile
   }
@@ -120,6 +128,12 @@ void App::updateSliceImages() {
   if (!stale) {
     return;
   }
+  startSliceJob(std::move(wanted));
+}
+
+void App::startSliceJob(std::array<std::string, 3> wanted) {
+  const std::shared_ptr<Volume> volume = doc_.volume;
+  const bool labels = doc_.labels && doc_.labelMode == LabelMode::Mask;
   // The images are made on another thread from copies (the TF, the table) and shared, immutable
   // data (the volume, the map), so that a TF drag's frames pay only for the upload.
   SliceLook look;
@@ -179,113 +193,14 @@ void App::drawSliceViews() {
   }
   const auto t0 = std::chrono::steady_clock::now();
   updateSliceImages();
-  const Volume& v = *doc_.volume;
-  ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  const ImGuiIO& io = ImGui::GetIO();
   const bool free = !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
                     !ImGui::IsAnyItemActive() && !dialog_.isOpen();
   std::optional<double> hoverValue;
   for (int p = 0; p < 3; ++p) {
-    SlicePane& pane = panes_[static_cast<std::size_t>(p)];
-    const ViewRect& r = pane.rect;
-    const SliceAxes& ax = pane.axes;
-    dl->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + r.h), IM_COL32(0, 0, 0, 255));
-    // Square millimetres: the image keeps the voxels' physical aspect.
-    const double mmW = ax.width * v.spacing[ax.right];
-    const double mmH = ax.height * v.spacing[ax.up];
-    const float margin = 18.0f;
-    const auto scale =
-        static_cast<float>(std::min((r.w - 2.0f * margin) / mmW, (r.h - 2.0f * margin) / mmH));
-    pane.pixel = ImVec2(scale * static_cast<float>(v.spacing[ax.right]),
-                        scale * static_cast<float>(v.spacing[ax.up]));
-    const ImVec2 size(pane.pixel.x * static_cast<float>(ax.width),
-                      pane.pixel.y * static_cast<float>(ax.height));
-    pane.image0 = ImVec2(r.x + 0.5f * (r.w - size.x), r.y + 0.5f * (r.h - size.y));
-    const ImVec2 image1(pane.image0.x + size.x, pane.image0.y + size.y);
-    // The texture's first row is the image's bottom row (GL order): v runs from 1 to 0.
-    dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(pane.texture.id())),
-                 pane.image0, image1, ImVec2(0, 1), ImVec2(1, 0));
-    // The cursor: lines through its voxel's centre, in the other planes' colours.
-    const std::array<int, 2> c = slicePixel(ax, cursor_);
-    const float cx = pane.image0.x + (static_cast<float>(c[0]) + 0.5f) * pane.pixel.x;
-    const float cy = pane.image0.y + (static_cast<float>(c[1]) + 0.5f) * pane.pixel.y;
-    dl->AddLine(ImVec2(pane.image0.x, cy), ImVec2(image1.x, cy), IM_COL32(255, 255, 255, 150));
-    dl->AddLine(ImVec2(cx, pane.image0.y), ImVec2(cx, image1.y), IM_COL32(255, 255, 255, 150));
-    dl->AddRect(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + r.h), kPaneColours[p]);
-    char title[96];
-    std::snprintf(title, sizeof title, "%s %d / %d", kPaneNames[p], pane.index + 1, ax.count);
-    dl->AddText(ImVec2(r.x + 6, r.y + 4), kPaneColours[p], title);
-    // Orientation letters at the image's edges (DESIGN.md §2, §9).
-    const ImU32 letter = IM_COL32(230, 230, 230, 230);
-    const float lh = ImGui::GetTextLineHeight();
-    const auto text = [&](const std::string& s, ImVec2 at) { dl->AddText(at, letter, s.c_str()); };
-    const float midY = 0.5f * (pane.image0.y + image1.y) - 0.5f * lh;
-    const float midX = 0.5f * (pane.image0.x + image1.x);
-    text(ax.edges[0], ImVec2(pane.image0.x - ImGui::CalcTextSize(ax.edges[0].c_str()).x - 3, midY));
-    text(ax.edges[1], ImVec2(image1.x + 3, midY));
-    text(ax.edges[2],
-         ImVec2(midX - 0.5f * ImGui::CalcTextSize(ax.edges[2].c_str()).x, pane.image0.y - lh - 1));
-    text(ax.edges[3],
-         ImVec2(midX - 0.5f * ImGui::CalcTextSize(ax.edges[3].c_str()).x, image1.y + 1));
-
-    const ImVec2 m = io.MousePos;
-    if (!free || !r.contains(m.x, m.y)) {
-      continue;
-    }
-    // The wheel steps through the slices; a click moves the cursor there; Ctrl+click also pins
-    // the ray inspector on the 3D view's pixel through that point.
-    if (io.MouseWheel != 0.0f) {
-      const int step = io.MouseWheel > 0.0f ? 1 : -1;
-      const auto n = static_cast<std::size_t>(ax.normal);
-      cursor_[n] = std::clamp(cursor_[n] + step, 0, ax.count - 1);
-    }
-    const int px = static_cast<int>(std::floor((m.x - pane.image0.x) / pane.pixel.x));
-    const int py = static_cast<int>(std::floor((m.y - pane.image0.y) / pane.pixel.y));
-    if (px < 0 || py < 0 || px >= ax.width || py >= ax.height) {
-      continue;
-    }
-    const std::array<int, 3> voxel = sliceVoxel(ax, pane.index, px, py);
-    const double value = v.value(voxel[0], voxel[1], voxel[2]);
-    hoverValue = value;
-    std::string readout;
-    char line[160];
-    std::snprintf(line, sizeof line, "voxel (%d, %d, %d)  value %.6g", voxel[0], voxel[1], voxel[2],
-                  value);
-    readout = line;
-    if (doc_.tf.usesGradient()) {
-      const glm::dvec3 tc = (glm::dvec3(voxel[0], voxel[1], voxel[2]) + 0.5) /
-                            glm::dvec3(v.dims[0], v.dims[1], v.dims[2]);
-      const double g = glm::length(sampleGradient(v, tc));
-      editor2D_.probePoint = glm::dvec2(value, g);
-      std::snprintf(line, sizeof line, "  g %.4g per mm", g);
-      readout += line;
-    }
-    if (doc_.labels) {
-      const int id = doc_.labels->at(voxel[0], voxel[1], voxel[2]);
-      const auto it = doc_.labelTable.entries.find(id);
-      readout += "  label " + std::to_string(id) +
-                 (it != doc_.labelTable.entries.end() ? " " + it->second.name : "");
-    }
-    dl->AddText(ImVec2(r.x + 6, r.y + r.h - lh - 4), IM_COL32(255, 255, 255, 230), readout.c_str());
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      cursor_ = voxel;
-      if (io.KeyCtrl) {
-        // The cursor's centre in the box frame, projected into the 3D view.
-        const glm::dvec3 extent = v.extent();
-        glm::dvec3 q;
-        for (int a = 0; a < 3; ++a) {
-          q[a] = (voxel[static_cast<std::size_t>(a)] + 0.5) * v.spacing[a] - 0.5 * extent[a];
-        }
-        const CameraFrame frame =
-            inBoxFrame(resolveCamera(doc_.camera, extent, std::max(1, static_cast<int>(view_.w)),
-                                     std::max(1, static_cast<int>(view_.h))),
-                       v.boxToDisplay());
-        double fx = 0.0;
-        double fy = 0.0;
-        if (frame.project(q, fx, fy)) {
-          pinAt(view_.x + static_cast<float>(fx / frame.width) * view_.w,
-                view_.y + view_.h - static_cast<float>(fy / frame.height) * view_.h);
-        }
+    drawSlicePane(p);
+    if (free) {
+      if (const std::optional<double> v = sliceInput(p)) {
+        hoverValue = v;
       }
     }
   }
@@ -297,6 +212,128 @@ void App::drawSliceViews() {
   }
   drawPlaneOutlines();
   sliceDrawMs_ = msSince(t0);
+}
+
+void App::drawSlicePane(int p) {
+  const Volume& v = *doc_.volume;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  SlicePane& pane = panes_[static_cast<std::size_t>(p)];
+  const ViewRect& r = pane.rect;
+  const SliceAxes& ax = pane.axes;
+  dl->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + r.h), IM_COL32(0, 0, 0, 255));
+  // Square millimetres: the image keeps the voxels' physical aspect.
+  const double mmW = ax.width * v.spacing[ax.right];
+  const double mmH = ax.height * v.spacing[ax.up];
+  const float margin = 18.0f;
+  const auto scale =
+      static_cast<float>(std::min((r.w - 2.0f * margin) / mmW, (r.h - 2.0f * margin) / mmH));
+  pane.pixel = ImVec2(scale * static_cast<float>(v.spacing[ax.right]),
+                      scale * static_cast<float>(v.spacing[ax.up]));
+  const ImVec2 size(pane.pixel.x * static_cast<float>(ax.width),
+                    pane.pixel.y * static_cast<float>(ax.height));
+  pane.image0 = ImVec2(r.x + 0.5f * (r.w - size.x), r.y + 0.5f * (r.h - size.y));
+  const ImVec2 image1(pane.image0.x + size.x, pane.image0.y + size.y);
+  // The texture's first row is the image's bottom row (GL order): v runs from 1 to 0.
+  // ImGui's OpenGL backend takes the GL texture's name as its id.
+  dl->AddImage(reinterpret_cast<ImTextureID>(  // NOLINT(performance-no-int-to-ptr)
+                   static_cast<std::uintptr_t>(pane.texture.id())),
+               pane.image0, image1, ImVec2(0, 1), ImVec2(1, 0));
+  // The cursor: lines through its voxel's centre, in the other planes' colours.
+  const std::array<int, 2> c = slicePixel(ax, cursor_);
+  const float cx = pane.image0.x + (static_cast<float>(c[0]) + 0.5f) * pane.pixel.x;
+  const float cy = pane.image0.y + (static_cast<float>(c[1]) + 0.5f) * pane.pixel.y;
+  dl->AddLine(ImVec2(pane.image0.x, cy), ImVec2(image1.x, cy), IM_COL32(255, 255, 255, 150));
+  dl->AddLine(ImVec2(cx, pane.image0.y), ImVec2(cx, image1.y), IM_COL32(255, 255, 255, 150));
+  dl->AddRect(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + r.h), kPaneColours[p]);
+  char title[96];
+  std::snprintf(title, sizeof title, "%s %d / %d", kPaneNames[p], pane.index + 1, ax.count);
+  dl->AddText(ImVec2(r.x + 6, r.y + 4), kPaneColours[p], title);
+  // Orientation letters at the image's edges (DESIGN.md §2, §9).
+  const ImU32 letter = IM_COL32(230, 230, 230, 230);
+  const float lh = ImGui::GetTextLineHeight();
+  const auto text = [&](const std::string& s, ImVec2 at) { dl->AddText(at, letter, s.c_str()); };
+  const float midY = 0.5f * (pane.image0.y + image1.y) - 0.5f * lh;
+  const float midX = 0.5f * (pane.image0.x + image1.x);
+  text(ax.edges[0], ImVec2(pane.image0.x - ImGui::CalcTextSize(ax.edges[0].c_str()).x - 3, midY));
+  text(ax.edges[1], ImVec2(image1.x + 3, midY));
+  text(ax.edges[2],
+       ImVec2(midX - 0.5f * ImGui::CalcTextSize(ax.edges[2].c_str()).x, pane.image0.y - lh - 1));
+  text(ax.edges[3], ImVec2(midX - 0.5f * ImGui::CalcTextSize(ax.edges[3].c_str()).x, image1.y + 1));
+}
+
+std::optional<double> App::sliceInput(int p) {
+  const Volume& v = *doc_.volume;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  SlicePane& pane = panes_[static_cast<std::size_t>(p)];
+  const ViewRect& r = pane.rect;
+  const SliceAxes& ax = pane.axes;
+  const float lh = ImGui::GetTextLineHeight();
+  const ImVec2 m = io.MousePos;
+  if (!r.contains(m.x, m.y)) {
+    return std::nullopt;
+  }
+  // The wheel steps through the slices; a click moves the cursor there; Ctrl+click also pins
+  // the ray inspector on the 3D view's pixel through that point.
+  if (io.MouseWheel != 0.0f) {
+    const int step = io.MouseWheel > 0.0f ? 1 : -1;
+    const auto n = static_cast<std::size_t>(ax.normal);
+    cursor_[n] = std::clamp(cursor_[n] + step, 0, ax.count - 1);
+  }
+  const int px = static_cast<int>(std::floor((m.x - pane.image0.x) / pane.pixel.x));
+  const int py = static_cast<int>(std::floor((m.y - pane.image0.y) / pane.pixel.y));
+  if (px < 0 || py < 0 || px >= ax.width || py >= ax.height) {
+    return std::nullopt;
+  }
+  const std::array<int, 3> voxel = sliceVoxel(ax, pane.index, px, py);
+  const double value = v.value(voxel[0], voxel[1], voxel[2]);
+  std::string readout;
+  char line[160];
+  std::snprintf(line, sizeof line, "voxel (%d, %d, %d)  value %.6g", voxel[0], voxel[1], voxel[2],
+                value);
+  readout = line;
+  if (doc_.tf.usesGradient()) {
+    const glm::dvec3 tc = (glm::dvec3(voxel[0], voxel[1], voxel[2]) + 0.5) /
+                          glm::dvec3(v.dims[0], v.dims[1], v.dims[2]);
+    const double g = glm::length(sampleGradient(v, tc));
+    editor2D_.probePoint = glm::dvec2(value, g);
+    std::snprintf(line, sizeof line, "  g %.4g per mm", g);
+    readout += line;
+  }
+  if (doc_.labels) {
+    const int id = doc_.labels->at(voxel[0], voxel[1], voxel[2]);
+    const auto it = doc_.labelTable.entries.find(id);
+    readout += "  label " + std::to_string(id) +
+               (it != doc_.labelTable.entries.end() ? " " + it->second.name : "");
+  }
+  dl->AddText(ImVec2(r.x + 6, r.y + r.h - lh - 4), IM_COL32(255, 255, 255, 230), readout.c_str());
+  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    cursor_ = voxel;
+    if (io.KeyCtrl) {
+      pinThroughVoxel(voxel);
+    }
+  }
+  return value;
+}
+
+void App::pinThroughVoxel(const std::array<int, 3>& voxel) {
+  const Volume& v = *doc_.volume;
+  // The voxel's centre in the box frame, projected into the 3D view.
+  const glm::dvec3 extent = v.extent();
+  glm::dvec3 q;
+  for (int a = 0; a < 3; ++a) {
+    q[a] = (voxel[static_cast<std::size_t>(a)] + 0.5) * v.spacing[a] - 0.5 * extent[a];
+  }
+  const CameraFrame frame =
+      inBoxFrame(resolveCamera(doc_.camera, extent, std::max(1, static_cast<int>(view_.w)),
+                               std::max(1, static_cast<int>(view_.h))),
+                 v.boxToDisplay());
+  double fx = 0.0;
+  double fy = 0.0;
+  if (frame.project(q, fx, fy)) {
+    pinAt(view_.x + static_cast<float>(fx / frame.width) * view_.w,
+          view_.y + view_.h - static_cast<float>(fy / frame.height) * view_.h);
+  }
 }
 
 void App::drawPlaneOutlines() {

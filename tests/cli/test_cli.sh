@@ -288,6 +288,21 @@ for table in seg.ctbl seg.label; do
     fail "labels through $table: $lr $lg $lb $la"
   fi
 done
+# A scene carries the labels: its map and table by paths beside it, the mode by name.
+cat > "$out/labels.scene.json" <<'JSON'
+{"format": "tfstudio.scene", "version": 1,
+ "volume": {"path": "synthetic:constant:8,8,40:1",
+            "labels": {"path": "seg.nrrd", "table": "seg.ctbl", "mode": "mask"}},
+ "camera": {"projection": "orthographic", "azimuth": 0, "elevation": 0},
+ "image": {"width": 16, "height": 16}, "render": {"step": 0.5}}
+JSON
+check labels_scene 0 "" -- "$bin" render --scene "$out/labels.scene.json" --tf "$out/flat.json" -o "$out/labels-scene.exr"
+read -r _ _ _ _ _ _ _ la < <("$probe" "$out/labels-scene.exr" 8 8) || true
+if python3 -c "import sys; sys.exit(not abs(float(sys.argv[1]) - (1 - 0.9**20)) < 2e-6)" "${la:-9}"; then
+  ok "a scene's volume.labels: the front half shown, the back half hidden"
+else
+  fail "a scene's volume.labels: alpha ${la:-?}"
+fi
 check labels_off 0 "" -- "$bin" render synthetic:constant:8,8,40:1 --size 16x16 --projection orthographic \
   --azimuth 0 --elevation 0 --tf "$out/flat.json" --labels "$out/seg.nrrd" --label-mode off -o "$out/labels-off.exr"
 read -r _ _ _ _ _ _ _ la < <("$probe" "$out/labels-off.exr" 8 8) || true

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "gl_test_support.h"
+#include "renderer/render/ray_probe.h"
 #include "renderer/volume/labels.h"
 #include "renderer/volume/synthetic.h"
 #include "tests/support/cpu_reference.h"
@@ -305,4 +306,42 @@ TEST_F(Labels, ShadowsSeeTheLabelsAsTheCpuReferenceDoes) {
   }
   std::cout << "labels with exact shadows: max |GPU - CPU| = " << worst << "\n";
   EXPECT_LE(worst, 2e-3);
+}
+
+TEST_F(Labels, TheProbesPixelIsTheRenderedOneWithLabels) {
+  // The ray inspector's CPU march knows the labels as the shader does: its pixel is the GPU's,
+  // in mask mode with skipping, MIP and pre-integration, and each sample names its label.
+  const Octants o;
+  Camera cam;
+  cam.azimuth = 35;
+  cam.elevation = -20;
+  for (int k = 0; k < 3; ++k) {
+    RenderSettings s;
+    s.mode = k == 1 ? RenderMode::MaximumIntensity : RenderMode::Composite;
+    s.classification = k == 2 ? Classification::PreIntegrated : Classification::Post;
+    const Image gpu = renderLabelled(o.volume, o.map, o.table, marschnerLobbBand(), s, cam, 24, 24);
+    caster_->setLabels(o.map);  // the caster's blocks, as the inspector takes them
+    double worst = 0.0;
+    int labelled = 0;
+    for (int j = 1; j < 24; j += 3) {
+      for (int i = 1; i < 24; i += 3) {
+        ProbeRequest req{24, 24, i, j};
+        req.integralStep = 0.0;
+        req.labels = &o.map;
+        req.labelTable = &o.table;
+        const ProbeResult p =
+            probeRay(o.volume, marschnerLobbBand(), s, cam, req, caster_->blocks());
+        for (const ProbeSample& smp : p.samples) {
+          labelled += smp.label >= 0 ? 1 : 0;
+        }
+        for (int c = 0; c < 4; ++c) {
+          worst = std::max(worst, std::abs(p.pixel[c] - gpu.at(i, j, c)));
+        }
+      }
+    }
+    caster_->clearLabels();
+    std::cout << "probe with labels, case " << k << ": max |probe - GPU| = " << worst << "\n";
+    EXPECT_GT(labelled, 0);
+    EXPECT_LE(worst, 1e-5) << "case " << k;
+  }
 }
