@@ -579,12 +579,8 @@ void App::onDialogChosen(const std::string& chosen) {
     case DialogPurpose::ExportMovie:
       onAnimationDialogChosen(chosen);
       break;
-    case DialogPurpose::OpenLabels:
-    case DialogPurpose::OpenLabelTable:
-    case DialogPurpose::SaveLabelTable:
+    default:  // the Labels tab's (and None, which it ignores)
       onLabelsDialogChosen(chosen);
-      break;
-    case DialogPurpose::None:
       break;
   }
 }

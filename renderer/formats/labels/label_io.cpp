@@ -77,7 +77,7 @@ void parseItkSnapLine(const Line& l, const std::string& file, LabelTable& table)
   glm::dvec3 c;
   for (int k = 0; k < 3; ++k) {
     c[k] = static_cast<double>(
-               parseInteger(w[static_cast<std::size_t>(1 + k)], where + ": colour", 0, 255)) /
+               parseInteger(w[static_cast<std::size_t>(k) + 1], where + ": colour", 0, 255)) /
            255.0;
   }
   e.colour = c;
@@ -104,7 +104,7 @@ void parseSlicerLine(const Line& l, const std::string& file, LabelTable& table) 
   glm::dvec3 c;
   for (int k = 0; k < 3; ++k) {
     c[k] = static_cast<double>(
-               parseInteger(w[static_cast<std::size_t>(2 + k)], where + ": colour", 0, 255)) /
+               parseInteger(w[static_cast<std::size_t>(k) + 2], where + ": colour", 0, 255)) /
            255.0;
   }
   e.colour = c;
