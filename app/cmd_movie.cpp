@@ -165,10 +165,25 @@ Animation buildAnimation(const MovieArgs& a, const CLI::App& cmd, std::string& w
 }
 
 int runMovie(const MovieArgs& a, const CLI::App& cmd) {
+  for (const char* flag : {"--labels", "--label-table", "--label-mode"}) {
+    if (a.render.given(flag)) {
+      // Refused rather than left out of the frames without a word.
+      throw InputError(std::string(flag) +
+                       ": movies render the TF alone for now; render labelled frames one by "
+                       "one with tfstudio render --scene");
+    }
+  }
   std::string where;
   MovieJob job;
   job.animation = buildAnimation(a, cmd, where);
   Animation& anim = job.animation;
+  for (std::size_t i = 0; i < anim.keyframes.size(); ++i) {
+    if (anim.keyframes[i].scene.volume.labels) {
+      std::cerr << "note: " << where << ": keyframe " << i
+                << ": volume.labels is left out (movies render the TF alone for now)\n";
+      break;
+    }
+  }
   const Scene& first = anim.keyframes.front().scene;
   job.width = anim.size ? (*anim.size)[0] : first.width;
   job.height = anim.size ? (*anim.size)[1] : first.height;

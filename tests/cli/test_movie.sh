@@ -139,6 +139,8 @@ if find "$out" -maxdepth 1 -name '*partial*' | grep -q .; then fail "a temporary
 
 # Refused before any frame, with the reason; nothing written.
 mkdir -p "$out/none"
+check movie_labels 2 "--labels: movies render the TF alone for now" -- "$bin" movie \
+  --scene "$out/a.scene.json" --labels "$out/a.scene.json" -o "$out/x.mp4"
 check odd_mp4 2 "needs an even width and height, and 41x30 is not (try --size 42x30" -- "$bin" movie \
   --scene "$out/a.scene.json" --size 41x30 -o "$out/none/odd.mp4"
 check times_not_increasing 2 "keyframe 1 (.*): time 0.5 does not come after keyframe 0's 0.5" -- "$bin" movie \
