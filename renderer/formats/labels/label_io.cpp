@@ -59,6 +59,18 @@ int parseId(const std::string& word, const std::string& where) {
   return static_cast<int>(parseInteger(word, where + ": label id", 0, kMaxLabelId));
 }
 
+/// The colour of words first .. first + 2, each an integer 0..255.
+glm::dvec3 colourAt(const std::vector<std::string>& w, std::size_t first,
+                    const std::string& where) {
+  glm::dvec3 c;
+  for (int k = 0; k < 3; ++k) {
+    c[k] = static_cast<double>(
+               parseInteger(w[first + static_cast<std::size_t>(k)], where + ": colour", 0, 255)) /
+           255.0;
+  }
+  return c;
+}
+
 /// IDX R G B A VIS MSH "LABEL" (ITK-SNAP's label description file).
 void parseItkSnapLine(const Line& l, const std::string& file, LabelTable& table) {
   const std::string where = at(file, l.number);
@@ -74,13 +86,7 @@ void parseItkSnapLine(const Line& l, const std::string& file, LabelTable& table)
   }
   const int id = parseId(w[0], where);
   LabelEntry e;
-  glm::dvec3 c;
-  for (int k = 0; k < 3; ++k) {
-    c[k] = static_cast<double>(
-               parseInteger(w[static_cast<std::size_t>(k) + 1], where + ": colour", 0, 255)) /
-           255.0;
-  }
-  e.colour = c;
+  e.colour = colourAt(w, 1, where);
   e.opacity = parseNumber(w[4], where + ": opacity", NumberRange{0.0, 1.0});
   e.visible = parseInteger(w[5], where + ": visibility", 0, 1) == 1;
   e.name = l.text.substr(open + 1, close - open - 1);
@@ -101,13 +107,7 @@ void parseSlicerLine(const Line& l, const std::string& file, LabelTable& table) 
   const int id = parseId(w[0], where);
   LabelEntry e;
   e.name = w[1];
-  glm::dvec3 c;
-  for (int k = 0; k < 3; ++k) {
-    c[k] = static_cast<double>(
-               parseInteger(w[static_cast<std::size_t>(k) + 2], where + ": colour", 0, 255)) /
-           255.0;
-  }
-  e.colour = c;
+  e.colour = colourAt(w, 2, where);
   const long long a = w.size() == 6 ? parseInteger(w[5], where + ": alpha", 0, 255) : 255;
   e.opacity = static_cast<double>(a) / 255.0;
   e.visible = a > 0;
