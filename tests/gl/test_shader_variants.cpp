@@ -84,8 +84,15 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   std::size_t shadows = 0;
   std::size_t volumeShadows = 0;
   std::size_t lightPasses = 0;
+  std::size_t labelled = 0;
+  std::size_t labelledPasses = 0;
   for (const std::uint32_t key : keys) {
     const std::string d = describeShaderKey(key);
+    if (d.find("LABELS") != std::string::npos) {
+      EXPECT_EQ(d.find("LIGHT_PASS") != std::string::npos, keyIsLightPass(key)) << d;
+      (keyIsLightPass(key) ? labelledPasses : labelled) += 1;
+      continue;
+    }
     const bool lit = d.find("SHADOWS") != std::string::npos;
     const bool pass = d.find("LIGHT_PASS") != std::string::npos;
     const bool volume = d.find("SHADOW_VOLUME") != std::string::npos;
@@ -105,7 +112,13 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   // × inverse crop × floats.
   EXPECT_EQ(volumeShadows, 16u);
   EXPECT_EQ(lightPasses, 16u);
-  const std::size_t lit = shadows + volumeShadows + lightPasses;
+  // Labels: (front-to-back: associated with skipping on or off, or not associated; back-to-front:
+  // associated or not) × shading × 2D classification × bricks = 40, MIP × 2D classification ×
+  // bricks = 4, pre-integrated 1, exact shadows 1, the light volume × 2D classification × bricks
+  // 4; and those 4 light passes.
+  EXPECT_EQ(labelled, 50u);
+  EXPECT_EQ(labelledPasses, 4u);
+  const std::size_t lit = shadows + volumeShadows + lightPasses + labelled + labelledPasses;
   EXPECT_GE(keys.size(), 2u * 86u + gradient + lit);
   EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + lit);
   for (const std::uint32_t key : keys) {
