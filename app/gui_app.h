@@ -177,6 +177,8 @@ class App {
   void labelsAfterLoad(bool another);
   /// Hands the table as edited to the caster before a render (cheap when it did not change).
   void syncLabels();
+  /// After any change of the labels (map, table, mode): what the views and probe key on.
+  void labelsChanged();
   void onLabelsDialogChosen(const std::string& chosen);
 
   // gui_slices.cpp: the four-view layout (DESIGN.md §9)
@@ -311,6 +313,7 @@ class App {
   double sliceDrawMs_ = 0.0;  ///< this frame's slice views (images, overlays, input)
   /// Labels to open once the volume loading now lands (--labels, a scene's volume.labels).
   std::optional<SceneLabels> pendingLabels_;
+  std::uint64_t labelsVersion_ = 0;  ///< counts the changes of the labels (labelsChanged)
 
   GLFWwindow* uploadWindow_;
   std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context
@@ -396,8 +399,8 @@ class App {
     RenderSettings settings;
     Camera camera;
     int w = 0, h = 0, i = 0, j = 0;
-    const LabelMap* labels = nullptr;  ///< in mode mask, with its table
-    LabelTable labelTable;
+    const LabelMap* labels = nullptr;  ///< in mode mask
+    std::uint64_t labelsVersion = 0;
     bool operator==(const ProbeInputs&) const = default;
   } probeInputs_;
   bool probeFine_ = false;  ///< the probe has its fine integral (computed once input settles)

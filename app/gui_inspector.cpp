@@ -68,7 +68,7 @@ void App::updateProbe() {
   in.settings = doc_.settings;
   if (doc_.labels && doc_.labelMode == LabelMode::Mask) {
     in.labels = doc_.labels.get();
-    in.labelTable = doc_.labelTable;
+    in.labelsVersion = labelsVersion_;
   }
   int i = 0;
   int j = 0;

@@ -37,7 +37,7 @@ void App::openLabels(const std::string& path, const std::string& tablePath,
     message_ = "labels " + path + ": " + std::to_string(doc_.labels->present.size()) + " ids" +
                (doc_.labels->warnings.empty() ? "" : "; " + doc_.labels->warnings.front());
     messageUntil_ = glfwGetTime() + 5.0;
-    forceInvalidate_ = true;
+    labelsChanged();
   } catch (const std::exception& e) {
     showError(e.what());
   }
@@ -50,7 +50,7 @@ void App::closeLabels() {
   doc_.labelsSpec.clear();
   doc_.labelTablePath.clear();
   labelsPanel_ = {};
-  forceInvalidate_ = true;
+  labelsChanged();
 }
 
 void App::labelsAfterLoad(bool another) {
@@ -75,6 +75,11 @@ void App::labelsAfterLoad(bool another) {
   }
 }
 
+void App::labelsChanged() {
+  ++labelsVersion_;
+  forceInvalidate_ = true;
+}
+
 void App::syncLabels() {
   if (doc_.labels) {
     caster_.setLabelTable(doc_.labelTable, doc_.labelMode);
@@ -85,7 +90,7 @@ void App::drawLabelsTab() {
   const ui::LabelsPanelActions act =
       ui::drawLabelsPanel(doc_.labelTable, doc_.labelMode, doc_.labels.get(), labelsPanel_);
   if (act.edited) {
-    forceInvalidate_ = true;
+    labelsChanged();
   }
   if (act.clear) {
     closeLabels();
@@ -123,7 +128,7 @@ void App::onLabelsDialogChosen(const std::string& chosen) {
           labelsPanel_.redo.clear();
           doc_.labelTable = std::move(t);
           doc_.labelTablePath = chosen;
-          forceInvalidate_ = true;
+          labelsChanged();
         } catch (const std::exception& e) {
           showError(e.what());
         }

@@ -8,7 +8,6 @@
 #include <memory>
 
 #include "app/gui_app.h"
-#include "renderer/formats/labels/label_io.h"
 #include "renderer/render/camera.h"
 
 namespace tfs::app {
@@ -75,10 +74,9 @@ std::array<std::string, 3> App::sliceKeys() {
         static_cast<unsigned long long>(doc_.tf.version()), sliceWindow_ ? 1 : 0, sliceCentre_,
         sliceWidth_, labels ? static_cast<const void*>(doc_.labels.get()) : nullptr,
         doc_.settings.background.r, doc_.settings.background.g, doc_.settings.background.b);
-    wanted[static_cast<std::size_t>(p)] = key;
-    if (labels) {
-      wanted[static_cast<std::size_t>(p)] += labelTableToJson(doc_.labelTable).dump();
-    }
+    // The labels by their version: no copy of the table a frame.
+    wanted[static_cast<std::size_t>(p)] =
+        std::string(key) + (labels ? " labels " + std::to_string(labelsVersion_) : "");
   }
   return wanted;
 }
