@@ -178,6 +178,7 @@ void RayCaster::clearLabels() {
   labelTableTex_ = gl::Texture{};
   labelMaxId_ = 0;
   labelTableRows_ = 0;
+  labelFactors_ = false;
   ++labelStamp_;
 }
 
@@ -197,6 +198,10 @@ void RayCaster::uploadLabelTable() {
   }
   int rows = 0;
   const std::vector<float> texels = labelTableTexels(labelTable_, labelMaxId_, rows);
+  labelFactors_ = false;
+  for (std::size_t i = 3; i < texels.size(); i += 4) {
+    labelFactors_ = labelFactors_ || (texels[i] > 0.0f && texels[i] < 1.0f);
+  }
   if (!labelTableTex_ || rows != labelTableRows_) {
     labelTableTex_ = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(labelTableTex_.id(), 1, GL_RGBA32F, kLabelTableWidth, rows);
@@ -477,6 +482,7 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.gradientTf = tableGradient_;
   in.shadowNear = !previewLight_;
   in.labels = labelsActive();
+  in.labelFactors = labelFactors_;
   return in;
 }
 

@@ -240,6 +240,7 @@ class RayCaster {
   gl::Texture labelTableTex_;
   int labelMaxId_ = 0;
   int labelTableRows_ = 0;
+  bool labelFactors_ = false;  ///< some label's m lies strictly between 0 and 1
   LabelMode labelMode_ = LabelMode::Mask;
   LabelTable labelTable_;
   std::uint64_t labelStamp_ = 0;

@@ -33,6 +33,7 @@ enum Bit : std::uint32_t {
   kLightPass = 1u << 22,
   kShadowNear = 1u << 23,
   kLabels = 1u << 24,
+  kLabelFactors = 1u << 25,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -62,7 +63,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"SHADOW_VOLUME", kShadowVolume},
                                       {"LIGHT_PASS", kLightPass},
                                       {"SHADOW_NEAR", kShadowNear},
-                                      {"LABELS", kLabels}};
+                                      {"LABELS", kLabels},
+                                      {"LABEL_FACTORS", kLabelFactors}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 }  // namespace
@@ -121,6 +123,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   key |= (key & kShadowVolume) != 0u && in.shadowNear ? kShadowNear : 0u;
   // The ceiling classifies nothing.
   key |= in.labels && !(in.ceiling && !mip) ? kLabels : 0u;
+  key |= (key & kLabels) != 0u && in.labelFactors ? kLabelFactors : 0u;
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -136,7 +139,7 @@ std::uint32_t lightPassKey(std::uint32_t renderKey) {
   // What the light pass's classification (shadowAlpha) and clipping read, and nothing else.
   constexpr std::uint32_t kAtlasBits = 7u << kAtlasShift;
   const std::uint32_t kept = kExact | kBricked | kAtlasBits | kFloatVolume | kCropInverse |
-                             kGradientTf | kShadows | kLabels;
+                             kGradientTf | kShadows | kLabels | kLabelFactors;
   return (renderKey & kept) | kLightPass;
 }
 
@@ -286,6 +289,19 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     keys.insert(shaderKey(in));
     keys.insert(lightPassKey(shaderKey(in)));
   });
+  // Opacity factors (the re-correction of α) where labelledAlpha is called: the 1D and 2D
+  // classification, pre-integrated segments, MIP, and the light volume's pass.
+  ShaderInputs factors = plain;
+  factors.labels = true;
+  factors.labelFactors = true;
+  eachCombination(factors, {&S::gradientTf, &S::mip}, insert);
+  factors.preIntegrated = true;
+  insert(factors);
+  factors.preIntegrated = false;
+  factors.shadows = true;
+  factors.shadowVolume = true;
+  insert(factors);
+  keys.insert(lightPassKey(shaderKey(factors)));
   for (int atlases = 1; atlases <= 8; ++atlases) {
     ShaderInputs in = plain;
     in.bricked = true;

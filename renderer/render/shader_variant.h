@@ -37,6 +37,9 @@ struct ShaderInputs {
   bool shadowVolume = false;  ///< with shadows: T_L from the light volume (the interactive mode)
   bool shadowNear = true;  ///< the light volume read past its first texel, sampled (not previews)
   bool labels = false;     ///< a label map classifies in mode mask (DESIGN.md §9)
+  /// with labels: some label's opacity factor m lies strictly between 0 and 1 (the rest need
+  /// no re-correction of α, two pow() a sample fewer)
+  bool labelFactors = false;
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -78,7 +81,8 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// texel's samples, and its
 /// light pass with each of the 2D classification, bricks, the inverse crop and float volumes;
 /// labels with each of shading, MIP, order, skipping, association, pre-integration, the 2D
-/// classification, bricks and shadows (and the light pass).
+/// classification, bricks and shadows (and the light pass), and labels with opacity factors
+/// with each classification, MIP and the light pass.
 std::vector<std::uint32_t> shaderKeysToCheck();
 
 }  // namespace tfs

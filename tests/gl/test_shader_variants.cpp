@@ -68,6 +68,14 @@ TEST(ShaderKeys, SwitchesThatCannotMatterAreOff) {
   ShaderInputs bricked;
   bricked.bricked = true;
   EXPECT_EQ(shaderKey(unit), shaderKey(bricked)) << "bricks filter in the shader";
+  ShaderInputs factors;
+  factors.labelFactors = true;
+  EXPECT_EQ(shaderKey(factors), shaderKey(ShaderInputs{})) << "opacity factors need labels";
+  factors.labels = true;
+  ShaderInputs labels;
+  labels.labels = true;
+  EXPECT_NE(shaderKey(factors), shaderKey(labels));
+  EXPECT_NE(describeShaderKey(shaderKey(factors)).find("LABEL_FACTORS"), std::string::npos);
   EXPECT_TRUE(keyUsesPreIntegration(shaderKey([] {
     ShaderInputs pre;
     pre.preIntegrated = true;
@@ -86,11 +94,13 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   std::size_t lightPasses = 0;
   std::size_t labelled = 0;
   std::size_t labelledPasses = 0;
+  std::size_t factors = 0;
   for (const std::uint32_t key : keys) {
     const std::string d = describeShaderKey(key);
     if (d.find("LABELS") != std::string::npos) {
       EXPECT_EQ(d.find("LIGHT_PASS") != std::string::npos, keyIsLightPass(key)) << d;
       (keyIsLightPass(key) ? labelledPasses : labelled) += 1;
+      factors += d.find("LABEL_FACTORS") != std::string::npos ? 1 : 0;
       continue;
     }
     const bool lit = d.find("SHADOWS") != std::string::npos;
@@ -115,9 +125,11 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   // Labels: (front-to-back: associated with skipping on or off, or not associated; back-to-front:
   // associated or not) × shading × 2D classification × bricks = 40, MIP × 2D classification ×
   // bricks = 4, pre-integrated 1, exact shadows 1, the light volume × 2D classification × bricks
-  // 4; and those 4 light passes.
-  EXPECT_EQ(labelled, 50u);
-  EXPECT_EQ(labelledPasses, 4u);
+  // 4; and those 4 light passes. With opacity factors: (1D, 2D) × (composite, MIP), pre-integrated,
+  // the light volume, and its light pass.
+  EXPECT_EQ(labelled, 50u + 6u);
+  EXPECT_EQ(labelledPasses, 4u + 1u);
+  EXPECT_EQ(factors, 7u);
   const std::size_t lit = shadows + volumeShadows + lightPasses + labelled + labelledPasses;
   EXPECT_GE(keys.size(), 2u * 86u + gradient + lit);
   EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + lit);

@@ -35,15 +35,19 @@ vec4 labelEntry(vec3 tc) {
 
 // The corrected opacity a of one step under label entry l: α = α_TF · m at the reference step,
 // then corrected again, so that opacity correction stays invariant (renderer/volume/labels.h).
+// Without LABEL_FACTORS every m is 0 or 1 and α needs no re-correction: llvmpipe runs both sides
+// of an if for all lanes, so the two pow() would cost every sample (docs/performance.md).
 float labelledAlpha(float a, vec4 l) {
   if (!(l.a > 0.0)) {
     return 0.0;
   }
-  if (l.a >= 1.0) {
-    return a;
+#if LABEL_FACTORS
+  if (l.a < 1.0) {
+    float alphaRef = 1.0 - pow(1.0 - a, 1.0 / uLabelRatio);
+    return 1.0 - pow(1.0 - l.a * alphaRef, uLabelRatio);
   }
-  float alphaRef = 1.0 - pow(1.0 - a, 1.0 / uLabelRatio);
-  return 1.0 - pow(1.0 - l.a * alphaRef, uLabelRatio);
+#endif
+  return a;
 }
 
 // Classification e (RGB Ĉ·Ã when `assoc`, else Ĉ) under label entry l: the mask of DESIGN.md §9,

@@ -14,7 +14,8 @@
 // segment classified by its front and back values through uPreTable; see below), FLOAT_VOLUME
 // (float voxels: samples may be NaN or infinite, and finite() tests them), CROP_INVERSE (the crop
 // box is cut out of the box: two spans per ray), LABELS (a label map classifies with the TF:
-// DESIGN.md §9, classification.glsl).
+// DESIGN.md §9, classification.glsl), LABEL_FACTORS (with labels: some opacity factor m lies
+// strictly between 0 and 1).
 //
 // This file is assembled from the chunks in resources/shaders/raycast/ when it is embedded
 // (cmake/assemble_shader.cmake). Each chunk starts with #line 1 N: a compiler message "N:L"
