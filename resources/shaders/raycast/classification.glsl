@@ -53,6 +53,11 @@ float labelledAlpha(float a, vec4 l) {
 // Classification e (RGB Ĉ·Ã when `assoc`, else Ĉ) under label entry l: the mask of DESIGN.md §9,
 // the label's colour where it has one.
 vec4 labelled(vec4 e, vec4 l, bool assoc) {
+#if !LABEL_FACTORS
+  // Every m is 0 or 1: the TF's opacity or none, the label's colour in place of the TF's.
+  vec3 c = l.r >= 0.0 ? (assoc ? l.rgb * e.a : l.rgb) : e.rgb;
+  return l.a > 0.0 ? vec4(c, e.a) : vec4(0.0);
+#else
   if (!(l.a > 0.0)) {
     return vec4(0.0);
   }
@@ -62,6 +67,7 @@ vec4 labelled(vec4 e, vec4 l, bool assoc) {
   float a = labelledAlpha(e.a, l);
   vec3 c = l.r >= 0.0 ? l.rgb : (assoc ? (e.a > 0.0 ? e.rgb / e.a : vec3(0.0)) : e.rgb);
   return vec4(assoc ? c * a : c, a);
+#endif
 }
 #endif
 
