@@ -47,6 +47,7 @@ add_library(tfs_core STATIC
   render/shader_variant.cpp
   render/empty_space.cpp
   render/probe_light.cpp
+  render/probe_classifier.cpp
   render/ray_probe.cpp
   render/table_lookup.cpp
   tf/preintegration.cpp

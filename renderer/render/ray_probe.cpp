@@ -14,6 +14,7 @@
 
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
+#include "renderer/render/probe_classifier.h"
 #include "renderer/render/probe_light.h"
 #include "renderer/render/table_lookup.h"
 #include "renderer/tf/preintegration.h"
@@ -34,6 +35,10 @@ const char* sampleFateName(SampleFate fate) {
 
 namespace {
 
+using probe::Classifier;
+using probe::noteLabel;
+using probe::volumeGradientMax;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The shader's per-pixel jitter hash of framebuffer pixel (x, y), in [0, 1).
@@ -45,52 +50,6 @@ double jitterHash(std::uint32_t x, std::uint32_t y) {
   h *= 0x846ca68bu;
   h ^= h >> 16;
   return static_cast<double>(static_cast<float>(h) * (1.0f / 4294967296.0f));
-}
-
-/// The caster's table for a render: over values, or over (value, gradient) for a TF that
-/// classifies by gradient (DESIGN.md §6).
-struct Classifier {
-  BakedTable one;
-  std::optional<BakedTable2D> two;
-  // Labels (mode mask): the map, its table, and Δt̃/Δt_ref (1 without opacity correction).
-  const LabelMap* labels = nullptr;
-  const LabelTable* labelTable = nullptr;
-  double labelRatio = 1.0;
-  glm::dvec4 at(double value, double gradient) const {
-    return two ? lookupTable2D(*two, value, gradient) : lookupTable(one, value);
-  }
-  /// The label table's entry at tc (all shown, m = 1, no colour without labels).
-  glm::vec4 labelEntry(const glm::dvec3& tc) const {
-    return labels != nullptr ? labelLookup(*labelTable, labelAt(*labels, tc))
-                             : glm::vec4(-1.0f, -1.0f, -1.0f, 1.0f);
-  }
-  /// Classification e at tc under its label, as the shader's labelled().
-  glm::dvec4 labelled(const glm::dvec4& e, const glm::dvec3& tc, bool associated) const {
-    return labels != nullptr ? applyLabel(e, labelEntry(tc), labelRatio, associated) : e;
-  }
-};
-
-/// The probe sample's label fields at tc.
-void noteLabel(ProbeSample& s, const Classifier& table, const glm::dvec3& tc) {
-  if (table.labels != nullptr) {
-    s.label = labelAt(*table.labels, tc);
-    s.labelShown = table.labelEntry(tc).a > 0.0f;
-  }
-}
-
-/// The volume's largest voxel gradient, the 2D table's gradient axis as the caster sets it: from
-/// the block ranges when the caller has them, else computed once per volume and kept.
-double volumeGradientMax(const Volume& volume, const BlockRanges& blocks) {
-  if (!blocks.empty()) {
-    return blocks.gradientMax;
-  }
-  thread_local std::uint64_t id = 0;
-  thread_local double value = 0.0;
-  if (id != volume.id.value()) {
-    value = computeBlockRanges(volume).gradientMax;
-    id = volume.id.value();
-  }
-  return value;
 }
 
 /// Everything a sample needs that is the same along the ray.
