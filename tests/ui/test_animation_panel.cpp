@@ -21,22 +21,13 @@ class AnimationPanelTest : public ::testing::Test {
   void TearDown() override { ImGui::DestroyContext(); }
 
   AnimationPanelActions frame(ImVec2 mouse = ImVec2(-100, -100), bool left = false) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = mouse;
-    io.MouseDown[0] = left;
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(400, 600));
-    ImGui::Begin("animation");
-    const AnimationPanelActions act = drawAnimationPanel(animation, state, exporting);
-    ImGui::End();
-    ImGui::Render();
-    return act;
+    return test::panelFrame("animation", ImVec2(400, 600), mouse, left,
+                            [&] { return drawAnimationPanel(animation, state, exporting); });
   }
   /// Presses and releases at `p`; the actions of every frame, or-ed.
   AnimationPanelActions click(ImVec2 p) {
     AnimationPanelActions all;
-    for (const bool down : {false, true, false, false}) {
+    for (const bool down : test::kClickFrames) {
       const AnimationPanelActions a = frame(p, down);
       all.addKeyframe |= a.addKeyframe;
       all.showTime |= a.showTime;
@@ -45,7 +36,7 @@ class AnimationPanelTest : public ::testing::Test {
     }
     return all;
   }
-  static ImVec2 centre(const ImVec4& r) { return {0.5f * (r.x + r.z), 0.5f * (r.y + r.w)}; }
+  static ImVec2 centre(const ImVec4& r) { return test::centreOf(r); }
 
   void addKeys() {
     for (const double t : {0.0, 2.0, 3.0}) {

@@ -26,23 +26,13 @@ class LabelsPanelTest : public ::testing::Test {
   void TearDown() override { ImGui::DestroyContext(); }
 
   LabelsPanelActions frame(ImVec2 mouse = ImVec2(-100, -100), bool left = false) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = mouse;
-    io.MouseDown[0] = left;
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(400, 600));
-    ImGui::Begin("labels");
-    const LabelsPanelActions act = drawLabelsPanel(table, mode, &map, state);
-    ImGui::End();
-    ImGui::Render();
-    return act;
+    return test::panelFrame("labels", ImVec2(400, 600), mouse, left,
+                            [&] { return drawLabelsPanel(table, mode, &map, state); });
   }
   bool click(const ImVec4& r) {
-    const ImVec2 p{0.5f * (r.x + r.z), 0.5f * (r.y + r.w)};
     bool edited = false;
-    for (const bool down : {false, true, false, false}) {
-      edited |= frame(p, down).edited;
+    for (const bool down : test::kClickFrames) {
+      edited |= frame(test::centreOf(r), down).edited;
     }
     return edited;
   }

@@ -35,17 +35,8 @@ class InspectorTest : public ::testing::Test {
   void TearDown() override { ImGui::DestroyContext(); }
 
   RayInspectorActions frame(ImVec2 mouse = ImVec2(-100, -100), bool left = false) {
-    ImGuiIO& io = ImGui::GetIO();
-    io.MousePos = mouse;
-    io.MouseDown[0] = left;
-    ImGui::NewFrame();
-    ImGui::SetNextWindowPos(ImVec2(0, 0));
-    ImGui::SetNextWindowSize(ImVec2(500, 700));
-    ImGui::Begin("inspector");
-    const RayInspectorActions act = drawRayInspector(state, input);
-    ImGui::End();
-    ImGui::Render();
-    return act;
+    return test::panelFrame("inspector", ImVec2(500, 700), mouse, left,
+                            [&] { return drawRayInspector(state, input); });
   }
   /// A point on the value plot at distance t along the ray.
   ImVec2 atT(double t) const {
