@@ -14,6 +14,7 @@
 #include "app/commands.h"
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
+#include "renderer/formats/labels/label_io.h"
 #include "renderer/gl/headless_context.h"
 #include "renderer/image/movie_file.h"
 #include "renderer/render/movie.h"
@@ -111,6 +112,32 @@ std::vector<double> keyframeTimes(const MovieArgs& a, const CLI::App& cmd, std::
   return times;
 }
 
+/// --labels, --label-table and --label-mode over every keyframe's volume.labels, as render
+/// --scene takes them over a scene's.
+void applyLabelFlags(const RenderOptions& o, Animation& anim) {
+  for (Keyframe& k : anim.keyframes) {
+    std::optional<SceneLabels>& l = k.scene.volume.labels;
+    if (!o.labelsPath.empty()) {
+      l = SceneLabels{};
+      l->path = o.labelsPath;
+    }
+    if (!l) {
+      continue;
+    }
+    if (!o.labelTablePath.empty()) {
+      l->tablePath = o.labelTablePath;
+      l->table.reset();
+    }
+    if (!o.labelMode.empty()) {
+      l->mode = *parseLabelMode(o.labelMode);
+    }
+  }
+  if ((!o.labelTablePath.empty() || !o.labelMode.empty()) && animationLabelMap(anim) == nullptr) {
+    throw InputError(std::string(o.labelTablePath.empty() ? "--label-mode" : "--label-table") +
+                     ": needs a label map (--labels FILE, or volume.labels in a keyframe)");
+  }
+}
+
 Animation buildAnimation(const MovieArgs& a, const CLI::App& cmd, std::string& where) {
   Animation anim;
   if (!a.animation.empty()) {
@@ -136,6 +163,7 @@ Animation buildAnimation(const MovieArgs& a, const CLI::App& cmd, std::string& w
       if (!k.scene.volume.path.empty()) {
         k.scene.volume.path = resolveSceneVolume(k.scene.volume.path, a.scenes[i]);
       }
+      resolveSceneLabels(k.scene, a.scenes[i]);
       anim.keyframes.push_back(std::move(k));
     }
   }
@@ -160,30 +188,16 @@ Animation buildAnimation(const MovieArgs& a, const CLI::App& cmd, std::string& w
                        " names no volume, and no VOLUME on the command line");
     }
   }
+  applyLabelFlags(a.render, anim);
   checkAnimation(anim, where);
   return anim;
 }
 
 int runMovie(const MovieArgs& a, const CLI::App& cmd) {
-  for (const char* flag : {"--labels", "--label-table", "--label-mode"}) {
-    if (a.render.given(flag)) {
-      // Refused rather than left out of the frames without a word.
-      throw InputError(std::string(flag) +
-                       ": movies render the TF alone for now; render labelled frames one by "
-                       "one with tfstudio render --scene");
-    }
-  }
   std::string where;
   MovieJob job;
   job.animation = buildAnimation(a, cmd, where);
   Animation& anim = job.animation;
-  for (std::size_t i = 0; i < anim.keyframes.size(); ++i) {
-    if (anim.keyframes[i].scene.volume.labels) {
-      std::cerr << "note: " << where << ": keyframe " << i
-                << ": volume.labels is left out (movies render the TF alone for now)\n";
-      break;
-    }
-  }
   const Scene& first = anim.keyframes.front().scene;
   job.width = anim.size ? (*anim.size)[0] : first.width;
   job.height = anim.size ? (*anim.size)[1] : first.height;
@@ -203,6 +217,13 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
     std::cerr << "warning: " << w << "\n";
   }
   job.range = volume.range;
+  if (const std::string* map = animationLabelMap(anim)) {
+    auto labels = std::make_shared<LabelMap>(loadLabelMap(*map, volume));
+    for (const std::string& w : labels->warnings) {
+      std::cerr << "warning: " << w << "\n";
+    }
+    job.labels = std::move(labels);
+  }
   std::optional<TransferFunction> flagTf;
   if (!a.render.tfPath.empty() || a.render.given("--tf")) {
     flagTf = resolveTransferFunction(a.render, volume);
@@ -228,6 +249,10 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
             << (anim.keyframes.size() == 1 ? "" : "s") << ", " << total << " frames of "
             << job.width << "x" << job.height << " at " << anim.fps << " fps ("
             << animationDuration(anim) << " s)\n";
+  if (job.labels) {
+    std::cout << "labels " << *animationLabelMap(anim) << " (" << job.labels->present.size()
+              << " ids)\n";
+  }
 
   HeadlessContext context;
   RayCaster caster;

@@ -34,6 +34,9 @@ Keyframe App::viewKeyframe(double time) const {
   k.time = time;
   k.scene = doc_.toScene("", animPanel_.exportWidth, animPanel_.exportHeight);
   k.scene.volume.path = keyframeVolumePath(doc_.volumeSpec);
+  if (k.scene.volume.labels) {
+    k.scene.volume.labels->path = keyframeVolumePath(doc_.labelsSpec);
+  }
   return k;
 }
 
@@ -214,6 +217,16 @@ void App::startMovieExport(const std::string& chosen) {
     job.animation = animation_;
     job.animation.size.reset();
     checkAnimation(job.animation, "the animation");
+    if (const std::string* map = animationLabelMap(job.animation)) {
+      // The map is the one on show (the keyframes hold its path, not its ids).
+      if (!doc_.labels || keyframeVolumePath(doc_.labelsSpec) != *map) {
+        throw InputError(
+            "the keyframes' label map " + *map +
+            (doc_.labels ? " is not the one on show, " + doc_.labelsSpec : " is not open") +
+            ": open it (Labels) to export the movie");
+      }
+      job.labels = doc_.labels;
+    }
     job.range = doc_.volume->range;
     job.volumePath = keyframeVolumePath(doc_.volumeSpec);
     job.width = animPanel_.exportWidth;

@@ -14,6 +14,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
+#include "renderer/formats/labels/label_io.h"
 #include "renderer/gl/gl.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/movie_file.h"
@@ -157,7 +158,26 @@ void removeAll(const std::vector<std::string>& files) {
 /// The scene file of frame k: its volume named relative to it.
 void saveFrameScene(const MovieJob& job, Scene scene, const std::string& path) {
   scene.volume.path = sceneRelativeVolume(job.volumePath, path);
+  relativeSceneLabels(scene, path);
   saveScene(scene, path);
+}
+
+/// Gives the caster frame `scene`'s label table and mode: mode off where the scene has none.
+void applyFrameLabels(const MovieJob& job, const Scene& scene,
+                      const std::map<std::string, LabelTable>& tables, RayCaster& caster) {
+  if (!job.labels) {
+    return;
+  }
+  const std::optional<SceneLabels>& l = scene.volume.labels;
+  if (!l) {
+    caster.setLabelTable(completeLabelTable({}, *job.labels), LabelMode::Off);
+  } else if (l->table) {
+    caster.setLabelTable(completeLabelTable(*l->table, *job.labels), l->mode);
+  } else if (!l->tablePath.empty()) {
+    caster.setLabelTable(tables.at(l->tablePath), l->mode);
+  } else {
+    caster.setLabelTable(completeLabelTable({}, *job.labels), l->mode);
+  }
 }
 
 }  // namespace
@@ -180,6 +200,18 @@ void checkMovieOutput(const MovieJob& job) {
     checkFramePattern(job.scenesPattern);
     checkOutput(framePath(job.scenesPattern, 0));
   }
+}
+
+std::map<std::string, LabelTable> movieLabelTables(const Animation& animation,
+                                                   const LabelMap& map) {
+  std::map<std::string, LabelTable> tables;
+  for (const Keyframe& k : animation.keyframes) {
+    const std::optional<SceneLabels>& l = k.scene.volume.labels;
+    if (l && !l->table && !l->tablePath.empty() && tables.count(l->tablePath) == 0) {
+      tables[l->tablePath] = completeLabelTable(loadLabelTable(l->tablePath), map);
+    }
+  }
+  return tables;
 }
 
 Scene movieFrameScene(const MovieJob& job, int k) {
@@ -218,6 +250,11 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
     }
   };
   gl::checkTargetSize(job.width, job.height);
+  std::map<std::string, LabelTable> labelTables;
+  if (job.labels) {
+    labelTables = movieLabelTables(job.animation, *job.labels);
+    caster.setLabels(*job.labels);
+  }
   gl::OffscreenTarget image(job.width, job.height);
   const auto t0 = Clock::now();
   std::unique_ptr<FrameWriter> writer;
@@ -236,6 +273,7 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
         saveFrameScene(job, scene, scenes.back());
       }
       const auto tRender = Clock::now();
+      applyFrameLabels(job, scene, labelTables, caster);
       caster.render(*scene.tf, scene.settings, scene.camera,
                     {image.framebuffer(), 0, 0, job.width, job.height}, true);
       std::vector<float> pixels = image.readPixels();

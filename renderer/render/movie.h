@@ -7,6 +7,8 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,7 +30,17 @@ struct MovieJob {       // NOLINT(bugprone-exception-escape): as Animation's
   bool opaque = false;  ///< alpha = 1 in every frame (render's --opaque; an MP4 has no alpha)
   /// Applied to every frame's scene after the blend (the command line's flags), or empty.
   std::function<void(Scene&)> adjust;
+  /// The label map the keyframes with labels name (animationLabelMap), loaded on the volume's
+  /// grid; null when none has labels. A frame takes its table and mode from its scene's
+  /// volume.labels (those of the keyframe before it: labels do not blend); a frame without them
+  /// shows the TF alone.
+  std::shared_ptr<const LabelMap> labels;
 };
+
+/// The label tables that the keyframes name by path, read once (so that a bad table stops the
+/// movie before its first frame) and completed for every id of `map`. Throws InputError naming
+/// the file.
+std::map<std::string, LabelTable> movieLabelTables(const Animation& animation, const LabelMap& map);
 
 /// Before any frame: the output (and scenes) folders exist and can be written, a sequence's
 /// pattern has one %04d, an MP4's size is even. Throws InputError naming the problem.
@@ -55,7 +67,8 @@ struct MovieStats {
 /// job.adjust applied, passed through its scene document.
 Scene movieFrameScene(const MovieJob& job, int k);
 
-/// Renders every frame with `caster` (which holds the volume) on the current GL context.
+/// Renders every frame with `caster` (which holds the volume; renderMovie gives it job.labels)
+/// on the current GL context.
 /// `progress` is called after each frame is written. When `cancel` becomes true the loop stops
 /// after the frame in hand and removes what it wrote: no partial movie, no frames, no scenes.
 /// Throws Error on a failed write (also removing what was written).

@@ -137,10 +137,64 @@ else
 fi
 if find "$out" -maxdepth 1 -name '*partial*' | grep -q .; then fail "a temporary movie was left behind"; fi
 
+# Labels (DESIGN.md §9): one map over every frame, each frame's table and mode from its keyframe
+# (labels do not blend), the flags over them as render --scene takes them; each frame is render
+# --scene of its scene, which carries them.
+printf '1 one 0 255 0 255\n' > "$out/one.ctbl"
+sed 's|"path": "synthetic:marschner-lobb:24"}|"path": "synthetic:marschner-lobb:24", "labels": {"path": "synthetic:constant:24,24,24:1"}}|' \
+  "$out/a.scene.json" > "$out/a-one.scene.json"
+sed 's|"path": "synthetic:marschner-lobb:24"}|"path": "synthetic:marschner-lobb:24", "labels": {"path": "synthetic:constant:24,24,24:1", "mode": "off"}}|' \
+  "$out/b.scene.json" > "$out/b-off.scene.json"
+mkdir -p "$out/lab"
+check movie_labels 0 "" -- "$bin" movie --scene "$out/a-one.scene.json" --scene "$out/b-off.scene.json" \
+  --duration 0.3 --fps 10 --label-table "$out/one.ctbl" \
+  -o "$out/lab/f%04d.exr" --write-scenes "$out/lab/s%04d.scene.json"
+if grep -q "labels synthetic:constant:24,24,24:1 (1 ids)" "$out/movie_labels.stdout"; then
+  ok "the movie names its label map"
+else
+  fail "movie_labels: $(cat "$out/movie_labels.stdout")"
+fi
+same=0
+for k in 0000 0002 0003; do
+  "$bin" render --scene "$out/lab/s$k.scene.json" -o "$out/lab/r$k.exr" > /dev/null 2>&1
+  d=$("$probe" --max-diff "$out/lab/f$k.exr" "$out/lab/r$k.exr") || d=unreadable
+  if [ "$d" = 0 ]; then
+    same=$((same + 1))
+  else
+    fail "labelled frame $k: max difference $d against render --scene"
+  fi
+done
+[ "$same" = 3 ] && ok "labelled frames equal render --scene of their scenes (max difference 0)"
+read -r _ _ _ _ r0 g0 _ _ < <("$probe" "$out/lab/f0000.exr" 20 15) || true
+if python3 -c "import sys; r, g = map(float, sys.argv[1:3]); sys.exit(not (r == 0 and g > 0.1))" \
+  "${r0:-1}" "${g0:-0}" 2>/dev/null; then
+  ok "frame 0 shows label 1 in the table's green ($r0 $g0)"
+else
+  fail "frame 0 at the centre: r ${r0:-?} g ${g0:-?}, expected label 1's green"
+fi
+"$bin" movie --scene "$out/a.scene.json" --scene "$out/b.scene.json" --duration 0.3 --fps 10 \
+  -o "$out/lab/p%04d.exr" > /dev/null 2>&1
+d=$("$probe" --max-diff "$out/lab/f0003.exr" "$out/lab/p0003.exr") || d=unreadable
+if [ "$d" = 0 ]; then
+  ok "frame 3 (keyframe 1, mode off) is the TF alone, bit for bit"
+else
+  fail "frame 3, mode off, differs from the movie without labels by $d"
+fi
+check movie_labels_flag 0 "" -- "$bin" movie --scene "$out/a.scene.json" --scene "$out/b.scene.json" \
+  --duration 0.2 --fps 10 --labels synthetic:constant:24,24,24:1 -o "$out/lab/g%04d.png"
+if grep -q "labels synthetic:constant:24,24,24:1" "$out/movie_labels_flag.stdout"; then
+  ok "--labels puts a map on keyframes without one"
+else
+  fail "movie_labels_flag: $(cat "$out/movie_labels_flag.stdout")"
+fi
+
 # Refused before any frame, with the reason; nothing written.
 mkdir -p "$out/none"
-check movie_labels 2 "--labels: movies render the TF alone for now" -- "$bin" movie \
-  --scene "$out/a.scene.json" --labels "$out/a.scene.json" -o "$out/x.mp4"
+check movie_table_alone 2 "--label-table: needs a label map" -- "$bin" movie \
+  --scene "$out/a.scene.json" --label-table "$out/one.ctbl" -o "$out/none/x.mp4"
+sed 's|synthetic:constant:24,24,24:1|synthetic:constant:24,24,24:2|' "$out/b-off.scene.json" > "$out/b-two.scene.json"
+check movie_two_maps 2 "is not the other keyframes' synthetic:constant:24,24,24:1 (a movie shows one label map" -- \
+  "$bin" movie --scene "$out/a-one.scene.json" --scene "$out/b-two.scene.json" -o "$out/none/f%04d.png"
 check odd_mp4 2 "needs an even width and height, and 41x30 is not (try --size 42x30" -- "$bin" movie \
   --scene "$out/a.scene.json" --size 41x30 -o "$out/none/odd.mp4"
 check times_not_increasing 2 "keyframe 1 (.*): time 0.5 does not come after keyframe 0's 0.5" -- "$bin" movie \

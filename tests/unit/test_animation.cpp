@@ -220,6 +220,44 @@ TEST(AnimationFrames, TimesMustIncreaseAndTheVolumeBeOne) {
   expectContains(messageOf<InputError>([&] { checkAnimation(anim, "x"); }), "not a time >= 0");
 }
 
+TEST(AnimationFrames, KeyframesWithLabelsNameOneMapAndTheirTablesDoNotBlend) {
+  Animation anim = twoKeys(0.0, 1.0);
+  anim.keyframes[1].scene.volume.labels =
+      SceneLabels{"/data/seg.nrrd", "", std::nullopt, LabelMode::Off};
+  EXPECT_NO_THROW(checkAnimation(anim, "anim.json"));  // keyframe 0 shows the TF alone
+  ASSERT_NE(animationLabelMap(anim), nullptr);
+  EXPECT_EQ(*animationLabelMap(anim), "/data/seg.nrrd");
+  anim.fps = 10.0;
+  EXPECT_FALSE(frameScene(anim, 9, 0, 1).volume.labels) << "keyframe 0's until keyframe 1";
+  EXPECT_EQ(frameScene(anim, 10, 0, 1).volume.labels->mode, LabelMode::Off);
+  anim.keyframes[0].scene.volume.labels =
+      SceneLabels{"/data/other.nrrd", "", std::nullopt, LabelMode::Mask};
+  expectContains(messageOf<InputError>([&] { checkAnimation(anim, "anim.json"); }),
+                 "anim.json: keyframe 1: its label map /data/seg.nrrd is not the other keyframes' "
+                 "/data/other.nrrd (a movie shows one label map");
+}
+
+TEST(AnimationFile, LabelPathsResolveAgainstTheKeyframesFileAndSaveRelativeToTheAnimation) {
+  const auto dir = test::scratchDir();
+  std::filesystem::create_directories(dir / "scenes");
+  test::writeText(dir / "scenes" / "a.scene.json", R"({"format": "tfstudio.scene", "version": 1,
+    "volume": {"path": "synthetic:sphere:8",
+               "labels": {"path": "seg.nrrd", "table": "seg.ctbl", "mode": "off"}}})");
+  test::writeText(dir / "anim.json", R"({"format": "tfstudio.animation", "version": 1,
+    "keyframes": [{"time": 0, "scene": "scenes/a.scene.json"}]})");
+  const Animation a = loadAnimation((dir / "anim.json").string());
+  const SceneLabels& l = *a.keyframes[0].scene.volume.labels;
+  EXPECT_EQ(std::filesystem::path(l.path), dir / "scenes" / "seg.nrrd");
+  EXPECT_EQ(std::filesystem::path(l.tablePath), dir / "scenes" / "seg.ctbl");
+  EXPECT_EQ(l.mode, LabelMode::Off);
+  saveAnimation(a, (dir / "again.json").string());
+  const Animation b = loadAnimation((dir / "again.json").string());
+  EXPECT_EQ(std::filesystem::path(b.keyframes[0].scene.volume.labels->path),
+            dir / "scenes" / "seg.nrrd");
+  const std::string text = test::readText(dir / "again.json");
+  expectContains(text, "scenes/seg.nrrd");
+}
+
 TEST(AnimationFile, RoundTripsWithScenesByPathAndKeepsUnknownKeys) {
   const auto dir = test::scratchDir();
   test::writeText(dir / "b.scene.json", R"({"format": "tfstudio.scene", "version": 1,

@@ -130,6 +130,7 @@ Keyframe keyframeFromJson(const json& k, const std::string& file, std::size_t i)
   if (!key.scene.volume.path.empty()) {
     key.scene.volume.path = resolveSceneVolume(key.scene.volume.path, base);
   }
+  resolveSceneLabels(key.scene, base);
   return key;
 }
 
@@ -259,6 +260,35 @@ void swapKeyframes(Animation& animation, std::size_t i, std::size_t j) {
   std::swap(keys[i].source, keys[j].source);
 }
 
+void resolveSceneLabels(Scene& scene, const std::string& base) {
+  if (scene.volume.labels) {
+    SceneLabels& l = *scene.volume.labels;
+    l.path = resolveSceneVolume(l.path, base);
+    if (!l.tablePath.empty()) {
+      l.tablePath = resolveSceneVolume(l.tablePath, base);
+    }
+  }
+}
+
+void relativeSceneLabels(Scene& scene, const std::string& file) {
+  if (scene.volume.labels) {
+    SceneLabels& l = *scene.volume.labels;
+    l.path = sceneRelativeVolume(l.path, file);
+    if (!l.tablePath.empty()) {
+      l.tablePath = sceneRelativeVolume(l.tablePath, file);
+    }
+  }
+}
+
+const std::string* animationLabelMap(const Animation& animation) {
+  for (const Keyframe& k : animation.keyframes) {
+    if (k.scene.volume.labels) {
+      return &k.scene.volume.labels->path;
+    }
+  }
+  return nullptr;
+}
+
 void checkAnimation(const Animation& animation, const std::string& where) {
   const auto& keys = animation.keyframes;
   if (keys.empty()) {
@@ -286,6 +316,14 @@ void checkAnimation(const Animation& animation, const std::string& where) {
          !sameRaw(keys[i].scene.volume.raw, keys[0].scene.volume.raw))) {
       throw InputError(at + ": its volume " + keys[i].scene.volume.path + " is not keyframe 0's " +
                        keys[0].scene.volume.path + " (a movie shows one volume)");
+    }
+    const std::string* map = animationLabelMap(animation);
+    if (map != nullptr && keys[i].scene.volume.labels &&
+        sameFileKey(keys[i].scene.volume.labels->path) != sameFileKey(*map)) {
+      throw InputError(at + ": its label map " + keys[i].scene.volume.labels->path +
+                       " is not the other keyframes' " + *map +
+                       " (a movie shows one label map; keyframes without labels show the TF "
+                       "alone)");
     }
   }
   const double duration = animationDuration(animation);
@@ -362,6 +400,7 @@ json animationToJson(const Animation& animation, const std::string& file) {
   for (const Keyframe& k : animation.keyframes) {
     Scene scene = k.scene;
     scene.volume.path = sceneRelativeVolume(scene.volume.path, file);
+    relativeSceneLabels(scene, file);
     keys.push_back({{"time", k.time}, {"scene", sceneToJson(scene)}});
   }
   doc["keyframes"] = std::move(keys);
