@@ -130,6 +130,63 @@ TEST(GuiAnimation, TheTabShowsTheInterpolatedViewAndExportsTheMoviesFrames) {
   EXPECT_LE(worst, 1.0 / 255.0 + 1e-6) << "the view at 0.5 s vs render --scene of frame 5";
 }
 
+// Keyframes with labels: the GUI opens the map with the animation and exports the frames the
+// movie command makes, label colour and all.
+TEST(GuiAnimation, AMovieOfLabelledKeyframesIsTheMovieCommands) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "animation-labels";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const std::string scene = R"({"format": "tfstudio.scene", "version": 1,
+    "volume": {"path": "synthetic:marschner-lobb:32",
+      "labels": {"path": "synthetic:constant:32,32,32:1",
+                 "table": {"labels": [{"id": 1, "name": "one", "color": [0, 1, 0]}]}}},
+    "transferFunction": {"space": "normalized", "referenceStep": 1,
+      "color": [{"x": 0, "rgb": [1, 0.3, 0.1]}, {"x": 1, "rgb": [1, 1, 0.5]}],
+      "opacity": [{"x": 0.2, "alpha": 0}, {"x": 0.8, "alpha": 0.4}]},
+    "camera": {"azimuth": AZ, "elevation": 10, "zoom": 1}})";
+  for (const auto& [name, azimuth] : {std::pair{"a", "-40"}, std::pair{"b", "50"}}) {
+    std::string text = scene;
+    text.replace(text.find("AZ"), 2, azimuth);
+    writeFile(out / (std::string(name) + ".scene.json"), text);
+  }
+  writeFile(out / "anim.json", R"({"format": "tfstudio.animation", "version": 1, "fps": 10,
+    "size": [64, 48], "keyframes": [{"time": 0, "scene": "a.scene.json"},
+                                    {"time": 0.3, "scene": "b.scene.json"}]})");
+  int rc = 0;
+  const std::string log =
+      runCommand("XDG_CONFIG_HOME='" + (out / "config").string() +
+                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --animation '" +
+                     (out / "anim.json").string() + "' --panel animation --export-movie '" +
+                     (out / "g%04d.png").string() + "' --screenshot '" +
+                     (out / "shot.png").string() + "' --size 960x700 --frames 3 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << log;
+  ASSERT_NE(log.find("wrote " + (out / "g%04d.png").string() + " (4 frames"), std::string::npos)
+      << log;
+  const std::string cliLog =
+      runCommand("'" TFS_APP "' movie --animation '" + (out / "anim.json").string() + "' -o '" +
+                     (out / "c%04d.png").string() + "' 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << cliLog;
+  for (int k = 0; k <= 3; ++k) {
+    char gui[32];
+    char cli[32];
+    std::snprintf(gui, sizeof gui, "g%04d.png", k);
+    std::snprintf(cli, sizeof cli, "c%04d.png", k);
+    int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+    const auto g = tfs::readImage((out / gui).string(), w1, h1);
+    const auto c = tfs::readImage((out / cli).string(), w2, h2);
+    ASSERT_EQ(w1, w2);
+    EXPECT_EQ(maxDifference(g, c), 0.0) << gui;
+    if (k == 0) {
+      // The centre: label 1's green, not the TF's orange.
+      const float* p = &g[(static_cast<std::size_t>(h1 / 2) * w1 + w1 / 2) * 4];
+      EXPECT_EQ(p[0], 0.0f);
+      EXPECT_GT(p[1], 0.5f);
+    }
+  }
+}
+
 // Real clicks: "Add keyframe", an orbit in the view, "Add keyframe" again: two keyframes, 2 s
 // apart (the slider moves a segment on after each), with the two cameras.
 TEST(GuiAnimation, AddKeyframeTakesTheViewAndTheNextGoesASegmentLater) {
