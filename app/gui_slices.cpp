@@ -9,6 +9,7 @@
 
 #include "app/gui_app.h"
 #include "renderer/render/camera.h"
+#include "ui/key_bindings.h"
 
 namespace tfs::app {
 
@@ -271,10 +272,14 @@ std::optional<double> App::sliceInput(int p) {
   if (!r.contains(m.x, m.y)) {
     return std::nullopt;
   }
-  // The wheel steps through the slices; a click moves the cursor there; Ctrl+click also pins
-  // the ray inspector on the 3D view's pixel through that point.
-  if (io.MouseWheel != 0.0f) {
-    const int step = io.MouseWheel > 0.0f ? 1 : -1;
+  // The wheel (or Page Up / Page Down) steps through the slices; a click moves the cursor there;
+  // Ctrl+click also pins the ray inspector on the 3D view's pixel through that point.
+  int step = io.MouseWheel > 0.0f ? 1 : (io.MouseWheel < 0.0f ? -1 : 0);
+  if (!io.WantTextInput) {
+    step += ui::actionPressed(ui::Action::SliceNext) ? 1 : 0;
+    step -= ui::actionPressed(ui::Action::SlicePrevious) ? 1 : 0;
+  }
+  if (step != 0) {
     const auto n = static_cast<std::size_t>(ax.normal);
     cursor_[n] = std::clamp(cursor_[n] + step, 0, ax.count - 1);
   }

@@ -13,7 +13,7 @@ constexpr Key named(ImGuiKey k) { return Key{k, 0, 0}; }
 constexpr Key chr(char c) { return Key{ImGuiKey_COUNT, c, 0}; }
 constexpr Key fn(int n) { return Key{ImGuiKey_COUNT, 0, n}; }
 
-constexpr std::array<KeyBinding, 23> kBindings{{
+constexpr std::array<KeyBinding, 25> kBindings{{
     {Action::ResetCamera, {chr('R')}, "R", "reset the camera"},
     {Action::ViewAnterior,
      {chr('1')},
@@ -51,13 +51,18 @@ constexpr std::array<KeyBinding, 23> kBindings{{
      {named(ImGuiKey_Enter), false, Shift::Off, true},
      "Enter (or double-click a stop)",
      "colour picker of the selected stop"},
+    {Action::SliceNext,
+     {named(ImGuiKey_PageUp), false, Shift::Off, true},
+     "Page Up / Page Down",
+     "next / previous slice of the slice view under the mouse"},
+    {Action::SlicePrevious, {named(ImGuiKey_PageDown), false, Shift::Off, true}, "", ""},
     {Action::Cancel,
      {named(ImGuiKey_Escape)},
      "Escape",
      "close the topmost dialog or popup (the colour picker drops its change)"},
 }};
 
-constexpr std::array<Gesture, 14> kGestures{{
+constexpr std::array<Gesture, 17> kGestures{{
     {"Left drag (view)", "orbit"},
     {"Ctrl + left click (view)",
      "pin the pixel: the ray inspector plots its ray (click its value plot to add a bump)"},
@@ -73,6 +78,9 @@ constexpr std::array<Gesture, 14> kGestures{{
     {"Right-click point", "delete it"},
     {"Double-click stop", "colour picker"},
     {"Wheel / middle drag (canvas)", "zoom / pan the TF range"},
+    {"Wheel (slice view)", "step through the slices"},
+    {"Click (slice view)", "move the cursor there (all four views follow)"},
+    {"Ctrl + click (slice view)", "pin the ray inspector on the 3D view's pixel through there"},
     {"Drop a file on the window", "open it"},
 }};
 

@@ -34,6 +34,9 @@ enum class Action {
   NudgeUp,
   NudgeDown,
   ColourPicker,
+  // the slice view under the mouse
+  SliceNext,      ///< one slice on (toward the higher voxel index, as the wheel up)
+  SlicePrevious,  ///< one slice back
   // the topmost popup or dialog
   Cancel,  ///< closes it; the colour picker's unfinished change is dropped
 };

@@ -36,6 +36,8 @@ class KeyChords : public ::testing::Test {
     ImGuiIO& io = test::createTestImGuiContext(ImVec2(100, 100));
     io.KeyMap[ImGuiKey_Z] = 'Z';
     io.KeyMap[ImGuiKey_Y] = 'Y';
+    io.KeyMap[ImGuiKey_PageUp] = 266;  // GLFW_KEY_PAGE_UP
+    io.KeyMap[ImGuiKey_PageDown] = 267;
     setFunctionKeyBase(290);  // GLFW_KEY_F1
   }
   void TearDown() override { ImGui::DestroyContext(); }
@@ -67,6 +69,10 @@ TEST_F(KeyChords, ModifiersSelectTheAction) {
             std::make_pair(true, false));
   EXPECT_EQ(press(290 + 11, false, false, Action::Screenshot, Action::ResetCamera),
             std::make_pair(true, false));
+  EXPECT_EQ(press(266, false, false, Action::SliceNext, Action::SlicePrevious),
+            std::make_pair(true, false));
+  EXPECT_EQ(press(267, false, false, Action::SliceNext, Action::SlicePrevious),
+            std::make_pair(false, true));
 }
 
 }  // namespace
