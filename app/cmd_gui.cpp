@@ -58,7 +58,7 @@ int runGuiCommand(int argc, char** argv) {
       ->check(CLI::IsMember({"presets", "render", "camera", "compare", "animation", "labels"}));
   cli.add_option("--layout", o.layout,
                  "four: the 3D view beside the axial, coronal and sagittal slices through one "
-                 "cursor; 3d: the 3D view alone (default)")
+                 "cursor; 3d: the 3D view alone (default: the last session's layout)")
       ->check(CLI::IsMember({"3d", "four"}));
   cli.add_option("--labels", o.labels,
                  "Open this label map (an integer volume on VOLUME's grid) once the volume has "

@@ -29,9 +29,11 @@ struct GuiOptions {
   double animationTime = 0.0;  ///< with `animation`: the time shown
   std::string exportMovie;     ///< with `animation`: export the movie here once the volume lands
   std::string saveAnimation;   ///< save the Animation tab's keyframes here when the app closes
-  std::string layout;          ///< "four": the 3D view and the three slices; "3d" (default)
-  std::string labels;          ///< a label map on the volume's grid, opened once it has landed
-  std::string labelTable;      ///< with `labels`: its table (Slicer's or ITK-SNAP's)
+  /// "four": the 3D view and the three slices; "3d": the 3D view alone; empty: the last
+  /// session's layout.
+  std::string layout;
+  std::string labels;      ///< a label map on the volume's grid, opened once it has landed
+  std::string labelTable;  ///< with `labels`: its table (Slicer's or ITK-SNAP's)
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

@@ -43,7 +43,9 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
       uploadWindow_(uploadWindow) {
   doc_.settings = p_.settings;
   doc_.camera = p_.camera;
-  fourViews_ = options_.layout == "four";
+  // --layout over the layout of the last session.
+  fourViews_ = options_.layout.empty() ? p_.fourViews : options_.layout == "four";
+  sliceWindow_ = p_.sliceWindow;
   presets_ = builtInPresets();
   reimportPresetFiles();
   rescanUserPresets(true);
@@ -569,6 +571,8 @@ int App::run() {
     p_.tf = presetToJson(doc_.tf);
     p_.settings = doc_.settings;
     p_.camera = doc_.camera;
+    p_.fourViews = fourViews_;
+    p_.sliceWindow = sliceWindow_;
     glfwGetWindowPos(window_, &p_.windowX, &p_.windowY);
     glfwGetWindowSize(window_, &p_.windowWidth, &p_.windowHeight);
     std::string err;

@@ -58,7 +58,11 @@ json toJson(const Persisted& p) {
   return {
       {"window",
        {{"x", p.windowX}, {"y", p.windowY}, {"width", p.windowWidth}, {"height", p.windowHeight}}},
-      {"panels", {{"left", p.leftPanelWidth}, {"editor", p.editorHeight}}},
+      {"panels",
+       {{"left", p.leftPanelWidth},
+        {"editor", p.editorHeight},
+        {"layout", p.fourViews ? "four" : "3d"},
+        {"sliceWindow", p.sliceWindow}}},
       {"settings", settings},
       {"camera", camera},
       {"compare", compare},
@@ -86,6 +90,10 @@ Persisted persistedFromJson(const json& j) {
   if (auto w = j.find("panels"); w != j.end() && w->is_object()) {
     get(*w, "left", p.leftPanelWidth);
     get(*w, "editor", p.editorHeight);
+    if (auto l = w->find("layout"); l != w->end() && l->is_string()) {
+      p.fourViews = l->get<std::string>() == "four";
+    }
+    get(*w, "sliceWindow", p.sliceWindow);
     p.leftPanelWidth = std::clamp(p.leftPanelWidth, 200.0f, 1200.0f);
     p.editorHeight = std::clamp(p.editorHeight, 150.0f, 1200.0f);
   }

@@ -26,6 +26,8 @@ struct Persisted {
   int windowHeight = 800;
   float leftPanelWidth = 370.0f;
   float editorHeight = 290.0f;
+  bool fourViews = false;    ///< the layout: the 3D view and the three slices (else 3D alone)
+  bool sliceWindow = false;  ///< the slices in grey through a window (else the TF's colours)
   RenderSettings settings;
   Camera camera;
   CompareState compare;

@@ -14,7 +14,10 @@ TEST(Persist, SwitchesAreWrittenByName) {
   p.settings.mode = RenderMode::MaximumIntensity;
   p.camera.projection = Projection::Orthographic;
   p.compare.what = CompareWhat::Filtering;
+  p.fourViews = true;
+  p.sliceWindow = true;
   const nlohmann::json j = toJson(p);
+  EXPECT_EQ(j["panels"]["layout"], "four");
   EXPECT_EQ(j["settings"]["compositing"], "back-to-front");
   EXPECT_EQ(j["settings"]["mode"], "mip");
   EXPECT_EQ(j["camera"]["projection"], "orthographic");
@@ -24,6 +27,9 @@ TEST(Persist, SwitchesAreWrittenByName) {
   EXPECT_EQ(back.settings.mode, RenderMode::MaximumIntensity);
   EXPECT_EQ(back.camera.projection, Projection::Orthographic);
   EXPECT_EQ(back.compare.what, CompareWhat::Filtering);
+  EXPECT_TRUE(back.fourViews);
+  EXPECT_TRUE(back.sliceWindow);
+  EXPECT_FALSE(persistedFromJson(nlohmann::json::object()).fourViews);
 }
 
 TEST(Persist, OldFilesWithAnIndexStillLoad) {
