@@ -442,6 +442,13 @@ void App::drawPopups() {
     ImGui::EndPopup();
   }
   if (showShortcuts_) {
+    // Below the menu bar and no taller than the window: on a small screen the table scrolls.
+    const ImGuiIO& io = ImGui::GetIO();
+    const float top = ImGui::GetFrameHeight() + 4.0f;
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, top), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f),
+                                        ImVec2(io.DisplaySize.x, io.DisplaySize.y - top - 4.0f));
     if (ImGui::Begin("Shortcuts", &showShortcuts_, ImGuiWindowFlags_AlwaysAutoResize)) {
       ui::drawShortcutsTable();
       if (ImGui::IsWindowFocused() && ui::actionPressed(ui::Action::Cancel)) {
