@@ -116,21 +116,7 @@ std::vector<double> keyframeTimes(const MovieArgs& a, const CLI::App& cmd, std::
 /// --scene takes them over a scene's.
 void applyLabelFlags(const RenderOptions& o, Animation& anim) {
   for (Keyframe& k : anim.keyframes) {
-    std::optional<SceneLabels>& l = k.scene.volume.labels;
-    if (!o.labelsPath.empty()) {
-      l = SceneLabels{};
-      l->path = o.labelsPath;
-    }
-    if (!l) {
-      continue;
-    }
-    if (!o.labelTablePath.empty()) {
-      l->tablePath = o.labelTablePath;
-      l->table.reset();
-    }
-    if (!o.labelMode.empty()) {
-      l->mode = *parseLabelMode(o.labelMode);
-    }
+    k.scene.volume.labels = labelsWithFlags(o, k.scene.volume.labels);
   }
   if ((!o.labelTablePath.empty() || !o.labelMode.empty()) && animationLabelMap(anim) == nullptr) {
     throw InputError(std::string(o.labelTablePath.empty() ? "--label-mode" : "--label-table") +

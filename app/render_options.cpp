@@ -338,24 +338,13 @@ void applyGivenFlags(const RenderOptions& o, RenderSettings& settings, Camera& c
   }
 }
 
-void resolveLabels(const RenderOptions& o, const std::optional<SceneLabels>& scene,
-                   const std::string& scenePath, ResolvedRender& r) {
-  std::optional<SceneLabels> l;
+std::optional<SceneLabels> labelsWithFlags(const RenderOptions& o, std::optional<SceneLabels> l) {
   if (!o.labelsPath.empty()) {
     l = SceneLabels{};
     l->path = o.labelsPath;
-  } else if (scene) {
-    l = scene;
-    l->path = resolveSceneVolume(scene->path, scenePath);
-    if (!l->tablePath.empty()) {
-      l->tablePath = resolveSceneVolume(l->tablePath, scenePath);
-    }
-  } else {
-    if (!o.labelTablePath.empty() || !o.labelMode.empty()) {
-      throw InputError(std::string(o.labelTablePath.empty() ? "--label-mode" : "--label-table") +
-                       ": needs a label map (--labels FILE)");
-    }
-    return;
+  }
+  if (!l) {
+    return l;
   }
   if (!o.labelTablePath.empty()) {
     l->tablePath = o.labelTablePath;
@@ -363,6 +352,26 @@ void resolveLabels(const RenderOptions& o, const std::optional<SceneLabels>& sce
   }
   if (!o.labelMode.empty()) {
     l->mode = *parseLabelMode(o.labelMode);
+  }
+  return l;
+}
+
+void resolveLabels(const RenderOptions& o, const std::optional<SceneLabels>& scene,
+                   const std::string& scenePath, ResolvedRender& r) {
+  std::optional<SceneLabels> l = scene;
+  if (l && o.labelsPath.empty()) {
+    l->path = resolveSceneVolume(l->path, scenePath);
+    if (!l->tablePath.empty()) {
+      l->tablePath = resolveSceneVolume(l->tablePath, scenePath);
+    }
+  }
+  l = labelsWithFlags(o, std::move(l));
+  if (!l) {
+    if (!o.labelTablePath.empty() || !o.labelMode.empty()) {
+      throw InputError(std::string(o.labelTablePath.empty() ? "--label-mode" : "--label-table") +
+                       ": needs a label map (--labels FILE)");
+    }
+    return;
   }
   r.labels = loadLabelMap(l->path, r.volume);
   LabelTable table;

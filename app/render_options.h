@@ -102,6 +102,10 @@ void applyGivenFlags(const RenderOptions& o, RenderSettings& settings, Camera& c
 void checkCrop(const RenderSettings& s, const Volume& v, const std::string& where);
 /// Adds --labels, --label-table and --label-mode.
 void addLabelOptions(CLI::App& cmd, RenderOptions& o);
+/// --labels, --label-table and --label-mode over a scene's labels `l`: --labels names a new map
+/// (the scene's table and mode go with its map), the other two replace the table and the mode.
+/// None when neither --labels nor `l` gives a map.
+std::optional<SceneLabels> labelsWithFlags(const RenderOptions& o, std::optional<SceneLabels> l);
 /// Loads the labels of `r.volume`: --labels (its table and mode from the flags), else the scene's
 /// `volume.labels` (`scene`, resolved against `scenePath`) with the flags given overriding them.
 /// Throws InputError naming the file and the problem.
