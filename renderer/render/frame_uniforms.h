@@ -21,9 +21,9 @@ struct alignas(16) FrameUniforms {
   std::array<float, 3> right{};
   float labelRatio = 1.0f;
   std::array<float, 3> up{};
-  float pad1 = 0.0f;
+  float labelIdScale = 255.0f;
   std::array<float, 3> forward{};
-  float pad2 = 0.0f;
+  float labelRowScale = 1.0f;
   std::array<float, 4> viewport{};
   std::array<float, 3> tableMap{};
   float pad3 = 0.0f;
@@ -65,7 +65,7 @@ struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 33> kFrameMembers{{
+inline constexpr std::array<FrameMember, 35> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -77,7 +77,9 @@ inline constexpr std::array<FrameMember, 33> kFrameMembers{{
     {"uRight", offsetof(FrameUniforms, right)},
     {"uLabelRatio", offsetof(FrameUniforms, labelRatio)},
     {"uUp", offsetof(FrameUniforms, up)},
+    {"uLabelIdScale", offsetof(FrameUniforms, labelIdScale)},
     {"uForward", offsetof(FrameUniforms, forward)},
+    {"uLabelRowScale", offsetof(FrameUniforms, labelRowScale)},
     {"uViewport", offsetof(FrameUniforms, viewport)},
     {"uTableMap", offsetof(FrameUniforms, tableMap)},
     {"uBackground", offsetof(FrameUniforms, background)},

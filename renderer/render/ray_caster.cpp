@@ -148,9 +148,12 @@ void RayCaster::setLabels(const LabelMap& map) {
   }
   const bool bytes = map.maxId() <= 255;
   gl::Texture tex = gl::createTexture(GL_TEXTURE_3D);
-  glTextureStorage3D(tex.id(), 1, bytes ? GL_R8UI : GL_R16UI, dims_[0], dims_[1], dims_[2]);
+  glTextureStorage3D(tex.id(), 1, bytes ? GL_R8 : GL_R16, dims_[0], dims_[1], dims_[2]);
   glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const std::size_t slice = static_cast<std::size_t>(dims_[0]) * static_cast<std::size_t>(dims_[1]);
   std::vector<std::uint8_t> narrow(bytes ? slice : 0);
@@ -159,11 +162,11 @@ void RayCaster::setLabels(const LabelMap& map) {
     if (bytes) {
       std::transform(src, src + slice, narrow.begin(),
                      [](std::uint16_t id) { return static_cast<std::uint8_t>(id); });
-      glTextureSubImage3D(tex.id(), 0, 0, 0, z, dims_[0], dims_[1], 1, GL_RED_INTEGER,
-                          GL_UNSIGNED_BYTE, narrow.data());
+      glTextureSubImage3D(tex.id(), 0, 0, 0, z, dims_[0], dims_[1], 1, GL_RED, GL_UNSIGNED_BYTE,
+                          narrow.data());
     } else {
-      glTextureSubImage3D(tex.id(), 0, 0, 0, z, dims_[0], dims_[1], 1, GL_RED_INTEGER,
-                          GL_UNSIGNED_SHORT, src);
+      glTextureSubImage3D(tex.id(), 0, 0, 0, z, dims_[0], dims_[1], 1, GL_RED, GL_UNSIGNED_SHORT,
+                          src);
     }
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -414,6 +417,8 @@ FrameUniforms RayCaster::frameUniforms(const RenderSettings& settings, const Cam
   u.labelRatio = tableBake_.opacityCorrection
                      ? static_cast<float>(tableBake_.step / tableBake_.referenceStep)
                      : 1.0f;
+  u.labelIdScale = labelMaxId_ <= 255 ? 255.0f : 65535.0f;
+  u.labelRowScale = labelTableRows_ > 0 ? 1.0f / static_cast<float>(labelTableRows_) : 1.0f;
   u.background = v3(settings.background);
   u.phong = {static_cast<float>(settings.shading.ambient),
              static_cast<float>(settings.shading.diffuse),

@@ -178,6 +178,28 @@ TEST_F(Labels, TheBoundaryLiesHalfwayBetweenVoxelCentres) {
   }
 }
 
+TEST_F(Labels, SixteenBitIdsFindTheirEntries) {
+  // Ids past 255 take the 16-bit map and a table of several rows: ids 300 and 65535 (the
+  // format's largest) shown in one colour, 257 hidden behind them; an id read one off would find
+  // an entry this table lacks, and the TF's colour or no opacity.
+  const LabelMap map =
+      makeLabels(box(), [](int, int, int z) { return z < 10 ? 300 : (z < 20 ? 65535 : 257); });
+  const glm::dvec3 colour{0.2, 0.4, 0.8};
+  LabelTable table;
+  table.entries[300] = entry(colour, 1.0);
+  table.entries[65535] = entry(colour, 1.0);
+  table.entries[257] = entry(glm::dvec3(1, 0, 0), 1.0, false);
+  RenderSettings s;
+  s.earlyTermination = false;
+  const double expected = 1.0 - std::pow(1.0 - kAlpha, 20.0);
+  const glm::dvec4 got =
+      centre(renderLabelled(box(), map, table, flatTf(), s, axisCamera(), 16, 16));
+  EXPECT_NEAR(got.a, expected, 2e-6);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(got[c], colour[c] * expected, 2e-6);
+  }
+}
+
 namespace {
 /// Marschner–Lobb cut into octants 0..7 by voxel position; the table gives them colours,
 /// factors and a hidden one.

@@ -26,11 +26,14 @@ vec4 classify2D(float s, vec3 d) {
 #if LABELS
 // The label table's entry for the voxel nearest tc: voxel i's centre lies at (i + 0.5) / n, so
 // the nearest is floor(tc · n) and the boundary lies halfway between centres (ids are never
-// interpolated).
+// interpolated). Both fetches use the sampler's nearest filter, which takes that same floor and
+// clamps at the edges: on llvmpipe it costs less than texelFetch after a floor and clamp of ours
+// (docs/performance.md).
 vec4 labelEntry(vec3 tc) {
-  ivec3 v = clamp(ivec3(floor(tc * vec3(uDims))), ivec3(0), uDims - 1);
-  uint id = texelFetch(uLabels, v, 0).r;
-  return texelFetch(uLabelTable, ivec2(int(id & 255u), int(id >> 8u)), 0);
+  float id = floor(texture(uLabels, tc).r * uLabelIdScale + 0.5);
+  float row = floor(id * (1.0 / 256.0));
+  return texture(uLabelTable, vec2((id - row * 256.0 + 0.5) * (1.0 / 256.0),
+                                   (row + 0.5) * uLabelRowScale));
 }
 
 // The corrected opacity a of one step under label entry l: α = α_TF · m at the reference step,

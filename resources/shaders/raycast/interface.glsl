@@ -22,10 +22,10 @@ layout(binding = 12) uniform sampler2D uTable2D;
 #endif
 
 #if LABELS
-// The label map (one id per voxel, 8 or 16 bits) and the label table: entry id at texel
-// (id % 256, id / 256), RGB the label's colour (negative: none, the TF's shows), A its opacity
-// factor m (0: hidden).
-layout(binding = 14) uniform usampler3D uLabels;
+// The label map (one id per voxel, 8 or 16 bits, normalized: id / uLabelIdScale) and the label
+// table: entry id at texel (id % 256, id / 256), RGB the label's colour (negative: none, the
+// TF's shows), A its opacity factor m (0: hidden).
+layout(binding = 14) uniform sampler3D uLabels;
 layout(binding = 15) uniform sampler2D uLabelTable;
 #endif
 
@@ -53,9 +53,9 @@ layout(std140, binding = 0) uniform Frame {
   vec3 uRight;
   float uLabelRatio;   // LABELS: Δt̃ / Δt_ref with opacity correction, else 1
   vec3 uUp;
-  float uPad1;
+  float uLabelIdScale; // LABELS: the largest id of the map's texel format, 255 or 65535
   vec3 uForward;
-  float uPad2;
+  float uLabelRowScale; // LABELS: 1 / the label table's rows
   vec4 uViewport;      // x, y, width, height in framebuffer pixels
   vec3 uTableMap;      // table coordinate = (texture value * z) * x + y; z a power of two
   float uPad3;
