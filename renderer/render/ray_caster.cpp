@@ -210,6 +210,8 @@ void RayCaster::uploadLabelTable() {
     glTextureStorage2D(labelTableTex_.id(), 1, GL_RGBA32F, kLabelTableWidth, rows);
     glTextureParameteri(labelTableTex_.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(labelTableTex_.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    // labelEntry finds the column of id % 256 by this wrap.
+    glTextureParameteri(labelTableTex_.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     labelTableRows_ = rows;
   }
   glTextureSubImage2D(labelTableTex_.id(), 0, 0, 0, kLabelTableWidth, rows, GL_RGBA, GL_FLOAT,

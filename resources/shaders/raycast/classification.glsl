@@ -28,12 +28,12 @@ vec4 classify2D(float s, vec3 d) {
 // the nearest is floor(tc · n) and the boundary lies halfway between centres (ids are never
 // interpolated). Both fetches use the sampler's nearest filter, which takes that same floor and
 // clamps at the edges: on llvmpipe it costs less than texelFetch after a floor and clamp of ours
-// (docs/performance.md).
+// (docs/performance.md). The entry's texel needs no floor either: at u = (id + 0.5) / 256 the
+// table's repeat wrap finds column id % 256, and at u / rows its nearest filter row id / 256
+// (the id read back lies within 0.01 of the integer).
 vec4 labelEntry(vec3 tc) {
-  float id = floor(texture(uLabels, tc).r * uLabelIdScale + 0.5);
-  float row = floor(id * (1.0 / 256.0));
-  return texture(uLabelTable, vec2((id - row * 256.0 + 0.5) * (1.0 / 256.0),
-                                   (row + 0.5) * uLabelRowScale));
+  float u = (texture(uLabels, tc).r * uLabelIdScale + 0.5) * (1.0 / 256.0);
+  return texture(uLabelTable, vec2(u, u * uLabelRowScale));
 }
 
 // The corrected opacity a of one step under label entry l: α = α_TF · m at the reference step,

@@ -23,7 +23,7 @@ layout(binding = 12) uniform sampler2D uTable2D;
 
 #if LABELS
 // The label map (one id per voxel, 8 or 16 bits, normalized: id / uLabelIdScale) and the label
-// table: entry id at texel (id % 256, id / 256), RGB the label's colour (negative: none, the
+// table (repeat wrap along x): entry id at texel (id % 256, id / 256), RGB the label's colour (negative: none, the
 // TF's shows), A its opacity factor m (0: hidden).
 layout(binding = 14) uniform sampler3D uLabels;
 layout(binding = 15) uniform sampler2D uLabelTable;
