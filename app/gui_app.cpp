@@ -257,6 +257,9 @@ void App::pollLoad() {
   if (!fromScene && another) {
     doc_.settings.crop.reset();  // crop planes belong to the volume they were set on
   }
+  if (another) {
+    sliceWindowSet_ = false;  // and a grey window to the values it was set for
+  }
   // Each volume its own TF: the one it had this session, else the TF on show when it suits the
   // data, else the default for its modality (the user's TF one click and one undo away).
   const TfOnOpen onOpen = !fromScene && another ? doc_.openVolume(*v) : TfOnOpen::Keep;

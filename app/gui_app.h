@@ -196,6 +196,12 @@ class App {
   std::optional<double> sliceInput(int p);
   /// Pins the ray inspector on the 3D view's pixel through the voxel's centre.
   void pinThroughVoxel(const std::array<int, 3>& voxel);
+  /// The grey window, once it is on and has none: the TF's visible span on the volume on show.
+  void ensureSliceWindow();
+  /// A right-drag on a slice in grey: the window's width (left, right) and level (up, down).
+  void dragSliceWindow(bool free);
+  /// The test log's line for the grey window (TFS_TEST_KEY_LOG).
+  void logSliceWindow();
   /// Each pane's wanted image (as a key), the finished job's images, and a job for what is stale.
   std::array<std::string, 3> sliceKeys();
   void takeSliceImages();
@@ -284,8 +290,19 @@ class App {
   bool fourViews_ = false;
   std::array<int, 3> cursor_{-1, -1, -1};
   bool sliceWindow_ = false;  ///< grey through a window, not the TF's colours
+  /// The window holds values (else it is taken from the TF when grey shows; a newly opened
+  /// volume starts again from its own).
+  bool sliceWindowSet_ = false;
   double sliceCentre_ = 0.0;
   double sliceWidth_ = 1.0;
+  /// The right-drag on a slice that moves the window: its pane (-1: none), where it began and
+  /// the window then.
+  struct SliceWindowDrag {
+    int pane = -1;
+    ImVec2 start{0, 0};
+    double centre = 0.0;
+    double width = 1.0;
+  } sliceWindowDrag_;
   struct SlicePane {
     gl::Texture texture;
     SliceAxes axes;

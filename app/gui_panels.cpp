@@ -119,14 +119,7 @@ void App::drawMenu() {
     }
     if (fourViews_ && ImGui::MenuItem("Slices through a window (grey)", nullptr, sliceWindow_)) {
       sliceWindow_ = !sliceWindow_;
-      if (sliceWindow_ && doc_.volume) {
-        // The TF's visible span as the window: the values the TF shows, in grey.
-        const auto [lo, hi] = visibleSpan(doc_.tf);
-        const double dlo = doc_.tf.toDataX(lo, doc_.volume->range[0], doc_.volume->range[1]);
-        const double dhi = doc_.tf.toDataX(hi, doc_.volume->range[0], doc_.volume->range[1]);
-        sliceCentre_ = 0.5 * (dlo + dhi);
-        sliceWidth_ = std::max(dhi - dlo, 1e-9);
-      }
+      sliceWindowSet_ = false;  // grey starts from the TF's span as it is now
     }
     if (ImGui::MenuItem("Ray inspector", "Ctrl+click", pin_.active)) {
       if (pin_.active) {

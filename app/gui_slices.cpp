@@ -53,8 +53,61 @@ std::vector<std::uint8_t> toBytes(const std::vector<float>& rgba) {
 
 }  // namespace
 
+void App::ensureSliceWindow() {
+  if (!sliceWindow_ || sliceWindowSet_) {
+    return;
+  }
+  // The TF's visible span as the window: the values the TF shows, in grey.
+  const Volume& v = *doc_.volume;
+  const auto [lo, hi] = visibleSpan(doc_.tf);
+  const double dlo = doc_.tf.toDataX(lo, v.range[0], v.range[1]);
+  const double dhi = doc_.tf.toDataX(hi, v.range[0], v.range[1]);
+  sliceCentre_ = 0.5 * (dlo + dhi);
+  sliceWidth_ = std::max(dhi - dlo, 1e-9);
+  sliceWindowSet_ = true;
+  logSliceWindow();
+}
+
+void App::logSliceWindow() {
+  if (keyLog_) {
+    std::fprintf(keyLog_.get(), "slice window %.9g %.9g frame %d\n", sliceCentre_, sliceWidth_,
+                 frameCount_);
+    std::fflush(keyLog_.get());
+  }
+}
+
+void App::dragSliceWindow(bool free) {
+  const ImGuiIO& io = ImGui::GetIO();
+  SliceWindowDrag& d = sliceWindowDrag_;
+  if (!sliceWindow_) {
+    d.pane = -1;
+    return;
+  }
+  if (d.pane < 0) {
+    for (int p = 0; p < 3 && free && ImGui::IsMouseClicked(ImGuiMouseButton_Right); ++p) {
+      if (panes_[static_cast<std::size_t>(p)].rect.contains(io.MousePos.x, io.MousePos.y)) {
+        d = {p, io.MousePos, sliceCentre_, sliceWidth_};
+      }
+    }
+    return;
+  }
+  // As the window/level drag of Slicer and of PACS viewers: across the pane moves the width
+  // (right: wider, less contrast) and the level (up: higher, darker) by the volume's range.
+  const Volume& v = *doc_.volume;
+  const double range = std::max(v.range[1] - v.range[0], 1e-9);
+  const ViewRect& r = panes_[static_cast<std::size_t>(d.pane)].rect;
+  sliceWidth_ =
+      std::max(d.width + (io.MousePos.x - d.start.x) / std::max(r.w, 1.0f) * range, range * 1e-6);
+  sliceCentre_ = d.centre - (io.MousePos.y - d.start.y) / std::max(r.h, 1.0f) * range;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+    d.pane = -1;
+    logSliceWindow();
+  }
+}
+
 std::array<std::string, 3> App::sliceKeys() {
   const Volume& v = *doc_.volume;
+  ensureSliceWindow();
   for (int a = 0; a < 3; ++a) {
     if (cursor_[static_cast<std::size_t>(a)] < 0 ||
         cursor_[static_cast<std::size_t>(a)] >= v.dims[static_cast<std::size_t>(a)]) {
@@ -194,6 +247,7 @@ void App::drawSliceViews() {
   updateSliceImages();
   const bool free = !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
                     !ImGui::IsAnyItemActive() && !dialog_.isOpen();
+  dragSliceWindow(free);
   std::optional<double> hoverValue;
   for (int p = 0; p < 3; ++p) {
     drawSlicePane(p);
@@ -247,6 +301,12 @@ void App::drawSlicePane(int p) {
   char title[96];
   std::snprintf(title, sizeof title, "%s %d / %d", kPaneNames[p], pane.index + 1, ax.count);
   dl->AddText(ImVec2(r.x + 6, r.y + 4), kPaneColours[p], title);
+  if (sliceWindow_) {
+    // The grey window at the top right, clear of the orientation letter at the top's middle.
+    std::snprintf(title, sizeof title, "W %.4g  L %.4g", sliceWidth_, sliceCentre_);
+    dl->AddText(ImVec2(r.x + r.w - ImGui::CalcTextSize(title).x - 6, r.y + 4), kPaneColours[p],
+                title);
+  }
   // Orientation letters at the image's edges (DESIGN.md §2, §9).
   const ImU32 letter = IM_COL32(230, 230, 230, 230);
   const float lh = ImGui::GetTextLineHeight();

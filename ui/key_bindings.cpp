@@ -62,7 +62,7 @@ constexpr std::array<KeyBinding, 25> kBindings{{
      "close the topmost dialog or popup (the colour picker drops its change)"},
 }};
 
-constexpr std::array<Gesture, 17> kGestures{{
+constexpr std::array<Gesture, 18> kGestures{{
     {"Left drag (view)", "orbit"},
     {"Ctrl + left click (view)",
      "pin the pixel: the ray inspector plots its ray (click its value plot to add a bump)"},
@@ -81,6 +81,7 @@ constexpr std::array<Gesture, 17> kGestures{{
     {"Wheel (slice view)", "step through the slices"},
     {"Click (slice view)", "move the cursor there (all four views follow)"},
     {"Ctrl + click (slice view)", "pin the ray inspector on the 3D view's pixel through there"},
+    {"Right drag (slice view, grey)", "window: right wider, left narrower; level: up higher"},
     {"Drop a file on the window", "open it"},
 }};
 

@@ -71,3 +71,38 @@ TEST(GuiSlices, ACtrlClickOnASliceMovesTheCursorAndPinsTheRayThroughIt) {
   EXPECT_NEAR(px, 0.5 * w + (i + 0.5 - 16.0) * perMm, 1.5) << line;
   EXPECT_NEAR(py, 0.5 * h - (j + 0.5 - 16.0) * perMm, 1.5) << line;
 }
+
+TEST(GuiSlices, ARightDragOnAGreySliceMovesItsWindowAndLevel) {
+  // A session left in the four-view layout with grey slices: the window starts from the TF's
+  // visible span (not from nothing), and a right-drag on the axial slice, 100 pixels right and
+  // 50 up, widens it and raises its level, each by the volume's range across the pane (the
+  // pane is about twice as wide as high, so the two moves are about equal).
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "slice-window";
+  fs::create_directories(out.parent_path());
+  const fs::path seed = out.parent_path() / "slice-window.settings.json";
+  {
+    std::ofstream s(seed);
+    s << R"({"panels": {"layout": "four", "sliceWindow": true}})";
+  }
+  int rc = 0;
+  const std::string log =
+      runCommand("DRAG_BUTTON=3 DRAG_SETTINGS='" + seed.string() +
+                     "' bash '" TFS_SOURCE_DIR "/tests/gui/drag.sh' '" TFS_APP "' '" +
+                     out.string() + "' 1000 180 1100 130 -- synthetic:sphere:32 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << log;
+  double c[2] = {0, 0};
+  double w[2] = {0, 0};
+  const std::size_t first = log.find("slice window");
+  const std::size_t last = log.rfind("slice window");
+  ASSERT_NE(first, std::string::npos) << log;
+  ASSERT_NE(first, last) << "the drag logged no window: " << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + first, "slice window %lf %lf", &c[0], &w[0]), 2) << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + last, "slice window %lf %lf", &c[1], &w[1]), 2) << log;
+  EXPECT_GT(w[0], 0.5) << "the window starts from the TF's span: " << log;
+  const double dw = w[1] - w[0];
+  const double dc = c[1] - c[0];
+  EXPECT_GT(dw, 0.1) << log;
+  EXPECT_GT(dc, 0.1) << log;
+  EXPECT_NEAR(dw / dc, 1.0, 0.25) << log;
+}
