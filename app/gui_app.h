@@ -200,8 +200,9 @@ class App {
   void ensureSliceWindow();
   /// A right-drag on a slice in grey: the window's width (left, right) and level (up, down).
   void dragSliceWindow(bool free);
-  /// The test log's line for the grey window (TFS_TEST_KEY_LOG).
+  /// The test log's lines for the grey window and the cursor (TFS_TEST_KEY_LOG).
   void logSliceWindow();
+  void logSliceCursor();
   /// Each pane's wanted image (as a key), the finished job's images, and a job for what is stale.
   std::array<std::string, 3> sliceKeys();
   void takeSliceImages();

@@ -76,6 +76,14 @@ void App::logSliceWindow() {
   }
 }
 
+void App::logSliceCursor() {
+  if (keyLog_) {
+    std::fprintf(keyLog_.get(), "slice cursor %d %d %d frame %d\n", cursor_[0], cursor_[1],
+                 cursor_[2], frameCount_);
+    std::fflush(keyLog_.get());
+  }
+}
+
 void App::dragSliceWindow(bool free) {
   const ImGuiIO& io = ImGui::GetIO();
   SliceWindowDrag& d = sliceWindowDrag_;
@@ -342,6 +350,7 @@ std::optional<double> App::sliceInput(int p) {
   if (step != 0) {
     const auto n = static_cast<std::size_t>(ax.normal);
     cursor_[n] = std::clamp(cursor_[n] + step, 0, ax.count - 1);
+    logSliceCursor();
   }
   const int px = static_cast<int>(std::floor((m.x - pane.image0.x) / pane.pixel.x));
   const int py = static_cast<int>(std::floor((m.y - pane.image0.y) / pane.pixel.y));
@@ -372,6 +381,7 @@ std::optional<double> App::sliceInput(int p) {
   dl->AddText(ImVec2(r.x + 6, r.y + r.h - lh - 4), IM_COL32(255, 255, 255, 230), readout.c_str());
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     cursor_ = voxel;
+    logSliceCursor();
     if (io.KeyCtrl) {
       pinThroughVoxel(voxel);
     }

@@ -3,6 +3,7 @@
 // view's pixel through that voxel's centre, where the camera projects it.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,8 @@
 #include <string>
 
 #include "gui_test_support.h"
+#include "renderer/render/slice.h"
+#include "renderer/volume/synthetic.h"
 
 namespace fs = std::filesystem;
 using tfs::test::runCommand;
@@ -105,4 +108,39 @@ TEST(GuiSlices, ARightDragOnAGreySliceMovesItsWindowAndLevel) {
   EXPECT_GT(dw, 0.1) << log;
   EXPECT_GT(dc, 0.1) << log;
   EXPECT_NEAR(dw / dc, 1.0, 0.25) << log;
+}
+
+TEST(GuiSlices, PageUpAndPageDownStepTheSliceUnderThePointer) {
+  // Page Up twice and Page Down once over the axial slice, Page Down over the coronal one and
+  // Page Up over the sagittal one: each key moves the cursor one voxel along the normal of the
+  // slice under the pointer, and only along it.
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "slice-keys";
+  fs::create_directories(out.parent_path());
+  int rc = 0;
+  const std::string log =
+      runCommand("bash '" TFS_SOURCE_DIR "/tests/gui/keys_at.sh' '" TFS_APP "' '" + out.string() +
+                     "' 1050,140,Prior 1050,140,Prior 1050,140,Next 600,380,Next 1050,380,Prior"
+                     " -- synthetic:sphere:32 --layout four 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << log;
+  const tfs::Volume v = tfs::makeSynthetic("synthetic:sphere:32");
+  const int axial = tfs::sliceAxes(v, tfs::SlicePlane::Axial).normal;
+  const int coronal = tfs::sliceAxes(v, tfs::SlicePlane::Coronal).normal;
+  const int sagittal = tfs::sliceAxes(v, tfs::SlicePlane::Sagittal).normal;
+  const struct {
+    int axis;
+    int step;
+  } taps[] = {{axial, 1}, {axial, 1}, {axial, -1}, {coronal, -1}, {sagittal, 1}};
+  std::array<int, 3> cursor{16, 16, 16};  // the volume's centre voxel
+  std::size_t at = 0;
+  for (const auto& t : taps) {
+    at = log.find("slice cursor", at);
+    ASSERT_NE(at, std::string::npos) << "fewer cursor moves than taps: " << log;
+    std::array<int, 3> got{};
+    ASSERT_EQ(std::sscanf(log.c_str() + at, "slice cursor %d %d %d", &got[0], &got[1], &got[2]), 3)
+        << log;
+    cursor[static_cast<std::size_t>(t.axis)] += t.step;
+    EXPECT_EQ(got, cursor) << log;
+    ++at;
+  }
 }
