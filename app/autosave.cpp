@@ -23,6 +23,16 @@ fs::path autosavePath(long pid) {
   return autosaveDir() / ("session-" + std::to_string(pid) + ".scene.json");
 }
 
+fs::path autosaveAnimationPath(const fs::path& sceneFile) {
+  std::string name = sceneFile.filename().string();
+  const std::string scene = ".scene.json";
+  if (name.size() > scene.size() &&
+      name.compare(name.size() - scene.size(), scene.size(), scene) == 0) {
+    name.resize(name.size() - scene.size());
+  }
+  return sceneFile.parent_path() / (name + ".animation.json");
+}
+
 namespace {
 /// Whether `pid` is a running TF Studio: alive (not a zombie, which a killed process is until
 /// its parent reaps it) and named tfstudio (a pid reused by another program does not count).
@@ -75,6 +85,9 @@ std::optional<CrashedSession> findCrashedSession() {
     localtime_r(&tt, &local);
     std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M", &local);
     s.when = buf;
+    if (fs::exists(autosaveAnimationPath(s.file), timeEc)) {
+      s.animation = autosaveAnimationPath(s.file);
+    }
     newest = s;
   }
   return newest;
@@ -87,6 +100,10 @@ bool Autosaver::tick(double now, const std::string& snapshot) {
   }
   if (seen_ == written_ || now - seenSince_ < settle_) {
     return false;
+  }
+  if (seen_.empty()) {
+    remove();
+    return true;
   }
   std::error_code ec;
   fs::create_directories(file_.parent_path(), ec);

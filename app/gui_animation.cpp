@@ -154,19 +154,35 @@ void App::stepAnimation() {
   }
 }
 
+void App::takeKeyframes(Animation anim) {
+  for (Keyframe& k : anim.keyframes) {
+    k.scene.volume.path = keyframeVolumePath(k.scene.volume.path);
+  }
+  if (anim.size) {
+    animPanel_.exportWidth = (*anim.size)[0];
+    animPanel_.exportHeight = (*anim.size)[1];
+  }
+  animation_ = std::move(anim);
+  animPanel_.playing = false;
+}
+
+void App::restoreKeyframes(const fs::path& file) {
+  std::error_code ec;
+  try {
+    takeKeyframes(loadAnimation(file.string()));
+    fs::remove(file, ec);  // restored: this session's autosave takes over
+  } catch (const std::exception& e) {
+    fs::rename(file, file.string() + ".bad", ec);
+    std::cerr << "warning: the keyframes are not restored: " << e.what() << "\n";
+    configNote_ = std::string("the keyframes are not restored: ") + e.what() + "; moved aside to " +
+                  file.string() + ".bad";
+  }
+}
+
 void App::openAnimation(const std::string& path) {
   try {
-    Animation anim = loadAnimation(path);
-    for (Keyframe& k : anim.keyframes) {
-      k.scene.volume.path = keyframeVolumePath(k.scene.volume.path);
-    }
-    const Keyframe& first = anim.keyframes.front();
-    if (anim.size) {
-      animPanel_.exportWidth = (*anim.size)[0];
-      animPanel_.exportHeight = (*anim.size)[1];
-    }
-    animation_ = std::move(anim);
-    animPanel_.playing = false;
+    takeKeyframes(loadAnimation(path));
+    const Keyframe& first = animation_.keyframes.front();
     if (!doc_.volume || keyframeVolumePath(doc_.volumeSpec) != first.scene.volume.path) {
       // The keyframes' volume first; the view at the panel's time once it has landed.
       loading_.start(first.scene.volume.path, first.scene.volume.raw);

@@ -84,6 +84,7 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   soakSeconds_ = options_.soak;
   if (options_.screenshot.empty() || options_.remember) {
     autosave_.emplace(autosavePath(static_cast<long>(::getpid())), 1.0);
+    keyframesAutosave_.emplace(autosaveAnimationPath(autosave_->file()), 1.0);
   }
 }
 
@@ -569,6 +570,7 @@ int App::run() {
   }
   if (autosave_) {
     autosave_->remove();  // a clean exit: nothing to restore
+    keyframesAutosave_->remove();
   }
   if (options_.screenshot.empty() || options_.remember) {
     p_.tf = presetToJson(doc_.tf);

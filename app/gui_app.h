@@ -142,6 +142,8 @@ class App {
   /// The TF's level, width and opacity factor in the status line (during a drag in the view).
   void showWindowLevel();
   void drawPopups();
+  /// "Restore the last session?": a crashed session's autosave restored or discarded.
+  void drawRestorePopup();
   void onDialogChosen(const std::string& chosen);
 
   // gui_animation.cpp: keyframes and movies (DESIGN.md §8)
@@ -158,6 +160,12 @@ class App {
   /// Keyframes without a TF get the volume's default ramp (as the movie command gives them).
   void completeKeyframes();
   void openAnimation(const std::string& path);
+  /// Makes `anim` the keyframes on show (volume paths as the view's, the export size its own);
+  /// the view itself does not change.
+  void takeKeyframes(Animation anim);
+  /// The crashed session's keyframes from their autosave, which is then removed (a bad one is
+  /// moved aside, with a note; the scene is restored either way).
+  void restoreKeyframes(const std::filesystem::path& file);
   /// The Animation tab's dialogs: Open, Save and Export movie.
   void onAnimationDialogChosen(const std::string& chosen);
   void saveAnimationTo(const std::string& path);
@@ -269,6 +277,7 @@ class App {
   std::string pendingTfPath_;  ///< a TF read against its volume (.2dt), loaded when the volume is
   /// Autosave (autosave.h): on in normal runs, off in screenshot runs without --remember.
   std::optional<Autosaver> autosave_;
+  std::optional<Autosaver> keyframesAutosave_;  ///< beside autosave_, while there are keyframes
   double lastSnapshot_ = -1.0;
   bool autosaveFailed_ = false;
   std::optional<CrashedSession> crashed_;  ///< offered for restore at the start

@@ -372,6 +372,42 @@ void App::drawStatusBar() {
   ImGui::PopStyleVar();
 }
 
+void App::drawRestorePopup() {
+  if (showRestore_) {
+    ImGui::OpenPopup("Restore the last session?");
+    showRestore_ = false;
+  }
+  if (ImGui::BeginPopupModal("Restore the last session?", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (crashed_) {
+      ImGui::Text("The session of %s ended without closing (a crash?).", crashed_->when.c_str());
+      ImGui::TextUnformatted(crashed_->animation.empty()
+                                 ? "Its volume, transfer function, settings and camera were "
+                                   "autosaved."
+                                 : "Its volume, transfer function, settings, camera and "
+                                   "keyframes were autosaved.");
+      ImGui::TextDisabled("%s", crashed_->file.string().c_str());
+    }
+    if (ImGui::Button("Restore", ImVec2(120, 0))) {
+      restoreCrashedSession();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
+      if (crashed_) {
+        std::error_code ec;
+        fs::remove(crashed_->file, ec);
+        if (!crashed_->animation.empty()) {
+          fs::remove(crashed_->animation, ec);
+        }
+        crashed_.reset();
+      }
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
 void App::drawPopups() {
   if (showError_) {
     ImGui::OpenPopup("Error");
@@ -387,32 +423,7 @@ void App::drawPopups() {
     }
     ImGui::EndPopup();
   }
-  if (showRestore_) {
-    ImGui::OpenPopup("Restore the last session?");
-    showRestore_ = false;
-  }
-  if (ImGui::BeginPopupModal("Restore the last session?", nullptr,
-                             ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (crashed_) {
-      ImGui::Text("The session of %s ended without closing (a crash?).", crashed_->when.c_str());
-      ImGui::TextUnformatted("Its volume, transfer function, settings and camera were autosaved.");
-      ImGui::TextDisabled("%s", crashed_->file.string().c_str());
-    }
-    if (ImGui::Button("Restore", ImVec2(120, 0))) {
-      restoreCrashedSession();
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Discard", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
-      if (crashed_) {
-        std::error_code ec;
-        fs::remove(crashed_->file, ec);
-        crashed_.reset();
-      }
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
-  }
+  drawRestorePopup();
   if (showOutsideData_) {
     ImGui::OpenPopup("Read a file outside the header's folder?");
     showOutsideData_ = false;

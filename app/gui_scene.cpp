@@ -90,6 +90,13 @@ void App::autosave() {
     Scene s = currentScene(file);
     s.document["description"] = "TF Studio autosave (restored after a crash; deleted at exit)";
     autosave_->tick(now, sceneToJson(s).dump(1));
+    std::string keyframes;  // none: no file
+    if (!animation_.keyframes.empty()) {
+      Animation anim = animation_;
+      anim.size = std::array<int, 2>{animPanel_.exportWidth, animPanel_.exportHeight};
+      keyframes = animationToJson(anim, keyframesAutosave_->file().string()).dump(1);
+    }
+    keyframesAutosave_->tick(now, keyframes);
     autosaveFailed_ = false;
   } catch (const std::exception& e) {
     if (!autosaveFailed_) {  // said once, not every tick
@@ -108,6 +115,7 @@ bool App::restoreCrashedSession() {
   // The autosave is a configuration file: read as settings.json is, and checked as a scene,
   // before anything changes; a bad one is moved aside and the session starts as usual.
   const fs::path file = crashed_->file;
+  const fs::path keyframes = crashed_->animation;
   crashed_.reset();
   std::string note;
   std::optional<nlohmann::json> doc = readConfigJson(file, note);
@@ -124,10 +132,16 @@ bool App::restoreCrashedSession() {
   if (!doc) {
     std::cerr << "warning: the autosave is not restored: " << note << "\n";
     configNote_ = "the autosave is not restored: " + note;
+    if (!keyframes.empty()) {
+      restoreKeyframes(keyframes);  // they hold scenes of their own
+    }
     return false;
   }
   restoringFrom_ = file;
   openScene(file.string());
+  if (!keyframes.empty()) {
+    restoreKeyframes(keyframes);
+  }
   return true;
 }
 

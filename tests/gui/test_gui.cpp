@@ -14,6 +14,7 @@
 #include <thread>
 
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "gui_test_support.h"
 #include "renderer/image/image_io.h"
@@ -306,6 +307,11 @@ std::string waitForAutosave(const fs::path& autosaves) {
   return {};
 }
 
+/// The scene autosave of process `pid` in `autosaves`.
+fs::path autosavePathOf(const fs::path& autosaves, const std::string& pid) {
+  return autosaves / ("session-" + pid + ".scene.json");
+}
+
 /// How many autosaves are left in `autosaves`.
 int autosavesIn(const fs::path& autosaves) {
   std::error_code ec;
@@ -358,6 +364,56 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
   // Restored: the crashed session's file is gone, and nothing is offered again.
   const int left = autosavesIn(autosaves);
   EXPECT_EQ(left, 0);
+}
+
+// The keyframes are part of the work a crash must not lose: autosaved beside the scene while
+// there are some, restored with it.
+TEST(Gui, AKilledSessionsKeyframesAreRestoredWithIt) {
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crash-keyframes";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const fs::path config = out / "config";
+  const fs::path autosaves = config / "tfstudio" / "autosave";
+  {
+    std::ofstream a(out / "anim.json");
+    a << R"({"format": "tfstudio.animation", "version": 1, "fps": 10, "size": [48, 32],
+      "keyframes": [
+        {"time": 0, "scene": {"format": "tfstudio.scene", "version": 1,
+          "volume": {"path": "synthetic:sphere:12"}, "camera": {"azimuth": 350, "zoom": 1}}},
+        {"time": 1.5, "scene": {"format": "tfstudio.scene", "version": 1,
+          "volume": {"path": "synthetic:sphere:12"}, "camera": {"azimuth": 20, "zoom": 2}}}]})";
+  }
+  const std::string env = "XDG_CONFIG_HOME='" + config.string() +
+                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  int rc = 0;
+  runCommand(env + "--animation '" + (out / "anim.json").string() + "' --size 640x400 > '" +
+                 (out / "first.log").string() + "' 2>&1 &",
+             rc);
+  const std::string pid = waitForAutosave(autosaves);
+  ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
+  const fs::path keyframes = autosaves / ("session-" + pid + ".animation.json");
+  for (int i = 0; i < 240 && !(fs::exists(keyframes) && fs::exists(autosavePathOf(autosaves, pid)));
+       ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  ASSERT_TRUE(fs::exists(keyframes)) << "the keyframes were not autosaved";
+  runCommand("kill -KILL " + pid, rc);
+  ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const fs::path saved = out / "restored.animation.json";
+  const std::string log =
+      runCommand(env + "--restore --screenshot '" + (out / "restored.png").string() +
+                     "' --save-animation '" + saved.string() + "' --frames 1 --size 640x400 2>&1",
+                 rc);
+  ASSERT_EQ(rc, 0) << log;
+  std::ifstream in(saved);
+  ASSERT_TRUE(in.good()) << "no keyframes to save after the restore: " << log;
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  ASSERT_EQ(doc.at("keyframes").size(), 2u) << doc.dump(1);
+  EXPECT_EQ(doc.at("keyframes")[1].at("time").get<double>(), 1.5);
+  EXPECT_EQ(doc.at("keyframes")[1].at("scene").at("camera").at("azimuth").get<double>(), 20.0);
+  EXPECT_EQ(doc.at("size"), nlohmann::json::array({48, 32}));
+  EXPECT_EQ(autosavesIn(autosaves), 0) << "both autosaves are taken over by the restore";
 }
 
 // SIGTERM (a logout, a `kill`) is a normal close: the settings are saved, the autosave goes, the
