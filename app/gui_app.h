@@ -206,6 +206,8 @@ class App {
   void pinThroughVoxel(const std::array<int, 3>& voxel);
   /// The grey window, once it is on and has none: the TF's visible span on the volume on show.
   void ensureSliceWindow();
+  /// View menu: grey slices on and off, and their window (the TF's span, a CT window).
+  void drawSliceWindowMenu();
   /// A right-drag on a slice in grey: the window's width (left, right) and level (up, down).
   void dragSliceWindow(bool free);
   /// The test log's lines for the grey window and the cursor (TFS_TEST_KEY_LOG).

@@ -117,10 +117,7 @@ void App::drawMenu() {
       fourViews_ = !fourViews_;
       forceInvalidate_ = true;
     }
-    if (fourViews_ && ImGui::MenuItem("Slices through a window (grey)", nullptr, sliceWindow_)) {
-      sliceWindow_ = !sliceWindow_;
-      sliceWindowSet_ = false;  // grey starts from the TF's span as it is now
-    }
+    drawSliceWindowMenu();
     if (ImGui::MenuItem("Ray inspector", "Ctrl+click", pin_.active)) {
       if (pin_.active) {
         pin_.active = false;

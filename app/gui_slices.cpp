@@ -76,6 +76,48 @@ void App::logSliceWindow() {
   }
 }
 
+namespace {
+/// The CT windows radiology reads with (Radiopaedia's "windowing"), in Hounsfield units.
+struct CtWindow {
+  const char* name;
+  double width;
+  double level;
+};
+constexpr CtWindow kCtWindows[] = {
+    {"Brain", 80, 40}, {"Soft tissue", 400, 40}, {"Lung", 1500, -600}, {"Bone", 1800, 400}};
+}  // namespace
+
+void App::drawSliceWindowMenu() {
+  if (!fourViews_ || !doc_.volume) {
+    return;
+  }
+  if (ImGui::MenuItem("Slices through a window (grey)", nullptr, sliceWindow_)) {
+    sliceWindow_ = !sliceWindow_;
+    sliceWindowSet_ = false;  // grey starts from the TF's span as it is now
+  }
+  if (!ImGui::BeginMenu("Slice window")) {
+    return;
+  }
+  if (ImGui::MenuItem("The TF's visible span")) {
+    sliceWindow_ = true;
+    sliceWindowSet_ = false;
+  }
+  // Only a CT's values are Hounsfield units.
+  const bool ct = doc_.volume->modality == "CT";
+  for (const CtWindow& w : kCtWindows) {
+    char item[96];
+    std::snprintf(item, sizeof item, "CT %s (W %g, L %g)", w.name, w.width, w.level);
+    if (ImGui::MenuItem(item, nullptr, false, ct)) {
+      sliceWindow_ = true;
+      sliceWindowSet_ = true;
+      sliceWidth_ = w.width;
+      sliceCentre_ = w.level;
+      logSliceWindow();
+    }
+  }
+  ImGui::EndMenu();
+}
+
 void App::logSliceCursor() {
   if (keyLog_) {
     std::fprintf(keyLog_.get(), "slice cursor %d %d %d frame %d\n", cursor_[0], cursor_[1],

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -117,11 +118,11 @@ TEST(GuiSlices, PageUpAndPageDownStepTheSliceUnderThePointer) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "slice-keys";
   fs::create_directories(out.parent_path());
   int rc = 0;
-  const std::string log =
-      runCommand("bash '" TFS_SOURCE_DIR "/tests/gui/keys_at.sh' '" TFS_APP "' '" + out.string() +
-                     "' 1050,140,Prior 1050,140,Prior 1050,140,Next 600,380,Next 1050,380,Prior"
-                     " -- synthetic:sphere:32 --layout four 2>&1",
-                 rc);
+  const std::string log = runCommand(
+      "bash '" TFS_SOURCE_DIR "/tests/gui/slice_input.sh' '" TFS_APP "' '" + out.string() +
+          "' 1050,140,Prior 1050,140,Prior 1050,140,Next 600,380,Next 1050,380,Prior"
+          " -- synthetic:sphere:32 --layout four 2>&1",
+      rc);
   ASSERT_EQ(rc, 0) << log;
   const tfs::Volume v = tfs::makeSynthetic("synthetic:sphere:32");
   const int axial = tfs::sliceAxes(v, tfs::SlicePlane::Axial).normal;
@@ -143,4 +144,34 @@ TEST(GuiSlices, PageUpAndPageDownStepTheSliceUnderThePointer) {
     EXPECT_EQ(got, cursor) << log;
     ++at;
   }
+}
+
+TEST(GuiSlices, ACtWindowFromTheViewMenuTurnsTheSlicesGrey) {
+  // View > Slice window > CT Bone on a CT: the slices turn grey through W 1800, L 400 (menu rows
+  // at 1280x800 with DejaVu Sans 15 px: View at 63,10, Slice window the fifth row, its submenu's
+  // rows 18 pixels apart).
+  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "slice-menu";
+  fs::create_directories(out.parent_path());
+  // The head CT sample (scripts/fetch-samples): its modality makes its values Hounsfield units.
+  const char* dir = std::getenv("TFS_SAMPLES_DIR");
+  const std::string home = std::getenv("HOME") != nullptr ? std::getenv("HOME") : "";
+  const std::string ct =
+      (dir != nullptr && *dir != '\0' ? std::string(dir) : home + "/.cache/tfstudio/samples") +
+      "/cranium";
+  ASSERT_TRUE(fs::exists(ct)) << ct << ": run scripts/fetch-samples";
+  int rc = 0;
+  const std::string log = runCommand(
+      "bash '" TFS_SOURCE_DIR "/tests/gui/slice_input.sh' '" TFS_APP "' '" + out.string() +
+          "' 63,10,menu 100,107,hover 200,107,hover 345,107,hover 400,107,hover 400,179,click -- "
+          "'" +
+          ct + "' --layout four 2>&1",
+      rc);
+  ASSERT_EQ(rc, 0) << log;
+  double centre = 0.0;
+  double width = 0.0;
+  const std::size_t at = log.rfind("slice window");
+  ASSERT_NE(at, std::string::npos) << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + at, "slice window %lf %lf", &centre, &width), 2) << log;
+  EXPECT_EQ(centre, 400.0) << log;
+  EXPECT_EQ(width, 1800.0) << log;
 }
