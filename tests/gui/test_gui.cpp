@@ -312,6 +312,26 @@ fs::path autosavePathOf(const fs::path& autosaves, const std::string& pid) {
   return autosaves / ("session-" + pid + ".scene.json");
 }
 
+/// A test's own folder under the test output (emptied), the config folder the app is given in
+/// it, that config's autosaves, and the command that starts the app so (under xvfb-run).
+struct AppSession {
+  fs::path out;
+  fs::path config;
+  fs::path autosaves;
+  std::string app;
+};
+AppSession freshSession(const std::string& name) {
+  AppSession s;
+  s.out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / name;
+  fs::remove_all(s.out);
+  fs::create_directories(s.out);
+  s.config = s.out / "config";
+  s.autosaves = s.config / "tfstudio" / "autosave";
+  s.app = "XDG_CONFIG_HOME='" + s.config.string() +
+          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  return s;
+}
+
 /// How many autosaves are left in `autosaves`.
 int autosavesIn(const fs::path& autosaves) {
   std::error_code ec;
@@ -324,13 +344,10 @@ int autosavesIn(const fs::path& autosaves) {
 }  // namespace
 
 TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
-  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crash";
-  fs::remove_all(out);
-  fs::create_directories(out);
-  const fs::path config = out / "config";
-  const fs::path autosaves = config / "tfstudio" / "autosave";
-  const std::string env = "XDG_CONFIG_HOME='" + config.string() +
-                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  const AppSession session = freshSession("crash");
+  const fs::path& out = session.out;
+  const fs::path& autosaves = session.autosaves;
+  const std::string& env = session.app;
   // A normal run (no --screenshot) on a volume and a preset; killed once it has autosaved.
   int rc = 0;
   runCommand(env +
@@ -369,11 +386,10 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
 // The keyframes are part of the work a crash must not lose: autosaved beside the scene while
 // there are some, restored with it.
 TEST(Gui, AKilledSessionsKeyframesAreRestoredWithIt) {
-  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "crash-keyframes";
-  fs::remove_all(out);
-  fs::create_directories(out);
-  const fs::path config = out / "config";
-  const fs::path autosaves = config / "tfstudio" / "autosave";
+  const AppSession session = freshSession("crash-keyframes");
+  const fs::path& out = session.out;
+  const fs::path& autosaves = session.autosaves;
+  const std::string& env = session.app;
   {
     std::ofstream a(out / "anim.json");
     a << R"({"format": "tfstudio.animation", "version": 1, "fps": 10, "size": [48, 32],
@@ -383,8 +399,6 @@ TEST(Gui, AKilledSessionsKeyframesAreRestoredWithIt) {
         {"time": 1.5, "scene": {"format": "tfstudio.scene", "version": 1,
           "volume": {"path": "synthetic:sphere:12"}, "camera": {"azimuth": 20, "zoom": 2}}}]})";
   }
-  const std::string env = "XDG_CONFIG_HOME='" + config.string() +
-                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
   int rc = 0;
   runCommand(env + "--animation '" + (out / "anim.json").string() + "' --size 640x400 > '" +
                  (out / "first.log").string() + "' 2>&1 &",
@@ -419,13 +433,10 @@ TEST(Gui, AKilledSessionsKeyframesAreRestoredWithIt) {
 // SIGTERM (a logout, a `kill`) is a normal close: the settings are saved, the autosave goes, the
 // next start offers nothing; and a synthetic volume comes back like a file.
 TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
-  const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "sigterm";
-  fs::remove_all(out);
-  fs::create_directories(out);
-  const fs::path config = out / "config";
-  const fs::path autosaves = config / "tfstudio" / "autosave";
-  const std::string env = "XDG_CONFIG_HOME='" + config.string() +
-                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+  const AppSession session = freshSession("sigterm");
+  const fs::path& out = session.out;
+  const fs::path& autosaves = session.autosaves;
+  const std::string& env = session.app;
   int rc = 0;
   runCommand(
       env + "synthetic:sphere:20 --size 640x400 > '" + (out / "first.log").string() + "' 2>&1 &",
