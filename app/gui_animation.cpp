@@ -141,7 +141,7 @@ void App::stepAnimation() {
   if (movieExport_.finished()) {
     message_ = movieExport_.view().last;
     messageUntil_ = glfwGetTime() + 6.0;
-    std::cout << message_ << "\n";
+    std::cout << message_ << std::endl;  // at once: a script may be waiting on it
   }
   if (showAnimationOnLoad_ && doc_.volume && !loading_.active()) {
     showAnimationOnLoad_ = false;

@@ -215,3 +215,30 @@ TEST(GuiAnimation, AddKeyframeTakesTheViewAndTheNextGoesASegmentLater) {
   EXPECT_DOUBLE_EQ(keys[1][0], 2.0);
   EXPECT_GT(std::abs(keys[1][1] - keys[0][1]), 5.0) << "the orbit between the two: " << log;
 }
+
+TEST(GuiAnimation, CancelStopsTheExportAndLeavesNoFrames) {
+  // A 30-second animation exported as PNG frames from the tab; Cancel (at 1280x800 on the row of
+  // the export's progress bar) once the first frames are on disk: the export stops, says so,
+  // and removes what it wrote, as `tfstudio movie` does when interrupted.
+  const fs::path work = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "animation-cancel";
+  const fs::path out = work.string() + "-frames";
+  fs::remove_all(out);
+  fs::create_directories(out);  // the export writes into a folder that exists, as `movie` does
+  const fs::path anim = work.string() + ".animation.json";
+  writeFile(anim, R"({"format": "tfstudio.animation", "version": 1, "fps": 30, "size": [256, 256],
+    "keyframes": [
+      {"time": 0, "scene": {"format": "tfstudio.scene", "version": 1,
+        "volume": {"path": "synthetic:sphere:64"}, "camera": {"azimuth": 0}}},
+      {"time": 30, "scene": {"format": "tfstudio.scene", "version": 1,
+        "volume": {"path": "synthetic:sphere:64"}, "camera": {"azimuth": 360}}}]})");
+  int rc = 0;
+  const std::string log = runCommand(
+      "bash '" TFS_SOURCE_DIR "/tests/gui/cancel_export.sh' '" TFS_APP "' '" + work.string() +
+          "' '" + out.string() + "' 331 380 -- --animation '" + anim.string() +
+          "' --panel animation --export-movie '" + (out / "f%04d.png").string() + "' 2>&1",
+      rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("export cancelled: nothing was written"), std::string::npos) << log;
+  EXPECT_NE(log.find("files left: 0"), std::string::npos) << log;
+  EXPECT_EQ(log.find("frames before the click: 0"), std::string::npos) << log;
+}
