@@ -250,6 +250,10 @@ void App::startMovieExport(const std::string& chosen) {
     job.output =
         movieOutputFor(chosen, animPanel_.format == ui::MovieFormat::ExrSequence ? ".exr" : ".png");
     checkMovieOutput(job);
+    // The tab shows what is written (--export-movie and the dialog's name choose it too).
+    animPanel_.format = isMp4Path(job.output)                        ? ui::MovieFormat::Mp4
+                        : fs::path(job.output).extension() == ".exr" ? ui::MovieFormat::ExrSequence
+                                                                     : ui::MovieFormat::PngSequence;
     movieExport_.start(std::move(job), doc_.volume);
   } catch (const std::exception& e) {
     showError(e.what());
