@@ -10,11 +10,7 @@ shift 6
 source "$(dirname "${BASH_SOURCE[0]}")/x_session.sh"
 rm -rf "$work"
 mkdir -p "$work"
-x_start "$work"
-TFS_TEST_KEY_LOG="$work/keys.log" XDG_CONFIG_HOME="$work/config" "$app" "$@" --size 1280x800 \
-  > "$work/app.log" 2>&1 &
-tfs_pid=$!
-app_window "$work/keys.log"
+app_start "$work" "$app" "$@"
 for _ in $(seq 1 600); do
   [ "$(find "$out" -type f 2> /dev/null | wc -l)" -ge 3 ] && break
   sleep 0.1

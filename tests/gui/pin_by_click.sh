@@ -9,11 +9,7 @@ shift 5
 source "$(dirname "${BASH_SOURCE[0]}")/x_session.sh"
 mkdir -p "$work"
 rm -f "$work/keys.log"
-x_start "$work"
-TFS_TEST_KEY_LOG="$work/keys.log" XDG_CONFIG_HOME="$work/config" "$app" "$@" --size 1280x800 \
-  --probe-log "$work/probe.log" > "$work/app.log" 2>&1 &
-tfs_pid=$!
-app_window "$work/keys.log"
+app_start "$work" "$app" "$@" --probe-log "$work/probe.log"
 xdotool mousemove "$x" "$y"
 sleep 0.3
 xdotool keydown ctrl click 1 keyup ctrl

@@ -18,23 +18,24 @@ shift
 source "$(dirname "${BASH_SOURCE[0]}")/x_session.sh"
 rm -rf "$work"
 mkdir -p "$work"
-x_start "$work"
-TFS_TEST_KEY_LOG="$work/keys.log" XDG_CONFIG_HOME="$work/config" "$app" "$@" --size 1280x800 \
-  > "$work/app.log" 2>&1 &
-tfs_pid=$!
-app_window "$work/keys.log"
+app_start "$work" "$app" "$@" --frame-log "$work/frames.log"
+# The volume on show first: until it lands there are no slices, and the View menu lacks their rows.
+for _ in $(seq 1 600); do
+  [ -s "$work/frames.log" ] && ! tail -1 "$work/frames.log" | grep -q loading && break
+  sleep 0.1
+done
 n=0
 for s in "${steps[@]}"; do
   IFS=, read -r x y what <<< "$s"
   xdotool mousemove "$x" "$y"
-  sleep 0.4  # what lies under the pointer (a pane, a menu item) is found in the next frame
+  wait_frames "$work/frames.log" 3  # what lies under the pointer (a pane, a menu item) is found
   case "$what" in
     hover) ;;
     menu) xdotool click 1 ;;
     click) xdotool click 1; n=$((n + 1)) ;;
     *) xdotool key "$what"; n=$((n + 1)) ;;
   esac
-  sleep 0.2
+  wait_frames "$work/frames.log" 3
 done
 for _ in $(seq 1 100); do
   [ "$(grep -c '^slice ' "$work/keys.log" || true)" -ge "$n" ] && break

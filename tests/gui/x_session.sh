@@ -39,3 +39,29 @@ app_window() {
   xdotool mousemove 1200 60
   sleep 0.3
 }
+
+# app_start WORK APP ARGS...: an Xvfb display, then tfstudio at 1280x800 with its test log and a
+# config folder of its own in WORK (its output to WORK/app.log) and its window ready; tfs_pid is
+# its process.
+app_start() {
+  local work="$1" app="$2"
+  shift 2
+  x_start "$work"
+  TFS_TEST_KEY_LOG="$work/keys.log" XDG_CONFIG_HOME="$work/config" "$app" "$@" --size 1280x800 \
+    > "$work/app.log" 2>&1 &
+  tfs_pid=$!
+  app_window "$work/keys.log"
+}
+
+# wait_frames FRAME_LOG N: until the app's --frame-log has N more lines (frames) than now, so
+# that what the pointer did has been seen however slow the frames are (an idle app still draws
+# four a second); gives up after 60 s.
+wait_frames() {
+  local start
+  start=$(wc -l < "$1" 2> /dev/null || echo 0)
+  for _ in $(seq 1 600); do
+    [ "$(wc -l < "$1" 2> /dev/null || echo 0)" -ge $((start + $2)) ] && return 0
+    sleep 0.1
+  done
+  echo "waited 60 s for $2 frames in $1"
+}
