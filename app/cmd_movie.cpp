@@ -149,7 +149,7 @@ Animation buildAnimation(const MovieArgs& a, const CLI::App& cmd, std::string& w
       if (!k.scene.volume.path.empty()) {
         k.scene.volume.path = resolveSceneVolume(k.scene.volume.path, a.scenes[i]);
       }
-      resolveSceneLabels(k.scene, a.scenes[i]);
+      resolveSceneLabels(k.scene.volume.labels, a.scenes[i]);
       anim.keyframes.push_back(std::move(k));
     }
   }

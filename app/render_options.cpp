@@ -359,11 +359,8 @@ std::optional<SceneLabels> labelsWithFlags(const RenderOptions& o, std::optional
 void resolveLabels(const RenderOptions& o, const std::optional<SceneLabels>& scene,
                    const std::string& scenePath, ResolvedRender& r) {
   std::optional<SceneLabels> l = scene;
-  if (l && o.labelsPath.empty()) {
-    l->path = resolveSceneVolume(l->path, scenePath);
-    if (!l->tablePath.empty()) {
-      l->tablePath = resolveSceneVolume(l->tablePath, scenePath);
-    }
+  if (o.labelsPath.empty()) {
+    resolveSceneLabels(l, scenePath);
   }
   l = labelsWithFlags(o, std::move(l));
   if (!l) {

@@ -158,7 +158,7 @@ void removeAll(const std::vector<std::string>& files) {
 /// The scene file of frame k: its volume named relative to it.
 void saveFrameScene(const MovieJob& job, Scene scene, const std::string& path) {
   scene.volume.path = sceneRelativeVolume(job.volumePath, path);
-  relativeSceneLabels(scene, path);
+  relativeSceneLabels(scene.volume.labels, path);
   saveScene(scene, path);
 }
 

@@ -49,18 +49,26 @@ else
   fail "frames: $frames frames, $scenes scenes, expected 9 of each"
 fi
 
-# Frame k is render --scene of frame k's scene, to the last bit.
-same=0
-for k in 0000 0001 0002 0004 0005 0006 0008; do
-  "$bin" render --scene "$out/seq/s$k.scene.json" -o "$out/seq/r$k.exr" > /dev/null 2>&1
-  d=$("$probe" --max-diff "$out/seq/f$k.exr" "$out/seq/r$k.exr") || d=unreadable
-  if [ "$d" = 0 ]; then
-    same=$((same + 1))
-  else
-    fail "frame $k: max difference $d against render --scene"
+# frames_equal_scenes DIR WHAT K...: frame DIR/fK.exr is render --scene of DIR/sK.scene.json, to
+# the last bit, for each K; says "WHAT equal render --scene of their scenes" when all are.
+frames_equal_scenes() {
+  local dir="$1" what="$2" same=0 k d
+  shift 2
+  for k in "$@"; do
+    "$bin" render --scene "$dir/s$k.scene.json" -o "$dir/r$k.exr" > /dev/null 2>&1
+    d=$("$probe" --max-diff "$dir/f$k.exr" "$dir/r$k.exr") || d=unreadable
+    if [ "$d" = 0 ]; then
+      same=$((same + 1))
+    else
+      fail "$what: frame $k: max difference $d against render --scene"
+    fi
+  done
+  if [ "$same" = "$#" ]; then
+    ok "$what equal render --scene of their scenes (max difference 0)"
   fi
-done
-[ "$same" = 7 ] && ok "frames 0-2, 4-6 and 8 equal render --scene of their scenes (max difference 0)"
+}
+
+frames_equal_scenes "$out/seq" "frames 0-2, 4-6 and 8" 0000 0001 0002 0004 0005 0006 0008
 d=$("$probe" --max-diff "$out/seq/f0000.exr" "$out/seq/f0004.exr") || d=unreadable
 if python3 -c "import sys; sys.exit(not float(sys.argv[1]) > 0.01)" "$d" 2>/dev/null; then
   ok "the frames move (frame 0 against 4: $d)"
@@ -154,17 +162,7 @@ if grep -q "labels synthetic:constant:24,24,24:1 (1 ids)" "$out/movie_labels.std
 else
   fail "movie_labels: $(cat "$out/movie_labels.stdout")"
 fi
-same=0
-for k in 0000 0002 0003; do
-  "$bin" render --scene "$out/lab/s$k.scene.json" -o "$out/lab/r$k.exr" > /dev/null 2>&1
-  d=$("$probe" --max-diff "$out/lab/f$k.exr" "$out/lab/r$k.exr") || d=unreadable
-  if [ "$d" = 0 ]; then
-    same=$((same + 1))
-  else
-    fail "labelled frame $k: max difference $d against render --scene"
-  fi
-done
-[ "$same" = 3 ] && ok "labelled frames equal render --scene of their scenes (max difference 0)"
+frames_equal_scenes "$out/lab" "labelled frames" 0000 0002 0003
 read -r _ _ _ _ r0 g0 _ _ < <("$probe" "$out/lab/f0000.exr" 20 15) || true
 if python3 -c "import sys; r, g = map(float, sys.argv[1:3]); sys.exit(not (r == 0 and g > 0.1))" \
   "${r0:-1}" "${g0:-0}" 2>/dev/null; then

@@ -130,7 +130,7 @@ Keyframe keyframeFromJson(const json& k, const std::string& file, std::size_t i)
   if (!key.scene.volume.path.empty()) {
     key.scene.volume.path = resolveSceneVolume(key.scene.volume.path, base);
   }
-  resolveSceneLabels(key.scene, base);
+  resolveSceneLabels(key.scene.volume.labels, base);
   return key;
 }
 
@@ -260,26 +260,6 @@ void swapKeyframes(Animation& animation, std::size_t i, std::size_t j) {
   std::swap(keys[i].source, keys[j].source);
 }
 
-void resolveSceneLabels(Scene& scene, const std::string& base) {
-  if (scene.volume.labels) {
-    SceneLabels& l = *scene.volume.labels;
-    l.path = resolveSceneVolume(l.path, base);
-    if (!l.tablePath.empty()) {
-      l.tablePath = resolveSceneVolume(l.tablePath, base);
-    }
-  }
-}
-
-void relativeSceneLabels(Scene& scene, const std::string& file) {
-  if (scene.volume.labels) {
-    SceneLabels& l = *scene.volume.labels;
-    l.path = sceneRelativeVolume(l.path, file);
-    if (!l.tablePath.empty()) {
-      l.tablePath = sceneRelativeVolume(l.tablePath, file);
-    }
-  }
-}
-
 const std::string* animationLabelMap(const Animation& animation) {
   for (const Keyframe& k : animation.keyframes) {
     if (k.scene.volume.labels) {
@@ -400,7 +380,7 @@ json animationToJson(const Animation& animation, const std::string& file) {
   for (const Keyframe& k : animation.keyframes) {
     Scene scene = k.scene;
     scene.volume.path = sceneRelativeVolume(scene.volume.path, file);
-    relativeSceneLabels(scene, file);
+    relativeSceneLabels(scene.volume.labels, file);
     keys.push_back({{"time", k.time}, {"scene", sceneToJson(scene)}});
   }
   doc["keyframes"] = std::move(keys);

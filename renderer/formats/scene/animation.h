@@ -73,11 +73,6 @@ void retimeKeyframe(Animation& animation, std::size_t i, double time);
 /// Swaps the views of keyframes i and j; their times stay (the order of what is shown changes).
 void swapKeyframes(Animation& animation, std::size_t i, std::size_t j);
 
-/// A scene's label map and table paths (volume.labels) resolved against the scene file `base`
-/// as its volume's path is, and made relative to the file `file` for saving.
-void resolveSceneLabels(Scene& scene, const std::string& base);
-void relativeSceneLabels(Scene& scene, const std::string& file);
-
 /// The label map the first keyframe with labels names, or null when none has labels.
 const std::string* animationLabelMap(const Animation& animation);
 

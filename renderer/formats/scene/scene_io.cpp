@@ -444,4 +444,25 @@ std::string sceneRelativeVolume(const std::string& volumePath, const std::string
   return volume.string();
 }
 
+namespace {
+/// Applies `to` to each path of the scene's labels: the map's, and the table's when it has one.
+template <class Path>
+void mapLabelPaths(std::optional<SceneLabels>& labels, const Path& to) {
+  if (labels) {
+    labels->path = to(labels->path);
+    if (!labels->tablePath.empty()) {
+      labels->tablePath = to(labels->tablePath);
+    }
+  }
+}
+}  // namespace
+
+void resolveSceneLabels(std::optional<SceneLabels>& labels, const std::string& base) {
+  mapLabelPaths(labels, [&](const std::string& p) { return resolveSceneVolume(p, base); });
+}
+
+void relativeSceneLabels(std::optional<SceneLabels>& labels, const std::string& file) {
+  mapLabelPaths(labels, [&](const std::string& p) { return sceneRelativeVolume(p, file); });
+}
+
 }  // namespace tfs

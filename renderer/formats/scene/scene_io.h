@@ -71,6 +71,10 @@ std::string resolveSceneVolume(const std::string& volumePath, const std::string&
 /// The path to write for `volumePath` in a scene saved at `sceneFile`: relative to the scene's
 /// folder when the volume lies in it or below it, else absolute (synthetic specs as they are).
 std::string sceneRelativeVolume(const std::string& volumePath, const std::string& sceneFile);
+/// A scene's label map and table paths (volume.labels) resolved against the scene file `base`
+/// as its volume's path is, and made relative to the file `file` for saving.
+void resolveSceneLabels(std::optional<SceneLabels>& labels, const std::string& base);
+void relativeSceneLabels(std::optional<SceneLabels>& labels, const std::string& file);
 
 /// The "render" object of a scene (also what the GUI remembers between runs).
 nlohmann::json renderSettingsToJson(const RenderSettings& s);
