@@ -34,9 +34,10 @@ void RayCaster::checkShadowLoops(const RenderSettings& settings) const {
     return;
   }
   // Each sample's shadow ray takes up to as many samples as the longest camera ray, 16 per loop
-  // iteration (light.glsl), against the 65535 iterations some drivers allow a shader in all.
+  // iteration (light.glsl), against the 65535 iterations some drivers allow a shader in all; the
+  // camera ray takes one segment an iteration back to front (march.glsl).
   const double n = maxSamplesPerRay(settings.step);
-  if (n * (n / 16.0 + 2.0) + n / 8.0 > kMaxShadowIterations) {
+  if (n * (n / 16.0 + 2.0) + n > kMaxShadowIterations) {
     const double nMax = std::sqrt(16.0 * kMaxShadowIterations) - 40.0;
     char text[240];
     std::snprintf(text, sizeof text,

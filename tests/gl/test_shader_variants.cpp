@@ -2,8 +2,10 @@
 // switches is met by this test, not by a user), and the key rules keep the variants few.
 #include <chrono>
 #include <cstdio>
+#include <exception>
 
 #include "renderer/render/frame_uniforms.h"
+#include "renderer/render/program_cache.h"
 #include "renderer/render/shader_variant.h"
 #include "tests/gl/gl_test_support.h"
 
@@ -12,17 +14,36 @@ namespace {
 
 class ShaderVariants : public GlTest {};
 
-TEST_F(ShaderVariants, EveryCheckedVariantCompilesAndLinks) {
+// The sweep is split into shards, each a ctest test of its own: they run in parallel, each stays
+// well inside a timeout on a loaded machine, and each program is deleted once it has linked (a
+// driver keeps every live program's code: holding all of them took gigabytes).
+constexpr int kVariantShards = 8;
+
+class ShaderVariantShard : public GlTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(ShaderVariantShard, EveryCheckedVariantCompilesAndLinks) {
   const auto keys = shaderKeysToCheck();
   const auto start = std::chrono::steady_clock::now();
-  for (const std::uint32_t key : keys) {
-    EXPECT_NO_THROW(caster_->buildVariant(key)) << describeShaderKey(key);
+  std::size_t built = 0;
+  for (std::size_t i = static_cast<std::size_t>(GetParam()); i < keys.size(); i += kVariantShards) {
+    try {
+      const gl::Program program = buildRaycastProgram(keys[i]);
+      GLint linked = GL_FALSE;
+      glGetProgramiv(program.id(), GL_LINK_STATUS, &linked);
+      EXPECT_EQ(linked, GL_TRUE) << describeShaderKey(keys[i]);
+      built += linked == GL_TRUE ? 1 : 0;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << describeShaderKey(keys[i]) << ": " << e.what();
+    }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%zu variants compiled in %.1f s\n", keys.size(), seconds);
-  EXPECT_GE(caster_->variantCount(), keys.size());
+  std::printf("shard %d of %d: %zu of %zu variants compiled in %.1f s\n", GetParam(),
+              kVariantShards, built, keys.size(), seconds);
+  EXPECT_GT(built, 0u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Shards, ShaderVariantShard, ::testing::Range(0, kVariantShards));
 
 TEST_F(ShaderVariants, TheFrameBlockMatchesItsMirror) {
   // The driver's offsets of the std140 block are the C++ mirror's, member by member.

@@ -88,9 +88,20 @@ void marchSpan(float t0, float t1, float offset, vec3 tcO, vec3 tcD, vec3 rd, in
   // i = 0 at the back: the partial segment first, then the full ones toward the eye.
   composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
   ++taken;
+#if SHADOWS && !SHADOW_VOLUME
+  // Exact shadows: one segment an iteration. Each segment marches a shadow ray with its own
+  // unrolled loop, so kUnroll segments written out would repeat that kUnroll times (with a 2D TF
+  // and the inverse crop, llvmpipe took 50 s and 3.5 GB to compile it); and the rays are short
+  // enough for one a step (RayCaster::checkShadowLoops counts these iterations).
+  for (int k = n - 2; k >= 0; --k) {
+    composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
+    ++taken;
+  }
+#else
   for (int k = n - 2; k >= 0; k -= kUnroll) {
     BTF_STEP(0) BTF_STEP(1) BTF_STEP(2) BTF_STEP(3) BTF_STEP(4) BTF_STEP(5) BTF_STEP(6) BTF_STEP(7)
   }
+#endif
 #else
 #if LONG_RAYS
   int k = 0;
