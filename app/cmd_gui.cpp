@@ -5,7 +5,9 @@
 
 #include "app/commands.h"
 #include "renderer/core/error.h"
+#include "renderer/core/output_file.h"
 #include "renderer/core/setting_ranges.h"
+#include "renderer/image/movie_file.h"
 #include "renderer/render/compare_choice.h"
 #ifdef TFS_HAVE_GUI
 #include "app/gui.h"
@@ -99,6 +101,17 @@ int runGuiCommand(int argc, char** argv) {
     cli.parse(argc, argv);
     if (!size.empty()) {
       parseSize(size, o.width, o.height);
+    }
+    if (!o.exportMovie.empty()) {
+      // Said before a window opens, as the movie command says it (the export checks the rest).
+      if (o.animation.empty()) {
+        throw InputError("--export-movie " + o.exportMovie + ": needs --animation FILE");
+      }
+      const std::string out = movieOutputFor(o.exportMovie, ".png");
+      if (!isMp4Path(out)) {
+        checkFramePattern(out);
+      }
+      checkOutput(isMp4Path(out) ? out : framePath(out, 0));
     }
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);

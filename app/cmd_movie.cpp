@@ -193,11 +193,12 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
   job.output = a.out;
   job.scenesPattern = a.scenesOut;
   job.opaque = a.render.opaque;
+  job.volumePath = first.volume.path;
+  job.inputs = {a.animation, a.render.tfPath, a.render.labelTablePath};
   checkMovieOutput(job);
   checkImageMemory(job.width, job.height);
 
   const std::optional<RawSpec> raw = first.volume.raw;
-  job.volumePath = first.volume.path;
   Volume volume = loadVolume(job.volumePath, raw, nullptr, {a.render.allowOutsideData});
   for (const std::string& w : volume.warnings) {
     std::cerr << "warning: " << w << "\n";

@@ -142,6 +142,10 @@ void App::stepAnimation() {
     message_ = movieExport_.view().last;
     messageUntil_ = glfwGetTime() + 6.0;
     std::cout << message_ << std::endl;  // at once: a script may be waiting on it
+    if (movieExport_.view().failed && !options_.screenshot.empty()) {
+      std::cerr << "error: " << message_ << "\n";
+      exitCode_ = 1;
+    }
   }
   if (showAnimationOnLoad_ && doc_.volume && !loading_.active()) {
     showAnimationOnLoad_ = false;
@@ -257,6 +261,12 @@ void App::startMovieExport(const std::string& chosen) {
     movieExport_.start(std::move(job), doc_.volume);
   } catch (const std::exception& e) {
     showError(e.what());
+    if (!options_.screenshot.empty() && chosen == options_.exportMovie) {
+      // --export-movie from a script: its error is the run's, as the CLI's movie says it.
+      std::cerr << "error: " << e.what() << "\n";
+      exitCode_ = dynamic_cast<const InputError*>(&e) != nullptr ? 2 : 1;
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
   }
 }
 

@@ -30,6 +30,7 @@ void MovieExport::start(MovieJob job, std::shared_ptr<const Volume> volume) {
 
 void MovieExport::run(const MovieJob& job, const std::shared_ptr<const Volume>& volume) {
   std::string outcome;
+  bool failed = false;
   try {
     // A context of this thread's own: the UI's stays with the window.
     HeadlessContext context;
@@ -52,10 +53,12 @@ void MovieExport::run(const MovieJob& job, const std::shared_ptr<const Volume>& 
     }
   } catch (const std::exception& e) {
     outcome = std::string("export failed: ") + e.what();
+    failed = true;
   }
   {
     std::lock_guard lock(mutex_);
     last_ = outcome;
+    failed_ = failed;
   }
   running_.store(false);
   ended_.store(true);
@@ -69,6 +72,7 @@ ui::MovieExportView MovieExport::view() const {
   v.elapsed = elapsed_.load();
   std::lock_guard lock(mutex_);
   v.last = last_;
+  v.failed = failed_;
   return v;
 }
 

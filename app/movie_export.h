@@ -44,6 +44,7 @@ class MovieExport {
   std::atomic<double> elapsed_{0.0};
   mutable std::mutex mutex_;
   std::string last_;
+  bool failed_ = false;
   std::thread thread_;
 };
 

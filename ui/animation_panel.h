@@ -41,7 +41,8 @@ struct MovieExportView {
   int done = 0;
   int total = 0;
   double elapsed = 0.0;
-  std::string last;  ///< the last export's outcome ("wrote ...", "cancelled", an error)
+  std::string last;     ///< the last export's outcome ("wrote ...", "cancelled", an error)
+  bool failed = false;  ///< the last export ended in an error
 };
 
 struct AnimationPanelActions {

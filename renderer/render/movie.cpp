@@ -1,5 +1,6 @@
 #include "renderer/render/movie.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -31,11 +32,67 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// Every file of a movie job is written to a temporary name beside its target and moved into
+/// place only when the whole job has succeeded, so that a failure or a cancel removes exactly
+/// the temporaries this run made: never a file an earlier run left, never a device. A target
+/// that is a device or FIFO is written through (it cannot be renamed over) and never removed.
+class Staging {
+ public:
+  /// Where `path` is to be written now: a temporary beside it, or `path` itself for a device.
+  std::string stage(const std::string& path) {
+    const OutputTarget target = outputTargetForWriting(path);
+    if (target.stream) {
+      return path;
+    }
+    const fs::path t(target.path);
+    std::string temporary =
+        (fs::path(target.tempDir) / ("." + t.filename().string() + ".partial-" +
+                                     std::to_string(getpid()) + t.extension().string()))
+            .string();
+    std::lock_guard lock(mutex_);
+    files_.push_back({temporary, target});
+    return temporary;
+  }
+
+  /// Moves every temporary over its target, in the order staged.
+  void placeAll() {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < files_.size(); ++i) {
+      try {
+        placeOutput(files_[i].temporary, files_[i].target);
+      } catch (...) {
+        files_.erase(files_.begin(), files_.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+        throw;  // the rest stay temporaries, and discard() removes them
+      }
+    }
+    files_.clear();
+  }
+
+  /// Removes the temporaries (the files this run made), nothing else.
+  void discard() {
+    std::lock_guard lock(mutex_);
+    for (const File& f : files_) {
+      std::error_code ec;
+      fs::remove(f.temporary, ec);
+    }
+    files_.clear();
+  }
+
+ private:
+  struct File {
+    std::string temporary;
+    OutputTarget target;
+  };
+  std::mutex mutex_;
+  std::vector<File> files_;
+};
+
 /// The second thread: encodes (MP4) or writes (sequence) the frames the render loop hands over,
 /// one waiting at most, so that a frame renders while the one before it is written.
 class FrameWriter {
  public:
-  FrameWriter(const MovieJob& job, const std::string& temporaryMp4) : job_(job) {
+  FrameWriter(const MovieJob& job, const std::string& temporaryMp4, Staging& staging)
+      : job_(job), staging_(staging) {
     if (!temporaryMp4.empty()) {
       mp4_ = std::make_unique<Mp4Writer>(temporaryMp4, job.width, job.height, job.animation.fps);
     }
@@ -83,10 +140,6 @@ class FrameWriter {
 
   double encodeSeconds() const { return encodeSeconds_; }
   std::string encoder() const { return mp4_ ? mp4_->encoderName() : std::string(); }
-  std::vector<std::string> written() {
-    std::lock_guard lock(mutex_);
-    return written_;
-  }
 
  private:
   struct Item {
@@ -130,13 +183,12 @@ class FrameWriter {
       mp4_->write(item.pixels);
       return;
     }
-    const std::string path = framePath(job_.output, item.k);
-    writeImage(path, job_.width, job_.height, item.pixels);
-    std::lock_guard lock(mutex_);
-    written_.push_back(path);
+    writeImage(staging_.stage(framePath(job_.output, item.k)), job_.width, job_.height,
+               item.pixels);
   }
 
   const MovieJob& job_;
+  Staging& staging_;
   std::unique_ptr<Mp4Writer> mp4_;
   std::mutex mutex_;
   std::condition_variable changed_;
@@ -144,22 +196,16 @@ class FrameWriter {
   bool done_ = false;
   std::exception_ptr error_;
   double encodeSeconds_ = 0.0;
-  std::vector<std::string> written_;
   std::thread thread_;
 };
 
-void removeAll(const std::vector<std::string>& files) {
-  for (const std::string& f : files) {
-    std::error_code ec;
-    fs::remove(f, ec);
-  }
-}
-
-/// The scene file of frame k: its volume named relative to it.
-void saveFrameScene(const MovieJob& job, Scene scene, const std::string& path) {
+/// The scene file of frame k: its volume named relative to where it goes (`path`), written to
+/// `writeTo`.
+void saveFrameScene(const MovieJob& job, Scene scene, const std::string& path,
+                    const std::string& writeTo) {
   scene.volume.path = sceneRelativeVolume(job.volumePath, path);
   relativeSceneLabels(scene.volume.labels, path);
-  saveScene(scene, path);
+  saveScene(scene, writeTo);
 }
 
 /// Gives the caster frame `scene`'s label table and mode: mode off where the scene has none.
@@ -182,6 +228,53 @@ void applyFrameLabels(const MovieJob& job, const Scene& scene,
 
 }  // namespace
 
+namespace {
+
+/// What two paths that name one file share: the device and inode of a file that exists (so that
+/// hard links and symlinks meet), else the path made absolute with its existing folders'
+/// symlinks resolved.
+std::string fileIdentity(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    return "inode:" + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+  }
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  return "path:" + (ec ? path : canonical.lexically_normal().string());
+}
+
+/// Every file the job reads: the volume, the label map and tables, the keyframes' own files, and
+/// the caller's (an animation file, a TF file).
+std::map<std::string, std::string> jobInputs(const MovieJob& job) {
+  std::vector<std::pair<std::string, std::string>> named;
+  const auto add = [&](const std::string& path, const std::string& what) {
+    if (!path.empty() && path.rfind("synthetic:", 0) != 0) {
+      named.emplace_back(path, what);
+    }
+  };
+  add(job.volumePath, "the volume");
+  for (const Keyframe& k : job.animation.keyframes) {
+    add(k.source, "a keyframe's scene");
+    if (const std::optional<SceneLabels>& l = k.scene.volume.labels) {
+      add(l->path, "the label map");
+      add(l->tablePath, "a label table");
+    }
+  }
+  for (const std::string& in : job.inputs) {
+    add(in, "an input");
+  }
+  std::map<std::string, std::string> byIdentity;
+  for (const auto& [path, what] : named) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) {
+      byIdentity.emplace(fileIdentity(path), what + " " + path);
+    }
+  }
+  return byIdentity;
+}
+
+}  // namespace
+
 void checkMovieOutput(const MovieJob& job) {
   if (isMp4Path(job.output)) {
     if (checkOutput(job.output).stream) {
@@ -192,13 +285,42 @@ void checkMovieOutput(const MovieJob& job) {
     checkMp4Size(job.output, job.width, job.height);
   } else {
     checkFramePattern(job.output);
-    const std::string first = framePath(job.output, 0);
-    checkOutput(first);
-    checkImageWritable(first);
+    checkImageWritable(framePath(job.output, 0));
   }
   if (!job.scenesPattern.empty()) {
     checkFramePattern(job.scenesPattern);
-    checkOutput(framePath(job.scenesPattern, 0));
+  }
+  // Every output of the whole job, before any frame: each writable, none an input, none twice
+  // (a pattern whose folder differs per frame is checked frame by frame too).
+  const std::map<std::string, std::string> inputs = jobInputs(job);
+  std::map<std::string, std::string> outputs;
+  const int total = frameCount(job.animation);
+  const auto claim = [&](const std::string& path, const std::string& what) {
+    const OutputTarget t = checkOutput(path);
+    if (t.stream) {
+      return;  // a device is written through, by any number of frames
+    }
+    const std::string id = fileIdentity(t.path);
+    if (const auto in = inputs.find(id); in != inputs.end()) {
+      throw InputError(path + ": " + what + " would overwrite " + in->second +
+                       ", which this movie reads; choose another name");
+    }
+    if (const auto [at, fresh] = outputs.emplace(id, what + " " + path); !fresh) {
+      throw InputError(path + ": " + what + " and " + at->second +
+                       " are one file; give -o and --write-scenes different names");
+    }
+  };
+  const bool mp4 = isMp4Path(job.output);
+  if (mp4) {
+    claim(job.output, "the movie");
+  }
+  for (int k = 0; k < total; ++k) {
+    if (!mp4) {
+      claim(framePath(job.output, k), "frame " + std::to_string(k));
+    }
+    if (!job.scenesPattern.empty()) {
+      claim(framePath(job.scenesPattern, k), "frame " + std::to_string(k) + "'s scene");
+    }
   }
 }
 
@@ -230,7 +352,8 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
                        const std::atomic<bool>& cancel) {
   MovieStats stats;
   const int total = frameCount(job.animation);
-  std::string temporary;
+  Staging staging;
+  std::string temporary;  // the MP4 as it is encoded
   std::optional<OutputTarget> target;
   if (isMp4Path(job.output)) {
     target = outputTargetForWriting(job.output);
@@ -242,11 +365,11 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
   const auto discard = [&](FrameWriter* writer) {
     if (writer != nullptr) {
       writer->stop();
-      removeAll(writer->written());
     }
-    removeAll(scenes);
+    staging.discard();
     if (!temporary.empty()) {
-      removeAll({temporary});
+      std::error_code ec;
+      fs::remove(temporary, ec);
     }
   };
   gl::checkTargetSize(job.width, job.height);
@@ -259,7 +382,7 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
   const auto t0 = Clock::now();
   std::unique_ptr<FrameWriter> writer;
   try {
-    writer = std::make_unique<FrameWriter>(job, temporary);
+    writer = std::make_unique<FrameWriter>(job, temporary, staging);
     for (int k = 0; k < total; ++k) {
       if (cancel.load()) {
         stats.cancelled = true;
@@ -270,7 +393,7 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
       const Scene scene = movieFrameScene(job, k);
       if (!job.scenesPattern.empty()) {
         scenes.push_back(framePath(job.scenesPattern, k));
-        saveFrameScene(job, scene, scenes.back());
+        saveFrameScene(job, scene, scenes.back(), staging.stage(scenes.back()));
       }
       const auto tRender = Clock::now();
       applyFrameLabels(job, scene, labelTables, caster);
@@ -291,6 +414,25 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
       }
     }
     writer->finish();
+    // Every frame and scene is written: only now do they replace what was there.
+    staging.placeAll();
+    if (target) {
+      placeOutput(temporary, *target);
+      temporary.clear();
+    }
+  } catch (const Error& e) {
+    discard(writer.get());
+    // The encoder's errors name the temporary file; the user knows the movie by its name.
+    std::string what = e.what();
+    const std::string partial = target ? temporary : std::string();
+    for (std::size_t at = partial.empty() ? std::string::npos : what.find(partial);
+         at != std::string::npos; at = what.find(partial)) {
+      what.replace(at, partial.size(), job.output);
+    }
+    if (dynamic_cast<const InputError*>(&e) != nullptr) {
+      throw InputError(what);
+    }
+    throw Error(what);
   } catch (...) {
     discard(writer.get());
     throw;
@@ -298,10 +440,11 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
   stats.encodeSeconds = writer->encodeSeconds();
   stats.encoder = writer->encoder();
   if (target) {
-    placeOutput(temporary, *target);
     stats.written.push_back(job.output);
   } else {
-    stats.written = writer->written();
+    for (int k = 0; k < total; ++k) {
+      stats.written.push_back(framePath(job.output, k));
+    }
   }
   stats.written.insert(stats.written.end(), scenes.begin(), scenes.end());
   stats.totalSeconds = secondsSince(t0);

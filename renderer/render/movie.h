@@ -35,6 +35,9 @@ struct MovieJob {       // NOLINT(bugprone-exception-escape): as Animation's
   /// volume.labels (those of the keyframe before it: labels do not blend); a frame without them
   /// shows the TF alone.
   std::shared_ptr<const LabelMap> labels;
+  /// Files the job reads besides those the keyframes name (an animation file, a TF file): no
+  /// output may overwrite one.
+  std::vector<std::string> inputs;
 };
 
 /// The label tables that the keyframes name by path, read once (so that a bad table stops the
@@ -42,8 +45,11 @@ struct MovieJob {       // NOLINT(bugprone-exception-escape): as Animation's
 /// the file.
 std::map<std::string, LabelTable> movieLabelTables(const Animation& animation, const LabelMap& map);
 
-/// Before any frame: the output (and scenes) folders exist and can be written, a sequence's
-/// pattern has one %04d, an MP4's size is even. Throws InputError naming the problem.
+/// Before any frame, every output of the whole job (the movie or each frame, each frame's
+/// scene): its folder exists and can be written, it is not a folder, not a file the job reads
+/// (the volume, labels, keyframe scenes, `inputs`), not another output of the job; a sequence's
+/// pattern has one %04d, an MP4's size is even. Throws InputError naming the problem, having
+/// written nothing.
 void checkMovieOutput(const MovieJob& job);
 
 struct MovieProgress {
@@ -69,9 +75,11 @@ Scene movieFrameScene(const MovieJob& job, int k);
 
 /// Renders every frame with `caster` (which holds the volume; renderMovie gives it job.labels)
 /// on the current GL context.
-/// `progress` is called after each frame is written. When `cancel` becomes true the loop stops
-/// after the frame in hand and removes what it wrote: no partial movie, no frames, no scenes.
-/// Throws Error on a failed write (also removing what was written).
+/// `progress` is called after each frame is written. Frames and scenes are written to
+/// temporaries beside their targets and moved into place when all are done: when `cancel`
+/// becomes true the loop stops after the frame in hand, and on a failed write it throws Error,
+/// and either way only the temporaries go (no partial movie, no frames, no scenes; an earlier
+/// run's files and any device stay as they were).
 MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
                        const std::function<void(const MovieProgress&)>& progress,
                        const std::atomic<bool>& cancel);
