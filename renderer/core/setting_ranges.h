@@ -45,15 +45,17 @@ inline constexpr SettingRange kAzimuthStep{
 inline constexpr SettingRange kRawSpacing{"volume.raw.spacing", "--raw-spacing", {1e-9, 1e9}, 1.0};
 // Movies (DESIGN.md §8): the animation file's keys and the movie command's flags.
 inline constexpr SettingRange kMovieDuration{"duration", "--duration", {0.0, 1e6, true}, 2.0};
-inline constexpr SettingRange kMovieFps{"fps", "--fps", {0.0, 1000.0, true}, 30.0};
+// An MP4's time base is 1/fps: below a hundredth of a frame per second the encoder refuses it.
+inline constexpr SettingRange kMovieFps{"fps", "--fps", {0.01, 1000.0}, 30.0};
 inline constexpr SettingRange kMovieTime{"time", "--animation-time", {0.0, 1e6}, 0.0};
 inline constexpr SettingRange kMovieOrbit{"orbit", "--orbit", {-36000.0, 36000.0}, 0.0};
 
 /// Every entry, for the tests and the documentation.
-inline constexpr std::array<SettingRange, 19> kAll{
-    kStep,      kReferenceStep, kErtThreshold, kBackground,  kAmbient,   kDiffuse,   kSpecular,
-    kShininess, kShadowAmbient, kAnisotropy,   kCrop,        kAzimuth,   kElevation, kRoll,
-    kZoom,      kPan,           kTableSize,    kAzimuthStep, kRawSpacing};
+inline constexpr std::array<SettingRange, 23> kAll{
+    kStep,       kReferenceStep, kErtThreshold,  kBackground, kAmbient,   kDiffuse,
+    kSpecular,   kShininess,     kShadowAmbient, kAnisotropy, kCrop,      kAzimuth,
+    kElevation,  kRoll,          kZoom,          kPan,        kTableSize, kAzimuthStep,
+    kRawSpacing, kMovieDuration, kMovieFps,      kMovieTime,  kMovieOrbit};
 
 /// Integer limits: image sizes, bench frame counts.
 inline constexpr long long kMaxImageSide = 16384;

@@ -217,7 +217,8 @@ TEST(AnimationFrames, TimesMustIncreaseAndTheVolumeBeOne) {
                  "keyframe 1: its volume synthetic:sphere:16 is not keyframe 0's");
   anim = twoKeys(0.0, 1.0);
   anim.keyframes[0].time = -1.0;
-  expectContains(messageOf<InputError>([&] { checkAnimation(anim, "x"); }), "not a time >= 0");
+  expectContains(messageOf<InputError>([&] { checkAnimation(anim, "x"); }),
+                 "keyframe 0: time: expected a number in [0, 1e+06], got -1");
 }
 
 TEST(AnimationFrames, KeyframesWithLabelsNameOneMapAndTheirTablesDoNotBlend) {
@@ -299,7 +300,16 @@ TEST(AnimationFile, ErrorsNameTheFileAndTheJsonPath) {
                       "version": 1, "render": {"step": -1}}}]})"),
                  "keyframes[0].scene: render.step");
   expectContains(load(head + R"("fps": 0, "keyframes": [{"time": 0, "scene": )" + scene + "}]}"),
-                 "fps 0 is not in (0, 1000]");
+                 "bad.json: fps: expected a number in [0.01, 1000], got 0");
+  // Every number has its flag's range (--orbit's ±36000, --duration's (0, 1e6]), from a file too.
+  expectContains(
+      load(head + R"("orbit": 1e308, "keyframes": [{"time": 0, "scene": )" + scene + "}]}"),
+      "bad.json: orbit: expected a number in [-36000, 36000], got 1e+308");
+  expectContains(
+      load(head + R"("duration": 2e6, "keyframes": [{"time": 0, "scene": )" + scene + "}]}"),
+      "bad.json: duration: expected a number in (0, 1e+06], got 2000000");
+  expectContains(load(head + R"("keyframes": [{"time": 1e7, "scene": )" + scene + "}]}"),
+                 "keyframe 0: time: expected a number in [0, 1e+06], got 10000000");
   expectContains(load(head + R"("keyframes": [{"time": 0, "scene": "missing.scene.json"}]})"),
                  "missing.scene.json");
   expectContains(load(head + R"("size": [641], "keyframes": []})"), "bad.json: size: expected");

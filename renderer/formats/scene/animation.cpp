@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/render/setting_fields.h"
@@ -274,18 +275,17 @@ void checkAnimation(const Animation& animation, const std::string& where) {
   if (keys.empty()) {
     throw InputError(where + ": no keyframes");
   }
-  if (!(animation.fps > 0.0) || !std::isfinite(animation.fps) || animation.fps > 1000.0) {
-    throw InputError(where + ": fps " + detail::numberText(animation.fps) + " is not in (0, 1000]");
-  }
-  if (!std::isfinite(animation.orbit)) {
-    throw InputError(where + ": the orbit is not a finite number of degrees");
+  // The movie flags' rows of the range table, whichever source the numbers came from (the
+  // command line, an animation file, the GUI's keyframes and their autosave).
+  checkSetting(animation.fps, ranges::kMovieFps, where + ": fps");
+  checkSetting(animation.orbit, ranges::kMovieOrbit, where + ": orbit");
+  if (animation.duration) {
+    checkSetting(*animation.duration, ranges::kMovieDuration, where + ": duration");
   }
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const std::string at = where + ": keyframe " + std::to_string(i) +
                            (keys[i].source.empty() ? "" : " (" + keys[i].source + ")");
-    if (!std::isfinite(keys[i].time) || keys[i].time < 0.0) {
-      throw InputError(at + ": time " + detail::numberText(keys[i].time) + " is not a time >= 0");
-    }
+    checkSetting(keys[i].time, ranges::kMovieTime, at + ": time");
     if (i > 0 && !(keys[i].time > keys[i - 1].time)) {
       throw InputError(at + ": time " + detail::numberText(keys[i].time) +
                        " does not come after keyframe " + std::to_string(i - 1) + "'s " +
