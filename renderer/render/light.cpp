@@ -37,6 +37,15 @@ std::vector<double> numbersOf(std::string_view text) {
 
 }  // namespace
 
+std::optional<glm::dvec3> unitVector(const glm::dvec3& v) {
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m > 0.0) || !std::isfinite(m)) {
+    return std::nullopt;  // zero, or a component NaN or infinite
+  }
+  const glm::dvec3 s = v / m;  // the largest component is ±1: the length is in [1, √3]
+  return s / std::sqrt(glm::dot(s, s));
+}
+
 std::optional<Light> parseLight(std::string_view text) {
   Light light;
   std::size_t expected = 0;
@@ -56,7 +65,7 @@ std::optional<Light> parseLight(std::string_view text) {
     return std::nullopt;
   }
   light.value = {v[0], v[1], expected == 3 ? v[2] : 0.0};
-  if (light.frame == LightFrame::World && !(glm::length(light.value) > 1e-12)) {
+  if (light.frame == LightFrame::World && !unitVector(light.value)) {
     return std::nullopt;
   }
   if (light.frame == LightFrame::Camera && std::abs(light.value.y) > 90.0) {
@@ -78,7 +87,9 @@ glm::dvec3 lightDirection(const Light& light, const glm::dvec3& forward, const g
                           const glm::dvec3& up, const glm::dmat3& boxToDisplay) {
   if (light.frame == LightFrame::World) {
     // boxToDisplay is a rotation or a reflection: its inverse is its transpose.
-    return glm::normalize(glm::transpose(boxToDisplay) * light.value);
+    const std::optional<glm::dvec3> l = unitVector(light.value);
+    // parseLight refuses a vector with no direction; should one reach here, the headlight.
+    return l ? glm::transpose(boxToDisplay) * *l : -forward;
   }
   const double az = glm::radians(light.value.x);
   const double el = glm::radians(light.value.y);
@@ -104,14 +115,27 @@ Light turnLight(const Light& light, double dAzimuth, double dElevation, const gl
     return out;
   }
   // About up, a vector toward the eye (−forward) moves to the right; about right, to −up.
-  out.value =
-      turned(turned(light.value, glm::normalize(up), dAzimuth), glm::normalize(right), -dElevation);
+  // The unit vector turns, so that a huge one cannot overflow the turn; the length comes back
+  // where a double holds it.
+  const std::optional<glm::dvec3> v = unitVector(light.value);
+  if (!v) {
+    return out;
+  }
+  const double m =
+      std::max({std::abs(light.value.x), std::abs(light.value.y), std::abs(light.value.z)});
+  const double length = m * glm::length(light.value / m);
+  out.value = turned(turned(*v, glm::normalize(up), dAzimuth), glm::normalize(right), -dElevation) *
+              (std::isfinite(length) ? length : 1.0);
   return out;
 }
 
 double phaseFactor(double g, double mu) {
-  const double d = 1.0 + g * g - 2.0 * g * mu;
-  return (1.0 - g * g) / (d * std::sqrt(d));
+  // 1 + g² − 2gμ written as (1 − g)² + 2g(1 − μ): no cancellation as g → ±1, and with μ in
+  // [−1, 1] it is at least min((1 − g)², (1 + g)²) > 0 for every g of the open range, so the
+  // factor stays finite (at most 2/(1 − |g|)²) where the textbook form gives 0/0.
+  const double m = std::clamp(mu, -1.0, 1.0);
+  const double d = (1.0 - g) * (1.0 - g) + 2.0 * g * (1.0 - m);
+  return (1.0 - g) * (1.0 + g) / (d * std::sqrt(d));
 }
 
 }  // namespace tfs

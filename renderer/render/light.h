@@ -24,6 +24,11 @@ struct Light {
   bool operator==(const Light&) const = default;
 };
 
+/// `v` scaled to length 1 without overflow or underflow (divided by its largest component first,
+/// so (1e308, 1e308, 0) and (1e-310, 0, 0) have directions too), or nullopt for a zero or
+/// non-finite vector.
+std::optional<glm::dvec3> unitVector(const glm::dvec3& v);
+
 /// "camera:AZ,EL" or "world:X,Y,Z" (numbers finite, a world vector not zero), else nullopt.
 std::optional<Light> parseLight(std::string_view text);
 /// The text parseLight reads back.
@@ -51,7 +56,7 @@ glm::dvec3 lightDirection(const Light& light, const glm::dvec3& forward, const g
 /// `light` turned by a drag in the view: dAzimuth degrees to the right and dElevation up, as seen
 /// by a camera whose right and up axes (display frame) are given. A camera light's azimuth wraps
 /// to [-180, 180] and its elevation stops at ±90; a world light's vector turns about the view's
-/// up and right axes, keeping its length.
+/// up and right axes, keeping its length (1 where the length overflows a double).
 Light turnLight(const Light& light, double dAzimuth, double dElevation, const glm::dvec3& right,
                 const glm::dvec3& up);
 

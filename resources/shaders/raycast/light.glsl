@@ -113,9 +113,12 @@ float lightAt(vec3 tc) {
 }
 
 // P = 4π p_HG(μ), μ between the light's direction of travel (-uLight) and the way to the eye (-rd).
+// G is held inside float's (-1, 1) (a G of the open range may round to ±1 on upload), and the
+// denominator is written as (1 - G)² + 2G(1 - μ), which stays above 0 (light.cpp says why).
 float phaseFactor(vec3 rd) {
-  float g = uShadow.z;
-  float d = 1.0 + g * g - 2.0 * g * dot(uLight, rd);
-  return (1.0 - g * g) / (d * sqrt(d));
+  float g = clamp(uShadow.z, -0.99999994, 0.99999994);
+  float mu = clamp(dot(uLight, rd), -1.0, 1.0);
+  float d = (1.0 - g) * (1.0 - g) + 2.0 * g * (1.0 - mu);
+  return (1.0 - g) * (1.0 + g) / (d * sqrt(d));
 }
 #endif
