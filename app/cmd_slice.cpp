@@ -1,5 +1,12 @@
 // tfstudio slice (DESIGN.md §4, §9): one patient plane of a volume to an image, one pixel per
 // in-plane voxel, through the TF or a window.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -21,6 +28,35 @@ struct SliceArgs {
   std::string window;
   std::string out;
 };
+
+/// A slice image holds one float RGBA pixel per in-plane voxel: refused before it is made when
+/// that is more than half this machine's memory, or more than the address-space limit (ulimit
+/// -v) leaves.
+void checkSliceMemory(const Volume& volume, const std::string& plane, const SliceAxes& axes) {
+  const auto pageSize = static_cast<std::uint64_t>(std::max(sysconf(_SC_PAGESIZE), 1L));
+  std::uint64_t room =
+      static_cast<std::uint64_t>(std::max(sysconf(_SC_PHYS_PAGES), 0L)) * pageSize / 2;
+  rlimit lim{};
+  if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) {
+    std::ifstream statm("/proc/self/statm");
+    std::uint64_t pages = 0;
+    statm >> pages;
+    const std::uint64_t used = pages * pageSize;
+    room = std::min<std::uint64_t>(room, lim.rlim_cur > used ? lim.rlim_cur - used : 0);
+  }
+  const std::uint64_t pixels =
+      static_cast<std::uint64_t>(axes.width) * static_cast<std::uint64_t>(axes.height);
+  const std::uint64_t need = pixels * 16 + static_cast<std::uint64_t>(axes.width) * 16;
+  if (need > room) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%dx%d pixels need %.0f MiB, and %.0f MiB are free for it",
+                  axes.width, axes.height, static_cast<double>(need) / 1048576.0,
+                  static_cast<double>(room) / 1048576.0);
+    throw InputError(volume.source + ": the " + plane + " plane is too large for an image of " +
+                     "one pixel per voxel (" + text + "); `tfstudio render` shows the whole " +
+                     "volume at any --size");
+  }
+}
 
 int runSlice(const SliceArgs& a) {
   const std::optional<SlicePlane> plane = parseSlicePlane(a.plane);
@@ -45,6 +81,7 @@ int runSlice(const SliceArgs& a) {
   Volume volume =
       loadVolume(a.render.volume, resolveRaw(a.render), nullptr, {a.render.allowOutsideData});
   const SliceAxes axes = sliceAxes(volume, *plane);
+  checkSliceMemory(volume, a.plane, axes);
   const int index = a.index < 0 ? axes.count / 2 : a.index;
   if (index >= axes.count) {
     throw InputError("--index " + std::to_string(index) + ": the " + a.plane + " plane of " +

@@ -63,7 +63,9 @@ int run(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitNoGl;
   } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory (a smaller --size, or a smaller volume, fits)\n";
+    // Every command checks what it can before it allocates; this is the rest (no flag named, as
+    // not every command has --size).
+    std::cerr << "error: out of memory (a smaller image or a smaller volume fits)\n";
     return kExitOther;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

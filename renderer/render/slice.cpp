@@ -178,10 +178,14 @@ std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int 
       const std::array<int, 3> p = sliceVoxel(axes, index, x, y);
       const double v = volume.value(p[0], p[1], p[2]);
       glm::dvec3 c;
-      if (look.tf != nullptr) {
+      if (!std::isfinite(v)) {
+        c = look.background;  // a NaN or ±Inf voxel is transparent, as the render makes it
+      } else if (look.tf != nullptr) {
         const double tx = look.tf->toTfX(v, volume.range[0], volume.range[1]);
-        const glm::dvec4 s =
-            gradient ? look.tf->sample2D(tx, gradientMagnitude(volume, p)) : look.tf->sample(tx);
+        const double g = gradient ? gradientMagnitude(volume, p) : 0.0;
+        const glm::dvec4 s = !std::isfinite(g) ? glm::dvec4(0.0)  // a neighbour is NaN or ±Inf
+                             : gradient        ? look.tf->sample2D(tx, g)
+                                               : look.tf->sample(tx);
         c = glm::dvec3(s) * s.a + look.background * (1.0 - s.a);
       } else {
         const double lo = look.windowCentre - 0.5 * look.windowWidth;
