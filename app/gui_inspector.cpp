@@ -186,14 +186,18 @@ void App::drawInspectorPanel(float x) {
   ImGui::End();
   editor_.probeMarker = inspector_.hoverValue;
   editor_.highlight = inspector_.selection;
-  if (act.addBump) {
+  if (act.addBump && doc_.tf.gaussians.size() >= kMaxGaussians) {
+    showError("the TF holds " + std::to_string(kMaxGaussians) + " bumps, the most it may");
+  } else if (act.addBump) {
     doc_.tf = withBump(doc_.tf, *act.addBump, in.rangeLo, in.rangeHi);
     doc_.tfIsDefault = false;
     editor_.history.commit(doc_.tf);
     message_ = "added a bump at " + std::to_string(act.addBump->centre);
     messageUntil_ = glfwGetTime() + 3.0;
   }
-  if (act.addTriangle) {
+  if (act.addTriangle && doc_.tf.widgets.size() >= kMaxWidgets) {
+    showError("the TF holds " + std::to_string(kMaxWidgets) + " widgets, the most it may");
+  } else if (act.addTriangle) {
     const auto [v, g] = *act.addTriangle;
     doc_.tf.widgets.push_back(ui::triangleAt(doc_.tf, v, g, in.rangeLo, in.rangeHi));
     doc_.tf.markChanged();

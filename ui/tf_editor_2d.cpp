@@ -214,7 +214,8 @@ void handleCanvas(Frame2D& f, bool hovered) {
     st.gViewHi =
         std::clamp(top * std::pow(0.85, io.MouseWheel), f.in.gradientMax * 1e-3, f.in.gradientMax);
   }
-  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && widgetUnder(f, m) < 0) {
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && widgetUnder(f, m) < 0 &&
+      f.tf.widgets.size() < kMaxWidgets) {
     f.tf.widgets.push_back(triangleAt(f.tf, f.vAt(m.x), f.gAt(m.y), f.in.rangeLo, f.in.rangeHi));
     st.selected = static_cast<int>(f.tf.widgets.size()) - 1;
     f.changed = f.commit = true;
@@ -280,6 +281,8 @@ void drawToolbar(Frame2D& f) {
   const std::pair<const char*, WidgetShape> shapes[] = {{"Rectangle", WidgetShape::Rectangle},
                                                         {"Triangle", WidgetShape::Triangle},
                                                         {"Gaussian", WidgetShape::Gaussian}};
+  // A TF holds at most kMaxWidgets (a file with more is refused): the buttons stop there.
+  ImGui::BeginDisabled(f.tf.widgets.size() >= kMaxWidgets);
   for (const auto& [label, shape] : shapes) {
     ImGui::SameLine();
     if (ImGui::SmallButton(label)) {
@@ -303,6 +306,7 @@ void drawToolbar(Frame2D& f) {
         "Adds one in the middle of the view; or double-click the canvas to add a triangle "
         "over the boundary there");
   }
+  ImGui::EndDisabled();
   if (st.selected < 0 || st.selected >= static_cast<int>(f.tf.widgets.size())) {
     st.selected = -1;
     ImGui::SameLine();

@@ -45,7 +45,10 @@ void drawToolbar(EditorFrame& frame) {
   ImGui::EndDisabled();
   tooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
   ImGui::SameLine();
-  if (ImGui::Button("Add Gaussian")) {
+  ImGui::BeginDisabled(tf.gaussians.size() >= kMaxGaussians);
+  const bool addGaussian = ImGui::Button("Add Gaussian");
+  ImGui::EndDisabled();
+  if (addGaussian) {
     const double centre = dataToTf(tf, 0.5 * (st.viewLo + st.viewHi), in);
     const double sigma = (dataToTf(tf, st.viewHi, in) - dataToTf(tf, st.viewLo, in)) / 20.0;
     tf.gaussians.push_back({centre, std::max(sigma, 1e-9), 0.3});

@@ -4,6 +4,10 @@
 
 #include <sys/stat.h>
 
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <string>
 
 #include "renderer/core/error.h"
@@ -29,6 +33,39 @@ inline void requireRegularFile(const std::string& path, const char* what) {
     throw InputError(path + ": is " + std::string(kind) + ", not a " + what +
                      " file (only regular files are read, so that nothing blocks)");
   }
+}
+
+/// The most bytes a text file is read into memory whole: presets, scenes, animation files, other
+/// programs' TF files, the configuration and the autosaves. Far above any real one (a preset of
+/// 256 widgets is under 100 KiB), so that a huge or sparse file is refused before it is read.
+inline constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{64} << 20;
+
+/// All of `path`, a regular file of at most `maxBytes` (checked before reading, and again while
+/// reading, should it grow). Throws InputError "PATH: ..." naming the problem.
+inline std::string readTextFile(const std::string& path, const char* what,
+                                std::uintmax_t maxBytes = kMaxTextFileBytes) {
+  requireRegularFile(path, what);
+  const auto tooLarge = [&] {
+    return InputError(path + ": larger than " + std::to_string(maxBytes >> 20) +
+                      " MiB, the most a " + what + " file may hold");
+  };
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && static_cast<std::uintmax_t>(st.st_size) > maxBytes) {
+    throw tooLarge();
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
+  }
+  std::string text;
+  char chunk[65536];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > maxBytes) {
+      throw tooLarge();
+    }
+  }
+  return text;
 }
 
 }  // namespace tfs

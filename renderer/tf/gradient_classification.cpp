@@ -103,6 +103,31 @@ glm::dvec4 TransferFunction::sample2D(double x, double g) const {
   return {weight > 0.0 ? colour / weight : c1, std::clamp(1.0 - transmit, 0.0, 1.0)};
 }
 
+namespace {
+
+/// The columns [first, last] of the increasing positions `xs` that may lie in [lo, hi], one more
+/// each side (the test inside is the widget's own, so a superset is enough); first > last when
+/// none.
+std::pair<std::size_t, std::size_t> coveredColumns(const std::vector<double>& xs, double lo,
+                                                   double hi) {
+  const auto a = std::lower_bound(xs.begin(), xs.end(), lo);
+  const auto b = std::upper_bound(xs.begin(), xs.end(), hi);
+  const auto first = static_cast<std::size_t>(std::max<std::ptrdiff_t>(a - xs.begin() - 1, 0));
+  const auto last = static_cast<std::size_t>(
+      std::min<std::ptrdiff_t>(b - xs.begin(), static_cast<std::ptrdiff_t>(xs.size()) - 1));
+  return {first, b == xs.begin() ? 0 : last};
+}
+
+/// Where a widget's opacity may be above 0 (a Gaussian's beyond 9σ is below 3e-18 of its α).
+std::array<double, 4> widgetSupport(const TfWidget& w) {
+  if (w.shape == WidgetShape::Gaussian) {
+    return {w.cv - 9.0 * w.sv, w.cv + 9.0 * w.sv, w.cg - 9.0 * w.sg, w.cg + 9.0 * w.sg};
+  }
+  return w.bounds();
+}
+
+}  // namespace
+
 BakedTable2D TransferFunction::bake2D(int nv, int ng, double lo, double hi, double gHi,
                                       const BakeSettings& settings, double rangeLo,
                                       double rangeHi) const {
@@ -112,69 +137,80 @@ BakedTable2D TransferFunction::bake2D(int nv, int ng, double lo, double hi, doub
   table.lo = lo;
   table.hi = hi;
   table.gHi = gHi;
-  table.rgba.assign(static_cast<std::size_t>(table.nv) * static_cast<std::size_t>(table.ng) * 4,
-                    0.0f);
+  const auto cols = static_cast<std::size_t>(table.nv);
+  const auto rows = static_cast<std::size_t>(table.ng);
+  table.rgba.assign(cols * rows * 4, 0.0f);
   const double exponent = settings.step / settings.referenceStep;
-  // The 1D curves once per column and γ once per row; only the widgets per entry.
-  std::vector<double> xs(static_cast<std::size_t>(table.nv));
-  std::vector<glm::dvec4> column(xs.size());
-  for (int i = 0; i < table.nv; ++i) {
-    const double v = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(table.nv - 1);
-    xs[static_cast<std::size_t>(i)] = toTfX(v, rangeLo, rangeHi);
-    column[static_cast<std::size_t>(i)] = sample(xs[static_cast<std::size_t>(i)]);
+  // The 1D curves once per column and γ once per row.
+  std::vector<double> xs(cols);
+  std::vector<glm::dvec4> column(cols);
+  for (std::size_t i = 0; i < cols; ++i) {
+    const double v = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(cols - 1);
+    xs[i] = toTfX(v, rangeLo, rangeHi);
+    column[i] = sample(xs[i]);
   }
-  // A Gaussian widget is separable: exp over v once per column and over g once per row, not an
-  // exp per entry (a quarter of a million of them).
-  std::vector<std::vector<double>> gaussColumns(widgets.size());
-  for (std::size_t k = 0; k < widgets.size(); ++k) {
-    if (widgets[k].shape == WidgetShape::Gaussian) {
-      gaussColumns[k].resize(xs.size());
-      for (std::size_t i = 0; i < xs.size(); ++i) {
-        const double d = (xs[i] - widgets[k].cv) / widgets[k].sv;
-        gaussColumns[k][i] = std::exp(-0.5 * d * d);
+  std::vector<double> gs(rows);
+  for (std::size_t j = 0; j < rows; ++j) {
+    gs[j] = gHi * static_cast<double>(j) / static_cast<double>(rows - 1);
+  }
+  // Each entry's union (sample2D's terms, in its order): the 1D term first, then each widget
+  // over the entries it covers only, so that a bake costs per covered entry, not per entry ×
+  // widget (a thousand small widgets cost what their areas add up to).
+  std::vector<double> transmit(cols * rows);
+  std::vector<double> weight(cols * rows);
+  std::vector<glm::dvec3> colour(cols * rows);
+  for (std::size_t j = 0; j < rows; ++j) {
+    const double gamma = gradientFactor(gs[j]);
+    for (std::size_t i = 0; i < cols; ++i) {
+      const double a1 = column[i].a * gamma;
+      transmit[j * cols + i] = 1.0 - a1;
+      weight[j * cols + i] = a1;
+      colour[j * cols + i] = glm::dvec3(column[i]) * a1;
+    }
+  }
+  const bool sorted = std::is_sorted(xs.begin(), xs.end());
+  std::vector<double> gaussColumn(cols);
+  for (const TfWidget& w : widgets) {
+    const std::array<double, 4> b = widgetSupport(w);
+    const auto [i0, i1] =
+        sorted ? coveredColumns(xs, b[0], b[1]) : std::pair<std::size_t, std::size_t>{0, cols - 1};
+    const auto [j0, j1] = coveredColumns(gs, b[2], b[3]);
+    const bool gaussian = w.shape == WidgetShape::Gaussian;
+    if (gaussian) {
+      // Separable: exp over v once per column and over g once per row, not one per entry.
+      for (std::size_t i = i0; i <= i1; ++i) {
+        const double d = (xs[i] - w.cv) / w.sv;
+        gaussColumn[i] = std::exp(-0.5 * d * d);
       }
     }
-  }
-  std::vector<double> gaussRow(widgets.size(), 0.0);
-  for (int j = 0; j < table.ng; ++j) {
-    const double g = gHi * static_cast<double>(j) / static_cast<double>(table.ng - 1);
-    const double gamma = gradientFactor(g);
-    for (std::size_t k = 0; k < widgets.size(); ++k) {
-      const double d = (g - widgets[k].cg) / widgets[k].sg;
-      gaussRow[k] = widgets[k].alpha * std::exp(-0.5 * d * d);
-    }
-    float* row = table.rgba.data() + static_cast<std::size_t>(j) * table.nv * 4;
-    for (int i = 0; i < table.nv; ++i) {
-      const glm::dvec4& s1 = column[static_cast<std::size_t>(i)];
-      const double a1 = s1.a * gamma;
-      double transmit = 1.0 - a1;
-      double weight = a1;
-      glm::dvec3 colour = glm::dvec3(s1) * a1;
-      for (std::size_t k = 0; k < widgets.size(); ++k) {
-        const TfWidget& w = widgets[k];
-        const double raw = w.shape == WidgetShape::Gaussian
-                               ? gaussRow[k] * gaussColumns[k][static_cast<std::size_t>(i)]
-                               : w.opacityAt(xs[static_cast<std::size_t>(i)], g);
+    for (std::size_t j = j0; j <= j1; ++j) {
+      const double dg = (gs[j] - w.cg) / w.sg;
+      const double gaussRow = gaussian ? w.alpha * std::exp(-0.5 * dg * dg) : 0.0;
+      for (std::size_t i = i0; i <= i1; ++i) {
+        const double raw = gaussian ? gaussRow * gaussColumn[i] : w.opacityAt(xs[i], gs[j]);
         const double aw = std::clamp(raw, 0.0, 1.0);
-        transmit *= 1.0 - aw;
-        weight += aw;
-        colour += w.rgb * aw;
+        const std::size_t e = j * cols + i;
+        transmit[e] *= 1.0 - aw;
+        weight[e] += aw;
+        colour[e] += w.rgb * aw;
       }
-      double a = std::clamp(1.0 - transmit, 0.0, 1.0);
-      if (a <= 0.0) {
-        continue;  // the entry stays (0, 0, 0, 0), associated or not, as bake() writes it
-      }
-      if (settings.opacityCorrection) {
-        a = a >= 1.0 ? 1.0 : -std::expm1(exponent * std::log1p(-a));
-      }
-      const glm::dvec3 hat = weight > 0.0 ? colour / weight : glm::dvec3(s1);
-      const glm::dvec3 c = settings.associated ? hat * a : hat;
-      float* e = row + static_cast<std::size_t>(i) * 4;
-      e[0] = static_cast<float>(c.r);
-      e[1] = static_cast<float>(c.g);
-      e[2] = static_cast<float>(c.b);
-      e[3] = static_cast<float>(a);
     }
+  }
+  for (std::size_t e = 0; e < cols * rows; ++e) {
+    double a = std::clamp(1.0 - transmit[e], 0.0, 1.0);
+    if (a <= 0.0) {
+      continue;  // the entry stays (0, 0, 0, 0), associated or not, as bake() writes it
+    }
+    if (settings.opacityCorrection) {
+      a = a >= 1.0 ? 1.0 : -std::expm1(exponent * std::log1p(-a));
+    }
+    const glm::dvec3 hat = weight[e] > 0.0 ? colour[e] / weight[e] : glm::dvec3(column[e % cols]);
+    const glm::dvec3 c = settings.associated ? hat * a : hat;
+    float* out = table.rgba.data() + e * 4;
+    out[0] = static_cast<float>(c.r);
+    out[1] = static_cast<float>(c.g);
+    out[2] = static_cast<float>(c.b);
+    out[3] = static_cast<float>(a);
   }
   return table;
 }
@@ -256,6 +292,11 @@ void validateGradientParts(const TransferFunction& tf, const std::string& where)
                "; g must be strictly increasing");
     }
     checkUnit(p.factor, where, at + ".factor");
+  }
+  if (tf.widgets.size() > kMaxWidgets) {
+    fail(where, "widgets",
+         std::to_string(tf.widgets.size()) + " widgets; a TF holds at most " +
+             std::to_string(kMaxWidgets));
   }
   for (std::size_t i = 0; i < tf.widgets.size(); ++i) {
     validateWidget(tf.widgets[i], where, "widgets[" + std::to_string(i) + "]");

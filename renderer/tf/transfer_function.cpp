@@ -381,6 +381,10 @@ void TransferFunction::validate(const std::string& where) const {
       checkSetting(term.first, *term.second, where + ": shading." + key);
     }
   }
+  if (gaussians.size() > kMaxGaussians) {
+    throw InputError(where + ": gaussians: " + std::to_string(gaussians.size()) +
+                     " bumps; a TF holds at most " + std::to_string(kMaxGaussians));
+  }
   for (std::size_t i = 0; i < gaussians.size(); ++i) {
     const auto& g = gaussians[i];
     const std::string at = "gaussians[" + std::to_string(i) + "]";

@@ -131,6 +131,12 @@ struct TfCoverage {
   bool anyOpacity = false;  ///< some point or Gaussian has an opacity above zero
 };
 TfCoverage coverage(const TransferFunction& tf, double rangeLo, double rangeHi);
+/// The most 2D widgets and Gaussian bumps one TF holds: more than an editor's user makes, few
+/// enough that a table bake stays well under a second even when every one covers the table.
+/// A file with more is refused, naming the count.
+inline constexpr std::size_t kMaxWidgets = 256;
+inline constexpr std::size_t kMaxGaussians = 256;
+
 /// Throws InputError (prefixed by `where`, naming the JSON path) when the gradient-opacity curve
 /// or a widget is malformed: g not increasing, a factor, colour or opacity outside [0, 1], an
 /// empty rectangle, a width that is not positive. Part of TransferFunction::validate.

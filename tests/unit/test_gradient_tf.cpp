@@ -12,6 +12,7 @@
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/render/empty_space.h"
+#include "renderer/tf/tf_blend.h"
 #include "renderer/volume/synthetic.h"
 
 using namespace tfs;
@@ -432,4 +433,36 @@ TEST(ImageVis3D2dt, BadFilesNameTheFileAndWhatIsWrong) {
   expectError("nan.2dt", "8 8\n0\n1\n0\n4\n0 0\n1 nan\n1 1\n0 1\n0 0 1 0\n1\n0 1 1 1 1\n",
               "swatch 0 point 1: nan is not a finite number");
   expectError("more.2dt", "8 8\n0\n1\n" + swatch + "3\n", "numbers left over");
+}
+
+TEST(PresetV1, AnotherProgramsWidgetsKeyNeverReachesTheModel) {
+  // A version-1 file's "widgets" is not ours: kept for saving, never classified. Blended with a
+  // version-2 TF (gradient opacity, no widgets), the frame's TF is written as version 2, where
+  // "widgets" means ours: it must not come back as a widget there.
+  json doc = {{"format", kPresetFormat},
+              {"version", 1},
+              {"color", {{{"x", 0}, {"rgb", {1, 1, 1}}}}},
+              {"opacity", {{{"x", 0}, {"alpha", 0.1}}}},
+              {"widgets",
+               {{{"type", "rectangle"},
+                 {"v0", 0},
+                 {"v1", 1},
+                 {"g0", 0},
+                 {"g1", 1e9},
+                 {"rgb", {1, 0, 0}},
+                 {"alpha", 1}}}}};
+  const TransferFunction foreign = presetFromJson(doc, "v1.json");
+  EXPECT_TRUE(foreign.widgets.empty());
+  ASSERT_EQ(foreign.extra.count("widgets"), 1u);
+  EXPECT_EQ(presetToJson(foreign)["version"], 1);
+  EXPECT_TRUE(presetToJson(foreign).contains("widgets")) << "kept for saving as version 1";
+  TransferFunction gradient = flat(0.1, glm::dvec3(1.0));
+  gradient.gradientOpacity = {{0.0, 0.5}, {10.0, 1.0}};
+  for (const double u : {0.0, 0.5}) {
+    const TransferFunction blend = blendTransferFunctions(foreign, gradient, u, 0.0, 1.0);
+    const json written = presetToJson(blend);
+    const TransferFunction back = presetFromJson(written, "frame.json");
+    EXPECT_TRUE(back.widgets.empty()) << "u = " << u << ": " << written.dump();
+    EXPECT_DOUBLE_EQ(back.sample2D(0.5, 5.0).a, blend.sample2D(0.5, 5.0).a) << "u = " << u;
+  }
 }

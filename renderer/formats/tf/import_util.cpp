@@ -13,16 +13,7 @@
 
 namespace tfs::detail {
 
-std::string readText(const std::string& path) {
-  requireRegularFile(path, "transfer function");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path + ": cannot open transfer function file");
-  }
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string readText(const std::string& path) { return readTextFile(path, "transfer function"); }
 
 namespace {
 

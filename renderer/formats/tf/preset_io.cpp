@@ -377,18 +377,22 @@ TransferFunction presetFromJson(const json& doc, const std::string& file,
   // The model's own checks (the positions' span among them), as every importer runs them.
   tf.validate(jsonPath.empty() ? file : file + ": " + jsonPath);
 
-  static const std::set<std::string> kKnown = {"format",  "version",       "name",
-                                               "space",   "referenceStep", "color",
-                                               "opacity", "gaussians",     "shading"};
   // Version 1 knows no gradient keys: a version-1 file's "widgets" is someone else's, kept.
-  static const std::set<std::string> kKnownGradient = {"gradientOpacity", "widgets"};
   for (auto it = doc.begin(); it != doc.end(); ++it) {
-    if (!kKnown.count(it.key()) &&
-        !(versionNumber >= kPresetVersionGradient && kKnownGradient.count(it.key()))) {
+    if (!presetVersionDefines(versionNumber, it.key())) {
       tf.extra[it.key()] = it.value().dump();
     }
   }
   return tf;
+}
+
+bool presetVersionDefines(long long version, const std::string& key) {
+  static const std::set<std::string> kKnown = {"format",  "version",       "name",
+                                               "space",   "referenceStep", "color",
+                                               "opacity", "gaussians",     "shading"};
+  static const std::set<std::string> kKnownGradient = {"gradientOpacity", "widgets"};
+  return kKnown.count(key) != 0 ||
+         (version >= kPresetVersionGradient && kKnownGradient.count(key) != 0);
 }
 
 json presetToJson(const TransferFunction& tf) {
@@ -425,8 +429,11 @@ json presetToJson(const TransferFunction& tf) {
                       {"shininess", s.shininess}};
   }
   doc = gradientPartsToJson(tf, std::move(doc));
+  // Another program's keys are kept, but never one that the version written defines: a
+  // version-1 file's foreign "widgets" saved as version 2 would become widgets of ours.
+  const long long written = doc["version"].get<long long>();
   for (const auto& [key, text] : tf.extra) {
-    if (!doc.contains(key)) {
+    if (!doc.contains(key) && !presetVersionDefines(written, key)) {
       doc[key] = json::parse(text, nullptr, false);  // written by dump(): always valid
     }
   }
@@ -459,14 +466,7 @@ void checkJsonDepth(const std::string& text, const std::string& file) {
 }
 
 json loadJsonFile(const std::string& path, const std::string& what) {
-  requireRegularFile(path, what.c_str());
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path + ": cannot open " + what + ": " + std::strerror(errno));
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = readTextFile(path, what.c_str());
   checkJsonDepth(text, path);
   try {
     return json::parse(text);

@@ -23,7 +23,11 @@ TransferFunction presetFromJson(const nlohmann::json& doc, const std::string& fi
 /// "transferFunction"): errors read "FILE: transferFunction.opacity[3].alpha: ...".
 TransferFunction presetFromJson(const nlohmann::json& doc, const std::string& file,
                                 const std::string& jsonPath);
-/// The preset document for `tf`, unknown keys from its source included.
+/// Whether `key` means something in a preset of `version`: another program's keys are kept in
+/// TransferFunction::extra for saving, and only there (never classified, blended or exported).
+bool presetVersionDefines(long long version, const std::string& key);
+/// The preset document for `tf`, unknown keys from its source included unless the version it is
+/// written as defines them.
 nlohmann::json presetToJson(const TransferFunction& tf);
 
 /// Throws InputError "FILE: JSON nested deeper than 256 levels" before a parser would recurse

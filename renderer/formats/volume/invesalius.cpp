@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "renderer/core/error.h"
+#include "renderer/core/files.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
 
@@ -30,7 +31,8 @@ Volume loadInVesalius(const std::string& pathIn, LoadControl* control) {
     plist /= "main.plist";
   }
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_file(plist.c_str());
+  const std::string text = readTextFile(plist.string(), "plist");
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
   if (!parsed) {
     throw InputError(plist.string() + ": not a readable plist (" + parsed.description() +
                      " at byte " + std::to_string(parsed.offset) + ")");
