@@ -87,6 +87,9 @@ add_test(NAME cli_robustness COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_r
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/cli-robustness ${PROJECT_SOURCE_DIR}
   $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli_robustness PROPERTIES LABELS "cli;gl")
+add_test(NAME cli_robustness_jobs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robustness_jobs.sh
+  $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/cli-robustness-jobs $<TARGET_FILE:tfs_image_probe>)
+set_tests_properties(cli_robustness_jobs PROPERTIES LABELS "cli;gl")
 # The lean GPU benchmark's whole path (prepare, run, the JSON) at 96x54 on this machine's GL, so
 # that the script a lent machine runs cannot rot.
 add_test(NAME gpu_bench_local COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/measure/gpu-bench local

@@ -11,6 +11,8 @@
 //        tfs_image_probe --max-diff A B
 //        tfs_image_probe --compare A B   prints "MEAN_RGB_DIFF SILHOUETTE_IOU"
 //        tfs_image_probe --preview FINAL PREVIEW   prints "MEAN_RGB_DIFF HOLES HOLES_OF_OPAQUE"
+//        tfs_image_probe --finite IMAGE   prints the count of NaN or infinite channel values;
+//                                         exit 1 when there is one
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -156,9 +158,23 @@ int preview(const char* finalPath, const char* previewPath) {
   return 0;
 }
 
+int finite(const char* path) {
+  OIIO::ImageSpec spec;
+  std::vector<float> px;
+  if (!readAll(path, spec, px, true)) {
+    return 2;
+  }
+  const auto bad = std::count_if(px.begin(), px.end(), [](float v) { return !std::isfinite(v); });
+  std::printf("%td\n", bad);
+  return bad == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--finite") == 0) {
+    return finite(argv[2]);
+  }
   if (argc == 4 && std::strcmp(argv[1], "--preview") == 0) {
     return preview(argv[2], argv[3]);
   }
@@ -171,7 +187,7 @@ int main(int argc, char** argv) {
   if (argc != 4) {
     std::fputs(
         "usage: tfs_image_probe IMAGE X Y | --max-diff A B | --compare A B | --preview FINAL "
-        "PREVIEW\n",
+        "PREVIEW | --finite IMAGE\n",
         stderr);
     return 2;
   }
