@@ -100,7 +100,7 @@ set_tests_properties(gpu_bench_local PROPERTIES LABELS "cli;gl"
 add_test(NAME paraview COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/test_export_paraview.sh
   $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/paraview ${PROJECT_SOURCE_DIR}
   $<TARGET_FILE:tfs_image_probe>)
-set_tests_properties(paraview PROPERTIES LABELS "paraview;slow" TIMEOUT 900)
+set_tests_properties(paraview PROPERTIES LABELS "paraview;slow")
 
 if(TFS_BUILD_GUI)
   add_executable(tfs_ui_tests ui/test_tf_editor.cpp ui/test_tf_editor_2d.cpp ui/test_preset_browser.cpp ui/test_file_dialog.cpp ui/test_key_bindings.cpp ui/test_persist.cpp

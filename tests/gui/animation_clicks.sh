@@ -14,29 +14,29 @@ mkdir -p "$work"
 x_start "$work"
 (cd "$work" && TFS_TEST_KEY_LOG="$work/keys.log" XDG_CONFIG_HOME="$work/config" exec "$app" "$@" \
   --panel animation --save-animation "$work/saved.animation.json" --size 1280x800 \
-  > "$work/app.log" 2>&1) &
+  --frame-log "$work/frames.log" > "$work/app.log" 2>&1) &
 tfs_pid=$!
 app_window "$work/keys.log"
+frames="$work/frames.log"
 add() {
   xdotool mousemove "$x" "$y"
-  sleep 0.5
+  wait_frames "$frames" 2
   xdotool click 1
-  sleep 1
+  wait_frames "$frames" 3
 }
 add
 # An orbit: a drag across the view's middle.
 xdotool mousemove 700 250
-sleep 0.3
+wait_frames "$frames" 1
 xdotool mousedown 1
 for i in 1 2 3 4 5 6; do
   xdotool mousemove $((700 + 30 * i)) 250
-  sleep 0.15
+  wait_frames "$frames" 1
 done
 xdotool mouseup 1
-sleep 1
+wait_frames "$frames" 3
 add
-kill -TERM "$tfs_pid"
-for _ in $(seq 1 100); do kill -0 "$tfs_pid" 2> /dev/null || break; sleep 0.25; done
+app_quit
 python3 -c "
 import json, sys
 d = json.load(open(sys.argv[1]))

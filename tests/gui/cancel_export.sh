@@ -10,14 +10,14 @@ shift 6
 source "$(dirname "${BASH_SOURCE[0]}")/x_session.sh"
 rm -rf "$work"
 mkdir -p "$work"
-app_start "$work" "$app" "$@"
-for _ in $(seq 1 600); do
+app_start "$work" "$app" "$@" --frame-log "$work/frames.log"
+for _ in $(seq 1 $((600 * tfs_factor))); do
   [ "$(find "$out" -type f 2> /dev/null | wc -l)" -ge 3 ] && break
   sleep 0.1
 done
 echo "frames before the click: $(find "$out" -type f 2> /dev/null | wc -l)"
 xdotool mousemove "$x" "$y"
-sleep 0.4
+wait_frames "$work/frames.log" 2
 xdotool click 1
 wait_for "$work/app.log" '^export ' 60 || true
 grep '^export ' "$work/app.log" || true

@@ -21,32 +21,32 @@ fi
 button="${DRAG_BUTTON:-1}"
 x_start "$work"
 (cd "$work" && TFS_TEST_KEY_LOG="$work/keys.log" XDG_CONFIG_HOME="$work/config" exec "$app" "$@" \
-  --size 1280x800 > "$work/app.log" 2>&1) &
+  --size 1280x800 --frame-log "$work/frames.log" > "$work/app.log" 2>&1) &
 tfs_pid=$!
 app_window "$work/keys.log"
 quick="${DRAG_QUICK:-0}"
+frames="$work/frames.log"
 xdotool mousemove "$x0" "$y0"
-sleep 0.5  # the handle under the pointer is found in the next frame
+wait_frames "$frames" 2  # the handle under the pointer is found in the next frame
 if [ "${DRAG_DOUBLE:-0}" = 1 ]; then
   xdotool click --repeat 2 --delay 80 1
-  sleep 1.5
+  wait_frames "$frames" 4
 elif [ "$quick" = 1 ]; then
   xdotool mousedown "$button" mousemove $(((x0 + x1) / 2)) $(((y0 + y1) / 2)) mousemove "$x1" "$y1" \
     mouseup "$button"
-  sleep 2  # the queue hands the press, the drag and the release over three frames
+  wait_frames "$frames" 5  # the queue hands the press, the drag and the release over three frames
 else
   xdotool mousedown "$button"
-  sleep 0.5
+  wait_frames "$frames" 2
   for i in 1 2 3 4 5 6 7 8; do
     xdotool mousemove $((x0 + (x1 - x0) * i / 8)) $((y0 + (y1 - y0) * i / 8))
-    sleep 0.15
+    wait_frames "$frames" 1
   done
-  sleep 0.5
+  wait_frames "$frames" 2
   xdotool mouseup "$button"
-  sleep 1
+  wait_frames "$frames" 3
 fi
-kill -TERM "$tfs_pid"
-for _ in $(seq 1 100); do kill -0 "$tfs_pid" 2> /dev/null || break; sleep 0.25; done
+app_quit
 python3 -c "
 import json, sys
 d = json.load(open(sys.argv[1]))

@@ -4,9 +4,18 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace tfs::test {
+
+/// TFS_TEST_TIMEOUT_FACTOR (1 unless set, at least 1): every wait for a file, a process or a log
+/// line gives up after its time times this, so that a loaded machine only makes a test slower.
+inline int timeoutFactor() {
+  const char* f = std::getenv("TFS_TEST_TIMEOUT_FACTOR");
+  const int n = f != nullptr ? std::atoi(f) : 1;
+  return n > 1 ? n : 1;
+}
 
 /// Runs `cmd` through the shell; returns what it printed and sets `rc` to its exit status (-1
 /// when it did not run or did not exit).

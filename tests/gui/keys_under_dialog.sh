@@ -15,7 +15,7 @@ mkdir -p "$work"
 log="$work/keys.log"
 x_start "$work"
 (cd "$work" && TFS_TEST_KEY_LOG="$log" XDG_CONFIG_HOME="$work/config" exec "$app" "$@" \
-  --size 1280x800 > "$work/app.log" 2>&1) &
+  --size 1280x800 --frame-log "$work/frames.log" > "$work/app.log" 2>&1) &
 tfs_pid=$!
 app_window "$log"
 # Each key waits until the app has seen the one before (GLFW's key codes: F12 301, 5 53,
@@ -25,13 +25,12 @@ if [ "$mode" = with-dialog ]; then
   wait_for "$log" '^popup open' 60
 fi
 xdotool key F12
-for _ in $(seq 1 600); do compgen -G "$work/tfstudio-*.png" > /dev/null && break; sleep 0.1; done
+for _ in $(seq 1 $((600 * tfs_factor))); do compgen -G "$work/tfstudio-*.png" > /dev/null && break; sleep 0.1; done
 xdotool key 5
 wait_for "$log" '^key 53 ' 60
 xdotool key Escape
 wait_for "$log" '^key 256 ' 60
-sleep 0.5  # the frame after Escape
-kill -TERM "$tfs_pid"
-for _ in $(seq 1 100); do kill -0 "$tfs_pid" 2> /dev/null || break; sleep 0.25; done
+wait_frames "$work/frames.log" 2  # the frame after Escape
+app_quit
 python3 -c "import json,sys; print('elevation', json.load(open(sys.argv[1]))['camera']['elevation'])" \
   "$work/config/tfstudio/settings.json"

@@ -9,9 +9,9 @@ shift 5
 source "$(dirname "${BASH_SOURCE[0]}")/x_session.sh"
 mkdir -p "$work"
 rm -f "$work/keys.log"
-app_start "$work" "$app" "$@" --probe-log "$work/probe.log"
+app_start "$work" "$app" "$@" --probe-log "$work/probe.log" --frame-log "$work/frames.log"
 xdotool mousemove "$x" "$y"
-sleep 0.3
+wait_frames "$work/frames.log" 2
 xdotool keydown ctrl click 1 keyup ctrl
 wait_for "$work/probe.log" ' gpu ' 60 || true
 grep " gpu " "$work/probe.log" | tail -1

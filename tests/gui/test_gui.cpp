@@ -26,6 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 using tfs::test::runCommand;
+using tfs::test::timeoutFactor;
 
 struct Region {
   int x, y, w, h;  // top-left origin, pixels
@@ -291,10 +292,17 @@ TEST(Gui, APresetFileLoadedIntoTheBrowserComesBackOnRelaunch) {
 }
 
 namespace {
+/// Waits until process `pid` has gone (a kill is delivered at once, the exit a moment later).
+void waitGone(const std::string& pid) {
+  for (int i = 0; i < 600 * timeoutFactor() && fs::exists("/proc/" + pid); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
 /// The process id of the running app's autosave (session-PID.scene.json in `autosaves`), once it
 /// has written one; empty after 120 s without.
 std::string waitForAutosave(const fs::path& autosaves) {
-  for (int i = 0; i < 240; ++i) {
+  for (int i = 0; i < 240 * timeoutFactor(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(autosaves, ec)) {
@@ -360,7 +368,7 @@ TEST(Gui, AKilledSessionIsOfferedAndRestoredAtTheNextStart) {
   // SIGKILL: no handler runs, nothing is saved at exit; only the autosave is left.
   runCommand("kill -KILL " + pid, rc);
   ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  waitGone(pid);
   // The next start offers it (the popup; in screenshot mode it says so) ...
   std::string log = runCommand(
       env + "--screenshot '" + (out / "offered.png").string() + "' --frames 1 --size 640x400 2>&1",
@@ -406,14 +414,15 @@ TEST(Gui, AKilledSessionsKeyframesAreRestoredWithIt) {
   const std::string pid = waitForAutosave(autosaves);
   ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
   const fs::path keyframes = autosaves / ("session-" + pid + ".animation.json");
-  for (int i = 0; i < 240 && !(fs::exists(keyframes) && fs::exists(autosavePathOf(autosaves, pid)));
+  for (int i = 0; i < 240 * timeoutFactor() &&
+                  !(fs::exists(keyframes) && fs::exists(autosavePathOf(autosaves, pid)));
        ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
   }
   ASSERT_TRUE(fs::exists(keyframes)) << "the keyframes were not autosaved";
   runCommand("kill -KILL " + pid, rc);
   ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  waitGone(pid);
   const fs::path saved = out / "restored.animation.json";
   const std::string log =
       runCommand(env + "--restore --screenshot '" + (out / "restored.png").string() +
@@ -445,7 +454,7 @@ TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
   ASSERT_FALSE(pid.empty()) << "no autosave within 120 s";
   runCommand("kill -TERM " + pid, rc);
   ASSERT_EQ(rc, 0) << "tfstudio (pid " << pid << ") was not running";
-  for (int i = 0; i < 120 && fs::exists("/proc/" + pid); ++i) {
+  for (int i = 0; i < 120 * timeoutFactor() && fs::exists("/proc/" + pid); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
   ASSERT_FALSE(fs::exists("/proc/" + pid)) << "SIGTERM did not close the app";

@@ -5,6 +5,8 @@
 command -v xdotool > /dev/null || { echo "xdotool is missing (scripts/setup installs it)"; exit 1; }
 tfs_pid=""
 tfs_xvfb=""
+# Every wait below gives up after its seconds times this factor (a loaded machine is slower).
+tfs_factor="${TFS_TEST_TIMEOUT_FACTOR:-1}"
 trap 'kill $tfs_pid $tfs_xvfb 2> /dev/null || true' EXIT
 
 # x_start WORK: Xvfb picks a free display (-displayfd), exported as DISPLAY.
@@ -20,7 +22,7 @@ x_start() {
 
 # wait_for FILE REGEX SECONDS: until a line of FILE matches; fails after SECONDS.
 wait_for() {
-  local tries=$(($3 * 10))
+  local tries=$(($3 * 10 * tfs_factor))
   for _ in $(seq 1 "$tries"); do
     grep -Eq "$2" "$1" 2> /dev/null && return 0
     sleep 0.1
@@ -33,7 +35,7 @@ wait_for() {
 # over the view's empty top right corner (no widget there takes keys or clicks).
 app_window() {
   local win
-  win=$(timeout 60 xdotool search --sync --name "TF Studio" | head -1)
+  win=$(timeout $((60 * tfs_factor)) xdotool search --sync --name "TF Studio" | head -1)
   xdotool windowmove "$win" 0 0
   wait_for "$1" '^ready' 60
   xdotool mousemove 1200 60
@@ -59,9 +61,15 @@ app_start() {
 wait_frames() {
   local start
   start=$(wc -l < "$1" 2> /dev/null || echo 0)
-  for _ in $(seq 1 600); do
+  for _ in $(seq 1 $((600 * tfs_factor))); do
     [ "$(wc -l < "$1" 2> /dev/null || echo 0)" -ge $((start + $2)) ] && return 0
     sleep 0.1
   done
-  echo "waited 60 s for $2 frames in $1"
+  echo "waited $((60 * tfs_factor)) s for $2 frames in $1"
+}
+
+# app_quit: SIGTERM (a normal close, which saves the session), then wait for the app to exit.
+app_quit() {
+  kill -TERM "$tfs_pid"
+  for _ in $(seq 1 $((100 * tfs_factor))); do kill -0 "$tfs_pid" 2> /dev/null || return 0; sleep 0.25; done
 }
