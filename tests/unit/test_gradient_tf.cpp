@@ -466,3 +466,64 @@ TEST(PresetV1, AnotherProgramsWidgetsKeyNeverReachesTheModel) {
     EXPECT_DOUBLE_EQ(back.sample2D(0.5, 5.0).a, blend.sample2D(0.5, 5.0).a) << "u = " << u;
   }
 }
+
+TEST(GradientModel, TheBakeVisitsOnlyCoveredEntriesAndEqualsTheUnionEverywhere) {
+  // Many small widgets of every shape, some past the table's edges: each entry of the bake is
+  // sample2D's union there (the bake skips the entries a widget cannot reach, nothing more).
+  TransferFunction tf = flat(0.05, glm::dvec3(0.2, 0.4, 0.6));
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-0.2, 1.2);
+  for (int k = 0; k < 60; ++k) {
+    TfWidget w;
+    w.shape = k % 3 == 0   ? WidgetShape::Rectangle
+              : k % 3 == 1 ? WidgetShape::Triangle
+                           : WidgetShape::Gaussian;
+    w.v0 = u(random);
+    w.v1 = w.v0 + 0.01 + 0.1 * std::abs(u(random));
+    w.g0 = 10.0 * std::abs(u(random));
+    w.g1 = w.g0 + 0.5 + 3.0 * std::abs(u(random));
+    w.c = u(random);
+    w.w = 0.01 + 0.05 * std::abs(u(random));
+    w.cv = u(random);
+    w.cg = 10.0 * std::abs(u(random));
+    w.sv = 0.005 + 0.02 * std::abs(u(random));
+    w.sg = 0.1 + std::abs(u(random));
+    w.rgb = glm::dvec3(std::abs(u(random)) / 1.2, 0.5, 1.0 - std::abs(u(random)) / 1.2);
+    w.alpha = 0.2 + 0.6 * std::abs(u(random)) / 1.2;
+    tf.widgets.push_back(w);
+  }
+  tf.validate("random");
+  BakeSettings raw;
+  raw.opacityCorrection = false;
+  raw.associated = false;
+  const int nv = 257;
+  const int ng = 65;
+  const double gHi = 12.0;
+  const BakedTable2D t = tf.bake2D(nv, ng, 0.0, 1.0, gHi, raw, 0.0, 1.0);
+  double worst = 0.0;
+  for (int j = 0; j < ng; ++j) {
+    for (int i = 0; i < nv; ++i) {
+      const double x = static_cast<double>(i) / (nv - 1);
+      const double g = gHi * static_cast<double>(j) / (ng - 1);
+      const glm::dvec4 want = tf.sample2D(x, g);
+      const float* e = t.rgba.data() + (static_cast<std::size_t>(j) * nv + i) * 4;
+      worst = std::max(worst, std::abs(e[3] - want.a));
+      if (want.a > 0.0) {
+        for (int c = 0; c < 3; ++c) {
+          worst = std::max(worst, std::abs(e[c] - want[c]));
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-6) << "float rounding only";
+  // More than a TF may hold is refused, naming the count.
+  tf.widgets.resize(kMaxWidgets + 1, tf.widgets.front());
+  try {
+    tf.validate("many.json");
+    FAIL() << "257 widgets validated";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("many.json: widgets: 257 widgets; a TF holds at most 256"),
+              std::string::npos)
+        << e.what();
+  }
+}
