@@ -1,8 +1,8 @@
 # tests/unit needs no GL; tests/gl needs an EGL context (label "gl"); tests/cli drives the binary.
 include(GoogleTest)
 set(TFS_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
-# The other tools' real TF files, used in place (shared/ sits beside the repository).
-get_filename_component(TFS_SHARED_FIXTURES ${PROJECT_SOURCE_DIR}/../shared/fixtures/tf ABSOLUTE)
+# Other tools' TF files (tests/fixtures/tf/README.md has their origins and licences).
+set(TFS_TF_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/tf)
 file(MAKE_DIRECTORY ${TFS_TEST_OUTPUT_DIR})
 
 # The CPU reference of the optical model (double precision, per ray): an oracle for the tests,
@@ -41,7 +41,7 @@ add_executable(tfs_unit_tests
 target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_app_options tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
-  TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
+  TFS_TF_FIXTURES="${TFS_TF_FIXTURES}"
   TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tfs_unit_tests tfs-reader)
 # Labels: ctest -L takes a regular expression, and gtest_discover_tests cannot give a test two
@@ -73,7 +73,7 @@ add_executable(tfs_gl_tests
 target_link_libraries(tfs_gl_tests PRIVATE tfs_renderer tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main
   PkgConfig::OIIO)
 target_compile_definitions(tfs_gl_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
-  TFS_SHARED_FIXTURES="${TFS_SHARED_FIXTURES}"
+  TFS_TF_FIXTURES="${TFS_TF_FIXTURES}"
   TFS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/baselines" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 

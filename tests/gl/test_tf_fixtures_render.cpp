@@ -20,10 +20,7 @@ class FixtureRenders : public GlTest {};
 }  // namespace
 
 TEST_F(FixtureRenders, EveryImportedMapRenders) {
-  const std::string dir = TFS_SHARED_FIXTURES;
-  if (!std::filesystem::exists(dir + "/README.md")) {
-    GTEST_SKIP() << "no ../shared/fixtures/tf";
-  }
+  const std::string dir = TFS_TF_FIXTURES;
   const Volume ml = makeSynthetic("synthetic:marschner-lobb:24");
   int rendered = 0;
   double maxDiff = 0.0;

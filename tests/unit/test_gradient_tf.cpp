@@ -258,7 +258,7 @@ TEST(BlockGradients, EverySamplesGradientLiesWithinItsBlocksBounds) {
 }
 
 TEST(SlicerGradientOpacity, ACurveThatChangesSomethingIsImportedAsGamma) {
-  const std::string presets = std::string(TFS_SHARED_FIXTURES) + "/slicer-presets.xml";
+  const std::string presets = std::string(TFS_TF_FIXTURES) + "/slicer-presets.xml";
   // "10 0 1 0 1 46.96 0.1 128.36 1 255 1": a dip to 0.1 at g = 47 per mm (the repeated 0 is a
   // step, as in VTK).
   const TransferFunction skull = loadAnyTransferFunction(presets + "#uCT-Skull");
@@ -269,9 +269,8 @@ TEST(SlicerGradientOpacity, ACurveThatChangesSomethingIsImportedAsGamma) {
   // "4 0 1 255 1" and US-Fetal's curve, 1 at every g >= 0: nothing to carry, the TF stays 1D.
   EXPECT_FALSE(loadAnyTransferFunction(presets + "#CT-AAA").usesGradient());
   EXPECT_FALSE(loadAnyTransferFunction(presets + "#US-Fetal").usesGradient());
-  EXPECT_FALSE(
-      loadAnyTransferFunction(std::string(TFS_SHARED_FIXTURES) + "/slicer-VolumeProperty.vp")
-          .usesGradient());
+  EXPECT_FALSE(loadAnyTransferFunction(std::string(TFS_TF_FIXTURES) + "/slicer-VolumeProperty.vp")
+                   .usesGradient());
 }
 
 TEST(SlicerGradientOpacity, AVpFileCarriesItsLineEight) {

@@ -1,5 +1,5 @@
-// TF interchange: the real files of ParaView, Slicer, Inviwo, Voreen and ImageVis3D in
-// ../shared/fixtures/tf (used in place), round trips through small files written here, and errors.
+// TF interchange: the files of ParaView, Slicer, Inviwo, Voreen and ImageVis3D in tests/fixtures/tf
+// (their origins in its README), round trips through small files written here, and errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,10 +13,7 @@ using tfs::test::messageOf;
 namespace fs = std::filesystem;
 
 namespace {
-std::string fixture(const std::string& name) {
-  return std::string(TFS_SHARED_FIXTURES) + "/" + name;
-}
-bool haveFixtures() { return fs::exists(fixture("README.md")); }
+std::string fixture(const std::string& name) { return std::string(TFS_TF_FIXTURES) + "/" + name; }
 
 void expectContains(const std::string& msg, const std::string& part) {
   EXPECT_NE(msg.find(part), std::string::npos) << "message: " << msg << "\nexpected: " << part;
@@ -36,9 +33,6 @@ void expectSameSamples(const TransferFunction& a, const TransferFunction& b, dou
 }  // namespace
 
 TEST(TfFixtures, EveryParaViewMapImports) {
-  if (!haveFixtures()) {
-    GTEST_SKIP() << "no ../shared/fixtures/tf";
-  }
   const TfImport imp = importTransferFunctions(fixture("paraview-ColorMaps.json"));
   EXPECT_EQ(imp.format, "paraview");
   EXPECT_EQ(imp.tfs.size(), 199u);  // README: 199 maps, indexed ones included
@@ -56,9 +50,6 @@ TEST(TfFixtures, EveryParaViewMapImports) {
 }
 
 TEST(TfFixtures, EverySlicerPresetAndTheVpImport) {
-  if (!haveFixtures()) {
-    GTEST_SKIP() << "no ../shared/fixtures/tf";
-  }
   const TfImport presets = importTransferFunctions(fixture("slicer-presets.xml"));
   EXPECT_EQ(presets.tfs.size(), 31u);
   bool bone = false;
@@ -75,10 +66,7 @@ TEST(TfFixtures, EverySlicerPresetAndTheVpImport) {
 }
 
 TEST(TfFixtures, VoreenInviwoAndImageVis3D) {
-  if (!haveFixtures()) {
-    GTEST_SKIP() << "no ../shared/fixtures/tf";
-  }
-  for (const char* f : {"voreen-102_Jet.tfi", "voreen-nucleon.tfi", "voreen-walnut.tfi"}) {
+  for (const char* f : {"voreen-rainbow.tfi", "voreen-bone.tfi", "voreen-split.tfi"}) {
     const TfImport imp = importTransferFunctions(fixture(f));
     EXPECT_EQ(imp.format, "voreen") << f;
     EXPECT_GT(imp.tfs[0].opacity.size(), 1u) << f;
@@ -213,9 +201,6 @@ TEST(TfImportErrors, EachNamesTheFileAndTheProblem) {
 }
 
 TEST(TfFixtures, SlicerShadingIsImported) {
-  if (!haveFixtures()) {
-    GTEST_SKIP() << "no ../shared/fixtures/tf";
-  }
   const TransferFunction bone = loadAnyTransferFunction(fixture("slicer-presets.xml") + "#CT-Bone");
   ASSERT_TRUE(bone.shading.has_value());
   EXPECT_TRUE(bone.shading->enabled);
