@@ -121,17 +121,20 @@ done
 check fps_below_range 2 "--fps" -- "$bin" movie --scene "$out/k.scene.json" --fps 1e-9 \
   -o "$out/never.mp4"
 # A plane far larger than the memory left (ulimit -v): exit 2, no advice to use a missing flag.
-truncate -s 144000000 "$out/wide.raw"
-(ulimit -v 1500000 && "$bin" slice "$out/wide.raw" --raw-dims 12000,12000,1 --raw-type uint8 \
-  --plane coronal -o "$out/wide.png") > "$out/wide.stdout" 2> "$out/wide.stderr"
-rc=$?
-if [ "$rc" = 2 ] && grep -q "wide.raw: the coronal plane is too large" "$out/wide.stderr" &&
-    ! grep -q "smaller --size" "$out/wide.stderr"; then
-  ok "slice of a 12000x12000 plane: exit 2 with the file and what to do"
-else
-  fail "slice of a huge plane: exit $rc: $(cat "$out/wide.stderr")"
+# (AddressSanitizer reserves terabytes of shadow memory, which no ulimit -v admits.)
+if [ -z "${ASAN_OPTIONS:-}" ]; then
+  truncate -s 144000000 "$out/wide.raw"
+  (ulimit -v 1500000 && "$bin" slice "$out/wide.raw" --raw-dims 12000,12000,1 --raw-type uint8 \
+    --plane coronal -o "$out/wide.png") > "$out/wide.stdout" 2> "$out/wide.stderr"
+  rc=$?
+  if [ "$rc" = 2 ] && grep -q "wide.raw: the coronal plane is too large" "$out/wide.stderr" &&
+      ! grep -q "smaller --size" "$out/wide.stderr"; then
+    ok "slice of a 12000x12000 plane: exit 2 with the file and what to do"
+  else
+    fail "slice of a huge plane: exit $rc: $(cat "$out/wide.stderr")"
+  fi
+  rm -f "$out/wide.raw"
 fi
-rm -f "$out/wide.raw"
 cat > "$out/anim.json" <<JSON
 {"format": "tfstudio.animation", "version": 1, "fps": 10,
  "keyframes": [{"time": 0, "scene": "$out/k.scene.json"}]}
@@ -139,10 +142,13 @@ JSON
 cp "$out/anim.json" "$out/a0000.json"
 check scenes_over_animation 2 "a0000.json: frame 0's scene would overwrite an input" -- "$bin" movie \
   --animation "$out/a0000.json" -o "$out/never%04d.png" --write-scenes "$out/a%04d.json"
-check gui_export_missing_folder 2 "nosuch" -- "$bin" --animation "$out/anim.json" \
-  --export-movie "$out/nosuch/m.mp4" --screenshot "$out/shot.png"
-check gui_export_needs_animation 2 "needs --animation" -- "$bin" \
-  --export-movie "$out/m.mp4" --screenshot "$out/shot.png"
+# The GUI's --export-movie (a build without the GUI, as the sanitizers', says so with exit 3).
+if ! "$bin" --help 2>&1 | grep -q "built without the GUI"; then
+  check gui_export_missing_folder 2 "nosuch" -- "$bin" --animation "$out/anim.json" \
+    --export-movie "$out/nosuch/m.mp4" --screenshot "$out/shot.png"
+  check gui_export_needs_animation 2 "needs --animation" -- "$bin" \
+    --export-movie "$out/m.mp4" --screenshot "$out/shot.png"
+fi
 
 # ---- 3. Numbers in files keep their flag's range; vectors normalised without overflow ----
 sed 's/"fps": 10/"fps": 10, "orbit": 1e308/' "$out/anim.json" > "$out/orbit.json"
