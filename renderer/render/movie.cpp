@@ -273,6 +273,16 @@ std::map<std::string, std::string> jobInputs(const MovieJob& job) {
   return byIdentity;
 }
 
+/// `what` with the temporary file's name replaced by the movie's: the encoder's errors name the
+/// file it writes, and the user knows the movie by its own name.
+std::string namingTheMovie(std::string what, const std::string& partial, const std::string& movie) {
+  for (std::size_t at = partial.empty() ? std::string::npos : what.find(partial);
+       at != std::string::npos; at = what.find(partial)) {
+    what.replace(at, partial.size(), movie);
+  }
+  return what;
+}
+
 }  // namespace
 
 void checkMovieOutput(const MovieJob& job) {
@@ -422,13 +432,7 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
     }
   } catch (const Error& e) {
     discard(writer.get());
-    // The encoder's errors name the temporary file; the user knows the movie by its name.
-    std::string what = e.what();
-    const std::string partial = target ? temporary : std::string();
-    for (std::size_t at = partial.empty() ? std::string::npos : what.find(partial);
-         at != std::string::npos; at = what.find(partial)) {
-      what.replace(at, partial.size(), job.output);
-    }
+    const std::string what = namingTheMovie(e.what(), target ? temporary : "", job.output);
     if (dynamic_cast<const InputError*>(&e) != nullptr) {
       throw InputError(what);
     }
