@@ -1,4 +1,4 @@
-// tfstudio with no subcommand: the GUI's own flags (DESIGN.md §4 names the subcommands).
+// tfstudio with no subcommand: the GUI's own flags (docs/contract.md §4 names the subcommands).
 #include <iostream>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
-// tfstudio movie (DESIGN.md §4, §8): keyframes from scenes or an animation file, interpolated
-// frame by frame and written as an H.264 MP4 or an image sequence.
+// tfstudio movie (docs/contract.md §4, §8): keyframes from scenes or an animation file,
+// interpolated frame by frame and written as an H.264 MP4 or an image sequence.
 #include <unistd.h>
 
 #include <atomic>
@@ -275,7 +275,7 @@ Command addMovieCommand(CLI::App& cli) {
   auto a = std::make_shared<MovieArgs>();
   auto* cmd = cli.add_subcommand(
       "movie",
-      "Render a movie: keyframes (scenes) interpolated frame by frame (DESIGN.md §8), to an "
+      "Render a movie: keyframes (scenes) interpolated frame by frame (docs/contract.md §8), to an "
       "H.264 .mp4 or an image sequence (a %04d pattern)");
   addRenderOptions(*cmd, a->render);
   cmd->remove_option(cmd->get_option("--scene"));

@@ -1,5 +1,5 @@
-// tfstudio slice (DESIGN.md §4, §9): one patient plane of a volume to an image, one pixel per
-// in-plane voxel, through the TF or a window.
+// tfstudio slice (docs/contract.md §4, §9): one patient plane of a volume to an image, one pixel
+// per in-plane voxel, through the TF or a window.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -134,7 +134,7 @@ Command addSliceCommand(CLI::App& cli) {
   auto a = std::make_shared<SliceArgs>();
   auto* cmd = cli.add_subcommand(
       "slice",
-      "Write one patient plane of a volume as an image (DESIGN.md §9): axial from the feet, "
+      "Write one patient plane of a volume as an image (docs/contract.md §9): axial from the feet, "
       "coronal from the front, sagittal from the left; one pixel per in-plane voxel");
   a->render.command = cmd;
   cmd->add_option("VOLUME", a->render.volume, "Volume: a file, folder, glob or synthetic:...")

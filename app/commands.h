@@ -1,4 +1,4 @@
-// The subcommands of tfstudio (DESIGN.md §4), one file each: cmd_render.cpp (render, info,
+// The subcommands of tfstudio (docs/contract.md §4), one file each: cmd_render.cpp (render, info,
 // export-paraview), cmd_probe.cpp, cmd_bench.cpp, cmd_presets.cpp, cmd_movie.cpp, cmd_slice.cpp,
 // and cmd_gui.cpp for the GUI's own flags. main.cpp holds the table of them and maps exceptions to
 // exit codes.

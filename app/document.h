@@ -45,8 +45,8 @@ struct Document {
   std::string defaultReason;  ///< why that default was chosen (shown on load)
   RenderSettings settings;
   Camera camera;
-  /// The label map on the volume's grid (DESIGN.md §9), its table as edited, and the mode; null
-  /// without one. A volume of another source drops it.
+  /// The label map on the volume's grid (docs/contract.md §9), its table as edited, and the mode;
+  /// null without one. A volume of another source drops it.
   std::shared_ptr<const LabelMap> labels;
   LabelTable labelTable;
   LabelMode labelMode = LabelMode::Mask;

@@ -1,6 +1,6 @@
-// The Animation tab (DESIGN.md §8): keyframes taken from the view, the time slider and playback
-// that show the interpolated scene in the view, animation files, and Export movie on a thread of
-// its own (app/movie_export.h).
+// The Animation tab (docs/contract.md §8): keyframes taken from the view, the time slider and
+// playback that show the interpolated scene in the view, animation files, and Export movie on a
+// thread of its own (app/movie_export.h).
 #include <epoxy/gl.h>
 // epoxy before GLFW
 #include <GLFW/glfw3.h>

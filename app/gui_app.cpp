@@ -247,7 +247,7 @@ void App::pollLoad() {
   }
   warmVariants();
   const bool fromScene = pendingScene_ && pendingSceneSpec_ == spec;
-  // Patient data opens in the anterior view (DESIGN.md §2) when it is new to this session (a
+  // Patient data opens in the anterior view (docs/contract.md §2) when it is new to this session (a
   // scene brings its own camera).
   if (!fromScene && v->oriented && (!doc_.volume || doc_.volume->source != v->source)) {
     doc_.camera.azimuth = 0.0;

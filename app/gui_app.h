@@ -93,7 +93,7 @@ class App {
   void chooseDefaultTf();
   void loadPresetFile(const std::string& path);
 
-  // gui_scene.cpp: scene files (DESIGN.md §5)
+  // gui_scene.cpp: scene files (docs/contract.md §5)
   /// Starts loading the scene's volume (or `volumeOverride`); the scene's TF, settings and camera
   /// apply when the volume lands, so a failure anywhere keeps the current state. Errors shown.
   void openScene(const std::string& path, const std::string& volumeOverride = "");
@@ -146,7 +146,7 @@ class App {
   void drawRestorePopup();
   void onDialogChosen(const std::string& chosen);
 
-  // gui_animation.cpp: keyframes and movies (DESIGN.md §8)
+  // gui_animation.cpp: keyframes and movies (docs/contract.md §8)
   void drawAnimationTab();
   /// Each frame: playback, an export that ended, --animation and --export-movie once the
   /// volume has landed.
@@ -172,7 +172,7 @@ class App {
   /// Starts Export movie to `chosen` (a sequence's name is numbered); errors shown.
   void startMovieExport(const std::string& chosen);
 
-  // gui_labels.cpp: label maps (DESIGN.md §9)
+  // gui_labels.cpp: label maps (docs/contract.md §9)
   void drawLabelsTab();
   /// Opens the label map at `path` (and its table, when given) on the volume on show; on an
   /// error the labels on show stay and the error is shown.
@@ -189,7 +189,7 @@ class App {
   void labelsChanged();
   void onLabelsDialogChosen(const std::string& chosen);
 
-  // gui_slices.cpp: the four-view layout (DESIGN.md §9)
+  // gui_slices.cpp: the four-view layout (docs/contract.md §9)
   /// With the four-view layout: the 3D view takes the top-left quarter of the view's area, the
   /// axial, coronal and sagittal slices the others.
   void layoutSliceViews();

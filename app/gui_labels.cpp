@@ -1,5 +1,5 @@
 // The Labels tab: a label map on the volume on show, its table edited in the panel (with undo),
-// the files that hold them, and the caster kept in step (DESIGN.md §9).
+// the files that hold them, and the caster kept in step (docs/contract.md §9).
 #include <filesystem>
 #include <fstream>
 

@@ -278,7 +278,7 @@ void App::drawEditorPanel() {
   }
   ui::tooltip(
       "Widgets over value and gradient magnitude, on their joint histogram, and the "
-      "gradient-opacity curve (DESIGN.md section 6)");
+      "gradient-opacity curve (docs/contract.md §6)");
   drawPreviousTfOffer();
   if (!editorGradientTab_) {
     ui::TfEditorInput in;

@@ -1,5 +1,5 @@
-// Scene files in the GUI: File > Open scene, Open recent scene, Save scene as (DESIGN.md §5). A
-// scene opens only when its volume has landed, so a bad file or a volume that fails to load
+// Scene files in the GUI: File > Open scene, Open recent scene, Save scene as (docs/contract.md
+// §5). A scene opens only when its volume has landed, so a bad file or a volume that fails to load
 // leaves the current view as it was.
 #include <epoxy/gl.h>
 // epoxy before GLFW

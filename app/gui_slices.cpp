@@ -1,5 +1,5 @@
-// The four-view layout (DESIGN.md §9): the 3D view and the axial, coronal and sagittal slices
-// through one cursor. A slice's image is made on the CPU (renderSlice, as `tfstudio slice`
+// The four-view layout (docs/contract.md §9): the 3D view and the axial, coronal and sagittal
+// slices through one cursor. A slice's image is made on the CPU (renderSlice, as `tfstudio slice`
 // makes it) only when what it shows changes; a frame otherwise draws three textured quads and
 // their overlays.
 #include <chrono>
@@ -357,7 +357,7 @@ void App::drawSlicePane(int p) {
     dl->AddText(ImVec2(r.x + r.w - ImGui::CalcTextSize(title).x - 6, r.y + 4), kPaneColours[p],
                 title);
   }
-  // Orientation letters at the image's edges (DESIGN.md §2, §9).
+  // Orientation letters at the image's edges (docs/contract.md §2, §9).
   const ImU32 letter = IM_COL32(230, 230, 230, 230);
   const float lh = ImGui::GetTextLineHeight();
   const auto text = [&](const std::string& s, ImVec2 at) { dl->AddText(at, letter, s.c_str()); };

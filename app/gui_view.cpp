@@ -165,7 +165,7 @@ void App::handleViewInput() {
     // (Slicer's gesture): which one is known when the button is let go or the mouse moves.
     ctrlPress_ = glm::vec2(io.MousePos.x, io.MousePos.y);
   } else if (pointerFree && io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    // Alt+drag turns the light (DESIGN.md §7), turning shadows on if they were off.
+    // Alt+drag turns the light (docs/contract.md §7), turning shadows on if they were off.
     lightDragging_ = true;
     if (!doc_.settings.shadows.enabled) {
       doc_.settings.shadows.enabled = true;
@@ -214,7 +214,7 @@ void App::handleViewInput() {
     if (ui::actionPressed(ui::Action::ResetCamera)) {
       cam = Camera{};
     }
-    // Keys 1-6: the named views (DESIGN.md §2), upright; [ and ] roll.
+    // Keys 1-6: the named views (docs/contract.md §2), upright; [ and ] roll.
     const ui::Action views[] = {ui::Action::ViewAnterior, ui::Action::ViewPosterior,
                                 ui::Action::ViewLeft,     ui::Action::ViewRight,
                                 ui::Action::ViewSuperior, ui::Action::ViewInferior};

@@ -1,6 +1,6 @@
 // tfstudio: the GUI, or one of the subcommands of commands.h (render, bench, probe,
-// export-paraview, info). Exit codes follow DESIGN.md §4: 0 success, 2 bad input, 3 no usable
-// OpenGL 4.5, 1 anything else.
+// export-paraview, info). Exit codes follow docs/contract.md §4: 0 success, 2 bad input, 3 no
+// usable OpenGL 4.5, 1 anything else.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>

@@ -47,7 +47,7 @@ json toJson(const Persisted& p) {
   for (const auto& [kind, folder] : p.folders) {
     folders[detail::jsonSafe(kind)] = detail::jsonSafe(folder);
   }
-  // The same objects as a scene's "render" and "camera" (DESIGN.md §5).
+  // The same objects as a scene's "render" and "camera" (docs/contract.md §5).
   const json settings = renderSettingsToJson(p.settings);
   const json camera = cameraToJson(p.camera);
   json compare = {{"enabled", p.compare.enabled},

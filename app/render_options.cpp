@@ -122,7 +122,7 @@ void addVolumeReadOptions(CLI::App& cmd, RenderOptions& o) {
 void addLabelOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--labels", o.labelsPath,
                  "Label map: an integer volume on VOLUME's grid (any format VOLUME may be); each "
-                 "label gets its own colour and opacity factor (DESIGN.md §9)");
+                 "label gets its own colour and opacity factor (docs/contract.md §9)");
   cmd.add_option(
       "--label-table", o.labelTablePath,
       "Label table: 3D Slicer's colour table (.ctbl/.txt: id name R G B A) or ITK-SNAP's "
@@ -280,7 +280,7 @@ void checkCrop(const RenderSettings& s, const Volume& v, const std::string& wher
 
 namespace {
 
-/// Where the command line leaves shading open, the preset's holds (DESIGN.md §4).
+/// Where the command line leaves shading open, the preset's holds (docs/contract.md §4).
 void takePresetShading(const RenderOptions& o, const Shading& preset, Shading& s) {
   RenderSettings given;
   given.shading = s;

@@ -1,4 +1,5 @@
-// Command-line options shared by `tfstudio render`, `tfstudio bench` and the GUI (DESIGN.md §4).
+// Command-line options shared by `tfstudio render`, `tfstudio bench` and the GUI (docs/contract.md
+// §4).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -120,7 +121,7 @@ void applyLabels(const ResolvedRender& r, Caster& caster) {
   }
 }
 /// The render the options describe: from the flags alone, or (--scene) from the scene file with
-/// every flag given on the command line overriding the scene's value (DESIGN.md §4, §5).
+/// every flag given on the command line overriding the scene's value (docs/contract.md §4, §5).
 ResolvedRender resolveRender(const RenderOptions& o);
 
 }  // namespace tfs::app

@@ -1,5 +1,5 @@
-// What --tf names (DESIGN.md §4): a file in any format TF Studio imports (FILE#NAME picks one map
-// of many), or a built-in or user preset by the name the browser shows or by its file stem.
+// What --tf names (docs/contract.md §4): a file in any format TF Studio imports (FILE#NAME picks
+// one map of many), or a built-in or user preset by the name the browser shows or by its file stem.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-# renderer: the core libraries. No ImGui and no GLFW here (see STYLE.md); the GL loader is
+# renderer: the core libraries. No ImGui and no GLFW here (docs/architecture.md); the GL loader is
 # libepoxy, which works with EGL (headless) and with the GLFW window the app makes. One folder per
 # concern (docs/architecture.md); headers sit beside their sources and are included from the
 # project root ("renderer/volume/volume.h").

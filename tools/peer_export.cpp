@@ -1,4 +1,4 @@
-// Prepares a scene for the VTK reference peer (../shared/peers/vtk): writes the scene's volume as
+// Prepares a scene for the VTK peer (scripts/measure/vtk_peer.py): writes the scene's volume as
 // raw uint16 (value - range low, scaled into 0..65535 only when the range is wider), its TF as the
 // peer's JSON (every knot, colour and opacity merged, x normalised over the converted range), and
 // prints the peer's arguments for the same view: the eye and up directions in voxel axes (the peer

@@ -1,4 +1,4 @@
-// The Animation panel (DESIGN.md §8): the keyframes with their times (dragged to retime,
+// The Animation panel (docs/contract.md §8): the keyframes with their times (dragged to retime,
 // reordered, deleted, replaced by the current view), a time slider that shows the interpolated
 // view, play, and the movie's export settings with its progress. Edits the Animation directly;
 // what needs the app (taking a snapshot of the view, showing a time, starting or cancelling an

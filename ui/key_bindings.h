@@ -11,7 +11,7 @@ namespace tfs::ui {
 enum class Action {
   // the volume view (when no text field has focus)
   ResetCamera,
-  // the named views of DESIGN.md §2, in kNamedViews' order (anterior ... inferior)
+  // the named views of docs/contract.md §2, in kNamedViews' order (anterior ... inferior)
   ViewAnterior,
   ViewPosterior,
   ViewLeft,

@@ -86,7 +86,7 @@ bool drawRow(int id, LabelEntry& e, LabelTable& table, const LabelTable& before,
   if (first) {
     state.rects.firstOpacity = itemRect();
   }
-  tooltipOf("Opacity factor m: the TF's opacity times m inside this label (DESIGN.md section 9)");
+  tooltipOf("Opacity factor m: the TF's opacity times m inside this label (docs/contract.md §9)");
   ImGui::SameLine();
   if (ImGui::SmallButton("only")) {
     showOnlyLabel(table, id, state);

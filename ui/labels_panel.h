@@ -1,6 +1,6 @@
-// The Labels panel (DESIGN.md §9): one row per label of the map (visible, colour, name, opacity
-// factor m, "only"), all on or off, the mode, and undo and redo of every edit. Edits the label
-// table directly; opening and saving files comes back as actions.
+// The Labels panel (docs/contract.md §9): one row per label of the map (visible, colour, name,
+// opacity factor m, "only"), all on or off, the mode, and undo and redo of every edit. Edits the
+// label table directly; opening and saving files comes back as actions.
 #pragma once
 
 #include <imgui.h>

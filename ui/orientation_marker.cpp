@@ -12,7 +12,7 @@ namespace tfs::ui {
 std::array<MarkerAxis, 6> markerAxes(const Camera& camera, bool oriented) {
   // Only the directions matter: any extent and size give the same right/up/forward.
   const CameraFrame f = resolveCamera(camera, glm::dvec3(1.0), 1, 1);
-  // Display frame (DESIGN.md §2): +x patient Left, +y Superior, +z Anterior.
+  // Display frame (docs/contract.md §2): +x patient Left, +y Superior, +z Anterior.
   const char* patient[6] = {"L", "R", "S", "I", "A", "P"};
   const char* voxel[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   std::array<MarkerAxis, 6> out{};

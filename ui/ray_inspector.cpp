@@ -260,8 +260,8 @@ void valuePlot(RayInspectorState& st, const RayInspectorInput& in, RayInspectorA
 }
 
 /// Per-sample opacity and colour, each sample's share of the pixel, and the accumulation.
-/// Each sample's gradient magnitude g, what a 2D TF classifies by (DESIGN.md §6); a click asks
-/// for a triangle at the nearest sample's (v, g).
+/// Each sample's gradient magnitude g, what a 2D TF classifies by (docs/contract.md §6); a click
+/// asks for a triangle at the nearest sample's (v, g).
 void gradientPlot(RayInspectorState& st, const RayInspectorInput& in, RayInspectorActions& act) {
   const ProbeResult& p = *in.probe;
   double gMax = 1e-9;
@@ -297,7 +297,7 @@ void gradientPlot(RayInspectorState& st, const RayInspectorInput& in, RayInspect
   }
 }
 
-/// Each sample's transmittance toward the light, T_L (DESIGN.md §7), 0 .. 1.
+/// Each sample's transmittance toward the light, T_L (docs/contract.md §7), 0 .. 1.
 void lightPlot(const RayInspectorState& st, const RayInspectorInput& in) {
   const ProbeResult& p = *in.probe;
   const Plot plot =

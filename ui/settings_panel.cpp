@@ -125,7 +125,7 @@ bool drawLightDirection(RenderSettings& s) {
   return changed;
 }
 
-/// Shadows and single scattering (DESIGN.md §7).
+/// Shadows and single scattering (docs/contract.md §7).
 bool drawShadows(RenderSettings& s) {
   bool changed = false;
   section(s.mode == RenderMode::MaximumIntensity ? "Light (not used by MIP)" : "Light");
@@ -190,7 +190,7 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
   ImGui::TextUnformatted("Mode");
   ImGui::SameLine();
   changed |= ImGui::RadioButton("Emission-absorption", &mode, 0);
-  tooltip("Composite along the ray with the emission-absorption model (DESIGN.md §1)");
+  tooltip("Composite along the ray with the emission-absorption model (docs/contract.md §1)");
   ImGui::SameLine();
   changed |= ImGui::RadioButton("MIP", &mode, 1);
   tooltip(
@@ -349,7 +349,7 @@ bool drawCamera(Camera& cam) {
   changed |= ImGui::RadioButton("Orthographic", &proj, 1);
   tooltip("Parallel rays; the view height is the box diagonal / zoom");
   cam.projection = proj == 0 ? Projection::Perspective : Projection::Orthographic;
-  // The named views of DESIGN.md §2 (on volumes without orientation: the voxel frame's).
+  // The named views of docs/contract.md §2 (on volumes without orientation: the voxel frame's).
   for (const NamedView& v : kNamedViews) {
     const char label[2] = {static_cast<char>(v.name[0] - 'a' + 'A'), '\0'};
     if (ImGui::Button(label)) {

@@ -1,5 +1,5 @@
-// The 2D transfer-function editor (DESIGN.md §6): a canvas over the joint histogram of value and
-// gradient magnitude, where rectangles, Kniss triangles and Gaussians are added, moved, resized
+// The 2D transfer-function editor (docs/contract.md §6): a canvas over the joint histogram of value
+// and gradient magnitude, where rectangles, Kniss triangles and Gaussians are added, moved, resized
 // by handles, coloured and deleted, and a strip with the gradient-opacity curve γ(g). It edits
 // the TransferFunction's widgets and gradientOpacity; every finished edit is one undo step.
 #pragma once

@@ -14,7 +14,7 @@ struct SettingRange {
   const char* name;  ///< as in scene files (render.step, render.shading.ambient, camera.zoom)
   const char* flag;  ///< the CLI flag, or "" where there is none
   NumberRange range;
-  double fallback;  ///< the default (RenderSettings, Camera, DESIGN.md §4)
+  double fallback;  ///< the default (RenderSettings, Camera, docs/contract.md §4)
 };
 
 namespace ranges {
@@ -43,7 +43,7 @@ inline constexpr SettingRange kTableSize{"render.tableSize", "", {1024, 16384}, 
 inline constexpr SettingRange kAzimuthStep{
     "bench.azimuthStep", "--azimuth-step", {-360.0, 360.0}, 1.0};
 inline constexpr SettingRange kRawSpacing{"volume.raw.spacing", "--raw-spacing", {1e-9, 1e9}, 1.0};
-// Movies (DESIGN.md §8): the animation file's keys and the movie command's flags.
+// Movies (docs/contract.md §8): the animation file's keys and the movie command's flags.
 inline constexpr SettingRange kMovieDuration{"duration", "--duration", {0.0, 1e6, true}, 2.0};
 // An MP4's time base is 1/fps: below a hundredth of a frame per second the encoder refuses it.
 inline constexpr SettingRange kMovieFps{"fps", "--fps", {0.01, 1000.0}, 30.0};

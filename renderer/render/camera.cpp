@@ -1,4 +1,4 @@
-// Orbit camera of DESIGN.md §2 and analytic ray-box clipping.
+// Orbit camera of docs/contract.md §2 and analytic ray-box clipping.
 #include "renderer/render/camera.h"
 
 #include <algorithm>

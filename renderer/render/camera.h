@@ -1,4 +1,4 @@
-// Camera geometry of DESIGN.md §2, shared by the GPU ray caster (as uniforms) and the CPU
+// Camera geometry of docs/contract.md §2, shared by the GPU ray caster (as uniforms) and the CPU
 // reference.
 #pragma once
 

@@ -26,8 +26,8 @@ bool usesLightVolume(const RenderSettings& settings);
 /// correction, 1 without (the caster and the ray probe share both rules).
 BakeSettings preIntegrationRawBake(const BakeSettings& bake);
 double preIntegrationLength(const BakeSettings& bake);
-/// The table over (value, gradient) of a TF that classifies by gradient (DESIGN.md §6): this many
-/// values over the same domain as the 1D table, and gradients from 0 to gradientDomainFor().
+/// The table over (value, gradient) of a TF that classifies by gradient (docs/contract.md §6): this
+/// many values over the same domain as the 1D table, and gradients from 0 to gradientDomainFor().
 inline constexpr int kGradientTableValues = 1024;
 inline constexpr int kGradientTableGradients = 256;
 /// The gradient axis's top for a volume whose largest voxel gradient is `gradientMax` (per mm,

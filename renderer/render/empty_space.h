@@ -20,8 +20,8 @@ struct BlockRanges {
   std::array<int, 3> blocks{0, 0, 0};
   std::vector<float> min;  ///< per block, x fastest: the smallest data value a sample can see
   std::vector<float> max;
-  /// Per block, bounds on the gradient magnitude g (data units per mm, DESIGN.md §6) of every
-  /// sample in it. A sample's gradient (central differences of the trilinear field) is the
+  /// Per block, bounds on the gradient magnitude g (data units per mm, docs/contract.md §6) of
+  /// every sample in it. A sample's gradient (central differences of the trilinear field) is the
   /// trilinear blend of the voxels' central differences D over its cell (with 0 for the part
   /// of a difference beyond the box), so per component it lies within the components' range
   /// over the block's voxels: gradMin is the distance from 0 to that box of vectors, gradMax the

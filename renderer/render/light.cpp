@@ -1,4 +1,4 @@
-// The light of DESIGN.md §7: its text form, its direction, the phase factor.
+// The light of docs/contract.md §7: its text form, its direction, the phase factor.
 #include "renderer/render/light.h"
 
 #include <algorithm>

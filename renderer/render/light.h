@@ -1,6 +1,6 @@
-// The light of DESIGN.md §7: one directional light given in the camera or the display frame, the
-// shadow settings, and the Henyey–Greenstein phase factor. GL-free: the caster, the CPU reference
-// and the probe share it.
+// The light of docs/contract.md §7: one directional light given in the camera or the display frame,
+// the shadow settings, and the Henyey–Greenstein phase factor. GL-free: the caster, the CPU
+// reference and the probe share it.
 #pragma once
 
 #include <optional>

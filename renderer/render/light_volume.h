@@ -1,5 +1,5 @@
-// The interactive shadow mode's light volume (DESIGN.md §7): T_L at the texel centres of a grid
-// aligned with the light, built on the GPU by the light pass (resources/shaders/raycast/
+// The interactive shadow mode's light volume (docs/contract.md §7): T_L at the texel centres of a
+// grid aligned with the light, built on the GPU by the light pass (resources/shaders/raycast/
 // light_pass.glsl) and rebuilt only when what it depends on changes: the volume, the TF table,
 // the light's direction in the box, the crop and the step.
 //

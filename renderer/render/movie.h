@@ -1,5 +1,5 @@
-// Renders an animation (DESIGN.md §8) frame by frame into an MP4 or an image sequence: the one
-// loop that `tfstudio movie` and the GUI's Export movie run. Frame k is rendered from its
+// Renders an animation (docs/contract.md §8) frame by frame into an MP4 or an image sequence: the
+// one loop that `tfstudio movie` and the GUI's Export movie run. Frame k is rendered from its
 // interpolated scene read back from the scene document it would be saved as, so it is exactly
 // what `tfstudio render --scene` makes of that document. A second thread encodes or writes frame
 // k while frame k + 1 renders.

@@ -18,7 +18,7 @@
 namespace tfs::probe {
 
 /// The caster's table for a render: over values, or over (value, gradient) for a TF that
-/// classifies by gradient (DESIGN.md §6).
+/// classifies by gradient (docs/contract.md §6).
 struct Classifier {
   BakedTable one;
   std::optional<BakedTable2D> two;

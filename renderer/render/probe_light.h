@@ -1,5 +1,5 @@
-// The ray probe's light (DESIGN.md §7): where the shadow rays of one camera ray go and leave the
-// box, and T_L marched as the shader's light.glsl marches it. GL-free.
+// The ray probe's light (docs/contract.md §7): where the shadow rays of one camera ray go and leave
+// the box, and T_L marched as the shader's light.glsl marches it. GL-free.
 #pragma once
 
 #include <functional>

@@ -1,5 +1,6 @@
 // The GPU ray caster: one full-screen pass that marches every pixel's ray through the volume with
-// the discrete emission-absorption model of DESIGN.md §1. It draws into a framebuffer it is handed.
+// the discrete emission-absorption model of docs/contract.md §1. It draws into a framebuffer it is
+// handed.
 #pragma once
 
 #include <array>
@@ -86,8 +87,8 @@ class RayCaster {
   void setLabels(const LabelMap& map);
   void clearLabels();
   bool hasLabels() const { return static_cast<bool>(labelsTex_); }
-  /// The label table and mode of the renders that follow (DESIGN.md §9): in mode mask, with a
-  /// label map, each sample's opacity is scaled by its label's m and takes its colour.
+  /// The label table and mode of the renders that follow (docs/contract.md §9): in mode mask, with
+  /// a label map, each sample's opacity is scaled by its label's m and takes its colour.
   void setLabelTable(const LabelTable& table, LabelMode mode);
   /// Whether renders now classify by label (a map, and mode mask).
   bool labelsActive() const { return labelsTex_ && labelMode_ == LabelMode::Mask; }

@@ -62,7 +62,7 @@ struct RayGeometry {
   double t0 = 0.0;     ///< where this span of the ray starts
   double dt = 0.0;     ///< world units
   double entry = 0.0;  ///< where the ray enters (its first span's start): samples' t count from it
-  std::optional<LightPath> lit;  ///< with shadows (DESIGN.md §7): the light this ray meets
+  std::optional<LightPath> lit;  ///< with shadows (docs/contract.md §7): the light this ray meets
 };
 
 /// The shader's shade(): two-sided Phong with the sample's gradient `gradient` (sampleGradient's,

@@ -32,17 +32,18 @@ const char* sampleFateName(SampleFate fate);
 
 /// One segment of the ray, listed from the eye.
 struct ProbeSample {
-  int segment = 0;        ///< k, 0 at the eye
-  double t = 0.0;         ///< the sample's distance from the ray's entry, in voxels
-  double length = 0.0;    ///< the segment's length in voxels (the step, or f·step for the last)
-  double value = 0.0;     ///< interpolated data value (NaN when the cell holds a non-finite voxel)
-  double gradient = 0.0;  ///< g = |∇v| there, per mm (DESIGN.md §6), what a 2D TF classifies by
+  int segment = 0;      ///< k, 0 at the eye
+  double t = 0.0;       ///< the sample's distance from the ray's entry, in voxels
+  double length = 0.0;  ///< the segment's length in voxels (the step, or f·step for the last)
+  double value = 0.0;   ///< interpolated data value (NaN when the cell holds a non-finite voxel)
+  double gradient =
+      0.0;  ///< g = |∇v| there, per mm (docs/contract.md §6), what a 2D TF classifies by
   glm::dvec3 tfColor{0.0};  ///< Ĉ from the table (non-associated)
   double tfAlpha = 0.0;     ///< α(v) of the TF itself (at the reference step, uncorrected)
   double alpha = 0.0;       ///< the opacity composited for this segment: Ã, or 1 − (1 − Ã)^f
   glm::dvec3 color{0.0};    ///< the colour composited: Ĉ·alpha (associated) or Ĉ; lit if on
-  /// T_L, the transmittance toward the light (DESIGN.md §7) with shadows on (1 when off; 0 for a
-  /// transparent sample, whose light the shader never marches).
+  /// T_L, the transmittance toward the light (docs/contract.md §7) with shadows on (1 when off; 0
+  /// for a transparent sample, whose light the shader never marches).
   double light = 1.0;
   /// What this sample adds to the final pixel: the transmittance in front of it times its colour
   /// (front-to-back: (1 − A') · C_i with A' accumulated before it).
@@ -50,8 +51,8 @@ struct ProbeSample {
   /// (C', A') after this sample in the compositing order (back-to-front: from the back up to it).
   glm::dvec4 accumulated{0.0};
   SampleFate fate = SampleFate::Composited;
-  /// The nearest voxel's label with a label map (DESIGN.md §9), else -1; `labelShown`: its entry
-  /// lets it show (a hidden label's sample is transparent, and MIP passes it by).
+  /// The nearest voxel's label with a label map (docs/contract.md §9), else -1; `labelShown`: its
+  /// entry lets it show (a hidden label's sample is transparent, and MIP passes it by).
   int label = -1;
   bool labelShown = true;
   /// The last segment of its span (the ray's, or of one of the two an inverse crop leaves):
@@ -60,7 +61,7 @@ struct ProbeSample {
 };
 
 /// Which pixel, in which image. The pixel is (i, j), i to the right and j upward from the bottom
-/// row (DESIGN.md §2); `framebufferOrigin` is where the image's pixel (0, 0) lies in its
+/// row (docs/contract.md §2); `framebufferOrigin` is where the image's pixel (0, 0) lies in its
 /// framebuffer (the jitter hash is of framebuffer pixels).
 struct ProbeRequest {
   int width = 0;

@@ -1,6 +1,6 @@
 // RenderSettings and Camera: the one place where the optical model's switches, the camera and
-// their defaults live (DESIGN.md §1, §2, §4), with the names the CLI and settings files use for
-// each enum value. Everything else (CLI defaults, GUI, persistence) reads them from here.
+// their defaults live (docs/contract.md §1, §2, §4), with the names the CLI and settings files use
+// for each enum value. Everything else (CLI defaults, GUI, persistence) reads them from here.
 #pragma once
 
 #include <array>
@@ -21,8 +21,8 @@ enum class Compositing { FrontToBack, BackToFront };
 enum class RenderMode { Composite, MaximumIntensity };
 enum class Projection { Perspective, Orthographic };
 /// How a sample becomes colour and opacity: post-classification looks the interpolated value up in
-/// the 1D table (DESIGN.md §1); pre-integrated classification looks up each segment's (front, back)
-/// values in a 2D table integrated through the TF (renderer/tf/preintegration.h).
+/// the 1D table (docs/contract.md §1); pre-integrated classification looks up each segment's
+/// (front, back) values in a 2D table integrated through the TF (renderer/tf/preintegration.h).
 enum class Classification { Post, PreIntegrated };
 
 struct RenderSettings {
@@ -43,7 +43,8 @@ struct RenderSettings {
   bool emptySpaceSkipping = true;
   glm::dvec3 background{0.0, 0.0, 0.0};
   Shading shading;
-  /// Shadows and single scattering from one directional light (DESIGN.md §7); off: §1 exactly.
+  /// Shadows and single scattering from one directional light (docs/contract.md §7); off: §1
+  /// exactly.
   Shadows shadows;
   /// Crop planes x0, x1, y0, y1, z0, z1 in voxel units from the box's low corner (0..nx is the
   /// whole box along x): rays enter and leave at them. None: the whole box.
@@ -72,9 +73,9 @@ struct Camera {
   bool operator==(const Camera&) const = default;
 };
 
-/// A named view (DESIGN.md §2): the camera angles that look at a patient from that side. Volumes
-/// without orientation use the same angles on their voxel frame. The superior view is rolled 180
-/// degrees so that anterior is at the top of both it and the inferior view (3D Slicer's
+/// A named view (docs/contract.md §2): the camera angles that look at a patient from that side.
+/// Volumes without orientation use the same angles on their voxel frame. The superior view is
+/// rolled 180 degrees so that anterior is at the top of both it and the inferior view (3D Slicer's
 /// convention).
 struct NamedView {
   const char* name;

@@ -149,8 +149,8 @@ std::vector<Field<R>> makeShadowFields() {
   return {
       toggle<R>(
           plain("render.shadows.enabled", "--shadows", "Shadows",
-                "Shadows and single scattering from one directional light on|off (DESIGN.md "
-                "section 7)",
+                "Shadows and single scattering from one directional light on|off "
+                "(docs/contract.md §7)",
                 "Each sample's light is dimmed by the transmittance toward the light through "
                 "the same TF. Off: the emission-absorption model alone."),
           [](auto& s) -> auto& { return s.shadows.enabled; }),

@@ -58,7 +58,7 @@ struct Field : FieldInfo {
   std::function<void(T&, const FieldValue&)> set;
 };
 
-/// Every render and shading setting (the "render" object of a scene, DESIGN.md §4, §5).
+/// Every render and shading setting (the "render" object of a scene, docs/contract.md §4, §5).
 std::span<const Field<RenderSettings>> renderFields();
 /// Every camera setting (the "camera" object).
 std::span<const Field<Camera>> cameraFields();

@@ -32,11 +32,11 @@ struct ShaderInputs {
   bool preIntegrated = false;  ///< pre-integrated classification in composite mode
   bool floatVolume = false;
   bool cropInverse = false;   ///< the crop box is cut out (there is one and the setting is on)
-  bool gradientTf = false;    ///< the TF classifies by value and gradient (DESIGN.md §6)
-  bool shadows = false;       ///< shadows from one light (DESIGN.md §7)
+  bool gradientTf = false;    ///< the TF classifies by value and gradient (docs/contract.md §6)
+  bool shadows = false;       ///< shadows from one light (docs/contract.md §7)
   bool shadowVolume = false;  ///< with shadows: T_L from the light volume (the interactive mode)
   bool shadowNear = true;  ///< the light volume read past its first texel, sampled (not previews)
-  bool labels = false;     ///< a label map classifies in mode mask (DESIGN.md §9)
+  bool labels = false;     ///< a label map classifies in mode mask (docs/contract.md §9)
   /// with labels: some label's opacity factor m lies strictly between 0 and 1 (the rest need
   /// no re-correction of α, two pow() a sample fewer)
   bool labelFactors = false;

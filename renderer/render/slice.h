@@ -1,4 +1,4 @@
-// Slices through a volume on the patient planes (DESIGN.md §9): axial seen from the feet
+// Slices through a volume on the patient planes (docs/contract.md §9): axial seen from the feet
 // (patient left on the image's right, anterior up), coronal from the front (superior up, left on
 // the right), sagittal from the patient's left (superior up, anterior on the image's left).
 // Volumes without orientation use the voxel frame of §2 by the same rules. A slice has one pixel

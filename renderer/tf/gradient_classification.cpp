@@ -1,5 +1,5 @@
-// Classification by value and gradient magnitude (DESIGN.md §6): the gradient-opacity curve, the
-// 2D widgets, their union with the 1D curves, and the 2D table baked from them.
+// Classification by value and gradient magnitude (docs/contract.md §6): the gradient-opacity curve,
+// the 2D widgets, their union with the 1D curves, and the 2D table baked from them.
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -11,7 +11,7 @@
 //   colour   C = Σ_k Ĉ_k·(1 − e^(−σ_k·L/Δ))·Π_{m before k} e^(−σ_m·L/Δ)      (associated)
 //            C = mean of Ĉ over the segment                                   (non-associated)
 // L is the step in reference steps with opacity correction (Δt̃/Δt_ref), and 1 without it (then a
-// homogeneous segment has opacity α at any step, as DESIGN.md's "off" says). A segment whose
+// homogeneous segment has opacity α at any step, as docs/contract.md's "off" says). A segment whose
 // values stay in one entry (s_f = s_b) gets A = 1 − (1 − α)^L and C = Ĉ·A: the homogeneous slab
 // stays exact.
 #pragma once
@@ -32,7 +32,7 @@ struct PreIntegratedTable {
 };
 
 /// The table for segments of `segmentInReferenceSteps` reference steps (L above), from `raw`
-/// (baked with opacity correction off and association off). `associated` as in DESIGN.md §1.
+/// (baked with opacity correction off and association off). `associated` as in docs/contract.md §1.
 PreIntegratedTable preIntegrate(const BakedTable& raw, double segmentInReferenceSteps,
                                 bool associated);
 

@@ -1,5 +1,5 @@
-// Blinn-Phong gradient shading terms: a render setting that a preset may carry (DESIGN.md §3,
-// §4), so it lives with the transfer function and render_settings.h includes it; tf/ depends on
+// Blinn-Phong gradient shading terms: a render setting that a preset may carry (docs/contract.md
+// §3, §4), so it lives with the transfer function and render_settings.h includes it; tf/ depends on
 // nothing of render/.
 #pragma once
 

@@ -1,5 +1,5 @@
-// The transfer function between two keyframes (DESIGN.md §8): the one blend the movie command,
-// the GUI's animation panel and the tests share.
+// The transfer function between two keyframes (docs/contract.md §8): the one blend the movie
+// command, the GUI's animation panel and the tests share.
 #pragma once
 
 #include "renderer/tf/transfer_function.h"
@@ -7,7 +7,8 @@
 namespace tfs {
 
 /// Opacity `alpha` of one sample at reference step `fromStep`, as the opacity of one sample at
-/// `toStep`: 1 − (1 − α)^(toStep / fromStep) (DESIGN.md §1's correction, applied to a preset).
+/// `toStep`: 1 − (1 − α)^(toStep / fromStep) (docs/contract.md §1's correction, applied to a
+/// preset).
 double convertOpacity(double alpha, double fromStep, double toStep);
 
 /// The TF at u ∈ [0, 1] between `a` and `b` on a volume whose values span [rangeLo, rangeHi]:

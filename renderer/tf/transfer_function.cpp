@@ -1,4 +1,4 @@
-// Transfer-function evaluation and baking (DESIGN.md §1: opacity correction, association).
+// Transfer-function evaluation and baking (docs/contract.md §1: opacity correction, association).
 #include "renderer/tf/transfer_function.h"
 
 #include <glm/common.hpp>

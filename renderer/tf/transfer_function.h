@@ -44,9 +44,9 @@ struct GradientOpacityPoint {
   bool operator==(const GradientOpacityPoint&) const = default;
 };
 
-/// A 2D widget over (value, gradient magnitude) (DESIGN.md §6). Values v are in the TF's space
-/// (as its points' x), gradients g in data units per millimetre. Which members count depends on
-/// the shape: rectangle v0..v1 × g0..g1; triangle (Kniss) centre c, half width w at g1, g0..g1;
+/// A 2D widget over (value, gradient magnitude) (docs/contract.md §6). Values v are in the TF's
+/// space (as its points' x), gradients g in data units per millimetre. Which members count depends
+/// on the shape: rectangle v0..v1 × g0..g1; triangle (Kniss) centre c, half width w at g1, g0..g1;
 /// gaussian centre (cv, cg), standard deviations (sv, sg).
 enum class WidgetShape { Rectangle, Triangle, Gaussian };
 struct TfWidget {
@@ -80,7 +80,7 @@ const char* widgetShapeName(WidgetShape shape);
 /// "data": x in data units; "normalized": x in [0,1] over the volume's value range.
 enum class TfSpace { Data, Normalized };
 
-/// How a table is baked from the TF (DESIGN.md §1).
+/// How a table is baked from the TF (docs/contract.md §1).
 struct BakeSettings {
   double step = 0.5;           ///< Δt̃ in voxels
   double referenceStep = 1.0;  ///< Δt_ref in voxels
@@ -194,9 +194,9 @@ class TransferFunction {
   std::vector<ColorPoint> color;
   std::vector<OpacityPoint> opacity;
   std::vector<GaussianBump> gaussians;
-  /// γ(g) (DESIGN.md §6), piecewise linear over g, end values held; empty = 1 everywhere.
+  /// γ(g) (docs/contract.md §6), piecewise linear over g, end values held; empty = 1 everywhere.
   std::vector<GradientOpacityPoint> gradientOpacity;
-  /// 2D widgets over (v, g), united with the 1D curves (DESIGN.md §6).
+  /// 2D widgets over (v, g), united with the 1D curves (docs/contract.md §6).
   std::vector<TfWidget> widgets;
   /// The shading the preset was made with (Slicer's presets carry one); applied with the preset
   /// when set. Not part of the TF proper: sampling and baking ignore it.
@@ -218,7 +218,8 @@ class TransferFunction {
   /// γ(g): 1 without a curve.
   double gradientFactor(double g) const;
   /// (r, g, b, alpha) at x (this TF's space) and gradient magnitude g (per mm): the 1D curves
-  /// times γ, united with the widgets (DESIGN.md §6). sample(x) where usesGradient() is false.
+  /// times γ, united with the widgets (docs/contract.md §6). sample(x) where usesGradient() is
+  /// false.
   glm::dvec4 sample2D(double x, double g) const;
 
   /// Maps a data value to this TF's x, given the volume's value range (used for "normalized").
@@ -228,7 +229,8 @@ class TransferFunction {
   double toDataX(double x, double rangeLo, double rangeHi) const;
 
   /// Bakes `n` (>= 2) entries over data values [lo, hi]; `rangeLo/Hi` is the volume's value range,
-  /// needed for normalized TFs. Applies opacity correction and association exactly as DESIGN.md §1.
+  /// needed for normalized TFs. Applies opacity correction and association exactly as
+  /// docs/contract.md §1.
   BakedTable bake(int n, double lo, double hi, const BakeSettings& settings, double rangeLo,
                   double rangeHi) const;
 

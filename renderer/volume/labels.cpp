@@ -1,4 +1,4 @@
-// Label maps and tables: the checks, the distinct colours and the mask rule of DESIGN.md §9.
+// Label maps and tables: the checks, the distinct colours and the mask rule of docs/contract.md §9.
 #include "renderer/volume/labels.h"
 
 #include <algorithm>
@@ -42,7 +42,7 @@ void checkGrid(const Volume& labels, const Volume& intensity, LabelMap& map) {
                      " voxels but the volume " + intensity.source + " is " +
                      dimsText(intensity.dims) + ": a label map must lie on the volume's grid");
   }
-  constexpr double kTolerance = 1e-3;  // mm (DESIGN.md §9)
+  constexpr double kTolerance = 1e-3;  // mm (docs/contract.md §9)
   if (labels.oriented && intensity.oriented) {
     double worst = 0.0;
     for (int c = 0; c < 8; ++c) {

@@ -1,6 +1,6 @@
-// Label maps (DESIGN.md §9): an integer volume on the intensity volume's grid, one id per voxel
-// (0 = background), and the table that gives each id a name, a colour, an opacity factor m and a
-// visible flag. A sample's label is its nearest voxel's (ids are never interpolated). In mode
+// Label maps (docs/contract.md §9): an integer volume on the intensity volume's grid, one id per
+// voxel (0 = background), and the table that gives each id a name, a colour, an opacity factor m
+// and a visible flag. A sample's label is its nearest voxel's (ids are never interpolated). In mode
 // `mask` the ray caster scales the TF's opacity by m and takes the label's colour; in mode `off`
 // the TF alone classifies. GL-free: the caster, the CPU reference, the probe and the slices share
 // these rules.
@@ -29,7 +29,7 @@ inline constexpr int kMaxLabelId = 65535;
 
 struct LabelEntry {
   std::string name;
-  /// The label's colour; none: the TF's colour shows through (DESIGN.md §9).
+  /// The label's colour; none: the TF's colour shows through (docs/contract.md §9).
   std::optional<glm::dvec3> colour;
   double opacity = 1.0;  ///< the factor m in [0, 1] on the TF's opacity
   bool visible = true;

@@ -1,5 +1,5 @@
 // The built-in synthetic volumes that tests, benchmarks and the CLI name as `synthetic:...`
-// (DESIGN.md §4). No file I/O.
+// (docs/contract.md §4). No file I/O.
 #pragma once
 
 #include <string>

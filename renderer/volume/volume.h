@@ -82,7 +82,7 @@ struct Volume {
   /// Recomputes `range` from the data.
   void updateRange();
 
-  /// Patient orientation (DESIGN.md §2), when the file gives one: the unit directions of the
+  /// Patient orientation (docs/contract.md §2), when the file gives one: the unit directions of the
   /// voxel axes i, j, k in patient LPS millimetres (columns) and the position of voxel (0,0,0).
   /// Without one: identity, and the box keeps the voxel-axis frame (i right, j up, k toward the
   /// viewer), so every closed form stands.
@@ -98,11 +98,11 @@ struct Volume {
 };
 
 /// Trilinear, cell-centred, clamp-to-edge sample of the data value at texture coordinate tc in
-/// [0,1]^3 (DESIGN.md §1 Sampling), in double, as the ray caster's exact filtering does it: NaN
-/// when any of the cell's eight voxels is not finite (such samples render transparent).
+/// [0,1]^3 (docs/contract.md §1 Sampling), in double, as the ray caster's exact filtering does it:
+/// NaN when any of the cell's eight voxels is not finite (such samples render transparent).
 double sampleTrilinear(const Volume& volume, const glm::dvec3& tc);
 
-/// The gradient at tc as the ray caster takes it (DESIGN.md §6): central differences of the
+/// The gradient at tc as the ray caster takes it (docs/contract.md §6): central differences of the
 /// trilinear field one voxel either side along each axis, in data units per millimetre. Its
 /// length is the g of the 2D classification.
 glm::dvec3 sampleGradient(const Volume& volume, const glm::dvec3& tc);

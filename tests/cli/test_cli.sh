@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CLI contract of DESIGN.md §4: outputs, exit codes, messages that name the file and the problem.
+# CLI contract of docs/contract.md §4: outputs, exit codes, messages that name the file and the problem.
 set -u
 bin="$1"
 out="$2"
@@ -15,7 +15,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 
 check png 0 "" -- "$bin" render synthetic:marschner-lobb:24 --size 32x24 -o "$out/ml.png"
 # A homogeneous box seen along z: the centre ray crosses 8 voxels of alpha 0.1 (reference step 1),
-# so A = 1 - 0.9^8 and C = (1, 0.5, 0.25) * A (DESIGN.md §1), whatever the step.
+# so A = 1 - 0.9^8 and C = (1, 0.5, 0.25) * A (docs/contract.md §1), whatever the step.
 cat > "$out/flat.json" <<'JSON'
 {"format": "tfstudio.transfer-function", "version": 1, "name": "flat", "space": "data",
  "color": [{"x": 0, "rgb": [1.0, 0.5, 0.25]}], "opacity": [{"x": 0, "alpha": 0.1}]}
@@ -46,7 +46,7 @@ printf '64 64\n0\n1\n1\n4\n0 0\n1 0\n1 1\n0 1\n0.5 0.5 0.6 0.5\n2\n0 1 1 1 0.3\n
   > "$out/blob.2dt"
 check imagevis3d_2dt 0 "blob: swatch 0: a radial swatch, approximated by a Gaussian" -- "$bin" render \
   synthetic:marschner-lobb:16 --size 16x16 --tf "$out/blob.2dt" -o "$out/blob.png"
-# Shadows (DESIGN.md §7): the flags, and a light that is not one.
+# Shadows (docs/contract.md §7): the flags, and a light that is not one.
 check shadows 0 "" -- "$bin" render synthetic:marschner-lobb:16 --size 16x16 --shadows on \
   --light world:1,1,0 --shadow-ambient 0.2 --anisotropy 0.3 --shading on -o "$out/shadows.png"
 check bad_light 2 "--light: 'camera:10': expected camera:AZ,EL" -- "$bin" render \
@@ -63,7 +63,7 @@ check raw_missing_type 2 "needs both" -- "$bin" render "$out/empty.json" --raw-d
 check no_gl 3 "OpenGL" -- env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json "$bin" render \
   synthetic:sphere:8 --size 8x8 -o "$out/x.png"
 check info 0 "" -- "$bin" info
-# Shading and MIP from the command line (DESIGN.md §4), named views.
+# Shading and MIP from the command line (docs/contract.md §4), named views.
 ml="synthetic:marschner-lobb:24"
 band="$src/resources/presets/marschner-lobb-band.json"
 check shaded 0 "" -- "$bin" render "$ml" --tf "$band" --size 24x24 --shading on --ambient 0.1 \
@@ -128,7 +128,7 @@ compare_pixels differ mip_is_not_composite "$out/mip.exr" "$out/unshaded.exr"
 compare_pixels differ preset_brings_its_shading "$out/preset_shaded.exr" "$out/preset_unshaded.exr"
 compare_pixels same given_terms_override_the_preset "$out/preset_ambient_1.exr" "$out/preset_unshaded.exr"
 compare_pixels same view_overrides_azimuth "$out/view_left.exr" "$out/angles_left.exr"
-# Scene files (DESIGN.md §5): a scene renders what the same flags render, and flags given beside
+# Scene files (docs/contract.md §5): a scene renders what the same flags render, and flags given beside
 # --scene override its values.
 cat > "$out/view.scene.json" <<EOF
 {"format": "tfstudio.scene", "version": 1, "volume": {"path": "synthetic:marschner-lobb:24"},
@@ -239,7 +239,7 @@ if grep -q "pixel (GPU, read back)" "$out/probe.stdout" && grep -q "^integral (s
 else
   echo "FAIL probe output lacks the GPU pixel or the integral"; cat "$out/probe.stdout"; fails=$((fails + 1))
 fi
-# tfstudio slice (DESIGN.md §9): one pixel per in-plane voxel; bad planes, indices and looks refused.
+# tfstudio slice (docs/contract.md §9): one pixel per in-plane voxel; bad planes, indices and looks refused.
 check slice_axial 0 "" -- "$bin" slice synthetic:constant:5,3,4:7 --plane axial --index 2 -o "$out/slice.png"
 read -r w h _ < <("$probe" "$out/slice.png" 0 0) || true
 if [ "${w:-}" = 5 ] && [ "${h:-}" = 4 ]; then
@@ -264,7 +264,7 @@ check slice_two_looks 2 "--window and --tf: give one" -- "$bin" slice synthetic:
   --window 0,1 --tf "$out/flat.json" -o "$out/x.png"
 check slice_bad_window 2 "the width must be above 0" -- "$bin" slice synthetic:sphere:8 --plane axial \
   --window 0,0 -o "$out/x.png"
-# Label maps (DESIGN.md §9): the box seen along z, its front half (z < 20) label 1 in Slicer's
+# Label maps (docs/contract.md §9): the box seen along z, its front half (z < 20) label 1 in Slicer's
 # table at (51, 102, 204) and m = 1, its back half label 2 hidden: A = 1 - 0.9^20, C = colour * A
 # (at a step whose samples avoid the boundary at z = 20, which a sample's nearest voxel decides).
 python3 - "$out" <<'PY'
@@ -346,7 +346,7 @@ if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" =
 else
   echo "FAIL ml.png: ${w:-?}x${h:-?}, ${nc:-?} channels of ${fmt:-?}"; fails=$((fails + 1))
 fi
-# The 2D preset that leaves the head rest out (DESIGN.md §6; docs/guide.md): seen from behind, the
+# The 2D preset that leaves the head rest out (docs/contract.md §6; docs/guide.md): seen from behind, the
 # head rest stands left and right of the skull. CT bone (1D) draws it (alpha > 0.4 there); the
 # rectangle over bone's values at low gradients does not (0), and keeps the skull (> 0.9).
 head="${TFS_SAMPLES_DIR:-$HOME/.cache/tfstudio/samples}/cranium/main.plist"

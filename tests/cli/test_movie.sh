@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tfstudio movie (DESIGN.md §4, §8): every frame is exactly `render --scene` of its interpolated
+# tfstudio movie (docs/contract.md §4, §8): every frame is exactly `render --scene` of its interpolated
 # scene; the interpolation's closed forms seen through the files; N = round(duration·fps) + 1;
 # the MP4 as ffprobe sees it; the progress lines; errors before any frame; Ctrl+C leaves nothing.
 set -u
@@ -76,7 +76,7 @@ else
   fail "frame 0 and 4 differ by $d"
 fi
 
-# The interpolated scenes against the closed forms of DESIGN.md §8.
+# The interpolated scenes against the closed forms of docs/contract.md §8.
 if python3 - "$out" <<'PY'
 import json, math, sys
 out = sys.argv[1]
@@ -145,7 +145,7 @@ else
 fi
 if find "$out" -maxdepth 1 -name '*partial*' | grep -q .; then fail "a temporary movie was left behind"; fi
 
-# Labels (DESIGN.md §9): one map over every frame, each frame's table and mode from its keyframe
+# Labels (docs/contract.md §9): one map over every frame, each frame's table and mode from its keyframe
 # (labels do not blend), the flags over them as render --scene takes them; each frame is render
 # --scene of its scene, which carries them.
 printf '1 one 0 255 0 255\n' > "$out/one.ctbl"

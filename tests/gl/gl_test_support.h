@@ -46,8 +46,8 @@ class GlTest : public ::testing::Test {
   static std::uint64_t uploaded_;
 };
 
-/// The band TF of the VTK peer's tf_default.json, in data units 0..255 of the ML volume, read
-/// from resources/presets/marschner-lobb-band.json.
+/// The band TF, the VTK peer's default too, in data units 0..255 of the ML volume, read from
+/// resources/presets/marschner-lobb-band.json.
 TransferFunction marschnerLobbBand();
 /// Camera straight down the z axis, orthographic.
 Camera axisCamera();

@@ -1,4 +1,4 @@
-// Bricked volumes (DESIGN.md §4 --max-brick): forcing small bricks on volumes that fit
+// Bricked volumes (docs/contract.md §4 --max-brick): forcing small bricks on volumes that fit
 // one texture must not change the image, for every switch the closed-form tests use, and a volume
 // wider than the GL's texture limit renders as the CPU reference does.
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// GPU renders against closed forms of the emission-absorption model (DESIGN.md §1), float output.
+// GPU renders against closed forms of the emission-absorption model (docs/contract.md §1), float
+// output.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Classification by value and gradient magnitude (DESIGN.md §6) on the GPU: closed forms on a
-// linear ramp, skipping, MIP, a version-1 preset against its version-2 twin, the CPU reference.
+// Classification by value and gradient magnitude (docs/contract.md §6) on the GPU: closed forms on
+// a linear ramp, skipping, MIP, a version-1 preset against its version-2 twin, the CPU reference.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Label maps in the ray caster (DESIGN.md §9): the mask mode against closed forms and the CPU
-// reference, hidden labels, the boundary between voxels, skipping, MIP and the light.
+// Label maps in the ray caster (docs/contract.md §9): the mask mode against closed forms and the
+// CPU reference, hidden labels, the boundary between voxels, skipping, MIP and the light.
 #include <gtest/gtest.h>
 
 #include <cmath>

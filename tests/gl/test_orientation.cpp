@@ -1,5 +1,5 @@
-// Patient orientation (DESIGN.md §2): an oriented box renders as it lies, rays sampled in the
-// box's own frame. A rotated homogeneous slab keeps the closed form at any step and order, and
+// Patient orientation (docs/contract.md §2): an oriented box renders as it lies, rays sampled in
+// the box's own frame. A rotated homogeneous slab keeps the closed form at any step and order, and
 // phantoms with a bright marker at the patient's left-anterior-superior corner show it where
 // the anterior view puts it: patient left on the image's right, superior at the top.
 #include <gtest/gtest.h>

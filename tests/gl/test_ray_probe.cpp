@@ -1,5 +1,5 @@
-// The ray probe (renderer/render/ray_probe.h) against the GPU's pixels and DESIGN.md §1: its final
-// colour and opacity are the rendered pixel's, and its samples lie where the model says.
+// The ray probe (renderer/render/ray_probe.h) against the GPU's pixels and docs/contract.md §1: its
+// final colour and opacity are the rendered pixel's, and its samples lie where the model says.
 #include <gtest/gtest.h>
 
 #include <cmath>

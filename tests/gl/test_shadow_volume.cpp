@@ -1,6 +1,6 @@
-// The interactive shadow mode (DESIGN.md §7): the light volume against the exact mode on the head
-// CT and the Marschner–Lobb volume within the error docs/performance.md states, rebuilt exactly
-// when what it depends on changes, and the same through bricks and the inverse crop.
+// The interactive shadow mode (docs/contract.md §7): the light volume against the exact mode on the
+// head CT and the Marschner–Lobb volume within the error docs/performance.md states, rebuilt
+// exactly when what it depends on changes, and the same through bricks and the inverse crop.
 #include <gtest/gtest.h>
 
 #include <algorithm>

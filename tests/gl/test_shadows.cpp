@@ -1,7 +1,7 @@
-// Shadows and single scattering (DESIGN.md §7) on the GPU: the three closed forms of a homogeneous
-// slab (exact mode, and the light volume within its error), the phase factor, the light's two
-// frames, shadows off as before, and the CPU reference on a sphere over a plane and on the
-// Marschner–Lobb volume. The light volume against the exact mode: test_shadow_volume.cpp.
+// Shadows and single scattering (docs/contract.md §7) on the GPU: the three closed forms of a
+// homogeneous slab (exact mode, and the light volume within its error), the phase factor, the
+// light's two frames, shadows off as before, and the CPU reference on a sphere over a plane and on
+// the Marschner–Lobb volume. The light volume against the exact mode: test_shadow_volume.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>

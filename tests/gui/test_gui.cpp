@@ -142,9 +142,9 @@ TEST(Gui, ExceptionInAFrameIsShownAndTheAppKeepsRunning) {
   EXPECT_TRUE(fs::exists(png)) << log;
 }
 
-// DESIGN.md §5: the view the GUI shows at full quality and the CLI's render of the scene saved
-// from it are the same image. The GUI opens a scene (shading, jitter, an oblique camera), saves
-// its view as a scene, and the CLI renders that; the view region of the screenshot must match
+// docs/contract.md §5: the view the GUI shows at full quality and the CLI's render of the scene
+// saved from it are the same image. The GUI opens a scene (shading, jitter, an oblique camera),
+// saves its view as a scene, and the CLI renders that; the view region of the screenshot must match
 // within 1/255 per channel (the orientation marker's corner left out).
 TEST(Gui, SceneSavedFromTheGuiRendersTheSameImageInTheCli) {
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "scene";

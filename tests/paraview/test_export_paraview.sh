@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The hand-off to ParaView (issue 13, DESIGN.md §4): `tfstudio export-paraview` writes a pvpython
+# The hand-off to ParaView (docs/contract.md §4): `tfstudio export-paraview` writes a pvpython
 # script; pvbatch renders it on one process and, through mpiexec, on two ranks (ParaView splits the
 # image data and composites with IceT). The 1- and 2-rank images must agree within 1/255 mean, and
 # both must show our view: the same silhouette (overlap of the lit pixels) and a mean RGB
@@ -74,7 +74,7 @@ MAX_MEAN=0.1 check ml-zoomed "$work/ml.nhdr" --tf "$src/resources/presets/marsch
   --zoom 1.7 --azimuth -50 --elevation 35 --projection orthographic
 grep -q "OpenDataFile" "$work/ml.py" || fail "an NRRD file is opened with ParaView's reader"
 
-# Classification by gradient (DESIGN.md section 6) on a linear ramp v = 4 i along x, spacing 0.5:
+# Classification by gradient (docs/contract.md §6) on a linear ramp v = 4 i along x, spacing 0.5:
 # g = 8 per mm everywhere inside. A 2D rectangle that holds g = 8 shows the ramp in ParaView as in
 # TF Studio, on one rank and two; one that misses it shows nothing; a gradient-opacity curve that
 # is 1 at g = 8 keeps the inside, one that is 0 there leaves only the faces along x (where both

@@ -53,8 +53,8 @@ double correctedAlpha(double alpha, const RenderSettings& settings, double refer
   return alpha >= 1.0 ? 1.0 : -std::expm1((settings.step / referenceStep) * std::log1p(-alpha));
 }
 
-/// (Ĉ, α) of one sample at tc, the TF classified exactly (DESIGN.md §1, §6), α at the reference
-/// step.
+/// (Ĉ, α) of one sample at tc, the TF classified exactly (docs/contract.md §1, §6), α at the
+/// reference step.
 glm::dvec4 classifyAt(const Volume& volume, const TransferFunction& tf, const glm::dvec3& tc) {
   const double lo = volume.range[0];
   const double hi = volume.range[1];
@@ -83,8 +83,8 @@ glm::dvec4 labelledAt(const Volume& volume, const TransferFunction& tf, const gl
   return {c, s.a * static_cast<double>(l.a)};
 }
 
-/// T_L at p (box frame) toward `ell` (DESIGN.md §7): segments of dt from p to the box's face, the
-/// last one cut there, each sampled at its midpoint with the corrected opacity.
+/// T_L at p (box frame) toward `ell` (docs/contract.md §7): segments of dt from p to the box's
+/// face, the last one cut there, each sampled at its midpoint with the corrected opacity.
 double lightTransmittance(const Volume& volume, const TransferFunction& tf,
                           const RenderSettings& settings, const glm::dvec3& p,
                           const glm::dvec3& ell, double dt, double ref,
@@ -149,7 +149,7 @@ ReferenceResult referencePixel(const Volume& volume, const TransferFunction& tf,
     const glm::dvec4 s = labelledAt(volume, tf, p / extent + 0.5, labels);
     glm::dvec3 c(s);
     if (sh.enabled) {
-      // DESIGN.md §7: q = κ·Ĉ·(k_a + k_d·T_L·P).
+      // docs/contract.md §7: q = κ·Ĉ·(k_a + k_d·T_L·P).
       const double lit =
           s.a > 0.0 ? lightTransmittance(volume, tf, settings, p, ell, dt, ref, labels) * phase
                     : 0.0;

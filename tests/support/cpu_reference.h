@@ -24,10 +24,10 @@ struct ReferenceResult {
 /// The discrete model along the ray of pixel (i, j) of a width x height image: same clipping,
 /// segments, midpoint samples, partial last segment, opacity correction, association, compositing
 /// order and early termination as the GPU. Classification samples the TF exactly (no table).
-/// Shadows (DESIGN.md §7) are: each sample's shadow ray marched to the box's face. Jitter, shading
-/// and crop planes are not modelled (asserted off).
-/// With `labels` (mode mask, DESIGN.md §9): each sample's α at the reference step times its
-/// nearest voxel's m (0 hidden), its colour the label's where it has one.
+/// Shadows (docs/contract.md §7) are: each sample's shadow ray marched to the box's face. Jitter,
+/// shading and crop planes are not modelled (asserted off). With `labels` (mode mask,
+/// docs/contract.md §9): each sample's α at the reference step times its nearest voxel's m (0
+/// hidden), its colour the label's where it has one.
 struct ReferenceLabels {
   const LabelMap* map = nullptr;
   const LabelTable* table = nullptr;
@@ -48,10 +48,10 @@ struct MediumSegment {
 glm::dvec4 continuousIntegral(const std::vector<MediumSegment>& segments,
                               const glm::dvec3& background);
 
-/// The discrete model of DESIGN.md §1 on a piecewise-constant medium (segments from the eye),
-/// marched with step `step` (in the medium's length units) and reference step `referenceStep`;
-/// alpha of a segment is 1 - e^{-κ referenceStep}. Used to show the discrete model converges to
-/// (or, with correction on, equals) the continuous integral.
+/// The discrete model of docs/contract.md §1 on a piecewise-constant medium (segments from the
+/// eye), marched with step `step` (in the medium's length units) and reference step
+/// `referenceStep`; alpha of a segment is 1 - e^{-κ referenceStep}. Used to show the discrete model
+/// converges to (or, with correction on, equals) the continuous integral.
 glm::dvec4 discreteIntegral(const std::vector<MediumSegment>& segments, double step,
                             double referenceStep, const RenderSettings& settings);
 

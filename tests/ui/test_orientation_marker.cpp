@@ -1,5 +1,5 @@
-// The orientation marker's axes follow DESIGN.md §2: in the anterior view patient Left points
-// right, Superior up and Anterior at the viewer; in the left view Anterior points left.
+// The orientation marker's axes follow docs/contract.md §2: in the anterior view patient Left
+// points right, Superior up and Anterior at the viewer; in the left view Anterior points left.
 #include <gtest/gtest.h>
 
 #include <string>

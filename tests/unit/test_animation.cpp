@@ -1,4 +1,4 @@
-// Keyframes (DESIGN.md §8, §10): the interpolation's closed forms (shorter arc, log zoom, TF
+// Keyframes (docs/contract.md §8, §10): the interpolation's closed forms (shorter arc, log zoom, TF
 // curves on the union of knots, the reference-step conversion, widgets paired or fading,
 // switches held), the frame count and times, the orbit, animation files and their errors, and
 // the movie file names.

@@ -1,4 +1,4 @@
-// Camera conventions of DESIGN.md §2.
+// Camera conventions of docs/contract.md §2.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// The 2D classification's model without GL (DESIGN.md §6): widgets, γ, the union rule, the 2D
-// table, preset version 2, and the block gradient bounds that keep skipping exact.
+// The 2D classification's model without GL (docs/contract.md §6): widgets, γ, the union rule, the
+// 2D table, preset version 2, and the block gradient bounds that keep skipping exact.
 #include <gtest/gtest.h>
 
 #include <cmath>

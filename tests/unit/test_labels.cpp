@@ -1,5 +1,5 @@
-// Label maps and tables (DESIGN.md §4, §9): both table formats and their errors, the grid check,
-// the nearest voxel and its boundary, the mask rule, and labels in scenes.
+// Label maps and tables (docs/contract.md §4, §9): both table formats and their errors, the grid
+// check, the nearest voxel and its boundary, the mask rule, and labels in scenes.
 #include <gtest/gtest.h>
 
 #include <cmath>

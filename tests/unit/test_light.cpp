@@ -1,5 +1,5 @@
-// The light of DESIGN.md §7 without GL: its text form, its direction in the box frame, and how a
-// drag in the view turns it.
+// The light of docs/contract.md §7 without GL: its text form, its direction in the box frame, and
+// how a drag in the view turns it.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>

@@ -1,5 +1,5 @@
-// Scene files (DESIGN.md §5): round trip, defaults for missing keys, unknown keys kept, errors that
-// name the file and the JSON path, and where a scene's volume path leads.
+// Scene files (docs/contract.md §5): round trip, defaults for missing keys, unknown keys kept,
+// errors that name the file and the JSON path, and where a scene's volume path leads.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

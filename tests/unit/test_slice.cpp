@@ -1,4 +1,4 @@
-// Slices on the patient planes (DESIGN.md §9): phantoms with a marker at the patient's
+// Slices on the patient planes (docs/contract.md §9): phantoms with a marker at the patient's
 // left-anterior-superior corner (NRRD, NIfTI, DICOM; flipped and oblique) show it where each
 // plane's convention puts it, at the pixel the affine predicts; one pixel per voxel; the window
 // and the TF's colour over the background.

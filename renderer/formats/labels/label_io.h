@@ -1,7 +1,7 @@
-// Label files (DESIGN.md §4, §9): label tables in 3D Slicer's colour-table text (`id name R G B A`,
-// 0–255, `#` comments; A/255 is the opacity factor m, A = 0 hides the label) or ITK-SNAP's label
-// description file (`IDX R G B A VIS MSH "LABEL"`, A in [0, 1]), the table as a scene embeds it,
-// and label maps read through the volume loaders.
+// Label files (docs/contract.md §4, §9): label tables in 3D Slicer's colour-table text (`id name R
+// G B A`, 0–255, `#` comments; A/255 is the opacity factor m, A = 0 hides the label) or ITK-SNAP's
+// label description file (`IDX R G B A VIS MSH "LABEL"`, A in [0, 1]), the table as a scene embeds
+// it, and label maps read through the volume loaders.
 #pragma once
 
 #include <string>

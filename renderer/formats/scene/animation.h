@@ -1,4 +1,4 @@
-// Keyframes and movies (DESIGN.md §8, §10): a keyframe is a scene with a time; between two
+// Keyframes and movies (docs/contract.md §8, §10): a keyframe is a scene with a time; between two
 // keyframes the scene is interpolated by one rule that the movie command, the GUI's animation
 // panel and the tests share; animation files ("tfstudio.animation", version 1) hold the keyframes
 // with the movie's fps, orbit and size.
@@ -33,7 +33,7 @@ struct Keyframe {
 struct Animation {                  // NOLINT(bugprone-exception-escape)
   std::vector<Keyframe> keyframes;  ///< times strictly increasing
   double fps = 30.0;
-  double orbit = 0.0;  ///< degrees of azimuth added over the whole movie (DESIGN.md §8)
+  double orbit = 0.0;  ///< degrees of azimuth added over the whole movie (docs/contract.md §8)
   /// The movie's length; unset: the last keyframe's time, or kSecondsPerSegment for one keyframe.
   std::optional<double> duration;
   std::optional<std::array<int, 2>> size;  ///< the frames' size; unset: the first keyframe's
@@ -78,7 +78,7 @@ const std::string* animationLabelMap(const Animation& animation);
 
 /// Throws InputError "WHERE: problem" unless there is a keyframe, times are finite, at least 0
 /// and strictly increasing, fps and the duration are positive, every keyframe names the same
-/// volume, and the keyframes with labels name one label map (DESIGN.md §8).
+/// volume, and the keyframes with labels name one label map (docs/contract.md §8).
 void checkAnimation(const Animation& animation, const std::string& where);
 
 /// Parses an animation document; a keyframe's "scene" is an object or a scene file's path

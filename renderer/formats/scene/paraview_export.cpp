@@ -297,8 +297,8 @@ void writeReader(std::ostream& o, const Volume& vol, const ParaViewSource& src) 
 }
 
 namespace {
-/// Shadows (DESIGN.md §7) as VTK's volumetric scattering, the nearest ParaView 5.11 has, and a
-/// comment on what differs. ℓ: toward the light, in the box frame (ParaView's data frame).
+/// Shadows (docs/contract.md §7) as VTK's volumetric scattering, the nearest ParaView 5.11 has, and
+/// a comment on what differs. ℓ: toward the light, in the box frame (ParaView's data frame).
 void writeScattering(std::ostream& o, const RenderSettings& s, const glm::dvec3& l) {
   const bool shaded = s.shading.enabled;
   o << "# TF Studio's shadows as VTK's volumetric scattering (ParaView 5.11). What differs:\n"
@@ -372,8 +372,8 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   std::ostringstream o;
   // Every value from the input goes in through pyStr or pyNum (python_literal.h): strings as
   // literals, never into a comment; numbers only when finite.
-  o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` (DESIGN.md section "
-       "4).\n"
+  o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` "
+       "(docs/contract.md §4).\n"
     << "#   pvbatch THIS.py IMAGE.png             one process\n"
     << "#   mpiexec -n N pvbatch THIS.py IMAGE.png  N ranks; ParaView splits the image data and\n"
     << "#                                           composites the ranks' images with IceT\n"
@@ -387,7 +387,7 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   if (!v.labelsNotCarried.empty()) {
     o << "# The label map is not carried: ParaView 5.11's volume representation classifies one "
          "array\n# through one TF, so the labels' colours and opacity factors (TF Studio's mask "
-         "mode,\n# DESIGN.md section 9) are left out and this image is the TF alone.\n"
+         "mode,\n# docs/contract.md §9) are left out and this image is the TF alone.\n"
       << "LABELS_NOT_CARRIED = " << pyStr(v.labelsNotCarried) << "\n\n";
   }
   writeReader(o, vol, src);

@@ -1,4 +1,4 @@
-// The hand-off to ParaView (DESIGN.md §4 export-paraview): a pvpython script that renders
+// The hand-off to ParaView (docs/contract.md §4 export-paraview): a pvpython script that renders
 // the view TF Studio shows with ParaView's own readers and volume mapper, on one machine (pvbatch)
 // or across MPI ranks (mpiexec -n N pvbatch, IceT compositing).
 #pragma once

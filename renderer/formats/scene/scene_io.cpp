@@ -1,6 +1,6 @@
-// Scene JSON load/save (DESIGN.md §5). Strict where a value is given (a bad one is an error naming
-// the file and the JSON path), lenient where it is missing (the CLI's default), and faithful to
-// what it does not know (unknown keys are written back).
+// Scene JSON load/save (docs/contract.md §5). Strict where a value is given (a bad one is an error
+// naming the file and the JSON path), lenient where it is missing (the CLI's default), and faithful
+// to what it does not know (unknown keys are written back).
 #include "renderer/formats/scene/scene_io.h"
 
 #include <cmath>

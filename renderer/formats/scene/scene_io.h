@@ -1,6 +1,7 @@
-// Scene files, format "tfstudio.scene", version 1 (DESIGN.md §5): one view complete enough to be
-// rendered again anywhere (the volume reference, the transfer function, every render setting, the
-// camera and the image size). The GUI saves and opens them; `tfstudio render --scene` renders them.
+// Scene files, format "tfstudio.scene", version 1 (docs/contract.md §5): one view complete enough
+// to be rendered again anywhere (the volume reference, the transfer function, every render setting,
+// the camera and the image size). The GUI saves and opens them; `tfstudio render --scene` renders
+// them.
 #pragma once
 
 #include <optional>
@@ -18,7 +19,7 @@ namespace tfs {
 inline constexpr const char* kSceneFormat = "tfstudio.scene";
 inline constexpr int kSceneVersion = 1;
 
-/// `volume.labels` (DESIGN.md §10): the label map, its table and the mode.
+/// `volume.labels` (docs/contract.md §10): the label map, its table and the mode.
 struct SceneLabels {
   std::string path;       ///< as the file writes it (resolved as the volume's path is)
   std::string tablePath;  ///< "table" given as a path; empty when embedded or absent
@@ -48,7 +49,7 @@ struct Scene {
   nlohmann::json document;
 };
 
-/// Parses a scene document. Missing keys take the CLI's defaults (DESIGN.md §4; a missing
+/// Parses a scene document. Missing keys take the CLI's defaults (docs/contract.md §4; a missing
 /// render.shading takes the TF's shading, else off). Throws InputError "FILE: JSON.PATH: problem".
 Scene sceneFromJson(const nlohmann::json& doc, const std::string& file);
 /// The scene's document: scene.document with every key this version knows written over.

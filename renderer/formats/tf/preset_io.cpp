@@ -1,4 +1,4 @@
-// Preset JSON load/save (DESIGN.md §3) with errors that name the file, the JSON path and the
+// Preset JSON load/save (docs/contract.md §3) with errors that name the file, the JSON path and the
 // problem.
 #include "renderer/formats/tf/preset_io.h"
 
@@ -193,8 +193,9 @@ void readGaussians(const Ctx& ctx, const json& doc, TransferFunction& tf) {
   }
 }
 
-/// Version 2's "gradientOpacity": [{"g", "factor"}] and "widgets": [{"type", ...}] (DESIGN.md §6).
-/// The model's validate() checks the values (order, ranges, widths); this reads their shape.
+/// Version 2's "gradientOpacity": [{"g", "factor"}] and "widgets": [{"type", ...}]
+/// (docs/contract.md §6). The model's validate() checks the values (order, ranges, widths); this
+/// reads their shape.
 void readGradientParts(const Ctx& ctx, const json& doc, TransferFunction& tf) {
   if (auto it = doc.find("gradientOpacity"); it != doc.end()) {
     const json& pts = ctx.array(*it, "gradientOpacity");

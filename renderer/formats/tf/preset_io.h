@@ -1,5 +1,5 @@
-// Preset files in the "tfstudio.transfer-function" JSON format (DESIGN.md §3), version 1, and
-// version 2 with gradient opacity and 2D widgets (§6).
+// Preset files in the "tfstudio.transfer-function" JSON format (docs/contract.md §3), version 1,
+// and version 2 with gradient opacity and 2D widgets (§6).
 #pragma once
 
 #include <string>

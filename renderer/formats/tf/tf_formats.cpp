@@ -90,9 +90,9 @@ TransferFunction fromSlicerCurves(const std::string& name, const std::vector<dou
 }
 
 /// Slicer's gradient opacity ("count g factor ..."), vtkVolumeProperty's curve over the gradient
-/// magnitude in data units per mm, as γ (DESIGN.md §6). Repeated g make a step, as in VTK (the
-/// repeat moves a hair to the right). A curve that is 1 at every g >= 0 (most of Slicer's presets
-/// carry "4 0 1 255 1") changes nothing and is left out: the TF stays one-dimensional.
+/// magnitude in data units per mm, as γ (docs/contract.md §6). Repeated g make a step, as in VTK
+/// (the repeat moves a hair to the right). A curve that is 1 at every g >= 0 (most of Slicer's
+/// presets carry "4 0 1 255 1") changes nothing and is left out: the TF stays one-dimensional.
 void setSlicerGradientOpacity(TransferFunction& tf, const std::vector<double>& numbers,
                               const std::string& where) {
   if (numbers.empty() || numbers[0] != static_cast<double>(numbers.size() - 1) ||

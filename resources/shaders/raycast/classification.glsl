@@ -53,7 +53,7 @@ float labelledAlpha(float a, vec4 l) {
   return a;
 }
 
-// Classification e (RGB Ĉ·Ã when `assoc`, else Ĉ) under label entry l: the mask of DESIGN.md §9,
+// Classification e (RGB Ĉ·Ã when `assoc`, else Ĉ) under label entry l: the mask of docs/contract.md §9,
 // the label's colour where it has one.
 vec4 labelled(vec4 e, vec4 l, bool assoc) {
 #if !LABEL_FACTORS

@@ -1,5 +1,5 @@
 #version 450 core
-// Emission-absorption ray caster (DESIGN.md §1). Each fragment marches the ray of its pixel through
+// Emission-absorption ray caster (docs/contract.md §1). Each fragment marches the ray of its pixel through
 // the box [-extent/2, extent/2]. Segment k covers [t0 + k dt, t0 + (k+1) dt]; its sample is taken at
 // the midpoint (or a jittered offset); the last, partial segment of fraction f is composited with
 // opacity 1 - (1 - A)^f, so a homogeneous box renders exactly at any step. The TF table holds
@@ -14,7 +14,7 @@
 // segment classified by its front and back values through uPreTable; see below), FLOAT_VOLUME
 // (float voxels: samples may be NaN or infinite, and finite() tests them), CROP_INVERSE (the crop
 // box is cut out of the box: two spans per ray), LABELS (a label map classifies with the TF:
-// DESIGN.md §9, classification.glsl), LABEL_FACTORS (with labels: some opacity factor m lies
+// docs/contract.md §9, classification.glsl), LABEL_FACTORS (with labels: some opacity factor m lies
 // strictly between 0 and 1).
 //
 // This file is assembled from the chunks in resources/shaders/raycast/ when it is embedded

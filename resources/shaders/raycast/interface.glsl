@@ -15,7 +15,7 @@ bool gHaveBoundary = false;
 #endif
 
 #if GRADIENT_TF
-// Classification by value and gradient magnitude (DESIGN.md §6): the table over (v, g) baked with
+// Classification by value and gradient magnitude (docs/contract.md §6): the table over (v, g) baked with
 // opacity correction and association, v along x as uTable, g from 0 to the volume's largest
 // gradient along y.
 layout(binding = 12) uniform sampler2D uTable2D;

@@ -1,4 +1,4 @@
-// raycast.frag, light: Shadows (SHADOWS, DESIGN.md §7): each sample's transmittance toward the light, marched by the rule of §1.
+// raycast.frag, light: Shadows (SHADOWS, docs/contract.md §7): each sample's transmittance toward the light, marched by the rule of §1.
 
 #if SHADOWS
 #if SHADOW_VOLUME
