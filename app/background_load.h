@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "renderer/formats/volume/volume_loader.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/render/empty_space.h"
-#include "renderer/render/ray_caster.h"
 
 namespace tfs::app {
 

@@ -17,9 +17,9 @@
 #include "renderer/core/text_util.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/render/classification.h"
-#include "renderer/render/ray_caster.h"
 
 namespace tfs::app {
 

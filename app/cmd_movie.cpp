@@ -15,9 +15,9 @@
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
 #include "renderer/formats/labels/label_io.h"
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
+#include "renderer/gpu/movie.h"
 #include "renderer/image/movie_file.h"
-#include "renderer/render/movie.h"
 
 namespace tfs::app {
 

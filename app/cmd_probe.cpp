@@ -12,10 +12,10 @@
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/formats/tf/preset_io.h"
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
-#include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
 
 namespace tfs::app {

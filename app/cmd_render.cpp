@@ -12,9 +12,9 @@
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
 #include "renderer/formats/scene/paraview_export.h"
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/image/image_io.h"
-#include "renderer/render/ray_caster.h"
 #include "renderer/render/setting_fields.h"
 
 namespace tfs::app {

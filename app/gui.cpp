@@ -18,7 +18,7 @@
 
 #include "app/gui_app.h"
 #include "app/user_folders.h"
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
 #include "ui/key_bindings.h"
 #include "ui/ui_font.h"
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
 
 namespace tfs::app {
 

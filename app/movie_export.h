@@ -1,4 +1,4 @@
-// Export movie in the GUI: renderMovie (renderer/render/movie.h) on a thread of its own, with a
+// Export movie in the GUI: renderMovie (renderer/gpu/movie.h) on a thread of its own, with a
 // headless GL context and a caster of its own, so that the window stays live while it runs.
 // The UI polls it once per frame for the progress and the outcome.
 #pragma once
@@ -9,7 +9,7 @@
 #include <string>
 #include <thread>
 
-#include "renderer/render/movie.h"
+#include "renderer/gpu/movie.h"
 #include "renderer/volume/volume.h"
 #include "ui/animation_panel.h"
 

@@ -12,9 +12,9 @@
 
 #include "renderer/formats/volume/readers.h"
 #include "renderer/formats/volume/volume_loader.h"
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/render/empty_space.h"
-#include "renderer/render/ray_caster.h"
 #include "renderer/render/ray_probe.h"
 #include "renderer/render/slice.h"
 #include "renderer/tf/preintegration.h"

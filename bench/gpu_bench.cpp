@@ -21,10 +21,10 @@
 #include "renderer/core/resources.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/volume/readers.h"
-#include "renderer/gl/gl.h"
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/gl.h"
+#include "renderer/gpu/headless_context.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/render/empty_space.h"
-#include "renderer/render/ray_caster.h"
 #include "renderer/volume/synthetic.h"
 #include "tests/support/cpu_reference.h"
 

@@ -8,8 +8,18 @@ endif()
 
 # Triples: the files a rule is for (a regular expression on the path from ROOT), the includes
 # they may not name, and why.
-set(gl_headers "epoxy/|EGL/|GL/|renderer/gl/|renderer/render/(ray_caster|progressive_view|compare_view|volume_texture|program_cache|movie)[.]h")
-set(core_files "^renderer/(core|volume|tf|formats|image)/|^renderer/render/(bricks|camera|classification|compare_choice|empty_space|frame_uniforms|ray_probe|render_settings|setting_fields|shader_variant|slice)[.]")
+# GL is renderer/gpu/'s alone; the core is every other folder of renderer/, found here rather than
+# listed, so that a new folder is core until it is saved under gpu/.
+set(gl_headers "epoxy/|EGL/|GL/|renderer/gpu/")
+file(GLOB renderer_entries RELATIVE "${ROOT}/renderer" "${ROOT}/renderer/*")
+set(core_folders "")
+foreach(entry ${renderer_entries})
+  if(IS_DIRECTORY "${ROOT}/renderer/${entry}" AND NOT entry STREQUAL "gpu")
+    list(APPEND core_folders "${entry}")
+  endif()
+endforeach()
+string(REPLACE ";" "|" core_folders "${core_folders}")
+set(core_files "^renderer/(${core_folders})/")
 set(rules
   "^renderer/" "^(imgui|GLFW/|ui/|app/)"
   "renderer/ has no ImGui or GLFW and knows nothing of ui/ or app/"

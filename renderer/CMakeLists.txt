@@ -2,61 +2,15 @@
 # libepoxy, which works with EGL (headless) and with the GLFW window the app makes. One folder per
 # concern (docs/architecture.md); headers sit beside their sources and are included from the
 # project root ("renderer/volume/volume.h").
-# Two layers (docs/architecture.md): tfs_core is GL-free (the models, every file format, the
-# CPU ray probe, image files) and links no GL; tfs_renderer adds the GL context and the ray
-# caster. cmake/CheckLayers.cmake refuses an include that crosses a layer the wrong way.
-add_library(tfs_core STATIC
-  core/checked_number.cpp
-  core/output_file.cpp
-  formats/labels/label_io.cpp
-  formats/scene/animation.cpp
-  formats/scene/paraview_export.cpp
-  formats/scene/python_literal.cpp
-  formats/scene/scene_io.cpp
-  formats/tf/color_space.cpp
-  formats/tf/import_util.cpp
-  formats/tf/imagevis3d_2dt.cpp
-  formats/tf/paraview.cpp
-  formats/tf/preset_io.cpp
-  formats/tf/preset_library.cpp
-  formats/tf/tf_export.cpp
-  formats/tf/tf_formats.cpp
-  formats/volume/dicom.cpp
-  formats/volume/image_stack.cpp
-  formats/volume/invesalius.cpp
-  formats/volume/io_util.cpp
-  formats/volume/isolated.cpp
-  formats/volume/metaimage.cpp
-  formats/volume/nifti.cpp
-  formats/volume/nrrd.cpp
-  formats/volume/numpy.cpp
-  formats/volume/openvdb.cpp
-  formats/volume/raw.cpp
-  formats/volume/volume_loader.cpp
-  image/image_diff.cpp
-  image/image_io.cpp
-  image/movie_file.cpp
-  render/bricks.cpp
-  render/camera.cpp
-  render/light.cpp
-  render/light_volume.cpp
-  render/classification.cpp
-  render/compare_choice.cpp
-  render/setting_fields.cpp
-  render/slice.cpp
-  render/shader_variant.cpp
-  render/empty_space.cpp
-  render/probe_light.cpp
-  render/probe_classifier.cpp
-  render/ray_probe.cpp
-  render/table_lookup.cpp
-  tf/preintegration.cpp
-  tf/tf_blend.cpp
-  tf/transfer_function.cpp
-  tf/gradient_classification.cpp
-  volume/labels.cpp
-  volume/synthetic.cpp
-  volume/volume.cpp)
+# Two layers, one folder each way (docs/architecture.md): renderer/gpu/ holds every file that
+# touches GL (the context, the ray caster, its views, the movie renderer) and makes tfs_renderer;
+# every other folder is the GL-free core, tfs_core (the models, every file format, the CPU ray
+# probe, image files), which links no GL. A file's layer is the folder it is saved in;
+# cmake/CheckLayers.cmake refuses an include that crosses a layer the wrong way.
+file(GLOB_RECURSE TFS_CORE_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.cpp)
+list(FILTER TFS_CORE_SOURCES EXCLUDE REGEX "^gpu/|^formats/volume/reader_main[.]cpp$")
+file(GLOB TFS_GPU_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} gpu/*.cpp)
+add_library(tfs_core STATIC ${TFS_CORE_SOURCES})
 target_include_directories(tfs_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
@@ -65,15 +19,7 @@ target_link_libraries(tfs_core
 target_include_directories(tfs_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 add_dependencies(tfs_core tfs_check_layers)
 
-add_library(tfs_renderer STATIC
-  gl/gl.cpp
-  gl/headless_context.cpp
-  render/movie.cpp
-  render/program_cache.cpp
-  render/ray_caster.cpp
-  render/progressive_view.cpp
-  render/compare_view.cpp
-  render/volume_texture.cpp)
+add_library(tfs_renderer STATIC ${TFS_GPU_SOURCES})
 target_link_libraries(tfs_renderer
   PUBLIC tfs_core PkgConfig::EPOXY
   PRIVATE tfs_warnings PkgConfig::EGL)

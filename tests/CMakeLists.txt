@@ -1,4 +1,4 @@
-# tests/unit needs no GL; tests/gl needs an EGL context (label "gl"); tests/cli drives the binary.
+# tests/unit needs no GL (it links tfs_core alone, so it runs where there is no EGL); tests/gl needs an EGL context (label "gl"); tests/cli drives the binary.
 include(GoogleTest)
 set(TFS_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 # Other tools' TF files (tests/fixtures/tf/README.md has their origins and licences).
@@ -9,7 +9,7 @@ file(MAKE_DIRECTORY ${TFS_TEST_OUTPUT_DIR})
 # not shipped in the app.
 add_library(tfs_reference STATIC support/cpu_reference.cpp)
 target_include_directories(tfs_reference PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tfs_reference PUBLIC tfs_renderer PRIVATE tfs_warnings)
+target_link_libraries(tfs_reference PUBLIC tfs_core PRIVATE tfs_warnings)
 # Small DICOM files written through GDCM, for the orientation and hostile-input tests.
 add_library(tfs_test_dicom STATIC support/dicom_writer.cpp)
 target_include_directories(tfs_test_dicom PUBLIC ${PROJECT_SOURCE_DIR})
@@ -38,7 +38,7 @@ add_executable(tfs_unit_tests
   unit/test_input_rules.cpp
   unit/test_setting_fields.cpp
   unit/test_color_space.cpp)
-target_link_libraries(tfs_unit_tests PRIVATE tfs_renderer tfs_app_options tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
+target_link_libraries(tfs_unit_tests PRIVATE tfs_core tfs_app_options tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
   TFS_TF_FIXTURES="${TFS_TF_FIXTURES}"
@@ -124,7 +124,7 @@ endif()
 # with TFS_FUZZ (clang) the same source is the libFuzzer binary scripts/fuzz runs.
 add_executable(tfs_fuzz_replay fuzz/fuzz_targets.cpp)
 add_dependencies(tfs_fuzz_replay tfs-reader)
-target_link_libraries(tfs_fuzz_replay PRIVATE tfs_renderer tfs_warnings)
+target_link_libraries(tfs_fuzz_replay PRIVATE tfs_core tfs_warnings)
 file(GLOB TFS_FUZZ_INPUT_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/*
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*)
 foreach(dir ${TFS_FUZZ_INPUT_DIRS})
@@ -143,16 +143,21 @@ endforeach()
 if(TFS_FUZZ)
   add_executable(tfs_fuzz fuzz/fuzz_targets.cpp)
   target_compile_definitions(tfs_fuzz PRIVATE TFS_LIBFUZZER=1)
-  target_link_libraries(tfs_fuzz PRIVATE tfs_renderer tfs_warnings)
+  target_link_libraries(tfs_fuzz PRIVATE tfs_core tfs_warnings)
   target_link_options(tfs_fuzz PRIVATE -fsanitize=fuzzer)
 endif()
 
-# The layer check refuses a ui/ source that includes a GL header (the fixture tree), and passes
+# The layer check refuses a ui/ source that includes a GL header and a core source that includes
+# the GPU layer (the fixture tree), and passes
 # on the sources as they are.
 add_test(NAME layers_refuse_a_forbidden_include COMMAND ${CMAKE_COMMAND}
   -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 set_tests_properties(layers_refuse_a_forbidden_include PROPERTIES LABELS unit-quick
   PASS_REGULAR_EXPRESSION "ui/forbidden.cpp: #include epoxy/gl.h: ui/ edits models")
+add_test(NAME layers_keep_gl_out_of_the_core COMMAND ${CMAKE_COMMAND}
+  -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(layers_keep_gl_out_of_the_core PROPERTIES LABELS unit-quick
+  PASS_REGULAR_EXPRESSION "renderer/volume/forbidden.cpp: #include renderer/gpu/ray_caster.h: the GL-free core")
 add_test(NAME layers_hold COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
   -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 set_tests_properties(layers_hold PROPERTIES LABELS unit-quick)

@@ -4,10 +4,10 @@ add_executable(tfs_image_probe image_probe.cpp)
 target_link_libraries(tfs_image_probe PRIVATE tfs_warnings PkgConfig::OIIO)
 # Converts a TF file of another tool to a preset, for scripts/convert-slicer-presets.
 add_executable(tfs_convert_tf convert_tf.cpp)
-target_link_libraries(tfs_convert_tf PRIVATE tfs_renderer tfs_warnings)
+target_link_libraries(tfs_convert_tf PRIVATE tfs_core tfs_warnings)
 # Writes a scene's volume and TF as the VTK peer reads them, for scripts/measure/*-vtk*.
 add_executable(tfs_peer_export peer_export.cpp)
-target_link_libraries(tfs_peer_export PRIVATE tfs_renderer tfs_warnings)
+target_link_libraries(tfs_peer_export PRIVATE tfs_core tfs_warnings)
 # Writes a volume as raw voxels, for the lean GPU benchmark (scripts/measure/gpu-bench).
 add_executable(tfs_volume_to_raw volume_to_raw.cpp)
 target_link_libraries(tfs_volume_to_raw PRIVATE tfs_core tfs_warnings)

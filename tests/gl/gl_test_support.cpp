@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 
 namespace tfs::test {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "renderer/gl/headless_context.h"
-#include "renderer/render/ray_caster.h"
+#include "renderer/gpu/headless_context.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/volume/volume.h"
 
 namespace tfs::test {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gl_test_support.h"
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 #include "renderer/volume/synthetic.h"
 #include "tests/support/cpu_reference.h"
 

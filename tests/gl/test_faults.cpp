@@ -4,7 +4,7 @@
 
 #include "gl_test_support.h"
 #include "renderer/core/error.h"
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 #include "renderer/volume/synthetic.h"
 
 namespace tfs::test {

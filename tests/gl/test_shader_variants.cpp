@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <exception>
 
+#include "renderer/gpu/program_cache.h"
 #include "renderer/render/frame_uniforms.h"
-#include "renderer/render/program_cache.h"
 #include "renderer/render/shader_variant.h"
 #include "tests/gl/gl_test_support.h"
 

@@ -5,9 +5,9 @@
 
 #include "gl_test_support.h"
 #include "renderer/core/error.h"
+#include "renderer/gpu/compare_view.h"
+#include "renderer/gpu/progressive_view.h"
 #include "renderer/image/image_diff.h"
-#include "renderer/render/compare_view.h"
-#include "renderer/render/progressive_view.h"
 #include "renderer/volume/synthetic.h"
 
 namespace tfs::test {

@@ -306,13 +306,14 @@ void writeScattering(std::ostream& o, const RenderSettings& s, const glm::dvec3&
     << "#   TF Studio's midpoint rule; GlobalIlluminationReach = 1 lets it run to the box's face\n"
     << "#   as ours does (VTK clips it at the volume's bounds, not at TF Studio's crop planes).\n"
     << "# - The shadow ambient k_a is VTK's Ambient and k_d its Diffuse: VTK scales the lit\n"
-    << "#   part by its own diffuse term and adds ambient light unshadowed, as §7 does.\n";
+    << "#   part by its own diffuse term and adds ambient light unshadowed, as TF Studio does.\n";
   if (shaded) {
     o << "# - With gradient shading, VolumetricScatteringBlending = 1 mixes VTK's gradient and\n"
-      << "#   volumetric terms by the gradient's magnitude; §7 keeps Phong and multiplies its\n"
+      << "#   volumetric terms by the gradient's magnitude; TF Studio keeps Phong and multiplies "
+         "its\n"
       << "#   diffuse and specular terms by T_L. They agree on strong surfaces, not in between.\n";
   } else {
-    o << "# - VolumetricScatteringBlending = 2: volumetric only, as §7 without shading.\n";
+    o << "# - VolumetricScatteringBlending = 2: volumetric only, as TF Studio without shading.\n";
   }
   o << "# - VolumeAnisotropy is the Henyey-Greenstein G of both.\n"
     << "display.Shade = 1\n"
@@ -373,7 +374,7 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   // Every value from the input goes in through pyStr or pyNum (python_literal.h): strings as
   // literals, never into a comment; numbers only when finite.
   o << "# TF Studio view for ParaView, written by `tfstudio export-paraview` "
-       "(docs/contract.md §4).\n"
+       "(docs/contract.md, section 4).\n"
     << "#   pvbatch THIS.py IMAGE.png             one process\n"
     << "#   mpiexec -n N pvbatch THIS.py IMAGE.png  N ranks; ParaView splits the image data and\n"
     << "#                                           composites the ranks' images with IceT\n"
@@ -387,7 +388,7 @@ std::string paraViewScript(const ParaViewView& v, const ParaViewSource& src) {
   if (!v.labelsNotCarried.empty()) {
     o << "# The label map is not carried: ParaView 5.11's volume representation classifies one "
          "array\n# through one TF, so the labels' colours and opacity factors (TF Studio's mask "
-         "mode,\n# docs/contract.md §9) are left out and this image is the TF alone.\n"
+         "mode,\n# docs/contract.md, section 9) are left out and this image is the TF alone.\n"
       << "LABELS_NOT_CARRIED = " << pyStr(v.labelsNotCarried) << "\n\n";
   }
   writeReader(o, vol, src);

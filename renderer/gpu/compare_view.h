@@ -9,11 +9,11 @@
 #include <string_view>
 #include <vector>
 
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
+#include "renderer/gpu/progressive_view.h"
+#include "renderer/gpu/ray_caster.h"
 #include "renderer/image/image_diff.h"
 #include "renderer/render/compare_choice.h"
-#include "renderer/render/progressive_view.h"
-#include "renderer/render/ray_caster.h"
 
 namespace tfs {
 

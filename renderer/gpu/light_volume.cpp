@@ -1,5 +1,5 @@
 // The light volume: a grid aligned with the light, one compute dispatch down its columns.
-#include "renderer/render/light_volume.h"
+#include "renderer/gpu/light_volume.h"
 
 #include <algorithm>
 #include <cmath>

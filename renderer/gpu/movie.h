@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "renderer/formats/scene/animation.h"
-#include "renderer/render/ray_caster.h"
+#include "renderer/gpu/ray_caster.h"
 
 namespace tfs {
 

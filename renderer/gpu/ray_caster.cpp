@@ -1,5 +1,5 @@
 // GPU ray caster: volume and TF table upload, uniforms from RenderSettings and Camera, one pass.
-#include "renderer/render/ray_caster.h"
+#include "renderer/gpu/ray_caster.h"
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -14,10 +14,10 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/resources.h"
+#include "renderer/gpu/program_cache.h"
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
-#include "renderer/render/program_cache.h"
 #include "renderer/render/shader_variant.h"
 #include "renderer/tf/preintegration.h"
 

@@ -1,5 +1,5 @@
 // The shared cache of shader variants.
-#include "renderer/render/program_cache.h"
+#include "renderer/gpu/program_cache.h"
 
 #include <string>
 #include <string_view>

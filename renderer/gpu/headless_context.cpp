@@ -1,6 +1,6 @@
 // Headless OpenGL 4.5 core context through EGL: hardware device first, then Mesa's surfaceless
 // platform. Every failed attempt is recorded so the final error says what was tried.
-#include "renderer/gl/headless_context.h"
+#include "renderer/gpu/headless_context.h"
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>

@@ -1,5 +1,5 @@
 // GL object creation, program building with info logs, error checks, the offscreen float target.
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 
 #include <cstdio>
 #include <initializer_list>

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <span>
 
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 
 namespace tfs {
 

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "renderer/gl/gl.h"
-#include "renderer/render/ray_caster.h"
+#include "renderer/gpu/gl.h"
+#include "renderer/gpu/ray_caster.h"
 
 namespace tfs {
 

@@ -9,17 +9,17 @@
 #include <memory>
 #include <vector>
 
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
+#include "renderer/gpu/light_volume.h"
+#include "renderer/gpu/program_cache.h"
+#include "renderer/gpu/volume_texture.h"
 #include "renderer/render/bricks.h"
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/render/frame_uniforms.h"
-#include "renderer/render/light_volume.h"
-#include "renderer/render/program_cache.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/render/shader_variant.h"
-#include "renderer/render/volume_texture.h"
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"

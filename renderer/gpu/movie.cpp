@@ -1,4 +1,4 @@
-#include "renderer/render/movie.h"
+#include "renderer/gpu/movie.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -16,7 +16,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
 #include "renderer/formats/labels/label_io.h"
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/movie_file.h"
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 #include "renderer/render/bricks.h"
 #include "renderer/volume/volume.h"
 

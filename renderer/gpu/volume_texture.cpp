@@ -1,5 +1,5 @@
 // Volume textures: formats, whole and bricked uploads; see volume_texture.h.
-#include "renderer/render/volume_texture.h"
+#include "renderer/gpu/volume_texture.h"
 
 #include <sys/mman.h>
 #include <unistd.h>

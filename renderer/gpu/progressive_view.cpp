@@ -1,5 +1,5 @@
 // Progressive preview/refinement for the interactive view; see progressive_view.h.
-#include "renderer/render/progressive_view.h"
+#include "renderer/gpu/progressive_view.h"
 
 #include <algorithm>
 #include <array>

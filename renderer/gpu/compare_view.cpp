@@ -1,5 +1,5 @@
 // The compare view; see compare_view.h.
-#include "renderer/render/compare_view.h"
+#include "renderer/gpu/compare_view.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,7 +14,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "renderer/gl/gl.h"
+#include "renderer/gpu/gl.h"
 
 namespace tfs {
 
