@@ -111,7 +111,8 @@ if(TFS_BUILD_GUI)
   target_compile_definitions(tfs_ui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}")
   gtest_discover_tests(tfs_ui_tests PROPERTIES LABELS ui-quick DISCOVERY_TIMEOUT 60)
 
-  add_executable(tfs_gui_tests gui/test_gui.cpp gui/test_gui_animation.cpp gui/test_gui_slices.cpp)
+  add_executable(tfs_gui_tests gui/test_gui.cpp gui/test_gui_animation.cpp gui/test_gui_session.cpp
+    gui/test_gui_slices.cpp)
   target_link_libraries(tfs_gui_tests PRIVATE tfs_renderer tfs_warnings GTest::gtest_main)
   target_compile_definitions(tfs_gui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
     TFS_APP="$<TARGET_FILE:tfstudio>" TFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -158,6 +159,15 @@ add_test(NAME layers_keep_gl_out_of_the_core COMMAND ${CMAKE_COMMAND}
   -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/layers -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 set_tests_properties(layers_keep_gl_out_of_the_core PROPERTIES LABELS unit-quick
   PASS_REGULAR_EXPRESSION "renderer/volume/forbidden.cpp: #include renderer/gpu/ray_caster.h: the GL-free core")
+# The size rules: no source file over 600 lines, no function over 100, shaders and tests too; the
+# fixture shows that a long GLSL function is found.
+add_test(NAME sizes_hold COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-sizes
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sizes_hold PROPERTIES LABELS unit-quick)
+add_test(NAME sizes_refuse_a_long_function COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-sizes
+  ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/sizes/long_function.glsl)
+set_tests_properties(sizes_refuse_a_long_function PROPERTIES LABELS unit-quick
+  PASS_REGULAR_EXPRESSION "long_function.glsl:4: a function of 103 lines")
 add_test(NAME layers_hold COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
   -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
 set_tests_properties(layers_hold PROPERTIES LABELS unit-quick)

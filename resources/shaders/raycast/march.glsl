@@ -103,33 +103,16 @@ void marchSpan(float t0, float t1, float offset, vec3 tcO, vec3 tcD, vec3 rd, in
   }
 #endif
 #else
-#if LONG_RAYS
+  // The same step either way; with LONG_RAYS kUnroll of them an iteration, written out (a loop
+  // here would count against the driver's limit).
   int k = 0;
   while (k < n - 1 && !done) {
-    // kUnroll steps written out: a loop here would count against the driver's limit.
+#if LONG_RAYS
     FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP FTB_STEP
-  }
 #else
-  for (int k = 0; k < n - 1;) {
-#if SKIPPING
-    int next = skipFrom(k, n, t0, offset, tcO, tcD);
-    if (next > k) {
-      skipped += next - k;
-      k = next;
-      continue;
-    }
-#endif
-    composite(k, 1.0, t0, offset, tcO, tcD, rd, C, A);
-    ++taken;
-    ++k;
-#if EARLY_TERMINATION
-    if (A >= uErtThreshold) {
-      done = true;
-      break;
-    }
+    FTB_STEP
 #endif
   }
-#endif
   if (!done) {
     composite(n - 1, lastFraction, t0, offset, tcO, tcD, rd, C, A);
     ++taken;
@@ -148,12 +131,12 @@ void slab(vec3 lo, vec3 hi, vec3 ro, vec3 inv, out float t0, out float t1) {
 }
 
 #if !LIGHT_PASS
-void main() {
+// The ray of this fragment's pixel: through its centre, from the eye (perspective) or from the
+// view plane (orthographic), in the box frame.
+void cameraRay(out vec3 ro, out vec3 rd) {
   vec2 pixel = gl_FragCoord.xy - uViewport.xy;
   vec2 ndc = pixel / uViewport.zw * 2.0 - 1.0;
   vec2 s = vec2(ndc.x * uAspect, ndc.y) * uHalfHeight;
-  vec3 ro;
-  vec3 rd;
 #if ORTHO
   ro = uEye + uRight * s.x + uUp * s.y;
   rd = uForward;
@@ -161,6 +144,33 @@ void main() {
   ro = uEye;
   rd = normalize(uForward + uRight * s.x + uUp * s.y);
 #endif
+}
+
+#if COUNT_SAMPLES
+// The counters of `tfstudio bench`: samples taken and skipped (64 bits each, carried by hand),
+// rays, and rays stopped by early termination.
+void countSamples(int taken, int skipped, bool stopped) {
+  uint old = atomicAdd(samplesLo, uint(taken));
+  if (old + uint(taken) < old) {
+    atomicAdd(samplesHi, 1u);
+  }
+  atomicAdd(rays, 1u);
+  if (skipped > 0) {
+    uint oldSkipped = atomicAdd(skippedLo, uint(skipped));
+    if (oldSkipped + uint(skipped) < oldSkipped) {
+      atomicAdd(skippedHi, 1u);
+    }
+  }
+  if (stopped) {
+    atomicAdd(terminated, 1u);
+  }
+}
+#endif
+
+void main() {
+  vec3 ro;
+  vec3 rd;
+  cameraRay(ro, rd);
 
   // The box, or the part the crop planes keep.
   vec3 inv = 1.0 / rd;
@@ -235,20 +245,7 @@ void main() {
   bool stopped = done;
 
 #if COUNT_SAMPLES
-  uint old = atomicAdd(samplesLo, uint(taken));
-  if (old + uint(taken) < old) {
-    atomicAdd(samplesHi, 1u);
-  }
-  atomicAdd(rays, 1u);
-  if (skipped > 0) {
-    uint oldSkipped = atomicAdd(skippedLo, uint(skipped));
-    if (oldSkipped + uint(skipped) < oldSkipped) {
-      atomicAdd(skippedHi, 1u);
-    }
-  }
-  if (stopped) {
-    atomicAdd(terminated, 1u);
-  }
+  countSamples(taken, skipped, stopped);
 #endif
   fragColor = vec4(C + (1.0 - A) * uBackground, A);
 }
