@@ -43,16 +43,18 @@ bool fieldCheckbox(RenderSettings& s, const char* name, const char* tip = nullpt
   return changed;
 }
 
-/// A number of the field table as a slider over [lo, hi] (the widget's span; a typed value is
-/// kept within the field's range); greyed where it has no effect, as fieldCheckbox.
-bool fieldSlider(RenderSettings& s, const char* name, float lo, float hi, const char* format,
-                 ImGuiSliderFlags flags = 0, const char* label = nullptr) {
+/// A number of the field table as a slider over the table's slider span (a typed value is kept
+/// within the field's range); greyed where it has no effect, as fieldCheckbox.
+bool fieldSlider(RenderSettings& s, const char* name, const char* format,
+                 const char* label = nullptr) {
   const auto& f = renderField(name);
   const char* idle = inactiveReason(s, name);
   float v = static_cast<float>(std::get<double>(f.get(s)));
   ImGui::BeginDisabled(idle != nullptr);
   const bool changed =
-      ImGui::SliderFloat(label != nullptr ? label : f.label, &v, lo, hi, format, flags);
+      ImGui::SliderFloat(label != nullptr ? label : f.label, &v, static_cast<float>(f.slider.lo),
+                         static_cast<float>(f.slider.hi), format,
+                         f.logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
   ImGui::EndDisabled();
   tooltip(idle != nullptr ? idle : tipOf(f));
   if (changed && f.range.contains(v)) {
@@ -67,11 +69,10 @@ bool drawShading(RenderSettings& s) {
   bool changed = false;
   section(s.mode == RenderMode::MaximumIntensity ? "Shading (not used by MIP)" : "Shading");
   changed |= fieldCheckbox(s, "render.shading.enabled");
-  changed |= fieldSlider(s, "render.shading.ambient", 0.0f, 1.0f, "%.3f");
-  changed |= fieldSlider(s, "render.shading.diffuse", 0.0f, 1.0f, "%.3f");
-  changed |= fieldSlider(s, "render.shading.specular", 0.0f, 1.0f, "%.3f");
-  changed |= fieldSlider(s, "render.shading.shininess", 1.0f, 128.0f, "%.0f",
-                         ImGuiSliderFlags_Logarithmic);
+  changed |= fieldSlider(s, "render.shading.ambient", "%.3f");
+  changed |= fieldSlider(s, "render.shading.diffuse", "%.3f");
+  changed |= fieldSlider(s, "render.shading.specular", "%.3f");
+  changed |= fieldSlider(s, "render.shading.shininess", "%.0f");
   return changed;
 }
 
@@ -142,8 +143,8 @@ bool drawShadows(RenderSettings& s) {
   // Narrower sliders: this section's labels are the panel's longest.
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.58f);
   changed |= drawLightDirection(s);
-  changed |= fieldSlider(s, "render.shadows.ambient", 0.0f, 1.0f, "%.2f");
-  changed |= fieldSlider(s, "render.shadows.anisotropy", -0.9f, 0.9f, "%.2f");
+  changed |= fieldSlider(s, "render.shadows.ambient", "%.2f");
+  changed |= fieldSlider(s, "render.shadows.anisotropy", "%.2f");
   ImGui::PopItemWidth();
   if (s.shadows.enabled && s.classification == Classification::PreIntegrated &&
       s.mode == RenderMode::Composite) {
@@ -197,7 +198,7 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
       "Maximum intensity projection: the TF's colour and opacity at the largest value on each ray");
   s.mode = mode == 0 ? RenderMode::Composite : RenderMode::MaximumIntensity;
 
-  changed |= fieldSlider(s, "render.step", 0.05f, 4.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+  changed |= fieldSlider(s, "render.step", "%.3f");
 
   const bool mip = s.mode == RenderMode::MaximumIntensity;
   // The reason stands in the section's title: a line that came and went would move the panel.
@@ -231,7 +232,7 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
                            "colour left out is at most (1 - threshold) per channel.");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6.0f);
-  changed |= fieldSlider(s, "render.ertThreshold", 0.5f, 1.0f, "%.3f", 0, "##ert");
+  changed |= fieldSlider(s, "render.ertThreshold", "%.3f", "##ert");
 
   changed |= fieldCheckbox(s, "render.opacityCorrection");
   const char* refIdle = inactiveReason(s, "render.referenceStep");

@@ -15,24 +15,32 @@ struct SettingRange {
   const char* flag;  ///< the CLI flag, or "" where there is none
   NumberRange range;
   double fallback;  ///< the default (RenderSettings, Camera, docs/contract.md §4)
+  /// The span a GUI slider offers, inside `range` (typing a value reaches the rest of it); lo =
+  /// hi where the GUI has no slider. `logarithmic`: the slider moves in ratios.
+  NumberRange slider{0.0, 0.0};
+  bool logarithmic = false;
 };
 
 namespace ranges {
-inline constexpr SettingRange kStep{"render.step", "--step", {0.0, 1e4, true}, 0.5};
+inline constexpr SettingRange kStep{"render.step", "--step",    {0.0, 1e4, true},
+                                    0.5,           {0.05, 4.0}, true};
 inline constexpr SettingRange kReferenceStep{
     "render.referenceStep", "--reference-step", {0.0, 1e4, true}, 1.0};
 inline constexpr SettingRange kErtThreshold{
-    "render.ertThreshold", "--ert-threshold", {0.0, 1.0, true}, 0.99};
+    "render.ertThreshold", "--ert-threshold", {0.0, 1.0, true}, 0.99, {0.5, 1.0}};
 inline constexpr SettingRange kBackground{"render.background", "--background", {0.0, 1.0}, 0.0};
-inline constexpr SettingRange kAmbient{"render.shading.ambient", "--ambient", {0.0, 100.0}, 0.3};
-inline constexpr SettingRange kDiffuse{"render.shading.diffuse", "--diffuse", {0.0, 100.0}, 0.7};
-inline constexpr SettingRange kSpecular{"render.shading.specular", "--specular", {0.0, 100.0}, 0.3};
+inline constexpr SettingRange kAmbient{
+    "render.shading.ambient", "--ambient", {0.0, 100.0}, 0.3, {0.0, 1.0}};
+inline constexpr SettingRange kDiffuse{
+    "render.shading.diffuse", "--diffuse", {0.0, 100.0}, 0.7, {0.0, 1.0}};
+inline constexpr SettingRange kSpecular{
+    "render.shading.specular", "--specular", {0.0, 100.0}, 0.3, {0.0, 1.0}};
 inline constexpr SettingRange kShininess{
-    "render.shading.shininess", "--shininess", {0.0, 1e4, true}, 32.0};
+    "render.shading.shininess", "--shininess", {0.0, 1e4, true}, 32.0, {1.0, 128.0}, true};
 inline constexpr SettingRange kShadowAmbient{
-    "render.shadows.ambient", "--shadow-ambient", {0.0, 1.0}, 0.3};
+    "render.shadows.ambient", "--shadow-ambient", {0.0, 1.0}, 0.3, {0.0, 1.0}};
 inline constexpr SettingRange kAnisotropy{
-    "render.shadows.anisotropy", "--anisotropy", {-1.0, 1.0, true, true}, 0.0};
+    "render.shadows.anisotropy", "--anisotropy", {-1.0, 1.0, true, true}, 0.0, {-0.99, 0.99}};
 inline constexpr SettingRange kCrop{"render.crop", "--crop", {0.0, 1e9}, 0.0};
 inline constexpr SettingRange kAzimuth{"camera.azimuth", "--azimuth", {-1e6, 1e6}, 30.0};
 inline constexpr SettingRange kElevation{"camera.elevation", "--elevation", {-90.0, 90.0}, 20.0};

@@ -25,6 +25,8 @@ FieldInfo ranged(const SettingRange& r, const char* label, const char* help, con
   i.label = label;
   i.help = help;
   i.range = r.range;
+  i.slider = r.slider;
+  i.logarithmic = r.logarithmic;
   return i;
 }
 

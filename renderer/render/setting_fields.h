@@ -43,6 +43,8 @@ struct FieldInfo {
   FieldType type = FieldType::Number;
   bool optional = false;  ///< may be unset (absent or null in files): then the TF's or none
   NumberRange range{-1e300, 1e300};
+  NumberRange slider{0.0, 0.0};    ///< the GUI slider's span (SettingRange::slider)
+  bool logarithmic = false;        ///< the slider moves in ratios
   std::size_t count = 1;           ///< Numbers: how many
   std::vector<std::string> names;  ///< Choice: every value's name; Switch: {off, on} on the CLI
   /// The key inside the top-level object ("step", "shading.ambient"): the name less its first

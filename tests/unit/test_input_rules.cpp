@@ -19,6 +19,7 @@
 #include "renderer/formats/scene/python_literal.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/volume/volume_loader.h"
+#include "renderer/render/setting_fields.h"
 #include "renderer/tf/transfer_function.h"
 #include "test_support.h"
 
@@ -57,6 +58,29 @@ TEST(SettingRanges, EveryDefaultLiesInItsRangeAndTheNamesAreUnique) {
   EXPECT_EQ(Shading{}.shininess, ranges::kShininess.fallback);
   EXPECT_EQ(Camera{}.zoom, ranges::kZoom.fallback);
   EXPECT_EQ(Camera{}.elevation, ranges::kElevation.fallback);
+}
+
+// The GUI's sliders take their span from the table: inside the range (a slider never offers a
+// value the table refuses), around the default, and for the anisotropy nearly all of (-1, 1).
+TEST(SettingRanges, EverySliderSpanLiesInItsRange) {
+  int sliders = 0;
+  for (const SettingRange& s : ranges::kAll) {
+    if (s.slider.lo == s.slider.hi) {
+      continue;
+    }
+    ++sliders;
+    EXPECT_LT(s.slider.lo, s.slider.hi) << s.name;
+    EXPECT_TRUE(s.range.contains(s.slider.lo) && s.range.contains(s.slider.hi)) << s.name;
+    EXPECT_TRUE(s.fallback >= s.slider.lo && s.fallback <= s.slider.hi) << s.name;
+    EXPECT_TRUE(!s.logarithmic || s.slider.lo > 0.0) << s.name;
+    const FieldInfo* f = findField(s.name);
+    ASSERT_NE(f, nullptr) << s.name;
+    EXPECT_EQ(f->slider.lo, s.slider.lo) << s.name;
+    EXPECT_EQ(f->slider.hi, s.slider.hi) << s.name;
+  }
+  EXPECT_EQ(sliders, 8);
+  EXPECT_LE(ranges::kAnisotropy.slider.lo, -0.99);
+  EXPECT_GE(ranges::kAnisotropy.slider.hi, 0.99);
 }
 
 TEST(SettingRanges, ASceneRefusesWhatTheCliRefuses) {

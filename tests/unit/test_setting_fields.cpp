@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include "app/render_options.h"
 #include "renderer/core/error.h"
@@ -247,6 +250,62 @@ TEST(SettingFields, ASettingMarkedIdleChangesNothingAndOneNotMarkedDoes) {
   }
   EXPECT_GE(marked, 12) << "MIP alone leaves eight fields idle";
   EXPECT_EQ(inactiveReason(RenderSettings{}, "render.step"), nullptr) << "the step always matters";
+}
+
+/// The default of field `f` as the guide writes it in brackets: a switch's on/off, a choice's
+/// name, a number in %g; "" for a list or an optional field (the guide words those).
+template <typename T>
+std::string defaultText(const Field<T>& f) {
+  const FieldValue v = f.get(T{});
+  if (const bool* b = std::get_if<bool>(&v)) {
+    return f.names.size() == 2 ? f.names[*b ? 1 : 0] : (*b ? "on" : "off");
+  }
+  if (const std::string* name = std::get_if<std::string>(&v)) {
+    return *name;
+  }
+  if (const double* d = std::get_if<double>(&v)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", *d);
+    return text;
+  }
+  return "";
+}
+
+/// Every flag of the field tables has its row in docs/guide.md's option tables, and where the
+/// row gives a default in brackets right after the flag, it is the table's: the guide cannot
+/// drift from the code.
+template <typename T>
+void expectInTheGuide(std::span<const Field<T>> fields, const std::string& guide, int& checked) {
+  for (const auto& f : fields) {
+    if (*f.flag == '\0') {
+      continue;
+    }
+    const std::string flag = f.flag;
+    EXPECT_NE(guide.find("`" + flag), std::string::npos) << flag << " has no row in docs/guide.md";
+    const std::regex bracket("`" + flag + "( [^`]*)?` \\[([^\\]]*)\\]");
+    std::smatch m;
+    const std::string want = defaultText(f);
+    if (!want.empty() && std::regex_search(guide, m, bracket)) {
+      const std::string said = m[2].str();
+      // "[the preset's, else off]" words a default the preset may set; the rest is the value.
+      if (said.find("preset") == std::string::npos) {
+        EXPECT_EQ(said, want) << flag << ": docs/guide.md says [" << said << "]";
+        ++checked;
+      }
+    }
+  }
+}
+
+TEST(SettingFields, TheGuideListsEveryFlagWithItsDefault) {
+  std::ifstream in(std::string(TFS_SOURCE_DIR) + "/docs/guide.md");
+  ASSERT_TRUE(in) << "docs/guide.md";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string guide = text.str();
+  int checked = 0;
+  expectInTheGuide(renderFields(), guide, checked);
+  expectInTheGuide(cameraFields(), guide, checked);
+  EXPECT_GE(checked, 15) << "defaults compared";
 }
 
 }  // namespace
