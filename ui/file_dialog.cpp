@@ -6,7 +6,9 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "ui/key_bindings.h"
@@ -14,6 +16,43 @@
 
 namespace tfs::ui {
 namespace fs = std::filesystem;
+
+std::string expandUserPath(const std::string& typed) {
+  std::string out;
+  std::size_t i = 0;
+  if (!typed.empty() && typed[0] == '~' && (typed.size() == 1 || typed[1] == '/')) {
+    const char* home = std::getenv("HOME");
+    if (home != nullptr && *home != '\0') {
+      out = home;
+      i = 1;
+    }
+  }
+  while (i < typed.size()) {
+    const char c = typed[i];
+    const bool braced = c == '$' && i + 1 < typed.size() && typed[i + 1] == '{';
+    std::size_t start = i + (braced ? 2 : 1);
+    std::size_t end = start;
+    auto isNameChar = [&](std::size_t k) {
+      const auto ch = static_cast<unsigned char>(typed[k]);
+      return std::isalnum(ch) != 0 || ch == '_';
+    };
+    while (c == '$' && end < typed.size() && isNameChar(end)) {
+      ++end;
+    }
+    const bool closed = !braced || (end < typed.size() && typed[end] == '}');
+    const char* value = (c == '$' && end > start && closed)
+                            ? std::getenv(typed.substr(start, end - start).c_str())
+                            : nullptr;
+    if (value == nullptr) {
+      out += c;
+      ++i;
+      continue;
+    }
+    out += value;
+    i = end + (braced ? 1 : 0);
+  }
+  return out;
+}
 
 void FileDialog::open(const std::string& title, Mode mode, const fs::path& dir,
                       std::vector<std::string> extensions, const std::string& fileName) {
@@ -111,7 +150,8 @@ int completePath(ImGuiInputTextCallbackData* data) {
   if (data->EventFlag != ImGuiInputTextFlags_CallbackCompletion) {
     return 0;
   }
-  const fs::path typed(std::string(data->Buf, static_cast<std::size_t>(data->BufTextLen)));
+  const fs::path typed(
+      expandUserPath(std::string(data->Buf, static_cast<std::size_t>(data->BufTextLen))));
   const fs::path folder = typed.has_filename() ? typed.parent_path() : typed;
   const std::string stem = typed.has_filename() ? typed.filename().string() : "";
   std::string common;
@@ -146,7 +186,7 @@ int completePath(ImGuiInputTextCallbackData* data) {
 
 bool FileDialog::goTo(const std::string& typed, std::string& chosen, bool confirmRaw) {
   std::error_code ec;
-  fs::path p(typed);
+  fs::path p(expandUserPath(typed));
   if (p.is_relative()) {
     p = dir_ / p;
   }

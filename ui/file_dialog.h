@@ -7,6 +7,11 @@
 
 namespace tfs::ui {
 
+/// A typed path as a shell would read it: a leading `~` or `~/` is the home folder ($HOME), and
+/// `$NAME` or `${NAME}` the environment variable's value. A variable that is not set, and `~user`,
+/// stay as typed (the dialog then says the path does not exist).
+std::string expandUserPath(const std::string& typed);
+
 /// A "recent files" submenu (disabled when `paths` is empty); returns the path picked this
 /// frame, or "".
 std::string drawRecentMenu(const char* label, const std::vector<std::string>& paths);
@@ -28,8 +33,9 @@ class FileDialog {
   };
   void setFormats(std::vector<Format> formats, int selected = 0);
   int formatIndex() const { return format_; }
-  /// What Enter in the name field does with `typed` (a name, or a path relative to the folder):
-  /// a folder is shown, a file chosen (true, with its path in `chosen`).
+  /// What Enter in the name field does with `typed` (a name, or a path relative to the folder;
+  /// `~` and `$HOME` expand, expandUserPath): a folder is shown, a file chosen (true, with its
+  /// path in `chosen`).
   bool submitName(const std::string& typed, std::string& chosen) {
     return goTo(typed, chosen, true);
   }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -88,6 +89,39 @@ TEST_F(DialogTest, AFolderNameGoesIntoTheFolderAndAFileNameOpensIt) {
   EXPECT_EQ(dialog.folder(), (dir / "series").lexically_normal());
   EXPECT_TRUE(dialog.submitPath((dir / "head.nrrd").string(), chosen));
   EXPECT_FALSE(dialog.submitPath((dir / "nothing-here").string(), chosen));
+}
+
+// Typed paths read as a shell reads them: ~ and $HOME (or ${HOME}, or any variable) expand; a
+// variable that is not set, and ~user, stay as typed.
+TEST(FileDialogPaths, TildeAndVariablesExpandAsInAShell) {
+  ASSERT_EQ(setenv("HOME", "/home/ada", 1), 0);
+  ASSERT_EQ(setenv("TFS_TEST_SCANS", "/data/scans", 1), 0);
+  unsetenv("TFS_TEST_UNSET");
+  EXPECT_EQ(expandUserPath("~"), "/home/ada");
+  EXPECT_EQ(expandUserPath("~/ct/head.nrrd"), "/home/ada/ct/head.nrrd");
+  EXPECT_EQ(expandUserPath("$HOME/ct"), "/home/ada/ct");
+  EXPECT_EQ(expandUserPath("${HOME}/ct"), "/home/ada/ct");
+  EXPECT_EQ(expandUserPath("$TFS_TEST_SCANS/a_b"), "/data/scans/a_b");
+  EXPECT_EQ(expandUserPath("${TFS_TEST_SCANS}_old"), "/data/scans_old");
+  EXPECT_EQ(expandUserPath("$TFS_TEST_UNSET/x"), "$TFS_TEST_UNSET/x");
+  EXPECT_EQ(expandUserPath("${HOME"), "${HOME");
+  EXPECT_EQ(expandUserPath("~ada/x"), "~ada/x");
+  EXPECT_EQ(expandUserPath("a~/b$"), "a~/b$");
+}
+
+TEST_F(DialogTest, ATypedTildeOrHomeOpensFromTheHomeFolder) {
+  const char* saved = std::getenv("HOME");
+  const std::string home = saved != nullptr ? saved : "";
+  ASSERT_EQ(setenv("HOME", dir.c_str(), 1), 0);
+  dialog.open("Open volume", FileDialog::Mode::Open, dir / "series", {".nrrd", ".dcm"});
+  frame();
+  std::string chosen;
+  EXPECT_TRUE(dialog.submitPath("~/head.nrrd", chosen));
+  EXPECT_EQ(fs::path(chosen), (dir / "head.nrrd").lexically_normal());
+  EXPECT_FALSE(dialog.submitPath("$HOME/series", chosen));
+  EXPECT_EQ(dialog.folder(), (dir / "series").lexically_normal());
+  EXPECT_TRUE(dialog.submitName("${HOME}/head.nrrd", chosen));
+  setenv("HOME", home.c_str(), 1);
 }
 
 // One click on a folder selects it and "Open folder" opens that folder, not the one shown; with
