@@ -287,11 +287,39 @@ TEST(PresetLibrary, TheDefaultTfFollowsWhatTheFileSays) {
   const Volume ml = makeSynthetic("synthetic:marschner-lobb:8");
   EXPECT_EQ(defaultTransferFunction(ml, computeHistogram(ml, 64), builtIns).tf.name,
             "Marschner-Lobb band");
+  // The sphere's first picture is its surface, not an opaque box: opacity peaks at distance 0
+  // and the outside (positive distances) is clear.
+  const Volume sphere = makeSynthetic("synthetic:sphere:16");
+  const DefaultChoice surface =
+      defaultTransferFunction(sphere, computeHistogram(sphere, 512), builtIns);
+  EXPECT_EQ(surface.tf.name, "sphere surface");
+  EXPECT_NEAR(surface.tf.sample(0.0).a, 0.6, 1e-9);
+  EXPECT_EQ(surface.tf.sample(0.5 * sphere.range[1]).a, 0.0);
+  EXPECT_EQ(surface.tf.sample(0.5 * sphere.range[0]).a, 0.0) << "the inside is clear too";
   // Anything else: a grey ramp over the 1-99 % range, not the extremes.
-  Volume f = makeSynthetic("synthetic:sphere:16");
+  Volume f = makeSynthetic("synthetic:sphere:32");
+  f.source = "distance.nrrd";
+  for (std::size_t i = 0; i < f.voxelCount(); ++i) {  // the distance field turned inside out
+    float v = 0.0f;
+    std::memcpy(&v, f.data.data() + 4 * i, 4);
+    v = -v;
+    std::memcpy(f.data.data() + 4 * i, &v, 4);
+  }
+  f.updateRange();
   const Histogram fh = computeHistogram(f, 512);
   const DefaultChoice grey = defaultTransferFunction(f, fh, builtIns);
   EXPECT_EQ(grey.reason, "grey ramp over the 1-99 % range of the values");
   EXPECT_GT(grey.tf.opacity.front().x, f.range[0]);
   EXPECT_LT(grey.tf.opacity.back().x, f.range[1]);
+  EXPECT_EQ(grey.tf.opacity.front().alpha, 0.0) << "the low end (the background here) is clear";
+  // A field whose most common value is at the top (the distance outside a ball): the ramp
+  // falls to that value, so the box around the structure stays clear.
+  Volume d = makeSynthetic("synthetic:sphere:32");
+  d.source = "distance.nrrd";
+  const DefaultChoice falling = defaultTransferFunction(d, computeHistogram(d, 512), builtIns);
+  EXPECT_EQ(falling.reason,
+            "grey ramp falling from the 1 % value to the most common one (the background)");
+  EXPECT_EQ(falling.tf.opacity.back().alpha, 0.0);
+  EXPECT_GT(falling.tf.opacity.front().alpha, 0.0);
+  EXPECT_EQ(falling.tf.sample(d.range[1]).a, 0.0) << "the box's corners are clear";
 }

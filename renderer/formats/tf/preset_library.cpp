@@ -180,6 +180,31 @@ double percentile(const Histogram& h, double fraction) {
 }
 }  // namespace
 
+/// The centre of the histogram's fullest bin: most often the background.
+double modeOf(const Histogram& h) {
+  if (h.counts.empty()) {
+    return h.lo;
+  }
+  const auto fullest = std::max_element(h.counts.begin(), h.counts.end()) - h.counts.begin();
+  return h.lo + (h.hi - h.lo) * (static_cast<double>(fullest) + 0.5) /
+                    static_cast<double>(h.counts.size());
+}
+
+/// The sphere's signed distance shown as its surface: a thin bright shell where it is 0, shaded.
+TransferFunction sphereSurface(double lo, double hi) {
+  TransferFunction tf;
+  tf.name = "sphere surface";
+  const double w = std::max((hi - lo) / 40.0, 1e-6);
+  tf.color = {{lo, glm::dvec3(0.3, 0.6, 1.0)},
+              {-w, glm::dvec3(0.3, 0.6, 1.0)},
+              {0.0, glm::dvec3(1.0, 0.85, 0.5)},
+              {hi, glm::dvec3(1.0, 0.85, 0.5)}};
+  tf.opacity = {{lo, 0.0}, {-w, 0.0}, {0.0, 0.6}, {w, 0.0}, {hi, 0.0}};
+  tf.shading = Shading{};
+  tf.shading->enabled = true;  // a lit surface reads as a ball, not a disc
+  return tf;
+}
+
 DefaultChoice defaultTransferFunction(const Volume& volume, const Histogram& histogram,
                                       const std::vector<PresetEntry>& builtIns) {
   auto builtIn = [&](const char* name) -> const PresetEntry* {
@@ -212,11 +237,26 @@ DefaultChoice defaultTransferFunction(const Volume& volume, const Histogram& his
   if (choice) {
     return *choice;
   }
+  if (volume.source.rfind("synthetic:sphere", 0) == 0 && volume.range[0] < 0.0 &&
+      volume.range[1] > 0.0) {
+    return {sphereSurface(volume.range[0], volume.range[1]),
+            "the sphere's surface, where its signed distance is 0"};
+  }
   double lo = percentile(histogram, 0.01);
   double hi = percentile(histogram, 0.99);
   if (!(hi > lo)) {
     lo = volume.range[0];
     hi = volume.range[1];
+  }
+  // The most common value is the background; where it lies in the upper half of the values (a
+  // distance field, an inverted scan), a ramp rising toward it would fill the box, so the ramp
+  // falls to it instead and the structure at the low end shows.
+  const double mode = modeOf(histogram);
+  if (mode > 0.5 * (lo + hi) && mode > lo) {
+    TransferFunction tf = TransferFunction::defaultRamp(lo, mode);
+    tf.color = {{lo, glm::dvec3(1.0)}, {mode, glm::dvec3(0.0)}};
+    tf.opacity = {{lo, 0.5}, {mode, 0.0}};
+    return {tf, "grey ramp falling from the 1 % value to the most common one (the background)"};
   }
   return {TransferFunction::defaultRamp(lo, hi), "grey ramp over the 1-99 % range of the values"};
 }
