@@ -181,6 +181,19 @@ int runGui(const GuiOptions& options) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  // The first window (1280 x 800, or the size remembered) fits the screen it opens on: a laptop's
+  // 1024 x 640 work area gets a window of that, not one whose bottom is off the screen. A size
+  // given with --size is taken as it is.
+  if (!(options.width > 0 && options.height > 0)) {
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) {
+      int mx = 0;
+      int my = 0;
+      int mw = 0;
+      int mh = 0;
+      glfwGetMonitorWorkarea(monitor, &mx, &my, &mw, &mh);
+      fitWindowToWorkArea(persisted.windowWidth, persisted.windowHeight, mw, mh);
+    }
+  }
   GLFWwindow* window = glfwCreateWindow(persisted.windowWidth, persisted.windowHeight, "TF Studio",
                                         nullptr, nullptr);
   if (window == nullptr) {

@@ -148,6 +148,14 @@ Persisted persistedFromJson(const json& j) {
   return p;
 }
 
+void fitWindowToWorkArea(int& width, int& height, int workW, int workH) {
+  if (workW <= 0 || workH <= 0) {
+    return;
+  }
+  width = std::min(width, workW);
+  height = std::min(height, workH);
+}
+
 void rememberRecent(std::vector<std::string>& recent, const std::string& path) {
   recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
   recent.insert(recent.begin(), path);

@@ -44,6 +44,10 @@ struct Persisted {
   /// Not saved: what loading the file said (a bad settings.json moved aside), for the window.
   std::string startupNote;
 };
+/// The window's size fitted into a monitor's work area of workW x workH (the screen less its
+/// panels): each side larger than the work area's shrinks to it; a size that fits is kept (and
+/// a work area of no size, a monitor that says nothing, changes nothing).
+void fitWindowToWorkArea(int& width, int& height, int workW, int workH);
 inline constexpr std::size_t kMaxRecentScenes = 8;
 /// Puts `path` first in `recent` (once), keeping at most kMaxRecentScenes.
 void rememberRecent(std::vector<std::string>& recent, const std::string& path);

@@ -8,6 +8,29 @@
 namespace tfs::app {
 namespace {
 
+// The first window fits the screen: 1280 x 800 on a 1024 x 640 work area opens at 1024 x 640;
+// a size that fits is kept; a monitor that reports no work area changes nothing.
+TEST(Persist, TheWindowFitsTheWorkArea) {
+  int w = 1280;
+  int h = 800;
+  fitWindowToWorkArea(w, h, 1024, 640);
+  EXPECT_EQ(w, 1024);
+  EXPECT_EQ(h, 640);
+  w = 900;
+  h = 600;
+  fitWindowToWorkArea(w, h, 1920, 1050);
+  EXPECT_EQ(w, 900);
+  EXPECT_EQ(h, 600);
+  w = 1280;
+  h = 800;
+  fitWindowToWorkArea(w, h, 1280, 770);  // a panel takes 30 px of an 800-line screen
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 770);
+  fitWindowToWorkArea(w, h, 0, 0);
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 770);
+}
+
 TEST(Persist, SwitchesAreWrittenByName) {
   Persisted p;
   p.settings.compositing = Compositing::BackToFront;
