@@ -142,13 +142,14 @@ void App::dragSliceWindow(bool free) {
     return;
   }
   // As the window/level drag of Slicer and of PACS viewers: across the pane moves the width
-  // (right: wider, less contrast) and the level (up: higher, darker) by the volume's range.
+  // (right: wider, less contrast) and the level (up: higher, darker), at a rate in proportion to
+  // the window the drag began with (windowDragRate); Shift for fine steps.
   const Volume& v = *doc_.volume;
   const double range = std::max(v.range[1] - v.range[0], 1e-9);
   const ViewRect& r = panes_[static_cast<std::size_t>(d.pane)].rect;
-  sliceWidth_ =
-      std::max(d.width + (io.MousePos.x - d.start.x) / std::max(r.w, 1.0f) * range, range * 1e-6);
-  sliceCentre_ = d.centre - (io.MousePos.y - d.start.y) / std::max(r.h, 1.0f) * range;
+  const double rate = windowDragRate(d.width, range, std::max(r.w, r.h), io.KeyShift);
+  sliceWidth_ = std::max(d.width + (io.MousePos.x - d.start.x) * rate, range * 1e-6);
+  sliceCentre_ = d.centre - (io.MousePos.y - d.start.y) * rate;
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
     d.pane = -1;
     logSliceWindow();

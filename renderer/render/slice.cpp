@@ -202,4 +202,10 @@ std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int 
   return rgba;
 }
 
+double windowDragRate(double startWidth, double dataRange, double paneSize, bool fine) {
+  const double range = std::max(dataRange, 1e-9);
+  const double width = std::clamp(startWidth, 0.0, range);
+  return (width + range / 64.0) / std::max(paneSize, 1.0) * (fine ? 0.2 : 1.0);
+}
+
 }  // namespace tfs

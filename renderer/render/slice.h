@@ -72,6 +72,12 @@ struct SliceLook {
 glm::dvec3 overlayLabel(const SliceAxes& axes, int index, int x, int y, const SliceLook& look,
                         const glm::dvec3& c);
 
+/// How far a window/level drag moves per pixel, in data units: in proportion to the window the
+/// drag started from (a narrow brain window moves by a few HU a pixel, a bone window by tens),
+/// with a floor of a 64th of the data's range so that a window of almost nothing can still
+/// widen, over a pane `paneSize` pixels across; `fine` (Shift held) a fifth of that.
+double windowDragRate(double startWidth, double dataRange, double paneSize, bool fine);
+
 /// Slice `index` as RGBA floats, bottom row first (GL order, as writeImage takes), alpha 1.
 std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int index,
                                const SliceLook& look);

@@ -79,8 +79,9 @@ TEST(GuiSlices, ACtrlClickOnASliceMovesTheCursorAndPinsTheRayThroughIt) {
 TEST(GuiSlices, ARightDragOnAGreySliceMovesItsWindowAndLevel) {
   // A session left in the four-view layout with grey slices: the window starts from the TF's
   // visible span (not from nothing), and a right-drag on the axial slice, 100 pixels right and
-  // 50 up, widens it and raises its level, each by the volume's range across the pane (the
-  // pane is about twice as wide as high, so the two moves are about equal).
+  // 50 up, widens it and raises its level at one rate a pixel (so the width moves twice as far
+  // as the level), a rate in proportion to the window it started from: the drag moves the
+  // window by a part of itself, not by the volume's whole range.
   const fs::path out = fs::path(TFS_TEST_OUTPUT_DIR) / "gui" / "slice-window";
   fs::create_directories(out.parent_path());
   const fs::path seed = out.parent_path() / "slice-window.settings.json";
@@ -103,12 +104,14 @@ TEST(GuiSlices, ARightDragOnAGreySliceMovesItsWindowAndLevel) {
   ASSERT_NE(first, last) << "the drag logged no window: " << log;
   ASSERT_EQ(std::sscanf(log.c_str() + first, "slice window %lf %lf", &c[0], &w[0]), 2) << log;
   ASSERT_EQ(std::sscanf(log.c_str() + last, "slice window %lf %lf", &c[1], &w[1]), 2) << log;
-  EXPECT_GT(w[0], 0.5) << "the window starts from the TF's span: " << log;
+  EXPECT_GT(w[0], 0.02) << "the window starts from the TF's span: " << log;
   const double dw = w[1] - w[0];
   const double dc = c[1] - c[0];
-  EXPECT_GT(dw, 0.1) << log;
-  EXPECT_GT(dc, 0.1) << log;
-  EXPECT_NEAR(dw / dc, 1.0, 0.25) << log;
+  EXPECT_GT(dw, 0.0) << log;
+  EXPECT_GT(dc, 0.0) << log;
+  EXPECT_NEAR(dw / dc, 2.0, 0.3) << log;
+  EXPECT_GT(dw / w[0], 0.05) << log;
+  EXPECT_LT(dw / w[0], 0.6) << "100 px moves the window by a part of itself: " << log;
 }
 
 TEST(GuiSlices, PageUpAndPageDownStepTheSliceUnderThePointer) {

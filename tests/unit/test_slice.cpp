@@ -247,5 +247,19 @@ TEST(Slice, TheWindowAndTheTfGiveTheirClosedForms) {
   EXPECT_FALSE(parseSlicePlane("transverse").has_value());
 }
 
+// Window/level drags move in proportion to the window they start from: 100 px over a 450 px pane
+// takes a CT brain window W80 to about W111 (it took it to W963 when the rate was the data's
+// whole range over the pane), a bone window W2000 by some 460 HU; Shift moves a fifth as far;
+// a window of nothing still widens.
+TEST(Slice, AWindowDragMovesInProportionToTheWindow) {
+  const double range = 4000.0;  // -1000 .. 3000 HU
+  EXPECT_NEAR(80.0 + 100.0 * windowDragRate(80.0, range, 450.0, false), 111.7, 0.1);
+  EXPECT_NEAR(100.0 * windowDragRate(2000.0, range, 450.0, false), 458.3, 0.1);
+  EXPECT_NEAR(windowDragRate(400.0, range, 450.0, true),
+              0.2 * windowDragRate(400.0, range, 450.0, false), 1e-12);
+  EXPECT_GT(windowDragRate(0.0, range, 450.0, false), 0.1);
+  EXPECT_LE(windowDragRate(1e9, range, 450.0, false), 2.0 * range / 450.0);
+}
+
 }  // namespace
 }  // namespace tfs
