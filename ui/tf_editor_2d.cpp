@@ -286,25 +286,27 @@ void drawToolbar(Frame2D& f) {
   for (const auto& [label, shape] : shapes) {
     ImGui::SameLine();
     if (ImGui::SmallButton(label)) {
-      const double v = 0.5 * (f.in.viewLo + f.in.viewHi);
-      const double span = 0.1 * (f.in.viewHi - f.in.viewLo);
-      TfWidget w = triangleAt(f.tf, v, 0.4 * f.gHi, f.in.rangeLo, f.in.rangeHi);
+      const WidgetPlace at = placeNewWidget(f.tf, f.in.histogram, f.in.viewLo, f.in.viewHi, f.gHi,
+                                            f.in.rangeLo, f.in.rangeHi);
+      const double v = at.v;
+      const double span = 0.05 * (f.in.viewHi - f.in.viewLo);
+      TfWidget w = triangleAt(f.tf, v, at.g, f.in.rangeLo, f.in.rangeHi);
       w.shape = shape;
       w.v0 = f.own(v - span);
       w.v1 = f.own(v + span);
-      w.g0 = 0.25 * f.gHi;
-      w.g1 = 0.6 * f.gHi;
+      w.g0 = 0.5 * at.g;
+      w.g1 = std::min(1.5 * at.g, f.gHi);
       w.cv = f.own(v);
-      w.cg = 0.4 * f.gHi;
+      w.cg = at.g;
       w.sv = std::abs(f.own(v + 0.5 * span) - f.own(v));
-      w.sg = 0.1 * f.gHi;
+      w.sg = 0.25 * at.g;
       f.tf.widgets.push_back(w);
       st.selected = static_cast<int>(f.tf.widgets.size()) - 1;
       f.changed = f.commit = true;
     }
     tooltip(
-        "Adds one in the middle of the view; or double-click the canvas to add a triangle "
-        "over the boundary there");
+        "Adds one where the histogram has boundary voxels and no widget stands yet; or "
+        "double-click the canvas to add a triangle over the boundary there");
   }
   ImGui::EndDisabled();
   if (st.selected < 0 || st.selected >= static_cast<int>(f.tf.widgets.size())) {
@@ -458,6 +460,87 @@ TfWidget triangleAt(const TransferFunction& tf, double v, double g, double range
   return w;
 }
 
+namespace {
+/// The value axis's ticks along the canvas's foot, inside it (a row below would move what lies
+/// under the pointer), at the 1D editor's spacing.
+void drawValueTicks(const Frame2D& f, ImDrawList* dl) {
+  const double lo = f.in.viewLo;
+  const double hi = f.in.viewHi;
+  const float width = f.p1.x - f.p0.x;
+  if (!(hi > lo) || width < 40.0f) {
+    return;
+  }
+  const double step = niceStep(hi - lo, static_cast<int>(width / 90.0f));
+  const float lineH = ImGui::GetTextLineHeight();
+  for (double v = std::ceil(lo / step) * step; v <= hi; v += step) {
+    const float x = f.xOf(v);
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", std::abs(v) < step * 1e-6 ? 0.0 : v);
+    dl->AddLine(ImVec2(x, f.p1.y - 5.0f), ImVec2(x, f.p1.y), IM_COL32(220, 220, 220, 200));
+    const float w = ImGui::CalcTextSize(text).x;
+    const float left = std::clamp(x - 0.5f * w, f.p0.x + 2.0f, std::max(f.p0.x, f.p1.x - w - 2.0f));
+    dl->AddText(ImVec2(left, f.p1.y - 5.0f - lineH), IM_COL32(220, 220, 220, 170), text);
+  }
+}
+
+/// The value span of widget `w` in data units (a Gaussian's to two widths).
+std::pair<double, double> valueSpanOf(const TransferFunction& tf, const TfWidget& w, double lo,
+                                      double hi) {
+  double a = w.v0;
+  double b = w.v1;
+  if (w.shape == WidgetShape::Triangle) {
+    a = w.c - w.w;
+    b = w.c + w.w;
+  } else if (w.shape == WidgetShape::Gaussian) {
+    a = w.cv - 2.0 * w.sv;
+    b = w.cv + 2.0 * w.sv;
+  }
+  const double da = tf.toDataX(a, lo, hi);
+  const double db = tf.toDataX(b, lo, hi);
+  return {std::min(da, db), std::max(da, db)};
+}
+}  // namespace
+
+WidgetPlace placeNewWidget(const TransferFunction& tf, const JointHistogram* h, double viewLo,
+                           double viewHi, double gHi, double rangeLo, double rangeHi) {
+  WidgetPlace place{0.5 * (viewLo + viewHi), 0.4 * gHi};
+  if (h == nullptr || h->nv <= 0 || h->ng <= 1 || h->counts.empty() || !(h->hi > h->lo)) {
+    return place;
+  }
+  std::vector<std::pair<double, double>> taken;
+  for (const TfWidget& w : tf.widgets) {
+    taken.push_back(valueSpanOf(tf, w, rangeLo, rangeHi));
+  }
+  const auto nv = static_cast<std::size_t>(h->nv);
+  const int rows = std::clamp(static_cast<int>(std::ceil(gHi / h->gHi * h->ng)), 1, h->ng);
+  std::uint64_t best = 0;
+  for (std::size_t i = 0; i < nv; ++i) {
+    const double v = h->lo + (h->hi - h->lo) * (static_cast<double>(i) + 0.5) / h->nv;
+    const bool covered = std::any_of(taken.begin(), taken.end(), [&](const auto& span) {
+      return v >= span.first && v <= span.second;
+    });
+    if (v < viewLo || v > viewHi || covered) {
+      continue;
+    }
+    std::uint64_t mass = 0;
+    std::uint64_t peak = 0;
+    int peakRow = 1;
+    for (int j = 1; j < rows; ++j) {
+      const std::uint64_t c = h->counts[static_cast<std::size_t>(j) * nv + i];
+      mass += c;
+      if (c > peak) {
+        peak = c;
+        peakRow = j;
+      }
+    }
+    if (mass > best) {
+      best = mass;
+      place = {v, std::min(h->gHi * (peakRow + 0.5) / h->ng, 0.9 * gHi)};
+    }
+  }
+  return place;
+}
+
 bool drawTf2DEditor(TransferFunction& tf, Tf2DEditorState& st, TfHistory& history,
                     const Tf2DEditorInput& in) {
   Frame2D f{tf, st, history, in};
@@ -491,6 +574,7 @@ bool drawTf2DEditor(TransferFunction& tf, Tf2DEditorState& st, TfHistory& histor
     dl->AddCircle(c, 6.0f, IM_COL32(0, 0, 0, 255), 12, 3.0f);
     dl->AddCircle(c, 6.0f, IM_COL32(255, 255, 0, 255), 12, 1.5f);
   }
+  drawValueTicks(f, dl);
   char label[96];
   std::snprintf(label, sizeof label, "g up to %.4g %s/mm (wheel zooms)", f.gHi,
                 in.unit[0] != 0 ? in.unit : "units");

@@ -54,4 +54,16 @@ bool drawTf2DEditor(TransferFunction& tf, Tf2DEditorState& st, TfHistory& histor
 /// inspector's click and a double-click on the canvas add.
 TfWidget triangleAt(const TransferFunction& tf, double v, double g, double rangeLo, double rangeHi);
 
+/// Where the Add buttons put a new widget (v in data units, g per mm): on the value column of the
+/// joint histogram, within viewLo..viewHi, with the most voxels off its lowest gradient row (the
+/// boundaries a 2D TF is for, not the flat interiors) whose value no widget of `tf` covers yet,
+/// at that column's fullest gradient below gHi; the middle of the view at 0.4 gHi without a
+/// histogram or where every column is empty.
+struct WidgetPlace {
+  double v = 0.0;
+  double g = 0.0;
+};
+WidgetPlace placeNewWidget(const TransferFunction& tf, const JointHistogram* h, double viewLo,
+                           double viewHi, double gHi, double rangeLo, double rangeHi);
+
 }  // namespace tfs::ui

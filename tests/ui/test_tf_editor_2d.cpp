@@ -188,6 +188,40 @@ TEST_F(Editor2DTest, TheGammaStripAddsDragsAndDeletesPoints) {
   EXPECT_TRUE(tf.gradientOpacity.empty());
 }
 
+// The Add buttons put a new widget where the joint histogram has boundary voxels and no widget
+// stands: first on the fullest column (off the flat g = 0 row), then on the next one; the flat
+// interiors' row does not count; without a histogram, the middle of the view.
+TEST(PlaceNewWidget, GoesWhereTheHistogramHasMassAndNoWidgetStands) {
+  TransferFunction tf;
+  tf.space = TfSpace::Data;
+  JointHistogram h;
+  h.lo = 0.0;
+  h.hi = 64.0;
+  h.gHi = 10.0;
+  h.nv = 64;
+  h.ng = 10;
+  h.counts.assign(static_cast<std::size_t>(h.nv * h.ng), 0);
+  auto put = [&](int v, int g, std::uint64_t n) {
+    h.counts[static_cast<std::size_t>(g * h.nv + v)] = n;
+  };
+  put(50, 0, 100000);  // a flat interior: many voxels at g = 0
+  put(10, 5, 400);     // the strongest boundary
+  put(10, 2, 50);
+  put(40, 7, 300);  // the second
+  WidgetPlace p = placeNewWidget(tf, &h, 0.0, 64.0, 10.0, 0.0, 64.0);
+  EXPECT_DOUBLE_EQ(p.v, 10.5);
+  EXPECT_DOUBLE_EQ(p.g, 5.5);
+  tf.widgets.push_back(triangleAt(tf, p.v, p.g, 0.0, 64.0));
+  p = placeNewWidget(tf, &h, 0.0, 64.0, 10.0, 0.0, 64.0);
+  EXPECT_DOUBLE_EQ(p.v, 40.5) << "the first boundary has a widget: the second gets the next";
+  EXPECT_DOUBLE_EQ(p.g, 7.5);
+  p = placeNewWidget(tf, &h, 20.0, 35.0, 10.0, 0.0, 64.0);
+  EXPECT_DOUBLE_EQ(p.v, 27.5) << "nothing in view: the middle";
+  EXPECT_DOUBLE_EQ(p.g, 4.0);
+  p = placeNewWidget(tf, nullptr, 0.0, 64.0, 10.0, 0.0, 64.0);
+  EXPECT_DOUBLE_EQ(p.v, 32.0);
+}
+
 TEST(TriangleAt, CentresOnTheValueAndBracketsTheGradient) {
   TransferFunction tf;
   tf.space = TfSpace::Normalized;
