@@ -239,8 +239,9 @@ bool drawRenderSettings(RenderSettings& s, TransferFunction& tf) {
   float ref = static_cast<float>(s.referenceStep.value_or(tf.referenceStep));
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
   ImGui::BeginDisabled(refIdle != nullptr);
-  if (ImGui::SliderFloat("Reference step", &ref, 0.05f, 4.0f, "%.3f",
-                         ImGuiSliderFlags_Logarithmic)) {
+  const NumberRange& refSpan = renderField("render.referenceStep").slider;
+  if (ImGui::SliderFloat("Reference step", &ref, static_cast<float>(refSpan.lo),
+                         static_cast<float>(refSpan.hi), "%.3f", ImGuiSliderFlags_Logarithmic)) {
     tf.referenceStep = ref;
     tf.markChanged();
     s.referenceStep.reset();

@@ -25,7 +25,7 @@ namespace ranges {
 inline constexpr SettingRange kStep{"render.step", "--step",    {0.0, 1e4, true},
                                     0.5,           {0.05, 4.0}, true};
 inline constexpr SettingRange kReferenceStep{
-    "render.referenceStep", "--reference-step", {0.0, 1e4, true}, 1.0};
+    "render.referenceStep", "--reference-step", {0.0, 1e4, true}, 1.0, {0.05, 4.0}, true};
 inline constexpr SettingRange kErtThreshold{
     "render.ertThreshold", "--ert-threshold", {0.0, 1.0, true}, 0.99, {0.5, 1.0}};
 inline constexpr SettingRange kBackground{"render.background", "--background", {0.0, 1.0}, 0.0};

@@ -78,7 +78,7 @@ TEST(SettingRanges, EverySliderSpanLiesInItsRange) {
     EXPECT_EQ(f->slider.lo, s.slider.lo) << s.name;
     EXPECT_EQ(f->slider.hi, s.slider.hi) << s.name;
   }
-  EXPECT_EQ(sliders, 8);
+  EXPECT_EQ(sliders, 9);
   EXPECT_LE(ranges::kAnisotropy.slider.lo, -0.99);
   EXPECT_GE(ranges::kAnisotropy.slider.hi, 0.99);
 }
