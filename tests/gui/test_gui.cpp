@@ -62,7 +62,7 @@ TEST(Gui, ScreenshotShowsTheEditorAndTheVolume) {
   const fs::path png = out / "screenshot.png";
   fs::remove(png);
   const std::string cmd = "XDG_CONFIG_HOME='" + (out / "config").string() +
-                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
+                          "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP
                           "' synthetic:marschner-lobb --screenshot '" +
                           png.string() + "' --frames 5 2>&1";
   int rc = 0;
@@ -105,7 +105,7 @@ TEST(Gui, ScreenshotShowsTheEditorAndTheVolume) {
 TEST(Gui, BadVolumeInScreenshotModeExitsWithTwo) {
   int rc = 0;
   const std::string log =
-      runCommand("xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
+      runCommand("bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP
                  "' /nonexistent.nrrd --screenshot /tmp/never.png --frames 1 2>&1",
                  rc);
   EXPECT_EQ(rc, 2) << log;
@@ -132,7 +132,7 @@ TEST(Gui, ExceptionInAFrameIsShownAndTheAppKeepsRunning) {
   int rc = 0;
   const std::string log =
       runCommand("TFS_TEST_THROW_AT_FRAME=3 XDG_CONFIG_HOME='" + (out / "config").string() +
-                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP
+                     "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP
                      "' synthetic:marschner-lobb:32 --screenshot '" +
                      png.string() + "' --frames 3 2>&1",
                  rc);
@@ -167,7 +167,7 @@ TEST(Gui, SceneSavedFromTheGuiRendersTheSameImageInTheCli) {
   int rc = 0;
   const std::string log =
       runCommand("XDG_CONFIG_HOME='" + (out / "config").string() +
-                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --scene '" +
+                     "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' --scene '" +
                      (out / "in.scene.json").string() + "' --size 720x560 --screenshot '" +
                      png.string() + "' --save-scene '" + saved.string() + "' --frames 3 2>&1",
                  rc);
@@ -259,12 +259,13 @@ TEST(Gui, NoTextIsClippedInTheMainWindows) {
   for (const Run& r : runs) {
     int rc = 0;
     const std::string shot = (out / ("shot" + std::to_string(n++) + ".png")).string();
-    const std::string log = runCommand(
-        "TFS_CHECK_TEXT_CLIPPING=1 TFS_TEST_SHOW_SHORTCUTS=1 XDG_CONFIG_HOME='" +
-            (out / "config").string() + "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' '" +
-            (out / "ct.nrrd").string() + "' --size " + r.size + " " + r.args + " --screenshot '" +
-            shot + "' --frames 2 2>&1",
-        rc);
+    const std::string log =
+        runCommand("TFS_CHECK_TEXT_CLIPPING=1 TFS_TEST_SHOW_SHORTCUTS=1 XDG_CONFIG_HOME='" +
+                       (out / "config").string() +
+                       "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' '" +
+                       (out / "ct.nrrd").string() + "' --size " + r.size + " " + r.args +
+                       " --screenshot '" + shot + "' --frames 2 2>&1",
+                   rc);
     ASSERT_EQ(rc, 0) << log;
     EXPECT_NE(log.find("wrote " + shot), std::string::npos) << log;
     EXPECT_EQ(log.find("clipped text"), std::string::npos)
@@ -420,7 +421,8 @@ TEST(Gui, BadConfigurationFilesAreMovedAsideAndTheAppStarts) {
   const fs::path dir = out / "config" / "tfstudio";
   fs::create_directories(dir / "autosave");
   const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
-                          "' timeout 300 xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+                          "' timeout 300 bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP
+                          "' ";
   int rc = 0;
   runCommand("mkfifo '" + (dir / "settings.json").string() + "'", rc);
   ASSERT_EQ(rc, 0);

@@ -61,7 +61,7 @@ TEST(GuiAnimation, TheTabShowsTheInterpolatedViewAndExportsTheMoviesFrames) {
   int rc = 0;
   const std::string log = runCommand(
       "XDG_CONFIG_HOME='" + (out / "config").string() +
-          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --animation '" +
+          "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' --animation '" +
           (out / "anim.json").string() + "' --animation-time 0.5 --panel animation " +
           "--export-movie '" + (out / "gui" / "f%04d.png").string() + "' --screenshot '" +
           (out / "shot.png").string() + "' --size 960x700 --frames 3 2>&1",
@@ -153,13 +153,13 @@ TEST(GuiAnimation, AMovieOfLabelledKeyframesIsTheMovieCommands) {
     "size": [64, 48], "keyframes": [{"time": 0, "scene": "a.scene.json"},
                                     {"time": 0.3, "scene": "b.scene.json"}]})");
   int rc = 0;
-  const std::string log =
-      runCommand("XDG_CONFIG_HOME='" + (out / "config").string() +
-                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --animation '" +
-                     (out / "anim.json").string() + "' --panel animation --export-movie '" +
-                     (out / "g%04d.png").string() + "' --screenshot '" +
-                     (out / "shot.png").string() + "' --size 960x700 --frames 3 2>&1",
-                 rc);
+  const std::string log = runCommand(
+      "XDG_CONFIG_HOME='" + (out / "config").string() +
+          "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' --animation '" +
+          (out / "anim.json").string() + "' --panel animation --export-movie '" +
+          (out / "g%04d.png").string() + "' --screenshot '" + (out / "shot.png").string() +
+          "' --size 960x700 --frames 3 2>&1",
+      rc);
   ASSERT_EQ(rc, 0) << log;
   ASSERT_NE(log.find("wrote " + (out / "g%04d.png").string() + " (4 frames"), std::string::npos)
       << log;

@@ -34,7 +34,7 @@ TEST(Gui, TheWorkingTfComesBackOnRelaunch) {
     }
   }
   const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
-                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+                          "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' ";
   int rc = 0;
   std::string log = runCommand(env + "'" + (out / "ramp.nrrd").string() +
                                    "' --tf '" TFS_SOURCE_DIR
@@ -66,7 +66,7 @@ TEST(Gui, APresetFileLoadedIntoTheBrowserComesBackOnRelaunch) {
          "<VolumeProperty name=\"CT-Two\" scalarOpacity=\"4 -1024 0 3071 0.5\" "
          "colorTransfer=\"8 -1024 1 0 0 3071 1 1 0\" shade=\"0\"/>\n</MRML>\n";
   const std::string env = "XDG_CONFIG_HOME='" + (out / "config").string() +
-                          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+                          "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' ";
   int rc = 0;
   std::string log =
       runCommand(env + "synthetic:sphere:16 --tf '" + (out / "presets.xml").string() +
@@ -118,7 +118,8 @@ fs::path autosavePathOf(const fs::path& autosaves, const std::string& pid) {
 }
 
 /// A test's own folder under the test output (emptied), the config folder the app is given in
-/// it, that config's autosaves, and the command that starts the app so (under xvfb-run).
+/// it, that config's autosaves, and the command that starts the app so (on an Xvfb display of its
+/// own, with_xvfb.sh).
 struct AppSession {
   fs::path out;
   fs::path config;
@@ -133,7 +134,7 @@ AppSession freshSession(const std::string& name) {
   s.config = s.out / "config";
   s.autosaves = s.config / "tfstudio" / "autosave";
   s.app = "XDG_CONFIG_HOME='" + s.config.string() +
-          "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' ";
+          "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' ";
   return s;
 }
 

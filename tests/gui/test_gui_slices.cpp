@@ -34,7 +34,7 @@ TEST(GuiSlices, ACtrlClickOnASliceMovesTheCursorAndPinsTheRayThroughIt) {
   // Where the slices lie: the screenshot run prints each image's corner and voxel size.
   const std::string shot =
       runCommand("XDG_CONFIG_HOME='" + (out / "config").string() +
-                     "' xvfb-run -a -s '-screen 0 1280x800x24' '" TFS_APP "' --scene '" +
+                     "' bash '" TFS_SOURCE_DIR "/tests/gui/with_xvfb.sh' '" TFS_APP "' --scene '" +
                      (out / "front.scene.json").string() + "' --layout four --screenshot '" +
                      (out / "four.png").string() + "' --size 1280x800 --frames 2 2>&1",
                  rc);
