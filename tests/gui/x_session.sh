@@ -9,16 +9,10 @@ tfs_xvfb=""
 tfs_factor="${TFS_TEST_TIMEOUT_FACTOR:-1}"
 trap 'kill $tfs_pid $tfs_xvfb 2> /dev/null || true' EXIT
 
-# x_start WORK: Xvfb picks a free display (-displayfd), exported as DISPLAY.
-x_start() {
-  rm -f "$1/display"
-  Xvfb -displayfd 3 -screen 0 1280x800x24 3> "$1/display" > "$1/xvfb.log" 2>&1 &
-  tfs_xvfb=$!
-  for _ in $(seq 1 100); do [ -s "$1/display" ] && break; sleep 0.1; done
-  [ -s "$1/display" ] || { echo "Xvfb did not start:"; cat "$1/xvfb.log"; exit 1; }
-  DISPLAY=":$(head -1 "$1/display")"
-  export DISPLAY
-}
+# x_start WORK: Xvfb picks a free display (-displayfd, xvfb.sh), exported as DISPLAY.
+# shellcheck source=tests/gui/xvfb.sh
+source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
+x_start() { xvfb_start "$1"; }
 
 # wait_for FILE REGEX SECONDS: until a line of FILE matches; fails after SECONDS.
 wait_for() {

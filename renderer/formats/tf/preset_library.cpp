@@ -178,7 +178,6 @@ double percentile(const Histogram& h, double fraction) {
   }
   return h.hi;
 }
-}  // namespace
 
 /// The centre of the histogram's fullest bin: most often the background.
 double modeOf(const Histogram& h) {
@@ -204,6 +203,7 @@ TransferFunction sphereSurface(double lo, double hi) {
   tf.shading->enabled = true;  // a lit surface reads as a ball, not a disc
   return tf;
 }
+}  // namespace
 
 DefaultChoice defaultTransferFunction(const Volume& volume, const Histogram& histogram,
                                       const std::vector<PresetEntry>& builtIns) {
@@ -253,7 +253,8 @@ DefaultChoice defaultTransferFunction(const Volume& volume, const Histogram& his
   // falls to it instead and the structure at the low end shows.
   const double mode = modeOf(histogram);
   if (mode > 0.5 * (lo + hi) && mode > lo) {
-    TransferFunction tf = TransferFunction::defaultRamp(lo, mode);
+    TransferFunction tf;
+    tf.name = "default ramp";
     tf.color = {{lo, glm::dvec3(1.0)}, {mode, glm::dvec3(0.0)}};
     tf.opacity = {{lo, 0.5}, {mode, 0.0}};
     return {tf, "grey ramp falling from the 1 % value to the most common one (the background)"};
