@@ -46,7 +46,6 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   // --layout over the layout of the last session.
   fourViews_ = options_.layout.empty() ? p_.fourViews : options_.layout == "four";
   sliceWindow_ = p_.sliceWindow;
-  presets_ = builtInPresets();
   reimportPresetFiles();
   rescanUserPresets(true);
   if (!options_.frameLog.empty()) {
@@ -189,7 +188,7 @@ void App::chooseDefaultTf() {
     doc_.tfIsDefault = true;
     return;
   }
-  DefaultChoice choice = defaultTransferFunction(*doc_.volume, doc_.histogram, presets_);
+  DefaultChoice choice = defaultTransferFunction(*doc_.volume, doc_.histogram, presets_.builtIn());
   doc_.tf = std::move(choice.tf);
   doc_.tf.markChanged();
   if (doc_.tf.shading) {

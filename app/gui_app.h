@@ -30,6 +30,7 @@
 #include "app/input_queue.h"
 #include "app/movie_export.h"
 #include "app/persist.h"
+#include "app/preset_shelf.h"
 #include "app/soak_driver.h"
 #include "renderer/formats/scene/animation.h"
 #include "renderer/formats/scene/scene_io.h"
@@ -131,9 +132,6 @@ class App {
   void drawEditorPanel();
   void drawStatusBar();
   void drawPreviousTfOffer();
-  /// A file of many maps into the preset browser (and the list the next start re-imports);
-  /// false when it holds one map (then it is applied instead).
-  bool listPresetFile(const std::string& path, TfImport& imp);
   void reimportPresetFiles();
   /// Saves the TF as a user preset at `chosen`, named as the file.
   void savePresetAs(const std::string& chosen);
@@ -262,18 +260,7 @@ class App {
   ui::TfEditorState editor_;
   ui::Tf2DEditorState editor2D_;
   bool editorGradientTab_ = false;  ///< the editor shows value x gradient, not the curves
-  std::vector<PresetEntry> presets_;
-  std::vector<PresetEntry> userPresets_;
-  std::vector<std::string> presetErrors_;
-  double lastPresetScan_ = 0.0;
-  std::string presetDirStamp_;  ///< names, sizes and times of the user's preset files
-  std::string presetPath_;
-  /// Files of many maps the user loaded (Slicer's presets.xml, ParaView's ColorMaps.json): each
-  /// map, listed in the preset browser under the file's name.
-  std::vector<std::pair<std::string, std::vector<PresetEntry>>> imported_;
-  std::vector<std::string> importNotes_;  ///< what the last import approximated
-  ui::PresetBrowserState browser_;
-  bool selectPresetsTab_ = false;
+  PresetShelf presets_;
   int exportFormat_ = 0;               ///< the Export dialog's format, kept while the app runs
   std::optional<Scene> pendingScene_;  ///< applies when the load of pendingSceneSpec_ lands
   std::string pendingTfPath_;  ///< a TF read against its volume (.2dt), loaded when the volume is

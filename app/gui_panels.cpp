@@ -180,9 +180,9 @@ void App::drawLeftPanel() {
   }
   // Tabs, so that every part (the presets above all) is a click away, never a scroll.
   if (ImGui::BeginTabBar("left-tabs")) {
-    if (selectPresetsTab_) {
+    if (presets_.selectTab) {
       options_.panel = "presets";
-      selectPresetsTab_ = false;
+      presets_.selectTab = false;
     }
     auto flag = [&](const char* tab) {
       return options_.panel == tab ? ImGuiTabItemFlags_SetSelected : ImGuiTabItemFlags_None;
@@ -485,7 +485,7 @@ void App::savePresetAs(const std::string& chosen) {
     named.name = presetNameForFile(path);
     savePreset(named, path);
     doc_.tf.name = named.name;
-    presetPath_ = path;
+    presets_.lastPath = path;
     rescanUserPresets(true);
     message_ = "saved " + path + " as \"" + named.name + "\"";
     messageUntil_ = glfwGetTime() + 3.0;

@@ -20,100 +20,20 @@ namespace tfs::app {
 namespace fs = std::filesystem;
 
 void App::rescanUserPresets(bool force) {
-  // Re-parse only when the folder's listing (names, sizes, times) changed; a listing is cheap.
-  const double now = glfwGetTime();
-  if (!force && now - lastPresetScan_ < 2.0) {
-    return;
-  }
-  lastPresetScan_ = now;
-  std::string stamp;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(userPresetDir(), ec)) {
-    std::error_code ec2;
-    stamp += e.path().filename().string() + ":" + std::to_string(e.file_size(ec2)) + ":" +
-             std::to_string(e.last_write_time(ec2).time_since_epoch().count()) + ";";
-  }
-  if (!force && stamp == presetDirStamp_) {
-    return;
-  }
-  presetDirStamp_ = stamp;
-  presetErrors_.clear();
-  userPresets_ = scanPresetDir(userPresetDir(), presetErrors_);
+  presets_.rescanUser(userPresetDir(), glfwGetTime(), force);
 }
 
-bool App::listPresetFile(const std::string& path, TfImport& imp) {
-  if (imp.tfs.size() <= 1) {
-    return false;
-  }
-  std::vector<PresetEntry> entries;
-  entries.reserve(imp.tfs.size());
-  for (auto& t : imp.tfs) {
-    PresetEntry e;
-    e.name = t.name;
-    e.path = path + "#" + t.name;
-    auto kind = t.extra.find("tfstudio.kind");
-    e.colormapOnly = kind != t.extra.end() && kind->second == "\"colormap\"";
-    e.tf = std::move(t);
-    entries.push_back(std::move(e));
-  }
-  std::erase_if(imported_, [&](const auto& f) { return f.first == path; });
-  imported_.emplace_back(path, std::move(entries));
-  rememberRecent(p_.importedPresets, path);  // listed again at the next start
-  return true;
-}
-
-void App::reimportPresetFiles() {
-  // The files of the last session, quietly: one that moved or broke is dropped from the list.
-  // Oldest first, so that each re-import puts the list back in its order (newest first).
-  std::vector<std::string> files = p_.importedPresets;
-  std::reverse(files.begin(), files.end());
-  p_.importedPresets.clear();
-  for (const std::string& file : files) {
-    try {
-      TfImport imp = importTransferFunctions(file, {0, 0, 0});
-      listPresetFile(file, imp);
-    } catch (const std::exception& e) {
-      std::cerr << "note: the preset file " << file << " is no longer listed: " << e.what() << "\n";
-    }
-  }
-}
+void App::reimportPresetFiles() { presets_.reimport(p_.importedPresets); }
 
 void App::loadPresetFile(const std::string& path) {
   try {
-    // A file of many maps goes into the preset browser, each map listed, none applied: the user
-    // picks one (loading the first would be a guess).
-    std::error_code ec;
-    if (fs::is_regular_file(path, ec)) {
-      TfImport imp = importTransferFunctions(
-          path, doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0},
-          doc_.volume ? doc_.gradientMax : 0.0);
-      importNotes_ = imp.warnings;
-      const std::size_t n = imp.tfs.size();
-      if (listPresetFile(path, imp)) {
-        browser_.source = fs::path(path).filename().string();
-        browser_.filter.clear();
-        selectPresetsTab_ = true;
-        message_ = path + " holds " + std::to_string(n) +
-                   " transfer functions: pick one in Presets (filter by name)";
-        messageUntil_ = glfwGetTime() + 8.0;
-        return;
-      }
+    const PresetShelf::Loaded loaded = presets_.load(path, doc_, p_.importedPresets);
+    if (loaded.listed) {
+      message_ = path + " holds " + std::to_string(loaded.maps) +
+                 " transfer functions: pick one in Presets (filter by name)";
+      messageUntil_ = glfwGetTime() + 8.0;
+      return;
     }
-    std::vector<std::string> warnings;
-    // A file, or a preset by name or stem (--tf "CT skin + bone", --tf ct-skin-bone).
-    doc_.tf = loadTfArgument(path, &warnings,
-                             doc_.volume ? doc_.volume->dims : std::array<int, 3>{0, 0, 0},
-                             doc_.volume ? doc_.gradientMax : 0.0);
-    for (const auto& w : warnings) {
-      std::cerr << "note: " << path << ": " << w << "\n";
-    }
-    importNotes_ = warnings;
-    doc_.tf.markChanged();
-    if (doc_.tf.shading) {
-      doc_.settings.shading = *doc_.tf.shading;  // a preset made with shading brings it along
-    }
-    doc_.tfIsDefault = false;
-    presetPath_ = path;
     editor_.history.commit(doc_.tf);
     editor_.viewSet = false;
     message_ = "loaded preset " + path;
@@ -125,23 +45,12 @@ void App::loadPresetFile(const std::string& path) {
 
 void App::drawPresetList() {
   rescanUserPresets(false);
-  std::vector<ui::BrowserItem> items;
-  items.reserve(presets_.size() + userPresets_.size());
-  for (const auto& e : presets_) {
-    items.push_back({&e, "built-in"});
-  }
-  for (const auto& e : userPresets_) {
-    items.push_back({&e, "yours"});
-  }
-  for (const auto& [file, entries] : imported_) {
-    for (const auto& e : entries) {
-      items.push_back({&e, fs::path(file).filename().string()});
-    }
-  }
-  if (!importNotes_.empty()) {
-    const std::vector<ui::NoteGroup> groups = ui::groupNotes(importNotes_);
+  const std::vector<ui::BrowserItem> items = presets_.items();
+  const std::vector<std::string>& importNotes = presets_.importNotes;
+  if (!importNotes.empty()) {
+    const std::vector<ui::NoteGroup> groups = ui::groupNotes(importNotes);
     if (ImGui::TreeNode("import-notes", "Import notes (%zu kinds, %zu in all)", groups.size(),
-                        importNotes_.size())) {
+                        importNotes.size())) {
       ImGui::PushTextWrapPos(0.0f);
       for (const auto& g : groups) {
         std::string names;
@@ -163,22 +72,15 @@ void App::drawPresetList() {
     }
     ui::tooltip("What the last import approximated (trailing commas, colour spaces, ...)");
   }
-  for (const auto& e : presetErrors_) {
+  for (const auto& e : presets_.userErrors()) {
     ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "%s", e.c_str());
   }
-  const int clicked = ui::drawPresetBrowser(items, browser_);
+  const int clicked = ui::drawPresetBrowser(items, presets_.browser);
   if (clicked < 0) {
     return;
   }
   const PresetEntry& e = *items[static_cast<std::size_t>(clicked)].entry;
-  const double lo = doc_.volume ? doc_.volume->range[0] : 0.0;
-  const double hi = doc_.volume ? doc_.volume->range[1] : 1.0;
-  applyPreset(e, doc_.tf, lo, hi);
-  if (!e.colormapOnly && e.tf.shading) {
-    doc_.settings.shading = *e.tf.shading;  // a preset made with shading brings it along
-  }
-  doc_.tfIsDefault = false;
-  presetPath_ = e.path;
+  presets_.apply(e, doc_);
   editor_.history.commit(doc_.tf);
   editor_.viewSet = false;  // a new preset: the editor shows it whole
 }

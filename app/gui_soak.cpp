@@ -54,7 +54,8 @@ void App::soakStep() {
   if (loading_.active()) {
     return;
   }
-  const SoakDriver::Step step = soak_->step(now, doc_, p_.compare, editor_.history, presets_);
+  const SoakDriver::Step step =
+      soak_->step(now, doc_, p_.compare, editor_.history, presets_.builtIn());
   if (!step.load.empty()) {
     loading_.start(step.load);
   }
