@@ -52,10 +52,11 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
     frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
   }
   if (!options_.pin.empty()) {
+    int x = 0;
+    int y = 0;
     if (parsePixel(options_.pin, static_cast<int>(ranges::kMaxImageSide),
-                   static_cast<int>(ranges::kMaxImageSide), pin_.pendingX, pin_.pendingY)) {
-      pin_.active = true;
-      pin_.pending = true;
+                   static_cast<int>(ranges::kMaxImageSide), x, y)) {
+      inspector_.pinPixelLater(x, y);
     } else {
       showError("--pin " + options_.pin + ": expected X,Y (pixels from the view's top left)");
     }
@@ -358,18 +359,18 @@ void App::buildUi() {
   view_.y = ImGui::GetFrameHeight();
   view_.w = std::max(1.0f, io.DisplaySize.x - view_.x);
   view_.h = std::max(1.0f, io.DisplaySize.y - view_.y - p_.editorHeight - ImGui::GetFrameHeight());
-  const bool inspecting = pin_.active;
+  const bool inspecting = inspector_.active();
   if (inspecting) {
-    view_.w = std::max(1.0f, view_.w - kInspectorWidth);
+    view_.w = std::max(1.0f, view_.w - InspectorController::kPanelWidth);
   }
   layoutSliceViews();
   handleViewInput();
   drawSliceViews();
-  if (pin_.active && !inspecting) {
+  if (inspector_.active() && !inspecting) {
     // Pinned this frame: the panel opens now (the pin keeps its offset from the view's centre).
-    view_.w = std::max(1.0f, view_.w - kInspectorWidth);
+    view_.w = std::max(1.0f, view_.w - InspectorController::kPanelWidth);
   }
-  if (pin_.active) {
+  if (inspector_.active()) {
     updateProbe();
     drawInspectorPanel(view_.x + view_.w);
     drawPinOverlay();

@@ -28,6 +28,7 @@
 #include "app/document.h"
 #include "app/gui.h"
 #include "app/input_queue.h"
+#include "app/inspector_controller.h"
 #include "app/movie_export.h"
 #include "app/persist.h"
 #include "app/preset_shelf.h"
@@ -50,12 +51,6 @@
 #include "ui/tf_editor_2d.h"
 
 namespace tfs::app {
-
-/// The view's rectangle in ImGui coordinates (top-left origin, pixels of the display).
-struct ViewRect {
-  float x = 0, y = 0, w = 1, h = 1;
-  bool contains(float px, float py) const { return px >= x && px < x + w && py >= y && py < y + h; }
-};
 
 class App {
  public:
@@ -233,8 +228,6 @@ class App {
   // gui_inspector.cpp: the ray inspector (Ctrl+click pins a pixel)
   /// Pins the pixel under (x, y) (ImGui coordinates) and opens the inspector.
   void pinAt(float x, float y);
-  /// The pinned pixel of the view's image (i right, j up); false when it lies outside.
-  bool pinnedPixel(int& i, int& j) const;
   /// Recomputes the probe when its inputs changed; reads the GPU's pixel once it is rendered.
   void updateProbe();
   /// The inspector panel, right of the view, at `x`.
@@ -391,38 +384,7 @@ class App {
 
   ViewRect view_;
 
-  // The ray inspector: the pin, as an offset from the view's centre (ImGui pixels), so that it
-  // stays on the same ray when the panel narrows the view.
-  static constexpr float kInspectorWidth = 430.0f;
-  struct Pin {
-    bool active = false;
-    bool pending = false;  ///< --pin: placed at the first frame, when the view is laid out
-    int pendingX = 0;
-    int pendingY = 0;
-    float dx = 0.0f;
-    float dy = 0.0f;
-    Camera heldCamera;  ///< the camera the held ray was pinned with
-    int heldW = 0;
-    int heldH = 0;
-    int heldI = 0;
-    int heldJ = 0;
-  } pin_;
-  ui::RayInspectorState inspector_;
-  std::optional<ProbeResult> probe_;
-  struct ProbeInputs {
-    const Volume* volume = nullptr;
-    std::uint64_t tfVersion = 0;
-    RenderSettings settings;
-    Camera camera;
-    int w = 0, h = 0, i = 0, j = 0;
-    const LabelMap* labels = nullptr;  ///< in mode mask
-    std::uint64_t labelsVersion = 0;
-    bool operator==(const ProbeInputs&) const = default;
-  } probeInputs_;
-  bool probeFine_ = false;  ///< the probe has its fine integral (computed once input settles)
-  std::optional<glm::dvec4> probeGpu_;
-  double probeMs_ = 0.0;
-  double panelMs_ = 0.0;
+  InspectorController inspector_;
   std::unique_ptr<FILE, int (*)(FILE*)> probeLog_{nullptr, &std::fclose};
   double frameMs_ = 0.0;
   double viewWorkMs_ = 0.0;    ///< this frame's rendering of the view (preview or bands)

@@ -29,109 +29,33 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-void App::pinAt(float x, float y) {
-  pin_.active = true;
-  pin_.pending = false;
-  pin_.dx = x - (view_.x + 0.5f * view_.w);
-  pin_.dy = y - (view_.y + 0.5f * view_.h);
-  inspector_.holdRay = false;
-  probe_.reset();
-}
-
-bool App::pinnedPixel(int& i, int& j) const {
-  const ViewPixels v = viewPixels();
-  const int vw = v.w;
-  const int vh = v.h;
-  const float sx = static_cast<float>(vw) / std::max(view_.w, 1.0f);
-  const float sy = static_cast<float>(vh) / std::max(view_.h, 1.0f);
-  const auto px = static_cast<int>(std::floor((0.5f * view_.w + pin_.dx) * sx));
-  const auto top = static_cast<int>(std::floor((0.5f * view_.h + pin_.dy) * sy));
-  i = px;
-  j = vh - 1 - top;
-  return px >= 0 && px < vw && top >= 0 && top < vh;
-}
+void App::pinAt(float x, float y) { inspector_.pinAt(x, y, view_); }
 
 void App::updateProbe() {
-  if (!pin_.active || !doc_.volume) {
-    return;
-  }
-  if (pin_.pending) {
-    // --pin X,Y: the pixel of the view's image, now that the view is laid out.
-    const ViewPixels v = viewPixels();
-    pin_.dx = (pin_.pendingX + 0.5f) * view_.w / static_cast<float>(v.w) - 0.5f * view_.w;
-    pin_.dy = (pin_.pendingY + 0.5f) * view_.h / static_cast<float>(v.h) - 0.5f * view_.h;
-    pin_.pending = false;
-  }
-  ProbeInputs in;
-  in.volume = doc_.volume.get();
-  in.tfVersion = doc_.tf.version();
-  in.settings = doc_.settings;
-  if (doc_.labels && doc_.labelMode == LabelMode::Mask) {
-    in.labels = doc_.labels.get();
-    in.labelsVersion = labelsVersion_;
-  }
-  int i = 0;
-  int j = 0;
-  const bool inside = pinnedPixel(i, j);
-  if (!inspector_.holdRay || pin_.heldW == 0) {
-    const ViewPixels v = viewPixels();
-    pin_.heldW = v.w;
-    pin_.heldH = v.h;
-    pin_.heldCamera = doc_.camera;
-    pin_.heldI = i;
-    pin_.heldJ = j;
-  }
-  in.camera = pin_.heldCamera;
-  in.w = pin_.heldW;
-  in.h = pin_.heldH;
-  in.i = pin_.heldI;
-  in.j = pin_.heldJ;
-  if (!inspector_.holdRay && !inside) {
-    probe_.reset();
-    return;
-  }
-  // While a drag goes on, the fine integral (most of the probe's time on long rays) waits until
-  // the input settles.
+  const ViewPixels v = viewPixels();
   const bool interacting =
       cameraDragging_ || lightDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
-  if (!probe_ || !(in == probeInputs_) || (!interacting && !probeFine_)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    ProbeRequest req;
-    req.width = in.w;
-    req.height = in.h;
-    req.i = in.i;
-    req.j = in.j;
-    req.integralStep = interacting ? 0.0 : 0.01;
-    req.labels = in.labels;
-    req.labelTable = in.labels != nullptr ? &doc_.labelTable : nullptr;
-    probeFine_ = !interacting;
-    probe_ = probeRay(*doc_.volume, doc_.tf, doc_.settings, in.camera, req, caster_.blocks());
-    probeMs_ = msSince(t0);
-    probeInputs_ = in;
-    probeGpu_.reset();
+  if (inspector_.update(doc_, labelsVersion_, view_, v.w, v.h, interacting, caster_.blocks())) {
     writeProbeLog();
   }
 }
 
 void App::readProbeGpuPixel() {
-  if (!pin_.active || !probe_ || probeGpu_) {
-    return;
-  }
-  // After this frame's render: a finished full image is of the current TF, settings and camera.
-  // It must be of this very ray: the same camera and image size as the probe's.
   const ProgressiveStatus& st = views_.left().status();
-  const ProbeInputs& in = probeInputs_;
-  if (!st.complete || !(in.camera == doc_.camera) || st.width != in.w || st.height != in.h ||
-      in.tfVersion != doc_.tf.version() || !(in.settings == doc_.settings)) {
+  if (!st.complete || !inspector_.wantsGpuPixel(doc_, st.width, st.height)) {
     return;
   }
+  const InspectorController::Inputs& in = inspector_.inputs();
   if (const auto px = views_.left().readFullPixel(in.i, in.j)) {
-    probeGpu_ = glm::dvec4((*px)[0], (*px)[1], (*px)[2], (*px)[3]);
+    inspector_.gpuPixel = glm::dvec4((*px)[0], (*px)[1], (*px)[2], (*px)[3]);
     writeProbeLog();
   }
 }
 
 void App::writeProbeLog() {
+  const std::optional<ProbeResult>& probe_ = inspector_.probe();
+  const InspectorController::Inputs& probeInputs_ = inspector_.inputs();
+  const std::optional<glm::dvec4>& probeGpu_ = inspector_.gpuPixel;
   if (options_.probeLog.empty() || !probe_) {
     return;
   }
@@ -151,7 +75,8 @@ void App::writeProbeLog() {
                  probeGpu_->b, probeGpu_->a);
   }
   std::fprintf(probeLog_.get(), " integral %.7f %.7f %.7f %.7f probe_ms %.3f panel_ms %.3f\n",
-               p.integral.r, p.integral.g, p.integral.b, p.integral.a, probeMs_, panelMs_);
+               p.integral.r, p.integral.g, p.integral.b, p.integral.a, inspector_.probeMs,
+               inspector_.panelMs);
   std::fflush(probeLog_.get());
 }
 
@@ -161,10 +86,12 @@ void App::drawInspectorPanel(float x) {
   const float top = ImGui::GetFrameHeight();
   ImGui::SetNextWindowPos(ImVec2(x, top));
   ImGui::SetNextWindowSize(
-      ImVec2(kInspectorWidth,
+      ImVec2(InspectorController::kPanelWidth,
              std::max(100.0f, io.DisplaySize.y - top - p_.editorHeight - ImGui::GetFrameHeight())));
   ImGui::Begin("Ray inspector", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  const std::optional<ProbeResult>& probe_ = inspector_.probe();
+  const InspectorController::Inputs& probeInputs_ = inspector_.inputs();
   ui::RayInspectorInput in;
   in.probe = probe_ ? &*probe_ : nullptr;
   in.tf = &doc_.tf;
@@ -176,16 +103,15 @@ void App::drawInspectorPanel(float x) {
   in.mip = doc_.settings.mode == RenderMode::MaximumIntensity;
   in.preIntegrated = preIntegrated(doc_.settings);
   in.shadows = doc_.settings.shadows.enabled && !in.mip;
-  in.gpuPixel = probeGpu_;
-  in.gpuNote = inspector_.holdRay && !(probeInputs_.camera == doc_.camera)
-                   ? "the camera has moved (the ray is held)"
-                   : "rendering...";
-  in.probeMs = probeMs_;
-  const ui::RayInspectorActions act = ui::drawRayInspector(inspector_, in);
-  ImGui::TextDisabled("panel %.2f ms a frame", panelMs_);
+  in.gpuPixel = inspector_.gpuPixel;
+  in.gpuNote = inspector_.heldRayMoved(doc_.camera) ? "the camera has moved (the ray is held)"
+                                                    : "rendering...";
+  in.probeMs = inspector_.probeMs;
+  const ui::RayInspectorActions act = ui::drawRayInspector(inspector_.panel, in);
+  ImGui::TextDisabled("panel %.2f ms a frame", inspector_.panelMs);
   ImGui::End();
-  editor_.probeMarker = inspector_.hoverValue;
-  editor_.highlight = inspector_.selection;
+  editor_.probeMarker = inspector_.panel.hoverValue;
+  editor_.highlight = inspector_.panel.selection;
   if (act.addBump && doc_.tf.gaussians.size() >= kMaxGaussians) {
     showError("the TF holds " + std::to_string(kMaxGaussians) + " bumps, the most it may");
   } else if (act.addBump) {
@@ -218,21 +144,23 @@ void App::drawInspectorPanel(float x) {
                  dialogFolder("probe", std::filesystem::current_path()), {".csv"}, "ray.csv");
   }
   if (act.close) {
-    pin_.active = false;
-    probe_.reset();
+    inspector_.close();
     editor_.probeMarker.reset();
     editor_.highlight.reset();
   }
-  panelMs_ = msSince(t0);
+  inspector_.panelMs = msSince(t0);
 }
 
 void App::drawPinOverlay() {
-  if (!pin_.active || !doc_.volume) {
+  if (!inspector_.active() || !doc_.volume) {
     return;
   }
+  const std::optional<ProbeResult>& probe_ = inspector_.probe();
+  const InspectorController::Inputs& probeInputs_ = inspector_.inputs();
   ImDrawList* dl = ImGui::GetForegroundDrawList();
-  const ImVec2 c(view_.x + 0.5f * view_.w + pin_.dx, view_.y + 0.5f * view_.h + pin_.dy);
-  if (probe_ && inspector_.holdRay && !(probeInputs_.camera == doc_.camera)) {
+  const InspectorController::Pin& pin = inspector_.pin();
+  const ImVec2 c(view_.x + 0.5f * view_.w + pin.dx, view_.y + 0.5f * view_.h + pin.dy);
+  if (probe_ && inspector_.heldRayMoved(doc_.camera)) {
     // The held ray from the current camera: project its entry and exit into the view.
     const CameraFrame f = resolveCamera(doc_.camera, doc_.volume->extent(),
                                         std::max(1, probeInputs_.w), std::max(1, probeInputs_.h));

@@ -118,10 +118,9 @@ void App::drawMenu() {
       forceInvalidate_ = true;
     }
     drawSliceWindowMenu();
-    if (ImGui::MenuItem("Ray inspector", "Ctrl+click", pin_.active)) {
-      if (pin_.active) {
-        pin_.active = false;
-        probe_.reset();
+    if (ImGui::MenuItem("Ray inspector", "Ctrl+click", inspector_.active())) {
+      if (inspector_.active()) {
+        inspector_.close();
       } else {
         pinAt(view_.x + 0.5f * view_.w, view_.y + 0.5f * view_.h);  // the view's centre
       }
@@ -565,8 +564,8 @@ void App::onDialogChosen(const std::string& chosen) {
     case DialogPurpose::ExportProbe:
       try {
         const std::string path = withExtension(chosen, ".csv");
-        if (probe_) {
-          writeFileAtomically(path, probeCsv(*probe_));
+        if (inspector_.probe()) {
+          writeFileAtomically(path, probeCsv(*inspector_.probe()));
           message_ = "exported the ray to " + path;
           messageUntil_ = glfwGetTime() + 3.0;
         }

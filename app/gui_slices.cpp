@@ -310,7 +310,7 @@ void App::drawSliceViews() {
   }
   if (hoverValue) {
     editor_.probeMarker = hoverValue;
-  } else if (!pin_.active) {
+  } else if (!inspector_.active()) {
     editor_.probeMarker.reset();
     editor2D_.probePoint.reset();
   }
