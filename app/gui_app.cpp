@@ -94,7 +94,7 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     SceneLabels l;
     l.path = options_.labels;
     l.tablePath = options_.labelTable;
-    pendingLabels_ = l;
+    labels_.pending = l;
   }
   if (crashed_) {
     std::cerr << "note: the session of " << crashed_->when << " (process " << crashed_->pid

@@ -29,6 +29,7 @@
 #include "app/gui.h"
 #include "app/input_queue.h"
 #include "app/inspector_controller.h"
+#include "app/labels_controller.h"
 #include "app/movie_export.h"
 #include "app/persist.h"
 #include "app/preset_shelf.h"
@@ -276,7 +277,7 @@ class App {
   MovieExport movieExport_;
   std::string pendingExport_;         ///< --export-movie: starts once the volume has landed
   bool showAnimationOnLoad_ = false;  ///< an animation's volume is loading: show it when it lands
-  ui::LabelsPanelState labelsPanel_;
+  LabelsController labels_;
 
   // The four-view layout: the slices through a shared cursor (a voxel of the volume).
   bool fourViews_ = false;
@@ -320,9 +321,6 @@ class App {
   } sliceJob_;
   double slicesMs_ = 0.0;     ///< the last remake of the slice images
   double sliceDrawMs_ = 0.0;  ///< this frame's slice views (images, overlays, input)
-  /// Labels to open once the volume loading now lands (--labels, a scene's volume.labels).
-  std::optional<SceneLabels> pendingLabels_;
-  std::uint64_t labelsVersion_ = 0;  ///< counts the changes of the labels (labelsChanged)
 
   GLFWwindow* uploadWindow_;
   std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context

@@ -35,7 +35,7 @@ void App::updateProbe() {
   const ViewPixels v = viewPixels();
   const bool interacting =
       cameraDragging_ || lightDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
-  if (inspector_.update(doc_, labelsVersion_, view_, v.w, v.h, interacting, caster_.blocks())) {
+  if (inspector_.update(doc_, labels_.version(), view_, v.w, v.h, interacting, caster_.blocks())) {
     writeProbeLog();
   }
 }

@@ -13,31 +13,20 @@ namespace fs = std::filesystem;
 
 void App::openLabels(const std::string& path, const std::string& tablePath,
                      const std::optional<LabelTable>& table, LabelMode mode) {
-  if (!doc_.volume) {
-    showError(path + ": open a volume first: a label map lies on a volume's grid");
-    return;
-  }
   try {
-    auto map = std::make_shared<LabelMap>(loadLabelMap(path, *doc_.volume));
-    LabelTable given;
-    if (table) {
-      given = *table;
-    } else if (!tablePath.empty()) {
-      given = loadLabelTable(tablePath);
+    // The controller takes the map only once it and its table have loaded; the caster then
+    // takes them too (a failure there closes them, so that the two never differ).
+    const std::string said = labels_.open(doc_, path, tablePath, table, mode);
+    try {
+      caster_.setLabels(*doc_.labels);
+      caster_.setLabelTable(doc_.labelTable, doc_.labelMode);
+    } catch (const std::exception&) {
+      closeLabels();
+      throw;
     }
-    LabelTable complete = completeLabelTable(given, *map);
-    caster_.setLabels(*map);
-    caster_.setLabelTable(complete, mode);
-    doc_.labels = std::move(map);
-    doc_.labelTable = std::move(complete);
-    doc_.labelMode = mode;
-    doc_.labelsSpec = path;
-    doc_.labelTablePath = tablePath;
-    labelsPanel_ = {};
-    message_ = "labels " + path + ": " + std::to_string(doc_.labels->present.size()) + " ids" +
-               (doc_.labels->warnings.empty() ? "" : "; " + doc_.labels->warnings.front());
+    message_ = said;
     messageUntil_ = glfwGetTime() + 5.0;
-    labelsChanged();
+    forceInvalidate_ = true;
   } catch (const std::exception& e) {
     showError(e.what());
   }
@@ -45,38 +34,35 @@ void App::openLabels(const std::string& path, const std::string& tablePath,
 
 void App::closeLabels() {
   caster_.clearLabels();
-  doc_.labels.reset();
-  doc_.labelTable = {};
-  doc_.labelsSpec.clear();
-  doc_.labelTablePath.clear();
-  labelsPanel_ = {};
-  labelsChanged();
+  labels_.close(doc_);
+  forceInvalidate_ = true;
 }
 
 void App::labelsAfterLoad(bool another) {
-  if (pendingLabels_) {
-    const SceneLabels l = std::exchange(pendingLabels_, {}).value();
-    openLabels(l.path, l.tablePath, l.table, l.mode);
-    return;
-  }
-  if (another) {
-    if (doc_.labels) {
-      closeLabels();
+  switch (labels_.afterLoad(doc_, another)) {
+    case LabelsController::AfterLoad::OpenPending: {
+      const SceneLabels l = std::exchange(labels_.pending, {}).value();
+      openLabels(l.path, l.tablePath, l.table, l.mode);
+      break;
     }
-    return;
-  }
-  if (doc_.labels) {
-    try {
-      caster_.setLabels(*doc_.labels);  // the caster drops labels with every volume it takes
-    } catch (const std::exception& e) {
-      showError(e.what());
+    case LabelsController::AfterLoad::Close:
       closeLabels();
-    }
+      break;
+    case LabelsController::AfterLoad::Keep:
+      try {
+        caster_.setLabels(*doc_.labels);  // the caster drops labels with every volume it takes
+      } catch (const std::exception& e) {
+        showError(e.what());
+        closeLabels();
+      }
+      break;
+    case LabelsController::AfterLoad::None:
+      break;
   }
 }
 
 void App::labelsChanged() {
-  ++labelsVersion_;
+  labels_.changed();
   forceInvalidate_ = true;
 }
 
@@ -88,7 +74,7 @@ void App::syncLabels() {
 
 void App::drawLabelsTab() {
   const ui::LabelsPanelActions act =
-      ui::drawLabelsPanel(doc_.labelTable, doc_.labelMode, doc_.labels.get(), labelsPanel_);
+      ui::drawLabelsPanel(doc_.labelTable, doc_.labelMode, doc_.labels.get(), labels_.panel);
   if (act.edited) {
     labelsChanged();
   }
@@ -121,17 +107,11 @@ void App::onLabelsDialogChosen(const std::string& chosen) {
       openLabels(chosen, "");
       break;
     case DialogPurpose::OpenLabelTable:
-      if (doc_.labels) {
-        try {
-          LabelTable t = completeLabelTable(loadLabelTable(chosen), *doc_.labels);
-          labelsPanel_.undo.push_back(doc_.labelTable);
-          labelsPanel_.redo.clear();
-          doc_.labelTable = std::move(t);
-          doc_.labelTablePath = chosen;
-          labelsChanged();
-        } catch (const std::exception& e) {
-          showError(e.what());
-        }
+      try {
+        labels_.loadTable(doc_, chosen);
+        forceInvalidate_ = true;
+      } catch (const std::exception& e) {
+        showError(e.what());
       }
       break;
     case DialogPurpose::SaveLabelTable:

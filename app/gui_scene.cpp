@@ -55,10 +55,10 @@ void App::applyScene(const Scene& scene) {
   if (doc_.apply(scene)) {
     editor_.history.commit(doc_.tf);
   }
-  if (scene.volume.labels && !pendingLabels_) {
+  if (scene.volume.labels && !labels_.pending) {
     // Opened by labelsAfterLoad once this returns (openScene resolved its paths); --labels
     // given beside the scene wins.
-    pendingLabels_ = scene.volume.labels;
+    labels_.pending = scene.volume.labels;
   }
   editor_.viewSet = false;
   forceInvalidate_ = true;

@@ -181,7 +181,7 @@ std::array<std::string, 3> App::sliceKeys() {
         doc_.settings.background.r, doc_.settings.background.g, doc_.settings.background.b);
     // The labels by their version: no copy of the table a frame.
     wanted[static_cast<std::size_t>(p)] =
-        std::string(key) + (labels ? " labels " + std::to_string(labelsVersion_) : "");
+        std::string(key) + (labels ? " labels " + std::to_string(labels_.version()) : "");
   }
   return wanted;
 }
