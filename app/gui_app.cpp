@@ -106,8 +106,8 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     showRestore_ = !options_.restore;
   }
   if (!options_.animation.empty()) {
-    animPanel_.time = options_.animationTime;
-    pendingExport_ = options_.exportMovie;
+    keyframes_.panel.time = options_.animationTime;
+    keyframes_.pendingExport = options_.exportMovie;
     openAnimation(options_.animation);
   } else if (!options_.scene.empty()) {
     openScene(options_.scene, volume);
@@ -445,7 +445,7 @@ void App::frame() {
 void App::afterFrame() {
   const ImGuiIO& io = ImGui::GetIO();
   if (!options_.screenshot.empty() && fullFrames_ >= options_.frames && !loading_.active() &&
-      !movieExport_.running() && pendingExport_.empty() && !showAnimationOnLoad_) {
+      !movieExport_.running() && keyframes_.pendingExport.empty() && !keyframes_.showOnLoad) {
     try {
       if (!options_.saveScene.empty()) {
         saveSceneTo(options_.saveScene);
@@ -521,7 +521,7 @@ int App::run() {
   auto lastFrame = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_) && !closeRequestedBySignal()) {
     const bool idle = !loading_.active() && views_.complete() && options_.screenshot.empty() &&
-                      !animPanel_.playing && !movieExport_.running();
+                      !keyframes_.panel.playing && !movieExport_.running();
     const auto waitStart = std::chrono::steady_clock::now();
     if (idle) {
       glfwWaitEventsTimeout(0.25);  // nothing to refine: do not spin

@@ -29,6 +29,7 @@
 #include "app/gui.h"
 #include "app/input_queue.h"
 #include "app/inspector_controller.h"
+#include "app/keyframes_controller.h"
 #include "app/labels_controller.h"
 #include "app/movie_export.h"
 #include "app/persist.h"
@@ -147,16 +148,9 @@ class App {
   void stepAnimation();
   /// The view shows the animation at the panel's time (TF, settings and camera).
   void showAnimationTime();
-  /// The view as a keyframe at `time`.
-  Keyframe viewKeyframe(double time) const;
   /// Adds the view as a keyframe at the panel's time, or (replace >= 0) puts it in that one.
   void addViewKeyframe(int replace);
-  /// Keyframes without a TF get the volume's default ramp (as the movie command gives them).
-  void completeKeyframes();
   void openAnimation(const std::string& path);
-  /// Makes `anim` the keyframes on show (volume paths as the view's, the export size its own);
-  /// the view itself does not change.
-  void takeKeyframes(Animation anim);
   /// The crashed session's keyframes from their autosave, which is then removed (a bad one is
   /// moved aside, with a note; the scene is restored either way).
   void restoreKeyframes(const std::filesystem::path& file);
@@ -272,11 +266,8 @@ class App {
   bool showRestore_ = false;
   std::filesystem::path restoringFrom_;  ///< deleted once its volume has landed
   std::string pendingSceneSpec_;
-  Animation animation_;
-  ui::AnimationPanelState animPanel_;
+  KeyframesController keyframes_;
   MovieExport movieExport_;
-  std::string pendingExport_;         ///< --export-movie: starts once the volume has landed
-  bool showAnimationOnLoad_ = false;  ///< an animation's volume is loading: show it when it lands
   LabelsController labels_;
 
   // The four-view layout: the slices through a shared cursor (a voxel of the volume).

@@ -91,10 +91,8 @@ void App::autosave() {
     s.document["description"] = "TF Studio autosave (restored after a crash; deleted at exit)";
     autosave_->tick(now, sceneToJson(s).dump(1));
     std::string keyframes;  // none: no file
-    if (!animation_.keyframes.empty()) {
-      Animation anim = animation_;
-      anim.size = std::array<int, 2>{animPanel_.exportWidth, animPanel_.exportHeight};
-      keyframes = animationToJson(anim, keyframesAutosave_->file().string()).dump(1);
+    if (!keyframes_.empty()) {
+      keyframes = animationToJson(keyframes_.saved(), keyframesAutosave_->file().string()).dump(1);
     }
     keyframesAutosave_->tick(now, keyframes);
     autosaveFailed_ = false;

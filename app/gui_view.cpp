@@ -303,7 +303,7 @@ void App::renderView() {
   // starts once the pointer has rested for kSettleSeconds with the button still held, or at once
   // when the gesture ends.
   const bool gesture = cameraDragging_ || lightDragging_ || editor_.dragging ||
-                       ImGui::IsAnyItemActive() || animPanel_.playing;
+                       ImGui::IsAnyItemActive() || keyframes_.panel.playing;
   const double now = glfwGetTime();
   if (changed) {
     lastChangeTime_ = now;
