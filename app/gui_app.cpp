@@ -44,8 +44,8 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   doc_.settings = p_.settings;
   doc_.camera = p_.camera;
   // --layout over the layout of the last session.
-  fourViews_ = options_.layout.empty() ? p_.fourViews : options_.layout == "four";
-  sliceWindow_ = p_.sliceWindow;
+  slices_.fourViews = options_.layout.empty() ? p_.fourViews : options_.layout == "four";
+  slices_.grey = p_.sliceWindow;
   reimportPresetFiles();
   rescanUserPresets(true);
   if (!options_.frameLog.empty()) {
@@ -259,7 +259,7 @@ void App::pollLoad() {
     doc_.settings.crop.reset();  // crop planes belong to the volume they were set on
   }
   if (another) {
-    sliceWindowSet_ = false;  // and a grey window to the values it was set for
+    slices_.forgetWindow();  // and a grey window to the values it was set for
   }
   // Each volume its own TF: the one it had this session, else the TF on show when it suits the
   // data, else the default for its modality (the user's TF one click and one undo away).
@@ -463,14 +463,15 @@ void App::afterFrame() {
                 << " editor " << p_.leftPanelWidth << " "
                 << io.DisplaySize.y - ImGui::GetFrameHeight() - p_.editorHeight << " "
                 << io.DisplaySize.x - p_.leftPanelWidth << " " << p_.editorHeight << "\n";
-      if (fourViews_ && doc_.volume) {
+      if (slices_.fourViews && doc_.volume) {
         // Each slice image's top-left corner and one voxel's size on the screen (for tests).
         std::cout << "slices:";
         for (const SlicePane& pane : panes_) {
           std::cout << " " << pane.image0.x << " " << pane.image0.y << " " << pane.pixel.x << " "
                     << pane.pixel.y;
         }
-        std::cout << " cursor " << cursor_[0] << " " << cursor_[1] << " " << cursor_[2] << "\n";
+        std::cout << " cursor " << slices_.cursor[0] << " " << slices_.cursor[1] << " "
+                  << slices_.cursor[2] << "\n";
       }
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
@@ -500,7 +501,7 @@ void App::writeFrameLog() {
   const ProgressiveStatus& st = views_.left().status();
   // The four-view layout: the slice views' cost this frame (images remade or not).
   char slicesText[48] = "";
-  if (fourViews_) {
+  if (slices_.fourViews) {
     std::snprintf(slicesText, sizeof slicesText, " slices=%.3f", sliceDrawMs_);
   }
   // The wall clock (seconds since the epoch) lets a script line frames up with its input marks.
@@ -576,8 +577,8 @@ int App::run() {
     p_.tf = presetToJson(doc_.tf);
     p_.settings = doc_.settings;
     p_.camera = doc_.camera;
-    p_.fourViews = fourViews_;
-    p_.sliceWindow = sliceWindow_;
+    p_.fourViews = slices_.fourViews;
+    p_.sliceWindow = slices_.grey;
     glfwGetWindowPos(window_, &p_.windowX, &p_.windowY);
     glfwGetWindowSize(window_, &p_.windowWidth, &p_.windowHeight);
     std::string err;

@@ -34,6 +34,7 @@
 #include "app/movie_export.h"
 #include "app/persist.h"
 #include "app/preset_shelf.h"
+#include "app/slice_views.h"
 #include "app/soak_driver.h"
 #include "renderer/formats/scene/animation.h"
 #include "renderer/formats/scene/scene_io.h"
@@ -270,28 +271,11 @@ class App {
   MovieExport movieExport_;
   LabelsController labels_;
 
-  // The four-view layout: the slices through a shared cursor (a voxel of the volume).
-  bool fourViews_ = false;
-  std::array<int, 3> cursor_{-1, -1, -1};
-  bool sliceWindow_ = false;  ///< grey through a window, not the TF's colours
-  /// The window holds values (else it is taken from the TF when grey shows; a newly opened
-  /// volume starts again from its own).
-  bool sliceWindowSet_ = false;
-  double sliceCentre_ = 0.0;
-  double sliceWidth_ = 1.0;
-  /// The right-drag on a slice that moves the window: its pane (-1: none), where it began and
-  /// the window then.
-  struct SliceWindowDrag {
-    int pane = -1;
-    ImVec2 start{0, 0};
-    double centre = 0.0;
-    double width = 1.0;
-  } sliceWindowDrag_;
+  SliceViews slices_;
   struct SlicePane {
     gl::Texture texture;
     SliceAxes axes;
     int index = -1;
-    ViewRect rect;        ///< the pane (ImGui coordinates)
     ImVec2 image0{0, 0};  ///< the image's top-left corner in it
     ImVec2 pixel{1, 1};   ///< one slice pixel on the screen
     std::string key;      ///< what the image shows (remade when it changes)

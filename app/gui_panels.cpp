@@ -113,8 +113,8 @@ void App::drawMenu() {
     if (ImGui::MenuItem("Fit TF range")) {
       editor_.viewSet = false;
     }
-    if (ImGui::MenuItem("Slice views", nullptr, fourViews_, doc_.volume != nullptr)) {
-      fourViews_ = !fourViews_;
+    if (ImGui::MenuItem("Slice views", nullptr, slices_.fourViews, doc_.volume != nullptr)) {
+      slices_.fourViews = !slices_.fourViews;
       forceInvalidate_ = true;
     }
     drawSliceWindowMenu();

@@ -27,17 +27,9 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 void App::layoutSliceViews() {
-  if (!fourViews_ || !doc_.volume) {
-    return;
+  if (slices_.fourViews && doc_.volume) {
+    view_ = slices_.layout(view_);
   }
-  const ViewRect all = view_;
-  const float w = std::floor(0.5f * all.w);
-  const float h = std::floor(0.5f * all.h);
-  view_ = {all.x, all.y, std::max(1.0f, w - 1.0f), std::max(1.0f, h - 1.0f)};
-  panes_[0].rect = {all.x + w + 1.0f, all.y, std::max(1.0f, all.w - w - 1.0f), h - 1.0f};
-  panes_[1].rect = {all.x, all.y + h + 1.0f, std::max(1.0f, w - 1.0f), all.h - h - 1.0f};
-  panes_[2].rect = {all.x + w + 1.0f, all.y + h + 1.0f, std::max(1.0f, all.w - w - 1.0f),
-                    all.h - h - 1.0f};
 }
 
 namespace {
@@ -54,24 +46,15 @@ std::vector<std::uint8_t> toBytes(const std::vector<float>& rgba) {
 }  // namespace
 
 void App::ensureSliceWindow() {
-  if (!sliceWindow_ || sliceWindowSet_) {
-    return;
+  if (slices_.ensureWindow(doc_)) {
+    logSliceWindow();
   }
-  // The TF's visible span as the window: the values the TF shows, in grey.
-  const Volume& v = *doc_.volume;
-  const auto [lo, hi] = visibleSpan(doc_.tf);
-  const double dlo = doc_.tf.toDataX(lo, v.range[0], v.range[1]);
-  const double dhi = doc_.tf.toDataX(hi, v.range[0], v.range[1]);
-  sliceCentre_ = 0.5 * (dlo + dhi);
-  sliceWidth_ = std::max(dhi - dlo, 1e-9);
-  sliceWindowSet_ = true;
-  logSliceWindow();
 }
 
 void App::logSliceWindow() {
   if (keyLog_) {
-    std::fprintf(keyLog_.get(), "slice window %.9g %.9g frame %d\n", sliceCentre_, sliceWidth_,
-                 frameCount_);
+    std::fprintf(keyLog_.get(), "slice window %.9g %.9g frame %d\n", slices_.windowCentre(),
+                 slices_.windowWidth(), frameCount_);
     std::fflush(keyLog_.get());
   }
 }
@@ -88,19 +71,17 @@ constexpr CtWindow kCtWindows[] = {
 }  // namespace
 
 void App::drawSliceWindowMenu() {
-  if (!fourViews_ || !doc_.volume) {
+  if (!slices_.fourViews || !doc_.volume) {
     return;
   }
-  if (ImGui::MenuItem("Slices through a window (grey)", nullptr, sliceWindow_)) {
-    sliceWindow_ = !sliceWindow_;
-    sliceWindowSet_ = false;  // grey starts from the TF's span as it is now
+  if (ImGui::MenuItem("Slices through a window (grey)", nullptr, slices_.grey)) {
+    slices_.toggleGrey();  // grey starts from the TF's span as it is now
   }
   if (!ImGui::BeginMenu("Slice window")) {
     return;
   }
   if (ImGui::MenuItem("The TF's visible span")) {
-    sliceWindow_ = true;
-    sliceWindowSet_ = false;
+    slices_.windowFromTf();
   }
   // Only a CT's values are Hounsfield units.
   const bool ct = doc_.volume->modality == "CT";
@@ -108,10 +89,7 @@ void App::drawSliceWindowMenu() {
     char item[96];
     std::snprintf(item, sizeof item, "CT %s (W %g, L %g)", w.name, w.width, w.level);
     if (ImGui::MenuItem(item, nullptr, false, ct)) {
-      sliceWindow_ = true;
-      sliceWindowSet_ = true;
-      sliceWidth_ = w.width;
-      sliceCentre_ = w.level;
+      slices_.setWindow(w.width, w.level);
       logSliceWindow();
     }
   }
@@ -120,38 +98,28 @@ void App::drawSliceWindowMenu() {
 
 void App::logSliceCursor() {
   if (keyLog_) {
-    std::fprintf(keyLog_.get(), "slice cursor %d %d %d frame %d\n", cursor_[0], cursor_[1],
-                 cursor_[2], frameCount_);
+    std::fprintf(keyLog_.get(), "slice cursor %d %d %d frame %d\n", slices_.cursor[0],
+                 slices_.cursor[1], slices_.cursor[2], frameCount_);
     std::fflush(keyLog_.get());
   }
 }
 
 void App::dragSliceWindow(bool free) {
   const ImGuiIO& io = ImGui::GetIO();
-  SliceWindowDrag& d = sliceWindowDrag_;
-  if (!sliceWindow_) {
-    d.pane = -1;
+  if (!slices_.grey) {
+    slices_.endWindowDrag();
     return;
   }
-  if (d.pane < 0) {
-    for (int p = 0; p < 3 && free && ImGui::IsMouseClicked(ImGuiMouseButton_Right); ++p) {
-      if (panes_[static_cast<std::size_t>(p)].rect.contains(io.MousePos.x, io.MousePos.y)) {
-        d = {p, io.MousePos, sliceCentre_, sliceWidth_};
-      }
+  if (!slices_.windowDragging()) {
+    if (free && ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+      slices_.beginWindowDrag(io.MousePos.x, io.MousePos.y);
     }
     return;
   }
-  // As the window/level drag of Slicer and of PACS viewers: across the pane moves the width
-  // (right: wider, less contrast) and the level (up: higher, darker), at a rate in proportion to
-  // the window the drag began with (windowDragRate); Shift for fine steps.
   const Volume& v = *doc_.volume;
-  const double range = std::max(v.range[1] - v.range[0], 1e-9);
-  const ViewRect& r = panes_[static_cast<std::size_t>(d.pane)].rect;
-  const double rate = windowDragRate(d.width, range, std::max(r.w, r.h), io.KeyShift);
-  sliceWidth_ = std::max(d.width + (io.MousePos.x - d.start.x) * rate, range * 1e-6);
-  sliceCentre_ = d.centre - (io.MousePos.y - d.start.y) * rate;
+  slices_.dragWindowTo(io.MousePos.x, io.MousePos.y, v.range[1] - v.range[0], io.KeyShift);
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
-    d.pane = -1;
+    slices_.endWindowDrag();
     logSliceWindow();
   }
 }
@@ -159,29 +127,13 @@ void App::dragSliceWindow(bool free) {
 std::array<std::string, 3> App::sliceKeys() {
   const Volume& v = *doc_.volume;
   ensureSliceWindow();
-  for (int a = 0; a < 3; ++a) {
-    if (cursor_[static_cast<std::size_t>(a)] < 0 ||
-        cursor_[static_cast<std::size_t>(a)] >= v.dims[static_cast<std::size_t>(a)]) {
-      cursor_ = {v.dims[0] / 2, v.dims[1] / 2, v.dims[2] / 2};
-    }
-  }
-  const bool labels = doc_.labels && doc_.labelMode == LabelMode::Mask;
+  slices_.keepCursorInside(v.dims);
   std::array<std::string, 3> wanted;
   for (int p = 0; p < 3; ++p) {
     SlicePane& pane = panes_[static_cast<std::size_t>(p)];
     pane.axes = sliceAxes(v, static_cast<SlicePlane>(p));
-    pane.index = cursor_[static_cast<std::size_t>(pane.axes.normal)];
-    // What the image depends on, as text: cheap to build and compare once a frame.
-    char key[256];
-    std::snprintf(
-        key, sizeof key, "%p %d %d %llu %d %.17g %.17g %p %.9g %.9g %.9g",
-        static_cast<const void*>(&v), p, pane.index,
-        static_cast<unsigned long long>(doc_.tf.version()), sliceWindow_ ? 1 : 0, sliceCentre_,
-        sliceWidth_, labels ? static_cast<const void*>(doc_.labels.get()) : nullptr,
-        doc_.settings.background.r, doc_.settings.background.g, doc_.settings.background.b);
-    // The labels by their version: no copy of the table a frame.
-    wanted[static_cast<std::size_t>(p)] =
-        std::string(key) + (labels ? " labels " + std::to_string(labels_.version()) : "");
+    pane.index = slices_.cursor[static_cast<std::size_t>(pane.axes.normal)];
+    wanted[static_cast<std::size_t>(p)] = slices_.paneKey(doc_, p, pane.index, labels_.version());
   }
   return wanted;
 }
@@ -240,9 +192,9 @@ void App::startSliceJob(std::array<std::string, 3> wanted) {
   // The images are made on another thread from copies (the TF, the table) and shared, immutable
   // data (the volume, the map), so that a TF drag's frames pay only for the upload.
   SliceLook look;
-  if (sliceWindow_) {
-    look.windowCentre = sliceCentre_;
-    look.windowWidth = std::max(sliceWidth_, 1e-12);
+  if (slices_.grey) {
+    look.windowCentre = slices_.windowCentre();
+    look.windowWidth = std::max(slices_.windowWidth(), 1e-12);
   }
   look.background = doc_.settings.background;
   std::array<SliceAxes, 3> axes;
@@ -255,7 +207,7 @@ void App::startSliceJob(std::array<std::string, 3> wanted) {
     }
   }
   auto tf = std::make_shared<const TransferFunction>(doc_.tf);
-  const bool window = sliceWindow_;
+  const bool window = slices_.grey;
   std::shared_ptr<const LabelMap> map = labels ? doc_.labels : nullptr;
   auto table = std::make_shared<const LabelTable>(doc_.labelTable);
   auto make = [volume, tf, window, map, table, look, axes, index, wanted]() mutable {
@@ -291,7 +243,7 @@ void App::startSliceJob(std::array<std::string, 3> wanted) {
 }
 
 void App::drawSliceViews() {
-  if (!fourViews_ || !doc_.volume) {
+  if (!slices_.fourViews || !doc_.volume) {
     return;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -322,7 +274,7 @@ void App::drawSlicePane(int p) {
   const Volume& v = *doc_.volume;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   SlicePane& pane = panes_[static_cast<std::size_t>(p)];
-  const ViewRect& r = pane.rect;
+  const ViewRect& r = slices_.panes[static_cast<std::size_t>(p)];
   const SliceAxes& ax = pane.axes;
   dl->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + r.h), IM_COL32(0, 0, 0, 255));
   // Square millimetres: the image keeps the voxels' physical aspect.
@@ -343,7 +295,7 @@ void App::drawSlicePane(int p) {
                    static_cast<std::uintptr_t>(pane.texture.id())),
                pane.image0, image1, ImVec2(0, 1), ImVec2(1, 0));
   // The cursor: lines through its voxel's centre, in the other planes' colours.
-  const std::array<int, 2> c = slicePixel(ax, cursor_);
+  const std::array<int, 2> c = slicePixel(ax, slices_.cursor);
   const float cx = pane.image0.x + (static_cast<float>(c[0]) + 0.5f) * pane.pixel.x;
   const float cy = pane.image0.y + (static_cast<float>(c[1]) + 0.5f) * pane.pixel.y;
   dl->AddLine(ImVec2(pane.image0.x, cy), ImVec2(image1.x, cy), IM_COL32(255, 255, 255, 150));
@@ -352,9 +304,10 @@ void App::drawSlicePane(int p) {
   char title[96];
   std::snprintf(title, sizeof title, "%s %d / %d", kPaneNames[p], pane.index + 1, ax.count);
   dl->AddText(ImVec2(r.x + 6, r.y + 4), kPaneColours[p], title);
-  if (sliceWindow_) {
+  if (slices_.grey) {
     // The grey window at the top right, clear of the orientation letter at the top's middle.
-    std::snprintf(title, sizeof title, "W %.4g  L %.4g", sliceWidth_, sliceCentre_);
+    std::snprintf(title, sizeof title, "W %.4g  L %.4g", slices_.windowWidth(),
+                  slices_.windowCentre());
     dl->AddText(ImVec2(r.x + r.w - ImGui::CalcTextSize(title).x - 6, r.y + 4), kPaneColours[p],
                 title);
   }
@@ -376,7 +329,7 @@ std::optional<double> App::sliceInput(int p) {
   const ImGuiIO& io = ImGui::GetIO();
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   SlicePane& pane = panes_[static_cast<std::size_t>(p)];
-  const ViewRect& r = pane.rect;
+  const ViewRect& r = slices_.panes[static_cast<std::size_t>(p)];
   const SliceAxes& ax = pane.axes;
   const float lh = ImGui::GetTextLineHeight();
   const ImVec2 m = io.MousePos;
@@ -391,8 +344,7 @@ std::optional<double> App::sliceInput(int p) {
     step -= ui::actionPressed(ui::Action::SlicePrevious) ? 1 : 0;
   }
   if (step != 0) {
-    const auto n = static_cast<std::size_t>(ax.normal);
-    cursor_[n] = std::clamp(cursor_[n] + step, 0, ax.count - 1);
+    slices_.stepCursor(ax.normal, step, ax.count);
     logSliceCursor();
   }
   const int px = static_cast<int>(std::floor((m.x - pane.image0.x) / pane.pixel.x));
@@ -423,7 +375,7 @@ std::optional<double> App::sliceInput(int p) {
   }
   dl->AddText(ImVec2(r.x + 6, r.y + r.h - lh - 4), IM_COL32(255, 255, 255, 230), readout.c_str());
   if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-    cursor_ = voxel;
+    slices_.cursor = voxel;
     logSliceCursor();
     if (io.KeyCtrl) {
       pinThroughVoxel(voxel);
