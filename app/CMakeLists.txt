@@ -10,7 +10,7 @@ add_dependencies(tfstudio tfs-reader)  # the isolated reader it runs (renderer/)
 target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings)
 if(TFS_BUILD_GUI)
   # What the GUI remembers and where (a library so that tests reach it).
-  add_library(tfs_gui_state STATIC autosave.cpp document.cpp input_queue.cpp inspector_controller.cpp keyframes_controller.cpp labels_controller.cpp persist.cpp slice_views.cpp preset_shelf.cpp
+  add_library(tfs_gui_state STATIC autosave.cpp document.cpp input_queue.cpp inspector_controller.cpp keyframes_controller.cpp labels_controller.cpp persist.cpp slice_views.cpp test_hooks.cpp preset_shelf.cpp
     soak_driver.cpp)
   target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_core tfs_app_options PRIVATE tfs_warnings)
   # The window, its frame loop and controllers (GLFW, ImGui, GL), wiring the document and ui/.

@@ -49,7 +49,7 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   reimportPresetFiles();
   rescanUserPresets(true);
   if (!options_.frameLog.empty()) {
-    frameLog_.reset(std::fopen(options_.frameLog.c_str(), "w"));
+    hooks_.frameLog.reset(std::fopen(options_.frameLog.c_str(), "w"));
   }
   if (!options_.pin.empty()) {
     int x = 0;
@@ -61,27 +61,15 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
       showError("--pin " + options_.pin + ": expected X,Y (pixels from the view's top left)");
     }
   }
-  if (const char* t = std::getenv("TFS_TEST_THROW_AT_FRAME"); t != nullptr) {
-    throwAtFrame_ = std::atoi(t);
-  }
-  // A test's switches: report clipped text with the screenshot (glyph quads are then the only
-  // font-atlas quads: lines are drawn as polygons), and open the shortcuts window.
-  checkClipping_ = std::getenv("TFS_CHECK_TEXT_CLIPPING") != nullptr;
-  if (checkClipping_) {
+  // A test's switches. Clipped text is found from the glyph quads, which are then the only
+  // font-atlas quads (lines are drawn as polygons).
+  if (hooks_.checkClipping) {
     ImGui::GetStyle().AntiAliasedLinesUseTex = false;
   }
-  showShortcuts_ = std::getenv("TFS_TEST_SHOW_SHORTCUTS") != nullptr;
-  // Slow frames and a log of the key presses and double-clicks ImGui sees: the input queue's
-  // test.
-  if (const char* ms = std::getenv("TFS_TEST_SLOW_FRAMES_MS"); ms != nullptr) {
-    slowFrameMs_ = std::atoi(ms);
-  }
-  if (const char* log = std::getenv("TFS_TEST_KEY_LOG"); log != nullptr) {
-    keyLog_.reset(std::fopen(log, "w"));
-  }
+  showShortcuts_ = hooks_.showShortcuts;
   configNote_ = p_.startupNote;
   crashed_ = findCrashedSession();
-  soakSeconds_ = options_.soak;
+  hooks_.soak.seconds = options_.soak;
   if (options_.screenshot.empty() || options_.remember) {
     autosave_.emplace(autosavePath(static_cast<long>(::getpid())), 1.0);
     keyframesAutosave_.emplace(autosaveAnimationPath(autosave_->file()), 1.0);
@@ -426,8 +414,8 @@ void App::drawCompareOverlay() {
 }
 
 void App::frame() {
-  if (slowFrameMs_ > 0) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(slowFrameMs_));
+  if (hooks_.slowFrameMs > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(hooks_.slowFrameMs));
   }
   if (!pendingDrop_.empty()) {
     loading_.start(pendingDrop_);
@@ -453,7 +441,7 @@ void App::afterFrame() {
       }
       saveScreenshot(options_.screenshot);
       std::cout << "wrote " << options_.screenshot << "\n";
-      if (checkClipping_) {
+      if (hooks_.checkClipping) {
         for (const ui::ClippedText& c : ui::findClippedText()) {
           std::cout << "clipped text: window '" << c.window << "' at " << c.x << "," << c.y << ": "
                     << c.what << "\n";
@@ -495,7 +483,7 @@ void App::afterFrame() {
 }
 
 void App::writeFrameLog() {
-  if (!frameLog_) {
+  if (!hooks_.frameLog) {
     return;
   }
   const ProgressiveStatus& st = views_.left().status();
@@ -508,14 +496,14 @@ void App::writeFrameLog() {
   const double wall =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   std::fprintf(
-      frameLog_.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s%s\n", frameMs_,
+      hooks_.frameLog.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s%s\n", frameMs_,
       st.lastPassMs,
       editor_.dragging || editor2D_.drag != ui::Tf2DEditorState::Drag::None ? "tf-drag" : "-",
       cameraDragging_ ? "orbit" : (lightDragging_ ? "light" : "-"),
       st.complete ? "full" : (st.rowsDone > 0 ? "refine" : "preview"), st.width, st.height,
       st.previewDivisor, st.previewStep, wall, st.bands, st.worstBandMs,
       loading_.active() ? " loading" : "", slicesText);
-  std::fflush(frameLog_.get());
+  std::fflush(hooks_.frameLog.get());
 }
 
 int App::run() {

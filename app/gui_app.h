@@ -36,6 +36,7 @@
 #include "app/preset_shelf.h"
 #include "app/slice_views.h"
 #include "app/soak_driver.h"
+#include "app/test_hooks.h"
 #include "renderer/formats/scene/animation.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_library.h"
@@ -259,11 +260,6 @@ class App {
   double lastSnapshot_ = -1.0;
   bool autosaveFailed_ = false;
   std::optional<CrashedSession> crashed_;  ///< offered for restore at the start
-  double soakSeconds_ = 0.0;               ///< --soak: random edits for this long, then exit
-  double soakStart_ = -1.0;
-  double soakLastReport_ = -1e9;
-  std::optional<SoakDriver> soak_;  ///< made when the soak starts
-  long soakGlErrors_ = 0;
   bool showRestore_ = false;
   std::filesystem::path restoringFrom_;  ///< deleted once its volume has landed
   std::string pendingSceneSpec_;
@@ -315,6 +311,7 @@ class App {
   double messageUntil_ = 0.0;
   std::string configNote_;  ///< a configuration file moved aside, shown with the first load
   ui::FileDialog dialog_;
+  TestHooks hooks_ = TestHooks::fromEnvironment();
   enum class DialogPurpose {
     None,
     OpenVolume,
@@ -358,13 +355,11 @@ class App {
   ViewRect view_;
 
   InspectorController inspector_;
-  std::unique_ptr<FILE, int (*)(FILE*)> probeLog_{nullptr, &std::fclose};
   double frameMs_ = 0.0;
   double viewWorkMs_ = 0.0;    ///< this frame's rendering of the view (preview or bands)
   double uiOverheadMs_ = 0.0;  ///< smoothed cost of a frame besides that
   int fullFrames_ = 0;
   int frameCount_ = 0;
-  int throwAtFrame_ = -1;  ///< TFS_TEST_THROW_AT_FRAME: a test makes frame N throw
   void deliverInput();
   void logInputForTests();
   static constexpr double kDoubleClickSeconds = 0.30;  ///< ImGui's default
@@ -376,17 +371,9 @@ class App {
   /// The pointer of the last button event handed to ImGui this frame: a press is seen where it
   /// was made, though the pointer may have moved on within the same slow frame.
   std::optional<glm::dvec2> buttonPointer_;
-  int slowFrameMs_ = 0;  ///< TFS_TEST_SLOW_FRAMES_MS: each frame sleeps this long (tests)
-  struct FileCloser {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, FileCloser> keyLog_;  ///< TFS_TEST_KEY_LOG
-  bool popupLogged_ = false;                       ///< a popup was open when the key log last said
-  bool checkClipping_ = false;  ///< TFS_CHECK_TEXT_CLIPPING: report clipped text at the screenshot
   bool inImGuiFrame_ = false;
   bool wantScreenshot_ = false;
   int exitCode_ = 0;
-  std::unique_ptr<FILE, int (*)(FILE*)> frameLog_{nullptr, &std::fclose};
   /// Builds the common shader variants of a volume that has landed, with the upload context, so
   /// that a switch flipped later needs no compile in a frame. Last: joined before the rest goes.
   std::atomic<bool> warming_{false};

@@ -58,30 +58,31 @@ void App::deliverInput() {
 }
 
 void App::logInputForTests() {
-  if (!keyLog_) {
+  if (!hooks_.keyLog) {
     return;
   }
   for (int k = 0; k < 512; ++k) {
     if (ImGui::IsKeyPressed(k, false)) {
-      std::fprintf(keyLog_.get(), "key %d frame %d%s\n", k, frameCount_,
+      std::fprintf(hooks_.keyLog.get(), "key %d frame %d%s\n", k, frameCount_,
                    ImGui::GetIO().KeyCtrl ? " ctrl" : "");
     }
   }
   if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
-    std::fprintf(keyLog_.get(), "double-click frame %d\n", frameCount_);
+    std::fprintf(hooks_.keyLog.get(), "double-click frame %d\n", frameCount_);
   }
   // What a test's input script waits for instead of sleeping: the first frames drawn, and a
   // dialog up or gone.
   if (frameCount_ == 3) {
-    std::fprintf(keyLog_.get(), "ready frame %d\n", frameCount_);
+    std::fprintf(hooks_.keyLog.get(), "ready frame %d\n", frameCount_);
   }
   const bool popup =
       ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  if (popup != popupLogged_) {
-    std::fprintf(keyLog_.get(), "popup %s frame %d\n", popup ? "open" : "closed", frameCount_);
-    popupLogged_ = popup;
+  if (popup != hooks_.popupLogged) {
+    std::fprintf(hooks_.keyLog.get(), "popup %s frame %d\n", popup ? "open" : "closed",
+                 frameCount_);
+    hooks_.popupLogged = popup;
   }
-  std::fflush(keyLog_.get());
+  std::fflush(hooks_.keyLog.get());
 }
 
 }  // namespace tfs::app

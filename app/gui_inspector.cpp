@@ -59,25 +59,26 @@ void App::writeProbeLog() {
   if (options_.probeLog.empty() || !probe_) {
     return;
   }
-  if (!probeLog_) {
-    probeLog_.reset(std::fopen(options_.probeLog.c_str(), "a"));
-    if (!probeLog_) {
+  if (!hooks_.probeLog) {
+    hooks_.probeLog.reset(std::fopen(options_.probeLog.c_str(), "a"));
+    if (!hooks_.probeLog) {
       return;
     }
   }
   const ProbeResult& p = *probe_;
   const int y = probeInputs_.h - 1 - probeInputs_.j;
-  std::fprintf(probeLog_.get(), "probe size %dx%d pixel %d,%d samples %zu cpu %.7f %.7f %.7f %.7f",
-               probeInputs_.w, probeInputs_.h, probeInputs_.i, y, p.samples.size(), p.pixel.r,
-               p.pixel.g, p.pixel.b, p.pixel.a);
+  std::fprintf(hooks_.probeLog.get(),
+               "probe size %dx%d pixel %d,%d samples %zu cpu %.7f %.7f %.7f %.7f", probeInputs_.w,
+               probeInputs_.h, probeInputs_.i, y, p.samples.size(), p.pixel.r, p.pixel.g, p.pixel.b,
+               p.pixel.a);
   if (probeGpu_) {
-    std::fprintf(probeLog_.get(), " gpu %.7f %.7f %.7f %.7f", probeGpu_->r, probeGpu_->g,
+    std::fprintf(hooks_.probeLog.get(), " gpu %.7f %.7f %.7f %.7f", probeGpu_->r, probeGpu_->g,
                  probeGpu_->b, probeGpu_->a);
   }
-  std::fprintf(probeLog_.get(), " integral %.7f %.7f %.7f %.7f probe_ms %.3f panel_ms %.3f\n",
+  std::fprintf(hooks_.probeLog.get(), " integral %.7f %.7f %.7f %.7f probe_ms %.3f panel_ms %.3f\n",
                p.integral.r, p.integral.g, p.integral.b, p.integral.a, inspector_.probeMs,
                inspector_.panelMs);
-  std::fflush(probeLog_.get());
+  std::fflush(hooks_.probeLog.get());
 }
 
 void App::drawInspectorPanel(float x) {

@@ -52,10 +52,10 @@ void App::ensureSliceWindow() {
 }
 
 void App::logSliceWindow() {
-  if (keyLog_) {
-    std::fprintf(keyLog_.get(), "slice window %.9g %.9g frame %d\n", slices_.windowCentre(),
+  if (hooks_.keyLog) {
+    std::fprintf(hooks_.keyLog.get(), "slice window %.9g %.9g frame %d\n", slices_.windowCentre(),
                  slices_.windowWidth(), frameCount_);
-    std::fflush(keyLog_.get());
+    std::fflush(hooks_.keyLog.get());
   }
 }
 
@@ -97,10 +97,10 @@ void App::drawSliceWindowMenu() {
 }
 
 void App::logSliceCursor() {
-  if (keyLog_) {
-    std::fprintf(keyLog_.get(), "slice cursor %d %d %d frame %d\n", slices_.cursor[0],
+  if (hooks_.keyLog) {
+    std::fprintf(hooks_.keyLog.get(), "slice cursor %d %d %d frame %d\n", slices_.cursor[0],
                  slices_.cursor[1], slices_.cursor[2], frameCount_);
-    std::fflush(keyLog_.get());
+    std::fflush(hooks_.keyLog.get());
   }
 }
 

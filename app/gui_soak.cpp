@@ -15,21 +15,21 @@
 namespace tfs::app {
 
 void App::soakStep() {
-  if (soakSeconds_ <= 0.0) {
+  if (hooks_.soak.seconds <= 0.0) {
     return;
   }
   const double now = glfwGetTime();
-  if (soakStart_ < 0.0) {
-    soakStart_ = now;
-    soak_.emplace(soakVolumes());
+  if (hooks_.soak.start < 0.0) {
+    hooks_.soak.start = now;
+    hooks_.soak.driver.emplace(soakVolumes());
   }
   for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
-    ++soakGlErrors_;
+    ++hooks_.soak.glErrors;
     std::cerr << "soak: GL error 0x" << std::hex << e << std::dec << " at frame " << frameCount_
               << "\n";
   }
-  if (now - soakLastReport_ >= 60.0) {
-    soakLastReport_ = now;
+  if (now - hooks_.soak.lastReport >= 60.0) {
+    hooks_.soak.lastReport = now;
     std::ifstream status("/proc/self/status");
     std::string line;
     long rss = 0;
@@ -38,16 +38,17 @@ void App::soakStep() {
         rss = std::atol(line.c_str() + 6);
       }
     }
-    std::cout << "soak: t=" << static_cast<int>(now - soakStart_) << " s rss=" << rss / 1024
-              << " MiB shader variants=" << caster_.variantCount() << " loads=" << soak_->loads()
-              << "\n"
+    std::cout << "soak: t=" << static_cast<int>(now - hooks_.soak.start) << " s rss=" << rss / 1024
+              << " MiB shader variants=" << caster_.variantCount()
+              << " loads=" << hooks_.soak.driver->loads() << "\n"
               << std::flush;
   }
-  if (now - soakStart_ > soakSeconds_) {
-    std::cout << "soak: " << soak_->actions() << " actions, " << soak_->loads() << " loads, "
-              << frameCount_ << " frames, " << soakGlErrors_ << " GL errors in "
-              << static_cast<int>(now - soakStart_) << " s\n";
-    exitCode_ = soakGlErrors_ == 0 ? 0 : 1;
+  if (now - hooks_.soak.start > hooks_.soak.seconds) {
+    std::cout << "soak: " << hooks_.soak.driver->actions() << " actions, "
+              << hooks_.soak.driver->loads() << " loads, " << frameCount_ << " frames, "
+              << hooks_.soak.glErrors << " GL errors in "
+              << static_cast<int>(now - hooks_.soak.start) << " s\n";
+    exitCode_ = hooks_.soak.glErrors == 0 ? 0 : 1;
     glfwSetWindowShouldClose(window_, GLFW_TRUE);
     return;
   }
@@ -55,7 +56,7 @@ void App::soakStep() {
     return;
   }
   const SoakDriver::Step step =
-      soak_->step(now, doc_, p_.compare, editor_.history, presets_.builtIn());
+      hooks_.soak.driver->step(now, doc_, p_.compare, editor_.history, presets_.builtIn());
   if (!step.load.empty()) {
     loading_.start(step.load);
   }

@@ -276,7 +276,7 @@ void App::renderView() {
   if (!doc_.volume) {
     return;
   }
-  if (throwAtFrame_ >= 0 && frameCount_ == throwAtFrame_) {
+  if (hooks_.throwAtFrame >= 0 && frameCount_ == hooks_.throwAtFrame) {
     throw std::runtime_error("injected test failure (TFS_TEST_THROW_AT_FRAME)");
   }
 
