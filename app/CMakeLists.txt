@@ -14,7 +14,7 @@ if(TFS_BUILD_GUI)
     soak_driver.cpp)
   target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_core tfs_app_options PRIVATE tfs_warnings)
   # The window, its frame loop and controllers (GLFW, ImGui, GL), wiring the document and ui/.
-  add_library(tfs_gui STATIC background_load.cpp gui.cpp gui_animation.cpp gui_app.cpp gui_labels.cpp gui_slices.cpp gui_input.cpp
+  add_library(tfs_gui STATIC background_load.cpp gui.cpp gui_animation.cpp gui_app.cpp gui_dialogs.cpp gui_labels.cpp gui_slices.cpp gui_input.cpp
     gui_inspector.cpp gui_panels.cpp movie_export.cpp gui_presets.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)
   target_link_libraries(tfs_gui PUBLIC tfs_gui_state tfs_app_options tfs_renderer tfs_ui
     PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS} PRIVATE tfs_warnings)

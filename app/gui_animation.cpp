@@ -27,8 +27,7 @@ void App::showAnimationTime() {
 
 void App::addViewKeyframe(int replace) {
   try {
-    message_ = keyframes_.addView(doc_, replace);
-    messageUntil_ = glfwGetTime() + 3.0;
+    say(keyframes_.addView(doc_, replace));
   } catch (const std::exception& e) {
     showError(e.what());
   }
@@ -47,23 +46,25 @@ void App::drawAnimationTab() {
     showAnimationTime();
   }
   if (act.open) {
-    dialogPurpose_ = DialogPurpose::OpenAnimation;
-    dialog_.open("Open animation", ui::FileDialog::Mode::Open,
-                 dialogFolder("animation", sceneFolder()), {".json"});
+    dialogs_.purpose = Dialogs::Purpose::OpenAnimation;
+    dialogs_.dialog.open("Open animation", ui::FileDialog::Mode::Open,
+                         dialogFolder("animation", sceneFolder()), {".json"});
   }
   if (act.save) {
-    dialogPurpose_ = DialogPurpose::SaveAnimation;
-    dialog_.open("Save animation", ui::FileDialog::Mode::Save,
-                 dialogFolder("animation", sceneFolder()), {".json"}, "movie.animation.json");
+    dialogs_.purpose = Dialogs::Purpose::SaveAnimation;
+    dialogs_.dialog.open("Save animation", ui::FileDialog::Mode::Save,
+                         dialogFolder("animation", sceneFolder()), {".json"},
+                         "movie.animation.json");
   }
   if (act.exportMovie) {
     const bool mp4 = keyframes_.panel.format == ui::MovieFormat::Mp4;
-    dialogPurpose_ = DialogPurpose::ExportMovie;
-    dialog_.open("Export movie", ui::FileDialog::Mode::Save, dialogFolder("movie", sceneFolder()),
-                 {mp4                                                       ? ".mp4"
-                  : keyframes_.panel.format == ui::MovieFormat::PngSequence ? ".png"
-                                                                            : ".exr"},
-                 mp4 ? "movie.mp4" : "frame");
+    dialogs_.purpose = Dialogs::Purpose::ExportMovie;
+    dialogs_.dialog.open("Export movie", ui::FileDialog::Mode::Save,
+                         dialogFolder("movie", sceneFolder()),
+                         {mp4                                                       ? ".mp4"
+                          : keyframes_.panel.format == ui::MovieFormat::PngSequence ? ".png"
+                                                                                    : ".exr"},
+                         mp4 ? "movie.mp4" : "frame");
   }
   if (act.cancelExport) {
     movieExport_.cancel();
@@ -75,11 +76,10 @@ void App::stepAnimation() {
     showAnimationTime();
   }
   if (movieExport_.finished()) {
-    message_ = movieExport_.view().last;
-    messageUntil_ = glfwGetTime() + 6.0;
-    std::cout << message_ << std::endl;  // at once: a script may be waiting on it
+    say(movieExport_.view().last, 6.0);
+    std::cout << notices_.message << std::endl;  // at once: a script may be waiting on it
     if (movieExport_.view().failed && !options_.screenshot.empty()) {
-      std::cerr << "error: " << message_ << "\n";
+      std::cerr << "error: " << notices_.message << "\n";
       exitCode_ = 1;
     }
   }
@@ -102,8 +102,8 @@ void App::restoreKeyframes(const fs::path& file) {
   } catch (const std::exception& e) {
     fs::rename(file, file.string() + ".bad", ec);
     std::cerr << "warning: the keyframes are not restored: " << e.what() << "\n";
-    configNote_ = std::string("the keyframes are not restored: ") + e.what() + "; moved aside to " +
-                  file.string() + ".bad";
+    notices_.configNote = std::string("the keyframes are not restored: ") + e.what() +
+                          "; moved aside to " + file.string() + ".bad";
   }
 }
 
@@ -114,8 +114,8 @@ void App::openAnimation(const std::string& path) {
     if (!doc_.volume || keyframeVolumePath(doc_.volumeSpec) != first.scene.volume.path) {
       // The keyframes' volume first; the view at the panel's time once it has landed.
       loading_.start(first.scene.volume.path, first.scene.volume.raw);
-      pendingScene_ = first.scene;
-      pendingSceneSpec_ = first.scene.volume.path;
+      session_.pendingScene = first.scene;
+      session_.pendingSceneSpec = first.scene.volume.path;
       keyframes_.showOnLoad = true;
     } else {
       showAnimationTime();
@@ -126,9 +126,9 @@ void App::openAnimation(const std::string& path) {
 }
 
 void App::onAnimationDialogChosen(const std::string& chosen) {
-  if (dialogPurpose_ == DialogPurpose::OpenAnimation) {
+  if (dialogs_.purpose == Dialogs::Purpose::OpenAnimation) {
     openAnimation(chosen);
-  } else if (dialogPurpose_ == DialogPurpose::ExportMovie) {
+  } else if (dialogs_.purpose == Dialogs::Purpose::ExportMovie) {
     startMovieExport(chosen);
   } else {
     try {
@@ -142,8 +142,7 @@ void App::onAnimationDialogChosen(const std::string& chosen) {
 
 void App::saveAnimationTo(const std::string& path) {
   saveAnimation(keyframes_.saved(), path);
-  message_ = "saved " + path;
-  messageUntil_ = glfwGetTime() + 3.0;
+  say("saved " + path);
 }
 
 void App::startMovieExport(const std::string& chosen) {

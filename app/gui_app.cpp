@@ -66,13 +66,13 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   if (hooks_.checkClipping) {
     ImGui::GetStyle().AntiAliasedLinesUseTex = false;
   }
-  showShortcuts_ = hooks_.showShortcuts;
-  configNote_ = p_.startupNote;
-  crashed_ = findCrashedSession();
+  notices_.showShortcuts = hooks_.showShortcuts;
+  notices_.configNote = p_.startupNote;
+  session_.crashed = findCrashedSession();
   hooks_.soak.seconds = options_.soak;
   if (options_.screenshot.empty() || options_.remember) {
-    autosave_.emplace(autosavePath(static_cast<long>(::getpid())), 1.0);
-    keyframesAutosave_.emplace(autosaveAnimationPath(autosave_->file()), 1.0);
+    session_.autosave.emplace(autosavePath(static_cast<long>(::getpid())), 1.0);
+    session_.keyframesAutosave.emplace(autosaveAnimationPath(session_.autosave->file()), 1.0);
   }
 }
 
@@ -84,14 +84,15 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     l.tablePath = options_.labelTable;
     labels_.pending = l;
   }
-  if (crashed_) {
-    std::cerr << "note: the session of " << crashed_->when << " (process " << crashed_->pid
-              << ") ended without closing; its autosave " << crashed_->file.string()
+  if (session_.crashed) {
+    std::cerr << "note: the session of " << session_.crashed->when << " (process "
+              << session_.crashed->pid << ") ended without closing; its autosave "
+              << session_.crashed->file.string()
               << (options_.restore ? " is restored" : " is offered for restore") << "\n";
     if (options_.restore && restoreCrashedSession()) {
       return;
     }
-    showRestore_ = !options_.restore;
+    session_.showRestore = !options_.restore;
   }
   if (!options_.animation.empty()) {
     keyframes_.panel.time = options_.animationTime;
@@ -108,23 +109,23 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
         restore.tf = presetFromJson(p_.tf, "settings.json", "tf");
         restore.settings = doc_.settings;
         restore.camera = doc_.camera;
-        pendingScene_ = std::move(restore);
-        pendingSceneSpec_ = volume;
+        session_.pendingScene = std::move(restore);
+        session_.pendingSceneSpec = volume;
       } catch (const InputError& e) {
         std::cerr << "note: the last session's TF is not restored: " << e.what() << "\n";
       }
     }
   }
   if (!tfPath.empty() && needsVolumeGradientMax(tfPath) && loading_.active()) {
-    pendingTfPath_ = tfPath;  // its gradient axis is relative to the volume on its way
+    session_.pendingTfPath = tfPath;  // its gradient axis is relative to the volume on its way
   } else if (!tfPath.empty()) {
     loadPresetFile(tfPath);
-    if (pendingScene_) {
-      pendingScene_->tf.reset();  // --tf beside --scene replaces the scene's TF
+    if (session_.pendingScene) {
+      session_.pendingScene->tf.reset();  // --tf beside --scene replaces the scene's TF
     }
   }
-  if (showError_ && !options_.screenshot.empty()) {
-    std::cerr << "error: " << error_ << "\n";
+  if (notices_.showError && !options_.screenshot.empty()) {
+    std::cerr << "error: " << notices_.error << "\n";
     exitCode_ = 2;
     glfwSetWindowShouldClose(window_, GLFW_TRUE);
   }
@@ -166,8 +167,13 @@ void App::warmVariants() {
 }
 
 void App::showError(const std::string& message) {
-  error_ = message;
-  showError_ = true;
+  notices_.error = message;
+  notices_.showError = true;
+}
+
+void App::say(const std::string& text, double seconds) {
+  notices_.message = text;
+  notices_.messageUntil = glfwGetTime() + seconds;
 }
 
 void App::chooseDefaultTf() {
@@ -197,14 +203,13 @@ void App::pollLoad() {
   try {
     loaded = loading_.poll();
   } catch (const LoadCancelled&) {
-    pendingScene_.reset();
-    message_ = "load cancelled";
-    messageUntil_ = glfwGetTime() + 3.0;
+    session_.pendingScene.reset();
+    say("load cancelled");
     return;
   } catch (const DataOutsideFolder& e) {
     // Ask, naming the file it would read; "Read it" allows such files and loads again.
-    outsideData_ = {spec, raw, e.what()};
-    showOutsideData_ = true;
+    notices_.outsideData = {spec, raw, e.what()};
+    notices_.showOutsideData = true;
     if (!options_.screenshot.empty()) {
       std::cerr << "error: " << e.what() << "\n";
       exitCode_ = 2;
@@ -212,7 +217,7 @@ void App::pollLoad() {
     }
     return;
   } catch (const std::exception& e) {
-    pendingScene_.reset();
+    session_.pendingScene.reset();
     showError(e.what());
     if (!options_.screenshot.empty()) {
       std::cerr << "error: " << e.what() << "\n";
@@ -234,7 +239,7 @@ void App::pollLoad() {
     caster_.setVolume(*v, std::move(loaded->blocks));
   }
   warmVariants();
-  const bool fromScene = pendingScene_ && pendingSceneSpec_ == spec;
+  const bool fromScene = session_.pendingScene && session_.pendingSceneSpec == spec;
   // Patient data opens in the anterior view (docs/contract.md §2) when it is new to this session (a
   // scene brings its own camera).
   if (!fromScene && v->oriented && (!doc_.volume || doc_.volume->source != v->source)) {
@@ -262,48 +267,48 @@ void App::pollLoad() {
   // freed pages back, so that a session of many loads does not keep the largest ever loaded.
   malloc_trim(0);
   if (fromScene) {
-    applyScene(*pendingScene_);
+    applyScene(*session_.pendingScene);
   } else if (onOpen == TfOnOpen::Remembered) {
     editor_.history.commit(doc_.tf);
   } else if (onOpen == TfOnOpen::Default || doc_.tfIsDefault) {
     chooseDefaultTf();
   }
-  pendingScene_.reset();
-  if (fromScene && !restoringFrom_.empty()) {
+  session_.pendingScene.reset();
+  if (fromScene && !session_.restoringFrom.empty()) {
     std::error_code ec;
-    fs::remove(restoringFrom_, ec);  // restored: this session's autosave takes over
-    restoringFrom_.clear();
+    fs::remove(session_.restoringFrom, ec);  // restored: this session's autosave takes over
+    session_.restoringFrom.clear();
   }
   labelsAfterLoad(another);
   editor_.viewSet = false;
-  forceInvalidate_ = true;
+  changes_.force = true;
   p_.lastVolume = spec;  // a synthetic spec too: a relaunch opens it again
   if (spec.rfind("synthetic:", 0) != 0) {
     rememberRecent(p_.recentVolumes, spec);
   }
   announceLoad(spec, loaded->seconds, onOpen);
-  if (!pendingTfPath_.empty()) {
-    loadPresetFile(std::exchange(pendingTfPath_, {}));
+  if (!session_.pendingTfPath.empty()) {
+    loadPresetFile(std::exchange(session_.pendingTfPath, {}));
   }
 }
 
 void App::announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen) {
-  message_ = "loaded " + spec + " in " + std::to_string(seconds).substr(0, 5) + " s";
+  notices_.message = "loaded " + spec + " in " + std::to_string(seconds).substr(0, 5) + " s";
   if (doc_.tfIsDefault && !doc_.defaultReason.empty()) {
-    message_ += "; transfer function: " + doc_.defaultReason;
+    notices_.message += "; transfer function: " + doc_.defaultReason;
   }
   if (onOpen == TfOnOpen::Remembered) {
-    message_ += "; transfer function: the one it had earlier in this session";
+    notices_.message += "; transfer function: the one it had earlier in this session";
   }
   if (!doc_.volume->warnings.empty()) {
-    message_ += "; " + std::to_string(doc_.volume->warnings.size()) +
-                " warning(s), see the Volume panel: " + doc_.volume->warnings.front();
+    notices_.message += "; " + std::to_string(doc_.volume->warnings.size()) +
+                        " warning(s), see the Volume panel: " + doc_.volume->warnings.front();
   }
-  if (!configNote_.empty()) {
-    message_ += "; " + configNote_;  // a configuration file that was moved aside
-    configNote_.clear();
+  if (!notices_.configNote.empty()) {
+    notices_.message += "; " + notices_.configNote;  // a configuration file that was moved aside
+    notices_.configNote.clear();
   }
-  messageUntil_ = glfwGetTime() + 6.0;
+  notices_.messageUntil = glfwGetTime() + 6.0;
 }
 
 void App::saveScreenshot(const std::string& path) {
@@ -327,12 +332,12 @@ void App::buildUi() {
   ImGui_ImplGlfw_NewFrame();
   // The buttons as the queue has them (the backend read the live state, which may be a later
   // press of the same button).
-  for (std::size_t b = 0; b < buttonDown_.size(); ++b) {
-    ImGui::GetIO().MouseDown[b] = buttonDown_[b];
+  for (std::size_t b = 0; b < input_.buttonDown.size(); ++b) {
+    ImGui::GetIO().MouseDown[b] = input_.buttonDown[b];
   }
-  if (buttonPointer_) {
-    ImGui::GetIO().MousePos =
-        ImVec2(static_cast<float>(buttonPointer_->x), static_cast<float>(buttonPointer_->y));
+  if (input_.buttonPointer) {
+    ImGui::GetIO().MousePos = ImVec2(static_cast<float>(input_.buttonPointer->x),
+                                     static_cast<float>(input_.buttonPointer->y));
   }
   ImGui::NewFrame();
   inImGuiFrame_ = true;
@@ -432,7 +437,7 @@ void App::frame() {
 
 void App::afterFrame() {
   const ImGuiIO& io = ImGui::GetIO();
-  if (!options_.screenshot.empty() && fullFrames_ >= options_.frames && !loading_.active() &&
+  if (!options_.screenshot.empty() && times_.fullFrames >= options_.frames && !loading_.active() &&
       !movieExport_.running() && keyframes_.pendingExport.empty() && !keyframes_.showOnLoad) {
     try {
       if (!options_.saveScene.empty()) {
@@ -474,11 +479,11 @@ void App::afterFrame() {
     std::strftime(name, sizeof name, "tfstudio-%Y%m%d-%H%M%S.png", std::localtime(&now));
     try {
       saveScreenshot(name);
-      message_ = std::string("saved ") + name;
+      notices_.message = std::string("saved ") + name;
     } catch (const std::exception& e) {
-      message_ = e.what();
+      notices_.message = e.what();
     }
-    messageUntil_ = glfwGetTime() + 4.0;
+    notices_.messageUntil = glfwGetTime() + 4.0;
   }
 }
 
@@ -490,16 +495,16 @@ void App::writeFrameLog() {
   // The four-view layout: the slice views' cost this frame (images remade or not).
   char slicesText[48] = "";
   if (slices_.fourViews) {
-    std::snprintf(slicesText, sizeof slicesText, " slices=%.3f", sliceDrawMs_);
+    std::snprintf(slicesText, sizeof slicesText, " slices=%.3f", times_.sliceDrawMs);
   }
   // The wall clock (seconds since the epoch) lets a script line frames up with its input marks.
   const double wall =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   std::fprintf(
-      hooks_.frameLog.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s%s\n", frameMs_,
+      hooks_.frameLog.get(), "%.2f %.2f %s %s %s %dx%d/%d@%.2f %.3f %d %.2f%s%s\n", times_.frameMs,
       st.lastPassMs,
       editor_.dragging || editor2D_.drag != ui::Tf2DEditorState::Drag::None ? "tf-drag" : "-",
-      cameraDragging_ ? "orbit" : (lightDragging_ ? "light" : "-"),
+      drags_.camera ? "orbit" : (drags_.light ? "light" : "-"),
       st.complete ? "full" : (st.rowsDone > 0 ? "refine" : "preview"), st.width, st.height,
       st.previewDivisor, st.previewStep, wall, st.bands, st.worstBandMs,
       loading_.active() ? " loading" : "", slicesText);
@@ -517,7 +522,7 @@ int App::run() {
     } else {
       glfwPollEvents();
     }
-    polledAt_ = glfwGetTime();
+    input_.polledAt = glfwGetTime();
     const auto workStart = std::chrono::steady_clock::now();
     // The frame's time counts from the event that woke it, not from the idle wait before it.
     lastFrame += idle ? workStart - waitStart : std::chrono::steady_clock::duration::zero();
@@ -534,19 +539,20 @@ int App::run() {
       }
       std::cerr << "error (shown in the window): " << e.what() << "\n";
       showError(e.what());
-      forceInvalidate_ = true;
+      changes_.force = true;
     }
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     afterFrame();
     glfwSwapBuffers(window_);
-    ++frameCount_;
+    ++times_.count;
     const auto now = std::chrono::steady_clock::now();
-    frameMs_ = std::chrono::duration<double, std::milli>(now - lastFrame).count();
+    times_.frameMs = std::chrono::duration<double, std::milli>(now - lastFrame).count();
     lastFrame = now;
     // What the frame costs besides the view's own rendering (the UI, its drawing, the swap): the
     // preview gets what is left of the frame-time target.
     const double busyMs = std::chrono::duration<double, std::milli>(now - workStart).count();
-    uiOverheadMs_ = 0.8 * uiOverheadMs_ + 0.2 * std::max(0.0, busyMs - viewWorkMs_);
+    times_.uiOverheadMs =
+        0.8 * times_.uiOverheadMs + 0.2 * std::max(0.0, busyMs - times_.viewWorkMs);
     writeFrameLog();
   }
   loading_.cancel();
@@ -557,9 +563,9 @@ int App::run() {
       std::cerr << "warning: the animation is not saved: " << e.what() << "\n";
     }
   }
-  if (autosave_) {
-    autosave_->remove();  // a clean exit: nothing to restore
-    keyframesAutosave_->remove();
+  if (session_.autosave) {
+    session_.autosave->remove();  // a clean exit: nothing to restore
+    session_.keyframesAutosave->remove();
   }
   if (options_.screenshot.empty() || options_.remember) {
     p_.tf = presetToJson(doc_.tf);

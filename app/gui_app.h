@@ -23,6 +23,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "app/app_state.h"
 #include "app/autosave.h"
 #include "app/background_load.h"
 #include "app/document.h"
@@ -71,8 +72,8 @@ class App {
   /// per key and button per frame (input_queue.h).
   void queueInput(InputEvent e);
   /// The pointer as GLFW's motion events report it, in their order (window coordinates).
-  void notePointer(double x, double y) { pointer_ = {x, y}; }
-  std::optional<glm::dvec2> pointerFromEvents() const { return pointer_; }
+  void notePointer(double x, double y) { input_.pointer = {x, y}; }
+  std::optional<glm::dvec2> pointerFromEvents() const { return input_.pointer; }
   /// Runs frames until the window closes; saves the settings. Returns the exit code.
   int run();
 
@@ -83,6 +84,8 @@ class App {
   void drawCompareOverlay();
   void afterFrame();
   void showError(const std::string& message);
+  /// The status line says `text` for `seconds`.
+  void say(const std::string& text, double seconds = 3.0);
   void pollLoad();
   /// The status line's word on a volume that landed: the time, its TF and its warnings.
   void announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen);
@@ -250,24 +253,24 @@ class App {
   ui::TfEditorState editor_;
   ui::Tf2DEditorState editor2D_;
   bool editorGradientTab_ = false;  ///< the editor shows value x gradient, not the curves
+
+  // The controllers (each drivable from tests/ui) and the window's own state (app_state.h).
   PresetShelf presets_;
-  int exportFormat_ = 0;               ///< the Export dialog's format, kept while the app runs
-  std::optional<Scene> pendingScene_;  ///< applies when the load of pendingSceneSpec_ lands
-  std::string pendingTfPath_;  ///< a TF read against its volume (.2dt), loaded when the volume is
-  /// Autosave (autosave.h): on in normal runs, off in screenshot runs without --remember.
-  std::optional<Autosaver> autosave_;
-  std::optional<Autosaver> keyframesAutosave_;  ///< beside autosave_, while there are keyframes
-  double lastSnapshot_ = -1.0;
-  bool autosaveFailed_ = false;
-  std::optional<CrashedSession> crashed_;  ///< offered for restore at the start
-  bool showRestore_ = false;
-  std::filesystem::path restoringFrom_;  ///< deleted once its volume has landed
-  std::string pendingSceneSpec_;
   KeyframesController keyframes_;
   MovieExport movieExport_;
   LabelsController labels_;
-
   SliceViews slices_;
+  InspectorController inspector_;
+  SessionState session_;
+  Notices notices_;
+  Dialogs dialogs_;
+  ViewChanges changes_;
+  ViewDrags drags_;
+  PointerInput input_;
+  FrameTimes times_;
+  TestHooks hooks_ = TestHooks::fromEnvironment();
+
+  /// The slice panes' images (GL textures), made on another thread and uploaded here.
   struct SlicePane {
     gl::Texture texture;
     SliceAxes axes;
@@ -287,93 +290,27 @@ class App {
     std::string key;  ///< empty: this pane was not remade
     double ms = 0.0;
   };
-  struct SliceJob {
-    std::future<std::array<SliceImage, 3>> result;
-  } sliceJob_;
-  double slicesMs_ = 0.0;     ///< the last remake of the slice images
-  double sliceDrawMs_ = 0.0;  ///< this frame's slice views (images, overlays, input)
+  std::future<std::array<SliceImage, 3>> sliceJob_;
 
   GLFWwindow* uploadWindow_;
   std::mutex uploadMutex_;  ///< one loading thread at a time has the upload context
   BackgroundLoad loading_{[this](LoadedVolume& l) { prepareTexture(l); }};
   std::string pendingDrop_;
-  std::string error_;
-  bool showError_ = false;
-  struct OutsideDataRequest {
-    std::string spec;
-    std::optional<RawSpec> raw;
-    std::string message;
-  } outsideData_;
-  bool showOutsideData_ = false;
-  bool showShortcuts_ = false;
-  bool showAbout_ = false;
-  std::string message_;
-  double messageUntil_ = 0.0;
-  std::string configNote_;  ///< a configuration file moved aside, shown with the first load
-  ui::FileDialog dialog_;
-  TestHooks hooks_ = TestHooks::fromEnvironment();
-  enum class DialogPurpose {
-    None,
-    OpenVolume,
-    LoadPreset,
-    SavePreset,
-    ExportTf,
-    OpenScene,
-    SaveScene,
-    ExportProbe,
-    ExportParaView,
-    OpenAnimation,
-    SaveAnimation,
-    ExportMovie,
-    OpenLabels,
-    OpenLabelTable,
-    SaveLabelTable
-  } dialogPurpose_ = DialogPurpose::None;
+  ViewRect view_;
+  bool inImGuiFrame_ = false;
+  bool wantScreenshot_ = false;
+  int exitCode_ = 0;
 
-  // change tracking
-  std::uint64_t lastTfVersion_ = 0;
-  RenderSettings lastSettings_;
-  Camera lastCamera_;
-  CompareChoice lastCompare_;
-  double lastChangeTime_ = 0.0;  ///< glfwGetTime() of the last change of what the view shows
-  int lastViewW_ = 0;
-  int lastViewH_ = 0;
-  bool forceInvalidate_ = true;
-  bool cameraDragging_ = false;
-  bool lightDragging_ = false;  ///< an Alt+drag in the view turns the light
   /// Turns the light by the pointer's motion while an Alt+drag lasts.
   void handleLightDrag();
   /// Orbits, zooms or pans while a plain drag in the view lasts.
   void handleCameraDrag();
-  ui::CropHandles cropHandles_;  ///< the crop box's face handles in the view
   /// Draws the crop box's handles over the view and drags its faces; true while they have the
   /// pointer (the camera then keeps still).
   bool handleCropHandles(bool inView);
-  std::optional<glm::vec2> ctrlPress_;  ///< where a Ctrl+press in the view began
-  bool opacityDragging_ = false;        ///< that press became a Ctrl+drag (opacity)
-
-  ViewRect view_;
-
-  InspectorController inspector_;
-  double frameMs_ = 0.0;
-  double viewWorkMs_ = 0.0;    ///< this frame's rendering of the view (preview or bands)
-  double uiOverheadMs_ = 0.0;  ///< smoothed cost of a frame besides that
-  int fullFrames_ = 0;
-  int frameCount_ = 0;
   void deliverInput();
   void logInputForTests();
-  static constexpr double kDoubleClickSeconds = 0.30;  ///< ImGui's default
-  InputQueue input_;
-  std::array<bool, 5> buttonDown_{};
-  std::array<double, 5> lastPress_{-1e9, -1e9, -1e9, -1e9, -1e9};
-  double polledAt_ = 0.0;              ///< when the last poll for events returned (glfwGetTime)
-  std::optional<glm::dvec2> pointer_;  ///< notePointer; none before the first motion
-  /// The pointer of the last button event handed to ImGui this frame: a press is seen where it
-  /// was made, though the pointer may have moved on within the same slow frame.
-  std::optional<glm::dvec2> buttonPointer_;
-  bool inImGuiFrame_ = false;
-  bool wantScreenshot_ = false;
-  int exitCode_ = 0;
+
   /// Builds the common shader variants of a volume that has landed, with the upload context, so
   /// that a switch flipped later needs no compile in a frame. Last: joined before the rest goes.
   std::atomic<bool> warming_{false};

@@ -34,7 +34,7 @@ void App::pinAt(float x, float y) { inspector_.pinAt(x, y, view_); }
 void App::updateProbe() {
   const ViewPixels v = viewPixels();
   const bool interacting =
-      cameraDragging_ || lightDragging_ || editor_.dragging || ImGui::IsAnyItemActive();
+      drags_.camera || drags_.light || editor_.dragging || ImGui::IsAnyItemActive();
   if (inspector_.update(doc_, labels_.version(), view_, v.w, v.h, interacting, caster_.blocks())) {
     writeProbeLog();
   }
@@ -119,8 +119,7 @@ void App::drawInspectorPanel(float x) {
     doc_.tf = withBump(doc_.tf, *act.addBump, in.rangeLo, in.rangeHi);
     doc_.tfIsDefault = false;
     editor_.history.commit(doc_.tf);
-    message_ = "added a bump at " + std::to_string(act.addBump->centre);
-    messageUntil_ = glfwGetTime() + 3.0;
+    say("added a bump at " + std::to_string(act.addBump->centre));
   }
   if (act.addTriangle && doc_.tf.widgets.size() >= kMaxWidgets) {
     showError("the TF holds " + std::to_string(kMaxWidgets) + " widgets, the most it may");
@@ -136,13 +135,13 @@ void App::drawInspectorPanel(float x) {
                   "added a 2D triangle at v = %.5g, g = %.4g per mm (the editor's Value x "
                   "gradient tab edits it)",
                   v, g);
-    message_ = text;
-    messageUntil_ = glfwGetTime() + 4.0;
+    say(text, 4.0);
   }
   if (act.exportCsv && probe_) {
-    dialogPurpose_ = DialogPurpose::ExportProbe;
-    dialog_.open("Export the ray as CSV", ui::FileDialog::Mode::Save,
-                 dialogFolder("probe", std::filesystem::current_path()), {".csv"}, "ray.csv");
+    dialogs_.purpose = Dialogs::Purpose::ExportProbe;
+    dialogs_.dialog.open("Export the ray as CSV", ui::FileDialog::Mode::Save,
+                         dialogFolder("probe", std::filesystem::current_path()), {".csv"},
+                         "ray.csv");
   }
   if (act.close) {
     inspector_.close();

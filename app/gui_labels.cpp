@@ -24,9 +24,8 @@ void App::openLabels(const std::string& path, const std::string& tablePath,
       closeLabels();
       throw;
     }
-    message_ = said;
-    messageUntil_ = glfwGetTime() + 5.0;
-    forceInvalidate_ = true;
+    say(said, 5.0);
+    changes_.force = true;
   } catch (const std::exception& e) {
     showError(e.what());
   }
@@ -35,7 +34,7 @@ void App::openLabels(const std::string& path, const std::string& tablePath,
 void App::closeLabels() {
   caster_.clearLabels();
   labels_.close(doc_);
-  forceInvalidate_ = true;
+  changes_.force = true;
 }
 
 void App::labelsAfterLoad(bool another) {
@@ -63,7 +62,7 @@ void App::labelsAfterLoad(bool another) {
 
 void App::labelsChanged() {
   labels_.changed();
-  forceInvalidate_ = true;
+  changes_.force = true;
 }
 
 void App::syncLabels() {
@@ -85,41 +84,41 @@ void App::drawLabelsTab() {
       dialogFolder("labels", doc_.volumeSpec.empty() ? fs::current_path()
                                                      : fs::path(doc_.volumeSpec).parent_path());
   if (act.openMap) {
-    dialogPurpose_ = DialogPurpose::OpenLabels;
-    dialog_.open("Open label map", ui::FileDialog::Mode::Open, folder, volumeFileExtensions());
+    dialogs_.purpose = Dialogs::Purpose::OpenLabels;
+    dialogs_.dialog.open("Open label map", ui::FileDialog::Mode::Open, folder,
+                         volumeFileExtensions());
   }
   if (act.openTable) {
-    dialogPurpose_ = DialogPurpose::OpenLabelTable;
-    dialog_.open("Open label table", ui::FileDialog::Mode::Open, folder,
-                 {".ctbl", ".txt", ".label", ".lut"});
+    dialogs_.purpose = Dialogs::Purpose::OpenLabelTable;
+    dialogs_.dialog.open("Open label table", ui::FileDialog::Mode::Open, folder,
+                         {".ctbl", ".txt", ".label", ".lut"});
   }
   if (act.saveTable) {
-    dialogPurpose_ = DialogPurpose::SaveLabelTable;
-    dialog_.open("Save label table", ui::FileDialog::Mode::Save, folder, {".ctbl", ".txt"},
-                 "labels.ctbl");
+    dialogs_.purpose = Dialogs::Purpose::SaveLabelTable;
+    dialogs_.dialog.open("Save label table", ui::FileDialog::Mode::Save, folder, {".ctbl", ".txt"},
+                         "labels.ctbl");
   }
 }
 
 void App::onLabelsDialogChosen(const std::string& chosen) {
-  p_.folders["labels"] = dialog_.folder().string();
-  switch (dialogPurpose_) {
-    case DialogPurpose::OpenLabels:
+  p_.folders["labels"] = dialogs_.dialog.folder().string();
+  switch (dialogs_.purpose) {
+    case Dialogs::Purpose::OpenLabels:
       openLabels(chosen, "");
       break;
-    case DialogPurpose::OpenLabelTable:
+    case Dialogs::Purpose::OpenLabelTable:
       try {
         labels_.loadTable(doc_, chosen);
-        forceInvalidate_ = true;
+        changes_.force = true;
       } catch (const std::exception& e) {
         showError(e.what());
       }
       break;
-    case DialogPurpose::SaveLabelTable:
+    case Dialogs::Purpose::SaveLabelTable:
       try {
         const std::string text = labelTableToSlicer(doc_.labelTable);
         writeOutput(chosen, text.data(), text.size());
-        message_ = "saved the label table to " + chosen;
-        messageUntil_ = glfwGetTime() + 3.0;
+        say("saved the label table to " + chosen);
       } catch (const std::exception& e) {
         showError(e.what());
       }

@@ -21,52 +21,6 @@
 namespace tfs::app {
 namespace fs = std::filesystem;
 
-namespace {
-/// A chosen save path with `ext` appended unless it already ends in it (the dialogs' rule).
-std::string withExtension(const std::string& chosen, const char* ext) {
-  return fs::path(chosen).extension() == ext ? chosen : chosen + ext;
-}
-}  // namespace
-
-// The menu and the shortcuts open the same dialogs, from one place each.
-fs::path App::dialogFolder(const char* kind, const fs::path& fallback) const {
-  auto it = p_.folders.find(kind);
-  std::error_code ec;
-  if (it != p_.folders.end() && fs::is_directory(it->second, ec)) {
-    return it->second;
-  }
-  return fallback;
-}
-
-void App::openVolumeDialog() {
-  dialogPurpose_ = DialogPurpose::OpenVolume;
-  dialog_.open(
-      "Open volume", ui::FileDialog::Mode::Open,
-      dialogFolder("volume", p_.lastVolume.empty() ? fs::current_path()
-                                                   : fs::path(p_.lastVolume).parent_path()),
-      volumeFileExtensions());
-  dialog_.allowFolders(true);
-}
-
-void App::openExportDialog() {
-  dialogPurpose_ = DialogPurpose::ExportTf;
-  dialog_.open("Export transfer function", ui::FileDialog::Mode::Save,
-               dialogFolder("export", fs::current_path()), {".json", ".1dt"},
-               doc_.tf.name + ".json");
-  dialog_.setFormats({{"ParaView / VTK colour map (.json)", ".json"},
-                      {"ImageVis3D 1D TF (.1dt)", ".1dt"},
-                      {"TF Studio preset (.json)", ".json"}},
-                     exportFormat_);
-}
-
-void App::openSavePresetDialog() {
-  dialogPurpose_ = DialogPurpose::SavePreset;
-  std::error_code ec;
-  fs::create_directories(userPresetDir(), ec);
-  dialog_.open("Save preset", ui::FileDialog::Mode::Save, userPresetDir(), {".json"},
-               doc_.tf.name + ".json");
-}
-
 void App::drawMenu() {
   if (!ImGui::BeginMainMenuBar()) {
     return;
@@ -80,10 +34,10 @@ void App::drawMenu() {
       loading_.start(recent);
     }
     if (ImGui::MenuItem("Load preset...")) {
-      dialogPurpose_ = DialogPurpose::LoadPreset;
-      dialog_.open("Load preset", ui::FileDialog::Mode::Open,
-                   dialogFolder("preset", userPresetDir()),
-                   {".json", ".vp", ".xml", ".itf", ".tfi", ".1dt", ".2dt"});
+      dialogs_.purpose = Dialogs::Purpose::LoadPreset;
+      dialogs_.dialog.open("Load preset", ui::FileDialog::Mode::Open,
+                           dialogFolder("preset", userPresetDir()),
+                           {".json", ".vp", ".xml", ".itf", ".tfi", ".1dt", ".2dt"});
     }
     ui::tooltip(
         "tfstudio presets, ParaView colour maps (.json), Slicer (.vp, presets.xml), Inviwo (.itf), "
@@ -115,7 +69,7 @@ void App::drawMenu() {
     }
     if (ImGui::MenuItem("Slice views", nullptr, slices_.fourViews, doc_.volume != nullptr)) {
       slices_.fourViews = !slices_.fourViews;
-      forceInvalidate_ = true;
+      changes_.force = true;
     }
     drawSliceWindowMenu();
     if (ImGui::MenuItem("Ray inspector", "Ctrl+click", inspector_.active())) {
@@ -129,10 +83,10 @@ void App::drawMenu() {
   }
   if (ImGui::BeginMenu("Help")) {
     if (ImGui::MenuItem("Shortcuts")) {
-      showShortcuts_ = true;
+      notices_.showShortcuts = true;
     }
     if (ImGui::MenuItem("About")) {
-      showAbout_ = true;
+      notices_.showAbout = true;
     }
     ImGui::EndMenu();
   }
@@ -347,10 +301,11 @@ void App::drawStatusBar() {
                   : "pass " + std::to_string(static_cast<int>(st.lastPassMs)) + " ms | " + quality;
   // One line, nothing cut: the message before the renderer's name, which goes first when short
   // of room; a message too long ends in "..." (whole in its tooltip).
-  const bool message = glfwGetTime() < messageUntil_ && !message_.empty();
+  const bool message = glfwGetTime() < notices_.messageUntil && !notices_.message.empty();
   const float room = ImGui::GetContentRegionAvail().x;
   const std::string renderer = " | " + glRenderer_;
-  if (!message || ImGui::CalcTextSize((status + renderer + " | " + message_).c_str()).x <= room) {
+  if (!message ||
+      ImGui::CalcTextSize((status + renderer + " | " + notices_.message).c_str()).x <= room) {
     status += renderer;
   }
   ImGui::TextUnformatted(status.c_str());
@@ -361,28 +316,29 @@ void App::drawStatusBar() {
     ImGui::SameLine(0.0f, 0.0f);
     const float left = ImGui::GetContentRegionAvail().x;
     ImGui::TextColored(ImVec4(0.6f, 0.9f, 0.6f, 1), "%s",
-                       ui::fitText(" | " + message_, left).c_str());
-    ui::tooltip(message_.c_str());
+                       ui::fitText(" | " + notices_.message, left).c_str());
+    ui::tooltip(notices_.message.c_str());
   }
   ImGui::End();
   ImGui::PopStyleVar();
 }
 
 void App::drawRestorePopup() {
-  if (showRestore_) {
+  if (session_.showRestore) {
     ImGui::OpenPopup("Restore the last session?");
-    showRestore_ = false;
+    session_.showRestore = false;
   }
   if (ImGui::BeginPopupModal("Restore the last session?", nullptr,
                              ImGuiWindowFlags_AlwaysAutoResize)) {
-    if (crashed_) {
-      ImGui::Text("The session of %s ended without closing (a crash?).", crashed_->when.c_str());
-      ImGui::TextUnformatted(crashed_->animation.empty()
+    if (session_.crashed) {
+      ImGui::Text("The session of %s ended without closing (a crash?).",
+                  session_.crashed->when.c_str());
+      ImGui::TextUnformatted(session_.crashed->animation.empty()
                                  ? "Its volume, transfer function, settings and camera were "
                                    "autosaved."
                                  : "Its volume, transfer function, settings, camera and "
                                    "keyframes were autosaved.");
-      ImGui::TextDisabled("%s", crashed_->file.string().c_str());
+      ImGui::TextDisabled("%s", session_.crashed->file.string().c_str());
     }
     if (ImGui::Button("Restore", ImVec2(120, 0))) {
       restoreCrashedSession();
@@ -390,13 +346,13 @@ void App::drawRestorePopup() {
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
-      if (crashed_) {
+      if (session_.crashed) {
         std::error_code ec;
-        fs::remove(crashed_->file, ec);
-        if (!crashed_->animation.empty()) {
-          fs::remove(crashed_->animation, ec);
+        fs::remove(session_.crashed->file, ec);
+        if (!session_.crashed->animation.empty()) {
+          fs::remove(session_.crashed->animation, ec);
         }
-        crashed_.reset();
+        session_.crashed.reset();
       }
       ImGui::CloseCurrentPopup();
     }
@@ -405,13 +361,13 @@ void App::drawRestorePopup() {
 }
 
 void App::drawPopups() {
-  if (showError_) {
+  if (notices_.showError) {
     ImGui::OpenPopup("Error");
-    showError_ = false;
+    notices_.showError = false;
   }
   if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
-    ImGui::TextUnformatted(error_.c_str());
+    ImGui::TextUnformatted(notices_.error.c_str());
     ImGui::PopTextWrapPos();
     ImGui::TextDisabled("Nothing was changed: the current volume and transfer function stay.");
     if (ImGui::Button("OK", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
@@ -420,28 +376,28 @@ void App::drawPopups() {
     ImGui::EndPopup();
   }
   drawRestorePopup();
-  if (showOutsideData_) {
+  if (notices_.showOutsideData) {
     ImGui::OpenPopup("Read a file outside the header's folder?");
-    showOutsideData_ = false;
+    notices_.showOutsideData = false;
   }
   if (ImGui::BeginPopupModal("Read a file outside the header's folder?", nullptr,
                              ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
-    ImGui::TextUnformatted(outsideData_.message.c_str());
+    ImGui::TextUnformatted(notices_.outsideData.message.c_str());
     ImGui::PopTextWrapPos();
     if (ImGui::Button("Read it", ImVec2(120, 0))) {
       loading_.setOptions({true});  // for this session
-      loading_.start(outsideData_.spec, outsideData_.raw);
+      loading_.start(notices_.outsideData.spec, notices_.outsideData.raw);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(120, 0)) || ui::actionPressed(ui::Action::Cancel)) {
-      pendingScene_.reset();
+      session_.pendingScene.reset();
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
   }
-  if (showShortcuts_) {
+  if (notices_.showShortcuts) {
     // Below the menu bar and no taller than the window: on a small screen the table scrolls.
     const ImGuiIO& io = ImGui::GetIO();
     const float top = ImGui::GetFrameHeight() + 4.0f;
@@ -449,146 +405,30 @@ void App::drawPopups() {
                             ImVec2(0.5f, 0.0f));
     ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f),
                                         ImVec2(io.DisplaySize.x, io.DisplaySize.y - top - 4.0f));
-    if (ImGui::Begin("Shortcuts", &showShortcuts_, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (ImGui::Begin("Shortcuts", &notices_.showShortcuts, ImGuiWindowFlags_AlwaysAutoResize)) {
       ui::drawShortcutsTable();
       if (ImGui::IsWindowFocused() && ui::actionPressed(ui::Action::Cancel)) {
-        showShortcuts_ = false;
+        notices_.showShortcuts = false;
       }
     }
     ImGui::End();
   }
-  if (showAbout_) {
-    if (ImGui::Begin("About TF Studio", &showAbout_, ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (notices_.showAbout) {
+    if (ImGui::Begin("About TF Studio", &notices_.showAbout, ImGuiWindowFlags_AlwaysAutoResize)) {
       ImGui::TextUnformatted(
           "TF Studio: an exact emission-absorption ray caster with a TF editor.");
       ImGui::Text("GL: %s", glRenderer_.c_str());
       ImGui::Text("Settings: %s", configDir().string().c_str());
       if (ImGui::IsWindowFocused() && ui::actionPressed(ui::Action::Cancel)) {
-        showAbout_ = false;
+        notices_.showAbout = false;
       }
     }
     ImGui::End();
   }
   std::string chosen;
-  if (dialog_.draw(chosen)) {
+  if (dialogs_.dialog.draw(chosen)) {
     onDialogChosen(chosen);
-    dialogPurpose_ = DialogPurpose::None;
-  }
-}
-
-void App::savePresetAs(const std::string& chosen) {
-  try {
-    const std::string path = withExtension(chosen, ".json");
-    // Listed under the name the user typed: the file's stem becomes the preset's name.
-    TransferFunction named = doc_.tf;
-    named.name = presetNameForFile(path);
-    savePreset(named, path);
-    doc_.tf.name = named.name;
-    presets_.lastPath = path;
-    rescanUserPresets(true);
-    message_ = "saved " + path + " as \"" + named.name + "\"";
-    messageUntil_ = glfwGetTime() + 3.0;
-  } catch (const std::exception& e) {
-    showError(e.what());  // nothing written: the old file, if any, stays
-  }
-}
-
-void App::onDialogChosen(const std::string& chosen) {
-  const std::pair<DialogPurpose, const char*> kinds[] = {
-      {DialogPurpose::OpenVolume, "volume"},       {DialogPurpose::LoadPreset, "preset"},
-      {DialogPurpose::ExportTf, "export"},         {DialogPurpose::OpenScene, "scene"},
-      {DialogPurpose::SaveScene, "scene"},         {DialogPurpose::ExportProbe, "probe"},
-      {DialogPurpose::ExportParaView, "paraview"}, {DialogPurpose::OpenAnimation, "animation"},
-      {DialogPurpose::SaveAnimation, "animation"}, {DialogPurpose::ExportMovie, "movie"}};
-  for (const auto& [purpose, kind] : kinds) {
-    if (purpose == dialogPurpose_) {
-      p_.folders[kind] = dialog_.folder().string();
-    }
-  }
-  switch (dialogPurpose_) {
-    case DialogPurpose::OpenVolume: {
-      std::optional<RawSpec> raw;
-      if (dialog_.chosenIsRaw()) {
-        RawSpec r;
-        r.dims = {dialog_.raw.dims[0], dialog_.raw.dims[1], dialog_.raw.dims[2]};
-        const VoxelType types[] = {VoxelType::UInt8, VoxelType::Int16, VoxelType::UInt16,
-                                   VoxelType::Float32};
-        r.type = types[std::clamp(dialog_.raw.type, 0, 3)];
-        r.spacing = {dialog_.raw.spacing[0], dialog_.raw.spacing[1], dialog_.raw.spacing[2]};
-        r.bigEndian = dialog_.raw.bigEndian;
-        raw = r;
-      }
-      loading_.start(chosen, raw);
-      break;
-    }
-    case DialogPurpose::LoadPreset:
-      loadPresetFile(chosen);
-      break;
-    case DialogPurpose::SavePreset:
-      savePresetAs(chosen);
-      break;
-    case DialogPurpose::ExportTf:
-      try {
-        exportFormat_ = dialog_.formatIndex();
-        if (exportFormat_ == 2) {
-          savePreset(doc_.tf, chosen);
-        } else {
-          // The format chosen, whatever the name's extension says.
-          std::string path = chosen;
-          const char* ext = exportFormat_ == 1 ? ".1dt" : ".json";
-          if (fs::path(path).extension() != ext) {
-            path += ext;
-          }
-          exportTransferFunction(doc_.tf, path, doc_.volume ? doc_.volume->range[0] : 0.0,
-                                 doc_.volume ? doc_.volume->range[1] : 1.0);
-        }
-        message_ = "exported " + chosen;
-        messageUntil_ = glfwGetTime() + 3.0;
-      } catch (const std::exception& e) {
-        showError(e.what());
-      }
-      break;
-    case DialogPurpose::OpenScene:
-      openScene(chosen);
-      break;
-    case DialogPurpose::SaveScene:
-      try {
-        const std::string path = withExtension(chosen, ".json");
-        saveSceneTo(path);
-        message_ = "saved scene " + path;
-        messageUntil_ = glfwGetTime() + 3.0;
-      } catch (const std::exception& e) {
-        showError(e.what());
-      }
-      break;
-    case DialogPurpose::ExportProbe:
-      try {
-        const std::string path = withExtension(chosen, ".csv");
-        if (inspector_.probe()) {
-          writeFileAtomically(path, probeCsv(*inspector_.probe()));
-          message_ = "exported the ray to " + path;
-          messageUntil_ = glfwGetTime() + 3.0;
-        }
-      } catch (const std::exception& e) {
-        showError(e.what());
-      }
-      break;
-    case DialogPurpose::ExportParaView:
-      try {
-        const std::string path = withExtension(chosen, ".py");
-        exportParaViewTo(path);
-      } catch (const std::exception& e) {
-        showError(e.what());
-      }
-      break;
-    case DialogPurpose::OpenAnimation:
-    case DialogPurpose::SaveAnimation:
-    case DialogPurpose::ExportMovie:
-      onAnimationDialogChosen(chosen);
-      break;
-    default:  // the Labels tab's (and None, which it ignores)
-      onLabelsDialogChosen(chosen);
-      break;
+    dialogs_.purpose = Dialogs::Purpose::None;
   }
 }
 

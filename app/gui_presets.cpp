@@ -29,15 +29,14 @@ void App::loadPresetFile(const std::string& path) {
   try {
     const PresetShelf::Loaded loaded = presets_.load(path, doc_, p_.importedPresets);
     if (loaded.listed) {
-      message_ = path + " holds " + std::to_string(loaded.maps) +
-                 " transfer functions: pick one in Presets (filter by name)";
-      messageUntil_ = glfwGetTime() + 8.0;
+      say(path + " holds " + std::to_string(loaded.maps) +
+              " transfer functions: pick one in Presets (filter by name)",
+          8.0);
       return;
     }
     editor_.history.commit(doc_.tf);
     editor_.viewSet = false;
-    message_ = "loaded preset " + path;
-    messageUntil_ = glfwGetTime() + 3.0;
+    say("loaded preset " + path);
   } catch (const std::exception& e) {
     showError(e.what());  // the current TF stays
   }

@@ -38,8 +38,8 @@ void App::openScene(const std::string& path, const std::string& volumeOverride) 
       }
     }
     loading_.start(volume, raw);
-    pendingScene_ = std::move(scene);
-    pendingSceneSpec_ = volume;
+    session_.pendingScene = std::move(scene);
+    session_.pendingSceneSpec = volume;
     std::error_code ec;
     rememberRecent(p_.recentScenes, fs::absolute(path, ec).lexically_normal().string());
   } catch (const std::exception& e) {
@@ -61,12 +61,12 @@ void App::applyScene(const Scene& scene) {
     labels_.pending = scene.volume.labels;
   }
   editor_.viewSet = false;
-  forceInvalidate_ = true;
+  changes_.force = true;
 }
 
 Scene App::currentScene(const std::string& sceneFile) const {
   // The view's size in pixels, so that the CLI renders the image the view shows.
-  return doc_.toScene(sceneFile, lastViewW_, lastViewH_);
+  return doc_.toScene(sceneFile, changes_.viewW, changes_.viewH);
 }
 
 void App::saveSceneTo(const std::string& path) {
@@ -81,40 +81,42 @@ void App::saveSceneTo(const std::string& path) {
 void App::autosave() {
   // A snapshot every quarter second at most; written once it has settled for a second.
   const double now = glfwGetTime();
-  if (!autosave_ || !doc_.volume || loading_.active() || now - lastSnapshot_ < 0.25) {
+  if (!session_.autosave || !doc_.volume || loading_.active() ||
+      now - session_.lastSnapshot < 0.25) {
     return;
   }
-  lastSnapshot_ = now;
+  session_.lastSnapshot = now;
   try {
-    const std::string file = autosave_->file().string();
+    const std::string file = session_.autosave->file().string();
     Scene s = currentScene(file);
     s.document["description"] = "TF Studio autosave (restored after a crash; deleted at exit)";
-    autosave_->tick(now, sceneToJson(s).dump(1));
+    session_.autosave->tick(now, sceneToJson(s).dump(1));
     std::string keyframes;  // none: no file
     if (!keyframes_.empty()) {
-      keyframes = animationToJson(keyframes_.saved(), keyframesAutosave_->file().string()).dump(1);
+      keyframes =
+          animationToJson(keyframes_.saved(), session_.keyframesAutosave->file().string()).dump(1);
     }
-    keyframesAutosave_->tick(now, keyframes);
-    autosaveFailed_ = false;
+    session_.keyframesAutosave->tick(now, keyframes);
+    session_.autosaveFailed = false;
   } catch (const std::exception& e) {
-    if (!autosaveFailed_) {  // said once, not every tick
+    if (!session_.autosaveFailed) {  // said once, not every tick
       std::cerr << "warning: autosave failed: " << e.what() << "\n";
-      message_ = std::string("autosave failed: ") + e.what();
-      messageUntil_ = now + 6.0;
-      autosaveFailed_ = true;
+      notices_.message = std::string("autosave failed: ") + e.what();
+      notices_.messageUntil = now + 6.0;
+      session_.autosaveFailed = true;
     }
   }
 }
 
 bool App::restoreCrashedSession() {
-  if (!crashed_) {
+  if (!session_.crashed) {
     return false;
   }
   // The autosave is a configuration file: read as settings.json is, and checked as a scene,
   // before anything changes; a bad one is moved aside and the session starts as usual.
-  const fs::path file = crashed_->file;
-  const fs::path keyframes = crashed_->animation;
-  crashed_.reset();
+  const fs::path file = session_.crashed->file;
+  const fs::path keyframes = session_.crashed->animation;
+  session_.crashed.reset();
   std::string note;
   std::optional<nlohmann::json> doc = readConfigJson(file, note);
   if (doc) {
@@ -129,13 +131,13 @@ bool App::restoreCrashedSession() {
   }
   if (!doc) {
     std::cerr << "warning: the autosave is not restored: " << note << "\n";
-    configNote_ = "the autosave is not restored: " + note;
+    notices_.configNote = "the autosave is not restored: " + note;
     if (!keyframes.empty()) {
       restoreKeyframes(keyframes);  // they hold scenes of their own
     }
     return false;
   }
-  restoringFrom_ = file;
+  session_.restoringFrom = file;
   openScene(file.string());
   if (!keyframes.empty()) {
     restoreKeyframes(keyframes);
@@ -150,19 +152,20 @@ fs::path App::sceneFolder() const {
 }
 
 void App::openSceneDialog() {
-  dialogPurpose_ = DialogPurpose::OpenScene;
+  dialogs_.purpose = Dialogs::Purpose::OpenScene;
   const fs::path start = sceneFolder();
-  dialog_.open("Open scene", ui::FileDialog::Mode::Open, start, {".json"});
+  dialogs_.dialog.open("Open scene", ui::FileDialog::Mode::Open, start, {".json"});
 }
 
 void App::openSaveSceneDialog() {
-  dialogPurpose_ = DialogPurpose::SaveScene;
+  dialogs_.purpose = Dialogs::Purpose::SaveScene;
   const fs::path start = sceneFolder();
   std::string name = "view";
   if (doc_.volume && doc_.volumeSpec.rfind("synthetic:", 0) != 0) {
     name = fs::path(doc_.volumeSpec).stem().string();
   }
-  dialog_.open("Save scene", ui::FileDialog::Mode::Save, start, {".json"}, name + ".scene.json");
+  dialogs_.dialog.open("Save scene", ui::FileDialog::Mode::Save, start, {".json"},
+                       name + ".scene.json");
 }
 
 void App::drawSceneMenuItems() {
@@ -177,9 +180,9 @@ void App::drawSceneMenuItems() {
     openSaveSceneDialog();
   }
   if (ImGui::MenuItem("Export for ParaView...", nullptr, false, doc_.volume != nullptr)) {
-    dialogPurpose_ = DialogPurpose::ExportParaView;
-    dialog_.open("Export for ParaView (a pvpython script)", ui::FileDialog::Mode::Save,
-                 dialogFolder("paraview", fs::current_path()), {".py"}, "view.py");
+    dialogs_.purpose = Dialogs::Purpose::ExportParaView;
+    dialogs_.dialog.open("Export for ParaView (a pvpython script)", ui::FileDialog::Mode::Save,
+                         dialogFolder("paraview", fs::current_path()), {".py"}, "view.py");
   }
 }
 
@@ -193,11 +196,10 @@ void App::exportParaViewTo(const std::string& path) {
   view.tf = doc_.tf;
   view.settings = doc_.settings;
   view.camera = doc_.camera;
-  view.width = std::max(1, lastViewW_);
-  view.height = std::max(1, lastViewH_);
+  view.width = std::max(1, changes_.viewW);
+  view.height = std::max(1, changes_.viewH);
   exportParaView(view, path);
-  message_ = "wrote " + path + " (render it with: pvbatch " + path + " IMAGE.png)";
-  messageUntil_ = glfwGetTime() + 5.0;
+  say("wrote " + path + " (render it with: pvbatch " + path + " IMAGE.png)", 5.0);
 }
 
 }  // namespace tfs::app

@@ -54,7 +54,7 @@ void App::ensureSliceWindow() {
 void App::logSliceWindow() {
   if (hooks_.keyLog) {
     std::fprintf(hooks_.keyLog.get(), "slice window %.9g %.9g frame %d\n", slices_.windowCentre(),
-                 slices_.windowWidth(), frameCount_);
+                 slices_.windowWidth(), times_.count);
     std::fflush(hooks_.keyLog.get());
   }
 }
@@ -99,7 +99,7 @@ void App::drawSliceWindowMenu() {
 void App::logSliceCursor() {
   if (hooks_.keyLog) {
     std::fprintf(hooks_.keyLog.get(), "slice cursor %d %d %d frame %d\n", slices_.cursor[0],
-                 slices_.cursor[1], slices_.cursor[2], frameCount_);
+                 slices_.cursor[1], slices_.cursor[2], times_.count);
     std::fflush(hooks_.keyLog.get());
   }
 }
@@ -140,9 +140,9 @@ std::array<std::string, 3> App::sliceKeys() {
 
 void App::takeSliceImages() {
   // A finished job's images go up (each texture a few hundred kilobytes).
-  if (sliceJob_.result.valid() &&
-      sliceJob_.result.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-    std::array<SliceImage, 3> images = sliceJob_.result.get();
+  if (sliceJob_.valid() &&
+      sliceJob_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    std::array<SliceImage, 3> images = sliceJob_.get();
     for (std::size_t p = 0; p < 3; ++p) {
       SlicePane& pane = panes_[p];
       const SliceImage& img = images[p];
@@ -166,14 +166,14 @@ void App::takeSliceImages() {
       glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
       pane.key = img.key;
     }
-    slicesMs_ = images[0].ms;
+    times_.slicesMs = images[0].ms;
   }
 }
 
 void App::updateSliceImages() {
   std::array<std::string, 3> wanted = sliceKeys();
   takeSliceImages();
-  if (sliceJob_.result.valid()) {
+  if (sliceJob_.valid()) {
     return;  // one job at a time; the next one takes what changed meanwhile
   }
   bool stale = false;
@@ -236,9 +236,9 @@ void App::startSliceJob(std::array<std::string, 3> wanted) {
     // A screenshot shows what was asked for in the frame it is taken: made here.
     std::promise<std::array<SliceImage, 3>> done;
     done.set_value(make());
-    sliceJob_.result = done.get_future();
+    sliceJob_ = done.get_future();
   } else {
-    sliceJob_.result = std::async(std::launch::async, std::move(make));
+    sliceJob_ = std::async(std::launch::async, std::move(make));
   }
 }
 
@@ -249,7 +249,7 @@ void App::drawSliceViews() {
   const auto t0 = std::chrono::steady_clock::now();
   updateSliceImages();
   const bool free = !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow) &&
-                    !ImGui::IsAnyItemActive() && !dialog_.isOpen();
+                    !ImGui::IsAnyItemActive() && !dialogs_.dialog.isOpen();
   dragSliceWindow(free);
   std::optional<double> hoverValue;
   for (int p = 0; p < 3; ++p) {
@@ -267,7 +267,7 @@ void App::drawSliceViews() {
     editor2D_.probePoint.reset();
   }
   drawPlaneOutlines();
-  sliceDrawMs_ = msSince(t0);
+  times_.sliceDrawMs = msSince(t0);
 }
 
 void App::drawSlicePane(int p) {

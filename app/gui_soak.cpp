@@ -25,7 +25,7 @@ void App::soakStep() {
   }
   for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
     ++hooks_.soak.glErrors;
-    std::cerr << "soak: GL error 0x" << std::hex << e << std::dec << " at frame " << frameCount_
+    std::cerr << "soak: GL error 0x" << std::hex << e << std::dec << " at frame " << times_.count
               << "\n";
   }
   if (now - hooks_.soak.lastReport >= 60.0) {
@@ -45,7 +45,7 @@ void App::soakStep() {
   }
   if (now - hooks_.soak.start > hooks_.soak.seconds) {
     std::cout << "soak: " << hooks_.soak.driver->actions() << " actions, "
-              << hooks_.soak.driver->loads() << " loads, " << frameCount_ << " frames, "
+              << hooks_.soak.driver->loads() << " loads, " << times_.count << " frames, "
               << hooks_.soak.glErrors << " GL errors in "
               << static_cast<int>(now - hooks_.soak.start) << " s\n";
     exitCode_ = hooks_.soak.glErrors == 0 ? 0 : 1;

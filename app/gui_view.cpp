@@ -41,33 +41,32 @@ void App::showWindowLevel() {
   std::snprintf(text, sizeof text, "TF level %.5g, width %.5g%s; peak opacity x %.3g",
                 doc_.tf.toDataX(w.level, lo, hi), w.width * scale, ct ? " HU" : "",
                 static_cast<double>(editor_.opacityFactor));
-  message_ = text;
-  messageUntil_ = glfwGetTime() + 3.0;
+  say(text);
 }
 
 void App::handleCtrlDrag() {
-  if (!ctrlPress_) {
+  if (!drags_.ctrlPress) {
     return;
   }
   ImGuiIO& io = ImGui::GetIO();
   const glm::vec2 at(io.MousePos.x, io.MousePos.y);
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    if (!opacityDragging_) {
-      pinAt(ctrlPress_->x, ctrlPress_->y);  // a click, not a drag
+    if (!drags_.opacity) {
+      pinAt(drags_.ctrlPress->x, drags_.ctrlPress->y);  // a click, not a drag
     }
-    ctrlPress_.reset();
-    opacityDragging_ = false;
+    drags_.ctrlPress.reset();
+    drags_.opacity = false;
     editor_.viewAdjusting = false;  // the editor commits the step on its next frame
     return;
   }
-  if (!opacityDragging_ && glm::distance(at, *ctrlPress_) > 4.0f) {
-    opacityDragging_ = true;
+  if (!drags_.opacity && glm::distance(at, *drags_.ctrlPress) > 4.0f) {
+    drags_.opacity = true;
     editor_.viewAdjusting = true;
     if (!editor_.adjustBase) {
       editor_.adjustBase = doc_.tf;
     }
   }
-  if (opacityDragging_ && io.MouseDelta.y != 0.0f) {
+  if (drags_.opacity && io.MouseDelta.y != 0.0f) {
     // Up: more opaque; 100 pixels double or halve every opacity.
     editor_.opacityFactor =
         std::clamp(editor_.opacityFactor * std::exp2(-io.MouseDelta.y / 100.0f), 0.0f, 1000.0f);
@@ -77,11 +76,11 @@ void App::handleCtrlDrag() {
 }
 
 void App::handleLightDrag() {
-  if (!lightDragging_) {
+  if (!drags_.light) {
     return;
   }
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    lightDragging_ = false;
+    drags_.light = false;
     return;
   }
   const ImVec2 d = ImGui::GetIO().MouseDelta;
@@ -104,13 +103,12 @@ void App::handleLightDrag() {
     std::snprintf(text, sizeof text, "Light fixed in the scene: toward %.2f, %.2f, %.2f", v.x, v.y,
                   v.z);
   }
-  message_ = text;
-  messageUntil_ = glfwGetTime() + 3.0;
+  say(text);
 }
 
 bool App::handleCropHandles(bool inView) {
   if (!doc_.volume || !doc_.settings.crop || p_.compare.enabled) {
-    cropHandles_ = {};
+    drags_.cropHandles = {};
     return false;
   }
   const ImGuiIO& io = ImGui::GetIO();
@@ -118,26 +116,26 @@ bool App::handleCropHandles(bool inView) {
       ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   // A drag begins on a handle only: not over a window, not with Ctrl or Shift (the view's own
   // gestures), not while the camera turns.
-  const bool mayStart = !io.WantCaptureMouse && inView && !popupOpen && !cameraDragging_ &&
-                        !io.KeyCtrl && !io.KeyShift;
+  const bool mayStart =
+      !io.WantCaptureMouse && inView && !popupOpen && !drags_.camera && !io.KeyCtrl && !io.KeyShift;
   const glm::dvec3 extent = doc_.volume->extent();
   const CameraFrame frame =
       inBoxFrame(resolveCamera(doc_.camera, extent, std::max(1, static_cast<int>(view_.w)),
                                std::max(1, static_cast<int>(view_.h))),
                  doc_.volume->boxToDisplay());
   ui::editCropInView(ImGui::GetBackgroundDrawList(), {view_.x, view_.y, view_.w, view_.h}, frame,
-                     extent, doc_.volume->dims, *doc_.settings.crop, cropHandles_, mayStart,
+                     extent, doc_.volume->dims, *doc_.settings.crop, drags_.cropHandles, mayStart,
                      doc_.settings.cropInverse);
-  return cropHandles_.dragging >= 0 || (mayStart && cropHandles_.hovered >= 0);
+  return drags_.cropHandles.dragging >= 0 || (mayStart && drags_.cropHandles.hovered >= 0);
 }
 
 void App::handleCameraDrag() {
-  if (!cameraDragging_) {
+  if (!drags_.camera) {
     return;
   }
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) && !ImGui::IsMouseDown(ImGuiMouseButton_Right) &&
       !ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-    cameraDragging_ = false;
+    drags_.camera = false;
     return;
   }
   Camera& cam = doc_.camera;
@@ -163,14 +161,13 @@ void App::handleViewInput() {
   if (pointerFree && io.KeyCtrl && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Ctrl+click pins this pixel for the ray inspector; Ctrl+drag up or down scales the opacity
     // (Slicer's gesture): which one is known when the button is let go or the mouse moves.
-    ctrlPress_ = glm::vec2(io.MousePos.x, io.MousePos.y);
+    drags_.ctrlPress = glm::vec2(io.MousePos.x, io.MousePos.y);
   } else if (pointerFree && io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Alt+drag turns the light (docs/contract.md §7), turning shadows on if they were off.
-    lightDragging_ = true;
+    drags_.light = true;
     if (!doc_.settings.shadows.enabled) {
       doc_.settings.shadows.enabled = true;
-      message_ = "Shadows on: Alt+drag turns the light";
-      messageUntil_ = glfwGetTime() + 3.0;
+      say("Shadows on: Alt+drag turns the light");
     }
   } else if (pointerFree && io.KeyShift && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     // Shift+drag: window/level of the whole TF (horizontal shifts, vertical spreads), as in
@@ -183,7 +180,7 @@ void App::handleViewInput() {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) ||
         ImGui::IsMouseClicked(ImGuiMouseButton_Right) ||
         ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
-      cameraDragging_ = true;
+      drags_.camera = true;
     }
     if (io.MouseWheel != 0.0f) {
       cam.zoom = std::clamp(cam.zoom * std::pow(1.1, static_cast<double>(io.MouseWheel)),
@@ -191,7 +188,7 @@ void App::handleViewInput() {
     }
   }
   handleCtrlDrag();
-  if (editor_.viewAdjusting && !opacityDragging_) {
+  if (editor_.viewAdjusting && !drags_.opacity) {
     if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
       editor_.viewAdjusting = false;  // the editor commits the step on its next frame
     } else if ((io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) && editor_.adjustBase) {
@@ -276,53 +273,53 @@ void App::renderView() {
   if (!doc_.volume) {
     return;
   }
-  if (hooks_.throwAtFrame >= 0 && frameCount_ == hooks_.throwAtFrame) {
+  if (hooks_.throwAtFrame >= 0 && times_.count == hooks_.throwAtFrame) {
     throw std::runtime_error("injected test failure (TFS_TEST_THROW_AT_FRAME)");
   }
 
   const CompareChoice compare = p_.compare.choice();
-  const bool changed = forceInvalidate_ || doc_.tf.version() != lastTfVersion_ ||
-                       !(doc_.settings == lastSettings_) || !(doc_.camera == lastCamera_) ||
-                       vw != lastViewW_ || vh != lastViewH_ ||
-                       compare.enabled != lastCompare_.enabled ||
-                       compare.what != lastCompare_.what || compare.heatmap != lastCompare_.heatmap;
+  const bool changed =
+      changes_.force || doc_.tf.version() != changes_.tfVersion ||
+      !(doc_.settings == changes_.settings) || !(doc_.camera == changes_.camera) ||
+      vw != changes_.viewW || vh != changes_.viewH || compare.enabled != changes_.compare.enabled ||
+      compare.what != changes_.compare.what || compare.heatmap != changes_.compare.heatmap;
   if (changed) {
     views_.invalidate();
-    fullFrames_ = 0;
+    times_.fullFrames = 0;
   }
-  forceInvalidate_ = false;
-  lastTfVersion_ = doc_.tf.version();
-  lastSettings_ = doc_.settings;
-  lastCamera_ = doc_.camera;
-  lastViewW_ = vw;
-  lastViewH_ = vh;
-  lastCompare_ = compare;
+  changes_.force = false;
+  changes_.tfVersion = doc_.tf.version();
+  changes_.settings = doc_.settings;
+  changes_.camera = doc_.camera;
+  changes_.viewW = vw;
+  changes_.viewH = vh;
+  changes_.compare = compare;
 
   // Still changing (a drag in progress or an edit this frame): stay at the preview. Between two
   // motion events of a drag (they come every 10-40 ms) the preview is kept as it is; refinement
   // starts once the pointer has rested for kSettleSeconds with the button still held, or at once
   // when the gesture ends.
-  const bool gesture = cameraDragging_ || lightDragging_ || editor_.dragging ||
+  const bool gesture = drags_.camera || drags_.light || editor_.dragging ||
                        ImGui::IsAnyItemActive() || keyframes_.panel.playing;
   const double now = glfwGetTime();
   if (changed) {
-    lastChangeTime_ = now;
+    changes_.lastChangeTime = now;
   }
-  const bool settling = gesture && !changed && now - lastChangeTime_ < kSettleSeconds;
-  viewWorkMs_ = 0.0;
+  const bool settling = gesture && !changed && now - changes_.lastChangeTime < kSettleSeconds;
+  times_.viewWorkMs = 0.0;
   if (!settling) {
-    views_.setPreviewBudget(std::clamp(kFrameTargetMs - uiOverheadMs_, kMinPreviewMs,
+    views_.setPreviewBudget(std::clamp(kFrameTargetMs - times_.uiOverheadMs, kMinPreviewMs,
                                        kPreviewShareOfBudget * kFrameBudgetMs));
     const auto t0 = std::chrono::steady_clock::now();
     syncLabels();
     views_.update(caster_, doc_.tf, doc_.settings, doc_.camera, compare, vw, vh, changed && gesture,
                   kFrameBudgetMs);
-    viewWorkMs_ =
+    times_.viewWorkMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   views_.present(0, vx, vy, vw, vh, p_.compare.split);
   if (views_.complete()) {
-    ++fullFrames_;
+    ++times_.fullFrames;
   }
 }
 
