@@ -104,16 +104,7 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
     loading_.start(volume);
     // Relaunched on the last volume: its working TF, settings and camera come back with it.
     if (tfPath.empty() && volume == p_.lastVolume && p_.tf.is_object()) {
-      try {
-        Scene restore;
-        restore.tf = presetFromJson(p_.tf, "settings.json", "tf");
-        restore.settings = doc_.settings;
-        restore.camera = doc_.camera;
-        session_.pendingScene = std::move(restore);
-        session_.pendingSceneSpec = volume;
-      } catch (const InputError& e) {
-        std::cerr << "note: the last session's TF is not restored: " << e.what() << "\n";
-      }
+      restoreLastSession(volume);
     }
   }
   if (!tfPath.empty() && needsVolumeGradientMax(tfPath) && loading_.active()) {
@@ -568,11 +559,7 @@ int App::run() {
     session_.keyframesAutosave->remove();
   }
   if (options_.screenshot.empty() || options_.remember) {
-    p_.tf = presetToJson(doc_.tf);
-    p_.settings = doc_.settings;
-    p_.camera = doc_.camera;
-    p_.fourViews = slices_.fourViews;
-    p_.sliceWindow = slices_.grey;
+    rememberSession();
     glfwGetWindowPos(window_, &p_.windowX, &p_.windowY);
     glfwGetWindowSize(window_, &p_.windowWidth, &p_.windowHeight);
     std::string err;

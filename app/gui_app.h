@@ -84,6 +84,12 @@ class App {
   void drawCompareOverlay();
   void afterFrame();
   void showError(const std::string& message);
+  /// Relaunched on the last volume: its TF, label map and keyframes come back with it (each
+  /// that does not read is left out, with a note).
+  void restoreLastSession(const std::string& volume);
+  /// What the next launch restores: the working TF, settings, camera, layout, labels and
+  /// keyframes, into the session store's record.
+  void rememberSession();
   /// The status line says `text` for `seconds`.
   void say(const std::string& text, double seconds = 3.0);
   void pollLoad();

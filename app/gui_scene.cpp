@@ -11,8 +11,10 @@
 #include <iostream>
 
 #include "app/gui_app.h"
+#include "app/user_folders.h"
 #include "renderer/core/error.h"
 #include "renderer/formats/scene/paraview_export.h"
+#include "renderer/formats/tf/preset_io.h"
 
 namespace tfs::app {
 namespace fs = std::filesystem;
@@ -45,6 +47,56 @@ void App::openScene(const std::string& path, const std::string& volumeOverride) 
   } catch (const std::exception& e) {
     showError(e.what());  // nothing changes
   }
+}
+
+void App::restoreLastSession(const std::string& volume) {
+  Scene restore;
+  try {
+    restore.tf = presetFromJson(p_.tf, "settings.json", "tf");
+  } catch (const InputError& e) {
+    std::cerr << "note: the last session's TF is not restored: " << e.what() << "\n";
+    return;
+  }
+  restore.settings = doc_.settings;
+  restore.camera = doc_.camera;
+  if (p_.labels.is_object() && options_.labels.empty()) {
+    // Read as a scene's volume.labels is; the map opens once the volume lands, and a map that
+    // has gone is then reported as any label map that does not open.
+    try {
+      const nlohmann::json doc = {{"format", "tfstudio.scene"},
+                                  {"version", 1},
+                                  {"volume", {{"path", volume}, {"labels", p_.labels}}}};
+      restore.volume.labels = sceneFromJson(doc, "settings.json").volume.labels;
+    } catch (const InputError& e) {
+      std::cerr << "note: the last session's labels are not restored: " << e.what() << "\n";
+    }
+  }
+  if (p_.keyframes.is_object() && options_.animation.empty()) {
+    try {
+      keyframes_.take(animationFromJson(p_.keyframes, (configDir() / "settings.json").string()));
+    } catch (const InputError& e) {
+      std::cerr << "note: the last session's keyframes are not restored: " << e.what() << "\n";
+    }
+  }
+  session_.pendingScene = std::move(restore);
+  session_.pendingSceneSpec = volume;
+}
+
+void App::rememberSession() {
+  p_.tf = presetToJson(doc_.tf);
+  p_.labels = nullptr;
+  if (doc_.labels) {
+    Scene s = doc_.toScene("", 1, 1);
+    s.volume.labels->path = keyframeVolumePath(doc_.labelsSpec);  // loads from anywhere
+    p_.labels = sceneToJson(s)["volume"]["labels"];
+  }
+  p_.keyframes = keyframes_.empty() ? nlohmann::json()
+                                    : animationToJson(keyframes_.saved(),
+                                                      (configDir() / "settings.json").string());
+  p_.settings = doc_.settings;
+  p_.camera = doc_.camera;
+  p_.fourViews = slices_.fourViews;
+  p_.sliceWindow = slices_.grey;
 }
 
 void App::applyScene(const Scene& scene) {

@@ -71,7 +71,9 @@ json toJson(const Persisted& p) {
       {"recentVolumes", safeList(p.recentVolumes)},
       {"importedPresets", safeList(p.importedPresets)},
       {"folders", folders},
-      {"tf", p.tf}};
+      {"tf", p.tf},
+      {"labels", p.labels},
+      {"keyframes", p.keyframes}};
 }
 
 Persisted persistedFromJson(const json& j) {
@@ -124,6 +126,12 @@ Persisted persistedFromJson(const json& j) {
   p.lastVolume = detail::fromJsonSafe(p.lastVolume);
   if (auto t = j.find("tf"); t != j.end() && t->is_object()) {
     p.tf = *t;
+  }
+  if (auto l = j.find("labels"); l != j.end() && l->is_object()) {
+    p.labels = *l;
+  }
+  if (auto k = j.find("keyframes"); k != j.end() && k->is_object()) {
+    p.keyframes = *k;
   }
   const std::pair<const char*, std::vector<std::string>*> lists[] = {
       {"recentScenes", &p.recentScenes},

@@ -41,6 +41,11 @@ struct Persisted {
   std::map<std::string, std::string> folders;
   /// The working TF (a preset object), restored with lastVolume on the next launch.
   nlohmann::json tf;
+  /// The label map on lastVolume as a scene's volume.labels holds it (path, the table as edited,
+  /// mode), and the keyframes as an animation file holds them; null when there were none. Both
+  /// come back with lastVolume (a file that has gone is reported, not fatal).
+  nlohmann::json labels;
+  nlohmann::json keyframes;
   /// Not saved: what loading the file said (a bad settings.json moved aside), for the window.
   std::string startupNote;
 };

@@ -269,3 +269,66 @@ TEST(Gui, ATerminatedSessionIsANormalCloseAndASyntheticVolumeComesBack) {
   EXPECT_NE(scene.find("synthetic:sphere:20"), std::string::npos)
       << "the synthetic volume of the last session: " << scene.substr(0, 400);
 }
+
+namespace {
+std::string readAll(const fs::path& file) {
+  std::ifstream in(file);
+  return {(std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+// A relaunch brings back the label map (its table as edited and its mode) and the keyframes with
+// the last volume, as Slicer restores a scene; a label map that has gone since is left out and
+// the rest still comes back.
+TEST(Gui, TheLabelMapAndTheKeyframesComeBackOnRelaunch) {
+  const AppSession session = freshSession("relaunch-labels");
+  const fs::path& out = session.out;
+  {
+    std::ofstream seg(out / "seg.nrrd", std::ios::binary);
+    seg << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 12 12 12\nencoding: raw\n\n";
+    for (int i = 0; i < 12 * 12 * 12; ++i) {
+      seg.put(static_cast<char>(i < 6 * 12 * 12 ? 1 : 2));
+    }
+    std::ofstream a(out / "anim.json");
+    a << R"({"format": "tfstudio.animation", "version": 1, "fps": 10, "size": [48, 32],
+      "keyframes": [
+        {"time": 0, "scene": {"format": "tfstudio.scene", "version": 1,
+          "volume": {"path": "synthetic:sphere:12"}, "camera": {"azimuth": 350}}},
+        {"time": 2.5, "scene": {"format": "tfstudio.scene", "version": 1,
+          "volume": {"path": "synthetic:sphere:12"}, "camera": {"azimuth": 40}}}]})";
+  }
+  int rc = 0;
+  std::string log = runCommand(session.app + "--animation '" + (out / "anim.json").string() +
+                                   "' --labels '" + (out / "seg.nrrd").string() +
+                                   "' --screenshot '" + (out / "a.png").string() +
+                                   "' --frames 1 --remember 2>&1",
+                               rc);
+  ASSERT_EQ(rc, 0) << log;
+  // The next launch names nothing.
+  const std::string next = "--screenshot '" + (out / "b.png").string() + "' --save-scene '" +
+                           (out / "b.scene.json").string() + "' --save-animation '" +
+                           (out / "b.animation.json").string() + "' --frames 1 --remember 2>&1";
+  log = runCommand(session.app + next, rc);
+  ASSERT_EQ(rc, 0) << log;
+  const nlohmann::json scene = nlohmann::json::parse(readAll(out / "b.scene.json"));
+  ASSERT_TRUE(scene.at("volume").contains("labels")) << scene.dump(1).substr(0, 600);
+  EXPECT_NE(scene["volume"]["labels"].at("path").get<std::string>().find("seg.nrrd"),
+            std::string::npos);
+  EXPECT_EQ(scene["volume"]["labels"].at("table").at("labels").size(), 2u)
+      << "the table as it was: ids 1 and 2";
+  const nlohmann::json anim = nlohmann::json::parse(readAll(out / "b.animation.json"));
+  ASSERT_EQ(anim.at("keyframes").size(), 2u) << anim.dump(1).substr(0, 600);
+  EXPECT_EQ(anim["keyframes"][1].at("time").get<double>(), 2.5);
+  EXPECT_EQ(anim.at("size"), nlohmann::json::array({48, 32}));
+
+  // The map has gone: the volume and the keyframes still come back.
+  fs::remove(out / "seg.nrrd");
+  fs::remove(out / "b.scene.json");
+  fs::remove(out / "b.animation.json");
+  log = runCommand(session.app + next, rc);
+  ASSERT_EQ(rc, 0) << "a label map that has gone is not fatal: " << log;
+  const nlohmann::json again = nlohmann::json::parse(readAll(out / "b.scene.json"));
+  EXPECT_EQ(again.at("volume").at("path"), "synthetic:sphere:12");
+  EXPECT_FALSE(again["volume"].contains("labels"));
+  EXPECT_EQ(nlohmann::json::parse(readAll(out / "b.animation.json")).at("keyframes").size(), 2u);
+}
