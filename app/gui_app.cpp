@@ -347,6 +347,8 @@ void App::buildUi() {
   if (inspecting) {
     view_.w = std::max(1.0f, view_.w - InspectorController::kPanelWidth);
   }
+  // The inspector's panel goes right of the whole view area, the slices' panes included.
+  const float viewRight = view_.x + view_.w;
   layoutSliceViews();
   handleViewInput();
   drawSliceViews();
@@ -356,11 +358,11 @@ void App::buildUi() {
   }
   if (inspector_.active()) {
     updateProbe();
-    drawInspectorPanel(view_.x + view_.w);
+    drawInspectorPanel(inspecting ? viewRight : view_.x + view_.w);
     drawPinOverlay();
   }
   if (doc_.volume) {
-    ui::drawOrientationMarker(ImGui::GetForegroundDrawList(),
+    ui::drawOrientationMarker(ImGui::GetBackgroundDrawList(),
                               ImVec2(view_.x + view_.w - 48.0f, view_.y + view_.h - 48.0f), 28.0f,
                               doc_.camera, doc_.volume->oriented);
   }
@@ -372,7 +374,7 @@ void App::buildUi() {
 }
 
 void App::drawCompareOverlay() {
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const ImVec2 at(view_.x + 8, view_.y + 6);
   // The switch flipped stays named in both modes.
   dl->AddText(at, IM_COL32(255, 255, 255, 220), compareLabel(p_.compare.what));

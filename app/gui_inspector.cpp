@@ -157,7 +157,7 @@ void App::drawPinOverlay() {
   }
   const std::optional<ProbeResult>& probe_ = inspector_.probe();
   const InspectorController::Inputs& probeInputs_ = inspector_.inputs();
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const InspectorController::Pin& pin = inspector_.pin();
   const ImVec2 c(view_.x + 0.5f * view_.w + pin.dx, view_.y + 0.5f * view_.h + pin.dy);
   if (probe_ && inspector_.heldRayMoved(doc_.camera)) {

@@ -410,7 +410,7 @@ void App::drawPlaneOutlines() {
       inBoxFrame(resolveCamera(doc_.camera, v.extent(), std::max(1, static_cast<int>(view_.w)),
                                std::max(1, static_cast<int>(view_.h))),
                  v.boxToDisplay());
-  ImDrawList* dl = ImGui::GetForegroundDrawList();
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
   dl->PushClipRect(ImVec2(view_.x, view_.y), ImVec2(view_.x + view_.w, view_.y + view_.h));
   for (int p = 0; p < 3; ++p) {
     const SlicePane& pane = panes_[static_cast<std::size_t>(p)];

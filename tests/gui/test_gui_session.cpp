@@ -298,11 +298,11 @@ TEST(Gui, TheLabelMapAndTheKeyframesComeBackOnRelaunch) {
           "volume": {"path": "synthetic:sphere:12"}, "camera": {"azimuth": 40}}}]})";
   }
   int rc = 0;
-  std::string log = runCommand(session.app + "--animation '" + (out / "anim.json").string() +
-                                   "' --labels '" + (out / "seg.nrrd").string() +
-                                   "' --screenshot '" + (out / "a.png").string() +
-                                   "' --frames 1 --remember 2>&1",
-                               rc);
+  std::string log =
+      runCommand(session.app + "--animation '" + (out / "anim.json").string() + "' --labels '" +
+                     (out / "seg.nrrd").string() + "' --screenshot '" + (out / "a.png").string() +
+                     "' --frames 1 --remember 2>&1",
+                 rc);
   ASSERT_EQ(rc, 0) << log;
   // The next launch names nothing.
   const std::string next = "--screenshot '" + (out / "b.png").string() + "' --save-scene '" +
