@@ -7,17 +7,10 @@
 #include <memory>
 
 #include "app/inspector_controller.h"
-#include "renderer/volume/synthetic.h"
+#include "tests/ui/document_support.h"
 
 namespace tfs::app {
 namespace {
-
-Document sphereDocument() {
-  Document doc;
-  doc.volume = std::make_shared<Volume>(makeSynthetic("synthetic:sphere:16"));
-  doc.tf = TransferFunction::defaultRamp(doc.volume->range[0], doc.volume->range[1]);
-  return doc;
-}
 
 const ViewRect kView{100.0f, 20.0f, 200.0f, 100.0f};
 const BlockRanges kNoBlocks;
@@ -46,7 +39,7 @@ TEST(InspectorController, ThePinnedPixelIsTheOneUnderThePointerAndStaysWhenTheVi
 }
 
 TEST(InspectorController, TheProbeIsMadeAgainOnlyWhenItsInputsChange) {
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   InspectorController c;
   EXPECT_FALSE(c.update(doc, 0, kView, 200, 100, false, kNoBlocks)) << "nothing pinned";
   c.pinAt(200.0f, 70.0f, kView);  // the centre
@@ -71,7 +64,7 @@ TEST(InspectorController, TheProbeIsMadeAgainOnlyWhenItsInputsChange) {
 }
 
 TEST(InspectorController, AHeldRayKeepsItsCameraAndTheGpuPixelIsAskedForOfThatRayOnly) {
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   InspectorController c;
   c.pinAt(200.0f, 70.0f, kView);
   ASSERT_TRUE(c.update(doc, 0, kView, 200, 100, false, kNoBlocks));
@@ -90,7 +83,7 @@ TEST(InspectorController, AHeldRayKeepsItsCameraAndTheGpuPixelIsAskedForOfThatRa
 }
 
 TEST(InspectorController, APinGivenOnTheCommandLineIsPlacedWhenTheViewIsLaidOut) {
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   InspectorController c;
   c.pinPixelLater(10, 20);
   EXPECT_TRUE(c.active());

@@ -8,25 +8,17 @@
 #include <stdexcept>
 
 #include "app/keyframes_controller.h"
-#include "renderer/volume/synthetic.h"
+#include "tests/ui/document_support.h"
 
 namespace tfs::app {
 namespace {
-
-Document documentOf(const std::string& spec) {
-  Document doc;
-  doc.volume = std::make_shared<Volume>(makeSynthetic(spec));
-  doc.volumeSpec = spec;
-  doc.tf = TransferFunction::defaultRamp(doc.volume->range[0], doc.volume->range[1]);
-  return doc;
-}
 
 TEST(KeyframesController, ViewsBecomeKeyframesASegmentApartOfOneVolume) {
   KeyframesController c;
   Document none;
   EXPECT_THROW(c.addView(none, -1), std::exception);
   EXPECT_TRUE(c.empty());
-  Document doc = documentOf("synthetic:sphere:16");
+  Document doc = test::documentOf("synthetic:sphere:16");
   doc.camera.azimuth = 0.0;
   c.addView(doc, -1);
   EXPECT_DOUBLE_EQ(c.panel.time, kSecondsPerSegment) << "the next one goes a segment later";
@@ -39,14 +31,14 @@ TEST(KeyframesController, ViewsBecomeKeyframesASegmentApartOfOneVolume) {
   c.addView(doc, 1);
   EXPECT_EQ(c.animation.keyframes.size(), 2u) << "replaced, not added";
   EXPECT_DOUBLE_EQ(c.animation.keyframes[1].scene.camera.azimuth, 60.0);
-  Document other = documentOf("synthetic:marschner-lobb:16");
+  Document other = test::documentOf("synthetic:marschner-lobb:16");
   EXPECT_THROW(c.addView(other, -1), std::exception) << "a movie shows one volume";
   EXPECT_EQ(c.animation.keyframes.size(), 2u);
 }
 
 TEST(KeyframesController, TheTabsTimePutsTheBlendedSceneIntoTheDocument) {
   KeyframesController c;
-  Document doc = documentOf("synthetic:sphere:16");
+  Document doc = test::documentOf("synthetic:sphere:16");
   doc.camera.azimuth = 0.0;
   c.addView(doc, -1);
   doc.camera.azimuth = 80.0;
@@ -79,7 +71,7 @@ TEST(KeyframesController, KeyframesFromAFileKeepTheirSizeAndGetADefaultTf) {
   EXPECT_EQ(c.saved().size, (std::array<int, 2>{320, 180}));
   EXPECT_TRUE(std::filesystem::path(c.animation.keyframes[0].scene.volume.path).is_absolute());
   EXPECT_FALSE(c.animation.keyframes[0].scene.tf);
-  c.complete(documentOf("synthetic:sphere:16"));
+  c.complete(test::documentOf("synthetic:sphere:16"));
   EXPECT_TRUE(c.animation.keyframes[0].scene.tf) << "the volume's default ramp";
   EXPECT_EQ(keyframeVolumePath("synthetic:sphere:8"), "synthetic:sphere:8");
 }

@@ -10,17 +10,10 @@
 #include <string>
 
 #include "app/labels_controller.h"
-#include "renderer/volume/synthetic.h"
+#include "tests/ui/document_support.h"
 
 namespace tfs::app {
 namespace {
-
-Document sphereDocument() {
-  Document doc;
-  doc.volume = std::make_shared<Volume>(makeSynthetic("synthetic:sphere:16"));
-  doc.volumeSpec = "synthetic:sphere:16";
-  return doc;
-}
 
 const std::string kMap = "synthetic:constant:16,16,16:3";
 
@@ -29,7 +22,7 @@ TEST(LabelsController, AMapOpensOnlyOntoAVolumeOfItsGrid) {
   Document empty;
   EXPECT_THROW(c.open(empty, kMap, "", std::nullopt, LabelMode::Mask), std::exception)
       << "no volume yet";
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   const std::uint64_t v0 = c.version();
   const std::string said = c.open(doc, kMap, "", std::nullopt, LabelMode::Off);
   EXPECT_NE(said.find("1 ids"), std::string::npos) << said;
@@ -59,7 +52,7 @@ TEST(LabelsController, ATableFileIsOneUndoStepAndABadOneChangesNothing) {
   std::ofstream(good) << "# Slicer colour table\n3 liver 200 100 50 255\n";
   std::ofstream(bad) << "3 liver two hundred\n";
   LabelsController c;
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   EXPECT_THROW(c.loadTable(doc, good), std::exception) << "no map yet";
   c.open(doc, kMap, "", std::nullopt, LabelMode::Mask);
   const LabelTable before = doc.labelTable;
@@ -75,7 +68,7 @@ TEST(LabelsController, ATableFileIsOneUndoStepAndABadOneChangesNothing) {
 
 TEST(LabelsController, AnotherVolumeDropsTheLabelsAndTheSameOneKeepsThem) {
   LabelsController c;
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   EXPECT_EQ(c.afterLoad(doc, true), LabelsController::AfterLoad::None);
   c.open(doc, kMap, "", std::nullopt, LabelMode::Mask);
   EXPECT_EQ(c.afterLoad(doc, false), LabelsController::AfterLoad::Keep);

@@ -7,17 +7,10 @@
 #include <memory>
 
 #include "app/slice_views.h"
-#include "renderer/volume/synthetic.h"
+#include "tests/ui/document_support.h"
 
 namespace tfs::app {
 namespace {
-
-Document sphereDocument() {
-  Document doc;
-  doc.volume = std::make_shared<Volume>(makeSynthetic("synthetic:sphere:16"));
-  doc.tf = TransferFunction::defaultRamp(doc.volume->range[0], doc.volume->range[1]);
-  return doc;
-}
 
 TEST(SliceViews, ThePanesTileTheViewWithTheThreeDViewTopLeft) {
   SliceViews s;
@@ -32,7 +25,7 @@ TEST(SliceViews, ThePanesTileTheViewWithTheThreeDViewTopLeft) {
 }
 
 TEST(SliceViews, GreyStartsFromTheTfsVisibleSpanAndACtWindowReplacesIt) {
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   doc.tf.opacity = {{0.25, 0.0}, {0.5, 0.6}, {0.75, 0.0}, {1.0, 0.0}};
   doc.tf.markChanged();
   SliceViews s;
@@ -84,7 +77,7 @@ TEST(SliceViews, TheCursorStaysInsideAndAPaneIsRemadeWhenWhatItShowsChanged) {
   s.keepCursorInside({16, 8, 4});
   EXPECT_EQ(s.cursor, (std::array<int, 3>{8, 4, 2}));
 
-  Document doc = sphereDocument();
+  Document doc = test::documentOf("synthetic:sphere:16");
   const std::string k0 = s.paneKey(doc, 0, 3, 0);
   EXPECT_EQ(s.paneKey(doc, 0, 3, 7), k0) << "no labels: their version does not matter";
   EXPECT_NE(s.paneKey(doc, 0, 4, 0), k0);
