@@ -147,11 +147,18 @@ void App::drawLeftPanel() {
     const ImGuiTabItemFlags animationFlag = flag("animation");
     const ImGuiTabItemFlags labelsFlag = flag("labels");
     options_.panel.clear();  // selected once
-    if (ImGui::BeginTabItem("Presets", nullptr, presetsFlag)) {
-      drawPresetList();
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Render", nullptr, renderFlag)) {
+    // Each tab's contents scroll on their own, so that a scroll bar never narrows the tab bar
+    // (whose labels then would not fit).
+    auto tab = [](const char* label, ImGuiTabItemFlags flags, const auto& contents) {
+      if (ImGui::BeginTabItem(label, nullptr, flags)) {
+        ImGui::BeginChild("##tab-contents");
+        contents();
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+      }
+    };
+    tab("Presets", presetsFlag, [&] { drawPresetList(); });
+    tab("Render", renderFlag, [&] {
       ui::drawRenderSettings(doc_.settings, doc_.tf);
       if (doc_.volume) {
         ImGui::Separator();
@@ -163,24 +170,13 @@ void App::drawLeftPanel() {
           ui::drawCrop(doc_.settings, doc_.volume->dims);
         }
       }
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Camera", nullptr, cameraFlag)) {
-      ui::drawCamera(doc_.camera);
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Compare", nullptr, compareFlag)) {
+    });
+    tab("Camera", cameraFlag, [&] { ui::drawCamera(doc_.camera); });
+    tab("Compare", compareFlag, [&] {
       ui::drawCompare(p_.compare, {views_.statsValid(), views_.statsFromPreview(), views_.stats()});
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Animation", nullptr, animationFlag)) {
-      drawAnimationTab();
-      ImGui::EndTabItem();
-    }
-    if (ImGui::BeginTabItem("Labels", nullptr, labelsFlag)) {
-      drawLabelsTab();
-      ImGui::EndTabItem();
-    }
+    });
+    tab("Movie", animationFlag, [&] { drawAnimationTab(); });
+    tab("Labels", labelsFlag, [&] { drawLabelsTab(); });
     ImGui::EndTabBar();
   }
   const float w = ImGui::GetWindowSize().x;

@@ -147,7 +147,9 @@ LabelsPanelActions drawLabelsPanel(LabelTable& table, LabelMode& mode, const Lab
   }
   tooltipOf("An integer volume on the volume's grid: a segmentation (NRRD, NIfTI, MetaImage, ...)");
   if (map == nullptr) {
-    ImGui::TextDisabled("No label map: open one to colour the volume label by label.");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("No label map: open one to colour the volume label by label.");
+    ImGui::PopStyleColor();
     return act;
   }
   ImGui::SameLine();

@@ -75,12 +75,33 @@ void findCutGlyphs(std::vector<ClippedText>& out) {
     }
   }
 }
+/// Tabs that a full tab bar shrank below their label's width (ImGui then ends the label in an
+/// ellipsis, which leaves no cut glyph to find).
+void findShrunkTabs(std::vector<ClippedText>& out) {
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  for (int n = 0; n < g.TabBars.GetMapSize(); ++n) {
+    const ImGuiTabBar* bar = g.TabBars.TryGetMapData(n);
+    if (bar == nullptr || bar->CurrFrameVisible != g.FrameCount) {
+      continue;
+    }
+    for (const ImGuiTabItem& tab : bar->Tabs) {
+      if (tab.Width + 0.5f < tab.ContentWidth) {
+        char what[160];
+        std::snprintf(what, sizeof what, "the tab \"%s\" shrunk to %.0f of %.0f px",
+                      bar->GetTabName(&tab), tab.Width, tab.ContentWidth);
+        out.push_back({"tab bar", bar->BarRect.Min.x + tab.Offset, bar->BarRect.Min.y, what});
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<ClippedText> findClippedText() {
   std::vector<ClippedText> out;
   findOverflow(out);
   findCutGlyphs(out);
+  findShrunkTabs(out);
   return out;
 }
 

@@ -36,6 +36,23 @@ double niceStep(double span, int targetTicks) {
   return 10.0 * p;
 }
 
+void drawValueAxis(ImDrawList* dl, const ValueAxis& a) {
+  const float width = a.x1 - a.x0;
+  if (!(a.hi > a.lo) || width < 40.0f) {
+    return;
+  }
+  const double step = niceStep(a.hi - a.lo, static_cast<int>(width / 90.0f));
+  for (double v = std::ceil(a.lo / step) * step; v <= a.hi; v += step) {
+    const float x = a.x0 + static_cast<float>((v - a.lo) / (a.hi - a.lo)) * width;
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", std::abs(v) < step * 1e-6 ? 0.0 : v);
+    dl->AddLine(ImVec2(x, a.baseY - a.tick), ImVec2(x, a.baseY), a.tickColour);
+    const float w = ImGui::CalcTextSize(label).x;
+    const float left = std::clamp(x - 0.5f * w, a.x0 + a.inset, std::max(a.x0, a.x1 - w - a.inset));
+    dl->AddText(ImVec2(left, a.labelY), a.labelColour, label);
+  }
+}
+
 float dataToScreenX(const TfEditorState& st, double value) {
   const double t = (value - st.viewLo) / (st.viewHi - st.viewLo);
   return st.canvasMin.x + kPadX +
@@ -397,25 +414,17 @@ void drawAxis(EditorFrame& frame) {
   TfEditorState& st = frame.st;
   float& width = frame.width;
   ImDrawList*& dl = frame.dl;
-  // Axis ticks in data units.
-  {
-    const double step = niceStep(st.viewHi - st.viewLo, static_cast<int>(width / 90.0f));
-    const ImVec2 textPos = ImGui::GetCursorScreenPos();
-    for (double v = std::ceil(st.viewLo / step) * step; v <= st.viewHi; v += step) {
-      const float x = dataToScreenX(st, v);
-      char label[32];
-      std::snprintf(label, sizeof label, "%g", std::abs(v) < step * 1e-6 ? 0.0 : v);
-      dl->AddLine(ImVec2(x, st.canvasMax.y - 4.0f), ImVec2(x, st.canvasMax.y),
-                  IM_COL32(200, 200, 200, 160));
-      // Centred on its tick, but kept inside the canvas: the end labels ("-1000", "3000") stay
-      // whole.
-      const float w = ImGui::CalcTextSize(label).x;
-      const float left =
-          std::clamp(x - 0.5f * w, st.canvasMin.x, std::max(st.canvasMin.x, st.canvasMax.x - w));
-      dl->AddText(ImVec2(left, textPos.y), IM_COL32(200, 200, 200, 255), label);
-    }
-    ImGui::Dummy(ImVec2(width, ImGui::GetTextLineHeight()));
-  }
+  // Axis ticks in data units, the labels on the row below the colour bar.
+  ValueAxis axis;
+  axis.lo = st.viewLo;
+  axis.hi = st.viewHi;
+  axis.x0 = st.canvasMin.x + kPadX;  // as dataToScreenX maps the view
+  axis.x1 = st.canvasMax.x - kPadX;
+  axis.inset = -kPadX;  // the labels may use the padding
+  axis.baseY = st.canvasMax.y;
+  axis.labelY = ImGui::GetCursorScreenPos().y;
+  drawValueAxis(dl, axis);
+  ImGui::Dummy(ImVec2(width, ImGui::GetTextLineHeight()));
 }
 
 /// Delete, nudges, Enter and undo/redo keys while the editor has focus.

@@ -79,6 +79,15 @@ struct TfEditorInput {
   const char* unit = "";  ///< the data's unit where known ("HU" on a CT), for labels
 };
 
+/// One history for the whole TF, the same in both editors (curves and value x gradient): Ctrl+Z,
+/// Ctrl+Shift+Z and Ctrl+Y step through it wherever the pointer and the focus are, except while
+/// typing or while a colour picker is open (its keys cancel its own change). True when `tf`
+/// changed.
+bool undoRedoKeys(TransferFunction& tf, TfHistory& history, bool pickerOpen);
+/// The Undo and Redo buttons, on the current row (the next item follows on the same line); true
+/// when `tf` changed.
+bool undoRedoButtons(TransferFunction& tf, TfHistory& history);
+
 /// Draws the editor into the current ImGui window. Returns true when `tf` changed this frame (it
 /// also calls tf.markChanged()). Finished edits are committed to state.history.
 bool drawTfEditor(TransferFunction& tf, TfEditorState& state, const TfEditorInput& input);
@@ -107,5 +116,23 @@ void tooltip(const char* text);
 /// An axis tick spacing of 1, 2 or 5 times a power of ten giving about `targetTicks` ticks over
 /// `span` (the TF editor's axis, the ray inspector's).
 double niceStep(double span, int targetTicks);
+
+/// A value axis drawn on a canvas: values lo..hi over the screen's x0..x1, a tick of `tick`
+/// pixels up from `baseY` at each nice step (about one per 90 pixels), its label's top at
+/// `labelY`, centred on the tick but kept `inset` pixels inside x0..x1 (the end labels, "-1000"
+/// and "3000", stay whole). Both editors draw theirs with it.
+struct ValueAxis {
+  double lo = 0.0;
+  double hi = 1.0;
+  float x0 = 0.0f;
+  float x1 = 1.0f;
+  float baseY = 0.0f;
+  float tick = 4.0f;
+  float labelY = 0.0f;
+  float inset = 0.0f;
+  ImU32 tickColour = IM_COL32(200, 200, 200, 160);
+  ImU32 labelColour = IM_COL32(200, 200, 200, 255);
+};
+void drawValueAxis(ImDrawList* dl, const ValueAxis& axis);
 
 }  // namespace tfs::ui

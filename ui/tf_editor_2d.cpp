@@ -12,7 +12,6 @@
 #include "ui/tf_editor_frame.h"
 
 namespace tfs::ui {
-
 namespace {
 
 constexpr float kHandle = 5.0f;  ///< half the side of a handle's square, pixels
@@ -277,6 +276,13 @@ void handleCanvas(Frame2D& f, bool hovered) {
 /// The row above the canvas: add a widget, and the selected widget's colour, opacity, delete.
 void drawToolbar(Frame2D& f) {
   Tf2DEditorState& st = f.st;
+  // The curves tab's Undo and Redo, on the same history: one for the whole TF.
+  if (undoRedoButtons(f.tf, f.history) || undoRedoKeys(f.tf, f.history, false)) {
+    f.changed = true;
+    if (st.selected >= static_cast<int>(f.tf.widgets.size())) {
+      st.selected = -1;  // the step took the selected widget away
+    }
+  }
   ImGui::TextUnformatted("Add:");
   const std::pair<const char*, WidgetShape> shapes[] = {{"Rectangle", WidgetShape::Rectangle},
                                                         {"Triangle", WidgetShape::Triangle},
@@ -464,23 +470,19 @@ namespace {
 /// The value axis's ticks along the canvas's foot, inside it (a row below would move what lies
 /// under the pointer), at the 1D editor's spacing.
 void drawValueTicks(const Frame2D& f, ImDrawList* dl) {
-  const double lo = f.in.viewLo;
-  const double hi = f.in.viewHi;
-  const float width = f.p1.x - f.p0.x;
-  if (!(hi > lo) || width < 40.0f) {
-    return;
-  }
-  const double step = niceStep(hi - lo, static_cast<int>(width / 90.0f));
-  const float lineH = ImGui::GetTextLineHeight();
-  for (double v = std::ceil(lo / step) * step; v <= hi; v += step) {
-    const float x = f.xOf(v);
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", std::abs(v) < step * 1e-6 ? 0.0 : v);
-    dl->AddLine(ImVec2(x, f.p1.y - 5.0f), ImVec2(x, f.p1.y), IM_COL32(220, 220, 220, 200));
-    const float w = ImGui::CalcTextSize(text).x;
-    const float left = std::clamp(x - 0.5f * w, f.p0.x + 2.0f, std::max(f.p0.x, f.p1.x - w - 2.0f));
-    dl->AddText(ImVec2(left, f.p1.y - 5.0f - lineH), IM_COL32(220, 220, 220, 170), text);
-  }
+  // Inside the canvas, along its bottom: the canvas has no row below it for labels.
+  ValueAxis axis;
+  axis.lo = f.in.viewLo;
+  axis.hi = f.in.viewHi;
+  axis.x0 = f.p0.x;
+  axis.x1 = f.p1.x;
+  axis.baseY = f.p1.y;
+  axis.tick = 5.0f;
+  axis.labelY = f.p1.y - 5.0f - ImGui::GetTextLineHeight();
+  axis.inset = 2.0f;
+  axis.tickColour = IM_COL32(220, 220, 220, 200);
+  axis.labelColour = IM_COL32(220, 220, 220, 170);
+  drawValueAxis(dl, axis);
 }
 
 /// The value span of widget `w` in data units (a Gaussian's to two widths).

@@ -17,14 +17,9 @@ void handleKeyboard(EditorFrame& frame) {
   // ---- keyboard ----
   // Undo and redo work wherever the focus is (a click in the view must not disable them), but
   // not while typing, nor while the colour picker is open (its keys cancel its own change).
-  if (!io.WantTextInput && !st.pickerOpen) {
-    if (actionPressed(Action::Undo)) {
-      changed |= st.history.undo(tf);
-      st.kind = Selection::None;
-    } else if (actionPressed(Action::Redo)) {
-      changed |= st.history.redo(tf);
-      st.kind = Selection::None;
-    }
+  if (undoRedoKeys(tf, st.history, st.pickerOpen)) {
+    changed = true;
+    st.kind = Selection::None;
   }
   const bool focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
   if (focused && !io.WantTextInput) {

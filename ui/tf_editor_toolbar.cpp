@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "ui/draw_util.h"
+#include "ui/key_bindings.h"
 #include "ui/tf_editor.h"
 #include "ui/tf_editor_frame.h"
 
@@ -29,22 +30,10 @@ void drawToolbar(EditorFrame& frame) {
   bool& changed = frame.changed;
   bool& commitNow = frame.commitNow;
   // ---- toolbar ----
-  ImGui::BeginDisabled(!st.history.canUndo());
-  if (ImGui::Button("Undo")) {
-    changed |= st.history.undo(tf);
+  if (undoRedoButtons(tf, st.history)) {
+    changed = true;
     st.kind = Selection::None;
   }
-  ImGui::EndDisabled();
-  tooltip("Undo the last TF edit (Ctrl+Z)");
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!st.history.canRedo());
-  if (ImGui::Button("Redo")) {
-    changed |= st.history.redo(tf);
-    st.kind = Selection::None;
-  }
-  ImGui::EndDisabled();
-  tooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
-  ImGui::SameLine();
   ImGui::BeginDisabled(tf.gaussians.size() >= kMaxGaussians);
   const bool addGaussian = ImGui::Button("Add Gaussian");
   ImGui::EndDisabled();
@@ -208,3 +197,39 @@ void drawCoverageWarning(EditorFrame& frame) {
 }
 
 }  // namespace tfs::ui::editor
+
+namespace tfs::ui {
+
+bool undoRedoButtons(TransferFunction& tf, TfHistory& history) {
+  bool changed = false;
+  ImGui::BeginDisabled(!history.canUndo());
+  if (ImGui::Button("Undo")) {
+    changed |= history.undo(tf);
+  }
+  ImGui::EndDisabled();
+  tooltip("Undo the last TF edit, in either editor (Ctrl+Z)");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!history.canRedo());
+  if (ImGui::Button("Redo")) {
+    changed |= history.redo(tf);
+  }
+  ImGui::EndDisabled();
+  tooltip("Redo (Ctrl+Shift+Z or Ctrl+Y)");
+  ImGui::SameLine();
+  return changed;
+}
+
+bool undoRedoKeys(TransferFunction& tf, TfHistory& history, bool pickerOpen) {
+  if (ImGui::GetIO().WantTextInput || pickerOpen) {
+    return false;
+  }
+  if (actionPressed(Action::Undo)) {
+    return history.undo(tf);
+  }
+  if (actionPressed(Action::Redo)) {
+    return history.redo(tf);
+  }
+  return false;
+}
+
+}  // namespace tfs::ui

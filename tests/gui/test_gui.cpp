@@ -254,6 +254,8 @@ TEST(Gui, NoTextIsClippedInTheMainWindows) {
       {"1024x640", "--panel camera"},
       {"1024x640", "--panel compare --compare filtering"},
       {"1024x640", "--pin 150,120"},
+      {"1024x640", "--panel animation"},
+      {"1024x640", "--panel labels"},
   };
   int n = 0;
   for (const Run& r : runs) {

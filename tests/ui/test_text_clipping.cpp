@@ -75,6 +75,25 @@ TEST_F(ClippingTest, LinesBelowAWindowWithoutAScrollBarAreReported) {
                                << (scrolls.empty() ? "" : scrolls.front().what);
 }
 
+TEST_F(ClippingTest, TabsThatTheBarShrinksAreReportedAndTabsThatFitAreNot) {
+  auto tabs = [](std::initializer_list<const char*> names) {
+    return [names] {
+      if (ImGui::BeginTabBar("tabs")) {
+        for (const char* name : names) {
+          if (ImGui::BeginTabItem(name)) {
+            ImGui::EndTabItem();
+          }
+        }
+        ImGui::EndTabBar();
+      }
+    };
+  };
+  EXPECT_TRUE(draw(tabs({"One", "Two"})).empty());
+  const auto found = draw(tabs({"Presets", "Render", "Camera", "Compare", "Animation"}));
+  ASSERT_FALSE(found.empty()) << "five tabs in a 200-pixel window";
+  EXPECT_NE(found.front().what.find("shrunk"), std::string::npos) << found.front().what;
+}
+
 TEST_F(ClippingTest, ALabelDrawnPastItsClipRectangleIsReported) {
   const auto found = draw([] {
     // An axis label placed by hand at the right end, as the TF editor's "3000" was.

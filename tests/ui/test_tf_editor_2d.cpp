@@ -5,6 +5,8 @@
 
 #include <functional>
 
+#include <imgui_internal.h>
+
 #include "imgui_test_support.h"
 #include "ui/tf_editor_2d.h"
 
@@ -18,6 +20,8 @@ class Editor2DTest : public ::testing::Test {
   void SetUp() override {
     ImGuiIO& io = test::createTestImGuiContext(ImVec2(1000, 600));
     io.KeyMap[ImGuiKey_Delete] = 300;
+    io.KeyMap[ImGuiKey_Z] = 301;
+    io.KeyMap[ImGuiKey_Y] = 302;
     tf.color = {{0.0, {0.2, 0.4, 0.8}}, {1000.0, {1, 1, 1}}};
     tf.opacity = {{0.0, 0.0}, {1000.0, 0.2}};
     joint.lo = 0.0;
@@ -233,4 +237,44 @@ TEST(TriangleAt, CentresOnTheValueAndBracketsTheGradient) {
   EXPECT_DOUBLE_EQ(w.g1, 60.0);
   EXPECT_NEAR(w.w, 0.05, 1e-12);
   EXPECT_NEAR(w.rgb.r, 0.5, 1e-12);
+}
+
+// One history for the whole TF: Ctrl+Z and Ctrl+Y work in this editor as in the curves tab, and
+// its own Undo and Redo buttons step through the same history.
+TEST_F(Editor2DTest, UndoAndRedoWorkHereByKeysAndButtons) {
+  history.reset(tf);
+  const TransferFunction original = tf;
+  const ImVec2 p = at(300.0, 60.0);
+  frame(p);
+  frame(p, true);
+  frame(p);
+  frame(p, true);  // a double-click: a triangle, one undo step
+  frame(p);
+  ASSERT_EQ(tf.widgets.size(), 1u);
+  ASSERT_EQ(state.selected, 0);
+  auto ctrlKey = [&](int index) {
+    frame(ImVec2(-100, -100), false, false, [&](ImGuiIO& io) {
+      io.KeysDown[index] = true;
+      io.KeyCtrl = true;
+    });
+    ImGui::GetIO().KeyCtrl = false;
+    frame();
+  };
+  ctrlKey(301);  // Ctrl+Z
+  EXPECT_TRUE(tf.widgets.empty()) << "Ctrl+Z in the value x gradient editor";
+  EXPECT_EQ(state.selected, -1) << "the widget it selected has gone";
+  ctrlKey(302);  // Ctrl+Y
+  EXPECT_EQ(tf.widgets.size(), 1u);
+  // The buttons: Undo is the toolbar's first item, Redo the next.
+  const ImGuiWindow* window = ImGui::FindWindowByName("editor2d");
+  ASSERT_NE(window, nullptr);
+  const ImVec2 undo(window->DC.CursorStartPos.x + 6.0f, window->DC.CursorStartPos.y + 6.0f);
+  click(undo);
+  EXPECT_TRUE(tf.widgets.empty()) << "the Undo button";
+  const float redoX = undo.x + ImGui::CalcTextSize("Undo").x +
+                      2.0f * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x;
+  click(ImVec2(redoX + 2.0f, undo.y));
+  EXPECT_EQ(tf.widgets.size(), 1u) << "the Redo button";
+  click(undo);
+  EXPECT_TRUE(tf.sameContent(original));
 }
