@@ -68,7 +68,7 @@ int runGuiCommand(int argc, char** argv) {
   cli.add_option("--label-table", o.labelTable,
                  "With --labels: its table (3D Slicer's colour table or ITK-SNAP's label file)");
   cli.add_option("--animation", o.animation,
-                 "Open this animation file (tfstudio.animation) in the Animation tab, with its "
+                 "Open this animation file (tfstudio.animation) in the Movie tab, with its "
                  "volume");
   addNumber(cli, "--animation-time", o.animationTime, ranges::kMovieTime,
             "With --animation: show the animation at this time (seconds)");
@@ -76,7 +76,7 @@ int runGuiCommand(int argc, char** argv) {
                  "With --animation: export the movie to this file (.mp4, or a %04d pattern) as "
                  "Export movie does; with --screenshot the app waits for it before it exits");
   cli.add_option("--save-animation", o.saveAnimation,
-                 "Save the Animation tab's keyframes to this animation file when the app closes");
+                 "Save the Movie tab's keyframes to this animation file when the app closes");
   cli.add_option("--editor", o.editorTab,
                  "The TF editor's tab to start on: the 1D curves or value x gradient")
       ->check(CLI::IsMember({"curves", "gradient"}));

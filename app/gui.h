@@ -28,7 +28,7 @@ struct GuiOptions {
   std::string animation;  ///< open this animation file (its keyframes and volume)
   double animationTime = 0.0;  ///< with `animation`: the time shown
   std::string exportMovie;     ///< with `animation`: export the movie here once the volume lands
-  std::string saveAnimation;   ///< save the Animation tab's keyframes here when the app closes
+  std::string saveAnimation;   ///< save the Movie tab's keyframes here when the app closes
   /// "four": the 3D view and the three slices; "3d": the 3D view alone; empty: the last
   /// session's layout.
   std::string layout;

@@ -1,4 +1,4 @@
-// The Animation tab (docs/contract.md §8): keyframes taken from the view, the time slider and
+// The Movie tab (docs/contract.md §8): keyframes taken from the view, the time slider and
 // playback that show the interpolated scene in the view, animation files, and Export movie on a
 // thread of its own (app/movie_export.h).
 #include <epoxy/gl.h>

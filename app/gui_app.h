@@ -165,7 +165,7 @@ class App {
   /// The crashed session's keyframes from their autosave, which is then removed (a bad one is
   /// moved aside, with a note; the scene is restored either way).
   void restoreKeyframes(const std::filesystem::path& file);
-  /// The Animation tab's dialogs: Open, Save and Export movie.
+  /// The Movie tab's dialogs: Open, Save and Export movie.
   void onAnimationDialogChosen(const std::string& chosen);
   void saveAnimationTo(const std::string& path);
   /// Starts Export movie to `chosen` (a sequence's name is numbered); errors shown.

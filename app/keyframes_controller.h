@@ -1,4 +1,4 @@
-// The keyframes' controller (docs/contract.md §8): the keyframes on show and the Animation tab's
+// The keyframes' controller (docs/contract.md §8): the keyframes on show and the Movie tab's
 // state, keyframes taken from the document's view (one volume per movie), the scene at the tab's
 // time put back into the document, keyframes taken from a file, and the animation as it is saved.
 // It knows nothing of windows, GL or the movie's thread: App draws the tab and runs the export,
