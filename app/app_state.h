@@ -79,6 +79,8 @@ struct Dialogs {
   ui::FileDialog dialog;
   Purpose purpose = Purpose::None;
   int exportFormat = 0;  ///< the Export dialog's format, kept while the app runs
+  /// The Voxel spacing popup's fields (mm), filled from the volume when it opens.
+  std::array<double, 3> spacing{1.0, 1.0, 1.0};
 };
 
 /// What the view showed when it was last rendered: a change of any starts the image again.

@@ -17,7 +17,8 @@ BackgroundLoad::~BackgroundLoad() {
   // std::async futures wait for their worker when destroyed; the workers see the cancel soon.
 }
 
-void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>& raw) {
+void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>& raw,
+                           const std::optional<glm::dvec3>& spacing) {
   if (current_) {
     current_->control->cancel = true;
     abandoned_.push_back(std::move(*current_));
@@ -30,23 +31,27 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
   job.started = std::chrono::steady_clock::now();
   auto control = job.control;
   const auto started = job.started;
-  job.result = std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_,
-                                               options = options_] {
-    LoadedVolume out;
-    out.volume = loadVolume(spec, raw, control.get(), options);
-    out.raw = raw;
-    out.histogram = computeHistogram(out.volume, 512);
-    out.blocks = computeBlockRanges(out.volume);
-    out.joint = computeJointHistogram(out.volume, 256, 128, out.blocks.gradientMax);
-    if (control->cancel) {
-      throw LoadCancelled();  // stop before the upload
-    }
-    if (prepare) {
-      prepare(out);
-    }
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    return out;
-  });
+  LoadOptions options = options_;
+  options.spacing = spacing;
+  job.result =
+      std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_, options] {
+        LoadedVolume out;
+        out.volume = loadVolume(spec, raw, control.get(), options);
+        out.raw = raw;
+        out.spacing = options.spacing;
+        out.histogram = computeHistogram(out.volume, 512);
+        out.blocks = computeBlockRanges(out.volume);
+        out.joint = computeJointHistogram(out.volume, 256, 128, out.blocks.gradientMax);
+        if (control->cancel) {
+          throw LoadCancelled();  // stop before the upload
+        }
+        if (prepare) {
+          prepare(out);
+        }
+        out.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return out;
+      });
   current_ = std::move(job);
   reapAbandoned();
 }

@@ -26,6 +26,7 @@ struct LoadedVolume {
   BlockRanges blocks;
   std::optional<VolumeTexture> texture;  ///< made on the worker when the app can; else empty
   std::optional<RawSpec> raw;            ///< the raw layout it was read with, if any
+  std::optional<glm::dvec3> spacing;     ///< the spacing given over the file's own, if any
   double seconds = 0.0;                  ///< time from start() to the result
 };
 
@@ -40,11 +41,13 @@ class BackgroundLoad {
   /// Cancels every job and waits for them (at exit only).
   ~BackgroundLoad();
 
-  /// The options of the loads started from now on (the GUI allows data outside a header's
-  /// folder for the session once the user said so).
-  void setOptions(const LoadOptions& options) { options_ = options; }
-  /// Starts loading `spec`; a load in progress is cancelled (not waited for).
-  void start(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt);
+  /// The loads started from now on may read data outside a header's folder (for the session,
+  /// once the user said so).
+  void allowDataOutsideHeaderFolder() { options_.allowDataOutsideHeaderFolder = true; }
+  /// Starts loading `spec` (with `spacing` over the file's own, when given); a load in progress
+  /// is cancelled (not waited for).
+  void start(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt,
+             const std::optional<glm::dvec3>& spacing = std::nullopt);
   /// Cancels the load in progress; poll() then throws LoadCancelled once.
   void cancel();
   bool active() const { return current_.has_value(); }

@@ -67,6 +67,10 @@ int runGuiCommand(int argc, char** argv) {
                  "landed: the Labels tab colours the volume label by label");
   cli.add_option("--label-table", o.labelTable,
                  "With --labels: its table (3D Slicer's colour table or ITK-SNAP's label file)");
+  std::string spacing;
+  cli.add_option("--spacing", spacing,
+                 "VOLUME's voxel spacing X,Y,Z in mm over the file's own (image stacks, NumPy and "
+                 "raw files say none); remembered for that file");
   cli.add_option("--animation", o.animation,
                  "Open this animation file (tfstudio.animation) in the Movie tab, with its "
                  "volume");
@@ -101,6 +105,9 @@ int runGuiCommand(int argc, char** argv) {
     cli.parse(argc, argv);
     if (!size.empty()) {
       parseSize(size, o.width, o.height);
+    }
+    if (!spacing.empty()) {
+      o.spacing = parseSpacing(spacing, "--spacing");
     }
     if (!o.exportMovie.empty()) {
       // Said before a window opens, as the movie command says it (the export checks the rest).

@@ -199,7 +199,8 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
   checkImageMemory(job.width, job.height);
 
   const std::optional<RawSpec> raw = first.volume.raw;
-  Volume volume = loadVolume(job.volumePath, raw, nullptr, {a.render.allowOutsideData});
+  Volume volume =
+      loadVolume(job.volumePath, raw, nullptr, resolveLoadOptions(a.render, first.volume.spacing));
   for (const std::string& w : volume.warnings) {
     std::cerr << "warning: " << w << "\n";
   }

@@ -79,7 +79,10 @@ int runSlice(const SliceArgs& a) {
     }
   }
   Volume volume =
-      loadVolume(a.render.volume, resolveRaw(a.render), nullptr, {a.render.allowOutsideData});
+      loadVolume(a.render.volume, resolveRaw(a.render), nullptr, resolveLoadOptions(a.render));
+  for (const std::string& w : volume.warnings) {
+    std::cerr << "warning: " << w << "\n";
+  }
   const SliceAxes axes = sliceAxes(volume, *plane);
   checkSliceMemory(volume, a.plane, axes);
   const int index = a.index < 0 ? axes.count / 2 : a.index;

@@ -10,6 +10,7 @@ Scene Document::toScene(const std::string& sceneFile, int width, int height) con
   s.document = sceneDocument;
   s.volume.path = sceneRelativeVolume(volumeSpec, sceneFile);
   s.volume.raw = volumeRaw;
+  s.volume.spacing = volumeSpacing;
   s.tf = tf;
   s.settings = settings;
   s.camera = camera;

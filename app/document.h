@@ -40,6 +40,7 @@ struct Document {
   double gradientMax = 1.0;          ///< `volume`'s largest gradient (per mm)
   std::string volumeSpec;            ///< what the volume on show was loaded from
   std::optional<RawSpec> volumeRaw;  ///< its raw layout, when it is a raw file
+  std::optional<glm::dvec3> volumeSpacing;  ///< the spacing given over the file's own, if any
   TransferFunction tf;
   bool tfIsDefault = true;    ///< the TF was chosen for the volume, not by the user
   std::string defaultReason;  ///< why that default was chosen (shown on load)

@@ -1,7 +1,10 @@
 // The interactive application: a GLFW window with the Dear ImGui editor and the live ray caster.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include <glm/vec3.hpp>
 
 namespace tfs::app {
 
@@ -34,6 +37,8 @@ struct GuiOptions {
   std::string layout;
   std::string labels;      ///< a label map on the volume's grid, opened once it has landed
   std::string labelTable;  ///< with `labels`: its table (Slicer's or ITK-SNAP's)
+  /// --spacing X,Y,Z: VOLUME's voxel spacing (mm) over its own, remembered for that file.
+  std::optional<glm::dvec3> spacing;
 };
 
 /// Runs the GUI until the window closes. Returns the process exit code (0, or 2 when the volume

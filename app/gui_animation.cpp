@@ -113,7 +113,7 @@ void App::openAnimation(const std::string& path) {
     const Keyframe& first = keyframes_.animation.keyframes.front();
     if (!doc_.volume || keyframeVolumePath(doc_.volumeSpec) != first.scene.volume.path) {
       // The keyframes' volume first; the view at the panel's time once it has landed.
-      loading_.start(first.scene.volume.path, first.scene.volume.raw);
+      startLoad(first.scene.volume.path, first.scene.volume.raw, first.scene.volume.spacing);
       session_.pendingScene = first.scene;
       session_.pendingSceneSpec = first.scene.volume.path;
       keyframes_.showOnLoad = true;

@@ -101,7 +101,11 @@ void App::initialLoad(const std::string& volume, const std::string& tfPath) {
   } else if (!options_.scene.empty()) {
     openScene(options_.scene, volume);
   } else {
-    loading_.start(volume);
+    if (options_.spacing) {
+      const glm::dvec3& sp = *options_.spacing;
+      rememberSpacing(p_, volume, std::array<double, 3>{sp.x, sp.y, sp.z});
+    }
+    startLoad(volume);
     // Relaunched on the last volume: its working TF, settings and camera come back with it.
     if (tfPath.empty() && volume == p_.lastVolume && p_.tf.is_object()) {
       restoreLastSession(volume);
@@ -155,6 +159,17 @@ void App::warmVariants() {
     glfwMakeContextCurrent(nullptr);
     warming_ = false;
   });
+}
+
+void App::startLoad(const std::string& spec, const std::optional<RawSpec>& raw,
+                    const std::optional<glm::dvec3>& spacing) {
+  std::optional<glm::dvec3> given = spacing;
+  if (!given) {
+    if (const auto remembered = rememberedSpacing(p_, spec)) {
+      given = glm::dvec3((*remembered)[0], (*remembered)[1], (*remembered)[2]);
+    }
+  }
+  loading_.start(spec, raw, given);
 }
 
 void App::showError(const std::string& message) {
@@ -251,6 +266,7 @@ void App::pollLoad() {
   doc_.volume = v;
   doc_.volumeSpec = spec;
   doc_.volumeRaw = loaded->raw;
+  doc_.volumeSpacing = loaded->spacing;
   doc_.histogram = std::move(loaded->histogram);
   doc_.joint = std::move(loaded->joint);
   doc_.gradientMax = doc_.joint.gHi;
@@ -416,7 +432,7 @@ void App::frame() {
     std::this_thread::sleep_for(std::chrono::milliseconds(hooks_.slowFrameMs));
   }
   if (!pendingDrop_.empty()) {
-    loading_.start(pendingDrop_);
+    startLoad(pendingDrop_);
     pendingDrop_.clear();
   }
   pollLoad();

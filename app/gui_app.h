@@ -84,6 +84,10 @@ class App {
   void drawCompareOverlay();
   void afterFrame();
   void showError(const std::string& message);
+  /// Starts loading `spec` with `spacing` over the file's own, else the spacing the user gave
+  /// this file before (remembered per file), else the file's.
+  void startLoad(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt,
+                 const std::optional<glm::dvec3>& spacing = std::nullopt);
   /// Relaunched on the last volume: its TF, label map and keyframes come back with it (each
   /// that does not read is left out, with a note).
   void restoreLastSession(const std::string& volume);
@@ -148,6 +152,8 @@ class App {
   /// The TF's level, width and opacity factor in the status line (during a drag in the view).
   void showWindowLevel();
   void drawPopups();
+  /// The info panel's Voxel spacing popup: a spacing over the file's own, or the file's again.
+  void drawSpacingPopup();
   /// "Restore the last session?": a crashed session's autosave restored or discarded.
   void drawRestorePopup();
   void onDialogChosen(const std::string& chosen);

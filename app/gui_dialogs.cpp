@@ -1,5 +1,7 @@
 // The file dialogs: where each starts (the folder its kind showed last), what each opens with,
 // and what a chosen file does (open, load, save or export).
+#include <imgui.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <optional>
@@ -7,6 +9,7 @@
 #include "app/gui_app.h"
 #include "app/user_folders.h"
 #include "renderer/core/output_file.h"
+#include "renderer/core/setting_ranges.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/formats/volume/volume_loader.h"
@@ -114,7 +117,7 @@ void App::onDialogChosen(const std::string& chosen) {
   }
   switch (dialogs_.purpose) {
     case Dialogs::Purpose::OpenVolume:
-      loading_.start(chosen, rawFromDialog(dialogs_.dialog));
+      startLoad(chosen, rawFromDialog(dialogs_.dialog));
       break;
     case Dialogs::Purpose::LoadPreset:
       loadPresetFile(chosen);
@@ -182,6 +185,42 @@ void App::onDialogChosen(const std::string& chosen) {
       onLabelsDialogChosen(chosen);
       break;
   }
+}
+
+void App::drawSpacingPopup() {
+  if (!ImGui::BeginPopup("Voxel spacing")) {
+    return;
+  }
+  ImGui::TextUnformatted("Voxel spacing (mm): x, y, z");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 14.0f);
+  ImGui::InputScalarN("##spacing", ImGuiDataType_Double, dialogs_.spacing.data(), 3, nullptr,
+                      nullptr, "%.6g");
+  const bool valid = std::all_of(dialogs_.spacing.begin(), dialogs_.spacing.end(),
+                                 [](double v) { return ranges::kRawSpacing.range.contains(v); });
+  if (!valid) {
+    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "each must lie in [1e-9, 1e9] mm");
+  }
+  // Applied by reading the file again with it: the texture, the box and every view follow.
+  ImGui::BeginDisabled(!valid);
+  if (ImGui::Button("Apply")) {
+    rememberSpacing(p_, doc_.volumeSpec, dialogs_.spacing);
+    startLoad(doc_.volumeSpec, doc_.volumeRaw);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!doc_.volumeSpacing);
+  if (ImGui::Button("The file's own")) {
+    rememberSpacing(p_, doc_.volumeSpec, std::nullopt);
+    loading_.start(doc_.volumeSpec, doc_.volumeRaw);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) {
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
 }
 
 }  // namespace tfs::app

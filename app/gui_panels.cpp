@@ -31,7 +31,7 @@ void App::drawMenu() {
     }
     if (const std::string recent = ui::drawRecentMenu("Open recent volume", p_.recentVolumes);
         !recent.empty()) {
-      loading_.start(recent);
+      startLoad(recent);
     }
     if (ImGui::MenuItem("Load preset...")) {
       dialogs_.purpose = Dialogs::Purpose::LoadPreset;
@@ -109,8 +109,18 @@ void App::drawLeftPanel() {
     ui::tooltip(doc_.volume->source.c_str());
     ImGui::TextDisabled("%d x %d x %d %s", doc_.volume->dims[0], doc_.volume->dims[1],
                         doc_.volume->dims[2], voxelTypeName(doc_.volume->type));
-    ImGui::TextDisabled("spacing %.4g x %.4g x %.4g", doc_.volume->spacing.x,
-                        doc_.volume->spacing.y, doc_.volume->spacing.z);
+    ImGui::TextDisabled("spacing %.4g x %.4g x %.4g%s", doc_.volume->spacing.x,
+                        doc_.volume->spacing.y, doc_.volume->spacing.z,
+                        doc_.volumeSpacing ? " (given)" : "");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Set##spacing")) {
+      dialogs_.spacing = {doc_.volume->spacing.x, doc_.volume->spacing.y, doc_.volume->spacing.z};
+      ImGui::OpenPopup("Voxel spacing");
+    }
+    ui::tooltip(
+        "The voxel spacing in mm, for files that say none (image stacks, NumPy, raw) or "
+        "say it wrong; remembered for this file");
+    drawSpacingPopup();
     ImGui::TextDisabled("values %.6g .. %.6g", doc_.volume->range[0], doc_.volume->range[1]);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("orientation: %s", doc_.volume->orientation.c_str());
@@ -382,8 +392,8 @@ void App::drawPopups() {
     ImGui::TextUnformatted(notices_.outsideData.message.c_str());
     ImGui::PopTextWrapPos();
     if (ImGui::Button("Read it", ImVec2(120, 0))) {
-      loading_.setOptions({true});  // for this session
-      loading_.start(notices_.outsideData.spec, notices_.outsideData.raw);
+      loading_.allowDataOutsideHeaderFolder();  // for this session
+      startLoad(notices_.outsideData.spec, notices_.outsideData.raw);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();

@@ -39,7 +39,7 @@ void App::openScene(const std::string& path, const std::string& volumeOverride) 
         l.tablePath = resolveSceneVolume(l.tablePath, path);
       }
     }
-    loading_.start(volume, raw);
+    startLoad(volume, raw, scene.volume.spacing);
     session_.pendingScene = std::move(scene);
     session_.pendingSceneSpec = volume;
     std::error_code ec;

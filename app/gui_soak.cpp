@@ -58,7 +58,7 @@ void App::soakStep() {
   const SoakDriver::Step step =
       hooks_.soak.driver->step(now, doc_, p_.compare, editor_.history, presets_.builtIn());
   if (!step.load.empty()) {
-    loading_.start(step.load);
+    startLoad(step.load);
   }
 }
 

@@ -2,6 +2,7 @@
 #include "app/persist.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -33,6 +34,58 @@ void get(const json& j, const char* key, T& out) {
 constexpr const char* kSettingsFile = "settings.json";
 
 }  // namespace
+
+namespace {
+
+json spacingsToJson(const std::vector<std::pair<std::string, std::array<double, 3>>>& list) {
+  json out = json::object();
+  for (const auto& [path, sp] : list) {
+    out[detail::jsonSafe(path)] = {sp[0], sp[1], sp[2]};
+  }
+  return out;
+}
+
+/// Each entry that is three positive finite numbers (a hand-edited file never stops the app).
+void readSpacings(const json& in, Persisted& p) {
+  for (const auto& [key, value] : in.items()) {
+    if (!value.is_array() || value.size() != 3 || p.spacings.size() >= kMaxRememberedSpacings) {
+      continue;
+    }
+    std::array<double, 3> sp{};
+    bool ok = true;
+    for (std::size_t a = 0; a < 3; ++a) {
+      ok = ok && value[a].is_number();
+      sp[a] = ok ? value[a].get<double>() : 0.0;
+      ok = ok && std::isfinite(sp[a]) && sp[a] >= 1e-9 && sp[a] <= 1e9;
+    }
+    if (ok) {
+      p.spacings.emplace_back(detail::fromJsonSafe(key), sp);
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<std::array<double, 3>> rememberedSpacing(const Persisted& p,
+                                                       const std::string& path) {
+  for (const auto& [file, sp] : p.spacings) {
+    if (file == path) {
+      return sp;
+    }
+  }
+  return std::nullopt;
+}
+
+void rememberSpacing(Persisted& p, const std::string& path,
+                     const std::optional<std::array<double, 3>>& spacing) {
+  std::erase_if(p.spacings, [&](const auto& e) { return e.first == path; });
+  if (spacing) {
+    p.spacings.insert(p.spacings.begin(), {path, *spacing});
+    if (p.spacings.size() > kMaxRememberedSpacings) {
+      p.spacings.resize(kMaxRememberedSpacings);
+    }
+  }
+}
 
 json toJson(const Persisted& p) {
   // File names are bytes; jsonSafe carries those that are not UTF-8 (text_util.h).
@@ -71,6 +124,7 @@ json toJson(const Persisted& p) {
       {"recentVolumes", safeList(p.recentVolumes)},
       {"importedPresets", safeList(p.importedPresets)},
       {"folders", folders},
+      {"spacings", spacingsToJson(p.spacings)},
       {"tf", p.tf},
       {"labels", p.labels},
       {"keyframes", p.keyframes}};
@@ -126,6 +180,9 @@ Persisted persistedFromJson(const json& j) {
   p.lastVolume = detail::fromJsonSafe(p.lastVolume);
   if (auto t = j.find("tf"); t != j.end() && t->is_object()) {
     p.tf = *t;
+  }
+  if (auto sp = j.find("spacings"); sp != j.end() && sp->is_object()) {
+    readSpacings(*sp, p);
   }
   if (auto l = j.find("labels"); l != j.end() && l->is_object()) {
     p.labels = *l;

@@ -2,8 +2,10 @@
 // compare choice and the last volume. Stored as JSON in configDir()/settings.json.
 #pragma once
 
+#include <array>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,6 +39,9 @@ struct Persisted {
   /// Files of many presets loaded into the preset browser (Slicer's presets.xml, a ParaView
   /// colour-map file), listed again at the next start; newest first, likewise.
   std::vector<std::string> importedPresets;
+  /// The voxel spacing (mm) the user gave each file whose own was missing or wrong, by path;
+  /// at most kMaxRememberedSpacings, the newest kept.
+  std::vector<std::pair<std::string, std::array<double, 3>>> spacings;
   /// The folder each kind of file dialog showed last ("volume", "preset", "scene", "export").
   std::map<std::string, std::string> folders;
   /// The working TF (a preset object), restored with lastVolume on the next launch.
@@ -54,6 +59,12 @@ struct Persisted {
 /// a work area of no size, a monitor that says nothing, changes nothing).
 void fitWindowToWorkArea(int& width, int& height, int workW, int workH);
 inline constexpr std::size_t kMaxRecentScenes = 8;
+inline constexpr std::size_t kMaxRememberedSpacings = 64;
+/// The spacing remembered for `path`, if any.
+std::optional<std::array<double, 3>> rememberedSpacing(const Persisted& p, const std::string& path);
+/// Remembers `spacing` for `path` (none: forgets it), newest first.
+void rememberSpacing(Persisted& p, const std::string& path,
+                     const std::optional<std::array<double, 3>>& spacing);
 /// Puts `path` first in `recent` (once), keeping at most kMaxRecentScenes.
 void rememberRecent(std::vector<std::string>& recent, const std::string& path);
 

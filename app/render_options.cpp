@@ -114,6 +114,9 @@ void addVolumeReadOptions(CLI::App& cmd, RenderOptions& o) {
       ->check(CLI::IsMember({"uint8", "int16", "uint16", "float32"}));
   cmd.add_option("--raw-spacing", o.rawSpacing, "Raw voxel spacing x,y,z")->capture_default_str();
   cmd.add_flag("--raw-big-endian", o.rawBigEndian, "Raw data is big-endian");
+  cmd.add_option("--spacing", o.spacing,
+                 "Voxel spacing X,Y,Z in mm over the file's own, for volumes that say none "
+                 "(image stacks, NumPy, raw) or say it wrong; the info line notes it");
   cmd.add_flag("--allow-outside-data", o.allowOutsideData,
                "Let a header (detached NRRD, MetaImage, InVesalius) read a data file outside its "
                "own folder (refused by default)");
@@ -245,6 +248,19 @@ std::optional<RawSpec> resolveRaw(const RenderOptions& o) {
   return r;
 }
 
+glm::dvec3 parseSpacing(const std::string& text, const std::string& flag) {
+  const auto s = parseNumberList(text, flag, 3, ranges::kRawSpacing.range);
+  return {s[0], s[1], s[2]};
+}
+
+LoadOptions resolveLoadOptions(const RenderOptions& o,
+                               const std::optional<glm::dvec3>& sceneSpacing) {
+  LoadOptions l;
+  l.allowDataOutsideHeaderFolder = o.allowOutsideData;
+  l.spacing = o.spacing.empty() ? sceneSpacing : parseSpacing(o.spacing, "--spacing");
+  return l;
+}
+
 TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& volume) {
   if (o.tfPath.empty() && o.command != nullptr && o.command->count("--tf") > 0) {
     throw InputError("--tf: an empty path (leave --tf out for the default ramp)");
@@ -303,11 +319,11 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
   r.height = scene.height;
   applyGivenFlags(o, r.settings, r.camera, r.width, r.height);
   if (!o.volume.empty()) {
-    r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, {o.allowOutsideData});
+    r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, resolveLoadOptions(o));
   } else if (!scene.volume.path.empty()) {
     const auto raw = (o.rawDims.empty() && o.rawType.empty()) ? scene.volume.raw : resolveRaw(o);
     r.volume = loadVolume(resolveSceneVolume(scene.volume.path, o.scenePath), raw, nullptr,
-                          {o.allowOutsideData});
+                          resolveLoadOptions(o, scene.volume.spacing));
   } else {
     throw InputError(o.scenePath + ": volume.path: missing, and no VOLUME on the command line");
   }
@@ -393,7 +409,7 @@ ResolvedRender resolveRender(const RenderOptions& o) {
   parseSize(o.size, r.width, r.height);
   r.settings = resolveSettings(o);
   r.camera = cameraFromOptions(o);
-  r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, {o.allowOutsideData});
+  r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, resolveLoadOptions(o));
   checkCrop(r.settings, r.volume, "--crop");
   r.tf = resolveTransferFunction(o, r.volume);
   if (r.tf.shading) {

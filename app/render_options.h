@@ -37,6 +37,7 @@ struct RenderOptions {
   std::string rawSpacing = "1,1,1";
   bool rawBigEndian = false;
   bool opaque = false;
+  std::string spacing;            ///< --spacing X,Y,Z (mm) over the file's own; empty: the file's
   bool allowOutsideData = false;  ///< headers may name data files outside their folder
   std::string scenePath;   ///< --scene: the scene's values, with the flags given overriding them
   std::string labelsPath;  ///< --labels: a label map on VOLUME's grid
@@ -93,6 +94,12 @@ void parseSize(const std::string& text, int& width, int& height);
 /// anything else (the caller names the flag in its message).
 bool parsePixel(const std::string& text, int width, int height, int& x, int& y);
 std::optional<RawSpec> resolveRaw(const RenderOptions& o);
+/// What loadVolume is told: --allow-outside-data, and --spacing (else `sceneSpacing`, a scene's
+/// volume.spacing). Throws InputError naming --spacing when it is not three numbers in range.
+LoadOptions resolveLoadOptions(const RenderOptions& o,
+                               const std::optional<glm::dvec3>& sceneSpacing = std::nullopt);
+/// --spacing X,Y,Z as millimetres: three numbers, each in [1e-9, 1e9].
+glm::dvec3 parseSpacing(const std::string& text, const std::string& flag);
 /// Loads --tf (or makes the default ramp over the volume's range).
 TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& volume);
 /// The flags given on the command line over a scene's settings, camera and size, as `render

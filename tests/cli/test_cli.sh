@@ -346,6 +346,21 @@ if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" =
 else
   echo "FAIL ml.png: ${w:-?}x${h:-?}, ${nc:-?} channels of ${fmt:-?}"; fails=$((fails + 1))
 fi
+# --spacing (docs/contract.md §4) over a volume's own: the box of 8 voxels along z at 3 mm each is
+# 24 mm thick, so the centre ray's A = 1 - 0.9^24 (the reference step is one smallest voxel, 1 mm).
+check spacing 0 "spacing 1 x 1 x 3 mm as given (--spacing)" -- "$bin" render synthetic:constant:4,4,8:1 \
+  --spacing 1,1,3 --size 16x16 --projection orthographic --azimuth 0 --elevation 0 --tf "$out/flat.json" \
+  -o "$out/spaced.exr"
+a=$("$probe" "$out/spaced.exr" 8 8 | cut -d' ' -f8)
+if python3 -c "import sys; sys.exit(not abs(float(sys.argv[1]) - (1 - 0.9 ** 24)) < 2e-3)" "${a:-nan}"; then
+  ok "--spacing 1,1,3: A = ${a} = 1 - 0.9^24 through 24 mm"
+else
+  echo "FAIL --spacing 1,1,3: A = ${a:-?}, expected $(python3 -c 'print(1 - 0.9 ** 24)')"; fails=$((fails + 1))
+fi
+check bad_spacing 2 "--spacing: '1,0,1'" -- "$bin" render synthetic:sphere:8 --spacing 1,0,1 -o "$out/x.png"
+check bad_spacing_count 2 "--spacing" -- "$bin" probe synthetic:sphere:8 --spacing 1,1 --pixel 1,1
+check spacing_slice 0 "as given (--spacing)" -- "$bin" slice synthetic:constant:5,3,4:7 --spacing 0.5,0.5,2 \
+  --plane axial --index 1 -o "$out/slice-spaced.png"
 # The 2D preset that leaves the head rest out (docs/contract.md §6; docs/guide.md): seen from behind, the
 # head rest stands left and right of the skull. CT bone (1D) draws it (alpha > 0.4 there); the
 # rectangle over bone's values at low gradients does not (0), and keeps the skull (> 0.9).

@@ -332,3 +332,29 @@ TEST(Gui, TheLabelMapAndTheKeyframesComeBackOnRelaunch) {
   EXPECT_FALSE(again["volume"].contains("labels"));
   EXPECT_EQ(nlohmann::json::parse(readAll(out / "b.animation.json")).at("keyframes").size(), 2u);
 }
+
+// A spacing given for a volume (--spacing, the info panel's Set) is remembered for that file: the
+// next launch opens it so again, and the scenes it saves carry it (as the CLI renders them).
+TEST(Gui, AGivenSpacingIsRememberedForItsFile) {
+  const AppSession session = freshSession("spacing");
+  const fs::path& out = session.out;
+  int rc = 0;
+  const std::string save = " --screenshot '" + (out / "a.png").string() + "' --save-scene '" +
+                           (out / "a.scene.json").string() + "' --frames 1 --remember 2>&1";
+  std::string log = runCommand(session.app + "synthetic:sphere:12 --spacing 0.5,0.5,2" + save, rc);
+  ASSERT_EQ(rc, 0) << log;
+  auto spacingOf = [&](const fs::path& scene) {
+    return nlohmann::json::parse(readAll(scene)).at("volume").value("spacing", nlohmann::json());
+  };
+  EXPECT_EQ(spacingOf(out / "a.scene.json"), nlohmann::json::array({0.5, 0.5, 2.0}));
+  fs::remove(out / "a.scene.json");
+  log = runCommand(session.app + "synthetic:sphere:12" + save, rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_EQ(spacingOf(out / "a.scene.json"), nlohmann::json::array({0.5, 0.5, 2.0}))
+      << "remembered for synthetic:sphere:12";
+  fs::remove(out / "a.scene.json");
+  log = runCommand(session.app + "synthetic:sphere:10" + save, rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_TRUE(spacingOf(out / "a.scene.json").is_null()) << "another file keeps its own";
+  EXPECT_EQ(log.find("--spacing"), std::string::npos) << log;
+}

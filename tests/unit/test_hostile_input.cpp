@@ -108,7 +108,7 @@ TEST(HostileInput, DetachedDataOutsideTheHeadersFolderIsRefusedUnlessAllowed) {
     expectContains(message, "--allow-outside-data");
   }
   EXPECT_DOUBLE_EQ(loadVolume((dir / "scan" / "ok.nhdr").string()).value(1, 1, 1), 3.0);
-  const LoadOptions allow{true};
+  const LoadOptions allow{true, std::nullopt};
   EXPECT_DOUBLE_EQ(
       loadVolume((dir / "scan" / "up.nhdr").string(), {}, nullptr, allow).value(1, 1, 1), 7.0);
   // Only that call: the next one is refused again.

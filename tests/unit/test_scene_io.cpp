@@ -7,6 +7,7 @@
 #include "renderer/core/error.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
+#include "renderer/formats/volume/volume_loader.h"
 #include "test_support.h"
 
 namespace tfs {
@@ -93,6 +94,49 @@ TEST(SceneIo, RawVolumeLayoutRoundTrips) {
   EXPECT_EQ(back.volume.raw->spacing, raw.spacing);
   EXPECT_TRUE(back.volume.raw->bigEndian);
   EXPECT_FALSE(back.tf);
+}
+
+// A spacing given over the file's own (--spacing, the GUI's Spacing field) goes with the scene,
+// so that the CLI renders the scene as the GUI showed it; a bad one names its key.
+TEST(SceneIo, AGivenSpacingRoundTripsAndABadOneIsRefused) {
+  const fs::path file = test::scratchDir() / "spacing.json";
+  Scene s;
+  s.volume.path = "/data/stack";
+  s.volume.spacing = glm::dvec3(0.25, 0.25, 1.5);
+  saveScene(s, file.string());
+  const Scene back = loadScene(file.string());
+  ASSERT_TRUE(back.volume.spacing);
+  EXPECT_EQ(*back.volume.spacing, glm::dvec3(0.25, 0.25, 1.5));
+  s.volume.spacing.reset();
+  saveScene(s, file.string());
+  EXPECT_FALSE(loadScene(file.string()).volume.spacing) << "none: the file's own";
+  const nlohmann::json bad = {{"format", "tfstudio.scene"},
+                              {"version", 1},
+                              {"volume", {{"path", "a.nrrd"}, {"spacing", {1, 0, 1}}}}};
+  try {
+    sceneFromJson(bad, "bad.json");
+    ADD_FAILURE() << "a zero spacing was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: volume.spacing"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The loader applies a given spacing over the file's own and says so in the volume's warnings.
+TEST(SceneIo, AGivenSpacingReplacesTheFilesOwnWithANote) {
+  LoadOptions options;
+  options.spacing = glm::dvec3(1.0, 1.0, 3.0);
+  const Volume v = loadVolume("synthetic:constant:4,4,8:1", std::nullopt, nullptr, options);
+  EXPECT_EQ(v.spacing, glm::dvec3(1.0, 1.0, 3.0));
+  EXPECT_EQ(v.extent(), glm::dvec3(4.0, 4.0, 24.0));
+  ASSERT_FALSE(v.warnings.empty());
+  EXPECT_NE(v.warnings.back().find(
+                "spacing 1 x 1 x 3 mm as given (--spacing), over the file's 1 x 1 x 1"),
+            std::string::npos)
+      << v.warnings.back();
+  const Volume same = loadVolume("synthetic:constant:4,4,8:1", std::nullopt, nullptr,
+                                 LoadOptions{false, glm::dvec3(1.0)});
+  EXPECT_TRUE(same.warnings.empty()) << "the file's own spacing again: nothing to say";
 }
 
 TEST(SceneIo, MissingKeysTakeTheCliDefaults) {

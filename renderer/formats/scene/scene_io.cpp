@@ -243,6 +243,10 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
   }
   v.path = detail::fromJsonSafe(path->get<std::string>());
   readLabels(r, *vol, v);
+  if (const json* sp = r.find(*vol, "spacing"); sp != nullptr) {
+    const auto s = r.numbers(*sp, "volume.spacing", 3, ranges::kRawSpacing.range);
+    v.spacing = glm::dvec3(s[0], s[1], s[2]);
+  }
   const json* raw = r.object(*vol, "raw", "volume.raw");
   if (raw == nullptr) {
     return;
@@ -365,6 +369,11 @@ json sceneToJson(const Scene& scene) {
                   {"bigEndian", r.bigEndian}};
   } else {
     vol.erase("raw");
+  }
+  if (scene.volume.spacing) {
+    vol["spacing"] = vec3(*scene.volume.spacing);
+  } else {
+    vol.erase("spacing");
   }
   if (scene.volume.labels) {
     const SceneLabels& l = *scene.volume.labels;

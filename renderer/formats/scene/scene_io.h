@@ -33,6 +33,8 @@ struct SceneVolume {
   /// As the file writes it: relative to the scene file's folder, absolute, or synthetic:...
   std::string path;
   std::optional<RawSpec> raw;  ///< a raw volume's layout ("raw" beside "path")
+  /// "spacing": [x, y, z] mm over the file's own (--spacing); none: the file's.
+  std::optional<glm::dvec3> spacing;
   std::optional<SceneLabels> labels;
 };
 

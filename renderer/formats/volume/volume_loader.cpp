@@ -289,7 +289,19 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
 Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw, LoadControl* control,
                   const LoadOptions& options) {
   const detail::ScopedLoadOptions scoped(options);
-  return checkedValueSpan(checkedOrientation(checkedSpacing(readVolume(spec, raw, control))));
+  Volume v = readVolume(spec, raw, control);
+  if (options.spacing) {
+    const glm::dvec3& s = *options.spacing;
+    if (s != v.spacing) {
+      v.warnings.push_back(
+          v.source + ": spacing " + detail::numberText(s.x) + " x " + detail::numberText(s.y) +
+          " x " + detail::numberText(s.z) + " mm as given (--spacing), over the file's " +
+          detail::numberText(v.spacing.x) + " x " + detail::numberText(v.spacing.y) + " x " +
+          detail::numberText(v.spacing.z));
+    }
+    v.spacing = s;
+  }
+  return checkedValueSpan(checkedOrientation(checkedSpacing(std::move(v))));
 }
 
 }  // namespace tfs

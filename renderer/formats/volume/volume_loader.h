@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "renderer/core/error.h"
 #include "renderer/volume/volume.h"
 
@@ -51,6 +53,10 @@ struct LoadOptions {
   /// Headers may name data files outside their folder (the CLI's --allow-outside-data; the GUI
   /// after the user confirms).
   bool allowDataOutsideHeaderFolder = false;
+  /// Voxel spacing in mm that replaces the file's own (--spacing; a stack of images, a NumPy
+  /// array or a raw file says none, and opens as 1 x 1 x 1). The volume then says so in its
+  /// warnings. The orientation's directions and origin stay the file's.
+  std::optional<glm::dvec3> spacing;
 };
 
 /// Largest volume we agree to allocate (bytes); larger headers are refused before allocating.
