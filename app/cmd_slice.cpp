@@ -148,6 +148,7 @@ Command addSliceCommand(CLI::App& cli) {
              "the middle one)");
   cmd->add_option("--tf", a->render.tfPath,
                   "Colour the slice by this TF (its colour with its opacity over the background)");
+  addTfRangeOption(*cmd, a->render);
   cmd->add_option("--window", a->window,
                   "Grey through a window CENTRE,WIDTH in data units (default: the value range)");
   cmd->add_option("--background", a->render.fieldTexts["--background"],

@@ -46,6 +46,7 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   // --layout over the layout of the last session.
   slices_.fourViews = options_.layout.empty() ? p_.fourViews : options_.layout == "four";
   slices_.grey = p_.sliceWindow;
+  presets_.presetRange = p_.presetRange;
   reimportPresetFiles();
   rescanUserPresets(true);
   if (!options_.frameLog.empty()) {

@@ -125,6 +125,7 @@ json toJson(const Persisted& p) {
       {"importedPresets", safeList(p.importedPresets)},
       {"folders", folders},
       {"spacings", spacingsToJson(p.spacings)},
+      {"presetRange", p.presetRange},
       {"tf", p.tf},
       {"labels", p.labels},
       {"keyframes", p.keyframes}};
@@ -181,6 +182,7 @@ Persisted persistedFromJson(const json& j) {
   if (auto t = j.find("tf"); t != j.end() && t->is_object()) {
     p.tf = *t;
   }
+  get(j, "presetRange", p.presetRange);
   if (auto sp = j.find("spacings"); sp != j.end() && sp->is_object()) {
     readSpacings(*sp, p);
   }

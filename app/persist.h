@@ -39,6 +39,8 @@ struct Persisted {
   /// Files of many presets loaded into the preset browser (Slicer's presets.xml, a ParaView
   /// colour-map file), listed again at the next start; newest first, likewise.
   std::vector<std::string> importedPresets;
+  /// ParaView maps at their preset range (the Presets tab's switch), not stretched to the data.
+  bool presetRange = false;
   /// The voxel spacing (mm) the user gave each file whose own was missing or wrong, by path;
   /// at most kMaxRememberedSpacings, the newest kept.
   std::vector<std::pair<std::string, std::array<double, 3>>> spacings;

@@ -110,6 +110,9 @@ PresetShelf::Loaded PresetShelf::load(const std::string& path, Document& doc,
   for (const auto& w : warnings) {
     std::cerr << "note: " << path << ": " << w << "\n";
   }
+  if (presetRange) {
+    usePresetRange(tf);
+  }
   importNotes = warnings;
   doc.tf = std::move(tf);
   doc.tf.markChanged();
@@ -124,7 +127,22 @@ PresetShelf::Loaded PresetShelf::load(const std::string& path, Document& doc,
 void PresetShelf::apply(const PresetEntry& entry, Document& doc) {
   const double lo = doc.volume ? doc.volume->range[0] : 0.0;
   const double hi = doc.volume ? doc.volume->range[1] : 1.0;
-  applyPreset(entry, doc.tf, lo, hi);
+  PresetEntry atRange = entry;
+  if (presetRange && usePresetRange(atRange.tf)) {
+    if (entry.colormapOnly) {
+      // The colours at the values the file gives, in the TF's own space.
+      doc.tf.color.clear();
+      for (const ColorPoint& p : atRange.tf.color) {
+        doc.tf.color.push_back({doc.tf.toTfX(p.x, lo, hi), p.rgb});
+      }
+      doc.tf.markChanged();
+    } else {
+      doc.tf = atRange.tf;
+      doc.tf.markChanged();
+    }
+  } else {
+    applyPreset(entry, doc.tf, lo, hi);
+  }
   if (!entry.colormapOnly && entry.tf.shading) {
     doc.settings.shading = *entry.tf.shading;
   }

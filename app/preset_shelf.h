@@ -52,6 +52,10 @@ class PresetShelf {
   /// Puts the browser's entry in `doc` over the volume's range.
   void apply(const PresetEntry& entry, Document& doc);
 
+  /// ParaView maps at the values their files give ("use preset range", --tf-range preset) rather
+  /// than stretched over the data (ParaView's default); for what `load` and `apply` take.
+  bool presetRange = false;
+
   std::string lastPath;                  ///< the preset or file the TF came from
   std::vector<std::string> importNotes;  ///< what the last import approximated
   ui::PresetBrowserState browser;

@@ -150,6 +150,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
       "Transfer function: a preset's name or file stem (tfstudio presets lists them), or a file: "
       "tfstudio preset, ParaView JSON, Slicer .vp/presets.xml, Inviwo .itf, Voreen .tfi, "
       "ImageVis3D .1dt/.2dt; FILE#NAME picks one map of many");
+  addTfRangeOption(cmd, o);
   cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
   addFieldOptions(cmd, o, renderFields());
   addFieldOptions(cmd, o, cameraFields());
@@ -248,6 +249,15 @@ std::optional<RawSpec> resolveRaw(const RenderOptions& o) {
   return r;
 }
 
+void addTfRangeOption(CLI::App& cmd, RenderOptions& o) {
+  cmd.add_option("--tf-range", o.tfRange,
+                 "A ParaView map's points: data (stretched over the volume's values, ParaView's "
+                 "default) or preset (at the values its file gives, ParaView's \"use preset "
+                 "range\")")
+      ->check(CLI::IsMember({"data", "preset"}))
+      ->capture_default_str();
+}
+
 glm::dvec3 parseSpacing(const std::string& text, const std::string& flag) {
   const auto s = parseNumberList(text, flag, 3, ranges::kRawSpacing.range);
   return {s[0], s[1], s[2]};
@@ -274,6 +284,10 @@ TransferFunction resolveTransferFunction(const RenderOptions& o, const Volume& v
   TransferFunction tf = loadTfArgument(o.tfPath, &warnings, volume.dims, gradientMax);
   for (const auto& w : warnings) {
     std::cerr << "note: " << o.tfPath << ": " << w << "\n";
+  }
+  if (o.tfRange == "preset" && !usePresetRange(tf)) {
+    std::cerr << "note: --tf-range preset: " << o.tfPath
+              << " is not a ParaView map stretched to the data; its points stay as they are\n";
   }
   return tf;
 }

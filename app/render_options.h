@@ -37,7 +37,10 @@ struct RenderOptions {
   std::string rawSpacing = "1,1,1";
   bool rawBigEndian = false;
   bool opaque = false;
-  std::string spacing;            ///< --spacing X,Y,Z (mm) over the file's own; empty: the file's
+  std::string spacing;  ///< --spacing X,Y,Z (mm) over the file's own; empty: the file's
+  /// --tf-range: "data" (a ParaView map stretched to the data, as ParaView applies a preset) or
+  /// "preset" (its points at the values its file gives: ParaView's "use preset range").
+  std::string tfRange = "data";
   bool allowOutsideData = false;  ///< headers may name data files outside their folder
   std::string scenePath;   ///< --scene: the scene's values, with the flags given overriding them
   std::string labelsPath;  ///< --labels: a label map on VOLUME's grid
@@ -94,6 +97,8 @@ void parseSize(const std::string& text, int& width, int& height);
 /// anything else (the caller names the flag in its message).
 bool parsePixel(const std::string& text, int width, int height, int& x, int& y);
 std::optional<RawSpec> resolveRaw(const RenderOptions& o);
+/// --tf-range preset|data, beside --tf.
+void addTfRangeOption(CLI::App& cmd, RenderOptions& o);
 /// What loadVolume is told: --allow-outside-data, and --spacing (else `sceneSpacing`, a scene's
 /// volume.spacing). Throws InputError naming --spacing when it is not three numbers in range.
 LoadOptions resolveLoadOptions(const RenderOptions& o,

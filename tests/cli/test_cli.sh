@@ -361,6 +361,16 @@ check bad_spacing 2 "--spacing: '1,0,1'" -- "$bin" render synthetic:sphere:8 --s
 check bad_spacing_count 2 "--spacing" -- "$bin" probe synthetic:sphere:8 --spacing 1,1 --pixel 1,1
 check spacing_slice 0 "as given (--spacing)" -- "$bin" slice synthetic:constant:5,3,4:7 --spacing 0.5,0.5,2 \
   --plane axial --index 1 -o "$out/slice-spaced.png"
+# --tf-range preset (ParaView's "use preset range"): a map's points at its file's values; a TF that is
+# no stretched ParaView map is used as it is, with a note; anything but data|preset is refused.
+cat > "$out/pv-ct.json" <<'JSON'
+[{"Name": "pv", "RGBPoints": [-200, 0, 0, 0, 600, 1, 1, 1], "Points": [-200, 0, 0.5, 0, 600, 0.8, 0.5, 0]}]
+JSON
+check tf_range_preset 0 "" -- "$bin" render synthetic:sphere:8 --size 8x8 --tf "$out/pv-ct.json" --tf-range preset \
+  -o "$out/pv.png"
+check tf_range_note 0 "--tf-range preset: $out/flat.json is not a ParaView map" -- "$bin" render synthetic:sphere:8 \
+  --size 8x8 --tf "$out/flat.json" --tf-range preset -o "$out/pv2.png"
+check bad_tf_range 2 "--tf-range" -- "$bin" render synthetic:sphere:8 --tf-range sideways -o "$out/x.png"
 # The 2D preset that leaves the head rest out (docs/contract.md §6; docs/guide.md): seen from behind, the
 # head rest stands left and right of the skull. CT bone (1D) draws it (alpha > 0.4 there); the
 # rectangle over bone's values at low gradients does not (0), and keeps the skull (> 0.9).

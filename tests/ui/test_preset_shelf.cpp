@@ -105,5 +105,23 @@ TEST(PresetShelf, APresetByNameBecomesTheTfAndABadOneChangesNothing) {
   EXPECT_EQ(shelf.lastPath, entry.path);
 }
 
+TEST(PresetShelf, AtThePresetRangeAParaViewMapKeepsItsValues) {
+  const fs::path dir = freshDir("preset-shelf-range");
+  const std::string file = (dir / "ct.json").string();
+  std::ofstream(file) << R"([{"Name": "ct", "RGBPoints": [-200, 0, 0, 0, 600, 1, 1, 1],
+      "Points": [-200, 0, 0.5, 0, 100, 0.2, 0.5, 0, 600, 0.8, 0.5, 0]}])";
+  PresetShelf shelf;
+  std::vector<std::string> recent;
+  Document doc;
+  shelf.load(file, doc, recent);
+  EXPECT_EQ(doc.tf.space, TfSpace::Normalized) << "stretched to the data by default";
+  shelf.presetRange = true;
+  shelf.load(file, doc, recent);
+  ASSERT_EQ(doc.tf.space, TfSpace::Data);
+  ASSERT_EQ(doc.tf.opacity.size(), 3u);
+  EXPECT_NEAR(doc.tf.opacity[1].x, 100.0, 1e-9);
+  EXPECT_NEAR(doc.tf.sampleOpacity(100.0), 0.2, 1e-12);
+}
+
 }  // namespace
 }  // namespace tfs::app

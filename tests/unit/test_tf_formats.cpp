@@ -106,6 +106,32 @@ TEST(TfRoundTrip, ParaViewMidpointAndSharpnessAreFollowed) {
   expectContains(warnings[0], "midpoint/sharpness");
 }
 
+// ParaView stretches a map over the data when it applies it (our import does too); "use preset
+// range" (--tf-range preset) puts its points back at the values the file gives, exactly.
+TEST(TfRoundTrip, AParaViewMapAtItsPresetRangeKeepsItsValues) {
+  const fs::path dir = test::scratchDir();
+  test::writeText(dir / "ct.json",
+                  R"([{"Name": "ct", "ColorSpace": "RGB",
+      "RGBPoints": [-200, 0, 0, 0, 100, 1, 0, 0, 300, 1, 1, 0, 600, 1, 1, 1],
+      "Points": [-200, 0, 0.5, 0, 100, 0.1, 0.5, 0, 300, 0.6, 0.5, 0, 600, 0.9, 0.5, 0]}])");
+  TransferFunction tf = loadAnyTransferFunction((dir / "ct.json").string(), nullptr);
+  ASSERT_EQ(tf.space, TfSpace::Normalized) << "stretched to the data by default";
+  // Over data -1000..3000 the point written at 100 lands where ParaView puts it by default.
+  EXPECT_NEAR(tf.toDataX(tf.opacity[1].x, -1000.0, 3000.0), -1000.0 + 0.375 * 4000.0, 1e-9);
+  ASSERT_TRUE(usePresetRange(tf));
+  EXPECT_EQ(tf.space, TfSpace::Data);
+  const double want[] = {-200.0, 100.0, 300.0, 600.0};
+  ASSERT_EQ(tf.opacity.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(tf.opacity[i].x, want[i], 1e-9);
+    EXPECT_NEAR(tf.color[i].x, want[i], 1e-9);
+  }
+  EXPECT_NEAR(tf.sampleOpacity(300.0), 0.6, 1e-12);
+  EXPECT_FALSE(usePresetRange(tf)) << "once only: it is in data units now";
+  TransferFunction ramp = TransferFunction::defaultRamp(0.0, 1.0);
+  EXPECT_FALSE(usePresetRange(ramp)) << "a TF that is no stretched ParaView map stays";
+}
+
 // ParaView's cool-warm in its Diverging space: white half way, as ParaView shows it (0.865 per
 // channel), not the grey-purple that linear RGB between the two ends gives; Lab likewise.
 TEST(TfRoundTrip, ParaViewLabAndDivergingMapsFollowParaViewsCurve) {

@@ -2,11 +2,13 @@
 // RGBPoints and Points, with VTK's midpoint/sharpness formula followed.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "renderer/core/error.h"
 #include "renderer/formats/tf/color_space.h"
 #include "renderer/formats/tf/import_util.h"
+#include "renderer/formats/tf/tf_formats.h"
 
 namespace tfs::detail {
 namespace fs = std::filesystem;
@@ -141,8 +143,14 @@ TransferFunction fromParaView(const json& m, const std::string& where,
     lo = std::min(lo, pts[i]);
     hi = std::max(hi, pts[i]);
   }
-  // ParaView rescales a preset to the data range when it is applied: do the same (normalized).
+  // ParaView rescales a preset to the data range when it is applied: do the same (normalized),
+  // keeping the file's range for "use preset range" (usePresetRange).
   auto nx = [&](double x) { return tf.toTfX(x, lo, hi); };
+  if (tf.space == TfSpace::Normalized && hi > lo) {
+    char range[96];
+    std::snprintf(range, sizeof range, "[%.17g, %.17g]", lo, hi);
+    tf.extra[kPresetRangeKey] = range;
+  }
   for (std::size_t i = 0; i < rgb.size(); i += 4) {
     tf.color.push_back({nx(rgb[i]), {rgb[i + 1], rgb[i + 2], rgb[i + 3]}});
   }

@@ -521,3 +521,39 @@ TransferFunction loadAnyTransferFunction(const std::string& spec,
 }
 
 }  // namespace tfs
+
+namespace tfs {
+
+bool usePresetRange(TransferFunction& tf) {
+  const auto it = tf.extra.find(kPresetRangeKey);
+  if (it == tf.extra.end() || tf.space != TfSpace::Normalized) {
+    return false;
+  }
+  const nlohmann::json range = nlohmann::json::parse(it->second, nullptr, false);
+  if (!range.is_array() || range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
+    return false;
+  }
+  const double lo = range[0].get<double>();
+  const double hi = range[1].get<double>();
+  if (!(std::isfinite(lo) && std::isfinite(hi) && hi > lo)) {
+    return false;
+  }
+  // The import's own mapping, inverted: x = lo + t (hi - lo) for every position, widths scaled.
+  auto at = [&](double t) { return tf.toDataX(t, lo, hi); };
+  for (ColorPoint& p : tf.color) {
+    p.x = at(p.x);
+  }
+  for (OpacityPoint& p : tf.opacity) {
+    p.x = at(p.x);
+  }
+  for (GaussianBump& b : tf.gaussians) {
+    b.center = at(b.center);
+    b.width *= hi - lo;
+  }
+  tf.space = TfSpace::Data;
+  tf.extra.erase(it);
+  tf.markChanged();
+  return true;
+}
+
+}  // namespace tfs

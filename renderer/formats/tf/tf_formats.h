@@ -38,6 +38,14 @@ TransferFunction loadAnyTransferFunction(const std::string& spec,
                                          std::array<int, 3> volumeDims = {0, 0, 0},
                                          double volumeGradientMax = 0.0);
 
+/// The key under which an imported ParaView map keeps the value range its points were written
+/// over (TransferFunction::extra, JSON "[lo, hi]"): the map itself is normalized, stretched to
+/// the data as ParaView applies a preset by default.
+inline constexpr const char* kPresetRangeKey = "tfstudio.presetRange";
+/// ParaView's "use preset range": puts the map's points back at the values its file wrote them
+/// at (the TF becomes one in data units). False, and `tf` unchanged, when it carries no range.
+bool usePresetRange(TransferFunction& tf);
+
 /// True when the file `spec` names is read against its volume's largest gradient (an ImageVis3D
 /// .2dt): callers compute that only then.
 bool needsVolumeGradientMax(const std::string& spec);
