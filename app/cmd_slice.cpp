@@ -26,6 +26,8 @@ struct SliceArgs {
   std::string plane;
   int index = -1;
   std::string window;
+  double labelFill = 0.5;
+  std::string labelOutline = "on";
   std::string out;
 };
 
@@ -116,6 +118,8 @@ int runSlice(const SliceArgs& a) {
   if (labelled.labels && labelled.labelMode == LabelMode::Mask) {
     look.labels = &*labelled.labels;
     look.labelTable = &labelled.labelTable;
+    look.labelFill = a.labelFill;
+    look.labelOutline = a.labelOutline == "on";
     for (const std::string& w : labelled.labels->warnings) {
       std::cerr << "warning: " << w << "\n";
     }
@@ -155,6 +159,13 @@ Command addSliceCommand(CLI::App& cli) {
                   "Behind the TF's colours: R,G,B in [0, 1] (default 0,0,0)");
   addVolumeReadOptions(*cmd, a->render);
   addLabelOptions(*cmd, a->render);
+  addNumber(*cmd, "--label-fill", a->labelFill, ranges::kLabelFill,
+            "With --labels: how strongly each label's colour fills its voxels (0: not at all, as "
+            "Slicer's outline mode)");
+  cmd->add_option("--label-outline", a->labelOutline,
+                  "With --labels: each label's boundary drawn in its full colour (on, off)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   cmd->add_option("-o,--output", a->out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")
       ->required();
   return {cmd, [a] { return runSlice(*a); }};

@@ -46,6 +46,8 @@ App::App(GLFWwindow* window, GLFWwindow* uploadWindow, GuiOptions options, Persi
   // --layout over the layout of the last session.
   slices_.fourViews = options_.layout.empty() ? p_.fourViews : options_.layout == "four";
   slices_.grey = p_.sliceWindow;
+  slices_.labelFill = p_.labelFill;
+  slices_.labelOutline = p_.labelOutline;
   presets_.presetRange = p_.presetRange;
   reimportPresetFiles();
   rescanUserPresets(true);

@@ -1,11 +1,14 @@
 // The Labels tab: a label map on the volume on show, its table edited in the panel (with undo),
 // the files that hold them, and the caster kept in step (docs/contract.md §9).
+#include <imgui.h>
+
 #include <filesystem>
 #include <fstream>
 
 #include "app/gui_app.h"
 #include "renderer/core/output_file.h"
 #include "renderer/formats/labels/label_io.h"
+#include "ui/draw_util.h"
 
 namespace tfs::app {
 
@@ -72,6 +75,23 @@ void App::syncLabels() {
 }
 
 void App::drawLabelsTab() {
+  {
+    // Over the slices (View › Slice views), as Slicer's fill and outline; shown without a map
+    // too (greyed), so that opening one moves nothing.
+    ImGui::BeginDisabled(!doc_.labels);
+    float fill = static_cast<float>(slices_.labelFill);
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+    if (ImGui::SliderFloat("Slice fill##labels", &fill, 0.0f, 1.0f, "%.2f")) {
+      slices_.labelFill = fill;
+    }
+    ui::tooltip(
+        "How strongly each label's colour fills its voxels on the slices (0: outline only)");
+    ImGui::SameLine();
+    ImGui::Checkbox("Outline##labels", &slices_.labelOutline);
+    ui::tooltip("Each label's boundary in its full colour on the slices");
+    ImGui::EndDisabled();
+    ImGui::Separator();
+  }
   const ui::LabelsPanelActions act =
       ui::drawLabelsPanel(doc_.labelTable, doc_.labelMode, doc_.labels.get(), labels_.panel);
   if (act.edited) {

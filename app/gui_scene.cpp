@@ -97,6 +97,8 @@ void App::rememberSession() {
   p_.camera = doc_.camera;
   p_.fourViews = slices_.fourViews;
   p_.sliceWindow = slices_.grey;
+  p_.labelFill = slices_.labelFill;
+  p_.labelOutline = slices_.labelOutline;
 }
 
 void App::applyScene(const Scene& scene) {

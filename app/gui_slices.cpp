@@ -197,6 +197,8 @@ void App::startSliceJob(std::array<std::string, 3> wanted) {
     look.windowWidth = std::max(slices_.windowWidth(), 1e-12);
   }
   look.background = doc_.settings.background;
+  look.labelFill = slices_.labelFill;
+  look.labelOutline = slices_.labelOutline;
   std::array<SliceAxes, 3> axes;
   std::array<int, 3> index{};
   for (std::size_t p = 0; p < 3; ++p) {

@@ -115,7 +115,9 @@ json toJson(const Persisted& p) {
        {{"left", p.leftPanelWidth},
         {"editor", p.editorHeight},
         {"layout", p.fourViews ? "four" : "3d"},
-        {"sliceWindow", p.sliceWindow}}},
+        {"sliceWindow", p.sliceWindow},
+        {"labelFill", p.labelFill},
+        {"labelOutline", p.labelOutline}}},
       {"settings", settings},
       {"camera", camera},
       {"compare", compare},
@@ -151,6 +153,9 @@ Persisted persistedFromJson(const json& j) {
       p.fourViews = l->get<std::string>() == "four";
     }
     get(*w, "sliceWindow", p.sliceWindow);
+    get(*w, "labelFill", p.labelFill);
+    get(*w, "labelOutline", p.labelOutline);
+    p.labelFill = std::isfinite(p.labelFill) ? std::clamp(p.labelFill, 0.0, 1.0) : 0.5;
     p.leftPanelWidth = std::clamp(p.leftPanelWidth, 200.0f, 1200.0f);
     p.editorHeight = std::clamp(p.editorHeight, 150.0f, 1200.0f);
   }

@@ -28,8 +28,11 @@ struct Persisted {
   int windowHeight = 800;
   float leftPanelWidth = 370.0f;
   float editorHeight = 290.0f;
-  bool fourViews = false;    ///< the layout: the 3D view and the three slices (else 3D alone)
-  bool sliceWindow = false;  ///< the slices in grey through a window (else the TF's colours)
+  bool fourViews = false;  ///< the layout: the 3D view and the three slices (else 3D alone)
+  bool sliceWindow = false;
+  double labelFill = 0.5;  ///< a label map's fill over the slices, [0, 1]
+  bool labelOutline =
+      true;  ///< and its outline  ///< the slices in grey through a window (else the TF's colours)
   RenderSettings settings;
   Camera camera;
   CompareState compare;

@@ -100,7 +100,13 @@ std::string SliceViews::paneKey(const Document& doc, int p, int index,
                 labels ? static_cast<const void*>(doc.labels.get()) : nullptr,
                 doc.settings.background.r, doc.settings.background.g, doc.settings.background.b);
   // The labels by their version: no copy of the table a frame.
-  return std::string(key) + (labels ? " labels " + std::to_string(labelsVersion) : "");
+  if (!labels) {
+    return key;
+  }
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, " labels %llu %.9g %d",
+                static_cast<unsigned long long>(labelsVersion), labelFill, labelOutline ? 1 : 0);
+  return std::string(key) + overlay;
 }
 
 }  // namespace tfs::app

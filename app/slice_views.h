@@ -19,6 +19,10 @@ class SliceViews {
   bool fourViews = false;  ///< the 3D view and the three slices (else the 3D view alone)
   bool grey = false;       ///< the slices through a grey window, not the TF's colours
   std::array<int, 3> cursor{-1, -1, -1};
+  /// A label map over the slices: how strongly each label's colour fills its voxels (0: outline
+  /// only, as Slicer's outline mode), and whether its boundary is drawn in its full colour.
+  double labelFill = 0.5;
+  bool labelOutline = true;
   /// The panes' rectangles, axial, coronal and sagittal (set by `layout`).
   std::array<ViewRect, 3> panes;
 

@@ -339,6 +339,27 @@ if python3 -c "import sys; r,g,b=map(float,sys.argv[1:]); sys.exit(not (abs(r-0.
 else
   fail "slice with labels: $sr $sg $sb"
 fi
+# --label-fill (Slicer's fill opacity): a quarter of the label's colour over the grey; with no fill
+# and no outline the slice is the window's grey alone.
+check slice_label_fill 0 "" -- "$bin" slice synthetic:constant:8,8,40:1 --plane coronal --index 5 \
+  --window 1,2 --labels "$out/seg.nrrd" --label-table "$out/seg.ctbl" --label-fill 0.25 -o "$out/slice-fill.exr"
+read -r _ _ _ _ sr sg sb _ < <("$probe" "$out/slice-fill.exr" 3 3) || true
+if python3 -c "import sys; r,g,b=map(float,sys.argv[1:]); sys.exit(not (abs(r-0.425)<1e-6 and abs(g-0.475)<1e-6 and abs(b-0.575)<1e-6))" \
+  "${sr:-9}" "${sg:-9}" "${sb:-9}"; then
+  ok "--label-fill 0.25: a quarter of the label's colour over the grey"
+else
+  fail "--label-fill 0.25: $sr $sg $sb"
+fi
+check slice_label_none 0 "" -- "$bin" slice synthetic:constant:8,8,40:1 --plane coronal --index 5 \
+  --window 1,2 --labels "$out/seg.nrrd" --label-fill 0 --label-outline off -o "$out/slice-none.exr"
+read -r _ _ _ _ sr sg sb _ < <("$probe" "$out/slice-none.exr" 3 3) || true
+if python3 -c "import sys; sys.exit(not all(abs(float(v) - 0.5) < 1e-6 for v in sys.argv[1:]))" "${sr:-9}" "${sg:-9}" "${sb:-9}"; then
+  ok "--label-fill 0 --label-outline off: the grey alone"
+else
+  fail "--label-fill 0 --label-outline off: $sr $sg $sb"
+fi
+check bad_label_fill 2 "--label-fill" -- "$bin" slice synthetic:constant:8,8,40:1 --plane coronal \
+  --labels "$out/seg.nrrd" --label-fill 2 -o "$out/x.png"
 # The PNG is 8-bit RGBA of the asked size.
 read -r w h nc fmt _ < <("$probe" "$out/ml.png" 0 0) || true
 if [ "${w:-}" = 32 ] && [ "${h:-}" = 24 ] && [ "${nc:-}" = 4 ] && [ "${fmt:-}" = uint8 ]; then

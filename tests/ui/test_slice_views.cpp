@@ -87,6 +87,15 @@ TEST(SliceViews, TheCursorStaysInsideAndAPaneIsRemadeWhenWhatItShowsChanged) {
   EXPECT_NE(k1, k0);
   s.toggleGrey();
   EXPECT_NE(s.paneKey(doc, 0, 3, 0), k1);
+  // With labels in mask mode, their fill and outline are part of what the image shows.
+  doc.labels = std::make_shared<const LabelMap>();
+  const std::string withLabels = s.paneKey(doc, 0, 3, 0);
+  s.labelFill = 0.2;
+  const std::string filled = s.paneKey(doc, 0, 3, 0);
+  EXPECT_NE(filled, withLabels);
+  s.labelOutline = false;
+  EXPECT_NE(s.paneKey(doc, 0, 3, 0), filled);
+  EXPECT_NE(s.paneKey(doc, 0, 3, 1), s.paneKey(doc, 0, 3, 0)) << "the table's version counts now";
 }
 
 }  // namespace
