@@ -26,14 +26,10 @@ int runGuiCommand(int /*argc*/, char** /*argv*/) {
   return kExitNoGl;
 }
 #else
-int runGuiCommand(int argc, char** argv) {
-  CLI::App cli{
-      "TF Studio: edit a transfer function and see the volume rendered live.\n"
-      "Subcommands: render (headless image), bench (timing), probe (one pixel's ray), "
-      "export-paraview (a pvpython script of the view), info (GL); see `tfstudio render "
-      "--help`."};
-  app::GuiOptions o;
-  std::string size;
+namespace {
+
+/// The GUI's flags; `size` and `spacing` take --size and --spacing as text (parsed after).
+void addGuiOptions(CLI::App& cli, GuiOptions& o, std::string& size, std::string& spacing) {
   cli.add_option("VOLUME", o.volume,
                  "Volume to open (default: the last one, else the Marschner-Lobb signal)");
   cli.add_option("--tf", o.tf, "Transfer-function preset to start with");
@@ -67,7 +63,6 @@ int runGuiCommand(int argc, char** argv) {
                  "landed: the Labels tab colours the volume label by label");
   cli.add_option("--label-table", o.labelTable,
                  "With --labels: its table (3D Slicer's colour table or ITK-SNAP's label file)");
-  std::string spacing;
   cli.add_option("--spacing", spacing,
                  "VOLUME's voxel spacing X,Y,Z in mm over the file's own (image stacks, NumPy and "
                  "raw files say none); remembered for that file");
@@ -101,6 +96,20 @@ int runGuiCommand(int argc, char** argv) {
       "Append the ray inspector's numbers to this file whenever they change (for tests)");
   cli.add_option("--frame-log", o.frameLog,
                  "Write each frame's time and state to this file (for measurements)");
+}
+
+}  // namespace
+
+int runGuiCommand(int argc, char** argv) {
+  CLI::App cli{
+      "TF Studio: edit a transfer function and see the volume rendered live.\n"
+      "Subcommands: render (headless image), bench (timing), probe (one pixel's ray), "
+      "export-paraview (a pvpython script of the view), info (GL); see `tfstudio render "
+      "--help`."};
+  app::GuiOptions o;
+  std::string size;
+  std::string spacing;
+  addGuiOptions(cli, o, size, spacing);
   try {
     cli.parse(argc, argv);
     if (!size.empty()) {

@@ -140,6 +140,8 @@ class App {
   void openSavePresetDialog();
   void drawMenu();
   void drawLeftPanel();
+  /// The volume's facts above the tabs: name, size, spacing (Set), values, orientation, notes.
+  void drawVolumeInfo();
   void drawPresetList();
   void drawEditorPanel();
   void drawStatusBar();

@@ -93,6 +93,40 @@ void App::drawMenu() {
   ImGui::EndMainMenuBar();
 }
 
+void App::drawVolumeInfo() {
+  if (!doc_.volume) {
+    return;
+  }
+  // Short lines that fit the panel; the whole text in the tooltips.
+  const std::string name = fs::path(doc_.volume->source).filename().string();
+  ImGui::TextUnformatted(name.empty() ? doc_.volume->source.c_str() : name.c_str());
+  ui::tooltip(doc_.volume->source.c_str());
+  ImGui::TextDisabled("%d x %d x %d %s", doc_.volume->dims[0], doc_.volume->dims[1],
+                      doc_.volume->dims[2], voxelTypeName(doc_.volume->type));
+  ImGui::TextDisabled("spacing %.4g x %.4g x %.4g%s", doc_.volume->spacing.x,
+                      doc_.volume->spacing.y, doc_.volume->spacing.z,
+                      doc_.volumeSpacing ? " (given)" : "");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Set##spacing")) {
+    dialogs_.spacing = {doc_.volume->spacing.x, doc_.volume->spacing.y, doc_.volume->spacing.z};
+    ImGui::OpenPopup("Voxel spacing");
+  }
+  ui::tooltip(
+      "The voxel spacing in mm, for files that say none (image stacks, NumPy, raw) or "
+      "say it wrong; remembered for this file");
+  drawSpacingPopup();
+  ImGui::TextDisabled("values %.6g .. %.6g", doc_.volume->range[0], doc_.volume->range[1]);
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextDisabled("orientation: %s", doc_.volume->orientation.c_str());
+  for (const std::string& w : doc_.volume->warnings) {
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "warning: %s", w.c_str());
+  }
+  ImGui::PopTextWrapPos();
+  ui::tooltip(
+      "Oriented volumes are shown as they lie in the patient: azimuth 0, elevation 0 "
+      "is the anterior view (face toward you, head up, patient left on the right)");
+}
+
 void App::drawLeftPanel() {
   const ImGuiIO& io = ImGui::GetIO();
   const float top = ImGui::GetFrameHeight();
@@ -102,36 +136,7 @@ void App::drawLeftPanel() {
                            ImGuiCond_Always);
   ImGui::Begin("Settings", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar);
-  if (doc_.volume) {
-    // Short lines that fit the panel; the whole text in the tooltips.
-    const std::string name = fs::path(doc_.volume->source).filename().string();
-    ImGui::TextUnformatted(name.empty() ? doc_.volume->source.c_str() : name.c_str());
-    ui::tooltip(doc_.volume->source.c_str());
-    ImGui::TextDisabled("%d x %d x %d %s", doc_.volume->dims[0], doc_.volume->dims[1],
-                        doc_.volume->dims[2], voxelTypeName(doc_.volume->type));
-    ImGui::TextDisabled("spacing %.4g x %.4g x %.4g%s", doc_.volume->spacing.x,
-                        doc_.volume->spacing.y, doc_.volume->spacing.z,
-                        doc_.volumeSpacing ? " (given)" : "");
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Set##spacing")) {
-      dialogs_.spacing = {doc_.volume->spacing.x, doc_.volume->spacing.y, doc_.volume->spacing.z};
-      ImGui::OpenPopup("Voxel spacing");
-    }
-    ui::tooltip(
-        "The voxel spacing in mm, for files that say none (image stacks, NumPy, raw) or "
-        "say it wrong; remembered for this file");
-    drawSpacingPopup();
-    ImGui::TextDisabled("values %.6g .. %.6g", doc_.volume->range[0], doc_.volume->range[1]);
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("orientation: %s", doc_.volume->orientation.c_str());
-    for (const std::string& w : doc_.volume->warnings) {
-      ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "warning: %s", w.c_str());
-    }
-    ImGui::PopTextWrapPos();
-    ui::tooltip(
-        "Oriented volumes are shown as they lie in the patient: azimuth 0, elevation 0 "
-        "is the anterior view (face toward you, head up, patient left on the right)");
-  }
+  drawVolumeInfo();
   if (loading_.active()) {
     ImGui::ProgressBar(loading_.progress(), ImVec2(-80, 0),
                        ("loading " + fs::path(loading_.spec()).filename().string()).c_str());
