@@ -146,6 +146,9 @@ void setUpImGui(GLFWwindow* window, const GuiOptions& options) {
   io.IniFilename = options.screenshot.empty() ? iniPath.c_str() : nullptr;
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0.0f;
+  // A switch that has no effect (MIP's unused sections, back-to-front's early termination) is
+  // plainly greyed, not just a little dimmer than the live ones.
+  ImGui::GetStyle().DisabledAlpha = 0.4f;
   // A modal dialog leaves the view as it is: no haze over the picture behind it (ImGui dims
   // everything behind a modal by default), so what is rendered stays what is judged.
   ImGui::GetStyle().Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.0f);
