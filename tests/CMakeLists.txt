@@ -109,7 +109,7 @@ if(TFS_BUILD_GUI)
     ui/test_animation_panel.cpp ui/test_labels_panel.cpp ui/test_autosave.cpp ui/test_preset_shelf.cpp
     ui/test_inspector_controller.cpp ui/test_labels_controller.cpp
     ui/test_keyframes_controller.cpp ui/test_slice_views.cpp
-    ui/test_test_hooks.cpp)
+    ui/test_test_hooks.cpp ui/test_settings_panel.cpp)
   target_link_libraries(tfs_ui_tests PRIVATE tfs_ui tfs_renderer tfs_gui_state tfs_warnings GTest::gtest_main)
   target_compile_definitions(tfs_ui_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
     TFS_TF_FIXTURES="${TFS_TF_FIXTURES}")

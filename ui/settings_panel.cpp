@@ -402,26 +402,30 @@ bool drawCrop(RenderSettings& s, const std::array<int, 3>& dims,
       s.crop.reset();
     }
   }
-  if (!s.crop) {
-    return changed;
-  }
+  // The planes show (greyed, the whole volume) while the box is off, so that ticking or
+  // unticking it moves nothing under the pointer.
+  const std::array<double, 6> whole{0.0, 1.0 * dims[0], 0.0, 1.0 * dims[1], 0.0, 1.0 * dims[2]};
+  std::array<double, 6> c = s.crop.value_or(whole);
+  ImGui::BeginDisabled(!s.crop);
   for (std::size_t a = 0; a < 3; ++a) {
-    auto& c = *s.crop;
     float lo = static_cast<float>(c[2 * a]);
     float hi = static_cast<float>(c[2 * a + 1]);
     const float n = static_cast<float>(dims[a]);
     if (ImGui::DragFloatRange2(planeNames[a].c_str(), &lo, &hi, 0.25f, 0.0f, n, "%.1f", "%.1f",
-                               ImGuiSliderFlags_AlwaysClamp)) {
+                               ImGuiSliderFlags_AlwaysClamp) &&
+        s.crop) {
       c[2 * a] = std::clamp(lo, 0.0f, n - 0.5f);
       c[2 * a + 1] = std::clamp(hi, static_cast<float>(c[2 * a]) + 0.5f, n);
+      s.crop = c;
       changed = true;
     }
   }
   changed |= fieldCheckbox(s, "render.cropInverse");
-  if (ImGui::Button("Whole volume")) {
-    s.crop = std::array<double, 6>{0.0, 1.0 * dims[0], 0.0, 1.0 * dims[1], 0.0, 1.0 * dims[2]};
+  if (ImGui::Button("Whole volume") && s.crop) {
+    s.crop = whole;
     changed = true;
   }
+  ImGui::EndDisabled();
   return changed;
 }
 
