@@ -212,7 +212,7 @@ void App::drawSpacingPopup() {
   ImGui::BeginDisabled(!doc_.volumeSpacing);
   if (ImGui::Button("The file's own")) {
     rememberSpacing(p_, doc_.volumeSpec, std::nullopt);
-    loading_.start(doc_.volumeSpec, doc_.volumeRaw);
+    startLoad(doc_.volumeSpec, doc_.volumeRaw);
     ImGui::CloseCurrentPopup();
   }
   ImGui::EndDisabled();

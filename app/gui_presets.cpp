@@ -71,10 +71,7 @@ void App::drawPresetList() {
     }
     ui::tooltip("What the last import approximated (trailing commas, colour spaces, ...)");
   }
-  presets_.presetRange = p_.presetRange;
-  if (ImGui::Checkbox("ParaView maps at their own values", &p_.presetRange)) {
-    presets_.presetRange = p_.presetRange;
-  }
+  ImGui::Checkbox("ParaView maps at their own values", &presets_.presetRange);
   ui::tooltip(
       "On: a ParaView map's points stay at the values its file gives (ParaView's \"use preset "
       "range\", --tf-range preset). Off: the map is stretched over the volume's values, as "

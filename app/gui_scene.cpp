@@ -98,6 +98,7 @@ void App::rememberSession() {
   p_.fourViews = slices_.fourViews;
   p_.sliceWindow = slices_.grey;
   p_.labelFill = slices_.labelFill;
+  p_.presetRange = presets_.presetRange;
   p_.labelOutline = slices_.labelOutline;
 }
 
