@@ -26,8 +26,8 @@ target_link_libraries(tfs_renderer
 file(GLOB TFS_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
 # The ray caster's shader, assembled from its chunks in this order (a message "N:L" from the GLSL
 # compiler names line L of chunk N, counting the header as 0).
-set(RAYCAST_CHUNKS header interface filtering bricks sampling classification light shading
-  compositing skipping march light_pass)
+set(RAYCAST_CHUNKS header interface filtering bricks sampling channels classification light
+  shading compositing skipping march light_pass)
 list(TRANSFORM RAYCAST_CHUNKS PREPEND ${PROJECT_SOURCE_DIR}/resources/shaders/raycast/)
 list(TRANSFORM RAYCAST_CHUNKS APPEND .glsl)
 set(RAYCAST_FRAG ${CMAKE_CURRENT_BINARY_DIR}/shaders/raycast.frag)

@@ -55,6 +55,7 @@ gtest_discover_tests(tfs_unit_tests TEST_FILTER "${TFS_SLOW_UNIT_TESTS}"
 
 add_executable(tfs_gl_tests
   gl/gl_test_support.cpp
+  gl/test_channels.cpp
   gl/test_closed_forms.cpp
   gl/test_gradient_classification.cpp
   gl/test_shadows.cpp

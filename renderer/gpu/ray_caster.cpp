@@ -19,6 +19,7 @@
 #include "renderer/render/classification.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/render/shader_variant.h"
+#include "renderer/render/table_lookup.h"
 #include "renderer/tf/preintegration.h"
 
 namespace tfs {
@@ -132,6 +133,7 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   texToData_[1] = volume.intercept;
   tableValid_ = false;
   ++volumeStamp_;
+  mix_.clear();
   clearLabels();
 }
 
@@ -220,24 +222,6 @@ void RayCaster::uploadLabelTable() {
 }
 
 std::array<double, 2> RayCaster::tableDomain() const { return tableDomainFor(range_); }
-
-namespace {
-/// The shader's uTableMap: table coordinate = (texture value * z) * x + y, that is
-/// ((data - lo) / (hi - lo) * (n - 1) + 0.5) / n with data = texture value * a + b.
-/// Float data spanning ~1e38 has a slope near 1e-38, below the smallest normal float, which a
-/// GPU flushes to 0 (every sample would classify as the lowest value): the texture value is then
-/// first scaled by z = 2^-64 (exact; values up to 3.4e38 stay normal), and the slope by 2^64.
-glm::dvec3 tableMapping(const std::array<double, 2>& domain, double a, double b, int tableSize) {
-  const auto n = static_cast<double>(tableSize);
-  const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
-  glm::dvec3 map(a * k, (b - domain[0]) * k + 0.5 / n, 1.0);
-  if (map.x != 0.0 && std::abs(map.x) < 0x1p-60) {
-    map.z = 0x1p-64;
-    map.x /= map.z;
-  }
-  return map;
-}
-}  // namespace
 
 void RayCaster::updateTable(const TransferFunction& tf, const RenderSettings& settings) {
   checkClassification(tf, settings);
@@ -377,7 +361,8 @@ RenderStats RayCaster::readCounters() const {
 }
 
 void RayCaster::bindOccupancy() const {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, occupancy_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1,
+                   !mix_.empty() && mixSkipping_ ? mixOccupancy_.id() : occupancy_.id());
 }
 
 void RayCaster::bindBricks() const {
@@ -491,6 +476,9 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.shadowNear = !previewLight_;
   in.labels = labelsActive();
   in.labelFactors = labelFactors_;
+  in.mixChannels = static_cast<int>(mix_.size());
+  // The mix's blocks are skipped only through the leaps of every channel together.
+  in.skipping = in.skipping && (mix_.empty() || mixSkipping_);
   return in;
 }
 
@@ -506,6 +494,10 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   }
   checkShadowLoops(settings);
   updateTable(tf, settings);
+  if (!mix_.empty() && settings.mode == RenderMode::Composite) {
+    checkMix(settings);
+    updateMixOccupancy();
+  }
   // Rays march in the box's own frame: an oriented (even oblique) volume needs only its rotation.
   const CameraFrame frame =
       inBoxFrame(resolveCamera(camera, extent_, viewport.width, viewport.height), boxToDisplay_);
@@ -514,7 +506,13 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   const std::uint32_t key = shaderKey(shaderInputs(settings, frame.orthographic, countSamples));
   const GLuint p = program(key);
   glUseProgram(p);
-  const FrameUniforms u = frameUniforms(settings, frame, viewport, tableMap);
+  FrameUniforms u = frameUniforms(settings, frame, viewport, tableMap);
+  for (std::size_t i = 0; i < mix_.size(); ++i) {
+    const glm::dvec3& m = mix_[i].tableMap;
+    u.channelMap[i] = {static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.z),
+                       0.0f};
+    u.channelGrad[i] = static_cast<float>(mix_[i].texToData / texToData_[0]);
+  }
   glNamedBufferSubData(frameBuffer_.id(), 0, sizeof u, &u);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, frameBuffer_.id());
 
@@ -534,6 +532,10 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   if (labelsActive()) {
     glBindTextureUnit(14, labelsTex_.id());
     glBindTextureUnit(15, labelTableTex_.id());
+  }
+  for (std::size_t i = 0; i < mix_.size(); ++i) {
+    glBindTextureUnit(16 + static_cast<GLuint>(i), mix_[i].volume);
+    glBindTextureUnit(19 + static_cast<GLuint>(i), mix_[i].table);
   }
   bindOccupancy();
   bindBricks();

@@ -81,6 +81,25 @@ class RayCaster {
   void adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks = {});
   bool hasVolume() const { return static_cast<bool>(volumeTex_); }
 
+  /// A further channel of a physical mix (docs/model.md, Channels), as another caster holds it:
+  /// its volume texture, its table baked for the mix's settings, and their maps.
+  struct MixInput {
+    GLuint volume = 0;
+    GLuint table = 0;
+    glm::dvec3 tableMap{1.0, 0.0, 1.0};
+    double texToData = 1.0;  ///< texture value to data value, the slope
+    std::array<int, 3> dims{0, 0, 0};
+    LeapCache::Leaps leaps;  ///< its blocks' leaps for this table (null: none)
+  };
+  /// This caster's channel as a further channel of another caster's mix: its table baked for
+  /// `tf` and `settings` as render() would bake it, its texture and their maps. Throws InputError
+  /// for what the mix cannot carry (a bricked volume, a 2D TF, pre-integration). The handles stay
+  /// valid until this caster's next volume or bake.
+  MixInput mixInput(const TransferFunction& tf, const RenderSettings& settings);
+  /// The further channels (at most 3) that the renders which follow mix with this caster's own:
+  /// extinctions and emissions add. Empty: the volume alone. Throws InputError when one is not on
+  /// this volume's grid or there are more than 3.
+  void setMixChannels(std::vector<MixInput> channels);
   /// Takes in a label map on the current volume's grid (labelMapFromVolume checked it against
   /// the volume): ids as 8-bit integers where they fit, else 16-bit. A new volume drops it.
   /// Throws InputError when the grid is not the current volume's or exceeds the GL's 3D limit.
@@ -242,6 +261,15 @@ class RayCaster {
   int labelMaxId_ = 0;
   int labelTableRows_ = 0;
   bool labelFactors_ = false;  ///< some label's m lies strictly between 0 and 1
+  std::vector<MixInput> mix_;  ///< the physical mix's further channels (setMixChannels)
+  /// The mix's leaps: a block is empty only where every channel's table leaves it empty.
+  gl::Buffer mixOccupancy_;
+  std::vector<const void*> mixLeapsKey_;  ///< the channels' leaps mixOccupancy_ was made from
+  bool mixSkipping_ = false;              ///< mixOccupancy_ holds the current mix's leaps
+  /// Rebuilds mixOccupancy_ when a channel's leaps changed.
+  void updateMixOccupancy();
+  /// Refuses what the physical mix cannot carry, naming it.
+  void checkMix(const RenderSettings& settings) const;
   LabelMode labelMode_ = LabelMode::Mask;
   LabelTable labelTable_;
   std::uint64_t labelStamp_ = 0;

@@ -73,6 +73,8 @@ class LeapCache {
   Leaps leaps(const BlockRanges& ranges, const BakedTable& table, bool* rebuilt = nullptr);
   /// The same for a table over (value, gradient).
   Leaps leaps(const BlockRanges& ranges, const BakedTable2D& table, bool* rebuilt = nullptr);
+  /// The leaps last made (null before any).
+  Leaps current() const { return valid_ ? leaps_ : nullptr; }
   /// Forget the leaps: the next call computes them.
   void clear() { valid_ = false; }
 

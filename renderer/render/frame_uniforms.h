@@ -57,15 +57,17 @@ struct alignas(16) FrameUniforms {
   std::array<float, 4> lightU{};
   std::array<float, 4> lightV{};
   std::array<float, 4> lightW{};
+  std::array<std::array<float, 4>, 3> channelMap{};
+  std::array<float, 4> channelGrad{};
 };
-static_assert(sizeof(FrameUniforms) == 432, "std140: 27 rows of 16 bytes");
+static_assert(sizeof(FrameUniforms) == 496, "std140: 31 rows of 16 bytes");
 
 /// Each member of the block by its GLSL name and its offset in FrameUniforms (for the test).
 struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 35> kFrameMembers{{
+inline constexpr std::array<FrameMember, 37> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -101,6 +103,8 @@ inline constexpr std::array<FrameMember, 35> kFrameMembers{{
     {"uLightU", offsetof(FrameUniforms, lightU)},
     {"uLightV", offsetof(FrameUniforms, lightV)},
     {"uLightW", offsetof(FrameUniforms, lightW)},
+    {"uChannelMap[0]", offsetof(FrameUniforms, channelMap)},
+    {"uChannelGrad", offsetof(FrameUniforms, channelGrad)},
 }};
 
 }  // namespace tfs

@@ -24,6 +24,10 @@ enum class Projection { Perspective, Orthographic };
 /// the 1D table (docs/contract.md §1); pre-integrated classification looks up each segment's
 /// (front, back) values in a 2D table integrated through the TF (renderer/tf/preintegration.h).
 enum class Classification { Post, PreIntegrated };
+/// How the visible channels of a multi-channel volume meet in a pixel (docs/model.md, Channels):
+/// physical (media in one space: extinctions and emissions add; exact), additive (each channel
+/// composited alone, the images summed: napari's) or max (each channel's MIP, summed).
+enum class ChannelMix { Physical, Additive, Max };
 
 struct RenderSettings {
   RenderMode mode = RenderMode::Composite;
@@ -54,6 +58,7 @@ struct RenderSettings {
   bool cropInverse = false;
   int tableSize = 4096;  ///< entries of the baked TF table (>= 1024)
   Classification classification = Classification::Post;
+  ChannelMix mix = ChannelMix::Physical;  ///< channels only; a scalar volume ignores it
   bool operator==(const RenderSettings&) const = default;
 };
 
@@ -110,6 +115,10 @@ inline constexpr std::array<EnumName<RenderMode>, 2> kRenderModeNames{
     {{RenderMode::Composite, "composite"}, {RenderMode::MaximumIntensity, "mip"}}};
 inline constexpr std::array<EnumName<Classification>, 2> kClassificationNames{
     {{Classification::Post, "post"}, {Classification::PreIntegrated, "pre-integrated"}}};
+inline constexpr std::array<EnumName<ChannelMix>, 3> kChannelMixNames{
+    {{ChannelMix::Physical, "physical"},
+     {ChannelMix::Additive, "additive"},
+     {ChannelMix::Max, "max"}}};
 inline constexpr std::array<EnumName<Projection>, 2> kProjectionNames{
     {{Projection::Perspective, "perspective"}, {Projection::Orthographic, "orthographic"}}};
 inline constexpr std::array<EnumName<ShadowMode>, 2> kShadowModeNames{

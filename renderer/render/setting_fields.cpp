@@ -207,6 +207,19 @@ std::vector<Field<R>> makeShadingFields() {
   };
 }
 
+/// How a multi-channel volume's channels meet (docs/model.md, Channels).
+Field<R> mixField() {
+  return choice<R>(
+      plain("render.mix", "--mix", "Channel mix",
+            "How several channels meet: physical (media in one space, exact), additive "
+            "(images summed) or max (MIPs summed)",
+            "Physical: every channel absorbs and emits in the same space, so their "
+            "extinctions and emissions add, as the emission-absorption model says. "
+            "Additive: each channel composited alone and the images summed (napari's "
+            "blending). Max: each channel's MIP, summed (the fluorescence convention)."),
+      kChannelMixNames, [](auto& s) -> auto& { return s.mix; });
+}
+
 std::vector<Field<R>> makeRenderFields() {
   std::vector<Field<R>> fields = {
       choice<R>(
@@ -359,7 +372,11 @@ std::string FieldInfo::key() const {
 }
 
 std::span<const Field<RenderSettings>> renderFields() {
-  static const std::vector<Field<RenderSettings>> fields = makeRenderFields();
+  static const std::vector<Field<RenderSettings>> fields = [] {
+    std::vector<Field<RenderSettings>> f = makeRenderFields();
+    f.push_back(mixField());
+    return f;
+  }();
   return fields;
 }
 

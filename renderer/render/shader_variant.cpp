@@ -37,6 +37,8 @@ enum Bit : std::uint32_t {
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
+// Bits 26..27: the channels mixed with the volume's own in the physical mix (0..3).
+constexpr int kMixShift = 26;
 
 struct ShaderSwitch {
   const char* define;
@@ -67,6 +69,7 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"LABEL_FACTORS", kLabelFactors}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
+int mixChannelsOf(std::uint32_t key) { return static_cast<int>((key >> kMixShift) & 3u); }
 }  // namespace
 
 ShaderInputs shaderInputsFor(const RenderSettings& settings) {
@@ -124,6 +127,10 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   // The ceiling classifies nothing.
   key |= in.labels && !(in.ceiling && !mip) ? kLabels : 0u;
   key |= (key & kLabels) != 0u && in.labelFactors ? kLabelFactors : 0u;
+  // The physical mix composites (MIP and the ceiling classify no mixture).
+  if (in.mixChannels > 0 && !mip && !in.ceiling) {
+    key |= static_cast<std::uint32_t>(std::clamp(in.mixChannels, 0, 3)) << kMixShift;
+  }
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
@@ -149,6 +156,7 @@ std::string shaderDefines(std::uint32_t key) {
     text += "#define " + std::string(sw.define) + ((key & sw.bit) != 0 ? " 1\n" : " 0\n");
   }
   text += "#define ATLASES " + std::to_string(atlasesOf(key)) + "\n";
+  text += "#define MIX_CHANNELS " + std::to_string(mixChannelsOf(key)) + "\n";
   return text;
 }
 
@@ -161,6 +169,10 @@ std::string describeShaderKey(std::uint32_t key) {
   }
   if ((key & kBricked) != 0) {
     text += " ATLASES=" + std::to_string(atlasesOf(key));
+  }
+  if (mixChannelsOf(key) > 0) {
+    text +=
+        std::string(text.empty() ? "" : " ") + "MIX_CHANNELS=" + std::to_string(mixChannelsOf(key));
   }
   return text.empty() ? "(no switches)" : text;
 }
@@ -216,6 +228,24 @@ void eachCombination(const ShaderInputs& base, std::initializer_list<Switch> swi
     }
     add(in);
   }
+}
+/// The physical mix: three further channels with each switch its code meets (shading, the
+/// strongest channel's normal; the order; association; labels), one and two over the default,
+/// and three with the independent switches all on, shaded or not.
+template <typename F>
+void insertMixKeys(const ShaderInputs& plain, const ShaderInputs& allOn, F insert) {
+  using S = ShaderInputs;
+  ShaderInputs mixed = plain;
+  mixed.mixChannels = 3;
+  eachCombination(mixed, {&S::shading, &S::backToFront, &S::associated, &S::labels, &S::skipping},
+                  insert);
+  for (int channels = 1; channels <= 2; ++channels) {
+    mixed.mixChannels = channels;
+    insert(mixed);
+  }
+  ShaderInputs mixedAllOn = allOn;
+  mixedAllOn.mixChannels = 3;
+  eachCombination(mixedAllOn, {&S::shading}, insert);
 }
 }  // namespace
 
@@ -289,6 +319,7 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     keys.insert(shaderKey(in));
     keys.insert(lightPassKey(shaderKey(in)));
   });
+  insertMixKeys(plain, allOn, insert);
   // Opacity factors (the re-correction of α) where labelledAlpha is called: the 1D and 2D
   // classification, pre-integrated segments, MIP, and the light volume's pass.
   ShaderInputs factors = plain;

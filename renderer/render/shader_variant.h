@@ -40,6 +40,8 @@ struct ShaderInputs {
   /// with labels: some label's opacity factor m lies strictly between 0 and 1 (the rest need
   /// no re-correction of α, two pow() a sample fewer)
   bool labelFactors = false;
+  /// Channels mixed with the volume's own in the physical mix (docs/model.md, Channels): 0 to 3.
+  int mixChannels = 0;
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -82,7 +84,8 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// light pass with each of the 2D classification, bricks, the inverse crop and float volumes;
 /// labels with each of shading, MIP, order, skipping, association, pre-integration, the 2D
 /// classification, bricks and shadows (and the light pass), and labels with opacity factors
-/// with each classification, MIP and the light pass.
+/// with each classification, MIP and the light pass; the physical mix of channels with each
+/// combination of shading, order, association and labels.
 std::vector<std::uint32_t> shaderKeysToCheck();
 
 }  // namespace tfs

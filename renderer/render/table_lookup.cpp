@@ -54,4 +54,15 @@ glm::dvec4 lookupTable2D(const BakedTable2D& table, double data, double g) {
   return out;
 }
 
+glm::dvec3 tableMapping(const std::array<double, 2>& domain, double a, double b, int tableSize) {
+  const auto n = static_cast<double>(tableSize);
+  const double k = (n - 1.0) / (n * (domain[1] - domain[0]));
+  glm::dvec3 map(a * k, (b - domain[0]) * k + 0.5 / n, 1.0);
+  if (map.x != 0.0 && std::abs(map.x) < 0x1p-60) {
+    map.z = 0x1p-64;
+    map.x /= map.z;
+  }
+  return map;
+}
+
 }  // namespace tfs

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -414,6 +415,24 @@ TransferFunction TransferFunction::defaultRamp(double lo, double hi) {
   }
   tf.color = {{lo, glm::dvec3(0.0)}, {hi, glm::dvec3(1.0)}};
   tf.opacity = {{lo, 0.0}, {hi, 0.5}};
+  return tf;
+}
+
+TransferFunction TransferFunction::channelRamp(int k, double lo, double hi) {
+  struct Dye {
+    const char* name;
+    glm::dvec3 rgb;
+  };
+  static constexpr std::array<Dye, 4> kDyes{{{"green", {0.0, 1.0, 0.0}},
+                                             {"magenta", {1.0, 0.0, 1.0}},
+                                             {"cyan", {0.0, 1.0, 1.0}},
+                                             {"yellow", {1.0, 1.0, 0.0}}}};
+  const Dye& dye = kDyes[static_cast<std::size_t>(std::clamp(k, 0, 3))];
+  TransferFunction tf = defaultRamp(lo, hi);
+  tf.name = std::string("channel ") + std::to_string(k) + " ramp (" + dye.name + ")";
+  for (ColorPoint& p : tf.color) {
+    p.rgb = dye.rgb;
+  }
   return tf;
 }
 

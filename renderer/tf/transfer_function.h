@@ -255,6 +255,9 @@ class TransferFunction {
 
   /// The CLI's default: a grey ramp over [lo, hi], opacity rising from 0 to 0.5.
   static TransferFunction defaultRamp(double lo, double hi);
+  /// A multi-channel volume's default for channel k: its dye's colour at every value (green,
+  /// magenta, cyan, yellow for channels 0 to 3), opacity rising from 0 to 0.5 over [lo, hi].
+  static TransferFunction channelRamp(int k, double lo, double hi);
 
  private:
   static std::uint64_t nextVersion();

@@ -52,10 +52,23 @@ Volume makeSynthetic(const std::string& spec) {
   const auto parts = splitColon(spec, ':');
   if (parts.size() < 2 || parts[0] != "synthetic") {
     throw InputError(spec +
-                     ": expected synthetic:marschner-lobb[:N], synthetic:sphere[:N] or "
-                     "synthetic:constant:NX,NY,NZ:V");
+                     ": expected synthetic:marschner-lobb[:N], synthetic:sphere[:N], "
+                     "synthetic:constant:NX,NY,NZ:V or synthetic:cells[:N[:C]]");
   }
   const std::string& kind = parts[1];
+  if (kind == "cells") {
+    if (parts.size() > 4) {
+      throw InputError(spec + ": expected synthetic:cells[:N[:C]]");
+    }
+    long long channels = 3;
+    if (parts.size() == 4 &&
+        (!parseLongLong(parts[3], channels) || channels < 1 || channels > kMaxChannels)) {
+      throw InputError(spec + ": channels '" + parts[3] + "': expected 1 to " +
+                       std::to_string(kMaxChannels));
+    }
+    return makeSyntheticCells(spec, parts.size() >= 3 ? parseSize(spec, parts[2]) : 128,
+                              static_cast<int>(channels));
+  }
   Volume v;
   v.source = spec;
   if (kind == "marschner-lobb" || kind == "sphere") {
@@ -125,7 +138,7 @@ Volume makeSynthetic(const std::string& spec) {
     }
   } else {
     throw InputError(spec + ": unknown synthetic volume '" + kind +
-                     "' (expected marschner-lobb, sphere or constant)");
+                     "' (expected marschner-lobb, sphere, constant or cells)");
   }
   v.updateRange();
   return v;

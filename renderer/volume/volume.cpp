@@ -1,6 +1,8 @@
 // Volume helpers: voxel types, extents, value access and range.
 #include "renderer/volume/volume.h"
 
+#include "renderer/core/error.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
 
 namespace tfs {
 
@@ -238,6 +241,55 @@ void Volume::updateRange() {
   const double a = r[0] * slope + intercept;
   const double b = r[1] * slope + intercept;
   range = {std::min(a, b), std::max(a, b)};
+}
+
+void splitChannels(Volume& v, const std::vector<std::uint8_t>& data, int count,
+                   ChannelLayout layout, const std::string& path) {
+  if (count < 1 || count > kMaxChannels) {
+    throw InputError(path + ": " + std::to_string(count) + " channels: at most " +
+                     std::to_string(kMaxChannels) + " are supported");
+  }
+  const std::size_t size = voxelSize(v.type);
+  const std::size_t voxels = v.voxelCount();
+  if (data.size() != voxels * size * static_cast<std::size_t>(count)) {
+    throw InputError(path + ": the data holds " + std::to_string(data.size()) + " bytes, not the " +
+                     std::to_string(voxels * size * static_cast<std::size_t>(count)) + " of " +
+                     std::to_string(count) + " channels");
+  }
+  v.channels.clear();
+  for (int k = 0; k < count; ++k) {
+    Volume* c = &v;
+    if (k > 0) {
+      Volume extra;
+      extra.dims = v.dims;
+      extra.spacing = v.spacing;
+      extra.type = v.type;
+      extra.slope = v.slope;
+      extra.intercept = v.intercept;
+      extra.source = v.source;
+      extra.modality = v.modality;
+      extra.oriented = v.oriented;
+      extra.directions = v.directions;
+      extra.origin = v.origin;
+      extra.orientation = v.orientation;
+      v.channels.push_back(std::move(extra));
+      c = &v.channels.back();
+    }
+    c->channelName = "channel " + std::to_string(k);
+    std::vector<std::uint8_t> own(voxels * size);
+    if (layout == ChannelLayout::Planar) {
+      std::memcpy(own.data(), data.data() + static_cast<std::size_t>(k) * voxels * size,
+                  voxels * size);
+    } else {
+      const std::uint8_t* from = data.data() + static_cast<std::size_t>(k) * size;
+      const std::size_t stride = size * static_cast<std::size_t>(count);
+      for (std::size_t i = 0; i < voxels; ++i) {
+        std::memcpy(own.data() + i * size, from + i * stride, size);
+      }
+    }
+    c->data = std::move(own);
+    c->updateRange();
+  }
 }
 
 std::uint64_t Histogram::maxCount() const {

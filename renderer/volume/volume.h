@@ -95,7 +95,32 @@ struct Volume {
   /// The rotation (or reflection, for a left-handed voxel frame) from the box's axes to the
   /// display frame (x = patient Left, y = Superior, z = Anterior); identity when not oriented.
   glm::dmat3 boxToDisplay() const;
+
+  /// Channels 1 on of a multi-channel volume (docs/model.md, Channels): scalar volumes on this
+  /// volume's grid (its dims, spacing and orientation), each with its own voxel type, slope,
+  /// range and name; this volume is channel 0. Empty for a scalar volume.
+  std::vector<Volume> channels;
+  /// What the file calls this channel ("channel 0" when it says nothing).
+  std::string channelName;
+  int channelCount() const { return 1 + static_cast<int>(channels.size()); }
+  /// Channel k (0 = this volume), 0 <= k < channelCount().
+  const Volume& channel(int k) const {
+    return k == 0 ? *this : channels[static_cast<std::size_t>(k - 1)];
+  }
 };
+
+/// The most channels a volume may carry (one ray samples them all in one pass).
+inline constexpr int kMaxChannels = 4;
+
+/// How the channels of a file lie: interleaved (channels fastest: NRRD, TIFF's RGB) or planar
+/// (one whole volume after the other: NIfTI's dim[5], NumPy with a leading channel axis).
+enum class ChannelLayout { Interleaved, Planar };
+/// Splits `data` (`count` channels laid out as `layout` says, each voxel voxelSize(v.type) bytes)
+/// into `v`'s channels: channel 0 into v.data, the others into v.channels on v's grid, each with
+/// v's type, slope and intercept, its range computed, named "channel K". Throws InputError
+/// naming `path` when count is not 1..kMaxChannels or the data's size does not match.
+void splitChannels(Volume& v, const std::vector<std::uint8_t>& data, int count,
+                   ChannelLayout layout, const std::string& path);
 
 /// Trilinear, cell-centred, clamp-to-edge sample of the data value at texture coordinate tc in
 /// [0,1]^3 (docs/contract.md §1 Sampling), in double, as the ray caster's exact filtering does it:

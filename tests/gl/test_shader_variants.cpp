@@ -116,8 +116,13 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   std::size_t labelled = 0;
   std::size_t labelledPasses = 0;
   std::size_t factors = 0;
+  std::size_t mixed = 0;
   for (const std::uint32_t key : keys) {
     const std::string d = describeShaderKey(key);
+    if (d.find("MIX_CHANNELS") != std::string::npos) {
+      ++mixed;
+      continue;
+    }
     if (d.find("LABELS") != std::string::npos) {
       EXPECT_EQ(d.find("LIGHT_PASS") != std::string::npos, keyIsLightPass(key)) << d;
       (keyIsLightPass(key) ? labelledPasses : labelled) += 1;
@@ -151,7 +156,11 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   EXPECT_EQ(labelled, 50u + 6u);
   EXPECT_EQ(labelledPasses, 4u + 1u);
   EXPECT_EQ(factors, 7u);
-  const std::size_t lit = shadows + volumeShadows + lightPasses + labelled + labelledPasses;
+  // The physical mix of three further channels: shading × labels × (front-to-back: associated
+  // with skipping on or off, or not; back-to-front: associated or not) = 20, one and two
+  // channels over the default, three with the independent switches on, shaded or not.
+  EXPECT_EQ(mixed, 20u + 2u + 2u);
+  const std::size_t lit = shadows + volumeShadows + lightPasses + labelled + labelledPasses + mixed;
   EXPECT_GE(keys.size(), 2u * 86u + gradient + lit);
   EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + lit);
   for (const std::uint32_t key : keys) {

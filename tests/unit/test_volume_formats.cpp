@@ -323,3 +323,21 @@ TEST(Samples, DicomSeriesSortedByPosition) {
   EXPECT_GT(v.spacing.z, 0.0);
   EXPECT_GT(v.range[1], v.range[0]);
 }
+
+TEST(NiftiChannels, Dim5IsReadAsChannelsOneVolumeAfterAnother) {
+  // dim[5] = 2 (intent vector): channel 0's 2 x 1 x 1 voxels, then channel 1's.
+  std::string file = nifti1(4, 16, {2, 1, 1}, {1, 1, 1}, 0, 0, int16s({1, 2, 30, 40}));
+  putAt<short>(file, 40, 5);
+  putAt<short>(file, 50, 2);
+  const fs::path p = test::scratchDir() / "two.nii";
+  test::writeText(p, file);
+  const Volume v = loadNifti(p.string());
+  ASSERT_EQ(v.channelCount(), 2);
+  EXPECT_DOUBLE_EQ(v.value(1, 0, 0), 2.0);
+  EXPECT_DOUBLE_EQ(v.channel(1).value(0, 0, 0), 30.0);
+  EXPECT_DOUBLE_EQ(v.channel(1).value(1, 0, 0), 40.0);
+  putAt<short>(file, 50, 5);
+  test::writeText(p, file + int16s({1, 2, 3, 4, 5, 6}));
+  EXPECT_NE(messageOf<InputError>([&] { loadNifti(p.string()); }).find("at most 4"),
+            std::string::npos);
+}

@@ -326,3 +326,49 @@ TEST(LoadVolume, TheFormatTableDrivesDetectionAndTheFilter) {
   test::writeText(inv, "not a tar");
   expectContains(messageOf<InputError>([&] { loadVolume(inv.string()); }), "extract it");
 }
+
+TEST(NrrdChannels, AVectorAxisFirstIsReadAsChannels) {
+  // Two channels interleaved (channel fastest), uint8, 2 x 1 x 1 voxels.
+  const fs::path p = test::scratchDir() / "two.nrrd";
+  test::writeText(p,
+                  "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 2 1 1\nkinds: vector domain "
+                  "domain domain\nspacings: NaN 2 3 4\nencoding: raw\n\n" +
+                      std::string("\x0a\x14\x0b\x15", 4));
+  const Volume v = loadNrrd(p.string());
+  ASSERT_EQ(v.channelCount(), 2);
+  EXPECT_EQ(v.dims, (std::array<int, 3>{2, 1, 1}));
+  EXPECT_DOUBLE_EQ(v.value(0, 0, 0), 10.0);
+  EXPECT_DOUBLE_EQ(v.value(1, 0, 0), 11.0);
+  EXPECT_DOUBLE_EQ(v.channel(1).value(0, 0, 0), 20.0);
+  EXPECT_DOUBLE_EQ(v.channel(1).value(1, 0, 0), 21.0);
+  EXPECT_EQ(v.channel(1).range, (std::array<double, 2>{20.0, 21.0}));
+  EXPECT_EQ(v.channel(1).spacing, glm::dvec3(2.0, 3.0, 4.0));
+  EXPECT_EQ(v.channel(1).channelName, "channel 1");
+}
+
+TEST(NrrdChannels, HostileLayoutsAreRefused) {
+  const std::string data(5 * 8, '\x01');
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 4\nsizes: 5 2 2 2\nencoding: "
+                           "raw\n\n" +
+                           data),
+                 "at most 4");
+  // A space or time axis first is not a channel axis.
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 2 2 2\nkinds: domain "
+                           "domain domain domain\nencoding: raw\n\n" +
+                           data),
+                 "kind 'domain'");
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 2 2 2\nkinds: time "
+                           "domain domain domain\nencoding: raw\n\n" +
+                           data),
+                 "kind 'time'");
+  // A space direction on the channel axis: four directions, not three.
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 2 2 2\nspace: LPS\nspace "
+                           "directions: (1,0,0) (1,0,0) (0,1,0) (0,0,1)\nencoding: raw\n\n" +
+                           data),
+                 "expected 3 vectors");
+  // Too little data for the channels.
+  expectContains(nrrdError("NRRD0004\ntype: uchar\ndimension: 4\nsizes: 3 2 2 2\nencoding: "
+                           "raw\n\n" +
+                           std::string(16, '\x01')),
+                 "truncated");
+}

@@ -129,6 +129,19 @@ VoxelType niftiVoxelType(const nifti_image& h, const std::string& path, bool& co
   }
 }
 
+/// The channels of a NIfTI volume: dim[5], a vector's components (intent vector), one whole
+/// volume after another; 1 without. Throws InputError over kMaxChannels.
+int niftiChannels(const nifti_image& h, const std::string& path) {
+  if (!(h.ndim >= 5 && h.dim[4] <= 1 && h.dim[5] > 1)) {
+    return 1;
+  }
+  if (h.dim[5] > kMaxChannels) {
+    throw InputError(path + ": dim[5] = " + std::to_string(h.dim[5]) + " channels: at most " +
+                     std::to_string(kMaxChannels) + " are supported");
+  }
+  return static_cast<int>(h.dim[5]);
+}
+
 }  // namespace
 
 Volume loadNifti(const std::string& path, LoadControl* control) {
@@ -145,8 +158,9 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
     throw InputError(path + ": dim[0]: " + std::to_string(h.ndim) +
                      " dimensions; expected a 3D volume");
   }
+  const int channelCount = niftiChannels(h, path);
   for (int d = 4; d <= std::min<int64_t>(h.ndim, 7); ++d) {
-    if (h.dim[d] > 1) {
+    if (h.dim[d] > 1 && !(d == 5 && channelCount > 1)) {
       throw InputError(path + ": dim[" + std::to_string(d) + "] = " + std::to_string(h.dim[d]) +
                        ": 4D series are not supported (expected one 3D volume)");
     }
@@ -154,7 +168,8 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   const std::array<long long, 3> dims{h.nx, h.ny, std::max<long long>(h.nz, 1)};
   bool convert = false;
   const VoxelType type = niftiVoxelType(h, path, convert);
-  const std::size_t srcBytes = checkedVolumeBytes(dims, static_cast<std::size_t>(h.nbyper), path);
+  const std::size_t srcBytes = checkedVolumeBytes(
+      dims, static_cast<std::size_t>(h.nbyper) * static_cast<std::size_t>(channelCount), path);
   if (!fs::path(path).string().ends_with(".gz")) {
     std::error_code ec;
     const auto size = fs::file_size(h.iname ? h.iname : path, ec);
@@ -206,7 +221,7 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
     v.intercept = std::isfinite(h.scl_inter) ? h.scl_inter : 0.0;
   }
   const auto* src = static_cast<const std::uint8_t*>(h.data);
-  const std::size_t count = v.voxelCount();
+  const std::size_t count = v.voxelCount() * static_cast<std::size_t>(channelCount);
   if (direct) {
     // Read above.
   } else if (!convert) {
@@ -220,7 +235,12 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   } else {
     convertVoxels<double>(src, count, v);
   }
-  v.updateRange();
+  if (channelCount > 1) {
+    const std::vector<std::uint8_t> planar = std::move(v.data);
+    splitChannels(v, planar, channelCount, ChannelLayout::Planar, path);
+  } else {
+    v.updateRange();
+  }
   reportProgress(control, 1.0);
   return v;
 }

@@ -225,8 +225,40 @@ void readNrrdSpacing(const NrrdHeader& h, long long dimension, std::size_t first
   }
 }
 
-/// Type, dims and spacing into `v`; returns the data's size in bytes (checked).
-std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v) {
+/// The channel axis of a 4D NRRD: its size (1 to kMaxChannels) after checking that its kind is one
+/// that holds components, not a space or time axis.
+int readNrrdChannels(const NrrdHeader& h, long long size) {
+  const std::string& path = h.path;
+  if (size == 1) {
+    return 1;  // a scalar volume written with a component axis of one
+  }
+  if (h.has("kinds")) {
+    const auto kinds = splitWords(h.field("kinds"));
+    const std::string first = kinds.empty() ? "" : lower(kinds[0]);
+    static const char* const kChannelKinds[] = {
+        "vector",   "list",     "rgb-color", "rgba-color",       "3-color", "4-color", "2-vector",
+        "3-vector", "4-vector", "point",     "covariant-vector", "normal",  "???",     "none"};
+    bool ok = false;
+    for (const char* k : kChannelKinds) {
+      ok = ok || first == k;
+    }
+    if (!ok) {
+      throw InputError(path + ": kinds: the first axis is of kind '" +
+                       (kinds.empty() ? std::string() : kinds[0]) +
+                       "'; a 4D NRRD is read as channels on its first axis (kind vector, list, "
+                       "RGB-color, RGBA-color or 3-color)");
+    }
+  }
+  if (size < 1 || size > kMaxChannels) {
+    throw InputError(path + ": sizes: the channel axis holds " + std::to_string(size) +
+                     " channels; at most " + std::to_string(kMaxChannels) + " are supported");
+  }
+  return static_cast<int>(size);
+}
+
+/// Type, dims and spacing into `v`, and the number of channels (the first axis of a 4D NRRD);
+/// returns the data's size in bytes (checked).
+std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v, int& channelCount) {
   const std::string& path = h.path;
   VoxelType type{};
   if (!nrrdType(h.field("type"), type)) {
@@ -240,7 +272,7 @@ std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v) {
   const auto sizeWords = splitWords(h.field("sizes"));
   if (dimension != 3 && dimension != 4) {
     throw InputError(path + ": dimension: " + std::to_string(dimension) +
-                     " is not supported (expected a 3D scalar volume)");
+                     " is not supported (expected a 3D volume, or 4D with channels first)");
   }
   if (static_cast<long long>(sizeWords.size()) != dimension) {
     throw InputError(path + ": sizes: expected " + std::to_string(dimension) + " numbers, got '" +
@@ -255,12 +287,10 @@ std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v) {
     sizes.push_back(s);
   }
   const std::size_t first = dimension == 4 ? 1 : 0;
-  if (dimension == 4 && sizes[0] != 1) {
-    throw InputError(path + ": sizes: a 4D NRRD needs a leading size of 1 (scalar), got " +
-                     std::to_string(sizes[0]) + " components");
-  }
+  channelCount = dimension == 4 ? readNrrdChannels(h, sizes[0]) : 1;
   const std::size_t bytes =
-      checkedVolumeBytes({sizes[first], sizes[first + 1], sizes[first + 2]}, voxelSize(type), path);
+      checkedVolumeBytes({sizes[first], sizes[first + 1], sizes[first + 2]},
+                         voxelSize(type) * static_cast<std::size_t>(channelCount), path);
   v.type = type;
   v.dims = {static_cast<int>(sizes[first]), static_cast<int>(sizes[first + 1]),
             static_cast<int>(sizes[first + 2])};
@@ -379,9 +409,15 @@ Volume loadNrrd(const std::string& path, LoadControl* control) {
   const NrrdHeader header = readNrrdHeader(path);
   Volume v;
   v.source = path;
-  const std::size_t bytes = readNrrdGeometry(header, v);
+  int channelCount = 1;
+  const std::size_t bytes = readNrrdGeometry(header, v, channelCount);
   readNrrdData(header, bytes, v, control);
-  v.updateRange();
+  if (channelCount > 1) {
+    const std::vector<std::uint8_t> interleaved = std::move(v.data);
+    splitChannels(v, interleaved, channelCount, ChannelLayout::Interleaved, path);
+  } else {
+    v.updateRange();
+  }
   return v;
 }
 

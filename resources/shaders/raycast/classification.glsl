@@ -85,6 +85,9 @@ vec4 classify(vec3 tc) {
   // (docs/performance.md).
   e = finite(s) ? texture(uTable, s * uTableMap.z * uTableMap.x + uTableMap.y) : vec4(0.0);
 #endif
+#if MIX_CHANNELS > 0
+  e = mixChannels(e, tc);
+#endif
 #if LABELS && ASSOCIATED
   // A sample the TF leaves transparent stays so under any label (C = Ĉ·0): no label fetched.
   if (e.a > 0.0) {

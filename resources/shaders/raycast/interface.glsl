@@ -29,6 +29,13 @@ layout(binding = 14) uniform sampler3D uLabels;
 layout(binding = 15) uniform sampler2D uLabelTable;
 #endif
 
+#if MIX_CHANNELS > 0
+// The physical mix of channels (channels.glsl): channels 1 on, each its texture and its table baked
+// as uTable is (channel 0 is uVolume and uTable).
+layout(binding = 16) uniform sampler3D uChannel[MIX_CHANNELS];
+layout(binding = 19) uniform sampler1D uChannelTable[MIX_CHANNELS];
+#endif
+
 layout(std430, binding = 0) buffer Counters {
   uint samplesLo;
   uint samplesHi;
@@ -94,6 +101,8 @@ layout(std140, binding = 0) uniform Frame {
   vec4 uLightU;        // SHADOW_VOLUME: light-volume texture coordinate u = dot(xyz, p) + w
   vec4 uLightV;
   vec4 uLightW;
+  vec4 uChannelMap[3]; // MIX_CHANNELS: channel 1 + i's table coordinate map, as uTableMap
+  vec4 uChannelGrad;   // MIX_CHANNELS: channel 1 + i's texture-value scale over channel 0's
 };
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block

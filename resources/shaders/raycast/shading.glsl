@@ -1,5 +1,23 @@
 // raycast.frag, shading: Blinn-Phong gradient shading (SHADING): a headlight, or the light of SHADOWS.
 
+#if MIX_CHANNELS > 0
+// The differences of the channel mixChannels found strongest at tc, in channel 0's texture
+// values. Each channel is fetched under a constant index: a sampler array may only be indexed by
+// a value that every pixel of a draw shares.
+vec3 mixedDifferencesAt(vec3 tc) {
+  vec3 d = gShadeChannel == 0 ? differencesAt(tc) : vec3(0.0);
+  for (int i = 0; i < MIX_CHANNELS; ++i) {
+    if (gShadeChannel == i + 1) {
+      d = vec3(channelAt(i, tc + vec3(uVoxel.x, 0, 0)) - channelAt(i, tc - vec3(uVoxel.x, 0, 0)),
+               channelAt(i, tc + vec3(0, uVoxel.y, 0)) - channelAt(i, tc - vec3(0, uVoxel.y, 0)),
+               channelAt(i, tc + vec3(0, 0, uVoxel.z)) - channelAt(i, tc - vec3(0, 0, uVoxel.z))) *
+          uChannelGrad[i];
+    }
+  }
+  return d;
+}
+#endif
+
 // `lit` scales the light's diffuse and specular terms (T_L·P with shadows, else 1); the ambient
 // term is not shadowed.
 vec3 shade(vec3 tc, vec3 c, float a, vec3 rd, float lit) {
@@ -13,6 +31,8 @@ vec3 shade(vec3 tc, vec3 c, float a, vec3 rd, float lit) {
 #if GRADIENT_TF
   // classify() took these differences at this sample: no second six fetches.
   vec3 g = gDifferences * uGradScale;
+#elif MIX_CHANNELS > 0
+  vec3 g = mixedDifferencesAt(tc) * uGradScale;
 #else
   vec3 g = differencesAt(tc) * uGradScale;
 #endif
