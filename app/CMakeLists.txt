@@ -1,6 +1,7 @@
 # app: the tfstudio executable. The command line (render, bench, info) always builds; the GUI
 # (GLFW + Dear ImGui, wiring ui/ and renderer/) only with TFS_BUILD_GUI.
-add_library(tfs_app_options STATIC render_options.cpp tf_argument.cpp user_folders.cpp)
+add_library(tfs_app_options STATIC channel_options.cpp render_options.cpp tf_argument.cpp
+  user_folders.cpp)
 target_include_directories(tfs_app_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_app_options PUBLIC tfs_core CLI11::CLI11 PRIVATE tfs_warnings)
 

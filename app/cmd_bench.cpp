@@ -10,6 +10,7 @@
 #include <memory>
 #include <numeric>
 
+#include "app/channel_options.h"
 #include "app/commands.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
@@ -17,6 +18,7 @@
 #include "renderer/core/text_util.h"
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/tf/preset_io.h"
+#include "renderer/gpu/channel_renderer.h"
 #include "renderer/gpu/headless_context.h"
 #include "renderer/gpu/ray_caster.h"
 #include "renderer/render/classification.h"
@@ -194,6 +196,54 @@ std::vector<double> timeLightBuilds(RayCaster& caster, const ResolvedRender& r,
   return lightTimes;
 }
 
+/// The voxels' bytes, every channel's.
+std::uint64_t voxelBytesOf(const Volume& v) {
+  std::uint64_t bytes = v.byteSize();
+  for (const Volume& c : v.channels) {
+    bytes += c.byteSize();
+  }
+  return bytes;
+}
+
+/// The bench's casters: one, or one per channel of a multi-channel volume (whose counters,
+/// ceiling and light volume are those of the first channel rendered).
+class BenchCasters {
+ public:
+  BenchCasters(ResolvedRender& r, int maxBrick) {
+    if (rendersChannels(r)) {
+      describeChannels(r);
+      channels_ = std::make_unique<ChannelRenderer>();
+      channels_->consumeVolume(r.volume, maxBrick);
+      applyLabels(r, *channels_);
+      layers_ = channelLayers(r);
+    } else {
+      single_ = std::make_unique<RayCaster>();
+      single_->consumeVolume(r.volume, maxBrick);
+      applyLabels(r, *single_);
+    }
+    first_ = channels_ ? &channels_->caster(r.channels.front().channel) : single_.get();
+  }
+  RayCaster& first() { return *first_; }
+  std::uint64_t gpuBytes() {
+    std::uint64_t bytes = 0;
+    for (int k = 0; k < (channels_ ? channels_->channelCount() : 1); ++k) {
+      bytes += channels_ ? channels_->caster(k).volumeBytesOnGpu() : first_->volumeBytesOnGpu();
+    }
+    return bytes;
+  }
+  RenderStats render(const ResolvedRender& r, const Camera& camera, const Viewport& vp,
+                     bool count) {
+    return channels_ ? channels_->render(layers_, r.settings, camera, vp, count)
+                     : first_->render(r.tf, r.settings, camera, vp, count);
+  }
+
+ private:
+  std::unique_ptr<ChannelRenderer> channels_;
+  std::unique_ptr<RayCaster> single_;
+  RayCaster* first_ = nullptr;
+  std::vector<ChannelLayer> layers_;
+};
+
 int runBench(const RenderOptions& o, const BenchOptions& b) {
   if (!b.json.empty()) {
     checkOutputFolder(b.json);
@@ -204,17 +254,16 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
   HeadlessContext context;
   gl::checkTargetSize(r.width, r.height);
   const GlInfo info = queryGlInfo();
-  RayCaster caster;
   const auto tUpload = std::chrono::steady_clock::now();
   MemoryFigures mem;
-  mem.voxelBytes = r.volume.byteSize();
+  mem.voxelBytes = voxelBytesOf(r.volume);
   mem.peakAfterLoadBytes = peakResidentBytes();
-  caster.consumeVolume(r.volume, o.maxBrick);
-  applyLabels(r, caster);
+  BenchCasters casters(r, o.maxBrick);
+  RayCaster& caster = casters.first();
   mem.loadMs = std::chrono::duration<double, std::milli>(tLoaded - tLoad).count();
   mem.uploadMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tUpload).count();
-  mem.gpuBytes = caster.volumeBytesOnGpu();
+  mem.gpuBytes = casters.gpuBytes();
   mem.bricks = caster.bricks().bricked ? caster.bricks().brickCount() : 0;
   mem.atlases = caster.bricks().atlases;
   mem.rssAfterUploadBytes = residentBytes();
@@ -231,7 +280,7 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
                        bool keep) {
     const auto t0 = std::chrono::steady_clock::now();
     glBeginQuery(GL_TIME_ELAPSED, query);
-    caster.render(r.tf, r.settings, camera, vp, false);
+    casters.render(r, camera, vp, false);
     glEndQuery(GL_TIME_ELAPSED);
     glFinish();
     const double ms =
@@ -262,7 +311,7 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
   const std::vector<double> lightTimes = timeLightBuilds(caster, r, b, vp);
   const bool lightVolume = !lightTimes.empty();
   // One more frame with the counters on (their atomics cost time, so not in the timed ones).
-  last = caster.render(r.tf, r.settings, r.camera, vp, true);
+  last = casters.render(r, r.camera, vp, true);
   gl::checkErrors("bench");
   mem.peakRssBytes = peakResidentBytes();
   printBench(info, r, b, {times, gpuTimes, ceilingTimes, last}, mem);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <utility>
 
+#include "app/channel_options.h"
 #include "app/commands.h"
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
@@ -101,6 +102,9 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
     checkOutputFolder(p.csv);
   }
   ResolvedRender r = resolveRender(o);
+  if (rendersChannels(r)) {
+    useSingleChannel(r, "tfstudio probe");
+  }
   int x = 0;
   int y = 0;
   if (!parsePixel(p.pixel, r.width, r.height, x, y)) {

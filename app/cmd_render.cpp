@@ -8,10 +8,12 @@
 #include <iostream>
 #include <memory>
 
+#include "app/channel_options.h"
 #include "app/commands.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
 #include "renderer/formats/scene/paraview_export.h"
+#include "renderer/gpu/channel_renderer.h"
 #include "renderer/gpu/headless_context.h"
 #include "renderer/gpu/ray_caster.h"
 #include "renderer/image/image_io.h"
@@ -99,13 +101,24 @@ int runRender(const RenderOptions& o, const std::string& out) {
   checkImageMemory(r.width, r.height);
   HeadlessContext context;
   gl::checkTargetSize(r.width, r.height);
-  RayCaster caster;
-  caster.consumeVolume(r.volume, o.maxBrick);  // no CPU copy is needed after the upload
-  applyLabels(r, caster);
   gl::OffscreenTarget target(r.width, r.height);
-  const auto t0 = std::chrono::steady_clock::now();
-  const RenderStats stats = caster.render(r.tf, r.settings, r.camera,
-                                          {target.framebuffer(), 0, 0, r.width, r.height}, true);
+  const Viewport viewport{target.framebuffer(), 0, 0, r.width, r.height};
+  RenderStats stats;
+  std::chrono::steady_clock::time_point t0;
+  if (rendersChannels(r)) {
+    describeChannels(r);
+    ChannelRenderer channels;
+    channels.consumeVolume(r.volume, o.maxBrick);
+    applyLabels(r, channels);
+    t0 = std::chrono::steady_clock::now();
+    stats = channels.render(channelLayers(r), r.settings, r.camera, viewport, true);
+  } else {
+    RayCaster caster;
+    caster.consumeVolume(r.volume, o.maxBrick);  // no CPU copy is needed after the upload
+    applyLabels(r, caster);
+    t0 = std::chrono::steady_clock::now();
+    stats = caster.render(r.tf, r.settings, r.camera, viewport, true);
+  }
   auto pixels = target.readPixels();
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -139,6 +152,12 @@ int runInfo() {
 int runExportParaView(const RenderOptions& o, const std::string& out) {
   checkOutputFolder(out);
   ResolvedRender r = resolveRender(o);
+  if (rendersChannels(r)) {
+    // ParaView's volume representation classifies one array through one TF.
+    useSingleChannel(r, "tfstudio export-paraview");
+    std::cerr << "note: the script carries the one visible channel (ParaView's volume "
+                 "representation classifies one array through one TF)\n";
+  }
   ParaViewView view;
   view.volume = &r.volume;
   view.raw = resolveRaw(o);

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/channel_options.h"
 #include "app/commands.h"
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
@@ -95,7 +96,27 @@ int runSlice(const SliceArgs& a) {
   }
   SliceLook look;
   TransferFunction tf;
-  if (!a.render.tfPath.empty()) {
+  ResolvedRender channels;
+  if (volume.channelCount() > 1 || !a.render.channelSpecs.empty()) {
+    // Every channel rendered (or those listed), each through its TF, summed (docs/contract.md
+    // §11); a window shows one channel in grey.
+    channels.tf = a.render.tfPath.empty()
+                      ? TransferFunction::defaultRamp(volume.range[0], volume.range[1])
+                      : resolveTransferFunction(a.render, volume);
+    channels.volume = std::move(volume);
+    resolveChannels(a.render, channels);
+    if (!window.empty()) {
+      useSingleChannel(channels, "tfstudio slice --window");
+    }
+    volume = std::move(channels.volume);
+    channels.volume = Volume{};
+    if (window.empty()) {
+      look.channels = channelLayers(channels);
+    }
+  }
+  if (!look.channels.empty()) {
+    // The channels' TFs, above.
+  } else if (!a.render.tfPath.empty()) {
     tf = resolveTransferFunction(a.render, volume);
     look.tf = &tf;
   } else if (!window.empty()) {
@@ -144,6 +165,7 @@ Command addSliceCommand(CLI::App& cli) {
       "Write one patient plane of a volume as an image (docs/contract.md §9): axial from the feet, "
       "coronal from the front, sagittal from the left; one pixel per in-plane voxel");
   a->render.command = cmd;
+  addChannelOptions(*cmd, a->render);
   cmd->add_option("VOLUME", a->render.volume, "Volume: a file, folder, glob or synthetic:...")
       ->required();
   cmd->add_option("--plane", a->plane, "axial, coronal or sagittal")->required();

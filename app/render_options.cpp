@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "app/channel_options.h"
 #include "app/tf_argument.h"
 #include "renderer/core/checked_number.h"
 #include "renderer/core/error.h"
@@ -166,6 +167,7 @@ void addRenderOptions(CLI::App& cmd, RenderOptions& o) {
              "change; default: only when it exceeds what one GL texture holds)");
   addVolumeReadOptions(cmd, o);
   addLabelOptions(cmd, o);
+  addChannelOptions(cmd, o);
   cmd.add_flag("--opaque", o.opaque,
                "Write alpha = 1 (the RGB already holds the background), for viewers that would "
                "composite the image over their own background");
@@ -348,6 +350,7 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
     r.tf = *scene.tf;
   }
   resolveLabels(o, scene.volume.labels, o.scenePath, r);
+  r.sceneChannels = scene.volume.channels;
   return r;
 }
 
@@ -414,7 +417,9 @@ void resolveLabels(const RenderOptions& o, const std::optional<SceneLabels>& sce
 
 ResolvedRender resolveRender(const RenderOptions& o) {
   if (!o.scenePath.empty()) {
-    return resolveSceneRender(o);
+    ResolvedRender r = resolveSceneRender(o);
+    resolveChannels(o, r);
+    return r;
   }
   if (o.volume.empty()) {
     throw InputError("VOLUME is required (a file, folder, glob or synthetic:...), or --scene FILE");
@@ -430,6 +435,7 @@ ResolvedRender resolveRender(const RenderOptions& o) {
     takePresetShading(o, *r.tf.shading, r.settings.shading);
   }
   resolveLabels(o, std::nullopt, "", r);
+  resolveChannels(o, r);
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "renderer/core/checked_number.h"
 #include "renderer/core/setting_ranges.h"
@@ -46,6 +47,9 @@ struct RenderOptions {
   std::string labelsPath;  ///< --labels: a label map on VOLUME's grid
   std::string labelTablePath;  ///< --label-table: Slicer's colour table or ITK-SNAP's label file
   std::string labelMode;       ///< --label-mode: mask or off (empty: the scene's, else mask)
+  /// --channel SPEC[=PRESET], in order: the channels rendered (empty: all of VOLUME's).
+  std::vector<std::string> channelSpecs;
+  std::vector<std::string> channelVisible;  ///< --channel-visible K=on|off
 
   const CLI::App* command = nullptr;  ///< the command parsed into these options (which were given)
   /// Whether `flag` was given on the command line.
@@ -89,6 +93,17 @@ struct ResolvedRender {
   LabelTable labelTable;
   LabelMode labelMode = LabelMode::Mask;
   std::optional<SceneLabels> labelsScene;
+  /// The channels rendered, in order (docs/model.md, Channels): one, channel 0 with `tf`, for a
+  /// scalar volume.
+  struct Channel {
+    int channel = 0;
+    TransferFunction tf;
+    bool visible = true;
+  };
+  std::vector<Channel> channels;
+  /// A scene's `volume.channels` (empty: none, or no scene), which resolveChannels follows when
+  /// no --channel is given.
+  std::vector<SceneChannel> sceneChannels;
 };
 RenderSettings resolveSettings(const RenderOptions& o);
 Camera cameraFromOptions(const RenderOptions& o);

@@ -1,5 +1,6 @@
 #include "renderer/render/slice.h"
 
+#include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
 
 #include <algorithm>
@@ -167,6 +168,36 @@ glm::dvec3 overlayLabel(const SliceAxes& axes, int index, int x, int y, const Sl
   return c * (1.0 - f) + lc * f;
 }
 
+namespace {
+/// The classification of voxel p through `tf` (a 2D TF sees its gradient magnitude); 0 where the
+/// value or a neighbour is not finite.
+glm::dvec4 classifyVoxel(const Volume& volume, const TransferFunction& tf,
+                         const std::array<int, 3>& p) {
+  const double v = volume.value(p[0], p[1], p[2]);
+  if (!std::isfinite(v)) {
+    return glm::dvec4(0.0);
+  }
+  const double tx = tf.toTfX(v, volume.range[0], volume.range[1]);
+  const double g = tf.usesGradient() ? gradientMagnitude(volume, p) : 0.0;
+  return !std::isfinite(g)   ? glm::dvec4(0.0)
+         : tf.usesGradient() ? tf.sample2D(tx, g)
+                             : tf.sample(tx);
+}
+
+glm::dvec3 channelColour(const Volume& volume, const SliceLook& look, const std::array<int, 3>& p) {
+  glm::dvec3 sum(0.0);
+  double alpha = 0.0;
+  for (const ChannelLayer& l : look.channels) {
+    if (l.visible && l.tf != nullptr) {
+      const glm::dvec4 s = classifyVoxel(volume.channel(l.channel), *l.tf, p);
+      sum += glm::dvec3(s) * s.a;
+      alpha += s.a;
+    }
+  }
+  return glm::min(sum + look.background * (1.0 - std::min(alpha, 1.0)), glm::dvec3(1.0));
+}
+}  // namespace
+
 std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int index,
                                const SliceLook& look) {
   const auto w = static_cast<std::size_t>(axes.width);
@@ -178,7 +209,9 @@ std::vector<float> renderSlice(const Volume& volume, const SliceAxes& axes, int 
       const std::array<int, 3> p = sliceVoxel(axes, index, x, y);
       const double v = volume.value(p[0], p[1], p[2]);
       glm::dvec3 c;
-      if (!std::isfinite(v)) {
+      if (!look.channels.empty()) {
+        c = channelColour(volume, look, p);
+      } else if (!std::isfinite(v)) {
         c = look.background;  // a NaN or ±Inf voxel is transparent, as the render makes it
       } else if (look.tf != nullptr) {
         const double tx = look.tf->toTfX(v, volume.range[0], volume.range[1]);

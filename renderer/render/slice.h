@@ -13,6 +13,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "renderer/render/channel_layer.h"
 #include "renderer/tf/transfer_function.h"
 #include "renderer/volume/labels.h"
 #include "renderer/volume/volume.h"
@@ -59,6 +60,10 @@ std::array<glm::dvec3, 4> sliceOutline(const Volume& volume, const SliceAxes& ax
 /// draw segmentations.
 struct SliceLook {
   const TransferFunction* tf = nullptr;
+  /// A multi-channel volume's channels (docs/contract.md §11), in place of `tf`: the visible
+  /// ones' premultiplied colours α_k·Ĉ_k summed, the background behind by 1 − min(1, Σα_k),
+  /// clamped to 1.
+  std::vector<ChannelLayer> channels;
   double windowCentre = 0.0;
   double windowWidth = 1.0;
   glm::dvec3 background{0.0};

@@ -412,5 +412,37 @@ if [ -f "$head" ]; then
 else
   echo "skip ct-bone-2d: no head CT sample ($head)"
 fi
+# Channels (docs/contract.md §11): a synthetic three-channel stack, each mix, the flags' errors,
+# and a scene's volume.channels equal to the flags that say the same.
+check channels 0 "" -- "$bin" render synthetic:cells:24:3 --size 24x24 -o "$out/cells.exr"
+if grep -q "channels: 3 of 3, mix physical" "$out/channels.stdout"; then
+  ok channels_listed
+else
+  fail "channels: stdout lacks the channel list"
+fi
+check channels_additive 0 "" -- "$bin" render synthetic:cells:24:3 --size 24x24 --mix additive \
+  --channel 2 --channel 0=ct-bone -o "$out/cells-add.exr"
+check channels_max 0 "" -- "$bin" render synthetic:cells:24:2 --size 24x24 --mix max -o "$out/cells-max.png"
+check channel_range 2 "--channel 3: expected a channel number 0 to 2" -- "$bin" render \
+  synthetic:cells:16:3 --channel 3 -o "$out/x.png"
+check channel_visible_bad 2 "--channel-visible 0=maybe: expected K=on|off" -- "$bin" render \
+  synthetic:cells:16:2 --channel-visible 0=maybe -o "$out/x.png"
+check channel_file 2 "not supported yet" -- "$bin" render synthetic:cells:16:2 --channel "$out/flat.json" \
+  -o "$out/x.png"
+check channel_probe 2 "tfstudio probe: shows one channel" -- "$bin" probe synthetic:cells:16:2 --pixel 4,4 --size 8x8
+check channel_probe_one 0 "" -- "$bin" probe synthetic:cells:16:2 --channel 1 --pixel 4,4 --size 8x8
+cat > "$out/channels.scene.json" <<'JSON'
+{"format": "tfstudio.scene", "version": 1,
+ "volume": {"path": "synthetic:cells:24:3", "channels": [
+   {"source": 2, "visible": true, "name": "filaments"},
+   {"source": 0, "visible": false},
+   {"source": 1, "transferFunction": {"name": "flat", "space": "data",
+     "color": [{"x": 0, "rgb": [1.0, 0.5, 0.25]}], "opacity": [{"x": 0, "alpha": 0.1}]}}]},
+ "render": {"mix": "additive"}, "image": {"width": 24, "height": 24}}
+JSON
+check channels_scene 0 "" -- "$bin" render --scene "$out/channels.scene.json" -o "$out/channels-scene.exr"
+check channels_flags 0 "" -- "$bin" render synthetic:cells:24:3 --size 24x24 --mix additive \
+  --channel 2 --channel 0 --channel "1=$out/flat.json" --channel-visible 1=off -o "$out/channels-flags.exr"
+same_image channels_scene_is_its_flags "$out/channels-scene.exr" "$out/channels-flags.exr"
 echo "$pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -143,7 +143,9 @@ ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scrip
   } else {
     s.copy = true;
     s.reason = isFile ? "ParaView has no reader that reads this file as TF Studio does"
-                      : "a built-in volume, not a file";
+               : vol.source.ends_with(")") && vol.source.find(" (channel ") != std::string::npos
+                   ? "one channel of a multi-channel file"
+                   : "a built-in volume, not a file";
   }
   if (s.copy) {
     fs::path p(scriptPath);

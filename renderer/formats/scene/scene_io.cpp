@@ -230,6 +230,52 @@ void readLabels(const Reader& r, const json& vol, SceneVolume& v) {
   v.labels = l;
 }
 
+/// A preset embedded in a scene, which may leave out the file header the preset format starts with.
+TransferFunction embeddedPreset(const json& tf, const std::string& file, const std::string& where) {
+  json preset = tf;
+  preset.emplace("format", kPresetFormat);
+  preset.emplace("version", preset.contains("gradientOpacity") || preset.contains("widgets")
+                                ? kPresetVersionGradient
+                                : kPresetVersion);
+  return presetFromJson(preset, file, where);
+}
+
+void readChannels(const Reader& r, const json& vol, SceneVolume& v) {
+  const json* list = r.find(vol, "channels");
+  if (list == nullptr) {
+    return;
+  }
+  if (!list->is_array() || list->empty() || list->size() > static_cast<std::size_t>(kMaxChannels)) {
+    r.fail("volume.channels", "expected a list of 1 to " + std::to_string(kMaxChannels) +
+                                  " channels, got " + describeJson(*list));
+  }
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const std::string where = "volume.channels[" + std::to_string(i) + "]";
+    const json& c = (*list)[i];
+    if (!c.is_object()) {
+      r.fail(where, "expected an object {\"source\": K, ...}, got " + describeJson(c));
+    }
+    SceneChannel ch;
+    const json* source = r.find(c, "source");
+    if (source != nullptr && source->is_string()) {
+      r.fail(where + ".source", "another volume file as a channel is not supported yet");
+    }
+    ch.source = r.integer(c, "source", where, 0, kMaxChannels - 1, 0);
+    if (const json* tf = r.object(c, "transferFunction", where + ".transferFunction");
+        tf != nullptr) {
+      ch.tf = embeddedPreset(*tf, r.file, where + ".transferFunction");
+    }
+    r.boolean(c, "visible", where, ch.visible);
+    if (const json* name = r.find(c, "name"); name != nullptr) {
+      if (!name->is_string()) {
+        r.fail(where + ".name", "expected a string, got " + describeJson(*name));
+      }
+      ch.name = detail::fromJsonSafe(name->get<std::string>());
+    }
+    v.channels.push_back(std::move(ch));
+  }
+}
+
 void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
   const json* vol = r.object(doc, "volume", "volume");
   if (vol == nullptr) {
@@ -243,6 +289,7 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
   }
   v.path = detail::fromJsonSafe(path->get<std::string>());
   readLabels(r, *vol, v);
+  readChannels(r, *vol, v);
   if (const json* sp = r.find(*vol, "spacing"); sp != nullptr) {
     const auto s = r.numbers(*sp, "volume.spacing", 3, ranges::kRawSpacing.range);
     v.spacing = glm::dvec3(s[0], s[1], s[2]);
@@ -323,13 +370,7 @@ Scene sceneFromJson(const json& doc, const std::string& file) {
   scene.document = doc;
   readVolume(r, doc, scene.volume);
   if (const json* tf = r.object(doc, "transferFunction", "transferFunction"); tf != nullptr) {
-    // An embedded preset may leave out the file header the preset format starts with.
-    json preset = *tf;
-    preset.emplace("format", kPresetFormat);
-    preset.emplace("version", preset.contains("gradientOpacity") || preset.contains("widgets")
-                                  ? kPresetVersionGradient
-                                  : kPresetVersion);
-    scene.tf = presetFromJson(preset, file, "transferFunction");
+    scene.tf = embeddedPreset(*tf, file, "transferFunction");
   }
   readRender(r, doc, scene);
   readCamera(r, doc, scene.camera);
@@ -392,6 +433,22 @@ json sceneToJson(const Scene& scene) {
     labels["mode"] = kLabelModeNames[static_cast<int>(l.mode)];
   } else {
     vol.erase("labels");
+  }
+  if (!scene.volume.channels.empty()) {
+    json list = json::array();
+    for (const SceneChannel& c : scene.volume.channels) {
+      json one = {{"source", c.source}, {"visible", c.visible}};
+      if (c.tf) {
+        one["transferFunction"] = presetToJson(*c.tf);
+      }
+      if (!c.name.empty()) {
+        one["name"] = detail::jsonSafe(c.name);
+      }
+      list.push_back(std::move(one));
+    }
+    vol["channels"] = std::move(list);
+  } else {
+    vol.erase("channels");
   }
   if (scene.tf) {
     doc["transferFunction"] = presetToJson(*scene.tf);

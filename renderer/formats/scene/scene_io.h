@@ -29,6 +29,15 @@ struct SceneLabels {
   LabelMode mode = LabelMode::Mask;
 };
 
+/// One channel of `volume.channels` (docs/contract.md §11): which channel of the volume, its TF
+/// (none: the default ramp in its dye's colour), whether it shows, and a name.
+struct SceneChannel {
+  int source = 0;
+  std::optional<TransferFunction> tf;
+  bool visible = true;
+  std::string name;
+};
+
 struct SceneVolume {
   /// As the file writes it: relative to the scene file's folder, absolute, or synthetic:...
   std::string path;
@@ -36,6 +45,9 @@ struct SceneVolume {
   /// "spacing": [x, y, z] mm over the file's own (--spacing); none: the file's.
   std::optional<glm::dvec3> spacing;
   std::optional<SceneLabels> labels;
+  /// The channels rendered, in order; empty: every channel of the volume (a scalar volume's scene
+  /// has none).
+  std::vector<SceneChannel> channels;
 };
 
 struct Scene {
