@@ -13,6 +13,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/formats/tf/preset_io.h"
+#include "renderer/gpu/channel_renderer.h"
 #include "renderer/gpu/headless_context.h"
 #include "renderer/gpu/ray_caster.h"
 #include "renderer/render/classification.h"
@@ -56,15 +57,28 @@ void printGpuPixel(const ResolvedRender& r, int maxBrick, const ProbeRequest& re
                    const glm::dvec4& c) {
   try {
     HeadlessContext context;
+    // A multi-channel render goes through the channels' casters, as `render` does.
+    const bool channels = rendersChannels(r);
+    ChannelRenderer mix;
     RayCaster caster;
-    caster.setVolume(r.volume, {}, maxBrick);
-    applyLabels(r, caster);
+    if (channels) {
+      mix.setVolume(r.volume, maxBrick);
+      applyLabels(r, mix);
+    } else {
+      caster.setVolume(r.volume, {}, maxBrick);
+      applyLabels(r, caster);
+    }
+    const std::vector<ChannelLayer> layers = channelLayers(r);
     gl::OffscreenTarget target(r.width, r.height);
     Viewport vp{target.framebuffer(), 0, 0, r.width, r.height};
     vp.tiled = true;
     vp.tile = {request.i, request.j, 1, 1};
     auto pixel = [&](const RenderSettings& s) {
-      caster.render(r.tf, s, r.camera, vp);
+      if (channels) {
+        mix.render(layers, s, r.camera, vp);
+      } else {
+        caster.render(r.tf, s, r.camera, vp);
+      }
       std::array<float, 4> px{0, 0, 0, 0};
       glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer());
       glReadPixels(request.i, request.j, 1, 1, GL_RGBA, GL_FLOAT, px.data());
@@ -102,9 +116,22 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
     checkOutputFolder(p.csv);
   }
   ResolvedRender r = resolveRender(o);
-  if (rendersChannels(r)) {
-    useSingleChannel(r, "tfstudio probe");
+  // A physical mix of several visible channels is probed as one ray through them all; any other
+  // multi-channel render shows one channel.
+  std::vector<const ResolvedRender::Channel*> shown;
+  for (const auto& c : r.channels) {
+    if (c.visible) {
+      shown.push_back(&c);
+    }
   }
+  const bool mixed = shown.size() > 1 && r.settings.mix == ChannelMix::Physical &&
+                     r.settings.mode == RenderMode::Composite;
+  if (rendersChannels(r) && !mixed) {
+    useSingleChannel(r, "tfstudio probe");
+    shown = {&r.channels.front()};
+  }
+  const Volume& probed = r.volume.channel(shown.front()->channel);
+  const TransferFunction& probedTf = shown.front()->tf;
   int x = 0;
   int y = 0;
   if (!parsePixel(p.pixel, r.width, r.height, x, y)) {
@@ -124,9 +151,12 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
     request.labels = &*r.labels;
     request.labelTable = &r.labelTable;
   }
+  for (std::size_t k = 1; k < shown.size(); ++k) {
+    request.mix.push_back({&r.volume.channel(shown[k]->channel), &shown[k]->tf});
+  }
   const BlockRanges blocks =
-      r.settings.emptySpaceSkipping ? computeBlockRanges(r.volume) : BlockRanges{};
-  const ProbeResult probe = probeRay(r.volume, r.tf, r.settings, r.camera, request, blocks);
+      r.settings.emptySpaceSkipping ? computeBlockRanges(probed) : BlockRanges{};
+  const ProbeResult probe = probeRay(probed, probedTf, r.settings, r.camera, request, blocks);
   if (!p.csv.empty()) {
     writeFileAtomically(p.csv, probeCsv(probe));
   }
@@ -134,6 +164,12 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
               r.volume.source.c_str(), r.volume.dims[0], r.volume.dims[1], r.volume.dims[2],
               voxelTypeName(r.volume.type), r.width, r.height, x, y);
   printRaySummary(probe);
+  if (mixed) {
+    std::printf(
+        "physical mix of %zu channels (docs/contract.md §11): each channel's value, "
+        "opacity and kappa per voxel are in --csv\n",
+        shown.size());
+  }
   if (p.table && probe.hit) {
     std::printf("%9s %12s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s  %s\n", "t",
                 "value", "alpha", "r", "g", "b", "contrib_r", "contrib_g", "contrib_b", "acc_r",

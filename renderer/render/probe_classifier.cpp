@@ -1,8 +1,50 @@
 #include "renderer/render/probe_classifier.h"
 
+#include <algorithm>
+
+#include <cmath>
 #include <cstdint>
 
 namespace tfs::probe {
+
+namespace {
+/// −ln(1 − a), as the shader's opticalDepth(): finite for an opaque step.
+double opticalDepth(double a) { return -std::log(std::max(1.0 - a, 1e-30)); }
+}  // namespace
+
+glm::dvec4 Classifier::mixed(const glm::dvec4& e0, double value0, const glm::dvec3& tc,
+                             bool associated, double stepVoxels, ProbeSample& s,
+                             int& strongest) const {
+  double keep = 1.0;
+  double tau = 0.0;
+  double most = -1.0;
+  glm::dvec3 sum(0.0);
+  s.channels.clear();
+  for (std::size_t k = 0; k <= mix.size(); ++k) {
+    ProbeChannelSample c;
+    glm::dvec4 e = e0;
+    c.value = value0;
+    if (k > 0) {
+      c.value = sampleTrilinear(*mix[k - 1].volume, tc);
+      e = lookupTable(mix[k - 1].table, c.value);
+    }
+    c.alpha = e.a;
+    c.color = associated ? (e.a > 0.0 ? glm::dvec3(e) / e.a : glm::dvec3(0.0)) : glm::dvec3(e);
+    const double t = opticalDepth(e.a);
+    c.kappa = t / stepVoxels;
+    keep *= 1.0 - e.a;
+    sum += t * c.color;
+    tau += t;
+    if (t > most) {
+      most = t;
+      strongest = static_cast<int>(k);
+    }
+    s.channels.push_back(c);
+  }
+  const double a = 1.0 - keep;
+  const glm::dvec3 colour = tau > 0.0 ? sum / tau : glm::dvec3(0.0);
+  return {associated ? colour * a : colour, a};
+}
 
 void noteLabel(ProbeSample& s, const Classifier& table, const glm::dvec3& tc) {
   if (table.labels != nullptr) {

@@ -34,6 +34,17 @@ struct Classifier {
     return labels != nullptr ? labelLookup(*labelTable, labelAt(*labels, tc))
                              : glm::vec4(-1.0f, -1.0f, -1.0f, 1.0f);
   }
+  /// A physical mix's further channels: each volume and its table baked as `one` is.
+  struct Mix {
+    const Volume* volume = nullptr;
+    BakedTable table;
+  };
+  std::vector<Mix> mix;
+  /// e0 (the probed volume's classification, `value0` its value) mixed with the channels of
+  /// `mix` at tc as the shader's mixChannels(); each channel's part into `s`, and in `strongest`
+  /// the channel (0: the probed volume) with the largest κ, whose gradient shading uses.
+  glm::dvec4 mixed(const glm::dvec4& e0, double value0, const glm::dvec3& tc, bool associated,
+                   double stepVoxels, ProbeSample& s, int& strongest) const;
   /// Classification e at tc under its label, as the shader's labelled().
   glm::dvec4 labelled(const glm::dvec4& e, const glm::dvec3& tc, bool associated) const {
     return labels != nullptr ? applyLabel(e, labelEntry(tc), labelRatio, associated) : e;

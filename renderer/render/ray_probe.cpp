@@ -12,6 +12,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/core/error.h"
 #include "renderer/render/camera.h"
 #include "renderer/render/classification.h"
 #include "renderer/render/probe_classifier.h"
@@ -20,18 +21,6 @@
 #include "renderer/tf/preintegration.h"
 
 namespace tfs {
-
-const char* sampleFateName(SampleFate fate) {
-  switch (fate) {
-    case SampleFate::Composited:
-      return "composited";
-    case SampleFate::Skipped:
-      return "skipped";
-    case SampleFate::AfterTermination:
-      return "after-termination";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -233,7 +222,7 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
     s.t = (t - g.entry) / voxel;
     s.length = len * settings.step;
     s.value = sampleTrilinear(volume, tc);
-    const glm::dvec3 grad = sampleGradient(volume, tc);
+    glm::dvec3 grad = sampleGradient(volume, tc);
     s.gradient = glm::length(grad);
     if (std::isfinite(s.value)) {
       const double x = tf.toTfX(s.value, volume.range[0], volume.range[1]);
@@ -242,7 +231,15 @@ void classifySamples(ProbeResult& r, const RayGeometry& g, const TransferFunctio
       s.tfAlpha = std::isfinite(own.a) ? own.a : 0.0;
     }
     noteLabel(s, table, tc);
-    const glm::dvec4 e = table.labelled(table.at(s.value, s.gradient), tc, w.mip || w.associated);
+    glm::dvec4 e = table.at(s.value, s.gradient);
+    if (!table.mix.empty() && !w.mip) {
+      int strongest = 0;
+      e = table.mixed(e, s.value, tc, w.associated, settings.step, s, strongest);
+      grad = strongest == 0
+                 ? grad
+                 : sampleGradient(*table.mix[static_cast<std::size_t>(strongest - 1)].volume, tc);
+    }
+    e = table.labelled(e, tc, w.mip || w.associated);
     if (w.mip) {
       s.alpha = e.a;
       s.color = glm::dvec3(e);
@@ -464,6 +461,45 @@ Spans raySpans(const Ray& ray, const Volume& volume, const RenderSettings& setti
   return {{{t0, t1}, {t1, t1}}};
 }
 
+/// The caster's tables for this render (docs/contract.md §1, §6, §9, §11), as the GPU bakes them.
+Classifier classifierFor(const Volume& volume, const TransferFunction& tf,
+                         const RenderSettings& settings, const ProbeRequest& request,
+                         const BlockRanges& blocks) {
+  const auto domain = tableDomainFor(volume.range);
+  const bool pre = preIntegrated(settings);
+  // Pre-integrated: the TF's own table (no correction, not associated) at the 2D table's size,
+  // from which the caster builds the 2D table and its occupancy.
+  checkClassification(tf, settings);
+  const BakeSettings bake = tableBakeSettings(tf, settings);
+  Classifier table;
+  if (tf.usesGradient()) {
+    table.two = tf.bake2D(kGradientTableValues, kGradientTableGradients, domain[0], domain[1],
+                          gradientDomainFor(volumeGradientMax(volume, blocks)), bake,
+                          volume.range[0], volume.range[1]);
+  } else {
+    table.one = tf.bake(pre ? kPreIntegratedEntries : tableEntries(settings), domain[0], domain[1],
+                        pre ? preIntegrationRawBake(bake) : bake, volume.range[0], volume.range[1]);
+  }
+  for (const ProbeRequest::MixChannel& m : request.mix) {
+    // Each channel's table as its caster bakes it (the caster refuses what the mix cannot carry).
+    if (pre || tf.usesGradient() || m.tf->usesGradient() || settings.shadows.enabled) {
+      throw InputError(
+          "channels: the physical mix of several visible channels does not yet "
+          "carry pre-integrated classification, 2D TFs or shadows");
+    }
+    const auto d = tableDomainFor(m.volume->range);
+    table.mix.push_back({m.volume, m.tf->bake(tableEntries(settings), d[0], d[1],
+                                              tableBakeSettings(*m.tf, settings),
+                                              m.volume->range[0], m.volume->range[1])});
+  }
+  if (request.labels != nullptr && request.labelTable != nullptr) {
+    table.labels = request.labels;
+    table.labelTable = request.labelTable;
+    table.labelRatio = bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
+  }
+  return table;
+}
+
 }  // namespace
 
 ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
@@ -501,32 +537,16 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
                 entry,
                 lightPathFor(volume, settings, frame, ray.dir)};
 
-  const auto domain = tableDomainFor(volume.range);
   const bool pre = preIntegrated(settings);
-  // Pre-integrated: the TF's own table (no correction, not associated) at the 2D table's size,
-  // from which the caster builds the 2D table and its occupancy.
-  checkClassification(tf, settings);
+  const Classifier table = classifierFor(volume, tf, settings, request, blocks);
   const BakeSettings bake = tableBakeSettings(tf, settings);
-  Classifier table;
-  if (tf.usesGradient()) {
-    table.two = tf.bake2D(kGradientTableValues, kGradientTableGradients, domain[0], domain[1],
-                          gradientDomainFor(volumeGradientMax(volume, blocks)), bake,
-                          volume.range[0], volume.range[1]);
-  } else {
-    table.one = tf.bake(pre ? kPreIntegratedEntries : tableEntries(settings), domain[0], domain[1],
-                        pre ? preIntegrationRawBake(bake) : bake, volume.range[0], volume.range[1]);
-  }
-  if (request.labels != nullptr && request.labelTable != nullptr) {
-    table.labels = request.labels;
-    table.labelTable = request.labelTable;
-    table.labelRatio = bake.opacityCorrection ? bake.step / bake.referenceStep : 1.0;
-  }
   const auto fx = static_cast<std::uint32_t>(request.framebufferOrigin[0] + request.i);
   const auto fy = static_cast<std::uint32_t>(request.framebufferOrigin[1] + request.j);
   const double offset = settings.jitter ? jitterHash(fx, fy) : 0.5;
   const Switches w = resolveSwitches(settings, !blocks.empty());
   std::optional<EmptyBlocks> empty;
-  if (w.skipping) {
+  // (With a mix the GPU leaps only where every channel is empty: its leaps are not marked here.)
+  if (w.skipping && request.mix.empty()) {
     empty.emplace(volume, blocks, table);
   }
   for (const auto& span : spans) {
@@ -551,7 +571,7 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
   r.pixel = glm::dvec4(glm::dvec3(ca) + (1.0 - ca.a) * settings.background, ca.a);
   // The fine-step integral is of the emission-absorption model alone: with shadows it is left out
   // (integralStep stays 0), not shown against a pixel it does not model.
-  if (!w.mip && !g.lit && request.integralStep > 0.0) {
+  if (!w.mip && !g.lit && request.integralStep > 0.0 && request.mix.empty()) {
     // No more than 2^18 fine samples a ray: a coarser fine step on very long rays.
     r.integralStep = std::max(request.integralStep, r.lengthVoxels / 262144.0);
     glm::dvec4 sum(0.0);
@@ -565,31 +585,6 @@ ProbeResult probeRay(const Volume& volume, const TransferFunction& tf,
     r.integral = glm::dvec4(glm::dvec3(sum) + (1.0 - sum.a) * settings.background, sum.a);
   }
   return r;
-}
-
-std::string probeCsv(const ProbeResult& result) {
-  std::string out =
-      "t,value,alpha,r,g,b,contribution_r,contribution_g,contribution_b,accumulated_r,"
-      "accumulated_g,accumulated_b,accumulated_a,length,fate,light\n";
-  char line[512];
-  for (const ProbeSample& s : result.samples) {
-    std::snprintf(line, sizeof line,
-                  "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%s,%.9g\n",
-                  s.t, s.value, s.alpha, s.color.r, s.color.g, s.color.b, s.contribution.r,
-                  s.contribution.g, s.contribution.b, s.accumulated.r, s.accumulated.g,
-                  s.accumulated.b, s.accumulated.a, s.length, sampleFateName(s.fate), s.light);
-    out += line;
-  }
-  std::snprintf(line, sizeof line, "# pixel %.9g,%.9g,%.9g,%.9g\n", result.pixel.r, result.pixel.g,
-                result.pixel.b, result.pixel.a);
-  out += line;
-  if (result.integralStep > 0.0) {
-    std::snprintf(line, sizeof line, "# integral %.9g,%.9g,%.9g,%.9g (step %g voxels)\n",
-                  result.integral.r, result.integral.g, result.integral.b, result.integral.a,
-                  result.integralStep);
-    out += line;
-  }
-  return out;
 }
 
 }  // namespace tfs

@@ -30,6 +30,14 @@ enum class SampleFate {
 };
 const char* sampleFateName(SampleFate fate);
 
+/// One channel's part of a sample of a physical mix (docs/contract.md §11).
+struct ProbeChannelSample {
+  double value = 0.0;     ///< the channel's interpolated value
+  double alpha = 0.0;     ///< its opacity Ã_k for the whole step (from its table)
+  glm::dvec3 color{0.0};  ///< its Ĉ_k (non-associated)
+  double kappa = 0.0;     ///< κ_k per voxel: −ln(1 − Ã_k) over the step in voxels
+};
+
 /// One segment of the ray, listed from the eye.
 struct ProbeSample {
   int segment = 0;      ///< k, 0 at the eye
@@ -58,6 +66,8 @@ struct ProbeSample {
   /// The last segment of its span (the ray's, or of one of the two an inverse crop leaves):
   /// partial, and never followed by a termination test.
   bool spanEnd = false;
+  /// A physical mix's channels at this sample, the probed volume's first (empty: one channel).
+  std::vector<ProbeChannelSample> channels;
 };
 
 /// Which pixel, in which image. The pixel is (i, j), i to the right and j upward from the bottom
@@ -75,6 +85,13 @@ struct ProbeRequest {
   /// A label map on the volume's grid and its table: the ray classified in mode mask.
   const LabelMap* labels = nullptr;
   const LabelTable* labelTable = nullptr;
+  /// Further channels mixed physically with the probed volume (docs/contract.md §11), each on its
+  /// grid with its TF; their extinctions and emissions add, as the GPU's MIX_CHANNELS variant.
+  struct MixChannel {
+    const Volume* volume = nullptr;
+    const TransferFunction* tf = nullptr;
+  };
+  std::vector<MixChannel> mix{};
 };
 
 struct ProbeResult {

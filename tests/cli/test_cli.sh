@@ -429,7 +429,14 @@ check channel_visible_bad 2 "--channel-visible 0=maybe: expected K=on|off" -- "$
   synthetic:cells:16:2 --channel-visible 0=maybe -o "$out/x.png"
 check channel_file 2 "not supported yet" -- "$bin" render synthetic:cells:16:2 --channel "$out/flat.json" \
   -o "$out/x.png"
-check channel_probe 2 "tfstudio probe: shows one channel" -- "$bin" probe synthetic:cells:16:2 --pixel 4,4 --size 8x8
+check channel_probe 2 "tfstudio probe: shows one channel" -- "$bin" probe synthetic:cells:16:2 --pixel 4,4 \
+  --size 8x8 --mix additive
+check channel_probe_mix 0 "" -- "$bin" probe synthetic:cells:16:2 --pixel 4,4 --size 8x8 --no-table
+if grep -q "physical mix of 2 channels" "$out/channel_probe_mix.stdout"; then
+  ok channel_probe_mix_says_so
+else
+  fail "channel_probe_mix: stdout lacks the mix line"
+fi
 check channel_probe_one 0 "" -- "$bin" probe synthetic:cells:16:2 --channel 1 --pixel 4,4 --size 8x8
 cat > "$out/channels.scene.json" <<'JSON'
 {"format": "tfstudio.scene", "version": 1,

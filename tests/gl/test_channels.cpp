@@ -9,6 +9,7 @@
 #include "renderer/core/error.h"
 #include "renderer/gpu/channel_renderer.h"
 #include "renderer/gpu/gl.h"
+#include "renderer/render/ray_probe.h"
 #include "renderer/volume/synthetic.h"
 
 using namespace tfs;
@@ -234,4 +235,43 @@ TEST_F(Channels, SkippingTheMixLeapsOnlyWhereEveryChannelIsEmpty) {
   EXPECT_GT(largest, 0.2) << "the channels show";
   EXPECT_GT(skipped.samplesSkipped, 0u) << "the empty blocks were leapt over";
   EXPECT_EQ(full.samplesSkipped, 0u);
+}
+
+TEST_F(Channels, TheProbeMarchesTheMixAsTheGpuDoes) {
+  // The CPU probe's mix (every channel's table, the product of transmittances, the κ-weighted
+  // colour, the strongest channel's normal) against the GPU's pixel, shaded and not, both orders.
+  const Volume v = makeSynthetic("synthetic:cells:32:3");
+  std::vector<TransferFunction> tfs;
+  for (int k = 0; k < 3; ++k) {
+    const Volume& c = v.channel(k);
+    tfs.push_back(TransferFunction::channelRamp(k, c.range[0], c.range[1]));
+  }
+  const std::vector<ChannelLayer> layers{
+      {0, &tfs[0], true}, {1, &tfs[1], true}, {2, &tfs[2], true}};
+  const int size = 24;
+  for (const bool shaded : {false, true}) {
+    for (const Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+      RenderSettings s;
+      s.shading.enabled = shaded;
+      s.compositing = order;
+      const Image gpu = renderChannels(v, layers, s, oblique(), size);
+      double worst = 0.0;
+      for (const auto& [i, j] : {std::pair{12, 12}, std::pair{8, 15}, std::pair{16, 9}}) {
+        ProbeRequest req;
+        req.width = size;
+        req.height = size;
+        req.i = i;
+        req.j = j;
+        req.mix = {{&v.channel(1), &tfs[1]}, {&v.channel(2), &tfs[2]}};
+        const ProbeResult p = probeRay(v.channel(0), tfs[0], s, oblique(), req, BlockRanges{});
+        ASSERT_EQ(p.samples.empty() ? 0u : p.samples[0].channels.size(), 3u);
+        for (int c = 0; c < 4; ++c) {
+          worst = std::max(worst, std::abs(p.pixel[c] - gpu.at(i, j, c)));
+        }
+      }
+      EXPECT_LT(worst, 2e-5) << (shaded ? "shaded, " : "")
+                             << (order == Compositing::FrontToBack ? "front-to-back"
+                                                                   : "back-to-front");
+    }
+  }
 }
