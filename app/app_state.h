@@ -86,6 +86,7 @@ struct Dialogs {
 /// What the view showed when it was last rendered: a change of any starts the image again.
 struct ViewChanges {
   std::uint64_t tfVersion = 0;
+  std::uint64_t channelsVersion = 0;  ///< ChannelsController::version()
   RenderSettings settings;
   Camera camera;
   CompareChoice compare;

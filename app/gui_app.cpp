@@ -193,6 +193,11 @@ void App::chooseDefaultTf() {
     return;
   }
   DefaultChoice choice = defaultTransferFunction(*doc_.volume, doc_.histogram, presets_.builtIn());
+  if (doc_.volume->channelCount() > 1) {
+    // A multi-channel stack: each channel in its dye's colour (docs/contract.md §11).
+    choice.tf = TransferFunction::channelRamp(0, doc_.volume->range[0], doc_.volume->range[1]);
+    choice.reason = "a ramp in each channel's dye colour";
+  }
   doc_.tf = std::move(choice.tf);
   doc_.tf.markChanged();
   if (doc_.tf.shading) {
@@ -276,6 +281,8 @@ void App::pollLoad() {
   // The previous volume was freed on this thread, its data allocated on the loader's: give the
   // freed pages back, so that a session of many loads does not keep the largest ever loaded.
   malloc_trim(0);
+  const std::vector<SceneChannel> sceneChannels =
+      fromScene ? session_.pendingScene->volume.channels : std::vector<SceneChannel>{};
   if (fromScene) {
     applyScene(*session_.pendingScene);
   } else if (onOpen == TfOnOpen::Remembered) {
@@ -289,6 +296,7 @@ void App::pollLoad() {
     fs::remove(session_.restoringFrom, ec);  // restored: this session's autosave takes over
     session_.restoringFrom.clear();
   }
+  channelsAfterLoad(*v, sceneChannels);
   labelsAfterLoad(another);
   editor_.viewSet = false;
   changes_.force = true;
@@ -300,25 +308,6 @@ void App::pollLoad() {
   if (!session_.pendingTfPath.empty()) {
     loadPresetFile(std::exchange(session_.pendingTfPath, {}));
   }
-}
-
-void App::announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen) {
-  notices_.message = "loaded " + spec + " in " + std::to_string(seconds).substr(0, 5) + " s";
-  if (doc_.tfIsDefault && !doc_.defaultReason.empty()) {
-    notices_.message += "; transfer function: " + doc_.defaultReason;
-  }
-  if (onOpen == TfOnOpen::Remembered) {
-    notices_.message += "; transfer function: the one it had earlier in this session";
-  }
-  if (!doc_.volume->warnings.empty()) {
-    notices_.message += "; " + std::to_string(doc_.volume->warnings.size()) +
-                        " warning(s), see the Volume panel: " + doc_.volume->warnings.front();
-  }
-  if (!notices_.configNote.empty()) {
-    notices_.message += "; " + notices_.configNote;  // a configuration file that was moved aside
-    notices_.configNote.clear();
-  }
-  notices_.messageUntil = glfwGetTime() + 6.0;
 }
 
 void App::saveScreenshot(const std::string& path) {

@@ -26,6 +26,7 @@
 #include "app/app_state.h"
 #include "app/autosave.h"
 #include "app/background_load.h"
+#include "app/channels_controller.h"
 #include "app/document.h"
 #include "app/gui.h"
 #include "app/input_queue.h"
@@ -192,6 +193,13 @@ class App {
   void labelsAfterLoad(bool another);
   /// Hands the table as edited to the caster before a render (cheap when it did not change).
   void syncLabels();
+  /// Hands the visible channels to the caster as its physical mix (gui_channels.cpp) and returns
+  /// the TF it renders its own channel with (channel 0's, transparent when hidden).
+  const TransferFunction& syncChannels();
+  /// The Render tab's channel list: swatch, name, visibility, solo, the channel the editor edits.
+  void drawChannelList();
+  /// A landed volume's further channels to their casters, and the channel list reset.
+  void channelsAfterLoad(const Volume& volume, const std::vector<SceneChannel>& scene);
   /// After any change of the labels (map, table, mode): what the views and probe key on.
   void labelsChanged();
   void onLabelsDialogChosen(const std::string& chosen);
@@ -273,6 +281,10 @@ class App {
   KeyframesController keyframes_;
   MovieExport movieExport_;
   LabelsController labels_;
+  ChannelsController channels_;
+  /// Channels 1 on of a multi-channel volume, each in its caster (caster_ holds channel 0).
+  std::vector<std::unique_ptr<RayCaster>> channelCasters_;
+  std::string channelsNote_;  ///< why the mix shows channel 0 alone now (empty: it does not)
   SliceViews slices_;
   InspectorController inspector_;
   SessionState session_;

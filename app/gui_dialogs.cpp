@@ -223,4 +223,23 @@ void App::drawSpacingPopup() {
   ImGui::EndPopup();
 }
 
+void App::announceLoad(const std::string& spec, double seconds, TfOnOpen onOpen) {
+  notices_.message = "loaded " + spec + " in " + std::to_string(seconds).substr(0, 5) + " s";
+  if (doc_.tfIsDefault && !doc_.defaultReason.empty()) {
+    notices_.message += "; transfer function: " + doc_.defaultReason;
+  }
+  if (onOpen == TfOnOpen::Remembered) {
+    notices_.message += "; transfer function: the one it had earlier in this session";
+  }
+  if (!doc_.volume->warnings.empty()) {
+    notices_.message += "; " + std::to_string(doc_.volume->warnings.size()) +
+                        " warning(s), see the Volume panel: " + doc_.volume->warnings.front();
+  }
+  if (!notices_.configNote.empty()) {
+    notices_.message += "; " + notices_.configNote;  // a configuration file that was moved aside
+    notices_.configNote.clear();
+  }
+  notices_.messageUntil = glfwGetTime() + 6.0;
+}
+
 }  // namespace tfs::app

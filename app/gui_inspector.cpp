@@ -3,6 +3,7 @@
 // GPU's pixel is read back once the full image is done, and the panel (ui/ray_inspector.h) shows
 // both. Its picks mark the TF editor and add bumps to the TF (one undo step each).
 #include <epoxy/gl.h>
+#include <optional>
 // GLFW after epoxy: epoxy provides the GL declarations.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -35,7 +36,20 @@ void App::updateProbe() {
   const ViewPixels v = viewPixels();
   const bool interacting =
       drags_.camera || drags_.light || editor_.dragging || ImGui::IsAnyItemActive();
-  if (inspector_.update(doc_, labels_.version(), view_, v.w, v.h, interacting, caster_.blocks())) {
+  // A multi-channel view: the probe marches the physical mix the view shows.
+  std::optional<InspectorController::Mix> mix;
+  if (channels_.several() && channelsNote_.empty()) {
+    mix.emplace();
+    mix->tf = &syncChannels();
+    mix->version = channels_.version();
+    for (int k = 1; k < channels_.count(); ++k) {
+      if (channels_.channel(k).visible) {
+        mix->channels.push_back({&doc_.volume->channel(k), &channels_.tfOf(k, doc_.tf)});
+      }
+    }
+  }
+  if (inspector_.update(doc_, labels_.version(), view_, v.w, v.h, interacting, caster_.blocks(),
+                        mix ? &*mix : nullptr)) {
     writeProbeLog();
   }
 }

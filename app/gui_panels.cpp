@@ -174,6 +174,7 @@ void App::drawLeftPanel() {
     };
     tab("Presets", presetsFlag, [&] { drawPresetList(); });
     tab("Render", renderFlag, [&] {
+      drawChannelList();
       ui::drawRenderSettings(doc_.settings, doc_.tf);
       if (doc_.volume) {
         ImGui::Separator();

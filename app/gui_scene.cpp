@@ -121,7 +121,9 @@ void App::applyScene(const Scene& scene) {
 
 Scene App::currentScene(const std::string& sceneFile) const {
   // The view's size in pixels, so that the CLI renders the image the view shows.
-  return doc_.toScene(sceneFile, changes_.viewW, changes_.viewH);
+  Scene scene = doc_.toScene(sceneFile, changes_.viewW, changes_.viewH);
+  scene.volume.channels = channels_.toScene(doc_.tf);
+  return scene;
 }
 
 void App::saveSceneTo(const std::string& path) {

@@ -133,7 +133,8 @@ std::array<std::string, 3> App::sliceKeys() {
     SlicePane& pane = panes_[static_cast<std::size_t>(p)];
     pane.axes = sliceAxes(v, static_cast<SlicePlane>(p));
     pane.index = slices_.cursor[static_cast<std::size_t>(pane.axes.normal)];
-    wanted[static_cast<std::size_t>(p)] = slices_.paneKey(doc_, p, pane.index, labels_.version());
+    wanted[static_cast<std::size_t>(p)] = slices_.paneKey(doc_, p, pane.index, labels_.version()) +
+                                          " channels " + std::to_string(channels_.version());
   }
   return wanted;
 }
@@ -209,13 +210,28 @@ void App::startSliceJob(std::array<std::string, 3> wanted) {
     }
   }
   auto tf = std::make_shared<const TransferFunction>(doc_.tf);
+  // A multi-channel volume's slices sum the visible channels' colours (docs/contract.md §11):
+  // copies of every channel's TF, as of the document's.
+  std::vector<TransferFunction> channelTfs;
+  std::vector<bool> channelShown;
+  if (channels_.several()) {
+    for (int k = 0; k < channels_.count(); ++k) {
+      channelTfs.push_back(channels_.tfOf(k, doc_.tf));
+      channelShown.push_back(channels_.channel(k).visible);
+    }
+  }
+  auto channelCopies = std::make_shared<const std::vector<TransferFunction>>(std::move(channelTfs));
   const bool window = slices_.grey;
   std::shared_ptr<const LabelMap> map = labels ? doc_.labels : nullptr;
   auto table = std::make_shared<const LabelTable>(doc_.labelTable);
-  auto make = [volume, tf, window, map, table, look, axes, index, wanted]() mutable {
+  auto make = [volume, tf, window, map, table, look, axes, index, wanted, channelCopies,
+               channelShown]() mutable {
     const auto t0 = std::chrono::steady_clock::now();
     if (!window) {
       look.tf = tf.get();
+      for (std::size_t k = 0; k < channelCopies->size(); ++k) {
+        look.channels.push_back({static_cast<int>(k), &(*channelCopies)[k], channelShown[k]});
+      }
     }
     if (map) {
       look.labels = map.get();

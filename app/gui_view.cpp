@@ -280,15 +280,17 @@ void App::renderView() {
   const CompareChoice compare = p_.compare.choice();
   const bool changed =
       changes_.force || doc_.tf.version() != changes_.tfVersion ||
-      !(doc_.settings == changes_.settings) || !(doc_.camera == changes_.camera) ||
-      vw != changes_.viewW || vh != changes_.viewH || compare.enabled != changes_.compare.enabled ||
-      compare.what != changes_.compare.what || compare.heatmap != changes_.compare.heatmap;
+      channels_.version() != changes_.channelsVersion || !(doc_.settings == changes_.settings) ||
+      !(doc_.camera == changes_.camera) || vw != changes_.viewW || vh != changes_.viewH ||
+      compare.enabled != changes_.compare.enabled || compare.what != changes_.compare.what ||
+      compare.heatmap != changes_.compare.heatmap;
   if (changed) {
     views_.invalidate();
     times_.fullFrames = 0;
   }
   changes_.force = false;
   changes_.tfVersion = doc_.tf.version();
+  changes_.channelsVersion = channels_.version();
   changes_.settings = doc_.settings;
   changes_.camera = doc_.camera;
   changes_.viewW = vw;
@@ -312,8 +314,8 @@ void App::renderView() {
                                        kPreviewShareOfBudget * kFrameBudgetMs));
     const auto t0 = std::chrono::steady_clock::now();
     syncLabels();
-    views_.update(caster_, doc_.tf, doc_.settings, doc_.camera, compare, vw, vh, changed && gesture,
-                  kFrameBudgetMs);
+    views_.update(caster_, syncChannels(), doc_.settings, doc_.camera, compare, vw, vh,
+                  changed && gesture, kFrameBudgetMs);
     times_.viewWorkMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }

@@ -40,7 +40,7 @@ bool InspectorController::pixel(const ViewRect& view, int vw, int vh, int& i, in
 
 bool InspectorController::update(const Document& doc, std::uint64_t labelsVersion,
                                  const ViewRect& view, int vw, int vh, bool interacting,
-                                 const BlockRanges& blocks) {
+                                 const BlockRanges& blocks, const Mix* mix) {
   if (!pin_.active || !doc.volume) {
     return false;
   }
@@ -53,6 +53,7 @@ bool InspectorController::update(const Document& doc, std::uint64_t labelsVersio
   in.volume = doc.volume.get();
   in.tfVersion = doc.tf.version();
   in.settings = doc.settings;
+  in.mixVersion = mix != nullptr ? mix->version + 1 : 0;
   if (doc.labels && doc.labelMode == LabelMode::Mask) {
     in.labels = doc.labels.get();
     in.labelsVersion = labelsVersion;
@@ -90,7 +91,11 @@ bool InspectorController::update(const Document& doc, std::uint64_t labelsVersio
   req.labels = in.labels;
   req.labelTable = in.labels != nullptr ? &doc.labelTable : nullptr;
   fine_ = !interacting;
-  probe_ = probeRay(*doc.volume, doc.tf, doc.settings, in.camera, req, blocks);
+  if (mix != nullptr) {
+    req.mix = mix->channels;
+  }
+  probe_ = probeRay(*doc.volume, mix != nullptr ? *mix->tf : doc.tf, doc.settings, in.camera, req,
+                    blocks);
   probeMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   inputs_ = in;

@@ -44,6 +44,7 @@ class InspectorController {
     int w = 0, h = 0, i = 0, j = 0;
     const LabelMap* labels = nullptr;  ///< in mode mask
     std::uint64_t labelsVersion = 0;
+    std::uint64_t mixVersion = 0;  ///< the channels' version with a mix (0 without)
     bool operator==(const Inputs&) const = default;
   };
 
@@ -61,8 +62,16 @@ class InspectorController {
   /// Probes the pinned ray of the document's view (`vw` x `vh` pixels of `view`) when its inputs
   /// changed, coarsely while `interacting`; true when it made a new probe (the GPU's pixel is then
   /// asked for again).
+  /// A multi-channel view's physical mix as the probe marches it: the TF of the document's volume
+  /// (channel 0: its own, or transparent when hidden), the visible further channels, and the
+  /// channels' version (ChannelsController::version()).
+  struct Mix {
+    const TransferFunction* tf = nullptr;
+    std::vector<ProbeRequest::MixChannel> channels;
+    std::uint64_t version = 0;
+  };
   bool update(const Document& doc, std::uint64_t labelsVersion, const ViewRect& view, int vw,
-              int vh, bool interacting, const BlockRanges& blocks);
+              int vh, bool interacting, const BlockRanges& blocks, const Mix* mix = nullptr);
   /// True while a finished image of `w` x `h` for the document as it is now would show the
   /// probed ray, and the GPU's pixel has not been read yet.
   bool wantsGpuPixel(const Document& doc, int w, int h) const;

@@ -108,7 +108,7 @@ if(TFS_BUILD_GUI)
     ui/test_orientation_marker.cpp ui/test_ray_inspector.cpp ui/test_draw_util.cpp ui/test_document.cpp
     ui/test_text_clipping.cpp ui/test_input_queue.cpp ui/test_crop_handles.cpp
     ui/test_animation_panel.cpp ui/test_labels_panel.cpp ui/test_autosave.cpp ui/test_preset_shelf.cpp
-    ui/test_inspector_controller.cpp ui/test_labels_controller.cpp
+    ui/test_inspector_controller.cpp ui/test_labels_controller.cpp ui/test_channels_controller.cpp
     ui/test_keyframes_controller.cpp ui/test_slice_views.cpp
     ui/test_test_hooks.cpp ui/test_settings_panel.cpp)
   target_link_libraries(tfs_ui_tests PRIVATE tfs_ui tfs_renderer tfs_gui_state tfs_warnings GTest::gtest_main)
