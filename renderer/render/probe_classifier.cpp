@@ -8,8 +8,8 @@
 namespace tfs::probe {
 
 namespace {
-/// −ln(1 − a), as the shader's opticalDepth(): finite for an opaque step.
-double opticalDepth(double a) { return -std::log(std::max(1.0 - a, 1e-30)); }
+/// −ln(1 − a), as the shader's depthPerOpacity() · a: finite (69) for an opaque step.
+double opticalDepth(double a) { return a >= 1.0 ? -std::log(1e-30) : -std::log1p(-a); }
 }  // namespace
 
 glm::dvec4 Classifier::mixed(const glm::dvec4& e0, double value0, const glm::dvec3& tc,

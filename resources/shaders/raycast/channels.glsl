@@ -12,42 +12,54 @@ float channelAt(int i, vec3 tc) {
 #endif
 }
 
-// The optical depth κ·Δt̃ = −ln(1 − a) of a step of opacity a: its series where 1 − a would round
-// the digits away, and a finite depth for an opaque step.
-float opticalDepth(float a) {
-  return a < 1e-3 ? a * (1.0 + a * (0.5 + a * (1.0 / 3.0))) : -log(max(1.0 - a, 1e-30));
+// −ln(1 − a) / a for a step of opacity a, the ratio of its optical depth κ·Δt̃ to its opacity:
+// log(u)/(u − 1) with u = 1 − a rounded, which stays accurate to float rounding however small a
+// is (Goldberg 1991: the error of rounding u cancels), and 1 at a = 0; an opaque step a depth
+// of 69 (e^−69 ≈ 1e−30).
+float depthPerOpacity(float a) {
+  float u = 1.0 - a;
+  return u == 1.0 ? 1.0 : log(max(u, 1e-30)) / (u - 1.0);
 }
 
+#if SHADING
 // The channel whose κ was largest at the sample mixed last (0: uVolume's): shading takes its
 // normal from that channel's gradient.
 int gShadeChannel = 0;
+#endif
 
 // The channels at tc as media in one space (docs/model.md, Channels): their extinctions add, and
 // the emitted colour is the κ-weighted mean of their colours. e0 is channel 0's classification.
 // Each table is baked with opacity correction (and association) as uTable is, so the step's
 // transmittance is the product of the channels' and the weights κ_k / κ are their optical depths'
 // shares: the mixture's opacity at the reference step, corrected, without a second correction.
+// With associated colours e.rgb = Ĉ·Ã, so Ĉ·τ = e.rgb·(τ/Ã): no division by Ã.
 vec4 mixChannels(vec4 e0, vec3 tc) {
   float keep = 1.0 - e0.a;
-  float tau = opticalDepth(e0.a);
+  float r = depthPerOpacity(e0.a);
+  float tau = e0.a * r;
+  vec3 sum = ASSOCIATED != 0 ? e0.rgb * r : e0.rgb * tau;
+#if SHADING
   float strongest = tau;
   gShadeChannel = 0;
-  vec3 sum = tau * (ASSOCIATED != 0 ? (e0.a > 0.0 ? e0.rgb / e0.a : vec3(0.0)) : e0.rgb);
+#endif
   for (int i = 0; i < MIX_CHANNELS; ++i) {
     float s = channelAt(i, tc);
     vec4 m = uChannelMap[i];
     vec4 e = !isnan(s) && !isinf(s) ? texture(uChannelTable[i], s * m.z * m.x + m.y) : vec4(0.0);
-    float t = opticalDepth(e.a);
+    float ri = depthPerOpacity(e.a);
+    float t = e.a * ri;
     keep *= 1.0 - e.a;
-    sum += t * (ASSOCIATED != 0 ? (e.a > 0.0 ? e.rgb / e.a : vec3(0.0)) : e.rgb);
+    sum += ASSOCIATED != 0 ? e.rgb * ri : e.rgb * t;
     tau += t;
+#if SHADING
     if (t > strongest) {
       strongest = t;
       gShadeChannel = i + 1;
     }
+#endif
   }
   float a = 1.0 - keep;
-  vec3 c = tau > 0.0 ? sum / tau : vec3(0.0);
+  vec3 c = tau > 0.0 ? sum * (1.0 / tau) : vec3(0.0);
   return vec4(ASSOCIATED != 0 ? c * a : c, a);
 }
 #endif

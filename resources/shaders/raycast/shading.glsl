@@ -1,6 +1,6 @@
 // raycast.frag, shading: Blinn-Phong gradient shading (SHADING): a headlight, or the light of SHADOWS.
 
-#if MIX_CHANNELS > 0
+#if MIX_CHANNELS > 0 && SHADING
 // The differences of the channel mixChannels found strongest at tc, in channel 0's texture
 // values. Each channel is fetched under a constant index: a sampler array may only be indexed by
 // a value that every pixel of a draw shares.
@@ -31,7 +31,7 @@ vec3 shade(vec3 tc, vec3 c, float a, vec3 rd, float lit) {
 #if GRADIENT_TF
   // classify() took these differences at this sample: no second six fetches.
   vec3 g = gDifferences * uGradScale;
-#elif MIX_CHANNELS > 0
+#elif MIX_CHANNELS > 0 && SHADING
   vec3 g = mixedDifferencesAt(tc) * uGradScale;
 #else
   vec3 g = differencesAt(tc) * uGradScale;
