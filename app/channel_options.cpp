@@ -1,6 +1,7 @@
 // The channel flags; see channel_options.h.
 #include "app/channel_options.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -26,20 +27,44 @@ void addChannelOptions(CLI::App& cmd, RenderOptions& o) {
 }
 
 namespace {
-/// The channel number K of --channel SPEC: an integer in range, or a clear refusal.
-int channelNumber(const std::string& spec, const std::string& k, int count) {
+/// Joins the volume at `path` to r.volume as a further channel (its channel 0) on its own grid,
+/// placed in the same space (docs/contract.md §11); returns its channel number.
+int joinVolume(const RenderOptions& o, const std::string& path, const std::string& where,
+               ResolvedRender& r) {
+  if (r.volume.channelCount() >= kMaxChannels) {
+    throw InputError(where + ": " + path + ": the volume has " +
+                     std::to_string(r.volume.channelCount()) + " channels already, the most " +
+                     std::to_string(kMaxChannels));
+  }
+  RenderOptions own = o;
+  own.spacing.clear();  // --spacing is VOLUME's
+  Volume joined = loadVolume(path, std::nullopt, nullptr, resolveLoadOptions(own));
+  if (joined.channelCount() > 1) {
+    std::cerr << "note: " << where << ": " << path << " has " << joined.channelCount()
+              << " channels; its channel 0 joins\n";
+    joined.channels.clear();
+  }
+  textureToTexture(r.volume, joined);  // refuses an oriented volume beside an unoriented one
+  joined.channelName = std::filesystem::path(path).filename().string();
+  r.volume.channels.push_back(std::move(joined));
+  return r.volume.channelCount() - 1;
+}
+
+/// The channel number K of --channel SPEC: an integer in range, a volume file to join, or a
+/// clear refusal.
+int channelNumber(const RenderOptions& o, const std::string& spec, const std::string& k,
+                  ResolvedRender& r) {
+  const int count = r.volume.channelCount();
   try {
     return static_cast<int>(parseInteger(k, "--channel", 0, count - 1));
   } catch (const InputError&) {
     std::error_code ec;
-    if (std::filesystem::exists(k, ec)) {
-      throw InputError("--channel " + spec +
-                       ": joining another volume file as a channel is not supported yet (its "
-                       "channels must be in VOLUME)");
+    if (std::filesystem::exists(k, ec) || k.rfind("synthetic:", 0) == 0) {
+      return joinVolume(o, k, "--channel " + spec, r);
     }
     throw InputError("--channel " + spec + ": expected a channel number 0 to " +
                      std::to_string(count - 1) + " of " + std::to_string(count) +
-                     " (optionally =PRESET)");
+                     " (optionally =PRESET), or a volume file to join");
   }
 }
 
@@ -60,8 +85,11 @@ void resolveChannels(const RenderOptions& o, ResolvedRender& r) {
   r.channels.clear();
   if (o.channelSpecs.empty() && !r.sceneChannels.empty()) {
     // The scene's list; --tf, when given, replaces the first one's TF.
-    for (const SceneChannel& sc : r.sceneChannels) {
-      if (sc.source >= count) {
+    for (SceneChannel sc : r.sceneChannels) {
+      if (!sc.path.empty()) {
+        sc.source = joinVolume(o, resolveSceneVolume(sc.path, o.scenePath),
+                               o.scenePath + ": volume.channels", r);
+      } else if (sc.source >= count) {
         throw InputError(o.scenePath + ": volume.channels: channel " + std::to_string(sc.source) +
                          " of a volume of " + std::to_string(count));
       }
@@ -70,7 +98,9 @@ void resolveChannels(const RenderOptions& o, ResolvedRender& r) {
       if (r.channels.empty() && !o.tfPath.empty()) {
         c.tf = r.tf;
       } else {
-        c.tf = sc.tf ? *sc.tf : channelTf(o, r.volume.channel(sc.source), sc.source, "");
+        c.tf = sc.tf ? *sc.tf
+                     : channelTf(o, r.volume.channel(sc.source),
+                                 std::min(sc.source, kMaxChannels - 1), "");
       }
       c.visible = sc.visible;
       r.channels.push_back(std::move(c));
@@ -98,14 +128,14 @@ void resolveChannels(const RenderOptions& o, ResolvedRender& r) {
         throw InputError("--channel " + spec + ": an empty preset after '='");
       }
       ResolvedRender::Channel c;
-      c.channel = channelNumber(spec, k, count);
+      c.channel = channelNumber(o, spec, k, r);
       const Volume& v = r.volume.channel(c.channel);
       if (!preset.empty()) {
         c.tf = channelTf(o, v, c.channel, preset);
       } else if (r.channels.empty() && !o.tfPath.empty()) {
         c.tf = c.channel == 0 ? r.tf : resolveTransferFunction(o, v);
       } else {
-        c.tf = channelTf(o, v, c.channel, "");
+        c.tf = channelTf(o, v, std::min(c.channel, kMaxChannels - 1), "");
       }
       r.channels.push_back(std::move(c));
     }

@@ -109,15 +109,18 @@ void printGpuPixel(const ResolvedRender& r, int maxBrick, const ProbeRequest& re
   }
 }
 
-/// Prints the per-sample table of the pixel's ray, its pixel from the discrete model, the GPU's
-/// pixel (one pixel rendered and read back) and the fine-step integral.
-int runProbe(const RenderOptions& o, const ProbeOptions& p) {
-  if (!p.csv.empty()) {
-    checkOutputFolder(p.csv);
-  }
-  ResolvedRender r = resolveRender(o);
-  // A physical mix of several visible channels is probed as one ray through them all; any other
-  // multi-channel render shows one channel.
+/// What the probe marches: the volume and TF of its ray, and the channels mixed with it.
+struct ProbeSource {
+  const Volume* volume = nullptr;
+  const TransferFunction* tf = nullptr;
+  std::vector<ProbeRequest::MixChannel> mix;
+};
+
+/// A physical mix of several visible channels is probed as one ray through them all, as the GPU
+/// mixes them: through the first visible channel, or through channel 0 (transparent when hidden)
+/// when a volume joined from another file shows, whose box the rays then cross. Any other
+/// multi-channel render shows one channel (useSingleChannel).
+ProbeSource probeSource(ResolvedRender& r) {
   std::vector<const ResolvedRender::Channel*> shown;
   for (const auto& c : r.channels) {
     if (c.visible) {
@@ -130,8 +133,40 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
     useSingleChannel(r, "tfstudio probe");
     shown = {&r.channels.front()};
   }
-  const Volume& probed = r.volume.channel(shown.front()->channel);
-  const TransferFunction& probedTf = shown.front()->tf;
+  bool fused = false;
+  for (const auto* c : shown) {
+    fused = fused || !sameGrid(r.volume.channel(c->channel), r.volume);
+  }
+  static const TransferFunction kHidden = [] {
+    TransferFunction tf;
+    tf.color = {{0.0, glm::dvec3(0.0)}};
+    tf.opacity = {{0.0, 0.0}};
+    return tf;
+  }();
+  const bool firstShows = !fused || shown.front()->channel == 0;
+  ProbeSource s;
+  s.volume = &r.volume.channel(fused ? 0 : shown.front()->channel);
+  s.tf = firstShows ? &shown.front()->tf : &kHidden;
+  for (std::size_t k = firstShows ? 1 : 0; k < shown.size(); ++k) {
+    const Volume& own = r.volume.channel(shown[k]->channel);
+    const bool apart = !sameGrid(own, *s.volume);
+    s.mix.push_back(
+        {&own, &shown[k]->tf, apart, apart ? textureToTexture(*s.volume, own) : glm::dmat4(1.0)});
+  }
+  return s;
+}
+
+/// Prints the per-sample table of the pixel's ray, its pixel from the discrete model, the GPU's
+/// pixel (one pixel rendered and read back) and the fine-step integral.
+int runProbe(const RenderOptions& o, const ProbeOptions& p) {
+  if (!p.csv.empty()) {
+    checkOutputFolder(p.csv);
+  }
+  ResolvedRender r = resolveRender(o);
+  const ProbeSource source = probeSource(r);
+  const Volume& probed = *source.volume;
+  const TransferFunction& probedTf = *source.tf;
+  const bool mixed = !source.mix.empty();
   int x = 0;
   int y = 0;
   if (!parsePixel(p.pixel, r.width, r.height, x, y)) {
@@ -151,9 +186,7 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
     request.labels = &*r.labels;
     request.labelTable = &r.labelTable;
   }
-  for (std::size_t k = 1; k < shown.size(); ++k) {
-    request.mix.push_back({&r.volume.channel(shown[k]->channel), &shown[k]->tf});
-  }
+  request.mix = source.mix;
   const BlockRanges blocks =
       r.settings.emptySpaceSkipping ? computeBlockRanges(probed) : BlockRanges{};
   const ProbeResult probe = probeRay(probed, probedTf, r.settings, r.camera, request, blocks);
@@ -168,7 +201,7 @@ int runProbe(const RenderOptions& o, const ProbeOptions& p) {
     std::printf(
         "physical mix of %zu channels (docs/contract.md §11): each channel's value, "
         "opacity and kappa per voxel are in --csv\n",
-        shown.size());
+        source.mix.size() + 1);
   }
   if (p.table && probe.hit) {
     std::printf("%9s %12s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s %10s  %s\n", "t",

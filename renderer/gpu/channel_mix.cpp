@@ -49,7 +49,8 @@ RayCaster::MixInput RayCaster::mixInput(const TransferFunction& tf,
 void RayCaster::updateMixOccupancy() {
   std::vector<const void*> key{leapCache_.current().get()};
   for (const MixInput& c : mix_) {
-    key.push_back(c.leaps.get());
+    // A fused channel's blocks are not this grid's: no leaps through it.
+    key.push_back(c.fused ? nullptr : c.leaps.get());
   }
   if (std::find(key.begin(), key.end(), nullptr) != key.end()) {
     mixSkipping_ = false;  // a channel without leaps: no block is known to be empty
@@ -83,7 +84,7 @@ void RayCaster::setMixChannels(std::vector<MixInput> channels) {
     throw InputError("channels: at most 4 channels mix in one ray");
   }
   for (const MixInput& c : channels) {
-    if (c.dims != dims_) {
+    if (!c.fused && c.dims != dims_) {
       throw InputError("channels: a channel's grid is not the volume's");
     }
   }

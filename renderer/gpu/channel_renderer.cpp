@@ -10,6 +10,31 @@
 namespace tfs {
 
 namespace {
+/// `v` without its voxels: what placing it needs.
+Volume geometryOf(const Volume& v) {
+  Volume g;
+  g.dims = v.dims;
+  g.spacing = v.spacing;
+  g.oriented = v.oriented;
+  g.directions = v.directions;
+  g.origin = v.origin;
+  g.source = v.source;
+  g.range = v.range;
+  return g;
+}
+
+/// A channel that absorbs and emits nothing: a hidden first channel under a fused one.
+const TransferFunction& hiddenTf() {
+  static const TransferFunction tf = [] {
+    TransferFunction t;
+    t.name = "hidden";
+    t.color = {{0.0, glm::dvec3(0.0)}};
+    t.opacity = {{0.0, 0.0}};
+    return t;
+  }();
+  return tf;
+}
+
 void addStats(RenderStats& total, const RenderStats& s) {
   total.samples += s.samples;
   total.rays = std::max(total.rays, s.rays);
@@ -23,21 +48,27 @@ ChannelRenderer::ChannelRenderer(std::shared_ptr<ProgramCache> programs)
 
 void ChannelRenderer::setVolume(const Volume& volume, int maxBrick) {
   std::vector<std::unique_ptr<RayCaster>> casters;
+  std::vector<Volume> geometry;
   for (int k = 0; k < volume.channelCount(); ++k) {
     casters.push_back(std::make_unique<RayCaster>(programs_));
     casters.back()->setVolume(volume.channel(k), {}, maxBrick);
+    geometry.push_back(geometryOf(volume.channel(k)));
   }
   casters_ = std::move(casters);
+  geometry_ = std::move(geometry);
 }
 
 void ChannelRenderer::consumeVolume(Volume& volume, int maxBrick) {
   std::vector<std::unique_ptr<RayCaster>> casters;
+  std::vector<Volume> geometry;
   for (int k = 0; k < volume.channelCount(); ++k) {
     casters.push_back(std::make_unique<RayCaster>(programs_));
     Volume& c = k == 0 ? volume : volume.channels[static_cast<std::size_t>(k - 1)];
+    geometry.push_back(geometryOf(c));
     casters.back()->consumeVolume(c, maxBrick);
   }
   casters_ = std::move(casters);
+  geometry_ = std::move(geometry);
 }
 
 void ChannelRenderer::setLabels(const LabelMap& map) {
@@ -83,6 +114,22 @@ RenderStats ChannelRenderer::render(const std::vector<ChannelLayer>& layers,
   }
   const bool maximum =
       settings.mix == ChannelMix::Max || settings.mode == RenderMode::MaximumIntensity;
+  bool fused = false;
+  for (const ChannelLayer* l : visible) {
+    fused = fused || !sameGrid(geometry_[static_cast<std::size_t>(l->channel)], geometry_[0]);
+  }
+  if (fused) {
+    // The rays cross the first channel's box, whatever shows in it (docs/contract.md §11).
+    if (maximum || settings.mix == ChannelMix::Additive) {
+      throw InputError(
+          "channels: a volume joined from another file mixes physically only (--mix additive "
+          "and max, and MIP, are not supported with it yet)");
+    }
+    const bool firstShows = visible.front()->channel == 0;
+    std::vector<const ChannelLayer*> others(visible.begin() + (firstShows ? 1 : 0), visible.end());
+    return renderMixed(0, firstShows ? *visible.front()->tf : hiddenTf(), others, settings, camera,
+                       viewport, countSamples);
+  }
   if (visible.size() == 1) {
     // One channel is §1 (or the MIP) bit for bit: its caster alone.
     RenderSettings one = settings;
@@ -92,19 +139,34 @@ RenderStats ChannelRenderer::render(const std::vector<ChannelLayer>& layers,
   if (maximum || settings.mix == ChannelMix::Additive) {
     return renderSummed(visible, settings, camera, viewport, countSamples, maximum);
   }
-  RayCaster& main = caster(visible[0]->channel);
+  const std::vector<const ChannelLayer*> others(visible.begin() + 1, visible.end());
+  return renderMixed(visible[0]->channel, *visible[0]->tf, others, settings, camera, viewport,
+                     countSamples);
+}
+
+RenderStats ChannelRenderer::renderMixed(int main, const TransferFunction& mainTf,
+                                         const std::vector<const ChannelLayer*>& visible,
+                                         const RenderSettings& settings, const Camera& camera,
+                                         const Viewport& viewport, bool countSamples) {
+  RayCaster& first = caster(main);
+  const Volume& at = geometry_[static_cast<std::size_t>(main)];
   std::vector<RayCaster::MixInput> inputs;
-  for (std::size_t i = 1; i < visible.size(); ++i) {
-    inputs.push_back(caster(visible[i]->channel).mixInput(*visible[i]->tf, settings));
+  for (const ChannelLayer* l : visible) {
+    RayCaster::MixInput in = caster(l->channel).mixInput(*l->tf, settings);
+    const Volume& own = geometry_[static_cast<std::size_t>(l->channel)];
+    if (!sameGrid(own, at)) {
+      in.fused = true;
+      in.toChannel = textureToTexture(at, own);
+    }
+    inputs.push_back(in);
   }
-  main.setMixChannels(std::move(inputs));
+  first.setMixChannels(std::move(inputs));
   try {
-    const RenderStats stats =
-        main.render(*visible[0]->tf, settings, camera, viewport, countSamples);
-    main.setMixChannels({});
+    const RenderStats stats = first.render(mainTf, settings, camera, viewport, countSamples);
+    first.setMixChannels({});
     return stats;
   } catch (...) {
-    main.setMixChannels({});
+    first.setMixChannels({});
     throw;
   }
 }

@@ -17,7 +17,9 @@ class ChannelRenderer {
  public:
   /// Needs a current GL 4.5 core context (as RayCaster). `programs` is shared by the casters.
   explicit ChannelRenderer(std::shared_ptr<ProgramCache> programs = nullptr);
-  /// Uploads every channel of `volume` (channel 0 and volume.channels), each to its own caster.
+  /// Uploads every channel of `volume` (channel 0 and volume.channels), each to its own caster. A
+  /// channel on a grid of its own (a fused volume) is mixed through its own texture coordinates,
+  /// in the first channel's box.
   void setVolume(const Volume& volume, int maxBrick = 0);
   /// setVolume, releasing each channel's voxels as they are uploaded (RayCaster::consumeVolume).
   void consumeVolume(Volume& volume, int maxBrick = 0);
@@ -39,8 +41,15 @@ class ChannelRenderer {
   RenderStats renderSummed(const std::vector<const ChannelLayer*>& visible,
                            const RenderSettings& settings, const Camera& camera,
                            const Viewport& viewport, bool countSamples, bool maximum);
+  /// The physical mix of `visible` through channel `main`'s caster (rendered with `mainTf`).
+  RenderStats renderMixed(int main, const TransferFunction& mainTf,
+                          const std::vector<const ChannelLayer*>& visible,
+                          const RenderSettings& settings, const Camera& camera,
+                          const Viewport& viewport, bool countSamples);
   std::shared_ptr<ProgramCache> programs_;
   std::vector<std::unique_ptr<RayCaster>> casters_;
+  /// Each channel's grid and placement (its voxels dropped): which are fused, and their maps.
+  std::vector<Volume> geometry_;
 };
 
 }  // namespace tfs

@@ -477,6 +477,7 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.labels = labelsActive();
   in.labelFactors = labelFactors_;
   in.mixChannels = static_cast<int>(mix_.size());
+  in.mixFused = std::any_of(mix_.begin(), mix_.end(), [](const MixInput& c) { return c.fused; });
   // The mix's blocks are skipped only through the leaps of every channel together.
   in.skipping = in.skipping && (mix_.empty() || mixSkipping_);
   return in;
@@ -511,7 +512,13 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
     const glm::dvec3& m = mix_[i].tableMap;
     u.channelMap[i] = {static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.z),
                        0.0f};
-    u.channelGrad[i] = static_cast<float>(mix_[i].texToData / texToData_[0]);
+    u.channelGrad[i] = mix_[i].fused ? 0.0f : static_cast<float>(mix_[i].texToData / texToData_[0]);
+    for (int c = 0; c < 4; ++c) {
+      for (int row = 0; row < 4; ++row) {
+        u.channelMatrix[i][static_cast<std::size_t>(c * 4 + row)] =
+            static_cast<float>(mix_[i].toChannel[c][row]);
+      }
+    }
   }
   glNamedBufferSubData(frameBuffer_.id(), 0, sizeof u, &u);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, frameBuffer_.id());

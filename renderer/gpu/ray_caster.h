@@ -90,6 +90,10 @@ class RayCaster {
     double texToData = 1.0;  ///< texture value to data value, the slope
     std::array<int, 3> dims{0, 0, 0};
     LeapCache::Leaps leaps;  ///< its blocks' leaps for this table (null: none)
+    /// A volume joined from another file (its own grid): this caster's texture coordinates to
+    /// its own (textureToTexture); it adds nothing outside its box. False: this volume's grid.
+    bool fused = false;
+    glm::dmat4 toChannel{1.0};
   };
   /// This caster's channel as a further channel of another caster's mix: its table baked for
   /// `tf` and `settings` as render() would bake it, its texture and their maps. Throws InputError
@@ -97,8 +101,8 @@ class RayCaster {
   /// valid until this caster's next volume or bake.
   MixInput mixInput(const TransferFunction& tf, const RenderSettings& settings);
   /// The further channels (at most 3) that the renders which follow mix with this caster's own:
-  /// extinctions and emissions add. Empty: the volume alone. Throws InputError when one is not on
-  /// this volume's grid or there are more than 3.
+  /// extinctions and emissions add. Empty: the volume alone. Throws InputError when one that is
+  /// not fused is not on this volume's grid, or there are more than 3.
   void setMixChannels(std::vector<MixInput> channels);
   /// Takes in a label map on the current volume's grid (labelMapFromVolume checked it against
   /// the volume): ids as 8-bit integers where they fit, else 16-bit. A new volume drops it.

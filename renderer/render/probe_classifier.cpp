@@ -3,7 +3,9 @@
 #include <algorithm>
 
 #include <cmath>
+
 #include <cstdint>
+#include <glm/vector_relational.hpp>
 
 namespace tfs::probe {
 
@@ -25,8 +27,12 @@ glm::dvec4 Classifier::mixed(const glm::dvec4& e0, double value0, const glm::dve
     glm::dvec4 e = e0;
     c.value = value0;
     if (k > 0) {
-      c.value = sampleTrilinear(*mix[k - 1].volume, tc);
-      e = lookupTable(mix[k - 1].table, c.value);
+      const Mix& m = mix[k - 1];
+      const glm::dvec3 own = m.fused ? glm::dvec3(m.toChannel * glm::dvec4(tc, 1.0)) : tc;
+      const bool inside = glm::all(glm::greaterThanEqual(own, glm::dvec3(0.0))) &&
+                          glm::all(glm::lessThanEqual(own, glm::dvec3(1.0)));
+      c.value = inside ? sampleTrilinear(*m.volume, own) : std::nan("");
+      e = lookupTable(m.table, c.value);
     }
     c.alpha = e.a;
     c.color = associated ? (e.a > 0.0 ? glm::dvec3(e) / e.a : glm::dvec3(0.0)) : glm::dvec3(e);
@@ -35,7 +41,7 @@ glm::dvec4 Classifier::mixed(const glm::dvec4& e0, double value0, const glm::dve
     keep *= 1.0 - e.a;
     sum += t * c.color;
     tau += t;
-    if (t > most) {
+    if (t > most && (k == 0 || !mix[k - 1].fused)) {
       most = t;
       strongest = static_cast<int>(k);
     }

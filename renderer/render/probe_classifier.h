@@ -38,6 +38,8 @@ struct Classifier {
   struct Mix {
     const Volume* volume = nullptr;
     BakedTable table;
+    bool fused = false;  ///< on a grid of its own: sampled through toChannel, inside its box
+    glm::dmat4 toChannel{1.0};
   };
   std::vector<Mix> mix;
   /// e0 (the probed volume's classification, `value0` its value) mixed with the channels of

@@ -488,9 +488,11 @@ Classifier classifierFor(const Volume& volume, const TransferFunction& tf,
           "carry pre-integrated classification, 2D TFs or shadows");
     }
     const auto d = tableDomainFor(m.volume->range);
-    table.mix.push_back({m.volume, m.tf->bake(tableEntries(settings), d[0], d[1],
-                                              tableBakeSettings(*m.tf, settings),
-                                              m.volume->range[0], m.volume->range[1])});
+    table.mix.push_back(
+        {m.volume,
+         m.tf->bake(tableEntries(settings), d[0], d[1], tableBakeSettings(*m.tf, settings),
+                    m.volume->range[0], m.volume->range[1]),
+         m.fused, m.toChannel});
   }
   if (request.labels != nullptr && request.labelTable != nullptr) {
     table.labels = request.labels;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -90,6 +91,9 @@ struct ProbeRequest {
   struct MixChannel {
     const Volume* volume = nullptr;
     const TransferFunction* tf = nullptr;
+    /// A volume joined from another file: the probed volume's texture coordinates to its own.
+    bool fused = false;
+    glm::dmat4 toChannel{1.0};
   };
   std::vector<MixChannel> mix{};
 };

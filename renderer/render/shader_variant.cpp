@@ -34,6 +34,7 @@ enum Bit : std::uint32_t {
   kShadowNear = 1u << 23,
   kLabels = 1u << 24,
   kLabelFactors = 1u << 25,
+  kMixFused = 1u << 28,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -66,7 +67,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"LIGHT_PASS", kLightPass},
                                       {"SHADOW_NEAR", kShadowNear},
                                       {"LABELS", kLabels},
-                                      {"LABEL_FACTORS", kLabelFactors}};
+                                      {"LABEL_FACTORS", kLabelFactors},
+                                      {"MIX_FUSED", kMixFused}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 int mixChannelsOf(std::uint32_t key) { return static_cast<int>((key >> kMixShift) & 3u); }
@@ -130,6 +132,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   // The physical mix composites (MIP and the ceiling classify no mixture).
   if (in.mixChannels > 0 && !mip && !in.ceiling) {
     key |= static_cast<std::uint32_t>(std::clamp(in.mixChannels, 0, 3)) << kMixShift;
+    key |= in.mixFused ? kMixFused : 0u;
   }
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
@@ -246,6 +249,11 @@ void insertMixKeys(const ShaderInputs& plain, const ShaderInputs& allOn, F inser
   ShaderInputs mixedAllOn = allOn;
   mixedAllOn.mixChannels = 3;
   eachCombination(mixedAllOn, {&S::shading}, insert);
+  // A fused channel (its own grid), shaded or not, in both orders.
+  ShaderInputs fused = plain;
+  fused.mixChannels = 1;
+  fused.mixFused = true;
+  eachCombination(fused, {&S::shading, &S::backToFront}, insert);
 }
 }  // namespace
 

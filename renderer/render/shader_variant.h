@@ -42,6 +42,7 @@ struct ShaderInputs {
   bool labelFactors = false;
   /// Channels mixed with the volume's own in the physical mix (docs/model.md, Channels): 0 to 3.
   int mixChannels = 0;
+  bool mixFused = false;  ///< some mixed channel lies on its own grid (a volume joined from a file)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the

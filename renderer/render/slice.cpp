@@ -2,6 +2,7 @@
 
 #include <glm/common.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -184,12 +185,31 @@ glm::dvec4 classifyVoxel(const Volume& volume, const TransferFunction& tf,
                              : tf.sample(tx);
 }
 
+/// A volume joined from another file, at voxel p's centre of `volume` (through its own texture
+/// coordinates, nothing outside its box), through `tf` (a 1D look: its gradient is not this
+/// grid's).
+glm::dvec4 classifyJoined(const Volume& volume, const Volume& joined, const TransferFunction& tf,
+                          const std::array<int, 3>& p) {
+  const glm::dvec3 tc = (glm::dvec3(p[0], p[1], p[2]) + 0.5) /
+                        glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]);
+  const glm::dvec3 own = glm::dvec3(textureToTexture(volume, joined) * glm::dvec4(tc, 1.0));
+  if (!glm::all(glm::greaterThanEqual(own, glm::dvec3(0.0))) ||
+      !glm::all(glm::lessThanEqual(own, glm::dvec3(1.0)))) {
+    return glm::dvec4(0.0);
+  }
+  const double v = sampleTrilinear(joined, own);
+  return std::isfinite(v) ? tf.sample(tf.toTfX(v, joined.range[0], joined.range[1]))
+                          : glm::dvec4(0.0);
+}
+
 glm::dvec3 channelColour(const Volume& volume, const SliceLook& look, const std::array<int, 3>& p) {
   glm::dvec3 sum(0.0);
   double alpha = 0.0;
   for (const ChannelLayer& l : look.channels) {
     if (l.visible && l.tf != nullptr) {
-      const glm::dvec4 s = classifyVoxel(volume.channel(l.channel), *l.tf, p);
+      const Volume& c = volume.channel(l.channel);
+      const glm::dvec4 s =
+          sameGrid(c, volume) ? classifyVoxel(c, *l.tf, p) : classifyJoined(volume, c, *l.tf, p);
       sum += glm::dvec3(s) * s.a;
       alpha += s.a;
     }

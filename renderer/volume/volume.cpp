@@ -4,6 +4,7 @@
 #include "renderer/core/error.h"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -241,6 +242,44 @@ void Volume::updateRange() {
   const double a = r[0] * slope + intercept;
   const double b = r[1] * slope + intercept;
   range = {std::min(a, b), std::max(a, b)};
+}
+
+bool sameGrid(const Volume& a, const Volume& b) {
+  return a.dims == b.dims && a.spacing == b.spacing && a.oriented == b.oriented &&
+         (!a.oriented || (a.directions == b.directions && a.origin == b.origin));
+}
+
+namespace {
+/// Texture coordinates to the volume's space (patient LPS mm when oriented, else its centred
+/// voxel-axis frame in mm).
+glm::dmat4 textureToSpace(const Volume& v) {
+  const glm::dvec3 dims(v.dims[0], v.dims[1], v.dims[2]);
+  // tc -> voxel index (i = tc·n − 0.5) -> millimetres along the voxel axes.
+  glm::dmat4 toMm(1.0);
+  for (int a = 0; a < 3; ++a) {
+    toMm[a][a] = dims[a] * v.spacing[a];
+    toMm[3][a] = v.oriented ? -0.5 * v.spacing[a] : -0.5 * dims[a] * v.spacing[a];
+  }
+  if (!v.oriented) {
+    return toMm;  // centred: the box's middle at the origin
+  }
+  glm::dmat4 place(1.0);
+  for (int a = 0; a < 3; ++a) {
+    place[a] = glm::dvec4(v.directions[a], 0.0);
+  }
+  place[3] = glm::dvec4(v.origin, 1.0);
+  return place * toMm;
+}
+}  // namespace
+
+glm::dmat4 textureToTexture(const Volume& from, const Volume& to) {
+  if (from.oriented != to.oriented) {
+    throw InputError((from.oriented ? to.source : from.source) +
+                     ": has no patient orientation, and " +
+                     (from.oriented ? from.source : to.source) +
+                     " has one: the two cannot be placed in one space");
+  }
+  return glm::inverse(textureToSpace(to)) * textureToSpace(from);
 }
 
 void splitChannels(Volume& v, const std::vector<std::uint8_t>& data, int count,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 namespace tfs {
@@ -98,7 +99,8 @@ struct Volume {
 
   /// Channels 1 on of a multi-channel volume (docs/model.md, Channels): scalar volumes on this
   /// volume's grid (its dims, spacing and orientation), each with its own voxel type, slope,
-  /// range and name; this volume is channel 0. Empty for a scalar volume.
+  /// range and name; this volume is channel 0. A volume joined from another file (a fused
+  /// channel) keeps its own grid in the same space (textureToTexture). Empty for a scalar volume.
   std::vector<Volume> channels;
   /// What the file calls this channel ("channel 0" when it says nothing).
   std::string channelName;
@@ -108,6 +110,14 @@ struct Volume {
     return k == 0 ? *this : channels[static_cast<std::size_t>(k - 1)];
   }
 };
+
+/// Whether a and b lie on one grid: the same dims, spacing, orientation and origin.
+bool sameGrid(const Volume& a, const Volume& b);
+/// The affine map from `from`'s texture coordinates to `to`'s, where both lie in one space
+/// (docs/contract.md §11): oriented volumes meet in patient LPS (each through its origin, spacing
+/// and directions); unoriented ones are each centred at the origin, so equal physical extents
+/// coincide. Throws InputError naming both when one is oriented and the other not.
+glm::dmat4 textureToTexture(const Volume& from, const Volume& to);
 
 /// The most channels a volume may carry (one ray samples them all in one pass).
 inline constexpr int kMaxChannels = 4;

@@ -427,8 +427,12 @@ check channel_range 2 "--channel 3: expected a channel number 0 to 2" -- "$bin" 
   synthetic:cells:16:3 --channel 3 -o "$out/x.png"
 check channel_visible_bad 2 "--channel-visible 0=maybe: expected K=on|off" -- "$bin" render \
   synthetic:cells:16:2 --channel-visible 0=maybe -o "$out/x.png"
-check channel_file 2 "not supported yet" -- "$bin" render synthetic:cells:16:2 --channel "$out/flat.json" \
+check channel_file 2 "flat.json" -- "$bin" render synthetic:cells:16:2 --channel "$out/flat.json" \
   -o "$out/x.png"
+check channel_joined 0 "" -- "$bin" render synthetic:cells:16:2 --size 16x16 --channel 0 \
+  --channel synthetic:sphere:12 -o "$out/joined.png"
+check channel_joined_mix 2 "mixes physically only" -- "$bin" render synthetic:cells:16:2 --size 16x16 \
+  --channel synthetic:sphere:12 --mix additive -o "$out/x.png"
 check channel_probe 2 "tfstudio probe: shows one channel" -- "$bin" probe synthetic:cells:16:2 --pixel 4,4 \
   --size 8x8 --mix additive
 check channel_probe_mix 0 "" -- "$bin" probe synthetic:cells:16:2 --pixel 4,4 --size 8x8 --no-table

@@ -275,3 +275,51 @@ TEST_F(Channels, TheProbeMarchesTheMixAsTheGpuDoes) {
     }
   }
 }
+
+TEST_F(Channels, AJoinedCoarserVolumeMixesAsTheClosedFormWhereTheTwoOverlap) {
+  // The second medium comes from another file on a coarser grid (half the voxels, twice the
+  // spacing): unoriented, both are centred, so a volume of equal extent coincides with the
+  // first and the two-slab closed form holds; one of half the width leaves the first alone
+  // beside it (nothing outside its own box).
+  Volume v = makeSynthetic("synthetic:constant:8,8,40:1");
+  Volume joined = makeSynthetic("synthetic:constant:4,4,20:2");
+  joined.spacing = glm::dvec3(2.0);
+  Volume narrow = makeSynthetic("synthetic:constant:2,2,20:2");
+  narrow.spacing = glm::dvec3(2.0);
+  v.channels.push_back(joined);
+  v.channels.push_back(narrow);
+  const glm::dvec3 c1(0.9, 0.2, 0.1);
+  const glm::dvec3 c2(0.1, 0.3, 0.9);
+  const TransferFunction tf1 = flat(c1, 0.03);
+  const TransferFunction tf2 = flat(c2, 0.07);
+  const double k1 = -std::log(1.0 - 0.03);
+  const double k2 = -std::log(1.0 - 0.07);
+  const double both = 1.0 - std::exp(-(k1 + k2) * 40.0);
+  const glm::dvec3 mixed = both * (k1 * c1 + k2 * c2) / (k1 + k2);
+  const double alone = 1.0 - std::exp(-k1 * 40.0);
+  for (const Compositing order : {Compositing::FrontToBack, Compositing::BackToFront}) {
+    for (const double step : {0.7, 1.5}) {
+      RenderSettings s;
+      s.step = step;
+      s.compositing = order;
+      s.earlyTermination = false;
+      const std::string what =
+          std::string(order == Compositing::FrontToBack ? "front-to-back" : "back-to-front") +
+          ", step " + std::to_string(step);
+      const Image full = renderChannels(v, {{0, &tf1, true}, {1, &tf2, true}, {2, &tf2, false}},
+                                        s, axisCamera(), 64);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(full.at(32, 32, c), mixed[c], 2e-4) << what << ", colour " << c;
+      }
+      EXPECT_NEAR(full.at(32, 32, 3), both, 2e-4) << what;
+      // The narrow one covers x in [-2, 2] mm; pixel 27 lies at x = -2.9 (0.65 mm a pixel).
+      const Image part = renderChannels(v, {{0, &tf1, true}, {1, &tf2, false}, {2, &tf2, true}},
+                                        s, axisCamera(), 64);
+      EXPECT_NEAR(part.at(32, 32, 3), both, 2e-4) << what << ", inside the narrow box";
+      EXPECT_NEAR(part.at(27, 32, 3), alone, 2e-4) << what << ", beside it: the first alone";
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(part.at(27, 32, c), alone * c1[c], 2e-4) << what << ", colour " << c;
+      }
+    }
+  }
+}

@@ -372,3 +372,36 @@ TEST(NrrdChannels, HostileLayoutsAreRefused) {
                            std::string(16, '\x01')),
                  "truncated");
 }
+
+TEST(JoinedVolumes, OrientedVolumesMeetInPatientSpaceAndUnorientedOnesAtTheirCentres) {
+  // A: 10^3 voxels of 1 mm from the origin; B: 5^3 of 2 mm from (-0.5, -0.5, -0.5), its axes
+  // those of A: A's voxel i (at i mm) lies in B at index (i + 0.5) / 2.
+  Volume a = makeSynthetic("synthetic:constant:10,10,10:1");
+  a.oriented = true;
+  Volume b = makeSynthetic("synthetic:constant:5,5,5:1");
+  b.oriented = true;
+  b.spacing = glm::dvec3(2.0);
+  b.origin = glm::dvec3(-0.5);
+  const glm::dmat4 m = textureToTexture(a, b);
+  for (const int i : {0, 3, 9}) {
+    const double tc = (i + 0.5) / 10.0;
+    const glm::dvec4 got = m * glm::dvec4(tc, tc, tc, 1.0);
+    const double want = ((i + 0.5) / 2.0 + 0.5) / 5.0;
+    EXPECT_NEAR(got.x, want, 1e-12) << i;
+    EXPECT_NEAR(got.z, want, 1e-12) << i;
+  }
+  // B turned: its first axis along A's second.
+  b.directions = glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1));
+  const glm::dvec4 p = textureToTexture(a, b) * glm::dvec4(0.45, 0.25, 0.5, 1.0);  // (4, 2, 4.5) mm
+  EXPECT_NEAR(p.x, ((2.0 + 0.5) / 2.0 + 0.5) / 5.0, 1e-12) << "A's y is B's first axis";
+  // Unoriented: centred, so equal extents coincide whatever the grids.
+  Volume c = makeSynthetic("synthetic:constant:8,8,40:1");
+  Volume d = makeSynthetic("synthetic:constant:4,4,20:1");
+  d.spacing = glm::dvec3(2.0);
+  const glm::dvec4 q = textureToTexture(c, d) * glm::dvec4(0.3, 0.7, 0.1, 1.0);
+  EXPECT_NEAR(q.x, 0.3, 1e-12);
+  EXPECT_NEAR(q.y, 0.7, 1e-12);
+  EXPECT_NEAR(q.z, 0.1, 1e-12);
+  EXPECT_NE(messageOf<InputError>([&] { textureToTexture(a, c); }).find("no patient orientation"),
+            std::string::npos);
+}

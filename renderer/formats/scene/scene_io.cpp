@@ -258,9 +258,13 @@ void readChannels(const Reader& r, const json& vol, SceneVolume& v) {
     SceneChannel ch;
     const json* source = r.find(c, "source");
     if (source != nullptr && source->is_string()) {
-      r.fail(where + ".source", "another volume file as a channel is not supported yet");
+      ch.path = detail::fromJsonSafe(source->get<std::string>());
+      if (ch.path.empty()) {
+        r.fail(where + ".source", "expected a channel number or a volume's path, got \"\"");
+      }
+    } else {
+      ch.source = r.integer(c, "source", where, 0, kMaxChannels - 1, 0);
     }
-    ch.source = r.integer(c, "source", where, 0, kMaxChannels - 1, 0);
     if (const json* tf = r.object(c, "transferFunction", where + ".transferFunction");
         tf != nullptr) {
       ch.tf = embeddedPreset(*tf, r.file, where + ".transferFunction");
@@ -437,7 +441,8 @@ json sceneToJson(const Scene& scene) {
   if (!scene.volume.channels.empty()) {
     json list = json::array();
     for (const SceneChannel& c : scene.volume.channels) {
-      json one = {{"source", c.source}, {"visible", c.visible}};
+      json one = {{"source", c.path.empty() ? json(c.source) : json(detail::jsonSafe(c.path))},
+                  {"visible", c.visible}};
       if (c.tf) {
         one["transferFunction"] = presetToJson(*c.tf);
       }

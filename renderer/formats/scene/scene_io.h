@@ -33,6 +33,9 @@ struct SceneLabels {
 /// (none: the default ramp in its dye's colour), whether it shows, and a name.
 struct SceneChannel {
   int source = 0;
+  /// "source" as a path: a volume joined from another file (relative to the scene's folder, as
+  /// volume.path), on its own grid in the same space.
+  std::string path;
   std::optional<TransferFunction> tf;
   bool visible = true;
   std::string name;

@@ -43,7 +43,15 @@ vec4 mixChannels(vec4 e0, vec3 tc) {
   gShadeChannel = 0;
 #endif
   for (int i = 0; i < MIX_CHANNELS; ++i) {
+#if MIX_FUSED
+    // A volume joined from another file: sampled at this place in its own texture coordinates,
+    // and nothing outside its own box.
+    vec3 own = (uChannelMatrix[i] * vec4(tc, 1.0)).xyz;
+    bool inside = all(greaterThanEqual(own, vec3(0.0))) && all(lessThanEqual(own, vec3(1.0)));
+    float s = inside ? channelAt(i, own) : uintBitsToFloat(0x7fc00000u);
+#else
     float s = channelAt(i, tc);
+#endif
     vec4 m = uChannelMap[i];
     vec4 e = !isnan(s) && !isinf(s) ? texture(uChannelTable[i], s * m.z * m.x + m.y) : vec4(0.0);
     float ri = depthPerOpacity(e.a);
@@ -52,7 +60,7 @@ vec4 mixChannels(vec4 e0, vec3 tc) {
     sum += ASSOCIATED != 0 ? e.rgb * ri : e.rgb * t;
     tau += t;
 #if SHADING
-    if (t > strongest) {
+    if (t > strongest && uChannelGrad[i] != 0.0) {
       strongest = t;
       gShadeChannel = i + 1;
     }

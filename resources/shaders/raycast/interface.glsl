@@ -103,6 +103,8 @@ layout(std140, binding = 0) uniform Frame {
   vec4 uLightW;
   vec4 uChannelMap[3]; // MIX_CHANNELS: channel 1 + i's table coordinate map, as uTableMap
   vec4 uChannelGrad;   // MIX_CHANNELS: channel 1 + i's texture-value scale over channel 0's
+                       // (0: a fused channel, whose gradient is not in this box's frame)
+  mat4 uChannelMatrix[3]; // MIX_FUSED: this volume's texture coordinates to channel 1 + i's
 };
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block
