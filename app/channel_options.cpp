@@ -166,7 +166,9 @@ void describeChannels(const ResolvedRender& r) {
   for (std::size_t i = 0; i < r.channels.size(); ++i) {
     const auto& c = r.channels[i];
     const Volume& v = r.volume.channel(c.channel);
-    std::cout << "  " << i << ": channel " << c.channel << " (" << v.channelName << ", values "
+    const std::string name =
+        v.channelName.empty() ? "channel " + std::to_string(c.channel) : v.channelName;
+    std::cout << "  " << i << ": channel " << c.channel << " (" << name << ", values "
               << v.range[0] << " .. " << v.range[1] << "), TF " << c.tf.name << ", "
               << (c.visible ? "visible" : "hidden") << "\n";
   }
