@@ -168,8 +168,8 @@ void describeChannels(const ResolvedRender& r) {
     const Volume& v = r.volume.channel(c.channel);
     const std::string name =
         v.channelName.empty() ? "channel " + std::to_string(c.channel) : v.channelName;
-    std::cout << "  " << i << ": channel " << c.channel << " (" << name << ", values "
-              << v.range[0] << " .. " << v.range[1] << "), TF " << c.tf.name << ", "
+    std::cout << "  " << i << ": channel " << c.channel << " (" << name << ", values " << v.range[0]
+              << " .. " << v.range[1] << "), TF " << c.tf.name << ", "
               << (c.visible ? "visible" : "hidden") << "\n";
   }
 }

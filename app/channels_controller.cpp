@@ -58,6 +58,7 @@ const TransferFunction& ChannelsController::tfOf(int k, const TransferFunction& 
 
 std::vector<ChannelLayer> ChannelsController::layers(const TransferFunction& docTf) const {
   std::vector<ChannelLayer> out;
+  out.reserve(channels_.size());
   for (int k = 0; k < count(); ++k) {
     out.push_back({k, &tfOf(k, docTf), channels_[static_cast<std::size_t>(k)].visible});
   }
@@ -69,6 +70,7 @@ std::vector<SceneChannel> ChannelsController::toScene(const TransferFunction& do
   if (!several()) {
     return out;
   }
+  out.reserve(channels_.size());
   for (int k = 0; k < count(); ++k) {
     SceneChannel c;
     c.source = k;

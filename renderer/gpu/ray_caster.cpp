@@ -513,10 +513,10 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
     u.channelMap[i] = {static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.z),
                        0.0f};
     u.channelGrad[i] = mix_[i].fused ? 0.0f : static_cast<float>(mix_[i].texToData / texToData_[0]);
-    for (int c = 0; c < 4; ++c) {
-      for (int row = 0; row < 4; ++row) {
-        u.channelMatrix[i][static_cast<std::size_t>(c * 4 + row)] =
-            static_cast<float>(mix_[i].toChannel[c][row]);
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (std::size_t row = 0; row < 4; ++row) {
+        u.channelMatrix[i][c * 4 + row] = static_cast<float>(
+            mix_[i].toChannel[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(row)]);
       }
     }
   }

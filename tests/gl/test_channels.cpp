@@ -306,15 +306,15 @@ TEST_F(Channels, AJoinedCoarserVolumeMixesAsTheClosedFormWhereTheTwoOverlap) {
       const std::string what =
           std::string(order == Compositing::FrontToBack ? "front-to-back" : "back-to-front") +
           ", step " + std::to_string(step);
-      const Image full = renderChannels(v, {{0, &tf1, true}, {1, &tf2, true}, {2, &tf2, false}},
-                                        s, axisCamera(), 64);
+      const Image full = renderChannels(v, {{0, &tf1, true}, {1, &tf2, true}, {2, &tf2, false}}, s,
+                                        axisCamera(), 64);
       for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(full.at(32, 32, c), mixed[c], 2e-4) << what << ", colour " << c;
       }
       EXPECT_NEAR(full.at(32, 32, 3), both, 2e-4) << what;
       // The narrow one covers x in [-2, 2] mm; pixel 27 lies at x = -2.9 (0.65 mm a pixel).
-      const Image part = renderChannels(v, {{0, &tf1, true}, {1, &tf2, false}, {2, &tf2, true}},
-                                        s, axisCamera(), 64);
+      const Image part = renderChannels(v, {{0, &tf1, true}, {1, &tf2, false}, {2, &tf2, true}}, s,
+                                        axisCamera(), 64);
       EXPECT_NEAR(part.at(32, 32, 3), both, 2e-4) << what << ", inside the narrow box";
       EXPECT_NEAR(part.at(27, 32, 3), alone, 2e-4) << what << ", beside it: the first alone";
       for (int c = 0; c < 3; ++c) {
