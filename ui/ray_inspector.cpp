@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "ui/tf_editor.h"
 
@@ -317,6 +319,53 @@ void lightPlot(const RayInspectorState& st, const RayInspectorInput& in) {
   }
 }
 
+/// A physical mix (docs/contract.md §11): each channel's κ_k per voxel along the ray, in the
+/// channel's colour; the tooltip gives every channel's value, Ã_k and κ_k at the hovered sample.
+void channelPlot(const RayInspectorState& st, const RayInspectorInput& in) {
+  const ProbeResult& p = *in.probe;
+  const std::size_t count = p.samples.front().channels.size();
+  double top = 0.0;
+  std::vector<glm::dvec3> colour(count, glm::dvec3(1.0));
+  std::vector<bool> named(count, false);
+  for (const ProbeSample& s : p.samples) {
+    for (std::size_t k = 0; k < count && k < s.channels.size(); ++k) {
+      top = std::max(top, s.channels[k].kappa);
+      if (!named[k] && s.channels[k].alpha > 0.0) {
+        colour[k] = s.channels[k].color;
+        named[k] = true;
+      }
+    }
+  }
+  char label[96];
+  std::snprintf(label, sizeof label, "kappa of each of %zu channels, per voxel (0 .. %.3g)", count,
+                top);
+  const Plot plot = beginPlot(st, p, 48.0f * st.plotScale, label, 0.0, std::max(top, 1e-12));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  for (std::size_t k = 0; k < count; ++k) {
+    plotLine(
+        dl, st, p, plot,
+        [k](const ProbeSample& s) { return k < s.channels.size() ? s.channels[k].kappa : 0.0; },
+        rgb(colour[k]));
+  }
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (m.x >= plot.min.x && m.x <= plot.max.x && m.y >= plot.min.y && m.y <= plot.max.y &&
+      ImGui::IsWindowHovered()) {
+    const int i = nearestSample(p, screenXToRayT(st, m.x));
+    if (i >= 0) {
+      std::string text;
+      const ProbeSample& s = p.samples[static_cast<std::size_t>(i)];
+      for (std::size_t k = 0; k < s.channels.size(); ++k) {
+        const ProbeChannelSample& c = s.channels[k];
+        char line[128];
+        std::snprintf(line, sizeof line, "%schannel %zu: value %.5g, alpha %.4f, kappa %.4g",
+                      k > 0 ? "\n" : "", k, c.value, c.alpha, c.kappa);
+        text += line;
+      }
+      ImGui::SetTooltip("%s", text.c_str());
+    }
+  }
+}
+
 void samplePlots(const RayInspectorState& st, const RayInspectorInput& in) {
   const ProbeResult& p = *in.probe;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -498,6 +547,9 @@ RayInspectorActions drawRayInspector(RayInspectorState& st, const RayInspectorIn
   gradientPlot(st, in, act);
   if (in.shadows) {
     lightPlot(st, in);
+  }
+  if (!in.probe->samples.front().channels.empty()) {
+    channelPlot(st, in);
   }
   samplePlots(st, in);
   ImGui::Separator();
