@@ -91,7 +91,13 @@ void RayCaster::setMixChannels(std::vector<MixInput> channels) {
   mix_ = std::move(channels);
   if (mix_.empty()) {
     mixSkipping_ = false;
+    mixPacked_ = 0;
   }
+}
+
+void RayCaster::setMixPacked(GLuint texture, int own, std::array<int, 3> components) {
+  mixPacked_ = texture;
+  mixPick_ = {own, components[0], components[1], components[2]};
 }
 
 }  // namespace tfs

@@ -2,6 +2,8 @@
 #include "renderer/gpu/channel_renderer.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdlib>
 #include <string>
 #include <utility>
 
@@ -35,6 +37,16 @@ const TransferFunction& hiddenTf() {
   return tf;
 }
 
+/// The channels packed in one texture, unless TFS_CHANNEL_TEXTURES=separate asks for each
+/// channel's own (for measuring the two against each other).
+VolumeTexture packedFor(const Volume& volume) {
+  const char* forced = std::getenv("TFS_CHANNEL_TEXTURES");
+  if (forced != nullptr && std::string(forced) == "separate") {
+    return {};
+  }
+  return makePackedTexture(volume);
+}
+
 void addStats(RenderStats& total, const RenderStats& s) {
   total.samples += s.samples;
   total.rays = std::max(total.rays, s.rays);
@@ -56,11 +68,13 @@ void ChannelRenderer::setVolume(const Volume& volume, int maxBrick) {
   }
   casters_ = std::move(casters);
   geometry_ = std::move(geometry);
+  packed_ = packedFor(volume);
 }
 
 void ChannelRenderer::consumeVolume(Volume& volume, int maxBrick) {
   std::vector<std::unique_ptr<RayCaster>> casters;
   std::vector<Volume> geometry;
+  packed_ = packedFor(volume);  // before the voxels go
   for (int k = 0; k < volume.channelCount(); ++k) {
     casters.push_back(std::make_unique<RayCaster>(programs_));
     Volume& c = k == 0 ? volume : volume.channels[static_cast<std::size_t>(k - 1)];
@@ -151,16 +165,22 @@ RenderStats ChannelRenderer::renderMixed(int main, const TransferFunction& mainT
   RayCaster& first = caster(main);
   const Volume& at = geometry_[static_cast<std::size_t>(main)];
   std::vector<RayCaster::MixInput> inputs;
+  std::array<int, 3> components{0, 0, 0};
+  bool fused = false;
   for (const ChannelLayer* l : visible) {
     RayCaster::MixInput in = caster(l->channel).mixInput(*l->tf, settings);
     const Volume& own = geometry_[static_cast<std::size_t>(l->channel)];
     if (!sameGrid(own, at)) {
       in.fused = true;
       in.toChannel = textureToTexture(at, own);
+      fused = true;
     }
+    components[std::min<std::size_t>(inputs.size(), 2)] = l->channel;
     inputs.push_back(in);
   }
   first.setMixChannels(std::move(inputs));
+  // One fetch for every channel when they all lie in the packed texture.
+  first.setMixPacked(packed_.texture && !fused ? packed_.texture.id() : 0, main, components);
   try {
     const RenderStats stats = first.render(mainTf, settings, camera, viewport, countSamples);
     first.setMixChannels({});

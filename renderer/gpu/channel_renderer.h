@@ -50,6 +50,9 @@ class ChannelRenderer {
   std::vector<std::unique_ptr<RayCaster>> casters_;
   /// Each channel's grid and placement (its voxels dropped): which are fused, and their maps.
   std::vector<Volume> geometry_;
+  /// Every channel in one texture (makePackedTexture), which the physical mix samples once a
+  /// step; none when the channels differ in type or grid, or TFS_CHANNEL_TEXTURES=separate.
+  VolumeTexture packed_;
 };
 
 }  // namespace tfs

@@ -478,6 +478,7 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.labelFactors = labelFactors_;
   in.mixChannels = static_cast<int>(mix_.size());
   in.mixFused = std::any_of(mix_.begin(), mix_.end(), [](const MixInput& c) { return c.fused; });
+  in.mixPacked = !mix_.empty() && mixPacked_ != 0;
   // The mix's blocks are skipped only through the leaps of every channel together.
   in.skipping = in.skipping && (mix_.empty() || mixSkipping_);
   return in;
@@ -508,6 +509,7 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   const GLuint p = program(key);
   glUseProgram(p);
   FrameUniforms u = frameUniforms(settings, frame, viewport, tableMap);
+  u.pick = mixPick_;
   for (std::size_t i = 0; i < mix_.size(); ++i) {
     const glm::dvec3& m = mix_[i].tableMap;
     u.channelMap[i] = {static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.z),
@@ -543,6 +545,9 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   for (std::size_t i = 0; i < mix_.size(); ++i) {
     glBindTextureUnit(16 + static_cast<GLuint>(i), mix_[i].volume);
     glBindTextureUnit(19 + static_cast<GLuint>(i), mix_[i].table);
+  }
+  if (!mix_.empty() && mixPacked_ != 0) {
+    glBindTextureUnit(22, mixPacked_);
   }
   bindOccupancy();
   bindBricks();

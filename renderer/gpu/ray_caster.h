@@ -104,6 +104,10 @@ class RayCaster {
   /// extinctions and emissions add. Empty: the volume alone. Throws InputError when one that is
   /// not fused is not on this volume's grid, or there are more than 3.
   void setMixChannels(std::vector<MixInput> channels);
+  /// For the mix that follows: every channel in one texture (makePackedTexture), this caster's
+  /// channel in component `own` and each mixed channel's in `components` (in setMixChannels'
+  /// order); the mix then samples that texture once a step. 0: each channel's own texture.
+  void setMixPacked(GLuint texture, int own, std::array<int, 3> components);
   /// Takes in a label map on the current volume's grid (labelMapFromVolume checked it against
   /// the volume): ids as 8-bit integers where they fit, else 16-bit. A new volume drops it.
   /// Throws InputError when the grid is not the current volume's or exceeds the GL's 3D limit.
@@ -270,6 +274,8 @@ class RayCaster {
   gl::Buffer mixOccupancy_;
   std::vector<const void*> mixLeapsKey_;  ///< the channels' leaps mixOccupancy_ was made from
   bool mixSkipping_ = false;              ///< mixOccupancy_ holds the current mix's leaps
+  GLuint mixPacked_ = 0;                  ///< setMixPacked's texture (0: none)
+  std::array<int, 4> mixPick_{0, 1, 2, 3};
   /// Rebuilds mixOccupancy_ when a channel's leaps changed.
   void updateMixOccupancy();
   /// Refuses what the physical mix cannot carry, naming it.

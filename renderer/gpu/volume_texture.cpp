@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "renderer/core/error.h"
 
@@ -217,6 +219,81 @@ VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploa
                      " MiB may be more than the GPU can hold");
   }
   // Done before returning: another context that shares this texture may use it at once.
+  glFinish();
+  return out;
+}
+
+VolumeTexture makePackedTexture(const Volume& volume) {
+  VolumeTexture out;
+  const int count = volume.channelCount();
+  if (count < 2) {
+    return out;
+  }
+  for (const Volume& c : volume.channels) {
+    if (c.type != volume.type || !sameGrid(c, volume) || c.data.size() < c.byteSize()) {
+      return out;
+    }
+  }
+  if (volume.data.size() < volume.byteSize()) {
+    return out;
+  }
+  const TexelFormat one = texelFormat(volume.type, false);
+  GLenum internal = GL_RGBA16;
+  switch (one.internal) {
+    case GL_R8:
+      internal = GL_RGBA8;
+      break;
+    case GL_R16_SNORM:
+      internal = GL_RGBA16_SNORM;
+      break;
+    case GL_R32F:
+      internal = GL_RGBA32F;
+      break;
+    default:
+      internal = GL_RGBA16;
+  }
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  const auto& n = volume.dims;
+  if (n[0] > maxSize || n[1] > maxSize || n[2] > maxSize) {
+    return out;
+  }
+  glTexImage3D(GL_PROXY_TEXTURE_3D, 0, static_cast<GLint>(internal), n[0], n[1], n[2], 0, GL_RGBA,
+               one.type, nullptr);
+  GLint width = 0;
+  glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &width);
+  if (width == 0) {
+    return out;
+  }
+  const std::size_t size = voxelSize(volume.type);
+  const std::size_t voxels = volume.voxelCount();
+  const auto sliceVoxels = static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]);
+  out.texture = allocateVolumeTexture({internal, one.type, one.scale}, n);
+  out.scale = one.scale;
+  out.bytes = static_cast<std::uint64_t>(voxels) * 4 * (internal == GL_RGBA8 ? 1 : 2) *
+              (internal == GL_RGBA32F ? 2 : 1);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // A slab of slices at a time, interleaved here: no second copy of the whole volume.
+  std::vector<std::uint8_t> slab;
+  const int slices = static_cast<int>(std::clamp<std::size_t>(
+      (std::size_t{32} << 20) / std::max<std::size_t>(sliceVoxels * 4 * size, 1), 1,
+      static_cast<std::size_t>(n[2])));
+  for (int z = 0; z < n[2]; z += slices) {
+    const int m = std::min(slices, n[2] - z);
+    const std::size_t first = static_cast<std::size_t>(z) * sliceVoxels;
+    const std::size_t count4 = static_cast<std::size_t>(m) * sliceVoxels;
+    slab.assign(count4 * 4 * size, 0);
+    for (int k = 0; k < count; ++k) {
+      const std::uint8_t* from = volume.channel(k).data.data() + first * size;
+      for (std::size_t i = 0; i < count4; ++i) {
+        std::memcpy(slab.data() + (i * 4 + static_cast<std::size_t>(k)) * size, from + i * size,
+                    size);
+      }
+    }
+    glTextureSubImage3D(out.texture.id(), 0, 0, 0, z, n[0], n[1], m, GL_RGBA, one.type,
+                        slab.data());
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glFinish();
   return out;
 }

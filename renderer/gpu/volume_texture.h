@@ -37,6 +37,11 @@ bool textureUnitFiltersExactly();
 /// uploaded in bricks of at most maxBrick cells per edge (planBricks). Throws InputError if the GL
 /// refuses the allocation or the bricks need more atlases than the shader samples.
 VolumeTexture makeVolumeTexture(const Volume& volume, int maxBrick = 0);
+/// Every channel of `volume` (2 to 4, one type, one grid) interleaved in one RGBA texture at the
+/// precision makeVolumeTexture gives each alone (the same texel values, the same `scale`), the
+/// unused components 0: one fetch samples them all. Empty (no texture) when the channels differ
+/// in type or grid, or the GL cannot hold it as one texture.
+VolumeTexture makePackedTexture(const Volume& volume);
 /// makeVolumeTexture, and with `releaseUploaded` the voxels' memory pages are given back to the
 /// system as they are uploaded (they read as zeros after): for a caller that drops its CPU copy.
 VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploaded);

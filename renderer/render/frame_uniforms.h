@@ -60,15 +60,16 @@ struct alignas(16) FrameUniforms {
   std::array<std::array<float, 4>, 3> channelMap{};
   std::array<float, 4> channelGrad{};
   std::array<std::array<float, 16>, 3> channelMatrix{};  ///< column-major, as GLSL's mat4
+  std::array<int, 4> pick{};
 };
-static_assert(sizeof(FrameUniforms) == 688, "std140: 43 rows of 16 bytes");
+static_assert(sizeof(FrameUniforms) == 704, "std140: 44 rows of 16 bytes");
 
 /// Each member of the block by its GLSL name and its offset in FrameUniforms (for the test).
 struct FrameMember {
   const char* name;
   std::size_t offset;
 };
-inline constexpr std::array<FrameMember, 38> kFrameMembers{{
+inline constexpr std::array<FrameMember, 39> kFrameMembers{{
     {"uExtent", offsetof(FrameUniforms, extent)},
     {"uHalfHeight", offsetof(FrameUniforms, halfHeight)},
     {"uClipLo", offsetof(FrameUniforms, clipLo)},
@@ -107,6 +108,7 @@ inline constexpr std::array<FrameMember, 38> kFrameMembers{{
     {"uChannelMap[0]", offsetof(FrameUniforms, channelMap)},
     {"uChannelGrad", offsetof(FrameUniforms, channelGrad)},
     {"uChannelMatrix[0]", offsetof(FrameUniforms, channelMatrix)},
+    {"uPick", offsetof(FrameUniforms, pick)},
 }};
 
 }  // namespace tfs

@@ -35,6 +35,7 @@ enum Bit : std::uint32_t {
   kLabels = 1u << 24,
   kLabelFactors = 1u << 25,
   kMixFused = 1u << 28,
+  kMixPacked = 1u << 29,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -68,7 +69,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"SHADOW_NEAR", kShadowNear},
                                       {"LABELS", kLabels},
                                       {"LABEL_FACTORS", kLabelFactors},
-                                      {"MIX_FUSED", kMixFused}};
+                                      {"MIX_FUSED", kMixFused},
+                                      {"MIX_PACKED", kMixPacked}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 int mixChannelsOf(std::uint32_t key) { return static_cast<int>((key >> kMixShift) & 3u); }
@@ -133,6 +135,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   if (in.mixChannels > 0 && !mip && !in.ceiling) {
     key |= static_cast<std::uint32_t>(std::clamp(in.mixChannels, 0, 3)) << kMixShift;
     key |= in.mixFused ? kMixFused : 0u;
+    key |= in.mixPacked && !in.mixFused ? kMixPacked : 0u;
   }
   if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
@@ -249,6 +252,11 @@ void insertMixKeys(const ShaderInputs& plain, const ShaderInputs& allOn, F inser
   ShaderInputs mixedAllOn = allOn;
   mixedAllOn.mixChannels = 3;
   eachCombination(mixedAllOn, {&S::shading}, insert);
+  // The channels from one packed texture, with each switch its code meets.
+  ShaderInputs packed = plain;
+  packed.mixChannels = 3;
+  packed.mixPacked = true;
+  eachCombination(packed, {&S::shading, &S::backToFront, &S::exactFiltering}, insert);
   // A fused channel (its own grid), shaded or not, in both orders.
   ShaderInputs fused = plain;
   fused.mixChannels = 1;

@@ -43,6 +43,7 @@ struct ShaderInputs {
   /// Channels mixed with the volume's own in the physical mix (docs/model.md, Channels): 0 to 3.
   int mixChannels = 0;
   bool mixFused = false;  ///< some mixed channel lies on its own grid (a volume joined from a file)
+  bool mixPacked = false;  ///< the mixed channels come from one packed texture (volume_texture.h)
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the

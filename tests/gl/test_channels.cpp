@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "gl_test_support.h"
 #include "renderer/core/error.h"
@@ -320,6 +321,44 @@ TEST_F(Channels, AJoinedCoarserVolumeMixesAsTheClosedFormWhereTheTwoOverlap) {
       for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(part.at(27, 32, c), alone * c1[c], 2e-4) << what << ", colour " << c;
       }
+    }
+  }
+}
+
+TEST_F(Channels, OnePackedTextureMixesAsTheChannelsOwnTextures) {
+  // The mix from one RGBA texture (one fetch a step for every channel) against each channel's own
+  // texture: the same texel values, the same filtering, the same image.
+  const Volume v = makeSynthetic("synthetic:cells:32:3");
+  std::vector<TransferFunction> tfs;
+  for (int k = 0; k < 3; ++k) {
+    tfs.push_back(TransferFunction::channelRamp(k, v.channel(k).range[0], v.channel(k).range[1]));
+  }
+  const std::vector<ChannelLayer> layers{
+      {2, &tfs[2], true}, {0, &tfs[0], true}, {1, &tfs[1], true}};
+  for (const bool shaded : {false, true}) {
+    for (const bool exact : {false, true}) {
+      RenderSettings s;
+      s.shading.enabled = shaded;
+      s.exactFiltering = exact;
+      const auto image = [&](const char* textures) {
+        setenv("TFS_CHANNEL_TEXTURES", textures, 1);
+        ChannelRenderer r;
+        r.setVolume(v);
+        unsetenv("TFS_CHANNEL_TEXTURES");
+        gl::OffscreenTarget target(24, 24);
+        r.render(layers, s, oblique(), {target.framebuffer(), 0, 0, 24, 24});
+        return target.readPixels();
+      };
+      const std::vector<float> packed = image("packed");
+      const std::vector<float> separate = image("separate");
+      double worst = 0.0;
+      double largest = 0.0;
+      for (std::size_t i = 0; i < packed.size(); ++i) {
+        worst = std::max(worst, static_cast<double>(std::abs(packed[i] - separate[i])));
+        largest = std::max(largest, static_cast<double>(separate[i]));
+      }
+      EXPECT_LT(worst, 1e-6) << (shaded ? "shaded, " : "") << (exact ? "exact" : "hardware");
+      EXPECT_GT(largest, 0.2);
     }
   }
 }

@@ -159,8 +159,9 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   // The physical mix of three further channels: shading × labels × (front-to-back: associated
   // with skipping on or off, or not; back-to-front: associated or not) = 20, one and two
   // channels over the default, three with the independent switches on, shaded or not, and a
-  // fused channel shaded or not in both orders.
-  EXPECT_EQ(mixed, 20u + 2u + 2u + 4u);
+  // fused channel shaded or not in both orders, and the packed texture with shading, order and
+  // filtering.
+  EXPECT_EQ(mixed, 20u + 2u + 2u + 4u + 8u);
   const std::size_t lit = shadows + volumeShadows + lightPasses + labelled + labelledPasses + mixed;
   EXPECT_GE(keys.size(), 2u * 86u + gradient + lit);
   EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + lit);

@@ -12,6 +12,31 @@ float channelAt(int i, vec3 tc) {
 #endif
 }
 
+#if MIX_PACKED
+// Every mixed channel at tc in one fetch, filtered as uVolume is (classify() keeps it for
+// mixChannels()).
+vec4 gPacked = vec4(0.0);
+vec4 packedAt(vec3 tc) {
+#if EXACT_FILTERING
+  ivec3 size = textureSize(uPacked, 0);
+  vec3 x = clamp(tc * vec3(size) - 0.5, vec3(0.0), vec3(size - 1));
+  vec3 base = floor(x);
+  vec3 f = x - base;
+  ivec3 i0 = ivec3(base);
+  ivec3 i1 = min(i0 + 1, size - 1);
+  vec4 c00 = mix(texelFetch(uPacked, i0, 0), texelFetch(uPacked, ivec3(i1.x, i0.y, i0.z), 0), f.x);
+  vec4 c10 = mix(texelFetch(uPacked, ivec3(i0.x, i1.y, i0.z), 0),
+                 texelFetch(uPacked, ivec3(i1.x, i1.y, i0.z), 0), f.x);
+  vec4 c01 = mix(texelFetch(uPacked, ivec3(i0.x, i0.y, i1.z), 0),
+                 texelFetch(uPacked, ivec3(i1.x, i0.y, i1.z), 0), f.x);
+  vec4 c11 = mix(texelFetch(uPacked, ivec3(i0.x, i1.y, i1.z), 0), texelFetch(uPacked, i1, 0), f.x);
+  return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
+#else
+  return texture(uPacked, tc);
+#endif
+}
+#endif
+
 // −ln(1 − a) / a for a step of opacity a, the ratio of its optical depth κ·Δt̃ to its opacity:
 // log(u)/(u − 1) with u = 1 − a rounded, which stays accurate to float rounding however small a
 // is (Goldberg 1991: the error of rounding u cancels), and 1 at a = 0; an opaque step a depth
@@ -43,7 +68,9 @@ vec4 mixChannels(vec4 e0, vec3 tc) {
   gShadeChannel = 0;
 #endif
   for (int i = 0; i < MIX_CHANNELS; ++i) {
-#if MIX_FUSED
+#if MIX_PACKED
+    float s = gPacked[uPick[i + 1]];
+#elif MIX_FUSED
     // A volume joined from another file: sampled at this place in its own texture coordinates,
     // and nothing outside its own box.
     vec3 own = (uChannelMatrix[i] * vec4(tc, 1.0)).xyz;

@@ -75,7 +75,12 @@ vec4 labelled(vec4 e, vec4 l, bool assoc) {
 #endif
 
 vec4 classify(vec3 tc) {
+#if MIX_PACKED
+  gPacked = packedAt(tc);
+  float s = gPacked[uPick.x];
+#else
   float s = volumeAt(tc);
+#endif
   vec4 e;
 #if GRADIENT_TF
   gDifferences = differencesAt(tc);

@@ -35,6 +35,11 @@ layout(binding = 15) uniform sampler2D uLabelTable;
 layout(binding = 16) uniform sampler3D uChannel[MIX_CHANNELS];
 layout(binding = 19) uniform sampler1D uChannelTable[MIX_CHANNELS];
 #endif
+#if MIX_PACKED
+// Every channel of the volume in one texture, channel k in component k (volume_texture.h): one
+// fetch gives each mixed channel its value (uPick says which component is whose).
+layout(binding = 22) uniform sampler3D uPacked;
+#endif
 
 layout(std430, binding = 0) buffer Counters {
   uint samplesLo;
@@ -105,6 +110,8 @@ layout(std140, binding = 0) uniform Frame {
   vec4 uChannelGrad;   // MIX_CHANNELS: channel 1 + i's texture-value scale over channel 0's
                        // (0: a fused channel, whose gradient is not in this box's frame)
   mat4 uChannelMatrix[3]; // MIX_FUSED: this volume's texture coordinates to channel 1 + i's
+  ivec4 uPick;         // MIX_PACKED: uPacked's component of this volume (x) and of channel
+                       // 1 + i (y, z, w)
 };
 
 // Empty-space skipping (SKIPPING): one byte per block of voxels, 0 where some sample the block
