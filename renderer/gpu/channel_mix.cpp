@@ -100,4 +100,30 @@ void RayCaster::setMixPacked(GLuint texture, int own, std::array<int, 3> compone
   mixPick_ = {own, components[0], components[1], components[2]};
 }
 
+void RayCaster::mixUniforms(FrameUniforms& u) const {
+  u.pick = mixPick_;
+  for (std::size_t i = 0; i < mix_.size(); ++i) {
+    const glm::dvec3& m = mix_[i].tableMap;
+    u.channelMap[i] = {static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.z),
+                       0.0f};
+    u.channelGrad[i] = mix_[i].fused ? 0.0f : static_cast<float>(mix_[i].texToData / texToData_[0]);
+    for (std::size_t c = 0; c < 4; ++c) {
+      for (std::size_t row = 0; row < 4; ++row) {
+        u.channelMatrix[i][c * 4 + row] = static_cast<float>(
+            mix_[i].toChannel[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(row)]);
+      }
+    }
+  }
+}
+
+void RayCaster::bindMix() const {
+  for (std::size_t i = 0; i < mix_.size(); ++i) {
+    glBindTextureUnit(16 + static_cast<GLuint>(i), mix_[i].volume);
+    glBindTextureUnit(19 + static_cast<GLuint>(i), mix_[i].table);
+  }
+  if (!mix_.empty() && mixPacked_ != 0) {
+    glBindTextureUnit(22, mixPacked_);
+  }
+}
+
 }  // namespace tfs

@@ -509,19 +509,7 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   const GLuint p = program(key);
   glUseProgram(p);
   FrameUniforms u = frameUniforms(settings, frame, viewport, tableMap);
-  u.pick = mixPick_;
-  for (std::size_t i = 0; i < mix_.size(); ++i) {
-    const glm::dvec3& m = mix_[i].tableMap;
-    u.channelMap[i] = {static_cast<float>(m.x), static_cast<float>(m.y), static_cast<float>(m.z),
-                       0.0f};
-    u.channelGrad[i] = mix_[i].fused ? 0.0f : static_cast<float>(mix_[i].texToData / texToData_[0]);
-    for (std::size_t c = 0; c < 4; ++c) {
-      for (std::size_t row = 0; row < 4; ++row) {
-        u.channelMatrix[i][c * 4 + row] = static_cast<float>(
-            mix_[i].toChannel[static_cast<glm::length_t>(c)][static_cast<glm::length_t>(row)]);
-      }
-    }
-  }
+  mixUniforms(u);
   glNamedBufferSubData(frameBuffer_.id(), 0, sizeof u, &u);
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, frameBuffer_.id());
 
@@ -542,13 +530,7 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
     glBindTextureUnit(14, labelsTex_.id());
     glBindTextureUnit(15, labelTableTex_.id());
   }
-  for (std::size_t i = 0; i < mix_.size(); ++i) {
-    glBindTextureUnit(16 + static_cast<GLuint>(i), mix_[i].volume);
-    glBindTextureUnit(19 + static_cast<GLuint>(i), mix_[i].table);
-  }
-  if (!mix_.empty() && mixPacked_ != 0) {
-    glBindTextureUnit(22, mixPacked_);
-  }
+  bindMix();
   bindOccupancy();
   bindBricks();
   if (keyUsesLightVolume(key)) {

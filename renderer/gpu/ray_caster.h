@@ -278,6 +278,10 @@ class RayCaster {
   std::array<int, 4> mixPick_{0, 1, 2, 3};
   /// Rebuilds mixOccupancy_ when a channel's leaps changed.
   void updateMixOccupancy();
+  /// The mix's maps, matrices and packed components in the frame's uniforms.
+  void mixUniforms(FrameUniforms& u) const;
+  /// The mix's textures and tables on their units.
+  void bindMix() const;
   /// Refuses what the physical mix cannot carry, naming it.
   void checkMix(const RenderSettings& settings) const;
   LabelMode labelMode_ = LabelMode::Mask;
