@@ -284,6 +284,8 @@ class App {
   ChannelsController channels_;
   /// Channels 1 on of a multi-channel volume, each in its caster (caster_ holds channel 0).
   std::vector<std::unique_ptr<RayCaster>> channelCasters_;
+  /// Every channel in one texture, which the mix samples once a step (none: they differ).
+  VolumeTexture packedChannels_;
   std::string channelsNote_;  ///< why the mix shows channel 0 alone now (empty: it does not)
   SliceViews slices_;
   InspectorController inspector_;

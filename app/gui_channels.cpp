@@ -2,6 +2,8 @@
 // to the view's caster before each render, and the channel list in the Render tab.
 #include <imgui.h>
 
+#include <algorithm>
+#include <array>
 #include <string>
 
 #include "app/gui_app.h"
@@ -16,6 +18,7 @@ void App::channelsAfterLoad(const Volume& volume, const std::vector<SceneChannel
     c->setVolume(volume.channel(k));
     channelCasters_.push_back(std::move(c));
   }
+  packedChannels_ = makePackedTexture(volume);
   channels_.reset(volume, doc_.tf);
   channels_.apply(scene, doc_.tf);
   channelsNote_.clear();
@@ -35,15 +38,18 @@ const TransferFunction& App::syncChannels() {
   // Channel 0 is the view caster's own; a hidden channel absorbs and emits nothing (the
   // transparent TF for channel 0, left out of the mix for the others).
   std::vector<RayCaster::MixInput> inputs;
+  std::array<int, 3> components{0, 0, 0};
   channelsNote_.clear();
   try {
     for (int k = 1; k < channels_.count(); ++k) {
       if (channels_.channel(k).visible && k - 1 < static_cast<int>(channelCasters_.size())) {
+        components[std::min<std::size_t>(inputs.size(), 2)] = k;
         inputs.push_back(channelCasters_[static_cast<std::size_t>(k - 1)]->mixInput(
             channels_.tfOf(k, doc_.tf), doc_.settings));
       }
     }
     caster_.setMixChannels(std::move(inputs));
+    caster_.setMixPacked(packedChannels_.texture ? packedChannels_.texture.id() : 0, 0, components);
   } catch (const InputError& e) {
     caster_.setMixChannels({});
     channelsNote_ = std::string(e.what()) + ": channel 0 alone is shown";
