@@ -225,7 +225,7 @@ class BenchCasters {
   }
   RayCaster& first() { return *first_; }
   std::uint64_t gpuBytes() {
-    std::uint64_t bytes = 0;
+    std::uint64_t bytes = channels_ ? channels_->packedBytes() : 0;
     for (int k = 0; k < (channels_ ? channels_->channelCount() : 1); ++k) {
       bytes += channels_ ? channels_->caster(k).volumeBytesOnGpu() : first_->volumeBytesOnGpu();
     }

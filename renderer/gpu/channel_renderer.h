@@ -31,6 +31,8 @@ class ChannelRenderer {
   /// carry (RayCaster::mixInput). With `countSamples`, the stats are the passes' together.
   RenderStats render(const std::vector<ChannelLayer>& layers, const RenderSettings& settings,
                      const Camera& camera, const Viewport& viewport, bool countSamples = false);
+  /// Bytes the packed texture of every channel holds on the GPU (0: none), beside the casters'.
+  std::uint64_t packedBytes() const { return packed_.bytes; }
   /// Sets the same label map and table on every channel's caster.
   void setLabels(const LabelMap& map);
   void setLabelTable(const LabelTable& table, LabelMode mode);
