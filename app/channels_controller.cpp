@@ -84,7 +84,8 @@ std::vector<SceneChannel> ChannelsController::toScene(const TransferFunction& do
 
 void ChannelsController::apply(const std::vector<SceneChannel>& scene, TransferFunction& docTf) {
   for (const SceneChannel& c : scene) {
-    if (c.source < 0 || c.source >= count()) {
+    // A volume joined from another file is not opened in the window (yet): left out.
+    if (!c.path.empty() || c.source < 0 || c.source >= count()) {
       continue;
     }
     Channel& ch = channels_[static_cast<std::size_t>(c.source)];

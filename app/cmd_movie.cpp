@@ -204,6 +204,15 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
   for (const std::string& w : volume.warnings) {
     std::cerr << "warning: " << w << "\n";
   }
+  if (!a.render.channelSpecs.empty() || !a.render.channelVisible.empty()) {
+    throw InputError(
+        "--channel, --channel-visible: tfstudio movie renders one channel for now, the first");
+  }
+  if (volume.channelCount() > 1) {
+    std::cerr << "note: " << volume.source << " has " << volume.channelCount()
+              << " channels: the movie renders the first (a movie of the mix is not built yet)\n";
+    volume.channels.clear();
+  }
   job.range = volume.range;
   if (const std::string* map = animationLabelMap(anim)) {
     auto labels = std::make_shared<LabelMap>(loadLabelMap(*map, volume));

@@ -72,6 +72,14 @@ TEST(ChannelsController, AScenesChannelsRoundTripAndAScalarVolumeHasNone) {
   again.apply(saved, other);
   EXPECT_FALSE(again.channel(1).visible);
   EXPECT_TRUE(other.sameContent(doc)) << "the selected channel's TF into the document's";
+  // A volume joined from a file is not opened in the window: its entry changes no channel.
+  SceneChannel joined;
+  joined.path = "pet.nii.gz";
+  joined.visible = false;
+  joined.tf = TransferFunction::defaultRamp(-1.0, 1.0);
+  again.apply({joined}, other);
+  EXPECT_TRUE(again.channel(0).visible);
+  EXPECT_TRUE(other.sameContent(doc));
   ChannelsController scalar;
   scalar.reset(makeSynthetic("synthetic:sphere:8"), doc);
   EXPECT_FALSE(scalar.several());
