@@ -137,16 +137,10 @@ ProbeSource probeSource(ResolvedRender& r) {
   for (const auto* c : shown) {
     fused = fused || !sameGrid(r.volume.channel(c->channel), r.volume);
   }
-  static const TransferFunction kHidden = [] {
-    TransferFunction tf;
-    tf.color = {{0.0, glm::dvec3(0.0)}};
-    tf.opacity = {{0.0, 0.0}};
-    return tf;
-  }();
   const bool firstShows = !fused || shown.front()->channel == 0;
   ProbeSource s;
   s.volume = &r.volume.channel(fused ? 0 : shown.front()->channel);
-  s.tf = firstShows ? &shown.front()->tf : &kHidden;
+  s.tf = firstShows ? &shown.front()->tf : &TransferFunction::transparent();
   for (std::size_t k = firstShows ? 1 : 0; k < shown.size(); ++k) {
     const Volume& own = r.volume.channel(shown[k]->channel);
     const bool apart = !sameGrid(own, *s.volume);

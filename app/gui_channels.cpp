@@ -25,13 +25,6 @@ void App::channelsAfterLoad(const Volume& volume, const std::vector<SceneChannel
 }
 
 const TransferFunction& App::syncChannels() {
-  static const TransferFunction kHidden = [] {
-    TransferFunction tf;
-    tf.name = "hidden";
-    tf.color = {{0.0, glm::dvec3(0.0)}};
-    tf.opacity = {{0.0, 0.0}};
-    return tf;
-  }();
   if (!channels_.several()) {
     return doc_.tf;
   }
@@ -54,7 +47,8 @@ const TransferFunction& App::syncChannels() {
     caster_.setMixChannels({});
     channelsNote_ = std::string(e.what()) + ": channel 0 alone is shown";
   }
-  return channels_.channel(0).visible ? channels_.tfOf(0, doc_.tf) : kHidden;
+  return channels_.channel(0).visible ? channels_.tfOf(0, doc_.tf)
+                                      : TransferFunction::transparent();
 }
 
 void App::drawChannelList() {

@@ -12,31 +12,6 @@
 namespace tfs {
 
 namespace {
-/// `v` without its voxels: what placing it needs.
-Volume geometryOf(const Volume& v) {
-  Volume g;
-  g.dims = v.dims;
-  g.spacing = v.spacing;
-  g.oriented = v.oriented;
-  g.directions = v.directions;
-  g.origin = v.origin;
-  g.source = v.source;
-  g.range = v.range;
-  return g;
-}
-
-/// A channel that absorbs and emits nothing: a hidden first channel under a fused one.
-const TransferFunction& hiddenTf() {
-  static const TransferFunction tf = [] {
-    TransferFunction t;
-    t.name = "hidden";
-    t.color = {{0.0, glm::dvec3(0.0)}};
-    t.opacity = {{0.0, 0.0}};
-    return t;
-  }();
-  return tf;
-}
-
 /// The channels packed in one texture, unless TFS_CHANNEL_TEXTURES=separate asks for each
 /// channel's own (for measuring the two against each other).
 VolumeTexture packedFor(const Volume& volume) {
@@ -64,7 +39,7 @@ void ChannelRenderer::setVolume(const Volume& volume, int maxBrick) {
   for (int k = 0; k < volume.channelCount(); ++k) {
     casters.push_back(std::make_unique<RayCaster>(programs_));
     casters.back()->setVolume(volume.channel(k), {}, maxBrick);
-    geometry.push_back(geometryOf(volume.channel(k)));
+    geometry.push_back(volume.channel(k).withoutVoxels());
   }
   casters_ = std::move(casters);
   geometry_ = std::move(geometry);
@@ -78,7 +53,7 @@ void ChannelRenderer::consumeVolume(Volume& volume, int maxBrick) {
   for (int k = 0; k < volume.channelCount(); ++k) {
     casters.push_back(std::make_unique<RayCaster>(programs_));
     Volume& c = k == 0 ? volume : volume.channels[static_cast<std::size_t>(k - 1)];
-    geometry.push_back(geometryOf(c));
+    geometry.push_back(c.withoutVoxels());
     casters.back()->consumeVolume(c, maxBrick);
   }
   casters_ = std::move(casters);
@@ -141,8 +116,8 @@ RenderStats ChannelRenderer::render(const std::vector<ChannelLayer>& layers,
     }
     const bool firstShows = visible.front()->channel == 0;
     std::vector<const ChannelLayer*> others(visible.begin() + (firstShows ? 1 : 0), visible.end());
-    return renderMixed(0, firstShows ? *visible.front()->tf : hiddenTf(), others, settings, camera,
-                       viewport, countSamples);
+    return renderMixed(0, firstShows ? *visible.front()->tf : TransferFunction::transparent(),
+                       others, settings, camera, viewport, countSamples);
   }
   if (visible.size() == 1) {
     // One channel is §1 (or the MIP) bit for bit: its caster alone.

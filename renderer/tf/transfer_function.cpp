@@ -418,6 +418,17 @@ TransferFunction TransferFunction::defaultRamp(double lo, double hi) {
   return tf;
 }
 
+const TransferFunction& TransferFunction::transparent() {
+  static const TransferFunction tf = [] {
+    TransferFunction t;
+    t.name = "transparent";
+    t.color = {{0.0, glm::dvec3(0.0)}};
+    t.opacity = {{0.0, 0.0}};
+    return t;
+  }();
+  return tf;
+}
+
 TransferFunction TransferFunction::channelRamp(int k, double lo, double hi) {
   struct Dye {
     const char* name;

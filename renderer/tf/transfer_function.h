@@ -258,6 +258,8 @@ class TransferFunction {
   /// A multi-channel volume's default for channel k: its dye's colour at every value (green,
   /// magenta, cyan, yellow for channels 0 to 3), opacity rising from 0 to 0.5 over [lo, hi].
   static TransferFunction channelRamp(int k, double lo, double hi);
+  /// A TF that absorbs and emits nothing: a hidden channel that a mix still marches through.
+  static const TransferFunction& transparent();
 
  private:
   static std::uint64_t nextVersion();

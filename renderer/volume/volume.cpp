@@ -244,6 +244,23 @@ void Volume::updateRange() {
   range = {std::min(a, b), std::max(a, b)};
 }
 
+Volume Volume::withoutVoxels() const {
+  Volume g;
+  g.dims = dims;
+  g.spacing = spacing;
+  g.type = type;
+  g.slope = slope;
+  g.intercept = intercept;
+  g.range = range;
+  g.source = source;
+  g.modality = modality;
+  g.oriented = oriented;
+  g.directions = directions;
+  g.origin = origin;
+  g.orientation = orientation;
+  return g;
+}
+
 bool sameGrid(const Volume& a, const Volume& b) {
   return a.dims == b.dims && a.spacing == b.spacing && a.oriented == b.oriented &&
          (!a.oriented || (a.directions == b.directions && a.origin == b.origin));
@@ -299,19 +316,7 @@ void splitChannels(Volume& v, const std::vector<std::uint8_t>& data, int count,
   for (int k = 0; k < count; ++k) {
     Volume* c = &v;
     if (k > 0) {
-      Volume extra;
-      extra.dims = v.dims;
-      extra.spacing = v.spacing;
-      extra.type = v.type;
-      extra.slope = v.slope;
-      extra.intercept = v.intercept;
-      extra.source = v.source;
-      extra.modality = v.modality;
-      extra.oriented = v.oriented;
-      extra.directions = v.directions;
-      extra.origin = v.origin;
-      extra.orientation = v.orientation;
-      v.channels.push_back(std::move(extra));
+      v.channels.push_back(v.withoutVoxels());
       c = &v.channels.back();
     }
     c->channelName = "channel " + std::to_string(k);

@@ -104,6 +104,8 @@ struct Volume {
   std::vector<Volume> channels;
   /// What the file calls this channel ("channel 0" when it says nothing).
   std::string channelName;
+  /// This volume's grid, placement, type and value semantics without its voxels or channels.
+  Volume withoutVoxels() const;
   int channelCount() const { return 1 + static_cast<int>(channels.size()); }
   /// Channel k (0 = this volume), 0 <= k < channelCount().
   const Volume& channel(int k) const {
