@@ -1,7 +1,7 @@
 // The subcommands of tfstudio (docs/contract.md §4), one file each: cmd_render.cpp (render, info,
 // export-paraview), cmd_probe.cpp, cmd_bench.cpp, cmd_presets.cpp, cmd_movie.cpp, cmd_slice.cpp,
-// and cmd_gui.cpp for the GUI's own flags. main.cpp holds the table of them and maps exceptions to
-// exit codes.
+// cmd_convert.cpp, and cmd_gui.cpp for the GUI's own flags. main.cpp holds the table of them and
+// maps exceptions to exit codes.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -33,6 +33,7 @@ Command addExportCommand(CLI::App& cli);
 Command addPresetsCommand(CLI::App& cli);
 Command addMovieCommand(CLI::App& cli);
 Command addSliceCommand(CLI::App& cli);
+Command addConvertCommand(CLI::App& cli);
 
 /// One row per subcommand: the name on the command line and how it is added.
 struct CommandEntry {
@@ -40,10 +41,11 @@ struct CommandEntry {
   Command (*add)(CLI::App& cli);
 };
 inline constexpr CommandEntry kCommands[] = {
-    {"render", addRenderCommand}, {"bench", addBenchCommand},
-    {"probe", addProbeCommand},   {"export-paraview", addExportCommand},
-    {"info", addInfoCommand},     {"presets", addPresetsCommand},
-    {"movie", addMovieCommand},   {"slice", addSliceCommand}};
+    {"render", addRenderCommand},  {"bench", addBenchCommand},
+    {"probe", addProbeCommand},    {"export-paraview", addExportCommand},
+    {"info", addInfoCommand},      {"presets", addPresetsCommand},
+    {"movie", addMovieCommand},    {"slice", addSliceCommand},
+    {"convert", addConvertCommand}};
 
 /// The GUI: its own flags (no subcommand).
 int runGuiCommand(int argc, char** argv);

@@ -15,6 +15,7 @@ target_include_directories(tfs_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE tfs_warnings PkgConfig::OIIO PkgConfig::LIBAV ZLIB::ZLIB PkgConfig::LIBZIP PkgConfig::PUGIXML
+    PkgConfig::BLOSC PkgConfig::ZSTD
     tfs_nifti gdcmMSFF)
 target_include_directories(tfs_core SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
 add_dependencies(tfs_core tfs_check_layers)

@@ -37,7 +37,8 @@ add_executable(tfs_unit_tests
   unit/test_empty_space.cpp
   unit/test_input_rules.cpp
   unit/test_setting_fields.cpp
-  unit/test_color_space.cpp)
+  unit/test_color_space.cpp
+  unit/test_ome_zarr.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_core tfs_app_options tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
@@ -47,7 +48,7 @@ add_dependencies(tfs_unit_tests tfs-reader)
 # Labels: ctest -L takes a regular expression, and gtest_discover_tests cannot give a test two
 # labels, so a name carries both: unit-quick matches -L unit and -L quick, gui-gl -L gui and -L gl.
 # quick: the unit tests that start no reader process and read no sample (scripts/test --quick).
-set(TFS_SLOW_UNIT_TESTS "HostileDicom.*:Dicom.*:OpenVdb.*:Samples.*")
+set(TFS_SLOW_UNIT_TESTS "HostileDicom.*:Dicom.*:OpenVdb.*:Samples.*:OmeZarrPython.*")
 gtest_discover_tests(tfs_unit_tests TEST_FILTER "-${TFS_SLOW_UNIT_TESTS}"
   PROPERTIES LABELS unit-quick DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(tfs_unit_tests TEST_FILTER "${TFS_SLOW_UNIT_TESTS}"

@@ -455,5 +455,36 @@ check channels_scene 0 "" -- "$bin" render --scene "$out/channels.scene.json" -o
 check channels_flags 0 "" -- "$bin" render synthetic:cells:24:3 --size 24x24 --mix additive \
   --channel 2 --channel 0 --channel "1=$out/flat.json" --channel-visible 1=off -o "$out/channels-flags.exr"
 same_image channels_scene_is_its_flags "$out/channels-scene.exr" "$out/channels-flags.exr"
+# OME-Zarr (docs/contract.md §12): `convert` with each compressor, and the store renders exactly
+# as the volume it came from; a multi-channel stack keeps its channels; bad targets are refused.
+check zarr_source 0 "" -- "$bin" render synthetic:marschner-lobb:40 --size 32x32 -o "$out/zarr-source.exr"
+for codec in blosc-zstd blosc-lz4 zlib none; do
+  check "zarr_convert_$codec" 0 "" -- "$bin" convert synthetic:marschner-lobb:40 --chunk 16 \
+    --compressor "$codec" -o "$out/ml-$codec.ome.zarr"
+  check "zarr_render_$codec" 0 "" -- "$bin" render "$out/ml-$codec.ome.zarr" --size 32x32 \
+    -o "$out/zarr-$codec.exr"
+  same_image "zarr_${codec}_is_its_source" "$out/zarr-source.exr" "$out/zarr-$codec.exr"
+done
+if grep -q "3 levels: 40x40x40 20x20x20 10x10x10" "$out/zarr_convert_zlib.stdout"; then
+  ok zarr_convert_lists_its_levels
+else
+  fail "zarr_convert: stdout lacks the levels"; cat "$out/zarr_convert_zlib.stdout"
+fi
+check zarr_cells 0 "" -- "$bin" convert synthetic:cells:24:3 --chunk 8 -o "$out/cells.ome.zarr"
+check zarr_cells_render 0 "" -- "$bin" render "$out/cells.ome.zarr" --size 24x24 -o "$out/zarr-cells.exr"
+same_image zarr_channels_are_kept "$out/cells.exr" "$out/zarr-cells.exr"
+check zarr_exists 2 "exists; remove it or give another name" -- "$bin" convert synthetic:sphere:8 \
+  -o "$out/cells.ome.zarr"
+check zarr_no_folder 2 "does not exist" -- "$bin" convert synthetic:sphere:8 -o "$out/nosuch/x.ome.zarr"
+check zarr_bad_chunk 2 "--chunk" -- "$bin" convert synthetic:sphere:8 --chunk 3 -o "$out/x.ome.zarr"
+check zarr_bad_codec 2 "--compressor" -- "$bin" convert synthetic:sphere:8 --compressor lzma \
+  -o "$out/x.ome.zarr"
+check zarr_float_labels 2 "a label map holds integer ids" -- "$bin" convert synthetic:sphere:8 \
+  --labels -o "$out/x.ome.zarr"
+if [ ! -e "$out/x.ome.zarr" ] && [ ! -e "$out/x.ome.zarr.partial" ]; then
+  ok zarr_refusals_leave_nothing
+else
+  fail "zarr: a refused convert left a store behind"
+fi
 echo "$pass passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -27,11 +27,12 @@
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/formats/volume/volume_loader.h"
+#include "renderer/formats/volume/zarr.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-enum class Kind { Preset, Scene, Animation, Tf, Volume, PvScript, LabelTable };
+enum class Kind { Preset, Scene, Animation, Tf, Volume, PvScript, LabelTable, Zarr };
 
 struct Target {
   const char* name;
@@ -63,6 +64,12 @@ constexpr Target kTargets[] = {
     {"imagevis3d-2dt", "input.2dt", Kind::Tf},
     {"animation", "input.json", Kind::Animation},
     {"label-table", "input.ctbl", Kind::LabelTable},
+    // OME-Zarr: an array's metadata, an image's metadata (over a fixed level 0), and a chunk of
+    // a fixed blosc or zstd array; each opened and its first chunk decoded.
+    {"zarr-array", "zarray/.zarray", Kind::Zarr},
+    {"zarr-attrs", "attrs/.zattrs", Kind::Zarr},
+    {"zarr-chunk-blosc", "blosc/0.0.0", Kind::Zarr},
+    {"zarr-chunk-zstd", "zstd/0.0.0", Kind::Zarr},
 };
 
 const Target* gTarget = nullptr;
@@ -98,6 +105,18 @@ bool setUp(const char* name) {
       ("tfs_fuzz_" + std::string(gTarget->name) + "_" + std::to_string(getpid()));
   fs::create_directories(dir / "stack");
   std::ofstream(dir / "matrix.dat", std::ios::binary) << std::string(4096, '\x07');
+  // The fixed parts of the zarr targets' stores.
+  const std::string array =
+      R"({"zarr_format": 2, "shape": [5, 6, 7], "chunks": [4, 4, 4], "dtype": "<u2", )"
+      R"("fill_value": 3, "order": "C", "filters": null, "compressor": )";
+  fs::create_directories(dir / "zarray");
+  fs::create_directories(dir / "attrs" / "0");
+  std::ofstream(dir / "attrs" / ".zgroup") << R"({"zarr_format": 2})";
+  std::ofstream(dir / "attrs" / "0" / ".zarray") << array << "null}";
+  fs::create_directories(dir / "blosc");
+  std::ofstream(dir / "blosc" / ".zarray") << array << R"({"id": "blosc", "cname": "lz4"}})";
+  fs::create_directories(dir / "zstd");
+  std::ofstream(dir / "zstd" / ".zarray") << array << R"({"id": "zstd", "level": 3}})";
   gPath = (dir / gTarget->file).string();
   return true;
 }
@@ -225,6 +244,14 @@ std::string runOne(const std::uint8_t* data, std::size_t size) {
       case Kind::Tf:
         tfs::importTransferFunctions(gPath, {64, 64, 64}, 100.0);
         break;
+      case Kind::Zarr: {
+        const tfs::zarr::Store store = tfs::zarr::openStore(fs::path(gPath).parent_path());
+        const tfs::zarr::Array& a = store.levels.at(0).array;
+        if (a.chunkVoxels() <= (std::size_t{16} << 20)) {  // a legal 1 GiB chunk is slow, not wrong
+          tfs::zarr::readChunk(a, std::vector<long long>(a.shape.size(), 0));
+        }
+        break;
+      }
       case Kind::Volume: {
         const bool stack = std::strchr(gTarget->file, '/') != nullptr;
         tfs::loadVolume(stack ? fs::path(gPath).parent_path().string() : gPath);

@@ -6,6 +6,7 @@ that reach deep into the parser. scripts/fuzz adds the shared fixtures and the s
 headers when they are present. Needs numpy, pydicom and pyopenvdb (Debian python3-*)."""
 import gzip
 import io
+import json
 import os
 import shutil
 import struct
@@ -184,4 +185,47 @@ put("inviwo", "test.itf", """<?xml version="1.0" ?>
 <Point><pos content="1" /><rgba x="1" y="1" z="1" w="1" /></Point></Points></InviwoWorkspace>
 """)
 put("imagevis3d", "test.1dt", "4\n0 0 0 0\n0.3 0.2 0.1 0.1\n0.9 0.8 0.2 0.5\n1 1 1 1\n")
+
+# OME-Zarr: .zarray files of each compressor and layout; .zattrs of NGFF 0.4, 0.3 and 0.2 over
+# the replay's fixed level 0 (5 x 6 x 7 <u2); chunks of its fixed 4^3 blosc-lz4 and zstd arrays
+# (python3-numcodecs).
+def zarray(**extra):
+    a = {"zarr_format": 2, "shape": [5, 6, 7], "chunks": [4, 4, 4], "dtype": "<u2",
+         "fill_value": 3, "order": "C", "filters": None, "compressor": None}
+    a.update(extra)
+    return json.dumps(a)
+
+
+put("zarr-array", "none.zarray", zarray())
+put("zarr-array", "blosc.zarray", zarray(compressor={"id": "blosc", "cname": "zstd", "clevel": 5,
+                                                     "shuffle": 1, "blocksize": 0}))
+put("zarr-array", "gzip-f-nested.zarray", zarray(dtype=">f4", order="F", dimension_separator="/",
+                                                 compressor={"id": "gzip", "level": 5}))
+put("zarr-array", "channels.zarray", zarray(shape=[2, 5, 6, 7], chunks=[1, 4, 4, 4], dtype="|u1",
+                                            compressor={"id": "zlib", "level": 1}))
+space = [{"name": n, "type": "space", "unit": "micrometer"} for n in "zyx"]
+put("zarr-attrs", "ngff-0.4.zattrs", json.dumps({
+    "multiscales": [{"version": "0.4", "axes": space, "datasets": [
+        {"path": "0", "coordinateTransformations": [
+            {"type": "scale", "scale": [2, 0.5, 0.5]},
+            {"type": "translation", "translation": [1, 0, 0]}]}],
+        "coordinateTransformations": [{"type": "scale", "scale": [1, 1, 1]}]}],
+    "omero": {"channels": [{"label": "DAPI"}]},
+    "tfstudio": {"slope": 2, "intercept": -1, "directions": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                 "origin": [0, 0, 0], "modality": "CT"}}))
+put("zarr-attrs", "ngff-0.3.zattrs", json.dumps({
+    "multiscales": [{"version": "0.3", "axes": ["z", "y", "x"], "datasets": [{"path": "0"}]}]}))
+put("zarr-attrs", "ngff-0.2-labels.zattrs", json.dumps({
+    "multiscales": [{"version": "0.2", "datasets": [{"path": "0"}]}],
+    "image-label": {"version": "0.4"}}))
+try:
+    from numcodecs import Blosc, Zstd
+
+    chunk = (np.arange(64, dtype="<u2") * 37).tobytes()
+    put("zarr-chunk-blosc", "lz4.chunk", Blosc(cname="lz4").encode(chunk))
+    put("zarr-chunk-blosc", "zstd-bitshuffle.chunk",
+        Blosc(cname="zstd", shuffle=Blosc.BITSHUFFLE).encode(chunk))
+    put("zarr-chunk-zstd", "level3.chunk", Zstd(level=3).encode(chunk))
+except ImportError:
+    print("python3-numcodecs is missing: the zarr chunk seeds are left as they are")
 print("seeds written under", root)

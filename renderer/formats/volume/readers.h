@@ -36,5 +36,8 @@ Volume loadImageStack(const std::string& pathOrGlob, LoadControl* control = null
 /// An OpenVDB file's first float grid, made dense over its active bounding box (through
 /// OpenImageIO's openvdb reader). Refused clearly when the dense grid exceeds kMaxVolumeBytes.
 Volume loadOpenVdb(const std::string& path, LoadControl* control = nullptr);
+/// OME-Zarr (NGFF 0.4 on zarr v2), or a bare zarr array: the finest level that fits a quarter of
+/// the memory, read whole; the channels of a `c` axis; time step 0 (zarr.h has the store itself).
+Volume loadOmeZarr(const std::string& path, LoadControl* control = nullptr);
 
 }  // namespace tfs

@@ -18,6 +18,7 @@
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
 #include "renderer/formats/volume/readers.h"
+#include "renderer/formats/volume/zarr.h"
 #include "renderer/volume/synthetic.h"
 
 namespace tfs {
@@ -29,7 +30,7 @@ namespace {
 
 using namespace std::string_view_literals;
 
-const std::array<VolumeFormat, 11> kFormats{{
+const std::array<VolumeFormat, 12> kFormats{{
     {"NRRD",
      {".nrrd", ".nhdr"},
      {{0, "NRRD000"sv}},
@@ -66,6 +67,13 @@ const std::array<VolumeFormat, 11> kFormats{{
      "a folder of PNG/TIFF/... slices, a glob, or a multi-page TIFF",
      nullptr},
     {"OpenVDB", {".vdb"}, {}, false, loadOpenVdb, "the first grid", nullptr},
+    {"OME-Zarr",
+     {".zarr"},
+     {},
+     false,
+     loadOmeZarr,
+     "NGFF 0.4 folder, or a bare zarr array; blosc, zlib, gzip or zstd",
+     nullptr},
     {"NumPy",
      {".npy"},
      {{0, "\x93NUMPY"sv}},
@@ -106,6 +114,9 @@ bool isSliceImage(const std::string& ext) {
 
 Volume loadFolder(const std::string& spec, LoadControl* control) {
   std::error_code ec;
+  if (zarr::isZarr(spec)) {
+    return loadOmeZarr(spec, control);
+  }
   if (fs::exists(fs::path(spec) / "main.plist", ec)) {
     return loadInVesalius(spec, control);
   }
@@ -271,6 +282,10 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
   }
   if (fs::is_directory(spec, ec)) {
     return loadFolder(spec, control);
+  }
+  const std::string name = fs::path(spec).filename().string();
+  if (name == ".zattrs" || name == ".zarray" || name == ".zgroup") {
+    return loadFolder(fs::path(spec).parent_path().string(), control);  // a store's own metadata
   }
   requireRegularFile(spec, "volume");  // a FIFO or /dev/zero would block or never end
   const VolumeFormat* format = formatOf(fileHead(spec), lowerExtension(spec));
