@@ -6,7 +6,7 @@ target_include_directories(tfs_app_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_app_options PUBLIC tfs_core CLI11::CLI11 PRIVATE tfs_warnings)
 
 add_executable(tfstudio main.cpp cmd_bench.cpp cmd_gui.cpp cmd_movie.cpp cmd_presets.cpp
-  cmd_probe.cpp cmd_render.cpp cmd_slice.cpp cmd_convert.cpp)
+  cmd_probe.cpp cmd_render.cpp cmd_slice.cpp cmd_convert.cpp cmd_stream.cpp)
 add_dependencies(tfstudio tfs-reader)  # the isolated reader it runs (renderer/)
 target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings)
 if(TFS_BUILD_GUI)

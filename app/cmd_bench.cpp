@@ -12,6 +12,7 @@
 
 #include "app/channel_options.h"
 #include "app/commands.h"
+#include "app/stream_options.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
 #include "renderer/core/setting_ranges.h"
@@ -244,6 +245,84 @@ class BenchCasters {
   std::vector<ChannelLayer> layers_;
 };
 
+/// bench of a streamed store: open, first frame and converged times at the first camera, then
+/// frames that orbit while bricks stream (never waiting), and the bytes, hits and memory.
+int runStreamedBench(const RenderOptions& o, const StreamOptions& s, const BenchOptions& b) {
+  if (!b.json.empty()) {
+    checkOutputFolder(b.json);
+  }
+  RenderSettings settings = resolveSettings(o);
+  Camera camera = cameraFromOptions(o);
+  int width = 512;
+  int height = 512;
+  parseSize(o.size, width, height);
+  HeadlessContext context;
+  gl::checkTargetSize(width, height);
+  const GlInfo info = queryGlInfo();
+  gl::OffscreenTarget target(width, height);
+  const Viewport vp{target.framebuffer(), 0, 0, width, height};
+  StreamedFrames frames(o, s);
+  const TransferFunction tf = resolveTransferFunction(o, frames.header());
+  const PagedProgress p = frames.converge(tf, settings, camera, vp, nullptr);
+  frames.report(p);
+  std::vector<double> times;
+  std::vector<int> resident;
+  for (int i = 0; i < b.warmup + b.frames; ++i) {
+    camera.azimuth += b.azimuthStep;
+    const auto t0 = std::chrono::steady_clock::now();
+    const PagedProgress f = frames.frame(tf, settings, camera, vp, nullptr);
+    glFinish();
+    if (i >= b.warmup) {
+      times.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      resident.push_back(static_cast<int>(f.needed == 0 ? 100 : 100 * f.resident / f.needed));
+    }
+  }
+  gl::checkErrors("bench");
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  const double p95 = sorted.empty() ? 0.0 : sorted[(sorted.size() * 95 + 99) / 100 - 1];
+  const BrickStreamStats st = frames.stats();
+  const double mib = 1048576.0;
+  std::printf(
+      "orbiting while streaming: median %.2f ms, p95 %.2f ms per frame (%d frames, %.1f "
+      "deg each); peak RSS %.1f MiB, host cache peak %.1f MiB, bricks on the GPU %.1f MiB\n",
+      median(times), p95, b.frames, b.azimuthStep, static_cast<double>(peakResidentBytes()) / mib,
+      static_cast<double>(st.hostPeak) / mib,
+      static_cast<double>(frames.caster().volumeBytesOnGpu()) / mib);
+  if (!b.json.empty()) {
+    nlohmann::json j;
+    j["open_ms"] = frames.openMs;
+    j["first_frame_ms"] = frames.firstFrameMs;
+    j["converged_ms"] = frames.convergedMs;
+    j["converged"] = p.converged;
+    j["frames_to_converge"] = frames.frames;
+    j["bytes_read"] = st.bytesRead;
+    j["chunks_decoded"] = st.chunksDecoded;
+    j["cache_hits"] = st.chunkHits;
+    j["levels"] = p.levels;
+    j["coarsened"] = p.coarsened;
+    j["median_ms"] = median(times);
+    j["p95_ms"] = p95;
+    j["frame_ms"] = times;
+    j["resident_percent"] = resident;
+    j["memory"] = {{"peak_rss_bytes", peakResidentBytes()},
+                   {"host_cache_peak_bytes", st.hostPeak},
+                   {"gpu_bytes", frames.caster().volumeBytesOnGpu()}};
+    j["gl"] = {{"vendor", detail::jsonSafe(info.vendor)},
+               {"renderer", detail::jsonSafe(info.renderer)}};
+    j["volume"] = {{"source", detail::jsonSafe(frames.header().source)},
+                   {"dims", frames.header().dims},
+                   {"type", voxelTypeName(frames.header().type)}};
+    j["image"] = {{"width", width}, {"height", height}};
+    j["stream"] = {{"lod", s.lod}, {"lod_pixels", s.lodPixels}};
+    j["render"] = renderSettingsToJson(settings);
+    writeFileAtomically(b.json, j.dump(2) + "\n");
+    std::printf("wrote %s\n", b.json.c_str());
+  }
+  return kExitOk;
+}
+
 int runBench(const RenderOptions& o, const BenchOptions& b) {
   if (!b.json.empty()) {
     checkOutputFolder(b.json);
@@ -348,6 +427,7 @@ int runBench(const RenderOptions& o, const BenchOptions& b) {
 Command addBenchCommand(CLI::App& cli) {
   struct Args {
     RenderOptions render;
+    StreamOptions stream;
     BenchOptions bench;
   };
   auto a = std::make_shared<Args>();
@@ -363,7 +443,11 @@ Command addBenchCommand(CLI::App& cli) {
   cmd->add_flag("--ceiling", a->bench.ceiling,
                 "Also time the ceiling: the same rays and samples with no classification or "
                 "compositing; prints our efficiency (ceiling ms / our ms)");
-  return {cmd, [a] { return runBench(a->render, a->bench); }};
+  addStreamOptions(*cmd, a->stream);
+  return {cmd, [a] {
+            return streams(a->render, a->stream) ? runStreamedBench(a->render, a->stream, a->bench)
+                                                 : runBench(a->render, a->bench);
+          }};
 }
 
 }  // namespace tfs::app

@@ -10,6 +10,7 @@
 
 #include "app/channel_options.h"
 #include "app/commands.h"
+#include "app/stream_options.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
 #include "renderer/formats/scene/paraview_export.h"
@@ -66,9 +67,12 @@ void checkImageMemory(int width, int height) {
 
 namespace {
 
-int runRender(const RenderOptions& o, const std::string& out) {
+int runRender(const RenderOptions& o, const StreamOptions& stream, const std::string& out) {
   checkOutputFolder(out);
   checkImageWritable(out);
+  if (streams(o, stream)) {
+    return runStreamedRender(o, stream, out);
+  }
   {
     int w = 0;
     int h = 0;
@@ -199,14 +203,16 @@ int runExportParaView(const RenderOptions& o, const std::string& out) {
 Command addRenderCommand(CLI::App& cli) {
   struct Args {
     RenderOptions render;
+    StreamOptions stream;
     std::string out;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = cli.add_subcommand("render", "Render a volume headless to an image file");
   addRenderOptions(*cmd, a->render);
+  addStreamOptions(*cmd, a->stream);
   cmd->add_option("-o,--output", a->out, "Output image (.png 8-bit; .exr/.tif/.tiff float)")
       ->required();
-  return {cmd, [a] { return runRender(a->render, a->out); }};
+  return {cmd, [a] { return runRender(a->render, a->stream, a->out); }};
 }
 
 Command addInfoCommand(CLI::App& cli) {

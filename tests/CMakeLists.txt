@@ -38,7 +38,8 @@ add_executable(tfs_unit_tests
   unit/test_input_rules.cpp
   unit/test_setting_fields.cpp
   unit/test_color_space.cpp
-  unit/test_ome_zarr.cpp)
+  unit/test_ome_zarr.cpp
+  unit/test_paged.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_core tfs_app_options tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
@@ -57,6 +58,7 @@ gtest_discover_tests(tfs_unit_tests TEST_FILTER "${TFS_SLOW_UNIT_TESTS}"
 add_executable(tfs_gl_tests
   gl/gl_test_support.cpp
   gl/test_channels.cpp
+  gl/test_paged.cpp
   gl/test_closed_forms.cpp
   gl/test_gradient_classification.cpp
   gl/test_shadows.cpp

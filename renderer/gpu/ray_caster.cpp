@@ -134,6 +134,8 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   tableValid_ = false;
   ++volumeStamp_;
   mix_.clear();
+  pagedPages_ = 0;
+  pagedLevels_ = 0;
   clearLabels();
 }
 
@@ -481,6 +483,7 @@ ShaderInputs RayCaster::shaderInputs(const RenderSettings& settings, bool orthog
   in.mixPacked = !mix_.empty() && mixPacked_ != 0;
   // The mix's blocks are skipped only through the leaps of every channel together.
   in.skipping = in.skipping && (mix_.empty() || mixSkipping_);
+  in.paged = paged();
   return in;
 }
 
@@ -495,6 +498,7 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
     throw InputError(text);
   }
   checkShadowLoops(settings);
+  checkPaged(settings);
   updateTable(tf, settings);
   if (!mix_.empty() && settings.mode == RenderMode::Composite) {
     checkMix(settings);
@@ -533,6 +537,10 @@ void RayCaster::setUpFrame(const TransferFunction& tf, const RenderSettings& set
   bindMix();
   bindOccupancy();
   bindBricks();
+  if (paged()) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, pagedPages_);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 1, pagedLevels_);
+  }
   if (keyUsesLightVolume(key)) {
     updateLightVolume(key, u);
     glUseProgram(p);

@@ -108,6 +108,12 @@ class RayCaster {
   /// channel in component `own` and each mixed channel's in `components` (in setMixChannels'
   /// order); the mix then samples that texture once a step. 0: each channel's own texture.
   void setMixPacked(GLuint texture, int own, std::array<int, 3> components);
+  /// The volume just adopted is a multiresolution volume streamed in bricks (paged_volume.h):
+  /// its atlas is the adopted texture, and samples find their brick through `pages` (the page
+  /// table, SSBO) and `levels` (the levels' block, UBO), both the PagedVolume's. Shadows, labels,
+  /// channels and 2D TFs are refused with it; blocks are not skipped. A new volume ends it.
+  void setPaged(GLuint pages, GLuint levels);
+  bool paged() const { return pagedPages_ != 0; }
   /// Takes in a label map on the current volume's grid (labelMapFromVolume checked it against
   /// the volume): ids as 8-bit integers where they fit, else 16-bit. A new volume drops it.
   /// Throws InputError when the grid is not the current volume's or exceeds the GL's 3D limit.
@@ -284,6 +290,10 @@ class RayCaster {
   void bindMix() const;
   /// Refuses what the physical mix cannot carry, naming it.
   void checkMix(const RenderSettings& settings) const;
+  GLuint pagedPages_ = 0;  ///< setPaged's page table (0: not paged)
+  GLuint pagedLevels_ = 0;
+  /// Refuses what a paged volume cannot carry yet, naming it.
+  void checkPaged(const RenderSettings& settings) const;
   LabelMode labelMode_ = LabelMode::Mask;
   LabelTable labelTable_;
   std::uint64_t labelStamp_ = 0;

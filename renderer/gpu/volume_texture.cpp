@@ -298,4 +298,25 @@ VolumeTexture makePackedTexture(const Volume& volume) {
   return out;
 }
 
+VolumeTexture makeAtlasTexture(VoxelType type, const std::array<int, 3>& size) {
+  const TexelFormat f = texelFormat(type, true);
+  VolumeTexture out;
+  out.texture = allocateVolumeTexture(f, size);
+  out.scale = f.scale;
+  const std::uint64_t texel = f.internal == GL_R8 ? 1 : (f.internal == GL_R32F ? 4 : 2);
+  out.bytes = texel * static_cast<std::uint64_t>(size[0]) * static_cast<std::uint64_t>(size[1]) *
+              static_cast<std::uint64_t>(size[2]);
+  gl::checkErrors("brick atlas allocation");
+  return out;
+}
+
+void uploadVoxels(GLuint texture, VoxelType type, const std::array<int, 3>& at,
+                  const std::array<int, 3>& size, const void* voxels) {
+  const TexelFormat f = texelFormat(type, true);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTextureSubImage3D(texture, 0, at[0], at[1], at[2], size[0], size[1], size[2], GL_RED, f.type,
+                      voxels);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
 }  // namespace tfs

@@ -45,5 +45,11 @@ VolumeTexture makePackedTexture(const Volume& volume);
 /// makeVolumeTexture, and with `releaseUploaded` the voxels' memory pages are given back to the
 /// system as they are uploaded (they read as zeros after): for a caller that drops its CPU copy.
 VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploaded);
+/// An empty texture of `size` voxels in the format bricks of `type` are kept in (filtered in the
+/// shader, as bricks are), for a brick atlas that is filled piece by piece.
+VolumeTexture makeAtlasTexture(VoxelType type, const std::array<int, 3>& size);
+/// Writes `size` voxels of `type` (x fastest) into `texture` at voxel `at`.
+void uploadVoxels(GLuint texture, VoxelType type, const std::array<int, 3>& at,
+                  const std::array<int, 3>& size, const void* voxels);
 
 }  // namespace tfs

@@ -36,6 +36,7 @@ enum Bit : std::uint32_t {
   kLabelFactors = 1u << 25,
   kMixFused = 1u << 28,
   kMixPacked = 1u << 29,
+  kPaged = 1u << 30,
 };
 // Bits 13..15 of a key: the number of atlases of a bricked volume, less one.
 constexpr int kAtlasShift = 13;
@@ -70,7 +71,8 @@ constexpr ShaderSwitch kSwitches[] = {{"EXACT_FILTERING", kExact},
                                       {"LABELS", kLabels},
                                       {"LABEL_FACTORS", kLabelFactors},
                                       {"MIX_FUSED", kMixFused},
-                                      {"MIX_PACKED", kMixPacked}};
+                                      {"MIX_PACKED", kMixPacked},
+                                      {"PAGED", kPaged}};
 
 int atlasesOf(std::uint32_t key) { return static_cast<int>((key >> kAtlasShift) & 7u) + 1; }
 int mixChannelsOf(std::uint32_t key) { return static_cast<int>((key >> kMixShift) & 3u); }
@@ -102,7 +104,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   // 16-bit texture it filters gives the same values, twice as fast) and the volume is one texture.
   // Bricks are filtered in the shader: the texture unit's coordinate arithmetic at atlas scale
   // would differ from the unbricked image in the 5th digit.
-  key |= in.exactFiltering && (!in.unitExact || in.bricked) ? kExact : 0u;
+  key |= in.exactFiltering && (!in.unitExact || in.bricked || in.paged) ? kExact : 0u;
   key |= in.shading && !mip ? kShading : 0u;
   key |= btf && !mip ? kBackToFront : 0u;
   // The ceiling's opacity stays 0: its termination test could never stop a ray, only cost time.
@@ -115,7 +117,7 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
   key |= in.orthographic ? kOrtho : 0u;
   key |= in.countSamples ? kCount : 0u;
   key |= in.longRays ? kLongRays : 0u;
-  key |= in.skipping && in.associated && !btf && !mip ? kSkipping : 0u;
+  key |= in.skipping && in.associated && !btf && !mip && !in.paged ? kSkipping : 0u;
   key |= in.ceiling && !mip ? kCeiling : 0u;
   key |= in.preIntegrated && !mip && !in.ceiling ? kPreIntegrated : 0u;
   key |= in.floatVolume ? kFloatVolume : 0u;
@@ -137,7 +139,9 @@ std::uint32_t shaderKey(const ShaderInputs& in) {
     key |= in.mixFused ? kMixFused : 0u;
     key |= in.mixPacked && !in.mixFused ? kMixPacked : 0u;
   }
-  if (in.bricked) {
+  if (in.paged) {
+    key |= kPaged;
+  } else if (in.bricked) {
     const auto atlases = static_cast<std::uint32_t>(std::clamp(in.atlases, 1, 8));
     key |= kBricked | ((atlases - 1) << kAtlasShift);
   }
@@ -263,6 +267,22 @@ void insertMixKeys(const ShaderInputs& plain, const ShaderInputs& allOn, F inser
   fused.mixFused = true;
   eachCombination(fused, {&S::shading, &S::backToFront}, insert);
 }
+/// A streamed volume's page-table sampling, with each switch that samples differently around it
+/// (gradients, MIP, order, pre-integrated segments, float voxels, the texture unit), and with the
+/// independent switches all on.
+template <typename F>
+void insertPagedKeys(const ShaderInputs& plain, const ShaderInputs& allOn, F insert) {
+  using S = ShaderInputs;
+  ShaderInputs paged = plain;
+  paged.paged = true;
+  eachCombination(paged,
+                  {&S::shading, &S::mip, &S::backToFront, &S::preIntegrated, &S::floatVolume,
+                   &S::exactFiltering},
+                  insert);
+  ShaderInputs pagedAllOn = allOn;
+  pagedAllOn.paged = true;
+  insert(pagedAllOn);
+}
 }  // namespace
 
 std::vector<std::uint32_t> shaderKeysToCheck() {
@@ -336,6 +356,7 @@ std::vector<std::uint32_t> shaderKeysToCheck() {
     keys.insert(lightPassKey(shaderKey(in)));
   });
   insertMixKeys(plain, allOn, insert);
+  insertPagedKeys(plain, allOn, insert);
   // Opacity factors (the re-correction of α) where labelledAlpha is called: the 1D and 2D
   // classification, pre-integrated segments, MIP, and the light volume's pass.
   ShaderInputs factors = plain;

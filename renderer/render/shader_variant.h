@@ -44,6 +44,9 @@ struct ShaderInputs {
   int mixChannels = 0;
   bool mixFused = false;  ///< some mixed channel lies on its own grid (a volume joined from a file)
   bool mixPacked = false;  ///< the mixed channels come from one packed texture (volume_texture.h)
+  /// A multiresolution volume streamed in bricks (paged_layout.h): samples find their brick
+  /// through the page table. Not bricked, not skipped.
+  bool paged = false;
 };
 
 /// The inputs that `settings` decide (the switches); the volume's storage, the context, the
@@ -87,7 +90,8 @@ std::vector<std::uint32_t> commonShaderKeys(const ShaderInputs& base);
 /// labels with each of shading, MIP, order, skipping, association, pre-integration, the 2D
 /// classification, bricks and shadows (and the light pass), and labels with opacity factors
 /// with each classification, MIP and the light pass; the physical mix of channels with each
-/// combination of shading, order, association and labels.
+/// combination of shading, order, association and labels; and a streamed volume's page table
+/// with each combination of shading, MIP, order, pre-integration, float voxels and filtering.
 std::vector<std::uint32_t> shaderKeysToCheck();
 
 }  // namespace tfs

@@ -462,7 +462,7 @@ for codec in blosc-zstd blosc-lz4 zlib none; do
   check "zarr_convert_$codec" 0 "" -- "$bin" convert synthetic:marschner-lobb:40 --chunk 16 \
     --compressor "$codec" -o "$out/ml-$codec.ome.zarr"
   check "zarr_render_$codec" 0 "" -- "$bin" render "$out/ml-$codec.ome.zarr" --size 32x32 \
-    -o "$out/zarr-$codec.exr"
+    --lod full -o "$out/zarr-$codec.exr"
   same_image "zarr_${codec}_is_its_source" "$out/zarr-source.exr" "$out/zarr-$codec.exr"
 done
 if grep -q "3 levels: 40x40x40 20x20x20 10x10x10" "$out/zarr_convert_zlib.stdout"; then
@@ -470,6 +470,28 @@ if grep -q "3 levels: 40x40x40 20x20x20 10x10x10" "$out/zarr_convert_zlib.stdout
 else
   fail "zarr_convert: stdout lacks the levels"; cat "$out/zarr_convert_zlib.stdout"
 fi
+# Streamed in bricks at --lod full, a store renders as it does read whole, whatever its
+# compressor, dtype, byte order, chunk order or key separator (stores written by Python's zarr).
+if /usr/bin/python3 "$src/tests/support/write_zarr_stores.py" "$out/stores" > /dev/null 2>&1; then
+  for s in blosc-lz4 blosc-bitshuffle gzip zstd none dtype-be-u2 dtype-le-i2 dtype-be-f4 dtype-u1 \
+    order-f nested missing; do
+    check "zarr_whole_$s" 0 "" -- "$bin" render "$out/stores/$s" --stream off --size 24x24 \
+      -o "$out/whole-$s.exr"
+    check "zarr_streamed_$s" 0 "" -- "$bin" render "$out/stores/$s" --lod full --size 24x24 \
+      -o "$out/streamed-$s.exr"
+    same_image "zarr_streamed_${s}_is_whole" "$out/whole-$s.exr" "$out/streamed-$s.exr"
+  done
+else
+  fail "zarr: python3-zarr could not write the test stores (scripts/setup installs it)"
+fi
+check zarr_lod 0 "" -- "$bin" render "$out/ml-zlib.ome.zarr" --size 24x24 --lod-pixels 4 -o "$out/zarr-lod.png"
+if grep -q "streamed: .* converged" "$out/zarr_lod.stdout"; then
+  ok zarr_lod_converges
+else
+  fail "zarr_lod: stdout lacks the streamed line"; cat "$out/zarr_lod.stdout"
+fi
+check zarr_no_wait 0 "" -- "$bin" render "$out/ml-zlib.ome.zarr" --size 24x24 --no-wait -o "$out/zarr-nowait.png"
+check zarr_small_gpu 2 "--gpu-memory" -- "$bin" render "$out/ml-zlib.ome.zarr" --gpu-memory 1 -o "$out/x.png"
 check zarr_cells 0 "" -- "$bin" convert synthetic:cells:24:3 --chunk 8 -o "$out/cells.ome.zarr"
 check zarr_cells_render 0 "" -- "$bin" render "$out/cells.ome.zarr" --size 24x24 -o "$out/zarr-cells.exr"
 same_image zarr_channels_are_kept "$out/cells.exr" "$out/zarr-cells.exr"

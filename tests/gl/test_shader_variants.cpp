@@ -117,8 +117,15 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   std::size_t labelledPasses = 0;
   std::size_t factors = 0;
   std::size_t mixed = 0;
+  std::size_t paged = 0;
   for (const std::uint32_t key : keys) {
     const std::string d = describeShaderKey(key);
+    if (d.find("PAGED") != std::string::npos) {
+      EXPECT_EQ(d.find("SKIPPING"), std::string::npos) << "a streamed volume is not skipped";
+      EXPECT_EQ(d.find("BRICKED"), std::string::npos) << d;
+      ++paged;
+      continue;
+    }
     if (d.find("MIX_CHANNELS") != std::string::npos) {
       ++mixed;
       continue;
@@ -162,7 +169,11 @@ TEST(ShaderKeys, TheCheckedSetHoldsEveryShapingCombination) {
   // fused channel shaded or not in both orders, and the packed texture with shading, order and
   // filtering.
   EXPECT_EQ(mixed, 20u + 2u + 2u + 4u + 8u);
-  const std::size_t lit = shadows + volumeShadows + lightPasses + labelled + labelledPasses + mixed;
+  // A streamed volume: (shading × order × pre-integration = 8, MIP 1) × floats × filtering,
+  // and the independent switches all on.
+  EXPECT_EQ(paged, 9u * 2u * 2u + 1u);
+  const std::size_t lit =
+      shadows + volumeShadows + lightPasses + labelled + labelledPasses + mixed + paged;
   EXPECT_GE(keys.size(), 2u * 86u + gradient + lit);
   EXPECT_LE(keys.size(), 2u * 86u + 16u + gradient + lit);
   for (const std::uint32_t key : keys) {

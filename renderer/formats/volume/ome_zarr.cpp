@@ -186,6 +186,32 @@ void readOwnKey(const json& z, const fs::path& file, Store& s) {
     s.modality = t["modality"].get<std::string>();
   }
   s.labels = s.labels || (t.contains("labels") && t["labels"] == true);
+  // Level 0's chunk ranges, channel 0's first: its value range without reading a chunk.
+  const json& ranges = t.value("chunkRanges", json());
+  if (ranges.is_object() && ranges.contains("0") && ranges["0"].is_array() && !s.levels.empty()) {
+    const zarr::Array& a = s.levels[0].array;
+    const std::vector<long long> grid = a.chunkGrid();
+    std::size_t perChannel = 1;
+    for (std::size_t ax = grid.size() - 3; ax < grid.size(); ++ax) {
+      perChannel *= static_cast<std::size_t>(grid[ax]);
+    }
+    const json& r = ranges["0"];
+    bool ok = r.size() >= perChannel;
+    double lo = INFINITY;
+    double hi = -INFINITY;
+    for (std::size_t i = 0; ok && i < perChannel; ++i) {
+      ok = r[i].is_array() && r[i].size() == 2 && r[i][0].is_number() && r[i][1].is_number();
+      if (ok) {
+        lo = std::min(lo, r[i][0].get<double>());
+        hi = std::max(hi, r[i][1].get<double>());
+      }
+    }
+    if (ok && std::isfinite(lo) && std::isfinite(hi) && lo <= hi) {
+      s.hasRange = true;
+      s.rangeLo = lo;
+      s.rangeHi = hi;
+    }
+  }
   if (t.contains("directions") || t.contains("origin")) {
     const json& d = t.value("directions", json());
     const json& o = t.value("origin", json());

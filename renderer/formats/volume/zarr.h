@@ -82,6 +82,10 @@ struct Store {
   double slope = 1.0;
   double intercept = 0.0;
   std::string modality;
+  /// Level 0's stored value range (channel 0), from the tfstudio key's chunk ranges.
+  bool hasRange = false;
+  double rangeLo = 0.0;
+  double rangeHi = 0.0;
   std::vector<std::string> warnings;
 };
 

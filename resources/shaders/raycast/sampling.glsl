@@ -1,7 +1,9 @@
 // raycast.frag, sampling: The volume's value at a texture coordinate, and which values count as finite.
 
 float volumeAt(vec3 tc) {
-#if BRICKED
+#if PAGED
+  return pagedAt(tc);
+#elif BRICKED
   return brickedAt(tc);
 #elif EXACT_FILTERING
   return exactTrilinear(tc);
