@@ -59,6 +59,16 @@ void addStreamOptions(CLI::App& cmd, StreamOptions& s) {
   cmd.add_flag("--no-wait", s.noWait,
                "OME-Zarr: render what is resident at once instead of waiting for the view to "
                "converge");
+  cmd.add_option("--progress-images", s.progressImages,
+                 "OME-Zarr, render: also write each frame until the view converges, to this "
+                 "pattern (its %d becomes the frame number from 0)")
+      ->check(checkedValidator(
+          [](const std::string& p) {
+            if (p.find("%d") == std::string::npos) {
+              throw InputError("--progress-images: '" + p + "' needs a %d for the frame number");
+            }
+          },
+          "PATTERN"));
 }
 
 bool streams(const RenderOptions& o, const StreamOptions& s) {
@@ -120,15 +130,22 @@ PagedProgress StreamedFrames::frame(const TransferFunction& tf, const RenderSett
 
 PagedProgress StreamedFrames::converge(const TransferFunction& tf, const RenderSettings& settings,
                                        const Camera& camera, const Viewport& viewport,
-                                       RenderStats* stats) {
+                                       RenderStats* stats,
+                                       const std::function<void(int)>& onFrame) {
   const auto t0 = std::chrono::steady_clock::now();
   PagedProgress p = frame(tf, settings, camera, viewport, stats);
   glFinish();
   firstFrameMs = msSince(t0);
   frames = 1;
+  if (onFrame) {
+    onFrame(0);
+  }
   while (!p.converged && !noWait_) {
     paged_->waitForBricks(100);
     p = frame(tf, settings, camera, viewport, stats);
+    if (onFrame) {
+      onFrame(frames);
+    }
     ++frames;
   }
   glFinish();
@@ -176,15 +193,28 @@ int runStreamedRender(const RenderOptions& o, const StreamOptions& s, const std:
   const TransferFunction tf = resolveTransferFunction(o, frames.header());
   checkCrop(settings, frames.header(), "--crop");
   RenderStats stats;
-  const PagedProgress p = frames.converge(tf, settings, camera, viewport, &stats);
-  auto pixels = target.readPixels();
-  gl::checkErrors("render");
-  if (o.opaque) {
-    for (std::size_t i = 3; i < pixels.size(); i += 4) {
-      pixels[i] = 1.0f;
+  const auto pixelsOut = [&] {
+    auto pixels = target.readPixels();
+    if (o.opaque) {
+      for (std::size_t i = 3; i < pixels.size(); i += 4) {
+        pixels[i] = 1.0f;
+      }
     }
+    return pixels;
+  };
+  std::function<void(int)> onFrame;
+  if (!s.progressImages.empty()) {
+    std::string first = s.progressImages;
+    checkOutputFolder(first.replace(first.find("%d"), 2, "0"));
+    onFrame = [&](int k) {
+      std::string name = s.progressImages;
+      name.replace(name.find("%d"), 2, std::to_string(k));
+      writeImage(name, width, height, pixelsOut());
+    };
   }
-  writeImage(out, width, height, pixels);
+  const PagedProgress p = frames.converge(tf, settings, camera, viewport, &stats, onFrame);
+  writeImage(out, width, height, pixelsOut());
+  gl::checkErrors("render");
   frames.report(p);
   std::cout << "wrote " << out << " (" << width << "x" << height << ", " << stats.rays << " rays, "
             << stats.samples << " samples)\n";

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -21,6 +22,8 @@ struct StreamOptions {
   double gpuMiB = 0.0;   ///< 0: the default
   double hostMiB = 0.0;  ///< 0: a quarter of the RAM
   bool noWait = false;
+  /// render: also write every frame until convergence, to this pattern with %d (frame number).
+  std::string progressImages;
 };
 
 /// Adds --stream, --lod, --lod-pixels, --gpu-memory, --host-memory and --no-wait.
@@ -41,9 +44,11 @@ class StreamedFrames {
   /// One frame: the view's plan and uploads, then the render (never waits).
   PagedProgress frame(const TransferFunction& tf, const RenderSettings& settings,
                       const Camera& camera, const Viewport& viewport, RenderStats* stats);
-  /// Frames until the view has converged (one with --no-wait); sets the times below.
+  /// Frames until the view has converged (one with --no-wait); sets the times below. `onFrame`
+  /// (may be empty) is called after each frame with its number from 0.
   PagedProgress converge(const TransferFunction& tf, const RenderSettings& settings,
-                         const Camera& camera, const Viewport& viewport, RenderStats* stats);
+                         const Camera& camera, const Viewport& viewport, RenderStats* stats,
+                         const std::function<void(int)>& onFrame = {});
   /// The last converge's levels, bytes and times on stdout.
   void report(const PagedProgress& p) const;
   BrickStreamStats stats() const;

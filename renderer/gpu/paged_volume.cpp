@@ -83,7 +83,7 @@ PagedVolume::PagedVolume(const zarr::Store& store, const PagedOptions& options)
   }
   planAtlas();
   const PagedLevel& top = layout_.levels.back();
-  if (static_cast<std::size_t>(top.brickCount()) * 2 > slotCount_) {
+  if (!holdsAll_ && static_cast<std::size_t>(top.brickCount()) * 2 > slotCount_) {
     throw InputError(store.root.string() + ": its coarsest level (" + std::to_string(top.dims[0]) +
                      " x " + std::to_string(top.dims[1]) + " x " + std::to_string(top.dims[2]) +
                      ") needs " + std::to_string(top.brickCount()) + " bricks, more than half " +
@@ -145,6 +145,7 @@ void PagedVolume::planAtlas() {
   // Rows and layers rounded down within the budget; up when the store's bricks are what bound
   // it (the budget then has room for the rounding).
   const bool byBricks = bricks * slotBytes <= options_.gpuBudget;
+  holdsAll_ = byBricks;
   const auto share = [&](std::uint64_t per) {
     const std::uint64_t n = byBricks ? (wanted + per - 1) / per : wanted / per;
     return static_cast<int>(std::clamp<std::uint64_t>(n, 1, static_cast<std::uint64_t>(perAxis)));

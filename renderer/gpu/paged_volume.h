@@ -94,6 +94,7 @@ class PagedVolume {
   GLuint atlasId_ = 0;
   std::array<int, 3> slotsPerAxis_{1, 1, 1};
   std::size_t slotCount_ = 0;
+  bool holdsAll_ = false;  ///< the budget holds every brick of every level
   std::vector<Slot> slotInfo_;
   std::vector<std::uint32_t> table_;  ///< the page table as the GPU holds it
   std::vector<int> slotOf_;           ///< per page entry (bricks only): its slot, -1: none

@@ -491,7 +491,12 @@ else
   fail "zarr_lod: stdout lacks the streamed line"; cat "$out/zarr_lod.stdout"
 fi
 check zarr_no_wait 0 "" -- "$bin" render "$out/ml-zlib.ome.zarr" --size 24x24 --no-wait -o "$out/zarr-nowait.png"
-check zarr_small_gpu 2 "--gpu-memory" -- "$bin" render "$out/ml-zlib.ome.zarr" --gpu-memory 1 -o "$out/x.png"
+# One level of 8^3 bricks: its coarsest level alone needs more than half of 16 MiB of slots.
+check zarr_one_level 0 "" -- "$bin" convert synthetic:marschner-lobb:256 --levels 1 --compressor none \
+  -o "$out/ml-one.ome.zarr"
+check zarr_small_gpu 2 "needs 512 bricks, more than half" -- "$bin" render "$out/ml-one.ome.zarr" \
+  --gpu-memory 16 -o "$out/x.png"
+check zarr_bad_gpu 2 "--gpu-memory" -- "$bin" render "$out/ml-zlib.ome.zarr" --gpu-memory 1 -o "$out/x.png"
 check zarr_cells 0 "" -- "$bin" convert synthetic:cells:24:3 --chunk 8 -o "$out/cells.ome.zarr"
 check zarr_cells_render 0 "" -- "$bin" render "$out/cells.ome.zarr" --size 24x24 -o "$out/zarr-cells.exr"
 same_image zarr_channels_are_kept "$out/cells.exr" "$out/zarr-cells.exr"

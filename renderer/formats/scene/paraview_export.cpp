@@ -2,6 +2,8 @@
 // ScalarOpacityUnitDistance, the camera in the data's frame, shading, background and size.
 #include "renderer/formats/scene/paraview_export.h"
 
+#include "renderer/formats/volume/zarr.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -145,6 +147,9 @@ ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scrip
     s.reason = isFile ? "ParaView has no reader that reads this file as TF Studio does"
                : vol.source.ends_with(")") && vol.source.find(" (channel ") != std::string::npos
                    ? "one channel of a multi-channel file"
+               : zarr::isZarr(vol.source)
+                   ? "ParaView 5.11 reads no OME-Zarr: the level TF Studio loaded whole (the "
+                     "finest that fits a quarter of the memory)"
                    : "a built-in volume, not a file";
   }
   if (s.copy) {

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -177,8 +178,12 @@ std::vector<std::uint8_t> encode(WriteCodec c, const std::vector<std::uint8_t>& 
 
 /// The channels as written: one voxel type and one value scaling for all, or, when they differ,
 /// each channel's data values as float32.
-std::vector<Volume> commonChannels(const Volume& v) {
-  std::vector<Volume> out;
+/// Levels as their channels: the volume's own where they can be written as they are (never
+/// copied), the rest in `owned`.
+using Levels = std::vector<std::vector<const Volume*>>;
+
+std::vector<const Volume*> commonChannels(const Volume& v, std::deque<Volume>& owned) {
+  std::vector<const Volume*> out;
   bool same = true;
   for (int k = 1; k < v.channelCount(); ++k) {
     const Volume& c = v.channel(k);
@@ -189,26 +194,27 @@ std::vector<Volume> commonChannels(const Volume& v) {
     same = same && c.type == v.type && c.slope == v.slope && c.intercept == v.intercept;
   }
   for (int k = 0; k < v.channelCount(); ++k) {
-    Volume c = v.channel(k).withoutVoxels();
     const Volume& src = v.channel(k);
     if (same) {
-      c.data = src.data;
-    } else {
-      c.type = VoxelType::Float32;
-      c.slope = 1.0;
-      c.intercept = 0.0;
-      c.data.resize(src.voxelCount() * sizeof(float));
-      std::size_t i = 0;
-      for (int z = 0; z < src.dims[2]; ++z) {
-        for (int y = 0; y < src.dims[1]; ++y) {
-          for (int x = 0; x < src.dims[0]; ++x, ++i) {
-            const auto f = static_cast<float>(src.value(x, y, z));
-            std::memcpy(c.data.data() + i * sizeof(float), &f, sizeof f);
-          }
+      out.push_back(&src);
+      continue;
+    }
+    Volume c = src.withoutVoxels();
+    c.type = VoxelType::Float32;
+    c.slope = 1.0;
+    c.intercept = 0.0;
+    c.data.resize(src.voxelCount() * sizeof(float));
+    std::size_t i = 0;
+    for (int z = 0; z < src.dims[2]; ++z) {
+      for (int y = 0; y < src.dims[1]; ++y) {
+        for (int x = 0; x < src.dims[0]; ++x, ++i) {
+          const auto f = static_cast<float>(src.value(x, y, z));
+          std::memcpy(c.data.data() + i * sizeof(float), &f, sizeof f);
         }
       }
     }
-    out.push_back(std::move(c));
+    owned.push_back(std::move(c));
+    out.push_back(&owned.back());
   }
   return out;
 }
@@ -249,8 +255,8 @@ std::vector<std::uint8_t> gather(const Volume& v, const std::array<int, 3>& inde
   return buf;
 }
 
-json ngffAttributes(const Volume& v, const std::vector<std::vector<Volume>>& levels,
-                    const WriteOptions& o, const json& ranges) {
+json ngffAttributes(const Volume& v, const Levels& levels, const WriteOptions& o,
+                    const json& ranges) {
   const bool multi = levels[0].size() > 1;
   json axes = json::array();
   if (multi) {
@@ -261,7 +267,7 @@ json ngffAttributes(const Volume& v, const std::vector<std::vector<Volume>>& lev
   }
   json datasets = json::array();
   for (std::size_t k = 0; k < levels.size(); ++k) {
-    const Volume& l = levels[k][0];
+    const Volume& l = *levels[k][0];
     const double f = std::ldexp(1.0, static_cast<int>(k));
     // A level-k voxel covers 2^k level-0 voxels: its centre lies (2^k - 1) / 2 of them in.
     json scale = json::array();
@@ -286,8 +292,8 @@ json ngffAttributes(const Volume& v, const std::vector<std::vector<Volume>>& lev
              {"datasets", datasets},
              {"type", o.labels ? "mode" : "mean"}};
   json own = {{"version", 1},
-              {"slope", levels[0][0].slope},
-              {"intercept", levels[0][0].intercept},
+              {"slope", levels[0][0]->slope},
+              {"intercept", levels[0][0]->intercept},
               {"chunkRanges", ranges}};
   if (!v.modality.empty()) {
     own["modality"] = v.modality;
@@ -310,7 +316,7 @@ json ngffAttributes(const Volume& v, const std::vector<std::vector<Volume>>& lev
     static const char* kColours[] = {"00FF00", "FF00FF", "00FFFF", "FFFF00"};
     json chans = json::array();
     for (std::size_t c = 0; c < levels[0].size(); ++c) {
-      const Volume& ch = levels[0][c];
+      const Volume& ch = *levels[0][c];
       chans.push_back(
           {{"label", ch.channelName.empty() ? "channel " + std::to_string(c) : ch.channelName},
            {"color", kColours[c % 4]},
@@ -336,8 +342,8 @@ void writeText(const fs::path& p, const std::string& text) {
 }
 
 /// Compresses and writes every chunk of `jobs` on all cores; returns the ranges of each chunk.
-void writeChunks(const std::vector<std::vector<Volume>>& levels, const std::vector<ChunkJob>& jobs,
-                 const fs::path& root, const WriteOptions& o, WriteReport& report,
+void writeChunks(const Levels& levels, const std::vector<ChunkJob>& jobs, const fs::path& root,
+                 const WriteOptions& o, WriteReport& report,
                  std::vector<std::array<double, 2>>& ranges) {
   ranges.assign(jobs.size(), {0.0, 0.0});
   std::atomic<std::size_t> written{0};
@@ -348,7 +354,7 @@ void writeChunks(const std::vector<std::vector<Volume>>& levels, const std::vect
   parallelFor(jobs.size(), [&](std::size_t n) {
     const ChunkJob& j = jobs[n];
     const Volume& v =
-        levels[static_cast<std::size_t>(j.level)][static_cast<std::size_t>(j.channel)];
+        *levels[static_cast<std::size_t>(j.level)][static_cast<std::size_t>(j.channel)];
     bool isEmpty = false;
     const auto raw = gather(v, j.index, o.chunk, ranges[n], isEmpty);
     if (isEmpty) {
@@ -419,15 +425,17 @@ WriteReport writeOmeZarr(const Volume& volume, const std::string& outPath, const
     throw InputError(volume.source + ": --labels: a label map holds integer ids, not float32");
   }
   // The levels, each as its channels.
-  std::vector<std::vector<Volume>> levels{commonChannels(volume)};
+  std::deque<Volume> owned;
+  Levels levels{commonChannels(volume, owned)};
   while (o.levels == 0 || static_cast<int>(levels.size()) < o.levels) {
-    const std::array<int, 3>& d = levels.back()[0].dims;
+    const std::array<int, 3>& d = levels.back()[0]->dims;
     if (std::max({d[0], d[1], d[2]}) <= o.chunk || (d[0] == 1 && d[1] == 1 && d[2] == 1)) {
       break;
     }
-    std::vector<Volume> next;
-    for (const Volume& c : levels.back()) {
-      next.push_back(downsample(c, o.labels));
+    std::vector<const Volume*> next;
+    for (const Volume* c : levels.back()) {
+      owned.push_back(downsample(*c, o.labels));
+      next.push_back(&owned.back());
     }
     levels.push_back(std::move(next));
   }
@@ -440,7 +448,7 @@ WriteReport writeOmeZarr(const Volume& volume, const std::string& outPath, const
     std::vector<ChunkJob> jobs;
     const bool multi = volume.channelCount() > 1;
     for (std::size_t k = 0; k < levels.size(); ++k) {
-      const Volume& l = levels[k][0];
+      const Volume& l = *levels[k][0];
       report.levels.push_back(l.dims);
       std::array<int, 3> grid{};
       for (int a = 0; a < 3; ++a) {
