@@ -363,6 +363,10 @@ TEST(OmeZarr, HostileNgffMetadataIsRefusedNamingTheField) {
       {R"({"multiscales": [{)" + axes3 +
            R"(, "datasets": [{"path": "0", "coordinateTransformations": [{"type": "shear"}]}]}]})",
        "coordinateTransformations"},
+      {R"({"multiscales": [{)" + axes3 +
+           R"(, "datasets": [{"path": "0", "coordinateTransformations": [{"type": "scale",
+           "scale": [1e300, 1, 1]}]}]}]})",
+       "must lie in [1e-9, 1e9] mm"},
       {R"({"multiscales": [{)" + axes3 + R"(, "datasets": [{"path": "0"}]}],
            "tfstudio": {"slope": 0}})",
        "tfstudio.slope"},

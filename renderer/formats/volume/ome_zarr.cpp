@@ -291,7 +291,18 @@ void readMultiscales(const json& z, const fs::path& root, Store& s) {
     }
     readTransforms(ms.value("coordinateTransformations", json()), scale, shift, file,
                    "multiscales.coordinateTransformations");
-    s.levels.push_back(makeLevel(std::move(array), axes, scale, shift));
+    Level level = makeLevel(std::move(array), axes, scale, shift);
+    // The spacings the renderer can march (as loadVolume's check of every format).
+    const double lo = std::min({level.spacing.x, level.spacing.y, level.spacing.z});
+    const double hi = std::max({level.spacing.x, level.spacing.y, level.spacing.z});
+    if (!(lo >= 1e-9) || !(hi <= 1e9) || !(hi <= 1e5 * lo)) {
+      fail(file, "multiscales.datasets[" + std::to_string(i) + "].coordinateTransformations",
+           "a voxel of " + detail::numberText(level.spacing.x) + " x " +
+               detail::numberText(level.spacing.y) + " x " + detail::numberText(level.spacing.z) +
+               " mm: each side must lie in [1e-9, 1e9] mm and the largest be at most 1e5 times "
+               "the smallest");
+    }
+    s.levels.push_back(std::move(level));
   }
   for (std::size_t a = 0; a < axes.size(); ++a) {
     if (axes[a].type == "time") {
