@@ -3,6 +3,7 @@
 #include "renderer/gpu/paged_volume.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -59,6 +60,10 @@ void RayCaster::checkPaged(const RenderSettings& settings) const {
 
 PagedVolume::PagedVolume(const zarr::Store& store, const PagedOptions& options)
     : layout_(PagedLayout::plan(levelDims(store), options.brick)), options_(options) {
+  if (options.brick < 2 || !std::has_single_bit(static_cast<unsigned>(options.brick))) {
+    throw InputError("a brick edge of " + std::to_string(options.brick) +
+                     " cells: bricks are a power of two");
+  }
   const zarr::Level& l0 = store.levels[0];
   type_ = l0.array.voxelType();
   for (const zarr::Level& l : store.levels) {
@@ -196,8 +201,8 @@ void PagedVolume::writeLevels() {
     b.dims[k][3] = l.offset;
   }
   b.info[0] = layout_.brick;
-  b.info[1] = slotsPerAxis_[0];
-  b.info[2] = slotsPerAxis_[1];
+  b.info[1] = static_cast<std::int32_t>(std::countr_zero(static_cast<unsigned>(layout_.brick)));
+  b.info[2] = 0;
   b.info[3] = static_cast<std::int32_t>(layout_.levels.size());
   glNamedBufferSubData(levelsUbo_.id(), 0, sizeof b, &b);
 }
@@ -218,7 +223,11 @@ void PagedVolume::place(const LoadedBrick& b, int slot) {
   s.used = true;
   s.lastUse = frame_;
   const int e = layout_.entry(b.key);
-  table_[static_cast<std::size_t>(e)] = static_cast<std::uint32_t>(slot + 1);
+  // The slot as its coordinates (each below 64): the shader needs no division to place it.
+  const auto sx = static_cast<std::uint32_t>(slot % slotsPerAxis_[0]);
+  const auto sy = static_cast<std::uint32_t>(slot / slotsPerAxis_[0] % slotsPerAxis_[1]);
+  const auto sz = static_cast<std::uint32_t>(slot / (slotsPerAxis_[0] * slotsPerAxis_[1]));
+  table_[static_cast<std::size_t>(e)] = 1u + (sx | sy << 10u | sz << 20u);
   slotOf_[static_cast<std::size_t>(e)] = slot;
 }
 

@@ -55,33 +55,44 @@ float brickedAt(vec3 tc) {
 // The sample at tc from the finest resident level at or above the one its level-0 brick wants:
 // within a level, the same eight voxels and weights as that level alone in one texture (each
 // brick holds the apron of the next). The coarsest level is always resident. The levels are
-// tried unrolled: a loop would count against the driver's loop limit.
+// tried unrolled: a loop would count against the driver's loop limit. Shifts and masks only
+// (bricks are a power of two, slots are stored as coordinates): integer division costs a
+// software renderer one scalar operation per lane.
 float pagedAt(vec3 tc) {
   ivec3 g0 = uLevelGrid[0].xyz;
   vec3 x0 = clamp(tc * uLevelScale[0].xyz - 0.5, vec3(0.0), vec3(uLevelDims[0].xyz - 1));
-  ivec3 b0 = min(ivec3(x0) / uPaged.x, g0 - 1);
+  ivec3 b0 = min(ivec3(x0) >> uPaged.y, g0 - 1);
   int want = int(pageWords[b0.x + g0.x * (b0.y + g0.y * b0.z)]);
-#define PAGE_TRY(L)                                                                          \
-  if (L >= want && L < uPaged.w) {                                                           \
-    ivec3 dims = uLevelDims[L].xyz;                                                          \
-    ivec3 grid = uLevelGrid[L].xyz;                                                          \
-    vec3 x = clamp(tc * uLevelScale[L].xyz - 0.5, vec3(0.0), vec3(dims - 1));                \
-    ivec3 b = min(ivec3(x) / uPaged.x, grid - 1);                                            \
-    uint e = pageWords[uLevelDims[L].w + b.x + grid.x * (b.y + grid.y * b.z)];               \
-    if (e != 0u) {                                                                           \
-      int j = int(e) - 1;                                                                    \
-      ivec3 slot = ivec3(j % uPaged.y, (j / uPaged.y) % uPaged.z, j / (uPaged.y * uPaged.z)); \
-      return cellTrilinear(uVolume, slot * (uPaged.x + 1) - b * uPaged.x, x, dims);          \
-    }                                                                                        \
+  // First the level (a page-table read per level tried), then one filtered sample: a software
+  // renderer runs every branch some lane takes, so the sample stays out of the branches.
+  uint e = 0u;
+  vec3 x = vec3(0.0);
+  ivec3 b = ivec3(0);
+  ivec3 dims = ivec3(1);
+#define PAGE_FIND(L)                                                                    \
+  if (e == 0u && L >= want && L < uPaged.w) {                                           \
+    ivec3 d = uLevelDims[L].xyz;                                                        \
+    ivec3 grid = uLevelGrid[L].xyz;                                                     \
+    vec3 xl = clamp(tc * uLevelScale[L].xyz - 0.5, vec3(0.0), vec3(d - 1));             \
+    ivec3 bl = min(ivec3(xl) >> uPaged.y, grid - 1);                                    \
+    e = pageWords[uLevelDims[L].w + bl.x + grid.x * (bl.y + grid.y * bl.z)];            \
+    x = xl;                                                                             \
+    b = bl;                                                                             \
+    dims = d;                                                                           \
   }
-  PAGE_TRY(0)
-  PAGE_TRY(1)
-  PAGE_TRY(2)
-  PAGE_TRY(3)
-  PAGE_TRY(4)
-  PAGE_TRY(5)
-  PAGE_TRY(6)
-  PAGE_TRY(7)
-  return 0.0;
+  PAGE_FIND(0)
+  PAGE_FIND(1)
+  PAGE_FIND(2)
+  PAGE_FIND(3)
+  PAGE_FIND(4)
+  PAGE_FIND(5)
+  PAGE_FIND(6)
+  PAGE_FIND(7)
+  if (e == 0u) {
+    return 0.0;  // unreachable: the coarsest level is always resident
+  }
+  e -= 1u;
+  ivec3 slot = ivec3(e & 1023u, (e >> 10u) & 1023u, e >> 20u);
+  return cellTrilinear(uVolume, slot * (uPaged.x + 1) - (b << uPaged.y), x, dims);
 }
 #endif

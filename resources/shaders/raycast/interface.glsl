@@ -127,9 +127,9 @@ layout(std430, binding = 1) readonly buffer Occupancy {
 
 #if PAGED
 // A multiresolution volume in bricks (renderer/gpu/paged_volume.h): uVolume is the brick atlas,
-// slots of uPaged.x + 1 voxels a side, uPaged.y by uPaged.z per layer. pageWords holds, per
-// level-0 brick, the level its samples want, then per brick of level L (from uLevelDims[L].w)
-// its slot + 1, 0 while it is not resident.
+// slots of uPaged.x + 1 voxels a side (uPaged.x = 1 << uPaged.y). pageWords holds, per level-0
+// brick, the level its samples want, then per brick of level L (from uLevelDims[L].w) 1 + its
+// slot's coordinates (x | y << 10 | z << 20), 0 while it is not resident.
 layout(std430, binding = 2) readonly buffer PageTable {
   uint pageWords[];
 };
@@ -137,7 +137,7 @@ layout(std140, binding = 1) uniform Paged {
   ivec4 uLevelDims[8];   // xyz: the level's voxels; w: its first page-table entry
   ivec4 uLevelGrid[8];   // xyz: its bricks per axis
   vec4 uLevelScale[8];   // xyz: texture coordinate to the level's voxel coordinate + 0.5
-  ivec4 uPaged;          // x: cells per brick edge; y, z: slots per atlas row and layer; w: levels
+  ivec4 uPaged;          // x: cells per brick edge; y: its log2; w: levels
 };
 #endif
 
