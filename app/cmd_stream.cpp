@@ -100,12 +100,7 @@ StreamedFrames::StreamedFrames(const RenderOptions& o, const StreamOptions& s) {
   for (const std::string& w : h.warnings) {
     std::cerr << "warning: " << w << "\n";
   }
-  BlockRanges blocks;  // no voxels to block: paged volumes are not skipped
-  blocks.blocks = {1, 1, 1};
-  blocks.min = {static_cast<float>(h.range[0])};
-  blocks.max = {static_cast<float>(h.range[1])};
-  caster_.adoptVolume(h, paged_->takeAtlas(), blocks);
-  caster_.setPaged(paged_->pageBuffer(), paged_->levelBuffer());
+  paged_->attach(caster_);
   noWait_ = s.noWait;
   std::cout << "opened " << h.source << " (OME-Zarr, " << store_.levels.size()
             << " levels, level 0 " << h.dims[0] << "x" << h.dims[1] << "x" << h.dims[2] << " "

@@ -187,7 +187,14 @@ void PagedVolume::pinCoarsest(double& lo, double& hi) {
 
 PagedVolume::~PagedVolume() = default;
 
-VolumeTexture PagedVolume::takeAtlas() { return std::move(atlas_); }
+void PagedVolume::attach(RayCaster& caster) {
+  BlockRanges blocks;
+  blocks.blocks = {1, 1, 1};
+  blocks.min = {static_cast<float>(header_.range[0])};
+  blocks.max = {static_cast<float>(header_.range[1])};
+  caster.adoptVolume(header_, std::move(atlas_), blocks);
+  caster.setPaged(pages_.id(), levelsUbo_.id());
+}
 
 void PagedVolume::writeLevels() {
   LevelsBlock b{};

@@ -3,7 +3,7 @@
 // plan (paged_layout.h) turned into requests to the background readers (brick_stream.h) and
 // uploads of what they finished. The coarsest level stays resident, so every sample has a
 // brick to read and a frame never waits; the view refines as bricks arrive. The ray caster
-// reads it through its PAGED variant (RayCaster::setPaged).
+// reads it through its PAGED variant (attach, RayCaster::setPaged).
 #pragma once
 
 #include <array>
@@ -21,6 +21,8 @@
 #include "renderer/volume/volume.h"
 
 namespace tfs {
+
+class RayCaster;
 
 struct PagedOptions {
   int brick = PagedLayout::kDefaultBrick;
@@ -55,11 +57,9 @@ class PagedVolume {
 
   /// Level 0's grid, placement, type and value range, without voxels: what the caster takes.
   const Volume& header() const { return header_; }
-  /// The atlas, for RayCaster::adoptVolume (once; this object keeps writing into it).
-  VolumeTexture takeAtlas();
-  /// The page table (SSBO) and the levels' block (UBO) of the PAGED variant.
-  GLuint pageBuffer() const { return pages_.id(); }
-  GLuint levelBuffer() const { return levelsUbo_.id(); }
+  /// Hands `caster` this volume (once): the header, the atlas (this object keeps writing into
+  /// it) and the page table; paged volumes are not skipped, so one block spans the range.
+  void attach(RayCaster& caster);
 
   /// Plans the view of `camera` at width x height, asks for what it lacks, uploads what has
   /// arrived and writes the page table. Never waits.

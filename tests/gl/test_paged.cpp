@@ -42,12 +42,7 @@ class PagedTest : public GlTest {
                          const Camera& camera, int size, int maxFrames = 200) {
     PagedVolume paged(store, po);
     RayCaster caster;
-    BlockRanges blocks;
-    blocks.blocks = {1, 1, 1};
-    blocks.min = {static_cast<float>(paged.header().range[0])};
-    blocks.max = {static_cast<float>(paged.header().range[1])};
-    caster.adoptVolume(paged.header(), paged.takeAtlas(), blocks);
-    caster.setPaged(paged.pageBuffer(), paged.levelBuffer());
+    paged.attach(caster);
     gl::OffscreenTarget target(size, size);
     Streamed s;
     for (;;) {

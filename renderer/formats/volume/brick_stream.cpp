@@ -147,9 +147,7 @@ std::shared_ptr<const std::vector<std::uint8_t>> BrickStream::chunk(
   } catch (const InputError& e) {
     bad = e.what();
     // The fill value in its place (a missing file reads as that), so the view still renders.
-    zarr::Array missing = a;
-    missing.folder = a.folder / ".tfstudio-missing";
-    data = std::make_shared<const std::vector<std::uint8_t>>(zarr::readChunk(missing, index));
+    data = std::make_shared<const std::vector<std::uint8_t>>(zarr::fillChunk(a));
   }
   const std::scoped_lock lock(mutex_);
   if (!bad.empty()) {

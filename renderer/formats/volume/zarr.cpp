@@ -341,6 +341,8 @@ std::vector<std::uint8_t> decode(const Array& a, const std::vector<std::uint8_t>
   return out;
 }
 
+std::vector<std::uint8_t> fillChunk(const Array& a) { return filled(a, a.chunkVoxels()); }
+
 std::vector<std::uint8_t> readChunk(const Array& a, const std::vector<long long>& index,
                                     bool* missing) {
   const fs::path file = a.chunkPath(index);
@@ -350,7 +352,7 @@ std::vector<std::uint8_t> readChunk(const Array& a, const std::vector<long long>
     if (missing != nullptr) {
       *missing = true;
     }
-    return filled(a, count);
+    return fillChunk(a);
   }
   if (missing != nullptr) {
     *missing = false;

@@ -52,6 +52,9 @@ Array readArray(const std::filesystem::path& folder);
 std::vector<std::uint8_t> readChunk(const Array& array, const std::vector<long long>& index,
                                     bool* missing = nullptr);
 
+/// A chunk of `array`'s fill value, as readChunk gives a missing one.
+std::vector<std::uint8_t> fillChunk(const Array& array);
+
 /// Decodes `bytes` of a chunk of `array` into exactly `expected` bytes (its raw size); throws
 /// InputError naming `what`. Exposed for the fuzz target.
 std::vector<std::uint8_t> decode(const Array& array, const std::vector<std::uint8_t>& bytes,
