@@ -6,7 +6,7 @@ target_include_directories(tfs_app_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tfs_app_options PUBLIC tfs_core CLI11::CLI11 PRIVATE tfs_warnings)
 
 add_executable(tfstudio main.cpp cmd_bench.cpp cmd_gui.cpp cmd_movie.cpp cmd_presets.cpp
-  cmd_probe.cpp cmd_render.cpp cmd_slice.cpp cmd_convert.cpp cmd_stream.cpp)
+  cmd_probe.cpp cmd_render.cpp cmd_slice.cpp cmd_convert.cpp cmd_stream.cpp cmd_play_bench.cpp)
 add_dependencies(tfstudio tfs-reader)  # the isolated reader it runs (renderer/)
 target_link_libraries(tfstudio PRIVATE tfs_app_options tfs_renderer tfs_warnings)
 if(TFS_BUILD_GUI)
@@ -16,7 +16,7 @@ if(TFS_BUILD_GUI)
   target_link_libraries(tfs_gui_state PUBLIC tfs_ui tfs_core tfs_app_options PRIVATE tfs_warnings)
   # The window, its frame loop and controllers (GLFW, ImGui, GL), wiring the document and ui/.
   add_library(tfs_gui STATIC background_load.cpp gui.cpp gui_animation.cpp gui_app.cpp gui_channels.cpp gui_dialogs.cpp gui_labels.cpp gui_slices.cpp gui_input.cpp
-    gui_inspector.cpp gui_panels.cpp movie_export.cpp gui_presets.cpp gui_scene.cpp gui_soak.cpp gui_view.cpp)
+    gui_inspector.cpp gui_panels.cpp movie_export.cpp gui_presets.cpp gui_scene.cpp gui_soak.cpp gui_time.cpp gui_view.cpp)
   target_link_libraries(tfs_gui PUBLIC tfs_gui_state tfs_app_options tfs_renderer tfs_ui
     PkgConfig::GLFW PkgConfig::IMGUI ${CMAKE_DL_LIBS} PRIVATE tfs_warnings)
   target_compile_definitions(tfstudio PRIVATE TFS_HAVE_GUI=1)

@@ -36,7 +36,10 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
   job.result =
       std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_, options] {
         LoadedVolume out;
-        out.volume = loadVolume(spec, raw, control.get(), options);
+        // A series opens at step 0; the window plays the rest (docs/contract.md §13).
+        out.series = openTimeSeriesIfSeveral(spec, raw, control.get(), options);
+        out.volume = out.series ? out.series->step(0, control.get())
+                                : loadVolume(spec, raw, control.get(), options);
         out.raw = raw;
         out.spacing = options.spacing;
         out.histogram = computeHistogram(out.volume, 512);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/formats/volume/time_series.h"
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/gpu/ray_caster.h"
 #include "renderer/render/empty_space.h"
@@ -28,6 +29,8 @@ struct LoadedVolume {
   std::optional<RawSpec> raw;            ///< the raw layout it was read with, if any
   std::optional<glm::dvec3> spacing;     ///< the spacing given over the file's own, if any
   double seconds = 0.0;                  ///< time from start() to the result
+  /// The series `volume` is step 0 of (docs/contract.md §13); null for a single volume.
+  std::shared_ptr<const TimeSeries> series;
 };
 
 class BackgroundLoad {

@@ -12,6 +12,7 @@
 
 #include "app/channel_options.h"
 #include "app/commands.h"
+#include "app/play_options.h"
 #include "app/stream_options.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_file.h"
@@ -429,6 +430,7 @@ Command addBenchCommand(CLI::App& cli) {
     RenderOptions render;
     StreamOptions stream;
     BenchOptions bench;
+    PlayBenchOptions play;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = cli.add_subcommand("bench", "Time frames of the ray caster (median ms per frame)");
@@ -444,7 +446,25 @@ Command addBenchCommand(CLI::App& cli) {
                 "Also time the ceiling: the same rays and samples with no classification or "
                 "compositing; prints our efficiency (ceiling ms / our ms)");
   addStreamOptions(*cmd, a->stream);
+  cmd->add_flag("--play", a->play.play,
+                "Play a time series (docs/contract.md §13) and time its frames against a still "
+                "step's: the ratio, steps shown per second, and what bounds them");
+  addNumber(*cmd, "--rate", a->play.rate, ranges::kPlayRate,
+            "With --play: steps a second (0: the next step as soon as it is ready)");
+  addInteger(*cmd, "--play-frames", a->play.playFrames, 1, ranges::kMaxBenchFrames,
+             "With --play: frames played (default twice the steps)");
+  cmd->add_option("--upload", a->play.upload,
+                  "With --play: where steps upload: shared (a second GL context's thread, while "
+                  "the frame renders; default) or render (on the render thread, between frames)")
+      ->check(CLI::IsMember({"shared", "render"}));
   return {cmd, [a] {
+            if (a->play.play) {
+              a->play.hostMiB = a->stream.hostMiB;
+              a->play.warmup = a->bench.warmup;
+              a->play.frames = a->bench.frames;
+              a->play.json = a->bench.json;
+              return runPlaybackBench(a->render, a->play);
+            }
             return streams(a->render, a->stream) ? runStreamedBench(a->render, a->stream, a->bench)
                                                  : runBench(a->render, a->bench);
           }};

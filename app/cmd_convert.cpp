@@ -57,8 +57,8 @@ int runConvert(const ConvertArgs& a) {
   o.labels = a.labels;
   checkStoreTarget(a.out);
   const auto t0 = std::chrono::steady_clock::now();
-  const Volume v =
-      loadVolume(a.render.volume, resolveRaw(a.render), nullptr, resolveLoadOptions(a.render));
+  const Volume v = loadVolumeAtTime(a.render.volume, resolveRaw(a.render),
+                                    resolveLoadOptions(a.render), resolveTime(a.render));
   for (const std::string& w : v.warnings) {
     std::cerr << "warning: " << w << "\n";
   }

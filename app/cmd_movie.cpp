@@ -35,6 +35,7 @@ struct MovieArgs {
   double orbit = 0.0;
   std::string scenesOut;
   std::string out;
+  std::string play;  ///< --play T0,T1
 };
 
 std::atomic<bool> gInterrupted{false};
@@ -179,6 +180,44 @@ Animation buildAnimation(const MovieArgs& a, const CLI::App& cmd, std::string& w
   return anim;
 }
 
+/// VOLUME as a series (docs/contract.md §13): --time and --time-interpolation over every
+/// keyframe's, --play checked, every keyframe's time checked against the steps before any frame.
+/// Returns step 0 (for the range, the crop check and the labels' grid); the job's series is set
+/// when there are several steps.
+Volume openMovieSeries(const MovieArgs& a, const CLI::App& cmd, const std::string& where,
+                       const std::optional<RawSpec>& raw, MovieJob& job) {
+  Animation& anim = job.animation;
+  const auto series =
+      openTimeSeries(job.volumePath, raw, nullptr,
+                     resolveLoadOptions(a.render, anim.keyframes[0].scene.volume.spacing));
+  for (std::size_t i = 0; i < anim.keyframes.size(); ++i) {
+    SceneVolume& v = anim.keyframes[i].scene.volume;
+    if (a.render.given("--time")) {
+      v.time = a.render.time;
+    }
+    if (!a.render.timeInterpolation.empty()) {
+      v.timeInterpolation = parseTimeInterpolation(a.render.timeInterpolation);
+    }
+    checkTime(v.time.value_or(0.0), series->steps(),
+              a.render.given("--time")
+                  ? "--time"
+                  : where + ": keyframe " + std::to_string(i) + ": volume.time");
+  }
+  if (cmd.count("--play") > 0) {
+    const std::vector<double> play = parseNumberList(a.play, "--play", 2, ranges::kTime.range);
+    checkTime(play[0], series->steps(), "--play");
+    checkTime(play[1], series->steps(), "--play");
+    job.play = std::array<double, 2>{play[0], play[1]};
+  }
+  if (series->steps() > 1) {
+    job.series = series;
+    std::cout << job.volumePath << ": " << series->kind() << ", " << series->steps()
+              << " steps; value range " << series->range()[0] << " .. " << series->range()[1] << " "
+              << series->rangeNote() << "\n";
+  }
+  return series->step(0);
+}
+
 int runMovie(const MovieArgs& a, const CLI::App& cmd) {
   std::string where;
   MovieJob job;
@@ -199,8 +238,7 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
   checkImageMemory(job.width, job.height);
 
   const std::optional<RawSpec> raw = first.volume.raw;
-  Volume volume =
-      loadVolume(job.volumePath, raw, nullptr, resolveLoadOptions(a.render, first.volume.spacing));
+  Volume volume = openMovieSeries(a, cmd, where, raw, job);
   for (const std::string& w : volume.warnings) {
     std::cerr << "warning: " << w << "\n";
   }
@@ -213,7 +251,7 @@ int runMovie(const MovieArgs& a, const CLI::App& cmd) {
               << " channels: the movie renders the first (a movie of the mix is not built yet)\n";
     volume.channels.clear();
   }
-  job.range = volume.range;
+  job.range = job.series ? job.series->range() : volume.range;
   if (const std::string* map = animationLabelMap(anim)) {
     auto labels = std::make_shared<LabelMap>(loadLabelMap(*map, volume));
     for (const std::string& w : labels->warnings) {
@@ -301,6 +339,9 @@ Command addMovieCommand(CLI::App& cli) {
   addNumber(*cmd, "--fps", a->fps, ranges::kMovieFps, "Frames per second");
   addNumber(*cmd, "--orbit", a->orbit, ranges::kMovieOrbit,
             "Degrees of azimuth added over the movie, on top of the keyframes");
+  cmd->add_option("--play", a->play,
+                  "Play a time series: volume.time swept from T0 at the first frame to T1 at the "
+                  "last (T0,T1, steps from 0; over the keyframes' own time)");
   cmd->add_option(
       "--write-scenes", a->scenesOut,
       "Also save each frame's scene (a pattern with %04d, e.g. scenes/f%04d.scene.json): "

@@ -81,8 +81,8 @@ int runSlice(const SliceArgs& a) {
       throw InputError("--window: '" + a.window + "': the width must be above 0");
     }
   }
-  Volume volume =
-      loadVolume(a.render.volume, resolveRaw(a.render), nullptr, resolveLoadOptions(a.render));
+  Volume volume = loadVolumeAtTime(a.render.volume, resolveRaw(a.render),
+                                   resolveLoadOptions(a.render), resolveTime(a.render));
   for (const std::string& w : volume.warnings) {
     std::cerr << "warning: " << w << "\n";
   }

@@ -76,8 +76,9 @@ bool streams(const RenderOptions& o, const StreamOptions& s) {
       !o.channelSpecs.empty() || !zarr::isZarr(o.volume)) {
     return false;
   }
+  // A time axis reads a step at a time, whole (a series' steps are each one volume).
   const zarr::Store store = zarr::openStore(o.volume);
-  return store.channelCount == 1 && !store.labels;
+  return store.channelCount == 1 && !store.labels && store.timeSteps == 1;
 }
 
 PagedOptions pagedOptions(const StreamOptions& s) {

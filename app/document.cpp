@@ -2,6 +2,7 @@
 #include "app/document.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tfs::app {
 
@@ -11,6 +12,9 @@ Scene Document::toScene(const std::string& sceneFile, int width, int height) con
   s.volume.path = sceneRelativeVolume(volumeSpec, sceneFile);
   s.volume.raw = volumeRaw;
   s.volume.spacing = volumeSpacing;
+  if (timeStep > 0) {
+    s.volume.time = timeStep;
+  }
   s.tf = tf;
   s.settings = settings;
   s.camera = camera;
@@ -73,6 +77,7 @@ bool Document::apply(const Scene& scene) {
   settings = scene.settings;
   camera = scene.camera;
   sceneDocument = scene.document;
+  timeStep = static_cast<int>(std::floor(scene.volume.time.value_or(0.0) + 0.5));
   if (!scene.tf) {
     return false;
   }

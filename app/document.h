@@ -41,6 +41,8 @@ struct Document {
   std::string volumeSpec;            ///< what the volume on show was loaded from
   std::optional<RawSpec> volumeRaw;  ///< its raw layout, when it is a raw file
   std::optional<glm::dvec3> volumeSpacing;  ///< the spacing given over the file's own, if any
+  /// The step of a series on show (docs/contract.md §13); a scene saves it as volume.time.
+  int timeStep = 0;
   TransferFunction tf;
   bool tfIsDefault = true;    ///< the TF was chosen for the volume, not by the user
   std::string defaultReason;  ///< why that default was chosen (shown on load)

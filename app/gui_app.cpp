@@ -298,6 +298,7 @@ void App::pollLoad() {
   }
   channelsAfterLoad(*v, sceneChannels);
   labelsAfterLoad(another);
+  seriesAfterLoad(std::move(loaded->series));
   editor_.viewSet = false;
   changes_.force = true;
   p_.lastVolume = spec;  // a synthetic spec too: a relaunch opens it again
@@ -430,6 +431,7 @@ void App::frame() {
   pollLoad();
   soakStep();
   stepAnimation();
+  stepPlayback();
   buildUi();
   renderView();
   readProbeGpuPixel();
@@ -516,7 +518,8 @@ int App::run() {
   auto lastFrame = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window_) && !closeRequestedBySignal()) {
     const bool idle = !loading_.active() && views_.complete() && options_.screenshot.empty() &&
-                      !keyframes_.panel.playing && !movieExport_.running();
+                      !keyframes_.panel.playing && !movieExport_.running() &&
+                      !(player_ && (play_.playing || player_->shown() != play_.step));
     const auto waitStart = std::chrono::steady_clock::now();
     if (idle) {
       glfwWaitEventsTimeout(0.25);  // nothing to refine: do not spin

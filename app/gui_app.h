@@ -45,6 +45,7 @@
 #include "renderer/formats/tf/tf_formats.h"
 #include "renderer/gpu/compare_view.h"
 #include "renderer/gpu/ray_caster.h"
+#include "renderer/gpu/series_player.h"
 #include "renderer/render/ray_probe.h"
 #include "renderer/render/slice.h"
 #include "ui/animation_panel.h"
@@ -234,6 +235,17 @@ class App {
   void startSliceJob(std::array<std::string, 3> wanted);
   void updateSliceImages();
 
+  // gui_time.cpp: time series played back (docs/contract.md §13)
+  /// A landed volume's series (null: a single volume): its player starts at step 0.
+  void seriesAfterLoad(std::shared_ptr<const TimeSeries> series);
+  /// Each frame: the clock moves the wanted step while playing, and a prepared step is shown.
+  void stepPlayback();
+  /// The time slider, Play/Pause, rate, loop and the histogram's scope, under the volume's info.
+  void drawTimeControls();
+  /// The status line's part for playback ("step 3 of 20", or that it waits for one); empty
+  /// without a series.
+  std::string playbackStatus() const;
+
   // gui_soak.cpp (scripts/soak)
   void soakStep();
 
@@ -288,6 +300,20 @@ class App {
   VolumeTexture packedChannels_;
   std::string channelsNote_;  ///< why the mix shows channel 0 alone now (empty: it does not)
   SliceViews slices_;
+  /// The series on show and its player (null for a single volume), and the playback state.
+  std::shared_ptr<const TimeSeries> series_;
+  std::unique_ptr<SeriesPlayer> player_;
+  struct Playback {
+    int step = 0;        ///< the step wanted (shown once the player has it)
+    double clock = 0.0;  ///< the time in steps while playing
+    bool playing = false;
+    float rate = 10.0f;  ///< steps a second
+    bool loop = true;
+    bool seriesHistogram = false;  ///< the editor's histogram: the whole series, not the step
+    Histogram stepHistogram;       ///< the step on show's
+    Histogram series;              ///< sampled over the series (made when first asked for)
+    double lastTime = 0.0;
+  } play_;
   InspectorController inspector_;
   SessionState session_;
   Notices notices_;

@@ -125,6 +125,7 @@ void App::drawVolumeInfo() {
   ui::tooltip(
       "Oriented volumes are shown as they lie in the patient: azimuth 0, elevation 0 "
       "is the anterior view (face toward you, head up, patient left on the right)");
+  drawTimeControls();
 }
 
 void App::drawLeftPanel() {
@@ -311,6 +312,9 @@ void App::drawStatusBar() {
   std::string status =
       st.complete ? std::string(quality)
                   : "pass " + std::to_string(static_cast<int>(st.lastPassMs)) + " ms | " + quality;
+  if (const std::string time = playbackStatus(); !time.empty()) {
+    status = time + " | " + status;
+  }
   // One line, nothing cut: the message before the renderer's name, which goes first when short
   // of room; a message too long ends in "..." (whole in its tooltip).
   const bool message = glfwGetTime() < notices_.messageUntil && !notices_.message.empty();

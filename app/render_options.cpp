@@ -121,6 +121,36 @@ void addVolumeReadOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_flag("--allow-outside-data", o.allowOutsideData,
                "Let a header (detached NRRD, MetaImage, InVesalius) read a data file outside its "
                "own folder (refused by default)");
+  addNumber(cmd, "--time", o.time, ranges::kTime,
+            "Time step of a series (4D NRRD or NIfTI, a folder or glob of volumes, an OME-Zarr "
+            "time axis), from 0; a fraction lies between two steps (docs/contract.md §13)");
+  cmd.add_option("--time-interpolation", o.timeInterpolation,
+                 "Between two steps: nearest (the nearer step, default) or linear (the two "
+                 "blended voxel by voxel before classification)")
+      ->check(CLI::IsMember({"nearest", "linear"}));
+}
+
+TimeChoice resolveTime(const RenderOptions& o, const SceneVolume* scene,
+                       const std::string& sceneFile) {
+  TimeChoice c;
+  if (scene != nullptr) {
+    c.time = scene->time.value_or(0.0);
+    c.mode = scene->timeInterpolation.value_or(TimeInterpolation::Nearest);
+    c.where = sceneFile + ": volume.time";
+  }
+  if (o.given("--time")) {
+    c.time = o.time;
+    c.where = "--time";
+  }
+  if (!o.timeInterpolation.empty()) {
+    c.mode = *parseTimeInterpolation(o.timeInterpolation);
+  }
+  return c;
+}
+
+Volume loadVolumeAtTime(const std::string& spec, const std::optional<RawSpec>& raw,
+                        const LoadOptions& options, const TimeChoice& time) {
+  return loadVolumeAt(spec, raw, options, time.time, time.mode, time.where);
 }
 
 void addLabelOptions(CLI::App& cmd, RenderOptions& o) {
@@ -334,12 +364,14 @@ ResolvedRender resolveSceneRender(const RenderOptions& o) {
   r.width = scene.width;
   r.height = scene.height;
   applyGivenFlags(o, r.settings, r.camera, r.width, r.height);
+  const TimeChoice time = resolveTime(o, &scene.volume, o.scenePath);
+  r.time = time;
   if (!o.volume.empty()) {
-    r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, resolveLoadOptions(o));
+    r.volume = loadVolumeAtTime(o.volume, resolveRaw(o), resolveLoadOptions(o), time);
   } else if (!scene.volume.path.empty()) {
     const auto raw = (o.rawDims.empty() && o.rawType.empty()) ? scene.volume.raw : resolveRaw(o);
-    r.volume = loadVolume(resolveSceneVolume(scene.volume.path, o.scenePath), raw, nullptr,
-                          resolveLoadOptions(o, scene.volume.spacing));
+    r.volume = loadVolumeAtTime(resolveSceneVolume(scene.volume.path, o.scenePath), raw,
+                                resolveLoadOptions(o, scene.volume.spacing), time);
   } else {
     throw InputError(o.scenePath + ": volume.path: missing, and no VOLUME on the command line");
   }
@@ -428,7 +460,8 @@ ResolvedRender resolveRender(const RenderOptions& o) {
   parseSize(o.size, r.width, r.height);
   r.settings = resolveSettings(o);
   r.camera = cameraFromOptions(o);
-  r.volume = loadVolume(o.volume, resolveRaw(o), nullptr, resolveLoadOptions(o));
+  r.time = resolveTime(o);
+  r.volume = loadVolumeAtTime(o.volume, resolveRaw(o), resolveLoadOptions(o), r.time);
   checkCrop(r.settings, r.volume, "--crop");
   r.tf = resolveTransferFunction(o, r.volume);
   if (r.tf.shading) {

@@ -14,6 +14,7 @@
 #include "renderer/core/checked_number.h"
 #include "renderer/core/setting_ranges.h"
 #include "renderer/formats/scene/scene_io.h"
+#include "renderer/formats/volume/time_series.h"
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
@@ -50,6 +51,8 @@ struct RenderOptions {
   /// --channel SPEC[=PRESET], in order: the channels rendered (empty: all of VOLUME's).
   std::vector<std::string> channelSpecs;
   std::vector<std::string> channelVisible;  ///< --channel-visible K=on|off
+  double time = 0.0;              ///< --time: the step of a series (docs/contract.md §13)
+  std::string timeInterpolation;  ///< --time-interpolation (empty: the scene's, else nearest)
 
   const CLI::App* command = nullptr;  ///< the command parsed into these options (which were given)
   /// Whether `flag` was given on the command line.
@@ -79,6 +82,19 @@ void addVolumeReadOptions(CLI::App& cmd, RenderOptions& o);
 /// Adds the render options to `cmd` (VOLUME may be left out when --scene names one).
 void addRenderOptions(CLI::App& cmd, RenderOptions& o);
 
+/// The time a command shows (docs/contract.md §13): --time and --time-interpolation over a
+/// scene's volume.time and volume.timeInterpolation; `where` names what gave the time.
+struct TimeChoice {
+  double time = 0.0;
+  TimeInterpolation mode = TimeInterpolation::Nearest;
+  std::string where = "--time";
+};
+TimeChoice resolveTime(const RenderOptions& o, const SceneVolume* scene = nullptr,
+                       const std::string& sceneFile = "");
+/// loadVolume at that time: the step (or the blend) of a series; a single volume at time 0.
+Volume loadVolumeAtTime(const std::string& spec, const std::optional<RawSpec>& raw,
+                        const LoadOptions& options, const TimeChoice& time);
+
 /// Resolved inputs of a render. Throws InputError on a bad value (naming the option).
 struct ResolvedRender {
   Volume volume;
@@ -104,6 +120,7 @@ struct ResolvedRender {
   /// A scene's `volume.channels` (empty: none, or no scene), which resolveChannels follows when
   /// no --channel is given.
   std::vector<SceneChannel> sceneChannels;
+  TimeChoice time;  ///< the time shown, as the flags and the scene gave it
 };
 RenderSettings resolveSettings(const RenderOptions& o);
 Camera cameraFromOptions(const RenderOptions& o);

@@ -57,15 +57,18 @@ inline constexpr SettingRange kMovieDuration{"duration", "--duration", {0.0, 1e6
 inline constexpr SettingRange kMovieFps{"fps", "--fps", {0.01, 1000.0}, 30.0};
 inline constexpr SettingRange kMovieTime{"time", "--animation-time", {0.0, 1e6}, 0.0};
 inline constexpr SettingRange kMovieOrbit{"orbit", "--orbit", {-36000.0, 36000.0}, 0.0};
+// Time series (docs/contract.md §13): the step shown, from 0 (a series says how many it holds).
+inline constexpr SettingRange kTime{"volume.time", "--time", {0.0, 100000.0}, 0.0};
+inline constexpr SettingRange kPlayRate{"playback.rate", "--rate", {0.0, 1000.0}, 0.0};
 // Label maps over slices (docs/contract.md §9): how strongly a label's colour fills its voxels.
 inline constexpr SettingRange kLabelFill{"slice.labelFill", "--label-fill", {0.0, 1.0}, 0.5};
 
 /// Every entry, for the tests and the documentation.
-inline constexpr std::array<SettingRange, 24> kAll{
-    kStep,       kReferenceStep, kErtThreshold,  kBackground, kAmbient,    kDiffuse,
-    kSpecular,   kShininess,     kShadowAmbient, kAnisotropy, kCrop,       kAzimuth,
-    kElevation,  kRoll,          kZoom,          kPan,        kTableSize,  kAzimuthStep,
-    kRawSpacing, kMovieDuration, kMovieFps,      kMovieTime,  kMovieOrbit, kLabelFill};
+inline constexpr std::array<SettingRange, 26> kAll{
+    kStep,      kReferenceStep, kErtThreshold, kBackground,  kAmbient,    kDiffuse,       kSpecular,
+    kShininess, kShadowAmbient, kAnisotropy,   kCrop,        kAzimuth,    kElevation,     kRoll,
+    kZoom,      kPan,           kTableSize,    kAzimuthStep, kRawSpacing, kMovieDuration, kMovieFps,
+    kMovieTime, kMovieOrbit,    kLabelFill,    kTime,        kPlayRate};
 
 /// Integer limits: image sizes, bench frame counts.
 inline constexpr long long kMaxImageSide = 16384;

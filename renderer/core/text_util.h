@@ -63,6 +63,45 @@ inline std::string trim(std::string_view s) {
   return std::string(s.substr(a, b - a));
 }
 
+/// Names compared with their runs of digits as numbers ("s2" before "s10", "a07" = "a7" then
+/// by text): how folders of slices and of time steps are ordered.
+inline bool naturalLess(const std::string& a, const std::string& b) {
+  std::size_t i = 0;
+  std::size_t j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+        std::isdigit(static_cast<unsigned char>(b[j]))) {
+      std::size_t ie = i;
+      std::size_t je = j;
+      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) {
+        ++ie;
+      }
+      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) {
+        ++je;
+      }
+      const std::string na = a.substr(i, ie - i);
+      const std::string nb = b.substr(j, je - j);
+      const std::string ta = na.substr(std::min(na.find_first_not_of('0'), na.size()));
+      const std::string tb = nb.substr(std::min(nb.find_first_not_of('0'), nb.size()));
+      if (ta.size() != tb.size()) {
+        return ta.size() < tb.size();
+      }
+      if (ta != tb) {
+        return ta < tb;
+      }
+      i = ie;
+      j = je;
+    } else {
+      if (a[i] != b[j]) {
+        return a[i] < b[j];
+      }
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
 /// Parses all of `s` as an integer; false on anything else (no partial parses).
 inline bool parseLongLong(const std::string& s, long long& out) {
   const char* b = s.data();

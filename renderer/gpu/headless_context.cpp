@@ -50,7 +50,7 @@ std::string eglErrorName(EGLint e) {
 }
 
 /// Initialises `dpy` and creates a current 4.5 core context on it; returns "" or why it failed.
-std::string tryDisplay(EGLDisplay dpy, EGLContext& ctxOut) {
+std::string tryDisplay(EGLDisplay dpy, EGLContext& ctxOut, EGLConfig& configOut) {
   if (dpy == EGL_NO_DISPLAY) {
     return "no display (" + eglErrorName(eglGetError()) + ")";
   }
@@ -85,6 +85,7 @@ std::string tryDisplay(EGLDisplay dpy, EGLContext& ctxOut) {
                                EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                EGL_NONE};
+  configOut = config;
   EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, ctxAttribs);
   if (ctx == EGL_NO_CONTEXT) {
     const std::string why = eglErrorName(eglGetError());
@@ -139,7 +140,8 @@ HeadlessContext::HeadlessContext() {
       EGLDisplay dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT,
                                                 devices[static_cast<std::size_t>(i)], nullptr);
       EGLContext ctx = EGL_NO_CONTEXT;
-      const std::string why = tryDisplay(dpy, ctx);
+      EGLConfig config = nullptr;
+      const std::string why = tryDisplay(dpy, ctx, config);
       if (why.empty()) {
         display_ = dpy;
         context_ = ctx;
@@ -165,10 +167,12 @@ HeadlessContext::HeadlessContext() {
     EGLDisplay dpy =
         eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLContext ctx = EGL_NO_CONTEXT;
-    const std::string why = tryDisplay(dpy, ctx);
+    EGLConfig config = nullptr;
+    const std::string why = tryDisplay(dpy, ctx, config);
     if (why.empty()) {
       display_ = dpy;
       context_ = ctx;
+      config_ = config;
       description_ = "EGL_MESA_platform_surfaceless";
       return;
     }
@@ -213,6 +217,39 @@ GlInfo queryGlInfo() {
   glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &ssbo);
   info.maxSsboSize = ssbo;
   return info;
+}
+
+SharedContext::SharedContext(const HeadlessContext& share)
+    : display_(share.display_), config_(share.config_) {
+  const EGLint ctxAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                               4,
+                               EGL_CONTEXT_MINOR_VERSION,
+                               5,
+                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                               EGL_NONE};
+  context_ = eglCreateContext(static_cast<EGLDisplay>(display_), static_cast<EGLConfig>(config_),
+                              static_cast<EGLContext>(share.context_), ctxAttribs);
+  if (context_ == EGL_NO_CONTEXT) {
+    throw GlUnavailableError("no second OpenGL context sharing the first (" +
+                             eglErrorName(eglGetError()) + ")");
+  }
+}
+
+SharedContext::~SharedContext() {
+  eglDestroyContext(static_cast<EGLDisplay>(display_), static_cast<EGLContext>(context_));
+}
+
+void SharedContext::makeCurrent() {
+  if (!eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
+                      static_cast<EGLContext>(context_))) {
+    throw GlUnavailableError("eglMakeCurrent of the shared context failed (" +
+                             eglErrorName(eglGetError()) + ")");
+  }
+}
+
+void SharedContext::release() {
+  eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 }
 
 }  // namespace tfs

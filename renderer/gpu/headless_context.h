@@ -19,9 +19,29 @@ class HeadlessContext {
   const std::string& description() const { return description_; }
 
  private:
+  friend class SharedContext;
   void* display_ = nullptr;
   void* context_ = nullptr;
+  void* config_ = nullptr;
   std::string description_;
+};
+
+/// A second context on the same display that shares objects (textures, buffers) with a
+/// HeadlessContext, for a thread that uploads while the first renders. Made current only on the
+/// thread that calls makeCurrent(); destroyed before the context it shares.
+class SharedContext {
+ public:
+  explicit SharedContext(const HeadlessContext& share);
+  ~SharedContext();
+  SharedContext(const SharedContext&) = delete;
+  SharedContext& operator=(const SharedContext&) = delete;
+  void makeCurrent();
+  void release();
+
+ private:
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+  void* config_ = nullptr;
 };
 
 /// Facts about the current GL context, for `tfstudio info` and the status bar.

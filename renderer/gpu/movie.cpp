@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -283,6 +285,29 @@ std::string namingTheMovie(std::string what, const std::string& partial, const s
   return what;
 }
 
+/// The volume a frame shows: its scene's volume.time of job.series, uploaded when it is not what
+/// the last frame showed (`shown`: the step, or the blend's time; NaN before the first).
+void showFrameTime(const MovieJob& job, const Scene& scene, int k, double& shown,
+                   RayCaster& caster) {
+  if (!job.series) {
+    return;
+  }
+  const double time = scene.volume.time.value_or(0.0);
+  const TimeInterpolation mode =
+      scene.volume.timeInterpolation.value_or(TimeInterpolation::Nearest);
+  const bool blend = mode == TimeInterpolation::Linear && time != std::floor(time);
+  const double key = blend ? time : std::floor(time + 0.5);
+  if (key == shown) {
+    return;
+  }
+  caster.setVolume(
+      volumeAtTime(*job.series, time, mode, "frame " + std::to_string(k) + ": volume.time"));
+  if (job.labels) {
+    caster.setLabels(*job.labels);  // a new volume drops the last one's labels
+  }
+  shown = key;
+}
+
 }  // namespace
 
 void checkMovieOutput(const MovieJob& job) {
@@ -348,6 +373,11 @@ std::map<std::string, LabelTable> movieLabelTables(const Animation& animation,
 
 Scene movieFrameScene(const MovieJob& job, int k) {
   Scene scene = frameScene(job.animation, k, job.range[0], job.range[1]);
+  if (job.play) {
+    const int total = frameCount(job.animation);
+    const double u = total > 1 ? static_cast<double>(k) / (total - 1) : 0.0;
+    scene.volume.time = (*job.play)[0] + ((*job.play)[1] - (*job.play)[0]) * u;
+  }
   scene.width = job.width;
   scene.height = job.height;
   scene.volume.path = job.volumePath;
@@ -389,6 +419,7 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
     caster.setLabels(*job.labels);
   }
   gl::OffscreenTarget image(job.width, job.height);
+  double shownTime = std::numeric_limits<double>::quiet_NaN();
   const auto t0 = Clock::now();
   std::unique_ptr<FrameWriter> writer;
   try {
@@ -406,6 +437,7 @@ MovieStats renderMovie(const MovieJob& job, RayCaster& caster,
         saveFrameScene(job, scene, scenes.back(), staging.stage(scenes.back()));
       }
       const auto tRender = Clock::now();
+      showFrameTime(job, scene, k, shownTime, caster);
       applyFrameLabels(job, scene, labelTables, caster);
       caster.render(*scene.tf, scene.settings, scene.camera,
                     {image.framebuffer(), 0, 0, job.width, job.height}, true);

@@ -9,10 +9,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "renderer/formats/scene/animation.h"
+#include "renderer/formats/volume/time_series.h"
 #include "renderer/gpu/ray_caster.h"
 
 namespace tfs {
@@ -35,6 +37,12 @@ struct MovieJob {       // NOLINT(bugprone-exception-escape): as Animation's
   /// volume.labels (those of the keyframe before it: labels do not blend); a frame without them
   /// shows the TF alone.
   std::shared_ptr<const LabelMap> labels;
+  /// The series the volume is a step of (docs/contract.md §13), or null: each frame shows its
+  /// scene's volume.time of it, read when the step (or the blend) changes from the last frame's.
+  std::shared_ptr<const TimeSeries> series;
+  /// `movie --play T0,T1`: volume.time swept from T0 at the first frame to T1 at the last,
+  /// over the keyframes' own; none: the keyframes' volume.time.
+  std::optional<std::array<double, 2>> play;
   /// Files the job reads besides those the keyframes name (an animation file, a TF file): no
   /// output may overwrite one.
   std::vector<std::string> inputs;

@@ -48,14 +48,74 @@ void put(Volume& v, std::size_t index, T value) {
 
 }  // namespace
 
+BeatingSpec parseBeating(const std::string& spec) {
+  const auto parts = splitColon(spec, ':');
+  if (parts.size() < 2 || parts.size() > 4 || parts[0] != "synthetic" || parts[1] != "beating") {
+    throw InputError(spec + ": expected synthetic:beating[:N[:T]]");
+  }
+  BeatingSpec b;
+  b.n = parts.size() >= 3 ? parseSize(spec, parts[2]) : 64;
+  long long steps = 16;
+  if (parts.size() == 4 && (!parseLongLong(parts[3], steps) || steps < 1 || steps > 100000)) {
+    throw InputError(spec + ": steps '" + parts[3] + "': expected 1 to 100000");
+  }
+  b.steps = static_cast<int>(steps);
+  return b;
+}
+
+Volume makeBeatingStep(const BeatingSpec& b, int t) {
+  Volume v;
+  const int n = b.n;
+  v.source = "synthetic:beating:" + std::to_string(n) + ":" + std::to_string(b.steps) + " step " +
+             std::to_string(t);
+  v.dims = {n, n, n};
+  v.type = VoxelType::UInt16;
+  v.data.resize(v.byteSize());
+  // One beat over the series: the wall's mid-radius swings about 0.45 of the half box.
+  const double phase = 2.0 * std::numbers::pi * t / b.steps;
+  const double r = 0.45 + 0.15 * std::sin(phase);
+  const double wall = 0.1 + 0.03 * std::cos(phase);  // a thinner wall when stretched
+  const double edge = 4.0 / std::max(n - 1, 1);      // two voxels of soft edge
+  auto ramp = [edge](double d) { return std::clamp(d / edge + 0.5, 0.0, 1.0); };
+  auto* out = reinterpret_cast<std::uint16_t*>(v.data.data());
+  for (int z = 0; z < n; ++z) {
+    const double pz = -1.0 + 2.0 * z / std::max(n - 1, 1);
+    for (int y = 0; y < n; ++y) {
+      const double py = -1.0 + 2.0 * y / std::max(n - 1, 1);
+      for (int x = 0; x < n; ++x) {
+        const double px = -1.0 + 2.0 * x / std::max(n - 1, 1);
+        // A slightly flattened ventricle: z squeezed so that the beat reads in a side view.
+        const double d = std::sqrt(px * px + py * py + 1.4 * pz * pz);
+        const double shell = 1000.0 * ramp(wall - std::abs(d - r));
+        const double pool = 300.0 * ramp(r - wall - d);
+        out[(static_cast<std::size_t>(z) * n + y) * n + x] =
+            static_cast<std::uint16_t>(std::nearbyint(std::max(shell, pool)));
+      }
+    }
+  }
+  v.updateRange();
+  return v;
+}
+
 Volume makeSynthetic(const std::string& spec) {
   const auto parts = splitColon(spec, ':');
   if (parts.size() < 2 || parts[0] != "synthetic") {
     throw InputError(spec +
                      ": expected synthetic:marschner-lobb[:N], synthetic:sphere[:N], "
-                     "synthetic:constant:NX,NY,NZ:V or synthetic:cells[:N[:C]]");
+                     "synthetic:constant:NX,NY,NZ:V, synthetic:cells[:N[:C]] or "
+                     "synthetic:beating[:N[:T]]");
   }
   const std::string& kind = parts[1];
+  if (kind == "beating") {
+    const BeatingSpec b = parseBeating(spec);
+    Volume v = makeBeatingStep(b, 0);
+    v.source = spec;
+    if (b.steps > 1) {
+      v.warnings.push_back(spec + ": a time series of " + std::to_string(b.steps) +
+                           " steps; showing step 0 (--time picks another)");
+    }
+    return v;
+  }
   if (kind == "cells") {
     if (parts.size() > 4) {
       throw InputError(spec + ": expected synthetic:cells[:N[:C]]");

@@ -140,7 +140,7 @@ TEST_F(OmeZarrPython, ATimeAxisShowsStepZeroAndSaysSo) {
   EXPECT_EQ(v.channelCount(), 1);
   expectSameValues(v, dir_ / "time.ome.zarr.0.expected.npy");
   ASSERT_FALSE(v.warnings.empty());
-  expectContains(v.warnings.back(), "time step 0 of 3");
+  expectContains(v.warnings.back(), "a time series of 3 steps; showing step 0");
   // Step 2 through the store: salt 2 adds 10 to every value.
   const Volume step2 = zarr::readLevel(s, 0, 2);
   EXPECT_DOUBLE_EQ(step2.value(0, 0, 0), 10.0);

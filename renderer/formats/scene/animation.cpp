@@ -179,6 +179,9 @@ Scene blendScenes(const Scene& a, const Scene& b, double u, double rangeLo, doub
   Scene out = a;
   out.settings = blendRenderSettings(a.settings, b.settings, u);
   out.camera = blendCameras(a.camera, b.camera, u);
+  if (a.volume.time || b.volume.time) {  // a render number: linear (docs/contract.md §13)
+    out.volume.time = (1.0 - u) * a.volume.time.value_or(0.0) + u * b.volume.time.value_or(0.0);
+  }
   if (a.tf && b.tf) {
     out.tf = blendTransferFunctions(*a.tf, *b.tf, u, rangeLo, rangeHi);
   }

@@ -50,7 +50,8 @@ Camera blendCameras(const Camera& a, const Camera& b, double u);
 RenderSettings blendRenderSettings(const RenderSettings& a, const RenderSettings& b, double u);
 /// The scene between a and b (both with a TF) on a volume whose values span [rangeLo, rangeHi]:
 /// the settings, the camera and the TF (renderer/tf/tf_blend.h) blended; the volume, the image
-/// size and the unknown keys a's. u = 0 gives a, u = 1 gives b.
+/// size and the unknown keys a's, but for volume.time, linear (0 where one leaves it out).
+/// u = 0 gives a, u = 1 gives b.
 Scene blendScenes(const Scene& a, const Scene& b, double u, double rangeLo, double rangeHi);
 
 /// The movie's length in seconds (Animation::duration's rule).

@@ -298,6 +298,21 @@ void readVolume(const Reader& r, const json& doc, SceneVolume& v) {
     const auto s = r.numbers(*sp, "volume.spacing", 3, ranges::kRawSpacing.range);
     v.spacing = glm::dvec3(s[0], s[1], s[2]);
   }
+  if (const json* t = r.find(*vol, "time"); t != nullptr) {
+    if (!t->is_number() || !(t->get<double>() >= 0.0) || !(t->get<double>() <= kMaxTimeSteps)) {
+      r.fail("volume.time", "expected a number in [0, " + std::to_string(kMaxTimeSteps) +
+                                "] (a step of the series, from 0), got " + describeJson(*t));
+    }
+    v.time = t->get<double>();
+  }
+  if (const json* m = r.find(*vol, "timeInterpolation"); m != nullptr) {
+    const auto mode = m->is_string() ? parseTimeInterpolation(m->get<std::string>()) : std::nullopt;
+    if (!mode) {
+      r.fail("volume.timeInterpolation",
+             "expected \"nearest\" or \"linear\", got " + describeJson(*m));
+    }
+    v.timeInterpolation = mode;
+  }
   const json* raw = r.object(*vol, "raw", "volume.raw");
   if (raw == nullptr) {
     return;
@@ -419,6 +434,16 @@ json sceneToJson(const Scene& scene) {
     vol["spacing"] = vec3(*scene.volume.spacing);
   } else {
     vol.erase("spacing");
+  }
+  if (scene.volume.time) {
+    vol["time"] = *scene.volume.time;
+  } else {
+    vol.erase("time");
+  }
+  if (scene.volume.timeInterpolation) {
+    vol["timeInterpolation"] = timeInterpolationName(*scene.volume.timeInterpolation);
+  } else {
+    vol.erase("timeInterpolation");
   }
   if (scene.volume.labels) {
     const SceneLabels& l = *scene.volume.labels;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderer/formats/volume/time_series.h"
 #include "renderer/formats/volume/volume_loader.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/tf/transfer_function.h"
@@ -51,6 +52,11 @@ struct SceneVolume {
   /// The channels rendered, in order; empty: every channel of the volume (a scalar volume's scene
   /// has none).
   std::vector<SceneChannel> channels;
+  /// "time": the step shown of a series (docs/contract.md §13), a number in [0, steps - 1];
+  /// none: step 0. A render number, so keyframes interpolate it.
+  std::optional<double> time;
+  /// "timeInterpolation": "nearest" (default) or "linear".
+  std::optional<TimeInterpolation> timeInterpolation;
 };
 
 struct Scene {

@@ -54,10 +54,7 @@ void voxelRange(VoxelType t, const std::vector<std::uint8_t>& v, double& lo, dou
 
 BrickStream::BrickStream(zarr::Store store, PagedLayout layout, std::size_t hostBudget, int channel,
                          int threads)
-    : store_(std::move(store)),
-      layout_(std::move(layout)),
-      hostBudget_(hostBudget),
-      channel_(channel) {
+    : store_(std::move(store)), layout_(std::move(layout)), cache_(hostBudget), channel_(channel) {
   for (int i = 0; i < std::max(threads, 2); ++i) {
     threads_.emplace_back([this] { work(); });
   }
@@ -126,11 +123,9 @@ std::shared_ptr<const std::vector<std::uint8_t>> BrickStream::chunk(
   ChunkKey key{level, index};
   {
     const std::scoped_lock lock(mutex_);
-    auto it = chunks_.find(key);
-    if (it != chunks_.end()) {
-      lru_.splice(lru_.begin(), lru_, it->second.second);
+    if (auto held = cache_.find(key)) {
       ++stats_.chunkHits;
-      return it->second.first;
+      return held;
     }
   }
   // Decoded outside the lock: two threads may decode one chunk at once; the second's copy is
@@ -155,20 +150,10 @@ std::shared_ptr<const std::vector<std::uint8_t>> BrickStream::chunk(
   }
   stats_.bytesRead += bytes;
   ++stats_.chunksDecoded;
-  auto it = chunks_.find(key);
-  if (it != chunks_.end()) {
-    return it->second.first;
-  }
-  lru_.push_front(key);
-  chunks_.emplace(key, std::make_pair(data, lru_.begin()));
-  stats_.hostBytes += data->size();
-  while (stats_.hostBytes > hostBudget_ && lru_.size() > 1) {
-    auto last = chunks_.find(lru_.back());
-    stats_.hostBytes -= last->second.first->size();
-    chunks_.erase(last);
-    lru_.pop_back();
-  }
-  stats_.hostPeak = std::max(stats_.hostPeak, stats_.hostBytes);
+  const std::size_t size = data->size();
+  data = cache_.insert(key, std::move(data), size);
+  stats_.hostBytes = cache_.bytes();
+  stats_.hostPeak = cache_.peak();
   return data;
 }
 

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "renderer/core/byte_lru.h"
 #include "renderer/formats/volume/zarr.h"
 #include "renderer/render/paged_layout.h"
 
@@ -74,7 +75,7 @@ class BrickStream {
 
   zarr::Store store_;
   PagedLayout layout_;
-  std::size_t hostBudget_;
+  ByteLru<ChunkKey, std::vector<std::uint8_t>> cache_;  ///< the host cache of decoded chunks
   int channel_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
@@ -84,11 +85,6 @@ class BrickStream {
   std::vector<LoadedBrick> ready_;
   int inFlight_ = 0;
   bool stop_ = false;
-  // The host cache: decoded chunks, most recently used at the front.
-  std::list<ChunkKey> lru_;
-  std::map<ChunkKey, std::pair<std::shared_ptr<const std::vector<std::uint8_t>>,
-                               std::list<ChunkKey>::iterator>>
-      chunks_;
   BrickStreamStats stats_;
   std::vector<std::string> bad_;
   std::vector<std::thread> threads_;

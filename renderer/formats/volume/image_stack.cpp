@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "renderer/core/error.h"
+#include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
 #include "renderer/formats/volume/readers.h"
 
@@ -15,43 +16,6 @@ namespace tfs {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool naturalLess(const std::string& a, const std::string& b) {
-  std::size_t i = 0;
-  std::size_t j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) &&
-        std::isdigit(static_cast<unsigned char>(b[j]))) {
-      std::size_t ie = i;
-      std::size_t je = j;
-      while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) {
-        ++ie;
-      }
-      while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) {
-        ++je;
-      }
-      const std::string na = a.substr(i, ie - i);
-      const std::string nb = b.substr(j, je - j);
-      const std::string ta = na.substr(std::min(na.find_first_not_of('0'), na.size()));
-      const std::string tb = nb.substr(std::min(nb.find_first_not_of('0'), nb.size()));
-      if (ta.size() != tb.size()) {
-        return ta.size() < tb.size();
-      }
-      if (ta != tb) {
-        return ta < tb;
-      }
-      i = ie;
-      j = je;
-    } else {
-      if (a[i] != b[j]) {
-        return a[i] < b[j];
-      }
-      ++i;
-      ++j;
-    }
-  }
-  return a.size() - i < b.size() - j;
-}
 
 struct Format {
   VoxelType type;
@@ -104,7 +68,7 @@ Volume loadImageStack(const std::string& pathOrGlob, LoadControl* control) {
   if (files.empty()) {
     throw InputError(pathOrGlob + ": no image files found");
   }
-  std::sort(files.begin(), files.end(), naturalLess);
+  std::sort(files.begin(), files.end(), detail::naturalLess);
 
   Volume v;
   v.source = pathOrGlob;

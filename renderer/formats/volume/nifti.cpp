@@ -142,9 +142,8 @@ int niftiChannels(const nifti_image& h, const std::string& path) {
   return static_cast<int>(h.dim[5]);
 }
 
-}  // namespace
-
-Volume loadNifti(const std::string& path, LoadControl* control) {
+/// Every time step of a NIfTI file (dim[4]; one for a 3D volume), each with its range.
+std::vector<Volume> readNiftiSteps(const std::string& path, LoadControl* control) {
   reportProgress(control, 0.0);
   checkNiftiVoxOffset(path);
   // Header first: sizes are checked before nifticlib allocates the data.
@@ -159,17 +158,31 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
                      " dimensions; expected a 3D volume");
   }
   const int channelCount = niftiChannels(h, path);
+  const long long steps = h.ndim >= 4 && h.dim[4] > 1 ? h.dim[4] : 1;
+  if (steps > kMaxTimeSteps) {
+    throw InputError(path + ": dim[4] = " + std::to_string(steps) + " time steps: at most " +
+                     std::to_string(kMaxTimeSteps));
+  }
   for (int d = 4; d <= std::min<int64_t>(h.ndim, 7); ++d) {
-    if (h.dim[d] > 1 && !(d == 5 && channelCount > 1)) {
-      throw InputError(path + ": dim[" + std::to_string(d) + "] = " + std::to_string(h.dim[d]) +
-                       ": 4D series are not supported (expected one 3D volume)");
+    if (h.dim[d] > 1 && !(d == 5 && channelCount > 1) && !(d == 4 && channelCount == 1)) {
+      throw InputError(
+          path + ": dim[" + std::to_string(d) + "] = " + std::to_string(h.dim[d]) +
+          ": not supported (expected a 3D volume, a time series on dim[4] or channels on "
+          "dim[5], not both)");
     }
   }
   const std::array<long long, 3> dims{h.nx, h.ny, std::max<long long>(h.nz, 1)};
   bool convert = false;
   const VoxelType type = niftiVoxelType(h, path, convert);
-  const std::size_t srcBytes = checkedVolumeBytes(
+  const std::size_t stepBytes = checkedVolumeBytes(
       dims, static_cast<std::size_t>(h.nbyper) * static_cast<std::size_t>(channelCount), path);
+  if (stepBytes > kMaxVolumeBytes / static_cast<std::size_t>(steps)) {
+    throw InputError(path + ": " + std::to_string(steps) + " time steps of " +
+                     std::to_string(stepBytes) + " bytes: more than TF Studio holds (" +
+                     std::to_string(kMaxVolumeBytes >> 30) +
+                     " GiB); write the series as a folder of volumes");
+  }
+  const std::size_t srcBytes = stepBytes * static_cast<std::size_t>(steps);
   if (!fs::path(path).string().ends_with(".gz")) {
     std::error_code ec;
     const auto size = fs::file_size(h.iname ? h.iname : path, ec);
@@ -221,7 +234,8 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
     v.intercept = std::isfinite(h.scl_inter) ? h.scl_inter : 0.0;
   }
   const auto* src = static_cast<const std::uint8_t*>(h.data);
-  const std::size_t count = v.voxelCount() * static_cast<std::size_t>(channelCount);
+  const std::size_t count =
+      v.voxelCount() * static_cast<std::size_t>(channelCount) * static_cast<std::size_t>(steps);
   if (direct) {
     // Read above.
   } else if (!convert) {
@@ -235,14 +249,46 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   } else {
     convertVoxels<double>(src, count, v);
   }
+  std::vector<Volume> out;
   if (channelCount > 1) {
     const std::vector<std::uint8_t> planar = std::move(v.data);
     splitChannels(v, planar, channelCount, ChannelLayout::Planar, path);
-  } else {
+    out.push_back(std::move(v));
+  } else if (steps == 1) {
     v.updateRange();
+    out.push_back(std::move(v));
+  } else {
+    const std::vector<std::uint8_t> all = std::move(v.data);
+    const std::size_t bytes = v.byteSize();
+    for (long long t = 0; t < steps; ++t) {
+      Volume step = v;
+      const auto at =
+          all.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(t) * bytes);
+      step.data.assign(at, at + static_cast<std::ptrdiff_t>(bytes));
+      step.source = path + " step " + std::to_string(t);
+      step.updateRange();
+      out.push_back(std::move(step));
+    }
   }
   reportProgress(control, 1.0);
+  return out;
+}
+
+}  // namespace
+
+Volume loadNifti(const std::string& path, LoadControl* control) {
+  std::vector<Volume> steps = readNiftiSteps(path, control);
+  Volume v = std::move(steps.front());
+  if (steps.size() > 1) {
+    v.source = path;
+    v.warnings.push_back(path + ": a time series of " + std::to_string(steps.size()) +
+                         " steps; showing step 0 (--time picks another)");
+  }
   return v;
+}
+
+std::vector<Volume> loadNiftiSteps(const std::string& path, LoadControl* control) {
+  return readNiftiSteps(path, control);
 }
 
 }  // namespace tfs

@@ -256,9 +256,25 @@ int readNrrdChannels(const NrrdHeader& h, long long size) {
   return static_cast<int>(size);
 }
 
-/// Type, dims and spacing into `v`, and the number of channels (the first axis of a 4D NRRD);
-/// returns the data's size in bytes (checked).
-std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v, int& channelCount) {
+/// Whether a 4D NRRD's last axis is time (kind `time`, or `list` after three space axes):
+/// a series of volumes (docs/contract.md §13) rather than channels first.
+bool nrrdTimeLast(const NrrdHeader& h) {
+  if (!h.has("kinds")) {
+    return false;
+  }
+  const auto kinds = splitWords(h.field("kinds"));
+  if (kinds.size() != 4) {
+    return false;
+  }
+  const std::string first = lower(kinds[0]);
+  const std::string last = lower(kinds[3]);
+  const bool spaceFirst = first == "domain" || first == "space";
+  return last == "time" || (last == "list" && spaceFirst);
+}
+
+/// Type, dims and spacing into `v`, the number of channels (the first axis of a 4D NRRD) and of
+/// time steps (its last axis, when that is time); returns one step's size in bytes (checked).
+std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v, int& channelCount, int& steps) {
   const std::string& path = h.path;
   VoxelType type{};
   if (!nrrdType(h.field("type"), type)) {
@@ -271,8 +287,9 @@ std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v, int& channelCount) 
   }
   const auto sizeWords = splitWords(h.field("sizes"));
   if (dimension != 3 && dimension != 4) {
-    throw InputError(path + ": dimension: " + std::to_string(dimension) +
-                     " is not supported (expected a 3D volume, or 4D with channels first)");
+    throw InputError(
+        path + ": dimension: " + std::to_string(dimension) +
+        " is not supported (expected a 3D volume, or 4D with channels first or time last)");
   }
   if (static_cast<long long>(sizeWords.size()) != dimension) {
     throw InputError(path + ": sizes: expected " + std::to_string(dimension) + " numbers, got '" +
@@ -286,8 +303,17 @@ std::size_t readNrrdGeometry(const NrrdHeader& h, Volume& v, int& channelCount) 
     }
     sizes.push_back(s);
   }
-  const std::size_t first = dimension == 4 ? 1 : 0;
-  channelCount = dimension == 4 ? readNrrdChannels(h, sizes[0]) : 1;
+  const bool timeLast = dimension == 4 && nrrdTimeLast(h);
+  const std::size_t first = dimension == 4 && !timeLast ? 1 : 0;
+  channelCount = dimension == 4 && !timeLast ? readNrrdChannels(h, sizes[0]) : 1;
+  steps = 1;
+  if (timeLast) {
+    if (sizes[3] < 1 || sizes[3] > kMaxTimeSteps) {
+      throw InputError(path + ": sizes: the time axis holds " + std::to_string(sizes[3]) +
+                       " steps; expected 1 to " + std::to_string(kMaxTimeSteps));
+    }
+    steps = static_cast<int>(sizes[3]);
+  }
   const std::size_t bytes =
       checkedVolumeBytes({sizes[first], sizes[first + 1], sizes[first + 2]},
                          voxelSize(type) * static_cast<std::size_t>(channelCount), path);
@@ -322,8 +348,10 @@ long long readSkip(const NrrdHeader& h, const std::string& name) {
   return skip;
 }
 
-/// Reads the `bytes` of voxel data the header describes into v.data.
-void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl* control) {
+/// Reads the voxel data the header describes into v.data: `bytes` a step, of `steps` steps; a raw
+/// file gives step `step` alone (read at its offset), a gzip one every step (inflated whole).
+void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl* control,
+                  int step = 0, int steps = 1) {
   const std::string& path = h.path;
   const std::string encoding = lower(h.field("encoding"));
   const bool gzip = encoding == "gzip" || encoding == "gz";
@@ -371,6 +399,12 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
   offset = static_cast<std::size_t>(data.tellg());
 
   v.data.resize(0);
+  const std::size_t stepBytes = bytes;
+  if (steps > 1 && bytes > kMaxVolumeBytes * 16 / static_cast<std::size_t>(steps)) {
+    throw InputError(path + ": " + std::to_string(steps) + " steps of " + std::to_string(bytes) +
+                     " bytes: more than TF Studio reads from one file");
+  }
+  bytes *= static_cast<std::size_t>(steps);
   if (!gzip) {
     std::size_t start = offset + static_cast<std::size_t>(std::max(0LL, byteSkip));
     if (byteSkip == -1) {
@@ -385,9 +419,16 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
                        " bytes from offset " + std::to_string(start) + ", file has " +
                        std::to_string(total > start ? total - start : 0));
     }
-    v.data.resize(bytes);
-    readExactly(data, v.data.data(), bytes, dataPath, start, control);
+    v.data.resize(stepBytes);
+    readExactly(data, v.data.data(), stepBytes, dataPath,
+                start + static_cast<std::size_t>(step) * stepBytes, control);
   } else {
+    if (bytes > kMaxVolumeBytes) {
+      throw InputError(path + ": " + std::to_string(steps) + " gzip steps of " +
+                       std::to_string(stepBytes) +
+                       " bytes inflate whole, more than TF Studio holds; write the series with "
+                       "raw encoding or as a folder of volumes");
+    }
     const std::size_t start = offset;
     if (total <= start) {
       throw InputError(dataPath + ": truncated gzip data: no compressed bytes");
@@ -403,20 +444,83 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
   }
 }
 
-}  // namespace
-
-Volume loadNrrd(const std::string& path, LoadControl* control) {
+/// Step `step` of a NRRD (every step when -1), each split into its channels and its range set.
+std::vector<Volume> readNrrdSteps(const std::string& path, int step, LoadControl* control) {
   const NrrdHeader header = readNrrdHeader(path);
   Volume v;
   v.source = path;
   int channelCount = 1;
-  const std::size_t bytes = readNrrdGeometry(header, v, channelCount);
-  readNrrdData(header, bytes, v, control);
-  if (channelCount > 1) {
-    const std::vector<std::uint8_t> interleaved = std::move(v.data);
-    splitChannels(v, interleaved, channelCount, ChannelLayout::Interleaved, path);
-  } else {
-    v.updateRange();
+  int stepCount = 1;
+  const std::size_t bytes = readNrrdGeometry(header, v, channelCount, stepCount);
+  if (step >= stepCount) {
+    throw InputError(path + ": time step " + std::to_string(step) + " is outside 0 .. " +
+                     std::to_string(stepCount - 1));
+  }
+  readNrrdData(header, bytes, v, control, std::max(step, 0), stepCount);
+  const std::vector<std::uint8_t> data = std::move(v.data);
+  const int first = step < 0 || data.size() <= bytes ? 0 : step;
+  const int count = static_cast<int>(data.size() / bytes);
+  std::vector<Volume> out;
+  for (int t = step < 0 ? 0 : first; t < (step < 0 ? count : first + 1); ++t) {
+    Volume s = v;
+    const auto at = data.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(t) * bytes);
+    const std::vector<std::uint8_t> one(at, at + static_cast<std::ptrdiff_t>(bytes));
+    if (channelCount > 1) {
+      splitChannels(s, one, channelCount, ChannelLayout::Interleaved, path);
+    } else {
+      s.data = one;
+      s.updateRange();
+    }
+    if (stepCount > 1) {
+      s.source = path + " step " + std::to_string(step < 0 ? t : step);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+NrrdSeriesInfo nrrdSeriesInfo(const std::string& path) {
+  const NrrdHeader header = readNrrdHeader(path);
+  Volume v;
+  int channelCount = 1;
+  NrrdSeriesInfo info;
+  readNrrdGeometry(header, v, channelCount, info.steps);
+  const std::string encoding = lower(header.field("encoding"));
+  info.seekable = encoding == "raw";
+  return info;
+}
+
+Volume loadNrrdStep(const std::string& path, int step, LoadControl* control) {
+  return std::move(readNrrdSteps(path, step, control).front());
+}
+
+std::vector<Volume> loadNrrdSteps(const std::string& path, LoadControl* control) {
+  const NrrdSeriesInfo info = nrrdSeriesInfo(path);
+  if (!info.seekable) {
+    return readNrrdSteps(path, -1, control);
+  }
+  std::vector<Volume> out;
+  for (int t = 0; t < info.steps; ++t) {
+    out.push_back(loadNrrdStep(path, t, control));
+  }
+  return out;
+}
+
+Volume loadNrrd(const std::string& path, LoadControl* control) {
+  int steps = 1;
+  {
+    const NrrdHeader header = readNrrdHeader(path);
+    Volume geometry;
+    int channelCount = 1;
+    readNrrdGeometry(header, geometry, channelCount, steps);
+  }
+  Volume v = loadNrrdStep(path, 0, control);
+  if (steps > 1) {
+    v.source = path;
+    v.warnings.push_back(path + ": a time series of " + std::to_string(steps) +
+                         " steps; showing step 0 (--time picks another)");
   }
   return v;
 }

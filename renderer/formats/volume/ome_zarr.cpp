@@ -534,8 +534,7 @@ Volume readLevel(const Store& s, int level, int time, LoadControl* control) {
 
 namespace tfs {
 
-Volume loadOmeZarr(const std::string& path, LoadControl* control) {
-  const zarr::Store s = zarr::openStore(path);
+int zarr::wholeLevel(const Store& s) {
   // Whole in memory, at the finest level that fits a quarter of the RAM (the host budget's
   // default); the levels finer than that stream once the brick cache reads chunks on demand.
   const long pages = sysconf(_SC_PHYS_PAGES);
@@ -553,6 +552,12 @@ Volume loadOmeZarr(const std::string& path, LoadControl* control) {
          bytes(level) > std::min(budget, static_cast<double>(kMaxVolumeBytes))) {
     ++level;
   }
+  return level;
+}
+
+Volume loadOmeZarr(const std::string& path, LoadControl* control) {
+  const zarr::Store s = zarr::openStore(path);
+  const int level = zarr::wholeLevel(s);
   Volume v = zarr::readLevel(s, level, 0, control);
   if (level > 0) {
     const zarr::Level& l0 = s.levels[0];
@@ -562,7 +567,8 @@ Volume loadOmeZarr(const std::string& path, LoadControl* control) {
                          " of " + std::to_string(s.levels.size()) + " is shown");
   }
   if (s.timeSteps > 1) {
-    v.warnings.push_back(path + ": time step 0 of " + std::to_string(s.timeSteps) + " is shown");
+    v.warnings.push_back(path + ": a time series of " + std::to_string(s.timeSteps) +
+                         " steps; showing step 0 (--time picks another)");
   }
   if (s.channelCount > kMaxChannels) {
     v.warnings.push_back(path + ": the first " + std::to_string(kMaxChannels) + " of " +

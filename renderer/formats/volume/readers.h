@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "renderer/formats/volume/volume_loader.h"
 
@@ -15,9 +16,22 @@ Volume loadRaw(const std::string& path, const RawSpec& spec, LoadControl* contro
 /// NRRD (attached or detached header; raw or gzip encoding; 3D scalar, or 4D with a leading
 /// size-1 axis).
 Volume loadNrrd(const std::string& path, LoadControl* control = nullptr);
+/// A NRRD's time steps (its last axis when that is of kind time, or list after three space axes),
+/// and whether a step reads alone at its offset (raw encoding) or only with the others (gzip).
+struct NrrdSeriesInfo {
+  int steps = 1;
+  bool seekable = true;
+};
+NrrdSeriesInfo nrrdSeriesInfo(const std::string& path);
+/// Step `step` of a NRRD time series (the volume itself for a 3D NRRD, step 0).
+Volume loadNrrdStep(const std::string& path, int step, LoadControl* control = nullptr);
+/// Every step of a NRRD time series.
+std::vector<Volume> loadNrrdSteps(const std::string& path, LoadControl* control = nullptr);
 /// NIfTI-1 or NIfTI-2 (.nii, .nii.gz, .hdr/.img) through nifticlib; honours scl_slope/scl_inter
 /// and pixdim. int8 becomes int16; int32, uint32 and float64 become float32.
 Volume loadNifti(const std::string& path, LoadControl* control = nullptr);
+/// Every time step of a NIfTI file (dim[4] > 1; the one volume of a 3D file), read whole.
+std::vector<Volume> loadNiftiSteps(const std::string& path, LoadControl* control = nullptr);
 /// NumPy .npy (C or Fortran order; a 3D array, x fastest in the volume).
 Volume loadNpy(const std::string& path, LoadControl* control = nullptr);
 /// NumPy .npz: the first array in the archive.

@@ -2,6 +2,8 @@
 // magic bytes, then its extension), and the table of formats that help texts and dialogs read.
 #include "renderer/formats/volume/volume_loader.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,6 +31,8 @@ using detail::lowerExtension;
 namespace {
 
 using namespace std::string_view_literals;
+
+Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw, LoadControl* control);
 
 const std::array<VolumeFormat, 12> kFormats{{
     {"NRRD",
@@ -112,10 +116,41 @@ bool isSliceImage(const std::string& ext) {
          ext == ".exr" || ext == ".bmp" || ext == ".pgm";
 }
 
+/// Files that hold a whole 3D volume each (not slices, not a header's data file).
+bool isVolumeFile(const std::string& path) {
+  static const char* const kExtensions[] = {".nrrd", ".nhdr", ".nii", ".hdr", ".mha",
+                                            ".mhd",  ".npy",  ".npz", ".vdb"};
+  const std::string name = lower(fs::path(path).filename().string());
+  if (name.empty() || name[0] == '.') {
+    return false;
+  }
+  if (name.ends_with(".nii.gz")) {
+    return true;
+  }
+  const std::string ext = lowerExtension(path);
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
+                     [&](const char* e) { return ext == e; });
+}
+
+/// The first step of a folder or glob of volumes, saying that it is one of a series.
+Volume loadFirstStep(const std::string& spec, const std::vector<std::string>& files,
+                     LoadControl* control) {
+  Volume v = readVolume(files.front(), std::nullopt, control);
+  if (files.size() > 1) {
+    v.warnings.push_back(spec + ": a time series of " + std::to_string(files.size()) +
+                         " volumes; showing step 0, " +
+                         fs::path(files.front()).filename().string() + " (--time picks another)");
+  }
+  return v;
+}
+
 Volume loadFolder(const std::string& spec, LoadControl* control) {
   std::error_code ec;
   if (zarr::isZarr(spec)) {
     return loadOmeZarr(spec, control);
+  }
+  if (const auto files = volumeSeriesFiles(spec); !files.empty()) {
+    return loadFirstStep(spec, files, control);
   }
   if (fs::exists(fs::path(spec) / "main.plist", ec)) {
     return loadInVesalius(spec, control);
@@ -276,7 +311,8 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
   std::error_code ec;
   if (!fs::exists(spec, ec)) {
     if (glob) {
-      return loadImageStack(spec, control);
+      const auto files = volumeSeriesFiles(spec);
+      return files.empty() ? loadImageStack(spec, control) : loadFirstStep(spec, files, control);
     }
     throw InputError(spec + ": no such file");
   }
@@ -301,10 +337,40 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
 
 }  // namespace
 
+std::vector<std::string> volumeSeriesFiles(const std::string& folderOrGlob) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  const bool folder = fs::is_directory(folderOrGlob, ec);
+  const fs::path pattern(folderOrGlob);
+  const fs::path dir =
+      folder ? pattern : (pattern.has_parent_path() ? pattern.parent_path() : fs::path("."));
+  bool other = false;  // a file that is not a volume: slices or DICOM, not a series
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!e.is_regular_file(ec) || name.empty() || name[0] == '.' ||
+        (!folder && fnmatch(pattern.filename().c_str(), name.c_str(), 0) != 0)) {
+      continue;
+    }
+    if (isVolumeFile(e.path().string())) {
+      files.push_back(e.path().string());
+    } else if (!folder || isSliceImage(lowerExtension(name)) || lowerExtension(name) == ".dcm") {
+      other = true;
+    }
+  }
+  if (other) {
+    return {};
+  }
+  std::sort(files.begin(), files.end(), detail::naturalLess);
+  return files;
+}
+
 Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw, LoadControl* control,
                   const LoadOptions& options) {
   const detail::ScopedLoadOptions scoped(options);
-  Volume v = readVolume(spec, raw, control);
+  return checkedVolume(readVolume(spec, raw, control), options);
+}
+
+Volume checkedVolume(Volume v, const LoadOptions& options) {
   if (options.spacing) {
     const glm::dvec3& s = *options.spacing;
     if (s != v.spacing) {

@@ -62,6 +62,9 @@ struct LoadOptions {
 /// Largest volume we agree to allocate (bytes); larger headers are refused before allocating.
 inline constexpr std::size_t kMaxVolumeBytes = std::size_t{16} << 30;
 
+/// Most time steps one series may hold (docs/contract.md §13).
+inline constexpr int kMaxTimeSteps = 100000;
+
 /// Reads a volume file (the readers of readers.h).
 using VolumeReader = Volume (*)(const std::string& path, LoadControl* control);
 
@@ -98,6 +101,15 @@ std::string volumeFormatNames();
 /// whose format comes from its magic bytes, then its extension. Throws InputError.
 Volume loadVolume(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt,
                   LoadControl* control = nullptr, const LoadOptions& options = {});
+
+/// What loadVolume does to what a reader gives: --spacing over the file's, then the checks of
+/// spacing, orientation and value span. For the steps of a series read outside loadVolume.
+Volume checkedVolume(Volume v, const LoadOptions& options);
+
+/// The volume files (NRRD, NIfTI, MetaImage, NumPy, OpenVDB: a whole volume each) of a folder, or
+/// those a glob pattern matches, in natural order (s2 before s10): the steps of a time series
+/// (docs/contract.md §13). Empty when it holds none, or holds slices or DICOM files instead.
+std::vector<std::string> volumeSeriesFiles(const std::string& folderOrGlob);
 
 /// Checked product of three positive dims times a voxel size; throws InputError (naming `what`)
 /// on a non-positive dim, overflow or a size over kMaxVolumeBytes.

@@ -102,5 +102,8 @@ Store openStore(const std::filesystem::path& root);
 /// channels as Volume::channels. A chunk that does not decode is the fill value, with a warning
 /// naming it.
 Volume readLevel(const Store& store, int level, int time = 0, LoadControl* control = nullptr);
+/// The finest level whose voxels (every channel read) fit a quarter of the RAM and
+/// kMaxVolumeBytes: the level that commands reading a volume whole read.
+int wholeLevel(const Store& store);
 
 }  // namespace tfs::zarr

@@ -1,0 +1,120 @@
+#include "renderer/gpu/series_player.h"
+
+#include <chrono>
+
+#include "renderer/gpu/gl.h"
+
+namespace tfs {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+SeriesPlayer::SeriesPlayer(std::shared_ptr<const TimeSeries> series, std::size_t hostBudget,
+                           UploadContext context, int histogramBins)
+    : cache_(std::move(series), hostBudget), context_(std::move(context)), bins_(histogramBins) {
+  if (context_) {
+    thread_ = std::thread([this] { work(); });
+  }
+}
+
+SeriesPlayer::~SeriesPlayer() {
+  {
+    const std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) {
+    thread_.join();
+  }
+}
+
+SeriesPlayerStats SeriesPlayer::stats() const {
+  const std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+PreparedStep SeriesPlayer::prepare(int t, std::shared_ptr<const Volume> volume) {
+  PreparedStep p;
+  p.step = t;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto make = [&] {
+    p.texture = makeVolumeTexture(*volume);
+    glFinish();  // whole before another context samples it
+  };
+  if (context_) {
+    context_(make);
+  } else {
+    make();
+  }
+  const double upload = secondsSince(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  p.blocks = computeBlockRanges(*volume);
+  if (bins_ > 0) {
+    const auto r = cache_.series().range();
+    p.histogram = computeHistogram(*volume, bins_, r[0], r[1]);
+  }
+  p.volume = std::move(volume);
+  const std::lock_guard lock(mutex_);
+  ++stats_.uploads;
+  stats_.uploadSeconds += upload;
+  stats_.blockSeconds += secondsSince(t1);
+  return p;
+}
+
+std::optional<PreparedStep> SeriesPlayer::poll(int t, int direction, bool loop) {
+  std::shared_ptr<const Volume> held = cache_.get(t, direction, loop);
+  if (!context_) {
+    if (!held || t == shown_) {
+      return std::nullopt;
+    }
+    shown_ = t;
+    return prepare(t, std::move(held));
+  }
+  const std::lock_guard lock(mutex_);
+  if (target_ != t) {
+    target_ = t;
+    wake_.notify_all();
+  }
+  if (ready_ && ready_->step == t && t != shown_) {
+    std::optional<PreparedStep> out = std::move(ready_);
+    ready_.reset();
+    shown_ = t;
+    return out;
+  }
+  return std::nullopt;
+}
+
+void SeriesPlayer::work() {
+  std::unique_lock lock(mutex_);
+  while (!stop_) {
+    const int t = target_;
+    if (t < 0 || t == shown_ || (ready_ && ready_->step == t)) {
+      wake_.wait(lock);
+      continue;
+    }
+    lock.unlock();
+    // The cache's thread reads it; wait a little for it, then look at the target again.
+    std::shared_ptr<const Volume> volume = cache_.wait(t, 20);
+    std::optional<PreparedStep> p;
+    if (volume) {
+      try {
+        p = prepare(t, std::move(volume));
+      } catch (const std::exception&) {
+        p.reset();  // the GL refused it: the step shown stays; the poller sees no new step
+      }
+    }
+    lock.lock();
+    if (p) {
+      ready_ = std::move(p);
+    } else {
+      wake_.wait_for(lock, std::chrono::milliseconds(20));  // not read yet, or unreadable
+    }
+  }
+}
+
+}  // namespace tfs
