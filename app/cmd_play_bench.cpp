@@ -44,6 +44,83 @@ double ramQuarter() {
   return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) / 4.0 : 4e9;
 }
 
+struct PlaybackFigures {
+  double playSeconds = 0.0;
+  std::vector<double> still;
+  std::vector<double> playing;
+  int shown = 0;
+  int stale = 0;
+  std::size_t budget = 0;
+  bool shared = false;
+};
+
+/// Prints the figures, and writes them to --json.
+void reportPlayback(const RenderOptions& o, const PlayBenchOptions& p, const ResolvedRender& r,
+                    SeriesPlayer& player, const PlaybackFigures& f) {
+  const TimeSeries& series = player.cache().series();
+  const double playSeconds = f.playSeconds;
+  const std::vector<double>& still = f.still;
+  const std::vector<double>& playing = f.playing;
+  const int shownCount = f.shown;
+  const int stale = f.stale;
+  const std::size_t budget = f.budget;
+  const bool shared = f.shared;
+  const int steps = series.steps();
+  const int frames = static_cast<int>(playing.size());
+  const StepCacheStats cs = player.cache().stats();
+  const SeriesPlayerStats ps = player.stats();
+  const double stillMs = medianOf(still);
+  const double playMs = medianOf(playing);
+  const double decodeMs = cs.decoded > 0 ? cs.decodeSeconds * 1e3 / cs.decoded : 0.0;
+  const double uploadMs = ps.uploads > 0 ? ps.uploadSeconds * 1e3 / ps.uploads : 0.0;
+  const double blockMs = ps.uploads > 0 ? ps.blockSeconds * 1e3 / ps.uploads : 0.0;
+  const char* bound = decodeMs >= std::max(uploadMs + blockMs, stillMs)
+                          ? "reading steps"
+                          : (uploadMs + blockMs >= stillMs ? "uploading steps" : "rendering");
+  std::printf(
+      "series %s: %s, %d steps of %dx%dx%d (%.1f MiB a step); host budget %.0f MiB = %d steps\n",
+      o.volume.c_str(), series.kind().c_str(), steps, r.volume.dims[0], r.volume.dims[1],
+      r.volume.dims[2], static_cast<double>(series.stepBytes()) / 1048576.0,
+      static_cast<double>(budget) / 1048576.0, player.cache().capacity());
+  std::printf("still step: median %.2f ms a frame (%d frames, %dx%d)\n", stillMs, p.frames, r.width,
+              r.height);
+  std::printf(
+      "playing (%s uploads): median %.2f ms a frame = %.3f x still; %d frames in %.2f s; %d steps "
+      "shown = %.2f steps/s; %d frames kept the last step\n",
+      shared ? "shared-context" : "render-thread", playMs, playMs / std::max(stillMs, 1e-9), frames,
+      playSeconds, shownCount, shownCount / std::max(playSeconds, 1e-9), stale);
+  std::printf(
+      "per step: read %.2f ms, upload %.2f ms, block ranges %.2f ms; bound by %s; host cache peak "
+      "%.1f MiB of %.1f MiB (%llu steps read)\n",
+      decodeMs, uploadMs, blockMs, bound, static_cast<double>(cs.hostPeak) / 1048576.0,
+      static_cast<double>(budget) / 1048576.0, static_cast<unsigned long long>(cs.decoded));
+  if (!p.json.empty()) {
+    nlohmann::json j = {{"volume", o.volume},
+                        {"steps", steps},
+                        {"step_bytes", series.stepBytes()},
+                        {"width", r.width},
+                        {"height", r.height},
+                        {"upload", shared ? "shared" : "render-thread"},
+                        {"still_median_ms", stillMs},
+                        {"still_ms", still},
+                        {"playing_median_ms", playMs},
+                        {"playing_ms", playing},
+                        {"ratio", playMs / std::max(stillMs, 1e-9)},
+                        {"steps_shown", shownCount},
+                        {"steps_per_second", shownCount / std::max(playSeconds, 1e-9)},
+                        {"stale_frames", stale},
+                        {"read_ms_per_step", decodeMs},
+                        {"upload_ms_per_step", uploadMs},
+                        {"blocks_ms_per_step", blockMs},
+                        {"bound_by", bound},
+                        {"host_budget_bytes", budget},
+                        {"host_peak_bytes", cs.hostPeak},
+                        {"steps_read", cs.decoded}};
+    writeFileAtomically(p.json, j.dump(2) + "\n");
+    std::printf("wrote %s\n", p.json.c_str());
+  }
+}
+
 }  // namespace
 
 int runPlaybackBench(const RenderOptions& o, const PlayBenchOptions& p) {
@@ -114,59 +191,9 @@ int runPlaybackBench(const RenderOptions& o, const PlayBenchOptions& p) {
     frame();
     playing.push_back(msSince(t0));
   }
-  const double playSeconds = msSince(tPlay) * 1e-3;
-  const StepCacheStats cs = player.cache().stats();
-  const SeriesPlayerStats ps = player.stats();
-  const double stillMs = medianOf(still);
-  const double playMs = medianOf(playing);
-  const double decodeMs = cs.decoded > 0 ? cs.decodeSeconds * 1e3 / cs.decoded : 0.0;
-  const double uploadMs = ps.uploads > 0 ? ps.uploadSeconds * 1e3 / ps.uploads : 0.0;
-  const double blockMs = ps.uploads > 0 ? ps.blockSeconds * 1e3 / ps.uploads : 0.0;
-  const char* bound = decodeMs >= std::max(uploadMs + blockMs, stillMs)
-                          ? "reading steps"
-                          : (uploadMs + blockMs >= stillMs ? "uploading steps" : "rendering");
-  std::printf(
-      "series %s: %s, %d steps of %dx%dx%d (%.1f MiB a step); host budget %.0f MiB = %d steps\n",
-      o.volume.c_str(), series->kind().c_str(), steps, r.volume.dims[0], r.volume.dims[1],
-      r.volume.dims[2], static_cast<double>(series->stepBytes()) / 1048576.0,
-      static_cast<double>(budget) / 1048576.0, player.cache().capacity());
-  std::printf("still step: median %.2f ms a frame (%d frames, %dx%d)\n", stillMs, p.frames, r.width,
-              r.height);
-  std::printf(
-      "playing (%s uploads): median %.2f ms a frame = %.3f x still; %d frames in %.2f s; %d steps "
-      "shown = %.2f steps/s; %d frames kept the last step\n",
-      shared ? "shared-context" : "render-thread", playMs, playMs / std::max(stillMs, 1e-9), frames,
-      playSeconds, shownCount, shownCount / std::max(playSeconds, 1e-9), stale);
-  std::printf(
-      "per step: read %.2f ms, upload %.2f ms, block ranges %.2f ms; bound by %s; host cache peak "
-      "%.1f MiB of %.1f MiB (%llu steps read)\n",
-      decodeMs, uploadMs, blockMs, bound, static_cast<double>(cs.hostPeak) / 1048576.0,
-      static_cast<double>(budget) / 1048576.0, static_cast<unsigned long long>(cs.decoded));
-  if (!p.json.empty()) {
-    nlohmann::json j = {{"volume", o.volume},
-                        {"steps", steps},
-                        {"step_bytes", series->stepBytes()},
-                        {"width", r.width},
-                        {"height", r.height},
-                        {"upload", shared ? "shared" : "render-thread"},
-                        {"still_median_ms", stillMs},
-                        {"still_ms", still},
-                        {"playing_median_ms", playMs},
-                        {"playing_ms", playing},
-                        {"ratio", playMs / std::max(stillMs, 1e-9)},
-                        {"steps_shown", shownCount},
-                        {"steps_per_second", shownCount / std::max(playSeconds, 1e-9)},
-                        {"stale_frames", stale},
-                        {"read_ms_per_step", decodeMs},
-                        {"upload_ms_per_step", uploadMs},
-                        {"blocks_ms_per_step", blockMs},
-                        {"bound_by", bound},
-                        {"host_budget_bytes", budget},
-                        {"host_peak_bytes", cs.hostPeak},
-                        {"steps_read", cs.decoded}};
-    writeFileAtomically(p.json, j.dump(2) + "\n");
-    std::printf("wrote %s\n", p.json.c_str());
-  }
+  reportPlayback(
+      o, p, r, player,
+      {msSince(tPlay) * 1e-3, still, playing, shownCount, stale, budget, shared != nullptr});
   return kExitOk;
 }
 

@@ -39,7 +39,8 @@ add_executable(tfs_unit_tests
   unit/test_setting_fields.cpp
   unit/test_color_space.cpp
   unit/test_ome_zarr.cpp
-  unit/test_paged.cpp)
+  unit/test_paged.cpp
+  unit/test_time_series.cpp)
 target_link_libraries(tfs_unit_tests PRIVATE tfs_core tfs_app_options tfs_reference tfs_test_dicom tfs_warnings GTest::gtest_main ZLIB::ZLIB PkgConfig::LIBZIP
   PkgConfig::OIIO)
 target_compile_definitions(tfs_unit_tests PRIVATE TFS_TEST_OUTPUT_DIR="${TFS_TEST_OUTPUT_DIR}"
@@ -84,6 +85,10 @@ gtest_discover_tests(tfs_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:tfstudio>
   ${TFS_TEST_OUTPUT_DIR}/cli ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli PROPERTIES LABELS "cli;gl")
+add_test(NAME cli_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_series.sh
+  $<TARGET_FILE:tfstudio> ${TFS_TEST_OUTPUT_DIR}/cli_series ${PROJECT_SOURCE_DIR}
+  $<TARGET_FILE:tfs_image_probe>)
+set_tests_properties(cli_series PROPERTIES LABELS "cli;gl")
 add_test(NAME cli_movie COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_movie.sh $<TARGET_FILE:tfstudio>
   ${TFS_TEST_OUTPUT_DIR}/cli_movie $<TARGET_FILE:tfs_image_probe>)
 set_tests_properties(cli_movie PROPERTIES LABELS "cli;gl")

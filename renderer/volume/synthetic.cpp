@@ -97,6 +97,18 @@ Volume makeBeatingStep(const BeatingSpec& b, int t) {
   return v;
 }
 
+/// Step 0 of synthetic:beating, saying that it is one of a series.
+Volume makeBeatingFirst(const std::string& spec) {
+  const BeatingSpec b = parseBeating(spec);
+  Volume v = makeBeatingStep(b, 0);
+  v.source = spec;
+  if (b.steps > 1) {
+    v.warnings.push_back(spec + ": a time series of " + std::to_string(b.steps) +
+                         " steps; showing step 0 (--time picks another)");
+  }
+  return v;
+}
+
 Volume makeSynthetic(const std::string& spec) {
   const auto parts = splitColon(spec, ':');
   if (parts.size() < 2 || parts[0] != "synthetic") {
@@ -107,14 +119,7 @@ Volume makeSynthetic(const std::string& spec) {
   }
   const std::string& kind = parts[1];
   if (kind == "beating") {
-    const BeatingSpec b = parseBeating(spec);
-    Volume v = makeBeatingStep(b, 0);
-    v.source = spec;
-    if (b.steps > 1) {
-      v.warnings.push_back(spec + ": a time series of " + std::to_string(b.steps) +
-                           " steps; showing step 0 (--time picks another)");
-    }
-    return v;
+    return makeBeatingFirst(spec);
   }
   if (kind == "cells") {
     if (parts.size() > 4) {

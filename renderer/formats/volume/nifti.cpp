@@ -142,6 +142,54 @@ int niftiChannels(const nifti_image& h, const std::string& path) {
   return static_cast<int>(h.dim[5]);
 }
 
+/// The time steps of a NIfTI volume (dim[4]; 1 without), after checking that no other axis
+/// beyond the three of space is in use but dim[5]'s channels of a single volume.
+long long niftiSteps(const nifti_image& h, int channelCount, const std::string& path) {
+  const long long steps = h.ndim >= 4 && h.dim[4] > 1 ? h.dim[4] : 1;
+  if (steps > kMaxTimeSteps) {
+    throw InputError(path + ": dim[4] = " + std::to_string(steps) + " time steps: at most " +
+                     std::to_string(kMaxTimeSteps));
+  }
+  for (int d = 4; d <= std::min<int64_t>(h.ndim, 7); ++d) {
+    if (h.dim[d] > 1 && !(d == 5 && channelCount > 1) && !(d == 4 && channelCount == 1)) {
+      throw InputError(
+          path + ": dim[" + std::to_string(d) + "] = " + std::to_string(h.dim[d]) +
+          ": not supported (expected a 3D volume, a time series on dim[4] or channels on "
+          "dim[5], not both)");
+    }
+  }
+  return steps;
+}
+
+/// `v` (its data every step, one after the other, or the channels of one) as its steps, each
+/// with its channels split and its range set.
+std::vector<Volume> splitNiftiSteps(Volume v, int channelCount, long long steps,
+                                    const std::string& path) {
+  std::vector<Volume> out;
+  if (channelCount > 1) {
+    const std::vector<std::uint8_t> planar = std::move(v.data);
+    splitChannels(v, planar, channelCount, ChannelLayout::Planar, path);
+    out.push_back(std::move(v));
+    return out;
+  }
+  if (steps == 1) {
+    v.updateRange();
+    out.push_back(std::move(v));
+    return out;
+  }
+  const std::vector<std::uint8_t> all = std::move(v.data);
+  const std::size_t bytes = v.byteSize();
+  for (long long t = 0; t < steps; ++t) {
+    Volume step = v;
+    const auto at = all.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(t) * bytes);
+    step.data.assign(at, at + static_cast<std::ptrdiff_t>(bytes));
+    step.source = path + " step " + std::to_string(t);
+    step.updateRange();
+    out.push_back(std::move(step));
+  }
+  return out;
+}
+
 /// Every time step of a NIfTI file (dim[4]; one for a 3D volume), each with its range.
 std::vector<Volume> readNiftiSteps(const std::string& path, LoadControl* control) {
   reportProgress(control, 0.0);
@@ -158,19 +206,7 @@ std::vector<Volume> readNiftiSteps(const std::string& path, LoadControl* control
                      " dimensions; expected a 3D volume");
   }
   const int channelCount = niftiChannels(h, path);
-  const long long steps = h.ndim >= 4 && h.dim[4] > 1 ? h.dim[4] : 1;
-  if (steps > kMaxTimeSteps) {
-    throw InputError(path + ": dim[4] = " + std::to_string(steps) + " time steps: at most " +
-                     std::to_string(kMaxTimeSteps));
-  }
-  for (int d = 4; d <= std::min<int64_t>(h.ndim, 7); ++d) {
-    if (h.dim[d] > 1 && !(d == 5 && channelCount > 1) && !(d == 4 && channelCount == 1)) {
-      throw InputError(
-          path + ": dim[" + std::to_string(d) + "] = " + std::to_string(h.dim[d]) +
-          ": not supported (expected a 3D volume, a time series on dim[4] or channels on "
-          "dim[5], not both)");
-    }
-  }
+  const long long steps = niftiSteps(h, channelCount, path);
   const std::array<long long, 3> dims{h.nx, h.ny, std::max<long long>(h.nz, 1)};
   bool convert = false;
   const VoxelType type = niftiVoxelType(h, path, convert);
@@ -249,27 +285,7 @@ std::vector<Volume> readNiftiSteps(const std::string& path, LoadControl* control
   } else {
     convertVoxels<double>(src, count, v);
   }
-  std::vector<Volume> out;
-  if (channelCount > 1) {
-    const std::vector<std::uint8_t> planar = std::move(v.data);
-    splitChannels(v, planar, channelCount, ChannelLayout::Planar, path);
-    out.push_back(std::move(v));
-  } else if (steps == 1) {
-    v.updateRange();
-    out.push_back(std::move(v));
-  } else {
-    const std::vector<std::uint8_t> all = std::move(v.data);
-    const std::size_t bytes = v.byteSize();
-    for (long long t = 0; t < steps; ++t) {
-      Volume step = v;
-      const auto at =
-          all.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(t) * bytes);
-      step.data.assign(at, at + static_cast<std::ptrdiff_t>(bytes));
-      step.source = path + " step " + std::to_string(t);
-      step.updateRange();
-      out.push_back(std::move(step));
-    }
-  }
+  std::vector<Volume> out = splitNiftiSteps(std::move(v), channelCount, steps, path);
   reportProgress(control, 1.0);
   return out;
 }

@@ -98,7 +98,14 @@ void TimeSeries::checkStep(const Volume& v, int t) const {
 void TimeSeries::open(const std::vector<const Volume*>& known, LoadControl* control) {
   std::vector<Volume> read;  // the sampled steps that no caller had
   std::vector<const Volume*> sample = known;
-  const int count = known.empty() ? std::min(steps_, 8) : steps_;
+  if (known.empty()) {
+    read.push_back(this->read(0, control));
+  }
+  // Every step while they are small (the range is then exact), else 8 spread over the series.
+  const Volume& first = known.empty() ? read.front() : *known.front();
+  const double total =
+      static_cast<double>(first.byteSize()) * static_cast<double>(first.channelCount()) * steps_;
+  const int count = known.empty() && total > 256.0 * 1048576.0 ? std::min(steps_, 8) : steps_;
   // Sample k of count: evenly spaced from the first step to the last.
   auto stepOf = [&](int k) {
     return count == 1
@@ -106,7 +113,7 @@ void TimeSeries::open(const std::vector<const Volume*>& known, LoadControl* cont
                : static_cast<int>(std::lround(static_cast<double>(k) * (steps_ - 1) / (count - 1)));
   };
   if (sample.empty()) {
-    for (int k = 0; k < count; ++k) {
+    for (int k = 1; k < count; ++k) {
       read.push_back(this->read(stepOf(k), control));
     }
     for (const Volume& v : read) {
