@@ -457,6 +457,9 @@ Command addBenchCommand(CLI::App& cli) {
                   "With --play: where steps upload: shared (a second GL context's thread, while "
                   "the frame renders; default) or render (on the render thread, between frames)")
       ->check(CLI::IsMember({"shared", "render"}));
+  cmd->add_flag("!--no-recycle", a->play.recycle,
+                "With --play: make a new texture for every step instead of filling the one of "
+                "the step last shown again");
   return {cmd, [a] {
             if (a->play.play) {
               a->play.hostMiB = a->stream.hostMiB;

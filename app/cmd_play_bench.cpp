@@ -90,10 +90,12 @@ void reportPlayback(const RenderOptions& o, const PlayBenchOptions& p, const Res
       shared ? "shared-context" : "render-thread", playMs, playMs / std::max(stillMs, 1e-9), frames,
       playSeconds, shownCount, shownCount / std::max(playSeconds, 1e-9), stale);
   std::printf(
-      "per step: read %.2f ms, upload %.2f ms, block ranges %.2f ms; bound by %s; host cache peak "
-      "%.1f MiB of %.1f MiB (%llu steps read)\n",
-      decodeMs, uploadMs, blockMs, bound, static_cast<double>(cs.hostPeak) / 1048576.0,
-      static_cast<double>(budget) / 1048576.0, static_cast<unsigned long long>(cs.decoded));
+      "per step: read %.2f ms, upload %.2f ms (%llu of %llu into a recycled texture), block "
+      "ranges %.2f ms; bound by %s; host cache peak %.1f MiB of %.1f MiB (%llu steps read)\n",
+      decodeMs, uploadMs, static_cast<unsigned long long>(ps.refills),
+      static_cast<unsigned long long>(ps.uploads), blockMs, bound,
+      static_cast<double>(cs.hostPeak) / 1048576.0, static_cast<double>(budget) / 1048576.0,
+      static_cast<unsigned long long>(cs.decoded));
   if (!p.json.empty()) {
     nlohmann::json j = {{"volume", o.volume},
                         {"steps", steps},
@@ -111,6 +113,8 @@ void reportPlayback(const RenderOptions& o, const PlayBenchOptions& p, const Res
                         {"stale_frames", stale},
                         {"read_ms_per_step", decodeMs},
                         {"upload_ms_per_step", uploadMs},
+                        {"uploads", ps.uploads},
+                        {"refills", ps.refills},
                         {"blocks_ms_per_step", blockMs},
                         {"bound_by", bound},
                         {"host_budget_bytes", budget},
@@ -183,7 +187,13 @@ int runPlaybackBench(const RenderOptions& o, const PlayBenchOptions& p) {
       wanted = (wanted + 1) % steps;
     }
     if (auto step = player.poll(wanted, 1, true)) {
-      caster.adoptVolume(*step->volume, std::move(step->texture), std::move(step->blocks));
+      VolumeTexture old =
+          caster.adoptVolume(*step->volume, std::move(step->texture), std::move(step->blocks));
+      if (p.recycle) {
+        GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        glFlush();
+        player.recycle(std::move(old), fence);
+      }
       ++shownCount;
     } else if (player.shown() != wanted) {
       ++stale;

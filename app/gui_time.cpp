@@ -74,6 +74,7 @@ void App::stepPlayback() {
     }
     play_.step = std::clamp(static_cast<int>(std::floor(play_.clock + 0.5)), 0, n - 1);
   }
+  player_->setGradientRanges(doc_.tf.usesGradient());
   std::optional<PreparedStep> p = player_->poll(play_.step, 1, play_.loop);
   for (const std::string& e : player_->cache().takeErrors()) {
     showError(e);
@@ -83,7 +84,11 @@ void App::stepPlayback() {
     return;
   }
   try {
-    caster_.adoptVolume(*p->volume, std::move(p->texture), std::move(p->blocks));
+    VolumeTexture old =
+        caster_.adoptVolume(*p->volume, std::move(p->texture), std::move(p->blocks));
+    GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    glFlush();
+    player_->recycle(std::move(old), fence);
   } catch (const std::exception& e) {
     showError(e.what());
     return;

@@ -14,6 +14,7 @@ struct PlayBenchOptions {
   int playFrames = 0;             ///< frames played; 0: twice the steps
   std::string upload = "shared";  ///< shared (a second context's thread) or render (the frame's)
   double hostMiB = 0.0;           ///< the step cache's budget; 0: a quarter of the RAM
+  bool recycle = true;            ///< fill the texture of the step last shown again (no allocation)
   int warmup = 3;
   int frames = 20;  ///< still frames timed
   std::string json;

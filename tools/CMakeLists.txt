@@ -11,3 +11,6 @@ target_link_libraries(tfs_peer_export PRIVATE tfs_core tfs_warnings)
 # Writes a volume as raw voxels, for the lean GPU benchmark (scripts/measure/gpu-bench).
 add_executable(tfs_volume_to_raw volume_to_raw.cpp)
 target_link_libraries(tfs_volume_to_raw PRIVATE tfs_core tfs_warnings)
+# Writes a series' steps as one 4D raw NRRD, for scripts/measure/series-bench.
+add_executable(tfs_series_to_nrrd series_to_nrrd.cpp)
+target_link_libraries(tfs_series_to_nrrd PRIVATE tfs_core tfs_warnings)

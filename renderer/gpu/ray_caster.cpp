@@ -116,11 +116,18 @@ void RayCaster::consumeVolume(Volume& volume, int maxBrick) {
   adoptVolume(volume, std::move(texture), std::move(blocks));
 }
 
-void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks) {
+VolumeTexture RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture,
+                                     BlockRanges blocks) {
+  VolumeTexture old{std::move(volumeTex_), std::move(atlases_), layout_, volumeScale_,
+                    volumeBytes_};
+  old.dims = dims_;
+  old.type = volumeType_;
   volumeTex_ = std::move(texture.texture);
   atlases_ = std::move(texture.atlases);
   layout_ = texture.layout;
   volumeBytes_ = texture.bytes;
+  volumeScale_ = texture.scale;
+  volumeType_ = volume.type;
   blocks_ = blocks.empty() ? computeBlockRanges(volume) : std::move(blocks);
   createOccupancyBuffer();
   extent_ = volume.extent();
@@ -137,6 +144,7 @@ void RayCaster::adoptVolume(const Volume& volume, VolumeTexture texture, BlockRa
   pagedPages_ = 0;
   pagedLevels_ = 0;
   clearLabels();
+  return old;
 }
 
 void RayCaster::setLabels(const LabelMap& map) {

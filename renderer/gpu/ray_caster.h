@@ -77,8 +77,10 @@ class RayCaster {
   /// voxels are released as they are uploaded, so the process never holds them twice (on llvmpipe
   /// the texture lives in process memory); `volume.data` is empty afterwards, even on an error.
   void consumeVolume(Volume& volume, int maxBrick = 0);
-  /// Takes in a texture made by makeVolumeTexture(volume) (on any context sharing with this one).
-  void adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks = {});
+  /// Takes in a texture made by makeVolumeTexture(volume) (on any context sharing with this one),
+  /// and hands back the one it held (empty when none) for a caller to fill again
+  /// (refillVolumeTexture): a series played back cycles two textures this way.
+  VolumeTexture adoptVolume(const Volume& volume, VolumeTexture texture, BlockRanges blocks = {});
   bool hasVolume() const { return static_cast<bool>(volumeTex_); }
 
   /// A further channel of a physical mix (docs/model.md, Channels), as another caster holds it:
@@ -207,6 +209,8 @@ class RayCaster {
   std::vector<gl::Texture> atlases_;  ///< bricked: atlases 1 on (atlas 0 is volumeTex_)
   BrickLayout layout_;
   std::uint64_t volumeBytes_ = 0;
+  double volumeScale_ = 1.0;  ///< the texture's texel-to-stored factor
+  VoxelType volumeType_ = VoxelType::UInt8;
   gl::Texture tableTex_;
   gl::Texture table2DTex_;  ///< the table over (value, gradient) of a TF that needs it
   // Pre-integrated classification: the last two 2D tables (the progressive view alternates a

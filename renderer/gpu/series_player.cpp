@@ -1,6 +1,7 @@
 #include "renderer/gpu/series_player.h"
 
 #include <chrono>
+#include <utility>
 
 #include "renderer/gpu/gl.h"
 
@@ -31,6 +32,9 @@ SeriesPlayer::~SeriesPlayer() {
   if (thread_.joinable()) {
     thread_.join();
   }
+  if (spareFence_ != nullptr) {
+    glDeleteSync(spareFence_);  // on the poller's context, which made it
+  }
 }
 
 SeriesPlayerStats SeriesPlayer::stats() const {
@@ -42,8 +46,27 @@ PreparedStep SeriesPlayer::prepare(int t, std::shared_ptr<const Volume> volume) 
   PreparedStep p;
   p.step = t;
   const auto t0 = std::chrono::steady_clock::now();
+  std::optional<VolumeTexture> spare;
+  GLsync fence = nullptr;
+  {
+    const std::lock_guard lock(mutex_);
+    spare = std::exchange(spare_, std::nullopt);
+    fence = std::exchange(spareFence_, nullptr);
+  }
+  bool refilled = false;
   const auto make = [&] {
-    p.texture = makeVolumeTexture(*volume);
+    if (fence != nullptr) {
+      // The poller's last frame with it is done before its voxels change.
+      glClientWaitSync(fence, 0, GLuint64{2000000000});
+      glDeleteSync(fence);
+    }
+    refilled = spare && refillVolumeTexture(*spare, *volume);
+    if (refilled) {
+      p.texture = std::move(*spare);
+    } else {
+      spare.reset();  // deleted here, where a context is current
+      p.texture = makeVolumeTexture(*volume);
+    }
     glFinish();  // whole before another context samples it
   };
   if (context_) {
@@ -53,7 +76,7 @@ PreparedStep SeriesPlayer::prepare(int t, std::shared_ptr<const Volume> volume) 
   }
   const double upload = secondsSince(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  p.blocks = computeBlockRanges(*volume);
+  p.blocks = gradients_ ? computeBlockRanges(*volume) : computeValueBlockRanges(*volume);
   if (bins_ > 0) {
     const auto r = cache_.series().range();
     p.histogram = computeHistogram(*volume, bins_, r[0], r[1]);
@@ -61,9 +84,19 @@ PreparedStep SeriesPlayer::prepare(int t, std::shared_ptr<const Volume> volume) 
   p.volume = std::move(volume);
   const std::lock_guard lock(mutex_);
   ++stats_.uploads;
+  stats_.refills += refilled ? 1 : 0;
   stats_.uploadSeconds += upload;
   stats_.blockSeconds += secondsSince(t1);
   return p;
+}
+
+void SeriesPlayer::recycle(VolumeTexture texture, GLsync fence) {
+  const std::lock_guard lock(mutex_);
+  if (spareFence_ != nullptr) {
+    glDeleteSync(spareFence_);
+  }
+  spare_ = std::move(texture);
+  spareFence_ = fence;
 }
 
 std::optional<PreparedStep> SeriesPlayer::poll(int t, int direction, bool loop) {
@@ -80,10 +113,12 @@ std::optional<PreparedStep> SeriesPlayer::poll(int t, int direction, bool loop) 
     target_ = t;
     wake_.notify_all();
   }
-  if (ready_ && ready_->step == t && t != shown_) {
+  // A step prepared for an earlier target is shown too: while playing, the target moves on
+  // before its step is ready, and the nearest ready one beats the last.
+  if (ready_ && ready_->step != shown_) {
     std::optional<PreparedStep> out = std::move(ready_);
     ready_.reset();
-    shown_ = t;
+    shown_ = out->step;
     return out;
   }
   return std::nullopt;

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "renderer/formats/volume/step_cache.h"
+#include "renderer/gpu/gl.h"
 #include "renderer/gpu/volume_texture.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/volume/volume.h"
@@ -32,6 +33,7 @@ struct PreparedStep {
 
 struct SeriesPlayerStats {
   std::uint64_t uploads = 0;
+  std::uint64_t refills = 0;   ///< uploads into a recycled texture (no allocation)
   double uploadSeconds = 0.0;  ///< textures made (on the uploader), summed
   double blockSeconds = 0.0;   ///< block ranges and histograms, summed
 };
@@ -50,13 +52,21 @@ class SeriesPlayer {
   SeriesPlayer& operator=(const SeriesPlayer&) = delete;
 
   /// Asks for step t, playing in `direction` (+1 or -1) with `loop`; returns the step to show
-  /// now when one other than the one shown is ready (the caller adopts it), else none.
+  /// now when one other than the one shown is ready (the caller adopts it), else none. That is t
+  /// or, while playing, a step asked for before t that became ready first.
   std::optional<PreparedStep> poll(int t, int direction = 1, bool loop = true);
+  /// The texture of the step no longer shown (what RayCaster::adoptVolume hands back), to be filled
+  /// with a later step instead of a new one made; `fence`, made on the poller's context after its
+  /// last use there (and flushed), is waited for before it is written.
+  void recycle(VolumeTexture texture, GLsync fence);
   /// The step on show (the last poll() handed over), -1 before the first.
   int shown() const { return shown_; }
   /// Whether step t is on show or handed over.
   bool showing(int t) const { return shown_ == t; }
   StepCache& cache() { return cache_; }
+  /// Whether steps get their gradient ranges too (a 2D TF's empty-space skipping needs them; a
+  /// 1D TF's only the value ranges, a fraction of the time). Off at first.
+  void setGradientRanges(bool on) { gradients_ = on; }
   SeriesPlayerStats stats() const;
 
  private:
@@ -66,11 +76,14 @@ class SeriesPlayer {
   StepCache cache_;
   UploadContext context_;
   int bins_ = 0;
+  std::atomic<bool> gradients_{false};
   int shown_ = -1;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   int target_ = -1;
   std::optional<PreparedStep> ready_;
+  std::optional<VolumeTexture> spare_;  ///< a texture to fill again, and its fence
+  GLsync spareFence_ = nullptr;
   bool busy_ = false;
   bool stop_ = false;
   SeriesPlayerStats stats_;

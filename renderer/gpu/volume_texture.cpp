@@ -175,6 +175,8 @@ VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploa
   };
   VolumeTexture out;
   out.scale = f.scale;
+  out.dims = volume.dims;
+  out.type = volume.type;
   out.layout = planBricks(volume.dims, maxSize, maxBrick, fits, volume.source);
   if (out.layout.bricked && texelFormat(volume.type, true).internal != f.internal) {
     f = texelFormat(volume.type, true);
@@ -308,6 +310,19 @@ VolumeTexture makeAtlasTexture(VoxelType type, const std::array<int, 3>& size) {
               static_cast<std::uint64_t>(size[2]);
   gl::checkErrors("brick atlas allocation");
   return out;
+}
+
+bool refillVolumeTexture(VolumeTexture& texture, const Volume& volume) {
+  if (!texture.texture || texture.layout.bricked || texture.dims != volume.dims ||
+      texture.type != volume.type || volume.data.size() < volume.byteSize()) {
+    return false;
+  }
+  const TexelFormat f = texelFormat(volume.type, false);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  PageRelease keep(volume, false);
+  uploadWhole(volume, f, texture.texture.id(), keep);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  return gl::pendingErrors().empty();
 }
 
 void uploadVoxels(GLuint texture, VoxelType type, const std::array<int, 3>& at,

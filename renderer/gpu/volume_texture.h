@@ -2,6 +2,7 @@
 // upload, whole or in bricks, that can give the voxels' pages back as it goes.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,8 @@ struct VolumeTexture {
   BrickLayout layout;
   double scale = 1.0;
   std::uint64_t bytes = 0;  ///< texel bytes allocated on the GPU (aprons and atlas slack included)
+  std::array<int, 3> dims{0, 0, 0};  ///< the volume's it was made for
+  VoxelType type = VoxelType::UInt8;
 };
 
 /// Whether this GL's texture unit filters a 16-bit or float texture as exactly as the shader's own
@@ -45,6 +48,11 @@ VolumeTexture makePackedTexture(const Volume& volume);
 /// makeVolumeTexture, and with `releaseUploaded` the voxels' memory pages are given back to the
 /// system as they are uploaded (they read as zeros after): for a caller that drops its CPU copy.
 VolumeTexture uploadVolume(const Volume& volume, int maxBrick, bool releaseUploaded);
+/// Writes `volume`'s voxels into `texture`, made by makeVolumeTexture for a volume of the same
+/// dims and type and held in one texture, without allocating (on llvmpipe the allocation is most
+/// of an upload): what playing a series does with the texture of a step no longer shown. False,
+/// and nothing written, when it cannot.
+bool refillVolumeTexture(VolumeTexture& texture, const Volume& volume);
 /// An empty texture of `size` voxels in the format bricks of `type` are kept in (filtered in the
 /// shader, as bricks are), for a brick atlas that is filled piece by piece.
 VolumeTexture makeAtlasTexture(VoxelType type, const std::array<int, 3>& size);

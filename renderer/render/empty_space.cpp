@@ -7,6 +7,8 @@
 #include <cstring>
 #include <limits>
 
+#include "renderer/core/parallel.h"
+
 namespace tfs {
 
 namespace {
@@ -208,6 +210,117 @@ BlockRanges computeBlockRanges(const Volume& volume) {
     }
   }
   finishGradients(r, boxes);
+  return r;
+}
+
+namespace {
+
+/// Stored values of one row as data values (float, as the texture holds them).
+void rowValues(const Volume& v, int y, int z, std::vector<float>& out) {
+  const int nx = v.dims[0];
+  const std::size_t at = (static_cast<std::size_t>(z) * v.dims[1] + y) * nx;
+  out.resize(static_cast<std::size_t>(nx));
+  for (int x = 0; x < nx; ++x) {
+    double s = 0.0;
+    switch (v.type) {
+      case VoxelType::UInt8:
+        s = v.data[at + x];
+        break;
+      case VoxelType::Int16:
+        s = reinterpret_cast<const std::int16_t*>(v.data.data())[at + x];
+        break;
+      case VoxelType::UInt16:
+        s = reinterpret_cast<const std::uint16_t*>(v.data.data())[at + x];
+        break;
+      case VoxelType::Float32:
+        s = reinterpret_cast<const float*>(v.data.data())[at + x];
+        break;
+    }
+    out[static_cast<std::size_t>(x)] = static_cast<float>(s * v.slope + v.intercept);
+  }
+}
+
+/// Block b's span of voxels along an axis of n: 8b - 1 ... 8b + 8, inside the axis.
+std::pair<int, int> blockSpan(int b, int n) {
+  constexpr int k = BlockRanges::kBlock;
+  return {std::max(k * b - 1, 0), std::min(k * b + k, n - 1)};
+}
+
+}  // namespace
+
+BlockRanges computeValueBlockRanges(const Volume& volume) {
+  BlockRanges r;
+  static std::atomic<std::uint64_t> lastId{1ULL << 62};
+  r.id = ++lastId;
+  for (std::size_t a = 0; a < 3; ++a) {
+    r.blocks[a] = (volume.dims[a] + kBlock - 1) / kBlock;
+  }
+  const int nx = volume.dims[0];
+  const int ny = volume.dims[1];
+  const int nz = volume.dims[2];
+  const int bx = r.blocks[0];
+  const int by = r.blocks[1];
+  const int bz = r.blocks[2];
+  const std::size_t count = static_cast<std::size_t>(bx) * by * bz;
+  constexpr float kHi = std::numeric_limits<float>::max();
+  constexpr float kLo = std::numeric_limits<float>::lowest();
+  r.min.assign(count, kHi);
+  r.max.assign(count, kLo);
+  if (count == 0) {
+    return r;
+  }
+  // Separable: along x per row, then along y per slice, then along z; each over a block's span.
+  std::vector<float> lo(static_cast<std::size_t>(nz) * by * bx, kHi);
+  std::vector<float> hi(lo.size(), kLo);
+  parallelFor(static_cast<std::size_t>(nz), [&](std::size_t zi) {
+    const int z = static_cast<int>(zi);
+    std::vector<float> row;
+    std::vector<float> rowLo(static_cast<std::size_t>(ny) * bx, kHi);
+    std::vector<float> rowHi(rowLo.size(), kLo);
+    for (int y = 0; y < ny; ++y) {
+      rowValues(volume, y, z, row);
+      for (int b = 0; b < bx; ++b) {
+        const auto [x0, x1] = blockSpan(b, nx);
+        float mn = kHi;
+        float mx = kLo;
+        for (int x = x0; x <= x1; ++x) {
+          const float v = row[static_cast<std::size_t>(x)];
+          if (std::isfinite(v)) {
+            mn = std::min(mn, v);
+            mx = std::max(mx, v);
+          }
+        }
+        rowLo[static_cast<std::size_t>(y) * bx + b] = mn;
+        rowHi[static_cast<std::size_t>(y) * bx + b] = mx;
+      }
+    }
+    for (int b = 0; b < by; ++b) {
+      const auto [y0, y1] = blockSpan(b, ny);
+      for (int c = 0; c < bx; ++c) {
+        float mn = kHi;
+        float mx = kLo;
+        for (int y = y0; y <= y1; ++y) {
+          mn = std::min(mn, rowLo[static_cast<std::size_t>(y) * bx + c]);
+          mx = std::max(mx, rowHi[static_cast<std::size_t>(y) * bx + c]);
+        }
+        lo[(zi * by + b) * bx + c] = mn;
+        hi[(zi * by + b) * bx + c] = mx;
+      }
+    }
+  });
+  for (int b = 0; b < bz; ++b) {
+    const auto [z0, z1] = blockSpan(b, nz);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(by) * bx; ++i) {
+      float mn = kHi;
+      float mx = kLo;
+      for (int z = z0; z <= z1; ++z) {
+        mn = std::min(mn, lo[static_cast<std::size_t>(z) * by * bx + i]);
+        mx = std::max(mx, hi[static_cast<std::size_t>(z) * by * bx + i]);
+      }
+      r.min[static_cast<std::size_t>(b) * by * bx + i] = mn;
+      r.max[static_cast<std::size_t>(b) * by * bx + i] = mx;
+    }
+  }
   return r;
 }
 

@@ -41,6 +41,11 @@ struct BlockRanges {
 /// 8b - 1 ... 8b + 8, so each range (of values and of gradients) covers those.
 BlockRanges computeBlockRanges(const Volume& volume);
 
+/// The value ranges of computeBlockRanges alone (no gradient ranges: gradMin and gradMax empty,
+/// gradientMax 0), on all cores: a fraction of its time, for the steps of a series played back
+/// under a 1D TF.
+BlockRanges computeValueBlockRanges(const Volume& volume);
+
 /// 1 for each block where some table entry its value range can interpolate between (widened by
 /// one entry for float rounding) has opacity > 0, else 0: skipped blocks composite as the identity.
 std::vector<std::uint8_t> blockOccupancy(const BlockRanges& ranges, const BakedTable& table);

@@ -17,6 +17,7 @@
 #include "renderer/formats/scene/scene_io.h"
 #include "renderer/formats/volume/step_cache.h"
 #include "renderer/formats/volume/time_series.h"
+#include "renderer/render/empty_space.h"
 #include "renderer/volume/synthetic.h"
 
 namespace tfs {
@@ -174,6 +175,22 @@ TEST(TimeSeries, SceneTimeRoundTripsAndKeyframesBlendIt) {
   doc["volume"]["timeInterpolation"] = "nearest";
   doc["volume"]["time"] = -1;
   EXPECT_THROW(sceneFromJson(doc, "t.json"), InputError);
+}
+
+TEST(ValueBlockRanges, EqualTheFullRangesValues) {
+  for (const std::string spec :
+       {"synthetic:beating:37:4", "synthetic:sphere:20", "synthetic:marschner-lobb:17"}) {
+    Volume v = loadVolume(spec);
+    if (v.type == VoxelType::Float32) {
+      reinterpret_cast<float*>(v.data.data())[5] = std::nanf("");  // NaN occupies nothing
+    }
+    const BlockRanges full = computeBlockRanges(v);
+    const BlockRanges fast = computeValueBlockRanges(v);
+    EXPECT_EQ(fast.blocks, full.blocks) << spec;
+    EXPECT_EQ(fast.min, full.min) << spec;
+    EXPECT_EQ(fast.max, full.max) << spec;
+    EXPECT_TRUE(fast.gradMax.empty());
+  }
 }
 
 TEST(ByteLru, DropsTheLeastRecentlyUsedButWhatItKeeps) {

@@ -457,18 +457,26 @@ std::vector<Volume> readNrrdSteps(const std::string& path, int step, LoadControl
                      std::to_string(stepCount - 1));
   }
   readNrrdData(header, bytes, v, control, std::max(step, 0), stepCount);
+  std::vector<Volume> out;
+  if (v.data.size() == bytes && channelCount == 1) {  // one step, read alone: no copy
+    v.updateRange();
+    if (stepCount > 1) {
+      v.source = path + " step " + std::to_string(std::max(step, 0));
+    }
+    out.push_back(std::move(v));
+    return out;
+  }
   const std::vector<std::uint8_t> data = std::move(v.data);
   const int first = step < 0 || data.size() <= bytes ? 0 : step;
   const int count = static_cast<int>(data.size() / bytes);
-  std::vector<Volume> out;
   for (int t = step < 0 ? 0 : first; t < (step < 0 ? count : first + 1); ++t) {
     Volume s = v;
     const auto at = data.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(t) * bytes);
-    const std::vector<std::uint8_t> one(at, at + static_cast<std::ptrdiff_t>(bytes));
+    std::vector<std::uint8_t> one(at, at + static_cast<std::ptrdiff_t>(bytes));
     if (channelCount > 1) {
       splitChannels(s, one, channelCount, ChannelLayout::Interleaved, path);
     } else {
-      s.data = one;
+      s.data = std::move(one);
       s.updateRange();
     }
     if (stepCount > 1) {
@@ -502,6 +510,7 @@ std::vector<Volume> loadNrrdSteps(const std::string& path, LoadControl* control)
     return readNrrdSteps(path, -1, control);
   }
   std::vector<Volume> out;
+  out.reserve(static_cast<std::size_t>(info.steps));
   for (int t = 0; t < info.steps; ++t) {
     out.push_back(loadNrrdStep(path, t, control));
   }

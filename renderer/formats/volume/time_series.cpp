@@ -192,7 +192,7 @@ class MemorySeries : public TimeSeries {
 class NrrdSeries : public TimeSeries {
  public:
   NrrdSeries(const std::string& path, int steps, LoadOptions options, LoadControl* control)
-      : TimeSeries(path, "4D NRRD", steps), options_(std::move(options)) {
+      : TimeSeries(path, "4D NRRD", steps), options_(options) {
     open({}, control);
   }
 
@@ -213,7 +213,7 @@ class FileSeries : public TimeSeries {
              LoadControl* control)
       : TimeSeries(spec, "a series of volumes", static_cast<int>(files.size())),
         files_(std::move(files)),
-        options_(std::move(options)) {
+        options_(options) {
     open({}, control);
   }
   std::string stepName(int t) const override { return files_[static_cast<std::size_t>(t)]; }
@@ -235,7 +235,7 @@ class ZarrSeries : public TimeSeries {
       : TimeSeries(path, "OME-Zarr time axis", store.timeSteps),
         store_(std::move(store)),
         level_(zarr::wholeLevel(store_)),
-        options_(std::move(options)) {
+        options_(options) {
     open({}, control);
   }
 
@@ -253,7 +253,7 @@ class ZarrSeries : public TimeSeries {
 class BeatingSeries : public TimeSeries {
  public:
   BeatingSeries(const std::string& spec, BeatingSpec b, LoadOptions options)
-      : TimeSeries(spec, "synthetic series", b.steps), spec_(b), options_(std::move(options)) {
+      : TimeSeries(spec, "synthetic series", b.steps), spec_(b), options_(options) {
     open({}, nullptr);
   }
 
