@@ -60,6 +60,7 @@ add_executable(tfs_gl_tests
   gl/gl_test_support.cpp
   gl/test_channels.cpp
   gl/test_paged.cpp
+  gl/test_series.cpp
   gl/test_closed_forms.cpp
   gl/test_gradient_classification.cpp
   gl/test_shadows.cpp
