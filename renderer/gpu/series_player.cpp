@@ -35,6 +35,9 @@ SeriesPlayer::~SeriesPlayer() {
   if (spareFence_ != nullptr) {
     glDeleteSync(spareFence_);  // on the poller's context, which made it
   }
+  if (ready_ && ready_->uploaded != nullptr) {
+    glDeleteSync(ready_->uploaded);  // sync objects are shared between the contexts
+  }
 }
 
 SeriesPlayerStats SeriesPlayer::stats() const {
@@ -67,7 +70,10 @@ PreparedStep SeriesPlayer::prepare(int t, std::shared_ptr<const Volume> volume) 
       spare.reset();  // deleted here, where a context is current
       p.texture = makeVolumeTexture(*volume);
     }
-    glFinish();  // whole before another context samples it
+    // The poller's context waits for this fence before it samples the texture (poll): no wait
+    // here (a glFinish would wait for the other context's frame too, on llvmpipe).
+    p.uploaded = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    glFlush();
   };
   if (context_) {
     context_(make);
@@ -106,7 +112,10 @@ std::optional<PreparedStep> SeriesPlayer::poll(int t, int direction, bool loop) 
       return std::nullopt;
     }
     shown_ = t;
-    return prepare(t, std::move(held));
+    PreparedStep p = prepare(t, std::move(held));
+    glDeleteSync(p.uploaded);  // made on this context: its commands are in order
+    p.uploaded = nullptr;
+    return p;
   }
   const std::lock_guard lock(mutex_);
   if (target_ != t) {
@@ -118,6 +127,11 @@ std::optional<PreparedStep> SeriesPlayer::poll(int t, int direction, bool loop) 
   if (ready_ && ready_->step != shown_) {
     std::optional<PreparedStep> out = std::move(ready_);
     ready_.reset();
+    if (out->uploaded != nullptr) {
+      glWaitSync(out->uploaded, 0, GL_TIMEOUT_IGNORED);  // on this context's queue, not the CPU
+      glDeleteSync(out->uploaded);
+      out->uploaded = nullptr;
+    }
     shown_ = out->step;
     return out;
   }

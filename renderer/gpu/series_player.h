@@ -29,6 +29,8 @@ struct PreparedStep {
   VolumeTexture texture;
   BlockRanges blocks;
   std::optional<Histogram> histogram;
+  /// The upload's fence, which poll() has the caller's context wait for (null once it has).
+  GLsync uploaded = nullptr;
 };
 
 struct SeriesPlayerStats {
