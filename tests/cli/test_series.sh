@@ -73,6 +73,12 @@ else
   fail "probe --time 10 differs from the step alone"
 fi
 check slice_time 0 "" -- "$bin" slice "$out/s/4d.nrrd" --time 3 --plane axial -o "$out/slice3.png"
+check export_time 0 "" -- "$bin" export-paraview "$out/s/4d.nrrd" --time 3 -o "$out/pv.py"
+if grep -q "the step of a time series TF Studio shows" "$out/pv.py" && [ -s "$out/pv.raw" ]; then
+  ok export_paraview_says_which_step
+else
+  fail "export-paraview --time: the script does not say it is one step"
+fi
 check bench_play 0 "" -- "$bin" bench "$out/s/4d.nrrd" --play --size 16x16 --frames 2 --warmup 0 \
   --play-frames 30 --json "$out/play.json"
 if grep -q "steps shown" "$out/bench_play.stdout" && grep -q '"steps_per_second"' "$out/play.json"; then

@@ -147,6 +147,10 @@ ParaViewSource paraViewSource(const ParaViewView& view, const std::string& scrip
     s.reason = isFile ? "ParaView has no reader that reads this file as TF Studio does"
                : vol.source.ends_with(")") && vol.source.find(" (channel ") != std::string::npos
                    ? "one channel of a multi-channel file"
+               : vol.source.find(" step ") != std::string::npos
+                   ? "the step of a time series TF Studio shows (--time; a blend of two with "
+                     "linear interpolation): the script renders that step, not the series' time "
+                     "steps"
                : zarr::isZarr(vol.source)
                    ? "ParaView 5.11 reads no OME-Zarr: the level TF Studio loaded whole (the "
                      "finest that fits a quarter of the memory)"
