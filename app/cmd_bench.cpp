@@ -27,6 +27,15 @@
 
 namespace tfs::app {
 
+double median(std::vector<double> v) {
+  if (v.empty()) {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 namespace {
 
 struct BenchOptions {
@@ -36,15 +45,6 @@ struct BenchOptions {
   std::string json;      ///< also write the figures and every setting to this file
   bool ceiling = false;  ///< also time the ceiling: the same samples, no classification/compositing
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) {
-    return 0.0;
-  }
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 /// What `tfstudio bench` measured, and under which settings, as JSON.
 nlohmann::json benchJson(const ResolvedRender& r, const BenchOptions& b, const GlInfo& info,

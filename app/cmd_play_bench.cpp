@@ -1,8 +1,6 @@
 // `tfstudio bench SERIES --play`: a series played back (docs/contract.md §13) against a still
 // step, both at the same camera: the frame time while playing over the still frame time (the
 // upload hidden when it is near 1), the steps shown per second, and what bounds them.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +11,7 @@
 #include "app/commands.h"
 #include "app/play_options.h"
 #include "renderer/core/output_file.h"
+#include "renderer/core/system_memory.h"
 #include "renderer/formats/tf/preset_io.h"
 #include "renderer/gpu/gl.h"
 #include "renderer/gpu/headless_context.h"
@@ -27,21 +26,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-double medianOf(std::vector<double> v) {
-  if (v.empty()) {
-    return 0.0;
-  }
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double ramQuarter() {
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) / 4.0 : 4e9;
 }
 
 struct PlaybackFigures {
@@ -69,8 +53,8 @@ void reportPlayback(const RenderOptions& o, const PlayBenchOptions& p, const Res
   const int frames = static_cast<int>(playing.size());
   const StepCacheStats cs = player.cache().stats();
   const SeriesPlayerStats ps = player.stats();
-  const double stillMs = medianOf(still);
-  const double playMs = medianOf(playing);
+  const double stillMs = median(still);
+  const double playMs = median(playing);
   const double decodeMs = cs.decoded > 0 ? cs.decodeSeconds * 1e3 / cs.decoded : 0.0;
   const double uploadMs = ps.uploads > 0 ? ps.uploadSeconds * 1e3 / ps.uploads : 0.0;
   const double blockMs = ps.uploads > 0 ? ps.blockSeconds * 1e3 / ps.uploads : 0.0;
@@ -137,7 +121,7 @@ int runPlaybackBench(const RenderOptions& o, const PlayBenchOptions& p) {
     throw InputError(o.volume + ": --play needs a series of several steps; this is one volume");
   }
   const std::size_t budget = p.hostMiB > 0.0 ? static_cast<std::size_t>(p.hostMiB * 1048576.0)
-                                             : static_cast<std::size_t>(ramQuarter());
+                                             : static_cast<std::size_t>(physicalMemoryBytes() / 4);
   HeadlessContext context;
   gl::checkTargetSize(r.width, r.height);
   std::unique_ptr<SharedContext> shared;

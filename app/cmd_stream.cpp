@@ -2,6 +2,7 @@
 // metadata opened, its coarsest level read, then frames that never wait while the readers bring
 // the bricks the view needs, until the view has converged (or at once with --no-wait).
 #include "app/stream_options.h"
+#include "renderer/core/system_memory.h"
 
 #include <unistd.h>
 
@@ -23,14 +24,6 @@ namespace {
 
 double msSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-std::uint64_t ramBytes() {
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0
-             ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
-             : std::uint64_t{4} << 30;
 }
 
 }  // namespace
@@ -87,8 +80,8 @@ PagedOptions pagedOptions(const StreamOptions& s) {
   p.lodPixels = s.lodPixels;
   p.gpuBudget =
       s.gpuMiB > 0.0 ? static_cast<std::uint64_t>(s.gpuMiB * 1048576.0) : std::uint64_t{512} << 20;
-  p.hostBudget =
-      s.hostMiB > 0.0 ? static_cast<std::uint64_t>(s.hostMiB * 1048576.0) : ramBytes() / 4;
+  p.hostBudget = s.hostMiB > 0.0 ? static_cast<std::uint64_t>(s.hostMiB * 1048576.0)
+                                 : physicalMemoryBytes() / 4;
   return p;
 }
 

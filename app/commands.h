@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "app/render_options.h"
 #include "renderer/render/render_settings.h"
@@ -54,6 +55,8 @@ int runGuiCommand(int argc, char** argv);
 void noteIneffectiveOptions(const RenderOptions& o, const RenderSettings& s);
 /// Every output is checked before the work (renderer/core/output_file.h has the rule).
 void checkOutputFolder(const std::string& out);
+/// The median of `v` (0 when empty): what the benchmarks quote.
+double median(std::vector<double> v);
 /// Refuses (InputError) a WxH render that the address-space limit cannot hold.
 void checkImageMemory(int width, int height);
 

@@ -2,28 +2,16 @@
 // Play/Pause, a rate and loop; steps read ahead and upload on other threads (SeriesPlayer), so a
 // frame never waits: until the step asked for is ready, the last one stays and the status says so.
 #include <imgui.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "app/gui_app.h"
+#include "renderer/core/system_memory.h"
 #include "ui/tf_editor.h"
 
 namespace tfs::app {
-
-namespace {
-
-std::size_t hostBudget() {
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0
-             ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) / 4
-             : std::size_t{1} << 30;
-}
-
-}  // namespace
 
 void App::seriesAfterLoad(std::shared_ptr<const TimeSeries> series) {
   player_.reset();
@@ -43,7 +31,8 @@ void App::seriesAfterLoad(std::shared_ptr<const TimeSeries> series) {
       glfwMakeContextCurrent(nullptr);
     };
   }
-  player_ = std::make_unique<SeriesPlayer>(series_, hostBudget(), upload, 512);
+  player_ = std::make_unique<SeriesPlayer>(
+      series_, static_cast<std::size_t>(physicalMemoryBytes() / 4), upload, 512);
   // The loaded step 0 is on show; a scene's volume.time is asked for at once.
   play_.step = std::clamp(wanted, 0, series_->steps() - 1);
   play_.clock = play_.step;

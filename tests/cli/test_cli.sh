@@ -150,15 +150,6 @@ check crop_beyond 2 "x1 = 30 lies beyond the volume's 24 voxels" -- "$bin" rende
   -o "$out/x.png"
 check bad_crop 2 "--crop" -- "$bin" render "$ml" --crop 5,2,0,24,0,24 -o "$out/x.png"
 check no_volume 2 "VOLUME is required" -- "$bin" render -o "$out/x.png"
-same_image() {  # same_image NAME A B: every channel of every pixel within 1e-6
-  local d
-  d=$("$probe" --max-diff "$2" "$3") || d=unreadable
-  if python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 1e-6 else 1)" "$d" 2> /dev/null; then
-    echo "ok   $1: max difference $d"; pass=$((pass + 1))
-  else
-    echo "FAIL $1: max difference $d"; fails=$((fails + 1))
-  fi
-}
 same_image scene_is_its_flags "$out/scene.exr" "$out/scene_flags.exr"
 same_image flags_override_the_scene "$out/scene_override.exr" "$out/scene_override_flags.exr"
 # Hostile input: a FIFO is refused at once (never blocked on), a data file outside the header's

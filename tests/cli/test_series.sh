@@ -16,16 +16,6 @@ pass=0
 # shellcheck source=tests/cli/check.sh
 source "$(dirname "${BASH_SOURCE[0]}")/check.sh"
 
-same_image() {  # same_image NAME A B: every channel of every pixel within 1e-6
-  local d
-  d=$("$probe" --max-diff "$2" "$3") || d=unreadable
-  if python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) < 1e-6 else 1)" "$d" 2> /dev/null; then
-    echo "ok   $1: max difference $d"; pass=$((pass + 1))
-  else
-    echo "FAIL $1: max difference $d"; fails=$((fails + 1))
-  fi
-}
-
 python3 "$src/tests/support/write_series.py" "$out/s" || { echo "FAIL the fixtures"; exit 1; }
 view=(--size 24x24 --elevation 25 --azimuth 40 --step 0.3)
 check step_alone 0 "" -- "$bin" render "$out/s/steps/s10.nrrd" "${view[@]}" -o "$out/alone10.exr"

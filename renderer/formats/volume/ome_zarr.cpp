@@ -14,6 +14,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/parallel.h"
+#include "renderer/core/system_memory.h"
 #include "renderer/core/text_util.h"
 #include "renderer/formats/volume/io_util.h"
 #include "renderer/formats/volume/readers.h"
@@ -537,10 +538,7 @@ namespace tfs {
 int zarr::wholeLevel(const Store& s) {
   // Whole in memory, at the finest level that fits a quarter of the RAM (the host budget's
   // default); the levels finer than that stream once the brick cache reads chunks on demand.
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page = sysconf(_SC_PAGE_SIZE);
-  const double budget =
-      pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) / 4.0 : 4e9;
+  const double budget = static_cast<double>(physicalMemoryBytes()) / 4.0;
   const int channels = std::min(s.channelCount, kMaxChannels);
   int level = 0;
   auto bytes = [&](int k) {
