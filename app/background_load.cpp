@@ -37,9 +37,9 @@ void BackgroundLoad::start(const std::string& spec, const std::optional<RawSpec>
       std::async(std::launch::async, [spec, raw, control, started, prepare = prepare_, options] {
         LoadedVolume out;
         // A series opens at step 0; the window plays the rest (docs/contract.md §13).
-        out.series = openTimeSeriesIfSeveral(spec, raw, control.get(), options);
-        out.volume = out.series ? out.series->step(0, control.get())
-                                : loadVolume(spec, raw, control.get(), options);
+        OpenedVolume opened = openVolume(spec, raw, control.get(), options);
+        out.series = std::move(opened.series);
+        out.volume = std::move(opened.first);
         out.raw = raw;
         out.spacing = options.spacing;
         out.histogram = computeHistogram(out.volume, 512);

@@ -187,9 +187,10 @@ Animation buildAnimation(const MovieArgs& a, const CLI::App& cmd, std::string& w
 Volume openMovieSeries(const MovieArgs& a, const CLI::App& cmd, const std::string& where,
                        const std::optional<RawSpec>& raw, MovieJob& job) {
   Animation& anim = job.animation;
-  const auto series =
-      openTimeSeries(job.volumePath, raw, nullptr,
-                     resolveLoadOptions(a.render, anim.keyframes[0].scene.volume.spacing));
+  OpenedVolume opened =
+      openVolume(job.volumePath, raw, nullptr,
+                 resolveLoadOptions(a.render, anim.keyframes[0].scene.volume.spacing));
+  const int steps = opened.series ? opened.series->steps() : 1;
   for (std::size_t i = 0; i < anim.keyframes.size(); ++i) {
     SceneVolume& v = anim.keyframes[i].scene.volume;
     if (a.render.given("--time")) {
@@ -198,24 +199,25 @@ Volume openMovieSeries(const MovieArgs& a, const CLI::App& cmd, const std::strin
     if (!a.render.timeInterpolation.empty()) {
       v.timeInterpolation = parseTimeInterpolation(a.render.timeInterpolation);
     }
-    checkTime(v.time.value_or(0.0), series->steps(),
+    checkTime(v.time.value_or(0.0), steps,
               a.render.given("--time")
                   ? "--time"
                   : where + ": keyframe " + std::to_string(i) + ": volume.time");
   }
   if (cmd.count("--play") > 0) {
     const std::vector<double> play = parseNumberList(a.play, "--play", 2, ranges::kTime.range);
-    checkTime(play[0], series->steps(), "--play");
-    checkTime(play[1], series->steps(), "--play");
+    checkTime(play[0], steps, "--play");
+    checkTime(play[1], steps, "--play");
     job.play = std::array<double, 2>{play[0], play[1]};
   }
-  if (series->steps() > 1) {
-    job.series = series;
-    std::cout << job.volumePath << ": " << series->kind() << ", " << series->steps()
-              << " steps; value range " << series->range()[0] << " .. " << series->range()[1] << " "
-              << series->rangeNote() << "\n";
+  if (opened.series) {
+    const TimeSeries& series = *opened.series;
+    std::cout << job.volumePath << ": " << series.kind() << ", " << series.steps()
+              << " steps; value range " << series.range()[0] << " .. " << series.range()[1] << " "
+              << series.rangeNote() << "\n";
+    job.series = std::move(opened.series);
   }
-  return series->step(0);
+  return std::move(opened.first);
 }
 
 int runMovie(const MovieArgs& a, const CLI::App& cmd) {

@@ -48,6 +48,9 @@ bool writeDicomSlice(const std::filesystem::path& file, const DicomSliceSpec& sp
   insertText(ds, gdcm::Tag(0x0008, 0x0060), "MR");
   insertText(ds, gdcm::Tag(0x0008, 0x0016), gdcm::UIDs::GetUIDString(gdcm::UIDs::MRImageStorage));
   insertText(ds, gdcm::Tag(0x0020, 0x000e), spec.series);
+  if (!spec.temporal.empty()) {
+    insertText(ds, gdcm::Tag(0x0020, 0x0100), spec.temporal);
+  }
   writer.SetFileName(file.string().c_str());
   return writer.Write();
 }

@@ -14,6 +14,8 @@ struct DicomSliceSpec {
   /// Series Instance UID (GDCM makes a new one per file when none is given)
   std::string series = "1.2.826.0.1.3680043.2.1143.7";
   int size = 8;  ///< rows = columns
+  /// Temporal Position Identifier (0020,0100) of a series over time; empty: none written.
+  std::string temporal;
 };
 
 /// Writes one size x size uint16 MR slice; `bytes` (size * size of them) are the pixel values.

@@ -19,6 +19,7 @@
 #include "renderer/formats/volume/time_series.h"
 #include "renderer/render/empty_space.h"
 #include "renderer/volume/synthetic.h"
+#include "tests/support/dicom_writer.h"
 
 namespace tfs {
 namespace {
@@ -120,6 +121,45 @@ TEST_F(TimeSeriesFiles, AStepOnAnotherGridIsRefusedNamingIt) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST_F(TimeSeriesFiles, DicomTemporalPositionsAreSteps) {
+  // Two temporal positions of three slices each, written in no particular order; step t's
+  // pixels hold 10 t + z.
+  for (int t : {1, 0}) {
+    for (int z : {2, 0, 1}) {
+      test::DicomSliceSpec spec;
+      spec.position = {0.0, 0.0, 2.0 * z};
+      spec.temporal = std::to_string(t + 1);
+      ASSERT_TRUE(test::writeDicomSlice(dir_ / ("im" + std::to_string(7 * t + z) + ".dcm"), spec,
+                                        std::string(64, static_cast<char>(10 * t + z))));
+    }
+  }
+  const auto series = openTimeSeries(dir_.string());
+  ASSERT_EQ(series->steps(), 2);
+  EXPECT_EQ(series->kind(), "DICOM temporal positions");
+  const Volume s1 = series->step(1);
+  EXPECT_EQ(s1.dims, (std::array<int, 3>{8, 8, 3}));
+  EXPECT_DOUBLE_EQ(s1.stored(3, 3, 0), 10.0);
+  EXPECT_DOUBLE_EQ(s1.stored(3, 3, 2), 12.0);
+  EXPECT_DOUBLE_EQ(series->step(0).stored(3, 3, 1), 1.0);
+  const Volume first = loadVolume(dir_.string());
+  EXPECT_DOUBLE_EQ(first.stored(3, 3, 2), 2.0);
+  ASSERT_FALSE(first.warnings.empty());
+  EXPECT_NE(first.warnings.back().find("2 temporal positions"), std::string::npos);
+}
+
+TEST_F(TimeSeriesFiles, ADicomTimePerSliceIsOneVolume) {
+  for (int z = 0; z < 3; ++z) {
+    test::DicomSliceSpec spec;
+    spec.position = {0.0, 0.0, 1.0 * z};
+    spec.temporal = std::to_string(z);  // every slice its own time point: not a series
+    ASSERT_TRUE(test::writeDicomSlice(dir_ / ("s" + std::to_string(z) + ".dcm"), spec,
+                                      std::string(64, static_cast<char>(z))));
+  }
+  const OpenedVolume o = openVolume(dir_.string());
+  EXPECT_FALSE(o.series);
+  EXPECT_EQ(o.first.dims[2], 3);
 }
 
 TEST(TimeSeries, TheTimeIsCheckedAndRoundsHalvesUp) {

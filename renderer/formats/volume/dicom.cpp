@@ -40,6 +40,9 @@ struct DicomSlice {
   double cosines[6] = {1, 0, 0, 0, 1, 0};  ///< Image Orientation (Patient): row, then column
   std::string modality;                    ///< (0008,0060)
   std::string series;                      ///< Series Instance UID (0020,000E)
+  /// Its time point in a series over time: Temporal Position Identifier (0020,0100), else
+  /// "t" and the Trigger Time (0018,1060); empty when it has neither.
+  std::string temporal;
   double slope = 1.0;
   double intercept = 0.0;
   VoxelType type = VoxelType::UInt8;
@@ -156,6 +159,11 @@ DicomSlice readDicomSlice(const std::string& path) {
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
   s.modality = elementText(ds, gdcm::Tag(0x0008, 0x0060));
   s.series = elementText(ds, gdcm::Tag(0x0020, 0x000e));
+  s.temporal = elementText(ds, gdcm::Tag(0x0020, 0x0100));
+  if (s.temporal.empty()) {
+    const std::string trigger = elementText(ds, gdcm::Tag(0x0018, 0x1060));
+    s.temporal = trigger.empty() ? "" : "t" + trigger;
+  }
   s.normal[0] = dc[1] * dc[5] - dc[2] * dc[4];
   s.normal[1] = dc[2] * dc[3] - dc[0] * dc[5];
   s.normal[2] = dc[0] * dc[4] - dc[1] * dc[3];
@@ -247,6 +255,7 @@ void detail::sendDicomSlices(int fd, const std::vector<std::string>& files, std:
     writeAll(fd, &w, sizeof w);
     writeString(fd, s.modality);
     writeString(fd, s.series);
+    writeString(fd, s.temporal);
     const std::uint64_t n = s.pixels.size();
     writeAll(fd, &n, sizeof n);
     writeAll(fd, s.pixels.data(), s.pixels.size());
@@ -267,8 +276,8 @@ bool receiveSlice(int fd, const std::string& path, DicomSlice& slice, std::strin
   WireSlice w{};
   std::uint64_t n = 0;
   if (!readAll(fd, &w, sizeof w) || !readString(fd, slice.modality, 1u << 20) ||
-      !readString(fd, slice.series, 1u << 20) || !readAll(fd, &n, sizeof n) ||
-      n > kMaxVolumeBytes) {
+      !readString(fd, slice.series, 1u << 20) || !readString(fd, slice.temporal, 1u << 20) ||
+      !readAll(fd, &n, sizeof n) || n > kMaxVolumeBytes) {
     return false;
   }
   slice.path = path;
@@ -479,7 +488,68 @@ void assembleDicomSeries(std::vector<DicomSlice>& slices, const std::string& pat
 
 }  // namespace
 
-Volume loadDicom(const std::string& path, LoadControl* control) {
+namespace {
+
+/// The slices by time point, in time order; one group unless every time point holds the same
+/// number of slices, two or more (a trigger time on each slice alone makes one volume).
+std::vector<std::vector<DicomSlice>> byTime(std::vector<DicomSlice> slices) {
+  std::map<std::string, std::size_t> counts;
+  for (const DicomSlice& s : slices) {
+    ++counts[s.temporal];
+  }
+  const std::size_t each = counts.begin()->second;
+  const bool series =
+      counts.size() > 1 && each > 1 &&
+      std::all_of(counts.begin(), counts.end(), [each](const auto& c) { return c.second == each; });
+  if (!series) {
+    return {std::move(slices)};
+  }
+  // Identifiers and trigger times compare as numbers where they are ("2" before "10").
+  std::map<std::string, std::vector<DicomSlice>, decltype(&detail::naturalLess)> groups(
+      &detail::naturalLess);
+  for (DicomSlice& s : slices) {
+    groups[s.temporal].push_back(std::move(s));
+  }
+  std::vector<std::vector<DicomSlice>> out;
+  out.reserve(groups.size());
+  for (auto& g : groups) {
+    out.push_back(std::move(g.second));
+  }
+  return out;
+}
+
+/// One step (or the one volume) from its slices, with `header`'s warnings.
+Volume assembleStep(std::vector<DicomSlice>& slices, const std::string& path,
+                    const Volume& header) {
+  Volume v = header;
+  const DicomSlice& first = slices.front();
+  v.type = first.type;
+  v.slope = first.slope;
+  v.modality = first.modality;
+  v.intercept = first.intercept;
+  if (slices.size() == 1) {
+    // One file: a single slice or a multi-frame image.
+    const DicomSlice& s = first;
+    const std::size_t bytes =
+        checkedVolumeBytes({s.dims[0], s.dims[1], s.dims[2]}, voxelSize(v.type), s.path);
+    if (s.pixels.size() < bytes) {
+      throw InputError(s.path + ": truncated pixel data");
+    }
+    v.data.assign(s.pixels.begin(), s.pixels.begin() + static_cast<std::ptrdiff_t>(bytes));
+    v.dims = {static_cast<int>(s.dims[0]), static_cast<int>(s.dims[1]),
+              static_cast<int>(s.dims[2])};
+    v.spacing = {s.spacing[0], s.spacing[1], s.spacing[2]};
+    setDicomOrientation(s, v);
+  } else {
+    assembleDicomSeries(slices, path, v);
+  }
+  v.updateRange();
+  return v;
+}
+
+}  // namespace
+
+std::vector<Volume> loadDicomSteps(const std::string& path, LoadControl* control) {
   // GDCM reports every oddity of a file it can still read on stderr; errors come back to us anyway.
   gdcm::Trace::WarningOff();
   gdcm::Trace::DebugOff();
@@ -504,28 +574,26 @@ Volume loadDicom(const std::string& path, LoadControl* control) {
     v.warnings.push_back("skipped " + s);
   }
   keepLargestSeries(slices, path, v.warnings);
-  const DicomSlice& first = slices.front();
-  v.type = first.type;
-  v.slope = first.slope;
-  v.modality = first.modality;
-  v.intercept = first.intercept;
-  if (slices.size() == 1) {
-    // One file: a single slice or a multi-frame image.
-    const DicomSlice& s = first;
-    const std::size_t bytes =
-        checkedVolumeBytes({s.dims[0], s.dims[1], s.dims[2]}, voxelSize(v.type), s.path);
-    if (s.pixels.size() < bytes) {
-      throw InputError(s.path + ": truncated pixel data");
+  std::vector<std::vector<DicomSlice>> steps = byTime(std::move(slices));
+  std::vector<Volume> out;
+  out.reserve(steps.size());
+  for (std::size_t t = 0; t < steps.size(); ++t) {
+    out.push_back(assembleStep(steps[t], path, v));
+    if (steps.size() > 1) {
+      out.back().source = path + " step " + std::to_string(t);
     }
-    v.data.assign(s.pixels.begin(), s.pixels.begin() + static_cast<std::ptrdiff_t>(bytes));
-    v.dims = {static_cast<int>(s.dims[0]), static_cast<int>(s.dims[1]),
-              static_cast<int>(s.dims[2])};
-    v.spacing = {s.spacing[0], s.spacing[1], s.spacing[2]};
-    setDicomOrientation(s, v);
-  } else {
-    assembleDicomSeries(slices, path, v);
   }
-  v.updateRange();
+  return out;
+}
+
+Volume loadDicom(const std::string& path, LoadControl* control) {
+  std::vector<Volume> steps = loadDicomSteps(path, control);
+  Volume v = std::move(steps.front());
+  if (steps.size() > 1) {
+    v.source = path;
+    v.warnings.push_back(path + ": a time series of " + std::to_string(steps.size()) +
+                         " temporal positions; showing step 0 (--time picks another)");
+  }
   return v;
 }
 

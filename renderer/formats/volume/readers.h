@@ -43,6 +43,10 @@ Volume loadInVesalius(const std::string& path, LoadControl* control = nullptr);
 /// DICOM: a folder of slices (sorted by position along the slice normal, not by name; spacing from
 /// the positions; rescale slope/intercept applied), or a single (multi-frame) file.
 Volume loadDicom(const std::string& path, LoadControl* control = nullptr);
+/// Every time step of a DICOM folder whose slices carry several temporal positions
+/// (TemporalPositionIdentifier, else TriggerTime; each holding the same number of slices), in
+/// time order; the one volume of any other.
+std::vector<Volume> loadDicomSteps(const std::string& path, LoadControl* control = nullptr);
 /// A stack of 2D slices through OpenImageIO: a folder of images (sorted by name, numbers in names
 /// compared as numbers), a glob pattern ("slices/img_*.png"), or one multi-page TIFF. 8- or 16-bit
 /// integer or float images; the first channel is used. All slices must share size and type.

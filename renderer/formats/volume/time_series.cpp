@@ -296,6 +296,12 @@ std::shared_ptr<const TimeSeries> openTimeSeriesIfSeveral(const std::string& spe
                  ? std::make_shared<ZarrSeries>(spec, std::move(store), options, control)
                  : nullptr;
     }
+    if (!glob && isDicomFolder(spec)) {
+      std::vector<Volume> steps = checkedVolumes(loadDicomSteps(spec, control), options);
+      return steps.size() > 1 ? std::make_shared<MemorySeries>(spec, "DICOM temporal positions",
+                                                               std::move(steps))
+                              : nullptr;
+    }
     std::vector<std::string> files = volumeSeriesFiles(spec);
     return files.size() > 1 ? std::make_shared<FileSeries>(spec, std::move(files), options, control)
                             : nullptr;
@@ -325,14 +331,32 @@ std::shared_ptr<const TimeSeries> openTimeSeriesIfSeveral(const std::string& spe
   return nullptr;
 }
 
+OpenedVolume openVolume(const std::string& spec, const std::optional<RawSpec>& raw,
+                        LoadControl* control, const LoadOptions& options) {
+  OpenedVolume o;
+  if (!raw && isDicomFolder(spec)) {  // read once, whether or not it is a series
+    std::vector<Volume> steps = checkedVolumes(loadDicomSteps(spec, control), options);
+    if (steps.size() == 1) {
+      o.first = std::move(steps.front());
+      return o;
+    }
+    o.series = std::make_shared<MemorySeries>(spec, "DICOM temporal positions", std::move(steps));
+  } else {
+    o.series = openTimeSeriesIfSeveral(spec, raw, control, options);
+  }
+  o.first = o.series ? o.series->step(0, control) : loadVolume(spec, raw, control, options);
+  return o;
+}
+
 std::shared_ptr<const TimeSeries> openTimeSeries(const std::string& spec,
                                                  const std::optional<RawSpec>& raw,
                                                  LoadControl* control, const LoadOptions& options) {
-  if (auto series = openTimeSeriesIfSeveral(spec, raw, control, options)) {
-    return series;
+  OpenedVolume o = openVolume(spec, raw, control, options);
+  if (o.series) {
+    return o.series;
   }
   std::vector<Volume> one;
-  one.push_back(loadVolume(spec, raw, control, options));
+  one.push_back(std::move(o.first));
   return std::make_shared<MemorySeries>(spec, "one volume", std::move(one));
 }
 
@@ -393,12 +417,16 @@ Volume volumeAtTime(const TimeSeries& series, double time, TimeInterpolation mod
 Volume loadVolumeAt(const std::string& spec, const std::optional<RawSpec>& raw,
                     const LoadOptions& options, double time, TimeInterpolation mode,
                     const std::string& where, LoadControl* control) {
-  const auto series = openTimeSeriesIfSeveral(spec, raw, control, options);
+  OpenedVolume o = openVolume(spec, raw, control, options);
+  const auto& series = o.series;
   if (!series) {
     checkTime(time, 1, where);
-    return loadVolume(spec, raw, control, options);
+    return std::move(o.first);
   }
-  Volume v = volumeAtTime(*series, time, mode, where, control);
+  Volume v = time == 0.0 ? std::move(o.first) : volumeAtTime(*series, time, mode, where, control);
+  if (time == 0.0) {
+    v.source = series->stepName(0);
+  }
   v.warnings.push_back(spec + ": " + series->kind() + ", " + std::to_string(series->steps()) +
                        " steps; showing " +
                        (mode == TimeInterpolation::Linear && time != std::floor(time)

@@ -79,10 +79,20 @@ std::shared_ptr<const TimeSeries> openTimeSeries(const std::string& spec,
                                                  const LoadOptions& options = {});
 
 /// The series VOLUME is when it has several steps (its open reads up to 8 of them for the
-/// range); null for a single volume (nothing read).
+/// range, a DICOM folder whole); null for a single volume (nothing read but a DICOM folder).
 std::shared_ptr<const TimeSeries> openTimeSeriesIfSeveral(
     const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt,
     LoadControl* control = nullptr, const LoadOptions& options = {});
+
+/// VOLUME read once: its series and step 0 of it when it has several steps, else the volume
+/// itself (`series` null). What callers that may get either use (a DICOM folder is read whole to
+/// find its temporal positions).
+struct OpenedVolume {
+  std::shared_ptr<const TimeSeries> series;
+  Volume first;
+};
+OpenedVolume openVolume(const std::string& spec, const std::optional<RawSpec>& raw = std::nullopt,
+                        LoadControl* control = nullptr, const LoadOptions& options = {});
 
 /// Throws InputError "WHERE: ..." unless `time` is finite and in [0, steps - 1].
 void checkTime(double time, int steps, const std::string& where);

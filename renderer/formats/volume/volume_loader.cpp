@@ -337,6 +337,20 @@ Volume readVolume(const std::string& spec, const std::optional<RawSpec>& raw,
 
 }  // namespace
 
+bool isDicomFolder(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec) || zarr::isZarr(path) ||
+      fs::exists(fs::path(path) / "main.plist", ec) || !volumeSeriesFiles(path).empty()) {
+    return false;
+  }
+  for (const auto& e : fs::directory_iterator(path, ec)) {
+    if (e.is_regular_file(ec) && isSliceImage(lower(e.path().extension().string()))) {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<std::string> volumeSeriesFiles(const std::string& folderOrGlob) {
   std::vector<std::string> files;
   std::error_code ec;

@@ -111,6 +111,10 @@ Volume checkedVolume(Volume v, const LoadOptions& options);
 /// (docs/contract.md §13). Empty when it holds none, or holds slices or DICOM files instead.
 std::vector<std::string> volumeSeriesFiles(const std::string& folderOrGlob);
 
+/// Whether loadVolume reads the folder `path` as DICOM (not a store, an InVesalius project, image
+/// slices or volume files).
+bool isDicomFolder(const std::string& path);
+
 /// Checked product of three positive dims times a voxel size; throws InputError (naming `what`)
 /// on a non-positive dim, overflow or a size over kMaxVolumeBytes.
 std::size_t checkedVolumeBytes(const std::array<long long, 3>& dims, std::size_t voxelBytes,
