@@ -63,8 +63,6 @@ class SeriesPlayer {
   void recycle(VolumeTexture texture, GLsync fence);
   /// The step on show (the last poll() handed over), -1 before the first.
   int shown() const { return shown_; }
-  /// Whether step t is on show or handed over.
-  bool showing(int t) const { return shown_ == t; }
   StepCache& cache() { return cache_; }
   /// Whether steps get their gradient ranges too (a 2D TF's empty-space skipping needs them; a
   /// 1D TF's only the value ranges, a fraction of the time). Off at first.
@@ -86,7 +84,6 @@ class SeriesPlayer {
   std::optional<PreparedStep> ready_;
   std::optional<VolumeTexture> spare_;  ///< a texture to fill again, and its fence
   GLsync spareFence_ = nullptr;
-  bool busy_ = false;
   bool stop_ = false;
   SeriesPlayerStats stats_;
   std::thread thread_;

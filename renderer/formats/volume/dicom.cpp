@@ -591,9 +591,8 @@ Volume loadDicom(const std::string& path, LoadControl* control) {
   Volume v = std::move(steps.front());
   if (steps.size() > 1) {
     v.source = path;
-    v.warnings.push_back(path + ": a time series of " + std::to_string(steps.size()) +
-                         " temporal positions; showing step 0 (--time picks another)");
   }
+  detail::noteFirstStep(v, path, steps.size(), "temporal positions");
   return v;
 }
 

@@ -18,6 +18,15 @@
 namespace tfs::detail {
 namespace fs = std::filesystem;
 
+void noteFirstStep(Volume& v, const std::string& source, std::size_t steps, const char* what,
+                   const std::string& shown) {
+  if (steps > 1) {
+    v.warnings.push_back(source + ": a time series of " + std::to_string(steps) + " " + what +
+                         "; showing step 0" + (shown.empty() ? "" : ", " + shown) +
+                         " (--time picks another)");
+  }
+}
+
 void reportProgress(LoadControl* control, double fraction) {
   if (control != nullptr) {
     control->progress = static_cast<float>(fraction);

@@ -17,6 +17,11 @@ namespace tfs::detail {
 /// Stores `fraction` as the load's progress and throws LoadCancelled when the load was cancelled.
 /// A null control does nothing.
 void reportProgress(LoadControl* control, double fraction);
+/// Says in `v`'s warnings that it is step 0 of a series of `steps` `what` read from `source`
+/// (`shown`, when given, names the step), as every reader of a series does when loadVolume
+/// reads one whole; nothing for a single volume.
+void noteFirstStep(Volume& v, const std::string& source, std::size_t steps, const char* what,
+                   const std::string& shown = "");
 
 /// Size of the file at `path`; throws InputError naming it when it cannot be read.
 std::uintmax_t fileSizeOrThrow(const std::string& path);

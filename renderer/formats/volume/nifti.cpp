@@ -297,9 +297,8 @@ Volume loadNifti(const std::string& path, LoadControl* control) {
   Volume v = std::move(steps.front());
   if (steps.size() > 1) {
     v.source = path;
-    v.warnings.push_back(path + ": a time series of " + std::to_string(steps.size()) +
-                         " steps; showing step 0 (--time picks another)");
   }
+  detail::noteFirstStep(v, path, steps.size(), "steps");
   return v;
 }
 

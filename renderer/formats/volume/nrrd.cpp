@@ -445,13 +445,17 @@ void readNrrdData(const NrrdHeader& h, std::size_t bytes, Volume& v, LoadControl
 }
 
 /// Step `step` of a NRRD (every step when -1), each split into its channels and its range set.
-std::vector<Volume> readNrrdSteps(const std::string& path, int step, LoadControl* control) {
+std::vector<Volume> readNrrdSteps(const std::string& path, int step, LoadControl* control,
+                                  int* steps = nullptr) {
   const NrrdHeader header = readNrrdHeader(path);
   Volume v;
   v.source = path;
   int channelCount = 1;
   int stepCount = 1;
   const std::size_t bytes = readNrrdGeometry(header, v, channelCount, stepCount);
+  if (steps != nullptr) {
+    *steps = stepCount;
+  }
   if (step >= stepCount) {
     throw InputError(path + ": time step " + std::to_string(step) + " is outside 0 .. " +
                      std::to_string(stepCount - 1));
@@ -519,18 +523,11 @@ std::vector<Volume> loadNrrdSteps(const std::string& path, LoadControl* control)
 
 Volume loadNrrd(const std::string& path, LoadControl* control) {
   int steps = 1;
-  {
-    const NrrdHeader header = readNrrdHeader(path);
-    Volume geometry;
-    int channelCount = 1;
-    readNrrdGeometry(header, geometry, channelCount, steps);
-  }
-  Volume v = loadNrrdStep(path, 0, control);
+  Volume v = std::move(readNrrdSteps(path, 0, control, &steps).front());
   if (steps > 1) {
     v.source = path;
-    v.warnings.push_back(path + ": a time series of " + std::to_string(steps) +
-                         " steps; showing step 0 (--time picks another)");
   }
+  detail::noteFirstStep(v, path, static_cast<std::size_t>(steps), "steps");
   return v;
 }
 

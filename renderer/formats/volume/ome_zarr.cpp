@@ -564,10 +564,7 @@ Volume loadOmeZarr(const std::string& path, LoadControl* control) {
                          ") does not fit a quarter of the memory; level " + std::to_string(level) +
                          " of " + std::to_string(s.levels.size()) + " is shown");
   }
-  if (s.timeSteps > 1) {
-    v.warnings.push_back(path + ": a time series of " + std::to_string(s.timeSteps) +
-                         " steps; showing step 0 (--time picks another)");
-  }
+  detail::noteFirstStep(v, path, static_cast<std::size_t>(s.timeSteps), "steps");
   if (s.channelCount > kMaxChannels) {
     v.warnings.push_back(path + ": the first " + std::to_string(kMaxChannels) + " of " +
                          std::to_string(s.channelCount) + " channels are read");

@@ -95,7 +95,6 @@ void StepCache::work() {
       wake_.wait(lock);
       continue;
     }
-    reading_ = next;
     lock.unlock();
     std::shared_ptr<const Volume> step;
     std::string error;
@@ -108,7 +107,6 @@ void StepCache::work() {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     lock.lock();
-    reading_ = -1;
     stats_.decodeSeconds += seconds;
     if (step) {
       ++stats_.decoded;

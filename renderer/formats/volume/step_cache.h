@@ -63,7 +63,6 @@ class StepCache {
   int wanted_ = 0;
   int direction_ = 1;
   bool loop_ = true;
-  int reading_ = -1;  ///< the step being read now, -1: none
   std::map<int, std::string> failed_;
   std::vector<std::string> newErrors_;
   StepCacheStats stats_;

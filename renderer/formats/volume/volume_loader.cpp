@@ -136,11 +136,8 @@ bool isVolumeFile(const std::string& path) {
 Volume loadFirstStep(const std::string& spec, const std::vector<std::string>& files,
                      LoadControl* control) {
   Volume v = readVolume(files.front(), std::nullopt, control);
-  if (files.size() > 1) {
-    v.warnings.push_back(spec + ": a time series of " + std::to_string(files.size()) +
-                         " volumes; showing step 0, " +
-                         fs::path(files.front()).filename().string() + " (--time picks another)");
-  }
+  detail::noteFirstStep(v, spec, files.size(), "volumes",
+                        fs::path(files.front()).filename().string());
   return v;
 }
 
